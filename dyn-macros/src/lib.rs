@@ -1,0 +1,10 @@
+//! The `model!` procedural macro. Entry point only: parse, derive, emit.
+
+mod sym;
+
+use proc_macro::TokenStream;
+
+#[proc_macro]
+pub fn model_impl(input: TokenStream) -> TokenStream {
+    input
+}

@@ -1,0 +1,632 @@
+#!/usr/bin/env python
+"""Generate external reference values for rudy's tests with PyDy / SymPy.
+
+Run with a Python that has ``pydy==0.9.4 sympy==1.14.0 numpy scipy``::
+
+    python3 -m venv /tmp/pydyenv
+    /tmp/pydyenv/bin/pip install pydy==0.9.4 sympy==1.14.0 numpy scipy
+    /tmp/pydyenv/bin/python tests/reference/make_reference.py
+
+It writes, next to this script:
+
+* ``sympy_dcm.json``  -- SymPy's direction cosine matrix and angular velocity
+  conventions for ``orient_body_fixed``, ``orient_space_fixed``,
+  ``orient_quaternion``, ``orient_axis`` and ``orient_explicit``.
+* ``astrobee.json``   -- PyDy documentation example 1.11 (Astrobee).
+* ``conical3.json``   -- PyDy documentation example 1.19 (three link conical
+  pendulum).
+
+The model files use the same layout as the shared PyDy references
+(``shared/reference/pydy/*.json``).  Every float is stored as its Python
+``repr()`` text so that it reads back bit for bit.
+"""
+
+import json
+import os
+import sys
+from importlib.metadata import version
+
+import numpy as np
+import sympy as sm
+import sympy.physics.mechanics as me
+from pydy.codegen.ode_function_generators import generate_ode_function
+from pydy.system import System
+from scipy.integrate import odeint, solve_ivp
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SEED = 20240601
+N_POINTS = 5
+
+
+# ---------------------------------------------------------------------------
+# Small helpers
+# ---------------------------------------------------------------------------
+
+def f2s(x):
+    """A number (Python, NumPy or SymPy) as exact repr() text of a float."""
+    return repr(float(x))
+
+
+def vec2s(v):
+    return [f2s(x) for x in np.asarray(v, dtype=float).ravel()]
+
+
+def mat2s(m):
+    """A 2-D matrix as a list of rows of repr() strings."""
+    a = np.asarray(m, dtype=float)
+    return [[f2s(x) for x in row] for row in a]
+
+
+def sympy_num(expr):
+    """Evaluate a SymPy matrix that has only numbers left in it."""
+    return np.array(sm.Matrix(expr).evalf(), dtype=float)
+
+
+def write_json(name, data):
+    path = os.path.join(HERE, name)
+    with open(path, "w") as fh:
+        json.dump(data, fh, indent=1)
+        fh.write("\n")
+    print("wrote", path)
+
+
+def versions():
+    return {p: version(p) for p in ("pydy", "sympy", "numpy", "scipy")} | {
+        "python": sys.version.split()[0]}
+
+
+# ---------------------------------------------------------------------------
+# Part a) SymPy DCM conventions
+# ---------------------------------------------------------------------------
+
+ORDERS = ('XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ',
+          'XYX', 'YZY', 'ZXZ', 'XZX', 'YXY', 'ZYZ')
+ANGLES = (0.3, -0.7, 1.1)
+ANGLE_RATES = (0.4, 0.5, -0.6)
+
+
+def frame_numbers(N, B, coords, values, rates):
+    """N.dcm(B) and B.ang_vel_in(N) (components in B) as floats.
+
+    Derivatives are substituted first, then the coordinates (the other way
+    round would turn Derivative(q(t), t) into Derivative(0.3, t) = 0).
+    """
+    t = me.dynamicsymbols._t
+    d_subs = {c.diff(t): r for c, r in zip(coords, rates)}
+    q_subs = dict(zip(coords, values))
+    dcm = sympy_num(N.dcm(B).subs(q_subs))
+    w = B.ang_vel_in(N).to_matrix(B)
+    w = sympy_num(w.subs(d_subs).subs(q_subs)).ravel()
+    return dcm, w
+
+
+def make_dcm_reference():
+    a, b, c = me.dynamicsymbols('a b c')
+    out = {
+        "generator": "sympy.physics.vector ReferenceFrame, see make_reference.py",
+        "versions": versions(),
+        "angles": {"a": f2s(ANGLES[0]), "b": f2s(ANGLES[1]), "c": f2s(ANGLES[2])},
+        "angle_rates": {"ad": f2s(ANGLE_RATES[0]), "bd": f2s(ANGLE_RATES[1]),
+                        "cd": f2s(ANGLE_RATES[2])},
+        "layout": ("matrices are lists of rows; 'N_dcm_B' = N.dcm(B); "
+                   "'ang_vel_B_in_N_in_B' = B.ang_vel_in(N).to_matrix(B), "
+                   "i.e. the components along B.x, B.y, B.z"),
+    }
+
+    # Body fixed and space fixed rotations, all 12 orders each.
+    for kind in ("body_fixed", "space_fixed"):
+        table = {}
+        for order in ORDERS:
+            N = me.ReferenceFrame('N')
+            B = me.ReferenceFrame('B')
+            getattr(B, "orient_" + kind)(N, (a, b, c), order)
+            dcm, w = frame_numbers(N, B, (a, b, c), ANGLES, ANGLE_RATES)
+            table[order] = {"N_dcm_B": mat2s(dcm), "ang_vel_B_in_N_in_B": vec2s(w)}
+        out[kind] = table
+
+    # Which way does N.dcm(B) map?  Express B's unit vectors in N for the
+    # body fixed XYZ case and compare with the columns/rows of N.dcm(B).
+    N = me.ReferenceFrame('N')
+    B = me.ReferenceFrame('B')
+    B.orient_body_fixed(N, (a, b, c), 'XYZ')
+    subs = dict(zip((a, b, c), ANGLES))
+    n_dcm_b = sympy_num(N.dcm(B).subs(subs))
+    b_dcm_n = sympy_num(B.dcm(N).subs(subs))
+    units = {}
+    for name, e in (("B.x", B.x), ("B.y", B.y), ("B.z", B.z)):
+        units[name] = sympy_num(e.express(N).to_matrix(N).subs(subs)).ravel()
+    cols = np.column_stack([units["B.x"], units["B.y"], units["B.z"]])
+    assert np.allclose(cols, n_dcm_b, rtol=0, atol=1e-15), "columns check failed"
+    assert np.allclose(b_dcm_n, n_dcm_b.T, rtol=0, atol=1e-15)
+    # A vector given by components in B, mapped to components in N.
+    vb = np.array([0.2, -1.3, 0.7])
+    v = vb[0] * B.x + vb[1] * B.y + vb[2] * B.z
+    vn = sympy_num(v.to_matrix(N).subs(subs)).ravel()
+    assert np.allclose(n_dcm_b @ vb, vn, rtol=0, atol=1e-14)
+    out["body_XYZ_unit_vectors_in_N"] = {k: vec2s(v) for k, v in units.items()}
+    out["body_XYZ_mapping_check"] = {
+        "v_components_in_B": vec2s(vb),
+        "v_components_in_N": vec2s(vn),
+        "note": "v_components_in_N == N_dcm_B @ v_components_in_B",
+    }
+
+    # Quaternion orientation.  q is normalised, q' is projected so that
+    # d|q|^2/dt = 0 (q' <- q' - (q.q') q).
+    qv = np.array([0.9, 0.2, -0.3, 0.25])
+    qv = qv / np.linalg.norm(qv)
+    qd = np.array([0.1, -0.2, 0.3, 0.05])
+    qd = qd - qv.dot(qd) * qv
+    qs = me.dynamicsymbols('q0:4')
+    N = me.ReferenceFrame('N')
+    B = me.ReferenceFrame('B')
+    B.orient_quaternion(N, qs)
+    dcm, w = frame_numbers(N, B, qs, qv, qd)
+    out["quaternion"] = {
+        "call": "B.orient_quaternion(N, (q0, q1, q2, q3)), q0 is the scalar part",
+        "q": vec2s(qv), "qd": vec2s(qd),
+        "N_dcm_B": mat2s(dcm), "ang_vel_B_in_N_in_B": vec2s(w),
+    }
+
+    # Simple rotation about a fixed axis (fixed in N, and in B too).
+    axis = np.array([0.3, -0.5, 0.8])
+    axis = axis / np.linalg.norm(axis)
+    theta = me.dynamicsymbols('theta')
+    N = me.ReferenceFrame('N')
+    B = me.ReferenceFrame('B')
+    B.orient_axis(N, axis[0] * N.x + axis[1] * N.y + axis[2] * N.z, theta)
+    dcm, w = frame_numbers(N, B, (theta,), (0.9,), (0.7,))
+    out["axis"] = {
+        "call": "B.orient_axis(N, ax*N.x + ay*N.y + az*N.z, theta)",
+        "axis_in_N": vec2s(axis), "angle": f2s(0.9), "angle_rate": f2s(0.7),
+        "N_dcm_B": mat2s(dcm), "ang_vel_B_in_N_in_B": vec2s(w),
+    }
+
+    # Explicit DCM: which matrix does orient_explicit's argument become?
+    M = sm.Matrix(n_dcm_b)  # the body fixed XYZ N.dcm(B) from above
+    N = me.ReferenceFrame('N')
+    B = me.ReferenceFrame('B')
+    B.orient_explicit(N, M)
+    e_n_dcm_b = sympy_num(N.dcm(B))
+    e_b_dcm_n = sympy_num(B.dcm(N))
+    assert np.array_equal(e_n_dcm_b, n_dcm_b), "orient_explicit: expected N.dcm(B) == M"
+    out["explicit"] = {
+        "call": "B.orient_explicit(N, M) with M = body_fixed['XYZ']['N_dcm_B']",
+        "M": mat2s(n_dcm_b),
+        "N_dcm_B": mat2s(e_n_dcm_b),
+        "B_dcm_N": mat2s(e_b_dcm_n),
+        "relation": "N.dcm(B) == M and B.dcm(N) == M.T",
+    }
+
+    out["convention"] = (
+        "N.dcm(B) maps components in B to components in N: "
+        "[v]_N = N.dcm(B) [v]_B, so the columns of N.dcm(B) are B.x, B.y, B.z "
+        "expressed in N (see body_XYZ_unit_vectors_in_N), and B.dcm(N) = "
+        "N.dcm(B).T maps N-components to B-components. "
+        "B.orient_explicit(N, M) sets N.dcm(B) = M (B.dcm(N) = M.T). "
+        "Body fixed order 'XYZ' with angles (a, b, c) gives "
+        "N.dcm(B) = Rx(a) Ry(b) Rz(c); space fixed 'XYZ' gives "
+        "N.dcm(B) = Rz(c) Ry(b) Rx(a), where Rx, Ry, Rz are the usual "
+        "active rotation matrices (Rz(t) = [[cos t, -sin t, 0], "
+        "[sin t, cos t, 0], [0, 0, 1]])."
+    )
+    check_rotation_products(out)
+    return out
+
+
+def check_rotation_products(out):
+    """Assert the Rx Ry Rz statements made in the 'convention' text."""
+    def rot(axis, t):
+        c, s = np.cos(t), np.sin(t)
+        i = "XYZ".index(axis)
+        r = np.eye(3)
+        j, k = (i + 1) % 3, (i + 2) % 3
+        r[j, j], r[j, k], r[k, j], r[k, k] = c, -s, s, c
+        return r
+    for order in ORDERS:
+        r = [rot(ax, t) for ax, t in zip(order, ANGLES)]
+        body = np.array(out["body_fixed"][order]["N_dcm_B"], dtype=float)
+        space = np.array(out["space_fixed"][order]["N_dcm_B"], dtype=float)
+        assert np.allclose(body, r[0] @ r[1] @ r[2], atol=1e-14), order
+        assert np.allclose(space, r[2] @ r[1] @ r[0], atol=1e-14), order
+
+
+# ---------------------------------------------------------------------------
+# Part b) models, copied from the PyDy documentation
+# ---------------------------------------------------------------------------
+
+def astrobee():
+    """PyDy docs 1.11 (Astrobee), as written there."""
+    ISS = me.ReferenceFrame('N')  # ISS RF
+    B = me.ReferenceFrame('B')  # body RF
+    q1, q2, q3 = me.dynamicsymbols('q1:4')  # attitude coordinates (Euler angles)
+    B.orient(ISS, 'Body', (q1, q2, q3), 'xyz')  # body RF
+
+    O = me.Point('O')  # fixed point in the ISS
+    O.set_vel(ISS, 0)
+    x, y, z = me.dynamicsymbols('x, y, z')  # translation coordinates
+    C = O.locatenew('C', x * ISS.x + y * ISS.y + z * ISS.z)  # Astrobee's CM
+
+    ux = me.dynamicsymbols('u_x')
+    uy = me.dynamicsymbols('u_y')
+    uz = me.dynamicsymbols('u_z')
+    u1 = me.dynamicsymbols('u_1')
+    u2 = me.dynamicsymbols('u_2')
+    u3 = me.dynamicsymbols('u_3')
+    z1 = sm.Eq(ux, x.diff())
+    z2 = sm.Eq(uy, y.diff())
+    z3 = sm.Eq(uz, z.diff())
+    z4 = sm.Eq(u1, q1.diff())
+    z5 = sm.Eq(u2, q2.diff())
+    z6 = sm.Eq(u3, q3.diff())
+    u = sm.solve([z1, z2, z3, z4, z5, z6],
+                 x.diff(), y.diff(), z.diff(), q1.diff(), q2.diff(), q3.diff())
+
+    C.set_vel(ISS, C.pos_from(O).dt(ISS).subs(u))
+    B.set_ang_vel(ISS, B.ang_vel_in(ISS).subs(u))
+
+    m = sm.symbols('m')  # Astrobee mass
+    Ix, Iy, Iz = sm.symbols('I_x, I_y, I_z')  # principal moments of inertia
+    I = me.inertia(B, Ix, Iy, Iz)  # inertia dyadic
+
+    Fx_mag, Fy_mag, Fz_mag = me.dynamicsymbols('Fmag_x, Fmag_y, Fmag_z')
+    Fx = Fx_mag * ISS.x
+    Fy = Fy_mag * ISS.y
+    Fz = Fz_mag * ISS.z
+    T1_mag, T2_mag, T3_mag = me.dynamicsymbols('Tmag_1, Tmag_2, Tmag_3')
+    T1 = T1_mag * B.x
+    T2 = T2_mag * B.y
+    T3 = T3_mag * B.z
+
+    kdes = [z1.rhs - z1.lhs, z2.rhs - z2.lhs, z3.rhs - z3.lhs,
+            z4.rhs - z4.lhs, z5.rhs - z5.lhs, z6.rhs - z6.lhs]
+    body = me.RigidBody('body', C, B, m, (I, C))
+    bodies = [body]
+    loads = [(C, Fx), (C, Fy), (C, Fz), (B, T1), (B, T2), (B, T3)]
+    kane = me.KanesMethod(ISS, (x, y, z, q1, q2, q3),
+                          (ux, uy, uz, u1, u2, u3), kd_eqs=kdes)
+    fr, frstar = kane.kanes_equations(bodies, loads=loads)
+
+    # Doc's simulation set-up (1.11.9); the span is 0..10 s here, not 0..50 s.
+    doc_constants = {Ix: 0.1083, Iy: 0.1083, Iz: 0.1083, m: 7}
+    doc_initial = {x: 0.0, y: 0.0, z: 0.0, q1: 0.0, q2: 0.0, q3: 0.0,
+                   ux: 0.2, uy: 0.0, uz: 0.0, u1: 0.0, u2: 0.0, u3: 0.5}
+    doc_specifieds = {Fx_mag: 0.0, Fy_mag: 0.0, Fz_mag: 0.0,
+                      T1_mag: 0.0, T2_mag: 0.0, T3_mag: 0.0}
+
+    # Doc's linearization (1.11.11), with the doc's M1/C1/K1 typos read as
+    # Ml/Cl/Kl.
+    f = fr + frstar
+    V = {x: 0.0, y: 0.0, z: 0.0, q1: 0.0, q2: 0.0, q3: 0.0,
+         ux: 0.0, uy: 0.0, uz: 0.0, u1: 0.0, u2: 0.0, u3: 0.0,
+         Fx_mag: 0.0, Fy_mag: 0.0, Fz_mag: 0.0,
+         T1_mag: 0.0, T2_mag: 0.0, T3_mag: 0.0}
+    us = sm.Matrix([ux, uy, uz, u1, u2, u3])
+    us_diff = sm.Matrix([ux.diff(), uy.diff(), uz.diff(),
+                         u1.diff(), u2.diff(), u3.diff()])
+    qs = sm.Matrix([x, y, z, q1, q2, q3])
+    rs = sm.Matrix([Fx_mag, Fy_mag, Fz_mag, T1_mag, T2_mag, T3_mag])
+    Ml = f.jacobian(us_diff).subs(doc_constants).subs(V)
+    Cl = f.jacobian(us).subs(V)
+    Kl = f.jacobian(qs).subs(V)
+    H1 = -f.jacobian(rs).subs(V)
+    A = sm.Matrix([[(-Ml.inv() * Cl), (-Ml.inv() * Kl)],
+                   [(sm.eye(6)), sm.zeros(6, 6)]])
+    Bl = sm.Matrix([[Ml.inv() * H1], [sm.zeros(6, 6)]])
+    A = sm.simplify(A.subs(doc_constants))
+    Bl = Bl.subs(doc_constants)
+    # Anything other than numbers left (e.g. u' terms) would be a surprise.
+    assert not A.free_symbols and not A.atoms(sm.Derivative), A
+    assert not Bl.free_symbols and not Bl.atoms(sm.Derivative), Bl
+    linearization = {
+        "source": "PyDy docs 1.11.11: f = fr + frstar; Ml = df/du', Cl = df/du, "
+                  "Kl = df/dq, H1 = -df/dr at V (all zero); "
+                  "A = [[-Ml^-1 Cl, -Ml^-1 Kl], [I6, 0]], B = [[Ml^-1 H1], [0]]",
+        "state_order": [str(s) for s in list(us) + list(qs)],
+        "input_order": [str(s) for s in rs],
+        "constants": {str(k): f2s(v) for k, v in doc_constants.items()},
+        "operating_point": "all coordinates, speeds and specifieds zero",
+        "A": mat2s(sympy_num(A)),
+        "B": mat2s(sympy_num(Bl)),
+    }
+
+    return {
+        "model": "astrobee",
+        "source": "PyDy documentation 1.11 (Astrobee)",
+        "kane": kane,
+        "doc": {"constants": doc_constants, "initial": doc_initial,
+                "specifieds": doc_specifieds, "t_end": 10.0},
+        # Not in the doc: the doc's run is a uniform spin about B.z with
+        # equal inertias (q3 = 0.5 t, x = 0.2 t), which exercises little, so
+        # also record a tumbling run with unequal inertias and constant loads
+        # (chosen so that |q2| stays below 0.25, far from the XYZ Euler angle
+        # singularity at q2 = +-pi/2).
+        "extra_trajectories": {"trajectory_tumbling": {
+            "description": ("not from the doc: unequal inertias, all three "
+                            "body rates nonzero, constant forces and torques"),
+            "constants": {Ix: 0.1083, Iy: 0.15, Iz: 0.2, m: 7.0},
+            "initial": {x: 0.0, y: 0.0, z: 0.0, q1: 0.1, q2: -0.2, q3: 0.3,
+                        ux: 0.2, uy: -0.1, uz: 0.05,
+                        u1: 0.2, u2: -0.1, u3: 0.4},
+            "specifieds": {Fx_mag: 0.1, Fy_mag: -0.05, Fz_mag: 0.02,
+                           T1_mag: -0.002, T2_mag: 0.002, T3_mag: 0.003},
+            "t_end": 10.0,
+        }},
+        "extra": {"linearization": linearization},
+        "g": None,
+    }
+
+
+def conical3():
+    """PyDy docs 1.19 (three link conical pendulum), as written there.
+
+    The doc's text shows the base point and the param_syms loop garbled
+    ('0' for the point O, '1' for the lengths l); they are read as O and l.
+    """
+    n = 3
+    alpha = me.dynamicsymbols('alpha:{}'.format(n))
+    beta = me.dynamicsymbols('beta:{}'.format(n))
+    omega = me.dynamicsymbols('omega:{}'.format(n))
+    delta = me.dynamicsymbols('delta:{}'.format(n))
+    m_bob = sm.symbols('m:{}'.format(n))
+    l = sm.symbols('l:{}'.format(n))
+    m_link = sm.symbols('M:{}'.format(n))
+    Ixx = sm.symbols('Ixx:{}'.format(n))
+    Iyy = sm.symbols('Iyy:{}'.format(n))
+    Izz = sm.symbols('Izz:{}'.format(n))
+    g = sm.symbols('g')
+
+    I = me.ReferenceFrame('I')
+    A = me.ReferenceFrame('A')
+    A.orient(I, 'Space', [alpha[0], beta[0], 0], 'ZXY')
+    B = me.ReferenceFrame('B')
+    B.orient(A, 'Space', [alpha[1], beta[1], 0], 'ZXY')
+    C = me.ReferenceFrame('C')
+    C.orient(B, 'Space', [alpha[2], beta[2], 0], 'ZXY')
+
+    kinematic_differentials = []
+    for i in range(n):
+        kinematic_differentials.append(omega[i] - alpha[i].diff())
+        kinematic_differentials.append(delta[i] - beta[i].diff())
+
+    # As in the doc: each angular velocity is set relative to I.
+    A.set_ang_vel(I, omega[0] * I.z + delta[0] * I.x)
+    B.set_ang_vel(I, omega[1] * I.z + delta[1] * I.x)
+    C.set_ang_vel(I, omega[2] * I.z + delta[2] * I.x)
+
+    O = me.Point('O')
+    O.set_vel(I, 0)
+    P1 = O.locatenew('P1', -l[0] * A.y)
+    P2 = P1.locatenew('P2', -l[1] * B.y)
+    P3 = P2.locatenew('P3', -l[2] * C.y)
+    P1.v2pt_theory(O, I, A)
+    P2.v2pt_theory(P1, I, B)
+    P3.v2pt_theory(P2, I, C)
+    points = [P1, P2, P3]
+
+    Pa1 = me.Particle('Pa1', points[0], m_bob[0])
+    Pa2 = me.Particle('Pa2', points[1], m_bob[1])
+    Pa3 = me.Particle('Pa3', points[2], m_bob[2])
+    particles = [Pa1, Pa2, Pa3]
+
+    P_link1 = O.locatenew('P_link1', -l[0] / 2 * A.y)
+    P_link2 = P1.locatenew('P_link2', -l[1] / 2 * B.y)
+    P_link3 = P2.locatenew('P_link3', -l[2] / 2 * C.y)
+    P_link1.v2pt_theory(O, I, A)
+    P_link2.v2pt_theory(P1, I, B)
+    P_link3.v2pt_theory(P2, I, C)
+
+    inertia_link1 = (me.inertia(A, Ixx[0], Iyy[0], Izz[0]), P_link1)
+    inertia_link2 = (me.inertia(B, Ixx[1], Iyy[1], Izz[1]), P_link2)
+    inertia_link3 = (me.inertia(C, Ixx[2], Iyy[2], Izz[2]), P_link3)
+    link1 = me.RigidBody('link1', P_link1, A, m_link[0], inertia_link1)
+    link2 = me.RigidBody('link2', P_link2, B, m_link[1], inertia_link2)
+    link3 = me.RigidBody('link3', P_link3, C, m_link[2], inertia_link3)
+    links = [link1, link2, link3]
+
+    forces = []
+    for particle in particles:
+        forces.append((particle.point, -particle.mass * g * I.y))
+    for link in links:
+        forces.append((link.masscenter, -link.mass * g * I.y))
+
+    total_system = links + particles
+    q = alpha + beta
+    u = omega + delta
+    kane = me.KanesMethod(I, q_ind=q, u_ind=u, kd_eqs=kinematic_differentials)
+    fr, frstar = kane.kanes_equations(total_system, loads=forces)
+
+    # The doc's numerical values (1.19.2).
+    param_syms = []
+    for par_seq in [l, m_bob, m_link, Ixx, Iyy, Izz, (g,)]:
+        param_syms += list(par_seq)
+    link_length = 10.0  # meters
+    link_mass = 10.0  # kg
+    link_radius = 0.5  # meters
+    link_ixx = 1.0 / 12.0 * link_mass * (3.0 * link_radius**2 + link_length**2)
+    link_iyy = link_mass * link_radius**2
+    link_izz = link_ixx
+    particle_mass = 5.0  # kg
+    param_vals = [link_length for _ in l] + \
+        [particle_mass for _ in m_bob] + \
+        [link_mass for _ in m_link] + \
+        [link_ixx for _ in list(Ixx)] + \
+        [link_iyy for _ in list(Iyy)] + \
+        [link_izz for _ in list(Izz)] + \
+        [9.8]
+    x0 = np.hstack((np.ones(6) * np.radians(10.0), np.zeros(6)))
+
+    return {
+        "model": "conical3",
+        "source": "PyDy documentation 1.19 (three link conical pendulum)",
+        "kane": kane,
+        "doc": {"constants": dict(zip(param_syms, param_vals)),
+                "initial": dict(zip(q + u, x0)),
+                "specifieds": {}, "t_end": 10.0},
+        "extra": {},
+        "g": g,
+    }
+
+
+# ---------------------------------------------------------------------------
+# Part b/c) points, rhs cross checks and trajectory for one model
+# ---------------------------------------------------------------------------
+
+def rel_diff(a, b):
+    """max |a - b| / max(1, |a|), as in the shared references."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(a))))
+
+
+def model_reference(spec):
+    kane = spec["kane"]
+    q = list(kane.q)
+    u = list(kane.u)
+    states = q + u
+    mm_full = kane.mass_matrix_full
+    f_full = kane.forcing_full
+
+    # Ordering: states as KanesMethod/System has them (q then u); constants
+    # and specifieds sorted by their printed name.
+    syst = System(kane)
+    assert list(syst.states) == states
+    constants = sorted(syst.constants_symbols, key=str)
+    specifieds = sorted(syst.specifieds_symbols, key=str)
+    t = me.dynamicsymbols._t
+
+    # Direct evaluation: SymPy lambdify (cse=True) of the full matrices.
+    args = states + specifieds + constants
+    eval_mm = sm.lambdify(args, mm_full, modules="numpy", cse=True)
+    eval_f = sm.lambdify(args, f_full, modules="numpy", cse=True)
+
+    def full_mats(x, r, p):
+        a = list(x) + list(r) + list(p)
+        return (np.asarray(eval_mm(*a), float),
+                np.asarray(eval_f(*a), float).ravel())
+
+    def rhs_solve(x, _t, r, p):
+        mm, ff = full_mats(x, r, p)
+        return np.linalg.solve(mm, ff)
+
+    # PyDy's generated rhs: once from the full matrices (as in the conical
+    # pendulum doc), once in PyDy's minimal form (M u' = F, q' = G).
+    extra = {"specifieds": specifieds} if specifieds else {}
+    rhs_pydy_full = generate_ode_function(
+        f_full, q, u, constants, mass_matrix=mm_full,
+        generator='lambdify', **extra)
+    kdd = kane.kindiffdict()
+    rhs_pydy_min = generate_ode_function(
+        kane.forcing, q, u, constants, mass_matrix=kane.mass_matrix,
+        coordinate_derivatives=sm.Matrix([kdd[qi.diff(t)] for qi in q]),
+        generator='lambdify', **extra)
+
+    def call(fun, x, tt, r, p):
+        return fun(x, tt, r, p) if specifieds else fun(x, tt, p)
+
+    # Seeded sample points.  Per point, in this order: q, u ~ U(-1.5, 1.5)
+    # (len(q) then len(u) draws), constants ~ U(0.5, 2) in sorted-name order
+    # with g then overwritten by 9.81, specifieds ~ U(-1, 1).
+    rng = np.random.default_rng(SEED)
+    points = []
+    worst = {"pydy_full": 0.0, "pydy_min": 0.0}
+    for _ in range(N_POINTS):
+        xq = rng.uniform(-1.5, 1.5, len(q))
+        xu = rng.uniform(-1.5, 1.5, len(u))
+        x = np.hstack((xq, xu))
+        p = rng.uniform(0.5, 2.0, len(constants))
+        if spec["g"] is not None:
+            p[constants.index(spec["g"])] = 9.81
+        r = rng.uniform(-1.0, 1.0, len(specifieds))
+        mm, ff = full_mats(x, r, p)
+        rhs = np.linalg.solve(mm, ff)
+        worst["pydy_full"] = max(worst["pydy_full"],
+                                 rel_diff(rhs, call(rhs_pydy_full, x, 0.0, r, p)))
+        worst["pydy_min"] = max(worst["pydy_min"],
+                                rel_diff(rhs, call(rhs_pydy_min, x, 0.0, r, p)))
+        points.append({
+            "state": vec2s(x), "constants": vec2s(p), "specifieds": vec2s(r),
+            "rhs": vec2s(rhs), "mass_matrix_full": mat2s(mm),
+            "forcing_full": vec2s(ff),
+        })
+
+    def trajectory(run):
+        """odeint at 1e-12 from run's constants, specifieds and initial state,
+        with error estimates: the direct-solve rhs at the same tolerance,
+        odeint at 1e-10, and DOP853 at 1e-13."""
+        p_run = np.array([run["constants"][c] for c in constants], float)
+        r_run = np.array([run["specifieds"][s] for s in specifieds], float)
+        x0 = np.array([run["initial"][s] for s in states], float)
+        times = np.linspace(0.0, run["t_end"], 11)
+        ode_args = (r_run, p_run) if specifieds else (p_run,)
+        tol = dict(rtol=1e-12, atol=1e-12, mxstep=1000000)
+        traj = odeint(rhs_pydy_full, x0, times, args=ode_args, **tol)
+        traj_solve = odeint(rhs_solve, x0, times, args=(r_run, p_run), **tol)
+        traj_loose = odeint(rhs_pydy_full, x0, times, args=ode_args,
+                            rtol=1e-10, atol=1e-10, mxstep=1000000)
+        dop = solve_ivp(lambda tt, x: rhs_solve(x, tt, r_run, p_run),
+                        (0.0, run["t_end"]), x0, method="DOP853",
+                        t_eval=times, rtol=1e-13, atol=1e-13)
+        assert dop.success, dop.message
+
+        def maxabs(a, b):
+            return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+
+        out = {"description": run["description"]} if "description" in run else {}
+        out.update({
+            "integrator": "scipy odeint (LSODA) rtol=atol=1e-12, mxstep=1000000",
+            "generator": "pydy generate_ode_function lambdify (full matrices)",
+            "constants": vec2s(p_run),
+            "specifieds": vec2s(r_run),
+            "x0": vec2s(x0),
+            "times": vec2s(times),
+            "states": mat2s(traj),
+            "max_abs_diff_estimates": {
+                "vs_solve_full_same_tol": maxabs(traj, traj_solve),
+                "vs_odeint_tol_1e-10": maxabs(traj, traj_loose),
+                "vs_DOP853_tol_1e-13": maxabs(traj, dop.y.T),
+            },
+        })
+        return out
+
+    data = {
+        "model": spec["model"],
+        "source": spec["source"],
+        "seed": SEED,
+        "generator": ("sympy lambdify cse=True (mass_matrix_full, forcing_full, "
+                      "rhs = numpy.linalg.solve of them); cross-checked with pydy "
+                      "generate_ode_function generator='lambdify'"),
+        "versions": versions(),
+        "states": [str(s) for s in states],
+        "constants": [str(c) for c in constants],
+        "specifieds": [str(s) for s in specifieds],
+        "rhs_signature": ("rhs(x, t, p) or rhs(x, t, r, p), x = q + u, p and r "
+                          "in the orders of 'constants' and 'specifieds'"),
+        "rhs_form": ("numpy.linalg.solve(mass_matrix_full, forcing_full) "
+                     "(KanesMethod defaults; SymPy 1.14's mass_matrix_full has "
+                     "an identity kinematic block)"),
+        "sampling": ("numpy default_rng(seed); per point: q ~ U(-1.5, 1.5), "
+                     "u ~ U(-1.5, 1.5), constants ~ U(0.5, 2) in the listed "
+                     "order" + (" then g = 9.81" if spec["g"] is not None else "")
+                     + ", specifieds ~ U(-1, 1)"),
+        "max_rel_diff_solve_full_vs": {
+            "pydy_lambdify_full": worst["pydy_full"],
+            "pydy_lambdify_min_form": worst["pydy_min"],
+            "definition": "max |a - b| / max(1, |a|) over all points and entries",
+        },
+        "points": points,
+        "trajectory": trajectory(spec["doc"]),
+    }
+    for key, run in spec.get("extra_trajectories", {}).items():
+        data[key] = trajectory(run)
+    data.update(spec["extra"])
+    return data
+
+
+def main():
+    write_json("sympy_dcm.json", make_dcm_reference())
+    for build in (astrobee, conical3):
+        spec = build()
+        write_json(spec["model"] + ".json", model_reference(spec))
+
+
+if __name__ == "__main__":
+    main()
