@@ -1,5 +1,6 @@
 //! The `model!` procedural macro. Entry point only: parse, derive, emit.
 
+mod mech;
 mod sym;
 
 use proc_macro::TokenStream;

@@ -1,0 +1,310 @@
+//! The mechanics layer: frames, vectors, points, bodies and loads as symbolic
+//! expressions. Touches no tokens: errors are [`MechError`]s in the domain's
+//! words, which the caller places at the user's text.
+
+mod frame;
+mod point;
+mod vector;
+
+pub use frame::{rotation_axes, Orientation};
+pub use vector::{Dyadic, Vector};
+
+use crate::sym::{Arena, Derivation, Id, MathError, SymId};
+use std::collections::HashMap;
+use std::fmt;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FrameId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PointId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BodyId(pub u32);
+
+/// What a symbol stands for; the index is its position in its own list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SymbolKind {
+    Constant(usize),
+    Coordinate(usize),
+    Speed(usize),
+    Specified(usize),
+    /// `q'`, before the kinematic equations replace it.
+    CoordinateRate(usize),
+    /// `q''`: only appears if a user differentiates a velocity twice.
+    CoordinateAccel(usize),
+    /// `u'`.
+    SpeedRate(usize),
+    /// `r'` of a specified input.
+    SpecifiedRate(usize),
+    Time,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum MechError {
+    Math(MathError),
+    AlreadyOriented { frame: String },
+    OrientationLoop { frame: String, parent: String },
+    NotOriented { frame: String, other: String },
+    NoAngularVelocity { frame: String, other: String },
+    NoPosition { point: String, other: String },
+    NoVelocity { point: String, frame: String },
+    VelocityAlreadySet { point: String, frame: String },
+    NormalizeZero,
+}
+
+impl MechError {
+    pub fn math(e: MathError) -> MechError {
+        MechError::Math(e)
+    }
+}
+
+impl fmt::Display for MechError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MechError::Math(MathError::DivisionByZero) => write!(f, "division by zero"),
+            MechError::AlreadyOriented { frame } => {
+                write!(f, "frame `{frame}` is already oriented: a frame has one parent in the orientation tree")
+            }
+            MechError::OrientationLoop { frame, parent } => {
+                write!(f, "orienting `{frame}` relative to `{parent}` would close a loop of orientations")
+            }
+            MechError::NotOriented { frame, other } => write!(
+                f,
+                "frame `{frame}` has no orientation relative to `{other}`: orient it (orientnew_axis, orient_body_fixed, ...) from a frame connected to `{other}`"
+            ),
+            MechError::NoAngularVelocity { frame, other } => write!(
+                f,
+                "frame `{frame}` is not connected to `{other}`: its angular velocity in `{other}` is unknown; orient it or use `set_ang_vel`"
+            ),
+            MechError::NoPosition { point, other } => write!(
+                f,
+                "point `{point}` has no position relative to `{other}`: locate one from the other with `locatenew` or `set_pos`"
+            ),
+            MechError::NoVelocity { point, frame } => write!(
+                f,
+                "point `{point}` has no velocity in `{frame}`: set it with `set_vel`, or locate it from a point whose velocity is known"
+            ),
+            MechError::VelocityAlreadySet { point, frame } => {
+                write!(f, "the velocity of point `{point}` in `{frame}` is already set")
+            }
+            MechError::NormalizeZero => write!(f, "cannot normalize the zero vector"),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub enum BodyKind {
+    Particle,
+    /// A rigid body: its frame and its central inertia dyadic.
+    Rigid { frame: FrameId, inertia: Dyadic },
+}
+
+#[derive(Clone, Debug)]
+pub struct Body {
+    pub name: String,
+    pub point: PointId,
+    pub mass: Id,
+    pub kind: BodyKind,
+}
+
+#[derive(Clone, Debug)]
+pub enum Load {
+    Force { point: PointId, force: Vector },
+    Torque { frame: FrameId, torque: Vector },
+}
+
+pub struct Mechanics {
+    pub arena: Arena,
+    pub symbols: Vec<Option<SymbolKind>>,
+    pub constants: Vec<SymId>,
+    pub coordinates: Vec<SymId>,
+    pub speeds: Vec<SymId>,
+    pub specified: Vec<SymId>,
+    pub coordinate_rates: Vec<SymId>,
+    pub coordinate_accels: Vec<SymId>,
+    pub speed_rates: Vec<SymId>,
+    pub specified_rates: Vec<SymId>,
+    pub time: SymId,
+    pub frames: Vec<frame::Frame>,
+    /// `(a, b, w_a/b, explicit)`, both directions stored.
+    ang_vel: Vec<(FrameId, FrameId, Vector, bool)>,
+    convert_cache: HashMap<(FrameId, FrameId, [Id; 3]), [Id; 3]>,
+    pub points: Vec<point::Point>,
+    pub bodies: Vec<Body>,
+    pub loads: Vec<Load>,
+    /// Gravitational accelerations, applied to every mass at the end.
+    pub gravity: Vec<Vector>,
+    pub newtonian: Option<FrameId>,
+    /// Residuals `lhs - rhs` of the kinematic differential equations.
+    pub kinematics: Vec<Id>,
+    raw_dt: Option<Derivation>,
+}
+
+impl Default for Mechanics {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Mechanics {
+    pub fn new() -> Mechanics {
+        let mut arena = Arena::new();
+        let time = arena.new_symbol("t");
+        Mechanics {
+            arena,
+            symbols: vec![Some(SymbolKind::Time)],
+            constants: Vec::new(),
+            coordinates: Vec::new(),
+            speeds: Vec::new(),
+            specified: Vec::new(),
+            coordinate_rates: Vec::new(),
+            coordinate_accels: Vec::new(),
+            speed_rates: Vec::new(),
+            specified_rates: Vec::new(),
+            time,
+            frames: Vec::new(),
+            ang_vel: Vec::new(),
+            convert_cache: HashMap::new(),
+            points: Vec::new(),
+            bodies: Vec::new(),
+            loads: Vec::new(),
+            gravity: Vec::new(),
+            newtonian: None,
+            kinematics: Vec::new(),
+            raw_dt: None,
+        }
+    }
+
+    fn symbol(&mut self, name: &str, kind: SymbolKind) -> SymId {
+        let s = self.arena.new_symbol(name);
+        if self.symbols.len() <= s.0 as usize {
+            self.symbols.resize(s.0 as usize + 1, None);
+        }
+        self.symbols[s.0 as usize] = Some(kind);
+        self.raw_dt = None;
+        s
+    }
+
+    pub fn kind(&self, s: SymId) -> Option<SymbolKind> {
+        self.symbols.get(s.0 as usize).copied().flatten()
+    }
+
+    pub fn add_constant(&mut self, name: &str) -> SymId {
+        let s = self.symbol(name, SymbolKind::Constant(self.constants.len()));
+        self.constants.push(s);
+        s
+    }
+
+    pub fn add_coordinate(&mut self, name: &str) -> SymId {
+        let i = self.coordinates.len();
+        let s = self.symbol(name, SymbolKind::Coordinate(i));
+        let r = self.symbol(&format!("{name}'"), SymbolKind::CoordinateRate(i));
+        let a = self.symbol(&format!("{name}''"), SymbolKind::CoordinateAccel(i));
+        self.coordinates.push(s);
+        self.coordinate_rates.push(r);
+        self.coordinate_accels.push(a);
+        s
+    }
+
+    pub fn add_speed(&mut self, name: &str) -> SymId {
+        let i = self.speeds.len();
+        let s = self.symbol(name, SymbolKind::Speed(i));
+        let r = self.symbol(&format!("{name}'"), SymbolKind::SpeedRate(i));
+        self.speeds.push(s);
+        self.speed_rates.push(r);
+        s
+    }
+
+    pub fn add_specified(&mut self, name: &str) -> SymId {
+        let i = self.specified.len();
+        let s = self.symbol(name, SymbolKind::Specified(i));
+        let r = self.symbol(&format!("{name}'"), SymbolKind::SpecifiedRate(i));
+        self.specified.push(s);
+        self.specified_rates.push(r);
+        s
+    }
+
+    /// The time derivative before kinematic equations are applied: `q -> q'`,
+    /// `q' -> q''`, `u -> u'`, `r -> r'`, `t -> 1`.
+    pub fn raw_time_derivative(&mut self) -> Derivation {
+        if let Some(d) = self.raw_dt.take() {
+            return d;
+        }
+        let mut rates = Vec::new();
+        for i in 0..self.coordinates.len() {
+            rates.push((self.coordinates[i], self.arena.sym(self.coordinate_rates[i])));
+            rates.push((self.coordinate_rates[i], self.arena.sym(self.coordinate_accels[i])));
+        }
+        for i in 0..self.speeds.len() {
+            rates.push((self.speeds[i], self.arena.sym(self.speed_rates[i])));
+        }
+        for i in 0..self.specified.len() {
+            rates.push((self.specified[i], self.arena.sym(self.specified_rates[i])));
+        }
+        rates.push((self.time, self.arena.one));
+        Derivation::along(&self.arena, rates)
+    }
+
+    /// Returns a derivation taken with [`Mechanics::raw_time_derivative`] so
+    /// that its memo is kept.
+    pub fn keep_raw_time_derivative(&mut self, d: Derivation) {
+        self.raw_dt = Some(d);
+    }
+
+    /// Raw time derivative of a scalar.
+    pub fn scalar_dt(&mut self, x: Id) -> Result<Id, MechError> {
+        let mut d = self.raw_time_derivative();
+        let r = d.apply(&mut self.arena, x).map_err(MechError::math);
+        self.keep_raw_time_derivative(d);
+        r
+    }
+
+    /// Raw time derivative of a vector in frame `n`.
+    pub fn vector_dt(&mut self, v: &Vector, n: FrameId) -> Result<Vector, MechError> {
+        let mut d = self.raw_time_derivative();
+        let r = self.dt(v, n, &mut d);
+        self.keep_raw_time_derivative(d);
+        r
+    }
+
+    pub fn add_body(&mut self, body: Body) -> BodyId {
+        self.bodies.push(body);
+        BodyId(self.bodies.len() as u32 - 1)
+    }
+
+    /// Replaces every symbol in every stored velocity, angular velocity and
+    /// load by `f` (used to apply the kinematic equations before Kane's
+    /// method).
+    pub fn map_all(&mut self, mut f: impl FnMut(&mut Arena, Id) -> Result<Id, MechError>) -> Result<(), MechError> {
+        let mut edges = std::mem::take(&mut self.ang_vel);
+        for e in edges.iter_mut() {
+            e.2 = self.vmap(&e.2, |m, x| f(&mut m.arena, x))?;
+        }
+        self.ang_vel = edges;
+        let mut points = std::mem::take(&mut self.points);
+        for p in points.iter_mut() {
+            for (_, v) in p.vel.iter_mut() {
+                *v = self.vmap(v, |m, x| f(&mut m.arena, x))?;
+            }
+        }
+        self.points = points;
+        let mut loads = std::mem::take(&mut self.loads);
+        for l in loads.iter_mut() {
+            match l {
+                Load::Force { force: v, .. } | Load::Torque { torque: v, .. } => {
+                    *v = self.vmap(v, |m, x| f(&mut m.arena, x))?;
+                }
+            }
+        }
+        self.loads = loads;
+        let mut gravity = std::mem::take(&mut self.gravity);
+        for g in gravity.iter_mut() {
+            *g = self.vmap(g, |m, x| f(&mut m.arena, x))?;
+        }
+        self.gravity = gravity;
+        self.raw_dt = None;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;
