@@ -1,11 +1,19 @@
-//! The `model!` procedural macro. Entry point only: parse, derive, emit.
+//! The `model!` procedural macro of rudy. Entry point only: parse, derive,
+//! emit; see `expand.rs` for the pipeline.
 
+mod emit;
+mod expand;
+mod kane;
 mod mech;
+mod parse;
 mod sym;
+mod validate;
 
 use proc_macro::TokenStream;
 
+/// Expands a multibody model (see the `rudy` crate's documentation). Called
+/// through the runtime's `model!` wrapper, which passes `crate = $crate;`.
 #[proc_macro]
 pub fn model_impl(input: TokenStream) -> TokenStream {
-    input
+    expand::expand(input.into()).into()
 }

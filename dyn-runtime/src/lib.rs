@@ -1,1 +1,36 @@
+//! The run-time core of rudy: the [`Model`] trait that `model!` implements,
+//! the [`Real`] scalar trait generated code is written against, and the small
+//! fixed-size solves it needs. `no_std` without the `std` feature; nothing
+//! here allocates.
 #![no_std]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod linalg;
+mod model;
+mod real;
+
+pub use linalg::SingularMatrix;
+pub use model::Model;
+pub use nalgebra;
+pub use real::Real;
+
+/// Derives a model's equations of motion at compile time; see the `rudy`
+/// crate for the language.
+#[macro_export]
+macro_rules! model {
+    ($($body:tt)*) => {
+        $crate::__private::model_impl! { crate = $crate; $($body)* }
+    };
+}
+
+/// Paths the generated code uses; not a public API.
+#[doc(hidden)]
+pub mod __private {
+    pub use crate::linalg;
+    pub use crate::linalg::SingularMatrix;
+    pub use crate::real::Real;
+    pub use dyn_macros::model_impl;
+    pub use nalgebra;
+}

@@ -167,7 +167,7 @@ impl Mechanics {
                 let sq = |a: &mut crate::sym::Arena, x: Id| a.mul(x, x);
                 let (s0, s1, s2, s3) = (sq(a, q0), sq(a, q1), sq(a, q2), sq(a, q3));
                 let two = Number::int(2);
-                let mut pair = |a: &mut crate::sym::Arena, x: Id, y: Id, z: Id, w: Id, plus: bool| {
+                let pair = |a: &mut crate::sym::Arena, x: Id, y: Id, z: Id, w: Id, plus: bool| {
                     let p = a.mul(x, y);
                     let r = a.mul(z, w);
                     let s = if plus { a.add(p, r) } else { a.sub(p, r) };

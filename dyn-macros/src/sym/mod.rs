@@ -11,7 +11,6 @@ mod symset;
 pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
 pub use number::Number;
-pub use symset::SymSet;
 
 #[cfg(test)]
 mod tests {

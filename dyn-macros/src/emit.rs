@@ -1,0 +1,594 @@
+//! The code emitter: the only module that writes tokens for the user's crate.
+//!
+//! Each generated function is one topologically ordered sequence of bindings:
+//! a DAG node used more than once is bound once, a node used once is inlined
+//! into its user, and closed subexpressions (`sqrt(2)`, `sin(1/3)`) are folded
+//! to literals. Everything is generic over the scalar type `S: Real`, so f32
+//! code is the same emission with another type argument. Functions with more
+//! bindings than rustc's debug builds survive as nested `let`s write their
+//! temporaries into one fixed-size array instead.
+
+use crate::kane::Equations;
+use crate::mech::SymbolKind;
+use crate::parse::ModelAst;
+use crate::sym::{Arena, Id, Node, Number, SymId};
+use crate::validate::{Field, Validated};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::HashMap;
+
+/// Above this many temporaries a function uses a slot array, not `let`s
+/// (rustc's debug build overflows its stack near 2,500 nested `let`s).
+const MAX_LETS: usize = 1500;
+/// Inlining deeper than this binds a temporary, to keep emitted expressions
+/// (and the emitter's recursion) shallow.
+const MAX_INLINE_DEPTH: u32 = 48;
+
+/// Where a symbol's value comes from inside a generated function.
+#[derive(Clone, Copy)]
+enum Source {
+    State(usize),
+    Input(usize),
+    Param(usize),
+    Time,
+}
+
+/// A straight-line program computing some roots.
+struct Program {
+    body: TokenStream,
+    ops: usize,
+    /// Tokens for each root, valid after `body`.
+    roots: HashMap<Id, TokenStream>,
+}
+
+struct Emitter<'a> {
+    arena: &'a Arena,
+    sources: HashMap<SymId, Source>,
+}
+
+impl Emitter<'_> {
+    fn number(&self, x: f64) -> TokenStream {
+        let lit = Literal::f64_unsuffixed(x.abs());
+        if x < 0.0 {
+            quote!(-S::from_f64(#lit))
+        } else {
+            quote!(S::from_f64(#lit))
+        }
+    }
+
+    fn symbol(&self, s: SymId) -> TokenStream {
+        match self.sources.get(&s) {
+            Some(Source::State(i)) => quote!(x[#i]),
+            Some(Source::Input(i)) => quote!(r[#i]),
+            Some(Source::Param(i)) => quote!(p[#i]),
+            Some(Source::Time) | None => quote!(t),
+        }
+    }
+
+    fn program(&self, roots: &[Id]) -> Program {
+        let a = self.arena;
+        let order = a.reachable(roots);
+        let mut uses: HashMap<Id, u32> = HashMap::new();
+        for &id in &order {
+            a.for_each_child(id, |c| *uses.entry(c).or_default() += 1);
+        }
+        for r in roots {
+            *uses.entry(*r).or_default() += 1;
+        }
+        // Decide which nodes get a temporary, in topological order.
+        let mut depth: HashMap<Id, u32> = HashMap::new();
+        let mut bound: Vec<Id> = Vec::new();
+        let mut is_bound: HashMap<Id, usize> = HashMap::new();
+        for &id in &order {
+            let closed = a.free(id).is_empty();
+            let atomic = matches!(a.node(id), Node::Num(_) | Node::Pi | Node::Sym(_)) || closed;
+            let mut d = 0;
+            a.for_each_child(id, |c| {
+                if !is_bound.contains_key(&c) {
+                    d = d.max(depth.get(&c).copied().unwrap_or(0));
+                }
+            });
+            let d = d + 1;
+            if !atomic && (uses.get(&id).copied().unwrap_or(0) > 1 || d > MAX_INLINE_DEPTH) {
+                is_bound.insert(id, bound.len());
+                bound.push(id);
+                depth.insert(id, 0);
+            } else {
+                depth.insert(id, d);
+            }
+        }
+        let slots = bound.len() > MAX_LETS;
+        let name = |k: usize| -> TokenStream {
+            if slots {
+                quote!(__t[#k])
+            } else {
+                let id = format_ident!("t{}", k);
+                quote!(#id)
+            }
+        };
+        let mut ops = 0;
+        let mut body = TokenStream::new();
+        if slots {
+            let n = bound.len();
+            body.extend(quote!(let mut __t = [S::ZERO; #n];));
+        }
+        let mut lowered: HashMap<Id, TokenStream> = HashMap::new();
+        for &id in &bound {
+            let e = self.expr(id, &is_bound, &name, &mut ops, &mut lowered, true);
+            let k = is_bound[&id];
+            let target = name(k);
+            if slots {
+                body.extend(quote!(#target = #e;));
+            } else {
+                body.extend(quote!(let #target = #e;));
+            }
+        }
+        let mut root_tokens = HashMap::new();
+        for &r in roots {
+            let e = self.expr(r, &is_bound, &name, &mut ops, &mut lowered, false);
+            root_tokens.insert(r, e);
+        }
+        Program { body, ops, roots: root_tokens }
+    }
+
+    /// Tokens of `id`: a temporary's name when bound (unless `defining` it),
+    /// otherwise the expression with its single-use children inlined.
+    fn expr(
+        &self,
+        id: Id,
+        bound: &HashMap<Id, usize>,
+        name: &impl Fn(usize) -> TokenStream,
+        ops: &mut usize,
+        lowered: &mut HashMap<Id, TokenStream>,
+        defining: bool,
+    ) -> TokenStream {
+        if !defining {
+            if let Some(&k) = bound.get(&id) {
+                return name(k);
+            }
+        }
+        if !defining {
+            if let Some(t) = lowered.get(&id) {
+                return t.clone();
+            }
+        }
+        let a = self.arena;
+        if a.free(id).is_empty() {
+            let v = crate::sym::evaluate(a, &[id], &[]);
+            return self.number(v[0]);
+        }
+        let mut child = |c: Id, ops: &mut usize| self.expr(c, bound, name, ops, lowered, false);
+        let t = match a.node(id).clone() {
+            Node::Num(n) => self.number(n.to_f64()),
+            Node::Pi => quote!(S::PI),
+            Node::Sym(s) => self.symbol(s),
+            Node::Add(c, terms) => {
+                let mut out = TokenStream::new();
+                let mut first = true;
+                for (t, k) in terms.iter() {
+                    let term = child(*t, ops);
+                    let neg = k.is_negative();
+                    let mag = k.abs();
+                    let term = if mag.is_one() {
+                        term
+                    } else {
+                        *ops += 1;
+                        let lit = self.number(mag.to_f64());
+                        quote!(#lit * #term)
+                    };
+                    if first {
+                        out = if neg {
+                            quote!(-#term)
+                        } else {
+                            term
+                        };
+                        first = false;
+                    } else {
+                        *ops += 1;
+                        out = if neg { quote!(#out - #term) } else { quote!(#out + #term) };
+                    }
+                }
+                if !c.is_zero() {
+                    *ops += 1;
+                    let lit = self.number(c.abs().to_f64());
+                    out = if c.is_negative() { quote!(#out - #lit) } else { quote!(#out + #lit) };
+                }
+                quote!((#out))
+            }
+            Node::Mul(fs) => {
+                let mut num: Vec<TokenStream> = Vec::new();
+                let mut den: Vec<TokenStream> = Vec::new();
+                for (b, e) in fs.iter() {
+                    let base = child(*b, ops);
+                    let (list, e) = if e.is_negative() { (&mut den, e.neg()) } else { (&mut num, *e) };
+                    match e {
+                        Number::Rational(p, 1) if p <= 4 => {
+                            for _ in 0..p {
+                                list.push(base.clone());
+                            }
+                        }
+                        Number::Rational(p, 1) => {
+                            *ops += 1;
+                            let p = p as i32;
+                            list.push(quote!(S::powi(#base, #p)));
+                        }
+                        Number::Rational(1, 2) => {
+                            *ops += 1;
+                            list.push(quote!(S::sqrt(#base)));
+                        }
+                        _ => {
+                            *ops += 1;
+                            let lit = self.number(e.to_f64());
+                            list.push(quote!(S::powf(#base, #lit)));
+                        }
+                    }
+                }
+                let product = |list: &[TokenStream], ops: &mut usize| -> TokenStream {
+                    let mut it = list.iter();
+                    let first = it.next().cloned().unwrap_or_else(|| quote!(S::ONE));
+                    it.fold(first, |acc, x| {
+                        *ops += 1;
+                        quote!(#acc * #x)
+                    })
+                };
+                let n = product(&num, ops);
+                if den.is_empty() {
+                    quote!((#n))
+                } else {
+                    let d = product(&den, ops);
+                    *ops += 1;
+                    quote!((#n / (#d)))
+                }
+            }
+            Node::Pow(b, e) => {
+                let (b, e) = (child(b, ops), child(e, ops));
+                *ops += 1;
+                quote!(S::powf(#b, #e))
+            }
+            Node::Call(f, x) => {
+                let x = child(x, ops);
+                *ops += 1;
+                let f = format_ident!("{}", f.name());
+                quote!(S::#f(#x))
+            }
+            Node::Atan2(y, x) => {
+                let (y, x) = (child(y, ops), child(x, ops));
+                *ops += 1;
+                quote!(S::atan2(#y, #x))
+            }
+        };
+        t
+    }
+}
+
+struct Group<'a> {
+    fields: &'a [Field],
+}
+
+impl Group<'_> {
+    fn len(&self) -> usize {
+        self.fields.iter().map(|f| f.syms.len()).sum()
+    }
+
+    fn names(&self, arena: &Arena) -> Vec<String> {
+        self.fields.iter().flat_map(|f| f.syms.iter().map(|s| arena.symbol_name(*s).to_string())).collect()
+    }
+
+    /// `pub name: f64` / `pub name: [f64; n]` fields.
+    fn struct_fields(&self, doc: &str) -> TokenStream {
+        self.fields
+            .iter()
+            .map(|f| {
+                let name = &f.name;
+                let d = format!(" {doc} `{name}`.");
+                match f.len {
+                    None => quote!(#[doc = #d] pub #name: f64,),
+                    Some(n) => quote!(#[doc = #d] pub #name: [f64; #n],),
+                }
+            })
+            .collect()
+    }
+}
+
+/// A data struct (`Params`, `State`, `Inputs`) with array conversions.
+fn data_struct(vis: &syn::Visibility, name: &syn::Ident, doc: &str, field_doc: &str, groups: &[Group], names: &[String]) -> TokenStream {
+    let n: usize = groups.iter().map(|g| g.len()).sum();
+    let fields: TokenStream = groups.iter().map(|g| g.struct_fields(field_doc)).collect();
+    let mut parts = Vec::new();
+    for g in groups {
+        for f in g.fields {
+            let fname = &f.name;
+            match f.len {
+                None => parts.push(quote!(self.#fname)),
+                Some(m) => parts.extend((0..m).map(|i| quote!(self.#fname[#i]))),
+            }
+        }
+    }
+    let mut offset = 0usize;
+    let mut from_fields = Vec::new();
+    for g in groups {
+        for f in g.fields {
+            let fname = &f.name;
+            match f.len {
+                None => {
+                    from_fields.push(quote!(#fname: a[#offset]));
+                    offset += 1;
+                }
+                Some(m) => {
+                    let idx: Vec<usize> = (offset..offset + m).collect();
+                    from_fields.push(quote!(#fname: [#(a[#idx]),*]));
+                    offset += m;
+                }
+            }
+        }
+    }
+    let names_lit = names.iter().map(|s| s.as_str());
+    quote! {
+        #[doc = #doc]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[allow(non_snake_case)]
+        #vis struct #name {
+            #fields
+        }
+
+        #[allow(non_snake_case, clippy::all)]
+        impl #name {
+            /// Number of values, and their names in array order.
+            pub const LEN: usize = #n;
+            pub const NAMES: [&'static str; #n] = [#(#names_lit),*];
+
+            /// The values in the order of `NAMES`.
+            pub fn to_array(&self) -> [f64; #n] {
+                [#(#parts),*]
+            }
+
+            /// From values in the order of `NAMES`.
+            pub fn from_array(a: &[f64; #n]) -> Self {
+                Self { #(#from_fields),* }
+            }
+        }
+
+        impl ::core::convert::From<#name> for [f64; #n] {
+            fn from(v: #name) -> [f64; #n] {
+                v.to_array()
+            }
+        }
+
+        impl ::core::convert::From<[f64; #n]> for #name {
+            fn from(a: [f64; #n]) -> #name {
+                #name::from_array(&a)
+            }
+        }
+
+    }
+}
+
+pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
+    let rt = &ast.krate;
+    let m = &v.mech;
+    let arena = &m.arena;
+    let vis = &ast.vis;
+    let name = &ast.name;
+    let attrs = &ast.attrs;
+    let params_name = format_ident!("{}Params", name);
+    let state_name = format_ident!("{}State", name);
+    let inputs_name = format_ident!("{}Inputs", name);
+
+    let coords = Group { fields: &v.meta.coordinates };
+    let speeds = Group { fields: &v.meta.speeds };
+    let consts = Group { fields: &v.meta.constants };
+    let inputs = Group { fields: &v.meta.specified };
+    let (nq, nu, np, nr) = (coords.len(), speeds.len(), consts.len(), inputs.len());
+    let nx = nq + nu;
+
+    let mut sources = HashMap::new();
+    for (i, s) in m.coordinates.iter().enumerate() {
+        sources.insert(*s, Source::State(i));
+    }
+    for (i, s) in m.speeds.iter().enumerate() {
+        sources.insert(*s, Source::State(nq + i));
+    }
+    for (i, s) in m.constants.iter().enumerate() {
+        sources.insert(*s, Source::Param(i));
+    }
+    for (i, s) in m.specified.iter().enumerate() {
+        sources.insert(*s, Source::Input(i));
+    }
+    for (s, k) in m.symbols.iter().enumerate() {
+        if let Some(SymbolKind::Time) = k {
+            sources.insert(SymId(s as u32), Source::Time);
+        }
+    }
+    let em = Emitter { arena, sources };
+
+    // One program for q', M (upper triangle) and f: they share most of their
+    // subexpressions.
+    let mut roots: Vec<Id> = eqs.qdot.clone();
+    for r in 0..nu {
+        for s in r..nu {
+            roots.push(eqs.mass_matrix[r][s]);
+        }
+    }
+    roots.extend(eqs.forcing.iter().copied());
+    let prog = em.program(&roots);
+    let mut assigns = TokenStream::new();
+    for (i, q) in eqs.qdot.iter().enumerate() {
+        let e = &prog.roots[q];
+        assigns.extend(quote!(qd[#i] = #e;));
+    }
+    let diagonal = (0..nu).all(|r| (0..nu).all(|s| r == s || arena.is_zero(eqs.mass_matrix[r][s])));
+    for r in 0..nu {
+        for s in r..nu {
+            let e = &prog.roots[&eqs.mass_matrix[r][s]];
+            if arena.is_zero(eqs.mass_matrix[r][s]) {
+                continue;
+            }
+            assigns.extend(quote!(mm[#r][#s] = #e;));
+            if r != s {
+                assigns.extend(quote!(mm[#s][#r] = mm[#r][#s];));
+            }
+        }
+    }
+    for (i, f) in eqs.forcing.iter().enumerate() {
+        let e = &prog.roots[f];
+        assigns.extend(quote!(f[#i] = #e;));
+    }
+    let body = &prog.body;
+    let ops = prog.ops;
+
+    let solve = if diagonal {
+        let idx: Vec<usize> = (0..nu).collect();
+        quote! {
+            #(
+                if mm[#idx][#idx] == 0.0 || !mm[#idx][#idx].is_finite() {
+                    return Err(#rt::__private::SingularMatrix { column: #idx });
+                }
+                dx[#nq + #idx] = f[#idx] / mm[#idx][#idx];
+            )*
+        }
+    } else {
+        quote! {
+            let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
+            let mut i = 0;
+            while i < #nu {
+                dx[#nq + i] = ud[i];
+                i += 1;
+            }
+        }
+    };
+
+    let state_names = [coords.names(arena), speeds.names(arena)].concat();
+    let coord_names = coords.names(arena);
+    let speed_names = speeds.names(arena);
+    let const_names = consts.names(arena);
+    let input_names = inputs.names(arena);
+    let params_struct = data_struct(vis, &params_name, &format!(" Constants of [`{name}`]: every one must be given (no defaults)."), "The constant", &[Group { fields: &v.meta.constants }], &const_names);
+    let state_struct = data_struct(vis, &state_name, &format!(" State of [`{name}`]: the coordinates, then the speeds."), "The state", &[Group { fields: &v.meta.coordinates }, Group { fields: &v.meta.speeds }], &state_names);
+    let inputs_struct = data_struct(vis, &inputs_name, &format!(" Specified inputs of [`{name}`] at one instant."), "The specified input", &[Group { fields: &v.meta.specified }], &input_names);
+    let state_list = state_names.join(", ");
+    let summary = format!(
+        " States: [{state_list}]. Generated by `model!`: {nq} coordinates, {nu} speeds, {np} constants, {nr} specified inputs; {ops} operations for the mass matrix, forcing and kinematics."
+    );
+    let c_names = coord_names.iter().map(|s| s.as_str());
+    let s_names = speed_names.iter().map(|s| s.as_str());
+
+    quote! {
+        #(#attrs)*
+        #[doc = ""]
+        #[doc = #summary]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+        #vis struct #name;
+
+        #params_struct
+        #state_struct
+        #inputs_struct
+
+        #[allow(non_snake_case, clippy::all, unused_variables, unused_mut, unused_parens)]
+        impl #name {
+            pub const N_COORDINATES: usize = #nq;
+            pub const N_SPEEDS: usize = #nu;
+            pub const N_STATES: usize = #nx;
+            pub const N_CONSTANTS: usize = #np;
+            pub const N_INPUTS: usize = #nr;
+            pub const COORDINATE_NAMES: [&'static str; #nq] = [#(#c_names),*];
+            pub const SPEED_NAMES: [&'static str; #nu] = [#(#s_names),*];
+            /// Arithmetic operations and function calls in the generated
+            /// evaluation of the mass matrix, forcing vector and kinematics.
+            pub const OPS_EVAL: usize = #ops;
+
+            /// Evaluates `q'`, `M` and `f` at state `x` (generic over the
+            /// scalar type).
+            #[doc(hidden)]
+            #[inline]
+            pub fn __eval<S: #rt::__private::Real>(
+                t: S,
+                x: &[S; #nx],
+                r: &[S; #nr],
+                p: &[S; #np],
+                qd: &mut [S; #nq],
+                mm: &mut [[S; #nu]; #nu],
+                f: &mut [S; #nu],
+            ) {
+                #body
+                #assigns
+            }
+
+            fn __eval_f64(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ([f64; #nq], [[f64; #nu]; #nu], [f64; #nu]) {
+                let mut qd = [0.0; #nq];
+                let mut mm = [[0.0; #nu]; #nu];
+                let mut f = [0.0; #nu];
+                Self::__eval(t, x, &r.to_array(), &p.to_array(), &mut qd, &mut mm, &mut f);
+                (qd, mm, f)
+            }
+
+            /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
+            pub fn mass_matrix(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
+                let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
+                #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])
+            }
+
+            /// Forcing vector of the speeds, `f` in `M u' = f` (PyDy's `forcing`).
+            pub fn forcing(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nu> {
+                let (_, _, f) = Self::__eval_f64(0.0, x, r, p);
+                #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
+            }
+
+            /// `q'` from the kinematic differential equations.
+            pub fn kinematics(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #nq] {
+                Self::__eval_f64(0.0, x, r, p).0
+            }
+
+            /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
+            /// identity for the explicit kinematics, then `M`).
+            pub fn mass_matrix_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
+                let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
+                #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| {
+                    if i < #nq || j < #nq {
+                        if i == j { 1.0 } else { 0.0 }
+                    } else {
+                        mm[i - #nq][j - #nq]
+                    }
+                })
+            }
+
+            /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
+            pub fn forcing_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nx> {
+                let (qd, _, f) = Self::__eval_f64(0.0, x, r, p);
+                #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| if i < #nq { qd[i] } else { f[i - #nq] })
+            }
+
+            /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
+            /// error if the mass matrix is singular at `x`.
+            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
+                let mut dx = [0.0; #nx];
+                let mut i = 0;
+                while i < #nq {
+                    dx[i] = qd[i];
+                    i += 1;
+                }
+                #solve
+                Ok(dx)
+            }
+        }
+
+        impl #rt::Model for #name {
+            const N_COORDINATES: usize = #nq;
+            const N_SPEEDS: usize = #nu;
+            const N_STATES: usize = #nx;
+            const N_CONSTANTS: usize = #np;
+            const N_INPUTS: usize = #nr;
+            const STATE_NAMES: &'static [&'static str] = &#state_name::NAMES;
+            const CONSTANT_NAMES: &'static [&'static str] = &#params_name::NAMES;
+            const INPUT_NAMES: &'static [&'static str] = &#inputs_name::NAMES;
+            type Params = #params_name;
+            type Inputs = #inputs_name;
+            type State = #state_name;
+            type StateVector = [f64; #nx];
+
+            fn rhs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                #name::rhs(t, x, inputs, params)
+            }
+        }
+    }
+}

@@ -1,0 +1,357 @@
+//! Kane's method for holonomic systems: the kinematic map, partial
+//! velocities, generalized active and inertia forces, and the mass matrix and
+//! forcing vector in PyDy's two forms.
+//!
+//! With `v_r = dv/du_r` the partial velocities and `a = sum_r v_r u_r' + a0`,
+//! Kane's equations `Fr + Fr* = 0` read `M u' = f` with
+//! `M_rs = sum m v_r.v_s + w_r.I.w_s` and
+//! `f_r = Fr - sum m v_r.a0 - w_r.(I.alpha0 + w x I.w)`, where `a0`, `alpha0`
+//! are the accelerations with `u' = 0`. This is SymPy's `mass_matrix` and
+//! `forcing`, formed without ever building `u'` terms.
+
+use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, SymbolKind, Vector};
+use crate::sym::{Arena, Derivation, Id, MathError, Substitution, SymId};
+use std::collections::HashMap;
+
+/// The equations of motion: `q' = qdot(q, u)`, `M(q) u' = f(q, u)`.
+pub struct Equations {
+    pub qdot: Vec<Id>,
+    /// Row-major, `n_u x n_u`, symmetric.
+    pub mass_matrix: Vec<Vec<Id>>,
+    pub forcing: Vec<Id>,
+}
+
+/// Where in the model an error was found, for the caller to place it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Culprit {
+    Model,
+    Kinematic(usize),
+    Body(usize),
+    Load(usize),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum KaneError {
+    NoNewtonian,
+    NoBodies,
+    KinematicCount { coordinates: usize, equations: usize },
+    SpeedCount { coordinates: usize, speeds: usize },
+    NotLinearInRates { coordinate: String },
+    Underdetermined { coordinate: String },
+    NotLinearInSpeeds { speed: String },
+    RateInEquations { name: String },
+    Mech(MechError),
+}
+
+impl std::fmt::Display for KaneError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            KaneError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
+            KaneError::NoBodies => write!(f, "the model has no particles or rigid bodies: add one with `Particle::new` or `RigidBody::new`"),
+            KaneError::KinematicCount { coordinates, equations } => write!(
+                f,
+                "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
+                if *coordinates == 1 { "" } else { "s" },
+                if *equations == 1 { "" } else { "s" }
+            ),
+            KaneError::SpeedCount { coordinates, speeds } => write!(
+                f,
+                "{coordinates} coordinate{} but {speeds} speed{}: a holonomic system needs one generalized speed per coordinate",
+                if *coordinates == 1 { "" } else { "s" },
+                if *speeds == 1 { "" } else { "s" }
+            ),
+            KaneError::NotLinearInRates { coordinate } => {
+                write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
+            }
+            KaneError::Underdetermined { coordinate } => {
+                write!(f, "the kinematic differential equations do not determine `{coordinate}.dt()`")
+            }
+            KaneError::NotLinearInSpeeds { speed } => write!(
+                f,
+                "this velocity is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
+            ),
+            KaneError::RateInEquations { name } => {
+                write!(f, "`{name}` appears in the equations of motion, but only coordinates, speeds, constants and specified inputs may")
+            }
+            KaneError::Mech(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+type Located<T> = Result<T, (KaneError, Culprit)>;
+
+fn at(c: Culprit) -> impl Fn(MechError) -> (KaneError, Culprit) {
+    move |e| (KaneError::Mech(e), c.clone())
+}
+
+fn math_at(c: Culprit) -> impl Fn(MathError) -> (KaneError, Culprit) {
+    move |e| (KaneError::Mech(MechError::Math(e)), c.clone())
+}
+
+/// The motion of one mass (or load point / frame) needed by Kane's method.
+struct Motion {
+    partials: Vec<Vector>,
+    accel0: Vector,
+}
+
+pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>> {
+    let mut errors = Vec::new();
+    let Some(n) = m.newtonian else {
+        return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]);
+    };
+    let (nq, nu) = (m.coordinates.len(), m.speeds.len());
+    if nq != m.kinematics.len() {
+        errors.push((KaneError::KinematicCount { coordinates: nq, equations: m.kinematics.len() }, Culprit::Model));
+    }
+    if nq != nu {
+        errors.push((KaneError::SpeedCount { coordinates: nq, speeds: nu }, Culprit::Model));
+    }
+    if m.bodies.is_empty() {
+        errors.push((KaneError::NoBodies, Culprit::Model));
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let qdot = kinematic_map(m).map_err(|e| vec![e])?;
+
+    // Replace q' everywhere by the kinematic map.
+    let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
+    let mut subs = Substitution::new(rates.clone());
+    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math)).map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+
+    // Time derivative with u' = 0: q -> qdot(q, u), r -> r', t -> 1.
+    let mut kinetic_rates: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
+    for i in 0..m.specified.len() {
+        let r = m.arena.sym(m.specified_rates[i]);
+        kinetic_rates.push((m.specified[i], r));
+    }
+    kinetic_rates.push((m.time, m.arena.one));
+    let mut kinetic = Derivation::along(&m.arena, kinetic_rates);
+    let mut by_speed: Vec<Derivation> = m.speeds.iter().map(|&u| Derivation::wrt(&m.arena, u)).collect();
+
+    let mut ctx = Ctx { n, subs: &mut subs, kinetic: &mut kinetic, by_speed: &mut by_speed, points: HashMap::new(), frames: HashMap::new() };
+
+    // Generalized active forces.
+    let zero = m.arena.zero;
+    let mut fr = vec![zero; nu];
+    let mut loads: Vec<(Load, Culprit)> = m.loads.iter().cloned().enumerate().map(|(i, l)| (l, Culprit::Load(i))).collect();
+    for (bi, b) in m.bodies.clone().iter().enumerate() {
+        for g in m.gravity.clone() {
+            let f = m.vscale(&g, b.mass);
+            loads.push((Load::Force { point: b.point, force: f }, Culprit::Body(bi)));
+        }
+    }
+    for (load, culprit) in &loads {
+        let r = (|| -> Located<()> {
+            let (partials, v) = match load {
+                Load::Force { point, force } => (ctx.point(m, *point, culprit.clone())?.partials.clone(), force),
+                Load::Torque { frame, torque } => (ctx.frame(m, *frame, culprit.clone())?.0.partials.clone(), torque),
+            };
+            for (r, vr) in partials.iter().enumerate() {
+                if vr.is_zero() {
+                    continue;
+                }
+                let d = m.dot(v, vr).map_err(at(culprit.clone()))?;
+                fr[r] = m.arena.add(fr[r], d);
+            }
+            Ok(())
+        })();
+        if let Err(e) = r {
+            errors.push(e);
+        }
+    }
+
+    // Generalized inertia forces: mass matrix and the rest.
+    let mut mass = vec![vec![zero; nu]; nu];
+    let mut forcing = fr;
+    for (bi, b) in m.bodies.clone().iter().enumerate() {
+        let culprit = Culprit::Body(bi);
+        let r = (|| -> Located<()> {
+            let motion = ctx.point(m, b.point, culprit.clone())?;
+            let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
+            let ma0 = m.vscale(&a0, b.mass);
+            for r in 0..nu {
+                if partials[r].is_zero() {
+                    continue;
+                }
+                let d = m.dot(&partials[r], &ma0).map_err(at(culprit.clone()))?;
+                forcing[r] = m.arena.sub(forcing[r], d);
+                for s in r..nu {
+                    if partials[s].is_zero() {
+                        continue;
+                    }
+                    let d = m.dot(&partials[r], &partials[s]).map_err(at(culprit.clone()))?;
+                    let md = m.arena.mul(b.mass, d);
+                    mass[r][s] = m.arena.add(mass[r][s], md);
+                }
+            }
+            if let BodyKind::Rigid { frame, inertia } = &b.kind {
+                let (motion, w) = ctx.frame(m, *frame, culprit.clone())?;
+                let (wp, alpha0) = (motion.partials.clone(), motion.accel0.clone());
+                let e = at(culprit.clone());
+                // I.alpha0 + w x (I.w)
+                let ia = m.ddot_vec(inertia, &alpha0).map_err(&e)?;
+                let iw = m.ddot_vec(inertia, &w).map_err(&e)?;
+                let gyro = m.cross(&w, &iw).map_err(&e)?;
+                let rest = m.vadd(&ia, &gyro);
+                let iwp: Vec<Vector> = wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
+                for r in 0..nu {
+                    if wp[r].is_zero() {
+                        continue;
+                    }
+                    let d = m.dot(&wp[r], &rest).map_err(&e)?;
+                    forcing[r] = m.arena.sub(forcing[r], d);
+                    for s in r..nu {
+                        if wp[s].is_zero() {
+                            continue;
+                        }
+                        let d = m.dot(&wp[r], &iwp[s]).map_err(&e)?;
+                        mass[r][s] = m.arena.add(mass[r][s], d);
+                    }
+                }
+            }
+            Ok(())
+        })();
+        if let Err(e) = r {
+            errors.push(e);
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    for r in 0..nu {
+        for s in 0..r {
+            mass[r][s] = mass[s][r];
+        }
+    }
+    let eqs = Equations { qdot, mass_matrix: mass, forcing };
+    check_symbols(m, &eqs).map_err(|e| vec![(e, Culprit::Model)])?;
+    Ok(eqs)
+}
+
+struct Ctx<'a> {
+    n: FrameId,
+    subs: &'a mut Substitution,
+    kinetic: &'a mut Derivation,
+    by_speed: &'a mut Vec<Derivation>,
+    points: HashMap<PointId, Motion>,
+    /// Frame motion and its angular velocity.
+    frames: HashMap<FrameId, (Motion, Vector)>,
+}
+
+impl Ctx<'_> {
+    fn motion(&mut self, m: &mut Mechanics, v: &Vector, culprit: &Culprit) -> Located<Motion> {
+        let mut partials = Vec::with_capacity(self.by_speed.len());
+        for (r, d) in self.by_speed.iter_mut().enumerate() {
+            let vr = m.vmap(v, |mm, x| d.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            for (_, c) in &vr.terms {
+                for &x in c {
+                    if let Some(s) = m.speeds.iter().find(|&&u| m.arena.depends_on(x, u)) {
+                        let _ = r;
+                        return Err((KaneError::NotLinearInSpeeds { speed: m.arena.symbol_name(*s).to_string() }, culprit.clone()));
+                    }
+                }
+            }
+            partials.push(vr);
+        }
+        let accel0 = m.dt(v, self.n, self.kinetic).map_err(at(culprit.clone()))?;
+        Ok(Motion { partials, accel0 })
+    }
+
+    fn point(&mut self, m: &mut Mechanics, p: PointId, culprit: Culprit) -> Located<&Motion> {
+        if !self.points.contains_key(&p) {
+            let v = m.vel(p, self.n).map_err(at(culprit.clone()))?;
+            let subs = &mut *self.subs;
+            let v = m.vmap(&v, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            let motion = self.motion(m, &v, &culprit)?;
+            self.points.insert(p, motion);
+        }
+        Ok(&self.points[&p])
+    }
+
+    fn frame(&mut self, m: &mut Mechanics, f: FrameId, culprit: Culprit) -> Located<&(Motion, Vector)> {
+        if !self.frames.contains_key(&f) {
+            let w = m.ang_vel_in(f, self.n).map_err(at(culprit.clone()))?;
+            let subs = &mut *self.subs;
+            let w = m.vmap(&w, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            let motion = self.motion(m, &w, &culprit)?;
+            self.frames.insert(f, (motion, w));
+        }
+        Ok(&self.frames[&f])
+    }
+}
+
+/// Solves the kinematic differential equations for `q'`.
+fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
+    let nq = m.coordinates.len();
+    let rates = m.coordinate_rates.clone();
+    let name = |m: &Mechanics, j: usize| m.arena.symbol_name(m.coordinates[j]).to_string();
+    let mut k = vec![vec![m.arena.zero; nq]; nq];
+    let mut rest = vec![m.arena.zero; nq];
+    let zero_rates: Vec<(SymId, Id)> = rates.iter().map(|&r| (r, m.arena.zero)).collect();
+    let mut to_zero = Substitution::new(zero_rates);
+    for (i, &res) in m.kinematics.clone().iter().enumerate() {
+        let c = Culprit::Kinematic(i);
+        for (j, &r) in rates.iter().enumerate() {
+            let mut d = Derivation::wrt(&m.arena, r);
+            let kij = d.apply(&mut m.arena, res).map_err(math_at(c.clone()))?;
+            if rates.iter().any(|&s| m.arena.depends_on(kij, s)) {
+                return Err((KaneError::NotLinearInRates { coordinate: name(m, j) }, c));
+            }
+            k[i][j] = kij;
+        }
+        rest[i] = to_zero.apply(&mut m.arena, res).map_err(math_at(c.clone()))?;
+        let neg = m.arena.neg(rest[i]);
+        rest[i] = neg;
+    }
+    solve_linear(&mut m.arena, k, rest).map_err(|j| match j {
+        Ok(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::Model),
+        Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
+    })
+}
+
+/// Gaussian elimination on a symbolic system, pivoting on structurally
+/// non-zero entries (numbers first). `Err(Ok(j))` when column `j` has no
+/// pivot.
+fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, Result<usize, MathError>> {
+    let n = b.len();
+    let mut row_of = vec![usize::MAX; n];
+    let mut used = vec![false; n];
+    for col in 0..n {
+        let candidates: Vec<usize> = (0..n).filter(|&r| !used[r] && !a.is_zero(k[r][col])).collect();
+        let Some(&p) = candidates.iter().min_by_key(|&&r| (a.as_number(k[r][col]).is_none(), k[r][col])) else {
+            return Err(Ok(col));
+        };
+        used[p] = true;
+        row_of[col] = p;
+        for r in 0..n {
+            if r == p || a.is_zero(k[r][col]) {
+                continue;
+            }
+            let factor = a.div(k[r][col], k[p][col]).map_err(Err)?;
+            for c in col..n {
+                let t = a.mul(factor, k[p][c]);
+                k[r][c] = a.sub(k[r][c], t);
+            }
+            let t = a.mul(factor, b[p]);
+            b[r] = a.sub(b[r], t);
+        }
+    }
+    // Fully reduced: x_col = b_p / k_p,col.
+    (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(Err)).collect()
+}
+
+/// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
+/// of a specified input, `q''`).
+fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), KaneError> {
+    let roots: Vec<Id> = eqs.qdot.iter().chain(eqs.forcing.iter()).chain(eqs.mass_matrix.iter().flatten()).copied().collect();
+    for &r in &roots {
+        for s in m.arena.free(r).iter() {
+            match m.kind(s) {
+                Some(SymbolKind::Constant(_) | SymbolKind::Coordinate(_) | SymbolKind::Speed(_) | SymbolKind::Specified(_) | SymbolKind::Time) => {}
+                _ => return Err(KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() }),
+            }
+        }
+    }
+    Ok(())
+}

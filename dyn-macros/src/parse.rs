@@ -1,0 +1,160 @@
+//! The DSL's syntax. The model is a header (`pub struct Name;`), declaration
+//! blocks (`constants { .. }`, `coordinates { .. }`, `speeds { .. }`,
+//! `specified { .. }`), compile-time integers (`const n = 3;`), a
+//! `kinematics { .. }` block of equations, and Rust statements.
+//!
+//! Statements and expressions are Rust's own grammar, parsed by syn: the DSL
+//! is Rust syntax with a mechanics vocabulary, so syn's `Stmt`/`Expr` (which
+//! keep every span) serve as the expression AST; this module gives names no
+//! physical meaning.
+
+use proc_macro2::TokenStream;
+use syn::parse::{Parse, ParseStream};
+use syn::punctuated::Punctuated;
+use syn::{braced, Attribute, Expr, Ident, Stmt, Token, Visibility};
+
+pub mod kw {
+    syn::custom_keyword!(constants);
+    syn::custom_keyword!(coordinates);
+    syn::custom_keyword!(speeds);
+    syn::custom_keyword!(specified);
+    syn::custom_keyword!(kinematics);
+}
+
+pub struct ModelAst {
+    /// Path of the runtime crate as seen from the user's crate (`$crate` of
+    /// the `model!` wrapper).
+    pub krate: TokenStream,
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub items: Vec<Item>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeclKind {
+    Constants,
+    Coordinates,
+    Speeds,
+    Specified,
+}
+
+impl DeclKind {
+    pub fn word(self) -> &'static str {
+        match self {
+            DeclKind::Constants => "constant",
+            DeclKind::Coordinates => "coordinate",
+            DeclKind::Speeds => "speed",
+            DeclKind::Specified => "specified input",
+        }
+    }
+}
+
+/// `m` or `m[n + 1]` in a declaration block.
+pub struct DeclEntry {
+    pub name: Ident,
+    pub len: Option<Expr>,
+}
+
+pub enum Item {
+    Const { name: Ident, value: Expr },
+    Decl { kind: DeclKind, entries: Vec<DeclEntry> },
+    Kinematics { keyword: kw::kinematics, body: Vec<Stmt> },
+    Stmt(Stmt),
+}
+
+impl Parse for DeclEntry {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let name: Ident = input.parse()?;
+        let len = if input.peek(syn::token::Bracket) {
+            let content;
+            syn::bracketed!(content in input);
+            Some(content.parse()?)
+        } else {
+            None
+        };
+        Ok(DeclEntry { name, len })
+    }
+}
+
+fn decl_block(input: ParseStream, kind: DeclKind) -> syn::Result<Item> {
+    let content;
+    braced!(content in input);
+    let entries: Punctuated<DeclEntry, Token![,]> = content.parse_terminated(DeclEntry::parse, Token![,])?;
+    Ok(Item::Decl { kind, entries: entries.into_iter().collect() })
+}
+
+impl Parse for Item {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let brace_follows = input.peek2(syn::token::Brace);
+        if input.peek(kw::constants) && brace_follows {
+            input.parse::<kw::constants>()?;
+            return decl_block(input, DeclKind::Constants);
+        }
+        if input.peek(kw::coordinates) && brace_follows {
+            input.parse::<kw::coordinates>()?;
+            return decl_block(input, DeclKind::Coordinates);
+        }
+        if input.peek(kw::speeds) && brace_follows {
+            input.parse::<kw::speeds>()?;
+            return decl_block(input, DeclKind::Speeds);
+        }
+        if input.peek(kw::specified) && brace_follows {
+            input.parse::<kw::specified>()?;
+            return decl_block(input, DeclKind::Specified);
+        }
+        if input.peek(kw::kinematics) && brace_follows {
+            let keyword = input.parse::<kw::kinematics>()?;
+            let content;
+            braced!(content in input);
+            let body = content.call(syn::Block::parse_within)?;
+            return Ok(Item::Kinematics { keyword, body });
+        }
+        if input.peek(Token![const]) {
+            input.parse::<Token![const]>()?;
+            let name: Ident = input.parse()?;
+            if input.peek(Token![:]) {
+                input.parse::<Token![:]>()?;
+                input.parse::<syn::Type>()?;
+            }
+            input.parse::<Token![=]>()?;
+            let value: Expr = input.parse()?;
+            input.parse::<Token![;]>()?;
+            return Ok(Item::Const { name, value });
+        }
+        Ok(Item::Stmt(input.parse()?))
+    }
+}
+
+impl Parse for ModelAst {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        // `crate = $crate;` is added by the `model!` wrapper.
+        input.parse::<Token![crate]>()?;
+        input.parse::<Token![=]>()?;
+        let mut krate = TokenStream::new();
+        while !input.peek(Token![;]) {
+            let tt: proc_macro2::TokenTree = input.parse()?;
+            krate.extend([tt]);
+        }
+        input.parse::<Token![;]>()?;
+
+        let attrs = input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        if !input.peek(Token![struct]) {
+            return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
+        }
+        input.parse::<Token![struct]>()?;
+        let name: Ident = input.parse()?;
+        input.parse::<Token![;]>()?;
+        let mut items = Vec::new();
+        while !input.is_empty() {
+            // Stray semicolons between statements are harmless.
+            if input.peek(Token![;]) {
+                input.parse::<Token![;]>()?;
+                continue;
+            }
+            items.push(input.parse()?);
+        }
+        Ok(ModelAst { krate, attrs, vis, name, items })
+    }
+}

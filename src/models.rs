@@ -1,0 +1,1 @@
+//! Library models matching `pydy.models`.
