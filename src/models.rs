@@ -1,1 +1,74 @@
-//! Library models matching `pydy.models`.
+//! Library models matching `pydy.models`, as macros that expand `model!` with
+//! a compile-time size: `n_link_pendulum_on_cart!(pub struct Cart3, 3);`.
+
+/// `pydy.models.multi_mass_spring_damper(n)`: `n` masses in series along
+/// `N.x`, each hung from the previous by a spring `k_i` and a damper `c_i`
+/// (no gravity, no external forces, as PyDy's defaults). States
+/// `x0..x{n-1}, v0..v{n-1}`; constants `m`, `k`, `c` (arrays of `n`).
+#[macro_export]
+macro_rules! multi_mass_spring_damper {
+    ($vis:vis struct $name:ident, $n:literal) => {
+        $crate::model! {
+            /// `pydy.models.multi_mass_spring_damper`: masses in series on
+            /// springs and dampers.
+            $vis struct $name;
+            const n = $n;
+            constants { m[n], k[n], c[n] }
+            coordinates { x[n] }
+            speeds { v[n] }
+            kinematics { for i in 0..n { v[i] == x[i].dt() } }
+
+            let N = ReferenceFrame::newtonian();
+            let mut above = Point::fixed_in(N);
+            for i in 0..n {
+                let center = above.locatenew(x[i] * N.x);
+                center.set_vel(N, above.vel(N) + v[i] * N.x);
+                Particle::new(center, m[i]);
+                let pull = (k[i] * x[i] + c[i] * v[i]) * N.x;
+                load(center, -pull);
+                // The same spring and damper pull the mass above (the fixed
+                // ceiling for i = 0, where the force does no work).
+                load(above, pull);
+                above = center;
+            }
+        }
+    };
+}
+
+/// `pydy.models.n_link_pendulum_on_cart(n)`: a cart on the ground line
+/// (`I.x`) under a lateral force `F`, carrying `n` links with point masses at
+/// their ends; every angle is measured from `I.x`, gravity along `-I.y`.
+/// States `q0..qn, u0..un`; constants `g`, `m` (n + 1), `l` (n).
+#[macro_export]
+macro_rules! n_link_pendulum_on_cart {
+    ($vis:vis struct $name:ident, $n:literal) => {
+        $crate::model! {
+            /// `pydy.models.n_link_pendulum_on_cart`: an n-link planar
+            /// pendulum on a sliding cart.
+            $vis struct $name;
+            const n = $n;
+            constants { g, m[n + 1], l[n] }
+            coordinates { q[n + 1] }
+            speeds { u[n + 1] }
+            specified { F }
+            kinematics { for i in 0..=n { q[i].dt() == u[i] } }
+
+            let I = ReferenceFrame::newtonian();
+            let O = Point::fixed_in(I);
+            let mut prev = O.locatenew(q[0] * I.x);
+            prev.set_vel(I, u[0] * I.x);
+            Particle::new(prev, m[0]);
+            load(prev, -m[0] * g * I.y);
+            load(prev, F * I.x);
+            for i in 0..n {
+                let B = I.orientnew_axis(q[i + 1], I.z);
+                B.set_ang_vel(I, u[i + 1] * I.z);
+                let P = prev.locatenew(l[i] * B.x);
+                P.v2pt_theory(prev, I, B);
+                Particle::new(P, m[i + 1]);
+                load(P, -m[i + 1] * g * I.y);
+                prev = P;
+            }
+        }
+    };
+}

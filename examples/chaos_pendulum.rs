@@ -1,0 +1,41 @@
+//! The chaos pendulum (PyDy documentation, section 1.13): a rod swinging about
+//! the ceiling and a plate spinning about the rod's axis.
+
+rudy::model! {
+    /// A slender rod on a revolute joint with a plate on a second joint along
+    /// the rod's axis.
+    pub struct ChaosPendulum;
+    constants { mA, mB, lB, w, h, g }
+    coordinates { theta, phi }
+    speeds { omega, alpha }
+    kinematics { omega == theta.dt(); alpha == phi.dt() }
+
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(theta, N.y);
+    let B = A.orientnew_axis(phi, A.z);
+    A.set_ang_vel(N, omega * N.y);
+    B.set_ang_vel(A, alpha * A.z);
+
+    let lA = (lB - h / 2) / 2;
+    let No = Point::fixed_in(N);
+    let Ao = No.locatenew(lA * A.z);
+    let Bo = No.locatenew(lB * A.z);
+    Ao.v2pt_theory(No, N, A);
+    Bo.v2pt_theory(No, N, A);
+
+    let IA = mA * (2 * lA).powi(2) / 12;
+    let rod = RigidBody::new(Ao, A, mA, inertia(A, IA, IA, 0));
+    let plate = RigidBody::new(Bo, B, mB,
+        inertia(B, mB * h.powi(2) / 12, mB * (w.powi(2) + h.powi(2)) / 12, mB * w.powi(2) / 12));
+    load(Ao, mA * g * N.z);
+    load(Bo, mB * g * N.z);
+}
+
+fn main() {
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0 = ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 };
+    let dx = ChaosPendulum::rhs(0.0, &x0.into(), &ChaosPendulumInputs {}, &p).expect("regular mass matrix");
+    println!("ChaosPendulum: {} states {:?}", ChaosPendulum::N_STATES, ChaosPendulumState::NAMES);
+    println!("x'(0) = {dx:?}");
+    println!("{} operations per evaluation", ChaosPendulum::OPS_EVAL);
+}

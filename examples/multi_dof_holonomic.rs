@@ -1,0 +1,57 @@
+//! A multi degree of freedom holonomic system (PyDy documentation, section
+//! 1.17): a block on a spring and damper, a compound pendulum hanging from it
+//! and a simple pendulum hanging from that, with a non-trivial generalized
+//! speed `u2` defined through a velocity.
+
+rudy::model! {
+    /// Block, compound pendulum and simple pendulum with implicit kinematics.
+    pub struct MultiDof;
+    constants { k, c, m_a, m_b, m_c, I_B_bo, l, k_T, g }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    specified { F, T }
+
+    let N = ReferenceFrame::newtonian();
+    let B = N.orientnew_axis(q2, N.z);
+    let C = B.orientnew_axis(q3, N.z);
+
+    let O = Point::fixed_in(N);
+    let Pab = O.locatenew(q1 * N.x);
+    let Bo = Pab.locatenew(-2 * l / 3 * B.y);
+    let Pbc = Pab.locatenew(-l * B.y);
+    let Pc = Pbc.locatenew(-l * C.y);
+
+    Pab.set_vel(N, Pab.pos_from(O).dt(N));
+    Bo.v2pt_theory(Pab, N, B);
+    Pbc.v2pt_theory(Pab, N, B);
+    Pc.v2pt_theory(Pbc, N, C);
+
+    // The speeds are defined through velocities; the macro solves these for
+    // the coordinate derivatives, as SymPy's KanesMethod does.
+    kinematics {
+        u1 == Pab.vel(N).dot(N.x);
+        u2 == Bo.vel(N).dot(B.x);
+        u3 == C.ang_vel_in(B).dot(B.z);
+    }
+    C.set_ang_vel(B, u3 * N.z);
+
+    let block = Particle::new(Pab, m_a);
+    let pendulum = RigidBody::new(Bo, B, m_b, inertia(B, 0, 0, I_B_bo));
+    let bob = Particle::new(Pc, m_c);
+
+    load(Pab, (F - k * q1 - c * q1.dt()) * N.x);
+    load(Bo, -(m_b * g) * N.y);
+    load(Pc, -(m_c * g) * N.y);
+    load(B, (T + k_T * q3) * N.z);
+    load(C, -k_T * q3 * N.z);
+}
+
+fn main() {
+    let p = MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let x0 = MultiDofState { q1: 1.0, q2: 0.0, q3: 0.0, u1: 0.0, u2: 0.0, u3: 0.0 };
+    let r = MultiDofInputs { F: 0.0, T: 1.0 };
+    let dx = MultiDof::rhs(0.0, &x0.into(), &r, &p).expect("regular mass matrix");
+    println!("MultiDof: states {:?}", MultiDofState::NAMES);
+    println!("x'(0) = {dx:?}");
+    println!("{} operations per evaluation", MultiDof::OPS_EVAL);
+}

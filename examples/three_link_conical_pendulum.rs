@@ -1,0 +1,52 @@
+//! A three-link conical compound pendulum (PyDy documentation, section 1.19):
+//! cylindrical links joined by bobs, each link oriented by two space-fixed
+//! angles relative to the one above it.
+
+rudy::model! {
+    /// Three links with bobs at the joints, 3D, with the documentation's
+    /// angular velocities (set in the inertial frame).
+    pub struct ConicalPendulum;
+    const n = 3;
+    constants { m[n], M[n], l[n], Ixx[n], Iyy[n], Izz[n], g }
+    coordinates { alpha[n], beta[n] }
+    speeds { omega[n], delta[n] }
+    kinematics { for i in 0..n { omega[i] == alpha[i].dt(); delta[i] == beta[i].dt(); } }
+
+    let I = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(I);
+    let mut parent = I;
+    let mut joint = O;
+    for i in 0..n {
+        let A = parent.orientnew_space_fixed(alpha[i], beta[i], 0, "ZXY");
+        A.set_ang_vel(I, omega[i] * I.z + delta[i] * I.x);
+        let P = joint.locatenew(-l[i] * A.y);
+        P.v2pt_theory(joint, I, A);
+        Particle::new(P, m[i]);
+        let G = joint.locatenew(-l[i] / 2 * A.y);
+        G.v2pt_theory(joint, I, A);
+        RigidBody::new(G, A, M[i], inertia(A, Ixx[i], Iyy[i], Izz[i]));
+        parent = A;
+        joint = P;
+    }
+    gravity(-g * I.y);
+}
+
+fn main() {
+    let (length, mass, radius) = (10.0, 10.0, 0.5);
+    let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
+    let p = ConicalPendulumParams {
+        m: [5.0; 3],
+        M: [mass; 3],
+        l: [length; 3],
+        Ixx: [ixx; 3],
+        Iyy: [mass * radius * radius; 3],
+        Izz: [ixx; 3],
+        g: 9.8,
+    };
+    let ten = 10f64.to_radians();
+    let x0 = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] };
+    let dx = ConicalPendulum::rhs(0.0, &x0.into(), &ConicalPendulumInputs {}, &p).expect("regular mass matrix");
+    println!("ConicalPendulum: states {:?}", ConicalPendulumState::NAMES);
+    println!("x'(0) = {dx:?}");
+    println!("{} operations per evaluation", ConicalPendulum::OPS_EVAL);
+}

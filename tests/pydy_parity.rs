@@ -1,0 +1,157 @@
+//! rudy against PyDy: every holonomic model with a reference file gives the
+//! same rhs, full mass matrix and full forcing vector as PyDy 0.9.4 / SymPy
+//! 1.14 at the reference's sample points (relative 1e-12, or 1e-12 absolute
+//! near zero). The reference files were computed by PyDy, not by rudy:
+//! `shared/reference/pydy/` (see its README) and `tests/reference/` (made by
+//! `tests/reference/make_reference.py`).
+
+#[allow(dead_code)]
+#[path = "../examples/astrobee.rs"]
+mod astrobee;
+#[allow(dead_code)]
+#[path = "../examples/chaos_pendulum.rs"]
+mod chaos;
+#[allow(dead_code)]
+#[path = "../examples/mass_spring_damper.rs"]
+mod msd;
+#[allow(dead_code)]
+#[path = "../examples/multi_dof_holonomic.rs"]
+mod multidof;
+#[allow(dead_code)]
+#[path = "../examples/three_link_conical_pendulum.rs"]
+mod conical;
+
+use serde_json::Value;
+use std::path::PathBuf;
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
+rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
+rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
+rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
+
+fn reference(name: &str) -> Value {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let candidates = [
+        root.join("tests/reference").join(name),
+        root.join("../shared/reference/pydy").join(name),
+    ];
+    let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_str().expect("floats are stored as text").parse().unwrap()
+}
+
+/// PyDy's printed names to ours: `x0(t)` -> `x0`, `I_{B_bo}` -> `I_B_bo`.
+fn plain(name: &str) -> String {
+    name.trim_end_matches("(t)").replace(['{', '}'], "")
+}
+
+/// Values from the reference, reordered into our order of `names`.
+fn reorder(ref_names: &Value, values: &Value, names: &[&str]) -> Vec<f64> {
+    let ref_names: Vec<String> = ref_names.as_array().unwrap().iter().map(|n| plain(n.as_str().unwrap())).collect();
+    names
+        .iter()
+        .map(|n| {
+            let k = ref_names.iter().position(|r| r == n).unwrap_or_else(|| panic!("`{n}` is not in the reference ({ref_names:?})"));
+            num(&values[k])
+        })
+        .collect()
+}
+
+fn close(got: f64, want: f64, what: &str) {
+    let tol = 1e-12 * want.abs().max(1.0);
+    assert!((got - want).abs() <= tol, "{what}: rudy {got:e}, PyDy {want:e}, difference {:e}", got - want);
+}
+
+/// Checks one model against one reference file.
+macro_rules! parity {
+    ($model:ident, $params:ident, $state:ident, $inputs:ident, $file:expr) => {{
+        let r = reference($file);
+        let states = r["states"].as_array().unwrap();
+        // The reference orders states as PyDy does: ours must agree.
+        let ref_states: Vec<String> = states.iter().map(|s| plain(s.as_str().unwrap())).collect();
+        assert_eq!(ref_states, $state::NAMES.to_vec(), "state order of {}", $file);
+        let points = r["points"].as_array().unwrap();
+        assert!(points.len() >= 5);
+        for (k, pt) in points.iter().enumerate() {
+            let x: [f64; $state::LEN] = reorder(&r["states"], &pt["state"], &$state::NAMES).try_into().unwrap();
+            let p = $params::from_array(&reorder(&r["constants"], &pt["constants"], &$params::NAMES).try_into().unwrap());
+            let inp = $inputs::from_array(&reorder(&r["specifieds"], &pt["specifieds"], &$inputs::NAMES).try_into().unwrap());
+            let dx = $model::rhs(0.0, &x, &inp, &p).unwrap();
+            let mm = $model::mass_matrix_full(&x, &inp, &p);
+            let ff = $model::forcing_full(&x, &inp, &p);
+            for i in 0..$state::LEN {
+                close(dx[i], num(&pt["rhs"][i]), &format!("{} point {k} rhs[{i}]", $file));
+                close(ff[i], num(&pt["forcing_full"][i]), &format!("{} point {k} forcing_full[{i}]", $file));
+                for j in 0..$state::LEN {
+                    close(mm[(i, j)], num(&pt["mass_matrix_full"][i][j]), &format!("{} point {k} mass_matrix_full[{i}][{j}]", $file));
+                }
+            }
+        }
+    }};
+}
+
+#[test]
+fn mass_spring_damper_chain_of_one() {
+    parity!(Springs1, Springs1Params, Springs1State, Springs1Inputs, "mmsd1.json");
+}
+
+#[test]
+fn mass_spring_damper_chain_of_ten() {
+    parity!(Springs10, Springs10Params, Springs10State, Springs10Inputs, "mmsd10.json");
+}
+
+#[test]
+fn pendulum_on_cart_one_link() {
+    parity!(Cart1, Cart1Params, Cart1State, Cart1Inputs, "pend1.json");
+}
+
+#[test]
+fn pendulum_on_cart_three_links() {
+    parity!(Cart3, Cart3Params, Cart3State, Cart3Inputs, "pend3.json");
+}
+
+#[test]
+fn pendulum_on_cart_ten_links() {
+    parity!(Cart10, Cart10Params, Cart10State, Cart10Inputs, "pend10.json");
+}
+
+#[test]
+fn chaos_pendulum() {
+    use chaos::*;
+    parity!(ChaosPendulum, ChaosPendulumParams, ChaosPendulumState, ChaosPendulumInputs, "chaos.json");
+}
+
+#[test]
+fn multi_dof_holonomic_with_implicit_kinematics() {
+    use multidof::*;
+    parity!(MultiDof, MultiDofParams, MultiDofState, MultiDofInputs, "multidof.json");
+}
+
+#[test]
+fn astrobee_body_fixed_euler_angles() {
+    use astrobee::*;
+    parity!(Astrobee, AstrobeeParams, AstrobeeState, AstrobeeInputs, "astrobee.json");
+}
+
+#[test]
+fn three_link_conical_pendulum_space_fixed_angles() {
+    use conical::*;
+    parity!(ConicalPendulum, ConicalPendulumParams, ConicalPendulumState, ConicalPendulumInputs, "conical3.json");
+}
+
+/// The seed's mass-spring-damper (1.2 / 1.16) has no reference file; its
+/// equations are closed-form: x' = v, v' = (m g - k x - c v + F) / m.
+#[test]
+fn mass_spring_damper_closed_form() {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 1.3, k: 10.0, c: 0.4, g: 9.8 };
+    for &(x, v, f) in &[(0.1, -1.0, 0.0), (-0.7, 2.0, 0.5), (1.5, 0.3, -2.0)] {
+        let dx = MassSpringDamper::rhs(0.0, &[x, v], &MassSpringDamperInputs { F: f }, &p).unwrap();
+        close(dx[0], v, "x'");
+        close(dx[1], (p.m * p.g - p.k * x - p.c * v + f) / p.m, "v'");
+    }
+}
