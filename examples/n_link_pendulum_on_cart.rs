@@ -12,7 +12,12 @@ fn main() {
     let x = Cart3State { q: [0.0, hanging, hanging, hanging], u: [0.0; 4] };
     let dx = Cart3::rhs(0.0, &x.into(), &Cart3Inputs { F: 0.0 }, &p).expect("regular mass matrix");
     println!("Cart3 x'(0) = {dx:?}");
-    for (name, ops) in [("Cart1", Cart1::OPS_EVAL), ("Cart3", Cart3::OPS_EVAL), ("Cart10", Cart10::OPS_EVAL), ("Springs10", Springs10::OPS_EVAL)] {
+    for (name, ops) in [
+        ("Cart1", Cart1::OPS_EVAL),
+        ("Cart3", Cart3::OPS_EVAL),
+        ("Cart10", Cart10::OPS_EVAL),
+        ("Springs10", Springs10::OPS_EVAL),
+    ] {
         println!("{name}: {ops} operations per evaluation");
     }
 }

@@ -12,14 +12,14 @@ mod astrobee;
 #[path = "../examples/chaos_pendulum.rs"]
 mod chaos;
 #[allow(dead_code)]
+#[path = "../examples/three_link_conical_pendulum.rs"]
+mod conical;
+#[allow(dead_code)]
 #[path = "../examples/mass_spring_damper.rs"]
 mod msd;
 #[allow(dead_code)]
 #[path = "../examples/multi_dof_holonomic.rs"]
 mod multidof;
-#[allow(dead_code)]
-#[path = "../examples/three_link_conical_pendulum.rs"]
-mod conical;
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -32,10 +32,7 @@ rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 
 fn reference(name: &str) -> Value {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [
-        root.join("tests/reference").join(name),
-        root.join("../shared/reference/pydy").join(name),
-    ];
+    let candidates = [root.join("tests/reference").join(name), root.join("../shared/reference/pydy").join(name)];
     let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -55,7 +52,10 @@ fn reorder(ref_names: &Value, values: &Value, names: &[&str]) -> Vec<f64> {
     names
         .iter()
         .map(|n| {
-            let k = ref_names.iter().position(|r| r == n).unwrap_or_else(|| panic!("`{n}` is not in the reference ({ref_names:?})"));
+            let k = ref_names
+                .iter()
+                .position(|r| r == n)
+                .unwrap_or_else(|| panic!("`{n}` is not in the reference ({ref_names:?})"));
             num(&values[k])
         })
         .collect()
@@ -78,8 +78,10 @@ macro_rules! parity {
         assert!(points.len() >= 5);
         for (k, pt) in points.iter().enumerate() {
             let x: [f64; $state::LEN] = reorder(&r["states"], &pt["state"], &$state::NAMES).try_into().unwrap();
-            let p = $params::from_array(&reorder(&r["constants"], &pt["constants"], &$params::NAMES).try_into().unwrap());
-            let inp = $inputs::from_array(&reorder(&r["specifieds"], &pt["specifieds"], &$inputs::NAMES).try_into().unwrap());
+            let p =
+                $params::from_array(&reorder(&r["constants"], &pt["constants"], &$params::NAMES).try_into().unwrap());
+            let inp =
+                $inputs::from_array(&reorder(&r["specifieds"], &pt["specifieds"], &$inputs::NAMES).try_into().unwrap());
             let dx = $model::rhs(0.0, &x, &inp, &p).unwrap();
             let mm = $model::mass_matrix_full(&x, &inp, &p);
             let ff = $model::forcing_full(&x, &inp, &p);
@@ -87,7 +89,11 @@ macro_rules! parity {
                 close(dx[i], num(&pt["rhs"][i]), &format!("{} point {k} rhs[{i}]", $file));
                 close(ff[i], num(&pt["forcing_full"][i]), &format!("{} point {k} forcing_full[{i}]", $file));
                 for j in 0..$state::LEN {
-                    close(mm[(i, j)], num(&pt["mass_matrix_full"][i][j]), &format!("{} point {k} mass_matrix_full[{i}][{j}]", $file));
+                    close(
+                        mm[(i, j)],
+                        num(&pt["mass_matrix_full"][i][j]),
+                        &format!("{} point {k} mass_matrix_full[{i}][{j}]", $file),
+                    );
                 }
             }
         }

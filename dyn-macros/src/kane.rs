@@ -117,7 +117,8 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     // Replace q' everywhere by the kinematic map.
     let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
     let mut subs = Substitution::new(rates.clone());
-    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math)).map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
+        .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
 
     // Time derivative with u' = 0: q -> qdot(q, u), r -> r', t -> 1.
     let mut kinetic_rates: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
@@ -129,12 +130,20 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     let mut kinetic = Derivation::along(&m.arena, kinetic_rates);
     let mut by_speed: Vec<Derivation> = m.speeds.iter().map(|&u| Derivation::wrt(&m.arena, u)).collect();
 
-    let mut ctx = Ctx { n, subs: &mut subs, kinetic: &mut kinetic, by_speed: &mut by_speed, points: HashMap::new(), frames: HashMap::new() };
+    let mut ctx = Ctx {
+        n,
+        subs: &mut subs,
+        kinetic: &mut kinetic,
+        by_speed: &mut by_speed,
+        points: HashMap::new(),
+        frames: HashMap::new(),
+    };
 
     // Generalized active forces.
     let zero = m.arena.zero;
     let mut fr = vec![zero; nu];
-    let mut loads: Vec<(Load, Culprit)> = m.loads.iter().cloned().enumerate().map(|(i, l)| (l, Culprit::Load(i))).collect();
+    let mut loads: Vec<(Load, Culprit)> =
+        m.loads.iter().cloned().enumerate().map(|(i, l)| (l, Culprit::Load(i))).collect();
     for (bi, b) in m.bodies.clone().iter().enumerate() {
         for g in m.gravity.clone() {
             let f = m.vscale(&g, b.mass);
@@ -191,10 +200,11 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
                 let e = at(culprit.clone());
                 // I.alpha0 + w x (I.w)
                 let ia = m.ddot_vec(inertia, &alpha0).map_err(&e)?;
-                let iw = m.ddot_vec(inertia, &w).map_err(&e)?;
-                let gyro = m.cross(&w, &iw).map_err(&e)?;
+                let iw = m.ddot_vec(inertia, w).map_err(&e)?;
+                let gyro = m.cross(w, &iw).map_err(&e)?;
                 let rest = m.vadd(&ia, &gyro);
-                let iwp: Vec<Vector> = wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
+                let iwp: Vec<Vector> =
+                    wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
                 for r in 0..nu {
                     if wp[r].is_zero() {
                         continue;
@@ -243,12 +253,16 @@ impl Ctx<'_> {
     fn motion(&mut self, m: &mut Mechanics, v: &Vector, culprit: &Culprit) -> Located<Motion> {
         let mut partials = Vec::with_capacity(self.by_speed.len());
         for (r, d) in self.by_speed.iter_mut().enumerate() {
-            let vr = m.vmap(v, |mm, x| d.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            let vr =
+                m.vmap(v, |mm, x| d.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
             for (_, c) in &vr.terms {
                 for &x in c {
                     if let Some(s) = m.speeds.iter().find(|&&u| m.arena.depends_on(x, u)) {
                         let _ = r;
-                        return Err((KaneError::NotLinearInSpeeds { speed: m.arena.symbol_name(*s).to_string() }, culprit.clone()));
+                        return Err((
+                            KaneError::NotLinearInSpeeds { speed: m.arena.symbol_name(*s).to_string() },
+                            culprit.clone(),
+                        ));
                     }
                 }
             }
@@ -262,7 +276,9 @@ impl Ctx<'_> {
         if !self.points.contains_key(&p) {
             let v = m.vel(p, self.n).map_err(at(culprit.clone()))?;
             let subs = &mut *self.subs;
-            let v = m.vmap(&v, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            let v = m
+                .vmap(&v, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math))
+                .map_err(at(culprit.clone()))?;
             let motion = self.motion(m, &v, &culprit)?;
             self.points.insert(p, motion);
         }
@@ -273,7 +289,9 @@ impl Ctx<'_> {
         if !self.frames.contains_key(&f) {
             let w = m.ang_vel_in(f, self.n).map_err(at(culprit.clone()))?;
             let subs = &mut *self.subs;
-            let w = m.vmap(&w, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
+            let w = m
+                .vmap(&w, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math))
+                .map_err(at(culprit.clone()))?;
             let motion = self.motion(m, &w, &culprit)?;
             self.frames.insert(f, (motion, w));
         }
@@ -344,11 +362,18 @@ fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Ve
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
 /// of a specified input, `q''`).
 fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), KaneError> {
-    let roots: Vec<Id> = eqs.qdot.iter().chain(eqs.forcing.iter()).chain(eqs.mass_matrix.iter().flatten()).copied().collect();
+    let roots: Vec<Id> =
+        eqs.qdot.iter().chain(eqs.forcing.iter()).chain(eqs.mass_matrix.iter().flatten()).copied().collect();
     for &r in &roots {
         for s in m.arena.free(r).iter() {
             match m.kind(s) {
-                Some(SymbolKind::Constant(_) | SymbolKind::Coordinate(_) | SymbolKind::Speed(_) | SymbolKind::Specified(_) | SymbolKind::Time) => {}
+                Some(
+                    SymbolKind::Constant(_)
+                    | SymbolKind::Coordinate(_)
+                    | SymbolKind::Speed(_)
+                    | SymbolKind::Specified(_)
+                    | SymbolKind::Time,
+                ) => {}
                 _ => return Err(KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() }),
             }
         }

@@ -1,6 +1,9 @@
 //! The `model!` procedural macro of rudy. Entry point only: parse, derive,
 //! emit; see `expand.rs` for the pipeline.
 
+// Index loops read best in the symbolic matrix code.
+#![allow(clippy::needless_range_loop)]
+
 mod emit;
 mod expand;
 mod kane;

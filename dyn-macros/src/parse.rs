@@ -39,17 +39,6 @@ pub enum DeclKind {
     Specified,
 }
 
-impl DeclKind {
-    pub fn word(self) -> &'static str {
-        match self {
-            DeclKind::Constants => "constant",
-            DeclKind::Coordinates => "coordinate",
-            DeclKind::Speeds => "speed",
-            DeclKind::Specified => "specified input",
-        }
-    }
-}
-
 /// `m` or `m[n + 1]` in a declaration block.
 pub struct DeclEntry {
     pub name: Ident,
@@ -59,7 +48,7 @@ pub struct DeclEntry {
 pub enum Item {
     Const { name: Ident, value: Expr },
     Decl { kind: DeclKind, entries: Vec<DeclEntry> },
-    Kinematics { keyword: kw::kinematics, body: Vec<Stmt> },
+    Kinematics { body: Vec<Stmt> },
     Stmt(Stmt),
 }
 
@@ -104,11 +93,11 @@ impl Parse for Item {
             return decl_block(input, DeclKind::Specified);
         }
         if input.peek(kw::kinematics) && brace_follows {
-            let keyword = input.parse::<kw::kinematics>()?;
+            input.parse::<kw::kinematics>()?;
             let content;
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
-            return Ok(Item::Kinematics { keyword, body });
+            return Ok(Item::Kinematics { body });
         }
         if input.peek(Token![const]) {
             input.parse::<Token![const]>()?;

@@ -6,7 +6,9 @@
 //! validation executes it, as the Python it replaces would run; the values are
 //! typed ([`Value`]) and every mistake is a `syn::Error` at the token at fault.
 
-use crate::mech::{rotation_axes, Body, BodyId, BodyKind, Dyadic, FrameId, Load, Mechanics, Orientation, PointId, Vector};
+use crate::mech::{
+    rotation_axes, Body, BodyId, BodyKind, Dyadic, FrameId, Load, Mechanics, Orientation, PointId, Vector,
+};
 use crate::parse::{DeclKind, Item, ModelAst};
 use crate::sym::{Func, Id, Number, SymId};
 use proc_macro2::Span;
@@ -161,19 +163,69 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, Vec<syn::Error>> {
 }
 
 const FUNCTIONS: &[&str] = &[
-    "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "ln", "sqrt", "abs", "sign", "heaviside", "dot", "cross",
-    "magnitude", "normalize", "express", "inertia", "inertia_of_point_mass", "load", "gravity",
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "atan2",
+    "exp",
+    "ln",
+    "sqrt",
+    "abs",
+    "sign",
+    "heaviside",
+    "dot",
+    "cross",
+    "magnitude",
+    "normalize",
+    "express",
+    "inertia",
+    "inertia_of_point_mass",
+    "load",
+    "gravity",
 ];
 const FRAME_METHODS: &[&str] = &[
-    "x", "y", "z", "orientnew_axis", "orientnew_body", "orientnew_body_fixed", "orientnew_space", "orientnew_space_fixed",
-    "orientnew_quaternion", "orientnew_dcm", "orientnew_explicit", "orient_axis", "orient_body_fixed", "orient_space_fixed",
-    "orient_quaternion", "orient_explicit", "set_ang_vel", "ang_vel_in",
+    "x",
+    "y",
+    "z",
+    "orientnew_axis",
+    "orientnew_body",
+    "orientnew_body_fixed",
+    "orientnew_space",
+    "orientnew_space_fixed",
+    "orientnew_quaternion",
+    "orientnew_dcm",
+    "orientnew_explicit",
+    "orient_axis",
+    "orient_body_fixed",
+    "orient_space_fixed",
+    "orient_quaternion",
+    "orient_explicit",
+    "set_ang_vel",
+    "ang_vel_in",
 ];
 const POINT_METHODS: &[&str] = &["locatenew", "set_pos", "pos_from", "set_vel", "vel", "v2pt_theory", "v1pt_theory"];
 const VECTOR_METHODS: &[&str] = &["dot", "cross", "magnitude", "normalize", "express", "dt"];
 const SCALAR_METHODS: &[&str] = &[
-    "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "ln", "sqrt", "abs", "sign", "signum", "heaviside", "powi",
-    "powf", "dt",
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "atan2",
+    "exp",
+    "ln",
+    "sqrt",
+    "abs",
+    "sign",
+    "signum",
+    "heaviside",
+    "powi",
+    "powf",
+    "dt",
 ];
 const CONSTRUCTORS: &[&str] = &[
     "ReferenceFrame::newtonian",
@@ -220,11 +272,6 @@ impl Interp {
         Reported
     }
 
-    fn err_span(&mut self, span: Span, msg: impl std::fmt::Display) -> Reported {
-        self.errors.push(syn::Error::new(span, msg));
-        Reported
-    }
-
     fn bind(&mut self, name: &syn::Ident, value: Value, mutable: bool) {
         let scope = self.scopes.last_mut().expect("a scope");
         scope.insert(name.to_string(), Binding { value, mutable });
@@ -260,7 +307,10 @@ impl Interp {
                 Ok(Value::Int(n)) if n >= 0 => Some(n as usize),
                 Ok(Value::Poison) | Err(_) => return,
                 Ok(other) => {
-                    self.err(e, format!("the length of `{key}` must be a non-negative integer, found {}", other.kind()));
+                    self.err(
+                        e,
+                        format!("the length of `{key}` must be a non-negative integer, found {}", other.kind()),
+                    );
                     return;
                 }
             },
@@ -314,7 +364,9 @@ impl Interp {
                     return Err(self.err(local, "only equations (`lhs == rhs`) belong in `kinematics { .. }`"));
                 }
                 let (ident, mutable) = match &local.pat {
-                    Pat::Ident(p) if p.by_ref.is_none() && p.subpat.is_none() => (p.ident.clone(), p.mutability.is_some()),
+                    Pat::Ident(p) if p.by_ref.is_none() && p.subpat.is_none() => {
+                        (p.ident.clone(), p.mutability.is_some())
+                    }
                     Pat::Type(t) => return Err(self.err(&t.ty, "types are not written in a model: leave them out")),
                     other => return Err(self.err(other, "expected a name after `let`")),
                 };
@@ -442,7 +494,8 @@ impl Interp {
             Value::Int(n) => Ok(self.m.arena.int(n)),
             Value::Scalar(id) => Ok(id),
             Value::Poison => Err(Reported),
-            Value::Vector(_) => Err(self.err(at, "expected a scalar, found a vector: take a component with `.dot(...)` or use `.magnitude()`")),
+            Value::Vector(_) => Err(self
+                .err(at, "expected a scalar, found a vector: take a component with `.dot(...)` or use `.magnitude()`")),
             other => Err(self.err(at, format!("expected a scalar, found {}", other.kind()))),
         }
     }
@@ -525,12 +578,20 @@ impl Interp {
                 let i = match idx {
                     Value::Int(i) => i,
                     Value::Poison => return Err(Reported),
-                    other => return Err(self.err(&ix.index, format!("an index must be a compile-time integer, found {}", other.kind()))),
+                    other => {
+                        return Err(self.err(
+                            &ix.index,
+                            format!("an index must be a compile-time integer, found {}", other.kind()),
+                        ))
+                    }
                 };
                 match base {
                     Value::Array(items) => {
                         if i < 0 || i as usize >= items.len() {
-                            return Err(self.err(&ix.index, format!("index {i} is out of range: the array has {} elements", items.len())));
+                            return Err(self.err(
+                                &ix.index,
+                                format!("index {i} is out of range: the array has {} elements", items.len()),
+                            ));
                         }
                         Ok(items[i as usize].clone())
                     }
@@ -563,7 +624,10 @@ impl Interp {
                         "x" => Ok(Value::Vector(self.m.basis(fr, 0))),
                         "y" => Ok(Value::Vector(self.m.basis(fr, 1))),
                         "z" => Ok(Value::Vector(self.m.basis(fr, 2))),
-                        _ => Err(self.err(&f.member, format!("a frame's unit vectors are `.x`, `.y` and `.z`{}", suggest(&name, FRAME_METHODS)))),
+                        _ => Err(self.err(
+                            &f.member,
+                            format!("a frame's unit vectors are `.x`, `.y` and `.z`{}", suggest(&name, FRAME_METHODS)),
+                        )),
                     },
                     Value::Poison => Err(Reported),
                     other => Err(self.err(&f.member, format!("{} has no field `{name}`", other.kind()))),
@@ -730,7 +794,9 @@ impl Interp {
         let mut out = Vec::new();
         for (e, v) in args {
             match v {
-                Value::Tuple(items) | Value::Array(items) if items.iter().all(|x| matches!(x, Value::Int(_) | Value::Scalar(_))) => {
+                Value::Tuple(items) | Value::Array(items)
+                    if items.iter().all(|x| matches!(x, Value::Int(_) | Value::Scalar(_))) =>
+                {
                     out.extend(items.into_iter().map(|x| (e.clone(), x)));
                 }
                 v => out.push((e, v)),
@@ -739,12 +805,22 @@ impl Interp {
         out
     }
 
-    fn arity(&mut self, at: impl ToTokens, name: &str, args: &[(Expr, Value)], expected: &[usize], usage: &str) -> R<()> {
+    fn arity(
+        &mut self,
+        at: impl ToTokens,
+        name: &str,
+        args: &[(Expr, Value)],
+        expected: &[usize],
+        usage: &str,
+    ) -> R<()> {
         if expected.contains(&args.len()) {
             Ok(())
         } else {
             let n = args.len();
-            Err(self.err(at, format!("`{name}` takes {usage}, but {n} argument{} given", if n == 1 { " was" } else { "s were" })))
+            Err(self.err(
+                at,
+                format!("`{name}` takes {usage}, but {n} argument{} given", if n == 1 { " was" } else { "s were" }),
+            ))
         }
     }
 
@@ -815,7 +891,10 @@ impl Interp {
             None => self.fresh_name(if rigid { "body" } else { "particle" }),
         };
         if self.m.arena.is_zero(mass) {
-            return Err(self.err(&args[mass_at].0, format!("body `{label}` has no mass: a particle or rigid body needs a non-zero mass")));
+            return Err(self.err(
+                &args[mass_at].0,
+                format!("body `{label}` has no mass: a particle or rigid body needs a non-zero mass"),
+            ));
         }
         let kind = if rigid {
             let frame = self.frame(&args[1].0, args[1].1.clone())?;
@@ -826,7 +905,10 @@ impl Interp {
                     // (inertia about `about`, about): shift to the mass center.
                     let d = match &items[0] {
                         Value::Dyadic(d) => d.clone(),
-                        other => return Err(self.err(&ie, format!("expected `(inertia(...), point)`, found {} first", other.kind()))),
+                        other => {
+                            return Err(self
+                                .err(&ie, format!("expected `(inertia(...), point)`, found {} first", other.kind())))
+                        }
                     };
                     let about = self.point(&ie, items[1].clone())?;
                     if about == point {
@@ -842,7 +924,13 @@ impl Interp {
                 }
                 Value::Poison => return Err(Reported),
                 other => {
-                    return Err(self.err(&ie, format!("body `{label}` has no inertia: expected `inertia(frame, ixx, iyy, izz, ..)`, found {}", other.kind())))
+                    return Err(self.err(
+                        &ie,
+                        format!(
+                            "body `{label}` has no inertia: expected `inertia(frame, ixx, iyy, izz, ..)`, found {}",
+                            other.kind()
+                        ),
+                    ))
                 }
             };
             BodyKind::Rigid { frame, inertia }
@@ -886,7 +974,13 @@ impl Interp {
                 self.vector_method(at, name, a, &[])
             }
             "inertia" => {
-                self.arity(at, name, &args, &[4, 7], "(frame, ixx, iyy, izz) or (frame, ixx, iyy, izz, ixy, iyz, izx)")?;
+                self.arity(
+                    at,
+                    name,
+                    &args,
+                    &[4, 7],
+                    "(frame, ixx, iyy, izz) or (frame, ixx, iyy, izz, ixy, iyz, izx)",
+                )?;
                 let f = self.frame(&args[0].0, args[0].1.clone())?;
                 let mut c = [self.m.arena.zero; 6];
                 for (k, (e, v)) in args[1..].iter().enumerate() {
@@ -913,7 +1007,12 @@ impl Interp {
                         Load::Force { point: self.m.bodies[b.0 as usize].point, force: v }
                     }
                     Value::Poison => return Err(Reported),
-                    other => return Err(self.err(&args[0].0, format!("a load acts on a point (force) or a frame (torque), not on {}", other.kind()))),
+                    other => {
+                        return Err(self.err(
+                            &args[0].0,
+                            format!("a load acts on a point (force) or a frame (torque), not on {}", other.kind()),
+                        ))
+                    }
                 };
                 self.m.loads.push(load);
                 self.load_spans.push(at.span());
@@ -938,7 +1037,10 @@ impl Interp {
             Value::Point(p) => self.point_method(mc, p, &name, args),
             Value::Vector(v) => {
                 if !VECTOR_METHODS.contains(&name.as_str()) {
-                    return Err(self.err(&mc.method, format!("a vector has no method `{name}`{}", suggest(&name, VECTOR_METHODS))));
+                    return Err(self.err(
+                        &mc.method,
+                        format!("a vector has no method `{name}`{}", suggest(&name, VECTOR_METHODS)),
+                    ));
                 }
                 self.vector_method(mc, &name, v, &args)
             }
@@ -961,7 +1063,8 @@ impl Interp {
     }
 
     fn scalar_method(&mut self, mc: &syn::ExprMethodCall, x: Id, name: &str, args: Vec<(Expr, Value)>) -> R<Value> {
-        let func = Func::ALL.into_iter().find(|f| f.name() == name).or(if name == "signum" { Some(Func::Sign) } else { None });
+        let func =
+            Func::ALL.into_iter().find(|f| f.name() == name).or(if name == "signum" { Some(Func::Sign) } else { None });
         if let Some(f) = func {
             self.arity(mc, name, &args, &[0], "no arguments")?;
             let r = self.m.arena.call(f, x);
@@ -1045,7 +1148,13 @@ impl Interp {
         Ok((angle_id, axis_v, axis.0.clone()))
     }
 
-    fn orientation(&mut self, mc: &syn::ExprMethodCall, name: &str, parent: FrameId, args: &[(Expr, Value)]) -> R<Orientation> {
+    fn orientation(
+        &mut self,
+        mc: &syn::ExprMethodCall,
+        name: &str,
+        parent: FrameId,
+        args: &[(Expr, Value)],
+    ) -> R<Orientation> {
         let kind = name.trim_start_matches("orientnew_").trim_start_matches("orient_");
         match kind {
             "axis" => {
@@ -1090,7 +1199,13 @@ impl Interp {
                 Ok(Orientation::Quaternion(q))
             }
             "dcm" | "explicit" => {
-                self.arity(mc, name, args, &[1], "one 3x3 array `[[..], [..], [..]]` (parent components from child components)")?;
+                self.arity(
+                    mc,
+                    name,
+                    args,
+                    &[1],
+                    "one 3x3 array `[[..], [..], [..]]` (parent components from child components)",
+                )?;
                 let (e, v) = &args[0];
                 let rows = match v {
                     Value::Array(rows) if rows.len() == 3 => rows.clone(),
@@ -1191,7 +1306,13 @@ impl Interp {
                 Ok(Value::Vector(self.mech(mc, r)?))
             }
             "v2pt_theory" | "v1pt_theory" => {
-                self.arity(mc, name, &args, &[3], "(other point, frame of the velocity, frame the points are fixed in)")?;
+                self.arity(
+                    mc,
+                    name,
+                    &args,
+                    &[3],
+                    "(other point, frame of the velocity, frame the points are fixed in)",
+                )?;
                 let other = self.point(&args[0].0, args[0].1.clone())?;
                 let out = self.frame(&args[1].0, args[1].1.clone())?;
                 let body = self.frame(&args[2].0, args[2].1.clone())?;

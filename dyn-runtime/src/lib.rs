@@ -3,6 +3,8 @@
 //! fixed-size solves it needs. `no_std` without the `std` feature; nothing
 //! here allocates.
 #![no_std]
+// Index loops read best in the small dense solves.
+#![allow(clippy::needless_range_loop)]
 
 #[cfg(feature = "std")]
 extern crate std;

@@ -39,6 +39,8 @@ pub fn cholesky_solve<S: Real, const N: usize>(mut a: [[S; N]; N], mut b: [S; N]
         for k in 0..j {
             d -= a[j][k] * a[j][k];
         }
+        // `!(d > 0)` also rejects NaN.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(d > S::ZERO) || !d.is_finite() {
             return None;
         }
@@ -83,6 +85,7 @@ pub fn lu_solve<S: Real, const N: usize>(mut a: [[S; N]; N], mut b: [S; N]) -> R
                 p = r;
             }
         }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(best > S::ZERO) || !best.is_finite() {
             return Err(SingularMatrix { column: col });
         }

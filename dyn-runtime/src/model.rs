@@ -26,5 +26,11 @@ pub trait Model {
 
     /// `x' = f(t, x, inputs, params)`; an error when the mass matrix is
     /// singular at `x`.
-    fn rhs(&self, t: f64, x: &Self::StateVector, inputs: &Self::Inputs, params: &Self::Params) -> Result<Self::StateVector, SingularMatrix>;
+    fn rhs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        inputs: &Self::Inputs,
+        params: &Self::Params,
+    ) -> Result<Self::StateVector, SingularMatrix>;
 }

@@ -141,32 +141,76 @@ macro_rules! real_impl {
 /// `libm` under the standard library's method names.
 #[cfg(not(feature = "std"))]
 mod libm_f64 {
-    pub fn sin(x: f64) -> f64 { libm::sin(x) }
-    pub fn cos(x: f64) -> f64 { libm::cos(x) }
-    pub fn tan(x: f64) -> f64 { libm::tan(x) }
-    pub fn asin(x: f64) -> f64 { libm::asin(x) }
-    pub fn acos(x: f64) -> f64 { libm::acos(x) }
-    pub fn atan(x: f64) -> f64 { libm::atan(x) }
-    pub fn exp(x: f64) -> f64 { libm::exp(x) }
-    pub fn ln(x: f64) -> f64 { libm::log(x) }
-    pub fn sqrt(x: f64) -> f64 { libm::sqrt(x) }
-    pub fn atan2(y: f64, x: f64) -> f64 { libm::atan2(y, x) }
-    pub fn powf(x: f64, e: f64) -> f64 { libm::pow(x, e) }
+    pub fn sin(x: f64) -> f64 {
+        libm::sin(x)
+    }
+    pub fn cos(x: f64) -> f64 {
+        libm::cos(x)
+    }
+    pub fn tan(x: f64) -> f64 {
+        libm::tan(x)
+    }
+    pub fn asin(x: f64) -> f64 {
+        libm::asin(x)
+    }
+    pub fn acos(x: f64) -> f64 {
+        libm::acos(x)
+    }
+    pub fn atan(x: f64) -> f64 {
+        libm::atan(x)
+    }
+    pub fn exp(x: f64) -> f64 {
+        libm::exp(x)
+    }
+    pub fn ln(x: f64) -> f64 {
+        libm::log(x)
+    }
+    pub fn sqrt(x: f64) -> f64 {
+        libm::sqrt(x)
+    }
+    pub fn atan2(y: f64, x: f64) -> f64 {
+        libm::atan2(y, x)
+    }
+    pub fn powf(x: f64, e: f64) -> f64 {
+        libm::pow(x, e)
+    }
 }
 
 #[cfg(not(feature = "std"))]
 mod libm_f32 {
-    pub fn sin(x: f32) -> f32 { libm::sinf(x) }
-    pub fn cos(x: f32) -> f32 { libm::cosf(x) }
-    pub fn tan(x: f32) -> f32 { libm::tanf(x) }
-    pub fn asin(x: f32) -> f32 { libm::asinf(x) }
-    pub fn acos(x: f32) -> f32 { libm::acosf(x) }
-    pub fn atan(x: f32) -> f32 { libm::atanf(x) }
-    pub fn exp(x: f32) -> f32 { libm::expf(x) }
-    pub fn ln(x: f32) -> f32 { libm::logf(x) }
-    pub fn sqrt(x: f32) -> f32 { libm::sqrtf(x) }
-    pub fn atan2(y: f32, x: f32) -> f32 { libm::atan2f(y, x) }
-    pub fn powf(x: f32, e: f32) -> f32 { libm::powf(x, e) }
+    pub fn sin(x: f32) -> f32 {
+        libm::sinf(x)
+    }
+    pub fn cos(x: f32) -> f32 {
+        libm::cosf(x)
+    }
+    pub fn tan(x: f32) -> f32 {
+        libm::tanf(x)
+    }
+    pub fn asin(x: f32) -> f32 {
+        libm::asinf(x)
+    }
+    pub fn acos(x: f32) -> f32 {
+        libm::acosf(x)
+    }
+    pub fn atan(x: f32) -> f32 {
+        libm::atanf(x)
+    }
+    pub fn exp(x: f32) -> f32 {
+        libm::expf(x)
+    }
+    pub fn ln(x: f32) -> f32 {
+        libm::logf(x)
+    }
+    pub fn sqrt(x: f32) -> f32 {
+        libm::sqrtf(x)
+    }
+    pub fn atan2(y: f32, x: f32) -> f32 {
+        libm::atan2f(y, x)
+    }
+    pub fn powf(x: f32, e: f32) -> f32 {
+        libm::powf(x, e)
+    }
 }
 
 real_impl!(f64, core::f64::consts::PI, sin, cos, tan, asin, acos, atan, exp, ln, sqrt);

@@ -79,10 +79,6 @@ impl Mechanics {
         out
     }
 
-    fn root(&self, f: FrameId) -> FrameId {
-        *self.ancestors(f).last().unwrap_or(&f)
-    }
-
     /// Elementary rotation matrix about axis `k` (child to parent).
     fn elementary(&mut self, k: usize, angle: Id) -> Result<[[Id; 3]; 3], MechError> {
         let a = &mut self.arena;
@@ -173,9 +169,18 @@ impl Mechanics {
                     let s = if plus { a.add(p, r) } else { a.sub(p, r) };
                     a.scale(s, two)
                 };
-                let d0 = a.add_terms(Number::ZERO, [(s0, Number::ONE), (s1, Number::ONE), (s2, Number::MINUS_ONE), (s3, Number::MINUS_ONE)]);
-                let d1 = a.add_terms(Number::ZERO, [(s0, Number::ONE), (s1, Number::MINUS_ONE), (s2, Number::ONE), (s3, Number::MINUS_ONE)]);
-                let d2 = a.add_terms(Number::ZERO, [(s0, Number::ONE), (s1, Number::MINUS_ONE), (s2, Number::MINUS_ONE), (s3, Number::ONE)]);
+                let d0 = a.add_terms(
+                    Number::ZERO,
+                    [(s0, Number::ONE), (s1, Number::ONE), (s2, Number::MINUS_ONE), (s3, Number::MINUS_ONE)],
+                );
+                let d1 = a.add_terms(
+                    Number::ZERO,
+                    [(s0, Number::ONE), (s1, Number::MINUS_ONE), (s2, Number::ONE), (s3, Number::MINUS_ONE)],
+                );
+                let d2 = a.add_terms(
+                    Number::ZERO,
+                    [(s0, Number::ONE), (s1, Number::MINUS_ONE), (s2, Number::MINUS_ONE), (s3, Number::ONE)],
+                );
                 Ok([
                     [d0, pair(a, q1, q2, q0, q3, false), pair(a, q0, q2, q1, q3, true)],
                     [pair(a, q1, q2, q0, q3, true), d1, pair(a, q2, q3, q0, q1, false)],
@@ -221,7 +226,11 @@ impl Mechanics {
                 // w_child = 2 E(q) q'
                 let qd = [rate(self, q[0])?, rate(self, q[1])?, rate(self, q[2])?, rate(self, q[3])?];
                 let [q0, q1, q2, q3] = *q;
-                let rows = [[(q1, -1), (q0, 1), (q3, 1), (q2, -1)], [(q2, -1), (q3, -1), (q0, 1), (q1, 1)], [(q3, -1), (q2, 1), (q1, -1), (q0, 1)]];
+                let rows = [
+                    [(q1, -1), (q0, 1), (q3, 1), (q2, -1)],
+                    [(q2, -1), (q3, -1), (q0, 1), (q1, 1)],
+                    [(q3, -1), (q2, 1), (q1, -1), (q0, 1)],
+                ];
                 let a = &mut self.arena;
                 let c = rows.map(|row| {
                     let terms: Vec<(Id, Number)> =
@@ -319,6 +328,7 @@ impl Mechanics {
     }
 
     /// `dcm(a, b)`: maps components in `b` to components in `a`.
+    #[cfg(test)]
     pub fn dcm(&mut self, a: FrameId, b: FrameId) -> Result<[[Id; 3]; 3], MechError> {
         let mut cols = [[self.arena.zero; 3]; 3];
         for (j, col) in cols.iter_mut().enumerate() {
@@ -339,10 +349,6 @@ impl Mechanics {
         self.ang_vel.retain(|e| !((e.0 == a && e.1 == b) || (e.0 == b && e.1 == a)));
         self.ang_vel.push((a, b, w, explicit));
         self.ang_vel.push((b, a, neg, explicit));
-    }
-
-    pub fn ang_vel_set_explicitly(&self, a: FrameId, b: FrameId) -> bool {
-        self.ang_vel.iter().any(|e| e.0 == a && e.1 == b && e.3)
     }
 
     /// Angular velocity of `a` in `b`: the sum along the shortest path of the
@@ -384,10 +390,5 @@ impl Mechanics {
             at = self.ang_vel[k].0;
         }
         Ok(acc)
-    }
-
-    /// Whether the angular-velocity graph connects `a` and `b`.
-    pub fn ang_vel_connected(&mut self, a: FrameId, b: FrameId) -> bool {
-        self.ang_vel_in(a, b).is_ok()
     }
 }

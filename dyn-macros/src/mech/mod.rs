@@ -95,11 +95,16 @@ impl fmt::Display for MechError {
 pub enum BodyKind {
     Particle,
     /// A rigid body: its frame and its central inertia dyadic.
-    Rigid { frame: FrameId, inertia: Dyadic },
+    Rigid {
+        frame: FrameId,
+        inertia: Dyadic,
+    },
 }
 
 #[derive(Clone, Debug)]
 pub struct Body {
+    /// For messages and (later) outputs and visuals.
+    #[allow(dead_code)]
     pub name: String,
     pub point: PointId,
     pub mass: Id,

@@ -101,10 +101,6 @@ impl Mechanics {
         Ok(())
     }
 
-    pub fn velocity_is_set(&self, p: PointId, f: FrameId) -> bool {
-        self.points[p.0 as usize].vel.iter().any(|(g, _)| *g == f)
-    }
-
     /// Velocity of `p` in `f`: the one set, or else, as SymPy's `Point.vel`,
     /// from the nearest point (along positions) whose velocity in `f` is set:
     /// `v_Q + d/dt(r_P/Q)` in `f`.
@@ -125,13 +121,20 @@ impl Mechanics {
             None => p,
         };
         let r = self.sum_path(&path);
-        let vq = self.points[end.0 as usize].vel.iter().find(|(g, _)| *g == f).map(|(_, v)| v.clone()).unwrap_or_default();
+        let vq =
+            self.points[end.0 as usize].vel.iter().find(|(g, _)| *g == f).map(|(_, v)| v.clone()).unwrap_or_default();
         let dr = self.vector_dt(&r, f)?;
         Ok(self.vadd(&vq, &dr))
     }
 
     /// `v_P = v_O + w_B/N x r_P/O` (both points fixed in `body`).
-    pub fn v2pt_theory(&mut self, p: PointId, other: PointId, outframe: FrameId, body: FrameId) -> Result<Vector, MechError> {
+    pub fn v2pt_theory(
+        &mut self,
+        p: PointId,
+        other: PointId,
+        outframe: FrameId,
+        body: FrameId,
+    ) -> Result<Vector, MechError> {
         let r = self.pos_from(p, other)?;
         let vo = self.vel(other, outframe)?;
         let w = self.ang_vel_in(body, outframe)?;
@@ -143,7 +146,13 @@ impl Mechanics {
 
     /// `v_P = v_O + v_P/B + w_B/N x r_P/O` (`O` fixed in `body`, `P` moving
     /// in it).
-    pub fn v1pt_theory(&mut self, p: PointId, other: PointId, outframe: FrameId, body: FrameId) -> Result<Vector, MechError> {
+    pub fn v1pt_theory(
+        &mut self,
+        p: PointId,
+        other: PointId,
+        outframe: FrameId,
+        body: FrameId,
+    ) -> Result<Vector, MechError> {
         let r = self.pos_from(p, other)?;
         let vo = self.vel(other, outframe)?;
         let vb = self.vel(p, body)?;

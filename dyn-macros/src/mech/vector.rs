@@ -182,7 +182,11 @@ impl Mechanics {
     }
 
     /// Applies `map` to every component.
-    pub fn vmap(&mut self, v: &Vector, mut map: impl FnMut(&mut Mechanics, Id) -> Result<Id, MechError>) -> Result<Vector, MechError> {
+    pub fn vmap(
+        &mut self,
+        v: &Vector,
+        mut map: impl FnMut(&mut Mechanics, Id) -> Result<Id, MechError>,
+    ) -> Result<Vector, MechError> {
         let mut out = Vector::zero();
         for &(f, c) in &v.terms {
             let c = [map(self, c[0])?, map(self, c[1])?, map(self, c[2])?];
@@ -194,6 +198,7 @@ impl Mechanics {
     // ----- dyadics -----
 
     /// `inertia(frame, ixx, iyy, izz, ixy, iyz, izx)` as in SymPy.
+    #[allow(clippy::too_many_arguments)]
     pub fn inertia(&mut self, f: FrameId, ixx: Id, iyy: Id, izz: Id, ixy: Id, iyz: Id, izx: Id) -> Dyadic {
         Dyadic { terms: vec![(f, [[ixx, ixy, izx], [ixy, iyy, iyz], [izx, iyz, izz]])] }
     }
@@ -233,11 +238,7 @@ impl Mechanics {
     }
 
     pub fn dscale(&mut self, d: &Dyadic, k: Id) -> Dyadic {
-        let terms = d
-            .terms
-            .iter()
-            .map(|&(f, m)| (f, m.map(|row| row.map(|x| self.arena.mul(x, k)))))
-            .collect();
+        let terms = d.terms.iter().map(|&(f, m)| (f, m.map(|row| row.map(|x| self.arena.mul(x, k))))).collect();
         Dyadic { terms }
     }
 

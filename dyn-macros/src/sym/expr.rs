@@ -161,14 +161,6 @@ impl Arena {
         arena
     }
 
-    pub fn len(&self) -> usize {
-        self.nodes.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
-    }
-
     pub fn node(&self, id: Id) -> &Node {
         &self.nodes[id.0 as usize]
     }
@@ -186,6 +178,7 @@ impl Arena {
         &self.names[s.0 as usize]
     }
 
+    #[cfg(test)]
     pub fn symbol_count(&self) -> usize {
         self.names.len()
     }
@@ -219,9 +212,7 @@ impl Arena {
             Node::Num(_) | Node::Pi => SymSet::default(),
             Node::Sym(s) => SymSet::single(*s),
             Node::Add(_, terms) => SymSet::union_all(terms.iter().map(|(t, _)| &self.free[t.0 as usize])),
-            Node::Mul(factors) => {
-                SymSet::union_all(factors.iter().map(|(b, _)| &self.free[b.0 as usize]))
-            }
+            Node::Mul(factors) => SymSet::union_all(factors.iter().map(|(b, _)| &self.free[b.0 as usize])),
             Node::Pow(a, b) | Node::Atan2(a, b) => {
                 SymSet::union_all([&self.free[a.0 as usize], &self.free[b.0 as usize]])
             }

@@ -5,6 +5,8 @@
 mod diff;
 mod expr;
 mod number;
+// The printer and its parser serve the tests and debugging.
+#[cfg_attr(not(test), allow(dead_code))]
 mod print;
 mod symset;
 

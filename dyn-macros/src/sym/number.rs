@@ -3,7 +3,6 @@
 //! Integer literals and everything built from them stay exact; a float literal
 //! (or a rational that would overflow `i64`) turns the result into `f64`.
 
-use std::cmp::Ordering;
 use std::fmt;
 use std::hash::{Hash, Hasher};
 
@@ -171,13 +170,10 @@ impl Number {
                 return None;
             }
             let guess = (v as f64).powf(1.0 / k as f64).round() as i64;
-            (guess.max(0) - 1..=guess + 1)
-                .find(|&g| g >= 0 && (g as i128).checked_pow(k as u32) == Some(v as i128))
+            (guess.max(0) - 1..=guess + 1).find(|&g| g >= 0 && (g as i128).checked_pow(k as u32) == Some(v as i128))
         }
         match self {
-            Number::Rational(n, d) if root > 0 && n >= 0 => {
-                Some(Number::Rational(iroot(n, root)?, iroot(d, root)?))
-            }
+            Number::Rational(n, d) if root > 0 && n >= 0 => Some(Number::Rational(iroot(n, root)?, iroot(d, root)?)),
             _ => None,
         }
     }
@@ -187,15 +183,6 @@ impl Number {
             self.neg()
         } else {
             self
-        }
-    }
-
-    pub fn cmp_value(self, other: Number) -> Ordering {
-        match (self, other) {
-            (Number::Rational(a, b), Number::Rational(c, d)) => {
-                (a as i128 * d as i128).cmp(&(c as i128 * b as i128))
-            }
-            _ => self.to_f64().partial_cmp(&other.to_f64()).unwrap_or(Ordering::Equal),
         }
     }
 }
