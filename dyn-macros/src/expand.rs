@@ -43,3 +43,134 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Vec<syn::Error>> {
     })?;
     Ok(emit::emit(ast, &v, &eqs))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::expand;
+
+    /// The compile errors the macro reports for a model body.
+    fn errors(body: &str) -> Vec<String> {
+        let tokens: proc_macro2::TokenStream = format!("crate = rudy; pub struct M; {body}").parse().unwrap();
+        let out = expand(tokens).to_string();
+        out.match_indices("compile_error !")
+            .map(|(i, _)| {
+                let rest = &out[i..];
+                let start = rest.find('"').unwrap() + 1;
+                let end = start + rest[start..].find("\" }").unwrap();
+                rest[start..end].replace("\\\"", "\"")
+            })
+            .collect()
+    }
+
+    const PENDULUM: &str = "
+        constants { m, l, g }
+        coordinates { q }
+        speeds { u }
+        kinematics { q.dt() == u }
+        let N = ReferenceFrame::newtonian();
+        let A = N.orientnew_axis(q, N.z);
+        let O = Point::fixed_in(N);
+        let P = O.locatenew(l * A.x);
+        P.v2pt_theory(O, N, A);
+        Particle::new(P, m);
+        gravity(-g * N.y);
+    ";
+
+    #[test]
+    fn a_valid_model_expands_without_errors() {
+        assert!(errors(PENDULUM).is_empty(), "{:?}", errors(PENDULUM));
+    }
+
+    fn with(from: &str, to: &str) -> Vec<String> {
+        assert!(PENDULUM.contains(from));
+        errors(&PENDULUM.replacen(from, to, 1))
+    }
+
+    fn expect(errs: Vec<String>, needle: &str) {
+        assert!(errs.iter().any(|e| e.contains(needle)), "expected an error containing {needle:?}, got {errs:?}");
+    }
+
+    #[test]
+    fn unknown_symbol() {
+        expect(with("l * A.x", "l2 * A.x"), "`l2` is not a coordinate, speed, constant, specified input");
+    }
+
+    #[test]
+    fn point_without_velocity() {
+        expect(with("let O = Point::fixed_in(N);", "let O = Point::new();"), "point `O` has no velocity in `N`");
+    }
+
+    #[test]
+    fn kinematic_equation_count() {
+        expect(
+            with("kinematics { q.dt() == u }", "kinematics { }"),
+            "1 coordinate but 0 kinematic differential equations",
+        );
+    }
+
+    #[test]
+    fn frame_not_connected() {
+        let errs = with("let A = N.orientnew_axis(q, N.z);", "let A = ReferenceFrame::new();");
+        expect(errs, "frame `A` is not connected to `N`");
+    }
+
+    #[test]
+    fn body_without_mass() {
+        expect(with("Particle::new(P, m);", "Particle::new(P, 0);"), "has no mass");
+    }
+
+    #[test]
+    fn vector_where_a_scalar_is_needed_and_the_reverse() {
+        expect(with("l * A.x", "A.x * A.x"), "cannot multiply two vectors: use `a.dot(b)`");
+        expect(
+            with("P.v2pt_theory(O, N, A);", "P.v2pt_theory(O, N, A); let s = sin(A.x);"),
+            "expected a scalar, found a vector",
+        );
+        expect(with("gravity(-g * N.y);", "gravity(-g);"), "expected a vector, found a scalar");
+    }
+
+    #[test]
+    fn unknown_method_suggests_the_closest_name() {
+        expect(with("P.v2pt_theory(O, N, A);", "P.v2pt_theroy(O, N, A);"), "did you mean `v2pt_theory`?");
+        expect(with("N.orientnew_axis(q, N.z)", "N.orientnew_axes(q, N.z)"), "did you mean `orientnew_axis`?");
+    }
+
+    #[test]
+    fn wrong_argument_count() {
+        expect(with("Particle::new(P, m);", "Particle::new(P);"), "`Particle::new` takes (point, mass)");
+    }
+
+    #[test]
+    fn missing_newtonian_frame() {
+        let errs = errors("coordinates { q } speeds { u } kinematics { q.dt() == u } let N = ReferenceFrame::new();");
+        expect(errs, "no Newtonian frame");
+    }
+
+    #[test]
+    fn several_errors_are_reported_together() {
+        let errs = with("l * A.x", "l2 * A.x")
+            .into_iter()
+            .chain(with("Particle::new(P, m);", "Particle::new(P, m2);"))
+            .count();
+        assert!(errs >= 2);
+        let both = errors(&PENDULUM.replacen("l * A.x", "l2 * A.x", 1).replacen(
+            "gravity(-g * N.y);",
+            "gravity(-h * N.y);",
+            1,
+        ));
+        assert_eq!(both.len(), 2, "{both:?}");
+    }
+
+    #[test]
+    fn syntax_errors_do_not_panic() {
+        for body in
+            ["let = 3;", "constants { m[ }", "coordinates { q } kinematics { q.dt() = }", "struct", "let x = 1 +;"]
+        {
+            let tokens: Result<proc_macro2::TokenStream, _> = format!("crate = rudy; pub struct M; {body}").parse();
+            if let Ok(t) = tokens {
+                let out = expand(t).to_string();
+                assert!(out.contains("compile_error"), "{body}: {out}");
+            }
+        }
+    }
+}

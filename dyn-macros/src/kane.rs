@@ -10,7 +10,7 @@
 //! `forcing`, formed without ever building `u'` terms.
 
 use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, SymbolKind, Vector};
-use crate::sym::{Arena, Derivation, Id, MathError, Substitution, SymId};
+use crate::sym::{Arena, Collector, Derivation, Id, MathError, Substitution, SymId};
 use std::collections::HashMap;
 
 /// The equations of motion: `q' = qdot(q, u)`, `M(q) u' = f(q, u)`.
@@ -140,8 +140,7 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     };
 
     // Generalized active forces.
-    let zero = m.arena.zero;
-    let mut fr = vec![zero; nu];
+    let mut forcing: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
     let mut loads: Vec<(Load, Culprit)> =
         m.loads.iter().cloned().enumerate().map(|(i, l)| (l, Culprit::Load(i))).collect();
     for (bi, b) in m.bodies.clone().iter().enumerate() {
@@ -161,7 +160,8 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
                     continue;
                 }
                 let d = m.dot(v, vr).map_err(at(culprit.clone()))?;
-                fr[r] = m.arena.add(fr[r], d);
+                let one = m.arena.one;
+                forcing[r].add(&mut m.arena, one, d);
             }
             Ok(())
         })();
@@ -171,27 +171,25 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     }
 
     // Generalized inertia forces: mass matrix and the rest.
-    let mut mass = vec![vec![zero; nu]; nu];
-    let mut forcing = fr;
+    let mut mass: Vec<Vec<Collector>> = (0..nu).map(|_| (0..nu).map(|_| Collector::default()).collect()).collect();
     for (bi, b) in m.bodies.clone().iter().enumerate() {
         let culprit = Culprit::Body(bi);
         let r = (|| -> Located<()> {
             let motion = ctx.point(m, b.point, culprit.clone())?;
             let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
-            let ma0 = m.vscale(&a0, b.mass);
+            let minus_mass = m.arena.neg(b.mass);
             for r in 0..nu {
                 if partials[r].is_zero() {
                     continue;
                 }
-                let d = m.dot(&partials[r], &ma0).map_err(at(culprit.clone()))?;
-                forcing[r] = m.arena.sub(forcing[r], d);
+                let d = m.dot(&partials[r], &a0).map_err(at(culprit.clone()))?;
+                forcing[r].add(&mut m.arena, minus_mass, d);
                 for s in r..nu {
                     if partials[s].is_zero() {
                         continue;
                     }
                     let d = m.dot(&partials[r], &partials[s]).map_err(at(culprit.clone()))?;
-                    let md = m.arena.mul(b.mass, d);
-                    mass[r][s] = m.arena.add(mass[r][s], md);
+                    mass[r][s].add(&mut m.arena, b.mass, d);
                 }
             }
             if let BodyKind::Rigid { frame, inertia } = &b.kind {
@@ -210,13 +208,15 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
                         continue;
                     }
                     let d = m.dot(&wp[r], &rest).map_err(&e)?;
-                    forcing[r] = m.arena.sub(forcing[r], d);
+                    let minus_one = m.arena.minus_one;
+                    forcing[r].add(&mut m.arena, minus_one, d);
                     for s in r..nu {
                         if wp[s].is_zero() {
                             continue;
                         }
                         let d = m.dot(&wp[r], &iwp[s]).map_err(&e)?;
-                        mass[r][s] = m.arena.add(mass[r][s], d);
+                        let one = m.arena.one;
+                        mass[r][s].add(&mut m.arena, one, d);
                     }
                 }
             }
@@ -229,12 +229,13 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     if !errors.is_empty() {
         return Err(errors);
     }
-    for r in 0..nu {
-        for s in 0..r {
-            mass[r][s] = mass[s][r];
-        }
+    let forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
+    let mut upper: Vec<Vec<Id>> = Vec::with_capacity(nu);
+    for row in mass {
+        upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
     }
-    let eqs = Equations { qdot, mass_matrix: mass, forcing };
+    let mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| upper[r.min(s)][r.max(s)]).collect()).collect();
+    let eqs = Equations { qdot, mass_matrix, forcing };
     check_symbols(m, &eqs).map_err(|e| vec![(e, Culprit::Model)])?;
     Ok(eqs)
 }

@@ -2,6 +2,7 @@
 //! differentiation, substitution, evaluation and printing. Knows nothing of
 //! syn, quote or mechanics.
 
+mod collect;
 mod diff;
 mod expr;
 mod number;
@@ -10,6 +11,7 @@ mod number;
 mod print;
 mod symset;
 
+pub use collect::Collector;
 pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
 pub use number::Number;

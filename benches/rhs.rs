@@ -1,0 +1,126 @@
+//! ns per `rhs` call for every example model, at the state PyDy's benchmark
+//! (`shared/reference/pydy/RESULTS.md`) uses where there is one.
+//!
+//! `cargo bench --bench rhs`
+
+#[allow(dead_code)]
+#[path = "../examples/astrobee.rs"]
+mod astrobee;
+#[allow(dead_code)]
+#[path = "../examples/chaos_pendulum.rs"]
+mod chaos;
+#[allow(dead_code)]
+#[path = "../examples/three_link_conical_pendulum.rs"]
+mod conical;
+#[allow(dead_code)]
+#[path = "../examples/mass_spring_damper.rs"]
+mod msd;
+#[allow(dead_code)]
+#[path = "../examples/multi_dof_holonomic.rs"]
+mod multidof;
+
+use divan::black_box;
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
+rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
+rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
+rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
+
+fn main() {
+    divan::main();
+}
+
+const HANGING: f64 = -std::f64::consts::FRAC_PI_2 + 0.1;
+
+#[divan::bench]
+fn mass_spring_damper(b: divan::Bencher) {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
+    let x = [0.1, -1.0];
+    let r = MassSpringDamperInputs { F: 0.0 };
+    b.bench(|| MassSpringDamper::rhs(0.0, black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn mmsd1(b: divan::Bencher) {
+    let p = Springs1Params { m: [1.0], k: [10.0], c: [0.5] };
+    let x = Springs1State { x: [0.1], v: [0.0] }.into();
+    b.bench(|| Springs1::rhs(0.0, black_box(&x), &Springs1Inputs {}, black_box(&p)));
+}
+
+#[divan::bench]
+fn mmsd10(b: divan::Bencher) {
+    let p = Springs10Params { m: [1.0; 10], k: [10.0; 10], c: [0.5; 10] };
+    let x = Springs10State { x: [0.1; 10], v: [0.0; 10] }.into();
+    b.bench(|| Springs10::rhs(0.0, black_box(&x), &Springs10Inputs {}, black_box(&p)));
+}
+
+#[divan::bench]
+fn pend1(b: divan::Bencher) {
+    let p = Cart1Params { g: 9.81, m: [1.0; 2], l: [1.0] };
+    let x = Cart1State { q: [0.0, HANGING], u: [0.0; 2] }.into();
+    b.bench(|| Cart1::rhs(0.0, black_box(&x), &Cart1Inputs { F: 0.0 }, black_box(&p)));
+}
+
+#[divan::bench]
+fn pend3(b: divan::Bencher) {
+    let p = Cart3Params { g: 9.81, m: [1.0; 4], l: [1.0; 3] };
+    let x = Cart3State { q: [0.0, HANGING, HANGING, HANGING], u: [0.0; 4] }.into();
+    b.bench(|| Cart3::rhs(0.0, black_box(&x), &Cart3Inputs { F: 0.0 }, black_box(&p)));
+}
+
+#[divan::bench]
+fn pend10(b: divan::Bencher) {
+    let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let mut q = [HANGING; 11];
+    q[0] = 0.0;
+    let x = Cart10State { q, u: [0.0; 11] }.into();
+    b.bench(|| Cart10::rhs(0.0, black_box(&x), &Cart10Inputs { F: 0.0 }, black_box(&p)));
+}
+
+#[divan::bench]
+fn chaos(b: divan::Bencher) {
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x = ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 }.into();
+    b.bench(|| ChaosPendulum::rhs(0.0, black_box(&x), &ChaosPendulumInputs {}, black_box(&p)));
+}
+
+#[divan::bench]
+fn multidof(b: divan::Bencher) {
+    use multidof::*;
+    let p = MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let x = MultiDofState { q1: 1.0, q2: 0.0, q3: 0.0, u1: 0.0, u2: 0.0, u3: 0.0 }.into();
+    let r = MultiDofInputs { F: 0.0, T: 1.0 };
+    b.bench(|| MultiDof::rhs(0.0, black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn astrobee(b: divan::Bencher) {
+    use astrobee::*;
+    let p = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
+    let mut x = [0.0; 12];
+    x[6] = 0.2;
+    x[11] = 0.5;
+    let r = AstrobeeInputs { Fmag_x: 0.0, Fmag_y: 0.0, Fmag_z: 0.0, Tmag_1: 0.0, Tmag_2: 0.0, Tmag_3: 0.0 };
+    b.bench(|| Astrobee::rhs(0.0, black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn conical3(b: divan::Bencher) {
+    use conical::*;
+    let ixx = 10.0 * (3.0 * 0.25 + 100.0) / 12.0;
+    let p = ConicalPendulumParams {
+        m: [5.0; 3],
+        M: [10.0; 3],
+        l: [10.0; 3],
+        Ixx: [ixx; 3],
+        Iyy: [2.5; 3],
+        Izz: [ixx; 3],
+        g: 9.8,
+    };
+    let ten = 10f64.to_radians();
+    let x = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] }.into();
+    b.bench(|| ConicalPendulum::rhs(0.0, black_box(&x), &ConicalPendulumInputs {}, black_box(&p)));
+}

@@ -1,0 +1,44 @@
+//! Time of the macro's whole expansion (parse, validate, Kane's method, emit)
+//! for every example model, measured outside the compiler.
+//!
+//! A proc-macro crate exports nothing but macros, so this bench compiles the
+//! macro's modules into itself (`#[path]`), and reads each model's source
+//! from the example files and the library's model templates.
+//!
+//! `cargo bench -p dyn-macros --bench derive`
+
+#![allow(dead_code, unused_imports, clippy::needless_range_loop)]
+
+#[path = "../src/emit.rs"]
+mod emit;
+#[path = "../src/expand.rs"]
+mod expand;
+#[path = "../src/kane.rs"]
+mod kane;
+#[path = "../src/mech/mod.rs"]
+mod mech;
+#[path = "../src/parse.rs"]
+mod parse;
+#[path = "../src/sym/mod.rs"]
+mod sym;
+#[path = "../src/validate.rs"]
+mod validate;
+
+#[path = "../tests/support/sources.rs"]
+mod sources;
+
+use proc_macro2::TokenStream;
+
+fn main() {
+    divan::main();
+}
+
+fn tokens(name: &str) -> TokenStream {
+    sources::model_source(name).parse().expect("model source tokenizes")
+}
+
+#[divan::bench(args = sources::MODELS)]
+fn expand(bencher: divan::Bencher, name: &str) {
+    let input = tokens(name);
+    bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
+}

@@ -1,0 +1,60 @@
+//! The source text of every example model and library family, for tests and
+//! benches that run the macro's pipeline outside the compiler.
+
+use std::path::PathBuf;
+
+/// Examples by file stem, and library families as `family:n`.
+pub const MODELS: &[&str] = &[
+    "mass_spring_damper",
+    "chaos_pendulum",
+    "multi_dof_holonomic",
+    "astrobee",
+    "three_link_conical_pendulum",
+    "multi_mass_spring_damper:1",
+    "multi_mass_spring_damper:10",
+    "n_link_pendulum_on_cart:1",
+    "n_link_pendulum_on_cart:3",
+    "n_link_pendulum_on_cart:10",
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// The text inside the braces that follow `marker` in `text`.
+fn braced_after(text: &str, marker: &str) -> String {
+    let start = text.find(marker).unwrap_or_else(|| panic!("`{marker}` not found")) + marker.len();
+    let open = start + text[start..].find('{').expect("an opening brace");
+    let mut depth = 0;
+    for (i, c) in text[open..].char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return text[open + 1..open + i].to_string();
+                }
+            }
+            _ => {}
+        }
+    }
+    panic!("unbalanced braces after `{marker}`")
+}
+
+/// The macro's input for a model: `crate = rudy;` and the model body.
+pub fn model_source(name: &str) -> String {
+    let body = match name.split_once(':') {
+        None => {
+            let text = std::fs::read_to_string(root().join("examples").join(format!("{name}.rs"))).unwrap();
+            braced_after(&text, "rudy::model!")
+        }
+        Some((family, n)) => {
+            let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
+            let rule = braced_after(&text, &format!("macro_rules! {family}"));
+            braced_after(&rule, "$crate::model!")
+                .replace("$vis struct $name", &format!("pub struct Family{n}"))
+                .replace("$n", n)
+        }
+    };
+    format!("crate = rudy; {body}")
+}

@@ -1,0 +1,87 @@
+//! The generated functions allocate nothing: a counting global allocator
+//! sees zero allocations across many calls of `rhs`, `mass_matrix`,
+//! `forcing` and the full forms.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        // `try_with`: the thread-local may be gone while a thread shuts down.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(|c| c.get());
+    f();
+    ALLOCATIONS.with(|c| c.get()) - before
+}
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+
+#[allow(dead_code)]
+#[path = "../examples/three_link_conical_pendulum.rs"]
+mod conical;
+
+#[test]
+fn the_counter_sees_allocations() {
+    // Guards the guard: a Vec must be counted.
+    let n = allocations_during(|| {
+        let v: Vec<u64> = std::hint::black_box(vec![1, 2, 3]);
+        drop(v);
+    });
+    assert_eq!(n, 1);
+}
+
+#[test]
+fn generated_functions_do_not_allocate() {
+    let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let r = Cart10Inputs { F: 0.3 };
+    let mut x = [0.2; 22];
+    let n = allocations_during(|| {
+        for i in 0..1000 {
+            x[0] = i as f64 * 1e-3;
+            let dx = Cart10::rhs(0.0, std::hint::black_box(&x), &r, &p).unwrap();
+            let m = Cart10::mass_matrix(&x, &r, &p);
+            let f = Cart10::forcing(&x, &r, &p);
+            let mf = Cart10::mass_matrix_full(&x, &r, &p);
+            let ff = Cart10::forcing_full(&x, &r, &p);
+            std::hint::black_box((dx, m, f, mf, ff));
+        }
+    });
+    assert_eq!(n, 0, "allocations in generated functions");
+
+    use conical::*;
+    let ixx = 10.0 * (3.0 * 0.25 + 100.0) / 12.0;
+    let p = ConicalPendulumParams {
+        m: [5.0; 3],
+        M: [10.0; 3],
+        l: [10.0; 3],
+        Ixx: [ixx; 3],
+        Iyy: [2.5; 3],
+        Izz: [ixx; 3],
+        g: 9.8,
+    };
+    let x = [0.1; 12];
+    let n = allocations_during(|| {
+        for _ in 0..100 {
+            let dx = ConicalPendulum::rhs(0.0, std::hint::black_box(&x), &ConicalPendulumInputs {}, &p).unwrap();
+            std::hint::black_box(dx);
+        }
+    });
+    assert_eq!(n, 0);
+}
