@@ -70,7 +70,20 @@ impl Emitter<'_> {
         let order = a.reachable(roots);
         let mut uses: HashMap<Id, u32> = HashMap::new();
         for &id in &order {
-            a.for_each_child(id, |c| *uses.entry(c).or_default() += 1);
+            match a.node(id) {
+                // A small integer power is emitted as repeated products: its
+                // base is used that many times.
+                Node::Mul(fs) => {
+                    for (b, e) in fs.iter() {
+                        let n = match e.abs() {
+                            Number::Rational(p, 1) if p <= 4 => p as u32,
+                            _ => 1,
+                        };
+                        *uses.entry(*b).or_default() += n;
+                    }
+                }
+                _ => a.for_each_child(id, |c| *uses.entry(c).or_default() += 1),
+            }
         }
         for r in roots {
             *uses.entry(*r).or_default() += 1;

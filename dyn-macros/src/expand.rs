@@ -174,3 +174,20 @@ mod tests {
         }
     }
 }
+#[cfg(test)]
+#[allow(dead_code)]
+#[path = "../tests/support/sources.rs"]
+mod sources;
+
+/// A developer's view of what the emitter writes for one model:
+/// `MODEL=chaos_pendulum cargo test -p dyn-macros dump_generated_eval -- --nocapture`
+/// (names as in `tests/support/sources.rs`). Does nothing without `MODEL`.
+#[cfg(test)]
+#[test]
+fn dump_generated_eval() {
+    let Ok(name) = std::env::var("MODEL") else { return };
+    let out = expand(sources::model_source(&name).parse().unwrap()).to_string();
+    let start = out.find("fn __eval").unwrap();
+    let len = out[start..].find("fn __eval_f64").unwrap();
+    println!("{}", out[start..start + len].replace("; ", ";\n"));
+}
