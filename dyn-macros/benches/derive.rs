@@ -24,6 +24,8 @@ mod sym;
 #[path = "../src/validate.rs"]
 mod validate;
 
+// expand.rs includes the same file in its tests.
+#[allow(clippy::duplicate_mod)]
 #[path = "../tests/support/sources.rs"]
 mod sources;
 
