@@ -44,10 +44,16 @@ struct Program {
 struct Emitter<'a> {
     arena: &'a Arena,
     sources: HashMap<SymId, Source>,
+    /// A closed subexpression that is not a finite number (`sqrt(-1.0)`).
+    non_finite: std::cell::Cell<Option<f64>>,
 }
 
 impl Emitter<'_> {
     fn number(&self, x: f64) -> TokenStream {
+        if !x.is_finite() {
+            self.non_finite.set(Some(x));
+            return quote!(S::ZERO);
+        }
         let lit = Literal::f64_unsuffixed(x.abs());
         if x < 0.0 {
             quote!(-S::from_f64(#lit))
@@ -216,7 +222,7 @@ impl Emitter<'_> {
                                 list.push(base.clone());
                             }
                         }
-                        Number::Rational(p, 1) => {
+                        Number::Rational(p, 1) if i32::try_from(p).is_ok() => {
                             *ops += 1;
                             let p = p as i32;
                             list.push(quote!(S::powi(#base, #p)));
@@ -379,7 +385,35 @@ fn data_struct(
     }
 }
 
-pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
+/// What a failed expansion still defines: the model's type and its data
+/// structs with the declared fields, so that the user's code that uses them
+/// does not add errors of its own to the real ones.
+pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream {
+    let (vis, name) = (&ast.vis, &ast.name);
+    let mut out = quote!(#vis struct #name;);
+    let Some(meta) = meta else { return out };
+    let fields = |groups: &[&[Field]]| -> TokenStream {
+        groups.iter().map(|g| Group { fields: g }.struct_fields("The")).collect()
+    };
+    let params = format_ident!("{}Params", name);
+    let state = format_ident!("{}State", name);
+    let inputs = format_ident!("{}Inputs", name);
+    let (pf, sf, rf) =
+        (fields(&[&meta.constants]), fields(&[&meta.coordinates, &meta.speeds]), fields(&[&meta.specified]));
+    out.extend(quote! {
+        #[allow(non_snake_case, dead_code)]
+        #vis struct #params { #pf }
+        #[allow(non_snake_case, dead_code)]
+        #vis struct #state { #sf }
+        #[allow(non_snake_case, dead_code)]
+        #vis struct #inputs { #rf }
+    });
+    out
+}
+
+/// The model's items; an error when a constant part of the equations is
+/// not a finite number.
+pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStream, String> {
     let rt = &ast.krate;
     let m = &v.mech;
     let arena = &m.arena;
@@ -415,7 +449,7 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
             sources.insert(SymId(s as u32), Source::Time);
         }
     }
-    let em = Emitter { arena, sources };
+    let em = Emitter { arena, sources, non_finite: std::cell::Cell::new(None) };
 
     // One program for q', M (upper triangle) and f: they share most of their
     // subexpressions.
@@ -448,6 +482,11 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
     for (i, f) in eqs.forcing.iter().enumerate() {
         let e = &prog.roots[f];
         assigns.extend(quote!(f[#i] = #e;));
+    }
+    if let Some(x) = em.non_finite.get() {
+        return Err(format!(
+            "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
+        ));
     }
     let body = &prog.body;
     let ops = prog.ops;
@@ -509,7 +548,7 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
     let c_names = coord_names.iter().map(|s| s.as_str());
     let s_names = speed_names.iter().map(|s| s.as_str());
 
-    quote! {
+    Ok(quote! {
         #(#attrs)*
         #[doc = ""]
         #[doc = #summary]
@@ -529,6 +568,10 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
             pub const N_INPUTS: usize = #nr;
             pub const COORDINATE_NAMES: [&'static str; #nq] = [#(#c_names),*];
             pub const SPEED_NAMES: [&'static str; #nu] = [#(#s_names),*];
+            /// Coordinates then speeds, the order of the state vector.
+            pub const STATE_NAMES: [&'static str; #nx] = #state_name::NAMES;
+            pub const CONSTANT_NAMES: [&'static str; #np] = #params_name::NAMES;
+            pub const INPUT_NAMES: [&'static str; #nr] = #inputs_name::NAMES;
             /// Arithmetic operations and function calls in the generated
             /// evaluation of the mass matrix, forcing vector and kinematics.
             pub const OPS_EVAL: usize = #ops;
@@ -627,5 +670,5 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> TokenStream {
                 #name::rhs(t, x, inputs, params)
             }
         }
-    }
+    })
 }

@@ -7,7 +7,6 @@ use crate::kane::{self, Culprit};
 use crate::parse::ModelAst;
 use crate::{emit, validate};
 use proc_macro2::TokenStream;
-use quote::quote;
 
 pub fn expand(input: TokenStream) -> TokenStream {
     let ast: ModelAst = match syn::parse2(input) {
@@ -16,17 +15,18 @@ pub fn expand(input: TokenStream) -> TokenStream {
     };
     match derive(&ast) {
         Ok(tokens) => tokens,
-        Err(errors) => {
+        Err((errors, meta)) => {
             let mut out: TokenStream = errors.iter().map(syn::Error::to_compile_error).collect();
-            let (vis, name) = (&ast.vis, &ast.name);
-            out.extend(quote!(#vis struct #name;));
+            out.extend(emit::stub(&ast, meta.as_ref()));
             out
         }
     }
 }
 
-fn derive(ast: &ModelAst) -> Result<TokenStream, Vec<syn::Error>> {
-    let mut v = validate::validate(ast)?;
+type Failure = (Vec<syn::Error>, Option<validate::Meta>);
+
+fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
+    let mut v = validate::validate(ast).map_err(|(e, meta)| (e, Some(meta)))?;
     let eqs = kane::derive(&mut v.mech).map_err(|errors| {
         errors
             .into_iter()
@@ -40,8 +40,9 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Vec<syn::Error>> {
                 syn::Error::new(span, e)
             })
             .collect::<Vec<_>>()
-    })?;
-    Ok(emit::emit(ast, &v, &eqs))
+    });
+    let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
+    emit::emit(ast, &v, &eqs).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
 }
 
 #[cfg(test)]
@@ -159,6 +160,23 @@ mod tests {
             1,
         ));
         assert_eq!(both.len(), 2, "{both:?}");
+    }
+
+    #[test]
+    fn a_constant_that_is_not_a_number_is_an_error() {
+        expect(with("Particle::new(P, m);", "Particle::new(P, m * (-1.0).sqrt());"), "evaluates to NaN");
+    }
+
+    #[test]
+    fn huge_arrays_loops_and_powers_are_refused_not_hung() {
+        expect(errors("constants { m[1000000000000] }"), "too large");
+        expect(
+            errors("const n = 0; let N = ReferenceFrame::newtonian(); for i in 0..100000000000 { }"),
+            "loops run at most",
+        );
+        expect(errors("const n = 9223372036854775807; const k = n + 1;"), "integer overflow");
+        // An enormous exact power folds to a float instead of looping.
+        let _ = errors(&PENDULUM.replacen("Particle::new(P, m);", "Particle::new(P, m * 3.powi(1000000000000));", 1));
     }
 
     #[test]

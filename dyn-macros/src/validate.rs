@@ -99,9 +99,16 @@ struct Interp {
     loop_suffix: Vec<i64>,
     hint: Option<String>,
     counter: usize,
+    /// Loop iterations so far, bounded so that no model can hang the compiler.
+    iterations: u64,
 }
 
-pub fn validate(ast: &ModelAst) -> Result<Validated, Vec<syn::Error>> {
+const MAX_ARRAY: i64 = 100_000;
+const MAX_ITERATIONS: u64 = 1_000_000;
+
+/// The validated model, or every error found together with the declared
+/// names (for the stub that keeps user code from cascading errors).
+pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
     let mut it = Interp {
         m: Mechanics::new(),
         errors: Vec::new(),
@@ -113,6 +120,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, Vec<syn::Error>> {
         loop_suffix: Vec::new(),
         hint: None,
         counter: 0,
+        iterations: 0,
     };
     for item in &ast.items {
         if let Item::Const { name, value } = item {
@@ -150,7 +158,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, Vec<syn::Error>> {
         ));
     }
     if !it.errors.is_empty() {
-        return Err(it.errors);
+        return Err((it.errors, it.meta));
     }
     Ok(Validated {
         mech: it.m,
@@ -304,7 +312,11 @@ impl Interp {
         let len = match len {
             None => None,
             Some(e) => match self.eval(e) {
-                Ok(Value::Int(n)) if n >= 0 => Some(n as usize),
+                Ok(Value::Int(n)) if (0..=MAX_ARRAY).contains(&n) => Some(n as usize),
+                Ok(Value::Int(n)) if n > MAX_ARRAY => {
+                    self.err(e, format!("`{key}[{n}]` is too large: arrays hold at most {MAX_ARRAY} symbols"));
+                    return;
+                }
                 Ok(Value::Poison) | Err(_) => return,
                 Ok(other) => {
                     self.err(
@@ -446,7 +458,11 @@ impl Interp {
         let lo = bound(self, &range.start)?;
         let mut hi = bound(self, &range.end)?;
         if matches!(range.limits, syn::RangeLimits::Closed(_)) {
-            hi += 1;
+            hi = hi.saturating_add(1);
+        }
+        self.iterations = self.iterations.saturating_add(hi.saturating_sub(lo).max(0) as u64);
+        if self.iterations > MAX_ITERATIONS {
+            return Err(self.err(range, format!("loops run at most {MAX_ITERATIONS} times in all in a model")));
         }
         let mut result = Ok(());
         for i in lo..hi {
@@ -678,7 +694,10 @@ impl Interp {
 
     fn negate(&mut self, at: &Expr, v: Value) -> R<Value> {
         match v {
-            Value::Int(n) => Ok(Value::Int(-n)),
+            Value::Int(n) => match n.checked_neg() {
+                Some(m) => Ok(Value::Int(m)),
+                None => Err(self.err(at, "integer overflow")),
+            },
             Value::Scalar(x) => Ok(Value::Scalar(self.m.arena.neg(x))),
             Value::Vector(v) => Ok(Value::Vector(self.m.vscale_num(&v, Number::MINUS_ONE))),
             Value::Dyadic(d) => {
@@ -704,7 +723,10 @@ impl Interp {
                 let (zl, zr) = (is_zero(&self.m, &l), is_zero(&self.m, &r));
                 let sub = matches!(b.op, BinOp::Sub(_));
                 match (l, r) {
-                    (Value::Int(x), Value::Int(y)) => Ok(Value::Int(if sub { x - y } else { x + y })),
+                    (Value::Int(x), Value::Int(y)) => match if sub { x.checked_sub(y) } else { x.checked_add(y) } {
+                        Some(v) => Ok(Value::Int(v)),
+                        None => Err(self.err(b, "integer overflow")),
+                    },
                     (Value::Vector(x), _) if zr => Ok(Value::Vector(x)),
                     (_, Value::Vector(x)) if zl => {
                         Ok(Value::Vector(if sub { self.m.vscale_num(&x, Number::MINUS_ONE) } else { x }))

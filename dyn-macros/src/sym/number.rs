@@ -142,24 +142,35 @@ impl Number {
         }
     }
 
-    /// Integer power; `None` for `0^negative`.
+    /// Integer power; `None` for `0^negative`. Exact while the result fits,
+    /// a float otherwise.
     pub fn powi(self, e: i64) -> Option<Number> {
         if e < 0 {
-            return Number::ONE.div(self.powi(-e)?);
+            return Number::ONE.div(self.powi(e.checked_neg()?)?);
         }
         match self {
             Number::Rational(n, d) => {
-                let (mut num, mut den) = (1i128, 1i128);
-                for _ in 0..e {
-                    num = num.checked_mul(n as i128)?;
-                    den = den.checked_mul(d as i128)?;
-                    if num.abs() > i64::MAX as i128 || den > i64::MAX as i128 {
-                        return Some(Number::float((n as f64 / d as f64).powi(e as i32)));
+                let exact = |base: i64| -> Option<i128> {
+                    let mut acc: i128 = 1;
+                    let mut b = base as i128;
+                    let mut k = e;
+                    while k > 0 {
+                        if k & 1 == 1 {
+                            acc = acc.checked_mul(b).filter(|v| v.abs() <= i64::MAX as i128)?;
+                        }
+                        k >>= 1;
+                        if k > 0 {
+                            b = b.checked_mul(b).filter(|v| v.abs() <= i64::MAX as i128)?;
+                        }
                     }
+                    Some(acc)
+                };
+                match (exact(n), exact(d)) {
+                    (Some(num), Some(den)) => Number::ratio(num, den),
+                    _ => Some(Number::float((n as f64 / d as f64).powf(e as f64))),
                 }
-                Number::ratio(num, den)
             }
-            Number::Float(x) => Some(Number::float(x.powi(e as i32))),
+            Number::Float(x) => Some(Number::float(x.powf(e as f64))),
         }
     }
 
