@@ -16,7 +16,8 @@ under "What each figure means":
   ``specifieds_arg_type='array'`` (when there are specifieds), pydy
   defaults otherwise (cse=True); ``timeit`` of ``rhs(x, 0.0, r, p)`` /
   ``rhs(x, 0.0, p)`` at the simulation's initial state, batches of >= 0.2 s
-  (``Timer.autorange``), 7 repeats, median per process, then median over 3
+  (``Timer.autorange``, then enlarged if a timed batch is shorter), 7
+  repeats, median per process, then median over 3
   processes.  Generation time (``gen s``) is recorded too.
 * ops: ``sympy.count_ops(visual=False)`` summed over the entries of
   ``kane.mass_matrix_full`` and ``kane.forcing_full``; after cse: one joint
@@ -228,9 +229,16 @@ def child_bench(model):
         env = {"rhs": rhs, "x": x, "r": r, "p": p}
         values[gen] = np.array(eval(stmt, env), dtype=float)  # copy
         timer = timeit.Timer(stmt, globals=env)
-        number, _ = timer.autorange()  # first 1, 2, 5, 10, ... taking >= 0.2 s
-        batches = timer.repeat(repeat=N_REPEAT, number=number)
-        assert min(batches) >= MIN_BATCH_S * 0.5, batches  # sanity only
+        # Batch size: first of 1, 2, 5, 10, ... taking >= 0.2 s (autorange,
+        # which also warms up); if any of the 7 timed batches then comes out
+        # shorter than 0.2 s (the machine's speed varies), scale the batch
+        # size up and time all 7 again, so every batch is >= 0.2 s.
+        number, _ = timer.autorange()
+        while True:
+            batches = timer.repeat(repeat=N_REPEAT, number=number)
+            if min(batches) >= MIN_BATCH_S:
+                break
+            number = int(number * 1.25 * MIN_BATCH_S / min(batches)) + 1
         per_call = [b / number * 1e6 for b in batches]
         out["rhs_us_" + gen] = statistics.median(per_call)
         out["rhs_us_all_" + gen] = per_call

@@ -35,7 +35,7 @@ pub enum KaneError {
     NoNewtonian,
     NoBodies,
     KinematicCount { coordinates: usize, equations: usize },
-    SpeedCount { coordinates: usize, speeds: usize },
+    NoSpeeds,
     NotLinearInRates { coordinate: String },
     Underdetermined { coordinate: String },
     NotLinearInSpeeds { speed: String },
@@ -54,12 +54,7 @@ impl std::fmt::Display for KaneError {
                 if *coordinates == 1 { "" } else { "s" },
                 if *equations == 1 { "" } else { "s" }
             ),
-            KaneError::SpeedCount { coordinates, speeds } => write!(
-                f,
-                "{coordinates} coordinate{} but {speeds} speed{}: a holonomic system needs one generalized speed per coordinate",
-                if *coordinates == 1 { "" } else { "s" },
-                if *speeds == 1 { "" } else { "s" }
-            ),
+            KaneError::NoSpeeds => write!(f, "the model has no generalized speeds: declare them with `speeds {{ .. }}`"),
             KaneError::NotLinearInRates { coordinate } => {
                 write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
             }
@@ -103,8 +98,10 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     if nq != m.kinematics.len() {
         errors.push((KaneError::KinematicCount { coordinates: nq, equations: m.kinematics.len() }, Culprit::Model));
     }
-    if nq != nu {
-        errors.push((KaneError::SpeedCount { coordinates: nq, speeds: nu }, Culprit::Model));
+    // nq != nu is fine: quaternions (four coordinates, three speeds) are
+    // holonomic too, as in SymPy.
+    if nu == 0 {
+        errors.push((KaneError::NoSpeeds, Culprit::Model));
     }
     if m.bodies.is_empty() {
         errors.push((KaneError::NoBodies, Culprit::Model));

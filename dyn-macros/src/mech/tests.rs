@@ -185,3 +185,73 @@ fn point_velocity_from_positions_and_theorems() {
     let q = s.m.new_point("Q");
     assert!(matches!(s.m.vel(q, s.n), Err(MechError::NoVelocity { .. })));
 }
+
+/// DCMs against rotation matrices built by nalgebra (an independent
+/// implementation): nalgebra's `from_euler_angles(roll, pitch, yaw)` is
+/// `Rz(yaw) Ry(pitch) Rx(roll)`, i.e. space-fixed 'XYZ' and body-fixed 'ZYX'.
+#[test]
+fn rotations_against_nalgebra() {
+    use nalgebra::{Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
+    let (a, b, c) = (0.4, -1.1, 2.3);
+    let eval3 = |s: &mut Setup, vals: &[f64]| -> [[f64; 3]; 3] {
+        let dcm = s.m.dcm(s.n, s.b).unwrap();
+        let v = values(&s.m, vals, &vec![0.0; vals.len()]);
+        dcm.map(|row| row.map(|x| evaluate(&s.m.arena, &[x], &v)[0]))
+    };
+    let same = |ours: [[f64; 3]; 3], theirs: &nalgebra::Matrix3<f64>, what: &str| {
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((ours[i][j] - theirs[(i, j)]).abs() < 1e-15, "{what} [{i}][{j}]");
+            }
+        }
+    };
+    let mut s = setup(3);
+    let angles = [s.q[0], s.q[1], s.q[2]];
+    s.m.orient(s.b, s.n, Orientation::Space { angles, axes: rotation_axes("XYZ").unwrap() }).unwrap();
+    same(eval3(&mut s, &[a, b, c]), Rotation3::from_euler_angles(a, b, c).matrix(), "space XYZ");
+
+    let mut s = setup(3);
+    let angles = [s.q[0], s.q[1], s.q[2]];
+    s.m.orient(s.b, s.n, Orientation::Body { angles, axes: rotation_axes("ZYX").unwrap() }).unwrap();
+    same(eval3(&mut s, &[a, b, c]), Rotation3::from_euler_angles(c, b, a).matrix(), "body ZYX");
+
+    let mut s = setup(1);
+    let k = Vector3::new(0.2, -0.6, 0.7).normalize();
+    let axis = [s.m.arena.float(k.x), s.m.arena.float(k.y), s.m.arena.float(k.z)];
+    s.m.orient(s.b, s.n, Orientation::Axis { angle: s.q[0], axis }).unwrap();
+    same(eval3(&mut s, &[a]), Rotation3::from_axis_angle(&Unit::new_normalize(k), a).matrix(), "axis");
+
+    let mut s = setup(4);
+    s.m.orient(s.b, s.n, Orientation::Quaternion([s.q[0], s.q[1], s.q[2], s.q[3]])).unwrap();
+    let q = Quaternion::new(0.9, 0.2, -0.3, 0.25).normalize();
+    let theirs = UnitQuaternion::from_quaternion(q).to_rotation_matrix();
+    same(eval3(&mut s, &[q.w, q.i, q.j, q.k]), theirs.matrix(), "quaternion");
+}
+
+/// The one-point theorem for a point moving in a rotating frame equals the
+/// time derivative of its position.
+#[test]
+fn one_point_theorem() {
+    let mut s = setup(2);
+    let axis = [s.m.arena.zero, s.m.arena.zero, s.m.arena.one];
+    s.m.orient(s.b, s.n, Orientation::Axis { angle: s.q[0], axis }).unwrap();
+    let o = s.m.new_point("O");
+    s.m.set_vel(o, s.n, Vector::zero()).unwrap();
+    let bx = s.m.basis(s.b, 0);
+    let r = s.m.vscale(&bx, s.q[1]);
+    let p = s.m.locatenew("P", o, r);
+    let qd1 = s.m.arena.sym(s.m.coordinate_rates[1]);
+    let v_in_b = s.m.vscale(&bx, qd1);
+    s.m.set_vel(p, s.b, v_in_b).unwrap();
+    let from_positions = {
+        let r = s.m.pos_from(p, o).unwrap();
+        s.m.vector_dt(&r, s.n).unwrap()
+    };
+    let theorem = s.m.v1pt_theory(p, o, s.n, s.b).unwrap();
+    let d = s.m.vsub(&from_positions, &theorem);
+    assert!(s.m.express(&d, s.b).unwrap().is_zero());
+    // b' B.x + b a' B.y
+    let c = s.m.components_in(&theorem, s.b).unwrap();
+    assert_eq!(s.m.arena.print(c[0]), "b'");
+    assert_eq!(s.m.arena.print(c[1]), "b*a'");
+}

@@ -1,0 +1,147 @@
+//! Models whose equations of motion are known in closed form, against those
+//! closed forms (written out here by hand, not computed by rudy).
+
+fn close(got: f64, want: f64, what: &str) {
+    assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "{what}: {got:e} vs {want:e}");
+}
+
+rudy::model! {
+    /// A compound pendulum whose inertia is given about the pivot (parallel
+    /// axis theorem inside the macro).
+    pub struct Compound;
+    constants { m, d, i_o, g }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let G = O.locatenew(d * A.x);
+    G.v2pt_theory(O, N, A);
+    RigidBody::new(G, A, m, (inertia(A, 0, 0, i_o), O));
+    gravity(-g * N.y);
+}
+
+/// I_O q'' = -m g d cos q.
+#[test]
+fn compound_pendulum_with_inertia_about_the_pivot() {
+    let p = CompoundParams { m: 2.0, d: 0.7, i_o: 1.9, g: 9.81 };
+    for &(q, u) in &[(0.3, 0.0), (-1.2, 2.0)] {
+        let dx = Compound::rhs(0.0, &[q, u], &CompoundInputs {}, &p).unwrap();
+        close(dx[1], -p.m * p.g * p.d * f64::cos(q) / p.i_o, "q''");
+    }
+}
+
+rudy::model! {
+    /// A free rigid body, body-fixed 'xyz' angles, speeds the body rates
+    /// (defined through the angular velocity: implicit kinematics with trig).
+    pub struct Tumbling;
+    constants { i1, i2, i3 }
+    coordinates { a, b, c }
+    speeds { w1, w2, w3 }
+    specified { t1, t2, t3 }
+    let N = ReferenceFrame::newtonian();
+    let B = N.orientnew_body_fixed(a, b, c, "xyz");
+    kinematics {
+        w1 == B.ang_vel_in(N).dot(B.x);
+        w2 == B.ang_vel_in(N).dot(B.y);
+        w3 == B.ang_vel_in(N).dot(B.z);
+    }
+    let O = Point::fixed_in(N);
+    RigidBody::new(O, B, 1, inertia(B, i1, i2, i3));
+    load(B, t1 * B.x + t2 * B.y + t3 * B.z);
+}
+
+/// Euler's equations: I1 w1' = (I2 - I3) w2 w3 + T1, and cyclically.
+fn euler(i: [f64; 3], w: [f64; 3], t: [f64; 3]) -> [f64; 3] {
+    [
+        ((i[1] - i[2]) * w[1] * w[2] + t[0]) / i[0],
+        ((i[2] - i[0]) * w[2] * w[0] + t[1]) / i[1],
+        ((i[0] - i[1]) * w[0] * w[1] + t[2]) / i[2],
+    ]
+}
+
+#[test]
+fn euler_equations_with_body_fixed_angles() {
+    let p = TumblingParams { i1: 1.0, i2: 2.5, i3: 3.2 };
+    let r = TumblingInputs { t1: 0.3, t2: -0.2, t3: 0.1 };
+    let (a, b, c) = (0.3, -0.4, 1.2);
+    let w = [0.7, -1.1, 0.4];
+    let dx = Tumbling::rhs(0.0, &[a, b, c, w[0], w[1], w[2]], &r, &p).unwrap();
+    let want = euler([p.i1, p.i2, p.i3], w, [r.t1, r.t2, r.t3]);
+    for k in 0..3 {
+        close(dx[3 + k], want[k], "w'");
+    }
+    // Body-fixed x-y-z rates: w = [c(b)c(c) s(c) 0; -c(b)s(c) c(c) 0; s(b) 0 1] [a' b' c'].
+    let (sb, cb, sc, cc) = (f64::sin(b), f64::cos(b), f64::sin(c), f64::cos(c));
+    let ad = (w[0] * cc - w[1] * sc) / cb;
+    let bd = w[0] * sc + w[1] * cc;
+    let cd = w[2] - sb * ad;
+    close(dx[0], ad, "a'");
+    close(dx[1], bd, "b'");
+    close(dx[2], cd, "c'");
+}
+
+rudy::model! {
+    /// A free rigid body oriented by a quaternion: four coordinates, three
+    /// speeds.
+    pub struct QuaternionBody;
+    constants { i1, i2, i3 }
+    coordinates { q0, q1, q2, q3 }
+    speeds { w1, w2, w3 }
+    kinematics {
+        q0.dt() == -(q1 * w1 + q2 * w2 + q3 * w3) / 2;
+        q1.dt() == (q0 * w1 - q3 * w2 + q2 * w3) / 2;
+        q2.dt() == (q3 * w1 + q0 * w2 - q1 * w3) / 2;
+        q3.dt() == (-q2 * w1 + q1 * w2 + q0 * w3) / 2;
+    }
+    let N = ReferenceFrame::newtonian();
+    let B = N.orientnew_quaternion(q0, q1, q2, q3);
+    B.set_ang_vel(N, w1 * B.x + w2 * B.y + w3 * B.z);
+    let O = Point::fixed_in(N);
+    RigidBody::new(O, B, 1, inertia(B, i1, i2, i3));
+}
+
+#[test]
+fn euler_equations_with_a_quaternion() {
+    let p = QuaternionBodyParams { i1: 1.0, i2: 2.0, i3: 4.0 };
+    let n = (0.9f64 * 0.9 + 0.04 + 0.09 + 0.0625).sqrt();
+    let q = [0.9 / n, 0.2 / n, -0.3 / n, 0.25 / n];
+    let w = [0.5, -0.8, 1.3];
+    let dx =
+        QuaternionBody::rhs(0.0, &[q[0], q[1], q[2], q[3], w[0], w[1], w[2]], &QuaternionBodyInputs {}, &p).unwrap();
+    let want = euler([p.i1, p.i2, p.i3], w, [0.0; 3]);
+    for k in 0..3 {
+        close(dx[4 + k], want[k], "w'");
+    }
+    close(dx[0], -(q[1] * w[0] + q[2] * w[1] + q[3] * w[2]) / 2.0, "q0'");
+}
+
+rudy::model! {
+    /// A bead sliding on a rod that spins freely in a horizontal plane; the
+    /// bead's velocity by the one-point theorem.
+    pub struct Bead;
+    constants { m, j }
+    coordinates { theta, r }
+    speeds { omega, v }
+    kinematics { theta.dt() == omega; r.dt() == v }
+    let N = ReferenceFrame::newtonian();
+    let B = N.orientnew_axis(theta, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(r * B.x);
+    P.set_vel(B, v * B.x);
+    P.v1pt_theory(O, N, B);
+    RigidBody::new(O, B, 1, inertia(B, 0, 0, j));
+    Particle::new(P, m);
+}
+
+/// r'' = r theta'^2, and (J + m r^2) theta' is conserved:
+/// theta'' = -2 m r r' theta' / (J + m r^2).
+#[test]
+fn bead_on_a_spinning_rod() {
+    let p = BeadParams { m: 0.3, j: 0.8 };
+    let (r, om, v) = (0.6, 1.7, -0.4);
+    let dx = Bead::rhs(0.0, &[0.2, r, om, v], &BeadInputs {}, &p).unwrap();
+    close(dx[2], -2.0 * p.m * r * v * om / (p.j + p.m * r * r), "theta''");
+    close(dx[3], r * om * om, "r''");
+}
