@@ -3,29 +3,11 @@
 //!
 //! `cargo bench --bench rhs`
 
-#[allow(dead_code)]
-#[path = "../examples/astrobee.rs"]
-mod astrobee;
-#[allow(dead_code)]
-#[path = "../examples/chaos_pendulum.rs"]
-mod chaos;
-#[allow(dead_code)]
-#[path = "../examples/three_link_conical_pendulum.rs"]
-mod conical;
-#[allow(dead_code)]
-#[path = "../examples/mass_spring_damper.rs"]
-mod msd;
-#[allow(dead_code)]
-#[path = "../examples/multi_dof_holonomic.rs"]
-mod multidof;
+#[path = "../tests/support/models.rs"]
+mod models;
 
 use divan::black_box;
-
-rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
-rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
-rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
-rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
-rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
+use models::*;
 
 fn main() {
     divan::main();
@@ -110,16 +92,7 @@ fn astrobee(b: divan::Bencher) {
 #[divan::bench]
 fn conical3(b: divan::Bencher) {
     use conical::*;
-    let ixx = 10.0 * (3.0 * 0.25 + 100.0) / 12.0;
-    let p = ConicalPendulumParams {
-        m: [5.0; 3],
-        M: [10.0; 3],
-        l: [10.0; 3],
-        Ixx: [ixx; 3],
-        Iyy: [2.5; 3],
-        Izz: [ixx; 3],
-        g: 9.8,
-    };
+    let p = conical_params();
     let ten = 10f64.to_radians();
     let x = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] }.into();
     b.bench(|| ConicalPendulum::rhs(0.0, black_box(&x), &ConicalPendulumInputs {}, black_box(&p)));

@@ -31,11 +31,10 @@ fn allocations_during(f: impl FnOnce()) -> usize {
     ALLOCATIONS.with(|c| c.get()) - before
 }
 
-rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+#[path = "support/models.rs"]
+mod models;
 
-#[allow(dead_code)]
-#[path = "../examples/three_link_conical_pendulum.rs"]
-mod conical;
+use models::*;
 
 #[test]
 fn the_counter_sees_allocations() {
@@ -66,16 +65,7 @@ fn generated_functions_do_not_allocate() {
     assert_eq!(n, 0, "allocations in generated functions");
 
     use conical::*;
-    let ixx = 10.0 * (3.0 * 0.25 + 100.0) / 12.0;
-    let p = ConicalPendulumParams {
-        m: [5.0; 3],
-        M: [10.0; 3],
-        l: [10.0; 3],
-        Ixx: [ixx; 3],
-        Iyy: [2.5; 3],
-        Izz: [ixx; 3],
-        g: 9.8,
-    };
+    let p = conical_params();
     let x = [0.1; 12];
     let n = allocations_during(|| {
         for _ in 0..100 {

@@ -5,30 +5,12 @@
 //! `shared/reference/pydy/` (see its README) and `tests/reference/` (made by
 //! `tests/reference/make_reference.py`).
 
-#[allow(dead_code)]
-#[path = "../examples/astrobee.rs"]
-mod astrobee;
-#[allow(dead_code)]
-#[path = "../examples/chaos_pendulum.rs"]
-mod chaos;
-#[allow(dead_code)]
-#[path = "../examples/three_link_conical_pendulum.rs"]
-mod conical;
-#[allow(dead_code)]
-#[path = "../examples/mass_spring_damper.rs"]
-mod msd;
-#[allow(dead_code)]
-#[path = "../examples/multi_dof_holonomic.rs"]
-mod multidof;
+#[path = "support/models.rs"]
+mod models;
 
+use models::*;
 use serde_json::Value;
 use std::path::PathBuf;
-
-rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
-rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
-rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
-rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
-rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 
 fn reference(name: &str) -> Value {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));

@@ -170,30 +170,11 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
     })
 }
 
-const FUNCTIONS: &[&str] = &[
-    "sin",
-    "cos",
-    "tan",
-    "asin",
-    "acos",
-    "atan",
-    "atan2",
-    "exp",
-    "ln",
-    "sqrt",
-    "abs",
-    "sign",
-    "heaviside",
-    "dot",
-    "cross",
-    "magnitude",
-    "normalize",
-    "express",
-    "inertia",
-    "inertia_of_point_mass",
-    "load",
-    "gravity",
-];
+/// Scalar functions, callable as `sin(x)` or `x.sin()`.
+const MATH: &[&str] =
+    &["sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "ln", "sqrt", "abs", "sign", "heaviside"];
+const FUNCTIONS: &[&str] =
+    &["dot", "cross", "magnitude", "normalize", "express", "inertia", "inertia_of_point_mass", "load", "gravity"];
 const FRAME_METHODS: &[&str] = &[
     "x",
     "y",
@@ -216,25 +197,7 @@ const FRAME_METHODS: &[&str] = &[
 ];
 const POINT_METHODS: &[&str] = &["locatenew", "set_pos", "pos_from", "set_vel", "vel", "v2pt_theory", "v1pt_theory"];
 const VECTOR_METHODS: &[&str] = &["dot", "cross", "magnitude", "normalize", "express", "dt"];
-const SCALAR_METHODS: &[&str] = &[
-    "sin",
-    "cos",
-    "tan",
-    "asin",
-    "acos",
-    "atan",
-    "atan2",
-    "exp",
-    "ln",
-    "sqrt",
-    "abs",
-    "sign",
-    "signum",
-    "heaviside",
-    "powi",
-    "powf",
-    "dt",
-];
+const SCALAR_METHODS: &[&str] = &["signum", "powi", "powf", "dt"];
 const CONSTRUCTORS: &[&str] = &[
     "ReferenceFrame::newtonian",
     "ReferenceFrame::new",
@@ -268,7 +231,12 @@ fn closest<'a>(name: &str, known: &[&'a str]) -> Option<&'a str> {
 }
 
 fn suggest(name: &str, known: &[&str]) -> String {
-    match closest(name, known) {
+    suggest_among(name, &[known])
+}
+
+fn suggest_among(name: &str, lists: &[&[&str]]) -> String {
+    let known: Vec<&str> = lists.iter().flat_map(|l| l.iter().copied()).collect();
+    match closest(name, &known) {
         Some(k) => format!("; did you mean `{k}`?"),
         None => String::new(),
     }
@@ -1046,7 +1014,9 @@ impl Interp {
                 self.m.gravity.push(g);
                 Ok(Value::Unit)
             }
-            _ => Err(self.err(&at.func, format!("unknown function `{name}`{}", suggest(name, FUNCTIONS)))),
+            _ => {
+                Err(self.err(&at.func, format!("unknown function `{name}`{}", suggest_among(name, &[MATH, FUNCTIONS]))))
+            }
         }
     }
 
@@ -1117,7 +1087,10 @@ impl Interp {
                 let r = self.m.scalar_dt(x);
                 Ok(Value::Scalar(self.mech(mc, r)?))
             }
-            _ => Err(self.err(&mc.method, format!("a scalar has no method `{name}`{}", suggest(name, SCALAR_METHODS)))),
+            _ => Err(self.err(
+                &mc.method,
+                format!("a scalar has no method `{name}`{}", suggest_among(name, &[MATH, SCALAR_METHODS])),
+            )),
         }
     }
 

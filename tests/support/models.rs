@@ -1,0 +1,40 @@
+//! Every example model and the library families at the sizes PyDy's
+//! reference covers, shared by the tests and the benches.
+
+#[allow(dead_code)]
+#[path = "../../examples/astrobee.rs"]
+pub mod astrobee;
+#[allow(dead_code)]
+#[path = "../../examples/chaos_pendulum.rs"]
+pub mod chaos;
+#[allow(dead_code)]
+#[path = "../../examples/three_link_conical_pendulum.rs"]
+pub mod conical;
+#[allow(dead_code)]
+#[path = "../../examples/mass_spring_damper.rs"]
+pub mod msd;
+#[allow(dead_code)]
+#[path = "../../examples/multi_dof_holonomic.rs"]
+pub mod multidof;
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
+rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
+rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
+rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
+
+/// The conical pendulum's documented parameters (PyDy docs 1.19).
+#[allow(dead_code)]
+pub fn conical_params() -> conical::ConicalPendulumParams {
+    let (length, mass, radius) = (10.0, 10.0, 0.5);
+    let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
+    conical::ConicalPendulumParams {
+        m: [5.0; 3],
+        M: [mass; 3],
+        l: [length; 3],
+        Ixx: [ixx; 3],
+        Iyy: [mass * radius * radius; 3],
+        Izz: [ixx; 3],
+        g: 9.8,
+    }
+}
