@@ -37,7 +37,11 @@ Usage (from the repository root, with the PyDy venv)::
     /tmp/pydyenv/bin/python benches/compare/pydy_extra.py [--json OUT.json]
 
 runs everything sequentially (per model: 3 derivation processes, then 3
-bench processes) and prints a markdown table.  Single steps::
+bench processes) and prints a markdown table.  The machine is shared, so
+the driver samples /proc while it runs: before each measurement process it
+waits for a quiet 2 s window, and a process during which other programs
+used more than max(0.2 s, 2 % of its wall time) of CPU is discarded and run
+again (reported as "discarded ...").  Single steps::
 
     pydy_extra.py derive astrobee|conical3
     pydy_extra.py bench  astrobee|conical3
@@ -256,15 +260,130 @@ def child_bench(model):
 # Driver
 # ---------------------------------------------------------------------------
 
+class ForeignLoad:
+    """Samples /proc every 0.2 s and adds up the CPU time used by processes
+    outside this driver's own process tree (e.g. a compiler started by
+    someone else on this shared machine)."""
+
+    def __init__(self, interval=0.2):
+        import threading
+        self.interval = interval
+        self.tick = os.sysconf("SC_CLK_TCK")
+        self.me = os.getpid()
+        self.lock = threading.Lock()
+        self.cpu_s = 0.0
+        self.names = {}
+        self.last = self._sample()
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _sample(self):
+        procs = {}
+        for d in os.listdir("/proc"):
+            if not d.isdigit():
+                continue
+            try:
+                with open("/proc/%s/stat" % d) as fh:
+                    st = fh.read()
+            except OSError:
+                continue
+            rp = st.rindex(")")
+            comm = st[st.index("(") + 1:rp]
+            f = st[rp + 2:].split()
+            # f[1] = ppid, f[11] = utime, f[12] = stime (clock ticks),
+            # f[19] = start time (tells a reused pid from the old process;
+            # comm is not used for that since kernel workers rename)
+            procs[int(d)] = (comm, int(f[1]), int(f[11]) + int(f[12]),
+                             int(f[19]))
+        return procs
+
+    def _own(self, procs):
+        own = {self.me}
+        changed = True
+        while changed:
+            changed = False
+            for pid, (_, ppid, _, _) in procs.items():
+                if ppid in own and pid not in own:
+                    own.add(pid)
+                    changed = True
+        return own
+
+    def _run(self):
+        while not self.stop.wait(self.interval):
+            now = self._sample()
+            own = self._own(now)
+            with self.lock:
+                for pid, (comm, _, ticks, start) in now.items():
+                    if pid in own:
+                        continue
+                    old = self.last.get(pid)
+                    base = old[2] if old is not None and old[3] == start else 0
+                    d = (ticks - base) / self.tick
+                    if d > 0:
+                        self.cpu_s += d
+                        self.names[comm] = self.names.get(comm, 0.0) + d
+                self.last = now
+
+    def read_and_reset(self):
+        with self.lock:
+            out = (self.cpu_s, dict(self.names))
+            self.cpu_s = 0.0
+            self.names = {}
+        return out
+
+    def close(self):
+        self.stop.set()
+        self.thread.join()
+
+
+LOAD = None  # ForeignLoad, set by driver()
+MAX_TRIES = 30
+
+
+def _wait_quiet(window_s=2.0, max_cpu_s=0.1, timeout_s=1800.0):
+    """Wait until a window_s window passes with (almost) no foreign CPU."""
+    t_end = time.time() + timeout_s
+    LOAD.read_and_reset()
+    while time.time() < t_end:
+        time.sleep(window_s)
+        cpu, names = LOAD.read_and_reset()
+        if cpu <= max_cpu_s:
+            return
+    raise RuntimeError("machine never became quiet")
+
+
 def run_child(mode, model):
+    """Run one measurement process.  Before it, wait for the machine to be
+    quiet; if other processes used more than max(0.2 s, 2 % of the wall
+    time) of CPU while it ran, discard the result and run it again."""
     cmd = [sys.executable, os.path.abspath(__file__), mode, model]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        sys.stderr.write(proc.stdout + proc.stderr)
-        raise RuntimeError("failed: " + " ".join(cmd))
+    for attempt in range(1, MAX_TRIES + 1):
+        _wait_quiet()
+        LOAD.read_and_reset()
+        t0 = time.perf_counter()
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        time.sleep(2 * LOAD.interval)  # let the sampler see the end
+        cpu, names = LOAD.read_and_reset()
+        if proc.returncode != 0:
+            sys.stderr.write(proc.stdout + proc.stderr)
+            raise RuntimeError("failed: " + " ".join(cmd))
+        if cpu <= max(0.2, 0.02 * wall):
+            break
+        top = sorted(names.items(), key=lambda kv: -kv[1])[:4]
+        print("  (discarded %s %s: other processes used %.2f CPU s during "
+              "%.1f s: %s)" % (mode, model, cpu, wall,
+                               ", ".join("%s %.2f" % kv for kv in top)),
+              flush=True)
+    else:
+        raise RuntimeError("too many disturbed runs: " + " ".join(cmd))
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith(MARK)]
     assert len(lines) == 1, proc.stdout
-    return json.loads(lines[0][len(MARK):])
+    out = json.loads(lines[0][len(MARK):])
+    out["attempts"] = attempt
+    out["foreign_cpu_s"] = cpu
+    return out
 
 
 def versions():
@@ -282,6 +401,8 @@ def versions():
 
 def driver(json_out):
     med = statistics.median
+    global LOAD
+    LOAD = ForeignLoad()
     results = {"versions": versions(), "models": {}}
     t_all = time.perf_counter()
     for model in MODELS:

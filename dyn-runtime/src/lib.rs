@@ -9,14 +9,17 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod integrate;
 pub mod linalg;
 mod model;
 mod real;
+pub mod vector;
 
 pub use linalg::SingularMatrix;
 pub use model::Model;
 pub use nalgebra;
 pub use real::Real;
+pub use vector::StateVector;
 
 /// Derives a model's equations of motion at compile time; see the `rudy`
 /// crate for the language.

@@ -141,3 +141,167 @@ mod tests {
         assert_eq!(solve_symmetric(s, [1.0, 1.0]), Err(SingularMatrix { column: 1 }));
     }
 }
+
+/// LU factorization with partial pivoting, in place: `a` holds `L` (unit
+/// diagonal, below) and `U`; the pivots record the row swaps.
+pub fn lu_factor<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[usize; N], SingularMatrix> {
+    let mut piv = [0usize; N];
+    for col in 0..N {
+        let mut p = col;
+        let mut best = a[col][col].abs();
+        for r in col + 1..N {
+            if a[r][col].abs() > best {
+                best = a[r][col].abs();
+                p = r;
+            }
+        }
+        piv[col] = p;
+        // `!(best > 0)` also rejects NaN.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(best > 0.0) || !best.is_finite() {
+            return Err(SingularMatrix { column: col });
+        }
+        a.swap(p, col);
+        let inv = 1.0 / a[col][col];
+        for r in col + 1..N {
+            let factor = a[r][col] * inv;
+            a[r][col] = factor;
+            if factor != 0.0 {
+                for c in col + 1..N {
+                    a[r][c] -= factor * a[col][c];
+                }
+            }
+        }
+    }
+    Ok(piv)
+}
+
+/// Solves with the factors of [`lu_factor`], in place.
+pub fn lu_solve_factored<const N: usize>(lu: &[[f64; N]; N], piv: &[usize; N], b: &mut [f64; N]) {
+    for i in 0..N {
+        b.swap(i, piv[i]);
+        for k in 0..i {
+            b[i] -= lu[i][k] * b[k];
+        }
+    }
+    for i in (0..N).rev() {
+        for k in i + 1..N {
+            b[i] -= lu[i][k] * b[k];
+        }
+        b[i] /= lu[i][i];
+    }
+}
+
+/// Complex LU with partial pivoting on `re + i im`, in place.
+pub fn complex_lu_factor<const N: usize>(
+    re: &mut [[f64; N]; N],
+    im: &mut [[f64; N]; N],
+) -> Result<[usize; N], SingularMatrix> {
+    let mut piv = [0usize; N];
+    for col in 0..N {
+        let mut p = col;
+        let mut best = re[col][col].hypot(im[col][col]);
+        for r in col + 1..N {
+            let v = re[r][col].hypot(im[r][col]);
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        piv[col] = p;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(best > 0.0) || !best.is_finite() {
+            return Err(SingularMatrix { column: col });
+        }
+        re.swap(p, col);
+        im.swap(p, col);
+        // 1 / (a + ib) = (a - ib) / (a^2 + b^2)
+        let (a, b) = (re[col][col], im[col][col]);
+        let d = a * a + b * b;
+        let (ir, ii) = (a / d, -b / d);
+        for r in col + 1..N {
+            let (xr, xi) = (re[r][col], im[r][col]);
+            let (fr, fi) = (xr * ir - xi * ii, xr * ii + xi * ir);
+            re[r][col] = fr;
+            im[r][col] = fi;
+            for c in col + 1..N {
+                let (ur, ui) = (re[col][c], im[col][c]);
+                re[r][c] -= fr * ur - fi * ui;
+                im[r][c] -= fr * ui + fi * ur;
+            }
+        }
+    }
+    Ok(piv)
+}
+
+/// Solves `(re + i im) x = br + i bi` with the factors of
+/// [`complex_lu_factor`], in place.
+pub fn complex_lu_solve_factored<const N: usize>(
+    re: &[[f64; N]; N],
+    im: &[[f64; N]; N],
+    piv: &[usize; N],
+    br: &mut [f64; N],
+    bi: &mut [f64; N],
+) {
+    for i in 0..N {
+        br.swap(i, piv[i]);
+        bi.swap(i, piv[i]);
+        for k in 0..i {
+            let (lr, li) = (re[i][k], im[i][k]);
+            let (xr, xi) = (br[k], bi[k]);
+            br[i] -= lr * xr - li * xi;
+            bi[i] -= lr * xi + li * xr;
+        }
+    }
+    for i in (0..N).rev() {
+        for k in i + 1..N {
+            let (ur, ui) = (re[i][k], im[i][k]);
+            let (xr, xi) = (br[k], bi[k]);
+            br[i] -= ur * xr - ui * xi;
+            bi[i] -= ur * xi + ui * xr;
+        }
+        let (a, b) = (re[i][i], im[i][i]);
+        let d = a * a + b * b;
+        let (xr, xi) = (br[i], bi[i]);
+        br[i] = (xr * a + xi * b) / d;
+        bi[i] = (xi * a - xr * b) / d;
+    }
+}
+
+#[cfg(test)]
+mod factored_tests {
+    use super::*;
+
+    #[test]
+    fn lu_factors_solve_a_general_system() {
+        let a0 = [[2.0, 1.0, -1.0], [-3.0, -1.0, 2.0], [-2.0, 1.0, 2.0]];
+        let mut a = a0;
+        let piv = lu_factor(&mut a).unwrap();
+        let mut b = [8.0, -11.0, -3.0];
+        lu_solve_factored(&a, &piv, &mut b);
+        // The textbook solution (2, 3, -1).
+        for (x, want) in b.iter().zip([2.0, 3.0, -1.0]) {
+            assert!((x - want).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn complex_lu_solves_a_complex_system() {
+        // A x = b with b formed from a chosen x; the solve must give x back.
+        let (mut re, mut im) = ([[1.0, 2.0], [0.0, 1.0]], [[1.0, 0.0], [-1.0, -1.0]]);
+        let (x_re, x_im) = ([0.7, -1.2], [0.3, 0.5]);
+        let mut br = [0.0; 2];
+        let mut bi = [0.0; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                br[i] += re[i][j] * x_re[j] - im[i][j] * x_im[j];
+                bi[i] += re[i][j] * x_im[j] + im[i][j] * x_re[j];
+            }
+        }
+        let piv = complex_lu_factor(&mut re, &mut im).unwrap();
+        complex_lu_solve_factored(&re, &im, &piv, &mut br, &mut bi);
+        for i in 0..2 {
+            assert!((br[i] - x_re[i]).abs() < 1e-14 && (bi[i] - x_im[i]).abs() < 1e-14);
+        }
+    }
+}

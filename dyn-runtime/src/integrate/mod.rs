@@ -1,0 +1,238 @@
+//! Integrators for `x' = f(t, x)`: fixed-step RK4, adaptive Dormand-Prince
+//! 5(4) with dense output, and the stiff Radau IIA of order 5. All work on
+//! fixed-size storage and never allocate; all sit behind [`Integrator`], so
+//! a user can plug in their own (PyDy's `ode_solver`).
+//!
+//! The problem writes into the caller's buffer ([`OdeSystem::rhs`]); a step
+//! returns why it stopped; failures are [`IntegrationError`]s carrying the
+//! time (and the state index where one is at fault).
+
+mod dopri5;
+mod radau5;
+mod rk4;
+#[cfg(test)]
+mod tests;
+
+pub use dopri5::DormandPrince;
+pub use radau5::Radau5;
+pub use rk4::{rk4_step, Rk4};
+
+use crate::vector::StateVector;
+
+/// Why the right-hand side could not be evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RhsError {
+    /// The mass matrix has no pivot in this column.
+    SingularMassMatrix { column: usize },
+}
+
+/// An ODE `x' = f(t, x)` on fixed-size states.
+pub trait OdeSystem<V: StateVector> {
+    fn rhs(&mut self, t: f64, x: &V, dx: &mut V) -> Result<(), RhsError>;
+
+    /// The exact Jacobian `df/dx` into `jac` (row `i`: derivatives of `f_i`);
+    /// `Ok(false)` when the system has none, and the integrator then forms
+    /// one by finite differences.
+    fn jacobian(&mut self, _t: f64, _x: &V, _jac: &mut V::Matrix) -> Result<bool, RhsError> {
+        Ok(false)
+    }
+}
+
+/// Every way an integration can fail, with the time it happened.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IntegrationError {
+    /// The mass matrix was singular at time `t`.
+    SingularMassMatrix { t: f64, column: usize },
+    /// State `index` became NaN or infinite at time `t`.
+    NonFinite { t: f64, index: usize },
+    /// The step size fell below what the floating-point time can resolve.
+    StepSizeTooSmall { t: f64, h: f64 },
+    /// More steps than the configured limit.
+    TooManySteps { t: f64, steps: u64 },
+    /// The integration was asked to go backwards or to a non-finite time.
+    BadEndTime { t: f64, t_end: f64 },
+}
+
+impl IntegrationError {
+    pub fn time(&self) -> f64 {
+        match *self {
+            IntegrationError::SingularMassMatrix { t, .. }
+            | IntegrationError::NonFinite { t, .. }
+            | IntegrationError::StepSizeTooSmall { t, .. }
+            | IntegrationError::TooManySteps { t, .. }
+            | IntegrationError::BadEndTime { t, .. } => t,
+        }
+    }
+
+    fn from_rhs(e: RhsError, t: f64) -> IntegrationError {
+        match e {
+            RhsError::SingularMassMatrix { column } => IntegrationError::SingularMassMatrix { t, column },
+        }
+    }
+}
+
+impl core::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            IntegrationError::SingularMassMatrix { t, column } => {
+                write!(f, "singular mass matrix at t = {t} (no pivot for speed {column})")
+            }
+            IntegrationError::NonFinite { t, index } => write!(f, "state {index} is not finite at t = {t}"),
+            IntegrationError::StepSizeTooSmall { t, h } => write!(f, "step size {h:e} too small at t = {t}"),
+            IntegrationError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
+            IntegrationError::BadEndTime { t, t_end } => write!(f, "cannot integrate from t = {t} to t = {t_end}"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for IntegrationError {}
+
+/// Counts of work done.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub rhs_evaluations: u64,
+    pub jacobian_evaluations: u64,
+    pub accepted_steps: u64,
+    pub rejected_steps: u64,
+    pub lu_decompositions: u64,
+}
+
+/// Relative and absolute error tolerances, scalar or per state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances<V> {
+    pub rtol: V,
+    pub atol: V,
+}
+
+impl<V: StateVector> Tolerances<V> {
+    pub fn scalar(rtol: f64, atol: f64) -> Self {
+        Tolerances { rtol: V::filled(rtol), atol: V::filled(atol) }
+    }
+
+    /// RMS norm of `err` scaled by `atol + rtol max(|x|, |y|)`.
+    fn error_norm(&self, err: &V, x: &V, y: &V) -> f64 {
+        let mut acc = 0.0;
+        for i in 0..V::LEN {
+            let scale = self.atol[i] + self.rtol[i] * abs(x[i]).max(abs(y[i]));
+            let e = err[i] / scale;
+            acc += e * e;
+        }
+        sqrt(acc / V::LEN.max(1) as f64)
+    }
+}
+
+/// A one-step integrator.
+pub trait Integrator<V: StateVector> {
+    /// Starts a new integration at `(t0, x0)`.
+    fn reset(&mut self, t0: f64, x0: &V);
+    /// Takes one step towards `t_end`, never past it, and returns the new
+    /// time.
+    fn step<S: OdeSystem<V>>(&mut self, sys: &mut S, t_end: f64) -> Result<f64, IntegrationError>;
+    fn time(&self) -> f64;
+    fn state(&self) -> &V;
+    /// The solution at `t` within the last step, where the method has dense
+    /// output; `false` otherwise.
+    fn interpolate(&self, t: f64, out: &mut V) -> bool;
+    /// Whether [`Integrator::interpolate`] works (so that output times need
+    /// not be hit by steps).
+    fn has_dense_output(&self) -> bool;
+    fn stats(&self) -> Stats;
+}
+
+/// Checks every component of `x` is finite.
+fn check_finite<V: StateVector>(x: &V, t: f64) -> Result<(), IntegrationError> {
+    match (0..V::LEN).find(|&i| !x[i].is_finite()) {
+        Some(index) => Err(IntegrationError::NonFinite { t, index }),
+        None => Ok(()),
+    }
+}
+
+#[inline]
+fn abs(x: f64) -> f64 {
+    if x < 0.0 {
+        -x
+    } else {
+        x
+    }
+}
+
+#[inline]
+fn sqrt(x: f64) -> f64 {
+    crate::Real::sqrt(x)
+}
+
+#[inline]
+fn powf(x: f64, e: f64) -> f64 {
+    crate::Real::powf(x, e)
+}
+
+/// Hairer's starting step: from the sizes of `x`, `f(x)` and a probe of the
+/// second derivative, for a method of `order`.
+#[allow(clippy::too_many_arguments)]
+fn initial_step<V: StateVector, S: OdeSystem<V>>(
+    sys: &mut S,
+    t0: f64,
+    x0: &V,
+    f0: &V,
+    t_end: f64,
+    order: u32,
+    tol: &Tolerances<V>,
+    stats: &mut Stats,
+) -> Result<f64, IntegrationError> {
+    let span = t_end - t0;
+    if span <= 0.0 {
+        return Ok(span.max(0.0));
+    }
+    let (mut d0, mut d1) = (0.0, 0.0);
+    for i in 0..V::LEN {
+        let scale = tol.atol[i] + abs(x0[i]) * tol.rtol[i];
+        d0 += (x0[i] / scale) * (x0[i] / scale);
+        d1 += (f0[i] / scale) * (f0[i] / scale);
+    }
+    let n = V::LEN.max(1) as f64;
+    let (d0, d1) = (sqrt(d0 / n), sqrt(d1 / n));
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let h0 = h0.min(span);
+    let x1 = crate::vector::axpy(x0, h0, f0);
+    let mut f1 = V::zeros();
+    sys.rhs(t0 + h0, &x1, &mut f1).map_err(|e| IntegrationError::from_rhs(e, t0))?;
+    stats.rhs_evaluations += 1;
+    let mut d2 = 0.0;
+    for i in 0..V::LEN {
+        let scale = tol.atol[i] + abs(x0[i]) * tol.rtol[i];
+        let d = (f1[i] - f0[i]) / scale;
+        d2 += d * d;
+    }
+    let d2 = sqrt(d2 / n) / h0;
+    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        powf(0.01 / d1.max(d2), 1.0 / (order as f64 + 1.0))
+    };
+    Ok((100.0 * h0).min(h1).min(span))
+}
+
+/// A finite-difference Jacobian, column by column (forward differences).
+fn finite_difference_jacobian<V: StateVector, S: OdeSystem<V>>(
+    sys: &mut S,
+    t: f64,
+    x: &V,
+    f: &V,
+    jac: &mut V::Matrix,
+    stats: &mut Stats,
+) -> Result<(), IntegrationError> {
+    let mut xp = *x;
+    let mut fp = V::zeros();
+    for j in 0..V::LEN {
+        let h = sqrt(f64::EPSILON) * abs(x[j]).max(1.0);
+        xp[j] = x[j] + h;
+        sys.rhs(t, &xp, &mut fp).map_err(|e| IntegrationError::from_rhs(e, t))?;
+        stats.rhs_evaluations += 1;
+        for i in 0..V::LEN {
+            jac[i][j] = (fp[i] - f[i]) / h;
+        }
+        xp[j] = x[j];
+    }
+    Ok(())
+}
