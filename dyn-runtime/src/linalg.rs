@@ -200,9 +200,10 @@ pub fn complex_lu_factor<const N: usize>(
     let mut piv = [0usize; N];
     for col in 0..N {
         let mut p = col;
-        let mut best = re[col][col].hypot(im[col][col]);
+        // Pivot on |re| + |im|: as good for pivoting and needs no libm.
+        let mut best = re[col][col].abs() + im[col][col].abs();
         for r in col + 1..N {
-            let v = re[r][col].hypot(im[r][col]);
+            let v = re[r][col].abs() + im[r][col].abs();
             if v > best {
                 best = v;
                 p = r;
