@@ -145,3 +145,65 @@ fn bead_on_a_spinning_rod() {
     close(dx[2], -2.0 * p.m * r * v * om / (p.j + p.m * r * r), "theta''");
     close(dx[3], r * om * om, "r''");
 }
+
+#[path = "support/models.rs"]
+mod models;
+
+/// The exact Jacobian against a central finite difference of `rhs` (relative
+/// 1e-6), for every example model.
+#[test]
+fn exact_jacobians_match_finite_differences() {
+    fn check<const N: usize>(name: &str, rhs: impl Fn(&[f64; N]) -> [f64; N], jac: [[f64; N]; N], x: [f64; N]) {
+        for k in 0..N {
+            let h = 1e-6 * x[k].abs().max(1.0);
+            let (mut xp, mut xm) = (x, x);
+            xp[k] += h;
+            xm[k] -= h;
+            let (fp, fm) = (rhs(&xp), rhs(&xm));
+            for i in 0..N {
+                let fd = (fp[i] - fm[i]) / (2.0 * h);
+                let tol = 1e-6 * fd.abs().max(1.0);
+                assert!((jac[i][k] - fd).abs() <= tol, "{name}: J[{i}][{k}] = {} vs {fd}", jac[i][k]);
+            }
+        }
+    }
+    use models::*;
+    let x: [f64; 8] = [0.1, -0.4, 0.7, 1.1, 0.3, -0.2, 0.5, -0.6];
+    let p = Cart3Params { g: 9.81, m: [1.0, 0.5, 0.7, 0.3], l: [1.0, 0.8, 0.6] };
+    let r = Cart3Inputs { F: 0.4 };
+    check("pend3", |x| Cart3::rhs(0.0, x, &r, &p).unwrap(), Cart3::jacobian(0.0, &x, &r, &p).unwrap(), x);
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x = [0.3, 0.7, -0.5, 1.2];
+    let r = ChaosPendulumInputs {};
+    check(
+        "chaos",
+        |x| ChaosPendulum::rhs(0.0, x, &r, &p).unwrap(),
+        ChaosPendulum::jacobian(0.0, &x, &r, &p).unwrap(),
+        x,
+    );
+    use multidof::*;
+    let p = MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let x = [0.4, -0.3, 0.8, 0.2, -0.9, 0.5];
+    let r = MultiDofInputs { F: 0.3, T: -0.2 };
+    check("multidof", |x| MultiDof::rhs(0.0, x, &r, &p).unwrap(), MultiDof::jacobian(0.0, &x, &r, &p).unwrap(), x);
+    use astrobee::*;
+    let p = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.12, I_z: 0.14 };
+    let x = [0.1, 0.2, 0.3, 0.4, -0.5, 0.6, 0.1, -0.2, 0.3, 0.4, 0.5, -0.6];
+    let r = AstrobeeInputs { Fmag_x: 0.1, Fmag_y: 0.2, Fmag_z: -0.1, Tmag_1: 0.05, Tmag_2: -0.02, Tmag_3: 0.01 };
+    check("astrobee", |x| Astrobee::rhs(0.0, x, &r, &p).unwrap(), Astrobee::jacobian(0.0, &x, &r, &p).unwrap(), x);
+    use conical::*;
+    let p = conical_params();
+    let x = [0.1, 0.2, -0.1, 0.15, -0.2, 0.3, 0.1, -0.2, 0.3, 0.05, 0.1, -0.1];
+    let r = ConicalPendulumInputs {};
+    check(
+        "conical3",
+        |x| ConicalPendulum::rhs(0.0, x, &r, &p).unwrap(),
+        ConicalPendulum::jacobian(0.0, &x, &r, &p).unwrap(),
+        x,
+    );
+    let p = Springs10Params { m: [1.0; 10], k: [10.0; 10], c: [0.5; 10] };
+    let x: [f64; 20] = core::array::from_fn(|i| 0.1 * i as f64 - 0.7);
+    let r = Springs10Inputs {};
+    check("mmsd10", |x| Springs10::rhs(0.0, x, &r, &p).unwrap(), Springs10::jacobian(0.0, &x, &r, &p).unwrap(), x);
+}

@@ -8,6 +8,7 @@
 //! bindings than rustc's debug builds survive as nested `let`s write their
 //! temporaries into one fixed-size array instead.
 
+use crate::jacobian::Jacobian;
 use crate::kane::Equations;
 use crate::mech::SymbolKind;
 use crate::parse::ModelAst;
@@ -30,6 +31,8 @@ enum Source {
     State(usize),
     Input(usize),
     Param(usize),
+    /// A solved acceleration `u'_i` (an input of the Jacobian).
+    Accel(usize),
     Time,
 }
 
@@ -67,6 +70,7 @@ impl Emitter<'_> {
             Some(Source::State(i)) => quote!(x[#i]),
             Some(Source::Input(i)) => quote!(r[#i]),
             Some(Source::Param(i)) => quote!(p[#i]),
+            Some(Source::Accel(i)) => quote!(ud[#i]),
             Some(Source::Time) | None => quote!(t),
         }
     }
@@ -413,7 +417,7 @@ pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream
 
 /// The model's items; an error when a constant part of the equations is
 /// not a finite number.
-pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStream, String> {
+pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobian>) -> Result<TokenStream, String> {
     let rt = &ast.krate;
     let m = &v.mech;
     let arena = &m.arena;
@@ -443,6 +447,9 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
     }
     for (i, s) in m.specified.iter().enumerate() {
         sources.insert(*s, Source::Input(i));
+    }
+    for (i, s) in m.speed_rates.iter().enumerate() {
+        sources.insert(*s, Source::Accel(i));
     }
     for (s, k) in m.symbols.iter().enumerate() {
         if let Some(SymbolKind::Time) = k {
@@ -483,6 +490,32 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
         let e = &prog.roots[f];
         assigns.extend(quote!(f[#i] = #e;));
     }
+    // The Jacobian's own program.
+    let (jac_body, jac_assigns, jac_ops) = match jac {
+        Some(j) => {
+            let roots: Vec<Id> = j.kinematic.iter().chain(j.dynamic.iter()).flatten().copied().collect();
+            let prog = em.program(&roots);
+            let mut assigns = TokenStream::new();
+            for (i, row) in j.kinematic.iter().enumerate() {
+                for (k, e) in row.iter().enumerate() {
+                    if !arena.is_zero(*e) {
+                        let t = &prog.roots[e];
+                        assigns.extend(quote!(jq[#i][#k] = #t;));
+                    }
+                }
+            }
+            for (i, row) in j.dynamic.iter().enumerate() {
+                for (k, e) in row.iter().enumerate() {
+                    if !arena.is_zero(*e) {
+                        let t = &prog.roots[e];
+                        assigns.extend(quote!(jd[#i][#k] = #t;));
+                    }
+                }
+            }
+            (prog.body, assigns, prog.ops)
+        }
+        None => (TokenStream::new(), TokenStream::new(), 0),
+    };
     if let Some(x) = em.non_finite.get() {
         return Err(format!(
             "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
@@ -512,6 +545,78 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
         }
     };
 
+    let jacobian_fns = if jac.is_some() {
+        let accel = if diagonal {
+            let idx: Vec<usize> = (0..nu).collect();
+            quote! {
+                let mut ud = [0.0; #nu];
+                #(
+                    if mm[#idx][#idx] == 0.0 || !mm[#idx][#idx].is_finite() {
+                        return Err(#rt::__private::SingularMatrix { column: #idx });
+                    }
+                    ud[#idx] = f[#idx] / mm[#idx][#idx];
+                )*
+            }
+        } else {
+            quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;)
+        };
+        quote! {
+            /// The parts of the Jacobian the macro derives symbolically:
+            /// `dq'/dx` and `df/dx - (dM/dx) u'` (generic over the scalar type).
+            #[doc(hidden)]
+            #[inline]
+            pub fn __jacobian<S: #rt::__private::Real>(
+                t: S,
+                x: &[S; #nx],
+                r: &[S; #nr],
+                p: &[S; #np],
+                ud: &[S; #nu],
+                jq: &mut [[S; #nx]; #nq],
+                jd: &mut [[S; #nx]; #nu],
+            ) {
+                #jac_body
+                #jac_assigns
+            }
+
+            /// Exact Jacobian of [`Self::rhs`] with respect to the state
+            /// (row `i`: the derivatives of `x'_i`), from symbolic
+            /// derivatives; an error where the mass matrix is singular.
+            #[inline]
+            pub fn jacobian(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[[f64; #nx]; #nx], #rt::__private::SingularMatrix> {
+                let (_, mm, f) = Self::__eval_f64(t, x, r, p);
+                #accel
+                let mut jq = [[0.0; #nx]; #nq];
+                let mut jd = [[0.0; #nx]; #nu];
+                Self::__jacobian(t, x, &r.to_array(), &p.to_array(), &ud, &mut jq, &mut jd);
+                let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)?;
+                let mut j = [[0.0; #nx]; #nx];
+                let mut i = 0;
+                while i < #nq {
+                    j[i] = jq[i];
+                    i += 1;
+                }
+                let mut i = 0;
+                while i < #nu {
+                    j[#nq + i] = jd[i];
+                    i += 1;
+                }
+                Ok(j)
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
+    let jacobian_trait_fn = if jac.is_some() {
+        quote! {
+            #[inline]
+            fn jacobian(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name, jac: &mut [[f64; #nx]; #nx]) -> ::core::result::Result<bool, #rt::__private::SingularMatrix> {
+                *jac = #name::jacobian(t, x, inputs, params)?;
+                Ok(true)
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
     let state_names = [coords.names(arena), speeds.names(arena)].concat();
     let coord_names = coords.names(arena);
     let speed_names = speeds.names(arena);
@@ -575,6 +680,8 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
             /// Arithmetic operations and function calls in the generated
             /// evaluation of the mass matrix, forcing vector and kinematics.
             pub const OPS_EVAL: usize = #ops;
+            /// Operations in the symbolic part of the Jacobian (0 without one).
+            pub const OPS_JACOBIAN: usize = #jac_ops;
 
             /// Evaluates `q'`, `M` and `f` at state `x` (generic over the
             /// scalar type).
@@ -600,6 +707,8 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
                 Self::__eval(t, x, &r.to_array(), &p.to_array(), &mut qd, &mut mm, &mut f);
                 (qd, mm, f)
             }
+
+            #jacobian_fns
 
             /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
             pub fn mass_matrix(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
@@ -669,6 +778,8 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations) -> Result<TokenStrea
             fn rhs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
                 #name::rhs(t, x, inputs, params)
             }
+
+            #jacobian_trait_fn
         }
     })
 }

@@ -5,7 +5,7 @@
 
 use crate::kane::{self, Culprit};
 use crate::parse::ModelAst;
-use crate::{emit, validate};
+use crate::{emit, jacobian, validate};
 use proc_macro2::TokenStream;
 
 pub fn expand(input: TokenStream) -> TokenStream {
@@ -42,7 +42,15 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
             .collect::<Vec<_>>()
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
-    emit::emit(ast, &v, &eqs).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
+    let jac = if ast.exact_jacobian {
+        let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
+            (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
+        })?;
+        Some(j)
+    } else {
+        None
+    };
+    emit::emit(ast, &v, &eqs, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 
 mod emit;
 mod expand;
+mod jacobian;
 mod kane;
 mod mech;
 mod parse;

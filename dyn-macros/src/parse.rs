@@ -29,6 +29,9 @@ pub struct ModelAst {
     pub vis: Visibility,
     pub name: Ident,
     pub items: Vec<Item>,
+    /// Emit the exact Jacobian (`#[no_jacobian]` on the struct opts out, and
+    /// implicit integrators then use finite differences).
+    pub exact_jacobian: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,7 +130,10 @@ impl Parse for ModelAst {
         }
         input.parse::<Token![;]>()?;
 
-        let attrs = input.call(Attribute::parse_outer)?;
+        let mut attrs = input.call(Attribute::parse_outer)?;
+        let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("no_jacobian"));
+        let exact_jacobian = attrs.len() == before;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
             return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
@@ -144,6 +150,6 @@ impl Parse for ModelAst {
             }
             items.push(input.parse()?);
         }
-        Ok(ModelAst { krate, attrs, vis, name, items })
+        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian })
     }
 }

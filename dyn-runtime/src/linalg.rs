@@ -32,8 +32,16 @@ pub fn solve_symmetric<S: Real, const N: usize>(a: [[S; N]; N], b: [S; N]) -> Re
 
 /// `None` when `a` is not (numerically) positive definite.
 #[inline]
-pub fn cholesky_solve<S: Real, const N: usize>(mut a: [[S; N]; N], mut b: [S; N]) -> Option<[S; N]> {
-    // Lower factor in place: a = L L^T.
+pub fn cholesky_solve<S: Real, const N: usize>(a: [[S; N]; N], mut b: [S; N]) -> Option<[S; N]> {
+    let l = cholesky_factor(a)?;
+    cholesky_solve_factored(&l, &mut b);
+    Some(b)
+}
+
+/// The lower Cholesky factor `a = L L^T` (in the lower triangle); `None`
+/// when `a` is not (numerically) positive definite.
+#[inline]
+pub fn cholesky_factor<S: Real, const N: usize>(mut a: [[S; N]; N]) -> Option<[[S; N]; N]> {
     for j in 0..N {
         let mut d = a[j][j];
         for k in 0..j {
@@ -55,21 +63,62 @@ pub fn cholesky_solve<S: Real, const N: usize>(mut a: [[S; N]; N], mut b: [S; N]
             a[i][j] = s * inv;
         }
     }
+    Some(a)
+}
+
+/// Solves `L L^T x = b` in place.
+#[inline]
+pub fn cholesky_solve_factored<S: Real, const N: usize>(l: &[[S; N]; N], b: &mut [S; N]) {
     for i in 0..N {
         let mut s = b[i];
         for k in 0..i {
-            s -= a[i][k] * b[k];
+            s -= l[i][k] * b[k];
         }
-        b[i] = s / a[i][i];
+        b[i] = s / l[i][i];
     }
     for i in (0..N).rev() {
         let mut s = b[i];
         for k in i + 1..N {
-            s -= a[k][i] * b[k];
+            s -= l[k][i] * b[k];
         }
-        b[i] = s / a[i][i];
+        b[i] = s / l[i][i];
     }
-    Some(b)
+}
+
+/// Solves `a X = B` for a symmetric `a` and `K` right-hand sides (the
+/// columns of `b`), factoring once.
+pub fn solve_symmetric_columns<const N: usize, const K: usize>(
+    a: [[f64; N]; N],
+    mut b: [[f64; K]; N],
+) -> Result<[[f64; K]; N], SingularMatrix> {
+    let mut column = [0.0; N];
+    match cholesky_factor(a) {
+        Some(l) => {
+            for c in 0..K {
+                for i in 0..N {
+                    column[i] = b[i][c];
+                }
+                cholesky_solve_factored(&l, &mut column);
+                for i in 0..N {
+                    b[i][c] = column[i];
+                }
+            }
+        }
+        None => {
+            let mut lu = a;
+            let piv = lu_factor(&mut lu)?;
+            for c in 0..K {
+                for i in 0..N {
+                    column[i] = b[i][c];
+                }
+                lu_solve_factored(&lu, &piv, &mut column);
+                for i in 0..N {
+                    b[i][c] = column[i];
+                }
+            }
+        }
+    }
+    Ok(b)
 }
 
 /// LU with partial pivoting.

@@ -1,6 +1,7 @@
 //! The trait every generated model implements. Knows nothing of solvers.
 
 use crate::linalg::SingularMatrix;
+use crate::vector::StateVector;
 
 /// A multibody model derived by `model!`: named, fixed-size states, constants
 /// and inputs, and the state derivative.
@@ -22,7 +23,7 @@ pub trait Model {
     /// One named field per state.
     type State: Copy + From<Self::StateVector> + Into<Self::StateVector>;
     /// `[f64; N_STATES]`.
-    type StateVector: Copy + AsRef<[f64]> + AsMut<[f64]>;
+    type StateVector: StateVector;
 
     /// `x' = f(t, x, inputs, params)`; an error when the mass matrix is
     /// singular at `x`.
@@ -33,4 +34,17 @@ pub trait Model {
         inputs: &Self::Inputs,
         params: &Self::Params,
     ) -> Result<Self::StateVector, SingularMatrix>;
+
+    /// The exact Jacobian `dx'/dx` into `jac` (row `i`: derivatives of
+    /// `x'_i`); `Ok(false)` for a model without one (`#[no_jacobian]`).
+    fn jacobian(
+        &self,
+        _t: f64,
+        _x: &Self::StateVector,
+        _inputs: &Self::Inputs,
+        _params: &Self::Params,
+        _jac: &mut <Self::StateVector as StateVector>::Matrix,
+    ) -> Result<bool, SingularMatrix> {
+        Ok(false)
+    }
 }
