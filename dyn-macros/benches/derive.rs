@@ -13,6 +13,8 @@
 mod emit;
 #[path = "../src/expand.rs"]
 mod expand;
+#[path = "../src/jacobian.rs"]
+mod jacobian;
 #[path = "../src/kane.rs"]
 mod kane;
 #[path = "../src/mech/mod.rs"]
