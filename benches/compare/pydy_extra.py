@@ -39,7 +39,7 @@ Usage (from the repository root, with the PyDy venv)::
 runs everything sequentially (per model: 3 derivation processes, then 3
 bench processes) and prints a markdown table.  The machine is shared, so
 the driver samples /proc while it runs: before each measurement process it
-waits for a quiet 2 s window, and a process during which other programs
+waits for a quiet 5 s window, and a process during which other programs
 used more than max(0.2 s, 2 % of its wall time) of CPU is discarded and run
 again (reported as "discarded ...").  Single steps::
 
@@ -263,7 +263,7 @@ def child_bench(model):
 class ForeignLoad:
     """Samples /proc every 0.2 s and adds up the CPU time used by processes
     outside this driver's own process tree (e.g. a compiler started by
-    someone else on this shared machine)."""
+    someone else on this shared machine); kernel threads are left out."""
 
     def __init__(self, interval=0.2):
         import threading
@@ -314,9 +314,9 @@ class ForeignLoad:
             now = self._sample()
             own = self._own(now)
             with self.lock:
-                for pid, (comm, _, ticks, start) in now.items():
-                    if pid in own:
-                        continue
+                for pid, (comm, ppid, ticks, start) in now.items():
+                    if pid in own or pid == 2 or ppid == 2:
+                        continue  # ours, or a kernel thread
                     old = self.last.get(pid)
                     base = old[2] if old is not None and old[3] == start else 0
                     d = (ticks - base) / self.tick
@@ -341,7 +341,7 @@ LOAD = None  # ForeignLoad, set by driver()
 MAX_TRIES = 30
 
 
-def _wait_quiet(window_s=2.0, max_cpu_s=0.1, timeout_s=1800.0):
+def _wait_quiet(window_s=5.0, max_cpu_s=0.1, timeout_s=1800.0):
     """Wait until a window_s window passes with (almost) no foreign CPU."""
     t_end = time.time() + timeout_s
     LOAD.read_and_reset()

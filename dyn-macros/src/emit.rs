@@ -317,6 +317,7 @@ fn data_struct(
     field_doc: &str,
     groups: &[Group],
     names: &[String],
+    default: bool,
 ) -> TokenStream {
     let n: usize = groups.iter().map(|g| g.len()).sum();
     let fields: TokenStream = groups.iter().map(|g| g.struct_fields(field_doc)).collect();
@@ -349,9 +350,10 @@ fn data_struct(
         }
     }
     let names_lit = names.iter().map(|s| s.as_str());
+    let derive_default = if default { quote!(, Default) } else { TokenStream::new() };
     quote! {
         #[doc = #doc]
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(Clone, Copy, Debug, PartialEq #derive_default)]
         #[allow(non_snake_case)]
         #vis struct #name {
             #fields
@@ -629,6 +631,7 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
         "The constant",
         &[Group { fields: &v.meta.constants }],
         &const_names,
+        false,
     );
     let state_struct = data_struct(
         vis,
@@ -637,14 +640,16 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
         "The state",
         &[Group { fields: &v.meta.coordinates }, Group { fields: &v.meta.speeds }],
         &state_names,
+        false,
     );
     let inputs_struct = data_struct(
         vis,
         &inputs_name,
-        &format!(" Specified inputs of [`{name}`] at one instant."),
+        &format!(" Specified inputs of [`{name}`] at one instant (`Default`: all zero, as PyDy's)."),
         "The specified input",
         &[Group { fields: &v.meta.specified }],
         &input_names,
+        true,
     );
     let state_list = state_names.join(", ");
     let summary = format!(
@@ -774,6 +779,7 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
             type Inputs = #inputs_name;
             type State = #state_name;
             type StateVector = [f64; #nx];
+            type InputVector = [f64; #nr];
 
             fn rhs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
                 #name::rhs(t, x, inputs, params)

@@ -13,6 +13,8 @@ pub mod integrate;
 pub mod linalg;
 mod model;
 mod real;
+#[cfg(feature = "std")]
+pub mod sim;
 pub mod vector;
 
 pub use linalg::SingularMatrix;
@@ -20,6 +22,8 @@ pub use model::Model;
 pub use nalgebra;
 pub use real::Real;
 pub use vector::StateVector;
+#[cfg(feature = "std")]
+pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
 
 /// Derives a model's equations of motion at compile time; see the `rudy`
 /// crate for the language.

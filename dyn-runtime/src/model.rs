@@ -19,7 +19,9 @@ pub trait Model {
     /// One named field per constant.
     type Params: Copy;
     /// One named field per specified input.
-    type Inputs: Copy;
+    type Inputs: Copy + From<Self::InputVector> + Into<Self::InputVector>;
+    /// `[f64; N_INPUTS]`.
+    type InputVector: StateVector;
     /// One named field per state.
     type State: Copy + From<Self::StateVector> + Into<Self::StateVector>;
     /// `[f64; N_STATES]`.

@@ -1,0 +1,485 @@
+//! The simulation driver (std): PyDy's `System.integrate()`, typed. A
+//! [`Simulation`] takes a model, its parameters, an initial state, output
+//! times, inputs and an integrator; [`Simulation::run`] returns a
+//! [`Trajectory`]. The stepping loop allocates nothing; the trajectory's
+//! storage is reserved before it starts.
+
+use crate::integrate::{
+    DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
+};
+use crate::model::Model;
+use crate::vector::StateVector;
+use std::boxed::Box;
+use std::fmt;
+use std::io::Write;
+use std::string::String;
+use std::time::{Duration, Instant};
+use std::vec::Vec;
+
+/// `n` evenly spaced values from `a` to `b` inclusive (NumPy's `linspace`).
+pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    match n {
+        0 => Vec::new(),
+        1 => std::vec![a],
+        _ => (0..n).map(|k| if k == n - 1 { b } else { a + (b - a) * k as f64 / (n - 1) as f64 }).collect(),
+    }
+}
+
+/// The integration method of a [`Simulation`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// Fixed-step classic Runge-Kutta with step `h` (output times are hit
+    /// exactly by shortening a step).
+    Rk4 { h: f64 },
+    /// Adaptive Dormand-Prince 5(4) with dense output (the default).
+    DormandPrince,
+    /// Radau IIA of order 5 for stiff models, with the model's exact
+    /// Jacobian (finite differences for `#[no_jacobian]` models).
+    Radau,
+}
+
+/// Everything that can stop a run, with the time and the quantity at fault.
+#[derive(Debug)]
+pub enum SimError {
+    /// The output times are empty, not finite or not increasing.
+    Times(String),
+    /// The sampled inputs do not match their sample times.
+    Inputs(String),
+    /// Tolerances or step size out of range.
+    Settings(String),
+    SingularMassMatrix { t: f64, speed: &'static str },
+    NonFinite { t: f64, state: &'static str },
+    StepSizeTooSmall { t: f64, h: f64 },
+    TooManySteps { t: f64, steps: u64 },
+    Io(std::io::Error),
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Times(m) | SimError::Inputs(m) | SimError::Settings(m) => write!(f, "{m}"),
+            SimError::SingularMassMatrix { t, speed } => {
+                write!(f, "the mass matrix is singular at t = {t} (no pivot for speed `{speed}`)")
+            }
+            SimError::NonFinite { t, state } => write!(f, "state `{state}` became NaN or infinite at t = {t}"),
+            SimError::StepSizeTooSmall { t, h } => {
+                write!(f, "the step size fell to {h:e} at t = {t}: the model is too stiff or singular there")
+            }
+            SimError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
+            SimError::Io(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl From<std::io::Error> for SimError {
+    fn from(e: std::io::Error) -> Self {
+        SimError::Io(e)
+    }
+}
+
+fn named<M: Model>(e: IntegrationError) -> SimError {
+    let speed_name = |c: usize| M::STATE_NAMES.get(M::N_COORDINATES + c).copied().unwrap_or("?");
+    match e {
+        IntegrationError::SingularMassMatrix { t, column } => SimError::SingularMassMatrix { t, speed: speed_name(column) },
+        IntegrationError::NonFinite { t, index } => {
+            SimError::NonFinite { t, state: M::STATE_NAMES.get(index).copied().unwrap_or("?") }
+        }
+        IntegrationError::StepSizeTooSmall { t, h } => SimError::StepSizeTooSmall { t, h },
+        IntegrationError::TooManySteps { t, steps } => SimError::TooManySteps { t, steps },
+        IntegrationError::BadEndTime { t, t_end } => SimError::Times(std::format!("cannot integrate from {t} to {t_end}")),
+    }
+}
+
+type InputFn<'a, M> = Box<dyn FnMut(f64, &<M as Model>::StateVector) -> <M as Model>::Inputs + 'a>;
+
+/// Where the specified inputs come from.
+enum InputSource<'a, M: Model> {
+    Constant(M::Inputs),
+    Function(InputFn<'a, M>),
+}
+
+/// Whether to go on after a sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Control {
+    Continue,
+    Stop,
+}
+
+type Observer<'a, M> = Box<dyn FnMut(f64, &<M as Model>::State) -> Control + 'a>;
+
+/// A configured simulation of model `M`.
+pub struct Simulation<'a, M: Model> {
+    model: M,
+    params: M::Params,
+    initial: M::StateVector,
+    times: Vec<f64>,
+    inputs: InputSource<'a, M>,
+    method: Method,
+    rtol: f64,
+    atol: f64,
+    max_steps: u64,
+    progress: bool,
+    observer: Option<Observer<'a, M>>,
+}
+
+impl<'a, M: Model> Simulation<'a, M>
+where
+    M::Inputs: Default,
+{
+    /// A simulation from `initial` with every specified input zero (PyDy's
+    /// default); set the inputs with [`Simulation::inputs`] and friends.
+    pub fn new(model: M, params: M::Params, initial: M::State) -> Self {
+        Self::with_inputs(model, params, initial, M::Inputs::default())
+    }
+}
+
+impl<'a, M: Model> Simulation<'a, M> {
+    /// A simulation with constant inputs.
+    pub fn with_inputs(model: M, params: M::Params, initial: M::State, inputs: M::Inputs) -> Self {
+        Simulation {
+            model,
+            params,
+            initial: initial.into(),
+            times: Vec::new(),
+            inputs: InputSource::Constant(inputs),
+            method: Method::DormandPrince,
+            rtol: 1e-8,
+            atol: 1e-8,
+            max_steps: 10_000_000,
+            progress: false,
+            observer: None,
+        }
+    }
+
+    /// Output times: increasing, finite; the first is the initial time.
+    pub fn times(mut self, times: impl Into<Vec<f64>>) -> Self {
+        self.times = times.into();
+        self
+    }
+
+    /// Constant inputs.
+    pub fn inputs(mut self, inputs: M::Inputs) -> Self {
+        self.inputs = InputSource::Constant(inputs);
+        self
+    }
+
+    /// Inputs as a function of time and state, as PyDy's `f(x, t)`.
+    pub fn inputs_fn(mut self, f: impl FnMut(f64, &M::State) -> M::Inputs + 'a) -> Self {
+        let mut f = f;
+        self.inputs = InputSource::Function(Box::new(move |t, x: &M::StateVector| f(t, &M::State::from(*x))));
+        self
+    }
+
+    /// Inputs sampled at increasing `times`, linearly interpolated between
+    /// samples and held constant outside them.
+    pub fn inputs_sampled(mut self, times: Vec<f64>, samples: Vec<M::Inputs>) -> Result<Self, SimError>
+    where
+        M::Inputs: Into<M::InputVector> + From<M::InputVector>,
+    {
+        if times.len() != samples.len() || times.is_empty() {
+            return Err(SimError::Inputs(std::format!(
+                "{} input samples for {} sample times",
+                samples.len(),
+                times.len()
+            )));
+        }
+        check_times(&times).map_err(|m| SimError::Inputs(std::format!("input sample times: {m}")))?;
+        let values: Vec<M::InputVector> = samples.into_iter().map(Into::into).collect();
+        self.inputs = InputSource::Function(Box::new(move |t, _x| {
+            let k = times.partition_point(|&s| s <= t);
+            let v = if k == 0 {
+                values[0]
+            } else if k == times.len() {
+                values[times.len() - 1]
+            } else {
+                let (t0, t1) = (times[k - 1], times[k]);
+                let w = (t - t0) / (t1 - t0);
+                let mut v = values[k - 1];
+                for i in 0..v.as_ref().len() {
+                    v.as_mut()[i] = (1.0 - w) * values[k - 1].as_ref()[i] + w * values[k].as_ref()[i];
+                }
+                v
+            };
+            M::Inputs::from(v)
+        }));
+        Ok(self)
+    }
+
+    pub fn method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// Relative and absolute tolerances of the adaptive methods.
+    pub fn tolerances(mut self, rtol: f64, atol: f64) -> Self {
+        self.rtol = rtol;
+        self.atol = atol;
+        self
+    }
+
+    pub fn max_steps(mut self, n: u64) -> Self {
+        self.max_steps = n;
+        self
+    }
+
+    /// A progress bar on stderr (off by default).
+    pub fn progress(mut self, on: bool) -> Self {
+        self.progress = on;
+        self
+    }
+
+    /// Called at every output time; returning [`Control::Stop`] ends the run
+    /// there (the trajectory keeps what was computed).
+    pub fn observe(mut self, f: impl FnMut(f64, &M::State) -> Control + 'a) -> Self {
+        self.observer = Some(Box::new(f));
+        self
+    }
+
+    /// Integrates with the configured method.
+    pub fn run(self) -> Result<Trajectory<M>, SimError> {
+        let (rtol, atol) = (self.rtol, self.atol);
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(rtol > 0.0) || !(atol >= 0.0) || !rtol.is_finite() || !atol.is_finite() {
+            return Err(SimError::Settings(std::format!("tolerances must be positive: rtol = {rtol}, atol = {atol}")));
+        }
+        match self.method {
+            Method::Rk4 { h } => {
+                #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                if !(h > 0.0) || !h.is_finite() {
+                    return Err(SimError::Settings(std::format!("the RK4 step must be positive, not {h}")));
+                }
+                self.run_with(Rk4::new(h))
+            }
+            Method::DormandPrince => {
+                let mut i = DormandPrince::with_tolerances(Tolerances::scalar(rtol, atol));
+                i.max_steps = self.max_steps;
+                self.run_with(i)
+            }
+            Method::Radau => {
+                let mut i = Radau5::with_tolerances(Tolerances::scalar(rtol, atol));
+                i.max_steps = self.max_steps;
+                self.run_with(i)
+            }
+        }
+    }
+
+    /// Integrates with any [`Integrator`] (PyDy's `ode_solver`).
+    pub fn run_with<I: Integrator<M::StateVector>>(mut self, mut integrator: I) -> Result<Trajectory<M>, SimError> {
+        check_times(&self.times).map_err(SimError::Times)?;
+        let n = self.times.len();
+        let mut traj = Trajectory {
+            times: Vec::with_capacity(n),
+            states: Vec::with_capacity(n),
+            stats: Stats::default(),
+            stopped_at: None,
+        };
+        let t0 = self.times[0];
+        let t_final = self.times[n - 1];
+        integrator.reset(t0, &self.initial);
+        let mut system = ModelSystem { model: &self.model, params: &self.params, inputs: &mut self.inputs };
+        let mut progress = Progress::new(self.progress, t0, t_final);
+        let mut sample = self.initial;
+        for (k, &tk) in self.times.iter().enumerate() {
+            if k > 0 {
+                while integrator.time() < tk {
+                    let target = if integrator.has_dense_output() { t_final } else { tk };
+                    integrator.step(&mut system, target).map_err(named::<M>)?;
+                    progress.update(integrator.time());
+                }
+                if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
+                    sample = *integrator.state();
+                }
+            }
+            traj.times.push(tk);
+            traj.states.push(sample);
+            if let Some(obs) = self.observer.as_mut() {
+                if obs(tk, &M::State::from(sample)) == Control::Stop {
+                    traj.stopped_at = Some(tk);
+                    break;
+                }
+            }
+        }
+        progress.finish();
+        traj.stats = integrator.stats();
+        Ok(traj)
+    }
+}
+
+fn check_times(times: &[f64]) -> Result<(), String> {
+    if times.is_empty() {
+        return Err("no output times: give at least the initial time, e.g. `.times(linspace(0.0, 10.0, 1000))`".into());
+    }
+    for (k, w) in times.windows(2).enumerate() {
+        if !(w[1] > w[0]) {
+            return Err(std::format!(
+                "times must increase: times[{}] = {} follows times[{}] = {}",
+                k + 1,
+                w[1],
+                k,
+                w[0]
+            ));
+        }
+    }
+    if let Some(k) = times.iter().position(|t| !t.is_finite()) {
+        return Err(std::format!("times[{k}] = {} is not finite", times[k]));
+    }
+    Ok(())
+}
+
+/// A model with its parameters and inputs, as an ODE.
+struct ModelSystem<'s, 'a, M: Model> {
+    model: &'s M,
+    params: &'s M::Params,
+    inputs: &'s mut InputSource<'a, M>,
+}
+
+impl<M: Model> ModelSystem<'_, '_, M> {
+    fn inputs_at(&mut self, t: f64, x: &M::StateVector) -> M::Inputs {
+        match self.inputs {
+            InputSource::Constant(r) => *r,
+            InputSource::Function(f) => f(t, x),
+        }
+    }
+}
+
+impl<M: Model> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
+    fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
+        let r = self.inputs_at(t, x);
+        *dx = self
+            .model
+            .rhs(t, x, &r, self.params)
+            .map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
+        Ok(())
+    }
+
+    /// The model's exact Jacobian (inputs that depend on the state enter
+    /// only through the rhs: the simplified Newton iteration tolerates it).
+    fn jacobian(
+        &mut self,
+        t: f64,
+        x: &M::StateVector,
+        jac: &mut <M::StateVector as StateVector>::Matrix,
+    ) -> Result<bool, RhsError> {
+        let r = self.inputs_at(t, x);
+        self.model.jacobian(t, x, &r, self.params, jac).map_err(|e| RhsError::SingularMassMatrix { column: e.column })
+    }
+}
+
+/// A progress bar on stderr, redrawn at most ten times a second.
+struct Progress {
+    on: bool,
+    t0: f64,
+    t1: f64,
+    last: Instant,
+}
+
+impl Progress {
+    fn new(on: bool, t0: f64, t1: f64) -> Progress {
+        Progress { on, t0, t1, last: Instant::now() - Duration::from_secs(1) }
+    }
+
+    fn update(&mut self, t: f64) {
+        if !self.on || self.last.elapsed() < Duration::from_millis(100) {
+            return;
+        }
+        self.last = Instant::now();
+        let frac = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
+        let filled = (frac * 40.0) as usize;
+        let bar: String = (0..40).map(|i| if i < filled { '#' } else { '-' }).collect();
+        let _ = write!(std::io::stderr(), "\r[{bar}] {:5.1}% t = {t:.4}", 100.0 * frac);
+    }
+
+    fn finish(&mut self) {
+        if self.on {
+            self.last = Instant::now() - Duration::from_secs(1);
+            self.update(self.t1);
+            let _ = writeln!(std::io::stderr());
+        }
+    }
+}
+
+/// The states of a run at its output times.
+pub struct Trajectory<M: Model> {
+    times: Vec<f64>,
+    states: Vec<M::StateVector>,
+    stats: Stats,
+    stopped_at: Option<f64>,
+}
+
+impl<M: Model> Trajectory<M> {
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// State vectors in the order of `M::STATE_NAMES`.
+    pub fn states(&self) -> &[M::StateVector] {
+        &self.states
+    }
+
+    /// The state at sample `k`, with named fields.
+    pub fn state(&self, k: usize) -> M::State {
+        M::State::from(self.states[k])
+    }
+
+    pub fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.times.is_empty()
+    }
+
+    /// One state over time, by name (`"theta"`, `"q3"`).
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = M::STATE_NAMES.iter().position(|n| *n == name)?;
+        Some(self.states.iter().map(|x| x.as_ref()[i]).collect())
+    }
+
+    pub fn last(&self) -> M::State {
+        self.state(self.len() - 1)
+    }
+
+    /// Work done: rhs evaluations, steps accepted and rejected, Jacobians.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    pub fn rhs_evaluations(&self) -> u64 {
+        self.stats.rhs_evaluations
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.stats.accepted_steps
+    }
+
+    /// The output time at which an observer stopped the run.
+    pub fn stopped_at(&self) -> Option<f64> {
+        self.stopped_at
+    }
+
+    /// CSV with a header `t,<state names>`; floats in shortest round-trip
+    /// form.
+    pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
+        write!(w, "t")?;
+        for n in M::STATE_NAMES {
+            write!(w, ",{n}")?;
+        }
+        writeln!(w)?;
+        for (t, x) in self.times.iter().zip(&self.states) {
+            write!(w, "{t}")?;
+            for v in x.as_ref() {
+                write!(w, ",{v}")?;
+            }
+            writeln!(w)?;
+        }
+        Ok(())
+    }
+
+    pub fn save_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), SimError> {
+        let file = std::fs::File::create(path)?;
+        self.write_csv(std::io::BufWriter::new(file))?;
+        Ok(())
+    }
+}

@@ -1,0 +1,105 @@
+//! Simulated trajectories against PyDy's (scipy `odeint` at rtol = atol =
+//! 1e-12, good to about 3e-11; `shared/reference/pydy/*.json` and
+//! `tests/reference/*.json`): every sample agrees to 1e-8 relative (1e-8
+//! absolute below 1) with Dormand-Prince at tolerances of 1e-12, and with
+//! Radau IIA at the same tolerances.
+
+#[path = "support/models.rs"]
+mod models;
+
+use models::*;
+use rudy::{Method, Simulation};
+use serde_json::Value;
+use std::path::PathBuf;
+
+fn reference(name: &str) -> Value {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let candidates = [root.join("tests/reference").join(name), root.join("../shared/reference/pydy").join(name)];
+    let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().parse().unwrap()).collect()
+}
+
+fn plain(name: &str) -> String {
+    name.trim_end_matches("(t)").replace(['{', '}'], "")
+}
+
+/// Reference values in the reference's name order, reordered to ours.
+fn reorder(ref_names: &Value, values: &[f64], names: &[&str]) -> Vec<f64> {
+    let ref_names: Vec<String> = ref_names.as_array().unwrap().iter().map(|n| plain(n.as_str().unwrap())).collect();
+    names.iter().map(|n| values[ref_names.iter().position(|r| r == n).unwrap()]).collect()
+}
+
+macro_rules! trajectory {
+    ($model:ident, $params:ident, $state:ident, $inputs:ident, $file:expr, $key:expr) => {{
+        let r = reference($file);
+        let tr = &r[$key];
+        let p = $params::from_array(&reorder(&r["constants"], &nums(&tr["constants"]), &$params::NAMES).try_into().unwrap());
+        let inputs = $inputs::from_array(&reorder(&r["specifieds"], &nums(&tr["specifieds"]), &$inputs::NAMES).try_into().unwrap());
+        let x0: [f64; $state::LEN] = nums(&tr["x0"]).try_into().unwrap();
+        let times = nums(&tr["times"]);
+        let expected: Vec<Vec<f64>> = tr["states"].as_array().unwrap().iter().map(nums).collect();
+        for method in [Method::DormandPrince, Method::Radau] {
+            let traj = Simulation::with_inputs($model, p, $state::from(x0), inputs)
+                .times(times.clone())
+                .method(method)
+                .tolerances(1e-12, 1e-12)
+                .run()
+                .unwrap();
+            assert_eq!(traj.len(), times.len());
+            for (k, want) in expected.iter().enumerate() {
+                let got = traj.states()[k];
+                for i in 0..$state::LEN {
+                    let tol = 1e-8 * want[i].abs().max(1.0);
+                    assert!(
+                        (got[i] - want[i]).abs() <= tol,
+                        "{} {method:?}: {} at t = {}: rudy {} PyDy {}",
+                        $file,
+                        $state::NAMES[i],
+                        times[k],
+                        got[i],
+                        want[i]
+                    );
+                }
+            }
+        }
+    }};
+}
+
+#[test]
+fn mass_spring_damper_chain() {
+    trajectory!(Springs1, Springs1Params, Springs1State, Springs1Inputs, "mmsd1.json", "trajectory");
+}
+
+#[test]
+fn three_link_pendulum_on_cart() {
+    trajectory!(Cart3, Cart3Params, Cart3State, Cart3Inputs, "pend3.json", "trajectory");
+}
+
+#[test]
+fn chaos_pendulum() {
+    use chaos::*;
+    trajectory!(ChaosPendulum, ChaosPendulumParams, ChaosPendulumState, ChaosPendulumInputs, "chaos.json", "trajectory");
+}
+
+#[test]
+fn multi_dof_holonomic() {
+    use multidof::*;
+    trajectory!(MultiDof, MultiDofParams, MultiDofState, MultiDofInputs, "multidof.json", "trajectory");
+}
+
+#[test]
+fn astrobee_drifting_and_tumbling() {
+    use astrobee::*;
+    trajectory!(Astrobee, AstrobeeParams, AstrobeeState, AstrobeeInputs, "astrobee.json", "trajectory");
+    trajectory!(Astrobee, AstrobeeParams, AstrobeeState, AstrobeeInputs, "astrobee.json", "trajectory_tumbling");
+}
+
+#[test]
+fn three_link_conical_pendulum() {
+    use conical::*;
+    trajectory!(ConicalPendulum, ConicalPendulumParams, ConicalPendulumState, ConicalPendulumInputs, "conical3.json", "trajectory");
+}
