@@ -27,8 +27,13 @@ rudy::model! {
     let rod = RigidBody::new(Ao, A, mA, inertia(A, IA, IA, 0));
     let plate = RigidBody::new(Bo, B, mB,
         inertia(B, mB * h.powi(2) / 12, mB * (w.powi(2) + h.powi(2)) / 12, mB * w.powi(2) / 12));
-    load(Ao, mA * g * N.z);
-    load(Bo, mB * g * N.z);
+    gravity(g * N.z);
+
+    outputs {
+        kinetic = kinetic_energy(N);
+        potential = potential_energy(No);
+        energy = kinetic_energy(N) + potential_energy(No);
+    }
 }
 
 fn main() {

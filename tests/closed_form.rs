@@ -207,3 +207,39 @@ fn exact_jacobians_match_finite_differences() {
     let r = Springs10Inputs {};
     check("mmsd10", |x| Springs10::rhs(0.0, x, &r, &p).unwrap(), Springs10::jacobian(0.0, &x, &r, &p).unwrap(), x);
 }
+
+rudy::model! {
+    /// A point-mass pendulum with its energies as outputs.
+    pub struct EnergyPendulum;
+    constants { m, l, g }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(l * A.x);
+    P.v2pt_theory(O, N, A);
+    Particle::new(P, m);
+    gravity(-g * N.y);
+    outputs {
+        kinetic = kinetic_energy(N);
+        potential = potential_energy(O);
+        bob = P.pos_from(O).express(N);
+    }
+}
+
+/// T = m l^2 u^2 / 2, V = m g l sin q (height l sin q above O), and the bob
+/// at (l cos q, l sin q).
+#[test]
+fn energies_and_positions_as_outputs() {
+    let p = EnergyPendulumParams { m: 1.5, l: 0.8, g: 9.81 };
+    let (q, u) = (0.4, -1.3);
+    let out = EnergyPendulum::outputs(0.0, &[q, u], &EnergyPendulumInputs {}, &p);
+    assert_eq!(EnergyPendulum::OUTPUT_NAMES, ["kinetic", "potential", "bob_x", "bob_y", "bob_z"]);
+    close(out[0], 0.5 * p.m * p.l * p.l * u * u, "T");
+    close(out[1], p.m * p.g * p.l * f64::sin(q), "V");
+    close(out[2], p.l * f64::cos(q), "x");
+    close(out[3], p.l * f64::sin(q), "y");
+    close(out[4], 0.0, "z");
+}

@@ -37,8 +37,12 @@ macro_rules! trajectory {
     ($model:ident, $params:ident, $state:ident, $inputs:ident, $file:expr, $key:expr) => {{
         let r = reference($file);
         let tr = &r[$key];
-        let p = $params::from_array(&reorder(&r["constants"], &nums(&tr["constants"]), &$params::NAMES).try_into().unwrap());
-        let inputs = $inputs::from_array(&reorder(&r["specifieds"], &nums(&tr["specifieds"]), &$inputs::NAMES).try_into().unwrap());
+        let p = $params::from_array(
+            &reorder(&r["constants"], &nums(&tr["constants"]), &$params::NAMES).try_into().unwrap(),
+        );
+        let inputs = $inputs::from_array(
+            &reorder(&r["specifieds"], &nums(&tr["specifieds"]), &$inputs::NAMES).try_into().unwrap(),
+        );
         let x0: [f64; $state::LEN] = nums(&tr["x0"]).try_into().unwrap();
         let times = nums(&tr["times"]);
         let expected: Vec<Vec<f64>> = tr["states"].as_array().unwrap().iter().map(nums).collect();
@@ -82,7 +86,14 @@ fn three_link_pendulum_on_cart() {
 #[test]
 fn chaos_pendulum() {
     use chaos::*;
-    trajectory!(ChaosPendulum, ChaosPendulumParams, ChaosPendulumState, ChaosPendulumInputs, "chaos.json", "trajectory");
+    trajectory!(
+        ChaosPendulum,
+        ChaosPendulumParams,
+        ChaosPendulumState,
+        ChaosPendulumInputs,
+        "chaos.json",
+        "trajectory"
+    );
 }
 
 #[test]
@@ -101,5 +112,34 @@ fn astrobee_drifting_and_tumbling() {
 #[test]
 fn three_link_conical_pendulum() {
     use conical::*;
-    trajectory!(ConicalPendulum, ConicalPendulumParams, ConicalPendulumState, ConicalPendulumInputs, "conical3.json", "trajectory");
+    trajectory!(
+        ConicalPendulum,
+        ConicalPendulumParams,
+        ConicalPendulumState,
+        ConicalPendulumInputs,
+        "conical3.json",
+        "trajectory"
+    );
+}
+
+/// The seed's energy check (section 1.20): the chaos pendulum conserves its
+/// total energy; over 10 s at tolerances of 1e-12 it drifts by less than
+/// 1e-9 of the energy's scale.
+#[test]
+fn chaos_pendulum_conserves_energy() {
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0 = ChaosPendulumState { theta: 90f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 };
+    let traj = Simulation::new(ChaosPendulum, p, x0)
+        .times(rudy::linspace(0.0, 10.0, 300))
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    let energy = traj.column("energy").unwrap();
+    let scale = traj.column("potential").unwrap().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let drift = energy.iter().map(|e| (e - energy[0]).abs()).fold(0.0, f64::max);
+    assert!(drift < 1e-9 * scale, "energy drift {drift:e} of {scale:e}");
+    // The motion is not trivial: the plate turns through more than a radian.
+    let phi = traj.column("phi").unwrap();
+    assert!(phi.iter().any(|v| v.abs() > 1.0));
 }

@@ -518,6 +518,20 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
         }
         None => (TokenStream::new(), TokenStream::new(), 0),
     };
+    // The outputs' program.
+    let out_roots: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    let no = out_roots.len();
+    let out_prog = em.program(&out_roots);
+    let out_body = &out_prog.body;
+    let out_assigns: TokenStream = out_roots
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let t = &out_prog.roots[e];
+            quote!(out[#i] = #t;)
+        })
+        .collect();
+    let output_names: Vec<&str> = m.outputs.iter().map(|(n, _)| n.as_str()).collect();
     if let Some(x) = em.non_finite.get() {
         return Err(format!(
             "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
@@ -715,6 +729,25 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
 
             #jacobian_fns
 
+            /// Names of the outputs declared in `outputs { .. }`, in order.
+            pub const OUTPUT_NAMES: [&'static str; #no] = [#(#output_names),*];
+
+            #[doc(hidden)]
+            #[inline]
+            pub fn __outputs<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #no]) {
+                #out_body
+                #out_assigns
+            }
+
+            /// The outputs declared in `outputs { .. }` (energies, positions, ...)
+            /// at state `x`, in the order of `OUTPUT_NAMES`.
+            #[inline]
+            pub fn outputs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #no] {
+                let mut out = [0.0; #no];
+                Self::__outputs(t, x, &r.to_array(), &p.to_array(), &mut out);
+                out
+            }
+
             /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
             pub fn mass_matrix(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
                 let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
@@ -775,17 +808,24 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
             const STATE_NAMES: &'static [&'static str] = &#state_name::NAMES;
             const CONSTANT_NAMES: &'static [&'static str] = &#params_name::NAMES;
             const INPUT_NAMES: &'static [&'static str] = &#inputs_name::NAMES;
+            const OUTPUT_NAMES: &'static [&'static str] = &#name::OUTPUT_NAMES;
             type Params = #params_name;
             type Inputs = #inputs_name;
             type State = #state_name;
             type StateVector = [f64; #nx];
             type InputVector = [f64; #nr];
+            type OutputVector = [f64; #no];
 
             fn rhs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
                 #name::rhs(t, x, inputs, params)
             }
 
             #jacobian_trait_fn
+
+            #[inline]
+            fn outputs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> [f64; #no] {
+                #name::outputs(t, x, inputs, params)
+            }
         }
     })
 }

@@ -19,6 +19,7 @@ pub mod kw {
     syn::custom_keyword!(speeds);
     syn::custom_keyword!(specified);
     syn::custom_keyword!(kinematics);
+    syn::custom_keyword!(outputs);
 }
 
 pub struct ModelAst {
@@ -49,9 +50,21 @@ pub struct DeclEntry {
 }
 
 pub enum Item {
-    Const { name: Ident, value: Expr },
-    Decl { kind: DeclKind, entries: Vec<DeclEntry> },
-    Kinematics { body: Vec<Stmt> },
+    Const {
+        name: Ident,
+        value: Expr,
+    },
+    Decl {
+        kind: DeclKind,
+        entries: Vec<DeclEntry>,
+    },
+    Kinematics {
+        body: Vec<Stmt>,
+    },
+    /// `outputs { name = expr; .. }`, evaluated after every statement.
+    Outputs {
+        body: Vec<Stmt>,
+    },
     Stmt(Stmt),
 }
 
@@ -101,6 +114,13 @@ impl Parse for Item {
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
             return Ok(Item::Kinematics { body });
+        }
+        if input.peek(kw::outputs) && brace_follows {
+            input.parse::<kw::outputs>()?;
+            let content;
+            braced!(content in input);
+            let body = content.call(syn::Block::parse_within)?;
+            return Ok(Item::Outputs { body });
         }
         if input.peek(Token![const]) {
             input.parse::<Token![const]>()?;

@@ -151,6 +151,14 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
             _ => {}
         }
     }
+    // Outputs last, when every body and load exists.
+    for item in &ast.items {
+        if let Item::Outputs { body } = item {
+            for s in body {
+                let _ = it.output(s);
+            }
+        }
+    }
     if it.m.newtonian.is_none() && it.errors.is_empty() {
         it.errors.push(syn::Error::new(
             ast.name.span(),
@@ -173,8 +181,19 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
 /// Scalar functions, callable as `sin(x)` or `x.sin()`.
 const MATH: &[&str] =
     &["sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "ln", "sqrt", "abs", "sign", "heaviside"];
-const FUNCTIONS: &[&str] =
-    &["dot", "cross", "magnitude", "normalize", "express", "inertia", "inertia_of_point_mass", "load", "gravity"];
+const FUNCTIONS: &[&str] = &[
+    "dot",
+    "cross",
+    "magnitude",
+    "normalize",
+    "express",
+    "inertia",
+    "inertia_of_point_mass",
+    "load",
+    "gravity",
+    "kinetic_energy",
+    "potential_energy",
+];
 const FRAME_METHODS: &[&str] = &[
     "x",
     "y",
@@ -384,6 +403,41 @@ impl Interp {
             Stmt::Item(item) => Err(self.err(item, "Rust items are not allowed inside `model!`")),
             Stmt::Macro(m) => Err(self.err(m, "macros are not allowed inside `model!`")),
         }
+    }
+
+    /// `name = scalar;` or `name = vector;` (three outputs `name_x`, `name_y`,
+    /// `name_z`, in the vector's frame if it has one, else the Newtonian).
+    fn output(&mut self, s: &Stmt) -> R<()> {
+        let Stmt::Expr(Expr::Assign(a), _) = s else {
+            return Err(self.err(s, "an output is `name = expression;`"));
+        };
+        let Expr::Path(p) = &*a.left else {
+            return Err(self.err(&a.left, "an output is named by an identifier: `energy = ...;`"));
+        };
+        let Some(name) = p.path.get_ident().map(|i| i.to_string()) else {
+            return Err(self.err(&a.left, "an output is named by an identifier: `energy = ...;`"));
+        };
+        let names: Vec<String> = self.m.outputs.iter().map(|(n, _)| n.clone()).collect();
+        let value = self.eval(&a.right)?;
+        let entries: Vec<(String, Id)> = match value {
+            Value::Vector(v) => {
+                let frame = match v.terms.as_slice() {
+                    [(f, _)] => *f,
+                    _ => self.m.newtonian.ok_or(Reported)?,
+                };
+                let c = self.m.components_in(&v, frame);
+                let c = self.mech(&a.right, c)?;
+                ["x", "y", "z"].iter().zip(c).map(|(axis, x)| (format!("{name}_{axis}"), x)).collect()
+            }
+            other => vec![(name.clone(), self.scalar(&a.right, other)?)],
+        };
+        for (n, x) in entries {
+            if names.contains(&n) || self.m.outputs.iter().any(|(m, _)| *m == n) {
+                return Err(self.err(&a.left, format!("output `{n}` is declared twice")));
+            }
+            self.m.outputs.push((n, x));
+        }
+        Ok(())
     }
 
     fn equation(&mut self, e: &Expr) -> R<()> {
@@ -1007,6 +1061,18 @@ impl Interp {
                 self.m.loads.push(load);
                 self.load_spans.push(at.span());
                 Ok(Value::Unit)
+            }
+            "kinetic_energy" => {
+                self.arity(at, name, &args, &[1], "one argument (the frame of the velocities)")?;
+                let f = self.frame(&args[0].0, args[0].1.clone())?;
+                let r = self.m.kinetic_energy(f);
+                Ok(Value::Scalar(self.mech(at, r)?))
+            }
+            "potential_energy" => {
+                self.arity(at, name, &args, &[1], "one argument (the point the heights are measured from)")?;
+                let o = self.point(&args[0].0, args[0].1.clone())?;
+                let r = self.m.potential_energy(o);
+                Ok(Value::Scalar(self.mech(at, r)?))
             }
             "gravity" => {
                 self.arity(at, name, &args, &[1], "one argument (the gravitational acceleration vector)")?;

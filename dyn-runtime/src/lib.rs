@@ -5,6 +5,8 @@
 #![no_std]
 // Index loops read best in the small dense solves.
 #![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is how this crate rejects NaN along with the out-of-range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[cfg(feature = "std")]
 extern crate std;
@@ -21,9 +23,9 @@ pub use linalg::SingularMatrix;
 pub use model::Model;
 pub use nalgebra;
 pub use real::Real;
-pub use vector::StateVector;
 #[cfg(feature = "std")]
 pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
+pub use vector::StateVector;
 
 /// Derives a model's equations of motion at compile time; see the `rudy`
 /// crate for the language.

@@ -48,7 +48,6 @@ pub fn cholesky_factor<S: Real, const N: usize>(mut a: [[S; N]; N]) -> Option<[[
             d -= a[j][k] * a[j][k];
         }
         // `!(d > 0)` also rejects NaN.
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(d > S::ZERO) || !d.is_finite() {
             return None;
         }
@@ -134,7 +133,6 @@ pub fn lu_solve<S: Real, const N: usize>(mut a: [[S; N]; N], mut b: [S; N]) -> R
                 p = r;
             }
         }
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(best > S::ZERO) || !best.is_finite() {
             return Err(SingularMatrix { column: col });
         }
@@ -206,7 +204,6 @@ pub fn lu_factor<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[usize; N], Si
         }
         piv[col] = p;
         // `!(best > 0)` also rejects NaN.
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(best > 0.0) || !best.is_finite() {
             return Err(SingularMatrix { column: col });
         }
@@ -259,7 +256,6 @@ pub fn complex_lu_factor<const N: usize>(
             }
         }
         piv[col] = p;
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(best > 0.0) || !best.is_finite() {
             return Err(SingularMatrix { column: col });
         }

@@ -15,6 +15,8 @@ pub trait Model {
     const STATE_NAMES: &'static [&'static str];
     const CONSTANT_NAMES: &'static [&'static str];
     const INPUT_NAMES: &'static [&'static str];
+    /// The outputs declared in the model's `outputs { .. }` block.
+    const OUTPUT_NAMES: &'static [&'static str];
 
     /// One named field per constant.
     type Params: Copy;
@@ -22,6 +24,8 @@ pub trait Model {
     type Inputs: Copy + From<Self::InputVector> + Into<Self::InputVector>;
     /// `[f64; N_INPUTS]`.
     type InputVector: StateVector;
+    /// `[f64; OUTPUT_NAMES.len()]`.
+    type OutputVector: StateVector;
     /// One named field per state.
     type State: Copy + From<Self::StateVector> + Into<Self::StateVector>;
     /// `[f64; N_STATES]`.
@@ -36,6 +40,15 @@ pub trait Model {
         inputs: &Self::Inputs,
         params: &Self::Params,
     ) -> Result<Self::StateVector, SingularMatrix>;
+
+    /// The declared outputs at state `x`.
+    fn outputs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        inputs: &Self::Inputs,
+        params: &Self::Params,
+    ) -> Self::OutputVector;
 
     /// The exact Jacobian `dx'/dx` into `jac` (row `i`: derivatives of
     /// `x'_i`); `Ok(false)` for a model without one (`#[no_jacobian]`).

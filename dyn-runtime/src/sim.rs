@@ -47,10 +47,22 @@ pub enum SimError {
     Inputs(String),
     /// Tolerances or step size out of range.
     Settings(String),
-    SingularMassMatrix { t: f64, speed: &'static str },
-    NonFinite { t: f64, state: &'static str },
-    StepSizeTooSmall { t: f64, h: f64 },
-    TooManySteps { t: f64, steps: u64 },
+    SingularMassMatrix {
+        t: f64,
+        speed: &'static str,
+    },
+    NonFinite {
+        t: f64,
+        state: &'static str,
+    },
+    StepSizeTooSmall {
+        t: f64,
+        h: f64,
+    },
+    TooManySteps {
+        t: f64,
+        steps: u64,
+    },
     Io(std::io::Error),
 }
 
@@ -82,13 +94,17 @@ impl From<std::io::Error> for SimError {
 fn named<M: Model>(e: IntegrationError) -> SimError {
     let speed_name = |c: usize| M::STATE_NAMES.get(M::N_COORDINATES + c).copied().unwrap_or("?");
     match e {
-        IntegrationError::SingularMassMatrix { t, column } => SimError::SingularMassMatrix { t, speed: speed_name(column) },
+        IntegrationError::SingularMassMatrix { t, column } => {
+            SimError::SingularMassMatrix { t, speed: speed_name(column) }
+        }
         IntegrationError::NonFinite { t, index } => {
             SimError::NonFinite { t, state: M::STATE_NAMES.get(index).copied().unwrap_or("?") }
         }
         IntegrationError::StepSizeTooSmall { t, h } => SimError::StepSizeTooSmall { t, h },
         IntegrationError::TooManySteps { t, steps } => SimError::TooManySteps { t, steps },
-        IntegrationError::BadEndTime { t, t_end } => SimError::Times(std::format!("cannot integrate from {t} to {t_end}")),
+        IntegrationError::BadEndTime { t, t_end } => {
+            SimError::Times(std::format!("cannot integrate from {t} to {t_end}"))
+        }
     }
 }
 
@@ -240,13 +256,11 @@ impl<'a, M: Model> Simulation<'a, M> {
     /// Integrates with the configured method.
     pub fn run(self) -> Result<Trajectory<M>, SimError> {
         let (rtol, atol) = (self.rtol, self.atol);
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(rtol > 0.0) || !(atol >= 0.0) || !rtol.is_finite() || !atol.is_finite() {
             return Err(SimError::Settings(std::format!("tolerances must be positive: rtol = {rtol}, atol = {atol}")));
         }
         match self.method {
             Method::Rk4 { h } => {
-                #[allow(clippy::neg_cmp_op_on_partial_ord)]
                 if !(h > 0.0) || !h.is_finite() {
                     return Err(SimError::Settings(std::format!("the RK4 step must be positive, not {h}")));
                 }
@@ -272,6 +286,7 @@ impl<'a, M: Model> Simulation<'a, M> {
         let mut traj = Trajectory {
             times: Vec::with_capacity(n),
             states: Vec::with_capacity(n),
+            outputs: Vec::with_capacity(n),
             stats: Stats::default(),
             stopped_at: None,
         };
@@ -294,6 +309,8 @@ impl<'a, M: Model> Simulation<'a, M> {
             }
             traj.times.push(tk);
             traj.states.push(sample);
+            let r = system.inputs_at(tk, &sample);
+            traj.outputs.push(self.model.outputs(tk, &sample, &r, &self.params));
             if let Some(obs) = self.observer.as_mut() {
                 if obs(tk, &M::State::from(sample)) == Control::Stop {
                     traj.stopped_at = Some(tk);
@@ -347,10 +364,7 @@ impl<M: Model> ModelSystem<'_, '_, M> {
 impl<M: Model> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
     fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
         let r = self.inputs_at(t, x);
-        *dx = self
-            .model
-            .rhs(t, x, &r, self.params)
-            .map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
+        *dx = self.model.rhs(t, x, &r, self.params).map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
         Ok(())
     }
 
@@ -404,6 +418,7 @@ impl Progress {
 pub struct Trajectory<M: Model> {
     times: Vec<f64>,
     states: Vec<M::StateVector>,
+    outputs: Vec<M::OutputVector>,
     stats: Stats,
     stopped_at: Option<f64>,
 }
@@ -431,10 +446,24 @@ impl<M: Model> Trajectory<M> {
         self.times.is_empty()
     }
 
-    /// One state over time, by name (`"theta"`, `"q3"`).
+    /// The declared outputs at every sample, in the order of
+    /// `M::OUTPUT_NAMES`.
+    pub fn outputs(&self) -> &[M::OutputVector] {
+        &self.outputs
+    }
+
+    /// One state or output over time, by name (`"theta"`, `"energy"`).
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let i = M::STATE_NAMES.iter().position(|n| *n == name)?;
-        Some(self.states.iter().map(|x| x.as_ref()[i]).collect())
+        if let Some(i) = M::STATE_NAMES.iter().position(|n| *n == name) {
+            return Some(self.states.iter().map(|x| x.as_ref()[i]).collect());
+        }
+        let i = M::OUTPUT_NAMES.iter().position(|n| *n == name)?;
+        Some(self.outputs.iter().map(|y| y.as_ref()[i]).collect())
+    }
+
+    /// Every column name: the states, then the outputs.
+    pub fn column_names(&self) -> impl Iterator<Item = &'static str> {
+        M::STATE_NAMES.iter().chain(M::OUTPUT_NAMES.iter()).copied()
     }
 
     pub fn last(&self) -> M::State {
@@ -459,17 +488,17 @@ impl<M: Model> Trajectory<M> {
         self.stopped_at
     }
 
-    /// CSV with a header `t,<state names>`; floats in shortest round-trip
+    /// CSV with a header `t,<state names>,<output names>`; floats in shortest round-trip
     /// form.
     pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
         write!(w, "t")?;
-        for n in M::STATE_NAMES {
+        for n in self.column_names() {
             write!(w, ",{n}")?;
         }
         writeln!(w)?;
-        for (t, x) in self.times.iter().zip(&self.states) {
+        for ((t, x), y) in self.times.iter().zip(&self.states).zip(&self.outputs) {
             write!(w, "{t}")?;
-            for v in x.as_ref() {
+            for v in x.as_ref().iter().chain(y.as_ref()) {
                 write!(w, ",{v}")?;
             }
             writeln!(w)?;

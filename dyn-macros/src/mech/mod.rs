@@ -141,6 +141,8 @@ pub struct Mechanics {
     pub newtonian: Option<FrameId>,
     /// Residuals `lhs - rhs` of the kinematic differential equations.
     pub kinematics: Vec<Id>,
+    /// Named scalar outputs (energies, positions, ...).
+    pub outputs: Vec<(String, Id)>,
     raw_dt: Option<Derivation>,
 }
 
@@ -175,6 +177,7 @@ impl Mechanics {
             gravity: Vec::new(),
             newtonian: None,
             kinematics: Vec::new(),
+            outputs: Vec::new(),
             raw_dt: None,
         }
     }
@@ -306,8 +309,47 @@ impl Mechanics {
             *g = self.vmap(g, |m, x| f(&mut m.arena, x))?;
         }
         self.gravity = gravity;
+        let mut outputs = std::mem::take(&mut self.outputs);
+        for (_, x) in outputs.iter_mut() {
+            *x = f(&mut self.arena, *x)?;
+        }
+        self.outputs = outputs;
         self.raw_dt = None;
         Ok(())
+    }
+}
+
+impl Mechanics {
+    /// `sum 1/2 m v.v + 1/2 w.I.w` over every body, velocities in `n`.
+    pub fn kinetic_energy(&mut self, n: FrameId) -> Result<Id, MechError> {
+        let mut parts = Vec::new();
+        for b in self.bodies.clone() {
+            let v = self.vel(b.point, n)?;
+            let vv = self.dot(&v, &v)?;
+            parts.push(self.arena.mul(b.mass, vv));
+            if let BodyKind::Rigid { frame, inertia } = &b.kind {
+                let w = self.ang_vel_in(*frame, n)?;
+                let iw = self.ddot_vec(inertia, &w)?;
+                parts.push(self.dot(&w, &iw)?);
+            }
+        }
+        let sum = self.arena.add_all(parts);
+        Ok(self.arena.scale(sum, crate::sym::Number::Rational(1, 2)))
+    }
+
+    /// Gravitational potential energy `-sum m g.r` over every body, with `r`
+    /// the position of its mass center from `origin`.
+    pub fn potential_energy(&mut self, origin: PointId) -> Result<Id, MechError> {
+        let mut parts = Vec::new();
+        for b in self.bodies.clone() {
+            let r = self.pos_from(b.point, origin)?;
+            for g in self.gravity.clone() {
+                let gr = self.dot(&g, &r)?;
+                let mgr = self.arena.mul(b.mass, gr);
+                parts.push(self.arena.neg(mgr));
+            }
+        }
+        Ok(self.arena.add_all(parts))
     }
 }
 

@@ -110,7 +110,6 @@ impl<V: StateVector> Integrator<V> for DormandPrince<V> {
 
     fn step<S: OdeSystem<V>>(&mut self, sys: &mut S, t_end: f64) -> Result<f64, IntegrationError> {
         let rhs_err = |t: f64| move |e| IntegrationError::from_rhs(e, t);
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(t_end >= self.t) || !t_end.is_finite() {
             return Err(IntegrationError::BadEndTime { t: self.t, t_end });
         }

@@ -259,7 +259,6 @@ impl<V: StateVector> Integrator<V> for Radau5<V> {
     }
 
     fn step<S: OdeSystem<V>>(&mut self, sys: &mut S, t_end: f64) -> Result<f64, IntegrationError> {
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(t_end >= self.t) || !t_end.is_finite() {
             return Err(IntegrationError::BadEndTime { t: self.t, t_end });
         }
