@@ -2,6 +2,8 @@
 //! 1.11): a rigid cube with six degrees of freedom under body-fixed 'xyz'
 //! Euler angles, pushed by three forces and three torques.
 
+use rudy::prelude::*;
+
 rudy::model! {
     /// A free-flying rigid body: position of its mass center in the station
     /// frame and body-fixed x-y-z Euler angles.
@@ -26,14 +28,22 @@ rudy::model! {
     load(B, Tmag_1 * B.x + Tmag_2 * B.y + Tmag_3 * B.z);
 }
 
-fn main() {
-    let p = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
+fn main() -> Result<(), SimError> {
+    let params = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
     let mut x0 = AstrobeeState::from_array(&[0.0; 12]);
     x0.u_x = 0.2;
     x0.u_3 = 0.5;
-    let r = AstrobeeInputs { Fmag_x: 0.0, Fmag_y: 0.0, Fmag_z: 0.0, Tmag_1: 0.0, Tmag_2: 0.0, Tmag_3: 0.0 };
-    let dx = Astrobee::rhs(0.0, &x0.into(), &r, &p).expect("regular mass matrix");
-    println!("Astrobee: states {:?}", AstrobeeState::NAMES);
-    println!("x'(0) = {dx:?}");
-    println!("{} operations per evaluation", Astrobee::OPS_EVAL);
+    // Inputs default to zero, as in the documentation's run.
+    let traj = Simulation::new(Astrobee, params, x0).times(linspace(0.0, 50.0, 1000)).run()?;
+    let last = traj.last();
+    println!(
+        "astrobee: {} steps, {} rhs evaluations, {} operations per evaluation",
+        traj.steps(),
+        traj.rhs_evaluations(),
+        Astrobee::OPS_EVAL
+    );
+    println!("x(50) = {:.4} m, q3(50) = {:.4} rad (drifting at 0.2 m/s, spinning at 0.5 rad/s)", last.x, last.q3);
+    let csv = traj.save_run("target/rudy-examples", "astrobee", &["x", "q3", "u_x", "u_3"])?;
+    println!("wrote {} and its plot (.svg, .png)", csv.display());
+    Ok(())
 }

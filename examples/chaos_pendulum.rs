@@ -1,6 +1,8 @@
 //! The chaos pendulum (PyDy documentation, section 1.13): a rod swinging about
 //! the ceiling and a plate spinning about the rod's axis.
 
+use rudy::prelude::*;
+
 rudy::model! {
     /// A slender rod on a revolute joint with a plate on a second joint along
     /// the rod's axis.
@@ -36,11 +38,24 @@ rudy::model! {
     }
 }
 
-fn main() {
-    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+fn main() -> Result<(), SimError> {
+    let params = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
     let x0 = ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 };
-    let dx = ChaosPendulum::rhs(0.0, &x0.into(), &ChaosPendulumInputs {}, &p).expect("regular mass matrix");
-    println!("ChaosPendulum: {} states {:?}", ChaosPendulum::N_STATES, ChaosPendulumState::NAMES);
-    println!("x'(0) = {dx:?}");
-    println!("{} operations per evaluation", ChaosPendulum::OPS_EVAL);
+    let traj = Simulation::new(ChaosPendulum, params, x0).times(linspace(0.0, 10.0, 300)).run()?;
+    let energy = traj.column("energy").expect("declared output");
+    let drift = energy.iter().map(|e| (e - energy[0]).abs()).fold(0.0, f64::max);
+    println!(
+        "chaos_pendulum: {} steps, {} rhs evaluations, {} operations per evaluation",
+        traj.steps(),
+        traj.rhs_evaluations(),
+        ChaosPendulum::OPS_EVAL
+    );
+    println!(
+        "theta(10) = {:.4} rad, phi(10) = {:.4} rad, energy drift {drift:.2e} J",
+        traj.last().theta,
+        traj.last().phi
+    );
+    let csv = traj.save_run("target/rudy-examples", "chaos_pendulum", &["theta", "phi"])?;
+    println!("wrote {} and its plot (.svg, .png)", csv.display());
+    Ok(())
 }

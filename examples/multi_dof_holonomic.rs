@@ -3,6 +3,8 @@
 //! and a simple pendulum hanging from that, with a non-trivial generalized
 //! speed `u2` defined through a velocity.
 
+use rudy::prelude::*;
+
 rudy::model! {
     /// Block, compound pendulum and simple pendulum with implicit kinematics.
     pub struct MultiDof;
@@ -46,12 +48,24 @@ rudy::model! {
     load(C, -k_T * q3 * N.z);
 }
 
-fn main() {
-    let p = MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+fn main() -> Result<(), SimError> {
+    let params =
+        MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
     let x0 = MultiDofState { q1: 1.0, q2: 0.0, q3: 0.0, u1: 0.0, u2: 0.0, u3: 0.0 };
-    let r = MultiDofInputs { F: 0.0, T: 1.0 };
-    let dx = MultiDof::rhs(0.0, &x0.into(), &r, &p).expect("regular mass matrix");
-    println!("MultiDof: states {:?}", MultiDofState::NAMES);
-    println!("x'(0) = {dx:?}");
-    println!("{} operations per evaluation", MultiDof::OPS_EVAL);
+    // The documentation's third choice: a sinusoidal force, a constant torque.
+    let traj = Simulation::new(MultiDof, params, x0)
+        .inputs_fn(|t, _x| MultiDofInputs { F: (2.0 * std::f64::consts::PI * t).sin(), T: 1.0 })
+        .times(linspace(0.0, 20.0, 500))
+        .run()?;
+    let last = traj.last();
+    println!(
+        "multi_dof_holonomic: {} steps, {} rhs evaluations, {} operations per evaluation",
+        traj.steps(),
+        traj.rhs_evaluations(),
+        MultiDof::OPS_EVAL
+    );
+    println!("q1(20) = {:.4} m, q2(20) = {:.4} rad, q3(20) = {:.4} rad", last.q1, last.q2, last.q3);
+    let csv = traj.save_run("target/rudy-examples", "multi_dof_holonomic", &["q1", "q2", "q3"])?;
+    println!("wrote {} and its plot (.svg, .png)", csv.display());
+    Ok(())
 }

@@ -1,17 +1,24 @@
 //! The library's `n_link_pendulum_on_cart` for n = 1, 3 and 10 (as
 //! `pydy.models.n_link_pendulum_on_cart`), and the mass-spring-damper chain.
 
+use rudy::prelude::*;
+
 rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
 rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
 rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
 rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 
-fn main() {
+fn main() -> Result<(), SimError> {
     let hanging = -std::f64::consts::FRAC_PI_2 + 0.1;
-    let p = Cart3Params { g: 9.81, m: [1.0; 4], l: [1.0; 3] };
-    let x = Cart3State { q: [0.0, hanging, hanging, hanging], u: [0.0; 4] };
-    let dx = Cart3::rhs(0.0, &x.into(), &Cart3Inputs { F: 0.0 }, &p).expect("regular mass matrix");
-    println!("Cart3 x'(0) = {dx:?}");
+    let params = Cart3Params { g: 9.81, m: [1.0; 4], l: [1.0; 3] };
+    let x0 = Cart3State { q: [0.0, hanging, hanging, hanging], u: [0.0; 4] };
+    let traj = Simulation::new(Cart3, params, x0).times(linspace(0.0, 10.0, 1000)).run()?;
+    println!(
+        "Cart3: {} steps, {} rhs evaluations; q(10) = {:.4?}",
+        traj.steps(),
+        traj.rhs_evaluations(),
+        traj.last().q
+    );
     for (name, ops) in [
         ("Cart1", Cart1::OPS_EVAL),
         ("Cart3", Cart3::OPS_EVAL),
@@ -20,4 +27,7 @@ fn main() {
     ] {
         println!("{name}: {ops} operations per evaluation");
     }
+    let csv = traj.save_run("target/rudy-examples", "n_link_pendulum_on_cart", &["q0", "q1", "q2", "q3"])?;
+    println!("wrote {} and its plot (.svg, .png)", csv.display());
+    Ok(())
 }

@@ -2,6 +2,8 @@
 //! cylindrical links joined by bobs, each link oriented by two space-fixed
 //! angles relative to the one above it.
 
+use rudy::prelude::*;
+
 rudy::model! {
     /// Three links with bobs at the joints, 3D, with the documentation's
     /// angular velocities (set in the inertial frame).
@@ -31,10 +33,10 @@ rudy::model! {
     gravity(-g * I.y);
 }
 
-fn main() {
+fn main() -> Result<(), SimError> {
     let (length, mass, radius) = (10.0, 10.0, 0.5);
     let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
-    let p = ConicalPendulumParams {
+    let params = ConicalPendulumParams {
         m: [5.0; 3],
         M: [mass; 3],
         l: [length; 3],
@@ -45,8 +47,19 @@ fn main() {
     };
     let ten = 10f64.to_radians();
     let x0 = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] };
-    let dx = ConicalPendulum::rhs(0.0, &x0.into(), &ConicalPendulumInputs {}, &p).expect("regular mass matrix");
-    println!("ConicalPendulum: states {:?}", ConicalPendulumState::NAMES);
-    println!("x'(0) = {dx:?}");
-    println!("{} operations per evaluation", ConicalPendulum::OPS_EVAL);
+    let traj = Simulation::new(ConicalPendulum, params, x0).times(linspace(0.0, 10.0, 600)).run()?;
+    println!(
+        "three_link_conical_pendulum: {} steps, {} rhs evaluations, {} operations per evaluation",
+        traj.steps(),
+        traj.rhs_evaluations(),
+        ConicalPendulum::OPS_EVAL
+    );
+    println!("alpha(10) = {:.4?} rad", traj.last().alpha);
+    let csv = traj.save_run(
+        "target/rudy-examples",
+        "three_link_conical_pendulum",
+        &["alpha0", "alpha1", "alpha2", "beta0", "beta1", "beta2"],
+    )?;
+    println!("wrote {} and its plot (.svg, .png)", csv.display());
+    Ok(())
 }

@@ -35,3 +35,10 @@
 pub use dyn_runtime::*;
 
 pub mod models;
+pub mod plot;
+
+/// The names most programs need.
+pub mod prelude {
+    pub use crate::plot::PlotTrajectory;
+    pub use dyn_runtime::{linspace, Control, Method, Model, SimError, Simulation, Trajectory};
+}

@@ -1,0 +1,139 @@
+//! Plots of trajectory columns against time, to SVG and PNG (what the seed's
+//! examples do with matplotlib).
+
+use dyn_runtime::{Model, SimError, Trajectory};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// A line plot of named columns against time.
+pub struct Plot {
+    title: String,
+    y_label: String,
+    series: Vec<(String, Vec<(f64, f64)>)>,
+    size: (u32, u32),
+}
+
+/// `traj.plot(&["theta", "phi"])` on any trajectory.
+pub trait PlotTrajectory {
+    /// A plot of the named states or outputs; an error names a column that
+    /// does not exist.
+    fn plot(&self, columns: &[&str]) -> Result<Plot, SimError>;
+
+    /// Writes `dir/stem.csv` and a plot of `columns` beside it as
+    /// `dir/stem.svg` and `dir/stem.png`; returns the CSV's path.
+    fn save_run(&self, dir: impl AsRef<Path>, stem: &str, columns: &[&str]) -> Result<std::path::PathBuf, SimError>;
+}
+
+impl<M: Model> PlotTrajectory for Trajectory<M> {
+    fn plot(&self, columns: &[&str]) -> Result<Plot, SimError> {
+        let mut series = Vec::new();
+        for &c in columns {
+            let values = self.column(c).ok_or_else(|| {
+                let known: Vec<&str> = self.column_names().collect();
+                SimError::Settings(format!("no column `{c}` to plot: the columns are {}", known.join(", ")))
+            })?;
+            series.push((c.to_string(), self.times().iter().copied().zip(values).collect()));
+        }
+        Ok(Plot { title: String::new(), y_label: String::new(), series, size: (900, 540) })
+    }
+
+    fn save_run(&self, dir: impl AsRef<Path>, stem: &str, columns: &[&str]) -> Result<std::path::PathBuf, SimError> {
+        let dir = dir.as_ref();
+        std::fs::create_dir_all(dir)?;
+        let csv = dir.join(format!("{stem}.csv"));
+        self.save_csv(&csv)?;
+        let plot = self.plot(columns)?.title(stem);
+        plot.save_svg(dir.join(format!("{stem}.svg")))?;
+        plot.save_png(dir.join(format!("{stem}.png")))?;
+        Ok(csv)
+    }
+}
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        // The font is embedded; registering it cannot fail on a valid file.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+    });
+}
+
+fn failed(e: impl std::fmt::Display) -> SimError {
+    SimError::Io(std::io::Error::other(e.to_string()))
+}
+
+impl Plot {
+    pub fn title(mut self, title: &str) -> Self {
+        self.title = title.to_string();
+        self
+    }
+
+    pub fn y_label(mut self, label: &str) -> Self {
+        self.y_label = label.to_string();
+        self
+    }
+
+    pub fn size(mut self, width: u32, height: u32) -> Self {
+        self.size = (width, height);
+        self
+    }
+
+    pub fn save_svg(&self, path: impl AsRef<Path>) -> Result<(), SimError> {
+        register_font();
+        let root = SVGBackend::new(path.as_ref(), self.size).into_drawing_area();
+        self.draw(root)
+    }
+
+    pub fn save_png(&self, path: impl AsRef<Path>) -> Result<(), SimError> {
+        register_font();
+        let root = BitMapBackend::new(path.as_ref(), self.size).into_drawing_area();
+        self.draw(root)
+    }
+
+    // `!(a > b)` also catches NaN bounds (an all-NaN column).
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), SimError>
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(failed)?;
+        let points = self.series.iter().flat_map(|(_, p)| p.iter());
+        let (mut t0, mut t1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for &(t, y) in points {
+            t0 = t0.min(t);
+            t1 = t1.max(t);
+            if y.is_finite() {
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+        }
+        if !(t1 > t0) {
+            t1 = t0 + 1.0;
+        }
+        if !(y1 > y0) {
+            (y0, y1) = (y0 - 1.0, y0 + 1.0);
+        }
+        let pad = 0.05 * (y1 - y0);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
+            .map_err(failed)?;
+        chart.configure_mesh().x_desc("time [s]").y_desc(&self.y_label).draw().map_err(failed)?;
+        for (k, (name, points)) in self.series.iter().enumerate() {
+            let color = Palette99::pick(k).to_rgba();
+            chart
+                .draw_series(LineSeries::new(points.iter().copied(), color.stroke_width(2)))
+                .map_err(failed)?
+                .label(name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(failed)?;
+        root.present().map_err(failed)?;
+        Ok(())
+    }
+}
