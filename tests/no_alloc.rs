@@ -75,3 +75,35 @@ fn generated_functions_do_not_allocate() {
     });
     assert_eq!(n, 0);
 }
+
+#[test]
+fn integrator_steps_do_not_allocate() {
+    use rudy::integrate::{rk4_step, DormandPrince, Integrator, Radau5, Rk4};
+    use rudy::ModelOde;
+    let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let mut ode = ModelOde { model: &Cart10, params: &p, inputs: Cart10Inputs { F: 0.1 } };
+    let mut x0 = [0.0; 22];
+    for q in x0.iter_mut().take(11).skip(1) {
+        *q = -std::f64::consts::FRAC_PI_2 + 0.1;
+    }
+    let mut x = x0;
+    let mut rk = Rk4::new(1e-3);
+    let mut dp = DormandPrince::new(1e-8, 1e-8);
+    let mut radau = Radau5::new(1e-6, 1e-6);
+    rk.reset(0.0, &x0);
+    dp.reset(0.0, &x0);
+    radau.reset(0.0, &x0);
+    let n = allocations_during(|| {
+        for k in 0..200 {
+            rk4_step(&mut ode, k as f64 * 1e-3, &mut x, 1e-3).unwrap();
+            rk.step(&mut ode, 1.0).unwrap();
+            dp.step(&mut ode, 1.0).unwrap();
+            radau.step(&mut ode, 1.0).unwrap();
+            let mut y = x;
+            dp.interpolate(dp.time(), &mut y);
+            std::hint::black_box(y);
+        }
+    });
+    assert_eq!(n, 0, "allocations in integrator steps");
+    assert!(radau.stats().jacobian_evaluations > 0 && dp.stats().accepted_steps > 0);
+}

@@ -20,7 +20,7 @@ pub mod sim;
 pub mod vector;
 
 pub use linalg::SingularMatrix;
-pub use model::Model;
+pub use model::{Model, ModelOde};
 pub use nalgebra;
 pub use real::Real;
 #[cfg(feature = "std")]

@@ -63,3 +63,34 @@ pub trait Model {
         Ok(false)
     }
 }
+
+/// A model with its parameters and constant inputs as an ODE for the
+/// integrators; works without std (the firmware loop's adapter).
+pub struct ModelOde<'a, M: Model> {
+    pub model: &'a M,
+    pub params: &'a M::Params,
+    pub inputs: M::Inputs,
+}
+
+impl<M: Model> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M> {
+    #[inline]
+    fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), crate::integrate::RhsError> {
+        *dx = self
+            .model
+            .rhs(t, x, &self.inputs, self.params)
+            .map_err(|e| crate::integrate::RhsError::SingularMassMatrix { column: e.column })?;
+        Ok(())
+    }
+
+    #[inline]
+    fn jacobian(
+        &mut self,
+        t: f64,
+        x: &M::StateVector,
+        jac: &mut <M::StateVector as StateVector>::Matrix,
+    ) -> Result<bool, crate::integrate::RhsError> {
+        self.model
+            .jacobian(t, x, &self.inputs, self.params, jac)
+            .map_err(|e| crate::integrate::RhsError::SingularMassMatrix { column: e.column })
+    }
+}
