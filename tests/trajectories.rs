@@ -143,3 +143,89 @@ fn chaos_pendulum_conserves_energy() {
     let phi = traj.column("phi").unwrap();
     assert!(phi.iter().any(|v| v.abs() > 1.0));
 }
+
+/// Sampled inputs are interpolated linearly, so a force ramp sampled at its
+/// ends gives the closed form x = x0 + v0 t + t^3 / (6 m) of a free mass, as
+/// the same ramp given as a closure does.
+#[test]
+fn inputs_as_closures_and_samples() {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 2.0, k: 0.0, c: 0.0, g: 0.0 };
+    let x0 = MassSpringDamperState { x: 0.1, v: -1.0 };
+    let times = rudy::linspace(0.0, 3.0, 31);
+    let exact = |t: f64| 0.1 - t + t.powi(3) / 12.0;
+    let by_closure = Simulation::new(MassSpringDamper, p, x0)
+        .inputs_fn(|t, _x| MassSpringDamperInputs { F: t })
+        .times(times.clone())
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    let sampled = Simulation::new(MassSpringDamper, p, x0)
+        .inputs_sampled(vec![0.0, 3.0], vec![MassSpringDamperInputs { F: 0.0 }, MassSpringDamperInputs { F: 3.0 }])
+        .unwrap()
+        .times(times.clone())
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    for (k, &t) in times.iter().enumerate() {
+        assert!((by_closure.states()[k][0] - exact(t)).abs() < 1e-10, "closure at {t}");
+        assert!((sampled.states()[k][0] - exact(t)).abs() < 1e-10, "samples at {t}");
+    }
+    assert!(matches!(
+        Simulation::new(MassSpringDamper, p, x0)
+            .inputs_sampled(vec![0.0, 1.0], vec![MassSpringDamperInputs { F: 0.0 }]),
+        Err(rudy::SimError::Inputs(_))
+    ));
+}
+
+#[test]
+fn bad_times_and_failures_are_errors_that_name_what_failed() {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
+    let x0 = MassSpringDamperState { x: 0.1, v: -1.0 };
+    let err = Simulation::new(MassSpringDamper, p, x0).times(vec![0.0, 1.0, 0.5]).run().err().unwrap();
+    assert_eq!(err.to_string(), "times must increase: times[2] = 0.5 follows times[1] = 1");
+    let err = Simulation::new(MassSpringDamper, p, x0).run().err().unwrap();
+    assert!(err.to_string().starts_with("no output times"), "{err}");
+    // An input that turns NaN at t = 0.5 poisons the speed there.
+    let err = Simulation::new(MassSpringDamper, p, x0)
+        .inputs_fn(|t, _x| MassSpringDamperInputs { F: if t > 0.5 { f64::NAN } else { 0.0 } })
+        .times(rudy::linspace(0.0, 1.0, 11))
+        .method(Method::Rk4 { h: 0.01 })
+        .run()
+        .err()
+        .unwrap();
+    match err {
+        rudy::SimError::NonFinite { t, state } => {
+            assert!(t > 0.5 && t < 0.52, "t = {t}");
+            assert_eq!(state, "x");
+        }
+        other => panic!("{other}"),
+    }
+    // A zero mass makes the mass matrix singular.
+    let zero_mass = MassSpringDamperParams { m: 0.0, ..p };
+    let err = Simulation::new(MassSpringDamper, zero_mass, x0).times(vec![0.0, 1.0]).run().err().unwrap();
+    assert_eq!(err.to_string(), "the mass matrix is singular at t = 0 (no pivot for speed `v`)");
+}
+
+#[test]
+fn observers_stop_runs_and_trajectories_export_csv() {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
+    let x0 = MassSpringDamperState { x: 0.1, v: -1.0 };
+    let traj = Simulation::new(MassSpringDamper, p, x0)
+        .times(rudy::linspace(0.0, 10.0, 101))
+        .observe(|_t, x| if x.x > 1.0 { rudy::Control::Stop } else { rudy::Control::Continue })
+        .run()
+        .unwrap();
+    let t_stop = traj.stopped_at().expect("stopped");
+    assert!(traj.last().x > 1.0 && traj.len() < 101 && (traj.times()[traj.len() - 1] - t_stop).abs() < 1e-15);
+    let mut csv = Vec::new();
+    traj.write_csv(&mut csv).unwrap();
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,v,energy"));
+    assert_eq!(lines.next(), Some("0,0.1,-1,0.55"));
+    assert_eq!(text.lines().count(), traj.len() + 1);
+    assert!(traj.rhs_evaluations() > traj.steps() && traj.steps() > 0);
+}
