@@ -21,6 +21,8 @@ mod kane;
 mod mech;
 #[path = "../src/parse.rs"]
 mod parse;
+#[path = "../src/solve.rs"]
+mod solve;
 #[path = "../src/sym/mod.rs"]
 mod sym;
 #[path = "../src/validate.rs"]

@@ -12,6 +12,7 @@ use crate::jacobian::Jacobian;
 use crate::kane::Equations;
 use crate::mech::SymbolKind;
 use crate::parse::ModelAst;
+use crate::solve::SymbolicSolve;
 use crate::sym::{Arena, Id, Node, Number, SymId};
 use crate::validate::{Field, Validated};
 use proc_macro2::{Literal, TokenStream};
@@ -419,7 +420,13 @@ pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream
 
 /// The model's items; an error when a constant part of the equations is
 /// not a finite number.
-pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobian>) -> Result<TokenStream, String> {
+pub fn emit(
+    ast: &ModelAst,
+    v: &Validated,
+    eqs: &Equations,
+    solved: &SymbolicSolve,
+    jac: Option<&Jacobian>,
+) -> Result<TokenStream, String> {
     let rt = &ast.krate;
     let m = &v.mech;
     let arena = &m.arena;
@@ -492,6 +499,22 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
         let e = &prog.roots[f];
         assigns.extend(quote!(f[#i] = #e;));
     }
+    // rhs as one program: q', the solved u' and the LDL^T pivots.
+    let rhs_roots: Vec<Id> =
+        eqs.qdot.iter().chain(solved.solution.iter()).chain(solved.pivots.iter()).copied().collect();
+    let rhs_prog = em.program(&rhs_roots);
+    let rhs_body = &rhs_prog.body;
+    let rhs_ops = rhs_prog.ops;
+    let mut rhs_assigns = TokenStream::new();
+    for (i, e) in eqs.qdot.iter().chain(solved.solution.iter()).enumerate() {
+        let t = &rhs_prog.roots[e];
+        rhs_assigns.extend(quote!(dx[#i] = #t;));
+    }
+    for (j, e) in solved.pivots.iter().enumerate() {
+        let t = &rhs_prog.roots[e];
+        rhs_assigns.extend(quote!(piv[#j] = #t;));
+    }
+
     // The Jacobian's own program.
     let (jac_body, jac_assigns, jac_ops) = match jac {
         Some(j) => {
@@ -699,6 +722,8 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
             /// Arithmetic operations and function calls in the generated
             /// evaluation of the mass matrix, forcing vector and kinematics.
             pub const OPS_EVAL: usize = #ops;
+            /// Operations in `rhs`: the evaluation and the symbolic solve.
+            pub const OPS_RHS: usize = #rhs_ops;
             /// Operations in the symbolic part of the Jacobian (0 without one).
             pub const OPS_JACOBIAN: usize = #jac_ops;
 
@@ -784,9 +809,44 @@ pub fn emit(ast: &ModelAst, v: &Validated, eqs: &Equations, jac: Option<&Jacobia
                 #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| if i < #nq { qd[i] } else { f[i - #nq] })
             }
 
+            /// `x' = [q', u']` as one straight-line program (generic over the
+            /// scalar type), with `u'` from a symbolic LDL^T solve of the mass
+            /// matrix, and that solve's pivots.
+            #[doc(hidden)]
+            #[inline]
+            pub fn __rhs<S: #rt::__private::Real>(
+                t: S,
+                x: &[S; #nx],
+                r: &[S; #nr],
+                p: &[S; #np],
+                dx: &mut [S; #nx],
+                piv: &mut [S; #nu],
+            ) {
+                #rhs_body
+                #rhs_assigns
+            }
+
             /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
             /// error if the mass matrix is singular at `x`.
+            #[inline]
             pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let mut dx = [0.0; #nx];
+                let mut piv = [0.0; #nu];
+                Self::__rhs(t, x, &r.to_array(), &p.to_array(), &mut dx, &mut piv);
+                let mut j = 0;
+                while j < #nu {
+                    // A vanishing pivot: a pivoting solve decides whether the
+                    // matrix is singular.
+                    if piv[j] == 0.0 || !piv[j].is_finite() {
+                        return Self::rhs_pivoting(t, x, r, p);
+                    }
+                    j += 1;
+                }
+                Ok(dx)
+            }
+
+            /// `rhs` through the numeric mass matrix and a pivoting solve.
+            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
                 let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
                 let mut dx = [0.0; #nx];
                 let mut i = 0;

@@ -5,7 +5,7 @@
 
 use crate::kane::{self, Culprit};
 use crate::parse::ModelAst;
-use crate::{emit, jacobian, validate};
+use crate::{emit, jacobian, solve, validate};
 use proc_macro2::TokenStream;
 
 pub fn expand(input: TokenStream) -> TokenStream {
@@ -42,6 +42,16 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
             .collect::<Vec<_>>()
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
+    let solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
+        let message = match e {
+            Ok(j) => {
+                let speed = v.mech.arena.symbol_name(v.mech.speeds[j]).to_string();
+                format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not")
+            }
+            Err(_) => "division by zero while solving the mass matrix".to_string(),
+        };
+        (vec![syn::Error::new(v.model_span, message)], None)
+    })?;
     let jac = if ast.exact_jacobian {
         let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
@@ -50,7 +60,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     } else {
         None
     };
-    emit::emit(ast, &v, &eqs, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
+    emit::emit(ast, &v, &eqs, &solved, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
 }
 
 #[cfg(test)]
@@ -168,6 +178,16 @@ mod tests {
             1,
         ));
         assert_eq!(both.len(), 2, "{both:?}");
+    }
+
+    #[test]
+    fn a_speed_that_moves_nothing_is_a_singular_mass_matrix() {
+        let body = PENDULUM.replacen("speeds { u }", "speeds { u, w }", 1).replacen(
+            "kinematics { q.dt() == u }",
+            "coordinates { r } kinematics { q.dt() == u; r.dt() == w }",
+            1,
+        );
+        expect(errors(&body), "the mass matrix is singular: the speed `w` moves no mass");
     }
 
     #[test]

@@ -10,6 +10,7 @@ mod jacobian;
 mod kane;
 mod mech;
 mod parse;
+mod solve;
 mod sym;
 mod validate;
 
