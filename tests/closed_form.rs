@@ -243,3 +243,56 @@ fn energies_and_positions_as_outputs() {
     close(out[3], p.l * f64::sin(q), "y");
     close(out[4], 0.0, "z");
 }
+
+rudy::model! {
+    /// The compound pendulum again, without the exact Jacobian: Radau then
+    /// differentiates numerically.
+    #[no_jacobian]
+    pub struct CompoundFd;
+    constants { m, d, i_o, g }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let G = O.locatenew(d * A.x);
+    G.v2pt_theory(O, N, A);
+    RigidBody::new(G, A, m, (inertia(A, 0, 0, i_o), O));
+    gravity(-g * N.y);
+}
+
+/// Radau with the exact Jacobian and with finite differences reach the same
+/// state; a small-angle run about the hanging equilibrium matches the linear
+/// closed form q = -pi/2 + a cos(w t), w^2 = m g d / I_O.
+#[test]
+fn radau_with_and_without_the_exact_jacobian() {
+    use rudy::{Method, Model, Simulation};
+    let p = CompoundParams { m: 2.0, d: 0.7, i_o: 1.9, g: 9.81 };
+    let a = 1e-4;
+    let q0 = -std::f64::consts::FRAC_PI_2 + a;
+    let exact = Simulation::new(Compound, p, CompoundState { q: q0, u: 0.0 })
+        .times(rudy::linspace(0.0, 3.0, 7))
+        .method(Method::Radau)
+        .tolerances(1e-10, 1e-12)
+        .run()
+        .unwrap();
+    let pf = CompoundFdParams { m: 2.0, d: 0.7, i_o: 1.9, g: 9.81 };
+    let fd = Simulation::new(CompoundFd, pf, CompoundFdState { q: q0, u: 0.0 })
+        .times(rudy::linspace(0.0, 3.0, 7))
+        .method(Method::Radau)
+        .tolerances(1e-10, 1e-12)
+        .run()
+        .unwrap();
+    let w = (p.m * p.g * p.d / p.i_o).sqrt();
+    for k in 0..7 {
+        let t = exact.times()[k];
+        let linear = -std::f64::consts::FRAC_PI_2 + a * (w * t).cos();
+        assert!((exact.states()[k][0] - linear).abs() < 1e-9, "t = {t}");
+        assert!((exact.states()[k][0] - fd.states()[k][0]).abs() < 1e-9);
+    }
+    let mut j = [[0.0; 2]; 2];
+    assert!(Compound.jacobian(0.0, &[q0, 0.0], &CompoundInputs {}, &p, &mut j).unwrap());
+    assert!(!CompoundFd.jacobian(0.0, &[q0, 0.0], &CompoundFdInputs {}, &pf, &mut j).unwrap());
+    assert!(exact.stats().jacobian_evaluations > 0);
+}

@@ -229,3 +229,24 @@ fn observers_stop_runs_and_trajectories_export_csv() {
     assert_eq!(text.lines().count(), traj.len() + 1);
     assert!(traj.rhs_evaluations() > traj.steps() && traj.steps() > 0);
 }
+
+#[test]
+fn tolerances_per_state_by_name() {
+    use msd::*;
+    let p = MassSpringDamperParams { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
+    let x0 = MassSpringDamperState { x: 0.1, v: -1.0 };
+    let run = |sim: Simulation<MassSpringDamper>| sim.times(rudy::linspace(0.0, 5.0, 51)).run().unwrap();
+    let scalar = run(Simulation::new(MassSpringDamper, p, x0).tolerances(1e-9, 1e-9));
+    let same = run(Simulation::new(MassSpringDamper, p, x0)
+        .tolerances_per_state(MassSpringDamperState { x: 1e-9, v: 1e-9 }, MassSpringDamperState { x: 1e-9, v: 1e-9 }));
+    assert_eq!(scalar.states(), same.states());
+    // Loosening one state's tolerance lets the steps grow.
+    let loose = run(Simulation::new(MassSpringDamper, p, x0)
+        .tolerances_per_state(MassSpringDamperState { x: 1e-9, v: 1e-3 }, MassSpringDamperState { x: 1e-9, v: 1e-3 }));
+    assert!(loose.steps() < scalar.steps());
+    let bad = Simulation::new(MassSpringDamper, p, x0)
+        .tolerances_per_state(MassSpringDamperState { x: 1e-9, v: -1.0 }, MassSpringDamperState { x: 0.0, v: 0.0 })
+        .times(vec![0.0, 1.0])
+        .run();
+    assert!(bad.err().unwrap().to_string().contains("`v`"));
+}

@@ -135,6 +135,8 @@ pub struct Simulation<'a, M: Model> {
     method: Method,
     rtol: f64,
     atol: f64,
+    /// Per-state tolerances, when given.
+    tolerance_vectors: Option<Tolerances<M::StateVector>>,
     max_steps: u64,
     progress: bool,
     observer: Option<Observer<'a, M>>,
@@ -163,6 +165,7 @@ impl<'a, M: Model> Simulation<'a, M> {
             method: Method::DormandPrince,
             rtol: 1e-8,
             atol: 1e-8,
+            tolerance_vectors: None,
             max_steps: 10_000_000,
             progress: false,
             observer: None,
@@ -235,6 +238,13 @@ impl<'a, M: Model> Simulation<'a, M> {
         self
     }
 
+    /// Relative and absolute tolerances per state, by name (the adaptive
+    /// methods weigh each state's error by its own `atol + rtol |x|`).
+    pub fn tolerances_per_state(mut self, rtol: M::State, atol: M::State) -> Self {
+        self.tolerance_vectors = Some(Tolerances { rtol: rtol.into(), atol: atol.into() });
+        self
+    }
+
     pub fn max_steps(mut self, n: u64) -> Self {
         self.max_steps = n;
         self
@@ -259,6 +269,16 @@ impl<'a, M: Model> Simulation<'a, M> {
         if !(rtol > 0.0) || !(atol >= 0.0) || !rtol.is_finite() || !atol.is_finite() {
             return Err(SimError::Settings(std::format!("tolerances must be positive: rtol = {rtol}, atol = {atol}")));
         }
+        let tolerances = self.tolerance_vectors.unwrap_or(Tolerances::scalar(rtol, atol));
+        for i in 0..M::N_STATES {
+            let (r, a) = (tolerances.rtol[i], tolerances.atol[i]);
+            if !(r > 0.0) || !(a >= 0.0) || !r.is_finite() || !a.is_finite() {
+                return Err(SimError::Settings(std::format!(
+                    "the tolerances of `{}` must be positive: rtol = {r}, atol = {a}",
+                    M::STATE_NAMES[i]
+                )));
+            }
+        }
         match self.method {
             Method::Rk4 { h } => {
                 if !(h > 0.0) || !h.is_finite() {
@@ -267,12 +287,12 @@ impl<'a, M: Model> Simulation<'a, M> {
                 self.run_with(Rk4::new(h))
             }
             Method::DormandPrince => {
-                let mut i = DormandPrince::with_tolerances(Tolerances::scalar(rtol, atol));
+                let mut i = DormandPrince::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
                 self.run_with(i)
             }
             Method::Radau => {
-                let mut i = Radau5::with_tolerances(Tolerances::scalar(rtol, atol));
+                let mut i = Radau5::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
                 self.run_with(i)
             }
