@@ -48,3 +48,10 @@ fn expand(bencher: divan::Bencher, name: &str) {
     let input = tokens(name);
     bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
 }
+
+#[divan::bench(args = ["three_link_conical_pendulum", "n_link_pendulum_on_cart:10"])]
+fn expand_without_jacobian(bencher: divan::Bencher, name: &str) {
+    let src = sources::model_source(name).replacen("pub struct", "#[no_jacobian] pub struct", 1);
+    let input: TokenStream = src.parse().unwrap();
+    bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
+}

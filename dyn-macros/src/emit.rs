@@ -13,11 +13,11 @@ use crate::kane::Equations;
 use crate::mech::SymbolKind;
 use crate::parse::ModelAst;
 use crate::solve::SymbolicSolve;
+use crate::sym::FxMap as HashMap;
 use crate::sym::{Arena, Id, Node, Number, SymId};
 use crate::validate::{Field, Validated};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use std::collections::HashMap;
 
 /// Above this many temporaries a function uses a slot array, not `let`s
 /// (rustc's debug build overflows its stack near 2,500 nested `let`s).
@@ -50,9 +50,21 @@ struct Emitter<'a> {
     sources: HashMap<SymId, Source>,
     /// A closed subexpression that is not a finite number (`sqrt(-1.0)`).
     non_finite: std::cell::Cell<Option<f64>>,
+    /// Values of closed subexpressions already folded.
+    constants: std::cell::RefCell<HashMap<Id, f64>>,
 }
 
 impl Emitter<'_> {
+    /// The value of a closed subexpression, folded once.
+    fn constant(&self, id: Id) -> f64 {
+        if let Some(&v) = self.constants.borrow().get(&id) {
+            return v;
+        }
+        let v = crate::sym::evaluate(self.arena, &[id], &[])[0];
+        self.constants.borrow_mut().insert(id, v);
+        v
+    }
+
     fn number(&self, x: f64) -> TokenStream {
         if !x.is_finite() {
             self.non_finite.set(Some(x));
@@ -79,7 +91,7 @@ impl Emitter<'_> {
     fn program(&self, roots: &[Id]) -> Program {
         let a = self.arena;
         let order = a.reachable(roots);
-        let mut uses: HashMap<Id, u32> = HashMap::new();
+        let mut uses: HashMap<Id, u32> = HashMap::default();
         for &id in &order {
             match a.node(id) {
                 // A small integer power is emitted as repeated products: its
@@ -100,9 +112,9 @@ impl Emitter<'_> {
             *uses.entry(*r).or_default() += 1;
         }
         // Decide which nodes get a temporary, in topological order.
-        let mut depth: HashMap<Id, u32> = HashMap::new();
+        let mut depth: HashMap<Id, u32> = HashMap::default();
         let mut bound: Vec<Id> = Vec::new();
-        let mut is_bound: HashMap<Id, usize> = HashMap::new();
+        let mut is_bound: HashMap<Id, usize> = HashMap::default();
         for &id in &order {
             let closed = a.free(id).is_empty();
             let atomic = matches!(a.node(id), Node::Num(_) | Node::Pi | Node::Sym(_)) || closed;
@@ -136,9 +148,8 @@ impl Emitter<'_> {
             let n = bound.len();
             body.extend(quote!(let mut __t = [S::ZERO; #n];));
         }
-        let mut lowered: HashMap<Id, TokenStream> = HashMap::new();
         for &id in &bound {
-            let e = self.expr(id, &is_bound, &name, &mut ops, &mut lowered, true);
+            let e = self.expr(id, &is_bound, &name, &mut ops, true);
             let k = is_bound[&id];
             let target = name(k);
             if slots {
@@ -147,9 +158,9 @@ impl Emitter<'_> {
                 body.extend(quote!(let #target = #e;));
             }
         }
-        let mut root_tokens = HashMap::new();
+        let mut root_tokens = HashMap::default();
         for &r in roots {
-            let e = self.expr(r, &is_bound, &name, &mut ops, &mut lowered, false);
+            let e = self.expr(r, &is_bound, &name, &mut ops, false);
             root_tokens.insert(r, e);
         }
         Program { body, ops, roots: root_tokens }
@@ -163,7 +174,6 @@ impl Emitter<'_> {
         bound: &HashMap<Id, usize>,
         name: &impl Fn(usize) -> TokenStream,
         ops: &mut usize,
-        lowered: &mut HashMap<Id, TokenStream>,
         defining: bool,
     ) -> TokenStream {
         if !defining {
@@ -171,17 +181,11 @@ impl Emitter<'_> {
                 return name(k);
             }
         }
-        if !defining {
-            if let Some(t) = lowered.get(&id) {
-                return t.clone();
-            }
-        }
         let a = self.arena;
         if a.free(id).is_empty() {
-            let v = crate::sym::evaluate(a, &[id], &[]);
-            return self.number(v[0]);
+            return self.number(self.constant(id));
         }
-        let mut child = |c: Id, ops: &mut usize| self.expr(c, bound, name, ops, lowered, false);
+        let child = |c: Id, ops: &mut usize| self.expr(c, bound, name, ops, false);
         let t = match a.node(id).clone() {
             Node::Num(n) => self.number(n.to_f64()),
             Node::Pi => quote!(S::PI),
@@ -444,7 +448,7 @@ pub fn emit(
     let (nq, nu, np, nr) = (coords.len(), speeds.len(), consts.len(), inputs.len());
     let nx = nq + nu;
 
-    let mut sources = HashMap::new();
+    let mut sources = HashMap::default();
     for (i, s) in m.coordinates.iter().enumerate() {
         sources.insert(*s, Source::State(i));
     }
@@ -465,7 +469,7 @@ pub fn emit(
             sources.insert(SymId(s as u32), Source::Time);
         }
     }
-    let em = Emitter { arena, sources, non_finite: std::cell::Cell::new(None) };
+    let em = Emitter { arena, sources, non_finite: std::cell::Cell::new(None), constants: Default::default() };
 
     // One program for q', M (upper triangle) and f: they share most of their
     // subexpressions.

@@ -25,8 +25,32 @@ pub fn expand(input: TokenStream) -> TokenStream {
 
 type Failure = (Vec<syn::Error>, Option<validate::Meta>);
 
+/// With `RUDY_TIMING` set in the environment, the macro reports the time
+/// of each phase on stderr.
+struct Timer {
+    on: bool,
+    last: std::time::Instant,
+    model: String,
+}
+
+impl Timer {
+    fn lap(&mut self, phase: &str) {
+        if self.on {
+            let now = std::time::Instant::now();
+            eprintln!("rudy: {} {phase}: {:.3} ms", self.model, (now - self.last).as_secs_f64() * 1e3);
+            self.last = now;
+        }
+    }
+}
+
 fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
+    let mut timer = Timer {
+        on: std::env::var_os("RUDY_TIMING").is_some(),
+        last: std::time::Instant::now(),
+        model: ast.name.to_string(),
+    };
     let mut v = validate::validate(ast).map_err(|(e, meta)| (e, Some(meta)))?;
+    timer.lap("validate (mechanics)");
     let eqs = kane::derive(&mut v.mech).map_err(|errors| {
         errors
             .into_iter()
@@ -42,6 +66,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
             .collect::<Vec<_>>()
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
+    timer.lap("Kane's method");
     let solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
         let message = match e {
             Ok(j) => {
@@ -52,6 +77,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         };
         (vec![syn::Error::new(v.model_span, message)], None)
     })?;
+    timer.lap("symbolic solve");
     let jac = if ast.exact_jacobian {
         let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
@@ -60,7 +86,11 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     } else {
         None
     };
-    emit::emit(ast, &v, &eqs, &solved, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None))
+    timer.lap("Jacobian");
+    let out =
+        emit::emit(ast, &v, &eqs, &solved, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None));
+    timer.lap("emit");
+    out
 }
 
 #[cfg(test)]

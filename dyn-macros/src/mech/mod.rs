@@ -9,8 +9,8 @@ mod vector;
 pub use frame::{rotation_axes, Orientation};
 pub use vector::{Dyadic, Vector};
 
+use crate::sym::FxMap as HashMap;
 use crate::sym::{Arena, Derivation, Id, MathError, SymId};
-use std::collections::HashMap;
 use std::fmt;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -170,7 +170,7 @@ impl Mechanics {
             time,
             frames: Vec::new(),
             ang_vel: Vec::new(),
-            convert_cache: HashMap::new(),
+            convert_cache: HashMap::default(),
             points: Vec::new(),
             bodies: Vec::new(),
             loads: Vec::new(),

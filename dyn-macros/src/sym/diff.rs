@@ -6,14 +6,14 @@
 //! repeated requests (every partial velocity, every acceleration) share work.
 
 use super::expr::{Arena, Func, Id, MathError, Node, SymId};
+use super::fxhash::{FxMap, FxSet};
 use super::number::Number;
 use super::symset::SymSet;
-use std::collections::HashMap;
 
 pub struct Derivation {
-    rates: HashMap<SymId, Id>,
+    rates: FxMap<SymId, Id>,
     moving: SymSet,
-    memo: HashMap<Id, Id>,
+    memo: FxMap<Id, Id>,
 }
 
 impl Derivation {
@@ -26,14 +26,14 @@ impl Derivation {
     /// constant.
     pub fn along(arena: &Arena, rates: impl IntoIterator<Item = (SymId, Id)>) -> Derivation {
         let mut moving = SymSet::default();
-        let mut map = HashMap::new();
+        let mut map = FxMap::default();
         for (s, r) in rates {
             if !arena.is_zero(r) {
                 moving.insert(s);
                 map.insert(s, r);
             }
         }
-        Derivation { rates: map, moving, memo: HashMap::new() }
+        Derivation { rates: map, moving, memo: FxMap::default() }
     }
 
     pub fn apply(&mut self, arena: &mut Arena, root: Id) -> Result<Id, MathError> {
@@ -151,19 +151,19 @@ impl Derivation {
 /// Replaces symbols by expressions, rebuilding (and re-simplifying) every node
 /// above them.
 pub struct Substitution {
-    map: HashMap<SymId, Id>,
+    map: FxMap<SymId, Id>,
     touched: SymSet,
-    memo: HashMap<Id, Id>,
+    memo: FxMap<Id, Id>,
 }
 
 impl Substitution {
     pub fn new(map: impl IntoIterator<Item = (SymId, Id)>) -> Substitution {
-        let map: HashMap<SymId, Id> = map.into_iter().collect();
+        let map: FxMap<SymId, Id> = map.into_iter().collect();
         let mut touched = SymSet::default();
         for s in map.keys() {
             touched.insert(*s);
         }
-        Substitution { map, touched, memo: HashMap::new() }
+        Substitution { map, touched, memo: FxMap::default() }
     }
 
     pub fn apply(&mut self, arena: &mut Arena, root: Id) -> Result<Id, MathError> {
@@ -195,7 +195,7 @@ impl Substitution {
 /// Nodes reachable from `root` through nodes satisfying `keep`, in increasing
 /// id order (children first).
 fn reachable_where(arena: &Arena, root: Id, keep: impl Fn(&Arena, Id) -> bool) -> Vec<Id> {
-    let mut seen = std::collections::HashSet::new();
+    let mut seen = FxSet::default();
     let mut stack = vec![root];
     let mut out = Vec::new();
     while let Some(id) = stack.pop() {
@@ -212,8 +212,9 @@ fn reachable_where(arena: &Arena, root: Id, keep: impl Fn(&Arena, Id) -> bool) -
 /// Numeric evaluation of several roots at once; `values[s]` is the value of
 /// symbol `s`.
 pub fn evaluate(arena: &Arena, roots: &[Id], values: &[f64]) -> Vec<f64> {
-    let order = arena.reachable(roots);
-    let mut val: HashMap<Id, f64> = HashMap::with_capacity(order.len());
+    // One root (the emitter's constant folding): walk only its own nodes.
+    let order = if roots.len() == 1 { reachable_where(arena, roots[0], |_, _| true) } else { arena.reachable(roots) };
+    let mut val: FxMap<Id, f64> = FxMap::default();
     for &id in &order {
         let v = match arena.node(id) {
             Node::Num(n) => n.to_f64(),

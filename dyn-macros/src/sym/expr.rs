@@ -12,9 +12,9 @@
 //!   numeric coefficient (that lives in the enclosing sum);
 //! - numbers stay exact rationals unless a float is involved.
 
+use super::fxhash::FxMap;
 use super::number::Number;
 use super::symset::SymSet;
-use std::collections::HashMap;
 
 /// An expression in an [`Arena`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -128,7 +128,7 @@ pub enum MathError {
 pub struct Arena {
     nodes: Vec<Node>,
     free: Vec<SymSet>,
-    interned: HashMap<Node, Id>,
+    interned: FxMap<Node, Id>,
     names: Vec<String>,
     pub zero: Id,
     pub one: Id,
@@ -147,7 +147,7 @@ impl Arena {
         let mut arena = Arena {
             nodes: Vec::new(),
             free: Vec::new(),
-            interned: HashMap::new(),
+            interned: FxMap::default(),
             names: Vec::new(),
             zero: Id(0),
             one: Id(0),

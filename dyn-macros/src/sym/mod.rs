@@ -5,6 +5,7 @@
 mod collect;
 mod diff;
 mod expr;
+mod fxhash;
 mod number;
 // The printer and its parser serve the tests and debugging.
 #[cfg_attr(not(test), allow(dead_code))]
@@ -14,6 +15,7 @@ mod symset;
 pub use collect::Collector;
 pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
+pub use fxhash::FxMap;
 pub use number::Number;
 
 #[cfg(test)]
