@@ -33,10 +33,11 @@ rudy::model! {
     gravity(-g * I.y);
 }
 
-fn main() -> Result<(), SimError> {
+/// The documentation's values: 10 m links of 10 kg, 0.5 m radius, 5 kg bobs.
+pub fn documented_params() -> ConicalPendulumParams {
     let (length, mass, radius) = (10.0, 10.0, 0.5);
     let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
-    let params = ConicalPendulumParams {
+    ConicalPendulumParams {
         m: [5.0; 3],
         M: [mass; 3],
         l: [length; 3],
@@ -44,7 +45,11 @@ fn main() -> Result<(), SimError> {
         Iyy: [mass * radius * radius; 3],
         Izz: [ixx; 3],
         g: 9.8,
-    };
+    }
+}
+
+fn main() -> Result<(), SimError> {
+    let params = documented_params();
     let ten = 10f64.to_radians();
     let x0 = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] };
     let traj = Simulation::new(ConicalPendulum, params, x0).times(linspace(0.0, 10.0, 600)).run()?;

@@ -5,22 +5,34 @@ fn close(got: f64, want: f64, what: &str) {
     assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "{what}: {got:e} vs {want:e}");
 }
 
-rudy::model! {
-    /// A compound pendulum whose inertia is given about the pivot (parallel
-    /// axis theorem inside the macro).
-    pub struct Compound;
-    constants { m, d, i_o, g }
-    coordinates { q }
-    speeds { u }
-    kinematics { q.dt() == u }
-    let N = ReferenceFrame::newtonian();
-    let A = N.orientnew_axis(q, N.z);
-    let O = Point::fixed_in(N);
-    let G = O.locatenew(d * A.x);
-    G.v2pt_theory(O, N, A);
-    RigidBody::new(G, A, m, (inertia(A, 0, 0, i_o), O));
-    gravity(-g * N.y);
+/// A compound pendulum whose inertia is given about the pivot (parallel
+/// axis theorem inside the macro), with and without the exact Jacobian.
+macro_rules! compound_pendulum {
+    ($(#[$attr:meta])* $name:ident) => {
+        rudy::model! {
+            $(#[$attr])*
+            pub struct $name;
+            constants { m, d, i_o, g }
+            coordinates { q }
+            speeds { u }
+            kinematics { q.dt() == u }
+            let N = ReferenceFrame::newtonian();
+            let A = N.orientnew_axis(q, N.z);
+            let O = Point::fixed_in(N);
+            let G = O.locatenew(d * A.x);
+            G.v2pt_theory(O, N, A);
+            RigidBody::new(G, A, m, (inertia(A, 0, 0, i_o), O));
+            gravity(-g * N.y);
+        }
+    };
 }
+
+compound_pendulum!(Compound);
+// Radau then differentiates numerically.
+compound_pendulum!(
+    #[no_jacobian]
+    CompoundFd
+);
 
 /// I_O q'' = -m g d cos q.
 #[test]
@@ -242,24 +254,6 @@ fn energies_and_positions_as_outputs() {
     close(out[2], p.l * f64::cos(q), "x");
     close(out[3], p.l * f64::sin(q), "y");
     close(out[4], 0.0, "z");
-}
-
-rudy::model! {
-    /// The compound pendulum again, without the exact Jacobian: Radau then
-    /// differentiates numerically.
-    #[no_jacobian]
-    pub struct CompoundFd;
-    constants { m, d, i_o, g }
-    coordinates { q }
-    speeds { u }
-    kinematics { q.dt() == u }
-    let N = ReferenceFrame::newtonian();
-    let A = N.orientnew_axis(q, N.z);
-    let O = Point::fixed_in(N);
-    let G = O.locatenew(d * A.x);
-    G.v2pt_theory(O, N, A);
-    RigidBody::new(G, A, m, (inertia(A, 0, 0, i_o), O));
-    gravity(-g * N.y);
 }
 
 /// Radau with the exact Jacobian and with finite differences reach the same

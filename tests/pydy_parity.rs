@@ -8,40 +8,11 @@
 #[path = "support/models.rs"]
 mod models;
 
+#[path = "support/reference.rs"]
+mod reference;
+
 use models::*;
-use serde_json::Value;
-use std::path::PathBuf;
-
-fn reference(name: &str) -> Value {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [root.join("tests/reference").join(name), root.join("../shared/reference/pydy").join(name)];
-    let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_str().expect("floats are stored as text").parse().unwrap()
-}
-
-/// PyDy's printed names to ours: `x0(t)` -> `x0`, `I_{B_bo}` -> `I_B_bo`.
-fn plain(name: &str) -> String {
-    name.trim_end_matches("(t)").replace(['{', '}'], "")
-}
-
-/// Values from the reference, reordered into our order of `names`.
-fn reorder(ref_names: &Value, values: &Value, names: &[&str]) -> Vec<f64> {
-    let ref_names: Vec<String> = ref_names.as_array().unwrap().iter().map(|n| plain(n.as_str().unwrap())).collect();
-    names
-        .iter()
-        .map(|n| {
-            let k = ref_names
-                .iter()
-                .position(|r| r == n)
-                .unwrap_or_else(|| panic!("`{n}` is not in the reference ({ref_names:?})"));
-            num(&values[k])
-        })
-        .collect()
-}
+use reference::{num, nums, plain, reference, reorder};
 
 fn close(got: f64, want: f64, what: &str) {
     let tol = 1e-12 * want.abs().max(1.0);
@@ -59,11 +30,13 @@ macro_rules! parity {
         let points = r["points"].as_array().unwrap();
         assert!(points.len() >= 5);
         for (k, pt) in points.iter().enumerate() {
-            let x: [f64; $state::LEN] = reorder(&r["states"], &pt["state"], &$state::NAMES).try_into().unwrap();
-            let p =
-                $params::from_array(&reorder(&r["constants"], &pt["constants"], &$params::NAMES).try_into().unwrap());
-            let inp =
-                $inputs::from_array(&reorder(&r["specifieds"], &pt["specifieds"], &$inputs::NAMES).try_into().unwrap());
+            let x: [f64; $state::LEN] = reorder(&r["states"], &nums(&pt["state"]), &$state::NAMES).try_into().unwrap();
+            let p = $params::from_array(
+                &reorder(&r["constants"], &nums(&pt["constants"]), &$params::NAMES).try_into().unwrap(),
+            );
+            let inp = $inputs::from_array(
+                &reorder(&r["specifieds"], &nums(&pt["specifieds"]), &$inputs::NAMES).try_into().unwrap(),
+            );
             let dx = $model::rhs(0.0, &x, &inp, &p).unwrap();
             let mm = $model::mass_matrix_full(&x, &inp, &p);
             let ff = $model::forcing_full(&x, &inp, &p);

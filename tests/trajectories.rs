@@ -7,31 +7,12 @@
 #[path = "support/models.rs"]
 mod models;
 
+#[path = "support/reference.rs"]
+mod reference;
+
 use models::*;
+use reference::{nums, reference, reorder};
 use rudy::{Method, Simulation};
-use serde_json::Value;
-use std::path::PathBuf;
-
-fn reference(name: &str) -> Value {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [root.join("tests/reference").join(name), root.join("../shared/reference/pydy").join(name)];
-    let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn nums(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().parse().unwrap()).collect()
-}
-
-fn plain(name: &str) -> String {
-    name.trim_end_matches("(t)").replace(['{', '}'], "")
-}
-
-/// Reference values in the reference's name order, reordered to ours.
-fn reorder(ref_names: &Value, values: &[f64], names: &[&str]) -> Vec<f64> {
-    let ref_names: Vec<String> = ref_names.as_array().unwrap().iter().map(|n| plain(n.as_str().unwrap())).collect();
-    names.iter().map(|n| values[ref_names.iter().position(|r| r == n).unwrap()]).collect()
-}
 
 macro_rules! trajectory {
     ($model:ident, $params:ident, $state:ident, $inputs:ident, $file:expr, $key:expr) => {{

@@ -26,15 +26,5 @@ rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 /// The conical pendulum's documented parameters (PyDy docs 1.19).
 #[allow(dead_code)]
 pub fn conical_params() -> conical::ConicalPendulumParams {
-    let (length, mass, radius) = (10.0, 10.0, 0.5);
-    let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
-    conical::ConicalPendulumParams {
-        m: [5.0; 3],
-        M: [mass; 3],
-        l: [length; 3],
-        Ixx: [ixx; 3],
-        Iyy: [mass * radius * radius; 3],
-        Izz: [ixx; 3],
-        g: 9.8,
-    }
+    conical::documented_params()
 }
