@@ -78,7 +78,7 @@ fn generated_functions_do_not_allocate() {
 
 #[test]
 fn integrator_steps_do_not_allocate() {
-    use rudy::integrate::{rk4_step, DormandPrince, Integrator, Radau5, Rk4};
+    use rudy::integrate::{rk4_step, Dop853, DormandPrince, Integrator, Radau5, Rk4};
     use rudy::ModelOde;
     let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
     let mut ode = ModelOde { model: &Cart10, params: &p, inputs: Cart10Inputs { F: 0.1 } };
@@ -90,6 +90,8 @@ fn integrator_steps_do_not_allocate() {
     let mut rk = Rk4::new(1e-3);
     let mut dp = DormandPrince::new(1e-8, 1e-8);
     let mut radau = Radau5::new(1e-6, 1e-6);
+    let mut d8 = Dop853::new(1e-8, 1e-8);
+    d8.reset(0.0, &x0);
     rk.reset(0.0, &x0);
     dp.reset(0.0, &x0);
     radau.reset(0.0, &x0);
@@ -99,6 +101,8 @@ fn integrator_steps_do_not_allocate() {
             rk.step(&mut ode, 1.0).unwrap();
             dp.step(&mut ode, 1.0).unwrap();
             radau.step(&mut ode, 1.0).unwrap();
+            d8.step(&mut ode, 1.0).unwrap();
+            d8.prepare_dense(&mut ode).unwrap();
             let mut y = x;
             dp.interpolate(dp.time(), &mut y);
             std::hint::black_box(y);

@@ -2,7 +2,7 @@
 //! 1e-12, good to about 3e-11; `shared/reference/pydy/*.json` and
 //! `tests/reference/*.json`): every sample agrees to 1e-8 relative (1e-8
 //! absolute below 1) with Dormand-Prince at tolerances of 1e-12, and with
-//! Radau IIA at the same tolerances.
+//! DOP853 and Radau IIA at the same tolerances.
 
 #[path = "support/models.rs"]
 mod models;
@@ -27,7 +27,7 @@ macro_rules! trajectory {
         let x0: [f64; $state::LEN] = nums(&tr["x0"]).try_into().unwrap();
         let times = nums(&tr["times"]);
         let expected: Vec<Vec<f64>> = tr["states"].as_array().unwrap().iter().map(nums).collect();
-        for method in [Method::DormandPrince, Method::Radau] {
+        for method in [Method::DormandPrince, Method::Dop853, Method::Radau] {
             let traj = Simulation::with_inputs($model, p, $state::from(x0), inputs)
                 .times(times.clone())
                 .method(method)

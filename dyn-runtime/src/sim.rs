@@ -5,7 +5,7 @@
 //! storage is reserved before it starts.
 
 use crate::integrate::{
-    DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
+    Dop853, DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
 };
 use crate::model::Model;
 use crate::vector::StateVector;
@@ -33,6 +33,9 @@ pub enum Method {
     Rk4 { h: f64 },
     /// Adaptive Dormand-Prince 5(4) with dense output (the default).
     DormandPrince,
+    /// Adaptive DOP853 (order 8) with dense output: fewer steps at tight
+    /// tolerances.
+    Dop853,
     /// Radau IIA of order 5 for stiff models, with the model's exact
     /// Jacobian (finite differences for `#[no_jacobian]` models).
     Radau,
@@ -291,6 +294,11 @@ impl<'a, M: Model> Simulation<'a, M> {
                 i.max_steps = self.max_steps;
                 self.run_with(i)
             }
+            Method::Dop853 => {
+                let mut i = Dop853::with_tolerances(tolerances);
+                i.max_steps = self.max_steps;
+                self.run_with(i)
+            }
             Method::Radau => {
                 let mut i = Radau5::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
@@ -323,6 +331,7 @@ impl<'a, M: Model> Simulation<'a, M> {
                     integrator.step(&mut system, target).map_err(named::<M>)?;
                     progress.update(integrator.time());
                 }
+                integrator.prepare_dense(&mut system).map_err(named::<M>)?;
                 if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
                     sample = *integrator.state();
                 }

@@ -1,5 +1,6 @@
 //! Integrators for `x' = f(t, x)`: fixed-step RK4, adaptive Dormand-Prince
-//! 5(4) with dense output, and the stiff Radau IIA of order 5. All work on
+//! 5(4) and DOP853 (order 8) with dense output, and the stiff Radau IIA of
+//! order 5. All work on
 //! fixed-size storage and never allocate; all sit behind [`Integrator`], so
 //! a user can plug in their own (PyDy's `ode_solver`).
 //!
@@ -7,12 +8,14 @@
 //! returns why it stopped; failures are [`IntegrationError`]s carrying the
 //! time (and the state index where one is at fault).
 
+mod dop853;
 mod dopri5;
 mod radau5;
 mod rk4;
 #[cfg(test)]
 mod tests;
 
+pub use dop853::Dop853;
 pub use dopri5::DormandPrince;
 pub use radau5::Radau5;
 pub use rk4::{rk4_step, Rk4};
@@ -134,6 +137,11 @@ pub trait Integrator<V: StateVector> {
     /// The solution at `t` within the last step, where the method has dense
     /// output; `false` otherwise.
     fn interpolate(&self, t: f64, out: &mut V) -> bool;
+    /// Readies dense output for the last step where a method computes it
+    /// only on demand (DOP853's extra stages); called before `interpolate`.
+    fn prepare_dense<S: OdeSystem<V>>(&mut self, _sys: &mut S) -> Result<(), IntegrationError> {
+        Ok(())
+    }
     /// Whether [`Integrator::interpolate`] works (so that output times need
     /// not be hit by steps).
     fn has_dense_output(&self) -> bool;

@@ -67,6 +67,7 @@ fn run<V: StateVector, I: Integrator<V>, S: OdeSystem<V>>(
         while integ.time() < tk {
             integ.step(sys, if integ.has_dense_output() { t_final } else { tk })?;
         }
+        integ.prepare_dense(sys)?;
         if !integ.interpolate(tk, &mut out[k]) {
             out[k] = *integ.state();
         }
@@ -88,6 +89,15 @@ fn oscillator_over_a_thousand_periods() {
     assert!((energy - 0.5).abs() < 1e-7, "energy {energy}");
     let phase = x[1].atan2(x[0]);
     assert!(phase.abs() < 1e-6, "phase {phase}");
+    // DOP853 at the same tolerance: as accurate, in fewer evaluations.
+    let mut d8 = Dop853::new(1e-11, 1e-11);
+    d8.reset(0.0, &[1.0, 0.0]);
+    while d8.time() < t_end {
+        d8.step(&mut Oscillator, t_end).unwrap();
+    }
+    let y = d8.state();
+    assert!((0.5 * (y[0] * y[0] + y[1] * y[1]) - 0.5).abs() < 1e-7 && y[1].atan2(y[0]).abs() < 1e-6);
+    assert!(d8.stats().rhs_evaluations < dp.stats().rhs_evaluations / 2, "{:?} vs {:?}", d8.stats(), dp.stats());
     // RK4 with 100 steps a period: global error h^4 t/120-ish.
     let mut rk = Rk4::new(2.0 * PI / 100.0);
     rk.reset(0.0, &[1.0, 0.0]);
@@ -118,6 +128,14 @@ fn kepler_orbit_returns_to_its_start() {
     }
     let energy = 0.5 * (x[2] * x[2] + x[3] * x[3]) - 1.0 / (x[0] * x[0] + x[1] * x[1]).sqrt();
     assert!((energy + 0.5).abs() < 1e-10, "energy {energy}");
+    let mut d8 = Dop853::new(1e-12, 1e-12);
+    d8.reset(0.0, &x0);
+    while d8.time() < t_end {
+        d8.step(&mut Kepler, t_end).unwrap();
+    }
+    for i in 0..4 {
+        assert!((d8.state()[i] - x0[i]).abs() < 1e-8, "DOP853 component {i}");
+    }
 }
 
 #[test]
@@ -129,7 +147,12 @@ fn dense_output_is_accurate_between_steps() {
         assert!((out[k][0] - t.cos()).abs() < 1e-8, "t = {t}: {} vs {}", out[k][0], t.cos());
         assert!((out[k][1] + t.sin()).abs() < 1e-8);
     }
-    // Far fewer steps than outputs would force if the steps had to hit them.
+    let mut d8 = Dop853::new(1e-10, 1e-10);
+    let out = run(&mut d8, &mut Oscillator, [1.0, 0.0], &times).unwrap();
+    for (k, &t) in times.iter().enumerate() {
+        assert!((out[k][0] - t.cos()).abs() < 1e-8, "dop853 t = {t}: {} vs {}", out[k][0], t.cos());
+        assert!((out[k][1] + t.sin()).abs() < 1e-8);
+    }
     let mut radau = Radau5::new(1e-9, 1e-9);
     let out = run(&mut radau, &mut Oscillator, [1.0, 0.0], &times).unwrap();
     for (k, &t) in times.iter().enumerate() {
@@ -171,6 +194,22 @@ fn convergence_orders() {
         *dp.state()
     });
     assert!((dp5 - 5.0).abs() < 0.2, "Dormand-Prince order {dp5}");
+    // Order 8 needs larger steps to stay clear of rounding.
+    let t_end: f64 = 8.0;
+    let exact = [t_end.cos(), -t_end.sin()];
+    let err = |h: f64| {
+        let mut d8 = Dop853::new(1.0, 1.0);
+        d8.first_step = Some(h);
+        d8.max_step = h;
+        d8.reset(0.0, &[1.0, 0.0]);
+        while d8.time() < t_end {
+            d8.step(&mut Oscillator, t_end).unwrap();
+        }
+        let x = d8.state();
+        ((x[0] - exact[0]).powi(2) + (x[1] - exact[1]).powi(2)).sqrt()
+    };
+    let order8 = (err(0.4) / err(0.2)).log2();
+    assert!((order8 - 8.0).abs() < 0.2, "DOP853 order {order8}");
 }
 
 /// Reference values from SciPy 1.17 (`solve_ivp`, Radau and LSODA agree to
