@@ -57,6 +57,8 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
             .map(|(e, culprit)| {
                 let span = match culprit {
                     Culprit::Model => v.model_span,
+                    Culprit::KinematicBlock => v.kinematics_span,
+                    Culprit::SpeedBlock => v.speeds_span,
                     Culprit::Kinematic(i) => v.kinematic_spans.get(i).copied().unwrap_or(v.model_span),
                     Culprit::Body(i) => v.body_spans.get(i).copied().unwrap_or(v.model_span),
                     Culprit::Load(i) => v.load_spans.get(i).copied().unwrap_or(v.model_span),

@@ -25,6 +25,10 @@ pub struct Equations {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Culprit {
     Model,
+    /// The kinematic equations as a whole.
+    KinematicBlock,
+    /// The declared speeds as a whole.
+    SpeedBlock,
     Kinematic(usize),
     Body(usize),
     Load(usize),
@@ -96,12 +100,15 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     };
     let (nq, nu) = (m.coordinates.len(), m.speeds.len());
     if nq != m.kinematics.len() {
-        errors.push((KaneError::KinematicCount { coordinates: nq, equations: m.kinematics.len() }, Culprit::Model));
+        errors.push((
+            KaneError::KinematicCount { coordinates: nq, equations: m.kinematics.len() },
+            Culprit::KinematicBlock,
+        ));
     }
     // nq != nu is fine: quaternions (four coordinates, three speeds) are
     // holonomic too, as in SymPy.
     if nu == 0 {
-        errors.push((KaneError::NoSpeeds, Culprit::Model));
+        errors.push((KaneError::NoSpeeds, Culprit::SpeedBlock));
     }
     if m.bodies.is_empty() {
         errors.push((KaneError::NoBodies, Culprit::Model));
@@ -321,7 +328,7 @@ fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
         rest[i] = neg;
     }
     solve_linear(&mut m.arena, k, rest).map_err(|j| match j {
-        Ok(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::Model),
+        Ok(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
         Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
     })
 }

@@ -8,7 +8,7 @@
 //! keep every span) serve as the expression AST; this module gives names no
 //! physical meaning.
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Span, TokenStream};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
 use syn::{braced, Attribute, Expr, Ident, Stmt, Token, Visibility};
@@ -56,9 +56,11 @@ pub enum Item {
     },
     Decl {
         kind: DeclKind,
+        keyword: Span,
         entries: Vec<DeclEntry>,
     },
     Kinematics {
+        keyword: Span,
         body: Vec<Stmt>,
     },
     /// `outputs { name = expr; .. }`, evaluated after every statement.
@@ -82,38 +84,38 @@ impl Parse for DeclEntry {
     }
 }
 
-fn decl_block(input: ParseStream, kind: DeclKind) -> syn::Result<Item> {
+fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<Item> {
     let content;
     braced!(content in input);
     let entries: Punctuated<DeclEntry, Token![,]> = content.parse_terminated(DeclEntry::parse, Token![,])?;
-    Ok(Item::Decl { kind, entries: entries.into_iter().collect() })
+    Ok(Item::Decl { kind, keyword, entries: entries.into_iter().collect() })
 }
 
 impl Parse for Item {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let brace_follows = input.peek2(syn::token::Brace);
         if input.peek(kw::constants) && brace_follows {
-            input.parse::<kw::constants>()?;
-            return decl_block(input, DeclKind::Constants);
+            let k = input.parse::<kw::constants>()?.span;
+            return decl_block(input, DeclKind::Constants, k);
         }
         if input.peek(kw::coordinates) && brace_follows {
-            input.parse::<kw::coordinates>()?;
-            return decl_block(input, DeclKind::Coordinates);
+            let k = input.parse::<kw::coordinates>()?.span;
+            return decl_block(input, DeclKind::Coordinates, k);
         }
         if input.peek(kw::speeds) && brace_follows {
-            input.parse::<kw::speeds>()?;
-            return decl_block(input, DeclKind::Speeds);
+            let k = input.parse::<kw::speeds>()?.span;
+            return decl_block(input, DeclKind::Speeds, k);
         }
         if input.peek(kw::specified) && brace_follows {
-            input.parse::<kw::specified>()?;
-            return decl_block(input, DeclKind::Specified);
+            let k = input.parse::<kw::specified>()?.span;
+            return decl_block(input, DeclKind::Specified, k);
         }
         if input.peek(kw::kinematics) && brace_follows {
-            input.parse::<kw::kinematics>()?;
+            let keyword = input.parse::<kw::kinematics>()?.span;
             let content;
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
-            return Ok(Item::Kinematics { body });
+            return Ok(Item::Kinematics { keyword, body });
         }
         if input.peek(kw::outputs) && brace_follows {
             input.parse::<kw::outputs>()?;

@@ -41,6 +41,10 @@ pub struct Validated {
     pub body_spans: Vec<Span>,
     pub load_spans: Vec<Span>,
     pub model_span: Span,
+    /// The first `kinematics` keyword (or the model's name without one).
+    pub kinematics_span: Span,
+    /// The `speeds` keyword (or the model's name without one).
+    pub speeds_span: Span,
 }
 
 #[derive(Clone, Debug)]
@@ -132,7 +136,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         }
     }
     for item in &ast.items {
-        if let Item::Decl { kind, entries } = item {
+        if let Item::Decl { kind, entries, .. } = item {
             for e in entries {
                 it.declare(*kind, &e.name, e.len.as_ref());
             }
@@ -175,6 +179,22 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         body_spans: it.body_spans,
         load_spans: it.load_spans,
         model_span: ast.name.span(),
+        kinematics_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Kinematics { keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+        speeds_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Decl { kind: DeclKind::Speeds, keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
     })
 }
 
