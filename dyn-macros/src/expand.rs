@@ -55,15 +55,18 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         errors
             .into_iter()
             .map(|(e, culprit)| {
-                let span = match culprit {
-                    Culprit::Model => v.model_span,
-                    Culprit::KinematicBlock => v.kinematics_span,
-                    Culprit::SpeedBlock => v.speeds_span,
-                    Culprit::Kinematic(i) => v.kinematic_spans.get(i).copied().unwrap_or(v.model_span),
-                    Culprit::Body(i) => v.body_spans.get(i).copied().unwrap_or(v.model_span),
-                    Culprit::Load(i) => v.load_spans.get(i).copied().unwrap_or(v.model_span),
+                let tokens = match culprit {
+                    Culprit::Kinematic(i) => v.kinematic_spans.get(i),
+                    Culprit::Body(i) => v.body_spans.get(i),
+                    Culprit::Load(i) => v.load_spans.get(i),
+                    _ => None,
                 };
-                syn::Error::new(span, e)
+                match (tokens, culprit) {
+                    (Some(t), _) => syn::Error::new_spanned(t, e),
+                    (None, Culprit::KinematicBlock) => syn::Error::new(v.kinematics_span, e),
+                    (None, Culprit::SpeedBlock) => syn::Error::new(v.speeds_span, e),
+                    _ => syn::Error::new(v.model_span, e),
+                }
             })
             .collect::<Vec<_>>()
     });
@@ -72,8 +75,13 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     let solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
         let message = match e {
             Ok(j) => {
-                let speed = v.mech.arena.symbol_name(v.mech.speeds[j]).to_string();
-                format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not")
+                let sym = v.mech.speeds[j];
+                let speed = v.mech.arena.symbol_name(sym).to_string();
+                let at = v.meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span());
+                let message = format!(
+                    "the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"
+                );
+                return (vec![syn::Error::new(at.unwrap_or(v.model_span), message)], None);
             }
             Err(_) => "division by zero while solving the mass matrix".to_string(),
         };
@@ -162,7 +170,7 @@ mod tests {
     #[test]
     fn frame_not_connected() {
         let errs = with("let A = N.orientnew_axis(q, N.z);", "let A = ReferenceFrame::new();");
-        expect(errs, "frame `A` is not connected to `N`");
+        expect(errs, "frame `A` is not connected to the Newtonian frame `N`");
     }
 
     #[test]

@@ -42,7 +42,7 @@ pub enum KaneError {
     NoSpeeds,
     NotLinearInRates { coordinate: String },
     Underdetermined { coordinate: String },
-    NotLinearInSpeeds { speed: String },
+    NotLinearInSpeeds { speed: String, of: String },
     RateInEquations { name: String },
     Mech(MechError),
 }
@@ -65,13 +65,14 @@ impl std::fmt::Display for KaneError {
             KaneError::Underdetermined { coordinate } => {
                 write!(f, "the kinematic differential equations do not determine `{coordinate}.dt()`")
             }
-            KaneError::NotLinearInSpeeds { speed } => write!(
+            KaneError::NotLinearInSpeeds { speed, of } => write!(
                 f,
-                "this velocity is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
+                "the velocity of {of} is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
             ),
-            KaneError::RateInEquations { name } => {
-                write!(f, "`{name}` appears in the equations of motion, but only coordinates, speeds, constants and specified inputs may")
-            }
+            KaneError::RateInEquations { name } => write!(
+                f,
+                "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear"
+            ),
             KaneError::Mech(e) => write!(f, "{e}"),
         }
     }
@@ -255,7 +256,7 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn motion(&mut self, m: &mut Mechanics, v: &Vector, culprit: &Culprit) -> Located<Motion> {
+    fn motion(&mut self, m: &mut Mechanics, v: &Vector, of: &str, culprit: &Culprit) -> Located<Motion> {
         let mut partials = Vec::with_capacity(self.by_speed.len());
         for (r, d) in self.by_speed.iter_mut().enumerate() {
             let vr =
@@ -264,10 +265,8 @@ impl Ctx<'_> {
                 for &x in c {
                     if let Some(s) = m.speeds.iter().find(|&&u| m.arena.depends_on(x, u)) {
                         let _ = r;
-                        return Err((
-                            KaneError::NotLinearInSpeeds { speed: m.arena.symbol_name(*s).to_string() },
-                            culprit.clone(),
-                        ));
+                        let speed = m.arena.symbol_name(*s).to_string();
+                        return Err((KaneError::NotLinearInSpeeds { speed, of: of.to_string() }, culprit.clone()));
                     }
                 }
             }
@@ -284,7 +283,8 @@ impl Ctx<'_> {
             let v = m
                 .vmap(&v, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math))
                 .map_err(at(culprit.clone()))?;
-            let motion = self.motion(m, &v, &culprit)?;
+            let of = format!("point `{}`", m.point_name(p));
+            let motion = self.motion(m, &v, &of, &culprit)?;
             self.points.insert(p, motion);
         }
         Ok(&self.points[&p])
@@ -297,7 +297,8 @@ impl Ctx<'_> {
             let w = m
                 .vmap(&w, |mm, x| subs.apply(&mut mm.arena, x).map_err(MechError::Math))
                 .map_err(at(culprit.clone()))?;
-            let motion = self.motion(m, &w, &culprit)?;
+            let of = format!("frame `{}` (its angular velocity)", m.frame_name(f));
+            let motion = self.motion(m, &w, &of, &culprit)?;
             self.frames.insert(f, (motion, w));
         }
         Ok(&self.frames[&f])

@@ -11,10 +11,9 @@ use crate::mech::{
 };
 use crate::parse::{DeclKind, Item, ModelAst};
 use crate::sym::{Func, Id, Number, SymId};
-use proc_macro2::Span;
+use proc_macro2::{Span, TokenStream};
 use quote::ToTokens;
 use std::collections::HashMap;
-use syn::spanned::Spanned;
 use syn::{BinOp, Expr, Lit, Pat, Stmt, UnOp};
 
 /// One declared name: a scalar symbol or an array of them.
@@ -37,9 +36,11 @@ pub struct Meta {
 pub struct Validated {
     pub mech: Mechanics,
     pub meta: Meta,
-    pub kinematic_spans: Vec<Span>,
-    pub body_spans: Vec<Span>,
-    pub load_spans: Vec<Span>,
+    /// The tokens of each equation, body and load (for errors that span
+    /// them whole).
+    pub kinematic_spans: Vec<TokenStream>,
+    pub body_spans: Vec<TokenStream>,
+    pub load_spans: Vec<TokenStream>,
     pub model_span: Span,
     /// The first `kinematics` keyword (or the model's name without one).
     pub kinematics_span: Span,
@@ -96,9 +97,9 @@ struct Interp {
     errors: Vec<syn::Error>,
     scopes: Vec<HashMap<String, Binding>>,
     meta: Meta,
-    kinematic_spans: Vec<Span>,
-    body_spans: Vec<Span>,
-    load_spans: Vec<Span>,
+    kinematic_spans: Vec<TokenStream>,
+    body_spans: Vec<TokenStream>,
+    load_spans: Vec<TokenStream>,
     /// Loop variables in scope, for naming frames and points made in loops.
     loop_suffix: Vec<i64>,
     hint: Option<String>,
@@ -471,7 +472,7 @@ impl Interp {
                 let r = self.scalar(&b.right, r)?;
                 let res = self.m.arena.sub(l, r);
                 self.m.kinematics.push(res);
-                self.kinematic_spans.push(e.span());
+                self.kinematic_spans.push(e.to_token_stream());
                 Ok(())
             }
             other => Err(self.err(other, "expected an equation `lhs == rhs`, such as `q.dt() == u`")),
@@ -950,14 +951,14 @@ impl Interp {
         let point = self.point(&args[0].0, args[0].1.clone())?;
         let mass_at = if rigid { 2 } else { 1 };
         let mass = self.scalar(&args[mass_at].0, args[mass_at].1.clone())?;
-        let label = match label {
-            Some(l) => l,
-            None => self.fresh_name(if rigid { "body" } else { "particle" }),
+        let label = match label.or_else(|| self.hint.take()) {
+            Some(l) => format!("body `{l}`"),
+            None => format!("the {} at `{}`", if rigid { "rigid body" } else { "particle" }, self.m.point_name(point)),
         };
         if self.m.arena.is_zero(mass) {
             return Err(self.err(
                 &args[mass_at].0,
-                format!("body `{label}` has no mass: a particle or rigid body needs a non-zero mass"),
+                format!("{label} has no mass: a particle or rigid body needs a non-zero mass"),
             ));
         }
         let kind = if rigid {
@@ -991,7 +992,7 @@ impl Interp {
                     return Err(self.err(
                         &ie,
                         format!(
-                            "body `{label}` has no inertia: expected `inertia(frame, ixx, iyy, izz, ..)`, found {}",
+                            "{label} has no inertia: expected `inertia(frame, ixx, iyy, izz, ..)`, found {}",
                             other.kind()
                         ),
                     ))
@@ -1002,7 +1003,7 @@ impl Interp {
             BodyKind::Particle
         };
         let id = self.m.add_body(Body { name: label, point, mass, kind });
-        self.body_spans.push(at.span());
+        self.body_spans.push(at.to_token_stream());
         Ok(Value::Body(id))
     }
 
@@ -1079,7 +1080,7 @@ impl Interp {
                     }
                 };
                 self.m.loads.push(load);
-                self.load_spans.push(at.span());
+                self.load_spans.push(at.to_token_stream());
                 Ok(Value::Unit)
             }
             "kinetic_energy" => {

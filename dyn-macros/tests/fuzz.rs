@@ -68,7 +68,11 @@ fn lex(text: &str) -> Vec<String> {
             }
         } else if c.is_alphanumeric() || c == '_' || c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()) {
             let start = i;
-            while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_' || chars[i] == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())) {
+            while i < chars.len()
+                && (chars[i].is_alphanumeric()
+                    || chars[i] == '_'
+                    || chars[i] == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+            {
                 i += 1;
             }
             out.push(chars[start..i].iter().collect());
@@ -89,10 +93,66 @@ fn lex(text: &str) -> Vec<String> {
 }
 
 const EXTRA: &[&str] = &[
-    "0", "1", "2", "-", "0.0", "1e-300", "1e300", "3", "(", ")", "{", "}", "[", "]", ",", ";", ".", "*", "/", "+", "==",
-    "=", "let", "mut", "for", "in", "..", "..=", "x", "y", "z", "dt", "N", "pi", "t", "sqrt", "ln", "powi", "normalize",
-    "cross", "dot", "set_vel", "v2pt_theory", "orientnew_axis", "load", "gravity", "Particle", "::", "new", "\"xyz\"",
-    "\"xxy\"", "outputs", "kinematics", "const", "n", "inertia", "RigidBody", "ReferenceFrame", "newtonian", "Point",
+    "0",
+    "1",
+    "2",
+    "-",
+    "0.0",
+    "1e-300",
+    "1e300",
+    "3",
+    "(",
+    ")",
+    "{",
+    "}",
+    "[",
+    "]",
+    ",",
+    ";",
+    ".",
+    "*",
+    "/",
+    "+",
+    "==",
+    "=",
+    "let",
+    "mut",
+    "for",
+    "in",
+    "..",
+    "..=",
+    "x",
+    "y",
+    "z",
+    "dt",
+    "N",
+    "pi",
+    "t",
+    "sqrt",
+    "ln",
+    "powi",
+    "normalize",
+    "cross",
+    "dot",
+    "set_vel",
+    "v2pt_theory",
+    "orientnew_axis",
+    "load",
+    "gravity",
+    "Particle",
+    "::",
+    "new",
+    "\"xyz\"",
+    "\"xxy\"",
+    "outputs",
+    "kinematics",
+    "const",
+    "n",
+    "inertia",
+    "RigidBody",
+    "ReferenceFrame",
+    "newtonian",
+    "Point",
 ];
 
 fn mutate(rng: &mut Rng, tokens: &[String], vocabulary: &[String]) -> String {
@@ -129,7 +189,9 @@ fn run(input: &str) -> Result<(), String> {
     catch_unwind(AssertUnwindSafe(|| {
         let _ = expand::expand(tokens);
     }))
-    .map_err(|e| e.downcast_ref::<String>().cloned().or(e.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default())
+    .map_err(|e| {
+        e.downcast_ref::<String>().cloned().or(e.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()
+    })
 }
 
 #[test]

@@ -378,6 +378,7 @@ impl Mechanics {
             return Err(MechError::NoAngularVelocity {
                 frame: self.frame_name(a).to_string(),
                 other: self.frame_name(b).to_string(),
+                newtonian: self.newtonian == Some(b),
             });
         }
         // Walk back from b: w_a/b = sum of w_(x)/(y) along a -> ... -> b.

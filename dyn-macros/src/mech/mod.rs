@@ -41,13 +41,38 @@ pub enum SymbolKind {
 #[derive(Clone, Debug, PartialEq)]
 pub enum MechError {
     Math(MathError),
-    AlreadyOriented { frame: String },
-    OrientationLoop { frame: String, parent: String },
-    NotOriented { frame: String, other: String },
-    NoAngularVelocity { frame: String, other: String },
-    NoPosition { point: String, other: String },
-    NoVelocity { point: String, frame: String },
-    VelocityAlreadySet { point: String, frame: String },
+    AlreadyOriented {
+        frame: String,
+    },
+    OrientationLoop {
+        frame: String,
+        parent: String,
+    },
+    NotOriented {
+        frame: String,
+        other: String,
+    },
+    NoAngularVelocity {
+        frame: String,
+        other: String,
+        newtonian: bool,
+    },
+    /// A point with no position relative to anything and no velocity.
+    NotInModel {
+        point: String,
+    },
+    NoPosition {
+        point: String,
+        other: String,
+    },
+    NoVelocity {
+        point: String,
+        frame: String,
+    },
+    VelocityAlreadySet {
+        point: String,
+        frame: String,
+    },
     NormalizeZero,
 }
 
@@ -71,9 +96,14 @@ impl fmt::Display for MechError {
                 f,
                 "frame `{frame}` has no orientation relative to `{other}`: orient it (orientnew_axis, orient_body_fixed, ...) from a frame connected to `{other}`"
             ),
-            MechError::NoAngularVelocity { frame, other } => write!(
+            MechError::NoAngularVelocity { frame, other, newtonian } => write!(
                 f,
-                "frame `{frame}` is not connected to `{other}`: its angular velocity in `{other}` is unknown; orient it or use `set_ang_vel`"
+                "frame `{frame}` is not connected to {}`{other}`: its angular velocity in `{other}` is unknown; orient it or use `set_ang_vel`",
+                if *newtonian { "the Newtonian frame " } else { "" }
+            ),
+            MechError::NotInModel { point } => write!(
+                f,
+                "point `{point}` is not part of the model: it has no position relative to any other point and no velocity; locate it with `locatenew` or `set_pos`"
             ),
             MechError::NoPosition { point, other } => write!(
                 f,

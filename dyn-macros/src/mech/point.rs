@@ -112,10 +112,14 @@ impl Mechanics {
             let pts = &self.points;
             self.position_path(p, |q| pts[q.0 as usize].vel.iter().any(|(g, _)| *g == f))
         };
-        let path = path.ok_or_else(|| MechError::NoVelocity {
-            point: self.point_name(p).to_string(),
-            frame: self.frame_name(f).to_string(),
-        })?;
+        let Some(path) = path else {
+            let point = self.point_name(p).to_string();
+            let pt = &self.points[p.0 as usize];
+            if pt.pos.is_empty() && pt.vel.is_empty() {
+                return Err(MechError::NotInModel { point });
+            }
+            return Err(MechError::NoVelocity { point, frame: self.frame_name(f).to_string() });
+        };
         let end = match path.last() {
             Some(&(from, k)) => self.points[from.0 as usize].pos[k].0,
             None => p,

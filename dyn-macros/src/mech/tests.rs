@@ -183,7 +183,12 @@ fn point_velocity_from_positions_and_theorems() {
     assert!(s.m.express(&d, s.b).unwrap().is_zero());
     assert!(matches!(s.m.v2pt_theory(p, o, s.n, s.b), Err(MechError::VelocityAlreadySet { .. })));
     let q = s.m.new_point("Q");
-    assert!(matches!(s.m.vel(q, s.n), Err(MechError::NoVelocity { .. })));
+    assert!(matches!(s.m.vel(q, s.n), Err(MechError::NotInModel { .. })));
+    // Connected, but to nothing whose velocity is known.
+    let r = s.m.new_point("R");
+    let bx = s.m.basis(s.b, 0);
+    s.m.set_pos(r, q, bx);
+    assert!(matches!(s.m.vel(r, s.n), Err(MechError::NoVelocity { .. })));
 }
 
 /// DCMs against rotation matrices built by nalgebra (an independent
