@@ -396,6 +396,42 @@ fn data_struct(
     }
 }
 
+/// Warnings for a model that is legal but probably wrong: a declared
+/// constant or specified input that appears in no equation and no output.
+/// Stable proc macros cannot emit warnings, so each is the use of a
+/// deprecated item at the declaration's span: rustc reports it as a warning
+/// there, with the note as its text (`#[allow(deprecated)]` silences it).
+fn unused_warnings(v: &Validated, roots: &[&[Id]]) -> TokenStream {
+    let arena = &v.mech.arena;
+    let all: Vec<Id> = roots.iter().flat_map(|r| r.iter().copied()).collect();
+    let mut used = crate::sym::SymSet::default();
+    for id in all {
+        used.union_with(arena.free(id));
+    }
+    let mut out = TokenStream::new();
+    let groups = [("constant", &v.meta.constants), ("specified input", &v.meta.specified)];
+    for (what, fields) in groups {
+        for f in fields.iter() {
+            if f.syms.iter().any(|s| used.contains(*s)) {
+                continue;
+            }
+            let note =
+                format!("rudy: the {what} `{}` is declared but appears in no equation of motion and no output", f.name);
+            let item = format_ident!("unused_{}", f.name);
+            let at = quote::quote_spanned!(f.name.span()=> #item);
+            out.extend(quote! {
+                const _: () = {
+                    #[deprecated(note = #note)]
+                    #[allow(non_upper_case_globals)]
+                    const #item: () = ();
+                    #at
+                };
+            });
+        }
+    }
+    out
+}
+
 /// What a failed expansion still defines: the model's type and its data
 /// structs with the declared fields, so that the user's code that uses them
 /// does not add errors of its own to the real ones.
@@ -559,6 +595,7 @@ pub fn emit(
         })
         .collect();
     let output_names: Vec<&str> = m.outputs.iter().map(|(n, _)| n.as_str()).collect();
+    let lints = unused_warnings(v, &[&roots, &out_roots]);
     if let Some(x) = em.non_finite.get() {
         return Err(format!(
             "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
@@ -700,6 +737,7 @@ pub fn emit(
     let s_names = speed_names.iter().map(|s| s.as_str());
 
     Ok(quote! {
+        #lints
         #(#attrs)*
         #[doc = ""]
         #[doc = #summary]

@@ -17,6 +17,7 @@ pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
 pub use fxhash::FxMap;
 pub use number::Number;
+pub use symset::SymSet;
 
 #[cfg(test)]
 mod tests {

@@ -1,0 +1,21 @@
+// The warnings for a legal but probably wrong model, turned into errors here
+// so that the test sees them.
+#![deny(deprecated)]
+
+rudy::model! {
+    pub struct Pendulum;
+    constants { m, l, g, k }
+    coordinates { q }
+    speeds { u }
+    specified { T }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(l * A.x);
+    P.v2pt_theory(O, N, A);
+    Particle::new(P, m);
+    gravity(-g * N.y);
+}
+
+fn main() {}
