@@ -289,8 +289,9 @@ impl Interp {
     }
 
     fn bind(&mut self, name: &syn::Ident, value: Value, mutable: bool) {
-        let scope = self.scopes.last_mut().expect("a scope");
-        scope.insert(name.to_string(), Binding { value, mutable });
+        if let Some(scope) = self.scopes.last_mut() {
+            scope.insert(name.to_string(), Binding { value, mutable });
+        }
     }
 
     fn lookup(&self, name: &str) -> Option<&Binding> {

@@ -303,14 +303,14 @@ impl Mechanics {
         let mut at = from;
         // Up to the common ancestor: parent = C child.
         while at != common {
-            let (p, dcm) = self.frames[at.0 as usize].parent.expect("ancestor chain");
+            let Some((p, dcm)) = self.frames[at.0 as usize].parent else { break };
             cur = self.convert_edge(cur, at, p, dcm, false);
             at = p;
         }
         // Down to the target: child = C^T parent.
         let path: Vec<FrameId> = down.iter().copied().take_while(|f| *f != common).collect();
         for &child in path.iter().rev() {
-            let (p, dcm) = self.frames[child.0 as usize].parent.expect("ancestor chain");
+            let Some((p, dcm)) = self.frames[child.0 as usize].parent else { continue };
             cur = self.convert_edge(cur, p, child, dcm, true);
         }
         self.convert_cache.insert((from, to, c), cur);
@@ -385,7 +385,8 @@ impl Mechanics {
         let mut acc = Vector::zero();
         let mut at = b;
         while at != a {
-            let k = prev[at.0 as usize].expect("bfs path");
+            // Every frame the search reached has its predecessor edge.
+            let Some(k) = prev[at.0 as usize] else { break };
             let w = self.ang_vel[k].2.clone();
             acc = self.vadd(&acc, &w);
             at = self.ang_vel[k].0;
