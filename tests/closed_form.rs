@@ -290,3 +290,33 @@ fn radau_with_and_without_the_exact_jacobian() {
     assert!(!CompoundFd.jacobian(0.0, &[q0, 0.0], &CompoundFdInputs {}, &pf, &mut j).unwrap());
     assert!(exact.stats().jacobian_evaluations > 0);
 }
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart20, 20);
+
+/// The 20-link chain is big enough that its generated programs keep their
+/// temporaries in a slot array (the debug-build-safe form): its rhs agrees
+/// with the numeric solve of its mass matrix, and its Jacobian with finite
+/// differences.
+#[test]
+fn a_twenty_link_chain_in_slot_form() {
+    let p = Cart20Params { g: 9.81, m: [0.7; 21], l: [0.9; 20] };
+    let r = Cart20Inputs { F: 0.2 };
+    let x: [f64; 42] = core::array::from_fn(|i| 0.05 * (i as f64 * 0.37).sin());
+    let dx = Cart20::rhs(0.0, &x, &r, &p).unwrap();
+    let numeric = Cart20::rhs_pivoting(0.0, &x, &r, &p).unwrap();
+    for i in 0..42 {
+        assert!((dx[i] - numeric[i]).abs() < 1e-9 * numeric[i].abs().max(1.0), "x'[{i}]");
+    }
+    let jac = Cart20::jacobian(0.0, &x, &r, &p).unwrap();
+    for k in [0, 5, 20, 21, 33, 41] {
+        let h = 1e-6;
+        let (mut xp, mut xm) = (x, x);
+        xp[k] += h;
+        xm[k] -= h;
+        let (fp, fm) = (Cart20::rhs(0.0, &xp, &r, &p).unwrap(), Cart20::rhs(0.0, &xm, &r, &p).unwrap());
+        for i in 0..42 {
+            let fd = (fp[i] - fm[i]) / (2.0 * h);
+            assert!((jac[i][k] - fd).abs() <= 1e-5 * fd.abs().max(1.0), "J[{i}][{k}] = {} vs {fd}", jac[i][k]);
+        }
+    }
+}

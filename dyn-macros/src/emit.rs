@@ -931,3 +931,37 @@ pub fn emit(
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Past `MAX_LETS` temporaries a program writes into one slot array
+    /// instead of nesting `let`s (rustc's debug builds overflow their stack
+    /// on thousands of nested `let`s).
+    #[test]
+    fn many_temporaries_go_to_a_slot_array() {
+        let mut a = Arena::new();
+        let s = a.new_symbol("x");
+        let x = a.sym(s);
+        let mut roots = Vec::new();
+        for k in 0..(MAX_LETS as i64 + 10) {
+            // sin(x + k) is used twice, so it gets a temporary.
+            let c = a.int(k);
+            let arg = a.add(x, c);
+            let t = a.call(crate::sym::Func::Sin, arg).unwrap();
+            let sq = a.mul(t, t);
+            roots.push(a.add(sq, t));
+        }
+        let mut sources = HashMap::default();
+        sources.insert(s, Source::State(0));
+        let em = Emitter { arena: &a, sources, non_finite: Default::default(), constants: Default::default() };
+        let prog = em.program(&roots);
+        let body = prog.body.to_string();
+        assert!(body.contains("let mut __t"), "{}", &body[..200]);
+        assert!(!body.contains("let t0 "));
+        // A small program keeps plain `let`s.
+        let small = em.program(&roots[..3]).body.to_string();
+        assert!(small.contains("let t0") && !small.contains("__t"));
+    }
+}

@@ -277,3 +277,10 @@ fn dump_generated_eval() {
     let len = out[start..].find("fn __eval_f64").unwrap();
     println!("{}", out[start..start + len].replace("; ", ";\n"));
 }
+
+#[cfg(test)]
+#[test]
+fn large_programs_switch_to_slots() {
+    let out = expand(sources::model_source("n_link_pendulum_on_cart:20").parse().unwrap()).to_string();
+    assert!(out.contains("let mut __t"), "the 20-link chain's Jacobian has more than MAX_LETS temporaries");
+}
