@@ -481,8 +481,14 @@ pub fn emit(
     let speeds = Group { fields: &v.meta.speeds };
     let consts = Group { fields: &v.meta.constants };
     let inputs = Group { fields: &v.meta.specified };
-    let (nq, nu, np, nr) = (coords.len(), speeds.len(), consts.len(), inputs.len());
-    let nx = nq + nu;
+    let (nq, nu_all, np, nr) = (coords.len(), speeds.len(), consts.len(), inputs.len());
+    let nx = nq + nu_all;
+    // The mass matrix's size: the independent speeds.
+    let nu = eqs.forcing.len();
+    // The state slot of each independent speed, and of each dependent one.
+    let slots: Vec<usize> = eqs.independent.iter().map(|&i| nq + i).collect();
+    let dep_slots: Vec<usize> = eqs.dependent_rates.iter().map(|&(d, _)| nq + d).collect();
+    let nd = dep_slots.len();
 
     let mut sources = HashMap::default();
     for (i, s) in m.coordinates.iter().enumerate() {
@@ -497,8 +503,8 @@ pub fn emit(
     for (i, s) in m.specified.iter().enumerate() {
         sources.insert(*s, Source::Input(i));
     }
-    for (i, s) in m.speed_rates.iter().enumerate() {
-        sources.insert(*s, Source::Accel(i));
+    for (i, &k) in eqs.independent.iter().enumerate() {
+        sources.insert(m.speed_rates[k], Source::Accel(i));
     }
     for (s, k) in m.symbols.iter().enumerate() {
         if let Some(SymbolKind::Time) = k {
@@ -540,15 +546,24 @@ pub fn emit(
         assigns.extend(quote!(f[#i] = #e;));
     }
     // rhs as one program: q', the solved u' and the LDL^T pivots.
-    let rhs_roots: Vec<Id> =
-        eqs.qdot.iter().chain(solved.solution.iter()).chain(solved.pivots.iter()).copied().collect();
+    let rhs_roots: Vec<Id> = eqs
+        .qdot
+        .iter()
+        .chain(solved.solution.iter())
+        .chain(solved.pivots.iter())
+        .chain(solved.dependent_rates.iter())
+        .copied()
+        .collect();
     let rhs_prog = em.program(&rhs_roots);
     let rhs_body = &rhs_prog.body;
     let rhs_ops = rhs_prog.ops;
     let mut rhs_assigns = TokenStream::new();
-    for (i, e) in eqs.qdot.iter().chain(solved.solution.iter()).enumerate() {
+    let all_slots: Vec<usize> = (0..nq).chain(slots.iter().copied()).chain(dep_slots.iter().copied()).collect();
+    let rhs_values: Vec<Id> =
+        eqs.qdot.iter().chain(solved.solution.iter()).chain(solved.dependent_rates.iter()).copied().collect();
+    for (slot, e) in all_slots.iter().zip(&rhs_values) {
         let t = &rhs_prog.roots[e];
-        rhs_assigns.extend(quote!(dx[#i] = #t;));
+        rhs_assigns.extend(quote!(dx[#slot] = #t;));
     }
     for (j, e) in solved.pivots.iter().enumerate() {
         let t = &rhs_prog.roots[e];
@@ -581,6 +596,125 @@ pub fn emit(
         }
         None => (TokenStream::new(), TokenStream::new(), 0),
     };
+    // Constraints: the dependent rates from numeric independent rates, the
+    // dependent speeds, the residuals and Newton's Jacobian.
+    let prog_of = |roots: &[Id], target: &str| -> (TokenStream, TokenStream) {
+        let prog = em.program(roots);
+        let out = format_ident!("{}", target);
+        let assigns: TokenStream = roots
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let t = &prog.roots[e];
+                quote!(#out[#i] = #t;)
+            })
+            .collect();
+        (prog.body, assigns)
+    };
+    let dep_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
+    let (dr_body, dr_assigns) = prog_of(&dep_rate_roots, "out");
+    let dep_speed_roots: Vec<Id> = eqs.dependent_speeds.iter().map(|&(_, e)| e).collect();
+    let (ds_body, ds_assigns) = prog_of(&dep_speed_roots, "out");
+    let ds_slots: Vec<usize> = eqs.dependent_speeds.iter().map(|&(d, _)| nq + d).collect();
+    let (ncc, nvc) = (eqs.configuration_residuals.len(), eqs.velocity_residuals.len());
+    let (vr_body, vr_assigns) = prog_of(&eqs.velocity_residuals, "out");
+    let cj_roots: Vec<Id> =
+        eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
+    let cj_prog = em.program(&cj_roots);
+    let cj_body = &cj_prog.body;
+    let mut cj_assigns = TokenStream::new();
+    for (i, e) in eqs.configuration_residuals.iter().enumerate() {
+        let t = &cj_prog.roots[e];
+        cj_assigns.extend(quote!(g[#i] = #t;));
+    }
+    for (i, row) in eqs.configuration_jacobian.iter().enumerate() {
+        for (k, e) in row.iter().enumerate() {
+            let t = &cj_prog.roots[e];
+            cj_assigns.extend(quote!(jg[#i][#k] = #t;));
+        }
+    }
+    let qdep_slots: Vec<usize> = eqs.dependent_coordinates.clone();
+    let dep_q_idx: Vec<usize> = (0..qdep_slots.len()).collect();
+    let dep_idx: Vec<usize> = (0..nd).collect();
+    let constraint_fns = quote! {
+        #[doc(hidden)]
+        #[inline]
+        pub fn __dependent_rates<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], ud: &[S; #nu], out: &mut [S; #nd]) {
+            #dr_body
+            #dr_assigns
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __dependent_speeds<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #nd]) {
+            #ds_body
+            #ds_assigns
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __configuration<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], g: &mut [S; #ncc], jg: &mut [[S; #ncc]; #ncc]) {
+            #cj_body
+            #cj_assigns
+        }
+
+        /// Residuals of the configuration constraints at `x` (zero on the
+        /// constraint manifold).
+        pub fn configuration_residuals(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #ncc] {
+            let mut g = [0.0; #ncc];
+            let mut jg = [[0.0; #ncc]; #ncc];
+            Self::__configuration(0.0, x, &r.to_array(), &p.to_array(), &mut g, &mut jg);
+            g
+        }
+
+        /// Residuals of the velocity constraints at `x`, with the dependent
+        /// speeds as they are in `x`.
+        pub fn velocity_residuals(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #nvc] {
+            let mut out = [0.0; #nvc];
+            let (r, p) = (r.to_array(), p.to_array());
+            let t = 0.0;
+            #vr_body
+            #vr_assigns
+            out
+        }
+
+        /// Completes a state whose independent coordinates and speeds are
+        /// set: the dependent coordinates by Newton's method on the
+        /// configuration constraints (starting from the values in `x`, at
+        /// most 50 iterations), then the dependent speeds from the velocity
+        /// constraints. An error when Newton does not converge.
+        pub fn complete_state(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::NotConverged> {
+            let mut x = *x;
+            let (ra, pa) = (r.to_array(), p.to_array());
+            let mut converged = #ncc == 0;
+            let mut residual = 0.0;
+            let mut iterations = 0;
+            while !converged && iterations < 50 {
+                let mut g = [0.0; #ncc];
+                let mut jg = [[0.0; #ncc]; #ncc];
+                Self::__configuration(0.0, &x, &ra, &pa, &mut g, &mut jg);
+                residual = g.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+                if residual <= 1e-14 {
+                    converged = true;
+                    break;
+                }
+                let step = match #rt::__private::linalg::lu_solve(jg, g) {
+                    Ok(s) => s,
+                    Err(_) => break,
+                };
+                #( x[#qdep_slots] -= step[#dep_q_idx]; )*
+                iterations += 1;
+            }
+            if !converged || !residual.is_finite() {
+                return Err(#rt::__private::NotConverged { iterations, residual });
+            }
+            let mut speeds = [0.0; #nd];
+            Self::__dependent_speeds(0.0, &x, &ra, &pa, &mut speeds);
+            #( x[#ds_slots] = speeds[#dep_idx]; )*
+            Ok(x)
+        }
+    };
+
     // The outputs' program.
     let out_roots: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
     let no = out_roots.len();
@@ -604,6 +738,8 @@ pub fn emit(
     let body = &prog.body;
     let ops = prog.ops;
 
+    let idx_all: Vec<usize> = (0..nu).collect();
+    let dep_idx: Vec<usize> = (0..nd).collect();
     let solve = if diagonal {
         let idx: Vec<usize> = (0..nu).collect();
         quote! {
@@ -611,18 +747,26 @@ pub fn emit(
                 if mm[#idx][#idx] == 0.0 || !mm[#idx][#idx].is_finite() {
                     return Err(#rt::__private::SingularMatrix { column: #idx });
                 }
-                dx[#nq + #idx] = f[#idx] / mm[#idx][#idx];
+                dx[#slots] = f[#idx] / mm[#idx][#idx];
             )*
         }
     } else {
         quote! {
             let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
-            let mut i = 0;
-            while i < #nu {
-                dx[#nq + i] = ud[i];
-                i += 1;
-            }
+            #( dx[#slots] = ud[#idx_all]; )*
         }
+    };
+    let solve = if nd > 0 {
+        quote! {
+            #solve
+            let mut ud_ind = [0.0; #nu];
+            #( ud_ind[#idx_all] = dx[#slots]; )*
+            let mut rates = [0.0; #nd];
+            Self::__dependent_rates(t, x, &r.to_array(), &p.to_array(), &ud_ind, &mut rates);
+            #( dx[#dep_slots] = rates[#dep_idx]; )*
+        }
+    } else {
+        solve
     };
 
     let jacobian_fns = if jac.is_some() {
@@ -731,7 +875,7 @@ pub fn emit(
     );
     let state_list = state_names.join(", ");
     let summary = format!(
-        " States: [{state_list}]. Generated by `model!`: {nq} coordinates, {nu} speeds, {np} constants, {nr} specified inputs; {ops} operations for the mass matrix, forcing and kinematics."
+        " States: [{state_list}]. Generated by `model!`: {nq} coordinates, {nu_all} speeds, {np} constants, {nr} specified inputs; {ops} operations for the mass matrix, forcing and kinematics."
     );
     let c_names = coord_names.iter().map(|s| s.as_str());
     let s_names = speed_names.iter().map(|s| s.as_str());
@@ -751,12 +895,14 @@ pub fn emit(
         #[allow(non_snake_case, clippy::all, unused_variables, unused_mut, unused_parens)]
         impl #name {
             pub const N_COORDINATES: usize = #nq;
-            pub const N_SPEEDS: usize = #nu;
+            pub const N_SPEEDS: usize = #nu_all;
+            /// The speeds not fixed by velocity constraints.
+            pub const N_INDEPENDENT_SPEEDS: usize = #nu;
             pub const N_STATES: usize = #nx;
             pub const N_CONSTANTS: usize = #np;
             pub const N_INPUTS: usize = #nr;
             pub const COORDINATE_NAMES: [&'static str; #nq] = [#(#c_names),*];
-            pub const SPEED_NAMES: [&'static str; #nu] = [#(#s_names),*];
+            pub const SPEED_NAMES: [&'static str; #nu_all] = [#(#s_names),*];
             /// Coordinates then speeds, the order of the state vector.
             pub const STATE_NAMES: [&'static str; #nx] = #state_name::NAMES;
             pub const CONSTANT_NAMES: [&'static str; #np] = #params_name::NAMES;
@@ -795,6 +941,8 @@ pub fn emit(
             }
 
             #jacobian_fns
+
+            #constraint_fns
 
             /// Names of the outputs declared in `outputs { .. }`, in order.
             pub const OUTPUT_NAMES: [&'static str; #no] = [#(#output_names),*];
@@ -836,19 +984,30 @@ pub fn emit(
             /// identity for the explicit kinematics, then `M`).
             pub fn mass_matrix_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
                 let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
-                #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| {
-                    if i < #nq || j < #nq {
-                        if i == j { 1.0 } else { 0.0 }
-                    } else {
-                        mm[i - #nq][j - #nq]
-                    }
+                const SLOTS: [usize; #nu] = [#(#slots),*];
+                let row = |k: usize| SLOTS.iter().position(|&s| s == k);
+                #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| match (row(i), row(j)) {
+                    (Some(a), Some(b)) => mm[a][b],
+                    _ => if i == j { 1.0 } else { 0.0 },
                 })
             }
 
             /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
             pub fn forcing_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nx> {
                 let (qd, _, f) = Self::__eval_f64(0.0, x, r, p);
-                #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| if i < #nq { qd[i] } else { f[i - #nq] })
+                const SLOTS: [usize; #nu] = [#(#slots),*];
+                // Dependent speeds' rows: their rates (unit rows of the mass matrix).
+                let dx = if #nd > 0 { Self::rhs(0.0, x, r, p).unwrap_or([f64::NAN; #nx]) } else { [0.0; #nx] };
+                #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| {
+                    if i < #nq {
+                        qd[i]
+                    } else {
+                        match SLOTS.iter().position(|&s| s == i) {
+                            Some(a) => f[a],
+                            None => dx[i],
+                        }
+                    }
+                })
             }
 
             /// `x' = [q', u']` as one straight-line program (generic over the
@@ -903,7 +1062,7 @@ pub fn emit(
 
         impl #rt::Model for #name {
             const N_COORDINATES: usize = #nq;
-            const N_SPEEDS: usize = #nu;
+            const N_SPEEDS: usize = #nu_all;
             const N_STATES: usize = #nx;
             const N_CONSTANTS: usize = #np;
             const N_INPUTS: usize = #nr;

@@ -65,6 +65,11 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
                     (Some(t), _) => syn::Error::new_spanned(t, e),
                     (None, Culprit::KinematicBlock) => syn::Error::new(v.kinematics_span, e),
                     (None, Culprit::SpeedBlock) => syn::Error::new(v.speeds_span, e),
+                    (None, Culprit::ConstraintBlock) => syn::Error::new(v.constraints_span, e),
+                    (None, Culprit::VelocityConstraint(i)) => match v.velocity_spans.get(i) {
+                        Some(t) => syn::Error::new_spanned(t, e),
+                        None => syn::Error::new(v.constraints_span, e),
+                    },
                     _ => syn::Error::new(v.model_span, e),
                 }
             })
@@ -72,7 +77,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
     timer.lap("Kane's method");
-    let solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
+    let mut solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
         let message = match e {
             Ok(j) => {
                 let sym = v.mech.speeds[j];
@@ -87,8 +92,19 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         };
         (vec![syn::Error::new(v.model_span, message)], None)
     })?;
+    let rates: Vec<_> =
+        eqs.independent.iter().enumerate().map(|(i, &k)| (v.mech.speed_rates[k], solved.solution[i])).collect();
+    let mut with_solution = crate::sym::Substitution::new(rates);
+    for &(_, e) in &eqs.dependent_rates {
+        let r = with_solution.apply(&mut v.mech.arena, e).map_err(|_| {
+            (vec![syn::Error::new(v.model_span, "division by zero in the dependent speeds' rates")], None)
+        })?;
+        solved.dependent_rates.push(r);
+    }
     timer.lap("symbolic solve");
-    let jac = if ast.exact_jacobian {
+    // Constrained models: implicit integrators difference numerically (the
+    // exact Jacobian of the reduced equations is future work).
+    let jac = if ast.exact_jacobian && eqs.dependent_rates.is_empty() {
         let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
         })?;

@@ -16,9 +16,26 @@ use std::collections::HashMap;
 /// The equations of motion: `q' = qdot(q, u)`, `M(q) u' = f(q, u)`.
 pub struct Equations {
     pub qdot: Vec<Id>,
-    /// Row-major, `n_u x n_u`, symmetric.
+    /// Row-major, `n x n` for the `n` independent speeds, symmetric.
     pub mass_matrix: Vec<Vec<Id>>,
     pub forcing: Vec<Id>,
+    /// Positions in the model's speeds of the independent speeds (the rows
+    /// of `mass_matrix`); every speed when there are no constraints.
+    pub independent: Vec<usize>,
+    /// Each dependent speed: its position among the speeds, and its rate as
+    /// an expression in the states and the independent speeds' rates (the
+    /// symbols `speed_rates[independent[i]]`).
+    pub dependent_rates: Vec<(usize, Id)>,
+    /// Each dependent speed's value in terms of the independent ones.
+    pub dependent_speeds: Vec<(usize, Id)>,
+    /// Constraint residuals in terms of all states (velocity ones with the
+    /// dependent speeds as they are in the state).
+    pub configuration_residuals: Vec<Id>,
+    pub velocity_residuals: Vec<Id>,
+    /// d(configuration residuals)/d(dependent coordinates), for Newton, and
+    /// the state slots of the dependent coordinates.
+    pub configuration_jacobian: Vec<Vec<Id>>,
+    pub dependent_coordinates: Vec<usize>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -29,6 +46,10 @@ pub enum Culprit {
     KinematicBlock,
     /// The declared speeds as a whole.
     SpeedBlock,
+    /// The constraints block as a whole.
+    ConstraintBlock,
+    /// One velocity constraint.
+    VelocityConstraint(usize),
     Kinematic(usize),
     Body(usize),
     Load(usize),
@@ -40,6 +61,9 @@ pub enum KaneError {
     NoBodies,
     KinematicCount { coordinates: usize, equations: usize },
     NoSpeeds,
+    ConstraintCount { what: &'static str, dependent: usize, constraints: usize },
+    UndeterminedSpeed { speed: String },
+    NotLinearConstraint { speed: String },
     NotLinearInRates { coordinate: String },
     Underdetermined { coordinate: String },
     NotLinearInSpeeds { speed: String, of: String },
@@ -58,6 +82,19 @@ impl std::fmt::Display for KaneError {
                 if *coordinates == 1 { "" } else { "s" },
                 if *equations == 1 { "" } else { "s" }
             ),
+            KaneError::ConstraintCount { what, dependent, constraints } => write!(
+                f,
+                "{dependent} dependent {what}{} but {constraints} {} constraint{}",
+                if *dependent == 1 { "" } else { "s" },
+                if *what == "speed" { "velocity" } else { "configuration" },
+                if *constraints == 1 { "" } else { "s" }
+            ),
+            KaneError::UndeterminedSpeed { speed } => {
+                write!(f, "dependent speed `{speed}` is not determined by any velocity constraint")
+            }
+            KaneError::NotLinearConstraint { speed } => {
+                write!(f, "a velocity constraint must be linear in the speeds, and this one is not in `{speed}`")
+            }
             KaneError::NoSpeeds => write!(f, "the model has no generalized speeds: declare them with `speeds {{ .. }}`"),
             KaneError::NotLinearInRates { coordinate } => {
                 write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
@@ -117,13 +154,22 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     if !errors.is_empty() {
         return Err(errors);
     }
-    let qdot = kinematic_map(m).map_err(|e| vec![e])?;
+    let mut qdot = kinematic_map(m).map_err(|e| vec![e])?;
 
     // Replace q' everywhere by the kinematic map.
     let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
     let mut subs = Substitution::new(rates.clone());
     m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
         .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+    let configuration_residuals = m.configuration_constraints.clone();
+    let velocity_residuals = m.velocity_constraints.clone();
+
+    // Dependent speeds: solved from the velocity constraints and substituted
+    // everywhere, so that Kane's method runs on the independent speeds.
+    let dependent_speeds = eliminate_dependent_speeds(m, &mut qdot).map_err(|e| vec![e])?;
+    let independent: Vec<usize> = (0..nu).filter(|&i| !m.dependent_speeds.contains(&m.speeds[i])).collect();
+    let nu = independent.len();
+    let speeds: Vec<SymId> = independent.iter().map(|&i| m.speeds[i]).collect();
 
     // Time derivative with u' = 0: q -> qdot(q, u), r -> r', t -> 1.
     let mut kinetic_rates: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
@@ -133,7 +179,23 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     }
     kinetic_rates.push((m.time, m.arena.one));
     let mut kinetic = Derivation::along(&m.arena, kinetic_rates);
-    let mut by_speed: Vec<Derivation> = m.speeds.iter().map(|&u| Derivation::wrt(&m.arena, u)).collect();
+    let mut by_speed: Vec<Derivation> = speeds.iter().map(|&u| Derivation::wrt(&m.arena, u)).collect();
+    // The rate of each dependent speed u_d(q, u): sum_i du_d/du_i u_i' plus
+    // its time derivative with u' = 0.
+    let mut dependent_rates = Vec::new();
+    for &(d, e) in &dependent_speeds {
+        let mut terms = Vec::new();
+        for (i, der) in by_speed.iter_mut().enumerate() {
+            let c =
+                der.apply(&mut m.arena, e).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?;
+            let rate = m.arena.sym(m.speed_rates[independent[i]]);
+            terms.push(m.arena.mul(c, rate));
+        }
+        terms.push(
+            kinetic.apply(&mut m.arena, e).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+        );
+        dependent_rates.push((d, m.arena.add_all(terms)));
+    }
 
     let mut ctx = Ctx {
         n,
@@ -240,7 +302,31 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
         upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
     }
     let mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| upper[r.min(s)][r.max(s)]).collect()).collect();
-    let eqs = Equations { qdot, mass_matrix, forcing };
+    let dependent_coordinates: Vec<usize> =
+        m.dependent_coordinates.iter().filter_map(|q| m.coordinates.iter().position(|c| c == q)).collect();
+    let mut configuration_jacobian = Vec::new();
+    for &g in &configuration_residuals {
+        let mut row = Vec::new();
+        for &q in &m.dependent_coordinates.clone() {
+            let mut d = Derivation::wrt(&m.arena, q);
+            row.push(
+                d.apply(&mut m.arena, g).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        configuration_jacobian.push(row);
+    }
+    let eqs = Equations {
+        configuration_jacobian,
+        dependent_coordinates,
+        qdot,
+        mass_matrix,
+        forcing,
+        independent,
+        dependent_rates,
+        dependent_speeds,
+        configuration_residuals,
+        velocity_residuals,
+    };
     check_symbols(m, &eqs).map_err(|e| vec![(e, Culprit::Model)])?;
     Ok(eqs)
 }
@@ -303,6 +389,60 @@ impl Ctx<'_> {
         }
         Ok(&self.frames[&f])
     }
+}
+
+/// Solves the velocity constraints for the dependent speeds and substitutes
+/// the solution into every velocity, load and `q'`; returns each dependent
+/// speed's position and expression.
+fn eliminate_dependent_speeds(m: &mut Mechanics, qdot: &mut [Id]) -> Result<Vec<(usize, Id)>, (KaneError, Culprit)> {
+    let (nd, nc) = (m.dependent_speeds.len(), m.velocity_constraints.len());
+    if nd != nc {
+        return Err((
+            KaneError::ConstraintCount { what: "speed", dependent: nd, constraints: nc },
+            Culprit::ConstraintBlock,
+        ));
+    }
+    let (nqd, ncc) = (m.dependent_coordinates.len(), m.configuration_constraints.len());
+    if nqd != ncc {
+        return Err((
+            KaneError::ConstraintCount { what: "coordinate", dependent: nqd, constraints: ncc },
+            Culprit::ConstraintBlock,
+        ));
+    }
+    if nd == 0 {
+        return Ok(Vec::new());
+    }
+    let dep = m.dependent_speeds.clone();
+    let zero: Vec<(SymId, Id)> = dep.iter().map(|&u| (u, m.arena.zero)).collect();
+    let mut to_zero = Substitution::new(zero);
+    let mut k = vec![vec![m.arena.zero; nd]; nd];
+    let mut rest = vec![m.arena.zero; nd];
+    for (i, &c) in m.velocity_constraints.clone().iter().enumerate() {
+        let at = Culprit::VelocityConstraint(i);
+        for (j, &u) in dep.iter().enumerate() {
+            let mut d = Derivation::wrt(&m.arena, u);
+            let kij = d.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
+            if let Some(&s) = m.speeds.iter().find(|&&s| m.arena.depends_on(kij, s)) {
+                return Err((KaneError::NotLinearConstraint { speed: m.arena.symbol_name(s).to_string() }, at));
+            }
+            k[i][j] = kij;
+        }
+        let r = to_zero.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
+        rest[i] = m.arena.neg(r);
+    }
+    let solution = solve_linear(&mut m.arena, k, rest).map_err(|j| match j {
+        Ok(j) => {
+            (KaneError::UndeterminedSpeed { speed: m.arena.symbol_name(dep[j]).to_string() }, Culprit::ConstraintBlock)
+        }
+        Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
+    })?;
+    let map: Vec<(SymId, Id)> = dep.iter().copied().zip(solution.iter().copied()).collect();
+    let mut subs = Substitution::new(map);
+    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math)).map_err(|e| (KaneError::Mech(e), Culprit::Model))?;
+    for q in qdot.iter_mut() {
+        *q = subs.apply(&mut m.arena, *q).map_err(math_at(Culprit::Model))?;
+    }
+    Ok(dep.iter().zip(solution).map(|(u, e)| (m.speeds.iter().position(|s| s == u).unwrap_or(0), e)).collect())
 }
 
 /// Solves the kinematic differential equations for `q'`.

@@ -10,7 +10,6 @@
 
 use proc_macro2::{Span, TokenStream};
 use syn::parse::{Parse, ParseStream};
-use syn::punctuated::Punctuated;
 use syn::{braced, Attribute, Expr, Ident, Stmt, Token, Visibility};
 
 pub mod kw {
@@ -20,6 +19,10 @@ pub mod kw {
     syn::custom_keyword!(specified);
     syn::custom_keyword!(kinematics);
     syn::custom_keyword!(outputs);
+    syn::custom_keyword!(constraints);
+    syn::custom_keyword!(dependent);
+    syn::custom_keyword!(configuration);
+    syn::custom_keyword!(velocity);
 }
 
 pub struct ModelAst {
@@ -47,6 +50,15 @@ pub enum DeclKind {
 pub struct DeclEntry {
     pub name: Ident,
     pub len: Option<Expr>,
+    /// Listed after `; dependent` (coordinates and speeds only).
+    pub dependent: bool,
+}
+
+/// Which kind of constraint an equation in `constraints { .. }` is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintKind {
+    Configuration,
+    Velocity,
 }
 
 pub enum Item {
@@ -62,6 +74,12 @@ pub enum Item {
     Kinematics {
         keyword: Span,
         body: Vec<Stmt>,
+    },
+    /// `constraints { configuration: lhs == rhs; velocity: lhs == rhs; .. }`;
+    /// an equation without a label has the previous one's.
+    Constraints {
+        keyword: Span,
+        equations: Vec<(ConstraintKind, Expr)>,
     },
     /// `outputs { name = expr; .. }`, evaluated after every statement.
     Outputs {
@@ -80,15 +98,35 @@ impl Parse for DeclEntry {
         } else {
             None
         };
-        Ok(DeclEntry { name, len })
+        Ok(DeclEntry { name, len, dependent: false })
     }
 }
 
 fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<Item> {
     let content;
     braced!(content in input);
-    let entries: Punctuated<DeclEntry, Token![,]> = content.parse_terminated(DeclEntry::parse, Token![,])?;
-    Ok(Item::Decl { kind, keyword, entries: entries.into_iter().collect() })
+    let mut entries = Vec::new();
+    let mut dependent = false;
+    while !content.is_empty() {
+        if content.peek(Token![;]) {
+            content.parse::<Token![;]>()?;
+            let k = content.parse::<kw::dependent>()?;
+            if !matches!(kind, DeclKind::Coordinates | DeclKind::Speeds) {
+                return Err(syn::Error::new(k.span, "only coordinates and speeds can be dependent"));
+            }
+            dependent = true;
+            continue;
+        }
+        let mut e: DeclEntry = content.parse()?;
+        e.dependent = dependent;
+        entries.push(e);
+        if content.peek(Token![,]) {
+            content.parse::<Token![,]>()?;
+        } else if !content.is_empty() && !content.peek(Token![;]) {
+            return Err(content.error("expected `,` between names, or `; dependent` before the dependent ones"));
+        }
+    }
+    Ok(Item::Decl { kind, keyword, entries })
 }
 
 impl Parse for Item {
@@ -116,6 +154,34 @@ impl Parse for Item {
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
             return Ok(Item::Kinematics { keyword, body });
+        }
+        if input.peek(kw::constraints) && brace_follows {
+            let keyword = input.parse::<kw::constraints>()?.span;
+            let content;
+            braced!(content in input);
+            let mut equations = Vec::new();
+            let mut kind = None;
+            while !content.is_empty() {
+                if content.peek(kw::configuration) && content.peek2(Token![:]) {
+                    content.parse::<kw::configuration>()?;
+                    content.parse::<Token![:]>()?;
+                    kind = Some(ConstraintKind::Configuration);
+                } else if content.peek(kw::velocity) && content.peek2(Token![:]) {
+                    content.parse::<kw::velocity>()?;
+                    content.parse::<Token![:]>()?;
+                    kind = Some(ConstraintKind::Velocity);
+                }
+                let Some(k) = kind else {
+                    return Err(
+                        content.error("label the constraint: `configuration: .. == ..;` or `velocity: .. == ..;`")
+                    );
+                };
+                equations.push((k, content.parse::<Expr>()?));
+                if !content.is_empty() {
+                    content.parse::<Token![;]>()?;
+                }
+            }
+            return Ok(Item::Constraints { keyword, equations });
         }
         if input.peek(kw::outputs) && brace_follows {
             input.parse::<kw::outputs>()?;

@@ -9,6 +9,9 @@ use crate::sym::{Arena, Id, MathError};
 
 pub struct SymbolicSolve {
     pub solution: Vec<Id>,
+    /// The dependent speeds' rates with `solution` in place of the
+    /// independent rates (filled by the caller; empty without constraints).
+    pub dependent_rates: Vec<Id>,
     /// `D_j` of `M = L D L^T`.
     pub pivots: Vec<Id>,
 }
@@ -71,7 +74,7 @@ pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolv
         }
         x[i] = a.add_all(terms);
     }
-    Ok(SymbolicSolve { solution: x, pivots: d })
+    Ok(SymbolicSolve { solution: x, dependent_rates: Vec::new(), pivots: d })
 }
 
 #[cfg(test)]

@@ -21,6 +21,7 @@ pub struct Field {
     pub name: syn::Ident,
     pub len: Option<usize>,
     pub syms: Vec<SymId>,
+    pub dependent: bool,
 }
 
 #[derive(Default)]
@@ -41,6 +42,10 @@ pub struct Validated {
     pub kinematic_spans: Vec<TokenStream>,
     pub body_spans: Vec<TokenStream>,
     pub load_spans: Vec<TokenStream>,
+    pub configuration_spans: Vec<TokenStream>,
+    pub velocity_spans: Vec<TokenStream>,
+    /// The `constraints` keyword (or the model's name without one).
+    pub constraints_span: Span,
     pub model_span: Span,
     /// The first `kinematics` keyword (or the model's name without one).
     pub kinematics_span: Span,
@@ -100,6 +105,8 @@ struct Interp {
     kinematic_spans: Vec<TokenStream>,
     body_spans: Vec<TokenStream>,
     load_spans: Vec<TokenStream>,
+    configuration_spans: Vec<TokenStream>,
+    velocity_spans: Vec<TokenStream>,
     /// Loop variables in scope, for naming frames and points made in loops.
     loop_suffix: Vec<i64>,
     hint: Option<String>,
@@ -122,6 +129,8 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         kinematic_spans: Vec::new(),
         body_spans: Vec::new(),
         load_spans: Vec::new(),
+        configuration_spans: Vec::new(),
+        velocity_spans: Vec::new(),
         loop_suffix: Vec::new(),
         hint: None,
         counter: 0,
@@ -139,7 +148,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
     for item in &ast.items {
         if let Item::Decl { kind, entries, .. } = item {
             for e in entries {
-                it.declare(*kind, &e.name, e.len.as_ref());
+                it.declare(*kind, &e.name, e.len.as_ref(), e.dependent);
             }
         }
     }
@@ -151,6 +160,11 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
             Item::Kinematics { body, .. } => {
                 for s in body {
                     let _ = it.stmt(s, true);
+                }
+            }
+            Item::Constraints { equations, .. } => {
+                for (kind, e) in equations {
+                    let _ = it.constraint(*kind, e);
                 }
             }
             _ => {}
@@ -179,6 +193,16 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         kinematic_spans: it.kinematic_spans,
         body_spans: it.body_spans,
         load_spans: it.load_spans,
+        configuration_spans: it.configuration_spans,
+        velocity_spans: it.velocity_spans,
+        constraints_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Constraints { keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
         model_span: ast.name.span(),
         kinematics_span: ast
             .items
@@ -312,7 +336,7 @@ impl Interp {
 
     // ----- declarations -----
 
-    fn declare(&mut self, kind: DeclKind, name: &syn::Ident, len: Option<&Expr>) {
+    fn declare(&mut self, kind: DeclKind, name: &syn::Ident, len: Option<&Expr>, dependent: bool) {
         let key = name.to_string();
         if self.lookup(&key).is_some() || ["pi", "t"].contains(&key.as_str()) {
             self.err(name, format!("`{key}` is declared twice (or is a reserved name)"));
@@ -355,7 +379,13 @@ impl Interp {
             Some(_) => Value::Array(values),
         };
         self.bind(name, value, false);
-        let field = Field { name: name.clone(), len, syms };
+        if dependent {
+            match kind {
+                DeclKind::Coordinates => self.m.dependent_coordinates.extend(syms.iter().copied()),
+                _ => self.m.dependent_speeds.extend(syms.iter().copied()),
+            }
+        }
+        let field = Field { name: name.clone(), len, syms, dependent };
         match kind {
             DeclKind::Constants => self.meta.constants.push(field),
             DeclKind::Coordinates => self.meta.coordinates.push(field),
@@ -458,6 +488,35 @@ impl Interp {
                 return Err(self.err(&a.left, format!("output `{n}` is declared twice")));
             }
             self.m.outputs.push((n, x));
+        }
+        Ok(())
+    }
+
+    /// `lhs == rhs` (or a residual) in `constraints { .. }`.
+    fn constraint(&mut self, kind: crate::parse::ConstraintKind, e: &Expr) -> R<()> {
+        let residual = match e {
+            Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => {
+                let l = self.eval(&b.left);
+                let r = self.eval(&b.right);
+                let (l, r) = (l?, r?);
+                let l = self.scalar(&b.left, l)?;
+                let r = self.scalar(&b.right, r)?;
+                self.m.arena.sub(l, r)
+            }
+            other => {
+                let v = self.eval(other)?;
+                self.scalar(other, v)?
+            }
+        };
+        match kind {
+            crate::parse::ConstraintKind::Configuration => {
+                self.m.configuration_constraints.push(residual);
+                self.configuration_spans.push(e.to_token_stream());
+            }
+            crate::parse::ConstraintKind::Velocity => {
+                self.m.velocity_constraints.push(residual);
+                self.velocity_spans.push(e.to_token_stream());
+            }
         }
         Ok(())
     }

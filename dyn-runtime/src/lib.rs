@@ -19,7 +19,7 @@ mod real;
 pub mod sim;
 pub mod vector;
 
-pub use linalg::SingularMatrix;
+pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Model, ModelOde};
 pub use nalgebra;
 pub use real::Real;
@@ -40,7 +40,7 @@ macro_rules! model {
 #[doc(hidden)]
 pub mod __private {
     pub use crate::linalg;
-    pub use crate::linalg::SingularMatrix;
+    pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;
     pub use dyn_macros::model_impl;
     pub use nalgebra;

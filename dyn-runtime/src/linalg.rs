@@ -351,3 +351,24 @@ mod factored_tests {
         }
     }
 }
+
+/// Newton's method on the configuration constraints did not converge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotConverged {
+    pub iterations: usize,
+    /// The largest constraint residual at the last iterate.
+    pub residual: f64,
+}
+
+impl core::fmt::Display for NotConverged {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "the configuration constraints were not solved: residual {:e} after {} Newton iterations",
+            self.residual, self.iterations
+        )
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for NotConverged {}

@@ -171,6 +171,14 @@ pub struct Mechanics {
     pub newtonian: Option<FrameId>,
     /// Residuals `lhs - rhs` of the kinematic differential equations.
     pub kinematics: Vec<Id>,
+    /// Coordinates fixed by the configuration constraints, and speeds fixed
+    /// by the velocity constraints (subsets of `coordinates`, `speeds`).
+    pub dependent_coordinates: Vec<SymId>,
+    pub dependent_speeds: Vec<SymId>,
+    /// Residuals `lhs - rhs` of the configuration (holonomic) and velocity
+    /// (nonholonomic or differentiated holonomic) constraints.
+    pub configuration_constraints: Vec<Id>,
+    pub velocity_constraints: Vec<Id>,
     /// Named scalar outputs (energies, positions, ...).
     pub outputs: Vec<(String, Id)>,
     raw_dt: Option<Derivation>,
@@ -208,6 +216,10 @@ impl Mechanics {
             newtonian: None,
             kinematics: Vec::new(),
             outputs: Vec::new(),
+            dependent_coordinates: Vec::new(),
+            dependent_speeds: Vec::new(),
+            configuration_constraints: Vec::new(),
+            velocity_constraints: Vec::new(),
             raw_dt: None,
         }
     }
@@ -339,6 +351,11 @@ impl Mechanics {
             *g = self.vmap(g, |m, x| f(&mut m.arena, x))?;
         }
         self.gravity = gravity;
+        for list in [&mut self.configuration_constraints, &mut self.velocity_constraints] {
+            for x in list.iter_mut() {
+                *x = f(&mut self.arena, *x)?;
+            }
+        }
         let mut outputs = std::mem::take(&mut self.outputs);
         for (_, x) in outputs.iter_mut() {
             *x = f(&mut self.arena, *x)?;
