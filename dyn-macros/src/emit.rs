@@ -671,11 +671,15 @@ pub fn emit(
         /// speeds as they are in `x`.
         pub fn velocity_residuals(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #nvc] {
             let mut out = [0.0; #nvc];
-            let (r, p) = (r.to_array(), p.to_array());
-            let t = 0.0;
+            Self::__velocity_residuals(0.0, x, &r.to_array(), &p.to_array(), &mut out);
+            out
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __velocity_residuals<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #nvc]) {
             #vr_body
             #vr_assigns
-            out
         }
 
         /// Completes a state whose independent coordinates and speeds are

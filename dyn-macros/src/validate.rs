@@ -21,7 +21,6 @@ pub struct Field {
     pub name: syn::Ident,
     pub len: Option<usize>,
     pub syms: Vec<SymId>,
-    pub dependent: bool,
 }
 
 #[derive(Default)]
@@ -42,7 +41,6 @@ pub struct Validated {
     pub kinematic_spans: Vec<TokenStream>,
     pub body_spans: Vec<TokenStream>,
     pub load_spans: Vec<TokenStream>,
-    pub configuration_spans: Vec<TokenStream>,
     pub velocity_spans: Vec<TokenStream>,
     /// The `constraints` keyword (or the model's name without one).
     pub constraints_span: Span,
@@ -105,7 +103,6 @@ struct Interp {
     kinematic_spans: Vec<TokenStream>,
     body_spans: Vec<TokenStream>,
     load_spans: Vec<TokenStream>,
-    configuration_spans: Vec<TokenStream>,
     velocity_spans: Vec<TokenStream>,
     /// Loop variables in scope, for naming frames and points made in loops.
     loop_suffix: Vec<i64>,
@@ -129,7 +126,6 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         kinematic_spans: Vec::new(),
         body_spans: Vec::new(),
         load_spans: Vec::new(),
-        configuration_spans: Vec::new(),
         velocity_spans: Vec::new(),
         loop_suffix: Vec::new(),
         hint: None,
@@ -193,7 +189,6 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         kinematic_spans: it.kinematic_spans,
         body_spans: it.body_spans,
         load_spans: it.load_spans,
-        configuration_spans: it.configuration_spans,
         velocity_spans: it.velocity_spans,
         constraints_span: ast
             .items
@@ -385,7 +380,7 @@ impl Interp {
                 _ => self.m.dependent_speeds.extend(syms.iter().copied()),
             }
         }
-        let field = Field { name: name.clone(), len, syms, dependent };
+        let field = Field { name: name.clone(), len, syms };
         match kind {
             DeclKind::Constants => self.meta.constants.push(field),
             DeclKind::Coordinates => self.meta.coordinates.push(field),
@@ -511,7 +506,6 @@ impl Interp {
         match kind {
             crate::parse::ConstraintKind::Configuration => {
                 self.m.configuration_constraints.push(residual);
-                self.configuration_spans.push(e.to_token_stream());
             }
             crate::parse::ConstraintKind::Velocity => {
                 self.m.velocity_constraints.push(residual);

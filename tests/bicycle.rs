@@ -1,0 +1,124 @@
+//! The Carvallo-Whipple bicycle (`examples/carvallo_whipple.rs`) against the
+//! nonlinear benchmark of Basu-Mandal, Chatterjee and Papadopoulos (2007,
+//! Table 1, mapped to the seed's coordinates in
+//! `shared/reference/bicycle/basu_mandal_2007.json`) and against PyDy's rhs
+//! at the sample points of `shared/reference/pydy/bicycle.json`.
+
+#[allow(dead_code)]
+#[path = "../examples/carvallo_whipple.rs"]
+mod bicycle;
+#[path = "support/reference.rs"]
+mod reference;
+
+use bicycle::*;
+use reference::{nums, reference, reorder};
+use serde_json::Value;
+
+fn bench() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference/bicycle/basu_mandal_2007.json");
+    serde_json::from_str(&std::fs::read_to_string(path).expect("the benchmark file beside the checkout")).unwrap()
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+#[test]
+fn basu_mandal_benchmark_accelerations() {
+    let b = bench();
+    let input = &b["moore_input_from_basu"];
+    let expected = &b["moore_expected_derivatives"]["values"];
+    let p = benchmark_params();
+    // The benchmark's independent state; complete_state solves the pitch and
+    // the dependent speeds, which must match the table's.
+    let guess = CarvalloWhippleState {
+        q3: f(&input["q3"]),
+        q4: f(&input["q4"]),
+        q7: f(&input["q7"]),
+        q5: 0.3,
+        u4: f(&input["u4"]),
+        u6: f(&input["u6"]),
+        u7: f(&input["u7"]),
+        u3: 0.0,
+        u5: 0.0,
+        u8: 0.0,
+    };
+    let r = CarvalloWhippleInputs::default();
+    let x = CarvalloWhippleState::from(CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap());
+    let close = |got: f64, want: f64, what: &str, tol: f64| {
+        assert!((got - want).abs() <= tol * want.abs().max(1e-3), "{what}: rudy {got} benchmark {want}");
+    };
+    close(x.q5, f(&input["q5"]), "pitch q5", 1e-10);
+    close(x.u3, f(&expected["u3"]), "u3", 1e-9);
+    close(x.u5, f(&expected["u5"]), "u5", 1e-9);
+    close(x.u8, f(&expected["u8"]), "u8", 1e-9);
+    let dx = CarvalloWhippleState::from(CarvalloWhipple::rhs(0.0, &x.into(), &r, &p).unwrap());
+    // The table gives 13 significant digits; PyDy checks to 1e-7.
+    for (got, key) in [(dx.u4, "u4p"), (dx.u6, "u6p"), (dx.u7, "u7p"), (dx.u3, "u3p"), (dx.u5, "u5p"), (dx.u8, "u8p")] {
+        close(got, f(&expected[key]), key, 1e-11);
+    }
+}
+
+#[test]
+fn rhs_matches_pydy_at_its_sample_points() {
+    let r = reference("bicycle.json");
+    for pt in r["points"].as_array().unwrap() {
+        let x: [f64; 10] = reorder(&r["states"], &nums(&pt["state"]), &CarvalloWhippleState::NAMES).try_into().unwrap();
+        let p = CarvalloWhippleParams::from_array(
+            &reorder(&r["constants"], &nums(&pt["constants"]), &CarvalloWhippleParams::NAMES).try_into().unwrap(),
+        );
+        let inputs = CarvalloWhippleInputs::from_array(
+            &reorder(&r["specifieds"], &nums(&pt["specifieds"]), &CarvalloWhippleInputs::NAMES).try_into().unwrap(),
+        );
+        let want = reorder(&r["states"], &nums(&pt["rhs"]), &CarvalloWhippleState::NAMES);
+        let got = CarvalloWhipple::rhs(0.0, &x, &inputs, &p).unwrap();
+        for i in 0..10 {
+            // Rounding: the dependent rates are formed differently from PyDy's
+            // (the derivative of the solved dependent speeds, not the
+            // constraint rows); the largest difference seen is 3.4e-12.
+            let tol = 1e-11 * want[i].abs().max(1.0);
+            assert!(
+                (got[i] - want[i]).abs() <= tol,
+                "{}': rudy {} PyDy {}",
+                CarvalloWhippleState::NAMES[i],
+                got[i],
+                want[i]
+            );
+        }
+        // The points satisfy the constraints.
+        assert!(CarvalloWhipple::configuration_residuals(&x, &inputs, &p)[0].abs() < 1e-14);
+        for v in CarvalloWhipple::velocity_residuals(&x, &inputs, &p) {
+            assert!(v.abs() < 1e-12, "velocity residual {v}");
+        }
+    }
+}
+
+/// The seed's run: 18 degrees of pitch from the constraint, and a holonomic
+/// residual that stays at rounding level over 6 s at tight tolerances.
+#[test]
+fn the_seed_run_keeps_the_wheels_on_the_ground() {
+    let p = benchmark_params();
+    let r = CarvalloWhippleInputs::default();
+    let guess = CarvalloWhippleState {
+        q3: 0.0,
+        q4: 0.0,
+        q7: 1e-8,
+        q5: 0.3,
+        u4: 0.5,
+        u6: -4.6 / p.rr,
+        u7: 0.0,
+        u3: 0.0,
+        u5: 0.0,
+        u8: 0.0,
+    };
+    let x0 = CarvalloWhippleState::from(CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap());
+    // The seed's fsolve gives 18.000000000000007 degrees.
+    assert!((x0.q5.to_degrees() - 18.0).abs() < 1e-9, "pitch {}", x0.q5.to_degrees());
+    let traj = rudy::Simulation::new(CarvalloWhipple, p, x0)
+        .times(rudy::linspace(0.0, 6.0, 61))
+        .tolerances(1e-10, 1e-10)
+        .run()
+        .unwrap();
+    let worst = traj.column("holonomic").unwrap().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(worst < 1e-10, "holonomic residual {worst:e}");
+}
