@@ -118,16 +118,33 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let x0 = CarvalloWhipple::complete_state(&guess.into(), &r, &p)?;
     let x0 = CarvalloWhippleState::from(x0);
     println!("carvallo_whipple: pitch {:.6} deg from the holonomic constraint", x0.q5.to_degrees());
-    let traj = Simulation::new(CarvalloWhipple, p, x0).times(linspace(0.0, 6.0, 180)).tolerances(1e-10, 1e-10).run()?;
+    // odeint's default tolerances, as the seed's run; with and without the
+    // projection onto the constraints that the driver does by default.
+    let run = |project: bool| {
+        Simulation::new(CarvalloWhipple, p, x0)
+            .times(linspace(0.0, 6.0, 180))
+            .tolerances(1.49012e-8, 1.49012e-8)
+            .project_constraints(project)
+            .run()
+    };
+    let worst = |t: &rudy::Trajectory<CarvalloWhipple>| {
+        t.column("holonomic").expect("declared output").iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    };
+    let free = run(false)?;
+    let traj = run(true)?;
     let h = traj.column("holonomic").expect("declared output");
-    let worst = h.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     println!(
-        "{} steps, {} rhs evaluations; roll(6) = {:.4} rad; holonomic residual at 6 s {:.2e} m, worst {:.2e} m",
+        "{} steps, {} rhs evaluations; roll(6) = {:.4} rad, steer(6) = {:.4} rad",
         traj.steps(),
         traj.rhs_evaluations(),
         traj.last().q4,
+        traj.last().q7
+    );
+    println!(
+        "holonomic residual over 6 s: {:.2e} m with projection (at 6 s {:.2e} m), {:.2e} m without",
+        worst(&traj),
         h[h.len() - 1],
-        worst
+        worst(&free)
     );
     let csv = traj.save_run("target/rudy-examples", "carvallo_whipple", &["q4", "q7", "u4", "u7"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());

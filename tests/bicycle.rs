@@ -114,11 +114,23 @@ fn the_seed_run_keeps_the_wheels_on_the_ground() {
     let x0 = CarvalloWhippleState::from(CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap());
     // The seed's fsolve gives 18.000000000000007 degrees.
     assert!((x0.q5.to_degrees() - 18.0).abs() < 1e-9, "pitch {}", x0.q5.to_degrees());
-    let traj = rudy::Simulation::new(CarvalloWhipple, p, x0)
-        .times(rudy::linspace(0.0, 6.0, 61))
-        .tolerances(1e-10, 1e-10)
-        .run()
-        .unwrap();
-    let worst = traj.column("holonomic").unwrap().iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    assert!(worst < 1e-10, "holonomic residual {worst:e}");
+    let run = |project: bool| {
+        rudy::Simulation::new(CarvalloWhipple, p, x0)
+            .times(rudy::linspace(0.0, 6.0, 61))
+            .tolerances(1.49012e-8, 1.49012e-8)
+            .project_constraints(project)
+            .run()
+            .unwrap()
+    };
+    let worst = |t: &rudy::Trajectory<CarvalloWhipple>| {
+        t.column("holonomic").unwrap().iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    };
+    // Projection (the default for constrained models) holds the contact on
+    // the ground to rounding; without it the residual drifts, as PyDy's does.
+    let (projected, free) = (run(true), run(false));
+    assert!(worst(&projected) < 1e-14, "projected residual {:e}", worst(&projected));
+    assert!(worst(&free) > 100.0 * worst(&projected).max(1e-16), "free residual {:e}", worst(&free));
+    // Both are the same motion.
+    let (a, b) = (projected.last(), free.last());
+    assert!((a.q4 - b.q4).abs() < 1e-6 && (a.q7 - b.q7).abs() < 1e-6);
 }

@@ -719,6 +719,20 @@ pub fn emit(
         }
     };
 
+    let n_dep = nd + qdep_slots.len();
+    let project_fn = if n_dep > 0 {
+        quote! {
+            const N_DEPENDENT: usize = #n_dep;
+
+            fn project(&self, x: &mut [f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<(), #rt::__private::NotConverged> {
+                *x = #name::complete_state(x, inputs, params)?;
+                Ok(())
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
+
     // The outputs' program.
     let out_roots: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
     let no = out_roots.len();
@@ -1086,6 +1100,8 @@ pub fn emit(
             }
 
             #jacobian_trait_fn
+
+            #project_fn
 
             #[inline]
             fn outputs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> [f64; #no] {

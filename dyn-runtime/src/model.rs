@@ -41,6 +41,22 @@ pub trait Model {
         params: &Self::Params,
     ) -> Result<Self::StateVector, SingularMatrix>;
 
+    /// Dependent coordinates and speeds (constrained models).
+    const N_DEPENDENT: usize = 0;
+
+    /// Moves `x` back onto the constraint manifold: the dependent
+    /// coordinates by Newton's method on the configuration constraints, then
+    /// the dependent speeds from the velocity constraints. A no-op without
+    /// constraints.
+    fn project(
+        &self,
+        _x: &mut Self::StateVector,
+        _inputs: &Self::Inputs,
+        _params: &Self::Params,
+    ) -> Result<(), crate::linalg::NotConverged> {
+        Ok(())
+    }
+
     /// The declared outputs at state `x`.
     fn outputs(
         &self,

@@ -66,6 +66,11 @@ pub enum SimError {
         t: f64,
         steps: u64,
     },
+    /// Projection onto the constraints failed.
+    Constraints {
+        t: f64,
+        error: crate::linalg::NotConverged,
+    },
     Io(std::io::Error),
 }
 
@@ -81,6 +86,7 @@ impl fmt::Display for SimError {
                 write!(f, "the step size fell to {h:e} at t = {t}: the model is too stiff or singular there")
             }
             SimError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
+            SimError::Constraints { t, error } => write!(f, "at t = {t}: {error}"),
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
@@ -142,6 +148,7 @@ pub struct Simulation<'a, M: Model> {
     tolerance_vectors: Option<Tolerances<M::StateVector>>,
     max_steps: u64,
     progress: bool,
+    project: bool,
     observer: Option<Observer<'a, M>>,
 }
 
@@ -171,6 +178,7 @@ impl<'a, M: Model> Simulation<'a, M> {
             tolerance_vectors: None,
             max_steps: 10_000_000,
             progress: false,
+            project: M::N_DEPENDENT > 0,
             observer: None,
         }
     }
@@ -253,6 +261,14 @@ impl<'a, M: Model> Simulation<'a, M> {
         self
     }
 
+    /// Projection of the state back onto the constraints after every
+    /// accepted step and at every sample (on by default for constrained
+    /// models, where it stops the drift PyDy's integration shows).
+    pub fn project_constraints(mut self, on: bool) -> Self {
+        self.project = on;
+        self
+    }
+
     /// A progress bar on stderr (off by default).
     pub fn progress(mut self, on: bool) -> Self {
         self.progress = on;
@@ -329,11 +345,25 @@ impl<'a, M: Model> Simulation<'a, M> {
                 while integrator.time() < tk {
                     let target = if integrator.has_dense_output() { t_final } else { tk };
                     integrator.step(&mut system, target).map_err(named::<M>)?;
+                    if self.project {
+                        let t = integrator.time();
+                        let mut x = *integrator.state();
+                        let r = system.inputs_at(t, &x);
+                        self.model
+                            .project(&mut x, &r, &self.params)
+                            .map_err(|error| SimError::Constraints { t, error })?;
+                        integrator.set_state(&x);
+                    }
                     progress.update(integrator.time());
                 }
                 integrator.prepare_dense(&mut system).map_err(named::<M>)?;
                 if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
                     sample = *integrator.state();
+                } else if self.project {
+                    let r = system.inputs_at(tk, &sample);
+                    self.model
+                        .project(&mut sample, &r, &self.params)
+                        .map_err(|error| SimError::Constraints { t: tk, error })?;
                 }
             }
             traj.times.push(tk);

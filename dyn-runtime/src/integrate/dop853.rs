@@ -371,6 +371,8 @@ pub struct Dop853<V: StateVector> {
     f: V,
     h: f64,
     fresh: bool,
+    /// The state was replaced: `f` must be recomputed.
+    f_stale: bool,
     /// Stages of the last step; rows 13..16 only once dense output is asked.
     k: [V; 16],
     dense_ready: bool,
@@ -397,6 +399,7 @@ impl<V: StateVector> Dop853<V> {
             f: V::zeros(),
             h: 0.0,
             fresh: true,
+            f_stale: false,
             k: [V::zeros(); 16],
             dense_ready: false,
             t_old: 0.0,
@@ -450,6 +453,13 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
                 None => initial_step(sys, t, &self.x, &self.f, t_end, 8, &self.tolerances, &mut self.stats)?,
             };
             self.fresh = false;
+            self.f_stale = false;
+        }
+        if self.f_stale {
+            let t = self.t;
+            sys.rhs(t, &self.x, &mut self.f).map_err(|e| IntegrationError::from_rhs(e, t))?;
+            self.stats.rhs_evaluations += 1;
+            self.f_stale = false;
         }
         let x = self.x;
         let mut rejected = false;
@@ -546,6 +556,11 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
 
     fn time(&self) -> f64 {
         self.t
+    }
+
+    fn set_state(&mut self, x: &V) {
+        self.x = *x;
+        self.f_stale = true;
     }
 
     fn state(&self) -> &V {

@@ -67,6 +67,8 @@ pub struct DormandPrince<V: StateVector> {
     h: f64,
     err_old: f64,
     fresh: bool,
+    /// The state was replaced: `f` must be recomputed.
+    f_stale: bool,
     t_old: f64,
     h_last: f64,
     dense: [V; 5],
@@ -90,6 +92,7 @@ impl<V: StateVector> DormandPrince<V> {
             h: 0.0,
             err_old: 1e-4,
             fresh: true,
+            f_stale: false,
             t_old: 0.0,
             h_last: 0.0,
             dense: [V::zeros(); 5],
@@ -126,6 +129,13 @@ impl<V: StateVector> Integrator<V> for DormandPrince<V> {
                 None => initial_step(sys, self.t, &self.x, &self.f, t_end, 5, &self.tolerances, &mut self.stats)?,
             };
             self.fresh = false;
+            self.f_stale = false;
+        }
+        if self.f_stale {
+            let t = self.t;
+            sys.rhs(t, &self.x, &mut self.f).map_err(|e| IntegrationError::from_rhs(e, t))?;
+            self.stats.rhs_evaluations += 1;
+            self.f_stale = false;
         }
         let (t, x, k1) = (self.t, self.x, self.f);
         let mut reject = false;
@@ -214,6 +224,11 @@ impl<V: StateVector> Integrator<V> for DormandPrince<V> {
 
     fn time(&self) -> f64 {
         self.t
+    }
+
+    fn set_state(&mut self, x: &V) {
+        self.x = *x;
+        self.f_stale = true;
     }
 
     fn state(&self) -> &V {

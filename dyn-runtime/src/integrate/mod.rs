@@ -134,6 +134,9 @@ pub trait Integrator<V: StateVector> {
     fn step<S: OdeSystem<V>>(&mut self, sys: &mut S, t_end: f64) -> Result<f64, IntegrationError>;
     fn time(&self) -> f64;
     fn state(&self) -> &V;
+    /// Replaces the current state (constraint projection), keeping the step
+    /// size; derivatives cached from the old state are recomputed.
+    fn set_state(&mut self, x: &V);
     /// The solution at `t` within the last step, where the method has dense
     /// output; `false` otherwise.
     fn interpolate(&self, t: f64, out: &mut V) -> bool;

@@ -61,6 +61,8 @@ pub struct Radau5<V: StateVector> {
     lu_real: Option<(V::Matrix, V::Pivots)>,
     lu_complex: Option<(V::Matrix, V::Matrix, V::Pivots)>,
     fresh: bool,
+    /// The state was replaced: `f` must be recomputed.
+    f_stale: bool,
     /// The last step's collocation increments, for dense output.
     z: [V; 3],
     have_dense: bool,
@@ -90,6 +92,7 @@ impl<V: StateVector> Radau5<V> {
             lu_real: None,
             lu_complex: None,
             fresh: true,
+            f_stale: false,
             z: [V::zeros(); 3],
             have_dense: false,
             t_old: 0.0,
@@ -277,6 +280,13 @@ impl<V: StateVector> Integrator<V> for Radau5<V> {
             self.jacobian(sys, t, &x, &f)?;
             self.current_jac = true;
             self.fresh = false;
+            self.f_stale = false;
+        }
+        if self.f_stale {
+            let t = self.t;
+            sys.rhs(t, &self.x, &mut self.f).map_err(|e| IntegrationError::from_rhs(e, t))?;
+            self.stats.rhs_evaluations += 1;
+            self.f_stale = false;
         }
         if self.stats.accepted_steps + self.stats.rejected_steps >= self.max_steps {
             return Err(IntegrationError::TooManySteps { t, steps: self.max_steps });
@@ -415,6 +425,11 @@ impl<V: StateVector> Integrator<V> for Radau5<V> {
 
     fn time(&self) -> f64 {
         self.t
+    }
+
+    fn set_state(&mut self, x: &V) {
+        self.x = *x;
+        self.f_stale = true;
     }
 
     fn state(&self) -> &V {

@@ -77,6 +77,10 @@ impl<V: StateVector> Integrator<V> for Rk4<V> {
         self.t
     }
 
+    fn set_state(&mut self, x: &V) {
+        self.x = *x;
+    }
+
     fn state(&self) -> &V {
         &self.x
     }
