@@ -97,3 +97,13 @@ fn conical3(b: divan::Bencher) {
     let x = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] }.into();
     b.bench(|| ConicalPendulum::rhs(0.0, black_box(&x), &ConicalPendulumInputs {}, black_box(&p)));
 }
+
+#[divan::bench]
+fn bicycle(b: divan::Bencher) {
+    use bicycle::*;
+    let p = benchmark_params();
+    let r = CarvalloWhippleInputs::default();
+    let guess = CarvalloWhippleState { q3: 0.0, q4: 0.0, q7: 1e-8, q5: 0.3, u4: 0.5, u6: -4.6 / p.rr, u7: 0.0, u3: 0.0, u5: 0.0, u8: 0.0 };
+    let x = CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap();
+    b.bench(|| CarvalloWhipple::rhs(0.0, black_box(&x), &r, black_box(&p)));
+}

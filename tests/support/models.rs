@@ -5,6 +5,9 @@
 #[path = "../../examples/astrobee.rs"]
 pub mod astrobee;
 #[allow(dead_code)]
+#[path = "../../examples/carvallo_whipple.rs"]
+pub mod bicycle;
+#[allow(dead_code)]
 #[path = "../../examples/chaos_pendulum.rs"]
 pub mod chaos;
 #[allow(dead_code)]

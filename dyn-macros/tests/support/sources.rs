@@ -10,6 +10,7 @@ pub const MODELS: &[&str] = &[
     "multi_dof_holonomic",
     "astrobee",
     "three_link_conical_pendulum",
+    "carvallo_whipple",
     "multi_mass_spring_damper:1",
     "multi_mass_spring_damper:10",
     "n_link_pendulum_on_cart:1",
