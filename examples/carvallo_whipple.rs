@@ -4,10 +4,13 @@
 
 use rudy::prelude::*;
 
+/// The model, written once for both ways of handling its constraints.
+macro_rules! carvallo_whipple {
+    ($(#[$attr:meta])* $name:ident) => {
 rudy::model! {
     /// The Carvallo-Whipple bicycle: rear frame C, rear wheel D, front frame
     /// E, front wheel F.
-    pub struct CarvalloWhipple;
+    $(#[$attr])* pub struct $name;
     constants { rf, rr, d1, d2, d3, l1, l2, l3, l4, g, mc, md, me, mf,
                 ic11, ic22, ic33, ic31, id11, id22, ie11, ie22, ie33, ie31, if11, if22 }
     coordinates { q3, q4, q7; dependent q5 }
@@ -64,6 +67,17 @@ rudy::model! {
         holonomic = fn_.pos_from(dn).dot(A.z);
     }
 }
+    };
+}
+
+// The constrained equations reduced at run time from emitted matrices (the
+// default), and the same model with the dependent speeds eliminated
+// symbolically in the macro.
+carvallo_whipple!(CarvalloWhipple);
+carvallo_whipple!(
+    #[symbolic_constraints]
+    CarvalloWhippleSymbolic
+);
 
 /// The benchmark parameters in the seed's form (Moore 2012).
 pub fn benchmark_params() -> CarvalloWhippleParams {

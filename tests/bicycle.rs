@@ -59,37 +59,67 @@ fn basu_mandal_benchmark_accelerations() {
     }
 }
 
+macro_rules! rhs_against_pydy {
+    ($model:ident) => {{
+        let r = reference("bicycle.json");
+        for pt in r["points"].as_array().unwrap() {
+            let x: [f64; 10] =
+                reorder(&r["states"], &nums(&pt["state"]), &CarvalloWhippleState::NAMES).try_into().unwrap();
+            let p = <$model as rudy::Model>::Params::from_array(
+                &reorder(&r["constants"], &nums(&pt["constants"]), &CarvalloWhippleParams::NAMES).try_into().unwrap(),
+            );
+            let inputs = <$model as rudy::Model>::Inputs::from_array(
+                &reorder(&r["specifieds"], &nums(&pt["specifieds"]), &CarvalloWhippleInputs::NAMES).try_into().unwrap(),
+            );
+            let want = reorder(&r["states"], &nums(&pt["rhs"]), &CarvalloWhippleState::NAMES);
+            let got = $model::rhs(0.0, &x, &inputs, &p).unwrap();
+            for i in 0..10 {
+                // Rounding: the dependent rates are formed differently from PyDy's
+                // (the derivative of the solved dependent speeds, not the
+                // constraint rows); the largest difference seen is 3.4e-12.
+                let tol = 1e-11 * want[i].abs().max(1.0);
+                assert!(
+                    (got[i] - want[i]).abs() <= tol,
+                    "{}': rudy {} PyDy {}",
+                    CarvalloWhippleState::NAMES[i],
+                    got[i],
+                    want[i]
+                );
+            }
+            // The points satisfy the constraints.
+            assert!($model::configuration_residuals(&x, &inputs, &p)[0].abs() < 1e-14);
+            for v in $model::velocity_residuals(&x, &inputs, &p) {
+                assert!(v.abs() < 1e-12, "velocity residual {v}");
+            }
+        }
+    }};
+}
+
 #[test]
 fn rhs_matches_pydy_at_its_sample_points() {
-    let r = reference("bicycle.json");
-    for pt in r["points"].as_array().unwrap() {
-        let x: [f64; 10] = reorder(&r["states"], &nums(&pt["state"]), &CarvalloWhippleState::NAMES).try_into().unwrap();
-        let p = CarvalloWhippleParams::from_array(
-            &reorder(&r["constants"], &nums(&pt["constants"]), &CarvalloWhippleParams::NAMES).try_into().unwrap(),
-        );
-        let inputs = CarvalloWhippleInputs::from_array(
-            &reorder(&r["specifieds"], &nums(&pt["specifieds"]), &CarvalloWhippleInputs::NAMES).try_into().unwrap(),
-        );
-        let want = reorder(&r["states"], &nums(&pt["rhs"]), &CarvalloWhippleState::NAMES);
-        let got = CarvalloWhipple::rhs(0.0, &x, &inputs, &p).unwrap();
-        for i in 0..10 {
-            // Rounding: the dependent rates are formed differently from PyDy's
-            // (the derivative of the solved dependent speeds, not the
-            // constraint rows); the largest difference seen is 3.4e-12.
-            let tol = 1e-11 * want[i].abs().max(1.0);
-            assert!(
-                (got[i] - want[i]).abs() <= tol,
-                "{}': rudy {} PyDy {}",
-                CarvalloWhippleState::NAMES[i],
-                got[i],
-                want[i]
-            );
-        }
-        // The points satisfy the constraints.
-        assert!(CarvalloWhipple::configuration_residuals(&x, &inputs, &p)[0].abs() < 1e-14);
-        for v in CarvalloWhipple::velocity_residuals(&x, &inputs, &p) {
-            assert!(v.abs() < 1e-12, "velocity residual {v}");
-        }
+    rhs_against_pydy!(CarvalloWhipple);
+}
+
+/// The same model with the dependent speeds eliminated symbolically in the
+/// macro (`#[symbolic_constraints]`).
+#[test]
+fn the_symbolic_elimination_matches_pydy_too() {
+    rhs_against_pydy!(CarvalloWhippleSymbolic);
+    // And the benchmark state.
+    let p = benchmark_params();
+    let r = CarvalloWhippleInputs::default();
+    let x = [0.1, -0.05, 0.2, 0.3, 0.4, -12.0, 0.3, 0.0, 0.0, 0.0];
+    let x = CarvalloWhipple::complete_state(&x, &r, &p).unwrap();
+    let a = CarvalloWhipple::rhs(0.0, &x, &r, &p).unwrap();
+    let b = CarvalloWhippleSymbolic::rhs(
+        0.0,
+        &x,
+        &CarvalloWhippleSymbolicInputs::default(),
+        &CarvalloWhippleSymbolicParams::from_array(&p.to_array()),
+    )
+    .unwrap();
+    for i in 0..10 {
+        assert!((a[i] - b[i]).abs() < 1e-11 * a[i].abs().max(1.0), "x'[{i}]: {} vs {}", a[i], b[i]);
     }
 }
 

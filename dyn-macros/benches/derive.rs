@@ -55,3 +55,11 @@ fn expand_without_jacobian(bencher: divan::Bencher, name: &str) {
     let input: TokenStream = src.parse().unwrap();
     bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
 }
+
+/// The bicycle with its dependent speeds eliminated symbolically instead.
+#[divan::bench]
+fn expand_bicycle_symbolic(bencher: divan::Bencher) {
+    let src = sources::model_source("carvallo_whipple").replacen("pub struct", "#[symbolic_constraints] pub struct", 1);
+    let input: TokenStream = src.parse().unwrap();
+    bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
+}

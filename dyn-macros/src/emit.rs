@@ -615,6 +615,8 @@ pub fn emit(
     let (dr_body, dr_assigns) = prog_of(&dep_rate_roots, "out");
     let dep_speed_roots: Vec<Id> = eqs.dependent_speeds.iter().map(|&(_, e)| e).collect();
     let (ds_body, ds_assigns) = prog_of(&dep_speed_roots, "out");
+    let nds = dep_speed_roots.len();
+    let ds_idx: Vec<usize> = (0..nds).collect();
     let ds_slots: Vec<usize> = eqs.dependent_speeds.iter().map(|&(d, _)| nq + d).collect();
     let (ncc, nvc) = (eqs.configuration_residuals.len(), eqs.velocity_residuals.len());
     let (vr_body, vr_assigns) = prog_of(&eqs.velocity_residuals, "out");
@@ -635,7 +637,6 @@ pub fn emit(
     }
     let qdep_slots: Vec<usize> = eqs.dependent_coordinates.clone();
     let dep_q_idx: Vec<usize> = (0..qdep_slots.len()).collect();
-    let dep_idx: Vec<usize> = (0..nd).collect();
     let constraint_fns = quote! {
         #[doc(hidden)]
         #[inline]
@@ -646,7 +647,7 @@ pub fn emit(
 
         #[doc(hidden)]
         #[inline]
-        pub fn __dependent_speeds<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #nd]) {
+        pub fn __dependent_speeds<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #nds]) {
             #ds_body
             #ds_assigns
         }
@@ -712,14 +713,18 @@ pub fn emit(
             if !converged || !residual.is_finite() {
                 return Err(#rt::__private::NotConverged { iterations, residual });
             }
-            let mut speeds = [0.0; #nd];
+            let mut speeds = [0.0; #nds];
             Self::__dependent_speeds(0.0, &x, &ra, &pa, &mut speeds);
-            #( x[#ds_slots] = speeds[#dep_idx]; )*
+            if speeds.iter().any(|v| !v.is_finite()) {
+                // The velocity constraints do not fix the dependent speeds here.
+                return Err(#rt::__private::NotConverged { iterations, residual: f64::NAN });
+            }
+            #( x[#ds_slots] = speeds[#ds_idx]; )*
             Ok(x)
         }
     };
 
-    let n_dep = nd + qdep_slots.len();
+    let n_dep = nds + qdep_slots.len();
     let project_fn = if n_dep > 0 {
         quote! {
             const N_DEPENDENT: usize = #n_dep;
@@ -898,6 +903,122 @@ pub fn emit(
     let c_names = coord_names.iter().map(|s| s.as_str());
     let s_names = speed_names.iter().map(|s| s.as_str());
 
+    let rhs_symbolic = quote! {
+            /// `x' = [q', u']` as one straight-line program (generic over the
+            /// scalar type), with `u'` from a symbolic LDL^T solve of the mass
+            /// matrix, and that solve's pivots.
+            #[doc(hidden)]
+            #[inline]
+            pub fn __rhs<S: #rt::__private::Real>(
+                t: S,
+                x: &[S; #nx],
+                r: &[S; #nr],
+                p: &[S; #np],
+                dx: &mut [S; #nx],
+                piv: &mut [S; #nu],
+            ) {
+                #rhs_body
+                #rhs_assigns
+            }
+
+            /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
+            /// error if the mass matrix is singular at `x`.
+            #[inline]
+            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let mut dx = [0.0; #nx];
+                let mut piv = [0.0; #nu];
+                Self::__rhs(t, x, &r.to_array(), &p.to_array(), &mut dx, &mut piv);
+                let mut j = 0;
+                while j < #nu {
+                    // A vanishing pivot: a pivoting solve decides whether the
+                    // matrix is singular.
+                    if piv[j] == 0.0 || !piv[j].is_finite() {
+                        return Self::rhs_pivoting(t, x, r, p);
+                    }
+                    j += 1;
+                }
+                Ok(dx)
+            }
+
+            /// `rhs` through the numeric mass matrix and a pivoting solve.
+            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
+                let mut dx = [0.0; #nx];
+                let mut i = 0;
+                while i < #nq {
+                    dx[i] = qd[i];
+                    i += 1;
+                }
+                #solve
+                Ok(dx)
+            }
+    };
+    let rhs_fns = match &eqs.numeric {
+        None => rhs_symbolic,
+        Some((bmat, bdot)) => {
+            let roots: Vec<Id> = bmat.iter().flatten().chain(bdot.iter()).copied().collect();
+            let prog = em.program(&roots);
+            let body = &prog.body;
+            let mut assigns = TokenStream::new();
+            for (i, row) in bmat.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    if !arena.is_zero(*e) {
+                        let t = &prog.roots[e];
+                        assigns.extend(quote!(b[#i][#j] = #t;));
+                    }
+                }
+            }
+            for (i, e) in bdot.iter().enumerate() {
+                let t = &prog.roots[e];
+                assigns.extend(quote!(bu[#i] = #t;));
+            }
+            let nvc = bmat.len();
+            let ind: Vec<usize> = (0..nu_all).filter(|i| !eqs.dependent_speeds.iter().any(|(d, _)| d == i)).collect();
+            let dep: Vec<usize> = eqs.dependent_speeds.iter().map(|(d, _)| *d).collect();
+            let ni = ind.len();
+            quote! {
+                /// The velocity constraints' matrix `B` (all speeds) and `B' u`.
+                #[doc(hidden)]
+                #[inline]
+                pub fn __constraint_matrices<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], b: &mut [[S; #nu_all]; #nvc], bu: &mut [S; #nvc]) {
+                    #body
+                    #assigns
+                }
+
+                /// State derivative `x' = [q', u']`: Kane's equations over all
+                /// speeds reduced to the independent ones at run time with the
+                /// velocity constraints. Allocation-free; an error if the
+                /// reduced mass matrix or the dependent-speed block of the
+                /// constraints is singular at `x`.
+                #[inline]
+                pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                    let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
+                    let mut b = [[0.0; #nu_all]; #nvc];
+                    let mut bu = [0.0; #nvc];
+                    Self::__constraint_matrices(t, x, &r.to_array(), &p.to_array(), &mut b, &mut bu);
+                    const IND: [usize; #ni] = [#(#ind),*];
+                    const DEP: [usize; #nvc] = [#(#dep),*];
+                    let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
+                    let mut dx = [0.0; #nx];
+                    let mut i = 0;
+                    while i < #nq {
+                        dx[i] = qd[i];
+                        i += 1;
+                    }
+                    while i < #nx {
+                        dx[i] = ud[i - #nq];
+                        i += 1;
+                    }
+                    Ok(dx)
+                }
+
+                /// The same as `rhs` (the numeric reduction pivots already).
+                pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                    Self::rhs(t, x, r, p)
+                }
+            }
+        }
+    };
     Ok(quote! {
         #lints
         #(#attrs)*
@@ -1028,54 +1149,7 @@ pub fn emit(
                 })
             }
 
-            /// `x' = [q', u']` as one straight-line program (generic over the
-            /// scalar type), with `u'` from a symbolic LDL^T solve of the mass
-            /// matrix, and that solve's pivots.
-            #[doc(hidden)]
-            #[inline]
-            pub fn __rhs<S: #rt::__private::Real>(
-                t: S,
-                x: &[S; #nx],
-                r: &[S; #nr],
-                p: &[S; #np],
-                dx: &mut [S; #nx],
-                piv: &mut [S; #nu],
-            ) {
-                #rhs_body
-                #rhs_assigns
-            }
-
-            /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
-            /// error if the mass matrix is singular at `x`.
-            #[inline]
-            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
-                let mut dx = [0.0; #nx];
-                let mut piv = [0.0; #nu];
-                Self::__rhs(t, x, &r.to_array(), &p.to_array(), &mut dx, &mut piv);
-                let mut j = 0;
-                while j < #nu {
-                    // A vanishing pivot: a pivoting solve decides whether the
-                    // matrix is singular.
-                    if piv[j] == 0.0 || !piv[j].is_finite() {
-                        return Self::rhs_pivoting(t, x, r, p);
-                    }
-                    j += 1;
-                }
-                Ok(dx)
-            }
-
-            /// `rhs` through the numeric mass matrix and a pivoting solve.
-            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
-                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
-                let mut dx = [0.0; #nx];
-                let mut i = 0;
-                while i < #nq {
-                    dx[i] = qd[i];
-                    i += 1;
-                }
-                #solve
-                Ok(dx)
-            }
+            #rhs_fns
         }
 
         impl #rt::Model for #name {

@@ -51,7 +51,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     };
     let mut v = validate::validate(ast).map_err(|(e, meta)| (e, Some(meta)))?;
     timer.lap("validate (mechanics)");
-    let eqs = kane::derive(&mut v.mech).map_err(|errors| {
+    let eqs = kane::derive(&mut v.mech, ast.numeric_constraints).map_err(|errors| {
         errors
             .into_iter()
             .map(|(e, culprit)| {
@@ -77,7 +77,13 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
     timer.lap("Kane's method");
-    let mut solved = solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing).map_err(|e| {
+    let solve_result = if eqs.numeric.is_some() {
+        // Reduced and solved at run time.
+        Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() })
+    } else {
+        solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing)
+    };
+    let mut solved = solve_result.map_err(|e| {
         let message = match e {
             Ok(j) => {
                 let sym = v.mech.speeds[j];
@@ -93,7 +99,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         (vec![syn::Error::new(v.model_span, message)], None)
     })?;
     let rates: Vec<_> =
-        eqs.independent.iter().enumerate().map(|(i, &k)| (v.mech.speed_rates[k], solved.solution[i])).collect();
+        eqs.independent.iter().zip(&solved.solution).map(|(&k, &sol)| (v.mech.speed_rates[k], sol)).collect();
     let mut with_solution = crate::sym::Substitution::new(rates);
     for &(_, e) in &eqs.dependent_rates {
         let r = with_solution.apply(&mut v.mech.arena, e).map_err(|_| {
@@ -104,7 +110,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     timer.lap("symbolic solve");
     // Constrained models: implicit integrators difference numerically (the
     // exact Jacobian of the reduced equations is future work).
-    let jac = if ast.exact_jacobian && eqs.dependent_rates.is_empty() {
+    let jac = if ast.exact_jacobian && eqs.dependent_speeds.is_empty() {
         let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
         })?;

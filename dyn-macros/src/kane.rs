@@ -36,6 +36,10 @@ pub struct Equations {
     /// the state slots of the dependent coordinates.
     pub configuration_jacobian: Vec<Vec<Id>>,
     pub dependent_coordinates: Vec<usize>,
+    /// In the numeric form: the constraint matrix `B` (rows: velocity
+    /// constraints, columns: all speeds) and `B' u`, for the run time's
+    /// reduction; the mass matrix and forcing are then over all speeds.
+    pub numeric: Option<(Vec<Vec<Id>>, Vec<Id>)>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -131,7 +135,10 @@ struct Motion {
     accel0: Vector,
 }
 
-pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>> {
+/// `numeric`: keep the dependent speeds (Kane over all speeds) and emit the
+/// constraint matrix for a numeric reduction at run time, instead of
+/// eliminating them symbolically.
+pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneError, Culprit)>> {
     let mut errors = Vec::new();
     let Some(n) = m.newtonian else {
         return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]);
@@ -166,8 +173,13 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
 
     // Dependent speeds: solved from the velocity constraints and substituted
     // everywhere, so that Kane's method runs on the independent speeds.
-    let dependent_speeds = eliminate_dependent_speeds(m, &mut qdot).map_err(|e| vec![e])?;
-    let independent: Vec<usize> = (0..nu).filter(|&i| !m.dependent_speeds.contains(&m.speeds[i])).collect();
+    let numeric = numeric && !m.dependent_speeds.is_empty();
+    let dependent_speeds = eliminate_dependent_speeds(m, &mut qdot, !numeric).map_err(|e| vec![e])?;
+    let independent: Vec<usize> = if numeric {
+        (0..nu).collect()
+    } else {
+        (0..nu).filter(|&i| !m.dependent_speeds.contains(&m.speeds[i])).collect()
+    };
     let nu = independent.len();
     let speeds: Vec<SymId> = independent.iter().map(|&i| m.speeds[i]).collect();
 
@@ -183,7 +195,7 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
     // The rate of each dependent speed u_d(q, u): sum_i du_d/du_i u_i' plus
     // its time derivative with u' = 0.
     let mut dependent_rates = Vec::new();
-    for &(d, e) in &dependent_speeds {
+    for &(d, e) in dependent_speeds.iter().filter(|_| !numeric) {
         let mut terms = Vec::new();
         for (i, der) in by_speed.iter_mut().enumerate() {
             let c =
@@ -315,7 +327,32 @@ pub fn derive(m: &mut Mechanics) -> Result<Equations, Vec<(KaneError, Culprit)>>
         }
         configuration_jacobian.push(row);
     }
+    let numeric = if numeric {
+        let mut bmat = Vec::new();
+        let mut bdot = Vec::new();
+        let mut kin =
+            Derivation::along(&m.arena, m.coordinates.iter().copied().zip(qdot.iter().copied()).collect::<Vec<_>>());
+        for &c in &velocity_residuals {
+            let mut row = Vec::new();
+            for &u in &m.speeds.clone() {
+                let mut d = Derivation::wrt(&m.arena, u);
+                row.push(
+                    d.apply(&mut m.arena, c)
+                        .map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+                );
+            }
+            bmat.push(row);
+            bdot.push(
+                kin.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        Some((bmat, bdot))
+    } else {
+        None
+    };
+    let dependent_rates = if numeric.is_some() { Vec::new() } else { dependent_rates };
     let eqs = Equations {
+        numeric,
         configuration_jacobian,
         dependent_coordinates,
         qdot,
@@ -394,7 +431,11 @@ impl Ctx<'_> {
 /// Solves the velocity constraints for the dependent speeds and substitutes
 /// the solution into every velocity, load and `q'`; returns each dependent
 /// speed's position and expression.
-fn eliminate_dependent_speeds(m: &mut Mechanics, qdot: &mut [Id]) -> Result<Vec<(usize, Id)>, (KaneError, Culprit)> {
+fn eliminate_dependent_speeds(
+    m: &mut Mechanics,
+    qdot: &mut [Id],
+    substitute: bool,
+) -> Result<Vec<(usize, Id)>, (KaneError, Culprit)> {
     let (nd, nc) = (m.dependent_speeds.len(), m.velocity_constraints.len());
     if nd != nc {
         return Err((
@@ -436,11 +477,14 @@ fn eliminate_dependent_speeds(m: &mut Mechanics, qdot: &mut [Id]) -> Result<Vec<
         }
         Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
     })?;
-    let map: Vec<(SymId, Id)> = dep.iter().copied().zip(solution.iter().copied()).collect();
-    let mut subs = Substitution::new(map);
-    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math)).map_err(|e| (KaneError::Mech(e), Culprit::Model))?;
-    for q in qdot.iter_mut() {
-        *q = subs.apply(&mut m.arena, *q).map_err(math_at(Culprit::Model))?;
+    if substitute {
+        let map: Vec<(SymId, Id)> = dep.iter().copied().zip(solution.iter().copied()).collect();
+        let mut subs = Substitution::new(map);
+        m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
+            .map_err(|e| (KaneError::Mech(e), Culprit::Model))?;
+        for q in qdot.iter_mut() {
+            *q = subs.apply(&mut m.arena, *q).map_err(math_at(Culprit::Model))?;
+        }
     }
     Ok(dep.iter().zip(solution).map(|(u, e)| (m.speeds.iter().position(|s| s == u).unwrap_or(0), e)).collect())
 }

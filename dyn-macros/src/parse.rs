@@ -36,6 +36,10 @@ pub struct ModelAst {
     /// Emit the exact Jacobian (`#[no_jacobian]` on the struct opts out, and
     /// implicit integrators then use finite differences).
     pub exact_jacobian: bool,
+    /// Constrained models are reduced at run time from emitted matrices (the
+    /// default: faster to derive and to run, BENCHMARKS.md);
+    /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
+    pub numeric_constraints: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -222,6 +226,9 @@ impl Parse for ModelAst {
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("no_jacobian"));
         let exact_jacobian = attrs.len() == before;
+        let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("symbolic_constraints"));
+        let numeric_constraints = attrs.len() == before;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
             return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
@@ -238,6 +245,6 @@ impl Parse for ModelAst {
             }
             items.push(input.parse()?);
         }
-        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian })
+        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian, numeric_constraints })
     }
 }

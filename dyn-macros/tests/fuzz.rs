@@ -153,6 +153,14 @@ const EXTRA: &[&str] = &[
     "ReferenceFrame",
     "newtonian",
     "Point",
+    "#",
+    "no_jacobian",
+    "symbolic_constraints",
+    "constraints",
+    "configuration",
+    "velocity",
+    "dependent",
+    ":",
 ];
 
 fn mutate(rng: &mut Rng, tokens: &[String], vocabulary: &[String]) -> String {

@@ -372,3 +372,96 @@ impl core::fmt::Display for NotConverged {
 
 #[cfg(feature = "std")]
 impl std::error::Error for NotConverged {}
+
+/// The accelerations of a model with velocity constraints `B u = 0`, from
+/// the unconstrained mass matrix `m`, forcing `f` (all speeds), the
+/// constraint matrix `b` and the rest of the constraints' time derivative
+/// `bu = B' u`: with `C = -B_d^-1 B_i`, `g = -B_d^-1 B' u` and `T = [I; C]`
+/// (rows in the speeds' order), `T^T M T u_i' = T^T (f - M w)` where `w` is
+/// `u'` at `u_i' = 0`, and `u_d' = C u_i' + g`. Kane's equations for the
+/// independent speeds, solved numerically (the alternative to the macro's
+/// symbolic elimination).
+pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usize>(
+    m: &[[f64; NU]; NU],
+    f: &[f64; NU],
+    b: &[[f64; NU]; ND],
+    bu: &[f64; ND],
+    independent: &[usize; NI],
+    dependent: &[usize; ND],
+) -> Result<[f64; NU], SingularMatrix> {
+    let mut bd = [[0.0; ND]; ND];
+    for i in 0..ND {
+        for j in 0..ND {
+            bd[i][j] = b[i][dependent[j]];
+        }
+    }
+    let piv = lu_factor(&mut bd)?;
+    let mut c = [[0.0; NI]; ND];
+    let mut col = [0.0; ND];
+    for k in 0..NI {
+        for i in 0..ND {
+            col[i] = -b[i][independent[k]];
+        }
+        lu_solve_factored(&bd, &piv, &mut col);
+        for i in 0..ND {
+            c[i][k] = col[i];
+        }
+    }
+    let mut g = [0.0; ND];
+    for i in 0..ND {
+        g[i] = -bu[i];
+    }
+    lu_solve_factored(&bd, &piv, &mut g);
+    // T, NU x NI.
+    let mut t = [[0.0; NI]; NU];
+    for k in 0..NI {
+        t[independent[k]][k] = 1.0;
+    }
+    for i in 0..ND {
+        t[dependent[i]] = c[i];
+    }
+    let mut w = [0.0; NU];
+    for i in 0..ND {
+        w[dependent[i]] = g[i];
+    }
+    // M T and f - M w.
+    let mut mt = [[0.0; NI]; NU];
+    let mut rest = *f;
+    for r in 0..NU {
+        for s in 0..NU {
+            let v = m[r][s];
+            if v != 0.0 {
+                for k in 0..NI {
+                    mt[r][k] += v * t[s][k];
+                }
+                rest[r] -= v * w[s];
+            }
+        }
+    }
+    let mut reduced = [[0.0; NI]; NI];
+    let mut rhs = [0.0; NI];
+    for a in 0..NI {
+        for r in 0..NU {
+            let ta = t[r][a];
+            if ta != 0.0 {
+                for k in 0..NI {
+                    reduced[a][k] += ta * mt[r][k];
+                }
+                rhs[a] += ta * rest[r];
+            }
+        }
+    }
+    let y = solve_symmetric(reduced, rhs)?;
+    let mut ud = [0.0; NU];
+    for k in 0..NI {
+        ud[independent[k]] = y[k];
+    }
+    for i in 0..ND {
+        let mut v = g[i];
+        for k in 0..NI {
+            v += c[i][k] * y[k];
+        }
+        ud[dependent[i]] = v;
+    }
+    Ok(ud)
+}

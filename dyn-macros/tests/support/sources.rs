@@ -47,7 +47,9 @@ pub fn model_source(name: &str) -> String {
     let body = match name.split_once(':') {
         None => {
             let text = std::fs::read_to_string(root().join("examples").join(format!("{name}.rs"))).unwrap();
-            braced_after(&text, "rudy::model!")
+            // A model written inside a `macro_rules!` (the bicycle) names itself
+            // through the macro's arguments.
+            braced_after(&text, "rudy::model!").replace("$(#[$attr])* pub struct $name", "pub struct Model")
         }
         Some((family, n)) => {
             let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
