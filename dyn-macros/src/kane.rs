@@ -67,6 +67,8 @@ pub enum KaneError {
     NoSpeeds,
     ConstraintCount { what: &'static str, dependent: usize, constraints: usize },
     UndeterminedSpeed { speed: String },
+    UndeterminedCoordinate { coordinate: String },
+    ConstraintWithoutDependent { index: usize },
     NotLinearConstraint { speed: String },
     NotLinearInRates { coordinate: String },
     Underdetermined { coordinate: String },
@@ -92,6 +94,14 @@ impl std::fmt::Display for KaneError {
                 if *dependent == 1 { "" } else { "s" },
                 if *what == "speed" { "velocity" } else { "configuration" },
                 if *constraints == 1 { "" } else { "s" }
+            ),
+            KaneError::UndeterminedCoordinate { coordinate } => {
+                write!(f, "dependent coordinate `{coordinate}` is not determined by any configuration constraint")
+            }
+            KaneError::ConstraintWithoutDependent { index } => write!(
+                f,
+                "configuration constraint {} involves no dependent coordinate: declare one with `coordinates {{ ..; dependent q }}`",
+                index + 1
             ),
             KaneError::UndeterminedSpeed { speed } => {
                 write!(f, "dependent speed `{speed}` is not determined by any velocity constraint")
@@ -314,6 +324,19 @@ pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneEr
         upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
     }
     let mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| upper[r.min(s)][r.max(s)]).collect()).collect();
+    // Each configuration constraint must involve a dependent coordinate, and
+    // each dependent coordinate some constraint.
+    for (i, &g) in configuration_residuals.iter().enumerate() {
+        if !m.dependent_coordinates.iter().any(|&q| m.arena.depends_on(g, q)) {
+            return Err(vec![(KaneError::ConstraintWithoutDependent { index: i }, Culprit::ConstraintBlock)]);
+        }
+    }
+    for &q in &m.dependent_coordinates.clone() {
+        if !configuration_residuals.iter().any(|&g| m.arena.depends_on(g, q)) {
+            let coordinate = m.arena.symbol_name(q).to_string();
+            return Err(vec![(KaneError::UndeterminedCoordinate { coordinate }, Culprit::ConstraintBlock)]);
+        }
+    }
     let dependent_coordinates: Vec<usize> =
         m.dependent_coordinates.iter().filter_map(|q| m.coordinates.iter().position(|c| c == q)).collect();
     let mut configuration_jacobian = Vec::new();

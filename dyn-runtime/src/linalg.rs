@@ -395,7 +395,9 @@ pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usi
             bd[i][j] = b[i][dependent[j]];
         }
     }
-    let piv = lu_factor(&mut bd)?;
+    // A singular dependent-speed block is reported past the speeds:
+    // `column = NU + j` for constraint column `j`.
+    let piv = lu_factor(&mut bd).map_err(|e| SingularMatrix { column: NU + e.column })?;
     let mut c = [[0.0; NI]; ND];
     let mut col = [0.0; ND];
     for k in 0..NI {

@@ -66,6 +66,12 @@ pub enum SimError {
         t: f64,
         steps: u64,
     },
+    /// The velocity constraints do not determine the dependent speeds at
+    /// time `t` (their block is singular at `column`).
+    SingularConstraints {
+        t: f64,
+        column: usize,
+    },
     /// Projection onto the constraints failed.
     Constraints {
         t: f64,
@@ -87,6 +93,10 @@ impl fmt::Display for SimError {
             }
             SimError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
             SimError::Constraints { t, error } => write!(f, "at t = {t}: {error}"),
+            SimError::SingularConstraints { t, column } => write!(
+                f,
+                "at t = {t} the velocity constraints do not determine the dependent speeds (their block is singular at dependent speed {column})"
+            ),
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
@@ -103,6 +113,9 @@ impl From<std::io::Error> for SimError {
 fn named<M: Model>(e: IntegrationError) -> SimError {
     let speed_name = |c: usize| M::STATE_NAMES.get(M::N_COORDINATES + c).copied().unwrap_or("?");
     match e {
+        IntegrationError::SingularMassMatrix { t, column } if column >= M::N_SPEEDS => {
+            SimError::SingularConstraints { t, column: column - M::N_SPEEDS }
+        }
         IntegrationError::SingularMassMatrix { t, column } => {
             SimError::SingularMassMatrix { t, speed: speed_name(column) }
         }
