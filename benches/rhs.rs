@@ -103,19 +103,7 @@ fn bicycle(b: divan::Bencher) {
     use bicycle::*;
     let p = benchmark_params();
     let r = CarvalloWhippleInputs::default();
-    let guess = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 1e-8,
-        q5: 0.3,
-        u4: 0.5,
-        u6: -4.6 / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    let x = CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap();
+    let x = seed_initial_state(&p).unwrap().into();
     b.bench(|| CarvalloWhipple::rhs(0.0, black_box(&x), &r, black_box(&p)));
 }
 
@@ -123,20 +111,7 @@ fn bicycle(b: divan::Bencher) {
 fn bicycle_symbolic(b: divan::Bencher) {
     use bicycle::*;
     let p = benchmark_params();
-    let r = CarvalloWhippleInputs::default();
-    let guess = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 1e-8,
-        q5: 0.3,
-        u4: 0.5,
-        u6: -4.6 / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    let x = CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap();
+    let x = seed_initial_state(&p).unwrap().into();
     let pn = CarvalloWhippleSymbolicParams::from_array(&p.to_array());
     let rn = CarvalloWhippleSymbolicInputs::default();
     b.bench(|| CarvalloWhippleSymbolic::rhs(0.0, black_box(&x), &rn, black_box(&pn)));

@@ -105,20 +105,7 @@ fn conical3() -> usize {
 fn bicycle(project: bool) -> usize {
     use bicycle::*;
     let p = benchmark_params();
-    let r = CarvalloWhippleInputs::default();
-    let guess = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 1e-8,
-        q5: 0.3,
-        u4: 0.5,
-        u6: -4.6 / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    let x0 = CarvalloWhippleState::from(CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap());
+    let x0 = seed_initial_state(&p).unwrap();
     Simulation::new(CarvalloWhipple, p, x0)
         .times(linspace(0.0, 6.0, 180))
         .tolerances(TOL, TOL)

@@ -111,26 +111,30 @@ pub fn benchmark_params() -> CarvalloWhippleParams {
     }
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let p = benchmark_params();
-    let r = CarvalloWhippleInputs::default();
-    // The seed's initial condition: 4.6 m/s, roll rate 0.5 rad/s, steer 1e-8,
-    // pitch from the holonomic constraint (starting at 18 degrees, as the seed's fsolve).
-    let v = 4.6;
+/// The seed's initial condition: 4.6 m/s forward, roll rate 0.5 rad/s, steer
+/// 1e-8 (exactly 0 divides by zero in this formulation), the pitch solved
+/// from the holonomic constraint (18 degrees for the benchmark bicycle) and
+/// the dependent speeds from the velocity constraints.
+pub fn seed_initial_state(p: &CarvalloWhippleParams) -> Result<CarvalloWhippleState, rudy::NotConverged> {
     let guess = CarvalloWhippleState {
         q3: 0.0,
         q4: 0.0,
         q7: 1e-8,
         q5: 18f64.to_radians(),
         u4: 0.5,
-        u6: -v / p.rr,
+        u6: -4.6 / p.rr,
         u7: 0.0,
         u3: 0.0,
         u5: 0.0,
         u8: 0.0,
     };
-    let x0 = CarvalloWhipple::complete_state(&guess.into(), &r, &p)?;
-    let x0 = CarvalloWhippleState::from(x0);
+    let x = CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleInputs::default(), p)?;
+    Ok(CarvalloWhippleState::from(x))
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let p = benchmark_params();
+    let x0 = seed_initial_state(&p)?;
     println!("carvallo_whipple: pitch {:.6} deg from the holonomic constraint", x0.q5.to_degrees());
     // odeint's default tolerances, as the seed's run; with and without the
     // projection onto the constraints that the driver does by default.

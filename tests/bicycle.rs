@@ -128,26 +128,13 @@ fn the_symbolic_elimination_matches_pydy_too() {
 #[test]
 fn the_seed_run_keeps_the_wheels_on_the_ground() {
     let p = benchmark_params();
-    let r = CarvalloWhippleInputs::default();
-    let guess = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 1e-8,
-        q5: 0.3,
-        u4: 0.5,
-        u6: -4.6 / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    let x0 = CarvalloWhippleState::from(CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap());
+    let x0 = seed_initial_state(&p).unwrap();
     // The seed's fsolve gives 18.000000000000007 degrees.
     assert!((x0.q5.to_degrees() - 18.0).abs() < 1e-9, "pitch {}", x0.q5.to_degrees());
-    let run = |project: bool| {
+    let run_at = |project: bool, tol: f64| {
         rudy::Simulation::new(CarvalloWhipple, p, x0)
             .times(rudy::linspace(0.0, 6.0, 61))
-            .tolerances(1.49012e-8, 1.49012e-8)
+            .tolerances(tol, tol)
             .project_constraints(project)
             .run()
             .unwrap()
@@ -157,10 +144,10 @@ fn the_seed_run_keeps_the_wheels_on_the_ground() {
     };
     // Projection (the default for constrained models) holds the contact on
     // the ground to rounding; without it the residual drifts, as PyDy's does.
-    let (projected, free) = (run(true), run(false));
+    let (projected, free) = (run_at(true, 1.49012e-8), run_at(false, 1.49012e-8));
     assert!(worst(&projected) < 1e-14, "projected residual {:e}", worst(&projected));
     assert!(worst(&free) > 100.0 * worst(&projected).max(1e-16), "free residual {:e}", worst(&free));
     // Both are the same motion.
     let (a, b) = (projected.last(), free.last());
-    assert!((a.q4 - b.q4).abs() < 1e-6 && (a.q7 - b.q7).abs() < 1e-6);
+    assert!((a.q4 - b.q4).abs() < 1e-6 && (a.q7 - b.q7).abs() < 1e-6, "{} {} vs {} {}", a.q4, a.q7, b.q4, b.q7);
 }

@@ -613,9 +613,7 @@ pub fn emit(
     };
     let dep_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
     let (dr_body, dr_assigns) = prog_of(&dep_rate_roots, "out");
-    let dep_speed_roots: Vec<Id> = eqs.dependent_speeds.iter().map(|&(_, e)| e).collect();
-    let (ds_body, ds_assigns) = prog_of(&dep_speed_roots, "out");
-    let nds = dep_speed_roots.len();
+    let nds = eqs.dependent_speeds.len();
     let ds_idx: Vec<usize> = (0..nds).collect();
     let ds_slots: Vec<usize> = eqs.dependent_speeds.iter().map(|&(d, _)| nq + d).collect();
     let (ncc, nvc) = (eqs.configuration_residuals.len(), eqs.velocity_residuals.len());
@@ -636,6 +634,22 @@ pub fn emit(
         }
     }
     let qdep_slots: Vec<usize> = eqs.dependent_coordinates.clone();
+    // The velocity constraints' matrix, for the dependent speeds.
+    let bm_roots: Vec<Id> = eqs.constraint_matrix.iter().flatten().copied().collect();
+    let bm_prog = em.program(&bm_roots);
+    let bm_body = &bm_prog.body;
+    let mut bm_assigns = TokenStream::new();
+    for (i, row) in eqs.constraint_matrix.iter().enumerate() {
+        for (j, e) in row.iter().enumerate() {
+            if !arena.is_zero(*e) {
+                let t = &bm_prog.roots[e];
+                bm_assigns.extend(quote!(b[#i][#j] = #t;));
+            }
+        }
+    }
+    let nbm = eqs.constraint_matrix.len();
+    let dep_speed_pos: Vec<usize> = eqs.dependent_speeds.iter().map(|(d, _)| *d).collect();
+    let ind_speed_pos: Vec<usize> = (0..nu_all).filter(|i| !dep_speed_pos.contains(i)).collect();
     let dep_q_idx: Vec<usize> = (0..qdep_slots.len()).collect();
     let constraint_fns = quote! {
         #[doc(hidden)]
@@ -647,9 +661,9 @@ pub fn emit(
 
         #[doc(hidden)]
         #[inline]
-        pub fn __dependent_speeds<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [S; #nds]) {
-            #ds_body
-            #ds_assigns
+        pub fn __velocity_matrix<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], b: &mut [[S; #nu_all]; #nbm]) {
+            #bm_body
+            #bm_assigns
         }
 
         #[doc(hidden)]
@@ -713,12 +727,26 @@ pub fn emit(
             if !converged || !residual.is_finite() {
                 return Err(#rt::__private::NotConverged { iterations, residual });
             }
-            let mut speeds = [0.0; #nds];
-            Self::__dependent_speeds(0.0, &x, &ra, &pa, &mut speeds);
-            if speeds.iter().any(|v| !v.is_finite()) {
-                // The velocity constraints do not fix the dependent speeds here.
-                return Err(#rt::__private::NotConverged { iterations, residual: f64::NAN });
+            // The dependent speeds from B_d u_d = -B_i u_i, solved numerically.
+            let mut b = [[0.0; #nu_all]; #nbm];
+            Self::__velocity_matrix(0.0, &x, &ra, &pa, &mut b);
+            let mut bd = [[0.0; #nds]; #nds];
+            let mut rhs = [0.0; #nds];
+            for i in 0..#nds {
+                let dep: [usize; #nds] = [#(#dep_speed_pos),*];
+                let ind: [usize; #nu_all - #nds] = [#(#ind_speed_pos),*];
+                for j in 0..#nds {
+                    bd[i][j] = b[i][dep[j]];
+                }
+                for &k in ind.iter() {
+                    rhs[i] -= b[i][k] * x[#nq + k];
+                }
             }
+            let speeds = match #rt::__private::linalg::lu_solve(bd, rhs) {
+                Ok(s) => s,
+                // The velocity constraints do not fix the dependent speeds here.
+                Err(_) => return Err(#rt::__private::NotConverged { iterations, residual: f64::NAN }),
+            };
             #( x[#ds_slots] = speeds[#ds_idx]; )*
             Ok(x)
         }

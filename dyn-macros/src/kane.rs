@@ -40,6 +40,10 @@ pub struct Equations {
     /// constraints, columns: all speeds) and `B' u`, for the run time's
     /// reduction; the mass matrix and forcing are then over all speeds.
     pub numeric: Option<(Vec<Vec<Id>>, Vec<Id>)>,
+    /// `B` of the velocity constraints `B u = 0` (columns: all speeds), for
+    /// solving the dependent speeds numerically (robust where the symbolic
+    /// elimination cancels, as the bicycle's at zero steer).
+    pub constraint_matrix: Vec<Vec<Id>>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -350,6 +354,17 @@ pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneEr
         }
         configuration_jacobian.push(row);
     }
+    let mut constraint_matrix = Vec::new();
+    for &c in &velocity_residuals {
+        let mut row = Vec::new();
+        for &u in &m.speeds.clone() {
+            let mut d = Derivation::wrt(&m.arena, u);
+            row.push(
+                d.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        constraint_matrix.push(row);
+    }
     let numeric = if numeric {
         let mut bmat = Vec::new();
         let mut bdot = Vec::new();
@@ -375,6 +390,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneEr
     };
     let dependent_rates = if numeric.is_some() { Vec::new() } else { dependent_rates };
     let eqs = Equations {
+        constraint_matrix,
         numeric,
         configuration_jacobian,
         dependent_coordinates,
