@@ -573,7 +573,15 @@ pub fn emit(
     // The Jacobian's own program.
     let (jac_body, jac_assigns, jac_ops) = match jac {
         Some(j) => {
-            let roots: Vec<Id> = j.kinematic.iter().chain(j.dynamic.iter()).flatten().copied().collect();
+            let roots: Vec<Id> = j
+                .kinematic
+                .iter()
+                .chain(j.dynamic.iter())
+                .chain(j.input_kinematic.iter())
+                .chain(j.input_dynamic.iter())
+                .flatten()
+                .copied()
+                .collect();
             let prog = em.program(&roots);
             let mut assigns = TokenStream::new();
             for (i, row) in j.kinematic.iter().enumerate() {
@@ -589,6 +597,17 @@ pub fn emit(
                     if !arena.is_zero(*e) {
                         let t = &prog.roots[e];
                         assigns.extend(quote!(jd[#i][#k] = #t;));
+                    }
+                }
+            }
+            for (target, rows) in [("bq", &j.input_kinematic), ("bd", &j.input_dynamic)] {
+                let target = format_ident!("{}", target);
+                for (i, row) in rows.iter().enumerate() {
+                    for (k, e) in row.iter().enumerate() {
+                        if !arena.is_zero(*e) {
+                            let t = &prog.roots[e];
+                            assigns.extend(quote!(#target[#i][#k] = #t;));
+                        }
                     }
                 }
             }
@@ -848,6 +867,8 @@ pub fn emit(
                 ud: &[S; #nu],
                 jq: &mut [[S; #nx]; #nq],
                 jd: &mut [[S; #nx]; #nu],
+                bq: &mut [[S; #nr]; #nq],
+                bd: &mut [[S; #nr]; #nu],
             ) {
                 #jac_body
                 #jac_assigns
@@ -858,24 +879,47 @@ pub fn emit(
             /// derivatives; an error where the mass matrix is singular.
             #[inline]
             pub fn jacobian(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[[f64; #nx]; #nx], #rt::__private::SingularMatrix> {
+                Ok(Self::jacobians(t, x, r, p)?.0)
+            }
+
+            /// The Jacobians of [`Self::rhs`] with respect to the state and
+            /// to the specified inputs.
+            #[inline]
+            pub fn jacobians(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<([[f64; #nx]; #nx], [[f64; #nr]; #nx]), #rt::__private::SingularMatrix> {
                 let (_, mm, f) = Self::__eval_f64(t, x, r, p);
                 #accel
                 let mut jq = [[0.0; #nx]; #nq];
                 let mut jd = [[0.0; #nx]; #nu];
-                Self::__jacobian(t, x, &r.to_array(), &p.to_array(), &ud, &mut jq, &mut jd);
+                let mut bq = [[0.0; #nr]; #nq];
+                let mut bd = [[0.0; #nr]; #nu];
+                Self::__jacobian(t, x, &r.to_array(), &p.to_array(), &ud, &mut jq, &mut jd, &mut bq, &mut bd);
                 let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)?;
+                let bd = #rt::__private::linalg::solve_symmetric_columns(mm, bd)?;
                 let mut j = [[0.0; #nx]; #nx];
+                let mut b = [[0.0; #nr]; #nx];
                 let mut i = 0;
                 while i < #nq {
                     j[i] = jq[i];
+                    b[i] = bq[i];
                     i += 1;
                 }
                 let mut i = 0;
                 while i < #nu {
                     j[#nq + i] = jd[i];
+                    b[#nq + i] = bd[i];
                     i += 1;
                 }
-                Ok(j)
+                Ok((j, b))
+            }
+
+            /// The linear model `x' = A x + B r` about the operating point
+            /// `(x, r)`, from the exact symbolic Jacobians.
+            pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
+                let (a, b) = Self::jacobians(0.0, x, r, p)?;
+                Ok((
+                    #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| a[i][j]),
+                    #rt::__private::nalgebra::SMatrix::<f64, #nx, #nr>::from_fn(|i, j| b[i][j]),
+                ))
             }
         }
     } else {

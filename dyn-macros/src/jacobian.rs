@@ -10,20 +10,35 @@ use crate::kane::Equations;
 use crate::mech::Mechanics;
 use crate::sym::{Derivation, Id, MathError};
 
+/// Rows of expressions.
+type Matrix = Vec<Vec<Id>>;
+
 pub struct Jacobian {
     /// `n_q x n_x`.
     pub kinematic: Vec<Vec<Id>>,
     /// `n_u x n_x`: `df/dx - (dM/dx) u'`.
     pub dynamic: Vec<Vec<Id>>,
+    /// The same two parts with respect to the specified inputs (`n_q x n_r`
+    /// and `n_u x n_r`), for the linearization's `B`.
+    pub input_kinematic: Vec<Vec<Id>>,
+    pub input_dynamic: Vec<Vec<Id>>,
 }
 
 pub fn jacobian(m: &mut Mechanics, eqs: &Equations) -> Result<Jacobian, MathError> {
-    let states: Vec<_> = m.coordinates.iter().chain(m.speeds.iter()).copied().collect();
+    let (kinematic, dynamic) =
+        derivatives(m, eqs, &m.coordinates.iter().chain(m.speeds.iter()).copied().collect::<Vec<_>>())?;
+    let (input_kinematic, input_dynamic) = derivatives(m, eqs, &m.specified.clone())?;
+    Ok(Jacobian { kinematic, dynamic, input_kinematic, input_dynamic })
+}
+
+/// `dq'/ds` and `df/ds - (dM/ds) u'` for each symbol `s` of `wrt`.
+fn derivatives(m: &mut Mechanics, eqs: &Equations, wrt: &[crate::sym::SymId]) -> Result<(Matrix, Matrix), MathError> {
+    let states = wrt;
     let nu = m.speeds.len();
     let ud: Vec<Id> = m.speed_rates.iter().map(|&s| m.arena.sym(s)).collect();
     let mut kinematic = vec![Vec::with_capacity(states.len()); m.coordinates.len()];
     let mut dynamic = vec![Vec::with_capacity(states.len()); nu];
-    for &s in &states {
+    for &s in states {
         let mut d = Derivation::wrt(&m.arena, s);
         for (i, &g) in eqs.qdot.iter().enumerate() {
             kinematic[i].push(d.apply(&mut m.arena, g)?);
@@ -40,5 +55,5 @@ pub fn jacobian(m: &mut Mechanics, eqs: &Equations) -> Result<Jacobian, MathErro
             dynamic[i].push(m.arena.add_all(terms));
         }
     }
-    Ok(Jacobian { kinematic, dynamic })
+    Ok((kinematic, dynamic))
 }
