@@ -5,6 +5,7 @@
 
 #[path = "support/models.rs"]
 mod models;
+#[allow(dead_code)]
 #[path = "support/reference.rs"]
 mod reference;
 
