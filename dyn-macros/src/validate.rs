@@ -490,14 +490,7 @@ impl Interp {
     /// `lhs == rhs` (or a residual) in `constraints { .. }`.
     fn constraint(&mut self, kind: crate::parse::ConstraintKind, e: &Expr) -> R<()> {
         let residual = match e {
-            Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => {
-                let l = self.eval(&b.left);
-                let r = self.eval(&b.right);
-                let (l, r) = (l?, r?);
-                let l = self.scalar(&b.left, l)?;
-                let r = self.scalar(&b.right, r)?;
-                self.m.arena.sub(l, r)
-            }
+            Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => self.residual(b)?,
             other => {
                 let v = self.eval(other)?;
                 self.scalar(other, v)?
@@ -515,16 +508,21 @@ impl Interp {
         Ok(())
     }
 
+    /// `lhs - rhs` of a scalar equation `lhs == rhs`.
+    fn residual(&mut self, b: &syn::ExprBinary) -> R<Id> {
+        let l = self.eval(&b.left);
+        let r = self.eval(&b.right);
+        let (l, r) = (l?, r?);
+        let l = self.scalar(&b.left, l)?;
+        let r = self.scalar(&b.right, r)?;
+        Ok(self.m.arena.sub(l, r))
+    }
+
     fn equation(&mut self, e: &Expr) -> R<()> {
         match e {
             Expr::ForLoop(f) => self.for_loop(f, true),
             Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => {
-                let l = self.eval(&b.left);
-                let r = self.eval(&b.right);
-                let (l, r) = (l?, r?);
-                let l = self.scalar(&b.left, l)?;
-                let r = self.scalar(&b.right, r)?;
-                let res = self.m.arena.sub(l, r);
+                let res = self.residual(b)?;
                 self.m.kinematics.push(res);
                 self.kinematic_spans.push(e.to_token_stream());
                 Ok(())
