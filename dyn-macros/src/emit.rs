@@ -34,6 +34,8 @@ enum Source {
     Param(usize),
     /// A solved acceleration `u'_i` (an input of the Jacobian).
     Accel(usize),
+    /// A constraint multiplier (an input of the constrained Jacobian).
+    Multiplier(usize),
     Time,
 }
 
@@ -84,6 +86,7 @@ impl Emitter<'_> {
             Some(Source::Input(i)) => quote!(r[#i]),
             Some(Source::Param(i)) => quote!(p[#i]),
             Some(Source::Accel(i)) => quote!(ud[#i]),
+            Some(Source::Multiplier(i)) => quote!(lam[#i]),
             Some(Source::Time) | None => quote!(t),
         }
     }
@@ -460,6 +463,23 @@ pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream
 
 /// The model's items; an error when a constant part of the equations is
 /// not a finite number.
+/// A program assigning each nonzero entry of `rows` to `target[i][k]`.
+fn prog_of_matrix(em: &Emitter, rows: &[Vec<Id>], target: &str) -> (TokenStream, TokenStream) {
+    let roots: Vec<Id> = rows.iter().flatten().copied().collect();
+    let prog = em.program(&roots);
+    let target = format_ident!("{}", target);
+    let mut assigns = TokenStream::new();
+    for (i, row) in rows.iter().enumerate() {
+        for (k, e) in row.iter().enumerate() {
+            if !em.arena.is_zero(*e) {
+                let t = &prog.roots[e];
+                assigns.extend(quote!(#target[#i][#k] = #t;));
+            }
+        }
+    }
+    (prog.body, assigns)
+}
+
 pub fn emit(
     ast: &ModelAst,
     v: &Validated,
@@ -489,6 +509,7 @@ pub fn emit(
     let slots: Vec<usize> = eqs.independent.iter().map(|&i| nq + i).collect();
     let dep_slots: Vec<usize> = eqs.dependent_rates.iter().map(|&(d, _)| nq + d).collect();
     let nd = dep_slots.len();
+    let state_names_all = [coords.names(arena), speeds.names(arena)].concat();
 
     let mut sources = HashMap::default();
     for (i, s) in m.coordinates.iter().enumerate() {
@@ -505,6 +526,9 @@ pub fn emit(
     }
     for (i, &k) in eqs.independent.iter().enumerate() {
         sources.insert(m.speed_rates[k], Source::Accel(i));
+    }
+    for (i, &s) in jac.iter().flat_map(|j| &j.multipliers).enumerate() {
+        sources.insert(s, Source::Multiplier(i));
     }
     for (s, k) in m.symbols.iter().enumerate() {
         if let Some(SymbolKind::Time) = k {
@@ -573,34 +597,18 @@ pub fn emit(
     // The Jacobian's own program.
     let (jac_body, jac_assigns, jac_ops) = match jac {
         Some(j) => {
-            let roots: Vec<Id> = j
-                .kinematic
-                .iter()
-                .chain(j.dynamic.iter())
-                .chain(j.input_kinematic.iter())
-                .chain(j.input_dynamic.iter())
-                .flatten()
-                .copied()
-                .collect();
+            let parts = [
+                ("jq", &j.kinematic),
+                ("jd", &j.dynamic),
+                ("ja", &j.acceleration),
+                ("bq", &j.input_kinematic),
+                ("bd", &j.input_dynamic),
+                ("ba", &j.input_acceleration),
+            ];
+            let roots: Vec<Id> = parts.iter().flat_map(|(_, rows)| rows.iter().flatten()).copied().collect();
             let prog = em.program(&roots);
             let mut assigns = TokenStream::new();
-            for (i, row) in j.kinematic.iter().enumerate() {
-                for (k, e) in row.iter().enumerate() {
-                    if !arena.is_zero(*e) {
-                        let t = &prog.roots[e];
-                        assigns.extend(quote!(jq[#i][#k] = #t;));
-                    }
-                }
-            }
-            for (i, row) in j.dynamic.iter().enumerate() {
-                for (k, e) in row.iter().enumerate() {
-                    if !arena.is_zero(*e) {
-                        let t = &prog.roots[e];
-                        assigns.extend(quote!(jd[#i][#k] = #t;));
-                    }
-                }
-            }
-            for (target, rows) in [("bq", &j.input_kinematic), ("bd", &j.input_dynamic)] {
+            for (target, rows) in parts {
                 let target = format_ident!("{}", target);
                 for (i, row) in rows.iter().enumerate() {
                     for (k, e) in row.iter().enumerate() {
@@ -839,8 +847,23 @@ pub fn emit(
         solve
     };
 
-    let jacobian_fns = if jac.is_some() {
-        let accel = if diagonal {
+    let jacobian_fns = if let Some(j) = jac {
+        let nlam = j.multipliers.len();
+        let accel = if nlam > 0 {
+            let dep = &dep_speed_pos;
+            let ind = &ind_speed_pos;
+            let ni = ind.len();
+            quote! {
+                let mut cb = [[0.0; #nu_all]; #nlam];
+                let mut cbu = [0.0; #nlam];
+                Self::__constraint_matrices(t, x, &ra, &pa, &mut cb, &mut cbu);
+                const IND: [usize; #ni] = [#(#ind),*];
+                const DEP: [usize; #nlam] = [#(#dep),*];
+                let solver = #rt::__private::linalg::ConstrainedSolver::new(&mm, &cb, &IND, &DEP)?;
+                let ud = solver.solve(&mm, &f, &cbu);
+                let lam = solver.multipliers(&mm, &f, &ud);
+            }
+        } else if diagonal {
             let idx: Vec<usize> = (0..nu).collect();
             quote! {
                 let mut ud = [0.0; #nu];
@@ -850,13 +873,85 @@ pub fn emit(
                     }
                     ud[#idx] = f[#idx] / mm[#idx][#idx];
                 )*
+                let lam = [0.0; 0];
             }
         } else {
-            quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;)
+            quote! {
+                let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
+                let lam = [0.0; 0];
+            }
+        };
+        let solve_columns = if nlam > 0 {
+            quote! {
+                let jd = solver.solve_columns(&mm, &jd, &ja);
+                let bd = solver.solve_columns(&mm, &bd, &ba);
+            }
+        } else {
+            quote! {
+                let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)?;
+                let bd = #rt::__private::linalg::solve_symmetric_columns(mm, bd)?;
+            }
+        };
+        // The reduction to the independent states, where there are
+        // dependent ones.
+        let dep_states: Vec<usize> = qdep_slots.iter().chain(&ds_slots).copied().collect();
+        let ind_states: Vec<usize> = (0..nx).filter(|i| !dep_states.contains(i)).collect();
+        let nxi = ind_states.len();
+        let nc = j.manifold.len();
+        let ind_names: Vec<&str> = ind_states.iter().map(|&i| state_names_all[i].as_str()).collect();
+        let reduced = if dep_states.is_empty() {
+            quote! {
+                /// The linear model `x' = A x + B r` about the operating
+                /// point `(x, r)`, from the exact symbolic Jacobians (the
+                /// same as [`Self::linearize_full`] for a model without
+                /// constraints).
+                pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
+                    Self::linearize_full(x, r, p)
+                }
+            }
+        } else if nc == dep_states.len() {
+            let (mb, ma) = prog_of_matrix(&em, &j.manifold, "phi");
+            quote! {
+                #[doc(hidden)]
+                #[inline]
+                pub fn __manifold_jacobian<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], phi: &mut [[S; #nx]; #nc]) {
+                    #mb
+                    #ma
+                }
+
+                /// The linear model `x_i' = A x_i + B r` in the independent
+                /// states ([`Self::INDEPENDENT_STATE_NAMES`]) about the
+                /// operating point `(x, r)`, which should satisfy the
+                /// constraints ([`Self::complete_state`]). The dependent
+                /// coordinates and speeds are eliminated with the
+                /// constraints' Jacobians (as SymPy's `Linearizer` does):
+                /// `A = S A_full T`, with `T` a basis of the constraint
+                /// manifold's tangent space and `S` the independent rows.
+                pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nxi, #nxi>, #rt::__private::nalgebra::SMatrix<f64, #nxi, #nr>), #rt::__private::SingularMatrix> {
+                    const IND: [usize; #nxi] = [#(#ind_states),*];
+                    const DEP: [usize; #nc] = [#(#dep_states),*];
+                    let (a, b) = Self::jacobians(0.0, x, r, p)?;
+                    let mut phi = [[0.0; #nx]; #nc];
+                    Self::__manifold_jacobian(0.0, x, &r.to_array(), &p.to_array(), &mut phi);
+                    let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)?;
+                    Ok((
+                        #rt::__private::nalgebra::SMatrix::<f64, #nxi, #nxi>::from_fn(|i, k| {
+                            (0..#nx).map(|j| a[IND[i]][j] * basis[j][k]).sum()
+                        }),
+                        #rt::__private::nalgebra::SMatrix::<f64, #nxi, #nr>::from_fn(|i, k| b[IND[i]][k]),
+                    ))
+                }
+            }
+        } else {
+            TokenStream::new()
         };
         quote! {
             /// The parts of the Jacobian the macro derives symbolically:
-            /// `dq'/dx` and `df/dx - (dM/dx) u'` (generic over the scalar type).
+            /// `dq'/dx`, `df/dx - (dM/dx) u'` (with the constraint forces'
+            /// part `d(B^T lambda)/dx` when constrained) and the
+            /// acceleration constraints' `dB/dx u' + d(B' u)/dx`, and the
+            /// same with respect to the inputs (generic over the scalar
+            /// type).
             #[doc(hidden)]
             #[inline]
             pub fn __jacobian<S: #rt::__private::Real>(
@@ -865,10 +960,13 @@ pub fn emit(
                 r: &[S; #nr],
                 p: &[S; #np],
                 ud: &[S; #nu],
+                lam: &[S; #nlam],
                 jq: &mut [[S; #nx]; #nq],
                 jd: &mut [[S; #nx]; #nu],
+                ja: &mut [[S; #nx]; #nlam],
                 bq: &mut [[S; #nr]; #nq],
                 bd: &mut [[S; #nr]; #nu],
+                ba: &mut [[S; #nr]; #nlam],
             ) {
                 #jac_body
                 #jac_assigns
@@ -886,15 +984,17 @@ pub fn emit(
             /// to the specified inputs.
             #[inline]
             pub fn jacobians(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<([[f64; #nx]; #nx], [[f64; #nr]; #nx]), #rt::__private::SingularMatrix> {
+                let (ra, pa) = (r.to_array(), p.to_array());
                 let (_, mm, f) = Self::__eval_f64(t, x, r, p);
                 #accel
                 let mut jq = [[0.0; #nx]; #nq];
                 let mut jd = [[0.0; #nx]; #nu];
+                let mut ja = [[0.0; #nx]; #nlam];
                 let mut bq = [[0.0; #nr]; #nq];
                 let mut bd = [[0.0; #nr]; #nu];
-                Self::__jacobian(t, x, &r.to_array(), &p.to_array(), &ud, &mut jq, &mut jd, &mut bq, &mut bd);
-                let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)?;
-                let bd = #rt::__private::linalg::solve_symmetric_columns(mm, bd)?;
+                let mut ba = [[0.0; #nr]; #nlam];
+                Self::__jacobian(t, x, &ra, &pa, &ud, &lam, &mut jq, &mut jd, &mut ja, &mut bq, &mut bd, &mut ba);
+                #solve_columns
                 let mut j = [[0.0; #nx]; #nx];
                 let mut b = [[0.0; #nr]; #nx];
                 let mut i = 0;
@@ -912,15 +1012,21 @@ pub fn emit(
                 Ok((j, b))
             }
 
-            /// The linear model `x' = A x + B r` about the operating point
-            /// `(x, r)`, from the exact symbolic Jacobians.
-            pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
+            /// The linear model `x' = A x + B r` in the full state about the
+            /// operating point `(x, r)`, from the exact symbolic Jacobians.
+            pub fn linearize_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
                 let (a, b) = Self::jacobians(0.0, x, r, p)?;
                 Ok((
                     #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| a[i][j]),
                     #rt::__private::nalgebra::SMatrix::<f64, #nx, #nr>::from_fn(|i, j| b[i][j]),
                 ))
             }
+
+            /// The states [`Self::linearize`] is expressed in: all but the
+            /// dependent coordinates and speeds.
+            pub const INDEPENDENT_STATE_NAMES: [&'static str; #nxi] = [#(#ind_names),*];
+
+            #reduced
         }
     } else {
         TokenStream::new()

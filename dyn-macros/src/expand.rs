@@ -108,9 +108,9 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         solved.dependent_rates.push(r);
     }
     timer.lap("symbolic solve");
-    // Constrained models: implicit integrators difference numerically (the
-    // exact Jacobian of the reduced equations is future work).
-    let jac = if ast.exact_jacobian && eqs.dependent_speeds.is_empty() {
+    // Constrained models in the symbolic form (`#[symbolic_constraints]`)
+    // have no exact Jacobian: implicit integrators difference numerically.
+    let jac = if ast.exact_jacobian && (eqs.dependent_speeds.is_empty() || eqs.numeric.is_some()) {
         let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
         })?;

@@ -13,6 +13,8 @@ extern crate std;
 
 pub mod integrate;
 pub mod linalg;
+#[cfg(feature = "std")]
+pub mod linear;
 mod model;
 mod real;
 #[cfg(feature = "std")]

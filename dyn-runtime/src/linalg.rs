@@ -332,6 +332,44 @@ mod factored_tests {
     }
 
     #[test]
+    fn transposed_lu_solve() {
+        // A^T x = b with b formed from a chosen x; rows that need pivoting.
+        let a = [[0.0, 2.0, 1.0], [3.0, -1.0, 0.5], [1.0, 1.0, 4.0]];
+        let x = [0.3, -1.1, 0.7];
+        let mut b = [0.0; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                b[i] += a[j][i] * x[j];
+            }
+        }
+        let mut lu = a;
+        let piv = lu_factor(&mut lu).unwrap();
+        lu_solve_transposed(&lu, &piv, &mut b);
+        for i in 0..3 {
+            assert!((b[i] - x[i]).abs() < 1e-14, "{b:?}");
+        }
+    }
+
+    /// A particle in the plane held on the line `u1 = u2` (`B = [1, -1]`):
+    /// by hand, `a1 = a2 = (f1 + f2) / (m1 + m2)` and `lambda` balances the
+    /// first equation, `m1 a1 - f1 = lambda`.
+    #[test]
+    fn constrained_solve_and_multipliers_by_hand() {
+        let (m1, m2, f1, f2) = (2.0, 3.0, 1.5, -4.0);
+        let m = [[m1, 0.0], [0.0, m2]];
+        let b = [[1.0, -1.0]];
+        let solver = ConstrainedSolver::new(&m, &b, &[0], &[1]).unwrap();
+        let a = solver.solve(&m, &[f1, f2], &[0.0]);
+        let want = (f1 + f2) / (m1 + m2);
+        assert!((a[0] - want).abs() < 1e-15 && (a[1] - want).abs() < 1e-15);
+        let lambda = solver.multipliers(&m, &[f1, f2], &a);
+        assert!((lambda[0] - (m1 * want - f1)).abs() < 1e-15);
+        // A rheonomic right-hand side: B a = -h gives a1 - a2 = -h.
+        let a = solver.solve(&m, &[f1, f2], &[0.5]);
+        assert!((a[0] - a[1] + 0.5).abs() < 1e-15 && (m1 * a[0] + m2 * a[1] - f1 - f2).abs() < 1e-14);
+    }
+
+    #[test]
     fn complex_lu_solves_a_complex_system() {
         // A x = b with b formed from a chosen x; the solve must give x back.
         let (mut re, mut im) = ([[1.0, 2.0], [0.0, 1.0]], [[1.0, 0.0], [-1.0, -1.0]]);
@@ -376,11 +414,9 @@ impl std::error::Error for NotConverged {}
 /// The accelerations of a model with velocity constraints `B u = 0`, from
 /// the unconstrained mass matrix `m`, forcing `f` (all speeds), the
 /// constraint matrix `b` and the rest of the constraints' time derivative
-/// `bu = B' u`: with `C = -B_d^-1 B_i`, `g = -B_d^-1 B' u` and `T = [I; C]`
-/// (rows in the speeds' order), `T^T M T u_i' = T^T (f - M w)` where `w` is
-/// `u'` at `u_i' = 0`, and `u_d' = C u_i' + g`. Kane's equations for the
-/// independent speeds, solved numerically (the alternative to the macro's
-/// symbolic elimination).
+/// `bu = B' u`. Kane's equations for the independent speeds, solved
+/// numerically (the alternative to the macro's symbolic elimination); see
+/// [`ConstrainedSolver`].
 pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usize>(
     m: &[[f64; NU]; NU],
     f: &[f64; NU],
@@ -389,81 +425,218 @@ pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usi
     independent: &[usize; NI],
     dependent: &[usize; ND],
 ) -> Result<[f64; NU], SingularMatrix> {
-    let mut bd = [[0.0; ND]; ND];
-    for i in 0..ND {
-        for j in 0..ND {
-            bd[i][j] = b[i][dependent[j]];
-        }
-    }
-    // A singular dependent-speed block is reported past the speeds:
-    // `column = NU + j` for constraint column `j`.
-    let piv = lu_factor(&mut bd).map_err(|e| SingularMatrix { column: NU + e.column })?;
-    let mut c = [[0.0; NI]; ND];
-    let mut col = [0.0; ND];
-    for k in 0..NI {
+    Ok(ConstrainedSolver::new(m, b, independent, dependent)?.solve(m, f, bu))
+}
+
+/// The saddle system `M a - f = B^T lambda`, `B a = -h` of a model with
+/// velocity constraints, factored once for several right-hand sides (the
+/// accelerations, then each column of their Jacobian).
+///
+/// With `C = -B_d^-1 B_i` and `T = [I; C]` (rows in the speeds' order),
+/// `a = T a_i + w` where `w` is zero in the independent speeds and
+/// `B_d^-1 (-h)` in the dependent ones, and `T^T M T a_i = T^T (f - M w)`:
+/// Kane's equations for the independent speeds.
+pub struct ConstrainedSolver<const NU: usize, const NI: usize, const ND: usize> {
+    independent: [usize; NI],
+    dependent: [usize; ND],
+    /// LU of `B_d` and its pivots.
+    bd: [[f64; ND]; ND],
+    bd_piv: [usize; ND],
+    /// `C`, `ND x NI`.
+    c: [[f64; NI]; ND],
+    /// LU of `T^T M T` and its pivots.
+    reduced: [[f64; NI]; NI],
+    reduced_piv: [usize; NI],
+}
+
+impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI, ND> {
+    /// Factors `B_d` and the reduced mass matrix: an error where either is
+    /// singular (for `B_d`, `column = NU + j` for its column `j`).
+    pub fn new(
+        m: &[[f64; NU]; NU],
+        b: &[[f64; NU]; ND],
+        independent: &[usize; NI],
+        dependent: &[usize; ND],
+    ) -> Result<Self, SingularMatrix> {
+        let mut bd = [[0.0; ND]; ND];
         for i in 0..ND {
-            col[i] = -b[i][independent[k]];
-        }
-        lu_solve_factored(&bd, &piv, &mut col);
-        for i in 0..ND {
-            c[i][k] = col[i];
-        }
-    }
-    let mut g = [0.0; ND];
-    for i in 0..ND {
-        g[i] = -bu[i];
-    }
-    lu_solve_factored(&bd, &piv, &mut g);
-    // T, NU x NI.
-    let mut t = [[0.0; NI]; NU];
-    for k in 0..NI {
-        t[independent[k]][k] = 1.0;
-    }
-    for i in 0..ND {
-        t[dependent[i]] = c[i];
-    }
-    let mut w = [0.0; NU];
-    for i in 0..ND {
-        w[dependent[i]] = g[i];
-    }
-    // M T and f - M w.
-    let mut mt = [[0.0; NI]; NU];
-    let mut rest = *f;
-    for r in 0..NU {
-        for s in 0..NU {
-            let v = m[r][s];
-            if v != 0.0 {
-                for k in 0..NI {
-                    mt[r][k] += v * t[s][k];
-                }
-                rest[r] -= v * w[s];
+            for j in 0..ND {
+                bd[i][j] = b[i][dependent[j]];
             }
         }
-    }
-    let mut reduced = [[0.0; NI]; NI];
-    let mut rhs = [0.0; NI];
-    for a in 0..NI {
-        for r in 0..NU {
-            let ta = t[r][a];
-            if ta != 0.0 {
-                for k in 0..NI {
-                    reduced[a][k] += ta * mt[r][k];
-                }
-                rhs[a] += ta * rest[r];
-            }
-        }
-    }
-    let y = solve_symmetric(reduced, rhs)?;
-    let mut ud = [0.0; NU];
-    for k in 0..NI {
-        ud[independent[k]] = y[k];
-    }
-    for i in 0..ND {
-        let mut v = g[i];
+        let bd_piv = lu_factor(&mut bd).map_err(|e| SingularMatrix { column: NU + e.column })?;
+        let mut c = [[0.0; NI]; ND];
+        let mut col = [0.0; ND];
         for k in 0..NI {
-            v += c[i][k] * y[k];
+            for i in 0..ND {
+                col[i] = -b[i][independent[k]];
+            }
+            lu_solve_factored(&bd, &bd_piv, &mut col);
+            for i in 0..ND {
+                c[i][k] = col[i];
+            }
         }
-        ud[dependent[i]] = v;
+        let mut solver = ConstrainedSolver {
+            independent: *independent,
+            dependent: *dependent,
+            bd,
+            bd_piv,
+            c,
+            reduced: [[0.0; NI]; NI],
+            reduced_piv: [0; NI],
+        };
+        // T^T M T, one column of M T at a time.
+        for k in 0..NI {
+            let mut tk = [0.0; NU];
+            tk[independent[k]] = 1.0;
+            for i in 0..ND {
+                tk[dependent[i]] = solver.c[i][k];
+            }
+            let mut mt = [0.0; NU];
+            for r in 0..NU {
+                for s in 0..NU {
+                    mt[r] += m[r][s] * tk[s];
+                }
+            }
+            let reduced = solver.project(&mt);
+            for a in 0..NI {
+                solver.reduced[a][k] = reduced[a];
+            }
+        }
+        solver.reduced_piv =
+            lu_factor(&mut solver.reduced).map_err(|e| SingularMatrix { column: independent[e.column] })?;
+        Ok(solver)
     }
-    Ok(ud)
+
+    /// `T^T v`.
+    fn project(&self, v: &[f64; NU]) -> [f64; NI] {
+        let mut out = [0.0; NI];
+        for a in 0..NI {
+            out[a] = v[self.independent[a]];
+            for i in 0..ND {
+                out[a] += self.c[i][a] * v[self.dependent[i]];
+            }
+        }
+        out
+    }
+
+    /// The `a` of `M a - f = B^T lambda`, `B a = -h`.
+    pub fn solve(&self, m: &[[f64; NU]; NU], f: &[f64; NU], h: &[f64; ND]) -> [f64; NU] {
+        let mut g = [0.0; ND];
+        for i in 0..ND {
+            g[i] = -h[i];
+        }
+        lu_solve_factored(&self.bd, &self.bd_piv, &mut g);
+        let mut rest = *f;
+        for r in 0..NU {
+            for i in 0..ND {
+                rest[r] -= m[r][self.dependent[i]] * g[i];
+            }
+        }
+        let mut y = self.project(&rest);
+        lu_solve_factored(&self.reduced, &self.reduced_piv, &mut y);
+        let mut a = [0.0; NU];
+        for k in 0..NI {
+            a[self.independent[k]] = y[k];
+        }
+        for i in 0..ND {
+            let mut v = g[i];
+            for k in 0..NI {
+                v += self.c[i][k] * y[k];
+            }
+            a[self.dependent[i]] = v;
+        }
+        a
+    }
+
+    /// [`Self::solve`] for each of `K` columns of `f` and `h`.
+    pub fn solve_columns<const K: usize>(
+        &self,
+        m: &[[f64; NU]; NU],
+        f: &[[f64; K]; NU],
+        h: &[[f64; K]; ND],
+    ) -> [[f64; K]; NU] {
+        let mut out = [[0.0; K]; NU];
+        for k in 0..K {
+            let fk: [f64; NU] = core::array::from_fn(|r| f[r][k]);
+            let hk: [f64; ND] = core::array::from_fn(|i| h[i][k]);
+            let a = self.solve(m, &fk, &hk);
+            for r in 0..NU {
+                out[r][k] = a[r];
+            }
+        }
+        out
+    }
+
+    /// The multipliers `lambda` of `M a - f = B^T lambda` at a solution `a`,
+    /// from the dependent rows: `B_d^T lambda = (M a - f)_d`.
+    pub fn multipliers(&self, m: &[[f64; NU]; NU], f: &[f64; NU], a: &[f64; NU]) -> [f64; ND] {
+        let mut w = [0.0; ND];
+        for i in 0..ND {
+            let r = self.dependent[i];
+            w[i] = -f[r];
+            for s in 0..NU {
+                w[i] += m[r][s] * a[s];
+            }
+        }
+        // B_d = P^-1 L U (rows permuted by the pivots), so B_d^T y = w is
+        // U^T z = w, L^T v = z, y = P^T v.
+        lu_solve_transposed(&self.bd, &self.bd_piv, &mut w);
+        w
+    }
+}
+
+/// Solves `A^T x = b` with the LU factors of `A` from [`lu_factor`].
+pub fn lu_solve_transposed<const N: usize>(lu: &[[f64; N]; N], piv: &[usize; N], b: &mut [f64; N]) {
+    // U^T z = b (forward).
+    for i in 0..N {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= lu[k][i] * b[k];
+        }
+        b[i] = v / lu[i][i];
+    }
+    // L^T v = z (backward, unit diagonal).
+    for i in (0..N).rev() {
+        let mut v = b[i];
+        for k in i + 1..N {
+            v -= lu[k][i] * b[k];
+        }
+        b[i] = v;
+    }
+    // Undo the row interchanges, last first.
+    for i in (0..N).rev() {
+        if piv[i] != i {
+            b.swap(i, piv[i]);
+        }
+    }
+}
+
+/// A basis of the tangent space of the constraint manifold: with `phi` the
+/// Jacobian of the constraint residuals (`NC` rows, one column per state),
+/// the `NX x NI` matrix `T` with `T x_i` the state change that keeps
+/// `phi dx = 0` for a change `x_i` of the independent states
+/// (`dx_d = -phi_d^-1 phi_i x_i`). An error where `phi_d` is singular.
+pub fn tangent_basis<const NX: usize, const NC: usize, const NI: usize>(
+    phi: &[[f64; NX]; NC],
+    independent: &[usize; NI],
+    dependent: &[usize; NC],
+) -> Result<[[f64; NI]; NX], SingularMatrix> {
+    let mut pd = [[0.0; NC]; NC];
+    for i in 0..NC {
+        for j in 0..NC {
+            pd[i][j] = phi[i][dependent[j]];
+        }
+    }
+    let piv = lu_factor(&mut pd).map_err(|e| SingularMatrix { column: dependent[e.column] })?;
+    let mut t = [[0.0; NI]; NX];
+    for k in 0..NI {
+        let mut col: [f64; NC] = core::array::from_fn(|i| -phi[i][independent[k]]);
+        lu_solve_factored(&pd, &piv, &mut col);
+        t[independent[k]][k] = 1.0;
+        for i in 0..NC {
+            t[dependent[i]][k] = col[i];
+        }
+    }
+    Ok(t)
 }
