@@ -116,3 +116,34 @@ fn bicycle_symbolic(b: divan::Bencher) {
     let rn = CarvalloWhippleSymbolicInputs::default();
     b.bench(|| CarvalloWhippleSymbolic::rhs(0.0, black_box(&x), &rn, black_box(&pn)));
 }
+
+/// The linear model about upright rolling at 5 m/s, in the independent
+/// states (the full-state Jacobian, the constraint-manifold reduction).
+#[divan::bench]
+fn bicycle_linearize(b: divan::Bencher) {
+    use bicycle::*;
+    let p = benchmark_params();
+    let r = CarvalloWhippleInputs::default();
+    let upright = CarvalloWhippleState {
+        q3: 0.0,
+        q4: 0.0,
+        q7: 0.0,
+        q5: 0.3,
+        u4: 0.0,
+        u6: -5.0 / p.rr,
+        u7: 0.0,
+        u3: 0.0,
+        u5: 0.0,
+        u8: 0.0,
+    };
+    let x = CarvalloWhipple::complete_state(&upright.into(), &r, &p).unwrap();
+    b.bench(|| CarvalloWhipple::linearize(black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn astrobee_linearize(b: divan::Bencher) {
+    use astrobee::*;
+    let p = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
+    let r = AstrobeeInputs::default();
+    b.bench(|| Astrobee::linearize(black_box(&[0.0; 12]), &r, black_box(&p)));
+}

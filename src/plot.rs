@@ -7,12 +7,17 @@ use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
 
-/// A line plot of named columns against time.
+/// A plot of named series: lines of trajectory columns against time, or
+/// markers of any `(x, y)` points (a root locus against speed).
 pub struct Plot {
     title: String,
+    x_label: String,
     y_label: String,
     series: Vec<(String, Vec<(f64, f64)>)>,
     size: (u32, u32),
+    markers: bool,
+    y_range: Option<(f64, f64)>,
+    band: Option<(f64, f64, String)>,
 }
 
 /// `traj.plot(&["theta", "phi"])` on any trajectory.
@@ -36,7 +41,7 @@ impl<M: Model> PlotTrajectory for Trajectory<M> {
             })?;
             series.push((c.to_string(), self.times().iter().copied().zip(values).collect()));
         }
-        Ok(Plot { title: String::new(), y_label: String::new(), series, size: (900, 540) })
+        Ok(Plot::new(series))
     }
 
     fn save_run(&self, dir: impl AsRef<Path>, stem: &str, columns: &[&str]) -> Result<std::path::PathBuf, SimError> {
@@ -65,6 +70,44 @@ fn failed(e: impl std::fmt::Display) -> SimError {
 }
 
 impl Plot {
+    /// Named series of `(x, y)` points, drawn as lines against time until
+    /// told otherwise.
+    pub fn new(series: Vec<(String, Vec<(f64, f64)>)>) -> Plot {
+        Plot {
+            title: String::new(),
+            x_label: "time [s]".to_string(),
+            y_label: String::new(),
+            series,
+            size: (900, 540),
+            markers: false,
+            y_range: None,
+            band: None,
+        }
+    }
+
+    pub fn x_label(mut self, label: &str) -> Self {
+        self.x_label = label.to_string();
+        self
+    }
+
+    /// Draws each point as a dot instead of joining the points.
+    pub fn markers(mut self) -> Self {
+        self.markers = true;
+        self
+    }
+
+    /// Fixes the vertical range (points outside it are clipped).
+    pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
+        self.y_range = Some((lo, hi));
+        self
+    }
+
+    /// Shades `x0 <= x <= x1` and names the band in the legend.
+    pub fn band(mut self, x0: f64, x1: f64, label: &str) -> Self {
+        self.band = Some((x0, x1, label.to_string()));
+        self
+    }
+
     pub fn title(mut self, title: &str) -> Self {
         self.title = title.to_string();
         self
@@ -116,18 +159,32 @@ impl Plot {
             (y0, y1) = (y0 - 1.0, y0 + 1.0);
         }
         let pad = 0.05 * (y1 - y0);
+        let (lo, hi) = self.y_range.unwrap_or((y0 - pad, y1 + pad));
         let mut chart = ChartBuilder::on(&root)
             .caption(&self.title, ("sans-serif", 22))
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(60)
-            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(t0..t1, lo..hi)
             .map_err(failed)?;
-        chart.configure_mesh().x_desc("time [s]").y_desc(&self.y_label).draw().map_err(failed)?;
+        chart.configure_mesh().x_desc(&self.x_label).y_desc(&self.y_label).draw().map_err(failed)?;
+        if let Some((b0, b1, label)) = &self.band {
+            let shade = RGBColor(120, 200, 120).mix(0.25);
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(*b0, lo), (*b1, hi)], shade.filled())))
+                .map_err(failed)?
+                .label(label.as_str())
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], shade.filled()));
+        }
         for (k, (name, points)) in self.series.iter().enumerate() {
             let color = Palette99::pick(k).to_rgba();
-            chart
-                .draw_series(LineSeries::new(points.iter().copied(), color.stroke_width(2)))
+            let inside = points.iter().copied().filter(|&(_, y)| y >= lo && y <= hi);
+            let drawn = if self.markers {
+                chart.draw_series(inside.map(|p| Circle::new(p, 2, color.filled())))
+            } else {
+                chart.draw_series(LineSeries::new(points.iter().copied(), color.stroke_width(2)))
+            };
+            drawn
                 .map_err(failed)?
                 .label(name.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));

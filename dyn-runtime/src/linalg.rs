@@ -444,9 +444,10 @@ pub struct ConstrainedSolver<const NU: usize, const NI: usize, const ND: usize> 
     bd_piv: [usize; ND],
     /// `C`, `ND x NI`.
     c: [[f64; NI]; ND],
-    /// LU of `T^T M T` and its pivots.
+    /// The factors of `T^T M T`: Cholesky's `L` (positive definite, as a
+    /// physical model's is) or else LU with its pivots.
     reduced: [[f64; NI]; NI],
-    reduced_piv: [usize; NI],
+    reduced_piv: Option<[usize; NI]>,
 }
 
 impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI, ND> {
@@ -476,36 +477,44 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
                 c[i][k] = col[i];
             }
         }
-        let mut solver = ConstrainedSolver {
-            independent: *independent,
-            dependent: *dependent,
-            bd,
-            bd_piv,
-            c,
-            reduced: [[0.0; NI]; NI],
-            reduced_piv: [0; NI],
-        };
-        // T^T M T, one column of M T at a time.
+        // T (NU x NI), then T^T M T skipping M's zeros.
+        let mut t = [[0.0; NI]; NU];
         for k in 0..NI {
-            let mut tk = [0.0; NU];
-            tk[independent[k]] = 1.0;
-            for i in 0..ND {
-                tk[dependent[i]] = solver.c[i][k];
-            }
-            let mut mt = [0.0; NU];
-            for r in 0..NU {
-                for s in 0..NU {
-                    mt[r] += m[r][s] * tk[s];
+            t[independent[k]][k] = 1.0;
+        }
+        for i in 0..ND {
+            t[dependent[i]] = c[i];
+        }
+        let mut mt = [[0.0; NI]; NU];
+        for r in 0..NU {
+            for s in 0..NU {
+                let v = m[r][s];
+                if v != 0.0 {
+                    for k in 0..NI {
+                        mt[r][k] += v * t[s][k];
+                    }
                 }
             }
-            let reduced = solver.project(&mt);
-            for a in 0..NI {
-                solver.reduced[a][k] = reduced[a];
+        }
+        let mut reduced = [[0.0; NI]; NI];
+        for a in 0..NI {
+            for r in 0..NU {
+                let ta = t[r][a];
+                if ta != 0.0 {
+                    for k in 0..NI {
+                        reduced[a][k] += ta * mt[r][k];
+                    }
+                }
             }
         }
-        solver.reduced_piv =
-            lu_factor(&mut solver.reduced).map_err(|e| SingularMatrix { column: independent[e.column] })?;
-        Ok(solver)
+        let (reduced, reduced_piv) = match cholesky_factor(reduced) {
+            Some(l) => (l, None),
+            None => {
+                let piv = lu_factor(&mut reduced).map_err(|e| SingularMatrix { column: independent[e.column] })?;
+                (reduced, Some(piv))
+            }
+        };
+        Ok(ConstrainedSolver { independent: *independent, dependent: *dependent, bd, bd_piv, c, reduced, reduced_piv })
     }
 
     /// `T^T v`.
@@ -534,7 +543,10 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
             }
         }
         let mut y = self.project(&rest);
-        lu_solve_factored(&self.reduced, &self.reduced_piv, &mut y);
+        match &self.reduced_piv {
+            None => cholesky_solve_factored(&self.reduced, &mut y),
+            Some(piv) => lu_solve_factored(&self.reduced, piv, &mut y),
+        }
         let mut a = [0.0; NU];
         for k in 0..NI {
             a[self.independent[k]] = y[k];
