@@ -47,8 +47,13 @@ struct Program {
     roots: HashMap<Id, TokenStream>,
 }
 
-struct Emitter<'a> {
-    arena: &'a Arena,
+struct Emitter {
+    /// A working copy of the model's arena: [`crate::sym::optimize`] adds
+    /// the rewritten nodes to it.
+    arena: std::cell::RefCell<Arena>,
+    /// Whether to optimize programs (`RUDY_NO_OPTIMIZE` in the environment
+    /// turns it off, for measuring what it saves).
+    optimize: bool,
     sources: HashMap<SymId, Source>,
     /// A closed subexpression that is not a finite number (`sqrt(-1.0)`).
     non_finite: std::cell::Cell<Option<f64>>,
@@ -56,13 +61,13 @@ struct Emitter<'a> {
     constants: std::cell::RefCell<HashMap<Id, f64>>,
 }
 
-impl Emitter<'_> {
+impl Emitter {
     /// The value of a closed subexpression, folded once.
     fn constant(&self, id: Id) -> f64 {
         if let Some(&v) = self.constants.borrow().get(&id) {
             return v;
         }
-        let v = crate::sym::evaluate(self.arena, &[id], &[])[0];
+        let v = crate::sym::evaluate(&self.arena.borrow(), &[id], &[])[0];
         self.constants.borrow_mut().insert(id, v);
         v
     }
@@ -91,8 +96,14 @@ impl Emitter<'_> {
         }
     }
 
-    fn program(&self, roots: &[Id]) -> Program {
-        let a = self.arena;
+    fn program(&self, original_roots: &[Id]) -> Program {
+        let optimized = if self.optimize {
+            crate::sym::optimize(&mut self.arena.borrow_mut(), original_roots)
+        } else {
+            original_roots.to_vec()
+        };
+        let roots = &optimized[..];
+        let a = self.arena.borrow();
         let order = a.reachable(roots);
         let mut uses: HashMap<Id, u32> = HashMap::default();
         for &id in &order {
@@ -162,9 +173,9 @@ impl Emitter<'_> {
             }
         }
         let mut root_tokens = HashMap::default();
-        for &r in roots {
+        for (&original, &r) in original_roots.iter().zip(roots) {
             let e = self.expr(r, &is_bound, &name, &mut ops, false);
-            root_tokens.insert(r, e);
+            root_tokens.insert(original, e);
         }
         Program { body, ops, roots: root_tokens }
     }
@@ -184,7 +195,7 @@ impl Emitter<'_> {
                 return name(k);
             }
         }
-        let a = self.arena;
+        let a = self.arena.borrow();
         if a.free(id).is_empty() {
             return self.number(self.constant(id));
         }
@@ -471,7 +482,7 @@ fn prog_of_matrix(em: &Emitter, rows: &[Vec<Id>], target: &str) -> (TokenStream,
     let mut assigns = TokenStream::new();
     for (i, row) in rows.iter().enumerate() {
         for (k, e) in row.iter().enumerate() {
-            if !em.arena.is_zero(*e) {
+            if !em.arena.borrow().is_zero(*e) {
                 let t = &prog.roots[e];
                 assigns.extend(quote!(#target[#i][#k] = #t;));
             }
@@ -535,7 +546,13 @@ pub fn emit(
             sources.insert(SymId(s as u32), Source::Time);
         }
     }
-    let em = Emitter { arena, sources, non_finite: std::cell::Cell::new(None), constants: Default::default() };
+    let em = Emitter {
+        arena: std::cell::RefCell::new(arena.clone()),
+        optimize: std::env::var_os("RUDY_NO_OPTIMIZE").is_none(),
+        sources,
+        non_finite: std::cell::Cell::new(None),
+        constants: Default::default(),
+    };
 
     // One program for q', M (upper triangle) and f: they share most of their
     // subexpressions.
@@ -1386,7 +1403,13 @@ mod tests {
         }
         let mut sources = HashMap::default();
         sources.insert(s, Source::State(0));
-        let em = Emitter { arena: &a, sources, non_finite: Default::default(), constants: Default::default() };
+        let em = Emitter {
+            arena: std::cell::RefCell::new(a.clone()),
+            optimize: true,
+            sources,
+            non_finite: Default::default(),
+            constants: Default::default(),
+        };
         let prog = em.program(&roots);
         let body = prog.body.to_string();
         assert!(body.contains("let mut __t"), "{}", &body[..200]);

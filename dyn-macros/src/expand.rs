@@ -295,8 +295,20 @@ mod sources;
 fn dump_generated_eval() {
     let Ok(name) = std::env::var("MODEL") else { return };
     let out = expand(sources::model_source(&name).parse().unwrap()).to_string();
-    let start = out.find("fn __eval").unwrap();
-    let len = out[start..].find("fn __eval_f64").unwrap();
+    for key in ["OPS_EVAL", "OPS_RHS", "OPS_JACOBIAN"] {
+        let at = out.find(&format!("const {key}")).unwrap();
+        println!("{}", &out[at..at + out[at..].find(';').unwrap()]);
+    }
+    if std::env::var_os("OPS_ONLY").is_some() {
+        return;
+    }
+    let (from, to) = if std::env::var_os("DUMP_RHS").is_some() {
+        ("fn __rhs", "pub fn rhs")
+    } else {
+        ("fn __eval", "fn __eval_f64")
+    };
+    let start = out.find(from).unwrap();
+    let len = out[start..].find(to).unwrap();
     println!("{}", out[start..start + len].replace("; ", ";\n"));
 }
 

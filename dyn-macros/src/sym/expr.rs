@@ -125,6 +125,7 @@ pub enum MathError {
     DivisionByZero,
 }
 
+#[derive(Clone)]
 pub struct Arena {
     nodes: Vec<Node>,
     free: Vec<SymSet>,
@@ -202,6 +203,12 @@ impl Arena {
 
     pub fn is_zero(&self, id: Id) -> bool {
         id == self.zero || matches!(self.node(id), Node::Num(n) if n.is_zero())
+    }
+
+    /// Interns `node` as it is, without the constructors' canonical form
+    /// (see `optimize`: for emission only).
+    pub fn raw(&mut self, node: Node) -> Id {
+        self.intern(node)
     }
 
     fn intern(&mut self, node: Node) -> Id {

@@ -7,6 +7,7 @@ mod diff;
 mod expr;
 mod fxhash;
 mod number;
+mod optimize;
 // The printer and its parser serve the tests and debugging.
 #[cfg_attr(not(test), allow(dead_code))]
 mod print;
@@ -17,6 +18,7 @@ pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
 pub use fxhash::FxMap;
 pub use number::Number;
+pub use optimize::optimize;
 pub use symset::SymSet;
 
 #[cfg(test)]
