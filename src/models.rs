@@ -72,3 +72,51 @@ macro_rules! n_link_pendulum_on_cart {
         }
     };
 }
+
+/// A 3D chain of `n` rigid bodies on spherical joints (the seed's 3D n-body
+/// pendulum, section 1.20, without its collisions): body `i` hangs from the
+/// end of body `i - 1` (the first from a fixed point), oriented by
+/// body-fixed x-y-z angles relative to it; each is a ball of mass `m` and
+/// central inertia `iXX, iYY, iZZ` at the middle of a massless rod of length
+/// `l` along its y axis; gravity along `-N.y`. The speeds are each body's
+/// angular velocity relative to its parent in its own axes (what MuJoCo's
+/// ball joint uses). States `q0..q{3n-1}` (x, y, z angles of each body in
+/// turn), then `u0..u{3n-1}`; constants `g, m, l, iXX, iYY, iZZ`.
+#[macro_export]
+macro_rules! n_body_pendulum {
+    ($vis:vis struct $name:ident, $n:literal) => {
+        $crate::model! {
+            /// The seed's 3D n-body pendulum: rigid bodies on spherical
+            /// joints.
+            $vis struct $name;
+            const n = $n;
+            constants { g, m, l, iXX, iYY, iZZ }
+            coordinates { q[3 * n] }
+            speeds { u[3 * n] }
+            // Body-fixed x-y-z rates in the child's axes.
+            kinematics {
+                for i in 0..n {
+                    u[3 * i] == cos(q[3 * i + 1]) * cos(q[3 * i + 2]) * q[3 * i].dt() + sin(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 1] == -cos(q[3 * i + 1]) * sin(q[3 * i + 2]) * q[3 * i].dt() + cos(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 2] == sin(q[3 * i + 1]) * q[3 * i].dt() + q[3 * i + 2].dt();
+                }
+            }
+
+            let N = ReferenceFrame::newtonian();
+            let mut parent = N;
+            let mut joint = Point::fixed_in(N);
+            for i in 0..n {
+                let A = parent.orientnew_body_fixed(q[3 * i], q[3 * i + 1], q[3 * i + 2], "xyz");
+                A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z);
+                let center = joint.locatenew(l / 2 * A.y);
+                center.v2pt_theory(joint, N, A);
+                RigidBody::new(center, A, m, inertia(A, iXX, iYY, iZZ));
+                let end = joint.locatenew(l * A.y);
+                end.v2pt_theory(joint, N, A);
+                parent = A;
+                joint = end;
+            }
+            gravity(-g * N.y);
+        }
+    };
+}

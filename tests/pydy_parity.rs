@@ -55,6 +55,12 @@ macro_rules! parity {
     }};
 }
 
+/// Two rigid bodies on spherical joints, body-fixed angles (seed 1.20).
+#[test]
+fn three_dimensional_two_body_pendulum() {
+    parity!(NBody2, NBody2Params, NBody2State, NBody2Inputs, "nbody2.json");
+}
+
 #[test]
 fn mass_spring_damper_chain_of_one() {
     parity!(Springs1, Springs1Params, Springs1State, Springs1Inputs, "mmsd1.json");

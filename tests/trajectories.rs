@@ -60,6 +60,11 @@ fn mass_spring_damper_chain() {
 }
 
 #[test]
+fn three_dimensional_two_body_pendulum() {
+    trajectory!(NBody2, NBody2Params, NBody2State, NBody2Inputs, "nbody2.json", "trajectory");
+}
+
+#[test]
 fn three_link_pendulum_on_cart() {
     trajectory!(Cart3, Cart3Params, Cart3State, Cart3Inputs, "pend3.json", "trajectory");
 }

@@ -15,6 +15,10 @@ It writes, next to this script:
 * ``astrobee.json``   -- PyDy documentation example 1.11 (Astrobee).
 * ``conical3.json``   -- PyDy documentation example 1.19 (three link conical
   pendulum).
+* ``nbody2.json``     -- PyDy documentation example 1.20 (3D n-body pendulum)
+  for n = 2, without collisions, as ``rudy::n_body_pendulum!`` writes it.
+
+Arguments name the models to write (``nbody2``); none writes all.
 
 The model files use the same layout as the shared PyDy references
 (``shared/reference/pydy/*.json``).  Every float is stored as its Python
@@ -467,6 +471,49 @@ def conical3():
     }
 
 
+def nbody2():
+    """The seed's 3D n-body pendulum (1.20) for n = 2 without collisions, as
+    rudy's `n_body_pendulum!` writes it: body-fixed '123' angles relative to
+    the parent, speeds the angular velocity relative to the parent in the
+    child's axes."""
+    n = 2
+    q = me.dynamicsymbols('q0:{}'.format(3 * n))
+    u = me.dynamicsymbols('u0:{}'.format(3 * n))
+    g, m, l, iXX, iYY, iZZ = sm.symbols('g m l iXX iYY iZZ')
+    N = me.ReferenceFrame('N')
+    joint = me.Point('P0')
+    joint.set_vel(N, 0)
+    parent = N
+    kd, bodies = [], []
+    for i in range(n):
+        A = me.ReferenceFrame('A{}'.format(i))
+        A.orient_body_fixed(parent, (q[3 * i], q[3 * i + 1], q[3 * i + 2]), '123')
+        rel = A.ang_vel_in(parent)
+        kd += [u[3 * i + k] - rel.dot(uv) for k, uv in enumerate((A.x, A.y, A.z))]
+        A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z)
+        center = joint.locatenew('G{}'.format(i), l / 2 * A.y)
+        center.v2pt_theory(joint, N, A)
+        bodies.append(me.RigidBody('B{}'.format(i), center, A, m, (me.inertia(A, iXX, iYY, iZZ), center)))
+        end = joint.locatenew('P{}'.format(i + 1), l * A.y)
+        end.v2pt_theory(joint, N, A)
+        parent, joint = A, end
+    loads = [(b.masscenter, -m * g * N.y) for b in bodies]
+    kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
+    kane.kanes_equations(bodies, loads=loads)
+    constants = {g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05}
+    x0 = [0.3, 0.1, 0.8, -0.2, 0.4, 0.5] + [0.0, 1.0, 0.0, 0.5, 0.0, -0.3]
+    return {
+        "model": "nbody2",
+        "source": "PyDy documentation 1.20 (3D n-body pendulum), n = 2, no collisions; "
+                  "speeds relative to the parent in the child's axes",
+        "kane": kane,
+        "doc": {"constants": constants, "initial": dict(zip(list(q) + list(u), x0)),
+                "specifieds": {}, "t_end": 2.0},
+        "extra": {},
+        "g": g,
+    }
+
+
 # ---------------------------------------------------------------------------
 # Part b/c) points, rhs cross checks and trajectory for one model
 # ---------------------------------------------------------------------------
@@ -622,8 +669,12 @@ def model_reference(spec):
 
 
 def main():
-    write_json("sympy_dcm.json", make_dcm_reference())
-    for build in (astrobee, conical3):
+    only = sys.argv[1:]
+    if not only:
+        write_json("sympy_dcm.json", make_dcm_reference())
+    for build in (astrobee, conical3, nbody2):
+        if only and build.__name__ not in only:
+            continue
         spec = build()
         write_json(spec["model"] + ".json", model_reference(spec))
 
