@@ -147,3 +147,33 @@ fn astrobee_linearize(b: divan::Bencher) {
     let r = AstrobeeInputs::default();
     b.bench(|| Astrobee::linearize(black_box(&[0.0; 12]), &r, black_box(&p)));
 }
+
+rudy::n_link_pendulum_on_cart!(pub struct Cart20, 20);
+
+#[divan::bench]
+fn pend20(b: divan::Bencher) {
+    let p = Cart20Params { g: 9.81, m: [1.0; 21], l: [1.0; 20] };
+    let mut q = [HANGING; 21];
+    q[0] = 0.0;
+    let x = Cart20State { q, u: [0.0; 21] }.into();
+    b.bench(|| Cart20::rhs(0.0, black_box(&x), &Cart20Inputs { F: 0.0 }, black_box(&p)));
+}
+
+/// The same through the emitted mass matrix and a numeric Cholesky solve.
+#[divan::bench]
+fn pend20_numeric_solve(b: divan::Bencher) {
+    let p = Cart20Params { g: 9.81, m: [1.0; 21], l: [1.0; 20] };
+    let mut q = [HANGING; 21];
+    q[0] = 0.0;
+    let x = Cart20State { q, u: [0.0; 21] }.into();
+    b.bench(|| Cart20::rhs_pivoting(0.0, black_box(&x), &Cart20Inputs { F: 0.0 }, black_box(&p)));
+}
+
+#[divan::bench]
+fn pend10_numeric_solve(b: divan::Bencher) {
+    let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let mut q = [HANGING; 11];
+    q[0] = 0.0;
+    let x = Cart10State { q, u: [0.0; 11] }.into();
+    b.bench(|| Cart10::rhs_pivoting(0.0, black_box(&x), &Cart10Inputs { F: 0.0 }, black_box(&p)));
+}

@@ -22,6 +22,12 @@ use quote::{format_ident, quote};
 /// Above this many temporaries a function uses a slot array, not `let`s
 /// (rustc's debug build overflows its stack near 2,500 nested `let`s).
 const MAX_LETS: usize = 1500;
+/// Above this many independent speeds `rhs` solves the emitted mass matrix
+/// numerically (Cholesky) instead of emitting a symbolic LDL^T solve: the
+/// symbolic solve's operations grow as n^3 and, measured on the planar chain
+/// (BENCHMARKS.md), it is faster at 11 speeds (268 vs 404 ns) and slower at
+/// 21 (1.90 vs 1.43 us), while it dominates the macro's time there.
+const SYMBOLIC_SOLVE_MAX: usize = 16;
 /// Inlining deeper than this binds a temporary, to keep emitted expressions
 /// (and the emitter's recursion) shallow.
 const MAX_INLINE_DEPTH: u32 = 48;
@@ -587,26 +593,31 @@ pub fn emit(
         assigns.extend(quote!(f[#i] = #e;));
     }
     // rhs as one program: q', the solved u' and the LDL^T pivots.
-    let rhs_roots: Vec<Id> = eqs
-        .qdot
-        .iter()
-        .chain(solved.solution.iter())
-        .chain(solved.pivots.iter())
-        .chain(solved.dependent_rates.iter())
-        .copied()
-        .collect();
+    let symbolic_solve = nu <= SYMBOLIC_SOLVE_MAX || nd > 0;
+    let rhs_roots: Vec<Id> = if !symbolic_solve {
+        Vec::new()
+    } else {
+        eqs.qdot
+            .iter()
+            .chain(solved.solution.iter())
+            .chain(solved.pivots.iter())
+            .chain(solved.dependent_rates.iter())
+            .copied()
+            .collect()
+    };
     let rhs_prog = em.program(&rhs_roots);
     let rhs_body = &rhs_prog.body;
     let rhs_ops = rhs_prog.ops;
+    let rhs_ops_total = if symbolic_solve && eqs.numeric.is_none() { rhs_ops } else { prog.ops };
     let mut rhs_assigns = TokenStream::new();
     let all_slots: Vec<usize> = (0..nq).chain(slots.iter().copied()).chain(dep_slots.iter().copied()).collect();
     let rhs_values: Vec<Id> =
         eqs.qdot.iter().chain(solved.solution.iter()).chain(solved.dependent_rates.iter()).copied().collect();
-    for (slot, e) in all_slots.iter().zip(&rhs_values) {
+    for (slot, e) in all_slots.iter().zip(&rhs_values).filter(|_| symbolic_solve) {
         let t = &rhs_prog.roots[e];
         rhs_assigns.extend(quote!(dx[#slot] = #t;));
     }
-    for (j, e) in solved.pivots.iter().enumerate() {
+    for (j, e) in solved.pivots.iter().enumerate().filter(|_| symbolic_solve) {
         let t = &rhs_prog.roots[e];
         rhs_assigns.extend(quote!(piv[#j] = #t;));
     }
@@ -1148,7 +1159,31 @@ pub fn emit(
                 Ok(dx)
             }
     };
+    let rhs_numeric_solve = quote! {
+            /// State derivative `x' = [q', M^-1 f]`: the emitted mass matrix
+            /// and forcing and a Cholesky solve (LU when not positive
+            /// definite). Allocation-free; an error if the mass matrix is
+            /// singular at `x`.
+            #[inline]
+            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                Self::rhs_pivoting(t, x, r, p)
+            }
+
+            /// The same as `rhs` (its solve pivots already).
+            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
+                let mut dx = [0.0; #nx];
+                let mut i = 0;
+                while i < #nq {
+                    dx[i] = qd[i];
+                    i += 1;
+                }
+                #solve
+                Ok(dx)
+            }
+    };
     let rhs_fns = match &eqs.numeric {
+        None if !symbolic_solve => rhs_numeric_solve,
         None => rhs_symbolic,
         Some((bmat, bdot)) => {
             let roots: Vec<Id> = bmat.iter().flatten().chain(bdot.iter()).copied().collect();
@@ -1244,8 +1279,11 @@ pub fn emit(
             /// Arithmetic operations and function calls in the generated
             /// evaluation of the mass matrix, forcing vector and kinematics.
             pub const OPS_EVAL: usize = #ops;
-            /// Operations in `rhs`: the evaluation and the symbolic solve.
-            pub const OPS_RHS: usize = #rhs_ops;
+            /// Operations in `rhs`'s straight-line program: the evaluation
+            /// and the symbolic solve; for a model solved numerically (more
+            /// than 16 independent speeds, or constraints reduced at run
+            /// time) `OPS_EVAL`, the numeric solve's flops not counted.
+            pub const OPS_RHS: usize = #rhs_ops_total;
             /// Operations in the symbolic part of the Jacobian (0 without one).
             pub const OPS_JACOBIAN: usize = #jac_ops;
 

@@ -266,7 +266,8 @@ fn pair_key(kind: Kind, x: Item, y: Item) -> Option<(Pair, Number)> {
                 return None;
             }
             let m = x.1;
-            Some((((x.0, Number::ONE), (y.0, y.1.mul(m))), m))
+            let second = if m.is_one() { y.1 } else { y.1.neg() };
+            Some((((x.0, Number::ONE), (y.0, second)), m))
         }
     }
 }
@@ -307,16 +308,14 @@ fn share_pairs(a: &mut Arena, roots: &[Id], kind: Kind) -> Vec<Id> {
     }
     // Where the pair's items sit in a node, if both still do, and the
     // pair's multiple there.
+    // (A node's items have distinct ids: find each, then compare keys.)
     let find = |items: &[Item], key: &Pair| -> Option<(usize, usize, Number)> {
-        for i in 0..items.len() {
-            for j in i + 1..items.len() {
-                match pair_key(kind, items[i], items[j]) {
-                    Some((k, m)) if k == *key => return Some((i, j, m)),
-                    _ => {}
-                }
-            }
+        let i = items.iter().position(|it| it.0 == key.0 .0)?;
+        let j = items.iter().position(|it| it.0 == key.1 .0)?;
+        match pair_key(kind, items[i], items[j]) {
+            Some((k, m)) if k == *key && i != j => Some((i, j, m)),
+            _ => None,
         }
-        None
     };
     while let Some((listed, _, k)) = heap.pop() {
         let key = keys[k];
