@@ -25,6 +25,11 @@ pub fn expand(input: TokenStream) -> TokenStream {
 
 type Failure = (Vec<syn::Error>, Option<validate::Meta>);
 
+/// The exact Jacobian is emitted unless differentiating creates more than
+/// this many nodes and more than `JACOBIAN_SWELL` times the equations'.
+const MAX_JACOBIAN_NODES: usize = 20_000;
+const JACOBIAN_SWELL: usize = 8;
+
 /// With `RUDY_TIMING` set in the environment, the macro reports the time
 /// of each phase on stderr.
 struct Timer {
@@ -110,11 +115,15 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     timer.lap("symbolic solve");
     // Constrained models in the symbolic form (`#[symbolic_constraints]`)
     // have no exact Jacobian: implicit integrators difference numerically.
+    // A Jacobian that swells far past the equations (the 3D chain's, 13x
+    // its equations' nodes at n = 5) would dominate the build: past the
+    // budget, implicit integrators difference numerically instead.
+    let eval_roots: Vec<_> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
+    let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * v.mech.arena.reachable(&eval_roots).len());
     let jac = if ast.exact_jacobian && (eqs.dependent_speeds.is_empty() || eqs.numeric.is_some()) {
-        let j = jacobian::jacobian(&mut v.mech, &eqs).map_err(|_| {
+        jacobian::jacobian(&mut v.mech, &eqs, budget).map_err(|_| {
             (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
-        })?;
-        Some(j)
+        })?
     } else {
         None
     };

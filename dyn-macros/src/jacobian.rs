@@ -46,15 +46,24 @@ pub struct Jacobian {
     pub manifold: Matrix,
 }
 
-pub fn jacobian(m: &mut Mechanics, eqs: &Equations) -> Result<Jacobian, MathError> {
+/// `None` when differentiating creates more than `budget` new nodes (the
+/// Jacobian would swell past what is worth emitting).
+pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Option<Jacobian>, MathError> {
+    let limit = m.arena.node_count().saturating_add(budget);
     let multipliers: Vec<SymId> = match &eqs.numeric {
         Some((b, _)) => (0..b.len()).map(|i| m.arena.new_symbol(&format!("lambda_{i}"))).collect(),
         None => Vec::new(),
     };
     let states: Vec<SymId> = m.coordinates.iter().chain(m.speeds.iter()).copied().collect();
-    let (kinematic, dynamic, acceleration) = derivatives(m, eqs, &multipliers, &states)?;
+    let Some((kinematic, dynamic, acceleration)) = derivatives(m, eqs, &multipliers, &states, limit)? else {
+        return Ok(None);
+    };
     let specified = m.specified.clone();
-    let (input_kinematic, input_dynamic, input_acceleration) = derivatives(m, eqs, &multipliers, &specified)?;
+    let Some((input_kinematic, input_dynamic, input_acceleration)) =
+        derivatives(m, eqs, &multipliers, &specified, limit)?
+    else {
+        return Ok(None);
+    };
     let residuals: Vec<Id> = eqs.configuration_residuals.iter().chain(&eqs.velocity_residuals).copied().collect();
     let mut manifold = vec![Vec::with_capacity(states.len()); residuals.len()];
     for &s in &states {
@@ -63,7 +72,7 @@ pub fn jacobian(m: &mut Mechanics, eqs: &Equations) -> Result<Jacobian, MathErro
             row.push(d.apply(&mut m.arena, c)?);
         }
     }
-    Ok(Jacobian {
+    Ok(Some(Jacobian {
         kinematic,
         dynamic,
         acceleration,
@@ -72,7 +81,7 @@ pub fn jacobian(m: &mut Mechanics, eqs: &Equations) -> Result<Jacobian, MathErro
         input_acceleration,
         multipliers,
         manifold,
-    })
+    }))
 }
 
 /// `dq'/ds`, `df/ds - (dM/ds) u' (+ d(B^T lambda)/ds)` and
@@ -82,7 +91,8 @@ fn derivatives(
     eqs: &Equations,
     multipliers: &[SymId],
     wrt: &[SymId],
-) -> Result<(Matrix, Matrix, Matrix), MathError> {
+    limit: usize,
+) -> Result<Option<(Matrix, Matrix, Matrix)>, MathError> {
     let nu = eqs.forcing.len();
     let ud: Vec<Id> = m.speed_rates.iter().map(|&s| m.arena.sym(s)).collect();
     let lambda: Vec<Id> = multipliers.iter().map(|&s| m.arena.sym(s)).collect();
@@ -94,6 +104,9 @@ fn derivatives(
     let mut dynamic = vec![Vec::with_capacity(wrt.len()); nu];
     let mut acceleration = vec![Vec::with_capacity(wrt.len()); bmat.len()];
     for &s in wrt {
+        if m.arena.node_count() > limit {
+            return Ok(None);
+        }
         let mut d = Derivation::wrt(&m.arena, s);
         for (i, &g) in eqs.qdot.iter().enumerate() {
             kinematic[i].push(d.apply(&mut m.arena, g)?);
@@ -129,5 +142,5 @@ fn derivatives(
             acceleration[c].push(m.arena.add_all(terms));
         }
     }
-    Ok((kinematic, dynamic, acceleration))
+    Ok(Some((kinematic, dynamic, acceleration)))
 }

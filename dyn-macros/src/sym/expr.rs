@@ -179,6 +179,11 @@ impl Arena {
         &self.names[s.0 as usize]
     }
 
+    /// Nodes interned so far (a measure of expression swell).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
     #[cfg(test)]
     pub fn symbol_count(&self) -> usize {
         self.names.len()
