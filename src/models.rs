@@ -82,12 +82,23 @@ macro_rules! n_link_pendulum_on_cart {
 /// angular velocity relative to its parent in its own axes (what MuJoCo's
 /// ball joint uses). States `q0..q{3n-1}` (x, y, z angles of each body in
 /// turn), then `u0..u{3n-1}`; constants `g, m, l, iXX, iYY, iZZ`.
+///
+/// The equations come from the recursive algorithms (`#[recursive]`: O(n)
+/// operations for the accelerations); `n_body_pendulum!(kane: pub struct X,
+/// n)` derives the same model by Kane's method instead.
 #[macro_export]
 macro_rules! n_body_pendulum {
+    (kane: $vis:vis struct $name:ident, $n:literal) => {
+        $crate::n_body_pendulum!(@model [] $vis $name, $n);
+    };
     ($vis:vis struct $name:ident, $n:literal) => {
+        $crate::n_body_pendulum!(@model [#[recursive]] $vis $name, $n);
+    };
+    (@model [$($attr:tt)*] $vis:vis $name:ident, $n:literal) => {
         $crate::model! {
             /// The seed's 3D n-body pendulum: rigid bodies on spherical
             /// joints.
+            $($attr)*
             $vis struct $name;
             const n = $n;
             constants { g, m, l, iXX, iYY, iZZ }

@@ -320,3 +320,35 @@ fn a_twenty_link_chain_in_slot_form() {
         }
     }
 }
+
+rudy::n_body_pendulum!(pub struct Chain5, 5);
+rudy::n_body_pendulum!(kane: pub struct Chain5Kane, 5);
+
+/// The recursive algorithms (articulated-body for `rhs`, composite-body for
+/// the mass matrix, Newton-Euler for the forcing) against Kane's method on
+/// the same five-body 3D chain, at states far from any symmetry.
+#[test]
+fn recursive_dynamics_match_kanes_method() {
+    let p = Chain5Params { g: 9.81, m: 1.3, l: 0.8, iXX: 0.07, iYY: 0.02, iZZ: 0.05 };
+    let pk = Chain5KaneParams::from_array(&p.to_array());
+    let mut worst = 0.0f64;
+    for k in 0..4 {
+        let x: [f64; 30] = core::array::from_fn(|i| ((i * 7 + k * 13) % 17) as f64 / 17.0 * 2.4 - 1.2);
+        let a = Chain5::rhs(0.0, &x, &Chain5Inputs {}, &p).unwrap();
+        let b = Chain5Kane::rhs(0.0, &x, &Chain5KaneInputs {}, &pk).unwrap();
+        let ma = Chain5::mass_matrix(&x, &Chain5Inputs {}, &p);
+        let mb = Chain5Kane::mass_matrix(&x, &Chain5KaneInputs {}, &pk);
+        let fa = Chain5::forcing(&x, &Chain5Inputs {}, &p);
+        let fb = Chain5Kane::forcing(&x, &Chain5KaneInputs {}, &pk);
+        for i in 0..30 {
+            worst = worst.max((a[i] - b[i]).abs() / b[i].abs().max(1.0));
+        }
+        for i in 0..15 {
+            worst = worst.max((fa[i] - fb[i]).abs() / fb[i].abs().max(1.0));
+            for j in 0..15 {
+                worst = worst.max((ma[(i, j)] - mb[(i, j)]).abs() / mb[(i, j)].abs().max(1.0));
+            }
+        }
+    }
+    assert!(worst < 1e-11, "largest relative difference {worst:e}");
+}

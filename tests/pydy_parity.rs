@@ -55,10 +55,12 @@ macro_rules! parity {
     }};
 }
 
-/// Two rigid bodies on spherical joints, body-fixed angles (seed 1.20).
+/// Two rigid bodies on spherical joints, body-fixed angles (seed 1.20): the
+/// recursive algorithms and Kane's method against SymPy's Kane's method.
 #[test]
 fn three_dimensional_two_body_pendulum() {
     parity!(NBody2, NBody2Params, NBody2State, NBody2Inputs, "nbody2.json");
+    parity!(NBody2Kane, NBody2KaneParams, NBody2KaneState, NBody2KaneInputs, "nbody2.json");
 }
 
 #[test]

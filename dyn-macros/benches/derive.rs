@@ -25,6 +25,8 @@ mod parse;
 mod solve;
 #[path = "../src/sym/mod.rs"]
 mod sym;
+#[path = "../src/tree.rs"]
+mod tree;
 #[path = "../src/validate.rs"]
 mod validate;
 
@@ -61,5 +63,24 @@ fn expand_without_jacobian(bencher: divan::Bencher, name: &str) {
 fn expand_bicycle_symbolic(bencher: divan::Bencher) {
     let src = sources::model_source("carvallo_whipple").replacen("pub struct", "#[symbolic_constraints] pub struct", 1);
     let input: TokenStream = src.parse().unwrap();
+    bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
+}
+
+/// The scale benchmarks' families and sizes (BENCHMARKS.md, "Scale"): the
+/// macro compiled with optimizations, as `cargo bench` builds it.
+#[divan::bench(
+    args = [
+        "n_link_pendulum_on_cart:1", "n_link_pendulum_on_cart:2", "n_link_pendulum_on_cart:5",
+        "n_link_pendulum_on_cart:10", "n_link_pendulum_on_cart:20", "n_link_pendulum_on_cart:40",
+        "multi_mass_spring_damper:1", "multi_mass_spring_damper:2", "multi_mass_spring_damper:5",
+        "multi_mass_spring_damper:10", "multi_mass_spring_damper:20", "multi_mass_spring_damper:40",
+        "n_body_pendulum:1", "n_body_pendulum:2", "n_body_pendulum:5", "n_body_pendulum:10",
+        "n_body_pendulum:20", "n_body_pendulum_kane:1", "n_body_pendulum_kane:2", "n_body_pendulum_kane:5",
+        "n_body_pendulum_kane:10",
+    ],
+    sample_count = 10
+)]
+fn scale(bencher: divan::Bencher, name: &str) {
+    let input = tokens(name);
     bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
 }

@@ -154,11 +154,15 @@ impl Emitter {
             }
         }
         let slots = bound.len() > MAX_LETS;
+        // With slots, a debug build writes the temporaries into one array
+        // and a release build still binds them with `let`s: an array of
+        // thousands of slots took the 20-body 3D chain's release build from
+        // 25 s to 62 s. Local macros pick the form per profile.
         let name = |k: usize| -> TokenStream {
+            let id = format_ident!("t{}", k);
             if slots {
-                quote!(__t[#k])
+                quote!(__tv!(#id, #k))
             } else {
-                let id = format_ident!("t{}", k);
                 quote!(#id)
             }
         };
@@ -166,15 +170,27 @@ impl Emitter {
         let mut body = TokenStream::new();
         if slots {
             let n = bound.len();
-            body.extend(quote!(let mut __t = [S::ZERO; #n];));
+            body.extend(quote! {
+                #[cfg(debug_assertions)]
+                let mut __t = [S::ZERO; #n];
+                #[cfg(debug_assertions)]
+                macro_rules! __tv { ($i:ident, $k:literal) => { __t[$k] }; }
+                #[cfg(not(debug_assertions))]
+                macro_rules! __tv { ($i:ident, $k:literal) => { $i }; }
+                #[cfg(debug_assertions)]
+                macro_rules! __tset { ($i:ident, $k:literal, $e:expr) => { __t[$k] = $e; }; }
+                #[cfg(not(debug_assertions))]
+                macro_rules! __tset { ($i:ident, $k:literal, $e:expr) => { let $i = $e; }; }
+            });
         }
         for &id in &bound {
             let e = self.expr(id, &is_bound, &name, &mut ops, true);
             let k = is_bound[&id];
-            let target = name(k);
             if slots {
-                body.extend(quote!(#target = #e;));
+                let id = format_ident!("t{}", k);
+                body.extend(quote!(__tset!(#id, #k, #e);));
             } else {
+                let target = name(k);
                 body.extend(quote!(let #target = #e;));
             }
         }
@@ -593,7 +609,7 @@ pub fn emit(
         assigns.extend(quote!(f[#i] = #e;));
     }
     // rhs as one program: q', the solved u' and the LDL^T pivots.
-    let symbolic_solve = nu <= SYMBOLIC_SOLVE_MAX || nd > 0;
+    let symbolic_solve = nu <= SYMBOLIC_SOLVE_MAX || nd > 0 || eqs.accelerations.is_some();
     let rhs_roots: Vec<Id> = if !symbolic_solve {
         Vec::new()
     } else {

@@ -56,7 +56,7 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     };
     let mut v = validate::validate(ast).map_err(|(e, meta)| (e, Some(meta)))?;
     timer.lap("validate (mechanics)");
-    let eqs = kane::derive(&mut v.mech, ast.numeric_constraints).map_err(|errors| {
+    let eqs = kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive).map_err(|errors| {
         errors
             .into_iter()
             .map(|(e, culprit)| {
@@ -82,7 +82,13 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     });
     let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
     timer.lap("Kane's method");
-    let solve_result = if eqs.numeric.is_some() {
+    let solve_result = if let Some((accelerations, pivots)) = &eqs.accelerations {
+        Ok(solve::SymbolicSolve {
+            solution: accelerations.clone(),
+            dependent_rates: Vec::new(),
+            pivots: pivots.clone(),
+        })
+    } else if eqs.numeric.is_some() {
         // Reduced and solved at run time.
         Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() })
     } else {

@@ -40,6 +40,9 @@ pub struct Equations {
     /// constraints, columns: all speeds) and `B' u`, for the run time's
     /// reduction; the mass matrix and forcing are then over all speeds.
     pub numeric: Option<(Vec<Vec<Id>>, Vec<Id>)>,
+    /// `#[recursive]`: the articulated-body algorithm's accelerations and
+    /// its pivots (one per speed), which `rhs` uses instead of a solve.
+    pub accelerations: Option<(Vec<Id>, Vec<Id>)>,
     /// `B` of the velocity constraints `B u = 0` (columns: all speeds), for
     /// solving the dependent speeds numerically (robust where the symbolic
     /// elimination cancels, as the bicycle's at zero steer).
@@ -78,6 +81,7 @@ pub enum KaneError {
     Underdetermined { coordinate: String },
     NotLinearInSpeeds { speed: String, of: String },
     RateInEquations { name: String },
+    NotATree { reason: String },
     Mech(MechError),
 }
 
@@ -124,6 +128,7 @@ impl std::fmt::Display for KaneError {
                 f,
                 "the velocity of {of} is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
             ),
+            KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on rotational joints: {reason}"),
             KaneError::RateInEquations { name } => write!(
                 f,
                 "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear"
@@ -152,7 +157,7 @@ struct Motion {
 /// `numeric`: keep the dependent speeds (Kane over all speeds) and emit the
 /// constraint matrix for a numeric reduction at run time, instead of
 /// eliminating them symbolically.
-pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneError, Culprit)>> {
+pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equations, Vec<(KaneError, Culprit)>> {
     let mut errors = Vec::new();
     let Some(n) = m.newtonian else {
         return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]);
@@ -184,6 +189,25 @@ pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneEr
         .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
     let configuration_residuals = m.configuration_constraints.clone();
     let velocity_residuals = m.velocity_constraints.clone();
+    if recursive {
+        let t = crate::tree::dynamics(m, n, &qdot)
+            .map_err(|reason| vec![(KaneError::NotATree { reason }, Culprit::Model)])?;
+        return Ok(Equations {
+            qdot,
+            mass_matrix: t.mass_matrix,
+            forcing: t.forcing,
+            independent: (0..nu).collect(),
+            dependent_rates: Vec::new(),
+            dependent_speeds: Vec::new(),
+            configuration_residuals,
+            velocity_residuals,
+            configuration_jacobian: Vec::new(),
+            dependent_coordinates: Vec::new(),
+            numeric: None,
+            accelerations: Some((t.accelerations, t.pivots)),
+            constraint_matrix: Vec::new(),
+        });
+    }
 
     // Dependent speeds: solved from the velocity constraints and substituted
     // everywhere, so that Kane's method runs on the independent speeds.
@@ -390,6 +414,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool) -> Result<Equations, Vec<(KaneEr
     };
     let dependent_rates = if numeric.is_some() { Vec::new() } else { dependent_rates };
     let eqs = Equations {
+        accelerations: None,
         constraint_matrix,
         numeric,
         configuration_jacobian,

@@ -12,6 +12,7 @@ mod mech;
 mod parse;
 mod solve;
 mod sym;
+mod tree;
 mod validate;
 
 use proc_macro::TokenStream;

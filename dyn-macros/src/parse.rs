@@ -40,6 +40,8 @@ pub struct ModelAst {
     /// default: faster to derive and to run, BENCHMARKS.md);
     /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
     pub numeric_constraints: bool,
+    /// `#[recursive]`: recursive dynamics for a tree of bodies (`tree.rs`).
+    pub recursive: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -229,6 +231,9 @@ impl Parse for ModelAst {
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("symbolic_constraints"));
         let numeric_constraints = attrs.len() == before;
+        let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("recursive"));
+        let recursive = attrs.len() != before;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
             return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
@@ -245,6 +250,6 @@ impl Parse for ModelAst {
             }
             items.push(input.parse()?);
         }
-        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian, numeric_constraints })
+        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian, numeric_constraints, recursive })
     }
 }

@@ -28,6 +28,8 @@ mod parse;
 mod solve;
 #[path = "../src/sym/mod.rs"]
 mod sym;
+#[path = "../src/tree.rs"]
+mod tree;
 #[path = "../src/validate.rs"]
 mod validate;
 

@@ -52,9 +52,16 @@ pub fn model_source(name: &str) -> String {
             braced_after(&text, "rudy::model!").replace("$(#[$attr])* pub struct $name", "pub struct Model")
         }
         Some((family, n)) => {
+            // `family_kane:n`: a family written for `#[recursive]`, by
+            // Kane's method instead.
+            let (family, attr) = match family.strip_suffix("_kane") {
+                Some(f) => (f, ""),
+                None => (family, "#[recursive]"),
+            };
             let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
             let rule = braced_after(&text, &format!("macro_rules! {family}"));
             braced_after(&rule, "$crate::model!")
+                .replace("$($attr)*", attr)
                 .replace("$vis struct $name", &format!("pub struct Family{n}"))
                 .replace("$n", n)
         }

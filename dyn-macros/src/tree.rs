@@ -1,0 +1,681 @@
+//! Recursive dynamics for kinematic trees (`#[recursive]` on the model):
+//! Featherstone's articulated-body algorithm for the accelerations, the
+//! composite-rigid-body algorithm for the mass matrix and the recursive
+//! Newton-Euler algorithm for the forcing, run on the symbolic engine.
+//!
+//! Kane's method forms every mass-matrix entry as a sum over the bodies
+//! beyond it, with partial velocities carried across every frame between:
+//! a 3D chain's equations grow as n^3 or faster (51k operations at n = 10).
+//! The recursions pass one body's articulated inertia, velocity and
+//! acceleration to the next, and hash-consing keeps each step's values shared
+//! nodes, so the accelerations cost O(n) operations and the mass matrix
+//! O(n^2).
+//!
+//! The model must be a tree of rigid bodies on rotational joints: each
+//! body's frame oriented from its parent body's frame (or the Newtonian
+//! frame), its angular velocity relative to that frame set linear in its own
+//! speeds, its mass center at a constant offset in its frame from a joint
+//! point that is fixed in the parent body (or in the Newtonian frame), and
+//! gravity the only load. Positions define the velocities (as
+//! `v2pt_theory` does). Spatial quantities are in each body's frame at its
+//! joint point; a spatial inertia is `[[A, B], [B^T, m 1]]`.
+
+use crate::mech::{BodyKind, FrameId, Mechanics, SymbolKind, Vector};
+use crate::sym::{Arena, Derivation, Id, MathError, Substitution, SymId};
+
+type V3 = [Id; 3];
+type M3 = [[Id; 3]; 3];
+
+/// The recursions' results, in the model's speed order.
+pub struct TreeDynamics {
+    pub mass_matrix: Vec<Vec<Id>>,
+    pub forcing: Vec<Id>,
+    pub accelerations: Vec<Id>,
+    /// One per speed: the determinant of its joint's `S^T I^A S`, which must
+    /// not vanish (the run time's check, as for the LDL^T pivots).
+    pub pivots: Vec<Id>,
+}
+
+struct Joint {
+    parent: Option<usize>,
+    /// Child to parent components.
+    c: M3,
+    /// Parent's joint point to this one, in the parent's components.
+    d: V3,
+    /// Joint point to mass center, this frame's components.
+    com: V3,
+    mass: Id,
+    /// About the mass center, this frame's components.
+    inertia: M3,
+    speeds: Vec<usize>,
+    /// `d w_rel / d u_j` for each of `speeds`, this frame's components.
+    s: Vec<V3>,
+    /// `sum_j (d s_j / dt) u_j`.
+    sdot_u: V3,
+}
+
+/// Why a model is not a tree this module handles, in the domain's words.
+pub type NotATree = String;
+
+pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynamics, NotATree> {
+    let joints = extract(m, n, qdot)?;
+    let gravity = gravity(m, n)?;
+    let a = &mut m.arena;
+    let math = |_: MathError| "division by zero in the recursive dynamics".to_string();
+    let nu = m.speeds.len();
+    let nb = joints.len();
+
+    // Pass 1: velocities and velocity-product accelerations.
+    let mut w = vec![[a.zero; 3]; nb];
+    let mut v = vec![[a.zero; 3]; nb];
+    let mut cw = vec![[a.zero; 3]; nb];
+    let mut cv = vec![[a.zero; 3]; nb];
+    let mut w_rel = vec![[a.zero; 3]; nb];
+    for (k, j) in joints.iter().enumerate() {
+        let (wp, vp) = match j.parent {
+            Some(p) => (w[p], v[p]),
+            None => ([a.zero; 3], [a.zero; 3]),
+        };
+        let mut rel = [a.zero; 3];
+        for (col, &i) in j.s.iter().zip(&j.speeds) {
+            let u = a.sym(m.speeds[i]);
+            let t = scale(a, *col, u);
+            rel = add(a, rel, t);
+        }
+        w_rel[k] = rel;
+        let wk = mat_t_vec(a, &j.c, wp);
+        w[k] = add(a, wk, rel);
+        let shifted = cross(a, wp, j.d);
+        let vsum = add(a, vp, shifted);
+        v[k] = mat_t_vec(a, &j.c, vsum);
+        let t = cross(a, w[k], rel);
+        cw[k] = add(a, t, j.sdot_u);
+        cv[k] = cross(a, v[k], rel);
+    }
+    // Rigid-body inertias at the joint points, and the bias forces.
+    let mut inertia: Vec<Spatial> = joints.iter().map(|j| Spatial::rigid(a, j.mass, j.com, &j.inertia)).collect();
+    let bias: Vec<(V3, V3)> = (0..nb).map(|k| inertia[k].bias(a, w[k], v[k])).collect();
+
+    // Forcing: recursive Newton-Euler with u' = 0 and the base accelerating
+    // against gravity.
+    let base = ([a.zero; 3], [a.neg(gravity[0]), a.neg(gravity[1]), a.neg(gravity[2])]);
+    let mut acc = vec![([a.zero; 3], [a.zero; 3]); nb];
+    for (k, j) in joints.iter().enumerate() {
+        let ap = match j.parent {
+            Some(p) => acc[p],
+            None => base,
+        };
+        let (x, y) = motion_to_child(a, j, ap);
+        acc[k] = (add(a, x, cw[k]), add(a, y, cv[k]));
+    }
+    let mut force: Vec<(V3, V3)> = (0..nb)
+        .map(|k| {
+            let (n1, f1) = inertia[k].apply(a, acc[k].0, acc[k].1);
+            (add(a, n1, bias[k].0), add(a, f1, bias[k].1))
+        })
+        .collect();
+    let mut forcing = vec![a.zero; nu];
+    for k in (0..nb).rev() {
+        for (col, &i) in joints[k].s.iter().zip(&joints[k].speeds) {
+            let t = dot(a, *col, force[k].0);
+            forcing[i] = a.neg(t);
+        }
+        if let Some(p) = joints[k].parent {
+            let (n1, f1) = force_to_parent(a, &joints[k], force[k]);
+            force[p] = (add(a, force[p].0, n1), add(a, force[p].1, f1));
+        }
+    }
+
+    // Mass matrix: composite inertias, then each joint's columns carried to
+    // the base.
+    let mut composite = inertia.clone();
+    for k in (0..nb).rev() {
+        if let Some(p) = joints[k].parent {
+            let t = composite[k].to_parent(a, &joints[k]);
+            composite[p] = composite[p].plus(a, &t);
+        }
+    }
+    let mut mass_matrix = vec![vec![a.zero; nu]; nu];
+    for k in 0..nb {
+        for (col, &i) in joints[k].s.iter().zip(&joints[k].speeds) {
+            let mut f = composite[k].apply(a, *col, [a.zero; 3]);
+            let mut at = k;
+            loop {
+                for (row, &r) in joints[at].s.iter().zip(&joints[at].speeds) {
+                    let e = dot(a, *row, f.0);
+                    mass_matrix[r][i] = e;
+                    mass_matrix[i][r] = e;
+                }
+                match joints[at].parent {
+                    Some(p) => {
+                        f = force_to_parent(a, &joints[at], f);
+                        at = p;
+                    }
+                    None => break,
+                }
+            }
+        }
+    }
+
+    // Accelerations: the articulated-body algorithm.
+    let mut p_art: Vec<(V3, V3)> = bias.clone();
+    let mut saved: Vec<Option<Backward>> = (0..nb).map(|_| None).collect();
+    let mut pivots = vec![a.one; nu];
+    for k in (0..nb).rev() {
+        let j = &joints[k];
+        let dof = j.s.len();
+        let ia = inertia[k].clone();
+        let u_cols: Vec<(V3, V3)> = j.s.iter().map(|s| ia.apply(a, *s, [a.zero; 3])).collect();
+        let d: Vec<Vec<Id>> = (0..dof).map(|r| (0..dof).map(|c| dot(a, j.s[r], u_cols[c].0)).collect()).collect();
+        let uu: Vec<Id> = (0..dof)
+            .map(|r| {
+                let t = dot(a, j.s[r], p_art[k].0);
+                a.neg(t)
+            })
+            .collect();
+        let (dinv, det) = inverse(a, &d).map_err(math)?;
+        for &i in &j.speeds {
+            pivots[i] = det;
+        }
+        if let Some(p) = j.parent {
+            // W = U D^-1, I^a = I^A - W U^T, p^a = p^A + I^a c + W uu.
+            let wcols: Vec<(V3, V3)> = (0..dof)
+                .map(|r| {
+                    let mut out = ([a.zero; 3], [a.zero; 3]);
+                    for c in 0..dof {
+                        let (x, y) = (scale(a, u_cols[c].0, dinv[c][r]), scale(a, u_cols[c].1, dinv[c][r]));
+                        out = (add(a, out.0, x), add(a, out.1, y));
+                    }
+                    out
+                })
+                .collect();
+            let art = ia.minus_products(a, &wcols, &u_cols);
+            let (x, y) = art.apply(a, cw[k], cv[k]);
+            let mut pa = (add(a, p_art[k].0, x), add(a, p_art[k].1, y));
+            for r in 0..dof {
+                let (x, y) = (scale(a, wcols[r].0, uu[r]), scale(a, wcols[r].1, uu[r]));
+                pa = (add(a, pa.0, x), add(a, pa.1, y));
+            }
+            let t = art.to_parent(a, j);
+            inertia[p] = inertia[p].plus(a, &t);
+            let (n1, f1) = force_to_parent(a, j, pa);
+            p_art[p] = (add(a, p_art[p].0, n1), add(a, p_art[p].1, f1));
+        }
+        saved[k] = Some((u_cols, dinv, uu));
+    }
+    let mut accelerations = vec![a.zero; nu];
+    let mut acc = vec![([a.zero; 3], [a.zero; 3]); nb];
+    for (k, j) in joints.iter().enumerate() {
+        let ap = match j.parent {
+            Some(p) => acc[p],
+            None => base,
+        };
+        let (x, y) = motion_to_child(a, j, ap);
+        let mut ak = (add(a, x, cw[k]), add(a, y, cv[k]));
+        let (u_cols, dinv, uu) = saved[k].as_ref().expect("set in the backward pass");
+        let dof = j.s.len();
+        let rhs: Vec<Id> = (0..dof)
+            .map(|r| {
+                let t1 = dot(a, u_cols[r].0, ak.0);
+                let t2 = dot(a, u_cols[r].1, ak.1);
+                let t = a.add(t1, t2);
+                a.sub(uu[r], t)
+            })
+            .collect();
+        for r in 0..dof {
+            let mut ud = a.zero;
+            for c in 0..dof {
+                let t = a.mul(dinv[r][c], rhs[c]);
+                ud = a.add(ud, t);
+            }
+            accelerations[j.speeds[r]] = ud;
+            let t = scale(a, j.s[r], ud);
+            ak.0 = add(a, ak.0, t);
+        }
+        acc[k] = ak;
+    }
+    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots })
+}
+
+/// What the articulated-body algorithm's backward pass leaves for the
+/// forward one: `U = I^A S`, `D^-1`, and `tau - S^T p^A`.
+type Backward = (Vec<(V3, V3)>, Vec<Vec<Id>>, Vec<Id>);
+
+/// `[[A, B], [B^T, M]]`, `M` = `m 1` for a rigid body but general once
+/// articulated.
+#[derive(Clone)]
+struct Spatial {
+    a: M3,
+    b: M3,
+    m: M3,
+}
+
+impl Spatial {
+    /// Uses the upper triangles of the symmetric blocks for the lower ones,
+    /// so that each pair is computed once (the lower expressions are then
+    /// unreachable and never emitted).
+    fn symmetric(mut self) -> Spatial {
+        for r in 0..3 {
+            for c in 0..r {
+                self.a[r][c] = self.a[c][r];
+                self.m[r][c] = self.m[c][r];
+            }
+        }
+        self
+    }
+
+    /// About a point `c` from the mass center (in the same frame):
+    /// `A = I_G - m [c]x [c]x`, `B = m [c]x`, `M = m 1`.
+    fn rigid(a: &mut Arena, mass: Id, c: V3, ig: &M3) -> Spatial {
+        let cx = skew(a, c);
+        let cc = mat_mul(a, &cx, &cx);
+        let mcc = mat_scale(a, &cc, mass);
+        let aa = mat_sub(a, ig, &mcc);
+        let b = mat_scale(a, &cx, mass);
+        let mut m = [[a.zero; 3]; 3];
+        for (i, row) in m.iter_mut().enumerate() {
+            row[i] = mass;
+        }
+        Spatial { a: aa, b, m }.symmetric()
+    }
+
+    /// `I (w, v) = (A w + B v, B^T w + M v)`.
+    fn apply(&self, a: &mut Arena, w: V3, v: V3) -> (V3, V3) {
+        let x = mat_vec(a, &self.a, w);
+        let y = mat_vec(a, &self.b, v);
+        let n = add(a, x, y);
+        let x = mat_t_vec(a, &self.b, w);
+        let y = mat_vec(a, &self.m, v);
+        (n, add(a, x, y))
+    }
+
+    /// `v x* (I v)`: `(w x n + v x h, w x h)`.
+    fn bias(&self, a: &mut Arena, w: V3, v: V3) -> (V3, V3) {
+        let (n, h) = self.apply(a, w, v);
+        let t1 = cross(a, w, n);
+        let t2 = cross(a, v, h);
+        (add(a, t1, t2), cross(a, w, h))
+    }
+
+    fn plus(&self, a: &mut Arena, o: &Spatial) -> Spatial {
+        Spatial { a: mat_add(a, &self.a, &o.a), b: mat_add(a, &self.b, &o.b), m: mat_add(a, &self.m, &o.m) }.symmetric()
+    }
+
+    /// `self - sum_r w_r u_r^T` for spatial vectors `w_r`, `u_r` (the
+    /// result symmetric, as the articulated inertia is).
+    fn minus_products(&self, a: &mut Arena, w: &[(V3, V3)], u: &[(V3, V3)]) -> Spatial {
+        let block = |a: &mut Arena, base: &M3, x: &dyn Fn(usize) -> V3, y: &dyn Fn(usize) -> V3| -> M3 {
+            let mut out = *base;
+            for r in 0..3 {
+                for c in 0..3 {
+                    let mut terms = vec![base[r][c]];
+                    for k in 0..w.len() {
+                        let t = a.mul(x(k)[r], y(k)[c]);
+                        terms.push(a.neg(t));
+                    }
+                    out[r][c] = a.add_all(terms);
+                }
+            }
+            out
+        };
+        let aa = block(a, &self.a, &|k| w[k].0, &|k| u[k].0);
+        let b = block(a, &self.b, &|k| w[k].0, &|k| u[k].1);
+        let m = block(a, &self.m, &|k| w[k].1, &|k| u[k].1);
+        Spatial { a: aa, b, m }.symmetric()
+    }
+
+    /// The same inertia in the parent's frame at its joint point: rotate
+    /// the blocks, then move the reference point by `d`.
+    fn to_parent(&self, a: &mut Arena, j: &Joint) -> Spatial {
+        let ct = transpose(&j.c);
+        let rot = |a: &mut Arena, x: &M3| {
+            let t = mat_mul(a, &j.c, x);
+            mat_mul(a, &t, &ct)
+        };
+        let (ar, br, mr) = (rot(a, &self.a), rot(a, &self.b), rot(a, &self.m));
+        let dx = skew(a, j.d);
+        // A' - B'[d]x + [d]x B'^T - [d]x M' [d]x, B' + [d]x M', M'.
+        let bd = mat_mul(a, &br, &dx);
+        let brt = transpose(&br);
+        let db = mat_mul(a, &dx, &brt);
+        let dm = mat_mul(a, &dx, &mr);
+        let dmd = mat_mul(a, &dm, &dx);
+        let t = mat_sub(a, &ar, &bd);
+        let t = mat_add(a, &t, &db);
+        let aa = mat_sub(a, &t, &dmd);
+        let b = mat_add(a, &br, &dm);
+        Spatial { a: aa, b, m: mr }.symmetric()
+    }
+}
+
+/// A parent's spatial motion in this joint's frame at its joint point.
+fn motion_to_child(a: &mut Arena, j: &Joint, (w, v): (V3, V3)) -> (V3, V3) {
+    let wc = mat_t_vec(a, &j.c, w);
+    let shifted = cross(a, w, j.d);
+    let vs = add(a, v, shifted);
+    (wc, mat_t_vec(a, &j.c, vs))
+}
+
+/// A spatial force on this joint's body, in the parent's frame at the
+/// parent's joint point: `f_p = C f`, `n_p = C n + d x f_p`.
+fn force_to_parent(a: &mut Arena, j: &Joint, (n, f): (V3, V3)) -> (V3, V3) {
+    let fp = mat_vec(a, &j.c, f);
+    let np = mat_vec(a, &j.c, n);
+    let t = cross(a, j.d, fp);
+    (add(a, np, t), fp)
+}
+
+/// The inverse of a small symmetric matrix by cofactors, and its
+/// determinant.
+fn inverse(a: &mut Arena, d: &[Vec<Id>]) -> Result<(Vec<Vec<Id>>, Id), MathError> {
+    let n = d.len();
+    match n {
+        1 => Ok((vec![vec![a.recip(d[0][0])?]], d[0][0])),
+        2 => {
+            let t1 = a.mul(d[0][0], d[1][1]);
+            let t2 = a.mul(d[0][1], d[1][0]);
+            let det = a.sub(t1, t2);
+            let inv = a.recip(det)?;
+            let e = |a: &mut Arena, x: Id, neg: bool| {
+                let t = a.mul(x, inv);
+                if neg {
+                    a.neg(t)
+                } else {
+                    t
+                }
+            };
+            Ok((
+                vec![vec![e(a, d[1][1], false), e(a, d[0][1], true)], vec![e(a, d[1][0], true), e(a, d[0][0], false)]],
+                det,
+            ))
+        }
+        3 => {
+            let cof = |a: &mut Arena, r: usize, c: usize| {
+                let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
+                let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
+                let t1 = a.mul(d[r1][c1], d[r2][c2]);
+                let t2 = a.mul(d[r1][c2], d[r2][c1]);
+                a.sub(t1, t2)
+            };
+            let mut cofs = vec![vec![a.zero; 3]; 3];
+            for r in 0..3 {
+                for c in 0..3 {
+                    cofs[r][c] = cof(a, r, c);
+                }
+            }
+            let terms: Vec<Id> = (0..3).map(|c| a.mul(d[0][c], cofs[0][c])).collect();
+            let det = a.add_all(terms);
+            let inv = a.recip(det)?;
+            let mut out = vec![vec![a.zero; 3]; 3];
+            for r in 0..3 {
+                for c in 0..3 {
+                    // (adj D)_rc = cofactor_cr.
+                    out[r][c] = a.mul(cofs[c][r], inv);
+                }
+            }
+            Ok((out, det))
+        }
+        _ => Err(MathError::DivisionByZero),
+    }
+}
+
+// ----- extraction -----
+
+fn constant(m: &Mechanics, id: Id) -> bool {
+    m.arena.free(id).iter().all(|s| matches!(m.kind(s), Some(SymbolKind::Constant(_))))
+}
+
+fn components(m: &mut Mechanics, v: &Vector, f: FrameId) -> Result<V3, NotATree> {
+    m.components_in(v, f).map_err(|e| e.to_string())
+}
+
+fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, NotATree> {
+    if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
+        return Err("a model with constraints is not a tree of joints".into());
+    }
+    if !m.loads.is_empty() {
+        return Err("the recursive form takes gravity as the only load".into());
+    }
+    let bodies = m.bodies.clone();
+    let mut frames = Vec::new();
+    for b in &bodies {
+        match &b.kind {
+            BodyKind::Rigid { frame, .. } => frames.push(*frame),
+            _ => return Err("the recursive form takes rigid bodies only (a particle is not a joint's body)".into()),
+        }
+    }
+    // Parents before children.
+    let mut order: Vec<usize> = Vec::new();
+    let mut placed = vec![false; bodies.len()];
+    while order.len() < bodies.len() {
+        let before = order.len();
+        for k in 0..bodies.len() {
+            if placed[k] {
+                continue;
+            }
+            let Some((parent, _)) = m.frames[frames[k].0 as usize].parent else {
+                return Err(format!("frame `{}` is not oriented in the model", m.frame_name(frames[k])));
+            };
+            let ready = parent == n || frames.iter().enumerate().any(|(i, &f)| f == parent && placed[i]);
+            if ready {
+                if parent != n && !frames.contains(&parent) {
+                    return Err(format!("frame `{}` is oriented from a frame with no body", m.frame_name(frames[k])));
+                }
+                placed[k] = true;
+                order.push(k);
+            } else if parent != n && !frames.contains(&parent) {
+                return Err(format!(
+                    "frame `{}` is oriented from `{}`, which is neither the Newtonian frame nor a body's",
+                    m.frame_name(frames[k]),
+                    m.frame_name(parent)
+                ));
+            }
+        }
+        if order.len() == before {
+            return Err("the bodies' frames do not form a tree from the Newtonian frame".into());
+        }
+    }
+    let fixed = fixed_point(m, n)?;
+    let kin: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
+    let mut kinetic = Derivation::along(&m.arena, kin);
+    let zero_speeds: Vec<(SymId, Id)> = m.speeds.iter().map(|&u| (u, m.arena.zero)).collect();
+    let mut at_rest = Substitution::new(zero_speeds);
+    let mut owner = vec![None; m.speeds.len()];
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut index_of = vec![0; bodies.len()];
+    for &k in &order {
+        let b = &bodies[k];
+        let f = frames[k];
+        let (pf, c) = m.frames[f.0 as usize].parent.expect("checked above");
+        let parent = (pf != n).then(|| index_of[frames.iter().position(|&g| g == pf).expect("a body's frame")]);
+        let name = m.frame_name(f).to_string();
+        // The relative angular velocity, linear in this joint's speeds.
+        let w = m.ang_vel_in(f, pf).map_err(|e| e.to_string())?;
+        let w = components(m, &w, f)?;
+        let mut speeds = Vec::new();
+        let mut s = Vec::new();
+        for (i, &u) in m.speeds.clone().iter().enumerate() {
+            let mut d = Derivation::wrt(&m.arena, u);
+            let mut col = [m.arena.zero; 3];
+            for x in 0..3 {
+                col[x] = d.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
+            }
+            if col.iter().all(|&x| m.arena.is_zero(x)) {
+                continue;
+            }
+            if col.iter().any(|&x| m.speeds.iter().any(|&v| m.arena.depends_on(x, v))) {
+                return Err(format!("the angular velocity of `{name}` is not linear in the speeds"));
+            }
+            if owner[i].replace(k).is_some() {
+                let speed = m.arena.symbol_name(u).to_string();
+                return Err(format!("the speed `{speed}` moves more than one joint"));
+            }
+            speeds.push(i);
+            s.push(col);
+        }
+        for &x in &w {
+            let rest = at_rest.apply(&mut m.arena, x).map_err(|_| "division by zero".to_string())?;
+            if !m.arena.is_zero(rest) {
+                return Err(format!(
+                    "the angular velocity of `{name}` relative to its parent has a part without speeds"
+                ));
+            }
+        }
+        if speeds.is_empty() || speeds.len() > 3 {
+            return Err(format!("the joint of `{name}` has {} speeds (1 to 3 are handled)", speeds.len()));
+        }
+        let mut sdot_u = [m.arena.zero; 3];
+        for (col, &i) in s.iter().zip(&speeds) {
+            let u = m.arena.sym(m.speeds[i]);
+            for x in 0..3 {
+                let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
+                let t = m.arena.mul(dc, u);
+                sdot_u[x] = m.arena.add(sdot_u[x], t);
+            }
+        }
+        // Mass center from the parent's (or the fixed point): a constant
+        // offset in the parent frame plus one in this frame.
+        let from = match parent {
+            Some(p) => bodies[order[p]].point,
+            None => fixed,
+        };
+        let r = m.pos_from(b.point, from).map_err(|e| e.to_string())?;
+        let mut off_parent = [m.arena.zero; 3];
+        let mut com = [m.arena.zero; 3];
+        for &(g, comps) in &r.terms {
+            let target = if g == f {
+                &mut com
+            } else if g == pf {
+                &mut off_parent
+            } else {
+                return Err(format!(
+                    "the mass center of `{name}` is placed along a frame other than its own and its parent's"
+                ));
+            };
+            for x in 0..3 {
+                target[x] = m.arena.add(target[x], comps[x]);
+            }
+        }
+        if !com.iter().chain(&off_parent).all(|&x| constant(m, x)) {
+            return Err(format!("the mass center of `{name}` is not at a constant offset (a sliding joint?)"));
+        }
+        let d = match parent {
+            Some(p) => {
+                let pc = joints[p].com;
+                [0, 1, 2].map(|x| m.arena.add(off_parent[x], pc[x]))
+            }
+            None => off_parent,
+        };
+        let BodyKind::Rigid { inertia, .. } = &b.kind else { unreachable!() };
+        let mut im = [[m.arena.zero; 3]; 3];
+        for col in 0..3 {
+            let mut e = [m.arena.zero; 3];
+            e[col] = m.arena.one;
+            let ev = m.vector_in(f, e);
+            let ie = m.ddot_vec(inertia, &ev).map_err(|e| e.to_string())?;
+            let ic = components(m, &ie, f)?;
+            for row in 0..3 {
+                if !constant(m, ic[row]) {
+                    return Err(format!("the inertia of `{name}` is not constant in its own frame"));
+                }
+                im[row][col] = ic[row];
+            }
+        }
+        if !constant(m, b.mass) {
+            return Err(format!("the mass of `{name}` is not a constant"));
+        }
+        index_of[k] = joints.len();
+        joints.push(Joint { parent, c, d, com, mass: b.mass, inertia: im, speeds, s, sdot_u });
+    }
+    if let Some(i) = owner.iter().position(|o| o.is_none()) {
+        let speed = m.arena.symbol_name(m.speeds[i]).to_string();
+        return Err(format!("the speed `{speed}` moves no joint"));
+    }
+    Ok(joints)
+}
+
+/// The point the tree hangs from: one with zero velocity in the Newtonian
+/// frame.
+fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, NotATree> {
+    (0..m.points.len())
+        .find(|&p| m.points[p].vel.iter().any(|(f, v)| *f == n && v.is_zero()))
+        .map(|p| crate::mech::PointId(p as u32))
+        .ok_or_else(|| {
+            "no point is fixed in the Newtonian frame (`Point::fixed_in(N)`) for the tree to hang from".into()
+        })
+}
+
+/// The gravitational acceleration in the Newtonian frame's components.
+fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, NotATree> {
+    let mut g = [m.arena.zero; 3];
+    for v in m.gravity.clone() {
+        let c = components(m, &v, n)?;
+        for x in 0..3 {
+            g[x] = m.arena.add(g[x], c[x]);
+        }
+    }
+    if !g.iter().all(|&x| constant(m, x)) {
+        return Err("gravity must be constant".into());
+    }
+    Ok(g)
+}
+
+// ----- 3-vectors and 3x3 matrices on the arena -----
+
+fn add(a: &mut Arena, x: V3, y: V3) -> V3 {
+    [a.add(x[0], y[0]), a.add(x[1], y[1]), a.add(x[2], y[2])]
+}
+
+fn scale(a: &mut Arena, x: V3, k: Id) -> V3 {
+    [a.mul(x[0], k), a.mul(x[1], k), a.mul(x[2], k)]
+}
+
+fn dot(a: &mut Arena, x: V3, y: V3) -> Id {
+    let t: Vec<Id> = (0..3).map(|i| a.mul(x[i], y[i])).collect();
+    a.add_all(t)
+}
+
+fn cross(a: &mut Arena, x: V3, y: V3) -> V3 {
+    let c = |a: &mut Arena, i: usize, j: usize| {
+        let p = a.mul(x[i], y[j]);
+        let q = a.mul(x[j], y[i]);
+        a.sub(p, q)
+    };
+    [c(a, 1, 2), c(a, 2, 0), c(a, 0, 1)]
+}
+
+fn skew(a: &mut Arena, x: V3) -> M3 {
+    let z = a.zero;
+    let n = |a: &mut Arena, i: usize| a.neg(x[i]);
+    [[z, n(a, 2), x[1]], [x[2], z, n(a, 0)], [n(a, 1), x[0], z]]
+}
+
+fn transpose(x: &M3) -> M3 {
+    [[x[0][0], x[1][0], x[2][0]], [x[0][1], x[1][1], x[2][1]], [x[0][2], x[1][2], x[2][2]]]
+}
+
+fn mat_vec(a: &mut Arena, m: &M3, x: V3) -> V3 {
+    [0, 1, 2].map(|r| dot(a, m[r], x))
+}
+
+fn mat_t_vec(a: &mut Arena, m: &M3, x: V3) -> V3 {
+    let t = transpose(m);
+    mat_vec(a, &t, x)
+}
+
+fn mat_mul(a: &mut Arena, x: &M3, y: &M3) -> M3 {
+    let yt = transpose(y);
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| dot(a, x[r], yt[c])))
+}
+
+fn mat_add(a: &mut Arena, x: &M3, y: &M3) -> M3 {
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| a.add(x[r][c], y[r][c])))
+}
+
+fn mat_sub(a: &mut Arena, x: &M3, y: &M3) -> M3 {
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| a.sub(x[r][c], y[r][c])))
+}
+
+fn mat_scale(a: &mut Arena, x: &M3, k: Id) -> M3 {
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| a.mul(x[r][c], k)))
+}
