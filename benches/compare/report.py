@@ -22,7 +22,11 @@ import re
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RESULTS = os.path.join(ROOT, "benches", "results")
 DOCS = os.path.join(ROOT, "docs")
-FAMILIES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum"}
+FAMILIES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper",
+            "chain": "n_body_pendulum (recursive)", "chainkane": "n_body_pendulum (Kane's method)"}
+# The derive bench's names.
+BENCH_NAMES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum",
+               "chainkane": "n_body_pendulum_kane"}
 
 
 def jsonl(name):
@@ -50,10 +54,10 @@ def derive_times():
     for line in open(path):
         m = re.search(r"─ (\S+)\s+[0-9.]+ \S+\s+│ [0-9.]+ \S+\s+│ ([0-9.]+) (\S+)", line)
         if m:
-            name = m.group(1)
-            for short, long in FAMILIES.items():
-                name = name.replace(long + ":", short + ":")
-            out[name] = seconds(m.group(2), m.group(3))
+            family, _, n = m.group(1).partition(":")
+            for short, long in BENCH_NAMES.items():
+                if family == long:
+                    out[f"{short}:{n}"] = seconds(m.group(2), m.group(3))
     return out
 
 
@@ -88,8 +92,10 @@ def main():
     rudy = jsonl("scaling.jsonl")
     derive = derive_times()
     pydy = jsonl("pydy_scaling.jsonl")
+    # RESULTS.md's figures (a quiet machine, the reference method) where it
+    # has the model; ours for the rest.
     for k, v in pydy_results().items():
-        pydy.setdefault(k, v)
+        pydy[k] = v
     peers = jsonl("peers.jsonl")
     os.makedirs(DOCS, exist_ok=True)
     series = {}
@@ -101,15 +107,17 @@ def main():
         head = ["n", "states", "derivation (release macro)", "PyDy derivation", "ops rhs", "ops M+f",
                 "SymPy ops after cse", "build debug", "build release", "code", "rhs", "PyDy Cython rhs",
                 "Cython / rudy"]
-        if fam in ("pend", "chain"):
+        if fam in ("pend", "chain", "chainkane"):
             head += ["Pinocchio aba", "MuJoCo mj_forward"]
         head += ["10 s simulation"]
         print("| " + " | ".join(head) + " |")
         print("|" + "---|" * len(head))
         for n in ns:
             key = f"{fam}:{n}"
-            r, p, pe = rudy.get(key, {}), pydy.get(key, {}), peers.get(key, {})
-            states = r.get("states") or {"pend": 2 * (n + 1), "mmsd": 2 * n, "chain": 6 * n}[fam]
+            # SymPy derives the same chain either way; the peers see one chain.
+            other = key.replace("chainkane", "chain")
+            r, p, pe = rudy.get(key, {}), pydy.get(other, {}), peers.get(other, {})
+            states = r.get("states") or {"pend": 2 * (n + 1), "mmsd": 2 * n, "chain": 6 * n, "chainkane": 6 * n}[fam]
             rhs = r.get("rhs_ns")
             cy = p.get("cython_rhs_us")
             row = [str(n), str(states), fmt_time(derive.get(key)),
@@ -123,7 +131,7 @@ def main():
             if fam == "pend":
                 row += [fmt_time(pe["pinocchio_aba_us"] * 1e-6) if "pinocchio_aba_us" in pe else "",
                         fmt_time(pe["mujoco_mj_forward_us"] * 1e-6) if "mujoco_mj_forward_us" in pe else ""]
-            if fam == "chain":
+            if fam in ("chain", "chainkane"):
                 z, qn = pe.get("pinocchio_aba_zyx_us"), pe.get("pinocchio_aba_quaternion_us")
                 row += [f"{fmt_time(z * 1e-6)} (ZYX), {fmt_time(qn * 1e-6)} (quat.)" if z else "",
                         fmt_time(pe["mujoco_mj_forward_us"] * 1e-6) if "mujoco_mj_forward_us" in pe else ""]
