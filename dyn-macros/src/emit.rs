@@ -27,7 +27,7 @@ const MAX_LETS: usize = 1500;
 /// symbolic solve's operations grow as n^3 and, measured on the planar chain
 /// (BENCHMARKS.md), it is faster at 11 speeds (268 vs 404 ns) and slower at
 /// 21 (1.90 vs 1.43 us), while it dominates the macro's time there.
-const SYMBOLIC_SOLVE_MAX: usize = 16;
+pub(crate) const SYMBOLIC_SOLVE_MAX: usize = 16;
 /// Inlining deeper than this binds a temporary, to keep emitted expressions
 /// (and the emitter's recursion) shallow.
 const MAX_INLINE_DEPTH: u32 = 48;
@@ -103,7 +103,7 @@ impl Emitter {
     }
 
     fn program(&self, original_roots: &[Id]) -> Program {
-        let optimized = if self.optimize {
+        let optimized = if self.optimize && !original_roots.is_empty() {
             crate::sym::optimize(&mut self.arena.borrow_mut(), original_roots)
         } else {
             original_roots.to_vec()
@@ -227,33 +227,36 @@ impl Emitter {
             Node::Pi => quote!(S::PI),
             Node::Sym(s) => self.symbol(s),
             Node::Add(c, terms) => {
+                // Extended in place: `quote!(#out + #term)` would copy the
+                // whole sum at every term (quadratic in its length).
                 let mut out = TokenStream::new();
                 let mut first = true;
                 for (t, k) in terms.iter() {
                     let term = child(*t, ops);
                     let neg = k.is_negative();
                     let mag = k.abs();
-                    let term = if mag.is_one() {
-                        term
-                    } else {
-                        *ops += 1;
-                        let lit = self.number(mag.to_f64());
-                        quote!(#lit * #term)
-                    };
                     if first {
-                        out = if neg { quote!(-#term) } else { term };
                         first = false;
+                        if neg {
+                            out.extend(quote!(-));
+                        }
                     } else {
                         *ops += 1;
-                        out = if neg { quote!(#out - #term) } else { quote!(#out + #term) };
+                        out.extend(if neg { quote!(-) } else { quote!(+) });
                     }
+                    if !mag.is_one() {
+                        *ops += 1;
+                        out.extend(self.number(mag.to_f64()));
+                        out.extend(quote!(*));
+                    }
+                    out.extend(term);
                 }
                 if !c.is_zero() {
                     *ops += 1;
-                    let lit = self.number(c.abs().to_f64());
-                    out = if c.is_negative() { quote!(#out - #lit) } else { quote!(#out + #lit) };
+                    out.extend(if c.is_negative() { quote!(-) } else { quote!(+) });
+                    out.extend(self.number(c.abs().to_f64()));
                 }
-                quote!((#out))
+                parenthesized(out)
             }
             Node::Mul(fs) => {
                 let mut num: Vec<TokenStream> = Vec::new();
@@ -283,21 +286,30 @@ impl Emitter {
                         }
                     }
                 }
-                let product = |list: &[TokenStream], ops: &mut usize| -> TokenStream {
-                    let mut it = list.iter();
-                    let first = it.next().cloned().unwrap_or_else(|| quote!(S::ONE));
-                    it.fold(first, |acc, x| {
-                        *ops += 1;
-                        quote!(#acc * #x)
-                    })
+                let product = |list: Vec<TokenStream>, ops: &mut usize| -> TokenStream {
+                    let mut out = TokenStream::new();
+                    if list.is_empty() {
+                        out.extend(quote!(S::ONE));
+                    }
+                    for (i, x) in list.into_iter().enumerate() {
+                        if i > 0 {
+                            *ops += 1;
+                            out.extend(quote!(*));
+                        }
+                        out.extend(x);
+                    }
+                    out
                 };
-                let n = product(&num, ops);
+                let n = product(num, ops);
                 if den.is_empty() {
-                    quote!((#n))
+                    parenthesized(n)
                 } else {
-                    let d = product(&den, ops);
+                    let d = product(den, ops);
                     *ops += 1;
-                    quote!((#n / (#d)))
+                    let mut out = n;
+                    out.extend(quote!(/));
+                    out.extend(parenthesized(d));
+                    parenthesized(out)
                 }
             }
             Node::Pow(b, e) => {
@@ -496,6 +508,11 @@ pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream
 
 /// The model's items; an error when a constant part of the equations is
 /// not a finite number.
+/// `(tokens)`, moving the tokens into the group rather than copying them.
+fn parenthesized(tokens: TokenStream) -> TokenStream {
+    proc_macro2::TokenTree::Group(proc_macro2::Group::new(proc_macro2::Delimiter::Parenthesis, tokens)).into()
+}
+
 /// A program assigning each nonzero entry of `rows` to `target[i][k]`.
 fn prog_of_matrix(em: &Emitter, rows: &[Vec<Id>], target: &str) -> (TokenStream, TokenStream) {
     let roots: Vec<Id> = rows.iter().flatten().copied().collect();

@@ -91,6 +91,14 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
     } else if eqs.numeric.is_some() {
         // Reduced and solved at run time.
         Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() })
+    } else if eqs.forcing.len() > emit::SYMBOLIC_SOLVE_MAX {
+        // Solved numerically at run time (the symbolic solve would not be
+        // emitted); a speed that moves nothing still fails here, on the
+        // mass matrix's diagonal.
+        match (0..eqs.forcing.len()).find(|&j| v.mech.arena.is_zero(eqs.mass_matrix[j][j])) {
+            Some(j) => Err(Ok(j)),
+            None => Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() }),
+        }
     } else {
         solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing)
     };
