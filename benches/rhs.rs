@@ -177,3 +177,39 @@ fn pend10_numeric_solve(b: divan::Bencher) {
     let x = Cart10State { q, u: [0.0; 11] }.into();
     b.bench(|| Cart10::rhs_pivoting(0.0, black_box(&x), &Cart10Inputs { F: 0.0 }, black_box(&p)));
 }
+
+/// One RK4 step of the firmware loop's plant (the cart-pole, `Cart1`, the
+/// same model as `examples/firmware`) and of the chaos pendulum, in f32 and
+/// f64: `rhs_generic` four times and the step's arithmetic.
+#[divan::bench(types = [f32, f64])]
+fn cartpole_rk4_step<S: rudy::Real + Send + Sync>(b: divan::Bencher) {
+    let p: [S; 4] = Cart1Params { g: 9.81, m: [1.0, 0.1], l: [0.5] }.to_scalars();
+    let x0: [S; 4] = Cart1State { q: [0.0, std::f64::consts::FRAC_PI_2 + 0.2], u: [0.0; 2] }.to_scalars();
+    let h = S::from_f64(1e-3);
+    b.bench(|| {
+        let mut x = black_box(x0);
+        rudy::integrate::rk4_step_generic(|t, x: &[S; 4]| Cart1::rhs_generic(t, x, &[S::ZERO], &p), S::ZERO, &mut x, h)
+            .unwrap();
+        x
+    });
+}
+
+#[divan::bench(types = [f32, f64])]
+fn chaos_rk4_step<S: rudy::Real + Send + Sync>(b: divan::Bencher) {
+    use chaos::*;
+    let p: [S; 6] = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 }.to_scalars();
+    let x0: [S; 4] =
+        ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 }.to_scalars();
+    let h = S::from_f64(1e-3);
+    b.bench(|| {
+        let mut x = black_box(x0);
+        rudy::integrate::rk4_step_generic(
+            |t, x: &[S; 4]| ChaosPendulum::rhs_generic(t, x, &[], &p),
+            S::ZERO,
+            &mut x,
+            h,
+        )
+        .unwrap();
+        x
+    });
+}

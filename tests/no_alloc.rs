@@ -111,3 +111,36 @@ fn integrator_steps_do_not_allocate() {
     assert_eq!(n, 0, "allocations in integrator steps");
     assert!(radau.stats().jacobian_evaluations > 0 && dp.stats().accepted_steps > 0);
 }
+
+/// The embedded path (issue 8): `rhs_generic` in f32 and f64, the generic RK4
+/// step, and `linearize` (fixed-size nalgebra matrices on the stack) for a
+/// holonomic model, the constrained bicycle and the recursive 3D chain.
+#[test]
+fn embedded_path_and_linearize_do_not_allocate() {
+    use bicycle::*;
+    let p = Cart10Params { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let p32: [f32; 22] = p.to_scalars();
+    let r32 = [0.3f32];
+    let mut x32 = [0.2f32; 22];
+    let pb = benchmark_params();
+    let xb: [f64; 10] = seed_initial_state(&pb).unwrap().into();
+    let pc = NBody2Params { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 };
+    let xc = [0.3; 12];
+    let n = allocations_during(|| {
+        for k in 0..100 {
+            let t = k as f32 * 1e-3;
+            rudy::integrate::rk4_step_generic(
+                |t, x: &[f32; 22]| Cart10::rhs_generic(t, x, &r32, &p32),
+                t,
+                &mut x32,
+                1e-3,
+            )
+            .unwrap();
+            let a = Cart10::linearize(&[0.2; 22], &Cart10Inputs { F: 0.0 }, &p).unwrap();
+            let b = CarvalloWhipple::linearize(&xb, &CarvalloWhippleInputs::default(), &pb).unwrap();
+            let c = NBody2::rhs(0.0, &xc, &NBody2Inputs {}, &pc).unwrap();
+            std::hint::black_box((&x32, a, b, c));
+        }
+    });
+    assert_eq!(n, 0, "allocations in the embedded path or linearize");
+}

@@ -236,3 +236,41 @@ fn tolerances_per_state_by_name() {
         .run();
     assert!(bad.err().unwrap().to_string().contains("`v`"));
 }
+
+/// Single precision (issue 8): the chaos pendulum stepped by the generic RK4
+/// at 1 kHz for 10 s in f32 and in f64 from the seed's start. Reports the
+/// largest difference of the angles; rounding error grows with the motion's
+/// sensitivity, so the bound is loose.
+#[test]
+fn chaos_pendulum_in_f32_against_f64() {
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0: [f64; 4] =
+        ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 }.into();
+    let (p64, p32) = (p.to_scalars::<f64>(), p.to_scalars::<f32>());
+    let mut x64 = x0;
+    let mut x32 = x0.map(|v| v as f32);
+    let mut worst = [0.0f64; 2];
+    for k in 0..10_000 {
+        let t = k as f64 * 1e-3;
+        rudy::integrate::rk4_step_generic(
+            |t, x: &[f64; 4]| ChaosPendulum::rhs_generic(t, x, &[], &p64),
+            t,
+            &mut x64,
+            1e-3,
+        )
+        .unwrap();
+        rudy::integrate::rk4_step_generic(
+            |t, x: &[f32; 4]| ChaosPendulum::rhs_generic(t, x, &[], &p32),
+            t as f32,
+            &mut x32,
+            1e-3,
+        )
+        .unwrap();
+        for i in 0..2 {
+            worst[i] = worst[i].max((x32[i] as f64 - x64[i]).abs());
+        }
+    }
+    println!("chaos pendulum, 10 s at 1 kHz: largest |f32 - f64| theta {:.2e} rad, phi {:.2e} rad", worst[0], worst[1]);
+    assert!(worst[0] < 1e-4 && worst[1] < 1e-4, "{worst:?}");
+}

@@ -363,7 +363,9 @@ impl Group<'_> {
 }
 
 /// A data struct (`Params`, `State`, `Inputs`) with array conversions.
+#[allow(clippy::too_many_arguments)]
 fn data_struct(
+    rt: &TokenStream,
     vis: &syn::Visibility,
     name: &syn::Ident,
     doc: &str,
@@ -426,6 +428,30 @@ fn data_struct(
             /// From values in the order of `NAMES`.
             pub fn from_array(a: &[f64; #n]) -> Self {
                 Self { #(#from_fields),* }
+            }
+
+            /// The values as another scalar type (`f32` for a controller
+            /// without a double-precision FPU), for the generic functions.
+            pub fn to_scalars<S: #rt::__private::Real>(&self) -> [S; #n] {
+                let a = self.to_array();
+                let mut out = [S::ZERO; #n];
+                let mut i = 0;
+                while i < #n {
+                    out[i] = S::from_f64(a[i]);
+                    i += 1;
+                }
+                out
+            }
+
+            /// From values of another scalar type.
+            pub fn from_scalars<S: #rt::__private::Real>(a: &[S; #n]) -> Self {
+                let mut v = [0.0; #n];
+                let mut i = 0;
+                while i < #n {
+                    v[i] = a[i].to_f64();
+                    i += 1;
+                }
+                Self::from_array(&v)
             }
         }
 
@@ -1109,6 +1135,7 @@ pub fn emit(
     let const_names = consts.names(arena);
     let input_names = inputs.names(arena);
     let params_struct = data_struct(
+        rt,
         vis,
         &params_name,
         &format!(" Constants of [`{name}`]: every one must be given (no defaults)."),
@@ -1118,6 +1145,7 @@ pub fn emit(
         false,
     );
     let state_struct = data_struct(
+        rt,
         vis,
         &state_name,
         &format!(" State of [`{name}`]: the coordinates, then the speeds."),
@@ -1127,6 +1155,7 @@ pub fn emit(
         false,
     );
     let inputs_struct = data_struct(
+        rt,
         vis,
         &inputs_name,
         &format!(" Specified inputs of [`{name}`] at one instant (`Default`: all zero, as PyDy's)."),
@@ -1215,9 +1244,59 @@ pub fn emit(
                 Ok(dx)
             }
     };
+    // `rhs` in any scalar type (f32 on a microcontroller): the straight-line
+    // program, and the numeric solve when a pivot vanishes or the model is
+    // solved numerically.
+    let generic_dependent = if nd > 0 {
+        quote! {
+            let mut rates = [S::ZERO; #nd];
+            Self::__dependent_rates(t, x, r, p, &ud, &mut rates);
+            #( dx[#dep_slots] = rates[#dep_idx]; )*
+        }
+    } else {
+        TokenStream::new()
+    };
+    let generic_numeric = quote! {
+        let mut qd = [S::ZERO; #nq];
+        let mut mm = [[S::ZERO; #nu]; #nu];
+        let mut f = [S::ZERO; #nu];
+        Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
+        let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
+        let mut dx = [S::ZERO; #nx];
+        let mut i = 0;
+        while i < #nq {
+            dx[i] = qd[i];
+            i += 1;
+        }
+        #( dx[#slots] = ud[#idx_all]; )*
+        #generic_dependent
+        Ok(dx)
+    };
+    let generic_symbolic = if symbolic_solve {
+        quote! {
+            let mut dx = [S::ZERO; #nx];
+            let mut piv = [S::ZERO; #nu];
+            Self::__rhs(t, x, r, p, &mut dx, &mut piv);
+            if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
+                return Ok(dx);
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
+    let rhs_generic = quote! {
+        /// [`Self::rhs`] in any scalar type `S` (`f32` or `f64`), on plain
+        /// arrays (`Params::to_scalars`, `State::to_scalars`): the same
+        /// straight-line program, allocation-free and `no_std`.
+        #[inline]
+        pub fn rhs_generic<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np]) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+            #generic_symbolic
+            #generic_numeric
+        }
+    };
     let rhs_fns = match &eqs.numeric {
-        None if !symbolic_solve => rhs_numeric_solve,
-        None => rhs_symbolic,
+        None if !symbolic_solve => quote!(#rhs_numeric_solve #rhs_generic),
+        None => quote!(#rhs_symbolic #rhs_generic),
         Some((bmat, bdot)) => {
             let roots: Vec<Id> = bmat.iter().flatten().chain(bdot.iter()).copied().collect();
             let prog = em.program(&roots);

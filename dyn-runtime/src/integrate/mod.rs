@@ -18,7 +18,7 @@ mod tests;
 pub use dop853::Dop853;
 pub use dopri5::DormandPrince;
 pub use radau5::Radau5;
-pub use rk4::{rk4_step, Rk4};
+pub use rk4::{rk4_step, rk4_step_generic, Rk4};
 
 use crate::vector::StateVector;
 

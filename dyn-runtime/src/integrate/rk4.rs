@@ -3,6 +3,7 @@
 //! firmware-loop integrator).
 
 use super::{check_finite, IntegrationError, Integrator, OdeSystem, RhsError, Stats};
+use crate::real::Real;
 use crate::vector::StateVector;
 
 /// Advances `x` from `t` by `h` in place.
@@ -25,6 +26,39 @@ pub fn rk4_step<V: StateVector, S: OdeSystem<V>>(sys: &mut S, t: f64, x: &mut V,
     sys.rhs(t + h, &y, &mut k4)?;
     for i in 0..V::LEN {
         x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    Ok(())
+}
+
+/// One RK4 step in any scalar type (`f32` on a microcontroller without a
+/// double-precision FPU) on a plain array, with `f(t, x)` the state
+/// derivative (a model's `rhs_generic` with its inputs and parameters bound).
+/// Advances `x` from `t` by `h` in place; the first error of `f` stops it.
+#[inline]
+pub fn rk4_step_generic<S: Real, const N: usize, E>(
+    mut f: impl FnMut(S, &[S; N]) -> Result<[S; N], E>,
+    t: S,
+    x: &mut [S; N],
+    h: S,
+) -> Result<(), E> {
+    let half = S::from_f64(0.5) * h;
+    let k1 = f(t, x)?;
+    let mut y = *x;
+    for i in 0..N {
+        y[i] = x[i] + half * k1[i];
+    }
+    let k2 = f(t + half, &y)?;
+    for i in 0..N {
+        y[i] = x[i] + half * k2[i];
+    }
+    let k3 = f(t + half, &y)?;
+    for i in 0..N {
+        y[i] = x[i] + h * k3[i];
+    }
+    let k4 = f(t + h, &y)?;
+    let (sixth, two) = (h / S::from_f64(6.0), S::from_f64(2.0));
+    for i in 0..N {
+        x[i] += sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]);
     }
     Ok(())
 }

@@ -306,3 +306,27 @@ impl OdeSystem<[f64; 1]> for Oscillator1 {
         Ok(())
     }
 }
+
+/// The generic RK4 step on x'' = -x from (1, 0): the closed form is
+/// (cos t, -sin t); RK4's error over 10 s at h = 0.01 is about 1e-9 in f64,
+/// and f32 adds its rounding (about 1e-5 over 1,000 steps).
+#[test]
+fn generic_rk4_on_the_harmonic_oscillator_in_f32_and_f64() {
+    fn run<S: crate::Real>() -> [S; 2] {
+        let mut x = [S::from_f64(1.0), S::from_f64(0.0)];
+        let h = S::from_f64(0.01);
+        let mut t = S::from_f64(0.0);
+        for _ in 0..1000 {
+            super::rk4_step_generic(|_, x: &[S; 2]| Ok::<_, ()>([x[1], -x[0]]), t, &mut x, h).unwrap();
+            t += h;
+        }
+        x
+    }
+    let want = [10f64.cos(), -10f64.sin()];
+    let x64 = run::<f64>();
+    let x32 = run::<f32>();
+    for i in 0..2 {
+        assert!((x64[i] - want[i]).abs() < 1e-8, "f64 {:?}", x64);
+        assert!((x32[i] as f64 - want[i]).abs() < 1e-4, "f32 {:?}", x32);
+    }
+}
