@@ -84,3 +84,27 @@ fn open_loop_swing_in_f32_against_f64() {
     println!("open-loop swing, 10 s: largest |f32 - f64| over the run {worst:.2e}");
     assert!(worst < 1e-2, "f32 drifted {worst:e} from f64");
 }
+
+/// The `no_main` program's printed final state (`.ci/run` passes it in
+/// `RUDY_FIRMWARE_OUTPUT`) against the same f32 loop run here. The program
+/// uses the `libm` crate's functions and this test the host's, so they agree
+/// to rounding, not bit for bit.
+#[test]
+fn the_no_main_program_reports_the_loops_state() {
+    let Ok(out) = std::env::var("RUDY_FIRMWARE_OUTPUT") else {
+        println!("RUDY_FIRMWARE_OUTPUT not set: run `.ci/run`, which runs the program first");
+        return;
+    };
+    let values: Vec<f64> = out
+        .trim()
+        .strip_prefix("final state (f32):")
+        .expect("the program's line")
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let mut x = [0.3f32, UPRIGHT[1] as f32 + 0.2, 0.0, 0.0];
+    run_f32(&mut x, 10_000).unwrap();
+    for i in 0..4 {
+        assert!((values[i] - x[i] as f64).abs() < 1e-6, "state {i}: program {} here {}", values[i], x[i]);
+    }
+}
