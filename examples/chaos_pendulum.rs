@@ -31,6 +31,14 @@ rudy::model! {
         inertia(B, mB * h.powi(2) / 12, mB * (w.powi(2) + h.powi(2)) / 12, mB * w.powi(2) / 12));
     gravity(g * N.z);
 
+    // The seed's scene (1.13): the rod as a red cylinder (three.js cylinders
+    // run along their y axis, the rod along A.z) and the plate in blue.
+    visuals {
+        origin(No);
+        Cylinder::new("rod", 2 * lA, 0.005).color("red").at(A.orientnew_axis(pi / 2, A.x), Ao);
+        Plane::new("plate", w, h).color("blue").at(B.orientnew_body_fixed(pi / 2, pi / 2, 0, "XZX"), Bo);
+    }
+
     outputs {
         kinetic = kinetic_energy(N);
         potential = potential_energy(No);

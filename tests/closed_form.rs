@@ -352,3 +352,39 @@ fn recursive_dynamics_match_kanes_method() {
     }
     assert!(worst < 1e-11, "largest relative difference {worst:e}");
 }
+
+/// The chaos pendulum's visuals (seed 1.13's scene): poses by hand. With the
+/// rod's angle `theta` about N.y, A.z = (sin theta, 0, cos theta) in N; the
+/// rod's cylinder axis (its local y) is A.z, at `Ao = lA A.z`, and the
+/// plate's centre is at `lB A.z`.
+#[test]
+fn visual_transforms_by_hand() {
+    use models::chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let (theta, phi) = (0.7f64, -0.4f64);
+    let x = [theta, phi, 0.3, 0.1];
+    let m = ChaosPendulum::visual_transforms(&x, &ChaosPendulumInputs {}, &p);
+    assert_eq!(ChaosPendulum::VISUALS.map(|v| v.name), ["rod", "plate"]);
+    assert_eq!((ChaosPendulum::VISUALS[0].shape, ChaosPendulum::VISUALS[0].color), ("Cylinder", "red"));
+    let la = (p.lB - p.h / 2.0) / 2.0;
+    let az = [theta.sin(), 0.0, theta.cos()];
+    for i in 0..3 {
+        // Column 1 (local y) of the rod is A.z; its translation is lA A.z.
+        assert!((m[0][4 + i] as f64 - az[i]).abs() < 1e-6, "rod axis {:?}", &m[0][4..8]);
+        assert!((m[0][12 + i] as f64 - la * az[i]).abs() < 1e-6, "rod position {:?}", &m[0][12..16]);
+        assert!((m[1][12 + i] as f64 - p.lB * az[i]).abs() < 1e-6, "plate position {:?}", &m[1][12..16]);
+    }
+    assert!(m[0][15] == 1.0 && m[0][3] == 0.0 && m[0][7] == 0.0 && m[0][11] == 0.0);
+    // Every rotation is orthonormal.
+    for pose in &m {
+        for a in 0..3 {
+            for b in 0..3 {
+                let dot: f64 = (0..3).map(|i| pose[4 * a + i] as f64 * pose[4 * b + i] as f64).sum();
+                assert!((dot - if a == b { 1.0 } else { 0.0 }).abs() < 1e-6);
+            }
+        }
+    }
+    let dims = ChaosPendulum::visual_dimensions(&p);
+    assert!((dims[0][0] - 2.0 * la).abs() < 1e-15 && (dims[0][1] - 0.005).abs() < 1e-15);
+    assert!((dims[1][0] - p.w).abs() < 1e-15 && (dims[1][1] - p.h).abs() < 1e-15);
+}

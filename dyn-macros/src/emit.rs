@@ -562,6 +562,7 @@ pub fn emit(
     eqs: &Equations,
     solved: &SymbolicSolve,
     jac: Option<&Jacobian>,
+    poses: &[[Id; 12]],
 ) -> Result<TokenStream, String> {
     let rt = &ast.krate;
     let m = &v.mech;
@@ -894,6 +895,69 @@ pub fn emit(
         })
         .collect();
     let output_names: Vec<&str> = m.outputs.iter().map(|(n, _)| n.as_str()).collect();
+
+    // Visuals: each shape's pose (column-major 3x4) and its dimensions.
+    let nv = poses.len();
+    let pose_rows: Vec<Vec<Id>> = poses.iter().map(|p| p.to_vec()).collect();
+    let (pose_body, pose_assigns) = prog_of_matrix(&em, &pose_rows, "out");
+    let dim_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
+    let (dim_body, dim_assigns) = prog_of_matrix(&em, &dim_rows, "out");
+    let vis_info = m.visuals.iter().map(|v| {
+        let (name, shape, color, material) = (&v.name, &v.shape, &v.color, &v.material);
+        quote!(#rt::__private::VisualInfo { name: #name, shape: #shape, color: #color, material: #material })
+    });
+    let visual_fns = quote! {
+        /// The shapes of `visuals { .. }`, in order.
+        pub const VISUALS: [#rt::__private::VisualInfo; #nv] = [#(#vis_info),*];
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __visual_poses<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [[S; 12]; #nv]) {
+            #pose_body
+            #pose_assigns
+        }
+
+        /// Every visual's 4x4 transform (column-major, as `glam::Mat4`
+        /// takes it) at state `x`: its frame's axes in the Newtonian frame
+        /// and its point's position from the scene's origin. Allocation-free.
+        pub fn visual_transforms(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [[f32; 16]; #nv] {
+            let mut poses = [[0.0; 12]; #nv];
+            Self::__visual_poses(0.0, x, &r.to_array(), &p.to_array(), &mut poses);
+            let mut out = [[0.0f32; 16]; #nv];
+            let mut k = 0;
+            while k < #nv {
+                let mut c = 0;
+                while c < 4 {
+                    let mut i = 0;
+                    while i < 3 {
+                        out[k][4 * c + i] = poses[k][3 * c + i] as f32;
+                        i += 1;
+                    }
+                    c += 1;
+                }
+                out[k][15] = 1.0;
+                k += 1;
+            }
+            out
+        }
+
+        /// Every visual's dimensions in PyDy's order (`Box`: width,
+        /// height, depth; `Cylinder`, `Cone`: length, radius; `Plane`:
+        /// length, width; `Torus`, `TorusKnot`: radius, tube radius; the
+        /// rest: the one size), zero past a shape's count.
+        pub fn visual_dimensions(p: &#params_name) -> [[f64; 3]; #nv] {
+            let mut out = [[0.0; 3]; #nv];
+            Self::__visual_dimensions(0.0, &[0.0; #nx], &[0.0; #nr], &p.to_array(), &mut out);
+            out
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __visual_dimensions<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np], out: &mut [[S; 3]; #nv]) {
+            #dim_body
+            #dim_assigns
+        }
+    };
     let lints = unused_warnings(v, &[&roots, &out_roots]);
     if let Some(x) = em.non_finite.get() {
         return Err(format!(
@@ -1448,6 +1512,8 @@ pub fn emit(
             }
 
             /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
+            #visual_fns
+
             pub fn mass_matrix(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
                 let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
                 #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])

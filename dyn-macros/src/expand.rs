@@ -142,8 +142,24 @@ fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
         None
     };
     timer.lap("Jacobian");
-    let out =
-        emit::emit(ast, &v, &eqs, &solved, jac.as_ref()).map_err(|e| (vec![syn::Error::new(v.model_span, e)], None));
+    // Each visual's pose, in the Newtonian frame from the scene's origin.
+    let mut poses = Vec::new();
+    if !v.mech.visuals.is_empty() {
+        let (Some(n), Some(origin)) = (v.mech.newtonian, v.mech.scene_origin()) else {
+            let message =
+                "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`";
+            return Err((vec![syn::Error::new(v.model_span, message)], None));
+        };
+        for vis in v.mech.visuals.clone() {
+            let pose = v
+                .mech
+                .visual_pose(&vis, n, origin)
+                .map_err(|e| (vec![syn::Error::new(v.model_span, format!("visual `{}`: {e}", vis.name))], None))?;
+            poses.push(pose);
+        }
+    }
+    let out = emit::emit(ast, &v, &eqs, &solved, jac.as_ref(), &poses)
+        .map_err(|e| (vec![syn::Error::new(v.model_span, e)], None));
     timer.lap("emit");
     out
 }

@@ -19,6 +19,7 @@ pub mod kw {
     syn::custom_keyword!(specified);
     syn::custom_keyword!(kinematics);
     syn::custom_keyword!(outputs);
+    syn::custom_keyword!(visuals);
     syn::custom_keyword!(constraints);
     syn::custom_keyword!(dependent);
     syn::custom_keyword!(configuration);
@@ -89,6 +90,11 @@ pub enum Item {
     },
     /// `outputs { name = expr; .. }`, evaluated after every statement.
     Outputs {
+        body: Vec<Stmt>,
+    },
+    /// `visuals { Shape::new(..).color(..).at(frame, point); .. }`: shapes
+    /// to draw, evaluated after every statement.
+    Visuals {
         body: Vec<Stmt>,
     },
     Stmt(Stmt),
@@ -195,6 +201,13 @@ impl Parse for Item {
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
             return Ok(Item::Outputs { body });
+        }
+        if input.peek(kw::visuals) && brace_follows {
+            input.parse::<kw::visuals>()?;
+            let content;
+            braced!(content in input);
+            let body = content.call(syn::Block::parse_within)?;
+            return Ok(Item::Visuals { body });
         }
         if input.peek(Token![const]) {
             input.parse::<Token![const]>()?;

@@ -166,12 +166,20 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
             _ => {}
         }
     }
-    // Outputs last, when every body and load exists.
+    // Outputs and visuals last, when every body and load exists.
     for item in &ast.items {
-        if let Item::Outputs { body } = item {
-            for s in body {
-                let _ = it.output(s);
+        match item {
+            Item::Outputs { body } => {
+                for s in body {
+                    let _ = it.output(s);
+                }
             }
+            Item::Visuals { body } => {
+                for s in body {
+                    let _ = it.visual(s);
+                }
+            }
+            _ => {}
         }
     }
     if it.m.newtonian.is_none() && it.errors.is_empty() {
@@ -217,6 +225,23 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
             .unwrap_or(ast.name.span()),
     })
 }
+
+/// PyDy's shapes and their dimensions' defaults (`None`: required), in
+/// PyDy's order.
+const SHAPES: &[(&str, &[Option<f64>])] = &[
+    ("Box", &[None, None, None]),
+    ("Cube", &[None]),
+    ("Cylinder", &[None, None]),
+    ("Cone", &[None, None]),
+    ("Sphere", &[Some(10.0)]),
+    ("Circle", &[Some(10.0)]),
+    ("Plane", &[Some(10.0), Some(5.0)]),
+    ("Tetrahedron", &[Some(10.0)]),
+    ("Octahedron", &[Some(10.0)]),
+    ("Icosahedron", &[Some(10.0)]),
+    ("Torus", &[None, None]),
+    ("TorusKnot", &[None, None]),
+];
 
 /// Scalar functions, callable as `sin(x)` or `x.sin()`.
 const MATH: &[&str] =
@@ -484,6 +509,162 @@ impl Interp {
             }
             self.m.outputs.push((n, x));
         }
+        Ok(())
+    }
+
+    /// One statement of `visuals { .. }`: `origin(O);`, or a shape such as
+    /// `Cylinder::new("rod", l, r).color("red").at(A, P);` (`.on(body)`
+    /// places it at a body's mass center in its frame).
+    fn visual(&mut self, s: &Stmt) -> R<()> {
+        let Stmt::Expr(e, _) = s else {
+            return Err(self.err(s, "a visual is a shape such as `Sphere::new(r).at(A, P);` or `origin(O);`"));
+        };
+        let mut methods = Vec::new();
+        let mut base = e;
+        while let Expr::MethodCall(mc) = base {
+            methods.push(mc);
+            base = &mc.receiver;
+        }
+        methods.reverse();
+        let Expr::Call(call) = base else {
+            return Err(
+                self.err(e, "a visual starts with a shape: `Sphere::new(r)`, `Cylinder::new(length, radius)`, ...")
+            );
+        };
+        let path = match &*call.func {
+            Expr::Path(p) => p.path.segments.iter().map(|s| s.ident.to_string()).collect::<Vec<_>>().join("::"),
+            other => return Err(self.err(other, "expected a shape such as `Sphere::new`")),
+        };
+        let mut args = Vec::new();
+        for a in &call.args {
+            let v = self.eval(a)?;
+            args.push((a.clone(), v));
+        }
+        if path == "origin" && methods.is_empty() {
+            self.arity(
+                call.to_token_stream(),
+                "origin",
+                &args,
+                &[1],
+                "one argument (the point shapes are placed from)",
+            )?;
+            let p = self.point(&args[0].0, args[0].1.clone())?;
+            self.m.visual_origin = Some(p);
+            return Ok(());
+        }
+        let Some(shape) = path.strip_suffix("::new") else {
+            return Err(self.err(
+                &call.func,
+                format!(
+                    "unknown shape `{path}`: {}",
+                    SHAPES.iter().map(|(n, _)| format!("`{n}::new`")).collect::<Vec<_>>().join(", ")
+                ),
+            ));
+        };
+        let Some(&(_, defaults)) = SHAPES.iter().find(|(n, _)| *n == shape) else {
+            return Err(self.err(
+                &call.func,
+                format!(
+                    "unknown shape `{shape}`{}",
+                    suggest(shape, &SHAPES.iter().map(|(n, _)| *n).collect::<Vec<_>>())
+                ),
+            ));
+        };
+        let name = match args.first() {
+            Some((_, Value::Str(n))) => {
+                let n = n.clone();
+                args.remove(0);
+                n
+            }
+            _ => format!("{}{}", shape.to_lowercase(), self.m.visuals.len()),
+        };
+        if args.len() > defaults.len() || args.len() < defaults.iter().filter(|d| d.is_none()).count() {
+            return Err(self.err(
+                base,
+                format!(
+                    "`{shape}::new` takes {} dimension{} (after an optional name)",
+                    defaults.len(),
+                    if defaults.len() == 1 { "" } else { "s" }
+                ),
+            ));
+        }
+        let mut dimensions = Vec::new();
+        for (k, d) in defaults.iter().enumerate() {
+            let value = match args.get(k) {
+                Some((a, v)) => {
+                    let x = self.scalar(a, v.clone())?;
+                    let moving = self
+                        .m
+                        .arena
+                        .free(x)
+                        .iter()
+                        .any(|s| !matches!(self.m.kind(s), Some(crate::mech::SymbolKind::Constant(_))));
+                    if moving {
+                        return Err(self.err(a, "a shape's dimensions are constants (numbers or the model's constants), not states or inputs"));
+                    }
+                    x
+                }
+                None => self.m.arena.float(d.expect("checked above")),
+            };
+            dimensions.push(value);
+        }
+        let (mut color, mut material, mut place) = ("grey".to_string(), "default".to_string(), None);
+        for mc in methods {
+            let mut margs = Vec::new();
+            for a in &mc.args {
+                let v = self.eval(a)?;
+                margs.push((a.clone(), v));
+            }
+            let method = mc.method.to_string();
+            let at = mc.to_token_stream();
+            match method.as_str() {
+                "color" | "material" => {
+                    self.arity(&at, &method, &margs, &[1], "one string")?;
+                    let v = self.string(&margs[0].0, margs[0].1.clone())?;
+                    if method == "color" {
+                        color = v;
+                    } else {
+                        material = v;
+                    }
+                }
+                "at" => {
+                    self.arity(&at, "at", &margs, &[2], "(frame, point): the shape's orientation and position")?;
+                    let f = self.frame(&margs[0].0, margs[0].1.clone())?;
+                    let p = self.point(&margs[1].0, margs[1].1.clone())?;
+                    place = Some((f, p));
+                }
+                "on" => {
+                    self.arity(&at, "on", &margs, &[1], "one body")?;
+                    let Value::Body(b) = margs[0].1 else {
+                        return Err(self.err(&margs[0].0, format!("`.on` takes a body, found {}", margs[0].1.kind())));
+                    };
+                    let body = &self.m.bodies[b.0 as usize];
+                    let frame = match &body.kind {
+                        crate::mech::BodyKind::Rigid { frame, .. } => *frame,
+                        _ => self.m.newtonian.ok_or(Reported)?,
+                    };
+                    place = Some((frame, body.point));
+                }
+                other => {
+                    return Err(self.err(&mc.method, format!("unknown shape method `{other}`: `.color(..)`, `.material(..)`, `.at(frame, point)`, `.on(body)`")));
+                }
+            }
+        }
+        let Some((frame, point)) = place else {
+            return Err(self.err(e, "place the shape with `.at(frame, point)` or `.on(body)`"));
+        };
+        if self.m.visuals.iter().any(|v| v.name == name) {
+            return Err(self.err(e, format!("visual `{name}` is declared twice")));
+        }
+        self.m.visuals.push(crate::mech::Visual {
+            name,
+            shape: shape.to_string(),
+            dimensions,
+            color,
+            material,
+            frame,
+            point,
+        });
         Ok(())
     }
 

@@ -20,6 +20,7 @@ mod real;
 #[cfg(feature = "std")]
 pub mod sim;
 pub mod vector;
+pub mod visual;
 
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Model, ModelOde};
@@ -28,6 +29,7 @@ pub use real::Real;
 #[cfg(feature = "std")]
 pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
 pub use vector::StateVector;
+pub use visual::VisualInfo;
 
 /// Derives a model's equations of motion at compile time; see the `rudy`
 /// crate for the language.
@@ -44,6 +46,7 @@ pub mod __private {
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;
+    pub use crate::visual::VisualInfo;
     pub use dyn_macros::model_impl;
     pub use nalgebra;
 }

@@ -141,6 +141,22 @@ pub struct Body {
     pub kind: BodyKind,
 }
 
+/// A shape bound to a frame (its orientation) and a point (its position),
+/// as PyDy's `VisualizationFrame(frame, point, shape)`.
+#[derive(Clone, Debug)]
+pub struct Visual {
+    pub name: String,
+    /// PyDy's class name: `Box`, `Cube`, `Cylinder`, ...
+    pub shape: String,
+    /// The shape's dimensions in PyDy's order (`Box`: width, height, depth;
+    /// `Cylinder`: length, radius; ...), expressions in the constants.
+    pub dimensions: Vec<Id>,
+    pub color: String,
+    pub material: String,
+    pub frame: FrameId,
+    pub point: PointId,
+}
+
 #[derive(Clone, Debug)]
 pub enum Load {
     Force { point: PointId, force: Vector },
@@ -181,6 +197,10 @@ pub struct Mechanics {
     pub velocity_constraints: Vec<Id>,
     /// Named scalar outputs (energies, positions, ...).
     pub outputs: Vec<(String, Id)>,
+    /// Shapes to draw (`visuals { .. }`), and the point they are placed
+    /// from (the scene's origin).
+    pub visuals: Vec<Visual>,
+    pub visual_origin: Option<PointId>,
     raw_dt: Option<Derivation>,
 }
 
@@ -216,6 +236,8 @@ impl Mechanics {
             newtonian: None,
             kinematics: Vec::new(),
             outputs: Vec::new(),
+            visuals: Vec::new(),
+            visual_origin: None,
             dependent_coordinates: Vec::new(),
             dependent_speeds: Vec::new(),
             configuration_constraints: Vec::new(),
@@ -368,6 +390,35 @@ impl Mechanics {
 
 impl Mechanics {
     /// `sum 1/2 m v.v + 1/2 w.I.w` over every body, velocities in `n`.
+    /// A visual's pose in the Newtonian frame `n` from `origin`: the
+    /// rotation's columns (its frame's axes in `n`'s components) and the
+    /// position, as a column-major 3x4 `[R | t]`.
+    pub fn visual_pose(&mut self, v: &Visual, n: FrameId, origin: PointId) -> Result<[Id; 12], MechError> {
+        let mut out = [self.arena.zero; 12];
+        for j in 0..3 {
+            let mut e = [self.arena.zero; 3];
+            e[j] = self.arena.one;
+            let axis = self.vector_in(v.frame, e);
+            let c = self.components_in(&axis, n)?;
+            out[3 * j..3 * j + 3].copy_from_slice(&c);
+        }
+        let r = self.pos_from(v.point, origin)?;
+        let c = self.components_in(&r, n)?;
+        out[9..12].copy_from_slice(&c);
+        Ok(out)
+    }
+
+    /// The point visuals are placed from: `origin(O)` in `visuals { .. }`,
+    /// or else the first point fixed in the Newtonian frame.
+    pub fn scene_origin(&self) -> Option<PointId> {
+        let n = self.newtonian?;
+        self.visual_origin.or_else(|| {
+            (0..self.points.len())
+                .find(|&p| self.points[p].vel.iter().any(|(f, v)| *f == n && v.is_zero()))
+                .map(|p| PointId(p as u32))
+        })
+    }
+
     pub fn kinetic_energy(&mut self, n: FrameId) -> Result<Id, MechError> {
         let mut parts = Vec::new();
         for b in self.bodies.clone() {
