@@ -65,5 +65,9 @@ fn main() -> Result<(), SimError> {
     );
     let csv = traj.save_run("target/rudy-examples", "chaos_pendulum", &["theta", "phi"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    // The seed's scene as a glTF animation (Blender, three.js, any glTF viewer).
+    let glb = "target/rudy/chaos_pendulum/scene.glb";
+    rudy::scene::Scene::new(&ChaosPendulum, &params, &traj).write_glb(glb)?;
+    println!("wrote {glb}");
     Ok(())
 }

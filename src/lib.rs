@@ -36,6 +36,7 @@ pub use dyn_runtime::*;
 
 pub mod models;
 pub mod plot;
+pub mod scene;
 pub mod viz;
 
 /// The names most programs need.

@@ -274,3 +274,52 @@ fn chaos_pendulum_in_f32_against_f64() {
     println!("chaos pendulum, 10 s at 1 kHz: largest |f32 - f64| theta {:.2e} rad, phi {:.2e} rad", worst[0], worst[1]);
     assert!(worst[0] < 1e-4 && worst[1] < 1e-4, "{worst:?}");
 }
+
+/// The chaos pendulum's scene as glTF: the animation's times are the
+/// trajectory's (from 0), and its first and last translations and rotations
+/// are the poses `visual_transforms` gives at the first and last states.
+/// (`.ci/run` also passes the example's file through the Khronos validator.)
+#[test]
+fn gltf_animation_matches_the_trajectory() {
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0 = ChaosPendulumState { theta: 0.8, phi: 0.1, omega: 0.0, alpha: 1.0 };
+    let traj = Simulation::new(ChaosPendulum, p, x0).times(rudy::linspace(0.5, 2.5, 41)).run().unwrap();
+    let glb = rudy::scene::Scene::new(&ChaosPendulum, &p, &traj).glb();
+    let word = |k: usize| u32::from_le_bytes(glb[k..k + 4].try_into().unwrap()) as usize;
+    assert_eq!((word(0), word(4), word(8)), (0x4654_6C67, 2, glb.len()));
+    let json_len = word(12);
+    let json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
+    let bin = &glb[20 + json_len + 8..];
+    let floats = |accessor: usize| -> Vec<f32> {
+        let a = &json["accessors"][accessor];
+        let view = &json["bufferViews"][a["bufferView"].as_u64().unwrap() as usize];
+        let (offset, len) =
+            (view["byteOffset"].as_u64().unwrap() as usize, view["byteLength"].as_u64().unwrap() as usize);
+        bin[offset..offset + len].chunks(4).map(|c| f32::from_le_bytes(c.try_into().unwrap())).collect()
+    };
+    let anim = &json["animations"][0];
+    let samplers = anim["samplers"].as_array().unwrap();
+    let times = floats(samplers[0]["input"].as_u64().unwrap() as usize);
+    assert_eq!(times.len(), 41);
+    for (t, want) in times.iter().zip(traj.times()) {
+        assert!((*t as f64 - (want - 0.5)).abs() < 1e-6);
+    }
+    let r = ChaosPendulumInputs {};
+    let first = ChaosPendulum::visual_transforms(&traj.states()[0], &r, &p);
+    let last = ChaosPendulum::visual_transforms(traj.states().last().unwrap(), &r, &p);
+    for shape in 0..2 {
+        let translation = floats(samplers[2 * shape]["output"].as_u64().unwrap() as usize);
+        let rotation = floats(samplers[2 * shape + 1]["output"].as_u64().unwrap() as usize);
+        for (k, pose) in [(0, first[shape]), (40, last[shape])] {
+            let (t, q) = rudy::scene::pose_trs(pose);
+            for i in 0..3 {
+                assert!((translation[3 * k + i] - t[i]).abs() < 1e-6, "shape {shape} sample {k} translation");
+            }
+            // The same rotation (a quaternion and its negative are one).
+            let dot: f32 = (0..4).map(|i| rotation[4 * k + i] * q[i]).sum();
+            assert!((dot.abs() - 1.0).abs() < 1e-5, "shape {shape} sample {k} rotation");
+        }
+    }
+    assert_eq!(json["nodes"][0]["name"], "rod");
+}

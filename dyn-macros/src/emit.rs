@@ -1589,6 +1589,22 @@ pub fn emit(
             #project_fn
 
             #[inline]
+            const VISUALS: &'static [#rt::__private::VisualInfo] = &#name::VISUALS;
+
+            fn visual_transforms(&self, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name, out: &mut [[f32; 16]]) {
+                let poses = #name::visual_transforms(x, inputs, params);
+                for (o, p) in out.iter_mut().zip(poses.iter()) {
+                    *o = *p;
+                }
+            }
+
+            fn visual_dimensions(&self, params: &#params_name, out: &mut [[f64; 3]]) {
+                let dims = #name::visual_dimensions(params);
+                for (o, d) in out.iter_mut().zip(dims.iter()) {
+                    *o = *d;
+                }
+            }
+
             fn outputs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> [f64; #no] {
                 #name::outputs(t, x, inputs, params)
             }

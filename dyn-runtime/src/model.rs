@@ -78,6 +78,23 @@ pub trait Model {
     ) -> Result<bool, SingularMatrix> {
         Ok(false)
     }
+
+    /// The shapes of the model's `visuals { .. }` block (none by default).
+    const VISUALS: &'static [crate::visual::VisualInfo] = &[];
+
+    /// Each visual's pose at `x` (one column-major 4x4 per entry of
+    /// `VISUALS`) into `out`, which has `VISUALS.len()` entries.
+    fn visual_transforms(
+        &self,
+        _x: &Self::StateVector,
+        _inputs: &Self::Inputs,
+        _params: &Self::Params,
+        _out: &mut [[f32; 16]],
+    ) {
+    }
+
+    /// Each visual's dimensions (PyDy's order) into `out`.
+    fn visual_dimensions(&self, _params: &Self::Params, _out: &mut [[f64; 3]]) {}
 }
 
 /// A model with its parameters and constant inputs as an ODE for the

@@ -1,0 +1,347 @@
+//! A model's visuals over a trajectory, written as a glTF 2.0 binary (`.glb`:
+//! a mesh per shape and a node animation of each shape's pose), which
+//! Blender, three.js and any glTF viewer open.
+
+use crate::viz::{mesh, Mesh, VisualInfo};
+use dyn_runtime::{Model, StateVector, Trajectory};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// One shape with its mesh.
+#[derive(Clone, Debug)]
+pub struct SceneShape {
+    pub info: VisualInfo,
+    pub dimensions: [f64; 3],
+    pub mesh: Mesh,
+}
+
+/// The shapes of a model's `visuals { .. }` and their poses at every sample
+/// of a trajectory.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub shapes: Vec<SceneShape>,
+    /// The trajectory's times.
+    pub times: Vec<f64>,
+    /// `poses[k][i]`: shape `i`'s column-major 4x4 at `times[k]`.
+    pub poses: Vec<Vec<[f32; 16]>>,
+}
+
+impl Scene {
+    /// The scene of `model`'s visuals along `trajectory` (inputs at zero:
+    /// a shape's pose depends on the state).
+    pub fn new<M: Model>(model: &M, params: &M::Params, trajectory: &Trajectory<M>) -> Scene {
+        let n = M::VISUALS.len();
+        let mut dims = vec![[0.0; 3]; n];
+        model.visual_dimensions(params, &mut dims);
+        let shapes = M::VISUALS
+            .iter()
+            .zip(&dims)
+            .map(|(info, d)| SceneShape {
+                info: *info,
+                dimensions: *d,
+                mesh: mesh(info.shape, d).expect("the macro accepts known shapes only"),
+            })
+            .collect();
+        let inputs = M::Inputs::from(M::InputVector::zeros());
+        let poses = trajectory
+            .states()
+            .iter()
+            .map(|x| {
+                let mut out = vec![[0.0f32; 16]; n];
+                model.visual_transforms(x, &inputs, params, &mut out);
+                out
+            })
+            .collect();
+        Scene { shapes, times: trajectory.times().to_vec(), poses }
+    }
+
+    /// The scene as a glTF 2.0 binary. Animation times start at 0 (the
+    /// trajectory's first time is in the asset's `extras.start_time`).
+    pub fn glb(&self) -> Vec<u8> {
+        let mut bin = Vec::new();
+        let mut views = String::new();
+        let mut accessors = String::new();
+        let mut view_count = 0;
+        // A buffer view of `data` (and an accessor on it).
+        let mut push = |bin: &mut Vec<u8>, data: &[u8], target: Option<u32>| -> usize {
+            while !bin.len().is_multiple_of(4) {
+                bin.push(0);
+            }
+            let offset = bin.len();
+            bin.extend_from_slice(data);
+            let target = target.map(|t| format!(",\"target\":{t}")).unwrap_or_default();
+            let _ = write!(
+                views,
+                "{}{{\"buffer\":0,\"byteOffset\":{offset},\"byteLength\":{}{target}}}",
+                if view_count > 0 { "," } else { "" },
+                data.len()
+            );
+            view_count += 1;
+            view_count - 1
+        };
+        let mut accessor_count = 0;
+        let mut accessor = |accessors: &mut String,
+                            view: usize,
+                            component: u32,
+                            count: usize,
+                            kind: &str,
+                            bounds: Option<(Vec<f32>, Vec<f32>)>|
+         -> usize {
+            let bounds = bounds
+                .map(|(lo, hi)| format!(",\"min\":{},\"max\":{}", json_floats(&lo), json_floats(&hi)))
+                .unwrap_or_default();
+            let _ = write!(
+                accessors,
+                "{}{{\"bufferView\":{view},\"componentType\":{component},\"count\":{count},\"type\":\"{kind}\"{bounds}}}",
+                if accessor_count > 0 { "," } else { "" }
+            );
+            accessor_count += 1;
+            accessor_count - 1
+        };
+        const FLOAT: u32 = 5126;
+        const UINT: u32 = 5125;
+        let (mut meshes, mut nodes, mut materials) = (String::new(), String::new(), String::new());
+        for (i, s) in self.shapes.iter().enumerate() {
+            let m = &s.mesh;
+            let (lo, hi) = m.bounds();
+            let pv = push(&mut bin, &f32_bytes(m.positions.iter().flatten()), Some(34962));
+            let pa = accessor(&mut accessors, pv, FLOAT, m.positions.len(), "VEC3", Some((lo.to_vec(), hi.to_vec())));
+            let nv = push(&mut bin, &f32_bytes(m.normals.iter().flatten()), Some(34962));
+            let na = accessor(&mut accessors, nv, FLOAT, m.normals.len(), "VEC3", None);
+            let iv = push(&mut bin, &u32_bytes(&m.indices), Some(34963));
+            let ia = accessor(&mut accessors, iv, UINT, m.indices.len(), "SCALAR", None);
+            let sep = if i > 0 { "," } else { "" };
+            let name = json_string(s.info.name);
+            let _ = write!(
+                meshes,
+                "{sep}{{\"name\":{name},\"primitives\":[{{\"attributes\":{{\"POSITION\":{pa},\"NORMAL\":{na}}},\"indices\":{ia},\"material\":{i}}}]}}"
+            );
+            let c = linear_rgb(s.info.color);
+            let _ = write!(
+                materials,
+                "{sep}{{\"name\":{},\"pbrMetallicRoughness\":{{\"baseColorFactor\":[{},{},{},1.0],\"metallicFactor\":0.0,\"roughnessFactor\":0.8}}}}",
+                json_string(&format!("{} ({})", s.info.color, s.info.material)),
+                c[0],
+                c[1],
+                c[2]
+            );
+            let (t, r) = pose_trs(self.poses.first().map(|p| p[i]).unwrap_or(IDENTITY));
+            let _ = write!(
+                nodes,
+                "{sep}{{\"name\":{name},\"mesh\":{i},\"translation\":{},\"rotation\":{}}}",
+                json_floats(&t),
+                json_floats(&r)
+            );
+        }
+        // The animation: one sampler pair per shape over shared times.
+        let t0 = self.times.first().copied().unwrap_or(0.0);
+        let times: Vec<f32> = self.times.iter().map(|t| (t - t0) as f32).collect();
+        let mut animation = String::new();
+        if self.times.len() > 1 && !self.shapes.is_empty() {
+            let tv = push(&mut bin, &f32_bytes(times.iter()), None);
+            let ta = accessor(
+                &mut accessors,
+                tv,
+                FLOAT,
+                times.len(),
+                "SCALAR",
+                Some((vec![times[0]], vec![*times.last().expect("more than one")])),
+            );
+            let (mut channels, mut samplers) = (String::new(), String::new());
+            for i in 0..self.shapes.len() {
+                let mut trans = Vec::with_capacity(3 * times.len());
+                let mut rots: Vec<f32> = Vec::with_capacity(4 * times.len());
+                let mut previous = [0.0f32, 0.0, 0.0, 1.0];
+                for p in &self.poses {
+                    let (t, mut r) = pose_trs(p[i]);
+                    // The shorter way round for linear interpolation.
+                    if r.iter().zip(&previous).map(|(a, b)| a * b).sum::<f32>() < 0.0 {
+                        r = r.map(|c| -c);
+                    }
+                    previous = r;
+                    trans.extend(t);
+                    rots.extend(r);
+                }
+                let xv = push(&mut bin, &f32_bytes(trans.iter()), None);
+                let xa = accessor(&mut accessors, xv, FLOAT, times.len(), "VEC3", None);
+                let rv = push(&mut bin, &f32_bytes(rots.iter()), None);
+                let ra = accessor(&mut accessors, rv, FLOAT, times.len(), "VEC4", None);
+                let sep = if i > 0 { "," } else { "" };
+                let (s0, s1) = (2 * i, 2 * i + 1);
+                let _ = write!(
+                    channels,
+                    "{sep}{{\"sampler\":{s0},\"target\":{{\"node\":{i},\"path\":\"translation\"}}}},{{\"sampler\":{s1},\"target\":{{\"node\":{i},\"path\":\"rotation\"}}}}"
+                );
+                let _ = write!(
+                    samplers,
+                    "{sep}{{\"input\":{ta},\"output\":{xa},\"interpolation\":\"LINEAR\"}},{{\"input\":{ta},\"output\":{ra},\"interpolation\":\"LINEAR\"}}"
+                );
+            }
+            animation = format!(
+                ",\"animations\":[{{\"name\":\"trajectory\",\"channels\":[{channels}],\"samplers\":[{samplers}]}}]"
+            );
+        }
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        let node_list = (0..self.shapes.len()).map(|i| i.to_string()).collect::<Vec<_>>().join(",");
+        let mut json = format!(
+            "{{\"asset\":{{\"version\":\"2.0\",\"generator\":\"rudy\",\"extras\":{{\"start_time\":{t0}}}}},\"scene\":0,\"scenes\":[{{\"nodes\":[{node_list}]}}],\"nodes\":[{nodes}],\"meshes\":[{meshes}],\"materials\":[{materials}],\"accessors\":[{accessors}],\"bufferViews\":[{views}],\"buffers\":[{{\"byteLength\":{}}}]{animation}}}",
+            bin.len()
+        );
+        if self.shapes.is_empty() {
+            // glTF allows no empty arrays: a scene without shapes is bare.
+            json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"rudy\"},\"scene\":0,\"scenes\":[{}]}".to_string();
+            bin.clear();
+        }
+        while !json.len().is_multiple_of(4) {
+            json.push(' ');
+        }
+        let mut out = Vec::with_capacity(28 + json.len() + bin.len());
+        let total = 12 + 8 + json.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
+        out.extend(0x4654_6C67u32.to_le_bytes());
+        out.extend(2u32.to_le_bytes());
+        out.extend((total as u32).to_le_bytes());
+        out.extend((json.len() as u32).to_le_bytes());
+        out.extend(0x4E4F_534Au32.to_le_bytes());
+        out.extend(json.as_bytes());
+        if !bin.is_empty() {
+            out.extend((bin.len() as u32).to_le_bytes());
+            out.extend(0x004E_4942u32.to_le_bytes());
+            out.extend(&bin);
+        }
+        out
+    }
+
+    /// Writes [`Scene::glb`] to `path`.
+    pub fn write_glb(&self, path: impl AsRef<Path>) -> std::io::Result<()> {
+        if let Some(dir) = path.as_ref().parent() {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(path, self.glb())
+    }
+}
+
+const IDENTITY: [f32; 16] = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+
+/// Translation and rotation (a unit quaternion `[x, y, z, w]`) of a pose.
+pub fn pose_trs(pose: [f32; 16]) -> ([f32; 3], [f32; 4]) {
+    let m = glam::Mat4::from_cols_array(&pose);
+    let rotation = glam::Quat::from_mat3(&glam::Mat3::from_mat4(m)).normalize();
+    (m.w_axis.truncate().to_array(), rotation.to_array())
+}
+
+fn f32_bytes<'a>(values: impl Iterator<Item = &'a f32>) -> Vec<u8> {
+    values.flat_map(|v| v.to_le_bytes()).collect()
+}
+
+fn u32_bytes(values: &[u32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+fn json_floats(v: &[f32]) -> String {
+    let parts: Vec<String> = v.iter().map(|x| if x.is_finite() { format!("{x}") } else { "0".into() }).collect();
+    format!("[{}]", parts.join(","))
+}
+
+fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// A CSS color keyword or `#rrggbb` as linear RGB (glTF's base color). The
+/// common keywords only; anything else is grey.
+pub fn linear_rgb(color: &str) -> [f32; 3] {
+    let srgb = css_color(color).unwrap_or([128, 128, 128]);
+    srgb.map(|c| {
+        let c = c as f32 / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    })
+}
+
+fn css_color(color: &str) -> Option<[u8; 3]> {
+    let c = color.trim().to_ascii_lowercase();
+    if let Some(hex) = c.strip_prefix('#') {
+        if hex.len() == 6 {
+            let v = u32::from_str_radix(hex, 16).ok()?;
+            return Some([(v >> 16) as u8, (v >> 8) as u8, v as u8]);
+        }
+        return None;
+    }
+    Some(match c.as_str() {
+        "black" => [0, 0, 0],
+        "white" => [255, 255, 255],
+        "red" => [255, 0, 0],
+        "lime" => [0, 255, 0],
+        "green" => [0, 128, 0],
+        "blue" => [0, 0, 255],
+        "yellow" => [255, 255, 0],
+        "cyan" | "aqua" => [0, 255, 255],
+        "magenta" | "fuchsia" => [255, 0, 255],
+        "grey" | "gray" => [128, 128, 128],
+        "silver" => [192, 192, 192],
+        "darkgrey" | "darkgray" => [169, 169, 169],
+        "lightgrey" | "lightgray" => [211, 211, 211],
+        "maroon" => [128, 0, 0],
+        "olive" => [128, 128, 0],
+        "navy" => [0, 0, 128],
+        "purple" => [128, 0, 128],
+        "teal" => [0, 128, 128],
+        "orange" => [255, 165, 0],
+        "brown" => [165, 42, 42],
+        "pink" => [255, 192, 203],
+        "gold" => [255, 215, 0],
+        "indigo" => [75, 0, 130],
+        "violet" => [238, 130, 238],
+        "orangered" => [255, 69, 0],
+        "darkred" => [139, 0, 0],
+        "darkgreen" => [0, 100, 0],
+        "darkblue" => [0, 0, 139],
+        "lightblue" => [173, 216, 230],
+        "skyblue" => [135, 206, 235],
+        "steelblue" => [70, 130, 180],
+        "tomato" => [255, 99, 71],
+        "salmon" => [250, 128, 114],
+        "khaki" => [240, 230, 140],
+        "beige" => [245, 245, 220],
+        "turquoise" => [64, 224, 208],
+        "chocolate" => [210, 105, 30],
+        "crimson" => [220, 20, 60],
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn css_colors_and_poses() {
+        assert_eq!(css_color("Red"), Some([255, 0, 0]));
+        assert_eq!(css_color("#336699"), Some([0x33, 0x66, 0x99]));
+        assert_eq!(css_color("no-such-color"), None);
+        // sRGB 128 is linear 0.2158605.
+        assert!((linear_rgb("grey")[0] - 0.215_860_5).abs() < 1e-6);
+        // A quarter turn about z: quaternion (0, 0, sin 45, cos 45).
+        let pose = [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 2.0, 3.0, 1.0];
+        let (t, r) = pose_trs(pose);
+        let h = std::f32::consts::FRAC_1_SQRT_2;
+        assert_eq!(t, [1.0, 2.0, 3.0]);
+        assert!((r[2] - h).abs() < 1e-6 && (r[3] - h).abs() < 1e-6 && r[0].abs() < 1e-6 && r[1].abs() < 1e-6);
+    }
+}
