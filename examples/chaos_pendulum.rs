@@ -66,8 +66,11 @@ fn main() -> Result<(), SimError> {
     let csv = traj.save_run("target/rudy-examples", "chaos_pendulum", &["theta", "phi"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
     // The seed's scene as a glTF animation (Blender, three.js, any glTF viewer).
+    let scene = rudy::scene::Scene::new(&ChaosPendulum, &params, &traj);
     let glb = "target/rudy/chaos_pendulum/scene.glb";
-    rudy::scene::Scene::new(&ChaosPendulum, &params, &traj).write_glb(glb)?;
-    println!("wrote {glb}");
+    scene.write_glb(glb)?;
+    // And PyDy's two files, for its viewer.
+    let (desc, _) = scene.write_pydy_json("target/rudy/chaos_pendulum", "chaos_pendulum")?;
+    println!("wrote {glb} and {}", desc.display());
     Ok(())
 }

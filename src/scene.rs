@@ -213,6 +213,79 @@ impl Scene {
         out
     }
 
+    /// PyDy's two visualization files, as `Scene.generate_visualization_json_system`
+    /// writes them: `(scene description, simulation data)`, the first naming
+    /// the second as `{prefix}_simulation_data.json`. Shapes keep PyDy's
+    /// geometry attribute names; the default camera (perspective, fov 45,
+    /// near 1, far 1000) and light (white) sit 10 units along the Newtonian
+    /// z axis from the origin, as PyDy places them. `constant_map` is empty:
+    /// the dimensions are already numbers.
+    pub fn pydy_json(&self, prefix: &str) -> (String, String) {
+        let n = self.times.len().max(1);
+        let (t0, t1) = (self.times.first().copied().unwrap_or(0.0), self.times.last().copied().unwrap_or(0.0));
+        let dt = if n > 1 { (t1 - t0) / (n - 1) as f64 } else { 1.0 / 30.0 };
+        let mut camera = IDENTITY;
+        camera[14] = 10.0;
+        let matrix = |m: &[f32; 16]| json_floats(m);
+        let mut objects = Vec::new();
+        let mut simulation = Vec::new();
+        for (i, s) in self.shapes.iter().enumerate() {
+            let id = 1000 + i;
+            let names: &[&str] = match s.info.shape {
+                "Box" => &["width", "height", "depth"],
+                "Cube" => &["length"],
+                "Cylinder" | "Cone" => &["length", "radius"],
+                "Plane" => &["length", "width"],
+                "Torus" | "TorusKnot" => &["radius", "tube_radius"],
+                _ => &["radius"],
+            };
+            let geometry: String =
+                names.iter().zip(s.dimensions).map(|(k, v)| format!(",\"{k}\":{v}")).collect::<Vec<_>>().concat();
+            let first = self.poses.first().map(|p| p[i]).unwrap_or(IDENTITY);
+            objects.push(format!(
+                "\"{id}\":{{\"name\":{},\"color\":{},\"material\":{},\"type\":\"{}\"{geometry},\"reference_frame_name\":{},\"simulation_id\":{id},\"init_orientation\":{}}}",
+                json_string(s.info.name),
+                json_string(s.info.color),
+                json_string(s.info.material),
+                s.info.shape,
+                json_string(s.info.name),
+                matrix(&first)
+            ));
+            let track: Vec<String> = self.poses.iter().map(|p| matrix(&p[i])).collect();
+            simulation.push(format!("\"{id}\":[{}]", track.join(",")));
+        }
+        let fixed: Vec<String> = (0..n).map(|_| matrix(&camera)).collect();
+        simulation.push(format!("\"1\":[{}]", fixed.join(",")));
+        simulation.push(format!("\"2\":[{}]", fixed.join(",")));
+        let scene = format!(
+            "{{\"source\":\"PyDy\",\"name\":{},\"newtonian_frame\":\"N\",\"workspaceSize\":0.2,\"objects\":{{{}}},\"cameras\":{{\"1\":{{\"name\":\"DefaultCamera\",\"reference_frame_name\":\"N\",\"simulation_id\":1,\"init_orientation\":{},\"type\":\"PerspectiveCamera\",\"fov\":45.0,\"near\":1.0,\"far\":1000.0}}}},\"lights\":{{\"2\":{{\"name\":\"DefaultLight\",\"type\":\"PointLight\",\"color\":\"white\",\"simulation_id\":2,\"init_orientation\":{}}}}},\"simulationData\":{},\"timeDelta\":{dt},\"startTime\":{t0},\"fps\":30,\"speedup\":{},\"timeSteps\":{n},\"constant_map\":{{}}}}",
+            json_string(prefix),
+            objects.join(","),
+            matrix(&camera),
+            matrix(&camera),
+            json_string(&format!("{prefix}_simulation_data.json")),
+            30.0 * dt
+        );
+        (scene, format!("{{{}}}", simulation.join(",")))
+    }
+
+    /// Writes [`Scene::pydy_json`] into `dir` as `{prefix}_scene_desc.json`
+    /// and `{prefix}_simulation_data.json`; returns their paths.
+    pub fn write_pydy_json(
+        &self,
+        dir: impl AsRef<Path>,
+        prefix: &str,
+    ) -> std::io::Result<(std::path::PathBuf, std::path::PathBuf)> {
+        let dir = dir.as_ref();
+        std::fs::create_dir_all(dir)?;
+        let (scene, simulation) = self.pydy_json(prefix);
+        let (a, b) =
+            (dir.join(format!("{prefix}_scene_desc.json")), dir.join(format!("{prefix}_simulation_data.json")));
+        std::fs::write(&a, scene)?;
+        std::fs::write(&b, simulation)?;
+        Ok((a, b))
+    }
+
     /// Writes [`Scene::glb`] to `path`.
     pub fn write_glb(&self, path: impl AsRef<Path>) -> std::io::Result<()> {
         if let Some(dir) = path.as_ref().parent() {

@@ -124,3 +124,32 @@ fn mass_spring_damper_closed_form() {
         close(dx[1], (p.m * p.g - p.k * x - p.c * v + f) / p.m, "v'");
     }
 }
+
+/// The chaos pendulum's scene (seed 1.13.11) against PyDy's own
+/// `VisualizationFrame` transforms (`tests/reference/chaos_scene.json`): the
+/// 16 numbers per shape PyDy's viewer reads are `visual_transforms`'
+/// column-major matrices.
+#[test]
+fn visual_transforms_match_pydy_viz() {
+    use chaos::*;
+    let r = reference("chaos_scene.json");
+    let c = &r["constants"];
+    let p = ChaosPendulumParams {
+        mA: num(&c["mA"]),
+        mB: num(&c["mB"]),
+        lB: num(&c["lB"]),
+        w: num(&c["w"]),
+        h: num(&c["h"]),
+        g: num(&c["g"]),
+    };
+    for sample in r["samples"].as_array().unwrap() {
+        let x: [f64; 4] = nums(&sample["state"]).try_into().unwrap();
+        let m = ChaosPendulum::visual_transforms(&x, &ChaosPendulumInputs {}, &p);
+        for (k, name) in ["rod", "plate"].iter().enumerate() {
+            let want = nums(&sample["transforms"][name]);
+            for i in 0..16 {
+                assert!((m[k][i] as f64 - want[i]).abs() < 1e-6, "{name} [{i}] at {x:?}: {} vs {}", m[k][i], want[i]);
+            }
+        }
+    }
+}

@@ -323,3 +323,40 @@ fn gltf_animation_matches_the_trajectory() {
     }
     assert_eq!(json["nodes"][0]["name"], "rod");
 }
+
+/// PyDy's visualization JSON for the chaos pendulum: the fields PyDy's
+/// `Scene._generate_json` writes (pydy 0.9.4), the shapes' geometry under
+/// PyDy's attribute names, and one 4x4 per time step per object matching
+/// `visual_transforms`.
+#[test]
+fn pydy_visualization_json() {
+    use chaos::*;
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0 = ChaosPendulumState { theta: 0.8, phi: 0.1, omega: 0.0, alpha: 1.0 };
+    let traj = Simulation::new(ChaosPendulum, p, x0).times(rudy::linspace(1.0, 3.0, 21)).run().unwrap();
+    let (scene, sim) = rudy::scene::Scene::new(&ChaosPendulum, &p, &traj).pydy_json("chaos");
+    let scene: serde_json::Value = serde_json::from_str(&scene).unwrap();
+    let sim: serde_json::Value = serde_json::from_str(&sim).unwrap();
+    for key in ["source", "name", "newtonian_frame", "workspaceSize", "objects", "cameras", "lights", "simulationData"]
+    {
+        assert!(scene.get(key).is_some(), "scene_desc lacks `{key}`");
+    }
+    for key in ["timeDelta", "startTime", "fps", "speedup", "timeSteps", "constant_map"] {
+        assert!(scene.get(key).is_some(), "scene_desc lacks `{key}`");
+    }
+    assert_eq!(scene["simulationData"], "chaos_simulation_data.json");
+    assert_eq!((scene["timeSteps"].as_u64(), scene["startTime"].as_f64()), (Some(21), Some(1.0)));
+    assert!((scene["timeDelta"].as_f64().unwrap() - 0.1).abs() < 1e-12);
+    let rod = scene["objects"].as_object().unwrap().values().find(|o| o["name"] == "rod").unwrap();
+    assert_eq!((rod["type"].as_str(), rod["color"].as_str()), (Some("Cylinder"), Some("red")));
+    let la = (p.lB - p.h / 2.0) / 2.0;
+    assert!((rod["length"].as_f64().unwrap() - 2.0 * la).abs() < 1e-12 && rod["radius"].as_f64() == Some(0.005));
+    let id = rod["simulation_id"].to_string();
+    let track = sim[&id].as_array().unwrap();
+    assert_eq!(track.len(), 21);
+    let last = ChaosPendulum::visual_transforms(traj.states().last().unwrap(), &ChaosPendulumInputs {}, &p)[0];
+    for i in 0..16 {
+        assert!((track[20][i].as_f64().unwrap() - last[i] as f64).abs() < 1e-6);
+    }
+    assert_eq!(scene["cameras"].as_object().unwrap().len(), 1);
+}

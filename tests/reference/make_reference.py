@@ -15,6 +15,8 @@ It writes, next to this script:
 * ``astrobee.json``   -- PyDy documentation example 1.11 (Astrobee).
 * ``conical3.json``   -- PyDy documentation example 1.19 (three link conical
   pendulum).
+* ``chaos_scene.json`` -- PyDy's visualization transforms of the chaos
+  pendulum's scene (1.13.11) at three states.
 * ``nbody2.json``     -- PyDy documentation example 1.20 (3D n-body pendulum)
   for n = 2, without collisions, as ``rudy::n_body_pendulum!`` writes it.
 
@@ -514,6 +516,51 @@ def nbody2():
     }
 
 
+def chaos_scene():
+    """The seed's chaos pendulum scene (1.13.11): PyDy's 4x4 transforms of
+    its two visualization frames at a few states, as
+    `VisualizationFrame.evaluate_transformation_matrix` flattens them."""
+    from pydy.viz.shapes import Cylinder, Plane
+    from pydy.viz.visualization_frame import VisualizationFrame
+    mA, mB, lB, w, h, g = sm.symbols('mA mB lB w h g')
+    theta, phi, omega, alpha = me.dynamicsymbols('theta phi omega alpha')
+    N = me.ReferenceFrame('N')
+    A = N.orientnew('A', 'Axis', (theta, N.y))
+    B = A.orientnew('B', 'Axis', (phi, A.z))
+    lA = (lB - h / 2) / 2
+    No = me.Point('No')
+    Ao = No.locatenew('Ao', lA * A.z)
+    Bo = No.locatenew('Bo', lB * A.z)
+    rod = Cylinder(2 * lA, 0.005, color='red', name='rod')
+    plate = Plane(w, h, color='blue', name='plate')
+    frames = [
+        VisualizationFrame('rod', A.orientnew('rod', 'Axis', (sm.pi / 2, A.x)), Ao, rod),
+        VisualizationFrame('plate', B.orientnew('plate', 'Body', (sm.pi / 2, sm.pi / 2, 0), 'XZX'), Bo, plate),
+    ]
+    states = [theta, phi, omega, alpha]
+    constants = [mA, mB, lB, w, h, g]
+    values = [0.01, 0.1, 0.2, 0.2, 0.1, 9.81]
+    samples = [[0.0, 0.0, 0.0, 0.0], [0.7, -0.4, 0.3, 0.1], [-1.3, 2.1, 0.0, 0.0]]
+    out = []
+    for x in samples:
+        entry = {"state": vec2s(x), "transforms": {}}
+        for f in frames:
+            f.generate_transformation_matrix(N, No)
+            f.generate_numeric_transform_function(states, constants)
+            entry["transforms"][f.name] = vec2s(f.evaluate_transformation_matrix(x, values)[0])
+        out.append(entry)
+    return {
+        "model": "chaos_scene",
+        "source": "PyDy documentation 1.13.11 (chaos pendulum visualization)",
+        "versions": versions(),
+        "states": [str(s) for s in states],
+        "constants": dict(zip([str(c) for c in constants], vec2s(values))),
+        "layout": "VisualizationFrame.evaluate_transformation_matrix: 16 values per frame, the 4x4 with the "
+                  "frame's DCM relative to N in the upper left and the position in the last row, flattened",
+        "samples": out,
+    }
+
+
 # ---------------------------------------------------------------------------
 # Part b/c) points, rhs cross checks and trajectory for one model
 # ---------------------------------------------------------------------------
@@ -672,6 +719,8 @@ def main():
     only = sys.argv[1:]
     if not only:
         write_json("sympy_dcm.json", make_dcm_reference())
+    if not only or "chaos_scene" in only:
+        write_json("chaos_scene.json", chaos_scene())
     for build in (astrobee, conical3, nbody2):
         if only and build.__name__ not in only:
             continue
