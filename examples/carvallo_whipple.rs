@@ -66,6 +66,20 @@ rudy::model! {
     outputs {
         holonomic = fn_.pos_from(dn).dot(A.z);
     }
+
+    // The seed's scene (1.12.19): the wheels, the frames' bars and their
+    // mass centers.
+    visuals {
+        origin(dn);
+        Cylinder::new("rear wheel", 0.01, rr).color("green").at(B, do_);
+        Cylinder::new("front wheel", 0.01, rf).color("green").at(E, fo);
+        Cylinder::new("rear frame d1", d1, 0.02).color("black").at(C.orientnew_axis(pi / 2, C.z), do_.locatenew(d1 / 2 * C.x));
+        Cylinder::new("front frame d2", d2, 0.02).color("black")
+            .at(E.orientnew_axis(-pi / 2, E.x), fo.locatenew(-d3 * E.x - d2 / 2 * E.z));
+        Cylinder::new("front frame d3", d3, 0.02).color("black").at(E.orientnew_axis(pi / 2, E.z), fo.locatenew(-d3 / 2 * E.x));
+        Sphere::new("rear frame co", 0.05).color("blue").at(C, co);
+        Sphere::new("front frame eo", 0.05).color("blue").at(E, eo);
+    }
 }
     };
 }
@@ -166,5 +180,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let csv = traj.save_run("target/rudy-examples", "carvallo_whipple", &["q4", "q7", "u4", "u7"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&CarvalloWhipple, &p, &traj);
+    scene.write_glb("target/rudy/carvallo_whipple/scene.glb")?;
+    scene.write_html("target/rudy/carvallo_whipple/scene.html", "Carvallo-Whipple bicycle", 0.5)?;
+    println!("wrote target/rudy/carvallo_whipple/scene.html and scene.glb");
     Ok(())
 }

@@ -71,6 +71,9 @@ fn main() -> Result<(), SimError> {
     scene.write_glb(glb)?;
     // And PyDy's two files, for its viewer.
     let (desc, _) = scene.write_pydy_json("target/rudy/chaos_pendulum", "chaos_pendulum")?;
-    println!("wrote {glb} and {}", desc.display());
+    // And a self-contained page that plays it in any browser.
+    let html = "target/rudy/chaos_pendulum/scene.html";
+    scene.write_html(html, "Chaos pendulum", 0.1)?;
+    println!("wrote {glb}, {html} and {}", desc.display());
     Ok(())
 }

@@ -286,6 +286,116 @@ impl Scene {
         Ok((a, b))
     }
 
+    /// One self-contained HTML page that plays the scene (this crate's own
+    /// WebGL2 viewer, the scene's data inlined: no network access at view
+    /// time): play, pause, stop, loop, a time slider showing the
+    /// trajectory's real time, drag to rotate and wheel to zoom, axes arrows
+    /// of `axes_length` (0: none), "show model" with the scene description
+    /// to copy or download, and "edit objects" (color, material,
+    /// dimensions).
+    pub fn html(&self, title: &str, axes_length: f64) -> String {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for poses in &self.poses {
+            for (p, shape) in poses.iter().zip(&self.shapes) {
+                let (mlo, mhi) = shape.mesh.bounds();
+                let reach = (0..3).map(|k| (mhi[k] - mlo[k]) as f64).fold(0.0, f64::max) / 2.0;
+                for k in 0..3 {
+                    lo[k] = lo[k].min(p[12 + k] as f64 - reach);
+                    hi[k] = hi[k].max(p[12 + k] as f64 + reach);
+                }
+            }
+        }
+        if !lo[0].is_finite() {
+            (lo, hi) = ([-1.0; 3], [1.0; 3]);
+        }
+        let centre: Vec<f32> = (0..3).map(|k| ((lo[k] + hi[k]) / 2.0) as f32).collect();
+        let extent = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max).max(1e-6);
+        let mut shapes = Vec::new();
+        for sh in &self.shapes {
+            let m = &sh.mesh;
+            let flat = |v: &[[f32; 3]]| json_floats(&v.iter().flatten().copied().collect::<Vec<f32>>());
+            let indices: Vec<String> = m.indices.iter().map(|i| i.to_string()).collect();
+            shapes.push(format!(
+                "{{\"name\":{},\"shape\":\"{}\",\"color\":{},\"material\":{},\"dimensions\":{},\"positions\":{},\"normals\":{},\"indices\":[{}]}}",
+                json_string(sh.info.name),
+                sh.info.shape,
+                json_string(sh.info.color),
+                json_string(sh.info.material),
+                json_floats(&sh.dimensions.map(|d| d as f32)),
+                flat(&m.positions),
+                flat(&m.normals),
+                indices.join(",")
+            ));
+        }
+        let poses: Vec<String> = self
+            .poses
+            .iter()
+            .map(|p| format!("[{}]", p.iter().map(|m| json_floats(m)).collect::<Vec<_>>().join(",")))
+            .collect();
+        let times: Vec<String> = self.times.iter().map(|t| format!("{t}")).collect();
+        let data = format!(
+            "{{\"name\":{},\"times\":[{}],\"shapes\":[{}],\"poses\":[{}],\"centre\":{},\"extent\":{extent},\"axes_length\":{axes_length}}}",
+            json_string(title),
+            times.join(","),
+            shapes.join(","),
+            poses.join(","),
+            json_floats(&centre)
+        );
+        VIEWER
+            .replace("<title>rudy scene</title>", &format!("<title>{}</title>", escape_html(title)))
+            .replace("/*SCENE_DATA*/null", &data)
+    }
+
+    /// Writes [`Scene::html`] to `path`.
+    pub fn write_html(&self, path: impl AsRef<Path>, title: &str, axes_length: f64) -> std::io::Result<()> {
+        if let Some(dir) = path.as_ref().parent() {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(path, self.html(title, axes_length))
+    }
+
+    /// Writes the page to a temporary directory and opens it in the system's
+    /// browser (`xdg-open`, `open` or `start`); returns the file's path.
+    pub fn open(&self, title: &str) -> std::io::Result<std::path::PathBuf> {
+        let dir = std::env::temp_dir().join(format!("rudy-scene-{}", std::process::id()));
+        let path = dir.join("scene.html");
+        self.write_html(&path, title, 1.0)?;
+        let opener = if cfg!(target_os = "macos") {
+            ("open", vec![path.display().to_string()])
+        } else if cfg!(windows) {
+            ("cmd", vec!["/C".into(), "start".into(), path.display().to_string()])
+        } else {
+            ("xdg-open", vec![path.display().to_string()])
+        };
+        std::process::Command::new(opener.0).args(&opener.1).spawn()?;
+        Ok(path)
+    }
+
+    /// Serves the page on 127.0.0.1 at `port` (the next free port when it is
+    /// taken, as PyDy's server does) until the process is interrupted;
+    /// `on_ready` gets the address once it listens.
+    pub fn serve(&self, port: u16, title: &str, on_ready: impl FnOnce(std::net::SocketAddr)) -> std::io::Result<()> {
+        use std::io::{Read, Write};
+        let listener =
+            (0..100).find_map(|k| std::net::TcpListener::bind(("127.0.0.1", port.saturating_add(k))).ok()).ok_or_else(
+                || std::io::Error::other(format!("no free port from {port} to {}", port.saturating_add(99))),
+            )?;
+        on_ready(listener.local_addr()?);
+        let page = self.html(title, 1.0);
+        for stream in listener.incoming() {
+            let mut stream = stream?;
+            let mut request = [0u8; 1024];
+            let _ = stream.read(&mut request);
+            let head = format!(
+                "HTTP/1.1 200 OK\r\nContent-Type: text/html; charset=utf-8\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+                page.len()
+            );
+            let _ = stream.write_all(head.as_bytes()).and_then(|_| stream.write_all(page.as_bytes()));
+        }
+        Ok(())
+    }
+
     /// Writes [`Scene::glb`] to `path`.
     pub fn write_glb(&self, path: impl AsRef<Path>) -> std::io::Result<()> {
         if let Some(dir) = path.as_ref().parent() {
@@ -293,6 +403,13 @@ impl Scene {
         }
         std::fs::write(path, self.glb())
     }
+}
+
+/// The viewer: HTML, CSS and this crate's own WebGL2 code.
+const VIEWER: &str = include_str!("viewer.html");
+
+fn escape_html(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 const IDENTITY: [f32; 16] = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
@@ -323,6 +440,7 @@ fn json_string(s: &str) -> String {
         match c {
             '"' => out.push_str("\\\""),
             '\\' => out.push_str("\\\\"),
+            '<' => out.push_str("\\u003c"),
             c if (c as u32) < 0x20 => {
                 let _ = write!(out, "\\u{:04x}", c as u32);
             }

@@ -360,3 +360,29 @@ fn pydy_visualization_json() {
     }
     assert_eq!(scene["cameras"].as_object().unwrap().len(), 1);
 }
+
+/// `Scene::serve` answers on 127.0.0.1 with the viewer page and takes the
+/// next port when the asked one is busy, as PyDy's server does.
+#[test]
+fn scene_server_takes_the_next_free_port() {
+    use chaos::*;
+    use std::io::{Read, Write};
+    let p = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x0 = ChaosPendulumState { theta: 0.8, phi: 0.1, omega: 0.0, alpha: 1.0 };
+    let traj = Simulation::new(ChaosPendulum, p, x0).times(rudy::linspace(0.0, 1.0, 11)).run().unwrap();
+    let scene = rudy::scene::Scene::new(&ChaosPendulum, &p, &traj);
+    let busy = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = busy.local_addr().unwrap().port();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = scene.serve(port, "test", |addr| tx.send(addr).unwrap());
+    });
+    let addr = rx.recv_timeout(std::time::Duration::from_secs(10)).unwrap();
+    assert_ne!(addr.port(), port, "the busy port was taken again");
+    let mut stream = std::net::TcpStream::connect(addr).unwrap();
+    stream.write_all(b"GET / HTTP/1.1\r\nHost: localhost\r\n\r\n").unwrap();
+    let mut page = String::new();
+    stream.read_to_string(&mut page).unwrap();
+    assert!(page.starts_with("HTTP/1.1 200 OK") && page.contains("<!DOCTYPE html>") && page.contains("\"rod\""));
+    drop(busy);
+}
