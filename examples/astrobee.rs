@@ -26,6 +26,10 @@ rudy::model! {
     let body = RigidBody::new(C, B, m, inertia(B, I_x, I_y, I_z));
     load(C, Fmag_x * ISS.x + Fmag_y * ISS.y + Fmag_z * ISS.z);
     load(B, Tmag_1 * B.x + Tmag_2 * B.y + Tmag_3 * B.z);
+
+    visuals {
+        Cube::new("astrobee", 0.3).color("silver").on(body);
+    }
 }
 
 fn main() -> Result<(), SimError> {
@@ -45,5 +49,9 @@ fn main() -> Result<(), SimError> {
     println!("x(50) = {:.4} m, q3(50) = {:.4} rad (drifting at 0.2 m/s, spinning at 0.5 rad/s)", last.x, last.q3);
     let csv = traj.save_run("target/rudy-examples", "astrobee", &["x", "q3", "u_x", "u_3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&Astrobee, &params, &traj);
+    scene.write_glb("target/rudy/astrobee/scene.glb")?;
+    scene.write_html("target/rudy/astrobee/scene.html", "astrobee", 1.0)?;
+    println!("wrote target/rudy/astrobee/scene.html and scene.glb");
     Ok(())
 }

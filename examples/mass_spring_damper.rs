@@ -20,6 +20,10 @@ rudy::model! {
     let block = Particle::new(P, m);
     load(P, (m * g - k * x - c * v + F) * N.x);
 
+    visuals {
+        Cube::new("block", 0.2).color("orange").at(N, P);
+    }
+
     outputs {
         energy = kinetic_energy(N) + k * x.powi(2) / 2;
     }
@@ -42,5 +46,9 @@ fn main() -> Result<(), SimError> {
     println!("x(10) = {:.6}, v(10) = {:.6}", last.x, last.v);
     let csv = traj.save_run("target/rudy-examples", "mass_spring_damper", &["x", "v"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&MassSpringDamper, &params, &traj);
+    scene.write_glb("target/rudy/mass_spring_damper/scene.glb")?;
+    scene.write_html("target/rudy/mass_spring_damper/scene.html", "mass_spring_damper", 0.5)?;
+    println!("wrote target/rudy/mass_spring_damper/scene.html and scene.glb");
     Ok(())
 }

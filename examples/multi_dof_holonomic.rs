@@ -41,6 +41,13 @@ rudy::model! {
     let pendulum = RigidBody::new(Bo, B, m_b, inertia(B, 0, 0, I_B_bo));
     let bob = Particle::new(Pc, m_c);
 
+    visuals {
+        Box::new("block", 0.6, 0.3, 0.3).color("orange").at(N, Pab);
+        Cylinder::new("upper link", l, 0.05).color("grey").at(B, Pab.locatenew(-l / 2 * B.y));
+        Cylinder::new("lower link", l, 0.05).color("grey").at(C, Pbc.locatenew(-l / 2 * C.y));
+        Sphere::new("bob", 0.15).color("red").at(C, Pc);
+    }
+
     load(Pab, (F - k * q1 - c * q1.dt()) * N.x);
     load(Bo, -(m_b * g) * N.y);
     load(Pc, -(m_c * g) * N.y);
@@ -67,5 +74,9 @@ fn main() -> Result<(), SimError> {
     println!("q1(20) = {:.4} m, q2(20) = {:.4} rad, q3(20) = {:.4} rad", last.q1, last.q2, last.q3);
     let csv = traj.save_run("target/rudy-examples", "multi_dof_holonomic", &["q1", "q2", "q3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&MultiDof, &params, &traj);
+    scene.write_glb("target/rudy/multi_dof_holonomic/scene.glb")?;
+    scene.write_html("target/rudy/multi_dof_holonomic/scene.html", "multi_dof_holonomic", 1.0)?;
+    println!("wrote target/rudy/multi_dof_holonomic/scene.html and scene.glb");
     Ok(())
 }
