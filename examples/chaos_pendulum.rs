@@ -37,6 +37,11 @@ rudy::model! {
         origin(No);
         Cylinder::new("rod", 2 * lA, 0.005).color("red").at(A.orientnew_axis(pi / 2, A.x), Ao);
         Plane::new("plate", w, h).color("blue").at(B.orientnew_body_fixed(pi / 2, pi / 2, 0, "XZX"), Bo);
+        // A camera looking back along N.x at the pivot, one riding on the
+        // rod (a moving frame) looking down it, and a lamp.
+        PerspectiveCamera::new("side view", 45, 0.01, 10).at(N.orientnew_axis(pi / 2, N.y), No.locatenew(0.8 * N.x));
+        PerspectiveCamera::new("rider", 70, 0.01, 10).at(A.orientnew_axis(pi, A.x), No.locatenew(-0.05 * A.z));
+        PointLight::new("lamp").at(N, No.locatenew(N.x + N.y - N.z));
     }
 
     outputs {

@@ -15,11 +15,23 @@ pub struct SceneShape {
     pub mesh: Mesh,
 }
 
-/// The shapes of a model's `visuals { .. }` and their poses at every sample
-/// of a trajectory.
+/// A camera or light of `visuals { .. }` with its pose at every sample.
+#[derive(Clone, Debug)]
+pub struct SceneView {
+    pub info: VisualInfo,
+    /// A perspective camera's field of view (degrees), near and far; an
+    /// orthographic one's near and far.
+    pub dimensions: [f64; 3],
+    pub poses: Vec<[f32; 16]>,
+}
+
+/// The shapes, cameras and lights of a model's `visuals { .. }` and their
+/// poses at every sample of a trajectory.
 #[derive(Clone, Debug)]
 pub struct Scene {
     pub shapes: Vec<SceneShape>,
+    pub cameras: Vec<SceneView>,
+    pub lights: Vec<SceneView>,
     /// The trajectory's times.
     pub times: Vec<f64>,
     /// `poses[k][i]`: shape `i`'s column-major 4x4 at `times[k]`.
@@ -33,17 +45,8 @@ impl Scene {
         let n = M::VISUALS.len();
         let mut dims = vec![[0.0; 3]; n];
         model.visual_dimensions(params, &mut dims);
-        let shapes = M::VISUALS
-            .iter()
-            .zip(&dims)
-            .map(|(info, d)| SceneShape {
-                info: *info,
-                dimensions: *d,
-                mesh: mesh(info.shape, d).expect("the macro accepts known shapes only"),
-            })
-            .collect();
         let inputs = M::Inputs::from(M::InputVector::zeros());
-        let poses = trajectory
+        let all: Vec<Vec<[f32; 16]>> = trajectory
             .states()
             .iter()
             .map(|x| {
@@ -52,7 +55,21 @@ impl Scene {
                 out
             })
             .collect();
-        Scene { shapes, times: trajectory.times().to_vec(), poses }
+        let (mut shapes, mut cameras, mut lights, mut drawn) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for (i, (info, d)) in M::VISUALS.iter().zip(&dims).enumerate() {
+            let view = || SceneView { info: *info, dimensions: *d, poses: all.iter().map(|p| p[i]).collect() };
+            match info.shape {
+                "PerspectiveCamera" | "OrthographicCamera" => cameras.push(view()),
+                "PointLight" => lights.push(view()),
+                shape => {
+                    let mesh = mesh(shape, d).expect("the macro accepts known shapes only");
+                    shapes.push(SceneShape { info: *info, dimensions: *d, mesh });
+                    drawn.push(i);
+                }
+            }
+        }
+        let poses = all.iter().map(|p| drawn.iter().map(|&i| p[i]).collect()).collect();
+        Scene { shapes, cameras, lights, times: trajectory.times().to_vec(), poses }
     }
 
     /// The scene as a glTF 2.0 binary. Animation times start at 0 (the
@@ -133,11 +150,49 @@ impl Scene {
                 json_floats(&r)
             );
         }
-        // The animation: one sampler pair per shape over shared times.
+        // Cameras: glTF's look along their local -z, as three.js's and PyDy's.
+        let mut cameras = String::new();
+        for (c, cam) in self.cameras.iter().enumerate() {
+            let sep = if c > 0 { "," } else { "" };
+            let d = cam.dimensions;
+            if cam.info.shape == "PerspectiveCamera" {
+                let _ = write!(
+                    cameras,
+                    "{sep}{{\"name\":{},\"type\":\"perspective\",\"perspective\":{{\"yfov\":{},\"znear\":{},\"zfar\":{}}}}}",
+                    json_string(cam.info.name),
+                    d[0].to_radians(),
+                    d[1],
+                    d[2]
+                );
+            } else {
+                let _ = write!(
+                    cameras,
+                    "{sep}{{\"name\":{},\"type\":\"orthographic\",\"orthographic\":{{\"xmag\":1.0,\"ymag\":1.0,\"znear\":{},\"zfar\":{}}}}}",
+                    json_string(cam.info.name),
+                    d[0],
+                    d[1]
+                );
+            }
+            let (t, r) = pose_trs(cam.poses.first().copied().unwrap_or(IDENTITY));
+            let _ = write!(
+                nodes,
+                "{}{{\"name\":{},\"camera\":{c},\"translation\":{},\"rotation\":{}}}",
+                if self.shapes.is_empty() && c == 0 { "" } else { "," },
+                json_string(cam.info.name),
+                json_floats(&t),
+                json_floats(&r)
+            );
+        }
+        // Every animated node's poses over time: the shapes, then the cameras.
+        let tracks: Vec<Vec<[f32; 16]>> = (0..self.shapes.len())
+            .map(|i| self.poses.iter().map(|p| p[i]).collect())
+            .chain(self.cameras.iter().map(|c| c.poses.clone()))
+            .collect();
+        // The animation: one sampler pair per node over shared times.
         let t0 = self.times.first().copied().unwrap_or(0.0);
         let times: Vec<f32> = self.times.iter().map(|t| (t - t0) as f32).collect();
         let mut animation = String::new();
-        if self.times.len() > 1 && !self.shapes.is_empty() {
+        if self.times.len() > 1 && !tracks.is_empty() {
             let tv = push(&mut bin, &f32_bytes(times.iter()), None);
             let ta = accessor(
                 &mut accessors,
@@ -148,12 +203,12 @@ impl Scene {
                 Some((vec![times[0]], vec![*times.last().expect("more than one")])),
             );
             let (mut channels, mut samplers) = (String::new(), String::new());
-            for i in 0..self.shapes.len() {
+            for (i, track) in tracks.iter().enumerate() {
                 let mut trans = Vec::with_capacity(3 * times.len());
                 let mut rots: Vec<f32> = Vec::with_capacity(4 * times.len());
                 let mut previous = [0.0f32, 0.0, 0.0, 1.0];
-                for p in &self.poses {
-                    let (t, mut r) = pose_trs(p[i]);
+                for &pose in track {
+                    let (t, mut r) = pose_trs(pose);
                     // The shorter way round for linear interpolation.
                     if r.iter().zip(&previous).map(|(a, b)| a * b).sum::<f32>() < 0.0 {
                         r = r.map(|c| -c);
@@ -184,12 +239,17 @@ impl Scene {
         while !bin.len().is_multiple_of(4) {
             bin.push(0);
         }
-        let node_list = (0..self.shapes.len()).map(|i| i.to_string()).collect::<Vec<_>>().join(",");
+        let node_list = (0..tracks.len()).map(|i| i.to_string()).collect::<Vec<_>>().join(",");
+        let optional =
+            |key: &str, items: &str| if items.is_empty() { String::new() } else { format!(",\"{key}\":[{items}]") };
         let mut json = format!(
-            "{{\"asset\":{{\"version\":\"2.0\",\"generator\":\"rudy\",\"extras\":{{\"start_time\":{t0}}}}},\"scene\":0,\"scenes\":[{{\"nodes\":[{node_list}]}}],\"nodes\":[{nodes}],\"meshes\":[{meshes}],\"materials\":[{materials}],\"accessors\":[{accessors}],\"bufferViews\":[{views}],\"buffers\":[{{\"byteLength\":{}}}]{animation}}}",
+            "{{\"asset\":{{\"version\":\"2.0\",\"generator\":\"rudy\",\"extras\":{{\"start_time\":{t0}}}}},\"scene\":0,\"scenes\":[{{\"nodes\":[{node_list}]}}],\"nodes\":[{nodes}]{}{}{},\"accessors\":[{accessors}],\"bufferViews\":[{views}],\"buffers\":[{{\"byteLength\":{}}}]{animation}}}",
+            optional("meshes", &meshes),
+            optional("materials", &materials),
+            optional("cameras", &cameras),
             bin.len()
         );
-        if self.shapes.is_empty() {
+        if tracks.is_empty() {
             // glTF allows no empty arrays: a scene without shapes is bare.
             json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"rudy\"},\"scene\":0,\"scenes\":[{}]}".to_string();
             bin.clear();
@@ -254,15 +314,56 @@ impl Scene {
             let track: Vec<String> = self.poses.iter().map(|p| matrix(&p[i])).collect();
             simulation.push(format!("\"{id}\":[{}]", track.join(",")));
         }
-        let fixed: Vec<String> = (0..n).map(|_| matrix(&camera)).collect();
-        simulation.push(format!("\"1\":[{}]", fixed.join(",")));
-        simulation.push(format!("\"2\":[{}]", fixed.join(",")));
+        // The model's cameras and lights, or PyDy's defaults.
+        let fixed: Vec<[f32; 16]> = vec![camera; n];
+        let default_camera = SceneView {
+            info: VisualInfo { name: "DefaultCamera", shape: "PerspectiveCamera", color: "white", material: "default" },
+            dimensions: [45.0, 1.0, 1000.0],
+            poses: fixed.clone(),
+        };
+        let default_light = SceneView {
+            info: VisualInfo { name: "DefaultLight", shape: "PointLight", color: "white", material: "default" },
+            dimensions: [0.0; 3],
+            poses: fixed,
+        };
+        let cameras = if self.cameras.is_empty() { vec![default_camera] } else { self.cameras.clone() };
+        let lights = if self.lights.is_empty() { vec![default_light] } else { self.lights.clone() };
+        let mut camera_entries = Vec::new();
+        for (c, cam) in cameras.iter().enumerate() {
+            let id = 1 + c;
+            let init = matrix(cam.poses.first().unwrap_or(&IDENTITY));
+            let d = cam.dimensions;
+            let params = if cam.info.shape == "PerspectiveCamera" {
+                format!("\"fov\":{},\"near\":{},\"far\":{}", d[0], d[1], d[2])
+            } else {
+                format!("\"near\":{},\"far\":{}", d[0], d[1])
+            };
+            camera_entries.push(format!(
+                "\"{id}\":{{\"name\":{},\"reference_frame_name\":\"N\",\"simulation_id\":{id},\"init_orientation\":{init},\"type\":\"{}\",{params}}}",
+                json_string(cam.info.name),
+                cam.info.shape
+            ));
+            let track: Vec<String> = cam.poses.iter().map(|p| matrix(p)).collect();
+            simulation.push(format!("\"{id}\":[{}]", track.join(",")));
+        }
+        let mut light_entries = Vec::new();
+        for (l, light) in lights.iter().enumerate() {
+            let id = 500 + l;
+            let init = matrix(light.poses.first().unwrap_or(&IDENTITY));
+            light_entries.push(format!(
+                "\"{id}\":{{\"name\":{},\"type\":\"PointLight\",\"color\":{},\"simulation_id\":{id},\"init_orientation\":{init}}}",
+                json_string(light.info.name),
+                json_string(light.info.color)
+            ));
+            let track: Vec<String> = light.poses.iter().map(|p| matrix(p)).collect();
+            simulation.push(format!("\"{id}\":[{}]", track.join(",")));
+        }
         let scene = format!(
-            "{{\"source\":\"PyDy\",\"name\":{},\"newtonian_frame\":\"N\",\"workspaceSize\":0.2,\"objects\":{{{}}},\"cameras\":{{\"1\":{{\"name\":\"DefaultCamera\",\"reference_frame_name\":\"N\",\"simulation_id\":1,\"init_orientation\":{},\"type\":\"PerspectiveCamera\",\"fov\":45.0,\"near\":1.0,\"far\":1000.0}}}},\"lights\":{{\"2\":{{\"name\":\"DefaultLight\",\"type\":\"PointLight\",\"color\":\"white\",\"simulation_id\":2,\"init_orientation\":{}}}}},\"simulationData\":{},\"timeDelta\":{dt},\"startTime\":{t0},\"fps\":30,\"speedup\":{},\"timeSteps\":{n},\"constant_map\":{{}}}}",
+            "{{\"source\":\"PyDy\",\"name\":{},\"newtonian_frame\":\"N\",\"workspaceSize\":0.2,\"objects\":{{{}}},\"cameras\":{{{}}},\"lights\":{{{}}},\"simulationData\":{},\"timeDelta\":{dt},\"startTime\":{t0},\"fps\":30,\"speedup\":{},\"timeSteps\":{n},\"constant_map\":{{}}}}",
             json_string(prefix),
             objects.join(","),
-            matrix(&camera),
-            matrix(&camera),
+            camera_entries.join(","),
+            light_entries.join(","),
             json_string(&format!("{prefix}_simulation_data.json")),
             30.0 * dt
         );
@@ -334,12 +435,30 @@ impl Scene {
             .map(|p| format!("[{}]", p.iter().map(|m| json_floats(m)).collect::<Vec<_>>().join(",")))
             .collect();
         let times: Vec<String> = self.times.iter().map(|t| format!("{t}")).collect();
+        let views = |list: &[SceneView]| -> String {
+            list.iter()
+                .map(|v| {
+                    let track: Vec<String> = v.poses.iter().map(|m| json_floats(m)).collect();
+                    format!(
+                        "{{\"name\":{},\"type\":\"{}\",\"color\":{},\"dimensions\":{},\"poses\":[{}]}}",
+                        json_string(v.info.name),
+                        v.info.shape,
+                        json_string(v.info.color),
+                        json_floats(&v.dimensions.map(|d| d as f32)),
+                        track.join(",")
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(",")
+        };
         let data = format!(
-            "{{\"name\":{},\"times\":[{}],\"shapes\":[{}],\"poses\":[{}],\"centre\":{},\"extent\":{extent},\"axes_length\":{axes_length}}}",
+            "{{\"name\":{},\"times\":[{}],\"shapes\":[{}],\"poses\":[{}],\"cameras\":[{}],\"lights\":[{}],\"centre\":{},\"extent\":{extent},\"axes_length\":{axes_length}}}",
             json_string(title),
             times.join(","),
             shapes.join(","),
             poses.join(","),
+            views(&self.cameras),
+            views(&self.lights),
             json_floats(&centre)
         );
         VIEWER

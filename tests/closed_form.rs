@@ -364,7 +364,15 @@ fn visual_transforms_by_hand() {
     let (theta, phi) = (0.7f64, -0.4f64);
     let x = [theta, phi, 0.3, 0.1];
     let m = ChaosPendulum::visual_transforms(&x, &ChaosPendulumInputs {}, &p);
-    assert_eq!(ChaosPendulum::VISUALS.map(|v| v.name), ["rod", "plate"]);
+    assert_eq!(ChaosPendulum::VISUALS.map(|v| v.name), ["rod", "plate", "side view", "rider", "lamp"]);
+    // The side camera looks along -N.x (its local z is N.x) from 0.8 N.x;
+    // the rider moves with the rod, at -0.05 A.z.
+    assert!((m[2][8] - 1.0).abs() < 1e-6 && (m[2][12] - 0.8).abs() < 1e-6);
+    for i in 0..3 {
+        let az = [theta.sin(), 0.0, theta.cos()][i];
+        assert!((m[3][12 + i] as f64 + 0.05 * az).abs() < 1e-6);
+    }
+    assert_eq!((ChaosPendulum::VISUALS[4].shape, ChaosPendulum::VISUALS[4].color), ("PointLight", "white"));
     assert_eq!((ChaosPendulum::VISUALS[0].shape, ChaosPendulum::VISUALS[0].color), ("Cylinder", "red"));
     let la = (p.lB - p.h / 2.0) / 2.0;
     let az = [theta.sin(), 0.0, theta.cos()];
@@ -376,7 +384,7 @@ fn visual_transforms_by_hand() {
     }
     assert!(m[0][15] == 1.0 && m[0][3] == 0.0 && m[0][7] == 0.0 && m[0][11] == 0.0);
     // Every rotation is orthonormal.
-    for pose in &m {
+    for pose in &m[..2] {
         for a in 0..3 {
             for b in 0..3 {
                 let dot: f64 = (0..3).map(|i| pose[4 * a + i] as f64 * pose[4 * b + i] as f64).sum();

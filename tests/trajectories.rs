@@ -358,7 +358,12 @@ fn pydy_visualization_json() {
     for i in 0..16 {
         assert!((track[20][i].as_f64().unwrap() - last[i] as f64).abs() < 1e-6);
     }
-    assert_eq!(scene["cameras"].as_object().unwrap().len(), 1);
+    // The model's two cameras and its lamp, in PyDy's layout.
+    let cameras = scene["cameras"].as_object().unwrap();
+    assert_eq!(cameras.len(), 2);
+    let side = cameras.values().find(|c| c["name"] == "side view").unwrap();
+    assert_eq!((side["type"].as_str(), side["fov"].as_f64()), (Some("PerspectiveCamera"), Some(45.0)));
+    assert_eq!(scene["lights"].as_object().unwrap().len(), 1);
 }
 
 /// `Scene::serve` answers on 127.0.0.1 with the viewer page and takes the

@@ -241,6 +241,11 @@ const SHAPES: &[(&str, &[Option<f64>])] = &[
     ("Icosahedron", &[Some(10.0)]),
     ("Torus", &[None, None]),
     ("TorusKnot", &[None, None]),
+    // Cameras and lights, placed like shapes (PyDy's defaults): field of
+    // view in degrees, near and far; an orthographic camera's near and far.
+    ("PerspectiveCamera", &[Some(45.0), Some(1.0), Some(1000.0)]),
+    ("OrthographicCamera", &[Some(1.0), Some(1000.0)]),
+    ("PointLight", &[]),
 ];
 
 /// Scalar functions, callable as `sin(x)` or `x.sin()`.
@@ -608,7 +613,8 @@ impl Interp {
             };
             dimensions.push(value);
         }
-        let (mut color, mut material, mut place) = ("grey".to_string(), "default".to_string(), None);
+        let default_color = if shape == "PointLight" { "white" } else { "grey" };
+        let (mut color, mut material, mut place) = (default_color.to_string(), "default".to_string(), None);
         for mc in methods {
             let mut margs = Vec::new();
             for a in &mc.args {

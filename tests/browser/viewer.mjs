@@ -88,6 +88,17 @@ for (const page_file of pages) {
   check(afterGreen.near > beforeGreen.near + 20, `${name}: "edit objects" turns a shape lime (${beforeGreen.near} -> ${afterGreen.near} green pixels)`);
   await page.screenshot({ path: `${outDir}/${name}-edited.png` });
 
+  // A model's own camera gives another picture.
+  const cameras = await page.$$eval("#view-from option", (o) => o.length - 1);
+  if (cameras > 0) {
+    const orbitView = await page.evaluate(CANVAS_STATS, null);
+    await page.selectOption("#view-from", "0");
+    const cameraView = await page.evaluate(CANVAS_STATS, null);
+    check(cameraView.hash !== orbitView.hash && cameraView.drawn > 100, `${name}: the model's camera draws its own view`);
+    await page.screenshot({ path: `${outDir}/${name}-camera.png` });
+    await page.selectOption("#view-from", "-1");
+  }
+
   await page.click("#show-model");
   const model = await page.inputValue("#model-json");
   check(JSON.parse(model).objects.length > 0, `${name}: "show model" gives the scene description`);
