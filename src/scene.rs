@@ -343,7 +343,7 @@ impl Scene {
                 json_string(cam.info.name),
                 cam.info.shape
             ));
-            let track: Vec<String> = cam.poses.iter().map(|p| matrix(p)).collect();
+            let track: Vec<String> = cam.poses.iter().map(&matrix).collect();
             simulation.push(format!("\"{id}\":[{}]", track.join(",")));
         }
         let mut light_entries = Vec::new();
@@ -355,7 +355,7 @@ impl Scene {
                 json_string(light.info.name),
                 json_string(light.info.color)
             ));
-            let track: Vec<String> = light.poses.iter().map(|p| matrix(p)).collect();
+            let track: Vec<String> = light.poses.iter().map(&matrix).collect();
             simulation.push(format!("\"{id}\":[{}]", track.join(",")));
         }
         let scene = format!(
