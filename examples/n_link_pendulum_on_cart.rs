@@ -29,5 +29,9 @@ fn main() -> Result<(), SimError> {
     }
     let csv = traj.save_run("target/rudy-examples", "n_link_pendulum_on_cart", &["q0", "q1", "q2", "q3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&Cart3, &params, &traj);
+    scene.write_glb("target/rudy/n_link_pendulum_on_cart/scene.glb")?;
+    scene.write_html("target/rudy/n_link_pendulum_on_cart/scene.html", "n_link_pendulum_on_cart", 0.5)?;
+    println!("wrote target/rudy/n_link_pendulum_on_cart/scene.html and scene.glb");
     Ok(())
 }

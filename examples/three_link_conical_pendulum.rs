@@ -27,6 +27,8 @@ rudy::model! {
         let G = joint.locatenew(-l[i] / 2 * A.y);
         G.v2pt_theory(joint, I, A);
         RigidBody::new(G, A, M[i], inertia(A, Ixx[i], Iyy[i], Izz[i]));
+        visual(Cylinder::new(l[i], 0.5).color("grey").at(A, G));
+        visual(Sphere::new(0.8).color("red").at(A, P));
         parent = A;
         joint = P;
     }
@@ -66,5 +68,9 @@ fn main() -> Result<(), SimError> {
         &["alpha0", "alpha1", "alpha2", "beta0", "beta1", "beta2"],
     )?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
+    let scene = rudy::scene::Scene::new(&ConicalPendulum, &params, &traj);
+    scene.write_glb("target/rudy/three_link_conical_pendulum/scene.glb")?;
+    scene.write_html("target/rudy/three_link_conical_pendulum/scene.html", "three_link_conical_pendulum", 5.0)?;
+    println!("wrote target/rudy/three_link_conical_pendulum/scene.html and scene.glb");
     Ok(())
 }

@@ -60,6 +60,7 @@ macro_rules! n_link_pendulum_on_cart {
             Particle::new(prev, m[0]);
             load(prev, -m[0] * g * I.y);
             load(prev, F * I.x);
+            visual(Box::new("cart", 0.4, 0.2, 0.2).color("grey").at(I, prev));
             for i in 0..n {
                 let B = I.orientnew_axis(q[i + 1], I.z);
                 B.set_ang_vel(I, u[i + 1] * I.z);
@@ -67,6 +68,10 @@ macro_rules! n_link_pendulum_on_cart {
                 P.v2pt_theory(prev, I, B);
                 Particle::new(P, m[i + 1]);
                 load(P, -m[i + 1] * g * I.y);
+                // The link (a cylinder's axis is its local y: turned onto
+                // B.x) and the bob.
+                visual(Cylinder::new(l[i], 0.02).color("black").at(B.orientnew_axis(-pi / 2, B.z), prev.locatenew(l[i] / 2 * B.x)));
+                visual(Sphere::new(0.08).color("red").at(B, P));
                 prev = P;
             }
         }

@@ -524,6 +524,10 @@ impl Interp {
         let Stmt::Expr(e, _) = s else {
             return Err(self.err(s, "a visual is a shape such as `Sphere::new(r).at(A, P);` or `origin(O);`"));
         };
+        self.visual_expr(e)
+    }
+
+    fn visual_expr(&mut self, e: &Expr) -> R<()> {
         let mut methods = Vec::new();
         let mut base = e;
         while let Expr::MethodCall(mc) = base {
@@ -1134,6 +1138,15 @@ impl Interp {
         };
         let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
         let name = segs.join("::");
+        // `visual(Shape::new(..).at(frame, point))` in the model's body (in
+        // a loop, say): the same as a line of `visuals { .. }`.
+        if name == "visual" {
+            let [shape] = c.args.iter().collect::<Vec<_>>()[..] else {
+                return Err(self.err(c, "`visual` takes one shape: `visual(Sphere::new(r).at(A, P))`"));
+            };
+            self.visual_expr(shape)?;
+            return Ok(Value::Unit);
+        }
         let args = self.args(&c.args)?;
         let span_tokens = c.clone();
         match name.as_str() {
