@@ -42,6 +42,7 @@ rudy::model! {
     let bob = Particle::new(Pc, m_c);
 
     visuals {
+        Tube::new("rail", 0.03, [[-3.0, 0.0, 0.0], [3.0, 0.0, 0.0]]).color("grey").at(N, O);
         Box::new("block", 0.6, 0.3, 0.3).color("orange").at(N, Pab);
         Cylinder::new("upper link", l, 0.05).color("grey").at(B, Pab.locatenew(-l / 2 * B.y));
         Cylinder::new("lower link", l, 0.05).color("grey").at(C, Pbc.locatenew(-l / 2 * C.y));

@@ -2,7 +2,7 @@
 //! a mesh per shape and a node animation of each shape's pose), which
 //! Blender, three.js and any glTF viewer open.
 
-use crate::viz::{mesh, Mesh, VisualInfo};
+use crate::viz::{mesh, tube, Mesh, VisualInfo};
 use dyn_runtime::{Model, StateVector, Trajectory};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -62,7 +62,11 @@ impl Scene {
                 "PerspectiveCamera" | "OrthographicCamera" => cameras.push(view()),
                 "PointLight" => lights.push(view()),
                 shape => {
-                    let mesh = mesh(shape, d).expect("the macro accepts known shapes only");
+                    let mesh = if shape == "Tube" {
+                        tube(d[0] as f32, info.path)
+                    } else {
+                        mesh(shape, d).expect("the macro accepts known shapes only")
+                    };
                     shapes.push(SceneShape { info: *info, dimensions: *d, mesh });
                     drawn.push(i);
                 }
@@ -299,8 +303,12 @@ impl Scene {
                 "Torus" | "TorusKnot" => &["radius", "tube_radius"],
                 _ => &["radius"],
             };
-            let geometry: String =
+            let mut geometry: String =
                 names.iter().zip(s.dimensions).map(|(k, v)| format!(",\"{k}\":{v}")).collect::<Vec<_>>().concat();
+            if s.info.shape == "Tube" {
+                let points: Vec<String> = s.info.path.iter().map(|p| format!("[{},{},{}]", p[0], p[1], p[2])).collect();
+                geometry.push_str(&format!(",\"points\":[{}]", points.join(",")));
+            }
             let first = self.poses.first().map(|p| p[i]).unwrap_or(IDENTITY);
             objects.push(format!(
                 "\"{id}\":{{\"name\":{},\"color\":{},\"material\":{},\"type\":\"{}\"{geometry},\"reference_frame_name\":{},\"simulation_id\":{id},\"init_orientation\":{}}}",
@@ -317,12 +325,24 @@ impl Scene {
         // The model's cameras and lights, or PyDy's defaults.
         let fixed: Vec<[f32; 16]> = vec![camera; n];
         let default_camera = SceneView {
-            info: VisualInfo { name: "DefaultCamera", shape: "PerspectiveCamera", color: "white", material: "default" },
+            info: VisualInfo {
+                name: "DefaultCamera",
+                shape: "PerspectiveCamera",
+                color: "white",
+                material: "default",
+                path: &[],
+            },
             dimensions: [45.0, 1.0, 1000.0],
             poses: fixed.clone(),
         };
         let default_light = SceneView {
-            info: VisualInfo { name: "DefaultLight", shape: "PointLight", color: "white", material: "default" },
+            info: VisualInfo {
+                name: "DefaultLight",
+                shape: "PointLight",
+                color: "white",
+                material: "default",
+                path: &[],
+            },
             dimensions: [0.0; 3],
             poses: fixed,
         };

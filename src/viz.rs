@@ -270,6 +270,48 @@ fn icosahedron(radius: f32) -> Mesh {
     polyhedron(radius, &c, &faces)
 }
 
+/// PyDy's `Tube`: a tube of `radius` along the polyline `path` (in the
+/// shape's frame), open at its ends.
+pub fn tube(radius: f32, path: &[[f64; 3]]) -> Mesh {
+    let pts: Vec<[f32; 3]> = path.iter().map(|p| p.map(|c| c as f32)).collect();
+    let mut m = Mesh::default();
+    if pts.len() < 2 {
+        return m;
+    }
+    let radial = ROUND / 2;
+    // A normal carried along the line (parallel transport): the rings do
+    // not twist.
+    let first = normalize(sub(pts[1], pts[0]));
+    let mut normal = normalize(cross(first, if first[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] }));
+    for (k, &p) in pts.iter().enumerate() {
+        let tangent = if k == 0 {
+            first
+        } else if k + 1 == pts.len() {
+            normalize(sub(p, pts[k - 1]))
+        } else {
+            normalize(sub(pts[k + 1], pts[k - 1]))
+        };
+        let along = normal[0] * tangent[0] + normal[1] * tangent[1] + normal[2] * tangent[2];
+        normal = normalize(sub(normal, tangent.map(|t| t * along)));
+        let b = cross(tangent, normal);
+        for j in 0..=radial {
+            let v = TAU * j as f32 / radial as f32;
+            let (s, c) = v.sin_cos();
+            let dir = [c * normal[0] + s * b[0], c * normal[1] + s * b[1], c * normal[2] + s * b[2]];
+            m.vertex([p[0] + radius * dir[0], p[1] + radius * dir[1], p[2] + radius * dir[2]], dir);
+        }
+    }
+    for k in 0..pts.len() as u32 - 1 {
+        for j in 0..radial {
+            let a = k * (radial + 1) + j;
+            let b = a + radial + 1;
+            m.triangle(a, b, a + 1);
+            m.triangle(a + 1, b, b + 1);
+        }
+    }
+    m
+}
+
 /// A ring of `radius` about z with a tube of `tube`.
 fn torus(radius: f32, tube: f32) -> Mesh {
     tube_along(
@@ -436,6 +478,13 @@ mod tests {
         let k = mesh("TorusKnot", &[10.0, 1.0, 0.0]).unwrap();
         well_formed(&k);
         assert!(k.positions.len() > 1000 && mesh("Tube", &[1.0; 3]).is_none());
+        // A tube along x from 0 to 2 of radius 0.5, then up to (2, 1, 0).
+        let t = tube(0.5, &[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.0, 1.0, 0.0]]);
+        well_formed(&t);
+        assert_eq!(t.positions.len() as u32, 3 * (ROUND / 2 + 1));
+        let (lo, hi) = t.bounds();
+        assert!(lo[0] > -1e-5 && hi[0] < 2.5 + 1e-5, "{lo:?} {hi:?}");
+        assert!((lo[2] + 0.5).abs() < 1e-5 && (hi[2] - 0.5).abs() < 1e-5, "{lo:?} {hi:?}");
     }
 
     #[test]

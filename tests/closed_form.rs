@@ -396,3 +396,17 @@ fn visual_transforms_by_hand() {
     assert!((dims[0][0] - 2.0 * la).abs() < 1e-15 && (dims[0][1] - 0.005).abs() < 1e-15);
     assert!((dims[1][0] - p.w).abs() < 1e-15 && (dims[1][1] - p.h).abs() < 1e-15);
 }
+
+/// A `Tube` carries its centre line (PyDy's `Tube(radius, points)`), and its
+/// mesh follows it.
+#[test]
+fn tube_visual_carries_its_path() {
+    use models::multidof::*;
+    let rail = MultiDof::VISUALS.iter().find(|v| v.name == "rail").unwrap();
+    assert_eq!((rail.shape, rail.path), ("Tube", &[[-3.0, 0.0, 0.0], [3.0, 0.0, 0.0]][..]));
+    let p = MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let dims = MultiDof::visual_dimensions(&p);
+    let k = MultiDof::VISUALS.iter().position(|v| v.name == "rail").unwrap();
+    let (lo, hi) = rudy::viz::tube(dims[k][0] as f32, rail.path).bounds();
+    assert!((lo[0] + 3.0).abs() < 1e-6 && (hi[0] - 3.0).abs() < 1e-6 && (hi[1] - 0.03).abs() < 1e-6);
+}

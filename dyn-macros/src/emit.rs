@@ -904,7 +904,11 @@ pub fn emit(
     let (dim_body, dim_assigns) = prog_of_matrix(&em, &dim_rows, "out");
     let vis_info = m.visuals.iter().map(|v| {
         let (name, shape, color, material) = (&v.name, &v.shape, &v.color, &v.material);
-        quote!(#rt::__private::VisualInfo { name: #name, shape: #shape, color: #color, material: #material })
+        let path = v.path.iter().map(|p| {
+            let [x, y, z] = p.map(proc_macro2::Literal::f64_suffixed);
+            quote!([#x, #y, #z])
+        });
+        quote!(#rt::__private::VisualInfo { name: #name, shape: #shape, color: #color, material: #material, path: &[#(#path),*] })
     });
     let visual_fns = quote! {
         /// The shapes of `visuals { .. }`, in order.

@@ -246,6 +246,8 @@ const SHAPES: &[(&str, &[Option<f64>])] = &[
     ("PerspectiveCamera", &[Some(45.0), Some(1.0), Some(1000.0)]),
     ("OrthographicCamera", &[Some(1.0), Some(1000.0)]),
     ("PointLight", &[]),
+    // Its radius; the centre line follows as an array of points.
+    ("Tube", &[None]),
 ];
 
 /// Scalar functions, callable as `sin(x)` or `x.sin()`.
@@ -587,6 +589,39 @@ impl Interp {
             }
             _ => format!("{}{}", shape.to_lowercase(), self.m.visuals.len()),
         };
+        // `Tube::new(name, radius, [[x, y, z], ..])`: the points are numbers.
+        let mut path = Vec::new();
+        if shape == "Tube" {
+            let bad = "a tube's centre line is an array of at least two `[x, y, z]` points of numbers";
+            let Some((at, points)) = (args.len() == 2).then(|| args.remove(1)) else {
+                return Err(self.err(
+                    base,
+                    "`Tube::new` takes a radius and its centre line, `[[x, y, z], ..]` (after an optional name)",
+                ));
+            };
+            let Value::Array(items) = points else { return Err(self.err(&at, bad)) };
+            for item in items {
+                let Value::Array(c) = item else { return Err(self.err(&at, bad)) };
+                if c.len() != 3 {
+                    return Err(self.err(&at, bad));
+                }
+                let mut p = [0.0; 3];
+                for (k, v) in c.into_iter().enumerate() {
+                    p[k] = match v {
+                        Value::Int(n) => n as f64,
+                        Value::Scalar(id) => match self.m.arena.as_number(id) {
+                            Some(n) => n.to_f64(),
+                            None => return Err(self.err(&at, bad)),
+                        },
+                        _ => return Err(self.err(&at, bad)),
+                    };
+                }
+                path.push(p);
+            }
+            if path.len() < 2 {
+                return Err(self.err(&at, bad));
+            }
+        }
         if args.len() > defaults.len() || args.len() < defaults.iter().filter(|d| d.is_none()).count() {
             return Err(self.err(
                 base,
@@ -674,6 +709,7 @@ impl Interp {
             material,
             frame,
             point,
+            path,
         });
         Ok(())
     }

@@ -155,6 +155,8 @@ pub struct Visual {
     pub material: String,
     pub frame: FrameId,
     pub point: PointId,
+    /// A `Tube`'s centre line, as numbers.
+    pub path: Vec<[f64; 3]>,
 }
 
 #[derive(Clone, Debug)]
