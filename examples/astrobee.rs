@@ -28,7 +28,7 @@ rudy::model! {
     load(B, Tmag_1 * B.x + Tmag_2 * B.y + Tmag_3 * B.z);
 
     visuals {
-        Cube::new("astrobee", 0.3).color("silver").on(body);
+        Cube::new("astrobee", 0.3).color("silver").material("metal").on(body);
     }
 }
 

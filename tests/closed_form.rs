@@ -392,6 +392,10 @@ fn visual_transforms_by_hand() {
             }
         }
     }
+    // The same poses as glam matrices: the rod's local y axis is A.z.
+    let g = ChaosPendulum::visual_matrices(&x, &ChaosPendulumInputs {}, &p);
+    let y = g[0].transform_vector3(rudy::glam::Vec3::Y);
+    assert!((y.x as f64 - theta.sin()).abs() < 1e-6 && (y.z as f64 - theta.cos()).abs() < 1e-6);
     let dims = ChaosPendulum::visual_dimensions(&p);
     assert!((dims[0][0] - 2.0 * la).abs() < 1e-15 && (dims[0][1] - 0.005).abs() < 1e-15);
     assert!((dims[1][0] - p.w).abs() < 1e-15 && (dims[1][1] - p.h).abs() < 1e-15);

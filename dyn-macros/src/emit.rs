@@ -945,6 +945,18 @@ pub fn emit(
             out
         }
 
+        /// [`Self::visual_transforms`] as `glam::Mat4`s.
+        pub fn visual_matrices(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [#rt::__private::glam::Mat4; #nv] {
+            let m = Self::visual_transforms(x, r, p);
+            let mut out = [#rt::__private::glam::Mat4::IDENTITY; #nv];
+            let mut k = 0;
+            while k < #nv {
+                out[k] = #rt::__private::glam::Mat4::from_cols_array(&m[k]);
+                k += 1;
+            }
+            out
+        }
+
         /// Every visual's dimensions in PyDy's order (`Box`: width,
         /// height, depth; `Cylinder`, `Cone`: length, radius; `Plane`:
         /// length, width; `Torus`, `TorusKnot`: radius, tube radius; the

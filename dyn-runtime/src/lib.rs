@@ -22,6 +22,7 @@ pub mod sim;
 pub mod vector;
 pub mod visual;
 
+pub use glam;
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Model, ModelOde};
 pub use nalgebra;
@@ -48,5 +49,6 @@ pub mod __private {
     pub use crate::real::Real;
     pub use crate::visual::VisualInfo;
     pub use dyn_macros::model_impl;
+    pub use glam;
     pub use nalgebra;
 }
