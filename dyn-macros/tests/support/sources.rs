@@ -16,6 +16,7 @@ pub const MODELS: &[&str] = &[
     "n_link_pendulum_on_cart:1",
     "n_link_pendulum_on_cart:3",
     "n_link_pendulum_on_cart:10",
+    "n_body_pendulum:2",
 ];
 
 fn root() -> PathBuf {
