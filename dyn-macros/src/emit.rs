@@ -985,34 +985,6 @@ pub fn emit(
 
     let idx_all: Vec<usize> = (0..nu).collect();
     let dep_idx: Vec<usize> = (0..nd).collect();
-    let solve = if diagonal {
-        let idx: Vec<usize> = (0..nu).collect();
-        quote! {
-            #(
-                if mm[#idx][#idx] == 0.0 || !mm[#idx][#idx].is_finite() {
-                    return Err(#rt::__private::SingularMatrix { column: #idx });
-                }
-                dx[#slots] = f[#idx] / mm[#idx][#idx];
-            )*
-        }
-    } else {
-        quote! {
-            let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
-            #( dx[#slots] = ud[#idx_all]; )*
-        }
-    };
-    let solve = if nd > 0 {
-        quote! {
-            #solve
-            let mut ud_ind = [0.0; #nu];
-            #( ud_ind[#idx_all] = dx[#slots]; )*
-            let mut rates = [0.0; #nd];
-            Self::__dependent_rates(t, x, &r.to_array(), &p.to_array(), &ud_ind, &mut rates);
-            #( dx[#dep_slots] = rates[#dep_idx]; )*
-        }
-    } else {
-        solve
-    };
 
     let jacobian_fns = if let Some(j) = jac {
         let nlam = j.multipliers.len();
@@ -1290,15 +1262,7 @@ pub fn emit(
 
             /// `rhs` through the numeric mass matrix and a pivoting solve.
             pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
-                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
-                let mut dx = [0.0; #nx];
-                let mut i = 0;
-                while i < #nq {
-                    dx[i] = qd[i];
-                    i += 1;
-                }
-                #solve
-                Ok(dx)
+                Self::__rhs_numeric(t, x, &r.to_array(), &p.to_array())
             }
     };
     let rhs_numeric_solve = quote! {
@@ -1313,15 +1277,7 @@ pub fn emit(
 
             /// The same as `rhs` (its solve pivots already).
             pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
-                let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
-                let mut dx = [0.0; #nx];
-                let mut i = 0;
-                while i < #nq {
-                    dx[i] = qd[i];
-                    i += 1;
-                }
-                #solve
-                Ok(dx)
+                Self::__rhs_numeric(t, x, &r.to_array(), &p.to_array())
             }
     };
     // `rhs` in any scalar type (f32 on a microcontroller): the straight-line
@@ -1336,12 +1292,26 @@ pub fn emit(
     } else {
         TokenStream::new()
     };
+    let numeric_solve = if diagonal {
+        let idx: Vec<usize> = (0..nu).collect();
+        quote! {
+            let mut ud = [S::ZERO; #nu];
+            #(
+                if mm[#idx][#idx] == S::ZERO || !mm[#idx][#idx].is_finite() {
+                    return Err(#rt::__private::SingularMatrix { column: #idx });
+                }
+                ud[#idx] = f[#idx] / mm[#idx][#idx];
+            )*
+        }
+    } else {
+        quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;)
+    };
     let generic_numeric = quote! {
         let mut qd = [S::ZERO; #nq];
         let mut mm = [[S::ZERO; #nu]; #nu];
         let mut f = [S::ZERO; #nu];
         Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
-        let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
+        #numeric_solve
         let mut dx = [S::ZERO; #nx];
         let mut i = 0;
         while i < #nq {
@@ -1365,13 +1335,22 @@ pub fn emit(
         TokenStream::new()
     };
     let rhs_generic = quote! {
+        /// `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing
+        /// and a numeric solve (a division per speed when `M` is
+        /// structurally diagonal; Cholesky, else LU), in any scalar type:
+        /// `rhs_pivoting` and the fallback of `rhs_generic`.
+        #[doc(hidden)]
+        pub fn __rhs_numeric<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np]) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+            #generic_numeric
+        }
+
         /// [`Self::rhs`] in any scalar type `S` (`f32` or `f64`), on plain
         /// arrays (`Params::to_scalars`, `State::to_scalars`): the same
         /// straight-line program, allocation-free and `no_std`.
         #[inline]
         pub fn rhs_generic<S: #rt::__private::Real>(t: S, x: &[S; #nx], r: &[S; #nr], p: &[S; #np]) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
             #generic_symbolic
-            #generic_numeric
+            Self::__rhs_numeric(t, x, r, p)
         }
     };
     let rhs_fns = match &eqs.numeric {
