@@ -14,6 +14,7 @@ model on stdout (`"timeout": true` when SymPy did not finish).
 """
 
 import json
+import os
 import subprocess
 import sys
 import time
@@ -24,32 +25,11 @@ DEFAULT = ["pend:40", "chain:1", "chain:2", "chain:5", "chain:10", "chain:20",
 
 
 def chain(n):
-    """rudy's `n_body_pendulum!` (the seed's 1.20 model without collisions)."""
-    import sympy as sm
-    import sympy.physics.mechanics as me
-    q = me.dynamicsymbols('q0:{}'.format(3 * n))
-    u = me.dynamicsymbols('u0:{}'.format(3 * n))
-    g, m, l, iXX, iYY, iZZ = sm.symbols('g m l iXX iYY iZZ')
-    N = me.ReferenceFrame('N')
-    joint = me.Point('P0')
-    joint.set_vel(N, 0)
-    parent = N
-    kd, bodies = [], []
-    for i in range(n):
-        A = me.ReferenceFrame('A{}'.format(i))
-        A.orient_body_fixed(parent, (q[3 * i], q[3 * i + 1], q[3 * i + 2]), '123')
-        rel = A.ang_vel_in(parent)
-        kd += [u[3 * i + k] - rel.dot(uv) for k, uv in enumerate((A.x, A.y, A.z))]
-        A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z)
-        center = joint.locatenew('G{}'.format(i), l / 2 * A.y)
-        center.v2pt_theory(joint, N, A)
-        bodies.append(me.RigidBody('B{}'.format(i), center, A, m, (me.inertia(A, iXX, iYY, iZZ), center)))
-        end = joint.locatenew('P{}'.format(i + 1), l * A.y)
-        end.v2pt_theory(joint, N, A)
-        parent, joint = A, end
-    kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
-    kane.kanes_equations(bodies, loads=[(b.masscenter, -m * g * N.y) for b in bodies])
-    return kane, [g, m, l, iXX, iYY, iZZ], [9.81, 1.0, 1.0, 0.05, 0.02, 0.05]
+    """rudy's `n_body_pendulum!`, as the reference script builds it."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "reference"))
+    from make_reference import nbody_kane
+    kane, _, _, consts = nbody_kane(n)
+    return kane, list(consts), [9.81, 1.0, 1.0, 0.05, 0.02, 0.05]
 
 
 def one(spec):

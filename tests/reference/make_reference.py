@@ -473,12 +473,13 @@ def conical3():
     }
 
 
-def nbody2():
-    """The seed's 3D n-body pendulum (1.20) for n = 2 without collisions, as
-    rudy's `n_body_pendulum!` writes it: body-fixed '123' angles relative to
-    the parent, speeds the angular velocity relative to the parent in the
-    child's axes."""
-    n = 2
+def nbody_kane(n):
+    """The seed's 3D n-body pendulum (1.20) without collisions, as rudy's
+    `n_body_pendulum!` writes it: body-fixed '123' angles relative to the
+    parent, speeds the angular velocity relative to the parent in the
+    child's axes. Returns the KanesMethod (equations formed), q, u and the
+    constants (g, m, l, iXX, iYY, iZZ). `benches/compare/pydy_scaling.py`
+    uses it too."""
     q = me.dynamicsymbols('q0:{}'.format(3 * n))
     u = me.dynamicsymbols('u0:{}'.format(3 * n))
     g, m, l, iXX, iYY, iZZ = sm.symbols('g m l iXX iYY iZZ')
@@ -502,6 +503,12 @@ def nbody2():
     loads = [(b.masscenter, -m * g * N.y) for b in bodies]
     kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
     kane.kanes_equations(bodies, loads=loads)
+    return kane, q, u, (g, m, l, iXX, iYY, iZZ)
+
+
+def nbody2():
+    """`nbody_kane(2)` with the reference's constants and initial state."""
+    kane, q, u, (g, m, l, iXX, iYY, iZZ) = nbody_kane(2)
     constants = {g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05}
     x0 = [0.3, 0.1, 0.8, -0.2, 0.4, 0.5] + [0.0, 1.0, 0.0, 0.5, 0.0, -0.3]
     return {
