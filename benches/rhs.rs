@@ -124,19 +124,7 @@ fn bicycle_linearize(b: divan::Bencher) {
     use bicycle::*;
     let p = benchmark_params();
     let r = CarvalloWhippleInputs::default();
-    let upright = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 0.0,
-        q5: 0.3,
-        u4: 0.0,
-        u6: -5.0 / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    let x = CarvalloWhipple::complete_state(&upright.into(), &r, &p).unwrap();
+    let x = upright_state(&p, 5.0).unwrap();
     b.bench(|| CarvalloWhipple::linearize(black_box(&x), &r, black_box(&p)));
 }
 

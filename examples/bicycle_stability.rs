@@ -15,21 +15,8 @@ use rudy::plot::Plot;
 
 /// The roll/steer eigenvalues at forward speed `v`, sorted by real part.
 fn eigenvalues(p: &CarvalloWhippleParams, v: f64) -> Result<Vec<Complex<f64>>, Box<dyn std::error::Error>> {
-    let upright = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 0.0,
-        q5: 0.3,
-        u4: 0.0,
-        u6: -v / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
     let r = CarvalloWhippleInputs::default();
-    // The pitch and the dependent speeds from the constraints.
-    let x = CarvalloWhipple::complete_state(&upright.into(), &r, p)?;
+    let x = upright_state(p, v)?;
     let (a, _) = CarvalloWhipple::linearize(&x, &r, p)?;
     let names = CarvalloWhipple::INDEPENDENT_STATE_NAMES;
     let at = |n: &str| names.iter().position(|m| *m == n).expect("an independent state");

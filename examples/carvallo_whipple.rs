@@ -146,6 +146,25 @@ pub fn seed_initial_state(p: &CarvalloWhippleParams) -> Result<CarvalloWhippleSt
     Ok(CarvalloWhippleState::from(x))
 }
 
+/// Upright, straight-ahead rolling at forward speed `v` (the linear
+/// benchmark's operating point): the pitch and the dependent speeds
+/// completed from the constraints.
+pub fn upright_state(p: &CarvalloWhippleParams, v: f64) -> Result<[f64; 10], rudy::NotConverged> {
+    let guess = CarvalloWhippleState {
+        q3: 0.0,
+        q4: 0.0,
+        q7: 0.0,
+        q5: 0.3,
+        u4: 0.0,
+        u6: -v / p.rr,
+        u7: 0.0,
+        u3: 0.0,
+        u5: 0.0,
+        u8: 0.0,
+    };
+    CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleInputs::default(), p)
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let p = benchmark_params();
     let x0 = seed_initial_state(&p)?;

@@ -43,19 +43,7 @@ fn benchmark_a(b: &Value, v: f64) -> Matrix4<f64> {
 /// Upright, straight ahead at forward speed `v`: the pitch and the dependent
 /// speeds completed from the constraints.
 fn operating_point(p: &CarvalloWhippleParams, v: f64) -> [f64; 10] {
-    let guess = CarvalloWhippleState {
-        q3: 0.0,
-        q4: 0.0,
-        q7: 0.0,
-        q5: 0.3,
-        u4: 0.0,
-        u6: -v / p.rr,
-        u7: 0.0,
-        u3: 0.0,
-        u5: 0.0,
-        u8: 0.0,
-    };
-    CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleInputs::default(), p).unwrap()
+    upright_state(p, v).unwrap()
 }
 
 /// The model's linearization in its independent states, reduced to roll,
