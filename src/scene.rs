@@ -65,7 +65,9 @@ impl Scene {
                     let mesh = if shape == "Tube" {
                         tube(d[0] as f32, info.path)
                     } else {
-                        mesh(shape, d).expect("the macro accepts known shapes only")
+                        // The macro knows every shape it accepts; a hand-written
+                        // `Model` naming another draws nothing rather than panics.
+                        mesh(shape, d).unwrap_or_default()
                     };
                     shapes.push(SceneShape { info: *info, dimensions: *d, mesh });
                     drawn.push(i);
