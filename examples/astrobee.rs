@@ -33,12 +33,12 @@ rudy::model! {
 }
 
 fn main() -> Result<(), SimError> {
-    let params = AstrobeeParams { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
+    let constants = AstrobeeConstants { m: 7.0, I_x: 0.1083, I_y: 0.1083, I_z: 0.1083 };
     let mut x0 = AstrobeeState::from_array(&[0.0; 12]);
     x0.u_x = 0.2;
     x0.u_3 = 0.5;
     // Inputs default to zero, as in the documentation's run.
-    let traj = Simulation::new(Astrobee, params, x0).times(linspace(0.0, 50.0, 1000)).run()?;
+    let traj = Simulation::new(Astrobee, constants, x0).times(linspace(0.0, 50.0, 1000)).run()?;
     let last = traj.last();
     println!(
         "astrobee: {} steps, {} rhs evaluations, {} operations per evaluation",
@@ -47,11 +47,12 @@ fn main() -> Result<(), SimError> {
         Astrobee::OPS_EVAL
     );
     println!("x(50) = {:.4} m, q3(50) = {:.4} rad (drifting at 0.2 m/s, spinning at 0.5 rad/s)", last.x, last.q3);
-    let csv = traj.save_run("target/rudy-examples", "astrobee", &["x", "q3", "u_x", "u_3"])?;
+    let dir = rudy::output_dir("astrobee")?;
+    let csv = traj.save_run(&dir, "astrobee", &["x", "q3", "u_x", "u_3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
-    let scene = rudy::scene::Scene::new(&Astrobee, &params, &traj);
-    scene.write_glb("target/rudy/astrobee/scene.glb")?;
-    scene.write_html("target/rudy/astrobee/scene.html", "astrobee", 1.0)?;
-    println!("wrote target/rudy/astrobee/scene.html and scene.glb");
+    let scene = rudy::scene::Scene::new(&Astrobee, &constants, &traj);
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "astrobee", 1.0)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

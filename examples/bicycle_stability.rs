@@ -14,8 +14,8 @@ use rudy::nalgebra::{Complex, Matrix4};
 use rudy::plot::Plot;
 
 /// The roll/steer eigenvalues at forward speed `v`, sorted by real part.
-fn eigenvalues(p: &CarvalloWhippleParams, v: f64) -> Result<Vec<Complex<f64>>, Box<dyn std::error::Error>> {
-    let r = CarvalloWhippleInputs::default();
+fn eigenvalues(p: &CarvalloWhippleConstants, v: f64) -> Result<Vec<Complex<f64>>, Box<dyn std::error::Error>> {
+    let r = CarvalloWhippleSpecifieds::default();
     let x = upright_state(p, v)?;
     let (a, _) = CarvalloWhipple::linearize(&x, &r, p)?;
     let names = CarvalloWhipple::INDEPENDENT_STATE_NAMES;
@@ -76,14 +76,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("capsize speed v_c = {v_c:.12} m/s (published 6.02426201538837)");
     println!("self-stable for {v_w:.4} < v < {v_c:.4} m/s");
 
-    let dir = std::path::Path::new("target/rudy-examples");
-    std::fs::create_dir_all(dir)?;
+    let dir = rudy::output_dir("bicycle_stability")?;
     let mut csv = String::from("v,re1,im1,re2,im2,re3,im3,re4,im4\n");
     for (v, e) in &table {
         let cells: Vec<String> = e.iter().map(|z| format!("{},{}", z.re, z.im)).collect();
         csv.push_str(&format!("{v},{}\n", cells.join(",")));
     }
-    std::fs::write(dir.join("bicycle_stability.csv"), csv)?;
+    let csv_path = dir.join("bicycle_stability.csv");
+    std::fs::write(&csv_path, csv).map_err(|e| format!("{}: {e}", csv_path.display()))?;
     let real: Vec<(f64, f64)> = table.iter().flat_map(|(v, e)| e.iter().map(move |z| (*v, z.re))).collect();
     let imag: Vec<(f64, f64)> =
         table.iter().flat_map(|(v, e)| e.iter().filter(|z| z.im > 0.0).map(move |z| (*v, z.im))).collect();

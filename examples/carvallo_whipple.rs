@@ -94,8 +94,8 @@ carvallo_whipple!(
 );
 
 /// The benchmark parameters in the seed's form (Moore 2012).
-pub fn benchmark_params() -> CarvalloWhippleParams {
-    CarvalloWhippleParams {
+pub fn benchmark_params() -> CarvalloWhippleConstants {
+    CarvalloWhippleConstants {
         rf: 0.35,
         rr: 0.3,
         d1: 0.9534570696121849,
@@ -129,7 +129,7 @@ pub fn benchmark_params() -> CarvalloWhippleParams {
 /// 1e-8 (exactly 0 divides by zero in this formulation), the pitch solved
 /// from the holonomic constraint (18 degrees for the benchmark bicycle) and
 /// the dependent speeds from the velocity constraints.
-pub fn seed_initial_state(p: &CarvalloWhippleParams) -> Result<CarvalloWhippleState, rudy::NotConverged> {
+pub fn seed_initial_state(p: &CarvalloWhippleConstants) -> Result<CarvalloWhippleState, rudy::NotConverged> {
     let guess = CarvalloWhippleState {
         q3: 0.0,
         q4: 0.0,
@@ -142,14 +142,14 @@ pub fn seed_initial_state(p: &CarvalloWhippleParams) -> Result<CarvalloWhippleSt
         u5: 0.0,
         u8: 0.0,
     };
-    let x = CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleInputs::default(), p)?;
+    let x = CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleSpecifieds::default(), p)?;
     Ok(CarvalloWhippleState::from(x))
 }
 
 /// Upright, straight-ahead rolling at forward speed `v` (the linear
 /// benchmark's operating point): the pitch and the dependent speeds
 /// completed from the constraints.
-pub fn upright_state(p: &CarvalloWhippleParams, v: f64) -> Result<[f64; 10], rudy::NotConverged> {
+pub fn upright_state(p: &CarvalloWhippleConstants, v: f64) -> Result<[f64; 10], rudy::NotConverged> {
     let guess = CarvalloWhippleState {
         q3: 0.0,
         q4: 0.0,
@@ -162,7 +162,7 @@ pub fn upright_state(p: &CarvalloWhippleParams, v: f64) -> Result<[f64; 10], rud
         u5: 0.0,
         u8: 0.0,
     };
-    CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleInputs::default(), p)
+    CarvalloWhipple::complete_state(&guess.into(), &CarvalloWhippleSpecifieds::default(), p)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -175,7 +175,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Simulation::new(CarvalloWhipple, p, x0)
             .times(linspace(0.0, 6.0, 180))
             .tolerances(1.49012e-8, 1.49012e-8)
-            .project_constraints(project)
+            .complete_state_each_step(project)
             .run()
     };
     let worst = |t: &rudy::Trajectory<CarvalloWhipple>| {
@@ -197,11 +197,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         h[h.len() - 1],
         worst(&free)
     );
-    let csv = traj.save_run("target/rudy-examples", "carvallo_whipple", &["q4", "q7", "u4", "u7"])?;
+    let dir = rudy::output_dir("carvallo_whipple")?;
+    let csv = traj.save_run(&dir, "carvallo_whipple", &["q4", "q7", "u4", "u7"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
     let scene = rudy::scene::Scene::new(&CarvalloWhipple, &p, &traj);
-    scene.write_glb("target/rudy/carvallo_whipple/scene.glb")?;
-    scene.write_html("target/rudy/carvallo_whipple/scene.html", "Carvallo-Whipple bicycle", 0.5)?;
-    println!("wrote target/rudy/carvallo_whipple/scene.html and scene.glb");
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "Carvallo-Whipple bicycle", 0.5)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

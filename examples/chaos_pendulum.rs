@@ -52,9 +52,9 @@ rudy::model! {
 }
 
 fn main() -> Result<(), SimError> {
-    let params = ChaosPendulumParams { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let constants = ChaosPendulumConstants { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
     let x0 = ChaosPendulumState { theta: 45f64.to_radians(), phi: 0.5f64.to_radians(), omega: 0.0, alpha: 0.0 };
-    let traj = Simulation::new(ChaosPendulum, params, x0).times(linspace(0.0, 10.0, 300)).run()?;
+    let traj = Simulation::new(ChaosPendulum, constants, x0).times(linspace(0.0, 10.0, 300)).run()?;
     let energy = traj.column("energy").expect("declared output");
     let drift = energy.iter().map(|e| (e - energy[0]).abs()).fold(0.0, f64::max);
     println!(
@@ -68,17 +68,18 @@ fn main() -> Result<(), SimError> {
         traj.last().theta,
         traj.last().phi
     );
-    let csv = traj.save_run("target/rudy-examples", "chaos_pendulum", &["theta", "phi"])?;
+    let dir = rudy::output_dir("chaos_pendulum")?;
+    let csv = traj.save_run(&dir, "chaos_pendulum", &["theta", "phi"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
     // The seed's scene as a glTF animation (Blender, three.js, any glTF viewer).
-    let scene = rudy::scene::Scene::new(&ChaosPendulum, &params, &traj);
-    let glb = "target/rudy/chaos_pendulum/scene.glb";
-    scene.write_glb(glb)?;
+    let scene = rudy::scene::Scene::new(&ChaosPendulum, &constants, &traj);
+    let glb = dir.join("scene.glb");
+    scene.write_glb(&glb)?;
     // And PyDy's two files, for its viewer.
-    let (desc, _) = scene.write_pydy_json("target/rudy/chaos_pendulum", "chaos_pendulum")?;
+    let (desc, _) = scene.write_pydy_json(&dir, "chaos_pendulum")?;
     // And a self-contained page that plays it in any browser.
-    let html = "target/rudy/chaos_pendulum/scene.html";
-    scene.write_html(html, "Chaos pendulum", 0.1)?;
-    println!("wrote {glb}, {html} and {}", desc.display());
+    let html = dir.join("scene.html");
+    scene.write_html(&html, "Chaos pendulum", 0.1)?;
+    println!("wrote {}, {} and {}", glb.display(), html.display(), desc.display());
     Ok(())
 }

@@ -30,10 +30,10 @@ rudy::model! {
 }
 
 fn main() -> Result<(), SimError> {
-    let params = MassSpringDamperParams { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
+    let constants = MassSpringDamperConstants { m: 1.0, k: 10.0, c: 0.4, g: 9.8 };
     let x0 = MassSpringDamperState { x: 0.1, v: -1.0 };
-    let traj = Simulation::new(MassSpringDamper, params, x0)
-        .inputs_fn(|t, _x| MassSpringDamperInputs { F: t.sin() })
+    let traj = Simulation::new(MassSpringDamper, constants, x0)
+        .specifieds_fn(|t, _x| MassSpringDamperSpecifieds { F: t.sin() })
         .times(linspace(0.0, 10.0, 1000))
         .run()?;
     let last = traj.last();
@@ -44,11 +44,12 @@ fn main() -> Result<(), SimError> {
         traj.rhs_evaluations()
     );
     println!("x(10) = {:.6}, v(10) = {:.6}", last.x, last.v);
-    let csv = traj.save_run("target/rudy-examples", "mass_spring_damper", &["x", "v"])?;
+    let dir = rudy::output_dir("mass_spring_damper")?;
+    let csv = traj.save_run(&dir, "mass_spring_damper", &["x", "v"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
-    let scene = rudy::scene::Scene::new(&MassSpringDamper, &params, &traj);
-    scene.write_glb("target/rudy/mass_spring_damper/scene.glb")?;
-    scene.write_html("target/rudy/mass_spring_damper/scene.html", "mass_spring_damper", 0.5)?;
-    println!("wrote target/rudy/mass_spring_damper/scene.html and scene.glb");
+    let scene = rudy::scene::Scene::new(&MassSpringDamper, &constants, &traj);
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "mass_spring_damper", 0.5)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

@@ -57,12 +57,12 @@ rudy::model! {
 }
 
 fn main() -> Result<(), SimError> {
-    let params =
-        MultiDofParams { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let constants =
+        MultiDofConstants { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
     let x0 = MultiDofState { q1: 1.0, q2: 0.0, q3: 0.0, u1: 0.0, u2: 0.0, u3: 0.0 };
     // The documentation's third choice: a sinusoidal force, a constant torque.
-    let traj = Simulation::new(MultiDof, params, x0)
-        .inputs_fn(|t, _x| MultiDofInputs { F: (2.0 * std::f64::consts::PI * t).sin(), T: 1.0 })
+    let traj = Simulation::new(MultiDof, constants, x0)
+        .specifieds_fn(|t, _x| MultiDofSpecifieds { F: (2.0 * std::f64::consts::PI * t).sin(), T: 1.0 })
         .times(linspace(0.0, 20.0, 500))
         .run()?;
     let last = traj.last();
@@ -73,11 +73,12 @@ fn main() -> Result<(), SimError> {
         MultiDof::OPS_EVAL
     );
     println!("q1(20) = {:.4} m, q2(20) = {:.4} rad, q3(20) = {:.4} rad", last.q1, last.q2, last.q3);
-    let csv = traj.save_run("target/rudy-examples", "multi_dof_holonomic", &["q1", "q2", "q3"])?;
+    let dir = rudy::output_dir("multi_dof_holonomic")?;
+    let csv = traj.save_run(&dir, "multi_dof_holonomic", &["q1", "q2", "q3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
-    let scene = rudy::scene::Scene::new(&MultiDof, &params, &traj);
-    scene.write_glb("target/rudy/multi_dof_holonomic/scene.glb")?;
-    scene.write_html("target/rudy/multi_dof_holonomic/scene.html", "multi_dof_holonomic", 1.0)?;
-    println!("wrote target/rudy/multi_dof_holonomic/scene.html and scene.glb");
+    let scene = rudy::scene::Scene::new(&MultiDof, &constants, &traj);
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "multi_dof_holonomic", 1.0)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

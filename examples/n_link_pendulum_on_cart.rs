@@ -10,9 +10,9 @@ rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 
 fn main() -> Result<(), SimError> {
     let hanging = -std::f64::consts::FRAC_PI_2 + 0.1;
-    let params = Cart3Params { g: 9.81, m: [1.0; 4], l: [1.0; 3] };
+    let constants = Cart3Constants { g: 9.81, m: [1.0; 4], l: [1.0; 3] };
     let x0 = Cart3State { q: [0.0, hanging, hanging, hanging], u: [0.0; 4] };
-    let traj = Simulation::new(Cart3, params, x0).times(linspace(0.0, 10.0, 1000)).run()?;
+    let traj = Simulation::new(Cart3, constants, x0).times(linspace(0.0, 10.0, 1000)).run()?;
     println!(
         "Cart3: {} steps, {} rhs evaluations; q(10) = {:.4?}",
         traj.steps(),
@@ -27,11 +27,12 @@ fn main() -> Result<(), SimError> {
     ] {
         println!("{name}: {ops} operations per evaluation");
     }
-    let csv = traj.save_run("target/rudy-examples", "n_link_pendulum_on_cart", &["q0", "q1", "q2", "q3"])?;
+    let dir = rudy::output_dir("n_link_pendulum_on_cart")?;
+    let csv = traj.save_run(&dir, "n_link_pendulum_on_cart", &["q0", "q1", "q2", "q3"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
-    let scene = rudy::scene::Scene::new(&Cart3, &params, &traj);
-    scene.write_glb("target/rudy/n_link_pendulum_on_cart/scene.glb")?;
-    scene.write_html("target/rudy/n_link_pendulum_on_cart/scene.html", "n_link_pendulum_on_cart", 0.5)?;
-    println!("wrote target/rudy/n_link_pendulum_on_cart/scene.html and scene.glb");
+    let scene = rudy::scene::Scene::new(&Cart3, &constants, &traj);
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "n_link_pendulum_on_cart", 0.5)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

@@ -36,10 +36,10 @@ rudy::model! {
 }
 
 /// The documentation's values: 10 m links of 10 kg, 0.5 m radius, 5 kg bobs.
-pub fn documented_params() -> ConicalPendulumParams {
+pub fn documented_params() -> ConicalPendulumConstants {
     let (length, mass, radius) = (10.0, 10.0, 0.5);
     let ixx = mass * (3.0 * radius * radius + length * length) / 12.0;
-    ConicalPendulumParams {
+    ConicalPendulumConstants {
         m: [5.0; 3],
         M: [mass; 3],
         l: [length; 3],
@@ -51,10 +51,10 @@ pub fn documented_params() -> ConicalPendulumParams {
 }
 
 fn main() -> Result<(), SimError> {
-    let params = documented_params();
+    let constants = documented_params();
     let ten = 10f64.to_radians();
     let x0 = ConicalPendulumState { alpha: [ten; 3], beta: [ten; 3], omega: [0.0; 3], delta: [0.0; 3] };
-    let traj = Simulation::new(ConicalPendulum, params, x0).times(linspace(0.0, 10.0, 600)).run()?;
+    let traj = Simulation::new(ConicalPendulum, constants, x0).times(linspace(0.0, 10.0, 600)).run()?;
     println!(
         "three_link_conical_pendulum: {} steps, {} rhs evaluations, {} operations per evaluation",
         traj.steps(),
@@ -62,15 +62,13 @@ fn main() -> Result<(), SimError> {
         ConicalPendulum::OPS_EVAL
     );
     println!("alpha(10) = {:.4?} rad", traj.last().alpha);
-    let csv = traj.save_run(
-        "target/rudy-examples",
-        "three_link_conical_pendulum",
-        &["alpha0", "alpha1", "alpha2", "beta0", "beta1", "beta2"],
-    )?;
+    let dir = rudy::output_dir("three_link_conical_pendulum")?;
+    let csv =
+        traj.save_run(&dir, "three_link_conical_pendulum", &["alpha0", "alpha1", "alpha2", "beta0", "beta1", "beta2"])?;
     println!("wrote {} and its plot (.svg, .png)", csv.display());
-    let scene = rudy::scene::Scene::new(&ConicalPendulum, &params, &traj);
-    scene.write_glb("target/rudy/three_link_conical_pendulum/scene.glb")?;
-    scene.write_html("target/rudy/three_link_conical_pendulum/scene.html", "three_link_conical_pendulum", 5.0)?;
-    println!("wrote target/rudy/three_link_conical_pendulum/scene.html and scene.glb");
+    let scene = rudy::scene::Scene::new(&ConicalPendulum, &constants, &traj);
+    scene.write_glb(dir.join("scene.glb"))?;
+    scene.write_html(dir.join("scene.html"), "three_link_conical_pendulum", 5.0)?;
+    println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     Ok(())
 }

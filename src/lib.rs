@@ -25,22 +25,56 @@
 //!     gravity(-g * N.y);
 //! }
 //!
-//! let p = PendulumParams { m: 1.0, l: 2.0, g: 9.81 };
+//! let p = PendulumConstants { m: 1.0, l: 2.0, g: 9.81 };
 //! let x = PendulumState { q: 0.3, u: 0.0 };
-//! let dx = Pendulum::rhs(0.0, &x.into(), &PendulumInputs {}, &p).unwrap();
+//! let dx = Pendulum::rhs(0.0, &x.into(), &PendulumSpecifieds {}, &p).unwrap();
 //! // q'' = -(g / l) cos q for an angle measured from the horizontal N.x.
 //! assert!((dx[1] + 9.81 / 2.0 * 0.3f64.cos()).abs() < 1e-12);
 //! ```
 
-pub use dyn_runtime::*;
+#![cfg_attr(docsrs, feature(doc_cfg))]
+
+// The model language.
+pub use dyn_runtime::model;
+
+// What generated code implements and what generic code over models names.
+pub use dyn_runtime::{Model, ModelOde, NotConverged, Real, SingularMatrix, StateVector, VisualInfo};
+
+// Running a model: the driver, its settings and its results.
+pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};
+
+// The integrators (`Rk4`, `DormandPrince`, `Dop853`, `Radau5`, the
+// `Integrator` and `OdeSystem` traits, the firmware's `rk4_step`) and the
+// linear analysis of `linearize`'s matrices.
+pub use dyn_runtime::{integrate, linear};
+
+/// nalgebra, whose matrices the generated `mass_matrix`, `forcing`,
+/// `linearize` and friends return.
+pub use dyn_runtime::nalgebra;
+
+/// glam, whose `Mat4` [`viz::transform`] gives for a visual's pose.
+#[cfg(feature = "viz")]
+pub use glam;
 
 pub mod models;
+mod output;
+pub use output::output_dir;
+#[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(feature = "viz")]
 pub mod scene;
+#[cfg(feature = "viz")]
 pub mod viz;
 
-/// The names most programs need.
+/// The names most programs need: `use rudy::prelude::*;`.
 pub mod prelude {
+    #[cfg(feature = "plot")]
     pub use crate::plot::PlotTrajectory;
     pub use dyn_runtime::{linspace, Control, Method, Model, SimError, Simulation, Trajectory};
 }
+
+/// The README's code blocks, compiled and run as doctests so that the README
+/// cannot drift from the API.
+#[cfg(all(doctest, feature = "plot", feature = "viz"))]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

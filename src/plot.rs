@@ -46,7 +46,7 @@ impl<M: Model> PlotTrajectory for Trajectory<M> {
 
     fn save_run(&self, dir: impl AsRef<Path>, stem: &str, columns: &[&str]) -> Result<std::path::PathBuf, SimError> {
         let dir = dir.as_ref();
-        std::fs::create_dir_all(dir)?;
+        std::fs::create_dir_all(dir).map_err(|e| crate::output::at(dir, e))?;
         let csv = dir.join(format!("{stem}.csv"));
         self.save_csv(&csv)?;
         let plot = self.plot(columns)?.title(stem);
@@ -63,6 +63,14 @@ fn register_font() {
         // The font is embedded; registering it cannot fail on a valid file.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
     });
+}
+
+/// A drawing failure with the file it was drawing into.
+fn in_file(path: &Path, e: SimError) -> SimError {
+    match e {
+        SimError::Io(e) => SimError::Io(crate::output::at(path, e)),
+        other => other,
+    }
 }
 
 fn failed(e: impl std::fmt::Display) -> SimError {
@@ -123,16 +131,20 @@ impl Plot {
         self
     }
 
+    /// Draws the plot into an SVG file; an error names the path.
     pub fn save_svg(&self, path: impl AsRef<Path>) -> Result<(), SimError> {
         register_font();
-        let root = SVGBackend::new(path.as_ref(), self.size).into_drawing_area();
-        self.draw(root)
+        let path = path.as_ref();
+        let root = SVGBackend::new(path, self.size).into_drawing_area();
+        self.draw(root).map_err(|e| in_file(path, e))
     }
 
+    /// Draws the plot into a PNG file; an error names the path.
     pub fn save_png(&self, path: impl AsRef<Path>) -> Result<(), SimError> {
         register_font();
-        let root = BitMapBackend::new(path.as_ref(), self.size).into_drawing_area();
-        self.draw(root)
+        let path = path.as_ref();
+        let root = BitMapBackend::new(path, self.size).into_drawing_area();
+        self.draw(root).map_err(|e| in_file(path, e))
     }
 
     // `!(a > b)` also catches NaN bounds (an all-NaN column).

@@ -2,6 +2,7 @@
 //! a mesh per shape and a node animation of each shape's pose), which
 //! Blender, three.js and any glTF viewer open.
 
+use crate::output::at;
 use crate::viz::{mesh, tube, Mesh, VisualInfo};
 use dyn_runtime::{Model, StateVector, Trajectory};
 use std::fmt::Write as _;
@@ -39,19 +40,19 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// The scene of `model`'s visuals along `trajectory` (inputs at zero:
+    /// The scene of `model`'s visuals along `trajectory` (specifieds at zero:
     /// a shape's pose depends on the state).
-    pub fn new<M: Model>(model: &M, params: &M::Params, trajectory: &Trajectory<M>) -> Scene {
+    pub fn new<M: Model>(model: &M, constants: &M::Constants, trajectory: &Trajectory<M>) -> Scene {
         let n = M::VISUALS.len();
         let mut dims = vec![[0.0; 3]; n];
-        model.visual_dimensions(params, &mut dims);
-        let inputs = M::Inputs::from(M::InputVector::zeros());
+        model.visual_dimensions(constants, &mut dims);
+        let specifieds = M::Specifieds::from(M::SpecifiedVector::zeros());
         let all: Vec<Vec<[f32; 16]>> = trajectory
             .states()
             .iter()
             .map(|x| {
                 let mut out = vec![[0.0f32; 16]; n];
-                model.visual_transforms(x, &inputs, params, &mut out);
+                model.visual_transforms(x, &specifieds, constants, &mut out);
                 out
             })
             .collect();
@@ -363,13 +364,13 @@ impl Scene {
             let id = 1 + c;
             let init = matrix(cam.poses.first().unwrap_or(&IDENTITY));
             let d = cam.dimensions;
-            let params = if cam.info.shape == "PerspectiveCamera" {
+            let constants = if cam.info.shape == "PerspectiveCamera" {
                 format!("\"fov\":{},\"near\":{},\"far\":{}", d[0], d[1], d[2])
             } else {
                 format!("\"near\":{},\"far\":{}", d[0], d[1])
             };
             camera_entries.push(format!(
-                "\"{id}\":{{\"name\":{},\"reference_frame_name\":\"N\",\"simulation_id\":{id},\"init_orientation\":{init},\"type\":\"{}\",{params}}}",
+                "\"{id}\":{{\"name\":{},\"reference_frame_name\":\"N\",\"simulation_id\":{id},\"init_orientation\":{init},\"type\":\"{}\",{constants}}}",
                 json_string(cam.info.name),
                 cam.info.shape
             ));
@@ -408,12 +409,12 @@ impl Scene {
         prefix: &str,
     ) -> std::io::Result<(std::path::PathBuf, std::path::PathBuf)> {
         let dir = dir.as_ref();
-        std::fs::create_dir_all(dir)?;
+        std::fs::create_dir_all(dir).map_err(|e| at(dir, e))?;
         let (scene, simulation) = self.pydy_json(prefix);
         let (a, b) =
             (dir.join(format!("{prefix}_scene_desc.json")), dir.join(format!("{prefix}_simulation_data.json")));
-        std::fs::write(&a, scene)?;
-        std::fs::write(&b, simulation)?;
+        std::fs::write(&a, scene).map_err(|e| at(&a, e))?;
+        std::fs::write(&b, simulation).map_err(|e| at(&b, e))?;
         Ok((a, b))
     }
 
@@ -496,12 +497,9 @@ impl Scene {
             .replace("/*SCENE_DATA*/null", &data)
     }
 
-    /// Writes [`Scene::html`] to `path`.
+    /// Writes [`Scene::html`] to `path`; an error names the path.
     pub fn write_html(&self, path: impl AsRef<Path>, title: &str, axes_length: f64) -> std::io::Result<()> {
-        if let Some(dir) = path.as_ref().parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        std::fs::write(path, self.html(title, axes_length))
+        write_file(path.as_ref(), self.html(title, axes_length).as_bytes())
     }
 
     /// Writes the page to a temporary directory and opens it in the system's
@@ -545,13 +543,18 @@ impl Scene {
         Ok(())
     }
 
-    /// Writes [`Scene::glb`] to `path`.
+    /// Writes [`Scene::glb`] to `path`; an error names the path.
     pub fn write_glb(&self, path: impl AsRef<Path>) -> std::io::Result<()> {
-        if let Some(dir) = path.as_ref().parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        std::fs::write(path, self.glb())
+        write_file(path.as_ref(), &self.glb())
     }
+}
+
+/// Writes `bytes` to `path`, making its folder; an error names the path.
+fn write_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| at(dir, e))?;
+    }
+    std::fs::write(path, bytes).map_err(|e| at(path, e))
 }
 
 /// The viewer: HTML, CSS and this crate's own WebGL2 code.

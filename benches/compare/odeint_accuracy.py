@@ -1,5 +1,5 @@
 """Accuracy of PyDy's default `System.integrate()` (scipy odeint, rtol = atol =
-1.49e-8) on the pydy.models runs of shared/reference/pydy/RESULTS.md, measured
+1.49e-8) on the pydy.models runs of tests/reference/pydy/RESULTS.md, measured
 against the same run at rtol = atol = 1e-13: the largest absolute state error
 over the output times. rudy's simulate bench is then run at the tolerance
 that gives the same error, for a same-accuracy comparison.

@@ -3,7 +3,7 @@
 
 Measures, for the PyDy documentation models 1.11 (Astrobee) and 1.19 (three
 link conical pendulum), the same figures as the main table of
-``shared/reference/pydy/RESULTS.md``, with the methods that file describes
+``tests/reference/pydy/RESULTS.md``, with the methods that file describes
 under "What each figure means":
 
 * derivation s: from the first statement of the model construction (after

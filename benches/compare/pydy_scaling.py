@@ -1,6 +1,6 @@
 #!/usr/bin/env python
 """PyDy/SymPy figures for the scale benchmarks (BENCHMARKS.md, "Scale"), by
-the method of shared/reference/pydy/RESULTS.md, for the sizes RESULTS.md does
+the method of tests/reference/pydy/RESULTS.md, for the sizes RESULTS.md does
 not have: derivation time (model construction through `kanes_equations`),
 SymPy's operation count after a joint `cse` of `mass_matrix_full` and
 `forcing_full`, and PyDy's Cython rhs per call.

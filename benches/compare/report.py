@@ -9,7 +9,7 @@ of the scale benchmarks, from the measurements in benches/results/:
 - `pydy_scaling.jsonl`: `benches/compare/pydy_scaling.py` (PyDy for the sizes
   RESULTS.md lacks);
 - `peers.jsonl`: `benches/compare/peers.py` (Pinocchio, MuJoCo);
-- and PyDy's main table in shared/reference/pydy/RESULTS.md.
+- and PyDy's main table in tests/reference/pydy/RESULTS.md.
 
     /tmp/peers/bin/python benches/compare/report.py   # needs matplotlib
 """
@@ -64,7 +64,7 @@ def derive_times():
 def pydy_results():
     """PyDy's main table (RESULTS.md): derivation s, cython rhs us, ops after cse."""
     out = {}
-    text = open(os.path.join(ROOT, "..", "shared", "reference", "pydy", "RESULTS.md")).read()
+    text = open(os.path.join(ROOT, "tests", "reference", "pydy", "RESULTS.md")).read()
     for line in text.split("## Secondary figures")[0].splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if len(cells) < 13 or not re.match(r"^(pend|mmsd)\d+", cells[0]):

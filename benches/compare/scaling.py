@@ -48,21 +48,21 @@ def setup(family, n):
     """Rust expressions for the parameters, a state and the inputs."""
     if family == "pend":
         q = ["0.0"] + ["-std::f64::consts::FRAC_PI_2 + 0.1"] * n
-        return (f"ScaleModelParams {{ g: 9.81, m: [1.0; {n + 1}], l: [1.0; {n}] }}",
+        return (f"ScaleModelConstants {{ g: 9.81, m: [1.0; {n + 1}], l: [1.0; {n}] }}",
                 f"ScaleModelState {{ q: [{', '.join(q)}], u: [0.0; {n + 1}] }}",
-                "ScaleModelInputs { F: 0.0 }")
+                "ScaleModelSpecifieds { F: 0.0 }")
     if family == "mmsd":
-        return (f"ScaleModelParams {{ m: [1.0; {n}], k: [10.0; {n}], c: [0.5; {n}] }}",
+        return (f"ScaleModelConstants {{ m: [1.0; {n}], k: [10.0; {n}], c: [0.5; {n}] }}",
                 f"ScaleModelState {{ x: [0.1; {n}], v: [0.0; {n}] }}",
-                "ScaleModelInputs {}")
+                "ScaleModelSpecifieds {}")
     # The chain (either derivation) hanging down (the first body turned by pi about x), each
     # joint bent a little.
     q = []
     for i in range(n):
         q += ["std::f64::consts::PI + 0.2" if i == 0 else "0.2", "0.1", "-0.1"]
-    return ("ScaleModelParams { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 }",
+    return ("ScaleModelConstants { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 }",
             f"ScaleModelState {{ q: [{', '.join(q)}], u: [0.0; {3 * n}] }}",
-            "ScaleModelInputs {}")
+            "ScaleModelSpecifieds {}")
 
 
 MAIN = """use rudy::prelude::*;
@@ -74,7 +74,7 @@ rudy::{macro}!({kane}pub struct ScaleModel, {n});
 const NX: usize = ScaleModel::N_STATES;
 
 #[inline(never)]
-fn scale_rhs(x: &[f64; NX], r: &ScaleModelInputs, p: &ScaleModelParams) -> [f64; NX] {{
+fn scale_rhs(x: &[f64; NX], r: &ScaleModelSpecifieds, p: &ScaleModelConstants) -> [f64; NX] {{
     ScaleModel::rhs(0.0, x, r, p).unwrap()
 }}
 

@@ -346,20 +346,37 @@ impl Group<'_> {
         self.fields.iter().flat_map(|f| f.syms.iter().map(|s| arena.symbol_name(*s).to_string())).collect()
     }
 
-    /// `pub name: f64` / `pub name: [f64; n]` fields.
-    fn struct_fields(&self, doc: &str) -> TokenStream {
+    /// `pub name: f64` / `pub name: [f64; n]` fields, documented by the
+    /// declaration's doc comment and a line saying what they are.
+    fn struct_fields(&self, what: &str) -> TokenStream {
         self.fields
             .iter()
             .map(|f| {
                 let name = &f.name;
-                let d = format!(" {doc} `{name}`.");
+                let mut lines = f.doc.clone();
+                if !lines.is_empty() {
+                    lines.push(String::new());
+                }
+                lines.push(match f.len {
+                    None => format!(" {what} `{name}`."),
+                    Some(n) => format!(" {what} `{name}`: an array of {n}, named `{name}0` .. in `NAMES`."),
+                });
+                let docs = lines.iter().map(|l| quote!(#[doc = #l]));
                 match f.len {
-                    None => quote!(#[doc = #d] pub #name: f64,),
-                    Some(n) => quote!(#[doc = #d] pub #name: [f64; #n],),
+                    None => quote!(#(#docs)* pub #name: f64,),
+                    Some(n) => quote!(#(#docs)* pub #name: [f64; #n],),
                 }
             })
             .collect()
     }
+}
+
+/// `` `a`, `b`, `c` `` for a doc line, or "none".
+fn name_list(names: &[String]) -> String {
+    if names.is_empty() {
+        return "none".into();
+    }
+    names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
 }
 
 /// A data struct (`Params`, `State`, `Inputs`) with array conversions.
@@ -369,13 +386,13 @@ fn data_struct(
     vis: &syn::Visibility,
     name: &syn::Ident,
     doc: &str,
-    field_doc: &str,
+    field_docs: &[&str],
     groups: &[Group],
     names: &[String],
     default: bool,
 ) -> TokenStream {
     let n: usize = groups.iter().map(|g| g.len()).sum();
-    let fields: TokenStream = groups.iter().map(|g| g.struct_fields(field_doc)).collect();
+    let fields: TokenStream = groups.iter().zip(field_docs).map(|(g, what)| g.struct_fields(what)).collect();
     let mut parts = Vec::new();
     for g in groups {
         for f in g.fields {
@@ -405,6 +422,8 @@ fn data_struct(
         }
     }
     let names_lit = names.iter().map(|s| s.as_str());
+    let len_doc = format!(" The number of values: {n}.");
+    let names_doc = format!(" The values' names in array order (`to_array`, `from_array`): {}.", name_list(names));
     let derive_default = if default { quote!(, Default) } else { TokenStream::new() };
     quote! {
         #[doc = #doc]
@@ -416,8 +435,9 @@ fn data_struct(
 
         #[allow(non_snake_case, clippy::all)]
         impl #name {
-            /// Number of values, and their names in array order.
+            #[doc = #len_doc]
             pub const LEN: usize = #n;
+            #[doc = #names_doc]
             pub const NAMES: [&'static str; #n] = [#(#names_lit),*];
 
             /// The values in the order of `NAMES`.
@@ -513,14 +533,17 @@ pub fn stub(ast: &ModelAst, meta: Option<&crate::validate::Meta>) -> TokenStream
     let (vis, name) = (&ast.vis, &ast.name);
     let mut out = quote!(#vis struct #name;);
     let Some(meta) = meta else { return out };
-    let fields = |groups: &[&[Field]]| -> TokenStream {
-        groups.iter().map(|g| Group { fields: g }.struct_fields("The")).collect()
+    let fields = |groups: &[(&[Field], &str)]| -> TokenStream {
+        groups.iter().map(|(g, what)| Group { fields: g }.struct_fields(what)).collect()
     };
-    let params = format_ident!("{}Params", name);
+    let params = format_ident!("{}Constants", name);
     let state = format_ident!("{}State", name);
-    let inputs = format_ident!("{}Inputs", name);
-    let (pf, sf, rf) =
-        (fields(&[&meta.constants]), fields(&[&meta.coordinates, &meta.speeds]), fields(&[&meta.specified]));
+    let inputs = format_ident!("{}Specifieds", name);
+    let (pf, sf, rf) = (
+        fields(&[(&meta.constants, "Constant")]),
+        fields(&[(&meta.coordinates, "Generalized coordinate"), (&meta.speeds, "Generalized speed")]),
+        fields(&[(&meta.specified, "Specified input")]),
+    );
     out.extend(quote! {
         #[allow(non_snake_case, dead_code)]
         #vis struct #params { #pf }
@@ -570,9 +593,9 @@ pub fn emit(
     let vis = &ast.vis;
     let name = &ast.name;
     let attrs = &ast.attrs;
-    let params_name = format_ident!("{}Params", name);
+    let params_name = format_ident!("{}Constants", name);
     let state_name = format_ident!("{}State", name);
-    let inputs_name = format_ident!("{}Inputs", name);
+    let inputs_name = format_ident!("{}Specifieds", name);
 
     let coords = Group { fields: &v.meta.coordinates };
     let speeds = Group { fields: &v.meta.speeds };
@@ -790,7 +813,8 @@ pub fn emit(
 
         /// Residuals of the configuration constraints at `x` (zero on the
         /// constraint manifold).
-        pub fn configuration_residuals(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #ncc] {
+        pub fn configuration_residuals(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [f64; #ncc] {
+            let (r, p) = (specifieds, constants);
             let mut g = [0.0; #ncc];
             let mut jg = [[0.0; #ncc]; #ncc];
             Self::__configuration(0.0, x, &r.to_array(), &p.to_array(), &mut g, &mut jg);
@@ -799,7 +823,8 @@ pub fn emit(
 
         /// Residuals of the velocity constraints at `x`, with the dependent
         /// speeds as they are in `x`.
-        pub fn velocity_residuals(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #nvc] {
+        pub fn velocity_residuals(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [f64; #nvc] {
+            let (r, p) = (specifieds, constants);
             let mut out = [0.0; #nvc];
             Self::__velocity_residuals(0.0, x, &r.to_array(), &p.to_array(), &mut out);
             out
@@ -817,7 +842,8 @@ pub fn emit(
         /// configuration constraints (starting from the values in `x`, at
         /// most 50 iterations), then the dependent speeds from the velocity
         /// constraints. An error when Newton does not converge.
-        pub fn complete_state(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::NotConverged> {
+        pub fn complete_state(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::NotConverged> {
+            let (r, p) = (specifieds, constants);
             let mut x = *x;
             let (ra, pa) = (r.to_array(), p.to_array());
             let mut converged = #ncc == 0;
@@ -872,9 +898,8 @@ pub fn emit(
         quote! {
             const N_DEPENDENT: usize = #n_dep;
 
-            fn project(&self, x: &mut [f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<(), #rt::__private::NotConverged> {
-                *x = #name::complete_state(x, inputs, params)?;
-                Ok(())
+            fn complete_state(&self, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::NotConverged> {
+                #name::complete_state(x, specifieds, constants)
             }
         }
     } else {
@@ -924,7 +949,8 @@ pub fn emit(
         /// Every visual's 4x4 transform (column-major, as `glam::Mat4`
         /// takes it) at state `x`: its frame's axes in the Newtonian frame
         /// and its point's position from the scene's origin. Allocation-free.
-        pub fn visual_transforms(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [[f32; 16]; #nv] {
+        pub fn visual_transforms(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [[f32; 16]; #nv] {
+            let (r, p) = (specifieds, constants);
             let mut poses = [[0.0; 12]; #nv];
             Self::__visual_poses(0.0, x, &r.to_array(), &p.to_array(), &mut poses);
             let mut out = [[0.0f32; 16]; #nv];
@@ -945,23 +971,12 @@ pub fn emit(
             out
         }
 
-        /// [`Self::visual_transforms`] as `glam::Mat4`s.
-        pub fn visual_matrices(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [#rt::__private::glam::Mat4; #nv] {
-            let m = Self::visual_transforms(x, r, p);
-            let mut out = [#rt::__private::glam::Mat4::IDENTITY; #nv];
-            let mut k = 0;
-            while k < #nv {
-                out[k] = #rt::__private::glam::Mat4::from_cols_array(&m[k]);
-                k += 1;
-            }
-            out
-        }
-
         /// Every visual's dimensions in PyDy's order (`Box`: width,
         /// height, depth; `Cylinder`, `Cone`: length, radius; `Plane`:
         /// length, width; `Torus`, `TorusKnot`: radius, tube radius; the
         /// rest: the one size), zero past a shape's count.
-        pub fn visual_dimensions(p: &#params_name) -> [[f64; 3]; #nv] {
+        pub fn visual_dimensions(constants: &#params_name) -> [[f64; 3]; #nv] {
+            let p = constants;
             let mut out = [[0.0; 3]; #nv];
             Self::__visual_dimensions(0.0, &[0.0; #nx], &[0.0; #nr], &p.to_array(), &mut out);
             out
@@ -1042,10 +1057,11 @@ pub fn emit(
             quote! {
                 /// The linear model `x' = A x + B r` about the operating
                 /// point `(x, r)`, from the exact symbolic Jacobians (the
-                /// same as [`Self::linearize_full`] for a model without
+                /// same as [`Self::linearize_all_states`] for a model without
                 /// constraints).
-                pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
-                    Self::linearize_full(x, r, p)
+                pub fn linearize(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
+                    let (r, p) = (specifieds, constants);
+                    Self::linearize_all_states(x, r, p)
                 }
             }
         } else if nc == dep_states.len() {
@@ -1066,10 +1082,11 @@ pub fn emit(
                 /// constraints' Jacobians (as SymPy's `Linearizer` does):
                 /// `A = S A_full T`, with `T` a basis of the constraint
                 /// manifold's tangent space and `S` the independent rows.
-                pub fn linearize(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nxi, #nxi>, #rt::__private::nalgebra::SMatrix<f64, #nxi, #nr>), #rt::__private::SingularMatrix> {
+                pub fn linearize(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nxi, #nxi>, #rt::__private::nalgebra::SMatrix<f64, #nxi, #nr>), #rt::__private::SingularMatrix> {
+                    let (r, p) = (specifieds, constants);
                     const IND: [usize; #nxi] = [#(#ind_states),*];
                     const DEP: [usize; #nc] = [#(#dep_states),*];
-                    let (a, b) = Self::jacobians(0.0, x, r, p)?;
+                    let (a, b) = Self::__jacobians(0.0, x, r, p)?;
                     let mut phi = [[0.0; #nx]; #nc];
                     Self::__manifold_jacobian(0.0, x, &r.to_array(), &p.to_array(), &mut phi);
                     let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)?;
@@ -1115,14 +1132,16 @@ pub fn emit(
             /// (row `i`: the derivatives of `x'_i`), from symbolic
             /// derivatives; an error where the mass matrix is singular.
             #[inline]
-            pub fn jacobian(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[[f64; #nx]; #nx], #rt::__private::SingularMatrix> {
-                Ok(Self::jacobians(t, x, r, p)?.0)
+            pub fn jacobian(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[[f64; #nx]; #nx], #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
+                Ok(Self::__jacobians(t, x, r, p)?.0)
             }
 
             /// The Jacobians of [`Self::rhs`] with respect to the state and
             /// to the specified inputs.
             #[inline]
-            pub fn jacobians(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<([[f64; #nx]; #nx], [[f64; #nr]; #nx]), #rt::__private::SingularMatrix> {
+            pub fn __jacobians(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<([[f64; #nx]; #nx], [[f64; #nr]; #nx]), #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
                 let (ra, pa) = (r.to_array(), p.to_array());
                 let (_, mm, f) = Self::__eval_f64(t, x, r, p);
                 #accel
@@ -1153,8 +1172,9 @@ pub fn emit(
 
             /// The linear model `x' = A x + B r` in the full state about the
             /// operating point `(x, r)`, from the exact symbolic Jacobians.
-            pub fn linearize_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
-                let (a, b) = Self::jacobians(0.0, x, r, p)?;
+            pub fn linearize_all_states(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<(#rt::__private::nalgebra::SMatrix<f64, #nx, #nx>, #rt::__private::nalgebra::SMatrix<f64, #nx, #nr>), #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
+                let (a, b) = Self::__jacobians(0.0, x, r, p)?;
                 Ok((
                     #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| a[i][j]),
                     #rt::__private::nalgebra::SMatrix::<f64, #nx, #nr>::from_fn(|i, j| b[i][j]),
@@ -1173,8 +1193,8 @@ pub fn emit(
     let jacobian_trait_fn = if jac.is_some() {
         quote! {
             #[inline]
-            fn jacobian(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name, jac: &mut [[f64; #nx]; #nx]) -> ::core::result::Result<bool, #rt::__private::SingularMatrix> {
-                *jac = #name::jacobian(t, x, inputs, params)?;
+            fn jacobian(&self, t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name, jac: &mut [[f64; #nx]; #nx]) -> ::core::result::Result<bool, #rt::__private::SingularMatrix> {
+                *jac = #name::jacobian(t, x, specifieds, constants)?;
                 Ok(true)
             }
         }
@@ -1191,7 +1211,7 @@ pub fn emit(
         vis,
         &params_name,
         &format!(" Constants of [`{name}`]: every one must be given (no defaults)."),
-        "The constant",
+        &["Constant"],
         &[Group { fields: &v.meta.constants }],
         &const_names,
         false,
@@ -1201,7 +1221,7 @@ pub fn emit(
         vis,
         &state_name,
         &format!(" State of [`{name}`]: the coordinates, then the speeds."),
-        "The state",
+        &["Generalized coordinate", "Generalized speed"],
         &[Group { fields: &v.meta.coordinates }, Group { fields: &v.meta.speeds }],
         &state_names,
         false,
@@ -1211,7 +1231,7 @@ pub fn emit(
         vis,
         &inputs_name,
         &format!(" Specified inputs of [`{name}`] at one instant (`Default`: all zero, as PyDy's)."),
-        "The specified input",
+        &["Specified input"],
         &[Group { fields: &v.meta.specified }],
         &input_names,
         true,
@@ -1222,6 +1242,40 @@ pub fn emit(
     );
     let c_names = coord_names.iter().map(|s| s.as_str());
     let s_names = speed_names.iter().map(|s| s.as_str());
+    let dependent_coordinates: Vec<String> =
+        eqs.dependent_coordinates.iter().map(|&k| coord_names[k].clone()).collect();
+    let dependent_speeds: Vec<String> = eqs.dependent_speeds.iter().map(|&(d, _)| speed_names[d].clone()).collect();
+    let independent_speeds: Vec<String> =
+        speed_names.iter().filter(|n| !dependent_speeds.contains(n)).cloned().collect();
+    let dependent_note = |names: &[String]| {
+        if names.is_empty() {
+            String::new()
+        } else {
+            format!(" (dependent: {})", name_list(names))
+        }
+    };
+    let doc_nq = format!(" Generalized coordinates: {nq}{}.", dependent_note(&dependent_coordinates));
+    let doc_nu_all = format!(" Generalized speeds: {nu_all}{}.", dependent_note(&dependent_speeds));
+    let doc_nu = format!(
+        " Speeds not fixed by velocity constraints (degrees of freedom of motion): {nu}, {}.",
+        name_list(&independent_speeds)
+    );
+    let doc_nx = format!(" States, coordinates then speeds: {nx}.");
+    let doc_np = format!(" Constants: {np}.");
+    let doc_nr = format!(" Specified inputs: {nr}.");
+    let doc_coordinate_names =
+        format!(" The generalized coordinates, in declaration order: {}.", name_list(&coord_names));
+    let doc_speed_names = format!(" The generalized speeds, in declaration order: {}.", name_list(&speed_names));
+    let doc_state_names = format!(
+        " The state vector's order, coordinates then speeds (PyDy's `System.states`): {}.",
+        name_list(&state_names)
+    );
+    let doc_constant_names =
+        format!(" The constants in declaration order ([`{params_name}::to_array`]): {}.", name_list(&const_names));
+    let doc_specified_names = format!(
+        " The specified inputs in declaration order ([`{inputs_name}::to_array`]): {}.",
+        name_list(&input_names)
+    );
 
     let rhs_symbolic = quote! {
             /// `x' = [q', u']` as one straight-line program (generic over the
@@ -1244,7 +1298,8 @@ pub fn emit(
             /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
             /// error if the mass matrix is singular at `x`.
             #[inline]
-            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+            pub fn rhs(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
                 let mut dx = [0.0; #nx];
                 let mut piv = [0.0; #nu];
                 Self::__rhs(t, x, &r.to_array(), &p.to_array(), &mut dx, &mut piv);
@@ -1261,7 +1316,8 @@ pub fn emit(
             }
 
             /// `rhs` through the numeric mass matrix and a pivoting solve.
-            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
                 Self::__rhs_numeric(t, x, &r.to_array(), &p.to_array())
             }
     };
@@ -1271,12 +1327,14 @@ pub fn emit(
             /// definite). Allocation-free; an error if the mass matrix is
             /// singular at `x`.
             #[inline]
-            pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+            pub fn rhs(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
                 Self::rhs_pivoting(t, x, r, p)
             }
 
             /// The same as `rhs` (its solve pivots already).
-            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+            pub fn rhs_pivoting(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                let (r, p) = (specifieds, constants);
                 Self::__rhs_numeric(t, x, &r.to_array(), &p.to_array())
             }
     };
@@ -1392,7 +1450,8 @@ pub fn emit(
                 /// reduced mass matrix or the dependent-speed block of the
                 /// constraints is singular at `x`.
                 #[inline]
-                pub fn rhs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                pub fn rhs(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                    let (r, p) = (specifieds, constants);
                     let (qd, mm, f) = Self::__eval_f64(t, x, r, p);
                     let mut b = [[0.0; #nu_all]; #nvc];
                     let mut bu = [0.0; #nvc];
@@ -1414,7 +1473,8 @@ pub fn emit(
                 }
 
                 /// The same as `rhs` (the numeric reduction pivots already).
-                pub fn rhs_pivoting(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                pub fn rhs_pivoting(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                    let (r, p) = (specifieds, constants);
                     Self::rhs(t, x, r, p)
                 }
             }
@@ -1434,19 +1494,28 @@ pub fn emit(
 
         #[allow(non_snake_case, clippy::all, unused_variables, unused_mut, unused_parens)]
         impl #name {
+            #[doc = #doc_nq]
             pub const N_COORDINATES: usize = #nq;
+            #[doc = #doc_nu_all]
             pub const N_SPEEDS: usize = #nu_all;
-            /// The speeds not fixed by velocity constraints.
+            #[doc = #doc_nu]
             pub const N_INDEPENDENT_SPEEDS: usize = #nu;
+            #[doc = #doc_nx]
             pub const N_STATES: usize = #nx;
+            #[doc = #doc_np]
             pub const N_CONSTANTS: usize = #np;
-            pub const N_INPUTS: usize = #nr;
+            #[doc = #doc_nr]
+            pub const N_SPECIFIEDS: usize = #nr;
+            #[doc = #doc_coordinate_names]
             pub const COORDINATE_NAMES: [&'static str; #nq] = [#(#c_names),*];
+            #[doc = #doc_speed_names]
             pub const SPEED_NAMES: [&'static str; #nu_all] = [#(#s_names),*];
-            /// Coordinates then speeds, the order of the state vector.
+            #[doc = #doc_state_names]
             pub const STATE_NAMES: [&'static str; #nx] = #state_name::NAMES;
+            #[doc = #doc_constant_names]
             pub const CONSTANT_NAMES: [&'static str; #np] = #params_name::NAMES;
-            pub const INPUT_NAMES: [&'static str; #nr] = #inputs_name::NAMES;
+            #[doc = #doc_specified_names]
+            pub const SPECIFIED_NAMES: [&'static str; #nr] = #inputs_name::NAMES;
             /// Arithmetic operations and function calls in the generated
             /// evaluation of the mass matrix, forcing vector and kinematics.
             pub const OPS_EVAL: usize = #ops;
@@ -1475,7 +1544,8 @@ pub fn emit(
                 #assigns
             }
 
-            fn __eval_f64(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> ([f64; #nq], [[f64; #nu]; #nu], [f64; #nu]) {
+            fn __eval_f64(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ([f64; #nq], [[f64; #nu]; #nu], [f64; #nu]) {
+                let (r, p) = (specifieds, constants);
                 let mut qd = [0.0; #nq];
                 let mut mm = [[0.0; #nu]; #nu];
                 let mut f = [0.0; #nu];
@@ -1500,34 +1570,39 @@ pub fn emit(
             /// The outputs declared in `outputs { .. }` (energies, positions, ...)
             /// at state `x`, in the order of `OUTPUT_NAMES`.
             #[inline]
-            pub fn outputs(t: f64, x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #no] {
+            pub fn outputs(t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [f64; #no] {
+                let (r, p) = (specifieds, constants);
                 let mut out = [0.0; #no];
                 Self::__outputs(t, x, &r.to_array(), &p.to_array(), &mut out);
                 out
             }
 
-            /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
             #visual_fns
 
-            pub fn mass_matrix(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
+            /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
+            pub fn mass_matrix(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
+                let (r, p) = (specifieds, constants);
                 let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
                 #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])
             }
 
             /// Forcing vector of the speeds, `f` in `M u' = f` (PyDy's `forcing`).
-            pub fn forcing(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nu> {
+            pub fn forcing(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nu> {
+                let (r, p) = (specifieds, constants);
                 let (_, _, f) = Self::__eval_f64(0.0, x, r, p);
                 #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
             }
 
             /// `q'` from the kinematic differential equations.
-            pub fn kinematics(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> [f64; #nq] {
+            pub fn coordinate_rates(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [f64; #nq] {
+                let (r, p) = (specifieds, constants);
                 Self::__eval_f64(0.0, x, r, p).0
             }
 
             /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
             /// identity for the explicit kinematics, then `M`).
-            pub fn mass_matrix_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
+            pub fn mass_matrix_full(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
+                let (r, p) = (specifieds, constants);
                 let (_, mm, _) = Self::__eval_f64(0.0, x, r, p);
                 const SLOTS: [usize; #nu] = [#(#slots),*];
                 let row = |k: usize| SLOTS.iter().position(|&s| s == k);
@@ -1538,7 +1613,8 @@ pub fn emit(
             }
 
             /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
-            pub fn forcing_full(x: &[f64; #nx], r: &#inputs_name, p: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nx> {
+            pub fn forcing_full(x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> #rt::__private::nalgebra::SVector<f64, #nx> {
+                let (r, p) = (specifieds, constants);
                 let (qd, _, f) = Self::__eval_f64(0.0, x, r, p);
                 const SLOTS: [usize; #nu] = [#(#slots),*];
                 // Dependent speeds' rows: their rates (unit rows of the mass matrix).
@@ -1561,22 +1637,23 @@ pub fn emit(
         impl #rt::Model for #name {
             const N_COORDINATES: usize = #nq;
             const N_SPEEDS: usize = #nu_all;
+            const N_INDEPENDENT_SPEEDS: usize = #nu;
             const N_STATES: usize = #nx;
             const N_CONSTANTS: usize = #np;
-            const N_INPUTS: usize = #nr;
+            const N_SPECIFIEDS: usize = #nr;
             const STATE_NAMES: &'static [&'static str] = &#state_name::NAMES;
             const CONSTANT_NAMES: &'static [&'static str] = &#params_name::NAMES;
-            const INPUT_NAMES: &'static [&'static str] = &#inputs_name::NAMES;
+            const SPECIFIED_NAMES: &'static [&'static str] = &#inputs_name::NAMES;
             const OUTPUT_NAMES: &'static [&'static str] = &#name::OUTPUT_NAMES;
-            type Params = #params_name;
-            type Inputs = #inputs_name;
+            type Constants = #params_name;
+            type Specifieds = #inputs_name;
             type State = #state_name;
             type StateVector = [f64; #nx];
-            type InputVector = [f64; #nr];
+            type SpecifiedVector = [f64; #nr];
             type OutputVector = [f64; #no];
 
-            fn rhs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
-                #name::rhs(t, x, inputs, params)
+            fn rhs(&self, t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> ::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix> {
+                #name::rhs(t, x, specifieds, constants)
             }
 
             #jacobian_trait_fn
@@ -1586,22 +1663,22 @@ pub fn emit(
             #[inline]
             const VISUALS: &'static [#rt::__private::VisualInfo] = &#name::VISUALS;
 
-            fn visual_transforms(&self, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name, out: &mut [[f32; 16]]) {
-                let poses = #name::visual_transforms(x, inputs, params);
+            fn visual_transforms(&self, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name, out: &mut [[f32; 16]]) {
+                let poses = #name::visual_transforms(x, specifieds, constants);
                 for (o, p) in out.iter_mut().zip(poses.iter()) {
                     *o = *p;
                 }
             }
 
-            fn visual_dimensions(&self, params: &#params_name, out: &mut [[f64; 3]]) {
-                let dims = #name::visual_dimensions(params);
+            fn visual_dimensions(&self, constants: &#params_name, out: &mut [[f64; 3]]) {
+                let dims = #name::visual_dimensions(constants);
                 for (o, d) in out.iter_mut().zip(dims.iter()) {
                     *o = *d;
                 }
             }
 
-            fn outputs(&self, t: f64, x: &[f64; #nx], inputs: &#inputs_name, params: &#params_name) -> [f64; #no] {
-                #name::outputs(t, x, inputs, params)
+            fn outputs(&self, t: f64, x: &[f64; #nx], specifieds: &#inputs_name, constants: &#params_name) -> [f64; #no] {
+                #name::outputs(t, x, specifieds, constants)
             }
         }
     })

@@ -53,8 +53,11 @@ pub enum DeclKind {
     Specified,
 }
 
-/// `m` or `m[n + 1]` in a declaration block.
+/// `m` or `m[n + 1]` in a declaration block, after its doc comment
+/// (`/// rear wheel radius [m]`).
 pub struct DeclEntry {
+    /// The doc comment's lines, which document the generated field.
+    pub doc: Vec<String>,
     pub name: Ident,
     pub len: Option<Expr>,
     /// Listed after `; dependent` (coordinates and speeds only).
@@ -102,6 +105,7 @@ pub enum Item {
 
 impl Parse for DeclEntry {
     fn parse(input: ParseStream) -> syn::Result<Self> {
+        let doc = doc_lines(&input.call(Attribute::parse_outer)?)?;
         let name: Ident = input.parse()?;
         let len = if input.peek(syn::token::Bracket) {
             let content;
@@ -110,8 +114,23 @@ impl Parse for DeclEntry {
         } else {
             None
         };
-        Ok(DeclEntry { name, len, dependent: false })
+        Ok(DeclEntry { doc, name, len, dependent: false })
     }
+}
+
+/// The text of doc comments (`/// text` is `#[doc = " text"]`); any other
+/// attribute is an error at it.
+fn doc_lines(attrs: &[Attribute]) -> syn::Result<Vec<String>> {
+    attrs
+        .iter()
+        .map(|a| match &a.meta {
+            syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => match &nv.value {
+                Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
+                other => Err(syn::Error::new_spanned(other, "a doc comment is text")),
+            },
+            _ => Err(syn::Error::new_spanned(a, "only a doc comment (`/// ..`) can annotate a declared name")),
+        })
+        .collect()
 }
 
 fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<Item> {

@@ -21,6 +21,8 @@ pub struct Field {
     pub name: syn::Ident,
     pub len: Option<usize>,
     pub syms: Vec<SymId>,
+    /// The declaration's doc comment, line by line.
+    pub doc: Vec<String>,
 }
 
 #[derive(Default)]
@@ -144,7 +146,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
     for item in &ast.items {
         if let Item::Decl { kind, entries, .. } = item {
             for e in entries {
-                it.declare(*kind, &e.name, e.len.as_ref(), e.dependent);
+                it.declare(*kind, e);
             }
         }
     }
@@ -363,7 +365,8 @@ impl Interp {
 
     // ----- declarations -----
 
-    fn declare(&mut self, kind: DeclKind, name: &syn::Ident, len: Option<&Expr>, dependent: bool) {
+    fn declare(&mut self, kind: DeclKind, entry: &crate::parse::DeclEntry) {
+        let (name, len, dependent) = (&entry.name, entry.len.as_ref(), entry.dependent);
         let key = name.to_string();
         if self.lookup(&key).is_some() || ["pi", "t"].contains(&key.as_str()) {
             self.err(name, format!("`{key}` is declared twice (or is a reserved name)"));
@@ -412,7 +415,7 @@ impl Interp {
                 _ => self.m.dependent_speeds.extend(syms.iter().copied()),
             }
         }
-        let field = Field { name: name.clone(), len, syms };
+        let field = Field { name: name.clone(), len, syms, doc: entry.doc.clone() };
         match kind {
             DeclKind::Constants => self.meta.constants.push(field),
             DeclKind::Coordinates => self.meta.coordinates.push(field),

@@ -12,6 +12,8 @@
 extern crate std;
 
 pub mod integrate;
+// Solves for generated code, reached through `__private`.
+#[doc(hidden)]
 pub mod linalg;
 #[cfg(feature = "std")]
 pub mod linear;
@@ -22,7 +24,6 @@ pub mod sim;
 pub mod vector;
 pub mod visual;
 
-pub use glam;
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Model, ModelOde};
 pub use nalgebra;
@@ -49,6 +50,5 @@ pub mod __private {
     pub use crate::real::Real;
     pub use crate::visual::VisualInfo;
     pub use dyn_macros::model_impl;
-    pub use glam;
     pub use nalgebra;
 }

@@ -1,6 +1,6 @@
 //! The simulation driver (std): PyDy's `System.integrate()`, typed. A
 //! [`Simulation`] takes a model, its parameters, an initial state, output
-//! times, inputs and an integrator; [`Simulation::run`] returns a
+//! times, specifieds and an integrator; [`Simulation::run`] returns a
 //! [`Trajectory`]. The stepping loop allocates nothing; the trajectory's
 //! storage is reserved before it starts.
 
@@ -46,8 +46,8 @@ pub enum Method {
 pub enum SimError {
     /// The output times are empty, not finite or not increasing.
     Times(String),
-    /// The sampled inputs do not match their sample times.
-    Inputs(String),
+    /// The sampled specifieds do not match their sample times.
+    Specifieds(String),
     /// Tolerances or step size out of range.
     Settings(String),
     SingularMassMatrix {
@@ -83,7 +83,7 @@ pub enum SimError {
 impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SimError::Times(m) | SimError::Inputs(m) | SimError::Settings(m) => write!(f, "{m}"),
+            SimError::Times(m) | SimError::Specifieds(m) | SimError::Settings(m) => write!(f, "{m}"),
             SimError::SingularMassMatrix { t, speed } => {
                 write!(f, "the mass matrix is singular at t = {t} (no pivot for speed `{speed}`)")
             }
@@ -130,12 +130,12 @@ fn named<M: Model>(e: IntegrationError) -> SimError {
     }
 }
 
-type InputFn<'a, M> = Box<dyn FnMut(f64, &<M as Model>::StateVector) -> <M as Model>::Inputs + 'a>;
+type SpecifiedFn<'a, M> = Box<dyn FnMut(f64, &<M as Model>::StateVector) -> <M as Model>::Specifieds + 'a>;
 
 /// Where the specified inputs come from.
-enum InputSource<'a, M: Model> {
-    Constant(M::Inputs),
-    Function(InputFn<'a, M>),
+enum SpecifiedSource<'a, M: Model> {
+    Constant(M::Specifieds),
+    Function(SpecifiedFn<'a, M>),
 }
 
 /// Whether to go on after a sample.
@@ -150,10 +150,10 @@ type Observer<'a, M> = Box<dyn FnMut(f64, &<M as Model>::State) -> Control + 'a>
 /// A configured simulation of model `M`.
 pub struct Simulation<'a, M: Model> {
     model: M,
-    params: M::Params,
+    constants: M::Constants,
     initial: M::StateVector,
     times: Vec<f64>,
-    inputs: InputSource<'a, M>,
+    specifieds: SpecifiedSource<'a, M>,
     method: Method,
     rtol: f64,
     atol: f64,
@@ -161,37 +161,37 @@ pub struct Simulation<'a, M: Model> {
     tolerance_vectors: Option<Tolerances<M::StateVector>>,
     max_steps: u64,
     progress: bool,
-    project: bool,
+    complete_states: bool,
     observer: Option<Observer<'a, M>>,
 }
 
 impl<'a, M: Model> Simulation<'a, M>
 where
-    M::Inputs: Default,
+    M::Specifieds: Default,
 {
     /// A simulation from `initial` with every specified input zero (PyDy's
-    /// default); set the inputs with [`Simulation::inputs`] and friends.
-    pub fn new(model: M, params: M::Params, initial: M::State) -> Self {
-        Self::with_inputs(model, params, initial, M::Inputs::default())
+    /// default); set the specifieds with [`Simulation::specifieds`] and friends.
+    pub fn new(model: M, constants: M::Constants, initial: M::State) -> Self {
+        Self::with_specifieds(model, constants, initial, M::Specifieds::default())
     }
 }
 
 impl<'a, M: Model> Simulation<'a, M> {
-    /// A simulation with constant inputs.
-    pub fn with_inputs(model: M, params: M::Params, initial: M::State, inputs: M::Inputs) -> Self {
+    /// A simulation with constant specifieds.
+    pub fn with_specifieds(model: M, constants: M::Constants, initial: M::State, specifieds: M::Specifieds) -> Self {
         Simulation {
             model,
-            params,
+            constants,
             initial: initial.into(),
             times: Vec::new(),
-            inputs: InputSource::Constant(inputs),
+            specifieds: SpecifiedSource::Constant(specifieds),
             method: Method::DormandPrince,
             rtol: 1e-8,
             atol: 1e-8,
             tolerance_vectors: None,
             max_steps: 10_000_000,
             progress: false,
-            project: M::N_DEPENDENT > 0,
+            complete_states: M::N_DEPENDENT > 0,
             observer: None,
         }
     }
@@ -202,35 +202,35 @@ impl<'a, M: Model> Simulation<'a, M> {
         self
     }
 
-    /// Constant inputs.
-    pub fn inputs(mut self, inputs: M::Inputs) -> Self {
-        self.inputs = InputSource::Constant(inputs);
+    /// Constant specifieds.
+    pub fn specifieds(mut self, specifieds: M::Specifieds) -> Self {
+        self.specifieds = SpecifiedSource::Constant(specifieds);
         self
     }
 
     /// Inputs as a function of time and state, as PyDy's `f(x, t)`.
-    pub fn inputs_fn(mut self, f: impl FnMut(f64, &M::State) -> M::Inputs + 'a) -> Self {
+    pub fn specifieds_fn(mut self, f: impl FnMut(f64, &M::State) -> M::Specifieds + 'a) -> Self {
         let mut f = f;
-        self.inputs = InputSource::Function(Box::new(move |t, x: &M::StateVector| f(t, &M::State::from(*x))));
+        self.specifieds = SpecifiedSource::Function(Box::new(move |t, x: &M::StateVector| f(t, &M::State::from(*x))));
         self
     }
 
     /// Inputs sampled at increasing `times`, linearly interpolated between
     /// samples and held constant outside them.
-    pub fn inputs_sampled(mut self, times: Vec<f64>, samples: Vec<M::Inputs>) -> Result<Self, SimError>
+    pub fn specifieds_sampled(mut self, times: Vec<f64>, samples: Vec<M::Specifieds>) -> Result<Self, SimError>
     where
-        M::Inputs: Into<M::InputVector> + From<M::InputVector>,
+        M::Specifieds: Into<M::SpecifiedVector> + From<M::SpecifiedVector>,
     {
         if times.len() != samples.len() || times.is_empty() {
-            return Err(SimError::Inputs(std::format!(
+            return Err(SimError::Specifieds(std::format!(
                 "{} input samples for {} sample times",
                 samples.len(),
                 times.len()
             )));
         }
-        check_times(&times).map_err(|m| SimError::Inputs(std::format!("input sample times: {m}")))?;
-        let values: Vec<M::InputVector> = samples.into_iter().map(Into::into).collect();
-        self.inputs = InputSource::Function(Box::new(move |t, _x| {
+        check_times(&times).map_err(|m| SimError::Specifieds(std::format!("input sample times: {m}")))?;
+        let values: Vec<M::SpecifiedVector> = samples.into_iter().map(Into::into).collect();
+        self.specifieds = SpecifiedSource::Function(Box::new(move |t, _x| {
             let k = times.partition_point(|&s| s <= t);
             let v = if k == 0 {
                 values[0]
@@ -245,7 +245,7 @@ impl<'a, M: Model> Simulation<'a, M> {
                 }
                 v
             };
-            M::Inputs::from(v)
+            M::Specifieds::from(v)
         }));
         Ok(self)
     }
@@ -274,11 +274,12 @@ impl<'a, M: Model> Simulation<'a, M> {
         self
     }
 
-    /// Projection of the state back onto the constraints after every
-    /// accepted step and at every sample (on by default for constrained
-    /// models, where it stops the drift PyDy's integration shows).
-    pub fn project_constraints(mut self, on: bool) -> Self {
-        self.project = on;
+    /// [`Model::complete_state`] after every accepted step and at every
+    /// sample: the state projected back onto the constraints (on by default
+    /// for constrained models, where it stops the drift PyDy's integration
+    /// shows).
+    pub fn complete_state_each_step(mut self, on: bool) -> Self {
+        self.complete_states = on;
         self
     }
 
@@ -350,7 +351,8 @@ impl<'a, M: Model> Simulation<'a, M> {
         let t0 = self.times[0];
         let t_final = self.times[n - 1];
         integrator.reset(t0, &self.initial);
-        let mut system = ModelSystem { model: &self.model, params: &self.params, inputs: &mut self.inputs };
+        let mut system =
+            ModelSystem { model: &self.model, constants: &self.constants, specifieds: &mut self.specifieds };
         let mut progress = Progress::new(self.progress, t0, t_final);
         let mut sample = self.initial;
         for (k, &tk) in self.times.iter().enumerate() {
@@ -358,12 +360,13 @@ impl<'a, M: Model> Simulation<'a, M> {
                 while integrator.time() < tk {
                     let target = if integrator.has_dense_output() { t_final } else { tk };
                     integrator.step(&mut system, target).map_err(named::<M>)?;
-                    if self.project {
+                    if self.complete_states {
                         let t = integrator.time();
-                        let mut x = *integrator.state();
-                        let r = system.inputs_at(t, &x);
-                        self.model
-                            .project(&mut x, &r, &self.params)
+                        let x = *integrator.state();
+                        let r = system.specifieds_at(t, &x);
+                        let x = self
+                            .model
+                            .complete_state(&x, &r, &self.constants)
                             .map_err(|error| SimError::Constraints { t, error })?;
                         integrator.set_state(&x);
                     }
@@ -372,17 +375,18 @@ impl<'a, M: Model> Simulation<'a, M> {
                 integrator.prepare_dense(&mut system).map_err(named::<M>)?;
                 if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
                     sample = *integrator.state();
-                } else if self.project {
-                    let r = system.inputs_at(tk, &sample);
-                    self.model
-                        .project(&mut sample, &r, &self.params)
+                } else if self.complete_states {
+                    let r = system.specifieds_at(tk, &sample);
+                    sample = self
+                        .model
+                        .complete_state(&sample, &r, &self.constants)
                         .map_err(|error| SimError::Constraints { t: tk, error })?;
                 }
             }
             traj.times.push(tk);
             traj.states.push(sample);
-            let r = system.inputs_at(tk, &sample);
-            traj.outputs.push(self.model.outputs(tk, &sample, &r, &self.params));
+            let r = system.specifieds_at(tk, &sample);
+            traj.outputs.push(self.model.outputs(tk, &sample, &r, &self.constants));
             if let Some(obs) = self.observer.as_mut() {
                 if obs(tk, &M::State::from(sample)) == Control::Stop {
                     traj.stopped_at = Some(tk);
@@ -417,30 +421,31 @@ fn check_times(times: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
-/// A model with its parameters and inputs, as an ODE.
+/// A model with its parameters and specifieds, as an ODE.
 struct ModelSystem<'s, 'a, M: Model> {
     model: &'s M,
-    params: &'s M::Params,
-    inputs: &'s mut InputSource<'a, M>,
+    constants: &'s M::Constants,
+    specifieds: &'s mut SpecifiedSource<'a, M>,
 }
 
 impl<M: Model> ModelSystem<'_, '_, M> {
-    fn inputs_at(&mut self, t: f64, x: &M::StateVector) -> M::Inputs {
-        match self.inputs {
-            InputSource::Constant(r) => *r,
-            InputSource::Function(f) => f(t, x),
+    fn specifieds_at(&mut self, t: f64, x: &M::StateVector) -> M::Specifieds {
+        match self.specifieds {
+            SpecifiedSource::Constant(r) => *r,
+            SpecifiedSource::Function(f) => f(t, x),
         }
     }
 }
 
 impl<M: Model> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
     fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
-        let r = self.inputs_at(t, x);
-        *dx = self.model.rhs(t, x, &r, self.params).map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
+        let r = self.specifieds_at(t, x);
+        *dx =
+            self.model.rhs(t, x, &r, self.constants).map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
         Ok(())
     }
 
-    /// The model's exact Jacobian (inputs that depend on the state enter
+    /// The model's exact Jacobian (specifieds that depend on the state enter
     /// only through the rhs: the simplified Newton iteration tolerates it).
     fn jacobian(
         &mut self,
@@ -448,8 +453,10 @@ impl<M: Model> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
         x: &M::StateVector,
         jac: &mut <M::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError> {
-        let r = self.inputs_at(t, x);
-        self.model.jacobian(t, x, &r, self.params, jac).map_err(|e| RhsError::SingularMassMatrix { column: e.column })
+        let r = self.specifieds_at(t, x);
+        self.model
+            .jacobian(t, x, &r, self.constants, jac)
+            .map_err(|e| RhsError::SingularMassMatrix { column: e.column })
     }
 }
 
@@ -578,9 +585,13 @@ impl<M: Model> Trajectory<M> {
         Ok(())
     }
 
+    /// Writes [`Trajectory::write_csv`] to `path`; an error names the path.
     pub fn save_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), SimError> {
-        let file = std::fs::File::create(path)?;
-        self.write_csv(std::io::BufWriter::new(file))?;
+        let path = path.as_ref();
+        let at =
+            |e: std::io::Error| SimError::Io(std::io::Error::new(e.kind(), std::format!("{}: {e}", path.display())));
+        let file = std::fs::File::create(path).map_err(at)?;
+        self.write_csv(std::io::BufWriter::new(file)).map_err(at)?;
         Ok(())
     }
 }

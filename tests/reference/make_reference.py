@@ -23,7 +23,7 @@ It writes, next to this script:
 Arguments name the models to write (``nbody2``); none writes all.
 
 The model files use the same layout as the shared PyDy references
-(``shared/reference/pydy/*.json``).  Every float is stored as its Python
+(``tests/reference/pydy/*.json``).  Every float is stored as its Python
 ``repr()`` text so that it reads back bit for bit.
 """
 

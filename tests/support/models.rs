@@ -30,6 +30,6 @@ rudy::n_body_pendulum!(kane: pub struct NBody2Kane, 2);
 
 /// The conical pendulum's documented parameters (PyDy docs 1.19).
 #[allow(dead_code)]
-pub fn conical_params() -> conical::ConicalPendulumParams {
+pub fn conical_params() -> conical::ConicalPendulumConstants {
     conical::documented_params()
 }

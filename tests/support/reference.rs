@@ -1,23 +1,33 @@
-//! Reading the external reference files (`tests/reference/*.json`, made by
-//! `tests/reference/make_reference.py`, and `../shared/reference/pydy/*.json`,
-//! computed by PyDy): every float is stored as its Python `repr()` text.
+//! Reading the external reference files in `tests/reference/` (provenance in
+//! its README): `pydy/*.json` and `bicycle/*.json` computed by PyDy and the
+//! published benchmarks, the rest by `tests/reference/make_reference.py`.
+//! Floats in the PyDy files are stored as their Python `repr()` text.
 
 use serde_json::Value;
 use std::path::PathBuf;
 
+/// The reference file `tests/reference/<name>` (`name` may hold a folder,
+/// as `"pydy/chaos.json"`); a missing or malformed file fails the test with
+/// the path it looked for.
 pub fn reference(name: &str) -> Value {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [root.join("tests/reference").join(name), root.join("../shared/reference/pydy").join(name)];
-    let path = candidates.iter().find(|p| p.exists()).unwrap_or_else(|| panic!("reference file {name} not found"));
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    load(name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`reference`] as a `Result`: the error names the path and the cause.
+pub fn load(name: &str) -> Result<Value, String> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/reference").join(name);
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("reference file {} could not be read: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("reference file {} is not valid JSON: {e}", path.display()))
 }
 
 pub fn num(v: &Value) -> f64 {
-    v.as_str().expect("floats are stored as text").parse().unwrap()
+    let text = v.as_str().unwrap_or_else(|| panic!("floats are stored as text, found {v}"));
+    text.parse().unwrap_or_else(|e| panic!("`{text}` is not a float: {e}"))
 }
 
 pub fn nums(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(num).collect()
+    v.as_array().unwrap_or_else(|| panic!("expected an array, found {v}")).iter().map(num).collect()
 }
 
 /// PyDy's printed names to ours: `x0(t)` -> `x0`, `I_{B_bo}` -> `I_B_bo`.
@@ -38,4 +48,10 @@ pub fn reorder(ref_names: &Value, values: &[f64], names: &[&str]) -> Vec<f64> {
             values[k]
         })
         .collect()
+}
+
+#[test]
+fn a_missing_reference_names_its_path() {
+    let e = load("no_such_file.json").unwrap_err();
+    assert!(e.contains("tests/reference/no_such_file.json"), "{e}");
 }

@@ -35,7 +35,7 @@ dyn_runtime::model! {
 }
 
 /// The plant's constants: a 1 kg cart, a 0.1 kg bob on a 0.5 m link.
-pub const PARAMS: CartPoleParams = CartPoleParams { g: 9.81, m0: 1.0, m1: 0.1, l0: 0.5 };
+pub const PARAMS: CartPoleConstants = CartPoleConstants { g: 9.81, m0: 1.0, m1: 0.1, l0: 0.5 };
 
 /// The operating point: the cart at the origin, the pole upright.
 pub const UPRIGHT: [f64; 4] = [0.0, core::f64::consts::FRAC_PI_2, 0.0, 0.0];

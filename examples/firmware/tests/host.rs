@@ -8,8 +8,8 @@ use rudy_firmware::*;
 /// `theta'' = F/(m0 l) + (m0 + m1) g/(m0 l) theta`.
 #[test]
 fn linearization_is_the_closed_form_the_gain_was_designed_on() {
-    let (a, b) = CartPole::linearize(&UPRIGHT, &CartPoleInputs::default(), &PARAMS).unwrap();
-    let CartPoleParams { g, m0, m1, l0 } = PARAMS;
+    let (a, b) = CartPole::linearize(&UPRIGHT, &CartPoleSpecifieds::default(), &PARAMS).unwrap();
+    let CartPoleConstants { g, m0, m1, l0 } = PARAMS;
     let want_a = [
         [0.0, 0.0, 1.0, 0.0],
         [0.0, 0.0, 0.0, 1.0],

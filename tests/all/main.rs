@@ -1,0 +1,15 @@
+//! The integration tests as one binary: one link, and every example model
+//! expanded once (`tests/support/models.rs`) instead of once per file.
+
+#[path = "../support/models.rs"]
+mod models;
+#[path = "../support/reference.rs"]
+mod reference;
+
+mod bicycle;
+mod bicycle_linear;
+mod closed_form;
+mod linearize;
+mod no_alloc;
+mod pydy_parity;
+mod trajectories;

@@ -1,0 +1,145 @@
+//! The generated functions allocate nothing: a counting global allocator
+//! sees zero allocations across many calls of `rhs`, `mass_matrix`,
+//! `forcing` and the full forms.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        // `try_with`: the thread-local may be gone while a thread shuts down.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(|c| c.get());
+    f();
+    ALLOCATIONS.with(|c| c.get()) - before
+}
+
+use crate::models;
+
+use models::*;
+
+#[test]
+fn the_counter_sees_allocations() {
+    // Guards the guard: a Vec must be counted.
+    let n = allocations_during(|| {
+        let v: Vec<u64> = std::hint::black_box(vec![1, 2, 3]);
+        drop(v);
+    });
+    assert_eq!(n, 1);
+}
+
+#[test]
+fn generated_functions_do_not_allocate() {
+    let p = Cart10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let r = Cart10Specifieds { F: 0.3 };
+    let mut x = [0.2; 22];
+    let n = allocations_during(|| {
+        for i in 0..1000 {
+            x[0] = i as f64 * 1e-3;
+            let dx = Cart10::rhs(0.0, std::hint::black_box(&x), &r, &p).unwrap();
+            let m = Cart10::mass_matrix(&x, &r, &p);
+            let f = Cart10::forcing(&x, &r, &p);
+            let mf = Cart10::mass_matrix_full(&x, &r, &p);
+            let ff = Cart10::forcing_full(&x, &r, &p);
+            std::hint::black_box((dx, m, f, mf, ff));
+        }
+    });
+    assert_eq!(n, 0, "allocations in generated functions");
+
+    use conical::*;
+    let p = conical_params();
+    let x = [0.1; 12];
+    let n = allocations_during(|| {
+        for _ in 0..100 {
+            let dx = ConicalPendulum::rhs(0.0, std::hint::black_box(&x), &ConicalPendulumSpecifieds {}, &p).unwrap();
+            std::hint::black_box(dx);
+        }
+    });
+    assert_eq!(n, 0);
+}
+
+#[test]
+fn integrator_steps_do_not_allocate() {
+    use rudy::integrate::{rk4_step, Dop853, DormandPrince, Integrator, Radau5, Rk4};
+    use rudy::ModelOde;
+    let p = Cart10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let mut ode = ModelOde { model: &Cart10, constants: &p, specifieds: Cart10Specifieds { F: 0.1 } };
+    let mut x0 = [0.0; 22];
+    for q in x0.iter_mut().take(11).skip(1) {
+        *q = -std::f64::consts::FRAC_PI_2 + 0.1;
+    }
+    let mut x = x0;
+    let mut rk = Rk4::new(1e-3);
+    let mut dp = DormandPrince::new(1e-8, 1e-8);
+    let mut radau = Radau5::new(1e-6, 1e-6);
+    let mut d8 = Dop853::new(1e-8, 1e-8);
+    d8.reset(0.0, &x0);
+    rk.reset(0.0, &x0);
+    dp.reset(0.0, &x0);
+    radau.reset(0.0, &x0);
+    let n = allocations_during(|| {
+        for k in 0..200 {
+            rk4_step(&mut ode, k as f64 * 1e-3, &mut x, 1e-3).unwrap();
+            rk.step(&mut ode, 1.0).unwrap();
+            dp.step(&mut ode, 1.0).unwrap();
+            radau.step(&mut ode, 1.0).unwrap();
+            d8.step(&mut ode, 1.0).unwrap();
+            d8.prepare_dense(&mut ode).unwrap();
+            let mut y = x;
+            dp.interpolate(dp.time(), &mut y);
+            std::hint::black_box(y);
+        }
+    });
+    assert_eq!(n, 0, "allocations in integrator steps");
+    assert!(radau.stats().jacobian_evaluations > 0 && dp.stats().accepted_steps > 0);
+}
+
+/// The embedded path (issue 8): `rhs_generic` in f32 and f64, the generic RK4
+/// step, and `linearize` (fixed-size nalgebra matrices on the stack) for a
+/// holonomic model, the constrained bicycle and the recursive 3D chain.
+#[test]
+fn embedded_path_and_linearize_do_not_allocate() {
+    use bicycle::*;
+    let p = Cart10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] };
+    let p32: [f32; 22] = p.to_scalars();
+    let r32 = [0.3f32];
+    let mut x32 = [0.2f32; 22];
+    let pb = benchmark_params();
+    let xb: [f64; 10] = seed_initial_state(&pb).unwrap().into();
+    let pc = NBody2Constants { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 };
+    let xc = [0.3; 12];
+    let n = allocations_during(|| {
+        for k in 0..100 {
+            let t = k as f32 * 1e-3;
+            rudy::integrate::rk4_step_generic(
+                |t, x: &[f32; 22]| Cart10::rhs_generic(t, x, &r32, &p32),
+                t,
+                &mut x32,
+                1e-3,
+            )
+            .unwrap();
+            let a = Cart10::linearize(&[0.2; 22], &Cart10Specifieds { F: 0.0 }, &p).unwrap();
+            let b = CarvalloWhipple::linearize(&xb, &CarvalloWhippleSpecifieds::default(), &pb).unwrap();
+            let c = NBody2::rhs(0.0, &xc, &NBody2Specifieds {}, &pc).unwrap();
+            std::hint::black_box((&x32, a, b, c));
+        }
+    });
+    assert_eq!(n, 0, "allocations in the embedded path or linearize");
+}
