@@ -4,9 +4,9 @@
 //! `tests/reference/bicycle/basu_mandal_2007.json`) and against PyDy's rhs
 //! at the sample points of `tests/reference/pydy/bicycle.json`.
 
-use approx::{abs_diff_eq, relative_eq};
 use crate::models::bicycle;
 use crate::reference;
+use approx::{abs_diff_eq, relative_eq};
 
 use bicycle::*;
 use reference::{nums, reference, reorder};

@@ -6,9 +6,9 @@
 //! `K2` (30 digits), and the weave and capsize speeds, found by root finding
 //! on the eigenvalues' real parts, against the published speeds.
 
-use approx::{abs_diff_eq, relative_eq};
 use crate::models::bicycle;
 use crate::reference;
+use approx::{abs_diff_eq, relative_eq};
 
 use bicycle::*;
 use rudy::nalgebra::{Complex, Matrix2, Matrix4};

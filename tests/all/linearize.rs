@@ -3,9 +3,9 @@
 //! `tests/reference/astrobee.json`), closed-form linear equations, and
 //! central differences of `rhs`.
 
-use approx::{abs_diff_eq, relative_eq};
 use crate::models;
 use crate::reference;
+use approx::{abs_diff_eq, relative_eq};
 
 use models::*;
 use reference::{nums, plain, reference};

@@ -5,8 +5,8 @@
 //! `tests/reference/pydy/` and `tests/reference/*.json` (made by
 //! `tests/reference/make_reference.py`).
 
-use approx::{abs_diff_eq, relative_eq};
 use crate::models;
+use approx::{abs_diff_eq, relative_eq};
 
 use crate::reference;
 

@@ -4,8 +4,8 @@
 //! absolute below 1) with Dormand-Prince at tolerances of 1e-12, and with
 //! DOP853 and Radau IIA at the same tolerances.
 
-use approx::{abs_diff_eq, relative_eq};
 use crate::models;
+use approx::{abs_diff_eq, relative_eq};
 
 use crate::reference;
 
