@@ -38,7 +38,7 @@
 pub use dyn_runtime::model;
 
 // What generated code implements and what generic code over models names.
-pub use dyn_runtime::{Model, ModelOde, NotConverged, Real, SingularMatrix, StateVector, VisualInfo};
+pub use dyn_runtime::{Model, ModelOde, NotConverged, Real, Shape, SingularMatrix, StateVector, VisualInfo};
 
 // Running a model: the driver, its settings and its results.
 pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};

@@ -3,7 +3,7 @@
 //! Blender, three.js and any glTF viewer open.
 
 use crate::output::at;
-use crate::viz::{mesh, tube, Mesh, VisualInfo};
+use crate::viz::{mesh, Mesh, Shape, VisualInfo};
 use dyn_runtime::{Model, StateVector, Trajectory};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -59,20 +59,13 @@ impl Scene {
         let (mut shapes, mut cameras, mut lights, mut drawn) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for (i, (info, d)) in M::VISUALS.iter().zip(&dims).enumerate() {
             let view = || SceneView { info: *info, dimensions: *d, poses: all.iter().map(|p| p[i]).collect() };
-            match info.shape {
-                "PerspectiveCamera" | "OrthographicCamera" => cameras.push(view()),
-                "PointLight" => lights.push(view()),
-                shape => {
-                    let mesh = if shape == "Tube" {
-                        tube(d[0] as f32, info.path)
-                    } else {
-                        // The macro knows every shape it accepts; a hand-written
-                        // `Model` naming another draws nothing rather than panics.
-                        mesh(shape, d).unwrap_or_default()
-                    };
-                    shapes.push(SceneShape { info: *info, dimensions: *d, mesh });
-                    drawn.push(i);
-                }
+            if info.shape.is_camera() {
+                cameras.push(view());
+            } else if info.shape.is_light() {
+                lights.push(view());
+            } else if let Some(mesh) = mesh(info, d) {
+                shapes.push(SceneShape { info: *info, dimensions: *d, mesh });
+                drawn.push(i);
             }
         }
         let poses = all.iter().map(|p| drawn.iter().map(|&i| p[i]).collect()).collect();
@@ -170,7 +163,7 @@ impl Scene {
         for (c, cam) in self.cameras.iter().enumerate() {
             let sep = if c > 0 { "," } else { "" };
             let d = cam.dimensions;
-            if cam.info.shape == "PerspectiveCamera" {
+            if cam.info.shape == Shape::PerspectiveCamera {
                 let _ = write!(
                     cameras,
                     "{sep}{{\"name\":{},\"type\":\"perspective\",\"perspective\":{{\"yfov\":{},\"znear\":{},\"zfar\":{}}}}}",
@@ -306,17 +299,10 @@ impl Scene {
         let mut simulation = Vec::new();
         for (i, s) in self.shapes.iter().enumerate() {
             let id = 1000 + i;
-            let names: &[&str] = match s.info.shape {
-                "Box" => &["width", "height", "depth"],
-                "Cube" => &["length"],
-                "Cylinder" | "Cone" => &["length", "radius"],
-                "Plane" => &["length", "width"],
-                "Torus" | "TorusKnot" => &["radius", "tube_radius"],
-                _ => &["radius"],
-            };
+            let names = s.info.shape.dimension_names();
             let mut geometry: String =
                 names.iter().zip(s.dimensions).map(|(k, v)| format!(",\"{k}\":{v}")).collect::<Vec<_>>().concat();
-            if s.info.shape == "Tube" {
+            if s.info.shape == Shape::Tube {
                 let points: Vec<String> = s.info.path.iter().map(|p| format!("[{},{},{}]", p[0], p[1], p[2])).collect();
                 geometry.push_str(&format!(",\"points\":[{}]", points.join(",")));
             }
@@ -326,7 +312,7 @@ impl Scene {
                 json_string(s.info.name),
                 json_string(s.info.color),
                 json_string(s.info.material),
-                s.info.shape,
+                s.info.shape.name(),
                 json_string(s.info.name),
                 matrix(&first)
             ));
@@ -338,7 +324,7 @@ impl Scene {
         let default_camera = SceneView {
             info: VisualInfo {
                 name: "DefaultCamera",
-                shape: "PerspectiveCamera",
+                shape: Shape::PerspectiveCamera,
                 color: "white",
                 material: "default",
                 path: &[],
@@ -349,7 +335,7 @@ impl Scene {
         let default_light = SceneView {
             info: VisualInfo {
                 name: "DefaultLight",
-                shape: "PointLight",
+                shape: Shape::PointLight,
                 color: "white",
                 material: "default",
                 path: &[],
@@ -364,7 +350,7 @@ impl Scene {
             let id = 1 + c;
             let init = matrix(cam.poses.first().unwrap_or(&IDENTITY));
             let d = cam.dimensions;
-            let constants = if cam.info.shape == "PerspectiveCamera" {
+            let constants = if cam.info.shape == Shape::PerspectiveCamera {
                 format!("\"fov\":{},\"near\":{},\"far\":{}", d[0], d[1], d[2])
             } else {
                 format!("\"near\":{},\"far\":{}", d[0], d[1])
@@ -372,7 +358,7 @@ impl Scene {
             camera_entries.push(format!(
                 "\"{id}\":{{\"name\":{},\"reference_frame_name\":\"N\",\"simulation_id\":{id},\"init_orientation\":{init},\"type\":\"{}\",{constants}}}",
                 json_string(cam.info.name),
-                cam.info.shape
+                cam.info.shape.name()
             ));
             let track: Vec<String> = cam.poses.iter().map(&matrix).collect();
             simulation.push(format!("\"{id}\":[{}]", track.join(",")));
@@ -451,7 +437,7 @@ impl Scene {
             shapes.push(format!(
                 "{{\"name\":{},\"shape\":\"{}\",\"color\":{},\"material\":{},\"dimensions\":{},\"positions\":{},\"normals\":{},\"indices\":[{}]}}",
                 json_string(sh.info.name),
-                sh.info.shape,
+                sh.info.shape.name(),
                 json_string(sh.info.color),
                 json_string(sh.info.material),
                 json_floats(&sh.dimensions.map(|d| d as f32)),
@@ -473,7 +459,7 @@ impl Scene {
                     format!(
                         "{{\"name\":{},\"type\":\"{}\",\"color\":{},\"dimensions\":{},\"poses\":[{}]}}",
                         json_string(v.info.name),
-                        v.info.shape,
+                        v.info.shape.name(),
                         json_string(v.info.color),
                         json_floats(&v.dimensions.map(|d| d as f32)),
                         track.join(",")

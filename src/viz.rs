@@ -10,7 +10,7 @@
 
 use std::f32::consts::{PI, TAU};
 
-pub use dyn_runtime::VisualInfo;
+pub use dyn_runtime::{Shape, VisualInfo};
 
 /// A triangle mesh: positions and normals per vertex, three indices per
 /// triangle (counter-clockwise seen from outside).
@@ -56,24 +56,26 @@ impl Mesh {
 /// Segments around the round shapes.
 const ROUND: u32 = 32;
 
-/// The mesh of a shape of `Name::VISUALS` (`shape`: PyDy's class name) with
-/// its dimensions from `Name::visual_dimensions`; `None` for an unknown
-/// name.
-pub fn mesh(shape: &str, dimensions: &[f64; 3]) -> Option<Mesh> {
+/// The mesh of a visual of `Name::VISUALS` with its dimensions from
+/// `Name::visual_dimensions` (a tube along its centre line); `None` for a
+/// camera or a light, which are not drawn.
+pub fn mesh(visual: &VisualInfo, dimensions: &[f64; 3]) -> Option<Mesh> {
     let d = dimensions.map(|x| x as f32);
-    Some(match shape {
-        "Box" => cuboid(d[0], d[1], d[2]),
-        "Cube" => cuboid(d[0], d[0], d[0]),
-        "Cylinder" => cylinder(d[0], d[1], d[1]),
-        "Cone" => cylinder(d[0], 0.0, d[1]),
-        "Sphere" => sphere(d[0]),
-        "Circle" => circle(d[0]),
-        "Plane" => plane(d[0], d[1]),
-        "Tetrahedron" => polyhedron(d[0], &TETRAHEDRON.0, &TETRAHEDRON.1),
-        "Octahedron" => polyhedron(d[0], &OCTAHEDRON.0, &OCTAHEDRON.1),
-        "Icosahedron" => icosahedron(d[0]),
-        "Torus" => torus(d[0], d[1]),
-        "TorusKnot" => torus_knot(d[0], d[1]),
+    Some(match visual.shape {
+        Shape::Box => cuboid(d[0], d[1], d[2]),
+        Shape::Cube => cuboid(d[0], d[0], d[0]),
+        Shape::Cylinder => cylinder(d[0], d[1], d[1]),
+        Shape::Cone => cylinder(d[0], 0.0, d[1]),
+        Shape::Sphere => sphere(d[0]),
+        Shape::Circle => circle(d[0]),
+        Shape::Plane => plane(d[0], d[1]),
+        Shape::Tetrahedron => polyhedron(d[0], &TETRAHEDRON.0, &TETRAHEDRON.1),
+        Shape::Octahedron => polyhedron(d[0], &OCTAHEDRON.0, &OCTAHEDRON.1),
+        Shape::Icosahedron => icosahedron(d[0]),
+        Shape::Torus => torus(d[0], d[1]),
+        Shape::TorusKnot => torus_knot(d[0], d[1]),
+        Shape::Tube => tube(d[0], visual.path),
+        // Not drawn; `Shape` is non-exhaustive for future kinds.
         _ => return None,
     })
 }
@@ -396,6 +398,12 @@ fn normalize(a: [f32; 3]) -> [f32; 3] {
 mod tests {
     use super::*;
 
+    /// The mesh of a visual of kind `name` (PyDy's class name).
+    fn of(name: &str, dimensions: &[f64; 3]) -> Option<Mesh> {
+        let shape = Shape::from_name(name).expect("a PyDy shape");
+        mesh(&VisualInfo { name: "test", shape, color: "grey", material: "default", path: &[] }, dimensions)
+    }
+
     fn close(a: [f32; 3], b: [f32; 3]) -> bool {
         (0..3).all(|k| (a[k] - b[k]).abs() < 1e-5)
     }
@@ -414,24 +422,24 @@ mod tests {
 
     #[test]
     fn box_and_cube_counts_and_bounds() {
-        let m = mesh("Box", &[2.0, 4.0, 6.0]).unwrap();
+        let m = of("Box", &[2.0, 4.0, 6.0]).unwrap();
         well_formed(&m);
         assert_eq!((m.positions.len(), m.indices.len()), (24, 36));
         assert_eq!(m.bounds(), ([-1.0, -2.0, -3.0], [1.0, 2.0, 3.0]));
-        let c = mesh("Cube", &[3.0, 0.0, 0.0]).unwrap();
+        let c = of("Cube", &[3.0, 0.0, 0.0]).unwrap();
         assert_eq!(c.bounds(), ([-1.5; 3], [1.5; 3]));
     }
 
     #[test]
     fn cylinder_and_cone_run_along_y() {
-        let m = mesh("Cylinder", &[10.0, 5.0, 0.0]).unwrap();
+        let m = of("Cylinder", &[10.0, 5.0, 0.0]).unwrap();
         well_formed(&m);
         // Side: two vertices per segment edge; two caps of centre + ring.
         assert_eq!(m.positions.len() as u32, 2 * (ROUND + 1) + 2 * (ROUND + 2));
         assert_eq!(m.indices.len() as u32, 3 * (2 * ROUND + 2 * ROUND));
         let (lo, hi) = m.bounds();
         assert!(close(lo, [-5.0, -5.0, -5.0]) && close(hi, [5.0, 5.0, 5.0]), "{lo:?} {hi:?}");
-        let cone = mesh("Cone", &[10.0, 2.0, 0.0]).unwrap();
+        let cone = of("Cone", &[10.0, 2.0, 0.0]).unwrap();
         well_formed(&cone);
         let (lo, hi) = cone.bounds();
         assert!(close(lo, [-2.0, -5.0, -2.0]) && close(hi, [2.0, 5.0, 2.0]), "{lo:?} {hi:?}");
@@ -441,15 +449,15 @@ mod tests {
 
     #[test]
     fn sphere_circle_plane() {
-        let s = mesh("Sphere", &[10.0, 0.0, 0.0]).unwrap();
+        let s = of("Sphere", &[10.0, 0.0, 0.0]).unwrap();
         well_formed(&s);
         assert_eq!(s.positions.len() as u32, (ROUND + 1) * (ROUND / 2 + 1));
         assert!(s.positions.iter().all(|p| ((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() - 10.0).abs() < 1e-4));
-        let c = mesh("Circle", &[2.0, 0.0, 0.0]).unwrap();
+        let c = of("Circle", &[2.0, 0.0, 0.0]).unwrap();
         well_formed(&c);
         let (lo, hi) = c.bounds();
         assert!(close(lo, [-2.0, -2.0, 0.0]) && close(hi, [2.0, 2.0, 0.0]));
-        let p = mesh("Plane", &[10.0, 5.0, 0.0]).unwrap();
+        let p = of("Plane", &[10.0, 5.0, 0.0]).unwrap();
         assert_eq!((p.positions.len(), p.indices.len()), (4, 6));
         assert_eq!(p.bounds(), ([-5.0, -2.5, 0.0], [5.0, 2.5, 0.0]));
     }
@@ -457,7 +465,7 @@ mod tests {
     #[test]
     fn platonic_solids_on_their_circumsphere() {
         for (name, faces) in [("Tetrahedron", 4), ("Octahedron", 8), ("Icosahedron", 20)] {
-            let m = mesh(name, &[3.0, 0.0, 0.0]).unwrap();
+            let m = of(name, &[3.0, 0.0, 0.0]).unwrap();
             well_formed(&m);
             assert_eq!(m.indices.len(), 3 * faces, "{name}");
             assert!(m.positions.iter().all(|p| ((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() - 3.0).abs() < 1e-5));
@@ -471,13 +479,13 @@ mod tests {
 
     #[test]
     fn torus_and_knot() {
-        let t = mesh("Torus", &[10.0, 2.0, 0.0]).unwrap();
+        let t = of("Torus", &[10.0, 2.0, 0.0]).unwrap();
         well_formed(&t);
         let (lo, hi) = t.bounds();
         assert!(close(lo, [-12.0, -12.0, -2.0]) && close(hi, [12.0, 12.0, 2.0]), "{lo:?} {hi:?}");
-        let k = mesh("TorusKnot", &[10.0, 1.0, 0.0]).unwrap();
+        let k = of("TorusKnot", &[10.0, 1.0, 0.0]).unwrap();
         well_formed(&k);
-        assert!(k.positions.len() > 1000 && mesh("Tube", &[1.0; 3]).is_none());
+        assert!(k.positions.len() > 1000 && of("PointLight", &[1.0; 3]).is_none());
         // A tube along x from 0 to 2 of radius 0.5, then up to (2, 1, 0).
         let t = tube(0.5, &[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.0, 1.0, 0.0]]);
         well_formed(&t);

@@ -9,7 +9,9 @@
 
 #![allow(dead_code, unused_imports, clippy::needless_range_loop)]
 
-#[path = "../src/emit.rs"]
+#[path = "../src/ctxt.rs"]
+mod ctxt;
+#[path = "../src/emit/mod.rs"]
 mod emit;
 #[path = "../src/expand.rs"]
 mod expand;
@@ -21,6 +23,8 @@ mod kane;
 mod mech;
 #[path = "../src/parse.rs"]
 mod parse;
+#[path = "../src/plan.rs"]
+mod plan;
 #[path = "../src/solve.rs"]
 mod solve;
 #[path = "../src/sym/mod.rs"]

@@ -1,11 +1,17 @@
-//! The pipeline: tokens -> [`parse`] -> [`validate`] (names, types, mechanics)
-//! -> [`kane`] (equations) -> [`emit`] (tokens). Every error becomes a
-//! `compile_error!` at the user's text; on failure the model's type is still
-//! emitted so that code using it does not add a cascade of unrelated errors.
+//! The pipeline: tokens -> [`parse`](crate::parse) (syntax with spans) ->
+//! [`validate`](crate::validate) (names, types, the statements run on the
+//! mechanics layer) -> [`kane`](crate::kane) (equations) ->
+//! [`plan`](crate::plan) (how each item is computed, every remaining check)
+//! -> [`emit`](crate::emit) (tokens). Errors are collected in one
+//! [`Ctxt`] and become `compile_error!`s at the user's text; a model with
+//! errors still gets its complete API from a placeholder plan, so that code
+//! using it does not add a cascade of unrelated errors.
 
+use crate::ctxt::Ctxt;
 use crate::kane::{self, Culprit};
 use crate::parse::ModelAst;
-use crate::{emit, jacobian, solve, validate};
+use crate::plan::{self, ModelPlan};
+use crate::{emit, validate};
 use proc_macro2::TokenStream;
 
 pub fn expand(input: TokenStream) -> TokenStream {
@@ -13,33 +19,32 @@ pub fn expand(input: TokenStream) -> TokenStream {
         Ok(ast) => ast,
         Err(e) => return e.to_compile_error(),
     };
-    match derive(&ast) {
-        Ok(tokens) => tokens,
-        Err((errors, meta)) => {
-            let mut out: TokenStream = errors.iter().map(syn::Error::to_compile_error).collect();
-            out.extend(emit::stub(&ast, meta.as_ref()));
-            out
-        }
+    let cx = Ctxt::new();
+    let mut timer = Timer {
+        on: std::env::var_os("RUDY_TIMING").is_some(),
+        last: std::time::Instant::now(),
+        model: ast.name.to_string(),
+    };
+    let plan = derive(&cx, &ast, &mut timer);
+    let mut out: TokenStream = cx.take().iter().map(syn::Error::to_compile_error).collect();
+    match plan {
+        Ok(plan) => out.extend(emit::emit(&plan)),
+        Err(meta) => out.extend(emit::emit(&ModelPlan::placeholder(&ast, meta))),
     }
+    timer.lap("emit");
+    out
 }
-
-type Failure = (Vec<syn::Error>, Option<validate::Meta>);
-
-/// The exact Jacobian is emitted unless differentiating creates more than
-/// this many nodes and more than `JACOBIAN_SWELL` times the equations'.
-const MAX_JACOBIAN_NODES: usize = 20_000;
-const JACOBIAN_SWELL: usize = 8;
 
 /// With `RUDY_TIMING` set in the environment, the macro reports the time
 /// of each phase on stderr.
-struct Timer {
+pub struct Timer {
     on: bool,
     last: std::time::Instant,
     model: String,
 }
 
 impl Timer {
-    fn lap(&mut self, phase: &str) {
+    pub fn lap(&mut self, phase: &str) {
         if self.on {
             let now = std::time::Instant::now();
             eprintln!("rudy: {} {phase}: {:.3} ms", self.model, (now - self.last).as_secs_f64() * 1e3);
@@ -48,120 +53,34 @@ impl Timer {
     }
 }
 
-fn derive(ast: &ModelAst) -> Result<TokenStream, Failure> {
-    let mut timer = Timer {
-        on: std::env::var_os("RUDY_TIMING").is_some(),
-        last: std::time::Instant::now(),
-        model: ast.name.to_string(),
-    };
-    let mut v = validate::validate(ast).map_err(|(e, meta)| (e, Some(meta)))?;
+/// The model's plan, or its declarations (for the placeholder) with the
+/// errors in `cx`.
+fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, validate::Meta> {
+    let mut v = validate::validate(cx, ast)?;
     timer.lap("validate (mechanics)");
-    let eqs = kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive).map_err(|errors| {
-        errors
-            .into_iter()
-            .map(|(e, culprit)| {
-                let tokens = match culprit {
-                    Culprit::Kinematic(i) => v.kinematic_spans.get(i),
-                    Culprit::Body(i) => v.body_spans.get(i),
-                    Culprit::Load(i) => v.load_spans.get(i),
-                    _ => None,
-                };
-                match (tokens, culprit) {
-                    (Some(t), _) => syn::Error::new_spanned(t, e),
-                    (None, Culprit::KinematicBlock) => syn::Error::new(v.kinematics_span, e),
-                    (None, Culprit::SpeedBlock) => syn::Error::new(v.speeds_span, e),
-                    (None, Culprit::ConstraintBlock) => syn::Error::new(v.constraints_span, e),
-                    (None, Culprit::VelocityConstraint(i)) => match v.velocity_spans.get(i) {
-                        Some(t) => syn::Error::new_spanned(t, e),
-                        None => syn::Error::new(v.constraints_span, e),
+    let eqs = match kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive) {
+        Ok(eqs) => eqs,
+        Err(errors) => {
+            for (e, culprit) in errors {
+                match culprit {
+                    Culprit::At(o) => match v.origins.get(o.0 as usize) {
+                        Some(t) => cx.error_spanned_by(t, e),
+                        None => cx.error(v.model_span, e),
                     },
-                    _ => syn::Error::new(v.model_span, e),
+                    Culprit::KinematicBlock => cx.error(v.kinematics_span, e),
+                    Culprit::SpeedBlock => cx.error(v.speeds_span, e),
+                    Culprit::ConstraintBlock => cx.error(v.constraints_span, e),
+                    Culprit::Model => cx.error(v.model_span, e),
                 }
-            })
-            .collect::<Vec<_>>()
-    });
-    let eqs = eqs.map_err(|e| (e, Some(std::mem::take(&mut v.meta))))?;
-    timer.lap("Kane's method");
-    let solve_result = if let Some((accelerations, pivots)) = &eqs.accelerations {
-        Ok(solve::SymbolicSolve {
-            solution: accelerations.clone(),
-            dependent_rates: Vec::new(),
-            pivots: pivots.clone(),
-        })
-    } else if eqs.numeric.is_some() {
-        // Reduced and solved at run time.
-        Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() })
-    } else if eqs.forcing.len() > emit::SYMBOLIC_SOLVE_MAX {
-        // Solved numerically at run time (the symbolic solve would not be
-        // emitted); a speed that moves nothing still fails here, on the
-        // mass matrix's diagonal.
-        match (0..eqs.forcing.len()).find(|&j| v.mech.arena.is_zero(eqs.mass_matrix[j][j])) {
-            Some(j) => Err(Ok(j)),
-            None => Ok(solve::SymbolicSolve { solution: Vec::new(), dependent_rates: Vec::new(), pivots: Vec::new() }),
-        }
-    } else {
-        solve::ldlt_solve(&mut v.mech.arena, &eqs.mass_matrix, &eqs.forcing)
-    };
-    let mut solved = solve_result.map_err(|e| {
-        let message = match e {
-            Ok(j) => {
-                let sym = v.mech.speeds[j];
-                let speed = v.mech.arena.symbol_name(sym).to_string();
-                let at = v.meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span());
-                let message = format!(
-                    "the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"
-                );
-                return (vec![syn::Error::new(at.unwrap_or(v.model_span), message)], None);
             }
-            Err(_) => "division by zero while solving the mass matrix".to_string(),
-        };
-        (vec![syn::Error::new(v.model_span, message)], None)
-    })?;
-    let rates: Vec<_> =
-        eqs.independent.iter().zip(&solved.solution).map(|(&k, &sol)| (v.mech.speed_rates[k], sol)).collect();
-    let mut with_solution = crate::sym::Substitution::new(rates);
-    for &(_, e) in &eqs.dependent_rates {
-        let r = with_solution.apply(&mut v.mech.arena, e).map_err(|_| {
-            (vec![syn::Error::new(v.model_span, "division by zero in the dependent speeds' rates")], None)
-        })?;
-        solved.dependent_rates.push(r);
-    }
-    timer.lap("symbolic solve");
-    // Constrained models in the symbolic form (`#[symbolic_constraints]`)
-    // have no exact Jacobian: implicit integrators difference numerically.
-    // A Jacobian that swells far past the equations (the 3D chain's, 13x
-    // its equations' nodes at n = 5) would dominate the build: past the
-    // budget, implicit integrators difference numerically instead.
-    let eval_roots: Vec<_> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
-    let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * v.mech.arena.reachable(&eval_roots).len());
-    let jac = if ast.exact_jacobian && (eqs.dependent_speeds.is_empty() || eqs.numeric.is_some()) {
-        jacobian::jacobian(&mut v.mech, &eqs, budget).map_err(|_| {
-            (vec![syn::Error::new(v.model_span, "division by zero while differentiating the equations")], None)
-        })?
-    } else {
-        None
-    };
-    timer.lap("Jacobian");
-    // Each visual's pose, in the Newtonian frame from the scene's origin.
-    let mut poses = Vec::new();
-    if !v.mech.visuals.is_empty() {
-        let (Some(n), Some(origin)) = (v.mech.newtonian, v.mech.scene_origin()) else {
-            let message =
-                "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`";
-            return Err((vec![syn::Error::new(v.model_span, message)], None));
-        };
-        for vis in v.mech.visuals.clone() {
-            let pose = v
-                .mech
-                .visual_pose(&vis, n, origin)
-                .map_err(|e| (vec![syn::Error::new(v.model_span, format!("visual `{}`: {e}", vis.name))], None))?;
-            poses.push(pose);
+            return Err(std::mem::take(&mut v.meta));
         }
-    }
-    let out = emit::emit(ast, &v, &eqs, &solved, jac.as_ref(), &poses)
-        .map_err(|e| (vec![syn::Error::new(v.model_span, e)], None));
-    timer.lap("emit");
-    out
+    };
+    timer.lap("Kane's method");
+    let meta = v.meta.clone();
+    let plan = plan::plan(cx, ast, v, eqs, timer).ok_or(meta)?;
+    timer.lap("plan");
+    Ok(plan)
 }
 
 #[cfg(test)]
@@ -339,6 +258,10 @@ fn dump_generated_eval() {
         println!("{}", &out[at..at + out[at..].find(';').unwrap()]);
     }
     if std::env::var_os("OPS_ONLY").is_some() {
+        return;
+    }
+    if std::env::var_os("DUMP_ALL").is_some() {
+        println!("{}", out.replace("; ", ";\n").replace("{ ", "{\n"));
         return;
     }
     let (from, to) = if std::env::var_os("DUMP_RHS").is_some() {

@@ -46,12 +46,28 @@ pub struct Jacobian {
     pub manifold: Matrix,
 }
 
+impl Jacobian {
+    /// No rows and no multipliers (the placeholder of a failed model).
+    pub fn empty() -> Jacobian {
+        Jacobian {
+            kinematic: Vec::new(),
+            dynamic: Vec::new(),
+            acceleration: Vec::new(),
+            input_kinematic: Vec::new(),
+            input_dynamic: Vec::new(),
+            input_acceleration: Vec::new(),
+            multipliers: Vec::new(),
+            manifold: Vec::new(),
+        }
+    }
+}
+
 /// `None` when differentiating creates more than `budget` new nodes (the
 /// Jacobian would swell past what is worth emitting).
 pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Option<Jacobian>, MathError> {
     let limit = m.arena.node_count().saturating_add(budget);
-    let multipliers: Vec<SymId> = match &eqs.numeric {
-        Some((b, _)) => (0..b.len()).map(|i| m.arena.new_symbol(&format!("lambda_{i}"))).collect(),
+    let multipliers: Vec<SymId> = match &eqs.constraint_rates {
+        Some(_) => (0..eqs.constraint_matrix.len()).map(|i| m.arena.new_symbol(&format!("lambda_{i}"))).collect(),
         None => Vec::new(),
     };
     let states: Vec<SymId> = m.coordinates.iter().chain(m.speeds.iter()).copied().collect();
@@ -96,8 +112,8 @@ fn derivatives(
     let nu = eqs.forcing.len();
     let ud: Vec<Id> = m.speed_rates.iter().map(|&s| m.arena.sym(s)).collect();
     let lambda: Vec<Id> = multipliers.iter().map(|&s| m.arena.sym(s)).collect();
-    let (bmat, bdot): (&[Vec<Id>], &[Id]) = match &eqs.numeric {
-        Some((b, bd)) => (b, bd),
+    let (bmat, bdot): (&[Vec<Id>], &[Id]) = match &eqs.constraint_rates {
+        Some(bd) => (&eqs.constraint_matrix, bd),
         None => (&[], &[]),
     };
     let mut kinematic = vec![Vec::with_capacity(wrt.len()); m.coordinates.len()];

@@ -9,7 +9,8 @@
 //! are the accelerations with `u' = 0`. This is SymPy's `mass_matrix` and
 //! `forcing`, formed without ever building `u'` terms.
 
-use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, SymbolKind, Vector};
+use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, Origin, PointId, SymbolKind, Vector};
+use crate::solve::SolveError;
 use crate::sym::{Arena, Collector, Derivation, Id, MathError, Substitution, SymId};
 use std::collections::HashMap;
 
@@ -36,10 +37,10 @@ pub struct Equations {
     /// the state slots of the dependent coordinates.
     pub configuration_jacobian: Vec<Vec<Id>>,
     pub dependent_coordinates: Vec<usize>,
-    /// In the numeric form: the constraint matrix `B` (rows: velocity
-    /// constraints, columns: all speeds) and `B' u`, for the run time's
-    /// reduction; the mass matrix and forcing are then over all speeds.
-    pub numeric: Option<(Vec<Vec<Id>>, Vec<Id>)>,
+    /// In the run-time reduction: `B' u` of the velocity constraints (with
+    /// `B` in `constraint_matrix`); the mass matrix and forcing are then over
+    /// all speeds.
+    pub constraint_rates: Option<Vec<Id>>,
     /// `#[recursive]`: the articulated-body algorithm's accelerations and
     /// its pivots (one per speed), which `rhs` uses instead of a solve.
     pub accelerations: Option<(Vec<Id>, Vec<Id>)>,
@@ -59,11 +60,9 @@ pub enum Culprit {
     SpeedBlock,
     /// The constraints block as a whole.
     ConstraintBlock,
-    /// One velocity constraint.
-    VelocityConstraint(usize),
-    Kinematic(usize),
-    Body(usize),
-    Load(usize),
+    /// One statement of the model: a body, a load, a kinematic equation, a
+    /// constraint.
+    At(Origin),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -187,8 +186,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let mut subs = Substitution::new(rates.clone());
     m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
         .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
-    let configuration_residuals = m.configuration_constraints.clone();
-    let velocity_residuals = m.velocity_constraints.clone();
+    let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
+    let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
     if recursive {
         let t = crate::tree::dynamics(m, n, &qdot)
             .map_err(|reason| vec![(KaneError::NotATree { reason }, Culprit::Model)])?;
@@ -203,7 +202,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             velocity_residuals,
             configuration_jacobian: Vec::new(),
             dependent_coordinates: Vec::new(),
-            numeric: None,
+            constraint_rates: None,
             accelerations: Some((t.accelerations, t.pivots)),
             constraint_matrix: Vec::new(),
         });
@@ -258,12 +257,11 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
 
     // Generalized active forces.
     let mut forcing: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
-    let mut loads: Vec<(Load, Culprit)> =
-        m.loads.iter().cloned().enumerate().map(|(i, l)| (l, Culprit::Load(i))).collect();
-    for (bi, b) in m.bodies.clone().iter().enumerate() {
+    let mut loads: Vec<(Load, Culprit)> = m.loads.iter().map(|(l, o)| (l.clone(), Culprit::At(*o))).collect();
+    for b in m.bodies.clone().iter() {
         for g in m.gravity.clone() {
             let f = m.vscale(&g, b.mass);
-            loads.push((Load::Force { point: b.point, force: f }, Culprit::Body(bi)));
+            loads.push((Load::Force { point: b.point, force: f }, Culprit::At(b.origin)));
         }
     }
     for (load, culprit) in &loads {
@@ -289,8 +287,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
 
     // Generalized inertia forces: mass matrix and the rest.
     let mut mass: Vec<Vec<Collector>> = (0..nu).map(|_| (0..nu).map(|_| Collector::default()).collect()).collect();
-    for (bi, b) in m.bodies.clone().iter().enumerate() {
-        let culprit = Culprit::Body(bi);
+    for b in m.bodies.clone().iter() {
+        let culprit = Culprit::At(b.origin);
         let r = (|| -> Located<()> {
             let motion = ctx.point(m, b.point, culprit.clone())?;
             let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
@@ -389,34 +387,25 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         }
         constraint_matrix.push(row);
     }
-    let numeric = if numeric {
-        let mut bmat = Vec::new();
-        let mut bdot = Vec::new();
+    // The run-time reduction also needs `B' u` (B is `constraint_matrix`).
+    let constraint_rates = if numeric {
         let mut kin =
             Derivation::along(&m.arena, m.coordinates.iter().copied().zip(qdot.iter().copied()).collect::<Vec<_>>());
+        let mut rates = Vec::new();
         for &c in &velocity_residuals {
-            let mut row = Vec::new();
-            for &u in &m.speeds.clone() {
-                let mut d = Derivation::wrt(&m.arena, u);
-                row.push(
-                    d.apply(&mut m.arena, c)
-                        .map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
-                );
-            }
-            bmat.push(row);
-            bdot.push(
+            rates.push(
                 kin.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
             );
         }
-        Some((bmat, bdot))
+        Some(rates)
     } else {
         None
     };
-    let dependent_rates = if numeric.is_some() { Vec::new() } else { dependent_rates };
+    let dependent_rates = if numeric { Vec::new() } else { dependent_rates };
     let eqs = Equations {
         accelerations: None,
         constraint_matrix,
-        numeric,
+        constraint_rates,
         configuration_jacobian,
         dependent_coordinates,
         qdot,
@@ -522,8 +511,8 @@ fn eliminate_dependent_speeds(
     let mut to_zero = Substitution::new(zero);
     let mut k = vec![vec![m.arena.zero; nd]; nd];
     let mut rest = vec![m.arena.zero; nd];
-    for (i, &c) in m.velocity_constraints.clone().iter().enumerate() {
-        let at = Culprit::VelocityConstraint(i);
+    for (i, &(c, origin)) in m.velocity_constraints.clone().iter().enumerate() {
+        let at = Culprit::At(origin);
         for (j, &u) in dep.iter().enumerate() {
             let mut d = Derivation::wrt(&m.arena, u);
             let kij = d.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
@@ -535,11 +524,11 @@ fn eliminate_dependent_speeds(
         let r = to_zero.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
         rest[i] = m.arena.neg(r);
     }
-    let solution = solve_linear(&mut m.arena, k, rest).map_err(|j| match j {
-        Ok(j) => {
+    let solution = solve_linear(&mut m.arena, k, rest).map_err(|e| match e {
+        SolveError::NoPivot(j) => {
             (KaneError::UndeterminedSpeed { speed: m.arena.symbol_name(dep[j]).to_string() }, Culprit::ConstraintBlock)
         }
-        Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
+        SolveError::Math(e) => (KaneError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
     })?;
     if substitute {
         let map: Vec<(SymId, Id)> = dep.iter().copied().zip(solution.iter().copied()).collect();
@@ -562,8 +551,8 @@ fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
     let mut rest = vec![m.arena.zero; nq];
     let zero_rates: Vec<(SymId, Id)> = rates.iter().map(|&r| (r, m.arena.zero)).collect();
     let mut to_zero = Substitution::new(zero_rates);
-    for (i, &res) in m.kinematics.clone().iter().enumerate() {
-        let c = Culprit::Kinematic(i);
+    for (i, &(res, origin)) in m.kinematics.clone().iter().enumerate() {
+        let c = Culprit::At(origin);
         for (j, &r) in rates.iter().enumerate() {
             let mut d = Derivation::wrt(&m.arena, r);
             let kij = d.apply(&mut m.arena, res).map_err(math_at(c.clone()))?;
@@ -576,23 +565,22 @@ fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
         let neg = m.arena.neg(rest[i]);
         rest[i] = neg;
     }
-    solve_linear(&mut m.arena, k, rest).map_err(|j| match j {
-        Ok(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
-        Err(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
+    solve_linear(&mut m.arena, k, rest).map_err(|e| match e {
+        SolveError::NoPivot(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
+        SolveError::Math(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
     })
 }
 
 /// Gaussian elimination on a symbolic system, pivoting on structurally
-/// non-zero entries (numbers first). `Err(Ok(j))` when column `j` has no
-/// pivot.
-fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, Result<usize, MathError>> {
+/// non-zero entries (numbers first); `NoPivot(j)` when column `j` has none.
+fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, SolveError> {
     let n = b.len();
     let mut row_of = vec![usize::MAX; n];
     let mut used = vec![false; n];
     for col in 0..n {
         let candidates: Vec<usize> = (0..n).filter(|&r| !used[r] && !a.is_zero(k[r][col])).collect();
         let Some(&p) = candidates.iter().min_by_key(|&&r| (a.as_number(k[r][col]).is_none(), k[r][col])) else {
-            return Err(Ok(col));
+            return Err(SolveError::NoPivot(col));
         };
         used[p] = true;
         row_of[col] = p;
@@ -600,7 +588,7 @@ fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Ve
             if r == p || a.is_zero(k[r][col]) {
                 continue;
             }
-            let factor = a.div(k[r][col], k[p][col]).map_err(Err)?;
+            let factor = a.div(k[r][col], k[p][col]).map_err(SolveError::Math)?;
             for c in col..n {
                 let t = a.mul(factor, k[p][c]);
                 k[r][c] = a.sub(k[r][c], t);
@@ -610,7 +598,7 @@ fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Ve
         }
     }
     // Fully reduced: x_col = b_p / k_p,col.
-    (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(Err)).collect()
+    (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(SolveError::Math)).collect()
 }
 
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`

@@ -4,12 +4,14 @@
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
 
+mod ctxt;
 mod emit;
 mod expand;
 mod jacobian;
 mod kane;
 mod mech;
 mod parse;
+mod plan;
 mod solve;
 mod sym;
 mod tree;

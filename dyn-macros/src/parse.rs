@@ -98,6 +98,7 @@ pub enum Item {
     /// `visuals { Shape::new(..).color(..).at(frame, point); .. }`: shapes
     /// to draw, evaluated after every statement.
     Visuals {
+        keyword: Span,
         body: Vec<Stmt>,
     },
     Stmt(Stmt),
@@ -222,11 +223,11 @@ impl Parse for Item {
             return Ok(Item::Outputs { body });
         }
         if input.peek(kw::visuals) && brace_follows {
-            input.parse::<kw::visuals>()?;
+            let keyword = input.parse::<kw::visuals>()?.span;
             let content;
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
-            return Ok(Item::Visuals { body });
+            return Ok(Item::Visuals { keyword, body });
         }
         if input.peek(Token![const]) {
             input.parse::<Token![const]>()?;

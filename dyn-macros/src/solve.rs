@@ -9,16 +9,21 @@ use crate::sym::{Arena, Id, MathError};
 
 pub struct SymbolicSolve {
     pub solution: Vec<Id>,
-    /// The dependent speeds' rates with `solution` in place of the
-    /// independent rates (filled by the caller; empty without constraints).
-    pub dependent_rates: Vec<Id>,
     /// `D_j` of `M = L D L^T`.
     pub pivots: Vec<Id>,
 }
 
-/// `Err(Ok(j))` when pivot `j` is structurally zero (no inertia at all for
-/// speed `j` once the others are eliminated).
-pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolve, Result<usize, MathError>> {
+/// Why a symbolic solve failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolveError {
+    /// Column `j` has no structurally non-zero pivot (for the mass matrix:
+    /// no inertia at all for speed `j` once the others are eliminated).
+    NoPivot(usize),
+    Math(MathError),
+}
+
+/// `NoPivot(j)` when pivot `j` is structurally zero.
+pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolve, SolveError> {
     let n = f.len();
     let mut l = vec![vec![a.zero; n]; n];
     // w[j][k] = L_jk D_k, reused by every row below j.
@@ -36,9 +41,9 @@ pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolv
         }
         d[j] = a.add_all(terms);
         if a.is_zero(d[j]) {
-            return Err(Ok(j));
+            return Err(SolveError::NoPivot(j));
         }
-        d_inv[j] = a.recip(d[j]).map_err(Err)?;
+        d_inv[j] = a.recip(d[j]).map_err(SolveError::Math)?;
         for i in j + 1..n {
             let mut terms = vec![m[i][j]];
             for k in 0..j {
@@ -74,7 +79,7 @@ pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolv
         }
         x[i] = a.add_all(terms);
     }
-    Ok(SymbolicSolve { solution: x, dependent_rates: Vec::new(), pivots: d })
+    Ok(SymbolicSolve { solution: x, pivots: d })
 }
 
 #[cfg(test)]
@@ -116,6 +121,6 @@ mod tests {
     fn a_structurally_zero_pivot_is_reported() {
         let mut a = Arena::new();
         let (z, one) = (a.zero, a.one);
-        assert!(matches!(ldlt_solve(&mut a, &[vec![z, one], vec![one, z]], &[one, one]), Err(Ok(0))));
+        assert!(matches!(ldlt_solve(&mut a, &[vec![z, one], vec![one, z]], &[one, one]), Err(SolveError::NoPivot(0))));
     }
 }

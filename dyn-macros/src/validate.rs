@@ -6,8 +6,9 @@
 //! validation executes it, as the Python it replaces would run; the values are
 //! typed ([`Value`]) and every mistake is a `syn::Error` at the token at fault.
 
+use crate::ctxt::Ctxt;
 use crate::mech::{
-    rotation_axes, Body, BodyId, BodyKind, Dyadic, FrameId, Load, Mechanics, Orientation, PointId, Vector,
+    rotation_axes, Body, BodyId, BodyKind, Dyadic, FrameId, Load, Mechanics, Orientation, Origin, PointId, Vector,
 };
 use crate::parse::{DeclKind, Item, ModelAst};
 use crate::sym::{Func, Id, Number, SymId};
@@ -17,15 +18,18 @@ use std::collections::HashMap;
 use syn::{BinOp, Expr, Lit, Pat, Stmt, UnOp};
 
 /// One declared name: a scalar symbol or an array of them.
+#[derive(Clone)]
 pub struct Field {
     pub name: syn::Ident,
     pub len: Option<usize>,
     pub syms: Vec<SymId>,
     /// The declaration's doc comment, line by line.
     pub doc: Vec<String>,
+    /// Declared after `; dependent`.
+    pub dependent: bool,
 }
 
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Meta {
     pub constants: Vec<Field>,
     pub coordinates: Vec<Field>,
@@ -38,12 +42,9 @@ pub struct Meta {
 pub struct Validated {
     pub mech: Mechanics,
     pub meta: Meta,
-    /// The tokens of each equation, body and load (for errors that span
-    /// them whole).
-    pub kinematic_spans: Vec<TokenStream>,
-    pub body_spans: Vec<TokenStream>,
-    pub load_spans: Vec<TokenStream>,
-    pub velocity_spans: Vec<TokenStream>,
+    /// The tokens of each statement an [`Origin`] names (a body, a load, a
+    /// kinematic equation, a constraint), for errors that span it whole.
+    pub origins: Vec<TokenStream>,
     /// The `constraints` keyword (or the model's name without one).
     pub constraints_span: Span,
     pub model_span: Span,
@@ -51,6 +52,8 @@ pub struct Validated {
     pub kinematics_span: Span,
     /// The `speeds` keyword (or the model's name without one).
     pub speeds_span: Span,
+    /// The first `visuals` keyword (or the model's name without one).
+    pub visuals_span: Span,
 }
 
 #[derive(Clone, Debug)]
@@ -102,10 +105,7 @@ struct Interp {
     errors: Vec<syn::Error>,
     scopes: Vec<HashMap<String, Binding>>,
     meta: Meta,
-    kinematic_spans: Vec<TokenStream>,
-    body_spans: Vec<TokenStream>,
-    load_spans: Vec<TokenStream>,
-    velocity_spans: Vec<TokenStream>,
+    origins: Vec<TokenStream>,
     /// Loop variables in scope, for naming frames and points made in loops.
     loop_suffix: Vec<i64>,
     hint: Option<String>,
@@ -117,18 +117,15 @@ struct Interp {
 const MAX_ARRAY: i64 = 100_000;
 const MAX_ITERATIONS: u64 = 1_000_000;
 
-/// The validated model, or every error found together with the declared
-/// names (for the stub that keeps user code from cascading errors).
-pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
+/// The validated model, or (every error in `cx`) the declared names, for
+/// the placeholder that keeps user code from cascading errors.
+pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
     let mut it = Interp {
         m: Mechanics::new(),
         errors: Vec::new(),
         scopes: vec![HashMap::new()],
         meta: Meta::default(),
-        kinematic_spans: Vec::new(),
-        body_spans: Vec::new(),
-        load_spans: Vec::new(),
-        velocity_spans: Vec::new(),
+        origins: Vec::new(),
         loop_suffix: Vec::new(),
         hint: None,
         counter: 0,
@@ -176,7 +173,7 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
                     let _ = it.output(s);
                 }
             }
-            Item::Visuals { body } => {
+            Item::Visuals { body, .. } => {
                 for s in body {
                     let _ = it.visual(s);
                 }
@@ -191,15 +188,15 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
         ));
     }
     if !it.errors.is_empty() {
-        return Err((it.errors, it.meta));
+        for e in it.errors {
+            cx.push(e);
+        }
+        return Err(it.meta);
     }
     Ok(Validated {
         mech: it.m,
         meta: it.meta,
-        kinematic_spans: it.kinematic_spans,
-        body_spans: it.body_spans,
-        load_spans: it.load_spans,
-        velocity_spans: it.velocity_spans,
+        origins: it.origins,
         constraints_span: ast
             .items
             .iter()
@@ -222,6 +219,14 @@ pub fn validate(ast: &ModelAst) -> Result<Validated, (Vec<syn::Error>, Meta)> {
             .iter()
             .find_map(|i| match i {
                 Item::Decl { kind: DeclKind::Speeds, keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+        visuals_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Visuals { keyword, .. } => Some(*keyword),
                 _ => None,
             })
             .unwrap_or(ast.name.span()),
@@ -341,6 +346,13 @@ impl Interp {
         Reported
     }
 
+    /// Records `at` as the origin of a statement the later phases may
+    /// report an error at.
+    fn origin(&mut self, at: impl ToTokens) -> Origin {
+        self.origins.push(at.to_token_stream());
+        Origin(self.origins.len() as u32 - 1)
+    }
+
     fn bind(&mut self, name: &syn::Ident, value: Value, mutable: bool) {
         if let Some(scope) = self.scopes.last_mut() {
             scope.insert(name.to_string(), Binding { value, mutable });
@@ -415,7 +427,7 @@ impl Interp {
                 _ => self.m.dependent_speeds.extend(syms.iter().copied()),
             }
         }
-        let field = Field { name: name.clone(), len, syms, doc: entry.doc.clone() };
+        let field = Field { name: name.clone(), len, syms, doc: entry.doc.clone(), dependent };
         match kind {
             DeclKind::Constants => self.meta.constants.push(field),
             DeclKind::Coordinates => self.meta.coordinates.push(field),
@@ -726,14 +738,10 @@ impl Interp {
                 self.scalar(other, v)?
             }
         };
+        let origin = self.origin(e);
         match kind {
-            crate::parse::ConstraintKind::Configuration => {
-                self.m.configuration_constraints.push(residual);
-            }
-            crate::parse::ConstraintKind::Velocity => {
-                self.m.velocity_constraints.push(residual);
-                self.velocity_spans.push(e.to_token_stream());
-            }
+            crate::parse::ConstraintKind::Configuration => self.m.configuration_constraints.push((residual, origin)),
+            crate::parse::ConstraintKind::Velocity => self.m.velocity_constraints.push((residual, origin)),
         }
         Ok(())
     }
@@ -753,8 +761,8 @@ impl Interp {
             Expr::ForLoop(f) => self.for_loop(f, true),
             Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => {
                 let res = self.residual(b)?;
-                self.m.kinematics.push(res);
-                self.kinematic_spans.push(e.to_token_stream());
+                let origin = self.origin(e);
+                self.m.kinematics.push((res, origin));
                 Ok(())
             }
             other => Err(self.err(other, "expected an equation `lhs == rhs`, such as `q.dt() == u`")),
@@ -888,7 +896,26 @@ impl Interp {
 
     // ----- expressions -----
 
+    /// The value of `e`; a constant subexpression that is not a finite
+    /// number (`sqrt(-1.0)`) is an error at it.
     fn eval(&mut self, e: &Expr) -> R<Value> {
+        let v = self.eval_expr(e)?;
+        if let Value::Scalar(id) = v {
+            let a = &self.m.arena;
+            if a.free(id).is_empty() && !matches!(a.node(id), crate::sym::Node::Pi) {
+                let x = crate::sym::evaluate(a, &[id], &[])[0];
+                if !x.is_finite() {
+                    return Err(self.err(
+                        e,
+                        format!("this constant evaluates to {x} (as `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0` do)"),
+                    ));
+                }
+            }
+        }
+        Ok(v)
+    }
+
+    fn eval_expr(&mut self, e: &Expr) -> R<Value> {
         match e {
             Expr::Lit(l) => match &l.lit {
                 Lit::Int(i) => match i.base10_parse::<i64>() {
@@ -1293,8 +1320,8 @@ impl Interp {
         } else {
             BodyKind::Particle
         };
-        let id = self.m.add_body(Body { name: label, point, mass, kind });
-        self.body_spans.push(at.to_token_stream());
+        let origin = self.origin(at);
+        let id = self.m.add_body(Body { name: label, point, mass, kind, origin });
         Ok(Value::Body(id))
     }
 
@@ -1370,8 +1397,8 @@ impl Interp {
                         ))
                     }
                 };
-                self.m.loads.push(load);
-                self.load_spans.push(at.to_token_stream());
+                let origin = self.origin(at);
+                self.m.loads.push((load, origin));
                 Ok(Value::Unit)
             }
             "kinetic_energy" => {

@@ -31,7 +31,7 @@ pub use real::Real;
 #[cfg(feature = "std")]
 pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
 pub use vector::StateVector;
-pub use visual::VisualInfo;
+pub use visual::{Shape, VisualInfo};
 
 /// Derives a model's equations of motion at compile time; see the `rudy`
 /// crate for the language.
@@ -48,7 +48,7 @@ pub mod __private {
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;
-    pub use crate::visual::VisualInfo;
+    pub use crate::visual::{Shape, VisualInfo};
     pub use dyn_macros::model_impl;
     pub use nalgebra;
 }

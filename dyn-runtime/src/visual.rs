@@ -1,15 +1,136 @@
 //! What a model's `visuals { .. }` block declares, for viewers and exporters:
 //! the generated `Name::VISUALS`, with `Name::visual_transforms` and
-//! `Name::visual_dimensions` giving each shape's pose and size.
+//! `Name::visual_dimensions` giving each visual's pose and size.
 
-/// One shape of a model's `visuals { .. }` (PyDy's `Shape` fields).
+/// What a visual is: one of PyDy's shapes, a camera or a light, with PyDy's
+/// dimension names and defaults. The macro accepts exactly these (a test
+/// checks its table against [`Shape::ALL`]).
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Shape {
+    Box,
+    Cube,
+    /// Along its local y axis, as three.js builds it.
+    Cylinder,
+    /// Along its local y axis, the apex at +y.
+    Cone,
+    Sphere,
+    Circle,
+    Plane,
+    Tetrahedron,
+    Octahedron,
+    Icosahedron,
+    Torus,
+    TorusKnot,
+    /// A tube of a radius around a numeric centre line
+    /// ([`VisualInfo::path`]).
+    Tube,
+    PerspectiveCamera,
+    OrthographicCamera,
+    PointLight,
+}
+
+impl Shape {
+    /// Every kind, in PyDy's order (shapes, then cameras and the light).
+    pub const ALL: [Shape; 16] = [
+        Shape::Box,
+        Shape::Cube,
+        Shape::Cylinder,
+        Shape::Cone,
+        Shape::Sphere,
+        Shape::Circle,
+        Shape::Plane,
+        Shape::Tetrahedron,
+        Shape::Octahedron,
+        Shape::Icosahedron,
+        Shape::Torus,
+        Shape::TorusKnot,
+        Shape::Tube,
+        Shape::PerspectiveCamera,
+        Shape::OrthographicCamera,
+        Shape::PointLight,
+    ];
+
+    /// PyDy's class name (`"Box"`, `"TorusKnot"`, `"PerspectiveCamera"`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Shape::Box => "Box",
+            Shape::Cube => "Cube",
+            Shape::Cylinder => "Cylinder",
+            Shape::Cone => "Cone",
+            Shape::Sphere => "Sphere",
+            Shape::Circle => "Circle",
+            Shape::Plane => "Plane",
+            Shape::Tetrahedron => "Tetrahedron",
+            Shape::Octahedron => "Octahedron",
+            Shape::Icosahedron => "Icosahedron",
+            Shape::Torus => "Torus",
+            Shape::TorusKnot => "TorusKnot",
+            Shape::Tube => "Tube",
+            Shape::PerspectiveCamera => "PerspectiveCamera",
+            Shape::OrthographicCamera => "OrthographicCamera",
+            Shape::PointLight => "PointLight",
+        }
+    }
+
+    /// The kind with PyDy's class name `name`.
+    pub fn from_name(name: &str) -> Option<Shape> {
+        Shape::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// The dimensions, in order, as PyDy's JSON names them (what
+    /// `visual_dimensions` gives, zero past the count).
+    pub const fn dimension_names(self) -> &'static [&'static str] {
+        match self {
+            Shape::Box => &["width", "height", "depth"],
+            Shape::Cube => &["length"],
+            Shape::Cylinder | Shape::Cone => &["length", "radius"],
+            Shape::Plane => &["length", "width"],
+            Shape::Torus | Shape::TorusKnot => &["radius", "tube_radius"],
+            Shape::Sphere
+            | Shape::Circle
+            | Shape::Tetrahedron
+            | Shape::Octahedron
+            | Shape::Icosahedron
+            | Shape::Tube => &["radius"],
+            Shape::PerspectiveCamera => &["fov", "near", "far"],
+            Shape::OrthographicCamera => &["near", "far"],
+            Shape::PointLight => &[],
+        }
+    }
+
+    /// PyDy's default for each dimension (`None`: the user must give it).
+    pub const fn defaults(self) -> &'static [Option<f64>] {
+        match self {
+            Shape::Box => &[None, None, None],
+            Shape::Cube | Shape::Tube => &[None],
+            Shape::Cylinder | Shape::Cone | Shape::Torus | Shape::TorusKnot => &[None, None],
+            Shape::Sphere | Shape::Circle | Shape::Tetrahedron | Shape::Octahedron | Shape::Icosahedron => {
+                &[Some(10.0)]
+            }
+            Shape::Plane => &[Some(10.0), Some(5.0)],
+            Shape::PerspectiveCamera => &[Some(45.0), Some(1.0), Some(1000.0)],
+            Shape::OrthographicCamera => &[Some(1.0), Some(1000.0)],
+            Shape::PointLight => &[],
+        }
+    }
+
+    /// A camera (drawn from, not drawn).
+    pub const fn is_camera(self) -> bool {
+        matches!(self, Shape::PerspectiveCamera | Shape::OrthographicCamera)
+    }
+
+    /// A light (lights the scene, not drawn).
+    pub const fn is_light(self) -> bool {
+        matches!(self, Shape::PointLight)
+    }
+}
+
+/// One visual of a model's `visuals { .. }` (PyDy's `Shape` fields).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VisualInfo {
     pub name: &'static str,
-    /// PyDy's class name: `Box`, `Cube`, `Cylinder`, `Cone`, `Sphere`,
-    /// `Circle`, `Plane`, `Tetrahedron`, `Octahedron`, `Icosahedron`,
-    /// `Torus`, `TorusKnot`, `Tube`.
-    pub shape: &'static str,
+    pub shape: Shape,
     /// A three.js / CSS color keyword, as PyDy takes (`"grey"` by default).
     pub color: &'static str,
     /// PyDy's material name (`"default"` by default).

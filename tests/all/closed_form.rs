@@ -385,8 +385,8 @@ fn visual_transforms_by_hand() {
         let az = [theta.sin(), 0.0, theta.cos()][i];
         assert!((m[3][12 + i] as f64 + 0.05 * az).abs() < 1e-6);
     }
-    assert_eq!((ChaosPendulum::VISUALS[4].shape, ChaosPendulum::VISUALS[4].color), ("PointLight", "white"));
-    assert_eq!((ChaosPendulum::VISUALS[0].shape, ChaosPendulum::VISUALS[0].color), ("Cylinder", "red"));
+    assert_eq!((ChaosPendulum::VISUALS[4].shape, ChaosPendulum::VISUALS[4].color), (rudy::Shape::PointLight, "white"));
+    assert_eq!((ChaosPendulum::VISUALS[0].shape, ChaosPendulum::VISUALS[0].color), (rudy::Shape::Cylinder, "red"));
     let la = (p.lB - p.h / 2.0) / 2.0;
     let az = [theta.sin(), 0.0, theta.cos()];
     for i in 0..3 {
@@ -426,7 +426,7 @@ fn visual_transforms_by_hand() {
 fn tube_visual_carries_its_path() {
     use models::multidof::*;
     let rail = MultiDof::VISUALS.iter().find(|v| v.name == "rail").unwrap();
-    assert_eq!((rail.shape, rail.path), ("Tube", &[[-3.0, 0.0, 0.0], [3.0, 0.0, 0.0]][..]));
+    assert_eq!((rail.shape, rail.path), (rudy::Shape::Tube, &[[-3.0, 0.0, 0.0], [3.0, 0.0, 0.0]][..]));
     let p =
         MultiDofConstants { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
     let dims = MultiDof::visual_dimensions(&p);

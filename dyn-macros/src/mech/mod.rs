@@ -20,6 +20,12 @@ pub struct PointId(pub u32);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BodyId(pub u32);
 
+/// Where an item came from in the user's text: an index the caller keeps a
+/// span for, so that errors found later (in Kane's method, the plan) point
+/// at the statement at fault while this layer stays free of tokens.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Origin(pub u32);
+
 /// What a symbol stands for; the index is its position in its own list.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SymbolKind {
@@ -139,6 +145,7 @@ pub struct Body {
     pub point: PointId,
     pub mass: Id,
     pub kind: BodyKind,
+    pub origin: Origin,
 }
 
 /// A shape bound to a frame (its orientation) and a point (its position),
@@ -183,20 +190,20 @@ pub struct Mechanics {
     convert_cache: HashMap<(FrameId, FrameId, [Id; 3]), [Id; 3]>,
     pub points: Vec<point::Point>,
     pub bodies: Vec<Body>,
-    pub loads: Vec<Load>,
+    pub loads: Vec<(Load, Origin)>,
     /// Gravitational accelerations, applied to every mass at the end.
     pub gravity: Vec<Vector>,
     pub newtonian: Option<FrameId>,
     /// Residuals `lhs - rhs` of the kinematic differential equations.
-    pub kinematics: Vec<Id>,
+    pub kinematics: Vec<(Id, Origin)>,
     /// Coordinates fixed by the configuration constraints, and speeds fixed
     /// by the velocity constraints (subsets of `coordinates`, `speeds`).
     pub dependent_coordinates: Vec<SymId>,
     pub dependent_speeds: Vec<SymId>,
     /// Residuals `lhs - rhs` of the configuration (holonomic) and velocity
     /// (nonholonomic or differentiated holonomic) constraints.
-    pub configuration_constraints: Vec<Id>,
-    pub velocity_constraints: Vec<Id>,
+    pub configuration_constraints: Vec<(Id, Origin)>,
+    pub velocity_constraints: Vec<(Id, Origin)>,
     /// Named scalar outputs (energies, positions, ...).
     pub outputs: Vec<(String, Id)>,
     /// Shapes to draw (`visuals { .. }`), and the point they are placed
@@ -362,7 +369,7 @@ impl Mechanics {
         }
         self.points = points;
         let mut loads = std::mem::take(&mut self.loads);
-        for l in loads.iter_mut() {
+        for (l, _) in loads.iter_mut() {
             match l {
                 Load::Force { force: v, .. } | Load::Torque { torque: v, .. } => {
                     *v = self.vmap(v, |m, x| f(&mut m.arena, x))?;
@@ -376,7 +383,7 @@ impl Mechanics {
         }
         self.gravity = gravity;
         for list in [&mut self.configuration_constraints, &mut self.velocity_constraints] {
-            for x in list.iter_mut() {
+            for (x, _) in list.iter_mut() {
                 *x = f(&mut self.arena, *x)?;
             }
         }

@@ -1,0 +1,179 @@
+//! The constraints: their residuals, the velocity constraints' matrix `B`
+//! (and `B' u` for the run-time reduction) and `complete_state`, which
+//! solves the dependent coordinates by Newton's method and the dependent
+//! speeds from `B u = 0`.
+
+use super::rust::code;
+use super::{Ctx, Items};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+pub fn items(cx: &Ctx) -> Items {
+    let plan = cx.plan;
+    let c = &plan.constraints;
+    let l = &plan.layout;
+    let (rt, name) = (cx.rt, cx.name);
+    let (nq, n_speeds, nu, nx) = (cx.nq, cx.n_speeds, cx.nu, cx.nx);
+    let args = cx.data_args();
+    let generic = cx.generic_args();
+    let not_converged = quote!(#rt::__private::NotConverged);
+
+    let rates = code(plan, &c.dependent_rates);
+    let (rates_body, rates_assign) = (&rates.body, rates.assign("out", &c.dependent_rates.roots));
+    let nd = c.dependent_rates.roots.len();
+    let velocity = code(plan, &c.velocity);
+    let (velocity_body, velocity_assign) = (&velocity.body, velocity.assign("out", &c.velocity_residuals));
+    let nvc = c.velocity_residuals.len();
+    let configuration = code(plan, &c.configuration);
+    let mut configuration_assign = configuration.assign("g", &c.configuration_residuals);
+    for (i, row) in c.configuration_jacobian.iter().enumerate() {
+        for (k, e) in row.iter().enumerate() {
+            let t = &configuration.roots[e];
+            configuration_assign.extend(quote!(jg[#i][#k] = #t;));
+        }
+    }
+    let configuration_body = &configuration.body;
+    let ncc = c.configuration_residuals.len();
+    let matrix = code(plan, &c.matrix);
+    let matrix_body = &matrix.body;
+    let mut matrix_assign = matrix.assign_matrix(plan, "b", &c.b);
+    let rate_assign = matrix.assign("bu", &c.b_dot_u);
+    let nb = c.b.len();
+    let nbu = c.b_dot_u.len();
+    if nbu > 0 {
+        matrix_assign.extend(quote!(if RATES { #rate_assign }));
+    }
+
+    let dependent_coordinates = &l.dependent_coordinates;
+    let dependent_idx: Vec<usize> = (0..dependent_coordinates.len()).collect();
+    let dependent_speeds = &l.dependent_speeds;
+    let nds = dependent_speeds.len();
+    let speed_slots: Vec<usize> = dependent_speeds.iter().map(|&d| nq + d).collect();
+    let speed_idx: Vec<usize> = (0..nds).collect();
+    let independent_speeds = l.independent_speeds();
+
+    let inherent = quote! {
+        #[doc(hidden)]
+        #[inline]
+        pub fn __dependent_rates<S: #rt::__private::Real>(#generic, ud: &[S; #nu], out: &mut [S; #nd]) {
+            #rates_body
+            #rates_assign
+        }
+
+        /// The velocity constraints' matrix `B` (columns: every speed) and,
+        /// when `RATES`, `B' u` (for the run-time reduction), from one
+        /// program: a caller that does not read `bu` lets the compiler drop
+        /// its part.
+        #[doc(hidden)]
+        #[inline]
+        pub fn __velocity_matrix<S: #rt::__private::Real, const RATES: bool>(#generic, b: &mut [[S; #n_speeds]; #nb], bu: &mut [S; #nbu]) {
+            #matrix_body
+            #matrix_assign
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __constraint_matrices<S: #rt::__private::Real>(#generic, b: &mut [[S; #n_speeds]; #nb], bu: &mut [S; #nbu]) {
+            Self::__velocity_matrix::<S, true>(t, x, r, p, b, bu)
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __configuration<S: #rt::__private::Real>(#generic, g: &mut [S; #ncc], jg: &mut [[S; #ncc]; #ncc]) {
+            #configuration_body
+            #configuration_assign
+        }
+
+        /// Residuals of the configuration constraints at `x` (zero on the
+        /// constraint manifold).
+        pub fn configuration_residuals(x: &[f64; #nx], #args) -> [f64; #ncc] {
+            let mut g = [0.0; #ncc];
+            let mut jg = [[0.0; #ncc]; #ncc];
+            Self::__configuration(0.0, x, &specifieds.to_array(), &constants.to_array(), &mut g, &mut jg);
+            g
+        }
+
+        /// Residuals of the velocity constraints at `x`, with the dependent
+        /// speeds as they are in `x`.
+        pub fn velocity_residuals(x: &[f64; #nx], #args) -> [f64; #nvc] {
+            let mut out = [0.0; #nvc];
+            Self::__velocity_residuals(0.0, x, &specifieds.to_array(), &constants.to_array(), &mut out);
+            out
+        }
+
+        #[doc(hidden)]
+        #[inline]
+        pub fn __velocity_residuals<S: #rt::__private::Real>(#generic, out: &mut [S; #nvc]) {
+            #velocity_body
+            #velocity_assign
+        }
+
+        /// Completes a state whose independent coordinates and speeds are
+        /// set: the dependent coordinates by Newton's method on the
+        /// configuration constraints (starting from the values in `x`, at
+        /// most 50 iterations), then the dependent speeds from the velocity
+        /// constraints. An error when Newton does not converge.
+        pub fn complete_state(x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nx], #not_converged> {
+            let mut x = *x;
+            let (ra, pa) = (specifieds.to_array(), constants.to_array());
+            let mut converged = #ncc == 0;
+            let mut residual = 0.0;
+            let mut iterations = 0;
+            while !converged && iterations < 50 {
+                let mut g = [0.0; #ncc];
+                let mut jg = [[0.0; #ncc]; #ncc];
+                Self::__configuration(0.0, &x, &ra, &pa, &mut g, &mut jg);
+                residual = g.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+                if residual <= 1e-14 {
+                    converged = true;
+                    break;
+                }
+                let step = match #rt::__private::linalg::lu_solve(jg, g) {
+                    Ok(s) => s,
+                    Err(_) => break,
+                };
+                #( x[#dependent_coordinates] -= step[#dependent_idx]; )*
+                iterations += 1;
+            }
+            if !converged || !residual.is_finite() {
+                return Err(#not_converged { iterations, residual });
+            }
+            // The dependent speeds from B_d u_d = -B_i u_i, solved numerically.
+            let mut b = [[0.0; #n_speeds]; #nb];
+            let mut bu = [0.0; #nbu];
+            Self::__velocity_matrix::<f64, false>(0.0, &x, &ra, &pa, &mut b, &mut bu);
+            let mut bd = [[0.0; #nds]; #nds];
+            let mut rhs = [0.0; #nds];
+            for i in 0..#nds {
+                let dep: [usize; #nds] = [#(#dependent_speeds),*];
+                let ind: [usize; #n_speeds - #nds] = [#(#independent_speeds),*];
+                for j in 0..#nds {
+                    bd[i][j] = b[i][dep[j]];
+                }
+                for &k in ind.iter() {
+                    rhs[i] -= b[i][k] * x[#nq + k];
+                }
+            }
+            let speeds = match #rt::__private::linalg::lu_solve(bd, rhs) {
+                Ok(s) => s,
+                // The velocity constraints do not fix the dependent speeds here.
+                Err(_) => return Err(#not_converged { iterations, residual: f64::NAN }),
+            };
+            #( x[#speed_slots] = speeds[#speed_idx]; )*
+            Ok(x)
+        }
+    };
+    let n_dependent = nds + dependent_coordinates.len();
+    let model = if n_dependent > 0 {
+        quote! {
+            const N_DEPENDENT: usize = #n_dependent;
+
+            fn complete_state(&self, x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nx], #not_converged> {
+                #name::complete_state(x, specifieds, constants)
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
+    Items { inherent, model }
+}

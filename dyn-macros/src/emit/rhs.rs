@@ -1,0 +1,211 @@
+//! The state derivative `x' = [q', u']`, one form per
+//! [`Dynamics`] variant, and `rhs_generic` in any scalar type.
+
+use super::rust::code;
+use super::{Ctx, Items};
+use crate::plan::Dynamics;
+use proc_macro2::TokenStream;
+use quote::quote;
+
+pub fn items(cx: &Ctx) -> Items {
+    let plan = cx.plan;
+    let l = &plan.layout;
+    let (rt, name) = (cx.rt, cx.name);
+    let (nq, n_speeds, nu, nx) = (cx.nq, cx.n_speeds, cx.nu, cx.nx);
+    let args = cx.data_args();
+    let generic = cx.generic_args();
+    let result = quote!(::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix>);
+    let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
+    let idx: Vec<usize> = (0..nu).collect();
+
+    // The numeric solve of the evaluated mass matrix, in any scalar type:
+    // a division per speed when `M` is structurally diagonal, else
+    // Cholesky (LU when not positive definite).
+    let numeric_solve = if plan.eval.diagonal {
+        quote! {
+            let mut ud = [S::ZERO; #nu];
+            #(
+                if mm[#idx][#idx] == S::ZERO || !mm[#idx][#idx].is_finite() {
+                    return Err(#rt::__private::SingularMatrix { column: #idx });
+                }
+                ud[#idx] = f[#idx] / mm[#idx][#idx];
+            )*
+        }
+    } else {
+        quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;)
+    };
+    // With dependent speeds eliminated symbolically, their rates from the
+    // independent accelerations.
+    let dependent_slots: Vec<usize> = l.dependent_speeds.iter().map(|&d| nq + d).collect();
+    let nd = plan.constraints.dependent_rates.roots.len();
+    let dependent = if nd > 0 {
+        let dep_idx: Vec<usize> = (0..nd).collect();
+        quote! {
+            let mut rates = [S::ZERO; #nd];
+            Self::__dependent_rates(t, x, r, p, &ud, &mut rates);
+            #( dx[#dependent_slots] = rates[#dep_idx]; )*
+        }
+    } else {
+        TokenStream::new()
+    };
+    let rhs_numeric = quote! {
+        /// `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing
+        /// and a numeric solve (a division per speed when `M` is
+        /// structurally diagonal; Cholesky, else LU), in any scalar type:
+        /// `rhs_pivoting` and the fallback of `rhs_generic`.
+        #[doc(hidden)]
+        pub fn __rhs_numeric<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+            let mut qd = [S::ZERO; #nq];
+            let mut mm = [[S::ZERO; #nu]; #nu];
+            let mut f = [S::ZERO; #nu];
+            Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
+            #numeric_solve
+            let mut dx = [S::ZERO; #nx];
+            let mut i = 0;
+            while i < #nq {
+                dx[i] = qd[i];
+                i += 1;
+            }
+            #( dx[#slots] = ud[#idx]; )*
+            #dependent
+            Ok(dx)
+        }
+    };
+    let pivoting = quote! {
+        /// `rhs` through the numeric mass matrix and a pivoting solve.
+        pub fn rhs_pivoting(t: f64, x: &[f64; #nx], #args) -> #result {
+            Self::__rhs_numeric(t, x, &specifieds.to_array(), &constants.to_array())
+        }
+    };
+    let generic_fn = |symbolic: TokenStream| {
+        quote! {
+            /// [`Self::rhs`] in any scalar type `S` (`f32` or `f64`), on plain
+            /// arrays (`NameConstants::to_scalars`, `NameState::to_scalars`):
+            /// the same straight-line program, allocation-free and `no_std`.
+            #[inline]
+            pub fn rhs_generic<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                #symbolic
+                Self::__rhs_numeric(t, x, r, p)
+            }
+        }
+    };
+
+    let inherent = match &plan.dynamics {
+        Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
+            let prog = code(plan, program);
+            let body = &prog.body;
+            let all_slots = (0..nq).chain(slots.iter().copied()).chain(dependent_slots.iter().copied());
+            let values = plan.eval.qdot.iter().chain(accelerations).chain(dependent_rates);
+            let mut assigns = TokenStream::new();
+            for (slot, e) in all_slots.zip(values) {
+                let t = &prog.roots[e];
+                assigns.extend(quote!(dx[#slot] = #t;));
+            }
+            assigns.extend(prog.assign("piv", pivots));
+            let generic_rhs = generic_fn(quote! {
+                let mut dx = [S::ZERO; #nx];
+                let mut piv = [S::ZERO; #nu];
+                Self::__rhs(t, x, r, p, &mut dx, &mut piv);
+                if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
+                    return Ok(dx);
+                }
+            });
+            quote! {
+                /// `x' = [q', u']` as one straight-line program (generic over the
+                /// scalar type), with `u'` from a symbolic LDL^T solve of the mass
+                /// matrix, and that solve's pivots.
+                #[doc(hidden)]
+                #[inline]
+                pub fn __rhs<S: #rt::__private::Real>(#generic, dx: &mut [S; #nx], piv: &mut [S; #nu]) {
+                    #body
+                    #assigns
+                }
+
+                /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
+                /// error if the mass matrix is singular at `x`.
+                #[inline]
+                pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    let mut dx = [0.0; #nx];
+                    let mut piv = [0.0; #nu];
+                    Self::__rhs(t, x, &specifieds.to_array(), &constants.to_array(), &mut dx, &mut piv);
+                    let mut j = 0;
+                    while j < #nu {
+                        // A vanishing pivot: a pivoting solve decides whether the
+                        // matrix is singular.
+                        if piv[j] == 0.0 || !piv[j].is_finite() {
+                            return Self::rhs_pivoting(t, x, specifieds, constants);
+                        }
+                        j += 1;
+                    }
+                    Ok(dx)
+                }
+
+                #pivoting
+                #rhs_numeric
+                #generic_rhs
+            }
+        }
+        Dynamics::Numeric => {
+            let generic_rhs = generic_fn(TokenStream::new());
+            quote! {
+                /// State derivative `x' = [q', M^-1 f]`: the emitted mass matrix
+                /// and forcing and a Cholesky solve (LU when not positive
+                /// definite). Allocation-free; an error if the mass matrix is
+                /// singular at `x`.
+                #[inline]
+                pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    Self::rhs_pivoting(t, x, specifieds, constants)
+                }
+
+                #pivoting
+                #rhs_numeric
+                #generic_rhs
+            }
+        }
+        Dynamics::Reduced => {
+            let nvc = plan.constraints.b.len();
+            let ind = l.independent_speeds();
+            let dep = &l.dependent_speeds;
+            let ni = ind.len();
+            quote! {
+                /// State derivative `x' = [q', u']`: Kane's equations over all
+                /// speeds reduced to the independent ones at run time with the
+                /// velocity constraints. Allocation-free; an error if the
+                /// reduced mass matrix or the dependent-speed block of the
+                /// constraints is singular at `x`.
+                #[inline]
+                pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    let (qd, mm, f) = Self::__eval_f64(t, x, specifieds, constants);
+                    let mut b = [[0.0; #n_speeds]; #nvc];
+                    let mut bu = [0.0; #nvc];
+                    Self::__constraint_matrices(t, x, &specifieds.to_array(), &constants.to_array(), &mut b, &mut bu);
+                    const IND: [usize; #ni] = [#(#ind),*];
+                    const DEP: [usize; #nvc] = [#(#dep),*];
+                    let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
+                    let mut dx = [0.0; #nx];
+                    let mut i = 0;
+                    while i < #nq {
+                        dx[i] = qd[i];
+                        i += 1;
+                    }
+                    while i < #nx {
+                        dx[i] = ud[i - #nq];
+                        i += 1;
+                    }
+                    Ok(dx)
+                }
+
+                /// The same as `rhs` (the numeric reduction pivots already).
+                pub fn rhs_pivoting(t: f64, x: &[f64; #nx], #args) -> #result {
+                    Self::rhs(t, x, specifieds, constants)
+                }
+            }
+        }
+    };
+    let model = quote! {
+        fn rhs(&self, t: f64, x: &[f64; #nx], #args) -> #result {
+            #name::rhs(t, x, specifieds, constants)
+        }
+    };
+    Items { inherent, model }
+}

@@ -1,0 +1,760 @@
+//! The typed plan between derivation and emission: what every generated
+//! item computes, decided once.
+//!
+//! [`plan`] takes the validated model and its equations (Kane's method or the
+//! recursive algorithms) and
+//! - chooses how `rhs` obtains the accelerations ([`Dynamics`]),
+//! - derives the exact Jacobian within its size budget,
+//! - schedules every straight-line program ([`Program`]: optimized,
+//!   temporaries chosen, closed subexpressions folded to numbers),
+//! - and performs every check that comes after validation (a structurally
+//!   zero pivot, a non-finite constant, visuals without an origin), each
+//!   reported at the user's token.
+//!
+//! Emission (`emit/`) then only prints: it cannot fail. A model with errors
+//! gets [`ModelPlan::placeholder`], built from its declarations alone, so
+//! that the emitter writes the complete API with trivial bodies and the
+//! user sees only the real errors.
+
+use crate::ctxt::Ctxt;
+use crate::jacobian::{self, Jacobian};
+use crate::kane::Equations;
+use crate::mech::SymbolKind;
+use crate::parse::ModelAst;
+use crate::solve::{self, SolveError};
+use crate::sym::{Arena, FxMap, Id, Node, Number, SymId};
+use crate::validate::{Field, Meta, Validated};
+use proc_macro2::{Span, TokenStream};
+
+/// Above this many independent speeds `rhs` solves the evaluated mass
+/// matrix numerically (Cholesky) instead of a symbolic LDL^T: the symbolic
+/// solve's operations grow as n^3 and, measured on the planar chain
+/// (BENCHMARKS.md), it is faster at 11 speeds (268 vs 404 ns) and slower at
+/// 21 (1.90 vs 1.43 us), while it dominates the macro's time there.
+pub const SYMBOLIC_SOLVE_MAX: usize = 16;
+/// The exact Jacobian is derived unless differentiating creates more than
+/// this many nodes and more than `JACOBIAN_SWELL` times the equations' (the
+/// 3D chain's swells 13x at n = 5; past the budget implicit integrators
+/// difference numerically).
+const MAX_JACOBIAN_NODES: usize = 20_000;
+const JACOBIAN_SWELL: usize = 8;
+/// Inlining deeper than this binds a temporary, to keep emitted expressions
+/// (and the printers' recursion) shallow.
+const MAX_INLINE_DEPTH: u32 = 48;
+
+/// Where a symbol's value comes from inside a generated function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    State(usize),
+    Specified(usize),
+    Constant(usize),
+    /// A solved acceleration `u'_i` (an input of the Jacobian).
+    Acceleration(usize),
+    /// A constraint multiplier (an input of the constrained Jacobian).
+    Multiplier(usize),
+    Time,
+}
+
+/// A straight-line program computing some roots: the nodes that get a
+/// temporary, in topological order, the rest inlined into their one user.
+pub struct Program {
+    /// The roots asked for, in order.
+    pub roots: Vec<Id>,
+    /// The optimized equivalent of each root (what is printed).
+    pub optimized: Vec<Id>,
+    /// Nodes bound to temporaries, in topological order.
+    pub bound: Vec<Id>,
+    /// Arithmetic operations and function calls the program performs.
+    pub ops: usize,
+}
+
+impl Program {
+    pub fn empty() -> Program {
+        Program { roots: Vec::new(), optimized: Vec::new(), bound: Vec::new(), ops: 0 }
+    }
+}
+
+/// Names, sizes and slots: what the data structs and signatures need.
+pub struct Layout {
+    /// Path of the runtime crate in the user's crate (`$crate` of `model!`).
+    pub krate: TokenStream,
+    pub vis: syn::Visibility,
+    pub name: syn::Ident,
+    pub attrs: Vec<syn::Attribute>,
+    pub constants: Vec<Field>,
+    pub coordinates: Vec<Field>,
+    pub speeds: Vec<Field>,
+    pub specifieds: Vec<Field>,
+    pub constant_names: Vec<String>,
+    pub coordinate_names: Vec<String>,
+    pub speed_names: Vec<String>,
+    pub specified_names: Vec<String>,
+    pub output_names: Vec<String>,
+    /// Positions among the speeds of the mass matrix's rows: the independent
+    /// speeds, or every speed when the constraints are reduced at run time.
+    pub mass_speeds: Vec<usize>,
+    /// Positions among the speeds of the dependent speeds.
+    pub dependent_speeds: Vec<usize>,
+    /// Positions among the coordinates of the dependent coordinates.
+    pub dependent_coordinates: Vec<usize>,
+}
+
+impl Layout {
+    pub fn nq(&self) -> usize {
+        self.coordinate_names.len()
+    }
+    /// Every speed, dependent ones included.
+    pub fn n_speeds(&self) -> usize {
+        self.speed_names.len()
+    }
+    /// The mass matrix's size.
+    pub fn n_mass(&self) -> usize {
+        self.mass_speeds.len()
+    }
+    pub fn nx(&self) -> usize {
+        self.nq() + self.n_speeds()
+    }
+    pub fn np(&self) -> usize {
+        self.constant_names.len()
+    }
+    pub fn nr(&self) -> usize {
+        self.specified_names.len()
+    }
+    pub fn state_names(&self) -> Vec<String> {
+        [self.coordinate_names.clone(), self.speed_names.clone()].concat()
+    }
+    /// Positions among the speeds of the speeds not fixed by constraints.
+    pub fn independent_speeds(&self) -> Vec<usize> {
+        (0..self.n_speeds()).filter(|i| !self.dependent_speeds.contains(i)).collect()
+    }
+    /// State slots of the dependent coordinates, then the dependent speeds.
+    pub fn dependent_states(&self) -> Vec<usize> {
+        self.dependent_coordinates.iter().copied().chain(self.dependent_speeds.iter().map(|d| self.nq() + d)).collect()
+    }
+    /// State slots of everything else: what a constrained `linearize` is in.
+    pub fn independent_states(&self) -> Vec<usize> {
+        let dependent = self.dependent_states();
+        (0..self.nx()).filter(|i| !dependent.contains(i)).collect()
+    }
+}
+
+/// How `rhs` obtains the accelerations `u'`.
+pub enum Dynamics {
+    /// In closed form, in one program with `q'`: a symbolic LDL^T of the
+    /// mass matrix, or the articulated-body algorithm (`#[recursive]`). Each
+    /// pivot is checked at run time; a vanishing one falls back to the
+    /// numeric solve. With `#[symbolic_constraints]` the dependent speeds'
+    /// rates follow from the independent ones.
+    Symbolic { program: Program, accelerations: Vec<Id>, pivots: Vec<Id>, dependent_rates: Vec<Id> },
+    /// More than [`SYMBOLIC_SOLVE_MAX`] speeds: the evaluated mass matrix
+    /// solved numerically.
+    Numeric,
+    /// Kane's equations over all speeds, reduced to the independent ones at
+    /// run time with the velocity constraints `B u' + B' u = 0`
+    /// ([`Constraints::matrix`] holds `B` and `B' u`).
+    Reduced,
+}
+
+/// The evaluation of `q'`, `M` (upper triangle) and `f`, one program: they
+/// share most of their subexpressions.
+pub struct Eval {
+    pub program: Program,
+    pub qdot: Vec<Id>,
+    pub mass_matrix: Vec<Vec<Id>>,
+    pub forcing: Vec<Id>,
+    /// Every off-diagonal entry of `M` is structurally zero.
+    pub diagonal: bool,
+}
+
+/// The constraint residuals and matrices (empty without constraints).
+pub struct Constraints {
+    /// The configuration residuals, then their Jacobian in the dependent
+    /// coordinates (row-major), for Newton's method.
+    pub configuration: Program,
+    pub configuration_residuals: Vec<Id>,
+    pub configuration_jacobian: Vec<Vec<Id>>,
+    pub velocity: Program,
+    pub velocity_residuals: Vec<Id>,
+    /// `B` of `B u = 0` (columns: every speed) and, in the run-time
+    /// reduction, `B' u`: one program, for the dependent speeds and for
+    /// `rhs`.
+    pub matrix: Program,
+    pub b: Vec<Vec<Id>>,
+    pub b_dot_u: Vec<Id>,
+    /// With `#[symbolic_constraints]`: the dependent speeds' rates from the
+    /// independent accelerations (the numeric fallback of `rhs_generic`).
+    pub dependent_rates: Program,
+}
+
+/// The parts of the exact Jacobian the macro derives ([`crate::jacobian`]).
+pub struct JacobianPlan {
+    pub program: Program,
+    pub parts: Jacobian,
+    /// The constraint manifold's Jacobian, when the model has dependent
+    /// states (the reduction of `linearize` to the independent ones).
+    pub manifold: Option<Program>,
+}
+
+pub struct Outputs {
+    pub program: Program,
+}
+
+/// One visual, as `VISUALS` lists it.
+pub struct VisualInfo {
+    pub name: String,
+    /// PyDy's class name, a variant of the runtime's `Shape`.
+    pub shape: String,
+    pub color: String,
+    pub material: String,
+    pub path: Vec<[f64; 3]>,
+}
+
+pub struct Visuals {
+    pub infos: Vec<VisualInfo>,
+    /// Each visual's column-major 3x4 pose, then its dimensions.
+    pub poses: Program,
+    pub pose_rows: Vec<[Id; 12]>,
+    pub dimensions: Program,
+    pub dimension_rows: Vec<Vec<Id>>,
+}
+
+/// A declared name the equations never use (a warning at its declaration).
+pub struct Unused {
+    pub what: &'static str,
+    pub name: syn::Ident,
+}
+
+pub struct ModelPlan {
+    pub layout: Layout,
+    /// The model's arena, with every program's optimized nodes.
+    pub arena: Arena,
+    pub sources: FxMap<SymId, Source>,
+    /// Values of the closed subexpressions the programs use.
+    pub folded: FxMap<Id, f64>,
+    pub eval: Eval,
+    pub dynamics: Dynamics,
+    pub constraints: Constraints,
+    pub jacobian: Option<JacobianPlan>,
+    pub outputs: Outputs,
+    pub visuals: Visuals,
+    pub unused: Vec<Unused>,
+}
+
+/// Schedules programs against one arena, folding closed subexpressions and
+/// remembering the first that is not a finite number.
+struct Scheduler {
+    arena: Arena,
+    optimize: bool,
+    folded: FxMap<Id, f64>,
+    non_finite: Option<f64>,
+}
+
+impl Scheduler {
+    fn program(&mut self, roots: &[Id]) -> Program {
+        let optimized = if self.optimize && !roots.is_empty() {
+            crate::sym::optimize(&mut self.arena, roots)
+        } else {
+            roots.to_vec()
+        };
+        let a = &self.arena;
+        let order = a.reachable(&optimized);
+        let mut uses: FxMap<Id, u32> = FxMap::default();
+        for &id in &order {
+            match a.node(id) {
+                // A small integer power is printed as repeated products: its
+                // base is used that many times.
+                Node::Mul(fs) => {
+                    for (b, e) in fs.iter() {
+                        *uses.entry(*b).or_default() += small_power(*e).unwrap_or(1);
+                    }
+                }
+                _ => a.for_each_child(id, |c| *uses.entry(c).or_default() += 1),
+            }
+        }
+        for r in &optimized {
+            *uses.entry(*r).or_default() += 1;
+        }
+        let mut depth: FxMap<Id, u32> = FxMap::default();
+        let mut bound = Vec::new();
+        let mut is_bound: FxMap<Id, ()> = FxMap::default();
+        let mut ops = 0;
+        let mut closed_leaves = Vec::new();
+        for &id in &order {
+            let closed = a.free(id).is_empty();
+            if !closed {
+                ops += local_ops(a, id);
+                if let Some(x) = non_finite_number(a, id) {
+                    self.non_finite.get_or_insert(x);
+                }
+                a.for_each_child(id, |c| {
+                    if a.free(c).is_empty() {
+                        closed_leaves.push(c);
+                    }
+                });
+            }
+            // Closed subexpressions print as one number.
+            let atomic = closed || matches!(a.node(id), Node::Num(_) | Node::Pi | Node::Sym(_));
+            let mut d = 0;
+            a.for_each_child(id, |c| {
+                if !is_bound.contains_key(&c) {
+                    d = d.max(depth.get(&c).copied().unwrap_or(0));
+                }
+            });
+            let d = d + 1;
+            if !atomic && (uses.get(&id).copied().unwrap_or(0) > 1 || d > MAX_INLINE_DEPTH) {
+                is_bound.insert(id, ());
+                bound.push(id);
+                depth.insert(id, 0);
+            } else {
+                depth.insert(id, d);
+            }
+        }
+        closed_leaves.extend(optimized.iter().copied().filter(|&r| a.free(r).is_empty()));
+        for c in closed_leaves {
+            if self.folded.contains_key(&c) {
+                continue;
+            }
+            let v = crate::sym::evaluate(&self.arena, &[c], &[])[0];
+            if !v.is_finite() && self.non_finite.is_none() {
+                self.non_finite = Some(v);
+            }
+            self.folded.insert(c, v);
+        }
+        Program { roots: roots.to_vec(), optimized, bound, ops }
+    }
+}
+
+/// A coefficient, constant term or exponent of node `id` that is not a
+/// finite number (a float that overflowed).
+fn non_finite_number(a: &Arena, id: Id) -> Option<f64> {
+    let numbers: Vec<Number> = match a.node(id) {
+        Node::Add(c, terms) => std::iter::once(*c).chain(terms.iter().map(|(_, k)| *k)).collect(),
+        Node::Mul(fs) => fs.iter().map(|(_, e)| *e).collect(),
+        _ => Vec::new(),
+    };
+    numbers.into_iter().map(Number::to_f64).find(|x| !x.is_finite())
+}
+
+/// `p` when `e` is a positive or negative integer of magnitude at most 4
+/// (printed as `p` factors).
+pub fn small_power(e: Number) -> Option<u32> {
+    match e.abs() {
+        Number::Rational(p, 1) if p <= 4 => Some(p as u32),
+        _ => None,
+    }
+}
+
+/// The operations a printer spends on node `id` itself (its children
+/// counted at their own nodes): `n - 1` operators of a sum or a product, a
+/// multiplication per coefficient, a call per function, power or root.
+fn local_ops(a: &Arena, id: Id) -> usize {
+    match a.node(id) {
+        Node::Num(_) | Node::Pi | Node::Sym(_) => 0,
+        Node::Add(c, terms) => {
+            let coefficients = terms.iter().filter(|(_, k)| !k.abs().is_one()).count();
+            terms.len().saturating_sub(1) + coefficients + usize::from(!c.is_zero())
+        }
+        Node::Mul(fs) => {
+            let (mut num, mut den, mut calls) = (0usize, 0usize, 0usize);
+            for (_, e) in fs.iter() {
+                let list = if e.is_negative() { &mut den } else { &mut num };
+                match small_power(*e) {
+                    Some(p) => *list += p as usize,
+                    None => {
+                        calls += 1;
+                        *list += 1;
+                    }
+                }
+            }
+            calls + num.saturating_sub(1) + if den > 0 { den - 1 + 1 } else { 0 }
+        }
+        Node::Pow(..) | Node::Call(..) | Node::Atan2(..) => 1,
+    }
+}
+
+/// The plan of a validated model, or `None` with the errors in `cx`.
+pub fn plan(
+    cx: &Ctxt,
+    ast: &ModelAst,
+    v: Validated,
+    eqs: Equations,
+    timer: &mut crate::expand::Timer,
+) -> Option<ModelPlan> {
+    let Validated { mut mech, meta, model_span, visuals_span, .. } = v;
+    let m = &mut mech;
+    let nq = m.coordinates.len();
+    let dependent_speeds: Vec<usize> = eqs.dependent_speeds.iter().map(|&(d, _)| d).collect();
+
+    // How rhs gets u', decided here once.
+    let reduced = eqs.constraint_rates.is_some();
+    let symbolic = !reduced
+        && (eqs.accelerations.is_some() || eqs.forcing.len() <= SYMBOLIC_SOLVE_MAX || !dependent_speeds.is_empty());
+    let speed_at = |m: &crate::mech::Mechanics, j: usize| -> Span {
+        let sym = m.speeds[eqs.independent[j]];
+        meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span)
+    };
+    let singular = |m: &crate::mech::Mechanics, j: usize| {
+        let speed = m.arena.symbol_name(m.speeds[eqs.independent[j]]).to_string();
+        cx.error(
+            speed_at(m, j),
+            format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"),
+        );
+    };
+    let (accelerations, pivots) = if let Some((a, p)) = &eqs.accelerations {
+        (a.clone(), p.clone())
+    } else if symbolic {
+        match solve::ldlt_solve(&mut m.arena, &eqs.mass_matrix, &eqs.forcing) {
+            Ok(s) => (s.solution, s.pivots),
+            Err(SolveError::NoPivot(j)) => {
+                singular(m, j);
+                return None;
+            }
+            Err(SolveError::Math(_)) => {
+                cx.error(model_span, "division by zero while solving the mass matrix");
+                return None;
+            }
+        }
+    } else {
+        // Solved at run time; a speed that moves nothing still fails here,
+        // on the mass matrix's diagonal.
+        if let Some(j) = (0..eqs.forcing.len()).find(|&j| m.arena.is_zero(eqs.mass_matrix[j][j])) {
+            singular(m, j);
+            return None;
+        }
+        (Vec::new(), Vec::new())
+    };
+    // The dependent speeds' rates with the solved accelerations in place.
+    let mut dependent_rates = Vec::new();
+    if symbolic {
+        let rates: Vec<_> = eqs.independent.iter().zip(&accelerations).map(|(&k, &a)| (m.speed_rates[k], a)).collect();
+        let mut with_solution = crate::sym::Substitution::new(rates);
+        for &(_, e) in &eqs.dependent_rates {
+            match with_solution.apply(&mut m.arena, e) {
+                Ok(r) => dependent_rates.push(r),
+                Err(_) => {
+                    cx.error(model_span, "division by zero in the dependent speeds' rates");
+                    return None;
+                }
+            }
+        }
+    }
+    timer.lap("symbolic solve");
+
+    // The exact Jacobian, unless opted out or swelling past its budget.
+    // Constrained models in the symbolic form (`#[symbolic_constraints]`)
+    // have none: implicit integrators difference numerically.
+    let eval_roots: Vec<Id> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
+    let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
+    let jacobian = if ast.exact_jacobian && (dependent_speeds.is_empty() || reduced) {
+        match jacobian::jacobian(m, &eqs, budget) {
+            Ok(j) => j,
+            Err(_) => {
+                cx.error(model_span, "division by zero while differentiating the equations");
+                return None;
+            }
+        }
+    } else {
+        None
+    };
+    timer.lap("Jacobian");
+
+    // Each visual's pose, in the Newtonian frame from the scene's origin.
+    let mut pose_rows = Vec::new();
+    if !m.visuals.is_empty() {
+        let (Some(n), Some(origin)) = (m.newtonian, m.scene_origin()) else {
+            cx.error(
+                visuals_span,
+                "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`",
+            );
+            return None;
+        };
+        for vis in m.visuals.clone() {
+            match m.visual_pose(&vis, n, origin) {
+                Ok(p) => pose_rows.push(p),
+                Err(e) => {
+                    cx.error(visuals_span, format!("visual `{}`: {e}", vis.name));
+                    return None;
+                }
+            }
+        }
+    }
+
+    let layout = Layout {
+        krate: ast.krate.clone(),
+        vis: ast.vis.clone(),
+        name: ast.name.clone(),
+        attrs: ast.attrs.clone(),
+        constant_names: names(&meta.constants),
+        coordinate_names: names(&meta.coordinates),
+        speed_names: names(&meta.speeds),
+        specified_names: names(&meta.specified),
+        output_names: m.outputs.iter().map(|(n, _)| n.clone()).collect(),
+        mass_speeds: eqs.independent.clone(),
+        dependent_speeds,
+        dependent_coordinates: eqs.dependent_coordinates.clone(),
+        constants: meta.constants,
+        coordinates: meta.coordinates,
+        speeds: meta.speeds,
+        specifieds: meta.specified,
+    };
+
+    let mut sources = FxMap::default();
+    for (i, s) in m.coordinates.iter().enumerate() {
+        sources.insert(*s, Source::State(i));
+    }
+    for (i, s) in m.speeds.iter().enumerate() {
+        sources.insert(*s, Source::State(nq + i));
+    }
+    for (i, s) in m.constants.iter().enumerate() {
+        sources.insert(*s, Source::Constant(i));
+    }
+    for (i, s) in m.specified.iter().enumerate() {
+        sources.insert(*s, Source::Specified(i));
+    }
+    for (i, &k) in eqs.independent.iter().enumerate() {
+        sources.insert(m.speed_rates[k], Source::Acceleration(i));
+    }
+    for (i, &s) in jacobian.iter().flat_map(|j| &j.multipliers).enumerate() {
+        sources.insert(s, Source::Multiplier(i));
+    }
+    for (s, k) in m.symbols.iter().enumerate() {
+        if let Some(SymbolKind::Time) = k {
+            sources.insert(SymId(s as u32), Source::Time);
+        }
+    }
+
+    // The unused declarations, before the arena moves into the scheduler.
+    let outputs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    let mut used = crate::sym::SymSet::default();
+    let constraint_roots = eqs.configuration_residuals.iter().chain(&eqs.velocity_residuals);
+    for &id in eval_roots.iter().chain(&outputs).chain(constraint_roots) {
+        used.union_with(m.arena.free(id));
+    }
+    let mut unused = Vec::new();
+    for (what, fields) in [("constant", &layout.constants), ("specified input", &layout.specifieds)] {
+        for f in fields {
+            if !f.syms.iter().any(|s| used.contains(*s)) {
+                unused.push(Unused { what, name: f.name.clone() });
+            }
+        }
+    }
+    let dimension_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
+    let infos = m
+        .visuals
+        .iter()
+        .map(|v| VisualInfo {
+            name: v.name.clone(),
+            shape: v.shape.clone(),
+            color: v.color.clone(),
+            material: v.material.clone(),
+            path: v.path.clone(),
+        })
+        .collect();
+
+    let mut s = Scheduler {
+        arena: std::mem::take(&mut m.arena),
+        optimize: std::env::var_os("RUDY_NO_OPTIMIZE").is_none(),
+        folded: FxMap::default(),
+        non_finite: None,
+    };
+    let nu = eqs.forcing.len();
+    let mut eval_roots: Vec<Id> = eqs.qdot.clone();
+    for r in 0..nu {
+        for c in r..nu {
+            eval_roots.push(eqs.mass_matrix[r][c]);
+        }
+    }
+    eval_roots.extend(eqs.forcing.iter().copied());
+    let eval = Eval {
+        program: s.program(&eval_roots),
+        diagonal: (0..nu).all(|r| (0..nu).all(|c| r == c || s.arena.is_zero(eqs.mass_matrix[r][c]))),
+        qdot: eqs.qdot.clone(),
+        mass_matrix: eqs.mass_matrix.clone(),
+        forcing: eqs.forcing.clone(),
+    };
+    let dynamics = if reduced {
+        Dynamics::Reduced
+    } else if symbolic {
+        let roots: Vec<Id> =
+            eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
+        Dynamics::Symbolic { program: s.program(&roots), accelerations, pivots, dependent_rates }
+    } else {
+        Dynamics::Numeric
+    };
+    // A reduction to the independent states needs one constraint row per
+    // dependent state (Kane's method checked the counts).
+    let dependent_count = layout.dependent_states().len();
+    let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
+    let jacobian = jacobian.map(|parts| {
+        let roots: Vec<Id> = [
+            &parts.kinematic,
+            &parts.dynamic,
+            &parts.acceleration,
+            &parts.input_kinematic,
+            &parts.input_dynamic,
+            &parts.input_acceleration,
+        ]
+        .into_iter()
+        .flatten()
+        .flatten()
+        .copied()
+        .collect();
+        let program = s.program(&roots);
+        let manifold =
+            (dependent_count > 0).then(|| s.program(&parts.manifold.iter().flatten().copied().collect::<Vec<_>>()));
+        JacobianPlan { program, parts, manifold }
+    });
+    let configuration_roots: Vec<Id> =
+        eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
+    let b_dot_u = eqs.constraint_rates.clone().unwrap_or_default();
+    let matrix_roots: Vec<Id> = eqs.constraint_matrix.iter().flatten().chain(&b_dot_u).copied().collect();
+    let dependent_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
+    let constraints = Constraints {
+        configuration: s.program(&configuration_roots),
+        velocity: s.program(&eqs.velocity_residuals),
+        matrix: s.program(&matrix_roots),
+        dependent_rates: s.program(&dependent_rate_roots),
+        configuration_residuals: eqs.configuration_residuals.clone(),
+        configuration_jacobian: eqs.configuration_jacobian.clone(),
+        velocity_residuals: eqs.velocity_residuals.clone(),
+        b: eqs.constraint_matrix.clone(),
+        b_dot_u,
+    };
+    let outputs = Outputs { program: s.program(&outputs) };
+    let visuals = Visuals {
+        infos,
+        poses: s.program(&pose_rows.iter().flatten().copied().collect::<Vec<_>>()),
+        pose_rows,
+        dimensions: s.program(&dimension_rows.iter().flatten().copied().collect::<Vec<_>>()),
+        dimension_rows,
+    };
+    if let Some(x) = s.non_finite {
+        cx.error(
+            model_span,
+            format!(
+                "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
+            ),
+        );
+        return None;
+    }
+    Some(ModelPlan {
+        layout,
+        arena: s.arena,
+        sources,
+        folded: s.folded,
+        eval,
+        dynamics,
+        constraints,
+        jacobian,
+        outputs,
+        visuals,
+        unused,
+    })
+}
+
+/// Every symbol's name in declaration order (`l0`, `l1`, .. for an array),
+/// as validation names them.
+fn names(fields: &[Field]) -> Vec<String> {
+    fields
+        .iter()
+        .flat_map(|f| match f.len {
+            None => vec![f.name.to_string()],
+            Some(n) => (0..n).map(|i| format!("{}{i}", f.name)).collect(),
+        })
+        .collect()
+}
+
+impl ModelPlan {
+    /// The plan of a model that failed: its declarations, every program
+    /// empty, so that the emitter writes the complete API (data structs,
+    /// functions, the `Model` impl) and user code that names them adds no
+    /// errors of its own to the real ones.
+    pub fn placeholder(ast: &ModelAst, meta: Meta) -> ModelPlan {
+        let position = |fields: &[Field]| -> Vec<usize> {
+            let mut out = Vec::new();
+            let mut k = 0;
+            for f in fields {
+                for _ in 0..f.len.unwrap_or(1) {
+                    if f.dependent {
+                        out.push(k);
+                    }
+                    k += 1;
+                }
+            }
+            out
+        };
+        let dependent_speeds = position(&meta.speeds);
+        let n_speeds = names(&meta.speeds).len();
+        let layout = Layout {
+            krate: ast.krate.clone(),
+            vis: ast.vis.clone(),
+            name: ast.name.clone(),
+            attrs: ast.attrs.clone(),
+            constant_names: names(&meta.constants),
+            coordinate_names: names(&meta.coordinates),
+            speed_names: names(&meta.speeds),
+            specified_names: names(&meta.specified),
+            output_names: Vec::new(),
+            mass_speeds: (0..n_speeds).filter(|i| !dependent_speeds.contains(i)).collect(),
+            dependent_coordinates: position(&meta.coordinates),
+            dependent_speeds,
+            constants: meta.constants,
+            coordinates: meta.coordinates,
+            speeds: meta.speeds,
+            specifieds: meta.specified,
+        };
+        let jacobian = ast.exact_jacobian.then(|| {
+            let dependent = layout.dependent_states().len();
+            JacobianPlan {
+                program: Program::empty(),
+                parts: Jacobian::empty(),
+                manifold: (dependent > 0).then(Program::empty),
+            }
+        });
+        ModelPlan {
+            arena: Arena::new(),
+            sources: FxMap::default(),
+            folded: FxMap::default(),
+            eval: Eval {
+                program: Program::empty(),
+                qdot: Vec::new(),
+                mass_matrix: Vec::new(),
+                forcing: Vec::new(),
+                diagonal: false,
+            },
+            dynamics: Dynamics::Numeric,
+            constraints: Constraints {
+                configuration: Program::empty(),
+                configuration_residuals: Vec::new(),
+                configuration_jacobian: Vec::new(),
+                velocity: Program::empty(),
+                velocity_residuals: Vec::new(),
+                matrix: Program::empty(),
+                b: Vec::new(),
+                b_dot_u: Vec::new(),
+                dependent_rates: Program::empty(),
+            },
+            jacobian,
+            outputs: Outputs { program: Program::empty() },
+            visuals: Visuals {
+                infos: Vec::new(),
+                poses: Program::empty(),
+                pose_rows: Vec::new(),
+                dimensions: Program::empty(),
+                dimension_rows: Vec::new(),
+            },
+            unused: Vec::new(),
+            layout,
+        }
+    }
+
+    /// `OPS_RHS`: the operations of `rhs`'s straight-line program (for a
+    /// model solved numerically, the evaluation's, the solve's flops not
+    /// counted).
+    pub fn rhs_ops(&self) -> usize {
+        match &self.dynamics {
+            Dynamics::Symbolic { program, .. } => program.ops,
+            Dynamics::Numeric | Dynamics::Reduced => self.eval.program.ops,
+        }
+    }
+}
