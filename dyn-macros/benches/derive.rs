@@ -31,7 +31,7 @@ mod solve;
 mod sym;
 #[path = "../src/tree.rs"]
 mod tree;
-#[path = "../src/validate.rs"]
+#[path = "../src/validate/mod.rs"]
 mod validate;
 
 // expand.rs includes the same file in its tests.

@@ -34,7 +34,7 @@ mod solve;
 mod sym;
 #[path = "../src/tree.rs"]
 mod tree;
-#[path = "../src/validate.rs"]
+#[path = "../src/validate/mod.rs"]
 mod validate;
 
 #[path = "support/sources.rs"]

@@ -434,3 +434,63 @@ fn tube_visual_carries_its_path() {
     let (lo, hi) = rudy::viz::tube(dims[k][0] as f32, rail.path).bounds();
     assert!((lo[0] + 3.0).abs() < 1e-6 && (hi[0] - 3.0).abs() < 1e-6 && (hi[1] - 0.03).abs() < 1e-6);
 }
+
+rudy::model! {
+    /// One visual of every kind the language accepts, each with only its
+    /// required dimensions (1, 2, 3, ..).
+    pub struct EveryShape;
+    constants { m }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(q * N.x);
+    P.set_vel(N, u * N.x);
+    Particle::new(P, m);
+    visuals {
+        Box::new(1, 2, 3).at(N, P);
+        Cube::new(1).at(N, P);
+        Cylinder::new(1, 2).at(N, P);
+        Cone::new(1, 2).at(N, P);
+        Sphere::new().at(N, P);
+        Circle::new().at(N, P);
+        Plane::new().at(N, P);
+        Tetrahedron::new().at(N, P);
+        Octahedron::new().at(N, P);
+        Icosahedron::new().at(N, P);
+        Torus::new(1, 2).at(N, P);
+        TorusKnot::new(1, 2).at(N, P);
+        Tube::new(1, [[0, 0, 0], [1, 0, 0]]).at(N, P);
+        PerspectiveCamera::new().at(N, P);
+        OrthographicCamera::new().at(N, P);
+        PointLight::new().at(N, P);
+    }
+}
+
+/// The macro's shape table and the runtime's `Shape` agree: every kind is
+/// accepted, is emitted as its own variant, and takes PyDy's defaults
+/// (`Shape::defaults`) for the dimensions left out.
+#[test]
+fn every_shape_of_the_runtime_is_in_the_language_with_its_defaults() {
+    use rudy::Shape;
+    let kinds: Vec<Shape> = EveryShape::VISUALS.iter().map(|v| v.shape).collect();
+    assert_eq!(kinds.len(), Shape::ALL.len());
+    for s in Shape::ALL {
+        assert!(kinds.contains(&s), "{s:?} is not accepted by the macro");
+        assert_eq!(Shape::from_name(s.name()), Some(s));
+        assert_eq!(s.defaults().len(), s.dimension_names().len(), "{s:?}");
+    }
+    let dims = EveryShape::visual_dimensions(&EveryShapeConstants { m: 1.0 });
+    for (v, d) in EveryShape::VISUALS.iter().zip(&dims) {
+        let mut required = 1.0;
+        for (k, default) in v.shape.defaults().iter().enumerate() {
+            let want = default.unwrap_or_else(|| {
+                let r = required;
+                required += 1.0;
+                r
+            });
+            assert_eq!(d[k], want, "{:?} dimension {k}", v.shape);
+        }
+    }
+}

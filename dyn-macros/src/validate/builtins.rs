@@ -1,0 +1,699 @@
+//! The model language's builtins, each declared once (egg's
+//! `define_language!` habit): a [`Builtin`] is what it is called on, its
+//! name, the argument counts it accepts with the usage text shown when the
+//! count is wrong, and the function that runs it. Dispatch, argument
+//! checking, usage messages and "did you mean" hints all read [`BUILTINS`].
+
+use super::{Interp, Reported, Value, R};
+use crate::mech::{rotation_axes, Body, BodyKind, FrameId, Load, Orientation, PointId, Vector};
+use crate::sym::{Func, Id};
+use proc_macro2::TokenStream;
+use quote::ToTokens;
+use syn::Expr;
+
+/// What a builtin is called on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum On {
+    /// `ReferenceFrame::newtonian()`, `Particle::new(..)`.
+    Constructor,
+    /// `sin(x)`, `load(P, F)`.
+    Function,
+    Frame,
+    Point,
+    Vector,
+    Scalar,
+    Dyadic,
+}
+
+impl On {
+    fn what(self) -> &'static str {
+        match self {
+            On::Constructor => "constructor",
+            On::Function => "function",
+            On::Frame => "a frame",
+            On::Point => "a point",
+            On::Vector => "a vector",
+            On::Scalar => "a scalar",
+            On::Dyadic => "a dyadic",
+        }
+    }
+}
+
+/// One call of a builtin: the whole call (for errors that span it), its
+/// name, the receiver of a method, and the evaluated arguments.
+pub struct Call<'a> {
+    pub at: TokenStream,
+    pub name: &'a str,
+    pub receiver: Value,
+    pub args: Vec<(Expr, Value)>,
+}
+
+pub struct Builtin {
+    pub on: On,
+    pub name: &'static str,
+    /// The argument counts accepted, checked before `run`; empty when `run`
+    /// checks them itself (an optional leading name, flattened angles).
+    pub arity: &'static [usize],
+    pub usage: &'static str,
+    pub run: fn(&mut Interp, &Call) -> R<Value>,
+}
+
+const fn b(
+    on: On,
+    name: &'static str,
+    arity: &'static [usize],
+    usage: &'static str,
+    run: fn(&mut Interp, &Call) -> R<Value>,
+) -> Builtin {
+    Builtin { on, name, arity, usage, run }
+}
+
+const NONE: &str = "no arguments";
+const ONE: &str = "one argument";
+const A_FRAME: &str = "one argument (a frame)";
+const A_VECTOR: &str = "one argument (a vector)";
+
+/// Every builtin. Within each kind of receiver the order is the order of
+/// the "did you mean" candidates (the first of equally close names wins).
+pub static BUILTINS: &[Builtin] = &[
+    b(On::Constructor, "ReferenceFrame::newtonian", &[0], NONE, newtonian),
+    b(On::Constructor, "ReferenceFrame::new", &[0], NONE, new_frame),
+    b(On::Constructor, "Point::new", &[0], NONE, new_point),
+    b(On::Constructor, "Point::fixed_in", &[1], A_FRAME, fixed_point),
+    b(On::Constructor, "Particle::new", &[], "(point, mass), optionally after a name", body),
+    b(On::Constructor, "RigidBody::new", &[], "(mass center, frame, mass, inertia), optionally after a name", body),
+    b(On::Function, "sin", &[1], ONE, math),
+    b(On::Function, "cos", &[1], ONE, math),
+    b(On::Function, "tan", &[1], ONE, math),
+    b(On::Function, "asin", &[1], ONE, math),
+    b(On::Function, "acos", &[1], ONE, math),
+    b(On::Function, "atan", &[1], ONE, math),
+    b(On::Function, "atan2", &[2], "two arguments (y, x)", atan2),
+    b(On::Function, "exp", &[1], ONE, math),
+    b(On::Function, "ln", &[1], ONE, math),
+    b(On::Function, "sqrt", &[1], ONE, math),
+    b(On::Function, "abs", &[1], ONE, math),
+    b(On::Function, "sign", &[1], ONE, math),
+    b(On::Function, "heaviside", &[1], ONE, math),
+    b(On::Function, "dot", &[2], "two arguments", vector_function),
+    b(On::Function, "cross", &[2], "two arguments", vector_function),
+    b(On::Function, "magnitude", &[1], "one argument (a vector)", vector_function),
+    b(On::Function, "normalize", &[1], "one argument (a vector)", vector_function),
+    b(On::Function, "express", &[2], "two arguments", vector_function),
+    b(On::Function, "inertia", &[4, 7], "(frame, ixx, iyy, izz) or (frame, ixx, iyy, izz, ixy, iyz, izx)", inertia),
+    b(On::Function, "inertia_of_point_mass", &[3], "(mass, position, frame)", inertia_of_point_mass),
+    b(On::Function, "load", &[2], "(point, force) or (frame, torque)", load),
+    b(On::Function, "gravity", &[1], "one argument (the gravitational acceleration vector)", gravity),
+    b(On::Function, "kinetic_energy", &[1], "one argument (the frame of the velocities)", kinetic_energy),
+    b(
+        On::Function,
+        "potential_energy",
+        &[1],
+        "one argument (the point the heights are measured from)",
+        potential_energy,
+    ),
+    b(On::Function, "signum", &[1], ONE, math),
+    b(On::Frame, "x", &[0], NONE, basis),
+    b(On::Frame, "y", &[0], NONE, basis),
+    b(On::Frame, "z", &[0], NONE, basis),
+    b(On::Frame, "orientnew_axis", &[], "an angle and an axis vector", orientnew),
+    b(On::Frame, "orientnew_body", &[], "three angles and a rotation order such as \"xyz\"", orientnew),
+    b(On::Frame, "orientnew_body_fixed", &[], "three angles and a rotation order such as \"xyz\"", orientnew),
+    b(On::Frame, "orientnew_space", &[], "three angles and a rotation order such as \"xyz\"", orientnew),
+    b(On::Frame, "orientnew_space_fixed", &[], "three angles and a rotation order such as \"xyz\"", orientnew),
+    b(On::Frame, "orientnew_quaternion", &[], "four quaternion components (q0 scalar first)", orientnew),
+    b(On::Frame, "orientnew_dcm", &[], DCM, orientnew),
+    b(On::Frame, "orientnew_explicit", &[], DCM, orientnew),
+    b(On::Frame, "orient_axis", &[], "the parent frame, an angle and an axis vector", orient),
+    b(On::Frame, "orient_body_fixed", &[], "the parent frame, three angles and a rotation order", orient),
+    b(On::Frame, "orient_space_fixed", &[], "the parent frame, three angles and a rotation order", orient),
+    b(On::Frame, "orient_quaternion", &[], "the parent frame and four quaternion components", orient),
+    b(On::Frame, "orient_explicit", &[], "the parent frame and a 3x3 array", orient),
+    b(On::Frame, "set_ang_vel", &[2], "(frame, angular velocity)", set_ang_vel),
+    b(On::Frame, "ang_vel_in", &[1], A_FRAME, ang_vel_in),
+    b(On::Point, "locatenew", &[1], "one argument (the position vector)", locatenew),
+    b(On::Point, "set_pos", &[2], "(point, position vector)", set_pos),
+    b(On::Point, "pos_from", &[1], "one argument (a point)", pos_from),
+    b(On::Point, "set_vel", &[2], "(frame, velocity)", set_vel),
+    b(On::Point, "vel", &[1], A_FRAME, vel),
+    b(On::Point, "v2pt_theory", &[3], THEORY, theory),
+    b(On::Point, "v1pt_theory", &[3], THEORY, theory),
+    b(On::Vector, "dot", &[1], A_VECTOR, vector_method),
+    b(On::Vector, "cross", &[1], A_VECTOR, vector_method),
+    b(On::Vector, "magnitude", &[0], NONE, vector_method),
+    b(On::Vector, "normalize", &[0], NONE, vector_method),
+    b(On::Vector, "express", &[1], A_FRAME, vector_method),
+    b(On::Vector, "dt", &[1], A_FRAME, vector_method),
+    b(On::Scalar, "sin", &[0], NONE, math),
+    b(On::Scalar, "cos", &[0], NONE, math),
+    b(On::Scalar, "tan", &[0], NONE, math),
+    b(On::Scalar, "asin", &[0], NONE, math),
+    b(On::Scalar, "acos", &[0], NONE, math),
+    b(On::Scalar, "atan", &[0], NONE, math),
+    b(On::Scalar, "atan2", &[1], "one argument (x, as in `y.atan2(x)`)", atan2),
+    b(On::Scalar, "exp", &[0], NONE, math),
+    b(On::Scalar, "ln", &[0], NONE, math),
+    b(On::Scalar, "sqrt", &[0], NONE, math),
+    b(On::Scalar, "abs", &[0], NONE, math),
+    b(On::Scalar, "sign", &[0], NONE, math),
+    b(On::Scalar, "heaviside", &[0], NONE, math),
+    b(On::Scalar, "signum", &[0], NONE, math),
+    b(On::Scalar, "powi", &[1], "one argument (the exponent)", power),
+    b(On::Scalar, "powf", &[1], "one argument (the exponent)", power),
+    b(On::Scalar, "dt", &[0], NONE, scalar_dt),
+    b(On::Dyadic, "dot", &[1], A_VECTOR, dyadic_dot),
+];
+
+const DCM: &str = "one 3x3 array `[[..], [..], [..]]` (parent components from child components)";
+const THEORY: &str = "(other point, frame of the velocity, frame the points are fixed in)";
+
+/// The builtin `name` on `on`.
+pub fn find(on: On, name: &str) -> Option<&'static Builtin> {
+    BUILTINS.iter().find(|b| b.on == on && b.name == name)
+}
+
+/// `; did you mean `x`?` for the builtin on `on` closest to `name`, or
+/// nothing.
+pub fn hint(on: On, name: &str) -> String {
+    let known: Vec<&str> = BUILTINS.iter().filter(|b| b.on == on).map(|b| b.name).collect();
+    suggest(name, &known)
+}
+
+/// The closest known name, for "did you mean" hints.
+fn closest<'a>(name: &str, known: &[&'a str]) -> Option<&'a str> {
+    fn distance(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut prev: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut cur = vec![i + 1];
+            for (j, cb) in b.iter().enumerate() {
+                let sub = prev[j] + usize::from(ca != *cb);
+                cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
+            }
+            prev = cur;
+        }
+        prev[b.len()]
+    }
+    known
+        .iter()
+        .map(|k| (distance(name, k), *k))
+        .filter(|(d, k)| *d <= (k.len().max(name.len()) / 2).max(1))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
+}
+
+pub fn suggest(name: &str, known: &[&str]) -> String {
+    match closest(name, known) {
+        Some(k) => format!("; did you mean `{k}`?"),
+        None => String::new(),
+    }
+}
+
+impl Interp {
+    /// Runs builtin `name` on `on`, or reports that there is none (with the
+    /// closest name) at `name_at`.
+    pub(super) fn builtin(&mut self, on: On, name_at: impl ToTokens, call: Call) -> R<Value> {
+        let Some(builtin) = find(on, call.name) else {
+            let name = call.name;
+            let message = match on {
+                On::Constructor => format!("unknown constructor `{name}`{}", hint(on, name)),
+                On::Function => format!("unknown function `{name}`{}", hint(on, name)),
+                On::Dyadic if hint(on, name).is_empty() => format!("a dyadic has no method `{name}`; it has `dot`"),
+                _ => format!("{} has no method `{name}`{}", on.what(), hint(on, name)),
+            };
+            return Err(self.err(name_at, message));
+        };
+        if !builtin.arity.is_empty() {
+            self.arity(&call.at, call.name, &call.args, builtin.arity, builtin.usage)?;
+        }
+        (builtin.run)(self, &call)
+    }
+
+    /// The usage of the builtin `name` on `on` (for arity checks inside a
+    /// builtin's `run`).
+    fn usage(on: On, name: &str) -> &'static str {
+        find(on, name).map_or("its arguments", |b| b.usage)
+    }
+}
+
+// ----- constructors -----
+
+fn newtonian(it: &mut Interp, c: &Call) -> R<Value> {
+    let name = it.fresh_name("frame");
+    let f = it.m.new_frame(&name);
+    if it.m.newtonian.is_some() {
+        return Err(it.err(&c.at, "a model has one Newtonian frame, and it is already declared"));
+    }
+    it.m.newtonian = Some(f);
+    Ok(Value::Frame(f))
+}
+
+fn new_frame(it: &mut Interp, _: &Call) -> R<Value> {
+    let name = it.fresh_name("frame");
+    Ok(Value::Frame(it.m.new_frame(&name)))
+}
+
+fn new_point(it: &mut Interp, _: &Call) -> R<Value> {
+    let name = it.fresh_name("point");
+    Ok(Value::Point(it.m.new_point(&name)))
+}
+
+fn fixed_point(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let name = it.fresh_name("point");
+    let p = it.m.new_point(&name);
+    let r = it.m.set_vel(p, f, Vector::zero());
+    it.mech(&c.at, r)?;
+    Ok(Value::Point(p))
+}
+
+/// `Particle::new([name,] point, mass)`, `RigidBody::new([name,] point,
+/// frame, mass, inertia)` (the inertia about the mass center, or `(inertia,
+/// about)` about another point).
+fn body(it: &mut Interp, c: &Call) -> R<Value> {
+    let mut args = c.args.clone();
+    let label = match args.first() {
+        Some((_, Value::Str(s))) => {
+            let s = s.clone();
+            args.remove(0);
+            Some(s)
+        }
+        _ => None,
+    };
+    let rigid = c.name == "RigidBody::new";
+    it.arity(&c.at, c.name, &args, if rigid { &[4] } else { &[2] }, Interp::usage(On::Constructor, c.name))?;
+    let point = it.point(&args[0].0, args[0].1.clone())?;
+    let mass_at = if rigid { 2 } else { 1 };
+    let mass = it.scalar(&args[mass_at].0, args[mass_at].1.clone())?;
+    let label = match label.or_else(|| it.hint.take()) {
+        Some(l) => format!("body `{l}`"),
+        None => format!("the {} at `{}`", if rigid { "rigid body" } else { "particle" }, it.m.point_name(point)),
+    };
+    if it.m.arena.is_zero(mass) {
+        return Err(
+            it.err(&args[mass_at].0, format!("{label} has no mass: a particle or rigid body needs a non-zero mass"))
+        );
+    }
+    let kind = if rigid {
+        let frame = it.frame(&args[1].0, args[1].1.clone())?;
+        let (ie, iv) = args[3].clone();
+        let inertia = match iv {
+            Value::Dyadic(d) => d,
+            Value::Tuple(items) if items.len() == 2 => {
+                // (inertia about `about`, about): shift to the mass center.
+                let d = match &items[0] {
+                    Value::Dyadic(d) => d.clone(),
+                    other => {
+                        return Err(
+                            it.err(&ie, format!("expected `(inertia(...), point)`, found {} first", other.kind()))
+                        )
+                    }
+                };
+                let about = it.point(&ie, items[1].clone())?;
+                if about == point {
+                    d
+                } else {
+                    let r = it.m.pos_from(point, about);
+                    let r = it.mech(&ie, r)?;
+                    let ipm = it.m.inertia_of_point_mass(mass, &r, frame);
+                    let ipm = it.mech(&ie, ipm)?;
+                    let neg = it.m.dscale(&ipm, it.m.arena.minus_one);
+                    it.m.dadd(&d, &neg)
+                }
+            }
+            Value::Poison => return Err(Reported),
+            other => {
+                return Err(it.err(
+                    &ie,
+                    format!(
+                        "{label} has no inertia: expected `inertia(frame, ixx, iyy, izz, ..)`, found {}",
+                        other.kind()
+                    ),
+                ))
+            }
+        };
+        BodyKind::Rigid { frame, inertia }
+    } else {
+        BodyKind::Particle
+    };
+    let origin = it.origin(&c.at);
+    let id = it.m.add_body(Body { name: label, point, mass, kind, origin });
+    Ok(Value::Body(id))
+}
+
+// ----- functions -----
+
+/// `sin(x)` or `x.sin()`, and the rest of [`Func`], `sqrt` and `signum`.
+fn math(it: &mut Interp, c: &Call) -> R<Value> {
+    let x = match &c.receiver {
+        Value::Unit => it.scalar(&c.args[0].0, c.args[0].1.clone())?,
+        Value::Scalar(x) => *x,
+        _ => return Err(Reported),
+    };
+    let r = if c.name == "sqrt" {
+        it.m.arena.sqrt(x)
+    } else {
+        let f = if c.name == "signum" {
+            Func::Sign
+        } else {
+            Func::ALL.into_iter().find(|f| f.name() == c.name).ok_or(Reported)?
+        };
+        it.m.arena.call(f, x)
+    };
+    Ok(Value::Scalar(it.math(&c.at, r)?))
+}
+
+/// `atan2(y, x)` or `y.atan2(x)`.
+fn atan2(it: &mut Interp, c: &Call) -> R<Value> {
+    let (y, x) = match &c.receiver {
+        Value::Scalar(y) => (*y, it.scalar(&c.args[0].0, c.args[0].1.clone())?),
+        _ => {
+            let y = it.scalar(&c.args[0].0, c.args[0].1.clone())?;
+            (y, it.scalar(&c.args[1].0, c.args[1].1.clone())?)
+        }
+    };
+    Ok(Value::Scalar(it.m.arena.atan2(y, x)))
+}
+
+/// `dot(a, b)` and the other vector operations as free functions.
+fn vector_function(it: &mut Interp, c: &Call) -> R<Value> {
+    let a = it.vector(&c.args[0].0, c.args[0].1.clone())?;
+    it.vector_op(&c.at, c.name, a, &c.args[1..])
+}
+
+fn inertia(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let mut k = [it.m.arena.zero; 6];
+    for (i, (e, v)) in c.args[1..].iter().enumerate() {
+        k[i] = it.scalar(e, v.clone())?;
+    }
+    Ok(Value::Dyadic(it.m.inertia(f, k[0], k[1], k[2], k[3], k[4], k[5])))
+}
+
+fn inertia_of_point_mass(it: &mut Interp, c: &Call) -> R<Value> {
+    let mass = it.scalar(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    let f = it.frame(&c.args[2].0, c.args[2].1.clone())?;
+    let d = it.m.inertia_of_point_mass(mass, &r, f);
+    Ok(Value::Dyadic(it.mech(&c.at, d)?))
+}
+
+fn load(it: &mut Interp, c: &Call) -> R<Value> {
+    let v = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    let load = match c.args[0].1.clone() {
+        Value::Point(p) => Load::Force { point: p, force: v },
+        Value::Frame(f) => Load::Torque { frame: f, torque: v },
+        // A load on a body acts at its mass center.
+        Value::Body(b) => Load::Force { point: it.m.bodies[b.0 as usize].point, force: v },
+        Value::Poison => return Err(Reported),
+        other => {
+            return Err(it.err(
+                &c.args[0].0,
+                format!("a load acts on a point (force) or a frame (torque), not on {}", other.kind()),
+            ))
+        }
+    };
+    let origin = it.origin(&c.at);
+    it.m.loads.push((load, origin));
+    Ok(Value::Unit)
+}
+
+fn gravity(it: &mut Interp, c: &Call) -> R<Value> {
+    let g = it.vector(&c.args[0].0, c.args[0].1.clone())?;
+    it.m.gravity.push(g);
+    Ok(Value::Unit)
+}
+
+fn kinetic_energy(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.kinetic_energy(f);
+    Ok(Value::Scalar(it.mech(&c.at, r)?))
+}
+
+fn potential_energy(it: &mut Interp, c: &Call) -> R<Value> {
+    let o = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.potential_energy(o);
+    Ok(Value::Scalar(it.mech(&c.at, r)?))
+}
+
+// ----- frames -----
+
+fn receiver_frame(c: &Call) -> R<FrameId> {
+    match c.receiver {
+        Value::Frame(f) => Ok(f),
+        _ => Err(Reported),
+    }
+}
+
+fn basis(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    Ok(Value::Vector(it.m.basis(f, ["x", "y", "z"].iter().position(|a| *a == c.name).unwrap_or(0))))
+}
+
+/// `A.orientnew_axis(..)` and the other kinds: a new frame oriented from `A`.
+fn orientnew(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    let o = it.orientation(c, f, &c.args)?;
+    let child_name = it.fresh_name("frame");
+    let child = it.m.new_frame(&child_name);
+    let r = it.m.orient(child, f, o);
+    it.mech(&c.at, r)?;
+    Ok(Value::Frame(child))
+}
+
+/// `B.orient_axis(A, ..)` and the other kinds: orients `B` from `A`.
+fn orient(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    if c.args.is_empty() {
+        return Err(it.err(&c.at, format!("`{}` takes the parent frame first", c.name)));
+    }
+    let parent = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let o = it.orientation(c, parent, &c.args[1..])?;
+    let r = it.m.orient(f, parent, o);
+    it.mech(&c.at, r)?;
+    Ok(Value::Unit)
+}
+
+fn set_ang_vel(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    let other = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let w = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    it.m.set_ang_vel_edge(f, other, w, true);
+    Ok(Value::Unit)
+}
+
+fn ang_vel_in(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    let other = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.ang_vel_in(f, other);
+    Ok(Value::Vector(it.mech(&c.at, r)?))
+}
+
+impl Interp {
+    /// Reads `(angle, axis)` in either order.
+    fn angle_axis(&mut self, c: &Call, args: &[(Expr, Value)]) -> R<(Id, Vector, Expr)> {
+        self.arity(&c.at, c.name, args, &[2], "an angle and an axis vector")?;
+        let (a, b) = (&args[0], &args[1]);
+        let (angle, axis) = if matches!(a.1, Value::Vector(_)) { (b, a) } else { (a, b) };
+        let angle_id = self.scalar(&angle.0, angle.1.clone())?;
+        let axis_v = self.vector(&axis.0, axis.1.clone())?;
+        Ok((angle_id, axis_v, axis.0.clone()))
+    }
+
+    /// The orientation that `orientnew_*` / `orient_*` names, relative to
+    /// `parent`.
+    fn orientation(&mut self, c: &Call, parent: FrameId, args: &[(Expr, Value)]) -> R<Orientation> {
+        let name = c.name;
+        let kind = name.trim_start_matches("orientnew_").trim_start_matches("orient_");
+        match kind {
+            "axis" => {
+                let (angle, axis, axis_expr) = self.angle_axis(c, args)?;
+                let k = self.m.components_in(&axis, parent);
+                let k = self.mech(&axis_expr, k)?;
+                if k.iter().all(|&x| self.m.arena.is_zero(x)) {
+                    return Err(self.err(&axis_expr, "the rotation axis is the zero vector"));
+                }
+                // SymPy normalises the axis.
+                let v = self.m.vector_in(parent, k);
+                let unit = self.m.normalize(&v);
+                let unit = self.mech(&axis_expr, unit)?;
+                let k = self.m.components_in(&unit, parent);
+                let axis = self.mech(&axis_expr, k)?;
+                Ok(Orientation::Axis { angle, axis })
+            }
+            "body" | "body_fixed" | "space" | "space_fixed" => {
+                let args = Self::flat(args.to_vec());
+                self.arity(&c.at, name, &args, &[4], "three angles and a rotation order such as \"xyz\"")?;
+                let mut angles = [self.m.arena.zero; 3];
+                for k in 0..3 {
+                    angles[k] = self.scalar(&args[k].0, args[k].1.clone())?;
+                }
+                let order = self.string(&args[3].0, args[3].1.clone())?;
+                let Some(axes) = rotation_axes(&order) else {
+                    return Err(self.err(&args[3].0, format!("\"{order}\" is not a rotation order: use three axes such as \"xyz\", \"ZXZ\" or \"313\", no axis twice in a row")));
+                };
+                if kind.starts_with("body") {
+                    Ok(Orientation::Body { angles, axes })
+                } else {
+                    Ok(Orientation::Space { angles, axes })
+                }
+            }
+            "quaternion" => {
+                let args = Self::flat(args.to_vec());
+                self.arity(&c.at, name, &args, &[4], "four quaternion components (q0 scalar first)")?;
+                let mut q = [self.m.arena.zero; 4];
+                for k in 0..4 {
+                    q[k] = self.scalar(&args[k].0, args[k].1.clone())?;
+                }
+                Ok(Orientation::Quaternion(q))
+            }
+            _ => {
+                self.arity(&c.at, name, args, &[1], DCM)?;
+                let (e, v) = &args[0];
+                let bad = "expected a 3x3 array `[[..], [..], [..]]`";
+                let rows = match v {
+                    Value::Array(rows) if rows.len() == 3 => rows.clone(),
+                    _ => return Err(self.err(e, bad)),
+                };
+                let mut m = [[self.m.arena.zero; 3]; 3];
+                for (i, row) in rows.iter().enumerate() {
+                    let Value::Array(cols) = row else { return Err(self.err(e, bad)) };
+                    if cols.len() != 3 {
+                        return Err(self.err(e, bad));
+                    }
+                    for (j, x) in cols.iter().enumerate() {
+                        m[i][j] = self.scalar(e, x.clone())?;
+                    }
+                }
+                Ok(Orientation::Explicit(m))
+            }
+        }
+    }
+
+    /// `dot`, `cross`, `magnitude`, `normalize`, `express`, `dt` of `v`.
+    fn vector_op(&mut self, at: &TokenStream, name: &str, v: Vector, args: &[(Expr, Value)]) -> R<Value> {
+        match name {
+            "dot" | "cross" => {
+                let w = match &args[0].1 {
+                    Value::Dyadic(d) if name == "dot" => {
+                        let r = self.m.vec_dot_dyadic(&v, d);
+                        return Ok(Value::Vector(self.mech(at, r)?));
+                    }
+                    other => self.vector(&args[0].0, other.clone())?,
+                };
+                if name == "dot" {
+                    let r = self.m.dot(&v, &w);
+                    Ok(Value::Scalar(self.mech(at, r)?))
+                } else {
+                    let r = self.m.cross(&v, &w);
+                    Ok(Value::Vector(self.mech(at, r)?))
+                }
+            }
+            "magnitude" => {
+                let r = self.m.magnitude(&v);
+                Ok(Value::Scalar(self.mech(at, r)?))
+            }
+            "normalize" => {
+                let r = self.m.normalize(&v);
+                Ok(Value::Vector(self.mech(at, r)?))
+            }
+            _ => {
+                let f = self.frame(&args[0].0, args[0].1.clone())?;
+                let r = if name == "express" { self.m.express(&v, f) } else { self.m.vector_dt(&v, f) };
+                Ok(Value::Vector(self.mech(at, r)?))
+            }
+        }
+    }
+}
+
+// ----- points -----
+
+fn receiver_point(c: &Call) -> R<PointId> {
+    match c.receiver {
+        Value::Point(p) => Ok(p),
+        _ => Err(Reported),
+    }
+}
+
+fn locatenew(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let r = it.vector(&c.args[0].0, c.args[0].1.clone())?;
+    let n = it.fresh_name("point");
+    Ok(Value::Point(it.m.locatenew(&n, p, r)))
+}
+
+fn set_pos(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let other = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    it.m.set_pos(p, other, r);
+    Ok(Value::Unit)
+}
+
+fn pos_from(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let other = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.pos_from(p, other);
+    Ok(Value::Vector(it.mech(&c.at, r)?))
+}
+
+fn set_vel(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let v = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    let r = it.m.set_vel(p, f, v);
+    it.mech(&c.at, r)?;
+    Ok(Value::Unit)
+}
+
+fn vel(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.vel(p, f);
+    Ok(Value::Vector(it.mech(&c.at, r)?))
+}
+
+/// `P.v2pt_theory(O, N, B)` and `v1pt_theory`.
+fn theory(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let other = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let out = it.frame(&c.args[1].0, c.args[1].1.clone())?;
+    let body = it.frame(&c.args[2].0, c.args[2].1.clone())?;
+    let r = if c.name == "v2pt_theory" {
+        it.m.v2pt_theory(p, other, out, body)
+    } else {
+        it.m.v1pt_theory(p, other, out, body)
+    };
+    Ok(Value::Vector(it.mech(&c.at, r)?))
+}
+
+// ----- vectors, scalars, dyadics -----
+
+fn vector_method(it: &mut Interp, c: &Call) -> R<Value> {
+    let Value::Vector(v) = c.receiver.clone() else { return Err(Reported) };
+    it.vector_op(&c.at, c.name, v, &c.args)
+}
+
+/// `x.powi(n)` (an integer exponent) and `x.powf(y)`.
+fn power(it: &mut Interp, c: &Call) -> R<Value> {
+    let Value::Scalar(x) = c.receiver else { return Err(Reported) };
+    let e = it.scalar(&c.args[0].0, c.args[0].1.clone())?;
+    if c.name == "powi" && !matches!(c.args[0].1, Value::Int(_)) {
+        return Err(it.err(&c.args[0].0, "`powi` takes an integer exponent; use `powf` for others"));
+    }
+    let r = it.m.arena.pow(x, e);
+    Ok(Value::Scalar(it.math(&c.at, r)?))
+}
+
+fn scalar_dt(it: &mut Interp, c: &Call) -> R<Value> {
+    let Value::Scalar(x) = c.receiver else { return Err(Reported) };
+    let r = it.m.scalar_dt(x);
+    Ok(Value::Scalar(it.mech(&c.at, r)?))
+}
+
+fn dyadic_dot(it: &mut Interp, c: &Call) -> R<Value> {
+    let Value::Dyadic(d) = c.receiver.clone() else { return Err(Reported) };
+    let v = it.vector(&c.args[0].0, c.args[0].1.clone())?;
+    let r = it.m.ddot_vec(&d, &v);
+    Ok(Value::Vector(it.mech(&c.at, r)?))
+}

@@ -1,0 +1,941 @@
+//! Resolves names, checks types and runs the model's statements on the
+//! mechanics layer, collecting every error with the span of the user's text.
+//!
+//! The model is a small imperative program (`let`, `for` over compile-time
+//! ranges, reassignment, method calls with effects such as `set_vel`), so
+//! validation executes it, as the Python it replaces would run; the values are
+//! typed ([`Value`]) and every mistake is a `syn::Error` at the token at fault.
+
+mod builtins;
+mod visuals;
+
+use crate::ctxt::Ctxt;
+use crate::mech::{BodyId, Dyadic, FrameId, Mechanics, Origin, PointId, Vector};
+use crate::parse::{DeclKind, Item, ModelAst};
+use crate::sym::{Id, Number, SymId};
+use builtins::{Call, On};
+use proc_macro2::{Span, TokenStream};
+use quote::ToTokens;
+use std::collections::HashMap;
+use syn::{BinOp, Expr, Lit, Pat, Stmt, UnOp};
+
+/// One declared name: a scalar symbol or an array of them.
+#[derive(Clone)]
+pub struct Field {
+    pub name: syn::Ident,
+    pub len: Option<usize>,
+    pub syms: Vec<SymId>,
+    /// The declaration's doc comment, line by line.
+    pub doc: Vec<String>,
+    /// Declared after `; dependent`.
+    pub dependent: bool,
+}
+
+#[derive(Clone, Default)]
+pub struct Meta {
+    pub constants: Vec<Field>,
+    pub coordinates: Vec<Field>,
+    pub speeds: Vec<Field>,
+    pub specified: Vec<Field>,
+}
+
+/// The validated model: the mechanics it describes, its declared names, and
+/// where each equation, body and load was written.
+pub struct Validated {
+    pub mech: Mechanics,
+    pub meta: Meta,
+    /// The tokens of each statement an [`Origin`] names (a body, a load, a
+    /// kinematic equation, a constraint), for errors that span it whole.
+    pub origins: Vec<TokenStream>,
+    /// The `constraints` keyword (or the model's name without one).
+    pub constraints_span: Span,
+    pub model_span: Span,
+    /// The first `kinematics` keyword (or the model's name without one).
+    pub kinematics_span: Span,
+    /// The `speeds` keyword (or the model's name without one).
+    pub speeds_span: Span,
+    /// The first `visuals` keyword (or the model's name without one).
+    pub visuals_span: Span,
+}
+
+#[derive(Clone, Debug)]
+enum Value {
+    Int(i64),
+    Scalar(Id),
+    Vector(Vector),
+    Dyadic(Dyadic),
+    Frame(FrameId),
+    Point(PointId),
+    Body(BodyId),
+    Str(String),
+    Array(Vec<Value>),
+    Tuple(Vec<Value>),
+    Unit,
+    /// The value of something that already failed: uses stay silent.
+    Poison,
+}
+
+impl Value {
+    fn kind(&self) -> &'static str {
+        match self {
+            Value::Int(_) | Value::Scalar(_) => "a scalar",
+            Value::Vector(_) => "a vector",
+            Value::Dyadic(_) => "a dyadic",
+            Value::Frame(_) => "a reference frame",
+            Value::Point(_) => "a point",
+            Value::Body(_) => "a body",
+            Value::Str(_) => "a string",
+            Value::Array(_) => "an array",
+            Value::Tuple(_) => "a tuple",
+            Value::Unit => "nothing (`()`)",
+            Value::Poison => "an invalid value",
+        }
+    }
+}
+
+struct Binding {
+    value: Value,
+    mutable: bool,
+}
+
+/// Failure already reported in `errors`.
+struct Reported;
+type R<T> = Result<T, Reported>;
+
+struct Interp {
+    m: Mechanics,
+    errors: Vec<syn::Error>,
+    scopes: Vec<HashMap<String, Binding>>,
+    meta: Meta,
+    origins: Vec<TokenStream>,
+    /// Loop variables in scope, for naming frames and points made in loops.
+    loop_suffix: Vec<i64>,
+    hint: Option<String>,
+    counter: usize,
+    /// Loop iterations so far, bounded so that no model can hang the compiler.
+    iterations: u64,
+}
+
+const MAX_ARRAY: i64 = 100_000;
+const MAX_ITERATIONS: u64 = 1_000_000;
+
+/// The validated model, or (every error in `cx`) the declared names, for
+/// the placeholder that keeps user code from cascading errors.
+pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
+    let mut it = Interp {
+        m: Mechanics::new(),
+        errors: Vec::new(),
+        scopes: vec![HashMap::new()],
+        meta: Meta::default(),
+        origins: Vec::new(),
+        loop_suffix: Vec::new(),
+        hint: None,
+        counter: 0,
+        iterations: 0,
+    };
+    for item in &ast.items {
+        if let Item::Const { name, value } = item {
+            let v = it.eval(value).and_then(|v| match v {
+                Value::Int(n) => Ok(Value::Int(n)),
+                other => Err(it.err(value, format!("`const {name}` must be an integer, found {}", other.kind()))),
+            });
+            it.bind(name, v.unwrap_or(Value::Poison), false);
+        }
+    }
+    for item in &ast.items {
+        if let Item::Decl { kind, entries, .. } = item {
+            for e in entries {
+                it.declare(*kind, e);
+            }
+        }
+    }
+    for item in &ast.items {
+        match item {
+            Item::Stmt(s) => {
+                let _ = it.stmt(s, false);
+            }
+            Item::Kinematics { body, .. } => {
+                for s in body {
+                    let _ = it.stmt(s, true);
+                }
+            }
+            Item::Constraints { equations, .. } => {
+                for (kind, e) in equations {
+                    let _ = it.constraint(*kind, e);
+                }
+            }
+            _ => {}
+        }
+    }
+    // Outputs and visuals last, when every body and load exists.
+    for item in &ast.items {
+        match item {
+            Item::Outputs { body } => {
+                for s in body {
+                    let _ = it.output(s);
+                }
+            }
+            Item::Visuals { body, .. } => {
+                for s in body {
+                    let _ = it.visual(s);
+                }
+            }
+            _ => {}
+        }
+    }
+    if it.m.newtonian.is_none() && it.errors.is_empty() {
+        it.errors.push(syn::Error::new(
+            ast.name.span(),
+            "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`",
+        ));
+    }
+    if !it.errors.is_empty() {
+        for e in it.errors {
+            cx.push(e);
+        }
+        return Err(it.meta);
+    }
+    Ok(Validated {
+        mech: it.m,
+        meta: it.meta,
+        origins: it.origins,
+        constraints_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Constraints { keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+        model_span: ast.name.span(),
+        kinematics_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Kinematics { keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+        speeds_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Decl { kind: DeclKind::Speeds, keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+        visuals_span: ast
+            .items
+            .iter()
+            .find_map(|i| match i {
+                Item::Visuals { keyword, .. } => Some(*keyword),
+                _ => None,
+            })
+            .unwrap_or(ast.name.span()),
+    })
+}
+
+impl Interp {
+    fn err(&mut self, at: impl ToTokens, msg: impl std::fmt::Display) -> Reported {
+        self.errors.push(syn::Error::new_spanned(at, msg));
+        Reported
+    }
+
+    /// Records `at` as the origin of a statement the later phases may
+    /// report an error at.
+    fn origin(&mut self, at: impl ToTokens) -> Origin {
+        self.origins.push(at.to_token_stream());
+        Origin(self.origins.len() as u32 - 1)
+    }
+
+    fn bind(&mut self, name: &syn::Ident, value: Value, mutable: bool) {
+        if let Some(scope) = self.scopes.last_mut() {
+            scope.insert(name.to_string(), Binding { value, mutable });
+        }
+    }
+
+    fn lookup(&self, name: &str) -> Option<&Binding> {
+        self.scopes.iter().rev().find_map(|s| s.get(name))
+    }
+
+    fn fresh_name(&mut self, what: &str) -> String {
+        let base = self.hint.take().unwrap_or_else(|| {
+            self.counter += 1;
+            format!("{what}{}", self.counter)
+        });
+        let mut name = base;
+        for v in &self.loop_suffix {
+            name.push_str(&format!("_{v}"));
+        }
+        name
+    }
+
+    // ----- declarations -----
+
+    fn declare(&mut self, kind: DeclKind, entry: &crate::parse::DeclEntry) {
+        let (name, len, dependent) = (&entry.name, entry.len.as_ref(), entry.dependent);
+        let key = name.to_string();
+        if self.lookup(&key).is_some() || ["pi", "t"].contains(&key.as_str()) {
+            self.err(name, format!("`{key}` is declared twice (or is a reserved name)"));
+            return;
+        }
+        let len = match len {
+            None => None,
+            Some(e) => match self.eval(e) {
+                Ok(Value::Int(n)) if (0..=MAX_ARRAY).contains(&n) => Some(n as usize),
+                Ok(Value::Int(n)) if n > MAX_ARRAY => {
+                    self.err(e, format!("`{key}[{n}]` is too large: arrays hold at most {MAX_ARRAY} symbols"));
+                    return;
+                }
+                Ok(Value::Poison) | Err(_) => return,
+                Ok(other) => {
+                    self.err(
+                        e,
+                        format!("the length of `{key}` must be a non-negative integer, found {}", other.kind()),
+                    );
+                    return;
+                }
+            },
+        };
+        let names: Vec<String> = match len {
+            None => vec![key.clone()],
+            Some(n) => (0..n).map(|i| format!("{key}{i}")).collect(),
+        };
+        let mut syms = Vec::new();
+        for n in &names {
+            syms.push(match kind {
+                DeclKind::Constants => self.m.add_constant(n),
+                DeclKind::Coordinates => self.m.add_coordinate(n),
+                DeclKind::Speeds => self.m.add_speed(n),
+                DeclKind::Specified => self.m.add_specified(n),
+            });
+        }
+        let values: Vec<Value> = syms.iter().map(|&s| Value::Scalar(self.m.arena.sym(s))).collect();
+        let value = match len {
+            None => values[0].clone(),
+            Some(_) => Value::Array(values),
+        };
+        self.bind(name, value, false);
+        if dependent {
+            match kind {
+                DeclKind::Coordinates => self.m.dependent_coordinates.extend(syms.iter().copied()),
+                _ => self.m.dependent_speeds.extend(syms.iter().copied()),
+            }
+        }
+        let field = Field { name: name.clone(), len, syms, doc: entry.doc.clone(), dependent };
+        match kind {
+            DeclKind::Constants => self.meta.constants.push(field),
+            DeclKind::Coordinates => self.meta.coordinates.push(field),
+            DeclKind::Speeds => self.meta.speeds.push(field),
+            DeclKind::Specified => self.meta.specified.push(field),
+        }
+    }
+
+    // ----- statements -----
+
+    fn block(&mut self, stmts: &[Stmt], equations: bool) -> R<()> {
+        self.scopes.push(HashMap::new());
+        let mut result = Ok(());
+        for s in stmts {
+            if self.stmt(s, equations).is_err() {
+                result = Err(Reported);
+            }
+        }
+        self.scopes.pop();
+        result
+    }
+
+    fn stmt(&mut self, s: &Stmt, equations: bool) -> R<()> {
+        match s {
+            Stmt::Local(local) => {
+                if equations {
+                    return Err(self.err(local, "only equations (`lhs == rhs`) belong in `kinematics { .. }`"));
+                }
+                let (ident, mutable) = match &local.pat {
+                    Pat::Ident(p) if p.by_ref.is_none() && p.subpat.is_none() => {
+                        (p.ident.clone(), p.mutability.is_some())
+                    }
+                    Pat::Type(t) => return Err(self.err(&t.ty, "types are not written in a model: leave them out")),
+                    other => return Err(self.err(other, "expected a name after `let`")),
+                };
+                let Some(init) = &local.init else {
+                    return Err(self.err(local, format!("`let {ident}` needs a value: `let {ident} = ...;`")));
+                };
+                self.hint = Some(ident.to_string());
+                let v = self.eval(&init.expr);
+                self.hint = None;
+                let failed = v.is_err();
+                self.bind(&ident, v.unwrap_or(Value::Poison), mutable);
+                if failed {
+                    Err(Reported)
+                } else {
+                    Ok(())
+                }
+            }
+            Stmt::Expr(e, _) => {
+                if equations {
+                    return self.equation(e);
+                }
+                match e {
+                    Expr::ForLoop(f) => self.for_loop(f, false),
+                    Expr::Assign(a) => self.assign(a),
+                    _ => {
+                        let v = self.eval(e)?;
+                        match v {
+                            Value::Unit | Value::Poison | Value::Point(_) | Value::Body(_) | Value::Frame(_) => Ok(()),
+                            Value::Vector(_) => Ok(()),
+                            _ => Ok(()),
+                        }
+                    }
+                }
+            }
+            Stmt::Item(item) => Err(self.err(item, "Rust items are not allowed inside `model!`")),
+            Stmt::Macro(m) => Err(self.err(m, "macros are not allowed inside `model!`")),
+        }
+    }
+
+    /// `name = scalar;` or `name = vector;` (three outputs `name_x`, `name_y`,
+    /// `name_z`, in the vector's frame if it has one, else the Newtonian).
+    fn output(&mut self, s: &Stmt) -> R<()> {
+        let Stmt::Expr(Expr::Assign(a), _) = s else {
+            return Err(self.err(s, "an output is `name = expression;`"));
+        };
+        let Expr::Path(p) = &*a.left else {
+            return Err(self.err(&a.left, "an output is named by an identifier: `energy = ...;`"));
+        };
+        let Some(name) = p.path.get_ident().map(|i| i.to_string()) else {
+            return Err(self.err(&a.left, "an output is named by an identifier: `energy = ...;`"));
+        };
+        let names: Vec<String> = self.m.outputs.iter().map(|(n, _)| n.clone()).collect();
+        let value = self.eval(&a.right)?;
+        let entries: Vec<(String, Id)> = match value {
+            Value::Vector(v) => {
+                let frame = match v.terms.as_slice() {
+                    [(f, _)] => *f,
+                    _ => self.m.newtonian.ok_or(Reported)?,
+                };
+                let c = self.m.components_in(&v, frame);
+                let c = self.mech(&a.right, c)?;
+                ["x", "y", "z"].iter().zip(c).map(|(axis, x)| (format!("{name}_{axis}"), x)).collect()
+            }
+            other => vec![(name.clone(), self.scalar(&a.right, other)?)],
+        };
+        for (n, x) in entries {
+            if names.contains(&n) || self.m.outputs.iter().any(|(m, _)| *m == n) {
+                return Err(self.err(&a.left, format!("output `{n}` is declared twice")));
+            }
+            self.m.outputs.push((n, x));
+        }
+        Ok(())
+    }
+
+    /// `lhs == rhs` (or a residual) in `constraints { .. }`.
+    fn constraint(&mut self, kind: crate::parse::ConstraintKind, e: &Expr) -> R<()> {
+        let residual = match e {
+            Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => self.residual(b)?,
+            other => {
+                let v = self.eval(other)?;
+                self.scalar(other, v)?
+            }
+        };
+        let origin = self.origin(e);
+        match kind {
+            crate::parse::ConstraintKind::Configuration => self.m.configuration_constraints.push((residual, origin)),
+            crate::parse::ConstraintKind::Velocity => self.m.velocity_constraints.push((residual, origin)),
+        }
+        Ok(())
+    }
+
+    /// `lhs - rhs` of a scalar equation `lhs == rhs`.
+    fn residual(&mut self, b: &syn::ExprBinary) -> R<Id> {
+        let l = self.eval(&b.left);
+        let r = self.eval(&b.right);
+        let (l, r) = (l?, r?);
+        let l = self.scalar(&b.left, l)?;
+        let r = self.scalar(&b.right, r)?;
+        Ok(self.m.arena.sub(l, r))
+    }
+
+    fn equation(&mut self, e: &Expr) -> R<()> {
+        match e {
+            Expr::ForLoop(f) => self.for_loop(f, true),
+            Expr::Binary(b) if matches!(b.op, BinOp::Eq(_)) => {
+                let res = self.residual(b)?;
+                let origin = self.origin(e);
+                self.m.kinematics.push((res, origin));
+                Ok(())
+            }
+            other => Err(self.err(other, "expected an equation `lhs == rhs`, such as `q.dt() == u`")),
+        }
+    }
+
+    fn for_loop(&mut self, f: &syn::ExprForLoop, equations: bool) -> R<()> {
+        let var = match &*f.pat {
+            Pat::Ident(p) => Some(p.ident.clone()),
+            Pat::Wild(_) => None,
+            other => return Err(self.err(other, "expected a loop variable")),
+        };
+        let Expr::Range(range) = &*f.expr else {
+            return Err(self.err(&f.expr, "a model loops over a compile-time range such as `0..n` or `1..=n`"));
+        };
+        let bound = |it: &mut Interp, e: &Option<Box<Expr>>| -> R<i64> {
+            let Some(e) = e else {
+                return Err(it.err(range, "the range needs both ends"));
+            };
+            match it.eval(e)? {
+                Value::Int(n) => Ok(n),
+                Value::Poison => Err(Reported),
+                other => Err(it.err(e, format!("a range bound must be an integer, found {}", other.kind()))),
+            }
+        };
+        let lo = bound(self, &range.start)?;
+        let mut hi = bound(self, &range.end)?;
+        if matches!(range.limits, syn::RangeLimits::Closed(_)) {
+            hi = hi.saturating_add(1);
+        }
+        self.iterations = self.iterations.saturating_add(hi.saturating_sub(lo).max(0) as u64);
+        if self.iterations > MAX_ITERATIONS {
+            return Err(self.err(range, format!("loops run at most {MAX_ITERATIONS} times in all in a model")));
+        }
+        let mut result = Ok(());
+        for i in lo..hi {
+            self.scopes.push(HashMap::new());
+            if let Some(v) = &var {
+                self.bind(v, Value::Int(i), false);
+            }
+            self.loop_suffix.push(i);
+            if self.block(&f.body.stmts, equations).is_err() {
+                result = Err(Reported);
+            }
+            self.loop_suffix.pop();
+            self.scopes.pop();
+            if result.is_err() {
+                break;
+            }
+        }
+        result
+    }
+
+    fn assign(&mut self, a: &syn::ExprAssign) -> R<()> {
+        let Expr::Path(p) = &*a.left else {
+            return Err(self.err(&a.left, "only a `let mut` name can be assigned"));
+        };
+        let Some(name) = p.path.get_ident().map(|i| i.to_string()) else {
+            return Err(self.err(&a.left, "only a `let mut` name can be assigned"));
+        };
+        let v = self.eval(&a.right)?;
+        for scope in self.scopes.iter_mut().rev() {
+            if let Some(b) = scope.get_mut(&name) {
+                if !b.mutable {
+                    return Err(self.err(&a.left, format!("`{name}` is not mutable: declare it with `let mut {name}`")));
+                }
+                b.value = v;
+                return Ok(());
+            }
+        }
+        Err(self.err(&a.left, format!("unknown name `{name}`")))
+    }
+
+    // ----- conversions -----
+
+    fn scalar(&mut self, at: &Expr, v: Value) -> R<Id> {
+        match v {
+            Value::Int(n) => Ok(self.m.arena.int(n)),
+            Value::Scalar(id) => Ok(id),
+            Value::Poison => Err(Reported),
+            Value::Vector(_) => Err(self
+                .err(at, "expected a scalar, found a vector: take a component with `.dot(...)` or use `.magnitude()`")),
+            other => Err(self.err(at, format!("expected a scalar, found {}", other.kind()))),
+        }
+    }
+
+    fn vector(&mut self, at: &Expr, v: Value) -> R<Vector> {
+        match v {
+            Value::Vector(v) => Ok(v),
+            Value::Int(0) => Ok(Vector::zero()),
+            Value::Scalar(id) if self.m.arena.is_zero(id) => Ok(Vector::zero()),
+            Value::Poison => Err(Reported),
+            Value::Int(_) | Value::Scalar(_) => {
+                Err(self.err(at, "expected a vector, found a scalar: multiply it by a unit vector such as `N.x`"))
+            }
+            other => Err(self.err(at, format!("expected a vector, found {}", other.kind()))),
+        }
+    }
+
+    fn frame(&mut self, at: &Expr, v: Value) -> R<FrameId> {
+        match v {
+            Value::Frame(f) => Ok(f),
+            Value::Poison => Err(Reported),
+            other => Err(self.err(at, format!("expected a reference frame, found {}", other.kind()))),
+        }
+    }
+
+    fn point(&mut self, at: &Expr, v: Value) -> R<PointId> {
+        match v {
+            Value::Point(p) => Ok(p),
+            Value::Poison => Err(Reported),
+            other => Err(self.err(at, format!("expected a point, found {}", other.kind()))),
+        }
+    }
+
+    fn string(&mut self, at: &Expr, v: Value) -> R<String> {
+        match v {
+            Value::Str(s) => Ok(s),
+            Value::Poison => Err(Reported),
+            other => Err(self.err(at, format!("expected a string such as \"xyz\", found {}", other.kind()))),
+        }
+    }
+
+    fn mech<T>(&mut self, at: impl ToTokens, r: Result<T, crate::mech::MechError>) -> R<T> {
+        r.map_err(|e| self.err(at, e))
+    }
+
+    fn math<T>(&mut self, at: impl ToTokens, r: Result<T, crate::sym::MathError>) -> R<T> {
+        r.map_err(|_| self.err(at, "division by zero"))
+    }
+
+    // ----- expressions -----
+
+    /// The value of `e`; a constant subexpression that is not a finite
+    /// number (`sqrt(-1.0)`) is an error at it.
+    fn eval(&mut self, e: &Expr) -> R<Value> {
+        let v = self.eval_expr(e)?;
+        if let Value::Scalar(id) = v {
+            let a = &self.m.arena;
+            if a.free(id).is_empty() && !matches!(a.node(id), crate::sym::Node::Pi) {
+                let x = crate::sym::evaluate(a, &[id], &[])[0];
+                if !x.is_finite() {
+                    return Err(self.err(
+                        e,
+                        format!("this constant evaluates to {x} (as `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0` do)"),
+                    ));
+                }
+            }
+        }
+        Ok(v)
+    }
+
+    fn eval_expr(&mut self, e: &Expr) -> R<Value> {
+        match e {
+            Expr::Lit(l) => match &l.lit {
+                Lit::Int(i) => match i.base10_parse::<i64>() {
+                    Ok(n) => Ok(Value::Int(n)),
+                    Err(_) => Err(self.err(i, "integer literal too large")),
+                },
+                Lit::Float(f) => match f.base10_parse::<f64>() {
+                    Ok(x) => Ok(Value::Scalar(self.m.arena.float(x))),
+                    Err(_) => Err(self.err(f, "invalid float literal")),
+                },
+                Lit::Str(s) => Ok(Value::Str(s.value())),
+                other => Err(self.err(other, "expected a number")),
+            },
+            Expr::Paren(p) => self.eval(&p.expr),
+            Expr::Group(g) => self.eval(&g.expr),
+            Expr::Path(p) => self.path(p),
+            Expr::Unary(u) => {
+                let v = self.eval(&u.expr)?;
+                match u.op {
+                    UnOp::Neg(_) => self.negate(&u.expr, v),
+                    _ => Err(self.err(u, "only `-` is a unary operator in a model")),
+                }
+            }
+            Expr::Binary(b) => self.binary(b),
+            Expr::Index(ix) => {
+                let base = self.eval(&ix.expr)?;
+                let idx = self.eval(&ix.index)?;
+                let i = match idx {
+                    Value::Int(i) => i,
+                    Value::Poison => return Err(Reported),
+                    other => {
+                        return Err(self.err(
+                            &ix.index,
+                            format!("an index must be a compile-time integer, found {}", other.kind()),
+                        ))
+                    }
+                };
+                match base {
+                    Value::Array(items) => {
+                        if i < 0 || i as usize >= items.len() {
+                            return Err(self.err(
+                                &ix.index,
+                                format!("index {i} is out of range: the array has {} elements", items.len()),
+                            ));
+                        }
+                        Ok(items[i as usize].clone())
+                    }
+                    Value::Poison => Err(Reported),
+                    other => Err(self.err(&ix.expr, format!("only arrays can be indexed, this is {}", other.kind()))),
+                }
+            }
+            Expr::Array(a) => {
+                let mut items = Vec::new();
+                for x in &a.elems {
+                    items.push(self.eval(x)?);
+                }
+                Ok(Value::Array(items))
+            }
+            Expr::Tuple(t) => {
+                let mut items = Vec::new();
+                for x in &t.elems {
+                    items.push(self.eval(x)?);
+                }
+                Ok(if items.is_empty() { Value::Unit } else { Value::Tuple(items) })
+            }
+            Expr::Field(f) => {
+                let base = self.eval(&f.base)?;
+                let name = match &f.member {
+                    syn::Member::Named(n) => n.to_string(),
+                    syn::Member::Unnamed(_) => return Err(self.err(&f.member, "expected `.x`, `.y` or `.z`")),
+                };
+                match base {
+                    Value::Frame(fr) => match name.as_str() {
+                        "x" => Ok(Value::Vector(self.m.basis(fr, 0))),
+                        "y" => Ok(Value::Vector(self.m.basis(fr, 1))),
+                        "z" => Ok(Value::Vector(self.m.basis(fr, 2))),
+                        _ => Err(self.err(
+                            &f.member,
+                            format!(
+                                "a frame's unit vectors are `.x`, `.y` and `.z`{}",
+                                builtins::hint(On::Frame, &name)
+                            ),
+                        )),
+                    },
+                    Value::Poison => Err(Reported),
+                    other => Err(self.err(&f.member, format!("{} has no field `{name}`", other.kind()))),
+                }
+            }
+            Expr::MethodCall(mc) => self.method(mc),
+            Expr::Call(c) => self.call(c),
+            Expr::Assign(a) => {
+                self.assign(a)?;
+                Ok(Value::Unit)
+            }
+            Expr::Block(b) => {
+                self.block(&b.block.stmts, false)?;
+                Ok(Value::Unit)
+            }
+            other => Err(self.err(other, "this kind of expression is not part of the model language")),
+        }
+    }
+
+    fn path(&mut self, p: &syn::ExprPath) -> R<Value> {
+        let Some(ident) = p.path.get_ident() else {
+            let text = p.path.to_token_stream().to_string().replace(' ', "");
+            return Err(self.err(p, format!("unknown name `{text}`{}", builtins::hint(On::Constructor, &text))));
+        };
+        let name = ident.to_string();
+        if let Some(b) = self.lookup(&name) {
+            return match &b.value {
+                Value::Poison => Err(Reported),
+                v => Ok(v.clone()),
+            };
+        }
+        match name.as_str() {
+            "pi" => Ok(Value::Scalar(self.m.arena.pi)),
+            "t" => Ok(Value::Scalar(self.m.arena.sym(self.m.time))),
+            _ => {
+                let known: Vec<String> = self.scopes.iter().flat_map(|s| s.keys().cloned()).collect();
+                let known: Vec<&str> = known.iter().map(|s| s.as_str()).collect();
+                Err(self.err(
+                    p,
+                    format!(
+                        "`{name}` is not a coordinate, speed, constant, specified input or a name bound with `let`{}",
+                        builtins::suggest(&name, &known)
+                    ),
+                ))
+            }
+        }
+    }
+
+    fn negate(&mut self, at: &Expr, v: Value) -> R<Value> {
+        match v {
+            Value::Int(n) => match n.checked_neg() {
+                Some(m) => Ok(Value::Int(m)),
+                None => Err(self.err(at, "integer overflow")),
+            },
+            Value::Scalar(x) => Ok(Value::Scalar(self.m.arena.neg(x))),
+            Value::Vector(v) => Ok(Value::Vector(self.m.vscale_num(&v, Number::MINUS_ONE))),
+            Value::Dyadic(d) => {
+                let k = self.m.arena.minus_one;
+                Ok(Value::Dyadic(self.m.dscale(&d, k)))
+            }
+            Value::Poison => Err(Reported),
+            other => Err(self.err(at, format!("cannot negate {}", other.kind()))),
+        }
+    }
+
+    fn binary(&mut self, b: &syn::ExprBinary) -> R<Value> {
+        let l = self.eval(&b.left);
+        let r = self.eval(&b.right);
+        let (l, r) = (l?, r?);
+        let is_zero = |m: &Mechanics, v: &Value| match v {
+            Value::Int(0) => true,
+            Value::Scalar(x) => m.arena.is_zero(*x),
+            _ => false,
+        };
+        match b.op {
+            BinOp::Add(_) | BinOp::Sub(_) => {
+                let (zl, zr) = (is_zero(&self.m, &l), is_zero(&self.m, &r));
+                let sub = matches!(b.op, BinOp::Sub(_));
+                match (l, r) {
+                    (Value::Int(x), Value::Int(y)) => match if sub { x.checked_sub(y) } else { x.checked_add(y) } {
+                        Some(v) => Ok(Value::Int(v)),
+                        None => Err(self.err(b, "integer overflow")),
+                    },
+                    (Value::Vector(x), _) if zr => Ok(Value::Vector(x)),
+                    (_, Value::Vector(x)) if zl => {
+                        Ok(Value::Vector(if sub { self.m.vscale_num(&x, Number::MINUS_ONE) } else { x }))
+                    }
+                    (Value::Vector(x), Value::Vector(y)) => {
+                        Ok(Value::Vector(if sub { self.m.vsub(&x, &y) } else { self.m.vadd(&x, &y) }))
+                    }
+                    (Value::Dyadic(x), Value::Dyadic(y)) => {
+                        let y = if sub { self.m.dscale(&y, self.m.arena.minus_one) } else { y };
+                        Ok(Value::Dyadic(self.m.dadd(&x, &y)))
+                    }
+                    (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                        let x = self.scalar(&b.left, l)?;
+                        let y = self.scalar(&b.right, r)?;
+                        Ok(Value::Scalar(if sub { self.m.arena.sub(x, y) } else { self.m.arena.add(x, y) }))
+                    }
+                    (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                    (l, r) => Err(self.err(b, format!("cannot {} {} and {}", if sub { "subtract" } else { "add" }, l.kind(), r.kind()))),
+                }
+            }
+            BinOp::Mul(_) => match (l, r) {
+                (Value::Int(x), Value::Int(y)) => match x.checked_mul(y) {
+                    Some(p) => Ok(Value::Int(p)),
+                    None => Err(self.err(b, "integer overflow")),
+                },
+                (s @ (Value::Int(_) | Value::Scalar(_)), Value::Vector(v)) | (Value::Vector(v), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.left, s)?;
+                    Ok(Value::Vector(self.m.vscale(&v, k)))
+                }
+                (s @ (Value::Int(_) | Value::Scalar(_)), Value::Dyadic(d)) | (Value::Dyadic(d), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.left, s)?;
+                    Ok(Value::Dyadic(self.m.dscale(&d, k)))
+                }
+                (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let x = self.scalar(&b.left, l)?;
+                    let y = self.scalar(&b.right, r)?;
+                    Ok(Value::Scalar(self.m.arena.mul(x, y)))
+                }
+                (Value::Vector(_), Value::Vector(_)) => {
+                    Err(self.err(b, "cannot multiply two vectors: use `a.dot(b)` for the scalar product or `a.cross(b)` for the vector product"))
+                }
+                (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                (l, r) => Err(self.err(b, format!("cannot multiply {} by {}", l.kind(), r.kind()))),
+            },
+            BinOp::Div(_) => match (l, r) {
+                (Value::Int(x), Value::Int(y)) if y != 0 && x % y == 0 => Ok(Value::Int(x / y)),
+                (Value::Vector(v), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.right, s)?;
+                    let inv = self.m.arena.recip(k);
+                    let inv = self.math(b, inv)?;
+                    Ok(Value::Vector(self.m.vscale(&v, inv)))
+                }
+                (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let x = self.scalar(&b.left, l)?;
+                    let y = self.scalar(&b.right, r)?;
+                    let q = self.m.arena.div(x, y);
+                    Ok(Value::Scalar(self.math(b, q)?))
+                }
+                (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                (l, r) => Err(self.err(b, format!("cannot divide {} by {}", l.kind(), r.kind()))),
+            },
+            BinOp::Eq(_) => Err(self.err(b, "an equation `a == b` belongs in `kinematics { .. }`")),
+            BinOp::BitXor(_) => Err(self.err(b, "`^` is not a power in Rust: write `x.powi(2)`, or `a.cross(b)` for vectors")),
+            _ => Err(self.err(b, "this operator is not part of the model language (use + - * /)")),
+        }
+    }
+
+    fn args(&mut self, args: &syn::punctuated::Punctuated<Expr, syn::Token![,]>) -> R<Vec<(Expr, Value)>> {
+        let mut out = Vec::new();
+        let mut failed = false;
+        for a in args {
+            match self.eval(a) {
+                Ok(v) => out.push((a.clone(), v)),
+                Err(_) => failed = true,
+            }
+        }
+        if failed {
+            Err(Reported)
+        } else {
+            Ok(out)
+        }
+    }
+
+    /// Flattens tuple and array arguments: `(a, b, c), "xyz"` reads like
+    /// `a, b, c, "xyz"`.
+    fn flat(args: Vec<(Expr, Value)>) -> Vec<(Expr, Value)> {
+        let mut out = Vec::new();
+        for (e, v) in args {
+            match v {
+                Value::Tuple(items) | Value::Array(items)
+                    if items.iter().all(|x| matches!(x, Value::Int(_) | Value::Scalar(_))) =>
+                {
+                    out.extend(items.into_iter().map(|x| (e.clone(), x)));
+                }
+                v => out.push((e, v)),
+            }
+        }
+        out
+    }
+
+    fn arity(
+        &mut self,
+        at: impl ToTokens,
+        name: &str,
+        args: &[(Expr, Value)],
+        expected: &[usize],
+        usage: &str,
+    ) -> R<()> {
+        if expected.contains(&args.len()) {
+            Ok(())
+        } else {
+            let n = args.len();
+            Err(self.err(
+                at,
+                format!("`{name}` takes {usage}, but {n} argument{} given", if n == 1 { " was" } else { "s were" }),
+            ))
+        }
+    }
+
+    fn call(&mut self, c: &syn::ExprCall) -> R<Value> {
+        let Expr::Path(p) = &*c.func else {
+            return Err(self.err(&c.func, "expected a function name"));
+        };
+        let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+        let name = segs.join("::");
+        // `visual(Shape::new(..).at(frame, point))` in the model's body (in
+        // a loop, say): the same as a line of `visuals { .. }`.
+        if name == "visual" {
+            let [shape] = c.args.iter().collect::<Vec<_>>()[..] else {
+                return Err(self.err(c, "`visual` takes one shape: `visual(Sphere::new(r).at(A, P))`"));
+            };
+            self.visual_expr(shape)?;
+            return Ok(Value::Unit);
+        }
+        let args = self.args(&c.args)?;
+        let on = if segs.len() == 1 { On::Function } else { On::Constructor };
+        let call = Call { at: c.to_token_stream(), name: &name, receiver: Value::Unit, args };
+        self.builtin(on, &c.func, call)
+    }
+
+    fn method(&mut self, mc: &syn::ExprMethodCall) -> R<Value> {
+        let recv = self.eval(&mc.receiver)?;
+        let name = mc.method.to_string();
+        let args = self.args(&mc.args)?;
+        let (on, receiver) = match recv {
+            Value::Frame(_) => (On::Frame, recv),
+            Value::Point(_) => (On::Point, recv),
+            Value::Vector(_) => (On::Vector, recv),
+            Value::Dyadic(_) => (On::Dyadic, recv),
+            Value::Int(_) | Value::Scalar(_) => (On::Scalar, Value::Scalar(self.scalar(&mc.receiver, recv)?)),
+            Value::Poison => return Err(Reported),
+            other => return Err(self.err(&mc.method, format!("{} has no method `{name}`", other.kind()))),
+        };
+        let call = Call { at: mc.to_token_stream(), name: &name, receiver, args };
+        self.builtin(on, &mc.method, call)
+    }
+}
