@@ -19,7 +19,7 @@
 use crate::ctxt::Ctxt;
 use crate::jacobian::{self, Jacobian};
 use crate::kane::Equations;
-use crate::mech::SymbolKind;
+use crate::mech::{Mechanics, SymbolKind};
 use crate::parse::ModelAst;
 use crate::solve::{self, SolveError};
 use crate::sym::{Arena, FxMap, Id, Node, Number, SymId};
@@ -382,21 +382,143 @@ pub fn plan(
 ) -> Option<ModelPlan> {
     let Validated { mut mech, meta, model_span, visuals_span, .. } = v;
     let m = &mut mech;
-    let nq = m.coordinates.len();
-    let dependent_speeds: Vec<usize> = eqs.dependent_speeds.iter().map(|&(d, _)| d).collect();
-
-    // How rhs gets u', decided here once.
     let reduced = eqs.constraint_rates.is_some();
     let symbolic = !reduced
-        && (eqs.accelerations.is_some() || eqs.forcing.len() <= SYMBOLIC_SOLVE_MAX || !dependent_speeds.is_empty());
-    let speed_at = |m: &crate::mech::Mechanics, j: usize| -> Span {
-        let sym = m.speeds[eqs.independent[j]];
-        meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span)
+        && (eqs.accelerations.is_some() || eqs.forcing.len() <= SYMBOLIC_SOLVE_MAX || !eqs.dependent_speeds.is_empty());
+    let solved = solve(cx, m, &eqs, &meta, model_span, symbolic)?;
+    timer.lap("symbolic solve");
+    let jacobian = if ast.exact_jacobian && (eqs.dependent_speeds.is_empty() || reduced) {
+        let eval_roots: Vec<Id> =
+            eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
+        let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
+        match jacobian::jacobian(m, &eqs, budget) {
+            Ok(j) => j,
+            Err(_) => {
+                cx.error(model_span, "division by zero while differentiating the equations");
+                return None;
+            }
+        }
+    } else {
+        // `#[no_jacobian]`, or `#[symbolic_constraints]`: implicit
+        // integrators difference numerically.
+        None
     };
-    let singular = |m: &crate::mech::Mechanics, j: usize| {
-        let speed = m.arena.symbol_name(m.speeds[eqs.independent[j]]).to_string();
+    timer.lap("Jacobian");
+    let pose_rows = poses(cx, m, visuals_span)?;
+    let layout = Layout {
+        krate: ast.krate.clone(),
+        vis: ast.vis.clone(),
+        name: ast.name.clone(),
+        attrs: ast.attrs.clone(),
+        constant_names: names(&meta.constants),
+        coordinate_names: names(&meta.coordinates),
+        speed_names: names(&meta.speeds),
+        specified_names: names(&meta.specified),
+        output_names: m.outputs.iter().map(|(n, _)| n.clone()).collect(),
+        mass_speeds: eqs.independent.clone(),
+        dependent_speeds: eqs.dependent_speeds.iter().map(|&(d, _)| d).collect(),
+        dependent_coordinates: eqs.dependent_coordinates.clone(),
+        constants: meta.constants,
+        coordinates: meta.coordinates,
+        speeds: meta.speeds,
+        specifieds: meta.specified,
+    };
+    // A reduction to the independent states needs one constraint row per
+    // dependent state (Kane's method checked the counts).
+    let dependent_count = layout.dependent_states().len();
+    let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
+    let sources = sources(m, &eqs, jacobian.as_ref());
+    let unused = unused(m, &layout, &eqs);
+    let dimension_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
+    let infos = m
+        .visuals
+        .iter()
+        .map(|v| VisualInfo {
+            name: v.name.clone(),
+            shape: v.shape.clone(),
+            color: v.color.clone(),
+            material: v.material.clone(),
+            path: v.path.clone(),
+        })
+        .collect();
+    let outputs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+
+    let mut s = Scheduler {
+        arena: std::mem::take(&mut m.arena),
+        optimize: std::env::var_os("RUDY_NO_OPTIMIZE").is_none(),
+        folded: FxMap::default(),
+        non_finite: None,
+    };
+    let eval = s.eval(&eqs);
+    let dynamics = if reduced {
+        Dynamics::Reduced
+    } else if symbolic {
+        let Solved { accelerations, pivots, dependent_rates } = solved;
+        let roots: Vec<Id> =
+            eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
+        Dynamics::Symbolic { program: s.program(&roots), accelerations, pivots, dependent_rates }
+    } else {
+        Dynamics::Numeric
+    };
+    let jacobian = jacobian.map(|parts| s.jacobian(parts, dependent_count));
+    let constraints = s.constraints(&eqs);
+    let outputs = Outputs { program: s.program(&outputs) };
+    let visuals = Visuals {
+        infos,
+        poses: s.program(&pose_rows.iter().flatten().copied().collect::<Vec<_>>()),
+        pose_rows,
+        dimensions: s.program(&dimension_rows.iter().flatten().copied().collect::<Vec<_>>()),
+        dimension_rows,
+    };
+    if let Some(x) = s.non_finite {
         cx.error(
-            speed_at(m, j),
+            model_span,
+            format!(
+                "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
+            ),
+        );
+        return None;
+    }
+    Some(ModelPlan {
+        layout,
+        arena: s.arena,
+        sources,
+        folded: s.folded,
+        eval,
+        dynamics,
+        constraints,
+        jacobian,
+        outputs,
+        visuals,
+        unused,
+    })
+}
+
+/// The accelerations in closed form (when `symbolic`), their pivots and the
+/// dependent speeds' rates.
+struct Solved {
+    accelerations: Vec<Id>,
+    pivots: Vec<Id>,
+    dependent_rates: Vec<Id>,
+}
+
+/// Solves `M u' = f` symbolically where `rhs` will, and checks the mass
+/// matrix where it will not: a structurally zero pivot is an error at the
+/// speed that moves nothing.
+fn solve(
+    cx: &Ctxt,
+    m: &mut Mechanics,
+    eqs: &Equations,
+    meta: &Meta,
+    model_span: Span,
+    symbolic: bool,
+) -> Option<Solved> {
+    let singular = |m: &Mechanics, j: usize| {
+        let sym = m.speeds[eqs.independent[j]];
+        let at = meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span);
+        let speed = m.arena.symbol_name(sym).to_string();
+        cx.error(
+            at,
             format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"),
         );
     };
@@ -438,66 +560,37 @@ pub fn plan(
             }
         }
     }
-    timer.lap("symbolic solve");
+    Some(Solved { accelerations, pivots, dependent_rates })
+}
 
-    // The exact Jacobian, unless opted out or swelling past its budget.
-    // Constrained models in the symbolic form (`#[symbolic_constraints]`)
-    // have none: implicit integrators difference numerically.
-    let eval_roots: Vec<Id> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
-    let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
-    let jacobian = if ast.exact_jacobian && (dependent_speeds.is_empty() || reduced) {
-        match jacobian::jacobian(m, &eqs, budget) {
-            Ok(j) => j,
-            Err(_) => {
-                cx.error(model_span, "division by zero while differentiating the equations");
+/// Each visual's pose, in the Newtonian frame from the scene's origin.
+fn poses(cx: &Ctxt, m: &mut Mechanics, visuals_span: Span) -> Option<Vec<[Id; 12]>> {
+    let mut rows = Vec::new();
+    if m.visuals.is_empty() {
+        return Some(rows);
+    }
+    let (Some(n), Some(origin)) = (m.newtonian, m.scene_origin()) else {
+        cx.error(
+            visuals_span,
+            "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`",
+        );
+        return None;
+    };
+    for vis in m.visuals.clone() {
+        match m.visual_pose(&vis, n, origin) {
+            Ok(p) => rows.push(p),
+            Err(e) => {
+                cx.error(visuals_span, format!("visual `{}`: {e}", vis.name));
                 return None;
             }
         }
-    } else {
-        None
-    };
-    timer.lap("Jacobian");
-
-    // Each visual's pose, in the Newtonian frame from the scene's origin.
-    let mut pose_rows = Vec::new();
-    if !m.visuals.is_empty() {
-        let (Some(n), Some(origin)) = (m.newtonian, m.scene_origin()) else {
-            cx.error(
-                visuals_span,
-                "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`",
-            );
-            return None;
-        };
-        for vis in m.visuals.clone() {
-            match m.visual_pose(&vis, n, origin) {
-                Ok(p) => pose_rows.push(p),
-                Err(e) => {
-                    cx.error(visuals_span, format!("visual `{}`: {e}", vis.name));
-                    return None;
-                }
-            }
-        }
     }
+    Some(rows)
+}
 
-    let layout = Layout {
-        krate: ast.krate.clone(),
-        vis: ast.vis.clone(),
-        name: ast.name.clone(),
-        attrs: ast.attrs.clone(),
-        constant_names: names(&meta.constants),
-        coordinate_names: names(&meta.coordinates),
-        speed_names: names(&meta.speeds),
-        specified_names: names(&meta.specified),
-        output_names: m.outputs.iter().map(|(n, _)| n.clone()).collect(),
-        mass_speeds: eqs.independent.clone(),
-        dependent_speeds,
-        dependent_coordinates: eqs.dependent_coordinates.clone(),
-        constants: meta.constants,
-        coordinates: meta.coordinates,
-        speeds: meta.speeds,
-        specifieds: meta.specified,
-    };
-
+/// Where each symbol's value comes from in the generated functions.
+fn sources(m: &Mechanics, eqs: &Equations, jacobian: Option<&Jacobian>) -> FxMap<SymId, Source> {
+    let nq = m.coordinates.len();
     let mut sources = FxMap::default();
     for (i, s) in m.coordinates.iter().enumerate() {
         sources.insert(*s, Source::State(i));
@@ -522,12 +615,24 @@ pub fn plan(
             sources.insert(SymId(s as u32), Source::Time);
         }
     }
+    sources
+}
 
-    // The unused declarations, before the arena moves into the scheduler.
-    let outputs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+/// The declared constants and specified inputs that no equation,
+/// constraint or output uses.
+fn unused(m: &Mechanics, layout: &Layout, eqs: &Equations) -> Vec<Unused> {
     let mut used = crate::sym::SymSet::default();
-    let constraint_roots = eqs.configuration_residuals.iter().chain(&eqs.velocity_residuals);
-    for &id in eval_roots.iter().chain(&outputs).chain(constraint_roots) {
+    let roots = eqs
+        .mass_matrix
+        .iter()
+        .flatten()
+        .chain(&eqs.forcing)
+        .chain(&eqs.qdot)
+        .chain(&eqs.configuration_residuals)
+        .chain(&eqs.velocity_residuals)
+        .copied()
+        .chain(m.outputs.iter().map(|(_, x)| *x));
+    for id in roots {
         used.union_with(m.arena.free(id));
     }
     let mut unused = Vec::new();
@@ -538,54 +643,30 @@ pub fn plan(
             }
         }
     }
-    let dimension_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
-    let infos = m
-        .visuals
-        .iter()
-        .map(|v| VisualInfo {
-            name: v.name.clone(),
-            shape: v.shape.clone(),
-            color: v.color.clone(),
-            material: v.material.clone(),
-            path: v.path.clone(),
-        })
-        .collect();
+    unused
+}
 
-    let mut s = Scheduler {
-        arena: std::mem::take(&mut m.arena),
-        optimize: std::env::var_os("RUDY_NO_OPTIMIZE").is_none(),
-        folded: FxMap::default(),
-        non_finite: None,
-    };
-    let nu = eqs.forcing.len();
-    let mut eval_roots: Vec<Id> = eqs.qdot.clone();
-    for r in 0..nu {
-        for c in r..nu {
-            eval_roots.push(eqs.mass_matrix[r][c]);
+impl Scheduler {
+    /// `q'`, `M`'s upper triangle and `f`, one program.
+    fn eval(&mut self, eqs: &Equations) -> Eval {
+        let nu = eqs.forcing.len();
+        let mut roots: Vec<Id> = eqs.qdot.clone();
+        for r in 0..nu {
+            for c in r..nu {
+                roots.push(eqs.mass_matrix[r][c]);
+            }
+        }
+        roots.extend(eqs.forcing.iter().copied());
+        Eval {
+            program: self.program(&roots),
+            diagonal: (0..nu).all(|r| (0..nu).all(|c| r == c || self.arena.is_zero(eqs.mass_matrix[r][c]))),
+            qdot: eqs.qdot.clone(),
+            mass_matrix: eqs.mass_matrix.clone(),
+            forcing: eqs.forcing.clone(),
         }
     }
-    eval_roots.extend(eqs.forcing.iter().copied());
-    let eval = Eval {
-        program: s.program(&eval_roots),
-        diagonal: (0..nu).all(|r| (0..nu).all(|c| r == c || s.arena.is_zero(eqs.mass_matrix[r][c]))),
-        qdot: eqs.qdot.clone(),
-        mass_matrix: eqs.mass_matrix.clone(),
-        forcing: eqs.forcing.clone(),
-    };
-    let dynamics = if reduced {
-        Dynamics::Reduced
-    } else if symbolic {
-        let roots: Vec<Id> =
-            eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
-        Dynamics::Symbolic { program: s.program(&roots), accelerations, pivots, dependent_rates }
-    } else {
-        Dynamics::Numeric
-    };
-    // A reduction to the independent states needs one constraint row per
-    // dependent state (Kane's method checked the counts).
-    let dependent_count = layout.dependent_states().len();
-    let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
-    let jacobian = jacobian.map(|parts| {
+
+    fn jacobian(&mut self, parts: Jacobian, dependent_count: usize) -> JacobianPlan {
         let roots: Vec<Id> = [
             &parts.kinematic,
             &parts.dynamic,
@@ -599,57 +680,30 @@ pub fn plan(
         .flatten()
         .copied()
         .collect();
-        let program = s.program(&roots);
+        let program = self.program(&roots);
         let manifold =
-            (dependent_count > 0).then(|| s.program(&parts.manifold.iter().flatten().copied().collect::<Vec<_>>()));
+            (dependent_count > 0).then(|| self.program(&parts.manifold.iter().flatten().copied().collect::<Vec<_>>()));
         JacobianPlan { program, parts, manifold }
-    });
-    let configuration_roots: Vec<Id> =
-        eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
-    let b_dot_u = eqs.constraint_rates.clone().unwrap_or_default();
-    let matrix_roots: Vec<Id> = eqs.constraint_matrix.iter().flatten().chain(&b_dot_u).copied().collect();
-    let dependent_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
-    let constraints = Constraints {
-        configuration: s.program(&configuration_roots),
-        velocity: s.program(&eqs.velocity_residuals),
-        matrix: s.program(&matrix_roots),
-        dependent_rates: s.program(&dependent_rate_roots),
-        configuration_residuals: eqs.configuration_residuals.clone(),
-        configuration_jacobian: eqs.configuration_jacobian.clone(),
-        velocity_residuals: eqs.velocity_residuals.clone(),
-        b: eqs.constraint_matrix.clone(),
-        b_dot_u,
-    };
-    let outputs = Outputs { program: s.program(&outputs) };
-    let visuals = Visuals {
-        infos,
-        poses: s.program(&pose_rows.iter().flatten().copied().collect::<Vec<_>>()),
-        pose_rows,
-        dimensions: s.program(&dimension_rows.iter().flatten().copied().collect::<Vec<_>>()),
-        dimension_rows,
-    };
-    if let Some(x) = s.non_finite {
-        cx.error(
-            model_span,
-            format!(
-                "a constant part of the equations of motion evaluates to {x} (for example `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0`)"
-            ),
-        );
-        return None;
     }
-    Some(ModelPlan {
-        layout,
-        arena: s.arena,
-        sources,
-        folded: s.folded,
-        eval,
-        dynamics,
-        constraints,
-        jacobian,
-        outputs,
-        visuals,
-        unused,
-    })
+
+    fn constraints(&mut self, eqs: &Equations) -> Constraints {
+        let configuration_roots: Vec<Id> =
+            eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
+        let b_dot_u = eqs.constraint_rates.clone().unwrap_or_default();
+        let matrix_roots: Vec<Id> = eqs.constraint_matrix.iter().flatten().chain(&b_dot_u).copied().collect();
+        let dependent_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
+        Constraints {
+            configuration: self.program(&configuration_roots),
+            velocity: self.program(&eqs.velocity_residuals),
+            matrix: self.program(&matrix_roots),
+            dependent_rates: self.program(&dependent_rate_roots),
+            configuration_residuals: eqs.configuration_residuals.clone(),
+            configuration_jacobian: eqs.configuration_jacobian.clone(),
+            velocity_residuals: eqs.velocity_residuals.clone(),
+            b: eqs.constraint_matrix.clone(),
+            b_dot_u,
+        }
+    }
 }
 
 /// Every symbol's name in declaration order (`l0`, `l1`, .. for an array),

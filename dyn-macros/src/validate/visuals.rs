@@ -105,38 +105,7 @@ impl Interp {
             _ => format!("{}{}", shape.to_lowercase(), self.m.visuals.len()),
         };
         // `Tube::new(name, radius, [[x, y, z], ..])`: the points are numbers.
-        let mut path = Vec::new();
-        if shape == "Tube" {
-            let bad = "a tube's centre line is an array of at least two `[x, y, z]` points of numbers";
-            let Some((at, points)) = (args.len() == 2).then(|| args.remove(1)) else {
-                return Err(self.err(
-                    base,
-                    "`Tube::new` takes a radius and its centre line, `[[x, y, z], ..]` (after an optional name)",
-                ));
-            };
-            let Value::Array(items) = points else { return Err(self.err(&at, bad)) };
-            for item in items {
-                let Value::Array(c) = item else { return Err(self.err(&at, bad)) };
-                if c.len() != 3 {
-                    return Err(self.err(&at, bad));
-                }
-                let mut p = [0.0; 3];
-                for (k, v) in c.into_iter().enumerate() {
-                    p[k] = match v {
-                        Value::Int(n) => n as f64,
-                        Value::Scalar(id) => match self.m.arena.as_number(id) {
-                            Some(n) => n.to_f64(),
-                            None => return Err(self.err(&at, bad)),
-                        },
-                        _ => return Err(self.err(&at, bad)),
-                    };
-                }
-                path.push(p);
-            }
-            if path.len() < 2 {
-                return Err(self.err(&at, bad));
-            }
-        }
+        let path = if shape == "Tube" { self.tube_path(base, &mut args)? } else { Vec::new() };
         if args.len() > defaults.len() || args.len() < defaults.iter().filter(|d| d.is_none()).count() {
             return Err(self.err(
                 base,
@@ -167,9 +136,73 @@ impl Interp {
             };
             dimensions.push(value);
         }
+        let (color, material, place) = self.shape_methods(shape, &methods)?;
+        let Some((frame, point)) = place else {
+            return Err(self.err(e, "place the shape with `.at(frame, point)` or `.on(body)`"));
+        };
+        if self.m.visuals.iter().any(|v| v.name == name) {
+            return Err(self.err(e, format!("visual `{name}` is declared twice")));
+        }
+        self.m.visuals.push(crate::mech::Visual {
+            name,
+            shape: shape.to_string(),
+            dimensions,
+            color,
+            material,
+            frame,
+            point,
+            path,
+        });
+        Ok(())
+    }
+
+    /// A tube's centre line: the last argument, an array of at least two
+    /// `[x, y, z]` points of numbers (removed from `args`).
+    fn tube_path(&mut self, base: &Expr, args: &mut Vec<(Expr, Value)>) -> R<Vec<[f64; 3]>> {
+        let mut path = Vec::new();
+        let bad = "a tube's centre line is an array of at least two `[x, y, z]` points of numbers";
+        let Some((at, points)) = (args.len() == 2).then(|| args.remove(1)) else {
+            return Err(self.err(
+                base,
+                "`Tube::new` takes a radius and its centre line, `[[x, y, z], ..]` (after an optional name)",
+            ));
+        };
+        let Value::Array(items) = points else { return Err(self.err(&at, bad)) };
+        for item in items {
+            let Value::Array(c) = item else { return Err(self.err(&at, bad)) };
+            if c.len() != 3 {
+                return Err(self.err(&at, bad));
+            }
+            let mut p = [0.0; 3];
+            for (k, v) in c.into_iter().enumerate() {
+                p[k] = match v {
+                    Value::Int(n) => n as f64,
+                    Value::Scalar(id) => match self.m.arena.as_number(id) {
+                        Some(n) => n.to_f64(),
+                        None => return Err(self.err(&at, bad)),
+                    },
+                    _ => return Err(self.err(&at, bad)),
+                };
+            }
+            path.push(p);
+        }
+        if path.len() < 2 {
+            return Err(self.err(&at, bad));
+        }
+        Ok(path)
+    }
+
+    /// `.color(..)`, `.material(..)`, `.at(frame, point)`, `.on(body)` after a
+    /// shape: its color, material and placement.
+    #[allow(clippy::type_complexity)]
+    fn shape_methods(
+        &mut self,
+        shape: &str,
+        methods: &[&syn::ExprMethodCall],
+    ) -> R<(String, String, Option<(crate::mech::FrameId, crate::mech::PointId)>)> {
         let default_color = if shape == "PointLight" { "white" } else { "grey" };
         let (mut color, mut material, mut place) = (default_color.to_string(), "default".to_string(), None);
-        for mc in methods {
+        for mc in methods.iter().copied() {
             let mut margs = Vec::new();
             for a in &mc.args {
                 let v = self.eval(a)?;
@@ -210,22 +243,6 @@ impl Interp {
                 }
             }
         }
-        let Some((frame, point)) = place else {
-            return Err(self.err(e, "place the shape with `.at(frame, point)` or `.on(body)`"));
-        };
-        if self.m.visuals.iter().any(|v| v.name == name) {
-            return Err(self.err(e, format!("visual `{name}` is declared twice")));
-        }
-        self.m.visuals.push(crate::mech::Visual {
-            name,
-            shape: shape.to_string(),
-            dimensions,
-            color,
-            material,
-            frame,
-            point,
-            path,
-        });
-        Ok(())
+        Ok((color, material, place))
     }
 }

@@ -1,0 +1,357 @@
+//! Expressions of the model language: literals, names, arithmetic on
+//! scalars, vectors and dyadics, and calls, which dispatch to the builtins
+//! table.
+
+use super::builtins::{self, Call, On};
+use super::{Interp, Reported, Value, R};
+use crate::mech::Mechanics;
+use crate::sym::Number;
+use quote::ToTokens;
+use syn::{BinOp, Expr, Lit, UnOp};
+
+impl Interp {
+    // ----- expressions -----
+
+    /// The value of `e`; a constant subexpression that is not a finite
+    /// number (`sqrt(-1.0)`) is an error at it.
+    pub(super) fn eval(&mut self, e: &Expr) -> R<Value> {
+        let v = self.eval_expr(e)?;
+        if let Value::Scalar(id) = v {
+            let a = &self.m.arena;
+            if a.free(id).is_empty() && !matches!(a.node(id), crate::sym::Node::Pi) {
+                let x = crate::sym::evaluate(a, &[id], &[])[0];
+                if !x.is_finite() {
+                    return Err(self.err(
+                        e,
+                        format!("this constant evaluates to {x} (as `sqrt(-1.0)`, `ln(0.0)` or `1.0 / 0.0` do)"),
+                    ));
+                }
+            }
+        }
+        Ok(v)
+    }
+
+    pub(super) fn eval_expr(&mut self, e: &Expr) -> R<Value> {
+        match e {
+            Expr::Lit(l) => match &l.lit {
+                Lit::Int(i) => match i.base10_parse::<i64>() {
+                    Ok(n) => Ok(Value::Int(n)),
+                    Err(_) => Err(self.err(i, "integer literal too large")),
+                },
+                Lit::Float(f) => match f.base10_parse::<f64>() {
+                    Ok(x) => Ok(Value::Scalar(self.m.arena.float(x))),
+                    Err(_) => Err(self.err(f, "invalid float literal")),
+                },
+                Lit::Str(s) => Ok(Value::Str(s.value())),
+                other => Err(self.err(other, "expected a number")),
+            },
+            Expr::Paren(p) => self.eval(&p.expr),
+            Expr::Group(g) => self.eval(&g.expr),
+            Expr::Path(p) => self.path(p),
+            Expr::Unary(u) => {
+                let v = self.eval(&u.expr)?;
+                match u.op {
+                    UnOp::Neg(_) => self.negate(&u.expr, v),
+                    _ => Err(self.err(u, "only `-` is a unary operator in a model")),
+                }
+            }
+            Expr::Binary(b) => self.binary(b),
+            Expr::Index(ix) => {
+                let base = self.eval(&ix.expr)?;
+                let idx = self.eval(&ix.index)?;
+                let i = match idx {
+                    Value::Int(i) => i,
+                    Value::Poison => return Err(Reported),
+                    other => {
+                        return Err(self.err(
+                            &ix.index,
+                            format!("an index must be a compile-time integer, found {}", other.kind()),
+                        ))
+                    }
+                };
+                match base {
+                    Value::Array(items) => {
+                        if i < 0 || i as usize >= items.len() {
+                            return Err(self.err(
+                                &ix.index,
+                                format!("index {i} is out of range: the array has {} elements", items.len()),
+                            ));
+                        }
+                        Ok(items[i as usize].clone())
+                    }
+                    Value::Poison => Err(Reported),
+                    other => Err(self.err(&ix.expr, format!("only arrays can be indexed, this is {}", other.kind()))),
+                }
+            }
+            Expr::Array(a) => {
+                let mut items = Vec::new();
+                for x in &a.elems {
+                    items.push(self.eval(x)?);
+                }
+                Ok(Value::Array(items))
+            }
+            Expr::Tuple(t) => {
+                let mut items = Vec::new();
+                for x in &t.elems {
+                    items.push(self.eval(x)?);
+                }
+                Ok(if items.is_empty() { Value::Unit } else { Value::Tuple(items) })
+            }
+            Expr::Field(f) => {
+                let base = self.eval(&f.base)?;
+                let name = match &f.member {
+                    syn::Member::Named(n) => n.to_string(),
+                    syn::Member::Unnamed(_) => return Err(self.err(&f.member, "expected `.x`, `.y` or `.z`")),
+                };
+                match base {
+                    Value::Frame(fr) => match name.as_str() {
+                        "x" => Ok(Value::Vector(self.m.basis(fr, 0))),
+                        "y" => Ok(Value::Vector(self.m.basis(fr, 1))),
+                        "z" => Ok(Value::Vector(self.m.basis(fr, 2))),
+                        _ => Err(self.err(
+                            &f.member,
+                            format!(
+                                "a frame's unit vectors are `.x`, `.y` and `.z`{}",
+                                builtins::hint(On::Frame, &name)
+                            ),
+                        )),
+                    },
+                    Value::Poison => Err(Reported),
+                    other => Err(self.err(&f.member, format!("{} has no field `{name}`", other.kind()))),
+                }
+            }
+            Expr::MethodCall(mc) => self.method(mc),
+            Expr::Call(c) => self.call(c),
+            Expr::Assign(a) => {
+                self.assign(a)?;
+                Ok(Value::Unit)
+            }
+            Expr::Block(b) => {
+                self.block(&b.block.stmts, false)?;
+                Ok(Value::Unit)
+            }
+            other => Err(self.err(other, "this kind of expression is not part of the model language")),
+        }
+    }
+
+    pub(super) fn path(&mut self, p: &syn::ExprPath) -> R<Value> {
+        let Some(ident) = p.path.get_ident() else {
+            let text = p.path.to_token_stream().to_string().replace(' ', "");
+            return Err(self.err(p, format!("unknown name `{text}`{}", builtins::hint(On::Constructor, &text))));
+        };
+        let name = ident.to_string();
+        if let Some(b) = self.lookup(&name) {
+            return match &b.value {
+                Value::Poison => Err(Reported),
+                v => Ok(v.clone()),
+            };
+        }
+        match name.as_str() {
+            "pi" => Ok(Value::Scalar(self.m.arena.pi)),
+            "t" => Ok(Value::Scalar(self.m.arena.sym(self.m.time))),
+            _ => {
+                let known: Vec<String> = self.scopes.iter().flat_map(|s| s.keys().cloned()).collect();
+                let known: Vec<&str> = known.iter().map(|s| s.as_str()).collect();
+                Err(self.err(
+                    p,
+                    format!(
+                        "`{name}` is not a coordinate, speed, constant, specified input or a name bound with `let`{}",
+                        builtins::suggest(&name, &known)
+                    ),
+                ))
+            }
+        }
+    }
+
+    pub(super) fn negate(&mut self, at: &Expr, v: Value) -> R<Value> {
+        match v {
+            Value::Int(n) => match n.checked_neg() {
+                Some(m) => Ok(Value::Int(m)),
+                None => Err(self.err(at, "integer overflow")),
+            },
+            Value::Scalar(x) => Ok(Value::Scalar(self.m.arena.neg(x))),
+            Value::Vector(v) => Ok(Value::Vector(self.m.vscale_num(&v, Number::MINUS_ONE))),
+            Value::Dyadic(d) => {
+                let k = self.m.arena.minus_one;
+                Ok(Value::Dyadic(self.m.dscale(&d, k)))
+            }
+            Value::Poison => Err(Reported),
+            other => Err(self.err(at, format!("cannot negate {}", other.kind()))),
+        }
+    }
+
+    pub(super) fn binary(&mut self, b: &syn::ExprBinary) -> R<Value> {
+        let l = self.eval(&b.left);
+        let r = self.eval(&b.right);
+        let (l, r) = (l?, r?);
+        let is_zero = |m: &Mechanics, v: &Value| match v {
+            Value::Int(0) => true,
+            Value::Scalar(x) => m.arena.is_zero(*x),
+            _ => false,
+        };
+        match b.op {
+            BinOp::Add(_) | BinOp::Sub(_) => {
+                let (zl, zr) = (is_zero(&self.m, &l), is_zero(&self.m, &r));
+                let sub = matches!(b.op, BinOp::Sub(_));
+                match (l, r) {
+                    (Value::Int(x), Value::Int(y)) => match if sub { x.checked_sub(y) } else { x.checked_add(y) } {
+                        Some(v) => Ok(Value::Int(v)),
+                        None => Err(self.err(b, "integer overflow")),
+                    },
+                    (Value::Vector(x), _) if zr => Ok(Value::Vector(x)),
+                    (_, Value::Vector(x)) if zl => {
+                        Ok(Value::Vector(if sub { self.m.vscale_num(&x, Number::MINUS_ONE) } else { x }))
+                    }
+                    (Value::Vector(x), Value::Vector(y)) => {
+                        Ok(Value::Vector(if sub { self.m.vsub(&x, &y) } else { self.m.vadd(&x, &y) }))
+                    }
+                    (Value::Dyadic(x), Value::Dyadic(y)) => {
+                        let y = if sub { self.m.dscale(&y, self.m.arena.minus_one) } else { y };
+                        Ok(Value::Dyadic(self.m.dadd(&x, &y)))
+                    }
+                    (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                        let x = self.scalar(&b.left, l)?;
+                        let y = self.scalar(&b.right, r)?;
+                        Ok(Value::Scalar(if sub { self.m.arena.sub(x, y) } else { self.m.arena.add(x, y) }))
+                    }
+                    (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                    (l, r) => Err(self.err(b, format!("cannot {} {} and {}", if sub { "subtract" } else { "add" }, l.kind(), r.kind()))),
+                }
+            }
+            BinOp::Mul(_) => match (l, r) {
+                (Value::Int(x), Value::Int(y)) => match x.checked_mul(y) {
+                    Some(p) => Ok(Value::Int(p)),
+                    None => Err(self.err(b, "integer overflow")),
+                },
+                (s @ (Value::Int(_) | Value::Scalar(_)), Value::Vector(v)) | (Value::Vector(v), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.left, s)?;
+                    Ok(Value::Vector(self.m.vscale(&v, k)))
+                }
+                (s @ (Value::Int(_) | Value::Scalar(_)), Value::Dyadic(d)) | (Value::Dyadic(d), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.left, s)?;
+                    Ok(Value::Dyadic(self.m.dscale(&d, k)))
+                }
+                (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let x = self.scalar(&b.left, l)?;
+                    let y = self.scalar(&b.right, r)?;
+                    Ok(Value::Scalar(self.m.arena.mul(x, y)))
+                }
+                (Value::Vector(_), Value::Vector(_)) => {
+                    Err(self.err(b, "cannot multiply two vectors: use `a.dot(b)` for the scalar product or `a.cross(b)` for the vector product"))
+                }
+                (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                (l, r) => Err(self.err(b, format!("cannot multiply {} by {}", l.kind(), r.kind()))),
+            },
+            BinOp::Div(_) => match (l, r) {
+                (Value::Int(x), Value::Int(y)) if y != 0 && x % y == 0 => Ok(Value::Int(x / y)),
+                (Value::Vector(v), s @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let k = self.scalar(&b.right, s)?;
+                    let inv = self.m.arena.recip(k);
+                    let inv = self.math(b, inv)?;
+                    Ok(Value::Vector(self.m.vscale(&v, inv)))
+                }
+                (l @ (Value::Int(_) | Value::Scalar(_)), r @ (Value::Int(_) | Value::Scalar(_))) => {
+                    let x = self.scalar(&b.left, l)?;
+                    let y = self.scalar(&b.right, r)?;
+                    let q = self.m.arena.div(x, y);
+                    Ok(Value::Scalar(self.math(b, q)?))
+                }
+                (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                (l, r) => Err(self.err(b, format!("cannot divide {} by {}", l.kind(), r.kind()))),
+            },
+            BinOp::Eq(_) => Err(self.err(b, "an equation `a == b` belongs in `kinematics { .. }`")),
+            BinOp::BitXor(_) => Err(self.err(b, "`^` is not a power in Rust: write `x.powi(2)`, or `a.cross(b)` for vectors")),
+            _ => Err(self.err(b, "this operator is not part of the model language (use + - * /)")),
+        }
+    }
+
+    pub(super) fn args(&mut self, args: &syn::punctuated::Punctuated<Expr, syn::Token![,]>) -> R<Vec<(Expr, Value)>> {
+        let mut out = Vec::new();
+        let mut failed = false;
+        for a in args {
+            match self.eval(a) {
+                Ok(v) => out.push((a.clone(), v)),
+                Err(_) => failed = true,
+            }
+        }
+        if failed {
+            Err(Reported)
+        } else {
+            Ok(out)
+        }
+    }
+
+    /// Flattens tuple and array arguments: `(a, b, c), "xyz"` reads like
+    /// `a, b, c, "xyz"`.
+    pub(super) fn flat(args: Vec<(Expr, Value)>) -> Vec<(Expr, Value)> {
+        let mut out = Vec::new();
+        for (e, v) in args {
+            match v {
+                Value::Tuple(items) | Value::Array(items)
+                    if items.iter().all(|x| matches!(x, Value::Int(_) | Value::Scalar(_))) =>
+                {
+                    out.extend(items.into_iter().map(|x| (e.clone(), x)));
+                }
+                v => out.push((e, v)),
+            }
+        }
+        out
+    }
+
+    pub(super) fn arity(
+        &mut self,
+        at: impl ToTokens,
+        name: &str,
+        args: &[(Expr, Value)],
+        expected: &[usize],
+        usage: &str,
+    ) -> R<()> {
+        if expected.contains(&args.len()) {
+            Ok(())
+        } else {
+            let n = args.len();
+            Err(self.err(
+                at,
+                format!("`{name}` takes {usage}, but {n} argument{} given", if n == 1 { " was" } else { "s were" }),
+            ))
+        }
+    }
+
+    pub(super) fn call(&mut self, c: &syn::ExprCall) -> R<Value> {
+        let Expr::Path(p) = &*c.func else {
+            return Err(self.err(&c.func, "expected a function name"));
+        };
+        let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+        let name = segs.join("::");
+        // `visual(Shape::new(..).at(frame, point))` in the model's body (in
+        // a loop, say): the same as a line of `visuals { .. }`.
+        if name == "visual" {
+            let [shape] = c.args.iter().collect::<Vec<_>>()[..] else {
+                return Err(self.err(c, "`visual` takes one shape: `visual(Sphere::new(r).at(A, P))`"));
+            };
+            self.visual_expr(shape)?;
+            return Ok(Value::Unit);
+        }
+        let args = self.args(&c.args)?;
+        let on = if segs.len() == 1 { On::Function } else { On::Constructor };
+        let call = Call { at: c.to_token_stream(), name: &name, receiver: Value::Unit, args };
+        self.builtin(on, &c.func, call)
+    }
+
+    pub(super) fn method(&mut self, mc: &syn::ExprMethodCall) -> R<Value> {
+        let recv = self.eval(&mc.receiver)?;
+        let name = mc.method.to_string();
+        let args = self.args(&mc.args)?;
+        let (on, receiver) = match recv {
+            Value::Frame(_) => (On::Frame, recv),
+            Value::Point(_) => (On::Point, recv),
+            Value::Vector(_) => (On::Vector, recv),
+            Value::Dyadic(_) => (On::Dyadic, recv),
+            Value::Int(_) | Value::Scalar(_) => (On::Scalar, Value::Scalar(self.scalar(&mc.receiver, recv)?)),
+            Value::Poison => return Err(Reported),
+            other => return Err(self.err(&mc.method, format!("{} has no method `{name}`", other.kind()))),
+        };
+        let call = Call { at: mc.to_token_stream(), name: &name, receiver, args };
+        self.builtin(on, &mc.method, call)
+    }
+}
