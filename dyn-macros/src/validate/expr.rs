@@ -19,7 +19,10 @@ impl Interp {
         if let Value::Scalar(id) = v {
             let a = &self.m.arena;
             if a.free(id).is_empty() && !matches!(a.node(id), crate::sym::Node::Pi) {
-                let x = crate::sym::evaluate(a, &[id], &[])[0];
+                let x = match a.node(id) {
+                    crate::sym::Node::Num(n) => n.to_f64(),
+                    _ => crate::sym::evaluate(a, &[id], &[])[0],
+                };
                 if !x.is_finite() {
                     return Err(self.err(
                         e,
