@@ -129,6 +129,17 @@ fn bicycle_linearize(b: divan::Bencher) {
     b.bench(|| CarvalloWhipple::linearize(black_box(&x), &r, black_box(&p)));
 }
 
+/// The same with the macro's symbolic Jacobian (`#[symbolic_jacobian]`).
+#[divan::bench]
+fn bicycle_linearize_symbolic_jacobian(b: divan::Bencher) {
+    use bicycle::*;
+    let p = benchmark_params();
+    let pj = BicycleSymbolicJacobianConstants::from_array(&p.to_array());
+    let r = BicycleSymbolicJacobianSpecifieds::default();
+    let x = upright_state(&p, 5.0).unwrap();
+    b.bench(|| BicycleSymbolicJacobian::linearize(black_box(&x), &r, black_box(&pj)));
+}
+
 #[divan::bench]
 fn astrobee_linearize(b: divan::Bencher) {
     use astrobee::*;
@@ -201,4 +212,20 @@ fn chaos_rk4_step<S: rudy::Real + Send + Sync>(b: divan::Bencher) {
         .unwrap();
         x
     });
+}
+
+#[divan::bench]
+fn pend10_jacobian(b: divan::Bencher) {
+    let p = Cart10Constants { g: 9.81, m: [0.01; 11], l: [0.2; 10] };
+    let x: [f64; 22] = core::array::from_fn(|i| if i < 11 { HANGING } else { 0.0 });
+    let r = Cart10Specifieds { F: 0.0 };
+    b.bench(|| Cart10::jacobian(0.0, black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn chaos_jacobian(b: divan::Bencher) {
+    use chaos::*;
+    let p = ChaosPendulumConstants { lB: 0.2, h: 0.1, w: 0.2, mA: 0.01, mB: 0.1, g: 9.81 };
+    let x = [0.78, 0.01, 0.1, -0.2];
+    b.bench(|| ChaosPendulum::jacobian(0.0, black_box(&x), &ChaosPendulumSpecifieds {}, black_box(&p)));
 }

@@ -277,6 +277,22 @@ fn dump_generated_eval() {
 #[cfg(test)]
 #[test]
 fn large_programs_switch_to_slots() {
-    let out = expand(sources::model_source("n_link_pendulum_on_cart:20").parse().unwrap()).to_string();
-    assert!(out.contains("let mut __t"), "the 20-link chain's Jacobian has more than MAX_LETS temporaries");
+    let out = expand(sources::model_source("n_body_pendulum:10").parse().unwrap()).to_string();
+    assert!(out.contains("let mut __t"), "the 10-body 3D chain has more than MAX_LETS temporaries");
+}
+
+/// A developer's profile target: `PROFILE_MODEL=carvallo_whipple REPEAT=20 cargo
+/// test -p dyn-macros --lib profile_expansion -- --nocapture` under
+/// `valgrind --tool=callgrind` (names as in `tests/support/sources.rs`).
+#[cfg(test)]
+#[test]
+fn profile_expansion() {
+    let Ok(name) = std::env::var("PROFILE_MODEL") else { return };
+    let n: usize = std::env::var("REPEAT").ok().and_then(|r| r.parse().ok()).unwrap_or(1);
+    let source = sources::model_source(&name);
+    let t = std::time::Instant::now();
+    for _ in 0..n {
+        std::hint::black_box(expand(source.parse().unwrap()));
+    }
+    println!("{name}: {:.1} ms per expansion", t.elapsed().as_secs_f64() * 1e3 / n as f64);
 }

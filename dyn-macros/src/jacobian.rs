@@ -46,22 +46,6 @@ pub struct Jacobian {
     pub manifold: Matrix,
 }
 
-impl Jacobian {
-    /// No rows and no multipliers (the placeholder of a failed model).
-    pub fn empty() -> Jacobian {
-        Jacobian {
-            kinematic: Vec::new(),
-            dynamic: Vec::new(),
-            acceleration: Vec::new(),
-            input_kinematic: Vec::new(),
-            input_dynamic: Vec::new(),
-            input_acceleration: Vec::new(),
-            multipliers: Vec::new(),
-            manifold: Vec::new(),
-        }
-    }
-}
-
 /// `None` when differentiating creates more than `budget` new nodes (the
 /// Jacobian would swell past what is worth emitting).
 pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Option<Jacobian>, MathError> {

@@ -37,6 +37,9 @@ pub struct ModelAst {
     /// Emit the exact Jacobian (`#[no_jacobian]` on the struct opts out, and
     /// implicit integrators then use finite differences).
     pub exact_jacobian: bool,
+    /// `#[symbolic_jacobian]`: differentiate the equations in the macro
+    /// instead of evaluating them on dual numbers at run time.
+    pub symbolic_jacobian: bool,
     /// Constrained models are reduced at run time from emitted matrices (the
     /// default: faster to derive and to run, BENCHMARKS.md);
     /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
@@ -262,6 +265,9 @@ impl Parse for ModelAst {
         attrs.retain(|a| !a.path().is_ident("no_jacobian"));
         let exact_jacobian = attrs.len() == before;
         let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("symbolic_jacobian"));
+        let symbolic_jacobian = attrs.len() != before;
+        let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("symbolic_constraints"));
         let numeric_constraints = attrs.len() == before;
         let before = attrs.len();
@@ -283,6 +289,16 @@ impl Parse for ModelAst {
             }
             items.push(input.parse()?);
         }
-        Ok(ModelAst { krate, attrs, vis, name, items, exact_jacobian, numeric_constraints, recursive })
+        Ok(ModelAst {
+            krate,
+            attrs,
+            vis,
+            name,
+            items,
+            exact_jacobian,
+            symbolic_jacobian,
+            numeric_constraints,
+            recursive,
+        })
     }
 }

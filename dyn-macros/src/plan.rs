@@ -186,6 +186,18 @@ pub struct Constraints {
     pub dependent_rates: Program,
 }
 
+/// How `jacobian` and `linearize` are computed.
+pub enum Jacobians {
+    /// `#[no_jacobian]`: none (implicit integrators difference).
+    None,
+    /// The generated programs evaluated on dual numbers (`Dual`): forward
+    /// automatic differentiation through `rhs_generic` (and the constraint
+    /// residuals for the reduction to the independent states).
+    Automatic,
+    /// `#[symbolic_jacobian]`: the macro's symbolic derivatives.
+    Symbolic(Box<JacobianPlan>),
+}
+
 /// The parts of the exact Jacobian the macro derives ([`crate::jacobian`]).
 pub struct JacobianPlan {
     pub program: Program,
@@ -234,7 +246,7 @@ pub struct ModelPlan {
     pub eval: Eval,
     pub dynamics: Dynamics,
     pub constraints: Constraints,
-    pub jacobian: Option<JacobianPlan>,
+    pub jacobian: Jacobians,
     pub outputs: Outputs,
     pub visuals: Visuals,
     pub unused: Vec<Unused>,
@@ -251,11 +263,13 @@ struct Scheduler {
 
 impl Scheduler {
     fn program(&mut self, roots: &[Id]) -> Program {
+        let t0 = std::time::Instant::now();
         let optimized = if self.optimize && !roots.is_empty() {
             crate::sym::optimize(&mut self.arena, roots)
         } else {
             roots.to_vec()
         };
+        let t1 = std::time::Instant::now();
         let a = &self.arena;
         let order = a.reachable(&optimized);
         let mut uses: FxMap<Id, u32> = FxMap::default();
@@ -319,6 +333,15 @@ impl Scheduler {
                 self.non_finite = Some(v);
             }
             self.folded.insert(c, v);
+        }
+        if std::env::var_os("RUDY_TIMING_PROGRAMS").is_some() {
+            eprintln!(
+                "program: {} roots, optimize {:.1} ms, schedule {:.1} ms, {} ops",
+                roots.len(),
+                (t1 - t0).as_secs_f64() * 1e3,
+                t1.elapsed().as_secs_f64() * 1e3,
+                ops
+            );
         }
         Program { roots: roots.to_vec(), optimized, bound, ops }
     }
@@ -387,7 +410,11 @@ pub fn plan(
         && (eqs.accelerations.is_some() || eqs.forcing.len() <= SYMBOLIC_SOLVE_MAX || !eqs.dependent_speeds.is_empty());
     let solved = solve(cx, m, &eqs, &meta, model_span, symbolic)?;
     timer.lap("symbolic solve");
-    let jacobian = if ast.exact_jacobian && (eqs.dependent_speeds.is_empty() || reduced) {
+    // The symbolic Jacobian only when asked for (`#[symbolic_jacobian]`):
+    // automatic differentiation costs the macro nothing. It exists for the
+    // unconstrained and the run-time-reduced forms.
+    let symbolic_jacobian = ast.exact_jacobian && ast.symbolic_jacobian && (eqs.dependent_speeds.is_empty() || reduced);
+    let jacobian = if symbolic_jacobian {
         let eval_roots: Vec<Id> =
             eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
         let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
@@ -399,8 +426,6 @@ pub fn plan(
             }
         }
     } else {
-        // `#[no_jacobian]`, or `#[symbolic_constraints]`: implicit
-        // integrators difference numerically.
         None
     };
     timer.lap("Jacobian");
@@ -460,7 +485,11 @@ pub fn plan(
     } else {
         Dynamics::Numeric
     };
-    let jacobian = jacobian.map(|parts| s.jacobian(parts, dependent_count));
+    let jacobian = match jacobian {
+        Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
+        None if ast.exact_jacobian => Jacobians::Automatic,
+        None => Jacobians::None,
+    };
     let constraints = s.constraints(&eqs);
     let outputs = Outputs { program: s.program(&outputs) };
     let visuals = Visuals {
@@ -757,14 +786,7 @@ impl ModelPlan {
             speeds: meta.speeds,
             specifieds: meta.specified,
         };
-        let jacobian = ast.exact_jacobian.then(|| {
-            let dependent = layout.dependent_states().len();
-            JacobianPlan {
-                program: Program::empty(),
-                parts: Jacobian::empty(),
-                manifold: (dependent > 0).then(Program::empty),
-            }
-        });
+        let jacobian = if ast.exact_jacobian { Jacobians::Automatic } else { Jacobians::None };
         ModelPlan {
             arena: Arena::new(),
             sources: FxMap::default(),

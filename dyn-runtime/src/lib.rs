@@ -11,6 +11,7 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+mod dual;
 pub mod integrate;
 // Solves for generated code, reached through `__private`.
 #[doc(hidden)]
@@ -24,6 +25,7 @@ pub mod sim;
 pub mod vector;
 pub mod visual;
 
+pub use dual::Dual;
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Model, ModelOde};
 pub use nalgebra;
@@ -45,6 +47,7 @@ macro_rules! model {
 /// Paths the generated code uses; not a public API.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::dual::Dual;
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;

@@ -191,7 +191,7 @@ mod tests {
 
 /// LU factorization with partial pivoting, in place: `a` holds `L` (unit
 /// diagonal, below) and `U`; the pivots record the row swaps.
-pub fn lu_factor<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[usize; N], SingularMatrix> {
+pub fn lu_factor<S: Real, const N: usize>(a: &mut [[S; N]; N]) -> Result<[usize; N], SingularMatrix> {
     let mut piv = [0usize; N];
     for col in 0..N {
         let mut p = col;
@@ -204,17 +204,18 @@ pub fn lu_factor<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[usize; N], Si
         }
         piv[col] = p;
         // `!(best > 0)` also rejects NaN.
-        if !(best > 0.0) || !best.is_finite() {
+        if !(best > S::ZERO) || !best.is_finite() {
             return Err(SingularMatrix { column: col });
         }
         a.swap(p, col);
-        let inv = 1.0 / a[col][col];
+        let inv = S::ONE / a[col][col];
         for r in col + 1..N {
             let factor = a[r][col] * inv;
             a[r][col] = factor;
-            if factor != 0.0 {
+            if factor != S::ZERO {
                 for c in col + 1..N {
-                    a[r][c] -= factor * a[col][c];
+                    let t = factor * a[col][c];
+                    a[r][c] -= t;
                 }
             }
         }
@@ -223,16 +224,18 @@ pub fn lu_factor<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[usize; N], Si
 }
 
 /// Solves with the factors of [`lu_factor`], in place.
-pub fn lu_solve_factored<const N: usize>(lu: &[[f64; N]; N], piv: &[usize; N], b: &mut [f64; N]) {
+pub fn lu_solve_factored<S: Real, const N: usize>(lu: &[[S; N]; N], piv: &[usize; N], b: &mut [S; N]) {
     for i in 0..N {
         b.swap(i, piv[i]);
         for k in 0..i {
-            b[i] -= lu[i][k] * b[k];
+            let t = lu[i][k] * b[k];
+            b[i] -= t;
         }
     }
     for i in (0..N).rev() {
         for k in i + 1..N {
-            b[i] -= lu[i][k] * b[k];
+            let t = lu[i][k] * b[k];
+            b[i] -= t;
         }
         b[i] /= lu[i][i];
     }
@@ -417,14 +420,14 @@ impl std::error::Error for NotConverged {}
 /// `bu = B' u`. Kane's equations for the independent speeds, solved
 /// numerically (the alternative to the macro's symbolic elimination); see
 /// [`ConstrainedSolver`].
-pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usize>(
-    m: &[[f64; NU]; NU],
-    f: &[f64; NU],
-    b: &[[f64; NU]; ND],
-    bu: &[f64; ND],
+pub fn constrained_accelerations<S: Real, const NU: usize, const NI: usize, const ND: usize>(
+    m: &[[S; NU]; NU],
+    f: &[S; NU],
+    b: &[[S; NU]; ND],
+    bu: &[S; ND],
     independent: &[usize; NI],
     dependent: &[usize; ND],
-) -> Result<[f64; NU], SingularMatrix> {
+) -> Result<[S; NU], SingularMatrix> {
     Ok(ConstrainedSolver::new(m, b, independent, dependent)?.solve(m, f, bu))
 }
 
@@ -436,38 +439,38 @@ pub fn constrained_accelerations<const NU: usize, const NI: usize, const ND: usi
 /// `a = T a_i + w` where `w` is zero in the independent speeds and
 /// `B_d^-1 (-h)` in the dependent ones, and `T^T M T a_i = T^T (f - M w)`:
 /// Kane's equations for the independent speeds.
-pub struct ConstrainedSolver<const NU: usize, const NI: usize, const ND: usize> {
+pub struct ConstrainedSolver<S: Real, const NU: usize, const NI: usize, const ND: usize> {
     independent: [usize; NI],
     dependent: [usize; ND],
     /// LU of `B_d` and its pivots.
-    bd: [[f64; ND]; ND],
+    bd: [[S; ND]; ND],
     bd_piv: [usize; ND],
     /// `C`, `ND x NI`.
-    c: [[f64; NI]; ND],
+    c: [[S; NI]; ND],
     /// The factors of `T^T M T`: Cholesky's `L` (positive definite, as a
     /// physical model's is) or else LU with its pivots.
-    reduced: [[f64; NI]; NI],
+    reduced: [[S; NI]; NI],
     reduced_piv: Option<[usize; NI]>,
 }
 
-impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI, ND> {
+impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<S, NU, NI, ND> {
     /// Factors `B_d` and the reduced mass matrix: an error where either is
     /// singular (for `B_d`, `column = NU + j` for its column `j`).
     pub fn new(
-        m: &[[f64; NU]; NU],
-        b: &[[f64; NU]; ND],
+        m: &[[S; NU]; NU],
+        b: &[[S; NU]; ND],
         independent: &[usize; NI],
         dependent: &[usize; ND],
     ) -> Result<Self, SingularMatrix> {
-        let mut bd = [[0.0; ND]; ND];
+        let mut bd = [[S::ZERO; ND]; ND];
         for i in 0..ND {
             for j in 0..ND {
                 bd[i][j] = b[i][dependent[j]];
             }
         }
         let bd_piv = lu_factor(&mut bd).map_err(|e| SingularMatrix { column: NU + e.column })?;
-        let mut c = [[0.0; NI]; ND];
-        let mut col = [0.0; ND];
+        let mut c = [[S::ZERO; NI]; ND];
+        let mut col = [S::ZERO; ND];
         for k in 0..NI {
             for i in 0..ND {
                 col[i] = -b[i][independent[k]];
@@ -478,31 +481,33 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
             }
         }
         // T (NU x NI), then T^T M T skipping M's zeros.
-        let mut t = [[0.0; NI]; NU];
+        let mut t = [[S::ZERO; NI]; NU];
         for k in 0..NI {
-            t[independent[k]][k] = 1.0;
+            t[independent[k]][k] = S::ONE;
         }
         for i in 0..ND {
             t[dependent[i]] = c[i];
         }
-        let mut mt = [[0.0; NI]; NU];
+        let mut mt = [[S::ZERO; NI]; NU];
         for r in 0..NU {
             for s in 0..NU {
                 let v = m[r][s];
-                if v != 0.0 {
+                if v != S::ZERO {
                     for k in 0..NI {
-                        mt[r][k] += v * t[s][k];
+                        let x = v * t[s][k];
+                        mt[r][k] += x;
                     }
                 }
             }
         }
-        let mut reduced = [[0.0; NI]; NI];
+        let mut reduced = [[S::ZERO; NI]; NI];
         for a in 0..NI {
             for r in 0..NU {
                 let ta = t[r][a];
-                if ta != 0.0 {
+                if ta != S::ZERO {
                     for k in 0..NI {
-                        reduced[a][k] += ta * mt[r][k];
+                        let x = ta * mt[r][k];
+                        reduced[a][k] += x;
                     }
                 }
             }
@@ -518,20 +523,21 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
     }
 
     /// `T^T v`.
-    fn project(&self, v: &[f64; NU]) -> [f64; NI] {
-        let mut out = [0.0; NI];
+    fn project(&self, v: &[S; NU]) -> [S; NI] {
+        let mut out = [S::ZERO; NI];
         for a in 0..NI {
             out[a] = v[self.independent[a]];
             for i in 0..ND {
-                out[a] += self.c[i][a] * v[self.dependent[i]];
+                let x = self.c[i][a] * v[self.dependent[i]];
+                out[a] += x;
             }
         }
         out
     }
 
     /// The `a` of `M a - f = B^T lambda`, `B a = -h`.
-    pub fn solve(&self, m: &[[f64; NU]; NU], f: &[f64; NU], h: &[f64; ND]) -> [f64; NU] {
-        let mut g = [0.0; ND];
+    pub fn solve(&self, m: &[[S; NU]; NU], f: &[S; NU], h: &[S; ND]) -> [S; NU] {
+        let mut g = [S::ZERO; ND];
         for i in 0..ND {
             g[i] = -h[i];
         }
@@ -539,7 +545,8 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
         let mut rest = *f;
         for r in 0..NU {
             for i in 0..ND {
-                rest[r] -= m[r][self.dependent[i]] * g[i];
+                let x = m[r][self.dependent[i]] * g[i];
+                rest[r] -= x;
             }
         }
         let mut y = self.project(&rest);
@@ -547,14 +554,15 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
             None => cholesky_solve_factored(&self.reduced, &mut y),
             Some(piv) => lu_solve_factored(&self.reduced, piv, &mut y),
         }
-        let mut a = [0.0; NU];
+        let mut a = [S::ZERO; NU];
         for k in 0..NI {
             a[self.independent[k]] = y[k];
         }
         for i in 0..ND {
             let mut v = g[i];
             for k in 0..NI {
-                v += self.c[i][k] * y[k];
+                let x = self.c[i][k] * y[k];
+                v += x;
             }
             a[self.dependent[i]] = v;
         }
@@ -562,16 +570,11 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
     }
 
     /// [`Self::solve`] for each of `K` columns of `f` and `h`.
-    pub fn solve_columns<const K: usize>(
-        &self,
-        m: &[[f64; NU]; NU],
-        f: &[[f64; K]; NU],
-        h: &[[f64; K]; ND],
-    ) -> [[f64; K]; NU] {
-        let mut out = [[0.0; K]; NU];
+    pub fn solve_columns<const K: usize>(&self, m: &[[S; NU]; NU], f: &[[S; K]; NU], h: &[[S; K]; ND]) -> [[S; K]; NU] {
+        let mut out = [[S::ZERO; K]; NU];
         for k in 0..K {
-            let fk: [f64; NU] = core::array::from_fn(|r| f[r][k]);
-            let hk: [f64; ND] = core::array::from_fn(|i| h[i][k]);
+            let fk: [S; NU] = core::array::from_fn(|r| f[r][k]);
+            let hk: [S; ND] = core::array::from_fn(|i| h[i][k]);
             let a = self.solve(m, &fk, &hk);
             for r in 0..NU {
                 out[r][k] = a[r];
@@ -582,13 +585,14 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
 
     /// The multipliers `lambda` of `M a - f = B^T lambda` at a solution `a`,
     /// from the dependent rows: `B_d^T lambda = (M a - f)_d`.
-    pub fn multipliers(&self, m: &[[f64; NU]; NU], f: &[f64; NU], a: &[f64; NU]) -> [f64; ND] {
-        let mut w = [0.0; ND];
+    pub fn multipliers(&self, m: &[[S; NU]; NU], f: &[S; NU], a: &[S; NU]) -> [S; ND] {
+        let mut w = [S::ZERO; ND];
         for i in 0..ND {
             let r = self.dependent[i];
             w[i] = -f[r];
             for s in 0..NU {
-                w[i] += m[r][s] * a[s];
+                let x = m[r][s] * a[s];
+                w[i] += x;
             }
         }
         // B_d = P^-1 L U (rows permuted by the pivots), so B_d^T y = w is
@@ -599,12 +603,13 @@ impl<const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<NU, NI
 }
 
 /// Solves `A^T x = b` with the LU factors of `A` from [`lu_factor`].
-pub fn lu_solve_transposed<const N: usize>(lu: &[[f64; N]; N], piv: &[usize; N], b: &mut [f64; N]) {
+pub fn lu_solve_transposed<S: Real, const N: usize>(lu: &[[S; N]; N], piv: &[usize; N], b: &mut [S; N]) {
     // U^T z = b (forward).
     for i in 0..N {
         let mut v = b[i];
         for k in 0..i {
-            v -= lu[k][i] * b[k];
+            let x = lu[k][i] * b[k];
+            v -= x;
         }
         b[i] = v / lu[i][i];
     }
@@ -612,7 +617,8 @@ pub fn lu_solve_transposed<const N: usize>(lu: &[[f64; N]; N], piv: &[usize; N],
     for i in (0..N).rev() {
         let mut v = b[i];
         for k in i + 1..N {
-            v -= lu[k][i] * b[k];
+            let x = lu[k][i] * b[k];
+            v -= x;
         }
         b[i] = v;
     }

@@ -258,3 +258,35 @@ fn reduced_linearization_matches_differences_on_the_manifold() {
         }
     }
 }
+
+/// The Jacobians by dual numbers (the default) and by the macro's symbolic
+/// derivatives (`#[symbolic_jacobian]`) are the same matrices, away from
+/// upright, in the state and in the inputs, and so are the linearizations.
+#[test]
+fn automatic_and_symbolic_jacobians_agree() {
+    use crate::models::BicycleSymbolicJacobian as Symbolic;
+    let p = benchmark_params();
+    let ps = crate::models::BicycleSymbolicJacobianConstants::from_array(&p.to_array());
+    let guess = CarvalloWhippleState {
+        q3: -0.7,
+        q4: 0.15,
+        q7: 0.5,
+        q5: 0.3,
+        u4: -0.4,
+        u6: -9.0,
+        u7: 1.1,
+        u3: 0.0,
+        u5: 0.0,
+        u8: 0.0,
+    };
+    let r = CarvalloWhippleSpecifieds { T4: -0.2, T6: 0.4, T7: 0.05 };
+    let rs = crate::models::BicycleSymbolicJacobianSpecifieds::from_array(&r.to_array());
+    let x = CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap();
+    let (a, b) = CarvalloWhipple::linearize_all_states(&x, &r, &p).unwrap();
+    let (sa, sb) = Symbolic::linearize_all_states(&x, &rs, &ps).unwrap();
+    assert!(a.relative_eq(&sa, 1e-10, 1e-10), "A: {a} vs {sa}");
+    assert!(b.relative_eq(&sb, 1e-10, 1e-10), "B: {b} vs {sb}");
+    let (ai, bi) = CarvalloWhipple::linearize(&x, &r, &p).unwrap();
+    let (sai, sbi) = Symbolic::linearize(&x, &rs, &ps).unwrap();
+    assert!(ai.relative_eq(&sai, 1e-10, 1e-10) && bi.relative_eq(&sbi, 1e-10, 1e-10));
+}

@@ -5,6 +5,7 @@
 #[path = "../../examples/astrobee.rs"]
 pub mod astrobee;
 #[allow(dead_code)]
+#[macro_use]
 #[path = "../../examples/carvallo_whipple.rs"]
 pub mod bicycle;
 #[allow(dead_code)]
@@ -19,6 +20,13 @@ pub mod msd;
 #[allow(dead_code)]
 #[path = "../../examples/multi_dof_holonomic.rs"]
 pub mod multidof;
+
+carvallo_whipple!(
+    /// The bicycle with the macro's symbolic Jacobian instead of dual numbers.
+    #[symbolic_jacobian]
+    #[allow(dead_code)]
+    BicycleSymbolicJacobian
+);
 
 rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
 rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);

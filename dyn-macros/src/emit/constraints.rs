@@ -19,30 +19,28 @@ pub fn items(cx: &Ctx) -> Items {
     let not_converged = quote!(#rt::__private::NotConverged);
 
     let rates = code(plan, &c.dependent_rates);
-    let (rates_body, rates_assign) = (&rates.body, rates.assign("out", &c.dependent_rates.roots));
+    let rates_body = rates.finish(&[rates.assign("out", &c.dependent_rates.roots)]);
     let nd = c.dependent_rates.roots.len();
     let velocity = code(plan, &c.velocity);
-    let (velocity_body, velocity_assign) = (&velocity.body, velocity.assign("out", &c.velocity_residuals));
+    let velocity_body = velocity.finish(&[velocity.assign("out", &c.velocity_residuals)]);
     let nvc = c.velocity_residuals.len();
     let configuration = code(plan, &c.configuration);
     let mut configuration_assign = configuration.assign("g", &c.configuration_residuals);
     for (i, row) in c.configuration_jacobian.iter().enumerate() {
         for (k, e) in row.iter().enumerate() {
-            let t = &configuration.roots[e];
-            configuration_assign.extend(quote!(jg[#i][#k] = #t;));
+            configuration_assign.push_str(&format!("jg[{i}][{k}] = {};\n", configuration.root(*e)));
         }
     }
-    let configuration_body = &configuration.body;
+    let configuration_body = configuration.finish(&[configuration_assign]);
     let ncc = c.configuration_residuals.len();
     let matrix = code(plan, &c.matrix);
-    let matrix_body = &matrix.body;
-    let mut matrix_assign = matrix.assign_matrix(plan, "b", &c.b);
-    let rate_assign = matrix.assign("bu", &c.b_dot_u);
     let nb = c.b.len();
     let nbu = c.b_dot_u.len();
+    let mut matrix_assign = matrix.assign_matrix(plan, "b", &c.b);
     if nbu > 0 {
-        matrix_assign.extend(quote!(if RATES { #rate_assign }));
+        matrix_assign.push_str(&format!("if RATES {{\n{}}}\n", matrix.assign("bu", &c.b_dot_u)));
     }
+    let matrix_body = matrix.finish(&[matrix_assign]);
 
     let dependent_coordinates = &l.dependent_coordinates;
     let dependent_idx: Vec<usize> = (0..dependent_coordinates.len()).collect();
@@ -57,7 +55,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __dependent_rates<S: #rt::__private::Real>(#generic, ud: &[S; #nu], out: &mut [S; #nd]) {
             #rates_body
-            #rates_assign
         }
 
         /// The velocity constraints' matrix `B` (columns: every speed) and,
@@ -68,7 +65,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __velocity_matrix<S: #rt::__private::Real, const RATES: bool>(#generic, b: &mut [[S; #n_speeds]; #nb], bu: &mut [S; #nbu]) {
             #matrix_body
-            #matrix_assign
         }
 
         #[doc(hidden)]
@@ -81,7 +77,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __configuration<S: #rt::__private::Real>(#generic, g: &mut [S; #ncc], jg: &mut [[S; #ncc]; #ncc]) {
             #configuration_body
-            #configuration_assign
         }
 
         /// Residuals of the configuration constraints at `x` (zero on the
@@ -105,7 +100,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __velocity_residuals<S: #rt::__private::Real>(#generic, out: &mut [S; #nvc]) {
             #velocity_body
-            #velocity_assign
         }
 
         /// Completes a state whose independent coordinates and speeds are

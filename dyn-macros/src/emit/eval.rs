@@ -66,7 +66,10 @@ pub fn items(cx: &Ctx) -> Items {
     let speed_names = l.speed_names.iter().map(|s| s.as_str());
     let ops = plan.eval.program.ops;
     let rhs_ops = plan.rhs_ops();
-    let jacobian_ops = plan.jacobian.as_ref().map_or(0, |j| j.program.ops);
+    let jacobian_ops = match &plan.jacobian {
+        crate::plan::Jacobians::Symbolic(j) => j.program.ops,
+        _ => 0,
+    };
 
     // One program for q', M (upper triangle) and f.
     let e = &plan.eval;
@@ -77,15 +80,14 @@ pub fn items(cx: &Ctx) -> Items {
             if plan.arena.is_zero(id) {
                 continue;
             }
-            let t = &prog.roots[&id];
-            assigns.extend(quote!(mm[#r][#s] = #t;));
+            assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
             if r != s {
-                assigns.extend(quote!(mm[#s][#r] = mm[#r][#s];));
+                assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
             }
         }
     }
-    assigns.extend(prog.assign("f", &e.forcing));
-    let body = &prog.body;
+    assigns.push_str(&prog.assign("f", &e.forcing));
+    let body = prog.finish(&[assigns]);
     // The state slot of each of the mass matrix's speeds; the others
     // (dependent speeds eliminated symbolically) have unit rows.
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
@@ -122,7 +124,9 @@ pub fn items(cx: &Ctx) -> Items {
         /// than 16 independent speeds, or constraints reduced at run
         /// time) `OPS_EVAL`, the numeric solve's flops not counted.
         pub const OPS_RHS: usize = #rhs_ops;
-        /// Operations in the symbolic part of the Jacobian (0 without one).
+        /// Operations in the symbolic part of the Jacobian (0 unless
+        /// `#[symbolic_jacobian]`: by default the Jacobian is `rhs` evaluated
+        /// on dual numbers).
         pub const OPS_JACOBIAN: usize = #jacobian_ops;
 
         /// Evaluates `q'`, `M` and `f` at state `x` (generic over the
@@ -136,7 +140,6 @@ pub fn items(cx: &Ctx) -> Items {
             f: &mut [S; #nu],
         ) {
             #body
-            #assigns
         }
 
         #[doc(hidden)]

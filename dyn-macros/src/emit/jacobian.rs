@@ -1,37 +1,135 @@
 //! The exact Jacobians of `rhs` (in the state and in the specified inputs)
-//! and `linearize`: the macro's symbolic parts ([`crate::jacobian`]) solved
-//! at run time with the same mass matrix (and, constrained, the same saddle
-//! system) as the accelerations.
+//! and `linearize`. By default `rhs_generic` runs on dual numbers (forward
+//! automatic differentiation, one pass with `n_x + n_r` directions) and the
+//! constraint residuals likewise for the reduction to the independent
+//! states; with `#[symbolic_jacobian]`, the macro's symbolic parts
+//! ([`crate::jacobian`]) are solved at run time with the same mass matrix
+//! (and, constrained, the same saddle system) as the accelerations.
 
 use super::rust::code;
 use super::{Ctx, Items};
+use crate::plan::{JacobianPlan, Jacobians};
 use proc_macro2::TokenStream;
 use quote::quote;
 
 pub fn items(cx: &Ctx) -> Items {
+    match &cx.plan.jacobian {
+        Jacobians::None => Items::default(),
+        Jacobians::Automatic => common(cx, automatic(cx)),
+        Jacobians::Symbolic(j) => common(cx, symbolic(cx, j)),
+    }
+}
+
+/// Directions of the dual numbers in one pass of the automatic Jacobian.
+const CHUNK: usize = 8;
+
+/// `__jacobians` and `__manifold` by automatic differentiation.
+fn automatic(cx: &Ctx) -> TokenStream {
     let plan = cx.plan;
-    let Some(j) = &plan.jacobian else { return Items::default() };
     let l = &plan.layout;
-    let (rt, name) = (cx.rt, cx.name);
-    let (nq, n_speeds, nu, nx, nr) = (cx.nq, cx.n_speeds, cx.nu, cx.nx, cx.nr);
+    let rt = cx.rt;
+    let (nx, nr, np) = (cx.nx, cx.nr, cx.np);
+    let args = cx.data_args();
+    let error = quote!(#rt::__private::SingularMatrix);
+    let n = nx + nr;
+    let nc = l.dependent_states().len();
+    let (ncc, nvc) = (plan.constraints.configuration_residuals.len(), plan.constraints.velocity_residuals.len());
+    let rows_g: Vec<usize> = (0..ncc.min(nc)).collect();
+    let rows_v: Vec<usize> = (0..nvc).filter(|i| ncc + i < nc).collect();
+    let rows_v_at: Vec<usize> = rows_v.iter().map(|i| ncc + i).collect();
+    // Directions per pass: a few passes of narrow duals cost little more
+    // than one wide pass and keep a debug build's stack small (a 43-wide
+    // dual through the 20-link chain overflowed a test thread's 2 MiB).
+    let k = n.clamp(1, CHUNK);
+    let passes = n.div_ceil(k);
+    quote! {
+        /// The Jacobians of [`Self::rhs`] with respect to the state and to
+        /// the specified inputs: `rhs_generic` on dual numbers, a few
+        /// directions per pass.
+        #[doc(hidden)]
+        #[inline]
+        pub fn __jacobians(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<([[f64; #nx]; #nx], [[f64; #nr]; #nx]), #error> {
+            type D = #rt::__private::Dual<#k>;
+            let (ra, pa) = (specifieds.to_array(), constants.to_array());
+            let pd: [D; #np] = ::core::array::from_fn(|k| D::constant(pa[k]));
+            let mut j = [[0.0; #nx]; #nx];
+            let mut b = [[0.0; #nr]; #nx];
+            let mut pass = 0;
+            while pass < #passes {
+                // Direction `d` of this pass is state `d` (then specified
+                // `d - n_x`) for `d` in `pass * k ..`.
+                let first = pass * #k;
+                let seed = |value: f64, d: usize| if d >= first { D::variable(value, d - first) } else { D::constant(value) };
+                let xd: [D; #nx] = ::core::array::from_fn(|i| seed(x[i], i));
+                let rd: [D; #nr] = ::core::array::from_fn(|k| seed(ra[k], #nx + k));
+                let dx = Self::rhs_generic::<D>(D::constant(t), &xd, &rd, &pd)?;
+                for i in 0..#nx {
+                    for c in 0..#k {
+                        let d = first + c;
+                        if d < #nx {
+                            j[i][d] = dx[i].tangent[c];
+                        } else if d < #n {
+                            b[i][d - #nx] = dx[i].tangent[c];
+                        }
+                    }
+                }
+                pass += 1;
+            }
+            Ok((j, b))
+        }
+
+        /// The Jacobian of the configuration, then the velocity, constraint
+        /// residuals with respect to the state (dual numbers).
+        #[doc(hidden)]
+        #[inline]
+        pub fn __manifold(x: &[f64; #nx], r: &[f64; #nr], p: &[f64; #np]) -> [[f64; #nx]; #nc] {
+            type D = #rt::__private::Dual<#k>;
+            let rd: [D; #nr] = ::core::array::from_fn(|k| D::constant(r[k]));
+            let pd: [D; #np] = ::core::array::from_fn(|k| D::constant(p[k]));
+            let mut phi = [[0.0; #nx]; #nc];
+            let mut pass = 0;
+            while pass * #k < #nx {
+                let first = pass * #k;
+                let xd: [D; #nx] = ::core::array::from_fn(|i| if i >= first { D::variable(x[i], i - first) } else { D::constant(x[i]) });
+                let mut g = [<D as #rt::__private::Real>::ZERO; #ncc];
+                let mut jg = [[<D as #rt::__private::Real>::ZERO; #ncc]; #ncc];
+                Self::__configuration(<D as #rt::__private::Real>::ZERO, &xd, &rd, &pd, &mut g, &mut jg);
+                let mut v = [<D as #rt::__private::Real>::ZERO; #nvc];
+                Self::__velocity_residuals(<D as #rt::__private::Real>::ZERO, &xd, &rd, &pd, &mut v);
+                for c in 0..#k {
+                    let d = first + c;
+                    if d < #nx {
+                        #( phi[#rows_g][d] = g[#rows_g].tangent[c]; )*
+                        #( phi[#rows_v_at][d] = v[#rows_v].tangent[c]; )*
+                    }
+                }
+                pass += 1;
+            }
+            phi
+        }
+    }
+}
+
+/// `__jacobians` and `__manifold` from the macro's symbolic derivatives.
+fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
+    let plan = cx.plan;
+    let l = &plan.layout;
+    let rt = cx.rt;
+    let (nq, n_speeds, nu, nx, nr, np) = (cx.nq, cx.n_speeds, cx.nu, cx.nx, cx.nr, cx.np);
     let args = cx.data_args();
     let generic = cx.generic_args();
-    let nalgebra = quote!(#rt::__private::nalgebra);
     let error = quote!(#rt::__private::SingularMatrix);
 
     let prog = code(plan, &j.program);
-    let body = &prog.body;
     let p = &j.parts;
-    let assigns: TokenStream = [
+    let body = prog.finish(&[
         prog.assign_matrix(plan, "jq", &p.kinematic),
         prog.assign_matrix(plan, "jd", &p.dynamic),
         prog.assign_matrix(plan, "ja", &p.acceleration),
         prog.assign_matrix(plan, "bq", &p.input_kinematic),
         prog.assign_matrix(plan, "bd", &p.input_dynamic),
         prog.assign_matrix(plan, "ba", &p.input_acceleration),
-    ]
-    .into_iter()
-    .collect();
+    ]);
     let nlam = p.multipliers.len();
 
     // The accelerations (and multipliers) the symbolic parts take as inputs.
@@ -79,61 +177,31 @@ pub fn items(cx: &Ctx) -> Items {
         }
     };
 
-    // `linearize` in the independent states where there are dependent ones.
-    let dependent = l.dependent_states();
-    let independent = l.independent_states();
-    let nxi = independent.len();
-    let nc = dependent.len();
-    let state_names = l.state_names();
-    let independent_names = independent.iter().map(|&i| state_names[i].as_str());
-    let linearize = match &j.manifold {
-        None => quote! {
-            /// The linear model `x' = A x + B r` about the operating point
-            /// `(x, r)`, from the exact symbolic Jacobians (the same as
-            /// [`Self::linearize_all_states`] for a model without
-            /// constraints).
-            pub fn linearize(x: &[f64; #nx], #args) -> ::core::result::Result<(#nalgebra::SMatrix<f64, #nx, #nx>, #nalgebra::SMatrix<f64, #nx, #nr>), #error> {
-                Self::linearize_all_states(x, specifieds, constants)
-            }
-        },
+    let nc = l.dependent_states().len();
+    let manifold = match &j.manifold {
         Some(manifold) => {
             let mprog = code(plan, manifold);
-            let (mbody, massign) = (&mprog.body, mprog.assign_matrix(plan, "phi", &p.manifold));
+            let mbody = mprog.finish(&[mprog.assign_matrix(plan, "phi", &p.manifold)]);
             quote! {
                 #[doc(hidden)]
                 #[inline]
                 pub fn __manifold_jacobian<S: #rt::__private::Real>(#generic, phi: &mut [[S; #nx]; #nc]) {
                     #mbody
-                    #massign
                 }
 
-                /// The linear model `x_i' = A x_i + B r` in the independent
-                /// states ([`Self::INDEPENDENT_STATE_NAMES`]) about the
-                /// operating point `(x, r)`, which should satisfy the
-                /// constraints ([`Self::complete_state`]). The dependent
-                /// coordinates and speeds are eliminated with the
-                /// constraints' Jacobians (as SymPy's `Linearizer` does):
-                /// `A = S A_full T`, with `T` a basis of the constraint
-                /// manifold's tangent space and `S` the independent rows.
-                pub fn linearize(x: &[f64; #nx], #args) -> ::core::result::Result<(#nalgebra::SMatrix<f64, #nxi, #nxi>, #nalgebra::SMatrix<f64, #nxi, #nr>), #error> {
-                    const IND: [usize; #nxi] = [#(#independent),*];
-                    const DEP: [usize; #nc] = [#(#dependent),*];
-                    let (a, b) = Self::__jacobians(0.0, x, specifieds, constants)?;
+                /// The Jacobian of the configuration, then the velocity,
+                /// constraint residuals with respect to the state.
+                #[doc(hidden)]
+                pub fn __manifold(x: &[f64; #nx], r: &[f64; #nr], p: &[f64; #np]) -> [[f64; #nx]; #nc] {
                     let mut phi = [[0.0; #nx]; #nc];
-                    Self::__manifold_jacobian(0.0, x, &specifieds.to_array(), &constants.to_array(), &mut phi);
-                    let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)?;
-                    Ok((
-                        #nalgebra::SMatrix::<f64, #nxi, #nxi>::from_fn(|i, k| {
-                            (0..#nx).map(|j| a[IND[i]][j] * basis[j][k]).sum()
-                        }),
-                        #nalgebra::SMatrix::<f64, #nxi, #nr>::from_fn(|i, k| b[IND[i]][k]),
-                    ))
+                    Self::__manifold_jacobian(0.0, x, r, p, &mut phi);
+                    phi
                 }
             }
         }
+        None => TokenStream::new(),
     };
-
-    let inherent = quote! {
+    quote! {
         /// The parts of the Jacobian the macro derives symbolically:
         /// `dq'/dx`, `df/dx - (dM/dx) u'` (with the constraint forces'
         /// part `d(B^T lambda)/dx` when constrained) and the
@@ -154,15 +222,6 @@ pub fn items(cx: &Ctx) -> Items {
             ba: &mut [[S; #nr]; #nlam],
         ) {
             #body
-            #assigns
-        }
-
-        /// Exact Jacobian of [`Self::rhs`] with respect to the state
-        /// (row `i`: the derivatives of `x'_i`), from symbolic
-        /// derivatives; an error where the mass matrix is singular.
-        #[inline]
-        pub fn jacobian(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<[[f64; #nx]; #nx], #error> {
-            Ok(Self::__jacobians(t, x, specifieds, constants)?.0)
         }
 
         /// The Jacobians of [`Self::rhs`] with respect to the state and
@@ -198,8 +257,78 @@ pub fn items(cx: &Ctx) -> Items {
             Ok((j, b))
         }
 
+        #manifold
+    }
+}
+
+/// What both forms share: `jacobian`, `linearize_all_states`,
+/// `linearize` (in the independent states when there are dependent ones,
+/// through `__manifold`) and the `Model` twin.
+fn common(cx: &Ctx, parts: TokenStream) -> Items {
+    let plan = cx.plan;
+    let l = &plan.layout;
+    let (rt, name) = (cx.rt, cx.name);
+    let (nx, nr) = (cx.nx, cx.nr);
+    let args = cx.data_args();
+    let nalgebra = quote!(#rt::__private::nalgebra);
+    let error = quote!(#rt::__private::SingularMatrix);
+    let dependent = l.dependent_states();
+    let independent = l.independent_states();
+    let nxi = independent.len();
+    let nc = dependent.len();
+    let state_names = l.state_names();
+    let independent_names = independent.iter().map(|&i| state_names[i].as_str());
+    let linearize = if dependent.is_empty() {
+        quote! {
+            /// The linear model `x' = A x + B r` about the operating point
+            /// `(x, r)`, from the exact Jacobians (the same as
+            /// [`Self::linearize_all_states`] for a model without
+            /// constraints).
+            #[inline]
+            pub fn linearize(x: &[f64; #nx], #args) -> ::core::result::Result<(#nalgebra::SMatrix<f64, #nx, #nx>, #nalgebra::SMatrix<f64, #nx, #nr>), #error> {
+                Self::linearize_all_states(x, specifieds, constants)
+            }
+        }
+    } else {
+        quote! {
+            /// The linear model `x_i' = A x_i + B r` in the independent
+            /// states ([`Self::INDEPENDENT_STATE_NAMES`]) about the
+            /// operating point `(x, r)`, which should satisfy the
+            /// constraints ([`Self::complete_state`]). The dependent
+            /// coordinates and speeds are eliminated with the
+            /// constraints' Jacobians (as SymPy's `Linearizer` does):
+            /// `A = S A_full T`, with `T` a basis of the constraint
+            /// manifold's tangent space and `S` the independent rows.
+            #[inline]
+            pub fn linearize(x: &[f64; #nx], #args) -> ::core::result::Result<(#nalgebra::SMatrix<f64, #nxi, #nxi>, #nalgebra::SMatrix<f64, #nxi, #nr>), #error> {
+                const IND: [usize; #nxi] = [#(#independent),*];
+                const DEP: [usize; #nc] = [#(#dependent),*];
+                let (a, b) = Self::__jacobians(0.0, x, specifieds, constants)?;
+                let phi = Self::__manifold(x, &specifieds.to_array(), &constants.to_array());
+                let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)?;
+                Ok((
+                    #nalgebra::SMatrix::<f64, #nxi, #nxi>::from_fn(|i, k| {
+                        (0..#nx).map(|j| a[IND[i]][j] * basis[j][k]).sum()
+                    }),
+                    #nalgebra::SMatrix::<f64, #nxi, #nr>::from_fn(|i, k| b[IND[i]][k]),
+                ))
+            }
+        }
+    };
+    let inherent = quote! {
+        #parts
+
+        /// Exact Jacobian of [`Self::rhs`] with respect to the state
+        /// (row `i`: the derivatives of `x'_i`); an error where the mass
+        /// matrix is singular.
+        #[inline]
+        pub fn jacobian(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<[[f64; #nx]; #nx], #error> {
+            Ok(Self::__jacobians(t, x, specifieds, constants)?.0)
+        }
+
         /// The linear model `x' = A x + B r` in the full state about the
-        /// operating point `(x, r)`, from the exact symbolic Jacobians.
+        /// operating point `(x, r)`, from the exact Jacobians.
+        #[inline]
         pub fn linearize_all_states(x: &[f64; #nx], #args) -> ::core::result::Result<(#nalgebra::SMatrix<f64, #nx, #nx>, #nalgebra::SMatrix<f64, #nx, #nr>), #error> {
             let (a, b) = Self::__jacobians(0.0, x, specifieds, constants)?;
             Ok((

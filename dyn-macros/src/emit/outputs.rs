@@ -13,7 +13,7 @@ pub fn items(cx: &Ctx) -> Items {
     let generic = cx.generic_args();
     let program = &plan.outputs.program;
     let prog = code(plan, program);
-    let (body, assigns) = (&prog.body, prog.assign("out", &program.roots));
+    let body = prog.finish(&[prog.assign("out", &program.roots)]);
     let names = plan.layout.output_names.iter().map(|s| s.as_str());
     let no = plan.layout.output_names.len();
     let inherent = quote! {
@@ -24,7 +24,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __outputs<S: #rt::__private::Real>(#generic, out: &mut [S; #no]) {
             #body
-            #assigns
         }
 
         /// The outputs declared in `outputs { .. }` (energies, positions, ...)

@@ -77,15 +77,14 @@ pub fn items(cx: &Ctx) -> Items {
             Self::__rhs_numeric(t, x, &specifieds.to_array(), &constants.to_array())
         }
     };
-    let generic_fn = |symbolic: TokenStream| {
+    let generic_fn = |body: TokenStream| {
         quote! {
             /// [`Self::rhs`] in any scalar type `S` (`f32` or `f64`), on plain
             /// arrays (`NameConstants::to_scalars`, `NameState::to_scalars`):
             /// the same straight-line program, allocation-free and `no_std`.
             #[inline]
             pub fn rhs_generic<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
-                #symbolic
-                Self::__rhs_numeric(t, x, r, p)
+                #body
             }
         }
     };
@@ -93,15 +92,15 @@ pub fn items(cx: &Ctx) -> Items {
     let inherent = match &plan.dynamics {
         Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
             let prog = code(plan, program);
-            let body = &prog.body;
+
             let all_slots = (0..nq).chain(slots.iter().copied()).chain(dependent_slots.iter().copied());
             let values = plan.eval.qdot.iter().chain(accelerations).chain(dependent_rates);
-            let mut assigns = TokenStream::new();
+            let mut assigns = String::new();
             for (slot, e) in all_slots.zip(values) {
-                let t = &prog.roots[e];
-                assigns.extend(quote!(dx[#slot] = #t;));
+                assigns.push_str(&format!("dx[{slot}] = {};\n", prog.root(*e)));
             }
-            assigns.extend(prog.assign("piv", pivots));
+            assigns.push_str(&prog.assign("piv", pivots));
+            let body = prog.finish(&[assigns]);
             let generic_rhs = generic_fn(quote! {
                 let mut dx = [S::ZERO; #nx];
                 let mut piv = [S::ZERO; #nu];
@@ -109,6 +108,7 @@ pub fn items(cx: &Ctx) -> Items {
                 if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
                     return Ok(dx);
                 }
+                Self::__rhs_numeric(t, x, r, p)
             });
             quote! {
                 /// `x' = [q', u']` as one straight-line program (generic over the
@@ -118,7 +118,6 @@ pub fn items(cx: &Ctx) -> Items {
                 #[inline]
                 pub fn __rhs<S: #rt::__private::Real>(#generic, dx: &mut [S; #nx], piv: &mut [S; #nu]) {
                     #body
-                    #assigns
                 }
 
                 /// State derivative `x' = [q', M^-1 f]`. Allocation-free; an
@@ -146,7 +145,7 @@ pub fn items(cx: &Ctx) -> Items {
             }
         }
         Dynamics::Numeric => {
-            let generic_rhs = generic_fn(TokenStream::new());
+            let generic_rhs = generic_fn(quote!(Self::__rhs_numeric(t, x, r, p)));
             quote! {
                 /// State derivative `x' = [q', M^-1 f]`: the emitted mass matrix
                 /// and forcing and a Cholesky solve (LU when not positive
@@ -167,22 +166,25 @@ pub fn items(cx: &Ctx) -> Items {
             let ind = l.independent_speeds();
             let dep = &l.dependent_speeds;
             let ni = ind.len();
+            let generic_rhs = generic_fn(quote!(Self::__rhs_reduced(t, x, r, p)));
             quote! {
-                /// State derivative `x' = [q', u']`: Kane's equations over all
-                /// speeds reduced to the independent ones at run time with the
-                /// velocity constraints. Allocation-free; an error if the
-                /// reduced mass matrix or the dependent-speed block of the
-                /// constraints is singular at `x`.
+                /// `x' = [q', u']`: Kane's equations over all speeds reduced to the
+                /// independent ones with the velocity constraints
+                /// (`B u' + B' u = 0`), numerically, in any scalar type.
+                #[doc(hidden)]
                 #[inline]
-                pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
-                    let (qd, mm, f) = Self::__eval_f64(t, x, specifieds, constants);
-                    let mut b = [[0.0; #n_speeds]; #nvc];
-                    let mut bu = [0.0; #nvc];
-                    Self::__constraint_matrices(t, x, &specifieds.to_array(), &constants.to_array(), &mut b, &mut bu);
+                pub fn __rhs_reduced<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                    let mut qd = [S::ZERO; #nq];
+                    let mut mm = [[S::ZERO; #nu]; #nu];
+                    let mut f = [S::ZERO; #nu];
+                    Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
+                    let mut b = [[S::ZERO; #n_speeds]; #nvc];
+                    let mut bu = [S::ZERO; #nvc];
+                    Self::__constraint_matrices(t, x, r, p, &mut b, &mut bu);
                     const IND: [usize; #ni] = [#(#ind),*];
                     const DEP: [usize; #nvc] = [#(#dep),*];
                     let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
-                    let mut dx = [0.0; #nx];
+                    let mut dx = [S::ZERO; #nx];
                     let mut i = 0;
                     while i < #nq {
                         dx[i] = qd[i];
@@ -195,10 +197,22 @@ pub fn items(cx: &Ctx) -> Items {
                     Ok(dx)
                 }
 
+                /// State derivative `x' = [q', u']`: Kane's equations over all
+                /// speeds reduced to the independent ones at run time with the
+                /// velocity constraints. Allocation-free; an error if the
+                /// reduced mass matrix or the dependent-speed block of the
+                /// constraints is singular at `x`.
+                #[inline]
+                pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    Self::__rhs_reduced(t, x, &specifieds.to_array(), &constants.to_array())
+                }
+
                 /// The same as `rhs` (the numeric reduction pivots already).
                 pub fn rhs_pivoting(t: f64, x: &[f64; #nx], #args) -> #result {
                     Self::rhs(t, x, specifieds, constants)
                 }
+
+                #generic_rhs
             }
         }
     };

@@ -7,8 +7,8 @@
 use super::print::{print, Printer, Term};
 use crate::plan::{ModelPlan, Program, Source};
 use crate::sym::{Func, FxMap, Id};
-use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use proc_macro2::TokenStream;
+use quote::quote;
 
 /// Above this many temporaries a function uses a slot array in debug builds.
 pub const MAX_LETS: usize = 1500;
@@ -19,149 +19,157 @@ pub struct Rust {
     slots: bool,
 }
 
+/// A finite float as Rust source: the shortest text that reads back to it,
+/// always with a `.` or an exponent.
+fn float(x: f64) -> String {
+    let s = format!("{x:?}");
+    if s.contains(['.', 'e', 'E']) || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+// Programs are printed as text and parsed into tokens once per function:
+// inside the compiler every token built one at a time is a call across the
+// proc-macro bridge, which took most of the emitter's time (BENCHMARKS.md).
 impl Printer for Rust {
-    type Expr = TokenStream;
+    type Expr = String;
 
-    fn number(&self, x: f64) -> TokenStream {
-        let lit = Literal::f64_unsuffixed(x.abs());
+    fn number(&self, x: f64) -> String {
         if x < 0.0 {
-            quote!(-S::from_f64(#lit))
+            format!("-S::from_f64({})", float(-x))
         } else {
-            quote!(S::from_f64(#lit))
+            format!("S::from_f64({})", float(x))
         }
     }
 
-    fn pi(&self) -> TokenStream {
-        quote!(S::PI)
+    fn pi(&self) -> String {
+        "S::PI".into()
     }
 
-    fn source(&self, source: Source) -> TokenStream {
+    fn source(&self, source: Source) -> String {
         match source {
-            Source::State(i) => quote!(x[#i]),
-            Source::Specified(i) => quote!(r[#i]),
-            Source::Constant(i) => quote!(p[#i]),
-            Source::Acceleration(i) => quote!(ud[#i]),
-            Source::Multiplier(i) => quote!(lam[#i]),
-            Source::Time => quote!(t),
+            Source::State(i) => format!("x[{i}]"),
+            Source::Specified(i) => format!("r[{i}]"),
+            Source::Constant(i) => format!("p[{i}]"),
+            Source::Acceleration(i) => format!("ud[{i}]"),
+            Source::Multiplier(i) => format!("lam[{i}]"),
+            Source::Time => "t".into(),
         }
     }
 
-    fn temporary(&self, k: usize) -> TokenStream {
-        let id = format_ident!("t{}", k);
+    fn temporary(&self, k: usize) -> String {
         if self.slots {
-            quote!(__tv!(#id, #k))
+            format!("__tv!(t{k}, {k})")
         } else {
-            quote!(#id)
+            format!("t{k}")
         }
     }
 
-    fn sum(&self, terms: Vec<Term<TokenStream>>, constant: f64) -> TokenStream {
-        // Extended in place: `quote!(#out + #term)` would copy the whole sum
-        // at every term (quadratic in its length).
-        let mut out = TokenStream::new();
+    fn sum(&self, terms: Vec<Term<String>>, constant: f64) -> String {
+        let mut out = String::from("(");
         for (i, term) in terms.into_iter().enumerate() {
             if i > 0 || term.negative {
-                out.extend(if term.negative { quote!(-) } else { quote!(+) });
+                out.push_str(if term.negative { " - " } else { " + " });
             }
             if let Some(c) = term.coefficient {
-                out.extend(self.number(c));
-                out.extend(quote!(*));
+                out.push_str(&self.number(c));
+                out.push_str(" * ");
             }
-            out.extend(term.value);
+            out.push_str(&term.value);
         }
         if constant != 0.0 {
-            out.extend(if constant < 0.0 { quote!(-) } else { quote!(+) });
-            out.extend(self.number(constant.abs()));
+            out.push_str(if constant < 0.0 { " - " } else { " + " });
+            out.push_str(&self.number(constant.abs()));
         }
-        parenthesized(out)
+        out.push(')');
+        out
     }
 
-    fn product(&self, numerator: Vec<TokenStream>, denominator: Vec<TokenStream>) -> TokenStream {
-        let join = |list: Vec<TokenStream>| {
-            let mut out = TokenStream::new();
-            if list.is_empty() {
-                out.extend(quote!(S::ONE));
-            }
-            for (i, x) in list.into_iter().enumerate() {
-                if i > 0 {
-                    out.extend(quote!(*));
-                }
-                out.extend(x);
-            }
-            out
-        };
-        let n = join(numerator);
+    fn product(&self, numerator: Vec<String>, denominator: Vec<String>) -> String {
+        let join = |list: Vec<String>| if list.is_empty() { "S::ONE".to_string() } else { list.join(" * ") };
         if denominator.is_empty() {
-            return parenthesized(n);
+            format!("({})", join(numerator))
+        } else {
+            format!("({} / ({}))", join(numerator), join(denominator))
         }
-        let mut out = n;
-        out.extend(quote!(/));
-        out.extend(parenthesized(join(denominator)));
-        parenthesized(out)
     }
 
-    fn powi(&self, base: TokenStream, exponent: i32) -> TokenStream {
-        quote!(S::powi(#base, #exponent))
+    fn powi(&self, base: String, exponent: i32) -> String {
+        format!("S::powi({base}, {exponent})")
     }
 
-    fn sqrt(&self, base: TokenStream) -> TokenStream {
-        quote!(S::sqrt(#base))
+    fn sqrt(&self, base: String) -> String {
+        format!("S::sqrt({base})")
     }
 
-    fn powf(&self, base: TokenStream, exponent: TokenStream) -> TokenStream {
-        quote!(S::powf(#base, #exponent))
+    fn powf(&self, base: String, exponent: String) -> String {
+        format!("S::powf({base}, {exponent})")
     }
 
-    fn call(&self, f: Func, x: TokenStream) -> TokenStream {
-        let f = format_ident!("{}", f.name());
-        quote!(S::#f(#x))
+    fn call(&self, f: Func, x: String) -> String {
+        format!("S::{}({x})", f.name())
     }
 
-    fn atan2(&self, y: TokenStream, x: TokenStream) -> TokenStream {
-        quote!(S::atan2(#y, #x))
+    fn atan2(&self, y: String, x: String) -> String {
+        format!("S::atan2({y}, {x})")
     }
 }
 
-/// `(tokens)`, moving the tokens into the group rather than copying them.
-fn parenthesized(tokens: TokenStream) -> TokenStream {
-    proc_macro2::TokenTree::Group(proc_macro2::Group::new(proc_macro2::Delimiter::Parenthesis, tokens)).into()
-}
-
-/// A program as Rust: the bindings, then each root's tokens.
+/// A program as Rust text: the bindings, then each root's expression.
 pub struct Code {
-    pub body: TokenStream,
-    pub roots: FxMap<Id, TokenStream>,
+    text: String,
+    roots: FxMap<Id, String>,
 }
 
 impl Code {
+    /// The expression of `root` (a temporary's name when it is one).
+    pub fn root(&self, root: Id) -> &str {
+        self.roots.get(&root).map_or("S::ZERO", |s| s.as_str())
+    }
+
     /// `target[i] = root_i;` for each root.
-    pub fn assign(&self, target: &str, roots: &[Id]) -> TokenStream {
-        let target = format_ident!("{}", target);
-        roots
-            .iter()
-            .enumerate()
-            .map(|(i, e)| {
-                let t = &self.roots[e];
-                quote!(#target[#i] = #t;)
-            })
-            .collect()
+    pub fn assign(&self, target: &str, roots: &[Id]) -> String {
+        let mut out = String::new();
+        for (i, e) in roots.iter().enumerate() {
+            out.push_str(&format!("{target}[{i}] = {};\n", self.root(*e)));
+        }
+        out
     }
 
     /// `target[i][j] = root_ij;` for each structurally non-zero entry (the
     /// target starts zeroed).
-    pub fn assign_matrix<R: AsRef<[Id]>>(&self, plan: &ModelPlan, target: &str, rows: &[R]) -> TokenStream {
-        let target = format_ident!("{}", target);
-        let mut out = TokenStream::new();
+    pub fn assign_matrix<R: AsRef<[Id]>>(&self, plan: &ModelPlan, target: &str, rows: &[R]) -> String {
+        let mut out = String::new();
         for (i, row) in rows.iter().enumerate() {
             for (j, e) in row.as_ref().iter().enumerate() {
                 if !plan.arena.is_zero(*e) {
-                    let t = &self.roots[e];
-                    out.extend(quote!(#target[#i][#j] = #t;));
+                    out.push_str(&format!("{target}[{i}][{j}] = {};\n", self.root(*e)));
                 }
             }
         }
         out
     }
+
+    /// The bindings followed by `statements` (assignments of the roots), as
+    /// tokens: one parse for the whole function body.
+    pub fn finish(&self, statements: &[String]) -> TokenStream {
+        let mut text = self.text.clone();
+        for s in statements {
+            text.push_str(s);
+        }
+        parse(&text)
+    }
+}
+
+/// Rust source the printer wrote, as tokens; the printer writes only
+/// well-formed code, so a failure is reported, not a panic.
+pub fn parse(text: &str) -> TokenStream {
+    text.parse().unwrap_or_else(|e| {
+        let message = format!("rudy: internal error: the emitted program does not parse ({e})");
+        quote!(::core::compile_error!(#message);)
+    })
 }
 
 /// `program` printed as Rust.
@@ -169,32 +177,27 @@ pub fn code(plan: &ModelPlan, program: &Program) -> Code {
     let slots = program.bound.len() > MAX_LETS;
     let printer = Rust { slots };
     let printed = print(plan, program, &printer);
-    let mut body = TokenStream::new();
+    let mut text = String::new();
     if slots {
         // A debug build writes the temporaries into one array and a release
         // build still binds them with `let`s: an array of thousands of slots
         // took the 20-body 3D chain's release build from 25 s to 62 s.
         let n = program.bound.len();
-        body.extend(quote! {
-            #[cfg(debug_assertions)]
-            let mut __t = [S::ZERO; #n];
-            #[cfg(debug_assertions)]
-            macro_rules! __tv { ($i:ident, $k:literal) => { __t[$k] }; }
-            #[cfg(not(debug_assertions))]
-            macro_rules! __tv { ($i:ident, $k:literal) => { $i }; }
-            #[cfg(debug_assertions)]
-            macro_rules! __tset { ($i:ident, $k:literal, $e:expr) => { __t[$k] = $e; }; }
-            #[cfg(not(debug_assertions))]
-            macro_rules! __tset { ($i:ident, $k:literal, $e:expr) => { let $i = $e; }; }
-        });
+        text.push_str(&format!(
+            "#[cfg(debug_assertions)] let mut __t = [S::ZERO; {n}];
+#[cfg(debug_assertions)] macro_rules! __tv {{ ($i:ident, $k:literal) => {{ __t[$k] }}; }}
+#[cfg(not(debug_assertions))] macro_rules! __tv {{ ($i:ident, $k:literal) => {{ $i }}; }}
+#[cfg(debug_assertions)] macro_rules! __tset {{ ($i:ident, $k:literal, $e:expr) => {{ __t[$k] = $e; }}; }}
+#[cfg(not(debug_assertions))] macro_rules! __tset {{ ($i:ident, $k:literal, $e:expr) => {{ let $i = $e; }}; }}
+"
+        ));
     }
     for (k, e) in printed.temporaries.into_iter().enumerate() {
-        let id = format_ident!("t{}", k);
         if slots {
-            body.extend(quote!(__tset!(#id, #k, #e);));
+            text.push_str(&format!("__tset!(t{k}, {k}, {e});\n"));
         } else {
-            body.extend(quote!(let #id = #e;));
+            text.push_str(&format!("let t{k} = {e};\n"));
         }
     }
-    Code { body, roots: printed.roots }
+    Code { text, roots: printed.roots }
 }

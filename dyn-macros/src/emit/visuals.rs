@@ -15,9 +15,9 @@ pub fn items(cx: &Ctx) -> Items {
     let constants = &cx.constants;
     let nv = v.infos.len();
     let poses = code(plan, &v.poses);
-    let (pose_body, pose_assigns) = (&poses.body, poses.assign_matrix(plan, "out", &v.pose_rows));
+    let pose_body = poses.finish(&[poses.assign_matrix(plan, "out", &v.pose_rows)]);
     let dims = code(plan, &v.dimensions);
-    let (dim_body, dim_assigns) = (&dims.body, dims.assign_matrix(plan, "out", &v.dimension_rows));
+    let dim_body = dims.finish(&[dims.assign_matrix(plan, "out", &v.dimension_rows)]);
     let infos = v.infos.iter().map(|info| {
         let (name, color, material) = (&info.name, &info.color, &info.material);
         let shape = format_ident!("{}", info.shape);
@@ -41,7 +41,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __visual_poses<S: #rt::__private::Real>(#generic, out: &mut [[S; 12]; #nv]) {
             #pose_body
-            #pose_assigns
         }
 
         /// Every visual's 4x4 transform (column-major, as `glam::Mat4`
@@ -81,7 +80,6 @@ pub fn items(cx: &Ctx) -> Items {
         #[inline]
         pub fn __visual_dimensions<S: #rt::__private::Real>(#generic, out: &mut [[S; 3]; #nv]) {
             #dim_body
-            #dim_assigns
         }
     };
     let model = quote! {
