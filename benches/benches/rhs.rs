@@ -229,3 +229,28 @@ fn chaos_jacobian(b: divan::Bencher) {
     let x = [0.78, 0.01, 0.1, -0.2];
     b.bench(|| ChaosPendulum::jacobian(0.0, black_box(&x), &ChaosPendulumSpecifieds {}, black_box(&p)));
 }
+
+/// The bicycle's generated program alone (q', M, f, B, B' u), without the
+/// numeric reduction: what the solve costs is the difference to `bicycle`.
+#[divan::bench]
+fn bicycle_program_only(b: divan::Bencher) {
+    use bicycle::*;
+    let p = benchmark_params().to_array();
+    let x = upright_state(&benchmark_params(), 5.0).unwrap();
+    let r = [0.0; 3];
+    b.bench(|| {
+        let (mut qd, mut mm, mut f, mut bm, mut bu) = ([0.0; 4], [[0.0; 6]; 6], [0.0; 6], [[0.0; 6]; 3], [0.0; 3]);
+        CarvalloWhipple::__reduced_parts(
+            0.0,
+            black_box(&x),
+            &r,
+            black_box(&p),
+            &mut qd,
+            &mut mm,
+            &mut f,
+            &mut bm,
+            &mut bu,
+        );
+        (qd, mm, f, bm, bu)
+    });
+}

@@ -57,6 +57,7 @@ pub enum Source {
 
 /// A straight-line program computing some roots: the nodes that get a
 /// temporary, in topological order, the rest inlined into their one user.
+#[derive(Clone)]
 pub struct Program {
     /// The roots asked for, in order.
     pub roots: Vec<Id>,
@@ -71,6 +72,20 @@ pub struct Program {
 impl Program {
     pub fn empty() -> Program {
         Program { roots: Vec::new(), optimized: Vec::new(), bound: Vec::new(), ops: 0 }
+    }
+
+    /// What `roots` (some of this program's roots) need of it: the
+    /// temporaries they reach and their operations. Several functions can
+    /// then share one schedule (one optimization) and each print only its
+    /// part.
+    pub fn part(&self, arena: &Arena, roots: &[Id]) -> Program {
+        let image: FxMap<Id, Id> = self.roots.iter().copied().zip(self.optimized.iter().copied()).collect();
+        let optimized: Vec<Id> = roots.iter().map(|r| image.get(r).copied().unwrap_or(*r)).collect();
+        let order = arena.reachable(&optimized);
+        let reached: FxMap<Id, ()> = order.iter().map(|&id| (id, ())).collect();
+        let bound = self.bound.iter().copied().filter(|b| reached.contains_key(b)).collect();
+        let ops = order.iter().filter(|&&id| !arena.free(id).is_empty()).map(|&id| local_ops(arena, id)).sum();
+        Program { roots: roots.to_vec(), optimized, bound, ops }
     }
 }
 
@@ -150,9 +165,9 @@ pub enum Dynamics {
     /// solved numerically.
     Numeric,
     /// Kane's equations over all speeds, reduced to the independent ones at
-    /// run time with the velocity constraints `B u' + B' u = 0`
-    /// ([`Constraints::matrix`] holds `B` and `B' u`).
-    Reduced,
+    /// run time with the velocity constraints `B u' + B' u = 0`: one program
+    /// for `q'`, `M`, `f`, `B` and `B' u`, which share their trigonometry.
+    Reduced { program: Program },
 }
 
 /// The evaluation of `q'`, `M` (upper triangle) and `f`, one program: they
@@ -334,6 +349,7 @@ impl Scheduler {
             }
             self.folded.insert(c, v);
         }
+        // `RUDY_TIMING_PROGRAMS=1`: each program's optimize and schedule time.
         if std::env::var_os("RUDY_TIMING_PROGRAMS").is_some() {
             eprintln!(
                 "program: {} roots, optimize {:.1} ms, schedule {:.1} ms, {} ops",
@@ -474,23 +490,44 @@ pub fn plan(
         folded: FxMap::default(),
         non_finite: None,
     };
-    let eval = s.eval(&eqs);
-    let dynamics = if reduced {
-        Dynamics::Reduced
+    // One schedule for the evaluation and rhs (or the run-time reduction's
+    // matrices), which share their subexpressions: optimized once, each
+    // function printing its part.
+    let eval_roots = Scheduler::eval_roots(&eqs);
+    let (eval, dynamics) = if reduced {
+        let roots: Vec<Id> = eval_roots
+            .iter()
+            .chain(eqs.constraint_matrix.iter().flatten())
+            .chain(eqs.constraint_rates.iter().flatten())
+            .copied()
+            .collect();
+        let combined = s.program(&roots);
+        (s.eval(&eqs, combined.part(&s.arena, &eval_roots)), Dynamics::Reduced { program: combined })
     } else if symbolic {
         let Solved { accelerations, pivots, dependent_rates } = solved;
-        let roots: Vec<Id> =
+        let rhs_roots: Vec<Id> =
             eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
-        Dynamics::Symbolic { program: s.program(&roots), accelerations, pivots, dependent_rates }
+        let combined = s.program(&[eval_roots.clone(), rhs_roots.clone()].concat());
+        let program = combined.part(&s.arena, &rhs_roots);
+        (
+            s.eval(&eqs, combined.part(&s.arena, &eval_roots)),
+            Dynamics::Symbolic { program, accelerations, pivots, dependent_rates },
+        )
     } else {
-        Dynamics::Numeric
+        let program = s.program(&eval_roots);
+        (s.eval(&eqs, program), Dynamics::Numeric)
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
         None if ast.exact_jacobian => Jacobians::Automatic,
         None => Jacobians::None,
     };
-    let constraints = s.constraints(&eqs);
+    // The run-time reduction's B and B' u are already in rhs's schedule.
+    let reduction = match &dynamics {
+        Dynamics::Reduced { program } => Some(program),
+        _ => None,
+    };
+    let constraints = s.constraints(&eqs, reduction);
     let outputs = Outputs { program: s.program(&outputs) };
     let visuals = Visuals {
         infos,
@@ -677,7 +714,8 @@ fn unused(m: &Mechanics, layout: &Layout, eqs: &Equations) -> Vec<Unused> {
 
 impl Scheduler {
     /// `q'`, `M`'s upper triangle and `f`, one program.
-    fn eval(&mut self, eqs: &Equations) -> Eval {
+    /// `q'`, `M`'s upper triangle and `f`, in the order the emitter assigns.
+    fn eval_roots(eqs: &Equations) -> Vec<Id> {
         let nu = eqs.forcing.len();
         let mut roots: Vec<Id> = eqs.qdot.clone();
         for r in 0..nu {
@@ -686,8 +724,14 @@ impl Scheduler {
             }
         }
         roots.extend(eqs.forcing.iter().copied());
+        roots
+    }
+
+    /// The evaluation of `q'`, `M` and `f` with its scheduled `program`.
+    fn eval(&self, eqs: &Equations, program: Program) -> Eval {
+        let nu = eqs.forcing.len();
         Eval {
-            program: self.program(&roots),
+            program,
             diagonal: (0..nu).all(|r| (0..nu).all(|c| r == c || self.arena.is_zero(eqs.mass_matrix[r][c]))),
             qdot: eqs.qdot.clone(),
             mass_matrix: eqs.mass_matrix.clone(),
@@ -715,7 +759,8 @@ impl Scheduler {
         JacobianPlan { program, parts, manifold }
     }
 
-    fn constraints(&mut self, eqs: &Equations) -> Constraints {
+    /// The constraints' programs; `B` and `B' u` from `scheduled` when given.
+    fn constraints(&mut self, eqs: &Equations, scheduled: Option<&Program>) -> Constraints {
         let configuration_roots: Vec<Id> =
             eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
         let b_dot_u = eqs.constraint_rates.clone().unwrap_or_default();
@@ -724,7 +769,10 @@ impl Scheduler {
         Constraints {
             configuration: self.program(&configuration_roots),
             velocity: self.program(&eqs.velocity_residuals),
-            matrix: self.program(&matrix_roots),
+            matrix: match scheduled {
+                Some(p) => p.part(&self.arena, &matrix_roots),
+                None => self.program(&matrix_roots),
+            },
             dependent_rates: self.program(&dependent_rate_roots),
             configuration_residuals: eqs.configuration_residuals.clone(),
             configuration_jacobian: eqs.configuration_jacobian.clone(),
@@ -830,7 +878,8 @@ impl ModelPlan {
     pub fn rhs_ops(&self) -> usize {
         match &self.dynamics {
             Dynamics::Symbolic { program, .. } => program.ops,
-            Dynamics::Numeric | Dynamics::Reduced => self.eval.program.ops,
+            Dynamics::Reduced { program } => program.ops,
+            Dynamics::Numeric => self.eval.program.ops,
         }
     }
 }

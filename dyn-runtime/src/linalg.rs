@@ -480,36 +480,28 @@ impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolv
                 c[i][k] = col[i];
             }
         }
-        // T (NU x NI), then T^T M T skipping M's zeros.
-        let mut t = [[S::ZERO; NI]; NU];
-        for k in 0..NI {
-            t[independent[k]][k] = S::ONE;
-        }
-        for i in 0..ND {
-            t[dependent[i]] = c[i];
-        }
-        let mut mt = [[S::ZERO; NI]; NU];
-        for r in 0..NU {
-            for s in 0..NU {
-                let v = m[r][s];
-                if v != S::ZERO {
-                    for k in 0..NI {
-                        let x = v * t[s][k];
-                        mt[r][k] += x;
-                    }
+        // T^T M T with T = [I; C] (rows in the speeds' order), by blocks:
+        // M_ii + M_id C + C^T (M_di + M_dd C), without forming T.
+        let mut w = [[S::ZERO; NI]; ND];
+        for (i, row) in w.iter_mut().enumerate() {
+            let r = m[dependent[i]];
+            for (k, wk) in row.iter_mut().enumerate() {
+                let mut v = r[independent[k]];
+                for j in 0..ND {
+                    v += r[dependent[j]] * c[j][k];
                 }
+                *wk = v;
             }
         }
         let mut reduced = [[S::ZERO; NI]; NI];
         for a in 0..NI {
-            for r in 0..NU {
-                let ta = t[r][a];
-                if ta != S::ZERO {
-                    for k in 0..NI {
-                        let x = ta * mt[r][k];
-                        reduced[a][k] += x;
-                    }
+            let r = m[independent[a]];
+            for k in 0..NI {
+                let mut v = r[independent[k]];
+                for j in 0..ND {
+                    v += r[dependent[j]] * c[j][k] + c[j][a] * w[j][k];
                 }
+                reduced[a][k] = v;
             }
         }
         let (reduced, reduced_piv) = match cholesky_factor(reduced) {

@@ -71,23 +71,8 @@ pub fn items(cx: &Ctx) -> Items {
         _ => 0,
     };
 
-    // One program for q', M (upper triangle) and f.
-    let e = &plan.eval;
-    let prog = code(plan, &e.program);
-    let mut assigns = prog.assign("qd", &e.qdot);
-    for (r, row) in e.mass_matrix.iter().enumerate() {
-        for (s, &id) in row.iter().enumerate().skip(r) {
-            if plan.arena.is_zero(id) {
-                continue;
-            }
-            assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
-            if r != s {
-                assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
-            }
-        }
-    }
-    assigns.push_str(&prog.assign("f", &e.forcing));
-    let body = prog.finish(&[assigns]);
+    // q', M (upper triangle) and f: their part of the model's schedule.
+    let body = eval_body(cx);
     // The state slot of each of the mass matrix's speeds; the others
     // (dependent speeds eliminated symbolically) have unit rows.
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
@@ -218,4 +203,25 @@ pub fn items(cx: &Ctx) -> Items {
         type OutputVector = [f64; #no];
     };
     Items { inherent, model }
+}
+
+/// The body of `__eval`: the evaluation program and its assignments.
+fn eval_body(cx: &Ctx) -> proc_macro2::TokenStream {
+    let plan = cx.plan;
+    let e = &plan.eval;
+    let prog = code(plan, &e.program);
+    let mut assigns = prog.assign("qd", &e.qdot);
+    for (r, row) in e.mass_matrix.iter().enumerate() {
+        for (s, &id) in row.iter().enumerate().skip(r) {
+            if plan.arena.is_zero(id) {
+                continue;
+            }
+            assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
+            if r != s {
+                assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
+            }
+        }
+    }
+    assigns.push_str(&prog.assign("f", &e.forcing));
+    prog.finish(&[assigns])
 }

@@ -161,13 +161,46 @@ pub fn items(cx: &Ctx) -> Items {
                 #generic_rhs
             }
         }
-        Dynamics::Reduced => {
-            let nvc = plan.constraints.b.len();
+        Dynamics::Reduced { program } => {
+            let c = &plan.constraints;
+            let nvc = c.b.len();
             let ind = l.independent_speeds();
             let dep = &l.dependent_speeds;
             let ni = ind.len();
+            let e = &plan.eval;
+            let prog = code(plan, program);
+            let mut assigns = prog.assign("qd", &e.qdot);
+            for (r, row) in e.mass_matrix.iter().enumerate() {
+                for (s, &id) in row.iter().enumerate().skip(r) {
+                    if !plan.arena.is_zero(id) {
+                        assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
+                        if r != s {
+                            assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
+                        }
+                    }
+                }
+            }
+            assigns.push_str(&prog.assign("f", &e.forcing));
+            assigns.push_str(&prog.assign_matrix(plan, "b", &c.b));
+            assigns.push_str(&prog.assign("bu", &c.b_dot_u));
+            let body = prog.finish(&[assigns]);
             let generic_rhs = generic_fn(quote!(Self::__rhs_reduced(t, x, r, p)));
             quote! {
+                /// `q'`, `M`, `f`, `B` and `B' u` as one program (they share
+                /// their trigonometry), generic over the scalar type.
+                #[doc(hidden)]
+                #[inline]
+                pub fn __reduced_parts<S: #rt::__private::Real>(
+                    #generic,
+                    qd: &mut [S; #nq],
+                    mm: &mut [[S; #nu]; #nu],
+                    f: &mut [S; #nu],
+                    b: &mut [[S; #n_speeds]; #nvc],
+                    bu: &mut [S; #nvc],
+                ) {
+                    #body
+                }
+
                 /// `x' = [q', u']`: Kane's equations over all speeds reduced to the
                 /// independent ones with the velocity constraints
                 /// (`B u' + B' u = 0`), numerically, in any scalar type.
@@ -177,10 +210,9 @@ pub fn items(cx: &Ctx) -> Items {
                     let mut qd = [S::ZERO; #nq];
                     let mut mm = [[S::ZERO; #nu]; #nu];
                     let mut f = [S::ZERO; #nu];
-                    Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
                     let mut b = [[S::ZERO; #n_speeds]; #nvc];
                     let mut bu = [S::ZERO; #nvc];
-                    Self::__constraint_matrices(t, x, r, p, &mut b, &mut bu);
+                    Self::__reduced_parts(t, x, r, p, &mut qd, &mut mm, &mut f, &mut b, &mut bu);
                     const IND: [usize; #ni] = [#(#ind),*];
                     const DEP: [usize; #nvc] = [#(#dep),*];
                     let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
