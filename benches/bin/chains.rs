@@ -1,0 +1,78 @@
+//! rudy's side of the peer comparison (`benches/compare/peers_native.py`):
+//! the planar chain `n_link_pendulum_on_cart!` at a state read from a file,
+//! timed in a tight loop as the peers' C and C++ loops time theirs.
+//!
+//! `chains pend N STATE.txt CALLS BLOCKS`: STATE.txt holds the n + 1
+//! coordinates then the n + 1 speeds in rudy's (PyDy's) convention, every
+//! angle absolute from the horizontal. Prints one per-call microseconds line
+//! per block, then `qacc` and the accelerations `u'` at the state.
+
+use rudy::{Model, StateVector};
+use std::hint::black_box;
+use std::time::Instant;
+
+rudy::n_link_pendulum_on_cart!(pub struct Pend1, 1);
+rudy::n_link_pendulum_on_cart!(pub struct Pend2, 2);
+rudy::n_link_pendulum_on_cart!(pub struct Pend5, 5);
+rudy::n_link_pendulum_on_cart!(pub struct Pend10, 10);
+rudy::n_link_pendulum_on_cart!(pub struct Pend20, 20);
+
+/// Unit masses and lengths, gravity 9.81, as the peers' chains.
+fn run<M: Model>(model: M, constants: M::Constants, values: &[f64], calls: usize, blocks: usize) -> Result<(), String>
+where
+    M::Specifieds: Default,
+{
+    let n = M::N_STATES;
+    if values.len() != n {
+        return Err(format!("the state file holds {} values, the model has {n} states", values.len()));
+    }
+    let mut x = M::StateVector::zeros();
+    x.as_mut().copy_from_slice(values);
+    let r = M::Specifieds::default();
+    for _ in 0..1000 {
+        black_box(model.rhs(0.0, black_box(&x), &r, &constants).map_err(|e| e.to_string())?);
+    }
+    for _ in 0..blocks {
+        let t0 = Instant::now();
+        for _ in 0..calls {
+            black_box(model.rhs(0.0, black_box(&x), &r, black_box(&constants)).map_err(|e| e.to_string())?);
+        }
+        println!("{:.6}", t0.elapsed().as_secs_f64() / calls as f64 * 1e6);
+    }
+    let dx = model.rhs(0.0, &x, &r, &constants).map_err(|e| e.to_string())?;
+    let dx: &[f64] = dx.as_ref();
+    let accelerations: Vec<String> = dx[M::N_COORDINATES..].iter().map(|v| format!("{v:.17e}")).collect();
+    println!("qacc {}", accelerations.join(" "));
+    Ok(())
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let usage = "usage: chains pend N STATE.txt CALLS BLOCKS";
+    if args.len() != 6 || args[1] != "pend" {
+        eprintln!("{usage}");
+        std::process::exit(2);
+    }
+    let parse = |s: &str| s.parse::<usize>().unwrap_or_else(|_| {
+        eprintln!("{usage}: `{s}` is not a count");
+        std::process::exit(2)
+    });
+    let (n, calls, blocks) = (parse(&args[2]), parse(&args[4]), parse(&args[5]));
+    let text = std::fs::read_to_string(&args[3]).unwrap_or_else(|e| {
+        eprintln!("{}: {e}", args[3]);
+        std::process::exit(1)
+    });
+    let values: Vec<f64> = text.split_whitespace().filter_map(|v| v.parse().ok()).collect();
+    let result = match n {
+        1 => run(Pend1, Pend1Constants { g: 9.81, m: [1.0; 2], l: [1.0; 1] }, &values, calls, blocks),
+        2 => run(Pend2, Pend2Constants { g: 9.81, m: [1.0; 3], l: [1.0; 2] }, &values, calls, blocks),
+        5 => run(Pend5, Pend5Constants { g: 9.81, m: [1.0; 6], l: [1.0; 5] }, &values, calls, blocks),
+        10 => run(Pend10, Pend10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] }, &values, calls, blocks),
+        20 => run(Pend20, Pend20Constants { g: 9.81, m: [1.0; 21], l: [1.0; 20] }, &values, calls, blocks),
+        _ => Err(format!("no planar chain of {n} links here: 1, 2, 5, 10, 20")),
+    };
+    if let Err(e) = result {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Forward dynamics per call of the planar chain (PyDy's
+`n_link_pendulum_on_cart`) in MuJoCo (`mj_forward`, a C loop), Pinocchio
+(`aba`, a C++ loop) and rudy (`rhs`, a Rust loop: `benches/bin/chains.rs`),
+at the same states, with the accelerations of the three checked equal
+before the timings are kept (BENCHMARKS.md).
+
+    python3 -m venv /tmp/peers && /tmp/peers/bin/pip install mujoco pin numpy
+    apt-get install libeigen3-dev pkg-config
+    PY=/tmp/peers/bin/python bash benches/compare/native/build.sh
+    cargo build --release -p rudy-benches --bin chains
+    /tmp/peers/bin/python benches/compare/peers_native.py [ROUNDS]
+
+The chain: a cart on a slide along x (mass 1), then n links on hinges about
+z, each a unit mass one unit along its link (MuJoCo and Pinocchio: bodies
+with 1e-9 rotational inertia, which MuJoCo needs; rudy: particles), gravity
+-9.81 along y. The peers' joint angles are relative to the parent link,
+PyDy's (rudy's) absolute from x: phi_i = theta_1 + .. + theta_i, and the
+same sums for the rates and accelerations. The state: seeded uniform
+relative angles and rates in (-0.3, 0.3).
+
+Each tool times ROUNDS blocks (default 7) of enough calls to last about
+50 ms; the figure is the median block. The three tools run one after the
+other, round by round, so a slow phase of the machine hits all three. One
+JSON line per chain on stdout, then a markdown table on stderr.
+"""
+
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+PEERS = os.path.join(ROOT, "target", "peers")
+RUDY = os.path.join(ROOT, "target", "release", "chains")
+SIZES = (1, 2, 5, 10, 20)
+TINY = 1e-9
+
+
+def mjcf(n):
+    body = ('<body name="cart"><joint type="slide" axis="1 0 0"/>'
+            f'<inertial pos="0 0 0" mass="1" diaginertia="{TINY} {TINY} {TINY}"/>')
+    close = "</body>"
+    for i in range(n):
+        pos = "0 0 0" if i == 0 else "1 0 0"
+        body += (f'<body pos="{pos}"><joint type="hinge" axis="0 0 1"/>'
+                 f'<inertial pos="1 0 0" mass="1" diaginertia="{TINY} {TINY} {TINY}"/>')
+        close += "</body>"
+    return ('<mujoco><option gravity="0 -9.81 0"><flag contact="disable"/></option><worldbody>'
+            + body + close + "</worldbody></mujoco>")
+
+
+def run(cmd):
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.split("\n")
+    times = [float(line) for line in out if line and line[0].isdigit()]
+    qacc = next(line for line in out if line.startswith("qacc")).split()[1:]
+    return times, np.array([float(v) for v in qacc])
+
+
+def to_absolute(relative):
+    """[x, theta_1..n] -> [x, phi_1..n] (also for rates and accelerations)."""
+    out = np.array(relative, dtype=float)
+    out[1:] = np.cumsum(relative[1:])
+    return out
+
+
+def main():
+    rounds = int(sys.argv[1]) if len(sys.argv) > 1 else 7
+    rng = np.random.default_rng(20261216)
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in SIZES:
+            q = np.concatenate([[rng.uniform(-0.3, 0.3)], rng.uniform(-0.3, 0.3, n)])
+            v = rng.uniform(-0.3, 0.3, n + 1)
+            xml, peer_state, rudy_state = (os.path.join(tmp, f) for f in (f"pend{n}.xml", f"s{n}.txt", f"r{n}.txt"))
+            open(xml, "w").write(mjcf(n))
+            open(peer_state, "w").write(" ".join(repr(float(x)) for x in np.concatenate([q, v])))
+            open(rudy_state, "w").write(" ".join(repr(float(x)) for x in np.concatenate([to_absolute(q), to_absolute(v)])))
+            # Calls per block for about 50 ms, from a first short run each.
+            calls = {}
+            for name, cmd in (("mujoco", [os.path.join(PEERS, "bench_mj"), xml, peer_state, "forward", "2000", "1"]),
+                              ("pinocchio", [os.path.join(PEERS, "bench_pin"), str(n), peer_state, "2000", "1"]),
+                              ("rudy", [RUDY, "pend", str(n), rudy_state, "2000", "1"])):
+                t, _ = run(cmd)
+                calls[name] = max(1000, int(0.05 / (t[0] * 1e-6)))
+            times = {"mujoco": [], "pinocchio": [], "rudy": []}
+            accelerations = {}
+            for _ in range(rounds):
+                for name, cmd in (
+                        ("mujoco", [os.path.join(PEERS, "bench_mj"), xml, peer_state, "forward",
+                                    str(calls["mujoco"]), "1"]),
+                        ("pinocchio", [os.path.join(PEERS, "bench_pin"), str(n), peer_state,
+                                       str(calls["pinocchio"]), "1"]),
+                        ("rudy", [RUDY, "pend", str(n), rudy_state, str(calls["rudy"]), "1"])):
+                    t, a = run(cmd)
+                    times[name].extend(t)
+                    accelerations[name] = a
+            # The peers' relative accelerations as absolute ones.
+            mj = to_absolute(accelerations["mujoco"])
+            pin = to_absolute(accelerations["pinocchio"])
+            rudy = accelerations["rudy"]
+            scale = max(1.0, float(np.max(np.abs(rudy))))
+            row = {
+                "model": f"pend:{n}",
+                "rounds": rounds,
+                "mujoco_mj_forward_us": statistics.median(times["mujoco"]),
+                "pinocchio_aba_us": statistics.median(times["pinocchio"]),
+                "rudy_rhs_us": statistics.median(times["rudy"]),
+                "max_relative_acceleration_difference": {
+                    "mujoco_vs_rudy": float(np.max(np.abs(mj - rudy))) / scale,
+                    "pinocchio_vs_rudy": float(np.max(np.abs(pin - rudy))) / scale,
+                },
+            }
+            # MuJoCo's bodies carry 1e-9 rotational inertia, rudy's particles
+            # none: agreement to about 1e-8 relative is the same dynamics.
+            worst = max(row["max_relative_acceleration_difference"].values())
+            if worst > 1e-6:
+                sys.exit(f"pend:{n}: the accelerations differ by {worst:g}: not the same model, not timed")
+            rows.append(row)
+            print(json.dumps(row), flush=True)
+    print("| n | rudy rhs | MuJoCo mj_forward (C) | Pinocchio aba (C++) | max acceleration difference |", file=sys.stderr)
+    print("|---|---|---|---|---|", file=sys.stderr)
+    for r in rows:
+        d = max(r["max_relative_acceleration_difference"].values())
+        print(f"| {r['model'].split(':')[1]} | {r['rudy_rhs_us']:.3g} µs | {r['mujoco_mj_forward_us']:.3g} µs | "
+              f"{r['pinocchio_aba_us']:.3g} µs | {d:.1e} |", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
