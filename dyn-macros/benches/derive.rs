@@ -78,9 +78,9 @@ fn expand_bicycle_symbolic(bencher: divan::Bencher) {
         "n_link_pendulum_on_cart:10", "n_link_pendulum_on_cart:20", "n_link_pendulum_on_cart:40",
         "multi_mass_spring_damper:1", "multi_mass_spring_damper:2", "multi_mass_spring_damper:5",
         "multi_mass_spring_damper:10", "multi_mass_spring_damper:20", "multi_mass_spring_damper:40",
-        "n_body_pendulum:1", "n_body_pendulum:2", "n_body_pendulum:5", "n_body_pendulum:10",
-        "n_body_pendulum:20", "n_body_pendulum_kane:1", "n_body_pendulum_kane:2", "n_body_pendulum_kane:5",
-        "n_body_pendulum_kane:10",
+        "n_body_pendulum_relative:1", "n_body_pendulum_relative:2", "n_body_pendulum_relative:5", "n_body_pendulum_relative:10",
+        "n_body_pendulum_relative:20", "n_body_pendulum_relative_kane:1", "n_body_pendulum_relative_kane:2", "n_body_pendulum_relative_kane:5",
+        "n_body_pendulum_relative_kane:10",
     ],
     sample_count = 10
 )]

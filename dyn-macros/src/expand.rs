@@ -68,7 +68,6 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, val
                         None => cx.error(v.model_span, e),
                     },
                     Culprit::KinematicBlock => cx.error(v.kinematics_span, e),
-                    Culprit::SpeedBlock => cx.error(v.speeds_span, e),
                     Culprit::ConstraintBlock => cx.error(v.constraints_span, e),
                     Culprit::Model => cx.error(v.model_span, e),
                 }
@@ -154,7 +153,8 @@ mod tests {
     }
 
     #[test]
-    fn body_without_mass() {
+    fn a_massless_body_alone_makes_the_mass_matrix_singular() {
+        expect(with("Particle::new(P, m);", "Particle::new(P, 0);"), "the mass matrix is singular");
         expect(with("Particle::new(P, m);", "Particle::new(P, 0);"), "has no mass");
     }
 
@@ -277,7 +277,7 @@ fn dump_generated_eval() {
 #[cfg(test)]
 #[test]
 fn large_programs_switch_to_slots() {
-    let out = expand(sources::model_source("n_body_pendulum:10").parse().unwrap()).to_string();
+    let out = expand(sources::model_source("n_body_pendulum_relative:10").parse().unwrap()).to_string();
     assert!(out.contains("let mut __t"), "the 10-body 3D chain has more than MAX_LETS temporaries");
 }
 

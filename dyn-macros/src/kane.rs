@@ -11,7 +11,7 @@
 
 use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, Origin, PointId, SymbolKind, Vector};
 use crate::solve::SolveError;
-use crate::sym::{Arena, Collector, Derivation, Id, MathError, Substitution, SymId};
+use crate::sym::{Collector, Derivation, Id, MathError, Substitution, SymId};
 use std::collections::HashMap;
 
 /// The equations of motion: `q' = qdot(q, u)`, `M(q) u' = f(q, u)`.
@@ -48,6 +48,9 @@ pub struct Equations {
     /// solving the dependent speeds numerically (robust where the symbolic
     /// elimination cancels, as the bicycle's at zero steer).
     pub constraint_matrix: Vec<Vec<Id>>,
+    /// No bodies or no speeds: kinematics and outputs, no equations of
+    /// motion.
+    pub kinematics_only: bool,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -56,8 +59,6 @@ pub enum Culprit {
     Model,
     /// The kinematic equations as a whole.
     KinematicBlock,
-    /// The declared speeds as a whole.
-    SpeedBlock,
     /// The constraints block as a whole.
     ConstraintBlock,
     /// One statement of the model: a body, a load, a kinematic equation, a
@@ -68,9 +69,7 @@ pub enum Culprit {
 #[derive(Clone, Debug, PartialEq)]
 pub enum KaneError {
     NoNewtonian,
-    NoBodies,
     KinematicCount { coordinates: usize, equations: usize },
-    NoSpeeds,
     ConstraintCount { what: &'static str, dependent: usize, constraints: usize },
     UndeterminedSpeed { speed: String },
     UndeterminedCoordinate { coordinate: String },
@@ -81,6 +80,7 @@ pub enum KaneError {
     NotLinearInSpeeds { speed: String, of: String },
     RateInEquations { name: String },
     NotATree { reason: String },
+    ConstraintsWithoutDynamics,
     Mech(MechError),
 }
 
@@ -88,7 +88,6 @@ impl std::fmt::Display for KaneError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             KaneError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
-            KaneError::NoBodies => write!(f, "the model has no particles or rigid bodies: add one with `Particle::new` or `RigidBody::new`"),
             KaneError::KinematicCount { coordinates, equations } => write!(
                 f,
                 "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
@@ -116,7 +115,6 @@ impl std::fmt::Display for KaneError {
             KaneError::NotLinearConstraint { speed } => {
                 write!(f, "a velocity constraint must be linear in the speeds, and this one is not in `{speed}`")
             }
-            KaneError::NoSpeeds => write!(f, "the model has no generalized speeds: declare them with `speeds {{ .. }}`"),
             KaneError::NotLinearInRates { coordinate } => {
                 write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
             }
@@ -127,10 +125,14 @@ impl std::fmt::Display for KaneError {
                 f,
                 "the velocity of {of} is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
             ),
+            KaneError::ConstraintsWithoutDynamics => write!(
+                f,
+                "constraints need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain"
+            ),
             KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on rotational joints: {reason}"),
             KaneError::RateInEquations { name } => write!(
                 f,
-                "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear"
+                "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear; a specified input's rate can be given with it: `specified {{ m; rates m }}`"
             ),
             KaneError::Mech(e) => write!(f, "{e}"),
         }
@@ -162,24 +164,42 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]);
     };
     let (nq, nu) = (m.coordinates.len(), m.speeds.len());
-    if nq != m.kinematics.len() {
-        errors.push((
-            KaneError::KinematicCount { coordinates: nq, equations: m.kinematics.len() },
-            Culprit::KinematicBlock,
-        ));
-    }
-    // nq != nu is fine: quaternions (four coordinates, three speeds) are
-    // holonomic too, as in SymPy.
-    if nu == 0 {
-        errors.push((KaneError::NoSpeeds, Culprit::SpeedBlock));
-    }
-    if m.bodies.is_empty() {
-        errors.push((KaneError::NoBodies, Culprit::Model));
+    // A model of kinematics alone (the Kane & Levinson exercises: no
+    // bodies, or no speeds) gets its kinematics and outputs, no dynamics.
+    let kinematics_only = nu == 0 || m.bodies.is_empty();
+    let equations = m.kinematics.len();
+    if nq != equations && !(nu == 0 && equations == 0) {
+        errors.push((KaneError::KinematicCount { coordinates: nq, equations }, Culprit::KinematicBlock));
     }
     if !errors.is_empty() {
         return Err(errors);
     }
-    let mut qdot = kinematic_map(m).map_err(|e| vec![e])?;
+    let mut qdot = if nu == 0 { Vec::new() } else { kinematic_map(m).map_err(|e| vec![e])? };
+    if kinematics_only && !(m.configuration_constraints.is_empty() && m.velocity_constraints.is_empty()) {
+        return Err(vec![(KaneError::ConstraintsWithoutDynamics, Culprit::ConstraintBlock)]);
+    }
+    if kinematics_only {
+        let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
+        let mut subs = Substitution::new(rates);
+        m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
+            .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+        return Ok(Equations {
+            qdot,
+            mass_matrix: Vec::new(),
+            forcing: Vec::new(),
+            independent: Vec::new(),
+            dependent_rates: Vec::new(),
+            dependent_speeds: Vec::new(),
+            configuration_residuals: Vec::new(),
+            velocity_residuals: Vec::new(),
+            configuration_jacobian: Vec::new(),
+            dependent_coordinates: Vec::new(),
+            constraint_rates: None,
+            accelerations: None,
+            constraint_matrix: Vec::new(),
+            kinematics_only: true,
+        });
+    }
 
     // Replace q' everywhere by the kinematic map.
     let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
@@ -205,6 +225,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             constraint_rates: None,
             accelerations: Some((t.accelerations, t.pivots)),
             constraint_matrix: Vec::new(),
+            kinematics_only: false,
         });
     }
 
@@ -403,6 +424,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     };
     let dependent_rates = if numeric { Vec::new() } else { dependent_rates };
     let eqs = Equations {
+        kinematics_only: false,
         accelerations: None,
         constraint_matrix,
         constraint_rates,
@@ -524,7 +546,7 @@ fn eliminate_dependent_speeds(
         let r = to_zero.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
         rest[i] = m.arena.neg(r);
     }
-    let solution = solve_linear(&mut m.arena, k, rest).map_err(|e| match e {
+    let solution = crate::solve::solve_blocks(&mut m.arena, &k, &rest).map_err(|e| match e {
         SolveError::NoPivot(j) => {
             (KaneError::UndeterminedSpeed { speed: m.arena.symbol_name(dep[j]).to_string() }, Culprit::ConstraintBlock)
         }
@@ -565,40 +587,10 @@ fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
         let neg = m.arena.neg(rest[i]);
         rest[i] = neg;
     }
-    solve_linear(&mut m.arena, k, rest).map_err(|e| match e {
+    crate::solve::solve_blocks(&mut m.arena, &k, &rest).map_err(|e| match e {
         SolveError::NoPivot(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
         SolveError::Math(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
     })
-}
-
-/// Gaussian elimination on a symbolic system, pivoting on structurally
-/// non-zero entries (numbers first); `NoPivot(j)` when column `j` has none.
-fn solve_linear(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, SolveError> {
-    let n = b.len();
-    let mut row_of = vec![usize::MAX; n];
-    let mut used = vec![false; n];
-    for col in 0..n {
-        let candidates: Vec<usize> = (0..n).filter(|&r| !used[r] && !a.is_zero(k[r][col])).collect();
-        let Some(&p) = candidates.iter().min_by_key(|&&r| (a.as_number(k[r][col]).is_none(), k[r][col])) else {
-            return Err(SolveError::NoPivot(col));
-        };
-        used[p] = true;
-        row_of[col] = p;
-        for r in 0..n {
-            if r == p || a.is_zero(k[r][col]) {
-                continue;
-            }
-            let factor = a.div(k[r][col], k[p][col]).map_err(SolveError::Math)?;
-            for c in col..n {
-                let t = a.mul(factor, k[p][c]);
-                k[r][c] = a.sub(k[r][c], t);
-            }
-            let t = a.mul(factor, b[p]);
-            b[r] = a.sub(b[r], t);
-        }
-    }
-    // Fully reduced: x_col = b_p / k_p,col.
-    (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(SolveError::Math)).collect()
 }
 
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
@@ -616,6 +608,7 @@ fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), KaneError> {
                     | SymbolKind::Specified(_)
                     | SymbolKind::Time,
                 ) => {}
+                Some(SymbolKind::SpecifiedRate(_)) if m.given_rates.contains(&s) => {}
                 _ => return Err(KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() }),
             }
         }

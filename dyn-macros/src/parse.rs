@@ -22,6 +22,7 @@ pub mod kw {
     syn::custom_keyword!(visuals);
     syn::custom_keyword!(constraints);
     syn::custom_keyword!(dependent);
+    syn::custom_keyword!(rates);
     syn::custom_keyword!(configuration);
     syn::custom_keyword!(velocity);
 }
@@ -65,6 +66,9 @@ pub struct DeclEntry {
     pub len: Option<Expr>,
     /// Listed after `; dependent` (coordinates and speeds only).
     pub dependent: bool,
+    /// Listed after `; rates` (specified inputs only): the input's time
+    /// derivative is given with it, as `name_dt`.
+    pub rate: bool,
 }
 
 /// Which kind of constraint an equation in `constraints { .. }` is.
@@ -96,6 +100,7 @@ pub enum Item {
     },
     /// `outputs { name = expr; .. }`, evaluated after every statement.
     Outputs {
+        keyword: Span,
         body: Vec<Stmt>,
     },
     /// `visuals { Shape::new(..).color(..).at(frame, point); .. }`: shapes
@@ -104,7 +109,71 @@ pub enum Item {
         keyword: Span,
         body: Vec<Stmt>,
     },
+    /// `for i in 0..n { .. }` over the model's items, declaration blocks
+    /// (`kinematics`, `constraints`, `visuals`) included, as the seed's
+    /// Python builds its lists in loops.
+    For {
+        var: Option<Ident>,
+        range: Expr,
+        body: Vec<Item>,
+    },
+    /// `if condition { .. } else { .. }` over items, the condition known at
+    /// compile time (`i > 0`).
+    If {
+        cond: Expr,
+        then: Vec<Item>,
+        otherwise: Vec<Item>,
+    },
     Stmt(Stmt),
+}
+
+/// Items until the end of `input` (a braced body), stray semicolons
+/// skipped.
+fn items(input: ParseStream) -> syn::Result<Vec<Item>> {
+    let mut items = Vec::new();
+    while !input.is_empty() {
+        if input.peek(Token![;]) {
+            input.parse::<Token![;]>()?;
+            continue;
+        }
+        items.push(input.parse()?);
+    }
+    Ok(items)
+}
+
+fn for_item(input: ParseStream) -> syn::Result<Item> {
+    input.parse::<Token![for]>()?;
+    let var = match syn::Pat::parse_single(input)? {
+        syn::Pat::Ident(p) => Some(p.ident),
+        syn::Pat::Wild(_) => None,
+        other => return Err(syn::Error::new_spanned(other, "expected a loop variable")),
+    };
+    input.parse::<Token![in]>()?;
+    let range = Expr::parse_without_eager_brace(input)?;
+    let content;
+    braced!(content in input);
+    let body = items(&content)?;
+    Ok(Item::For { var, range, body })
+}
+
+fn if_item(input: ParseStream) -> syn::Result<Item> {
+    input.parse::<Token![if]>()?;
+    let cond = Expr::parse_without_eager_brace(input)?;
+    let content;
+    braced!(content in input);
+    let then = items(&content)?;
+    let mut otherwise = Vec::new();
+    if input.peek(Token![else]) {
+        input.parse::<Token![else]>()?;
+        if input.peek(Token![if]) {
+            otherwise.push(if_item(input)?);
+        } else {
+            let content;
+            braced!(content in input);
+            otherwise = items(&content)?;
+        }
+    }
+    Ok(Item::If { cond, then, otherwise })
 }
 
 impl Parse for DeclEntry {
@@ -118,7 +187,7 @@ impl Parse for DeclEntry {
         } else {
             None
         };
-        Ok(DeclEntry { doc, name, len, dependent: false })
+        Ok(DeclEntry { doc, name, len, dependent: false, rate: false })
     }
 }
 
@@ -141,19 +210,28 @@ fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<
     let content;
     braced!(content in input);
     let mut entries = Vec::new();
-    let mut dependent = false;
+    let (mut dependent, mut rate) = (false, false);
     while !content.is_empty() {
         if content.peek(Token![;]) {
             content.parse::<Token![;]>()?;
-            let k = content.parse::<kw::dependent>()?;
-            if !matches!(kind, DeclKind::Coordinates | DeclKind::Speeds) {
-                return Err(syn::Error::new(k.span, "only coordinates and speeds can be dependent"));
+            if content.peek(kw::rates) {
+                let k = content.parse::<kw::rates>()?;
+                if kind != DeclKind::Specified {
+                    return Err(syn::Error::new(k.span, "only specified inputs have given rates: `specified { m; rates m }`"));
+                }
+                rate = true;
+            } else {
+                let k = content.parse::<kw::dependent>()?;
+                if !matches!(kind, DeclKind::Coordinates | DeclKind::Speeds) {
+                    return Err(syn::Error::new(k.span, "only coordinates and speeds can be dependent"));
+                }
+                dependent = true;
             }
-            dependent = true;
             continue;
         }
         let mut e: DeclEntry = content.parse()?;
         e.dependent = dependent;
+        e.rate = rate;
         entries.push(e);
         if content.peek(Token![,]) {
             content.parse::<Token![,]>()?;
@@ -219,11 +297,11 @@ impl Parse for Item {
             return Ok(Item::Constraints { keyword, equations });
         }
         if input.peek(kw::outputs) && brace_follows {
-            input.parse::<kw::outputs>()?;
+            let keyword = input.parse::<kw::outputs>()?.span;
             let content;
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
-            return Ok(Item::Outputs { body });
+            return Ok(Item::Outputs { keyword, body });
         }
         if input.peek(kw::visuals) && brace_follows {
             let keyword = input.parse::<kw::visuals>()?.span;
@@ -231,6 +309,12 @@ impl Parse for Item {
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
             return Ok(Item::Visuals { keyword, body });
+        }
+        if input.peek(Token![for]) {
+            return for_item(input);
+        }
+        if input.peek(Token![if]) {
+            return if_item(input);
         }
         if input.peek(Token![const]) {
             input.parse::<Token![const]>()?;
@@ -280,15 +364,7 @@ impl Parse for ModelAst {
         input.parse::<Token![struct]>()?;
         let name: Ident = input.parse()?;
         input.parse::<Token![;]>()?;
-        let mut items = Vec::new();
-        while !input.is_empty() {
-            // Stray semicolons between statements are harmless.
-            if input.peek(Token![;]) {
-                input.parse::<Token![;]>()?;
-                continue;
-            }
-            items.push(input.parse()?);
-        }
+        let items = items(input)?;
         Ok(ModelAst {
             krate,
             attrs,

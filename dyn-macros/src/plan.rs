@@ -168,6 +168,9 @@ pub enum Dynamics {
     /// run time with the velocity constraints `B u' + B' u = 0`: one program
     /// for `q'`, `M`, `f`, `B` and `B' u`, which share their trigonometry.
     Reduced { program: Program },
+    /// No bodies or no speeds: kinematics and outputs, no equations of
+    /// motion (no `rhs`, no `Model` implementation).
+    None,
 }
 
 /// The evaluation of `q'`, `M` (upper triangle) and `f`, one program: they
@@ -468,7 +471,7 @@ pub fn plan(
     // dependent state (Kane's method checked the counts).
     let dependent_count = layout.dependent_states().len();
     let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
-    let sources = sources(m, &eqs, jacobian.as_ref());
+    let sources = sources(m, &eqs, jacobian.as_ref(), &layout.specifieds);
     let unused = unused(m, &layout, &eqs);
     let dimension_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
     let infos = m
@@ -494,7 +497,10 @@ pub fn plan(
     // matrices), which share their subexpressions: optimized once, each
     // function printing its part.
     let eval_roots = Scheduler::eval_roots(&eqs);
-    let (eval, dynamics) = if reduced {
+    let (eval, dynamics) = if eqs.kinematics_only {
+        let program = s.program(&eval_roots);
+        (s.eval(&eqs, program), Dynamics::None)
+    } else if reduced {
         let roots: Vec<Id> = eval_roots
             .iter()
             .chain(eqs.constraint_matrix.iter().flatten())
@@ -519,7 +525,7 @@ pub fn plan(
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
-        None if ast.exact_jacobian => Jacobians::Automatic,
+        None if ast.exact_jacobian && !eqs.kinematics_only => Jacobians::Automatic,
         None => Jacobians::None,
     };
     // The run-time reduction's B and B' u are already in rhs's schedule.
@@ -583,9 +589,15 @@ fn solve(
         let sym = m.speeds[eqs.independent[j]];
         let at = meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span);
         let speed = m.arena.symbol_name(sym).to_string();
+        let massless: Vec<String> = m.bodies.iter().filter(|b| m.arena.is_zero(b.mass)).map(|b| b.name.clone()).collect();
+        let note = if massless.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} {} no mass)", massless.join(", "), if massless.len() == 1 { "has" } else { "have" })
+        };
         cx.error(
             at,
-            format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"),
+            format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not{note}"),
         );
     };
     let (accelerations, pivots) = if let Some((a, p)) = &eqs.accelerations {
@@ -655,7 +667,12 @@ fn poses(cx: &Ctxt, m: &mut Mechanics, visuals_span: Span) -> Option<Vec<[Id; 12
 }
 
 /// Where each symbol's value comes from in the generated functions.
-fn sources(m: &Mechanics, eqs: &Equations, jacobian: Option<&Jacobian>) -> FxMap<SymId, Source> {
+fn sources(
+    m: &Mechanics,
+    eqs: &Equations,
+    jacobian: Option<&Jacobian>,
+    layout_specifieds: &[Field],
+) -> FxMap<SymId, Source> {
     let nq = m.coordinates.len();
     let mut sources = FxMap::default();
     for (i, s) in m.coordinates.iter().enumerate() {
@@ -667,7 +684,9 @@ fn sources(m: &Mechanics, eqs: &Equations, jacobian: Option<&Jacobian>) -> FxMap
     for (i, s) in m.constants.iter().enumerate() {
         sources.insert(*s, Source::Constant(i));
     }
-    for (i, s) in m.specified.iter().enumerate() {
+    // The specified inputs in the order of their struct's fields (given
+    // rates come after their inputs' block).
+    for (i, s) in layout_specifieds.iter().flat_map(|f| f.syms.iter()).enumerate() {
         sources.insert(*s, Source::Specified(i));
     }
     for (i, &k) in eqs.independent.iter().enumerate() {
@@ -880,6 +899,7 @@ impl ModelPlan {
             Dynamics::Symbolic { program, .. } => program.ops,
             Dynamics::Reduced { program } => program.ops,
             Dynamics::Numeric => self.eval.program.ops,
+            Dynamics::None => 0,
         }
     }
 }

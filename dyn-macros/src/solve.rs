@@ -124,3 +124,202 @@ mod tests {
         assert!(matches!(ldlt_solve(&mut a, &[vec![z, one], vec![one, z]], &[one, one]), Err(SolveError::NoPivot(0))));
     }
 }
+
+/// `K x = b` for the unknowns `x`, exact wherever `K` is regular: the
+/// unknowns are matched to equations by structure and ordered into blocks
+/// (the strongly connected components of "unknown j's equation needs unknown
+/// c": a block lower-triangular form), and each block of up to three
+/// unknowns is solved by Cramer's rule, whose only denominator is the
+/// block's determinant. Gaussian elimination would divide by a pivot that
+/// can vanish where `K` does not (the seed's 3D pendulum's kinematics at
+/// zero angles: 0/0); larger blocks still take it, pivoting on numbers
+/// first. `NoPivot(j)` when unknown `j` is in no equation's structure.
+pub fn solve_blocks(a: &mut Arena, k: &[Vec<Id>], b: &[Id]) -> Result<Vec<Id>, SolveError> {
+    let n = b.len();
+    // A perfect matching of unknowns to equations (Kuhn's augmenting paths).
+    let support: Vec<Vec<usize>> = (0..n).map(|r| (0..n).filter(|&c| !a.is_zero(k[r][c])).collect()).collect();
+    let mut row_of = vec![usize::MAX; n];
+    fn augment(r: usize, support: &[Vec<usize>], seen: &mut [bool], row_of: &mut [usize]) -> bool {
+        for &c in &support[r] {
+            if !seen[c] {
+                seen[c] = true;
+                if row_of[c] == usize::MAX || augment(row_of[c], support, seen, row_of) {
+                    row_of[c] = r;
+                    return true;
+                }
+            }
+        }
+        false
+    }
+    for r in 0..n {
+        let mut seen = vec![false; n];
+        augment(r, &support, &mut seen, &mut row_of);
+    }
+    if let Some(c) = (0..n).find(|&c| row_of[c] == usize::MAX) {
+        return Err(SolveError::NoPivot(c));
+    }
+    // Tarjan's components of j -> c (c in the support of j's equation):
+    // each is emitted after every component it needs, the order to solve in.
+    let needs: Vec<Vec<usize>> = (0..n).map(|j| support[row_of[j]].iter().copied().filter(|&c| c != j).collect()).collect();
+    let blocks = components(&needs);
+    let mut x = vec![a.zero; n];
+    for block in blocks {
+        let rows: Vec<usize> = block.iter().map(|&j| row_of[j]).collect();
+        let mut rhs = Vec::with_capacity(block.len());
+        for &r in &rows {
+            let mut terms = vec![b[r]];
+            for &c in &support[r] {
+                if !block.contains(&c) {
+                    let t = a.mul(k[r][c], x[c]);
+                    terms.push(a.neg(t));
+                }
+            }
+            rhs.push(a.add_all(terms));
+        }
+        let sub: Vec<Vec<Id>> = rows.iter().map(|&r| block.iter().map(|&c| k[r][c]).collect()).collect();
+        let solved = if block.len() <= 3 { cramer(a, &sub, &rhs) } else { gauss(a, sub, rhs) };
+        // A block's own column numbers back to the unknowns'.
+        let solved = solved.map_err(|e| match e {
+            SolveError::NoPivot(c) => SolveError::NoPivot(block[c.min(block.len() - 1)]),
+            other => other,
+        })?;
+        for (&j, v) in block.iter().zip(solved) {
+            x[j] = v;
+        }
+    }
+    Ok(x)
+}
+
+/// Strongly connected components (Tarjan), each after the ones it reaches.
+fn components(edges: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    struct State<'a> {
+        edges: &'a [Vec<usize>],
+        index: Vec<usize>,
+        low: Vec<usize>,
+        on_stack: Vec<bool>,
+        stack: Vec<usize>,
+        next: usize,
+        out: Vec<Vec<usize>>,
+    }
+    fn visit(s: &mut State, v: usize) {
+        s.index[v] = s.next;
+        s.low[v] = s.next;
+        s.next += 1;
+        s.stack.push(v);
+        s.on_stack[v] = true;
+        for i in 0..s.edges[v].len() {
+            let w = s.edges[v][i];
+            if s.index[w] == usize::MAX {
+                visit(s, w);
+                s.low[v] = s.low[v].min(s.low[w]);
+            } else if s.on_stack[w] {
+                s.low[v] = s.low[v].min(s.index[w]);
+            }
+        }
+        if s.low[v] == s.index[v] {
+            let mut component = Vec::new();
+            while let Some(w) = s.stack.pop() {
+                s.on_stack[w] = false;
+                component.push(w);
+                if w == v {
+                    break;
+                }
+            }
+            component.sort_unstable();
+            s.out.push(component);
+        }
+    }
+    let n = edges.len();
+    let mut s = State {
+        edges,
+        index: vec![usize::MAX; n],
+        low: vec![0; n],
+        on_stack: vec![false; n],
+        stack: Vec::new(),
+        next: 0,
+        out: Vec::new(),
+    };
+    for v in 0..n {
+        if s.index[v] == usize::MAX {
+            visit(&mut s, v);
+        }
+    }
+    s.out
+}
+
+/// The determinant of a matrix of up to three rows, by expansion.
+fn det(a: &mut Arena, m: &[Vec<Id>]) -> Id {
+    match m.len() {
+        0 => a.one,
+        1 => m[0][0],
+        2 => {
+            let p = a.mul(m[0][0], m[1][1]);
+            let q = a.mul(m[0][1], m[1][0]);
+            a.sub(p, q)
+        }
+        _ => {
+            let mut terms = Vec::new();
+            for (c, sign) in [(0, false), (1, true), (2, false)] {
+                if a.is_zero(m[0][c]) {
+                    continue;
+                }
+                let minor: Vec<Vec<Id>> =
+                    m[1..].iter().map(|row| row.iter().enumerate().filter(|&(j, _)| j != c).map(|(_, &v)| v).collect()).collect();
+                let d = det(a, &minor);
+                let t = a.mul(m[0][c], d);
+                terms.push(if sign { a.neg(t) } else { t });
+            }
+            a.add_all(terms)
+        }
+    }
+}
+
+/// Cramer's rule: `x_i = det(M with column i replaced by b) / det(M)`.
+fn cramer(a: &mut Arena, m: &[Vec<Id>], b: &[Id]) -> Result<Vec<Id>, SolveError> {
+    let d = det(a, m);
+    if a.is_zero(d) {
+        return Err(SolveError::NoPivot(0));
+    }
+    let inv = a.recip(d).map_err(SolveError::Math)?;
+    let mut x = Vec::with_capacity(b.len());
+    for i in 0..b.len() {
+        let replaced: Vec<Vec<Id>> = m
+            .iter()
+            .zip(b)
+            .map(|(row, &bi)| row.iter().enumerate().map(|(j, &v)| if j == i { bi } else { v }).collect())
+            .collect();
+        let di = det(a, &replaced);
+        x.push(a.mul(di, inv));
+    }
+    Ok(x)
+}
+
+/// Gaussian elimination, pivoting on structurally non-zero entries (numbers
+/// first); for blocks too large for Cramer's rule.
+fn gauss(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, SolveError> {
+    let n = b.len();
+    let mut row_of = vec![usize::MAX; n];
+    let mut used = vec![false; n];
+    for col in 0..n {
+        let candidates: Vec<usize> = (0..n).filter(|&r| !used[r] && !a.is_zero(k[r][col])).collect();
+        let Some(&p) = candidates.iter().min_by_key(|&&r| (a.as_number(k[r][col]).is_none(), k[r][col])) else {
+            return Err(SolveError::NoPivot(col));
+        };
+        used[p] = true;
+        row_of[col] = p;
+        for r in 0..n {
+            if r == p || a.is_zero(k[r][col]) {
+                continue;
+            }
+            let factor = a.div(k[r][col], k[p][col]).map_err(SolveError::Math)?;
+            for c in col..n {
+                let t = a.mul(factor, k[p][c]);
+                k[r][c] = a.sub(k[r][c], t);
+            }
+            let t = a.mul(factor, b[p]);
+            b[r] = a.sub(b[r], t);
+        }
+    }
+    (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(SolveError::Math)).collect()
+}
+

@@ -126,6 +126,27 @@ fn the_symbolic_elimination_matches_pydy_too() {
     }
 }
 
+/// The upright operating point, steer exactly zero: the symbolic
+/// elimination's pivots must not vanish there (it used to return
+/// `SingularMatrix` although the mass matrix is regular), and it agrees with
+/// the run-time reduction.
+#[test]
+fn the_symbolic_elimination_works_upright() {
+    let p = benchmark_params();
+    let r = CarvalloWhippleSpecifieds::default();
+    let constants = CarvalloWhippleSymbolicConstants::from_array(&p.to_array());
+    for speeds in [[0.0, -12.0, 0.0], [0.4, -12.0, 0.3], [0.0, 0.0, 0.0]] {
+        let x = [0.0, 0.0, 0.0, 0.3, speeds[0], speeds[1], speeds[2], 0.0, 0.0, 0.0];
+        let x = CarvalloWhipple::complete_state(&x, &r, &p).unwrap();
+        let a = CarvalloWhipple::rhs(0.0, &x, &r, &p).unwrap();
+        let b = CarvalloWhippleSymbolic::rhs(0.0, &x, &CarvalloWhippleSymbolicSpecifieds::default(), &constants)
+            .unwrap_or_else(|e| panic!("upright, speeds {speeds:?}: {e}"));
+        for i in 0..10 {
+            assert!((a[i] - b[i]).abs() < 1e-11 * a[i].abs().max(1.0), "x'[{i}]: {} vs {}", a[i], b[i]);
+        }
+    }
+}
+
 /// The seed's run: 18 degrees of pitch from the constraint, and a holonomic
 /// residual that stays at rounding level over 6 s at tight tolerances.
 #[test]

@@ -334,8 +334,8 @@ fn a_twenty_link_chain_in_slot_form() {
     }
 }
 
-rudy::n_body_pendulum!(pub struct Chain5, 5);
-rudy::n_body_pendulum!(kane: pub struct Chain5Kane, 5);
+rudy::n_body_pendulum_relative!(pub struct Chain5, 5);
+rudy::n_body_pendulum_relative!(kane: pub struct Chain5Kane, 5);
 
 /// The recursive algorithms (articulated-body for `rhs`, composite-body for
 /// the mass matrix, Newton-Euler for the forcing) against Kane's method on

@@ -523,6 +523,116 @@ def nbody2():
     }
 
 
+def nbody_seed(n):
+    """The seed's 3D n-body pendulum (1.20) as the seed writes it: body-fixed
+    '123' angles of each rod relative to the previous one, speeds the rod's
+    angular velocity in N expressed in its own axes (`set_ang_vel(N, ..)`),
+    rods of length 1 with the ball's centre at the middle, a red dot of mass
+    m1 on each ball at r along its z axis, weights, and the balls' collision
+    springs k (2r - d) Heaviside(2r - d) between every pair. The seed's `l`
+    and `reibung` appear in no equation and are left out. Returns the
+    KanesMethod (equations formed), q, u, the constants, and the energies."""
+    m, m1, g, r, k = sm.symbols('m m1 g r k')
+    iXX, iYY, iZZ = sm.symbols('iXX iYY iZZ')
+    q, u, A, Dmc, P, punkt = [], [], [], [], [], []
+    for i in range(n):
+        for j in ('x', 'y', 'z'):
+            q.append(me.dynamicsymbols('q' + j + str(i)))
+            u.append(me.dynamicsymbols('u' + j + str(i)))
+        A.append(me.ReferenceFrame('A' + str(i)))
+        Dmc.append(me.Point('Dmc' + str(i)))
+        P.append(me.Point('P' + str(i)))
+        punkt.append(me.Point('punkt' + str(i)))
+    N = me.ReferenceFrame('N')
+    P0 = me.Point('P0')
+    rot, rot1 = [], []
+    A[0].orient_body_fixed(N, (q[0], q[1], q[2]), '123')
+    rot.append(A[0].ang_vel_in(N))
+    A[0].set_ang_vel(N, u[0] * A[0].x + u[1] * A[0].y + u[2] * A[0].z)
+    rot1.append(A[0].ang_vel_in(N))
+    for i in range(1, n):
+        A[i].orient_body_fixed(A[i - 1], (q[3 * i], q[3 * i + 1], q[3 * i + 2]), '123')
+        rot.append(A[i].ang_vel_in(N))
+        A[i].set_ang_vel(N, u[3 * i] * A[i].x + u[3 * i + 1] * A[i].y + u[3 * i + 2] * A[i].z)
+        rot1.append(A[i].ang_vel_in(N))
+    P[0].set_pos(P0, 0)
+    P[0].set_vel(N, 0)
+    Dmc[0].set_pos(P[0], sm.S(1) / 2 * A[0].y)
+    Dmc[0].v2pt_theory(P[0], N, A[0])
+    punkt[0].set_pos(Dmc[0], r * A[0].z)
+    punkt[0].v2pt_theory(Dmc[0], N, A[0])
+    for i in range(1, n):
+        P[i].set_pos(P[i - 1], 1 * A[i - 1].y)
+        P[i].v2pt_theory(P[i - 1], N, A[i - 1])
+        Dmc[i].set_pos(P[i], sm.S(1) / 2 * A[i].y)
+        Dmc[i].v2pt_theory(P[i], N, A[i])
+        punkt[i].set_pos(Dmc[i], r * A[i].z)
+        punkt[i].v2pt_theory(Dmc[i], N, A[i])
+    bodies = []
+    for i in range(n):
+        inertia = me.inertia(A[i], iXX, iYY, iZZ)
+        bodies.append(me.RigidBody('body' + str(i), Dmc[i], A[i], m, (inertia, Dmc[i])))
+        bodies.append(me.Particle('punct' + str(i), punkt[i], m1))
+    forces = [(Dmc[i], -m * g * N.y) for i in range(n)] + [(punkt[i], -m1 * g * N.y) for i in range(n)]
+    spring = sm.S(0)
+    for i in range(n):
+        for j in range(i + 1, n):
+            aa = Dmc[j].pos_from(Dmc[i])
+            bb = aa.magnitude()
+            aa = aa.normalize()
+            forces.append((Dmc[j], k * (2 * r - bb) * aa * sm.Heaviside(2 * r - bb)))
+            forces.append((Dmc[i], -k * (2 * r - bb) * aa * sm.Heaviside(2 * r - bb)))
+            spring += sm.S(1) / 2 * k * (2 * r - bb) ** 2 * sm.Heaviside(2 * r - bb)
+    kd = []
+    for i in range(n):
+        for uv in A[i]:
+            kd.append(me.dot(rot[i] - rot1[i], uv))
+    kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
+    kane.kanes_equations(bodies, forces)
+    potential = (sum(m * g * me.dot(Dmc[i].pos_from(P[0]), N.y) for i in range(n))
+                 + sum(m1 * g * me.dot(punkt[i].pos_from(P[0]), N.y) for i in range(n)))
+    kinetic = sum(b.kinetic_energy(N) for b in bodies)
+    return kane, q, u, (m, m1, g, r, iXX, iYY, iZZ, k), (kinetic, potential, spring)
+
+
+def nbody_seed3():
+    """`nbody_seed(3)` with the seed's values: its initial state (the first
+    rod deflected 0.2 rad about each axis, the others straight: relative
+    angles exactly zero), its constants and its end time, 2 s."""
+    kane, q, u, (m, m1, g, r, iXX, iYY, iZZ, k), energies = nbody_seed(3)
+    r1, mass = 1.5, 1.0
+    inertia = 2.0 / 5.0 * mass * r1 ** 2
+    constants = {m: mass, m1: mass / 5.0, g: 9.8, r: r1, iXX: inertia, iYY: inertia, iZZ: inertia, k: 1000.0}
+    y0 = [0.2, 0.2, 0.2] + [0.0, 0.0, 0.0] * 2 + [0.0, 7.5, 0.0] + [0.0, 7.5, 0.0] * 2
+    initial = dict(zip(list(q) + list(u), y0))
+    # The seed's own numbers at its initial state: rhs, and the energies.
+    states = list(q) + list(u)
+    params = sorted(constants, key=str)
+    subs = {**initial, **constants}
+    mm = np.asarray(kane.mass_matrix_full.subs(subs).evalf(), float)
+    ff = np.asarray(kane.forcing_full.subs(subs).evalf(), float).ravel()
+    kinetic, potential, spring = (float(e.subs(subs).evalf()) for e in energies)
+    return {
+        "model": "nbody_seed3",
+        "source": "PyDy documentation 1.20 (3D n-body pendulum), n = 3, as the seed writes it "
+                  "(speeds: each rod's angular velocity in N in its own axes; collision springs; red dots)",
+        "kane": kane,
+        "doc": {"constants": constants, "initial": initial, "specifieds": {}, "t_end": 2.0},
+        "extra": {
+            "seed_initial_state": {
+                "state": vec2s(y0),
+                "constants": {str(c): f2s(constants[c]) for c in params},
+                "rhs": vec2s(np.linalg.solve(mm, ff)),
+                "kinetic_energy": f2s(kinetic),
+                "potential_energy": f2s(potential),
+                "spring_energy": f2s(spring),
+                "order": [str(s) for s in states],
+            }
+        },
+        "g": g,
+    }
+
+
 def chaos_scene():
     """The seed's chaos pendulum scene (1.13.11): PyDy's 4x4 transforms of
     its two visualization frames at a few states, as
@@ -728,7 +838,7 @@ def main():
         write_json("sympy_dcm.json", make_dcm_reference())
     if not only or "chaos_scene" in only:
         write_json("chaos_scene.json", chaos_scene())
-    for build in (astrobee, conical3, nbody2):
+    for build in (astrobee, conical3, nbody2, nbody_seed3):
         if only and build.__name__ not in only:
             continue
         spec = build()

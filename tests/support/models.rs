@@ -33,8 +33,8 @@ rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
 rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
 rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
 rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
-rudy::n_body_pendulum!(pub struct NBody2, 2);
-rudy::n_body_pendulum!(kane: pub struct NBody2Kane, 2);
+rudy::n_body_pendulum_relative!(pub struct NBody2, 2);
+rudy::n_body_pendulum_relative!(kane: pub struct NBody2Kane, 2);
 
 /// The conical pendulum's documented parameters (PyDy docs 1.19).
 #[allow(dead_code)]

@@ -27,7 +27,8 @@ pub mod three_link_conical_pendulum;
 
 rudy::n_link_pendulum_on_cart!(pub struct Cart2, 2);
 rudy::multi_mass_spring_damper!(pub struct Springs2, 2);
-rudy::n_body_pendulum!(pub struct Chain2, 2);
+rudy::n_body_pendulum_relative!(pub struct Chain2, 2);
+rudy::n_body_pendulum!(pub struct Seed2, 2);
 
 rudy::model! {
     /// A pendulum whose rod length is held by a configuration constraint

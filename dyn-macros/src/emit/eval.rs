@@ -78,6 +78,59 @@ pub fn items(cx: &Ctx) -> Items {
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
     let eliminated = n_speeds - nu;
 
+    let dynamics_fns = if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+        quote!()
+    } else {
+        quote! {
+        /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
+        pub fn mass_matrix(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
+            let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
+            #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])
+        }
+
+        /// Forcing vector of the speeds, `f` in `M u' = f` (PyDy's `forcing`).
+        pub fn forcing(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nu> {
+            let (_, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
+            #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
+        }
+
+        /// `q'` from the kinematic differential equations.
+        pub fn coordinate_rates(x: &[f64; #nx], #args) -> [f64; #nq] {
+            Self::__eval_f64(0.0, x, specifieds, constants).0
+        }
+
+        /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
+        /// identity for the explicit kinematics, then `M`).
+        pub fn mass_matrix_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
+            let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
+            const SLOTS: [usize; #nu] = [#(#slots),*];
+            let row = |k: usize| SLOTS.iter().position(|&s| s == k);
+            #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| match (row(i), row(j)) {
+                (Some(a), Some(b)) => mm[a][b],
+                _ => if i == j { 1.0 } else { 0.0 },
+            })
+        }
+
+        /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
+        pub fn forcing_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nx> {
+            let (qd, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
+            const SLOTS: [usize; #nu] = [#(#slots),*];
+            // Eliminated dependent speeds' rows: their rates (unit rows of
+            // the mass matrix).
+            let dx = if #eliminated > 0 { Self::rhs(0.0, x, specifieds, constants).unwrap_or([f64::NAN; #nx]) } else { [0.0; #nx] };
+            #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| {
+                if i < #nq {
+                    qd[i]
+                } else {
+                    match SLOTS.iter().position(|&s| s == i) {
+                        Some(a) => f[a],
+                        None => dx[i],
+                    }
+                }
+            })
+        }
+        }
+    };
     let inherent = quote! {
         #[doc = #doc_nq]
         pub const N_COORDINATES: usize = #nq;
@@ -136,53 +189,7 @@ pub fn items(cx: &Ctx) -> Items {
             (qd, mm, f)
         }
 
-        /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
-        pub fn mass_matrix(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
-            let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
-            #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])
-        }
-
-        /// Forcing vector of the speeds, `f` in `M u' = f` (PyDy's `forcing`).
-        pub fn forcing(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nu> {
-            let (_, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
-            #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
-        }
-
-        /// `q'` from the kinematic differential equations.
-        pub fn coordinate_rates(x: &[f64; #nx], #args) -> [f64; #nq] {
-            Self::__eval_f64(0.0, x, specifieds, constants).0
-        }
-
-        /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
-        /// identity for the explicit kinematics, then `M`).
-        pub fn mass_matrix_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
-            let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
-            const SLOTS: [usize; #nu] = [#(#slots),*];
-            let row = |k: usize| SLOTS.iter().position(|&s| s == k);
-            #rt::__private::nalgebra::SMatrix::<f64, #nx, #nx>::from_fn(|i, j| match (row(i), row(j)) {
-                (Some(a), Some(b)) => mm[a][b],
-                _ => if i == j { 1.0 } else { 0.0 },
-            })
-        }
-
-        /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
-        pub fn forcing_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nx> {
-            let (qd, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
-            const SLOTS: [usize; #nu] = [#(#slots),*];
-            // Eliminated dependent speeds' rows: their rates (unit rows of
-            // the mass matrix).
-            let dx = if #eliminated > 0 { Self::rhs(0.0, x, specifieds, constants).unwrap_or([f64::NAN; #nx]) } else { [0.0; #nx] };
-            #rt::__private::nalgebra::SVector::<f64, #nx>::from_fn(|i, _| {
-                if i < #nq {
-                    qd[i]
-                } else {
-                    match SLOTS.iter().position(|&s| s == i) {
-                        Some(a) => f[a],
-                        None => dx[i],
-                    }
-                }
-            })
-        }
+        #dynamics_fns
     };
     let model = quote! {
         const N_COORDINATES: usize = #nq;

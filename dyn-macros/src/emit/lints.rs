@@ -10,6 +10,21 @@ use quote::{format_ident, quote, quote_spanned};
 
 pub fn unused(plan: &ModelPlan) -> TokenStream {
     let mut out = TokenStream::new();
+    if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+        let name = &plan.layout.name;
+        let note = format!(
+            "rudy: `{name}` has no particles or rigid bodies, or no speeds: it gets its kinematics and outputs, and no equations of motion (no `rhs`)"
+        );
+        let at = quote_spanned!(name.span()=> kinematics_only);
+        out.extend(quote! {
+            const _: () = {
+                #[deprecated(note = #note)]
+                #[allow(non_upper_case_globals)]
+                const kinematics_only: () = ();
+                #at
+            };
+        });
+    }
     for u in &plan.unused {
         let note = format!(
             "rudy: the {} `{}` is declared but appears in no equation of motion, constraint or output",

@@ -110,6 +110,16 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
     let data = data::structs(&cx);
     let lints = lints::unused(plan);
     let (inherent, model) = (items.inherent, items.model);
+    // A model of kinematics alone has no `rhs`: no `Model` implementation.
+    let model_impl = if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+        TokenStream::new()
+    } else {
+        quote! {
+            impl #rt::Model for #name {
+                #model
+            }
+        }
+    };
     quote! {
         #(#attrs)*
         #[doc = ""]
@@ -124,9 +134,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
             #inherent
         }
 
-        impl #rt::Model for #name {
-            #model
-        }
+        #model_impl
 
         #lints
     }

@@ -90,6 +90,8 @@ pub fn items(cx: &Ctx) -> Items {
     };
 
     let inherent = match &plan.dynamics {
+        // Kinematics alone: no equations of motion to solve.
+        Dynamics::None => return Items::default(),
         Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
             let prog = code(plan, program);
 

@@ -139,8 +139,7 @@ pub enum BodyKind {
 
 #[derive(Clone, Debug)]
 pub struct Body {
-    /// For messages and (later) outputs and visuals.
-    #[allow(dead_code)]
+    /// For messages (`body `wheel``, `the particle at `P``).
     pub name: String,
     pub point: PointId,
     pub mass: Id,
@@ -183,6 +182,10 @@ pub struct Mechanics {
     pub coordinate_accels: Vec<SymId>,
     pub speed_rates: Vec<SymId>,
     pub specified_rates: Vec<SymId>,
+    /// The rates of specified inputs the user gives with them
+    /// (`specified { m; rates m }`): inputs of their own, allowed in the
+    /// equations.
+    pub given_rates: Vec<SymId>,
     pub time: SymId,
     pub frames: Vec<frame::Frame>,
     /// `(a, b, w_a/b, explicit)`, both directions stored.
@@ -234,6 +237,7 @@ impl Mechanics {
             coordinate_accels: Vec::new(),
             speed_rates: Vec::new(),
             specified_rates: Vec::new(),
+            given_rates: Vec::new(),
             time,
             frames: Vec::new(),
             ang_vel: Vec::new(),

@@ -23,6 +23,8 @@ pub enum On {
     Vector,
     Scalar,
     Dyadic,
+    /// A list built in the model (`Vec::new()`, `[x; n]`, `[a, b]`).
+    Array,
 }
 
 impl On {
@@ -35,6 +37,7 @@ impl On {
             On::Vector => "a vector",
             On::Scalar => "a scalar",
             On::Dyadic => "a dyadic",
+            On::Array => "an array",
         }
     }
 }
@@ -80,6 +83,7 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Constructor, "ReferenceFrame::new", &[0], NONE, new_frame),
     b(On::Constructor, "Point::new", &[0], NONE, new_point),
     b(On::Constructor, "Point::fixed_in", &[1], A_FRAME, fixed_point),
+    b(On::Constructor, "Vec::new", &[0], NONE, new_list),
     b(On::Constructor, "Particle::new", &[], "(point, mass), optionally after a name", body),
     b(On::Constructor, "RigidBody::new", &[], "(mass center, frame, mass, inertia), optionally after a name", body),
     b(On::Function, "sin", &[1], ONE, math),
@@ -162,6 +166,10 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Scalar, "powf", &[1], "one argument (the exponent)", power),
     b(On::Scalar, "dt", &[0], NONE, scalar_dt),
     b(On::Dyadic, "dot", &[1], A_VECTOR, dyadic_dot),
+    // `push` changes its array's binding: `Interp::push` runs it before
+    // dispatch; the entry gives its usage and hints.
+    b(On::Array, "push", &[1], "one value to append", new_list),
+    b(On::Array, "len", &[0], NONE, len),
 ];
 
 const DCM: &str = "one 3x3 array `[[..], [..], [..]]` (parent components from child components)";
@@ -253,6 +261,17 @@ fn new_frame(it: &mut Interp, _: &Call) -> R<Value> {
     Ok(Value::Frame(it.m.new_frame(&name)))
 }
 
+fn new_list(_: &mut Interp, _: &Call) -> R<Value> {
+    Ok(Value::Array(Vec::new()))
+}
+
+fn len(_: &mut Interp, c: &Call) -> R<Value> {
+    match &c.receiver {
+        Value::Array(items) => Ok(Value::Int(items.len() as i64)),
+        _ => Err(Reported),
+    }
+}
+
 fn new_point(it: &mut Interp, _: &Call) -> R<Value> {
     let name = it.fresh_name("point");
     Ok(Value::Point(it.m.new_point(&name)))
@@ -289,11 +308,9 @@ fn body(it: &mut Interp, c: &Call) -> R<Value> {
         Some(l) => format!("body `{l}`"),
         None => format!("the {} at `{}`", if rigid { "rigid body" } else { "particle" }, it.m.point_name(point)),
     };
-    if it.m.arena.is_zero(mass) {
-        return Err(
-            it.err(&args[mass_at].0, format!("{label} has no mass: a particle or rigid body needs a non-zero mass"))
-        );
-    }
+    // A massless body is legal (a gyrostat's rotor has inertia and no
+    // mass, as SymPy accepts): only a singular mass matrix is an error, and
+    // the plan names the massless bodies then.
     let kind = if rigid {
         let frame = it.frame(&args[1].0, args[1].1.clone())?;
         let (ie, iv) = args[3].clone();

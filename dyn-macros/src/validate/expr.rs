@@ -46,6 +46,7 @@ impl Interp {
                     Err(_) => Err(self.err(f, "invalid float literal")),
                 },
                 Lit::Str(s) => Ok(Value::Str(s.value())),
+                Lit::Bool(b) => Ok(Value::Bool(b.value)),
                 other => Err(self.err(other, "expected a number")),
             },
             Expr::Paren(p) => self.eval(&p.expr),
@@ -53,9 +54,14 @@ impl Interp {
             Expr::Path(p) => self.path(p),
             Expr::Unary(u) => {
                 let v = self.eval(&u.expr)?;
-                match u.op {
-                    UnOp::Neg(_) => self.negate(&u.expr, v),
-                    _ => Err(self.err(u, "only `-` is a unary operator in a model")),
+                match (u.op, v) {
+                    (UnOp::Neg(_), v) => self.negate(&u.expr, v),
+                    (UnOp::Not(_), Value::Bool(b)) => Ok(Value::Bool(!b)),
+                    (UnOp::Not(_), Value::Poison) => Err(Reported),
+                    (UnOp::Not(_), other) => {
+                        Err(self.err(&u.expr, format!("`!` negates a condition, not {}", other.kind())))
+                    }
+                    _ => Err(self.err(u, "only `-` and `!` are unary operators in a model")),
                 }
             }
             Expr::Binary(b) => self.binary(b),
@@ -86,6 +92,16 @@ impl Interp {
                     other => Err(self.err(&ix.expr, format!("only arrays can be indexed, this is {}", other.kind()))),
                 }
             }
+            Expr::Repeat(r) => {
+                let value = self.eval(&r.expr)?;
+                match self.eval(&r.len)? {
+                    Value::Int(n) if (0..=super::MAX_ARRAY).contains(&n) => Ok(Value::Array(vec![value; n as usize])),
+                    Value::Int(n) => Err(self.err(&r.len, format!("`[x; {n}]` is out of range: arrays hold 0 to {} values", super::MAX_ARRAY))),
+                    Value::Poison => Err(Reported),
+                    other => Err(self.err(&r.len, format!("the length of `[x; n]` must be a compile-time integer, found {}", other.kind()))),
+                }
+            }
+            Expr::If(i) => self.if_expr(i),
             Expr::Array(a) => {
                 let mut items = Vec::new();
                 for x in &a.elems {
@@ -262,6 +278,28 @@ impl Interp {
                 (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
                 (l, r) => Err(self.err(b, format!("cannot divide {} by {}", l.kind(), r.kind()))),
             },
+            BinOp::Eq(_) | BinOp::Ne(_) | BinOp::Lt(_) | BinOp::Le(_) | BinOp::Gt(_) | BinOp::Ge(_)
+                if matches!((&l, &r), (Value::Int(_), Value::Int(_))) =>
+            {
+                let (Value::Int(x), Value::Int(y)) = (l, r) else { return Err(Reported) };
+                Ok(Value::Bool(match b.op {
+                    BinOp::Eq(_) => x == y,
+                    BinOp::Ne(_) => x != y,
+                    BinOp::Lt(_) => x < y,
+                    BinOp::Le(_) => x <= y,
+                    BinOp::Gt(_) => x > y,
+                    _ => x >= y,
+                }))
+            }
+            BinOp::And(_) | BinOp::Or(_) => match (l, r) {
+                (Value::Bool(x), Value::Bool(y)) => Ok(Value::Bool(if matches!(b.op, BinOp::And(_)) { x && y } else { x || y })),
+                (Value::Poison, _) | (_, Value::Poison) => Err(Reported),
+                (l, r) => Err(self.err(b, format!("`&&` and `||` join conditions, not {} and {}", l.kind(), r.kind()))),
+            },
+            BinOp::Ne(_) | BinOp::Lt(_) | BinOp::Le(_) | BinOp::Gt(_) | BinOp::Ge(_) => Err(self.err(
+                b,
+                "a comparison in a model is between compile-time integers (a loop variable, a `const`), as `i > 0`",
+            )),
             BinOp::Eq(_) => Err(self.err(b, "an equation `a == b` belongs in `kinematics { .. }`")),
             BinOp::BitXor(_) => Err(self.err(b, "`^` is not a power in Rust: write `x.powi(2)`, or `a.cross(b)` for vectors")),
             _ => Err(self.err(b, "this operator is not part of the model language (use + - * /)")),
@@ -342,6 +380,9 @@ impl Interp {
     }
 
     pub(super) fn method(&mut self, mc: &syn::ExprMethodCall) -> R<Value> {
+        if mc.method == "push" {
+            return self.push(mc);
+        }
         let recv = self.eval(&mc.receiver)?;
         let name = mc.method.to_string();
         let args = self.args(&mc.args)?;
@@ -350,11 +391,67 @@ impl Interp {
             Value::Point(_) => (On::Point, recv),
             Value::Vector(_) => (On::Vector, recv),
             Value::Dyadic(_) => (On::Dyadic, recv),
+            Value::Array(_) => (On::Array, recv),
             Value::Int(_) | Value::Scalar(_) => (On::Scalar, Value::Scalar(self.scalar(&mc.receiver, recv)?)),
             Value::Poison => return Err(Reported),
             other => return Err(self.err(&mc.method, format!("{} has no method `{name}`", other.kind()))),
         };
         let call = Call { at: mc.to_token_stream(), name: &name, receiver, args };
         self.builtin(on, &mc.method, call)
+    }
+
+    /// A compile-time condition: an error at `e` when it is not one.
+    pub(super) fn condition(&mut self, e: &Expr) -> R<bool> {
+        match self.eval(e)? {
+            Value::Bool(b) => Ok(b),
+            Value::Poison => Err(Reported),
+            other => Err(self.err(
+                e,
+                format!(
+                    "a condition must be known at compile time (integers compared, as `i > 0`), found {}",
+                    other.kind()
+                ),
+            )),
+        }
+    }
+
+    /// `if c { .. } else { .. }` as a value: the taken branch's last
+    /// expression (its statements run first).
+    pub(super) fn if_expr(&mut self, i: &syn::ExprIf) -> R<Value> {
+        let taken = if self.condition(&i.cond)? {
+            Some(&i.then_branch.stmts)
+        } else {
+            match &i.else_branch {
+                Some((_, e)) => match &**e {
+                    Expr::Block(b) => Some(&b.block.stmts),
+                    Expr::If(nested) => return self.if_expr(nested),
+                    other => return Err(self.err(other, "expected `else { .. }` or `else if ..`")),
+                },
+                None => None,
+            }
+        };
+        let Some(stmts) = taken else { return Ok(Value::Unit) };
+        self.scopes.push(std::collections::HashMap::new());
+        let result = self.block_value(stmts);
+        self.scopes.pop();
+        result
+    }
+
+    /// The statements of a block, the last one's value (if it is an
+    /// expression without `;`) its value.
+    fn block_value(&mut self, stmts: &[syn::Stmt]) -> R<Value> {
+        let (last, rest) = match stmts.split_last() {
+            Some((syn::Stmt::Expr(e, None), rest)) => (Some(e), rest),
+            _ => (None, stmts),
+        };
+        let mut failed = false;
+        for s in rest {
+            failed |= self.stmt(s, false).is_err();
+        }
+        match last {
+            Some(e) if !failed => self.eval(e),
+            _ if failed => Err(Reported),
+            _ => Ok(Value::Unit),
+        }
     }
 }

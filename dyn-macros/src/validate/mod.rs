@@ -52,8 +52,6 @@ pub struct Validated {
     pub model_span: Span,
     /// The first `kinematics` keyword (or the model's name without one).
     pub kinematics_span: Span,
-    /// The `speeds` keyword (or the model's name without one).
-    pub speeds_span: Span,
     /// The first `visuals` keyword (or the model's name without one).
     pub visuals_span: Span,
 }
@@ -61,6 +59,8 @@ pub struct Validated {
 #[derive(Clone, Debug)]
 enum Value {
     Int(i64),
+    /// A compile-time condition (`i > 0`), for `if`.
+    Bool(bool),
     Scalar(Id),
     Vector(Vector),
     Dyadic(Dyadic),
@@ -79,6 +79,7 @@ impl Value {
     fn kind(&self) -> &'static str {
         match self {
             Value::Int(_) | Value::Scalar(_) => "a scalar",
+            Value::Bool(_) => "a condition",
             Value::Vector(_) => "a vector",
             Value::Dyadic(_) => "a dyadic",
             Value::Frame(_) => "a reference frame",
@@ -96,6 +97,15 @@ impl Value {
 struct Binding {
     value: Value,
     mutable: bool,
+}
+
+/// Where an item stands, for what it may hold.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Place {
+    Top,
+    /// In a top-level `if` (declarations allowed, handled first).
+    Condition,
+    Loop,
 }
 
 /// Failure already reported in `errors`.
@@ -137,40 +147,37 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
         if let Item::Const { name, value } = item {
             let v = it.eval(value).and_then(|v| match v {
                 Value::Int(n) => Ok(Value::Int(n)),
-                other => Err(it.err(value, format!("`const {name}` must be an integer, found {}", other.kind()))),
+                Value::Bool(b) => Ok(Value::Bool(b)),
+                other => Err(it.err(
+                    value,
+                    format!("`const {name}` must be an integer or a condition (`true`, `false`), found {}", other.kind()),
+                )),
             });
             it.bind(name, v.unwrap_or(Value::Poison), false);
         }
     }
+    it.declarations(&ast.items);
     for item in &ast.items {
-        if let Item::Decl { kind, entries, .. } = item {
-            for e in entries {
-                it.declare(*kind, e);
-            }
-        }
+        let _ = it.item(item, Place::Top);
     }
-    for item in &ast.items {
-        match item {
-            Item::Stmt(s) => {
-                let _ = it.stmt(s, false);
-            }
-            Item::Kinematics { body, .. } => {
-                for s in body {
-                    let _ = it.stmt(s, true);
+    // Dependent speeds with configuration constraints only: their velocity
+    // constraints are the configuration constraints' time derivatives, as
+    // SymPy's `System` forms them.
+    if it.m.velocity_constraints.is_empty() && !it.m.dependent_speeds.is_empty() {
+        for (g, origin) in it.m.configuration_constraints.clone() {
+            match it.m.scalar_dt(g) {
+                Ok(v) => it.m.velocity_constraints.push((v, origin)),
+                Err(e) => {
+                    let at = it.origins[origin.0 as usize].clone();
+                    it.err(at, e);
                 }
             }
-            Item::Constraints { equations, .. } => {
-                for (kind, e) in equations {
-                    let _ = it.constraint(*kind, e);
-                }
-            }
-            _ => {}
         }
     }
     // Outputs and visuals last, when every body and load exists.
     for item in &ast.items {
         match item {
-            Item::Outputs { body } => {
+            Item::Outputs { body, .. } => {
                 for s in body {
                     let _ = it.output(s);
                 }
@@ -216,14 +223,6 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
                 _ => None,
             })
             .unwrap_or(ast.name.span()),
-        speeds_span: ast
-            .items
-            .iter()
-            .find_map(|i| match i {
-                Item::Decl { kind: DeclKind::Speeds, keyword, .. } => Some(*keyword),
-                _ => None,
-            })
-            .unwrap_or(ast.name.span()),
         visuals_span: ast
             .items
             .iter()
@@ -238,6 +237,11 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
 impl Interp {
     fn err(&mut self, at: impl ToTokens, msg: impl std::fmt::Display) -> Reported {
         self.errors.push(syn::Error::new_spanned(at, msg));
+        Reported
+    }
+
+    fn err_at(&mut self, at: Span, msg: impl std::fmt::Display) -> Reported {
+        self.errors.push(syn::Error::new(at, msg));
         Reported
     }
 
@@ -272,7 +276,38 @@ impl Interp {
 
     // ----- declarations -----
 
+    /// `specified { m; rates m }`: `m`'s time derivative becomes the input
+    /// `m_dt`, given with `m` (a variable mass's rate in a thrust).
+    fn declare_rate(&mut self, entry: &crate::parse::DeclEntry) {
+        let name = &entry.name;
+        let Some(input) = self.meta.specified.iter().find(|f| f.name == *name).cloned() else {
+            self.err(name, format!("`rates {name}`: `{name}` is not a specified input declared before it"));
+            return;
+        };
+        if entry.len.is_some() {
+            self.err(name, format!("`rates {name}` takes the name alone: an array's rates come with it"));
+            return;
+        }
+        let mut syms = Vec::new();
+        for s in &input.syms {
+            let Some(k) = self.m.specified.iter().position(|x| x == s) else { return };
+            let rate = self.m.specified_rates[k];
+            if self.m.given_rates.contains(&rate) {
+                self.err(name, format!("the rate of `{name}` is given twice"));
+                return;
+            }
+            self.m.given_rates.push(rate);
+            syms.push(rate);
+        }
+        let field_name = syn::Ident::new(&format!("{name}_dt"), name.span());
+        let doc = vec![format!(" The rate of `{name}` (its time derivative), given with it.")];
+        self.meta.specified.push(Field { name: field_name, len: input.len, syms, doc, dependent: false });
+    }
+
     fn declare(&mut self, kind: DeclKind, entry: &crate::parse::DeclEntry) {
+        if entry.rate {
+            return self.declare_rate(entry);
+        }
         let (name, len, dependent) = (&entry.name, entry.len.as_ref(), entry.dependent);
         let key = name.to_string();
         if self.lookup(&key).is_some() || ["pi", "t"].contains(&key.as_str()) {
@@ -332,6 +367,149 @@ impl Interp {
     }
 
     // ----- statements -----
+
+    /// The declarations, first: at the top level and in the taken branch of
+    /// a top-level `if` on a `const` (`if apply_gravity { constants { g } }`).
+    fn declarations(&mut self, items: &[Item]) {
+        for item in items {
+            match item {
+                Item::Decl { kind, entries, .. } => {
+                    for e in entries {
+                        self.declare(*kind, e);
+                    }
+                }
+                Item::If { cond, then, otherwise } => {
+                    // The statement pass reports a bad condition; here its
+                    // errors are dropped so as not to report them twice.
+                    let before = self.errors.len();
+                    let taken = self.condition(cond);
+                    self.errors.truncate(before);
+                    match taken {
+                        Ok(true) => self.declarations(then),
+                        Ok(false) => self.declarations(otherwise),
+                        Err(_) => {}
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// One item of the model's body, in order. At the top level,
+    /// declarations, outputs and visuals have their own passes; in a
+    /// top-level condition, declarations too; in a loop, visuals run where
+    /// they are and declarations and outputs are errors.
+    fn item(&mut self, item: &Item, place: Place) -> R<()> {
+        let top = place == Place::Top;
+        match item {
+            Item::Stmt(s) => self.stmt(s, false),
+            Item::Kinematics { body, .. } => {
+                let mut result = Ok(());
+                for s in body {
+                    if self.stmt(s, true).is_err() {
+                        result = Err(Reported);
+                    }
+                }
+                result
+            }
+            Item::Constraints { equations, .. } => {
+                let mut result = Ok(());
+                for (kind, e) in equations {
+                    if self.constraint(*kind, e).is_err() {
+                        result = Err(Reported);
+                    }
+                }
+                result
+            }
+            Item::For { var, range, body } => self.loop_items(var.as_ref(), range, body),
+            Item::If { cond, then, otherwise } => {
+                let branch = if self.condition(cond)? { then } else { otherwise };
+                self.scopes.push(HashMap::new());
+                let mut result = Ok(());
+                let inner = if place == Place::Loop { Place::Loop } else { Place::Condition };
+                for i in branch {
+                    if self.item(i, inner).is_err() {
+                        result = Err(Reported);
+                    }
+                }
+                self.scopes.pop();
+                result
+            }
+            Item::Visuals { body, .. } if !top => {
+                let mut result = Ok(());
+                for s in body {
+                    if self.visual(s).is_err() {
+                        result = Err(Reported);
+                    }
+                }
+                result
+            }
+            Item::Const { name, .. } if !top => {
+                Err(self.err(name, "`const` is declared at the top of the model, not in a loop or a condition"))
+            }
+            Item::Decl { keyword, .. } if place == Place::Loop => Err(self.err_at(
+                *keyword,
+                "constants, coordinates, speeds and inputs are declared outside loops (a top-level `if` on a `const` may hold them)",
+            )),
+            Item::Outputs { keyword, .. } if !top => Err(self.err_at(
+                *keyword,
+                "`outputs { .. }` is declared at the top of the model (sum in a loop with `let mut`, then output the sum)",
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// `for var in lo..hi { items }`.
+    fn loop_items(&mut self, var: Option<&syn::Ident>, range: &Expr, body: &[Item]) -> R<()> {
+        let (lo, hi) = self.range(range)?;
+        let mut result = Ok(());
+        for i in lo..hi {
+            self.scopes.push(HashMap::new());
+            if let Some(v) = var {
+                self.bind(v, Value::Int(i), false);
+            }
+            self.loop_suffix.push(i);
+            for item in body {
+                if self.item(item, Place::Loop).is_err() {
+                    result = Err(Reported);
+                }
+            }
+            self.loop_suffix.pop();
+            self.scopes.pop();
+            if result.is_err() {
+                break;
+            }
+        }
+        result
+    }
+
+    /// The integers of a compile-time range `lo..hi` or `lo..=hi`, counted
+    /// against the loop budget.
+    fn range(&mut self, e: &Expr) -> R<(i64, i64)> {
+        let Expr::Range(range) = e else {
+            return Err(self.err(e, "a model loops over a compile-time range such as `0..n` or `1..=n`"));
+        };
+        let bound = |it: &mut Interp, e: &Option<Box<Expr>>| -> R<i64> {
+            let Some(e) = e else {
+                return Err(it.err(range, "the range needs both ends"));
+            };
+            match it.eval(e)? {
+                Value::Int(n) => Ok(n),
+                Value::Poison => Err(Reported),
+                other => Err(it.err(e, format!("a range bound must be an integer, found {}", other.kind()))),
+            }
+        };
+        let lo = bound(self, &range.start)?;
+        let mut hi = bound(self, &range.end)?;
+        if matches!(range.limits, syn::RangeLimits::Closed(_)) {
+            hi = hi.saturating_add(1);
+        }
+        self.iterations = self.iterations.saturating_add(hi.saturating_sub(lo).max(0) as u64);
+        if self.iterations > MAX_ITERATIONS {
+            return Err(self.err(range, format!("loops run at most {MAX_ITERATIONS} times in all in a model")));
+        }
+        Ok((lo, hi))
+    }
 
     fn block(&mut self, stmts: &[Stmt], equations: bool) -> R<()> {
         self.scopes.push(HashMap::new());
@@ -475,28 +653,7 @@ impl Interp {
             Pat::Wild(_) => None,
             other => return Err(self.err(other, "expected a loop variable")),
         };
-        let Expr::Range(range) = &*f.expr else {
-            return Err(self.err(&f.expr, "a model loops over a compile-time range such as `0..n` or `1..=n`"));
-        };
-        let bound = |it: &mut Interp, e: &Option<Box<Expr>>| -> R<i64> {
-            let Some(e) = e else {
-                return Err(it.err(range, "the range needs both ends"));
-            };
-            match it.eval(e)? {
-                Value::Int(n) => Ok(n),
-                Value::Poison => Err(Reported),
-                other => Err(it.err(e, format!("a range bound must be an integer, found {}", other.kind()))),
-            }
-        };
-        let lo = bound(self, &range.start)?;
-        let mut hi = bound(self, &range.end)?;
-        if matches!(range.limits, syn::RangeLimits::Closed(_)) {
-            hi = hi.saturating_add(1);
-        }
-        self.iterations = self.iterations.saturating_add(hi.saturating_sub(lo).max(0) as u64);
-        if self.iterations > MAX_ITERATIONS {
-            return Err(self.err(range, format!("loops run at most {MAX_ITERATIONS} times in all in a model")));
-        }
+        let (lo, hi) = self.range(&f.expr)?;
         let mut result = Ok(());
         for i in lo..hi {
             self.scopes.push(HashMap::new());
@@ -516,7 +673,77 @@ impl Interp {
         result
     }
 
+    /// `A.push(value)`: appends to the array bound (mutably) to `A`.
+    fn push(&mut self, mc: &syn::ExprMethodCall) -> R<Value> {
+        let args = self.args(&mc.args)?;
+        self.arity(mc, "push", &args, &[1], "one value to append")?;
+        let value = args.into_iter().next().map(|(_, v)| v).ok_or(Reported)?;
+        let slot = self.mutable_binding(&mc.receiver, "push onto")?;
+        match slot {
+            Value::Array(items) => {
+                items.push(value);
+                Ok(Value::Unit)
+            }
+            Value::Poison => Err(Reported),
+            other => {
+                let kind = other.kind();
+                Err(self.err(
+                    &mc.method,
+                    format!("`push` appends to an array (`let mut A = Vec::new();`), not to {kind}"),
+                ))
+            }
+        }
+    }
+
+    /// The value of the `let mut` binding named by `e`, for changing it.
+    fn mutable_binding(&mut self, e: &Expr, doing: &str) -> R<&mut Value> {
+        let name = match e {
+            Expr::Path(p) => p.path.get_ident().map(|i| i.to_string()),
+            _ => None,
+        };
+        let Some(name) = name else {
+            return Err(self.err(e, format!("only a `let mut` name can {doing}")));
+        };
+        let found = self.scopes.iter().rev().find_map(|s| s.get(&name)).map(|b| b.mutable);
+        match found {
+            None => Err(self.err(e, format!("unknown name `{name}`"))),
+            Some(false) => Err(self.err(e, format!("`{name}` is not mutable: declare it with `let mut {name}`"))),
+            Some(true) => {
+                let binding = self.scopes.iter_mut().rev().find_map(|s| s.get_mut(&name)).ok_or(Reported)?;
+                Ok(&mut binding.value)
+            }
+        }
+    }
+
     fn assign(&mut self, a: &syn::ExprAssign) -> R<()> {
+        // `A[i] = value`: one element of a `let mut` array.
+        if let Expr::Index(ix) = &*a.left {
+            let index = match self.eval(&ix.index)? {
+                Value::Int(i) => i,
+                Value::Poison => return Err(Reported),
+                other => {
+                    return Err(self.err(
+                        &ix.index,
+                        format!("an index must be a compile-time integer, found {}", other.kind()),
+                    ))
+                }
+            };
+            let value = self.eval(&a.right)?;
+            let slot = self.mutable_binding(&ix.expr, "be assigned by index")?;
+            let len = match slot {
+                Value::Array(items) if index >= 0 && (index as usize) < items.len() => {
+                    items[index as usize] = value;
+                    return Ok(());
+                }
+                Value::Array(items) => items.len(),
+                Value::Poison => return Err(Reported),
+                other => {
+                    let kind = other.kind();
+                    return Err(self.err(&ix.expr, format!("only arrays can be indexed, this is {kind}")));
+                }
+            };
+            return Err(self.err(&ix.index, format!("index {index} is out of range: the array has {len} elements")));
+        }
         let Expr::Path(p) = &*a.left else {
             return Err(self.err(&a.left, "only a `let mut` name can be assigned"));
         };

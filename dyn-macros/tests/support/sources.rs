@@ -16,7 +16,9 @@ pub const MODELS: &[&str] = &[
     "n_link_pendulum_on_cart:1",
     "n_link_pendulum_on_cart:3",
     "n_link_pendulum_on_cart:10",
+    "n_body_pendulum_relative:2",
     "n_body_pendulum:2",
+    "n_body_pendulum:3",
 ];
 
 fn root() -> PathBuf {
@@ -65,6 +67,11 @@ pub fn model_source(name: &str) -> String {
                 .replace("$($attr)*", attr)
                 .replace("$vis struct $name", &format!("pub struct Family{n}"))
                 .replace("$n", n)
+                // The families' options at `pydy.models`' defaults.
+                .replace("$gravity", "false")
+                .replace("$forces", "false")
+                .replace("$cart_force", "true")
+                .replace("$joint_torques", "false")
         }
     };
     format!("crate = rudy; {body}")
