@@ -62,7 +62,7 @@ macro_rules! multi_mass_spring_damper {
 /// with `joint_torques` (default `false`) a torque `T_i` between each link
 /// and the one below it (the cart for the first), positive with the angle,
 /// as PyDy applies them. States `q0..qn, u0..un`; constants `g`, `m`
-/// (n + 1), `l` (n); specified inputs `T0..T{n-1}`, then `F` (PyDy's order).
+/// (n + 1), `l` (n); specified inputs `T0..T{n-1}` (PyDy's `T1..Tn`), then `F`.
 #[macro_export]
 macro_rules! n_link_pendulum_on_cart {
     ($vis:vis struct $name:ident, $n:literal) => {
@@ -122,9 +122,11 @@ macro_rules! n_link_pendulum_on_cart {
 /// surface at `r` along the rod's z axis; weights along `-N.y` (`g`); two
 /// balls closer than `2 r` push apart with the seed's spring
 /// `k (2 r - d) Heaviside(2 r - d)`. The seed's `l` and `reibung` appear in
-/// no equation and are not constants here. States `qx0, qy0, qz0, qx1, ..`
-/// then `ux0, ..`; constants `m, m1, g, r, iXX, iYY, iZZ, k`; outputs the
-/// kinetic, potential and spring energies.
+/// no equation and are not constants here. States `qx0..qx{n-1}`,
+/// `qy0..`, `qz0..`, then `ux0..`, `uy0..`, `uz0..` (the seed interleaves
+/// them, `qx0, qy0, qz0, qx1, ..`: the state struct's named fields carry
+/// its values over); constants `m, m1, g, r, iXX, iYY, iZZ, k`; outputs
+/// `kinetic`, `potential`, `spring` and `energy`.
 #[macro_export]
 macro_rules! n_body_pendulum {
     ($vis:vis struct $name:ident, $n:literal) => {

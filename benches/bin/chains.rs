@@ -53,10 +53,12 @@ fn main() {
         eprintln!("{usage}");
         std::process::exit(2);
     }
-    let parse = |s: &str| s.parse::<usize>().unwrap_or_else(|_| {
-        eprintln!("{usage}: `{s}` is not a count");
-        std::process::exit(2)
-    });
+    let parse = |s: &str| {
+        s.parse::<usize>().unwrap_or_else(|_| {
+            eprintln!("{usage}: `{s}` is not a count");
+            std::process::exit(2)
+        })
+    };
     let (n, calls, blocks) = (parse(&args[2]), parse(&args[4]), parse(&args[5]));
     let text = std::fs::read_to_string(&args[3]).unwrap_or_else(|e| {
         eprintln!("{}: {e}", args[3]);

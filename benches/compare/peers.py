@@ -14,7 +14,7 @@ The chains match rudy's families:
   each link's end one unit along the link (as bodies with 1e-9 rotational
   inertia: MuJoCo needs some), gravity along -y. The peers use relative
   joint angles, PyDy absolute ones: the same dynamics in other coordinates.
-- `chain:n`: `n_body_pendulum`: n bodies on spherical joints, each a unit
+- `chain:n`: `n_body_pendulum_relative`: n bodies on spherical joints, each a unit
   mass with central inertia (0.05, 0.02, 0.05) half a unit along its y axis,
   the next joint one unit along it. Pinocchio: `JointModelSphericalZYX`
   (three Euler angles, as rudy's) and `JointModelSpherical` (a quaternion,

@@ -25,7 +25,7 @@ DEFAULT = ["pend:40", "chain:1", "chain:2", "chain:5", "chain:10", "chain:20",
 
 
 def chain(n):
-    """rudy's `n_body_pendulum!`, as the reference script builds it."""
+    """rudy's `n_body_pendulum_relative!`, as the reference script builds it."""
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "reference"))
     from make_reference import nbody_kane
     kane, _, _, consts = nbody_kane(n)

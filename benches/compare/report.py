@@ -23,10 +23,10 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RESULTS = os.path.join(ROOT, "benches", "results")
 DOCS = os.path.join(ROOT, "docs")
 FAMILIES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper",
-            "chain": "n_body_pendulum (recursive)", "chainkane": "n_body_pendulum (Kane's method)"}
+            "chain": "n_body_pendulum_relative (recursive)", "chainkane": "n_body_pendulum_relative (Kane's method)"}
 # The derive bench's names.
-BENCH_NAMES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum",
-               "chainkane": "n_body_pendulum_kane"}
+BENCH_NAMES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum_relative",
+               "chainkane": "n_body_pendulum_relative_kane"}
 
 
 def jsonl(name):

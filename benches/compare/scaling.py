@@ -21,7 +21,7 @@ Per model it records:
 
 Standard library only. `python3 benches/compare/scaling.py [family:n ...]`;
 one JSON line per model on stdout. Families: pend (n_link_pendulum_on_cart),
-mmsd (multi_mass_spring_damper), chain (n_body_pendulum, recursive) and
+mmsd (multi_mass_spring_damper), chain (n_body_pendulum_relative, recursive) and
 chainkane (the same by Kane's method).
 """
 
@@ -40,8 +40,8 @@ DEFAULT = ([f"pend:{n}" for n in (1, 2, 5, 10, 20, 40)]
            + [f"chain:{n}" for n in (1, 2, 5, 10, 20)]
            + [f"chainkane:{n}" for n in (1, 2, 5, 10)])
 
-MACRO = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum",
-         "chainkane": "n_body_pendulum"}
+MACRO = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum_relative",
+         "chainkane": "n_body_pendulum_relative"}
 
 
 def setup(family, n):

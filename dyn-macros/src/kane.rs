@@ -439,7 +439,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         configuration_residuals,
         velocity_residuals,
     };
-    check_symbols(m, &eqs).map_err(|e| vec![(e, Culprit::Model)])?;
+    check_symbols(m, &eqs).map_err(|e| vec![e])?;
     Ok(eqs)
 }
 
@@ -593,9 +593,35 @@ fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
     })
 }
 
+/// Where a rate that should not be in the equations came from: a load that
+/// writes it (`F.dt()`), else the first body whose velocity in the Newtonian
+/// frame depends on the input (its acceleration brings in the rate).
+fn rate_culprit(m: &Mechanics, rate: SymId) -> Culprit {
+    let mentions = |v: &Vector, s: SymId| v.terms.iter().any(|(_, c)| c.iter().any(|&x| m.arena.free(x).contains(s)));
+    for (load, origin) in &m.loads {
+        let v = match load {
+            Load::Force { force, .. } => force,
+            Load::Torque { torque, .. } => torque,
+        };
+        if mentions(v, rate) {
+            return Culprit::At(*origin);
+        }
+    }
+    let input = m.specified_rates.iter().position(|&r| r == rate).map(|k| m.specified[k]);
+    if let (Some(input), Some(n)) = (input, m.newtonian) {
+        for b in &m.bodies {
+            let velocity = m.points[b.point.0 as usize].vel.iter().find(|(f, _)| *f == n).map(|(_, v)| v);
+            if velocity.is_some_and(|v| mentions(v, input) || mentions(v, rate)) {
+                return Culprit::At(b.origin);
+            }
+        }
+    }
+    Culprit::Model
+}
+
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
 /// of a specified input, `q''`).
-fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), KaneError> {
+fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), (KaneError, Culprit)> {
     let roots: Vec<Id> =
         eqs.qdot.iter().chain(eqs.forcing.iter()).chain(eqs.mass_matrix.iter().flatten()).copied().collect();
     for &r in &roots {
@@ -609,7 +635,10 @@ fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), KaneError> {
                     | SymbolKind::Time,
                 ) => {}
                 Some(SymbolKind::SpecifiedRate(_)) if m.given_rates.contains(&s) => {}
-                _ => return Err(KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() }),
+                _ => {
+                    let error = KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() };
+                    return Err((error, rate_culprit(m, s)));
+                }
             }
         }
     }

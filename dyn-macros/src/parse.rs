@@ -217,7 +217,10 @@ fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<
             if content.peek(kw::rates) {
                 let k = content.parse::<kw::rates>()?;
                 if kind != DeclKind::Specified {
-                    return Err(syn::Error::new(k.span, "only specified inputs have given rates: `specified { m; rates m }`"));
+                    return Err(syn::Error::new(
+                        k.span,
+                        "only specified inputs have given rates: `specified { m; rates m }`",
+                    ));
                 }
                 rate = true;
             } else {

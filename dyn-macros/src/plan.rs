@@ -589,7 +589,8 @@ fn solve(
         let sym = m.speeds[eqs.independent[j]];
         let at = meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span);
         let speed = m.arena.symbol_name(sym).to_string();
-        let massless: Vec<String> = m.bodies.iter().filter(|b| m.arena.is_zero(b.mass)).map(|b| b.name.clone()).collect();
+        let massless: Vec<String> =
+            m.bodies.iter().filter(|b| m.arena.is_zero(b.mass)).map(|b| b.name.clone()).collect();
         let note = if massless.is_empty() {
             String::new()
         } else {

@@ -1,9 +1,13 @@
-//! Solving `M u' = f` symbolically, so that `rhs` is one straight-line
-//! program: an LDL^T factorization of the symmetric mass matrix without
-//! pivoting (the mass matrix of a physical model is positive definite),
-//! skipping structural zeros, with one reciprocal per pivot. The pivots are
-//! returned so that the run time can check them and fall back to a pivoting
-//! solve when one vanishes.
+//! Symbolic linear solves, so that `rhs` is one straight-line program.
+//!
+//! - `M u' = f`: an LDL^T factorization of the symmetric mass matrix without
+//!   pivoting (the mass matrix of a physical model is positive definite),
+//!   skipping structural zeros, with one reciprocal per pivot. The pivots are
+//!   returned so that the run time can check them and fall back to a
+//!   pivoting solve when one vanishes.
+//! - `K x = b` for the kinematic equations and the dependent speeds
+//!   ([`solve_blocks`]): by blocks of the structure, Cramer's rule within a
+//!   block, so that no denominator vanishes where `K` is regular.
 
 use crate::sym::{Arena, Id, MathError};
 
@@ -82,49 +86,6 @@ pub fn ldlt_solve(a: &mut Arena, m: &[Vec<Id>], f: &[Id]) -> Result<SymbolicSolv
     Ok(SymbolicSolve { solution: x, pivots: d })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::sym::evaluate;
-    use std::collections::HashMap;
-
-    #[test]
-    fn solves_a_symbolic_symmetric_system() {
-        let mut a = Arena::new();
-        let mut syms = HashMap::new();
-        let mut e = |s: &str| a.parse(s, &mut syms).unwrap();
-        let m = vec![vec![e("4 + x^2"), e("x"), e("0")], vec![e("x"), e("3"), e("y")], vec![e("0"), e("y"), e("5")]];
-        let f = vec![e("1"), e("x*y"), e("2")];
-        let s = ldlt_solve(&mut a, &m, &f).ok().unwrap();
-        let (xv, yv) = (0.7, -1.3);
-        let mut vals = vec![0.0; a.symbol_count()];
-        let sx = match a.node(syms["x"]) {
-            crate::sym::Node::Sym(s) => *s,
-            _ => unreachable!(),
-        };
-        let sy = match a.node(syms["y"]) {
-            crate::sym::Node::Sym(s) => *s,
-            _ => unreachable!(),
-        };
-        vals[sx.0 as usize] = xv;
-        vals[sy.0 as usize] = yv;
-        let u = evaluate(&a, &s.solution, &vals);
-        let mm = [[4.0 + xv * xv, xv, 0.0], [xv, 3.0, yv], [0.0, yv, 5.0]];
-        let ff = [1.0, xv * yv, 2.0];
-        for i in 0..3 {
-            let r: f64 = (0..3).map(|j| mm[i][j] * u[j]).sum::<f64>() - ff[i];
-            assert!(r.abs() < 1e-14, "row {i}: {r}");
-        }
-    }
-
-    #[test]
-    fn a_structurally_zero_pivot_is_reported() {
-        let mut a = Arena::new();
-        let (z, one) = (a.zero, a.one);
-        assert!(matches!(ldlt_solve(&mut a, &[vec![z, one], vec![one, z]], &[one, one]), Err(SolveError::NoPivot(0))));
-    }
-}
-
 /// `K x = b` for the unknowns `x`, exact wherever `K` is regular: the
 /// unknowns are matched to equations by structure and ordered into blocks
 /// (the strongly connected components of "unknown j's equation needs unknown
@@ -160,7 +121,8 @@ pub fn solve_blocks(a: &mut Arena, k: &[Vec<Id>], b: &[Id]) -> Result<Vec<Id>, S
     }
     // Tarjan's components of j -> c (c in the support of j's equation):
     // each is emitted after every component it needs, the order to solve in.
-    let needs: Vec<Vec<usize>> = (0..n).map(|j| support[row_of[j]].iter().copied().filter(|&c| c != j).collect()).collect();
+    let needs: Vec<Vec<usize>> =
+        (0..n).map(|j| support[row_of[j]].iter().copied().filter(|&c| c != j).collect()).collect();
     let blocks = components(&needs);
     let mut x = vec![a.zero; n];
     for block in blocks {
@@ -263,8 +225,10 @@ fn det(a: &mut Arena, m: &[Vec<Id>]) -> Id {
                 if a.is_zero(m[0][c]) {
                     continue;
                 }
-                let minor: Vec<Vec<Id>> =
-                    m[1..].iter().map(|row| row.iter().enumerate().filter(|&(j, _)| j != c).map(|(_, &v)| v).collect()).collect();
+                let minor: Vec<Vec<Id>> = m[1..]
+                    .iter()
+                    .map(|row| row.iter().enumerate().filter(|&(j, _)| j != c).map(|(_, &v)| v).collect())
+                    .collect();
                 let d = det(a, &minor);
                 let t = a.mul(m[0][c], d);
                 terms.push(if sign { a.neg(t) } else { t });
@@ -323,3 +287,93 @@ fn gauss(a: &mut Arena, mut k: Vec<Vec<Id>>, mut b: Vec<Id>) -> Result<Vec<Id>, 
     (0..n).map(|col| a.div(b[row_of[col]], k[row_of[col]][col]).map_err(SolveError::Math)).collect()
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::evaluate;
+    use std::collections::HashMap;
+
+    #[test]
+    fn solves_a_symbolic_symmetric_system() {
+        let mut a = Arena::new();
+        let mut syms = HashMap::new();
+        let mut e = |s: &str| a.parse(s, &mut syms).unwrap();
+        let m = vec![vec![e("4 + x^2"), e("x"), e("0")], vec![e("x"), e("3"), e("y")], vec![e("0"), e("y"), e("5")]];
+        let f = vec![e("1"), e("x*y"), e("2")];
+        let s = ldlt_solve(&mut a, &m, &f).ok().unwrap();
+        let (xv, yv) = (0.7, -1.3);
+        let mut vals = vec![0.0; a.symbol_count()];
+        let sx = match a.node(syms["x"]) {
+            crate::sym::Node::Sym(s) => *s,
+            _ => unreachable!(),
+        };
+        let sy = match a.node(syms["y"]) {
+            crate::sym::Node::Sym(s) => *s,
+            _ => unreachable!(),
+        };
+        vals[sx.0 as usize] = xv;
+        vals[sy.0 as usize] = yv;
+        let u = evaluate(&a, &s.solution, &vals);
+        let mm = [[4.0 + xv * xv, xv, 0.0], [xv, 3.0, yv], [0.0, yv, 5.0]];
+        let ff = [1.0, xv * yv, 2.0];
+        for i in 0..3 {
+            let r: f64 = (0..3).map(|j| mm[i][j] * u[j]).sum::<f64>() - ff[i];
+            assert!(r.abs() < 1e-14, "row {i}: {r}");
+        }
+    }
+
+    #[test]
+    fn a_structurally_zero_pivot_is_reported() {
+        let mut a = Arena::new();
+        let (z, one) = (a.zero, a.one);
+        assert!(matches!(ldlt_solve(&mut a, &[vec![z, one], vec![one, z]], &[one, one]), Err(SolveError::NoPivot(0))));
+    }
+
+    /// The seed's 3D pendulum's kinematics `K q' = u` (body-fixed '123'
+    /// rates in the child's axes, the rows in an order whose first pivot
+    /// vanishes at zero angles): exact at zero and elsewhere.
+    #[test]
+    fn blocks_solve_where_a_pivot_would_vanish() {
+        let mut a = Arena::new();
+        let mut syms = HashMap::new();
+        let mut e = |s: &str| a.parse(s, &mut syms).unwrap();
+        let k = vec![
+            vec![e("-cos(y)*sin(z)"), e("cos(z)"), e("0")],
+            vec![e("cos(y)*cos(z)"), e("sin(z)"), e("0")],
+            vec![e("sin(y)"), e("0"), e("1")],
+        ];
+        let b = vec![e("u"), e("v"), e("w")];
+        let x = solve_blocks(&mut a, &k, &b).ok().unwrap();
+        let id = |a: &Arena, name: &str| match a.node(syms[name]) {
+            crate::sym::Node::Sym(s) => s.0 as usize,
+            _ => unreachable!(),
+        };
+        for (yv, zv) in [(0.0, 0.0), (0.3, -0.2), (1.2, 2.5)] {
+            let mut vals = vec![0.0; a.symbol_count()];
+            vals[id(&a, "y")] = yv;
+            vals[id(&a, "z")] = zv;
+            let (uv, vv, wv) = (0.4, -0.7, 1.1);
+            vals[id(&a, "u")] = uv;
+            vals[id(&a, "v")] = vv;
+            vals[id(&a, "w")] = wv;
+            let q = evaluate(&a, &x, &vals);
+            let (cy, sy, cz, sz) = (f64::cos(yv), f64::sin(yv), f64::cos(zv), f64::sin(zv));
+            let rows = [-cy * sz * q[0] + cz * q[1] - uv, cy * cz * q[0] + sz * q[1] - vv, sy * q[0] + q[2] - wv];
+            assert!(rows.iter().all(|r| r.abs() < 1e-14), "at y = {yv}, z = {zv}: residuals {rows:?}");
+        }
+    }
+
+    /// Unknowns matched to equations by structure: a zero diagonal is no
+    /// obstacle, and a block-triangular system is solved block by block.
+    #[test]
+    fn blocks_follow_the_structure() {
+        let mut a = Arena::new();
+        let (z, one, two) = (a.zero, a.one, a.int(2));
+        let x = solve_blocks(&mut a, &[vec![z, one], vec![two, z]], &[two, two]).ok().unwrap();
+        assert_eq!(evaluate(&a, &x, &[]), vec![1.0, 2.0]);
+        assert!(matches!(
+            solve_blocks(&mut a, &[vec![one, z], vec![one, z]], &[one, one]),
+            Err(SolveError::NoPivot(1))
+        ));
+    }
+}

@@ -4,7 +4,11 @@
 use crate::real::Real;
 
 /// A matrix that could not be factored: the column where elimination found
-/// no usable pivot.
+/// no usable pivot. A model's `rhs` numbers the unknowns of the systems it
+/// solves one after the other: the speeds' rates `u'` from the mass matrix
+/// (`0..N_SPEEDS`), the dependent speeds from the velocity constraints
+/// (`N_SPEEDS + k`), the coordinates' rates `q'` from the kinematic
+/// equations (`2 N_SPEEDS + k`, [`finite_rates`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SingularMatrix {
     pub column: usize,
@@ -18,6 +22,28 @@ impl core::fmt::Display for SingularMatrix {
 
 #[cfg(feature = "std")]
 impl std::error::Error for SingularMatrix {}
+
+/// `dx` unless a coordinate's rate `dx[k]` (`k < nq`) is not finite while
+/// the state `x` is: the kinematic equations are singular at `x` (Euler
+/// angles at gimbal lock), reported as column `base + k`. A state that is
+/// already not finite passes through, for the integrator to name.
+#[inline]
+pub fn finite_rates<const NX: usize>(
+    x: &[f64; NX],
+    dx: Result<[f64; NX], SingularMatrix>,
+    nq: usize,
+    base: usize,
+) -> Result<[f64; NX], SingularMatrix> {
+    let dx = dx?;
+    let mut k = 0;
+    while k < nq {
+        if !dx[k].is_finite() {
+            return if x.iter().all(|v| v.is_finite()) { Err(SingularMatrix { column: base + k }) } else { Ok(dx) };
+        }
+        k += 1;
+    }
+    Ok(dx)
+}
 
 /// Solves `a x = b` for a symmetric matrix: Cholesky (the mass matrix of a
 /// physical model is positive definite), falling back to LU with partial

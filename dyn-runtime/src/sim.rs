@@ -72,6 +72,13 @@ pub enum SimError {
         t: f64,
         column: usize,
     },
+    /// The kinematic differential equations do not determine the rate of
+    /// `coordinate` at time `t` (singular there, as Euler angles at gimbal
+    /// lock).
+    SingularKinematics {
+        t: f64,
+        coordinate: &'static str,
+    },
     /// Projection onto the constraints failed.
     Constraints {
         t: f64,
@@ -97,6 +104,10 @@ impl fmt::Display for SimError {
                 f,
                 "at t = {t} the velocity constraints do not determine the dependent speeds (their block is singular at dependent speed {column})"
             ),
+            SimError::SingularKinematics { t, coordinate } => write!(
+                f,
+                "at t = {t} the kinematic equations are singular: they do not determine the rate of `{coordinate}` (as Euler angles at gimbal lock; choose other angles or quaternions)"
+            ),
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
@@ -113,6 +124,12 @@ impl From<std::io::Error> for SimError {
 fn named<M: Model>(e: IntegrationError) -> SimError {
     let speed_name = |c: usize| M::STATE_NAMES.get(M::N_COORDINATES + c).copied().unwrap_or("?");
     match e {
+        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * M::N_SPEEDS => {
+            SimError::SingularKinematics {
+                t,
+                coordinate: M::STATE_NAMES.get(column - 2 * M::N_SPEEDS).copied().unwrap_or("?"),
+            }
+        }
         IntegrationError::SingularMassMatrix { t, column } if column >= M::N_SPEEDS => {
             SimError::SingularConstraints { t, column: column - M::N_SPEEDS }
         }

@@ -290,3 +290,27 @@ fn automatic_and_symbolic_jacobians_agree() {
     let (sai, sbi) = Symbolic::linearize(&x, &rs, &ps).unwrap();
     assert!(ai.relative_eq(&sai, 1e-10, 1e-10) && bi.relative_eq(&sbi, 1e-10, 1e-10));
 }
+
+/// The `#[symbolic_constraints]` form linearizes too (its Jacobian by dual
+/// numbers), upright where its elimination used to divide 0 by 0: the same
+/// roll/steer eigenvalues as the benchmark.
+#[test]
+fn the_symbolic_elimination_linearizes_to_the_benchmark() {
+    let b = meijaard();
+    let p = benchmark_params();
+    let ps = CarvalloWhippleSymbolicConstants::from_array(&p.to_array());
+    let names = CarvalloWhippleSymbolic::INDEPENDENT_STATE_NAMES;
+    let at = |n: &str| names.iter().position(|m| *m == n).unwrap();
+    let keep = [at("q4"), at("q7"), at("u4"), at("u7")];
+    for v in [1.0, 4.0, 5.0, 8.0] {
+        let x = operating_point(&p, v);
+        let (a, _) =
+            CarvalloWhippleSymbolic::linearize(&x, &CarvalloWhippleSymbolicSpecifieds::default(), &ps).unwrap();
+        let a = Matrix4::from_fn(|i, j| a[(keep[i], keep[j])]);
+        let got = sorted(rudy::linear::eigenvalues(&a).unwrap());
+        let want = sorted(benchmark_a(&b, v).complex_eigenvalues().iter().copied().collect());
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).norm() / w.norm().max(1.0) < 1e-10, "v = {v}: eigenvalue {g} vs benchmark {w}");
+        }
+    }
+}

@@ -612,6 +612,14 @@ def nbody_seed3():
     mm = np.asarray(kane.mass_matrix_full.subs(subs).evalf(), float)
     ff = np.asarray(kane.forcing_full.subs(subs).evalf(), float).ravel()
     kinetic, potential, spring = (float(e.subs(subs).evalf()) for e in energies)
+    # A nudge of 1e-9 rad on every relative angle: the kinematics near zero,
+    # evaluated in exact arithmetic first (evalf at 30 digits).
+    nudged = list(y0)
+    for i in range(3, 9):
+        nudged[i] = 1e-9
+    subs_n = {**dict(zip(states, [sm.Float(v, 30) for v in nudged])), **constants}
+    mm_n = np.asarray(kane.mass_matrix_full.subs(subs_n).evalf(30), float)
+    ff_n = np.asarray(kane.forcing_full.subs(subs_n).evalf(30), float).ravel()
     return {
         "model": "nbody_seed3",
         "source": "PyDy documentation 1.20 (3D n-body pendulum), n = 3, as the seed writes it "
@@ -627,10 +635,49 @@ def nbody_seed3():
                 "potential_energy": f2s(potential),
                 "spring_energy": f2s(spring),
                 "order": [str(s) for s in states],
-            }
+            },
+            "nudged_state": {
+                "description": "the seed's initial state with every relative angle (bodies 1, 2) 1e-9 rad",
+                "state": vec2s(nudged),
+                "rhs": vec2s(np.linalg.solve(mm_n, ff_n)),
+            },
         },
         "g": g,
     }
+
+
+def pydy_model_options(name, system, constants, x0, t_end):
+    """A `pydy.models` system built with its options on, as a reference
+    spec: KanesMethod from the System, odeint from x0."""
+    kane = system.eom_method
+    syms = sorted(system.constants_symbols, key=str)
+    specifieds = sorted(system.specifieds_symbols, key=str)
+    g = next((c for c in syms if str(c) == "g"), None)
+    return {
+        "model": name,
+        "source": "pydy.models (PyDy 0.9.4) with its options on",
+        "kane": kane,
+        "doc": {"constants": dict(zip(syms, constants)), "initial": dict(zip(list(kane.q) + list(kane.u), x0)),
+                "specifieds": {s: 0.3 * (k + 1) for k, s in enumerate(specifieds)}, "t_end": t_end},
+        "extra": {},
+        "g": g,
+    }
+
+
+def pend2_options():
+    """`n_link_pendulum_on_cart(2, cart_force=True, joint_torques=True)`."""
+    from pydy.models import n_link_pendulum_on_cart
+    sys_ = n_link_pendulum_on_cart(2, cart_force=True, joint_torques=True)
+    return pydy_model_options("pend2_options", sys_, [9.81, 0.5, 0.8, 1.0, 0.7, 0.4],
+                              [0.1, 1.2, 1.0, 0.0, 0.3, -0.2], 2.0)
+
+
+def mmsd2_options():
+    """`multi_mass_spring_damper(2, apply_gravity=True, apply_external_forces=True)`."""
+    from pydy.models import multi_mass_spring_damper
+    sys_ = multi_mass_spring_damper(2, apply_gravity=True, apply_external_forces=True)
+    return pydy_model_options("mmsd2_options", sys_, [0.3, 0.2, 9.81, 10.0, 8.0, 1.0, 1.5],
+                              [0.1, -0.2, 0.0, 0.5], 3.0)
 
 
 def chaos_scene():
@@ -838,7 +885,7 @@ def main():
         write_json("sympy_dcm.json", make_dcm_reference())
     if not only or "chaos_scene" in only:
         write_json("chaos_scene.json", chaos_scene())
-    for build in (astrobee, conical3, nbody2, nbody_seed3):
+    for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options):
         if only and build.__name__ not in only:
             continue
         spec = build()

@@ -20,6 +20,9 @@ pub mod msd;
 #[allow(dead_code)]
 #[path = "../../examples/multi_dof_holonomic.rs"]
 pub mod multidof;
+#[allow(dead_code)]
+#[path = "../../examples/n_body_pendulum.rs"]
+pub mod nbody_seed;
 
 carvallo_whipple!(
     /// The bicycle with the macro's symbolic Jacobian instead of dual numbers.
@@ -35,6 +38,9 @@ rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
 rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 rudy::n_body_pendulum_relative!(pub struct NBody2, 2);
 rudy::n_body_pendulum_relative!(kane: pub struct NBody2Kane, 2);
+rudy::n_body_pendulum!(pub struct Seed3, 3);
+rudy::n_link_pendulum_on_cart!(pub struct Cart2Options, 2, true, true);
+rudy::multi_mass_spring_damper!(pub struct Springs2Options, 2, true, true);
 
 /// The conical pendulum's documented parameters (PyDy docs 1.19).
 #[allow(dead_code)]

@@ -94,11 +94,6 @@ pub fn items(cx: &Ctx) -> Items {
             #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
         }
 
-        /// `q'` from the kinematic differential equations.
-        pub fn coordinate_rates(x: &[f64; #nx], #args) -> [f64; #nq] {
-            Self::__eval_f64(0.0, x, specifieds, constants).0
-        }
-
         /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
         /// identity for the explicit kinematics, then `M`).
         pub fn mass_matrix_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
@@ -187,6 +182,11 @@ pub fn items(cx: &Ctx) -> Items {
             let mut f = [0.0; #nu];
             Self::__eval(t, x, &specifieds.to_array(), &constants.to_array(), &mut qd, &mut mm, &mut f);
             (qd, mm, f)
+        }
+
+        /// `q'` from the kinematic differential equations.
+        pub fn coordinate_rates(x: &[f64; #nx], #args) -> [f64; #nq] {
+            Self::__eval_f64(0.0, x, specifieds, constants).0
         }
 
         #dynamics_fns

@@ -17,6 +17,10 @@ pub fn items(cx: &Ctx) -> Items {
     let result = quote!(::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix>);
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
     let idx: Vec<usize> = (0..nu).collect();
+    // A coordinate's rate that is not finite at a finite state: the
+    // kinematic equations are singular there (Euler angles at gimbal lock).
+    let kinematics_column = 2 * n_speeds;
+    let check = quote!(#rt::__private::linalg::finite_rates(x, dx, #nq, #kinematics_column));
 
     // The numeric solve of the evaluated mass matrix, in any scalar type:
     // a division per speed when `M` is structurally diagonal, else
@@ -126,19 +130,22 @@ pub fn items(cx: &Ctx) -> Items {
                 /// error if the mass matrix is singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
-                    let mut dx = [0.0; #nx];
-                    let mut piv = [0.0; #nu];
-                    Self::__rhs(t, x, &specifieds.to_array(), &constants.to_array(), &mut dx, &mut piv);
-                    let mut j = 0;
-                    while j < #nu {
-                        // A vanishing pivot: a pivoting solve decides whether the
-                        // matrix is singular.
-                        if piv[j] == 0.0 || !piv[j].is_finite() {
-                            return Self::rhs_pivoting(t, x, specifieds, constants);
+                    let dx = 'solve: {
+                        let mut dx = [0.0; #nx];
+                        let mut piv = [0.0; #nu];
+                        Self::__rhs(t, x, &specifieds.to_array(), &constants.to_array(), &mut dx, &mut piv);
+                        let mut j = 0;
+                        while j < #nu {
+                            // A vanishing pivot: a pivoting solve decides whether the
+                            // matrix is singular.
+                            if piv[j] == 0.0 || !piv[j].is_finite() {
+                                break 'solve Self::rhs_pivoting(t, x, specifieds, constants);
+                            }
+                            j += 1;
                         }
-                        j += 1;
-                    }
-                    Ok(dx)
+                        Ok(dx)
+                    };
+                    #check
                 }
 
                 #pivoting
@@ -155,7 +162,8 @@ pub fn items(cx: &Ctx) -> Items {
                 /// singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
-                    Self::rhs_pivoting(t, x, specifieds, constants)
+                    let dx = Self::rhs_pivoting(t, x, specifieds, constants);
+                    #check
                 }
 
                 #pivoting
@@ -238,7 +246,8 @@ pub fn items(cx: &Ctx) -> Items {
                 /// constraints is singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
-                    Self::__rhs_reduced(t, x, &specifieds.to_array(), &constants.to_array())
+                    let dx = Self::__rhs_reduced(t, x, &specifieds.to_array(), &constants.to_array());
+                    #check
                 }
 
                 /// The same as `rhs` (the numeric reduction pivots already).

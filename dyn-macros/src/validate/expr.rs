@@ -96,9 +96,15 @@ impl Interp {
                 let value = self.eval(&r.expr)?;
                 match self.eval(&r.len)? {
                     Value::Int(n) if (0..=super::MAX_ARRAY).contains(&n) => Ok(Value::Array(vec![value; n as usize])),
-                    Value::Int(n) => Err(self.err(&r.len, format!("`[x; {n}]` is out of range: arrays hold 0 to {} values", super::MAX_ARRAY))),
+                    Value::Int(n) => Err(self.err(
+                        &r.len,
+                        format!("`[x; {n}]` is out of range: arrays hold 0 to {} values", super::MAX_ARRAY),
+                    )),
                     Value::Poison => Err(Reported),
-                    other => Err(self.err(&r.len, format!("the length of `[x; n]` must be a compile-time integer, found {}", other.kind()))),
+                    other => Err(self.err(
+                        &r.len,
+                        format!("the length of `[x; n]` must be a compile-time integer, found {}", other.kind()),
+                    )),
                 }
             }
             Expr::If(i) => self.if_expr(i),
@@ -298,7 +304,7 @@ impl Interp {
             },
             BinOp::Ne(_) | BinOp::Lt(_) | BinOp::Le(_) | BinOp::Gt(_) | BinOp::Ge(_) => Err(self.err(
                 b,
-                "a comparison in a model is between compile-time integers (a loop variable, a `const`), as `i > 0`",
+                "a comparison in a model is between compile-time integers (a loop variable, a `const`), as `i > 0`; a force that switches at run time is written with `heaviside(x)`",
             )),
             BinOp::Eq(_) => Err(self.err(b, "an equation `a == b` belongs in `kinematics { .. }`")),
             BinOp::BitXor(_) => Err(self.err(b, "`^` is not a power in Rust: write `x.powi(2)`, or `a.cross(b)` for vectors")),

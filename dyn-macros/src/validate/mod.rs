@@ -150,7 +150,10 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
                 Value::Bool(b) => Ok(Value::Bool(b)),
                 other => Err(it.err(
                     value,
-                    format!("`const {name}` must be an integer or a condition (`true`, `false`), found {}", other.kind()),
+                    format!(
+                        "`const {name}` must be an integer or a condition (`true`, `false`), found {}",
+                        other.kind()
+                    ),
                 )),
             });
             it.bind(name, v.unwrap_or(Value::Poison), false);
@@ -687,10 +690,8 @@ impl Interp {
             Value::Poison => Err(Reported),
             other => {
                 let kind = other.kind();
-                Err(self.err(
-                    &mc.method,
-                    format!("`push` appends to an array (`let mut A = Vec::new();`), not to {kind}"),
-                ))
+                Err(self
+                    .err(&mc.method, format!("`push` appends to an array (`let mut A = Vec::new();`), not to {kind}")))
             }
         }
     }
@@ -722,10 +723,9 @@ impl Interp {
                 Value::Int(i) => i,
                 Value::Poison => return Err(Reported),
                 other => {
-                    return Err(self.err(
-                        &ix.index,
-                        format!("an index must be a compile-time integer, found {}", other.kind()),
-                    ))
+                    return Err(
+                        self.err(&ix.index, format!("an index must be a compile-time integer, found {}", other.kind()))
+                    )
                 }
             };
             let value = self.eval(&a.right)?;

@@ -1,5 +1,5 @@
-// A constrained model that fails in Kane's method (a dependent speed with
-// no velocity constraint), used by `main`: the one error is the model's.
+// A constrained model that fails in Kane's method (one dependent speed,
+// two velocity constraints), used by `main`: the one error is the model's.
 rudy::model! {
     pub struct Slider;
     constants { m, l }
@@ -13,6 +13,8 @@ rudy::model! {
     Particle::new(P, m);
     constraints {
         configuration: x.powi(2) + y.powi(2) == l.powi(2);
+        velocity: x * u + y * v == 0;
+        velocity: u == v;
     }
 }
 
