@@ -1,5 +1,6 @@
 //! Library models matching `pydy.models`, as macros that expand `model!` with
-//! a compile-time size: `n_link_pendulum_on_cart!(pub struct Cart3, 3);`.
+//! a compile-time size: `n_link_pendulum_on_cart!(pub struct Cart3, 3);`,
+//! after any attributes of the model's struct (`#[no_jacobian]`, docs).
 
 /// `pydy.models.multi_mass_spring_damper(n, apply_gravity,
 /// apply_external_forces)`: `n` masses in series along `N.x`, each hung from
@@ -18,11 +19,12 @@
 /// ```
 #[macro_export]
 macro_rules! multi_mass_spring_damper {
-    ($vis:vis struct $name:ident, $n:literal) => {
-        $crate::multi_mass_spring_damper!($vis struct $name, $n, false, false);
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
+        $crate::multi_mass_spring_damper!($(#[$attr])* $vis struct $name, $n, false, false);
     };
-    ($vis:vis struct $name:ident, $n:literal, $gravity:literal, $forces:literal) => {
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal, $gravity:literal, $forces:literal) => {
         $crate::model! {
+            $(#[$attr])*
             /// `pydy.models.multi_mass_spring_damper`: masses in series on
             /// springs and dampers.
             $vis struct $name;
@@ -65,11 +67,12 @@ macro_rules! multi_mass_spring_damper {
 /// (n + 1), `l` (n); specified inputs `T0..T{n-1}` (PyDy's `T1..Tn`), then `F`.
 #[macro_export]
 macro_rules! n_link_pendulum_on_cart {
-    ($vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_link_pendulum_on_cart!($vis struct $name, $n, true, false);
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
+        $crate::n_link_pendulum_on_cart!($(#[$attr])* $vis struct $name, $n, true, false);
     };
-    ($vis:vis struct $name:ident, $n:literal, $cart_force:literal, $joint_torques:literal) => {
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal, $cart_force:literal, $joint_torques:literal) => {
         $crate::model! {
+            $(#[$attr])*
             /// `pydy.models.n_link_pendulum_on_cart`: an n-link planar
             /// pendulum on a sliding cart.
             $vis struct $name;
@@ -129,8 +132,9 @@ macro_rules! n_link_pendulum_on_cart {
 /// `kinetic`, `potential`, `spring` and `energy`.
 #[macro_export]
 macro_rules! n_body_pendulum {
-    ($vis:vis struct $name:ident, $n:literal) => {
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
         $crate::model! {
+            $(#[$attr])*
             /// The seed's 3D n-body pendulum (1.20), with its collisions.
             $vis struct $name;
             const n = $n;
@@ -212,11 +216,11 @@ macro_rules! n_body_pendulum {
 /// struct X, n)` derives the same model by Kane's method instead.
 #[macro_export]
 macro_rules! n_body_pendulum_relative {
-    (kane: $vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_body_pendulum_relative!(@model [] $vis $name, $n);
+    ($(#[$attr:meta])* kane: $vis:vis struct $name:ident, $n:literal) => {
+        $crate::n_body_pendulum_relative!(@model [$(#[$attr])*] $vis $name, $n);
     };
-    ($vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_body_pendulum_relative!(@model [#[recursive]] $vis $name, $n);
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
+        $crate::n_body_pendulum_relative!(@model [#[recursive] $(#[$attr])*] $vis $name, $n);
     };
     (@model [$($attr:tt)*] $vis:vis $name:ident, $n:literal) => {
         $crate::model! {

@@ -41,6 +41,10 @@ pub struct ModelAst {
     /// `#[symbolic_jacobian]`: differentiate the equations in the macro
     /// instead of evaluating them on dual numbers at run time.
     pub symbolic_jacobian: bool,
+    /// `#[tape_jacobian]`: run the automatic Jacobian's program on the
+    /// runtime's interpreter whatever its size (by default only large
+    /// programs are, `plan::TAPE_MIN_OPS`).
+    pub tape_jacobian: bool,
     /// Constrained models are reduced at run time from emitted matrices (the
     /// default: faster to derive and to run, BENCHMARKS.md);
     /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
@@ -355,6 +359,9 @@ impl Parse for ModelAst {
         attrs.retain(|a| !a.path().is_ident("symbolic_jacobian"));
         let symbolic_jacobian = attrs.len() != before;
         let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("tape_jacobian"));
+        let tape_jacobian = attrs.len() != before;
+        let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("symbolic_constraints"));
         let numeric_constraints = attrs.len() == before;
         let before = attrs.len();
@@ -376,6 +383,7 @@ impl Parse for ModelAst {
             items,
             exact_jacobian,
             symbolic_jacobian,
+            tape_jacobian,
             numeric_constraints,
             recursive,
         })

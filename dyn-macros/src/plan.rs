@@ -37,6 +37,16 @@ pub const SYMBOLIC_SOLVE_MAX: usize = 16;
 /// 3D chain's swells 13x at n = 5; past the budget implicit integrators
 /// difference numerically).
 const MAX_JACOBIAN_NODES: usize = 20_000;
+/// Past this many operations in one function differentiated (the rhs
+/// program, or the evaluation it falls back on), the automatic Jacobian runs
+/// on the runtime's interpreter (`dyn_runtime::tape`) instead of compiling
+/// the program on dual numbers, whose release build grows superlinearly with
+/// the function: the pendulum on a cart built in 4.8 s at 20 links (2,996
+/// operations), 39.4 s at 30 (6,596) and 245.7 s at 40 (11,596); on the
+/// interpreter 4.8 s at 30 links and 7.9 s at 40, at the same Jacobian cost
+/// at run time from 20 links on (BENCHMARKS.md). The 5-body 3D chain (3,100
+/// and 2,866 in its two functions) builds compiled in 4.6 s.
+pub const TAPE_MIN_OPS: usize = 4_000;
 const JACOBIAN_SWELL: usize = 8;
 /// Inlining deeper than this binds a temporary, to keep emitted expressions
 /// (and the printers' recursion) shallow.
@@ -210,8 +220,10 @@ pub enum Jacobians {
     None,
     /// The generated programs evaluated on dual numbers (`Dual`): forward
     /// automatic differentiation through `rhs_generic` (and the constraint
-    /// residuals for the reduction to the independent states).
-    Automatic,
+    /// residuals for the reduction to the independent states). With `tape`,
+    /// the program evaluated is a table run by the runtime's interpreter
+    /// (past [`TAPE_MIN_OPS`], or `#[tape_jacobian]`).
+    Automatic { tape: bool },
     /// `#[symbolic_jacobian]`: the macro's symbolic derivatives.
     Symbolic(Box<JacobianPlan>),
 }
@@ -525,7 +537,16 @@ pub fn plan(
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
-        None if ast.exact_jacobian && !eqs.kinematics_only => Jacobians::Automatic,
+        None if ast.exact_jacobian && !eqs.kinematics_only => {
+            // The largest function a compiled Jacobian instantiates on dual
+            // numbers: the rhs program, or the evaluation it falls back on.
+            let differentiated = match &dynamics {
+                Dynamics::Symbolic { program, .. } => program.ops.max(eval.program.ops),
+                Dynamics::Reduced { program } => program.ops,
+                _ => eval.program.ops,
+            };
+            Jacobians::Automatic { tape: ast.tape_jacobian || differentiated > TAPE_MIN_OPS }
+        }
         None => Jacobians::None,
     };
     // The run-time reduction's B and B' u are already in rhs's schedule.
@@ -854,7 +875,7 @@ impl ModelPlan {
             speeds: meta.speeds,
             specifieds: meta.specified,
         };
-        let jacobian = if ast.exact_jacobian { Jacobians::Automatic } else { Jacobians::None };
+        let jacobian = if ast.exact_jacobian { Jacobians::Automatic { tape: false } } else { Jacobians::None };
         ModelPlan {
             arena: Arena::new(),
             sources: FxMap::default(),

@@ -22,6 +22,9 @@ mod model;
 mod real;
 #[cfg(feature = "std")]
 pub mod sim;
+// The interpreter of large programs' Jacobians, reached through `__private`.
+#[doc(hidden)]
+pub mod tape;
 pub mod vector;
 pub mod visual;
 
@@ -51,6 +54,7 @@ pub mod __private {
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;
+    pub use crate::tape;
     pub use crate::visual::{Shape, VisualInfo};
     pub use dyn_macros::model_impl;
     pub use nalgebra;

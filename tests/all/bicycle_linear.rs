@@ -259,14 +259,10 @@ fn reduced_linearization_matches_differences_on_the_manifold() {
     }
 }
 
-/// The Jacobians by dual numbers (the default) and by the macro's symbolic
-/// derivatives (`#[symbolic_jacobian]`) are the same matrices, away from
-/// upright, in the state and in the inputs, and so are the linearizations.
-#[test]
-fn automatic_and_symbolic_jacobians_agree() {
-    use crate::models::BicycleSymbolicJacobian as Symbolic;
+/// A state away from upright (leaning, steered, pitching, turning) that
+/// satisfies the constraints, and inputs: where the Jacobians are compared.
+pub fn leaning() -> ([f64; 10], CarvalloWhippleSpecifieds) {
     let p = benchmark_params();
-    let ps = crate::models::BicycleSymbolicJacobianConstants::from_array(&p.to_array());
     let guess = CarvalloWhippleState {
         q3: -0.7,
         q4: 0.15,
@@ -280,8 +276,19 @@ fn automatic_and_symbolic_jacobians_agree() {
         u8: 0.0,
     };
     let r = CarvalloWhippleSpecifieds { T4: -0.2, T6: 0.4, T7: 0.05 };
+    (CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap(), r)
+}
+
+/// The Jacobians by dual numbers (the default) and by the macro's symbolic
+/// derivatives (`#[symbolic_jacobian]`) are the same matrices, away from
+/// upright, in the state and in the inputs, and so are the linearizations.
+#[test]
+fn automatic_and_symbolic_jacobians_agree() {
+    use crate::models::BicycleSymbolicJacobian as Symbolic;
+    let p = benchmark_params();
+    let ps = crate::models::BicycleSymbolicJacobianConstants::from_array(&p.to_array());
+    let (x, r) = leaning();
     let rs = crate::models::BicycleSymbolicJacobianSpecifieds::from_array(&r.to_array());
-    let x = CarvalloWhipple::complete_state(&guess.into(), &r, &p).unwrap();
     let (a, b) = CarvalloWhipple::linearize_all_states(&x, &r, &p).unwrap();
     let (sa, sb) = Symbolic::linearize_all_states(&x, &rs, &ps).unwrap();
     assert!(a.relative_eq(&sa, 1e-10, 1e-10), "A: {a} vs {sa}");

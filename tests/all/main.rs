@@ -13,4 +13,5 @@ mod language;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
+mod tape;
 mod trajectories;

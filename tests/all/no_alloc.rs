@@ -63,6 +63,17 @@ fn generated_functions_do_not_allocate() {
     });
     assert_eq!(n, 0, "allocations in generated functions");
 
+    // The Jacobian on the interpreter (its slots are a fixed-size array).
+    let p = Cart3TapeConstants::from_array(&[9.81, 1.0, 0.7, 0.4, 1.3, 1.0, 0.8, 0.6]);
+    let r = Cart3TapeSpecifieds { T: [0.1; 3], F: 0.3 };
+    let n = allocations_during(|| {
+        for i in 0..100 {
+            let x = [0.01 * i as f64; 8];
+            std::hint::black_box(Cart3Tape::linearize(std::hint::black_box(&x), &r, &p).unwrap());
+        }
+    });
+    assert_eq!(n, 0, "allocations in the interpreted Jacobian");
+
     use conical::*;
     let p = conical_params();
     let x = [0.1; 12];

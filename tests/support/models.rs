@@ -31,13 +31,29 @@ carvallo_whipple!(
     BicycleSymbolicJacobian
 );
 
+carvallo_whipple!(
+    /// The bicycle with its automatic Jacobian on the interpreter.
+    #[tape_jacobian]
+    #[allow(dead_code)]
+    BicycleTapeJacobian
+);
+carvallo_whipple!(
+    /// The symbolic elimination of the dependent speeds, on the interpreter.
+    #[symbolic_constraints]
+    #[tape_jacobian]
+    #[allow(dead_code)]
+    BicycleSymbolicTapeJacobian
+);
+
 rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
 rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
+rudy::n_link_pendulum_on_cart!(#[tape_jacobian] pub struct Cart3Tape, 3, true, true);
 rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
 rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
 rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 rudy::n_body_pendulum_relative!(pub struct NBody2, 2);
 rudy::n_body_pendulum_relative!(kane: pub struct NBody2Kane, 2);
+rudy::n_body_pendulum_relative!(#[tape_jacobian] kane: pub struct NBody2KaneTape, 2);
 rudy::n_body_pendulum!(pub struct Seed3, 3);
 rudy::n_link_pendulum_on_cart!(pub struct Cart2Options, 2, true, true);
 rudy::multi_mass_spring_damper!(pub struct Springs2Options, 2, true, true);

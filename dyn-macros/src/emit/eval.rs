@@ -72,7 +72,27 @@ pub fn items(cx: &Ctx) -> Items {
     };
 
     // q', M (upper triangle) and f: their part of the model's schedule.
-    let body = eval_body(cx);
+    let body = eval_body(cx, &code(plan, &plan.eval.program));
+    let eval_tape = if cx.tape() && !matches!(plan.dynamics, crate::plan::Dynamics::Reduced { .. }) {
+        let prelude = super::tape::prelude(rt);
+        let body = eval_body(cx, &super::tape::code_or_compiled(plan, &plan.eval.program));
+        quote! {
+            /// [`Self::__eval`] as a table run by the runtime's
+            /// interpreter, for the automatic Jacobian.
+            #[doc(hidden)]
+            pub fn __eval_tape<S: #rt::__private::Real>(
+                #generic,
+                qd: &mut [S; #nq],
+                mm: &mut [[S; #nu]; #nu],
+                f: &mut [S; #nu],
+            ) {
+                #prelude
+                #body
+            }
+        }
+    } else {
+        quote!()
+    };
     // The state slot of each of the mass matrix's speeds; the others
     // (dependent speeds eliminated symbolically) have unit rows.
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
@@ -175,6 +195,8 @@ pub fn items(cx: &Ctx) -> Items {
             #body
         }
 
+        #eval_tape
+
         #[doc(hidden)]
         fn __eval_f64(t: f64, x: &[f64; #nx], #args) -> ([f64; #nq], [[f64; #nu]; #nu], [f64; #nu]) {
             let mut qd = [0.0; #nq];
@@ -213,10 +235,9 @@ pub fn items(cx: &Ctx) -> Items {
 }
 
 /// The body of `__eval`: the evaluation program and its assignments.
-fn eval_body(cx: &Ctx) -> proc_macro2::TokenStream {
+fn eval_body(cx: &Ctx, prog: &super::rust::Code) -> proc_macro2::TokenStream {
     let plan = cx.plan;
     let e = &plan.eval;
-    let prog = code(plan, &e.program);
     let mut assigns = prog.assign("qd", &e.qdot);
     for (r, row) in e.mass_matrix.iter().enumerate() {
         for (s, &id) in row.iter().enumerate().skip(r) {

@@ -1,8 +1,9 @@
 //! The exact Jacobians of `rhs` (in the state and in the specified inputs)
 //! and `linearize`. By default `rhs_generic` runs on dual numbers (forward
-//! automatic differentiation, one pass with `n_x + n_r` directions) and the
-//! constraint residuals likewise for the reduction to the independent
-//! states; with `#[symbolic_jacobian]`, the macro's symbolic parts
+//! automatic differentiation, passes of up to eight directions over the
+//! `n_x + n_r`), or for a large program `__rhs_tape`, the same on the
+//! runtime's interpreter (`plan::TAPE_MIN_OPS`), and the constraint
+//! residuals likewise for the reduction to the independent states; with `#[symbolic_jacobian]`, the macro's symbolic parts
 //! ([`crate::jacobian`]) are solved at run time with the same mass matrix
 //! (and, constrained, the same saddle system) as the accelerations.
 
@@ -15,7 +16,7 @@ use quote::quote;
 pub fn items(cx: &Ctx) -> Items {
     match &cx.plan.jacobian {
         Jacobians::None => Items::default(),
-        Jacobians::Automatic => common(cx, automatic(cx)),
+        Jacobians::Automatic { .. } => common(cx, automatic(cx)),
         Jacobians::Symbolic(j) => common(cx, symbolic(cx, j)),
     }
 }
@@ -41,6 +42,9 @@ fn automatic(cx: &Ctx) -> TokenStream {
     // than one wide pass and keep a debug build's stack small (a 43-wide
     // dual through the 20-link chain overflowed a test thread's 2 MiB).
     let k = n.clamp(1, CHUNK);
+    // Large programs are run by the interpreter (`__rhs_tape`), the rest
+    // compiled on dual numbers.
+    let rhs = if cx.tape() { quote!(__rhs_tape) } else { quote!(rhs_generic) };
     let passes = n.div_ceil(k);
     quote! {
         /// The Jacobians of [`Self::rhs`] with respect to the state and to
@@ -62,7 +66,7 @@ fn automatic(cx: &Ctx) -> TokenStream {
                 let seed = |value: f64, d: usize| if d >= first { D::variable(value, d - first) } else { D::constant(value) };
                 let xd: [D; #nx] = ::core::array::from_fn(|i| seed(x[i], i));
                 let rd: [D; #nr] = ::core::array::from_fn(|k| seed(ra[k], #nx + k));
-                let dx = Self::rhs_generic::<D>(D::constant(t), &xd, &rd, &pd)?;
+                let dx = Self::#rhs::<D>(D::constant(t), &xd, &rd, &pd)?;
                 for i in 0..#nx {
                     for c in 0..#k {
                         let d = first + c;

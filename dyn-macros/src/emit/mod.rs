@@ -23,6 +23,7 @@ mod outputs;
 pub mod print;
 mod rhs;
 mod rust;
+mod tape;
 mod visuals;
 
 use crate::plan::ModelPlan;
@@ -68,6 +69,13 @@ impl Ctx<'_> {
     fn data_args(&self) -> TokenStream {
         let (specifieds, constants) = (&self.specifieds, &self.constants);
         quote!(specifieds: &#specifieds, constants: &#constants)
+    }
+
+    /// The automatic Jacobian runs on the interpreter: `__eval_tape` and
+    /// `__rhs_tape` (or `__reduced_parts_tape` and `__rhs_reduced_tape`)
+    /// are emitted for it.
+    fn tape(&self) -> bool {
+        matches!(self.plan.jacobian, crate::plan::Jacobians::Automatic { tape: true })
     }
 
     /// The generic programs' leading arguments: time, state, specifieds and

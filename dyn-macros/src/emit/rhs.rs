@@ -4,8 +4,9 @@
 use super::rust::code;
 use super::{Ctx, Items};
 use crate::plan::Dynamics;
+use proc_macro2::Ident;
 use proc_macro2::TokenStream;
-use quote::quote;
+use quote::{format_ident, quote};
 
 pub fn items(cx: &Ctx) -> Items {
     let plan = cx.plan;
@@ -52,29 +53,41 @@ pub fn items(cx: &Ctx) -> Items {
     } else {
         TokenStream::new()
     };
-    let rhs_numeric = quote! {
-        /// `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing
-        /// and a numeric solve (a division per speed when `M` is
-        /// structurally diagonal; Cholesky, else LU), in any scalar type:
-        /// `rhs_pivoting` and the fallback of `rhs_generic`.
-        #[doc(hidden)]
-        pub fn __rhs_numeric<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
-            let mut qd = [S::ZERO; #nq];
-            let mut mm = [[S::ZERO; #nu]; #nu];
-            let mut f = [S::ZERO; #nu];
-            Self::__eval(t, x, r, p, &mut qd, &mut mm, &mut f);
-            #numeric_solve
-            let mut dx = [S::ZERO; #nx];
-            let mut i = 0;
-            while i < #nq {
-                dx[i] = qd[i];
-                i += 1;
+    // `x' = [q', M^-1 f]` from an evaluation function and the numeric solve.
+    let numeric_fn = |name: &Ident, eval: &Ident, doc: &str| {
+        quote! {
+            #[doc = #doc]
+            #[doc(hidden)]
+            pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                let mut qd = [S::ZERO; #nq];
+                let mut mm = [[S::ZERO; #nu]; #nu];
+                let mut f = [S::ZERO; #nu];
+                Self::#eval(t, x, r, p, &mut qd, &mut mm, &mut f);
+                #numeric_solve
+                let mut dx = [S::ZERO; #nx];
+                let mut i = 0;
+                while i < #nq {
+                    dx[i] = qd[i];
+                    i += 1;
+                }
+                #( dx[#slots] = ud[#idx]; )*
+                #dependent
+                Ok(dx)
             }
-            #( dx[#slots] = ud[#idx]; )*
-            #dependent
-            Ok(dx)
         }
     };
+    let mut rhs_numeric = numeric_fn(
+        &format_ident!("__rhs_numeric"),
+        &format_ident!("__eval"),
+        " `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing and a numeric solve (a division per speed when `M` is structurally diagonal; Cholesky, else LU), in any scalar type: `rhs_pivoting` and the fallback of `rhs_generic`.",
+    );
+    if cx.tape() && !matches!(plan.dynamics, Dynamics::Reduced { .. }) {
+        rhs_numeric.extend(numeric_fn(
+            &format_ident!("__rhs_tape"),
+            &format_ident!("__eval_tape"),
+            " The same through `__eval_tape`: the automatic Jacobian's program.",
+        ));
+    }
     let pivoting = quote! {
         /// `rhs` through the numeric mass matrix and a pivoting solve.
         pub fn rhs_pivoting(t: f64, x: &[f64; #nx], #args) -> #result {
@@ -177,67 +190,69 @@ pub fn items(cx: &Ctx) -> Items {
             let ind = l.independent_speeds();
             let dep = &l.dependent_speeds;
             let ni = ind.len();
-            let e = &plan.eval;
-            let prog = code(plan, program);
-            let mut assigns = prog.assign("qd", &e.qdot);
-            for (r, row) in e.mass_matrix.iter().enumerate() {
-                for (s, &id) in row.iter().enumerate().skip(r) {
-                    if !plan.arena.is_zero(id) {
-                        assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
-                        if r != s {
-                            assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
-                        }
+            let parts_fn = |name: &Ident, prog: &super::rust::Code, prelude: TokenStream| {
+                let body = prog.finish(&[reduced_assigns(plan, prog)]);
+                quote! {
+                    /// `q'`, `M`, `f`, `B` and `B' u` as one program (they share
+                    /// their trigonometry), generic over the scalar type.
+                    #[doc(hidden)]
+                    #[inline]
+                    pub fn #name<S: #rt::__private::Real>(
+                        #generic,
+                        qd: &mut [S; #nq],
+                        mm: &mut [[S; #nu]; #nu],
+                        f: &mut [S; #nu],
+                        b: &mut [[S; #n_speeds]; #nvc],
+                        bu: &mut [S; #nvc],
+                    ) {
+                        #prelude
+                        #body
                     }
                 }
+            };
+            let reduced_fn = |name: &Ident, parts: &Ident| {
+                quote! {
+                    /// `x' = [q', u']`: Kane's equations over all speeds reduced to the
+                    /// independent ones with the velocity constraints
+                    /// (`B u' + B' u = 0`), numerically, in any scalar type.
+                    #[doc(hidden)]
+                    #[inline]
+                    pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                        let mut qd = [S::ZERO; #nq];
+                        let mut mm = [[S::ZERO; #nu]; #nu];
+                        let mut f = [S::ZERO; #nu];
+                        let mut b = [[S::ZERO; #n_speeds]; #nvc];
+                        let mut bu = [S::ZERO; #nvc];
+                        Self::#parts(t, x, r, p, &mut qd, &mut mm, &mut f, &mut b, &mut bu);
+                        const IND: [usize; #ni] = [#(#ind),*];
+                        const DEP: [usize; #nvc] = [#(#dep),*];
+                        let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
+                        let mut dx = [S::ZERO; #nx];
+                        let mut i = 0;
+                        while i < #nq {
+                            dx[i] = qd[i];
+                            i += 1;
+                        }
+                        while i < #nx {
+                            dx[i] = ud[i - #nq];
+                            i += 1;
+                        }
+                        Ok(dx)
+                    }
+                }
+            };
+            let (parts, rhs_reduced) = (format_ident!("__reduced_parts"), format_ident!("__rhs_reduced"));
+            let mut reduced = parts_fn(&parts, &code(plan, program), TokenStream::new());
+            reduced.extend(reduced_fn(&rhs_reduced, &parts));
+            if cx.tape() {
+                let (parts, rhs_tape) = (format_ident!("__reduced_parts_tape"), format_ident!("__rhs_tape"));
+                let prog = super::tape::code_or_compiled(plan, program);
+                reduced.extend(parts_fn(&parts, &prog, super::tape::prelude(rt)));
+                reduced.extend(reduced_fn(&rhs_tape, &parts));
             }
-            assigns.push_str(&prog.assign("f", &e.forcing));
-            assigns.push_str(&prog.assign_matrix(plan, "b", &c.b));
-            assigns.push_str(&prog.assign("bu", &c.b_dot_u));
-            let body = prog.finish(&[assigns]);
             let generic_rhs = generic_fn(quote!(Self::__rhs_reduced(t, x, r, p)));
             quote! {
-                /// `q'`, `M`, `f`, `B` and `B' u` as one program (they share
-                /// their trigonometry), generic over the scalar type.
-                #[doc(hidden)]
-                #[inline]
-                pub fn __reduced_parts<S: #rt::__private::Real>(
-                    #generic,
-                    qd: &mut [S; #nq],
-                    mm: &mut [[S; #nu]; #nu],
-                    f: &mut [S; #nu],
-                    b: &mut [[S; #n_speeds]; #nvc],
-                    bu: &mut [S; #nvc],
-                ) {
-                    #body
-                }
-
-                /// `x' = [q', u']`: Kane's equations over all speeds reduced to the
-                /// independent ones with the velocity constraints
-                /// (`B u' + B' u = 0`), numerically, in any scalar type.
-                #[doc(hidden)]
-                #[inline]
-                pub fn __rhs_reduced<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
-                    let mut qd = [S::ZERO; #nq];
-                    let mut mm = [[S::ZERO; #nu]; #nu];
-                    let mut f = [S::ZERO; #nu];
-                    let mut b = [[S::ZERO; #n_speeds]; #nvc];
-                    let mut bu = [S::ZERO; #nvc];
-                    Self::__reduced_parts(t, x, r, p, &mut qd, &mut mm, &mut f, &mut b, &mut bu);
-                    const IND: [usize; #ni] = [#(#ind),*];
-                    const DEP: [usize; #nvc] = [#(#dep),*];
-                    let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
-                    let mut dx = [S::ZERO; #nx];
-                    let mut i = 0;
-                    while i < #nq {
-                        dx[i] = qd[i];
-                        i += 1;
-                    }
-                    while i < #nx {
-                        dx[i] = ud[i - #nq];
-                        i += 1;
-                    }
-                    Ok(dx)
-                }
+                #reduced
 
                 /// State derivative `x' = [q', u']`: Kane's equations over all
                 /// speeds reduced to the independent ones at run time with the
@@ -265,4 +280,25 @@ pub fn items(cx: &Ctx) -> Items {
         }
     };
     Items { inherent, model }
+}
+
+/// The assignments of `q'`, `M` (from its upper triangle), `f`, `B` and
+/// `B' u` from the run-time reduction's program.
+fn reduced_assigns(plan: &crate::plan::ModelPlan, prog: &super::rust::Code) -> String {
+    let (e, c) = (&plan.eval, &plan.constraints);
+    let mut assigns = prog.assign("qd", &e.qdot);
+    for (r, row) in e.mass_matrix.iter().enumerate() {
+        for (s, &id) in row.iter().enumerate().skip(r) {
+            if !plan.arena.is_zero(id) {
+                assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
+                if r != s {
+                    assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
+                }
+            }
+        }
+    }
+    assigns.push_str(&prog.assign("f", &e.forcing));
+    assigns.push_str(&prog.assign_matrix(plan, "b", &c.b));
+    assigns.push_str(&prog.assign("bu", &c.b_dot_u));
+    assigns
 }

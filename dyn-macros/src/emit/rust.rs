@@ -21,7 +21,7 @@ pub struct Rust {
 
 /// A finite float as Rust source: the shortest text that reads back to it,
 /// always with a `.` or an exponent.
-fn float(x: f64) -> String {
+pub(super) fn float(x: f64) -> String {
     let s = format!("{x:?}");
     if s.contains(['.', 'e', 'E']) || s.contains("inf") || s.contains("NaN") {
         s
@@ -124,6 +124,11 @@ pub struct Code {
 }
 
 impl Code {
+    /// Bindings `text` (statements) and each root's expression after them.
+    pub(super) fn new(text: String, roots: FxMap<Id, String>) -> Code {
+        Code { text, roots }
+    }
+
     /// The expression of `root` (a temporary's name when it is one).
     pub fn root(&self, root: Id) -> &str {
         self.roots.get(&root).map_or("S::ZERO", |s| s.as_str())
