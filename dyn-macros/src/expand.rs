@@ -296,3 +296,14 @@ fn profile_expansion() {
     }
     println!("{name}: {:.1} ms per expansion", t.elapsed().as_secs_f64() * 1e3 / n as f64);
 }
+
+/// Every model the benchmarks and the fuzzer start from expands without an
+/// error (else their figures would time the error path).
+#[cfg(test)]
+#[test]
+fn every_source_model_expands() {
+    for name in sources::MODELS {
+        let out = expand(sources::model_source(name).parse().unwrap()).to_string();
+        assert!(!out.contains("compile_error"), "{name} does not expand: {out:.600}");
+    }
+}

@@ -64,6 +64,7 @@ pub fn model_source(name: &str) -> String {
             let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
             let rule = braced_after(&text, &format!("macro_rules! {family}"));
             braced_after(&rule, "$crate::model!")
+                .replace("$(#[$attr])*", "")
                 .replace("$($attr)*", attr)
                 .replace("$vis struct $name", &format!("pub struct Family{n}"))
                 .replace("$n", n)
@@ -74,5 +75,9 @@ pub fn model_source(name: &str) -> String {
                 .replace("$joint_torques", "false")
         }
     };
+    // A macro variable left over: the template changed and this function
+    // did not follow (the model would fail to parse, and its benchmark time
+    // its error's).
+    assert!(!body.contains('$'), "{name}: unsubstituted macro variable in {body}");
     format!("crate = rudy; {body}")
 }
