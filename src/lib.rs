@@ -57,6 +57,10 @@ pub use dyn_runtime::nalgebra;
 pub use glam;
 
 pub mod models;
+/// The symbolic engine the `model!` macro derives with, at run time:
+/// expressions, frames, points, bodies, Kane's method (feature `symbolic`).
+#[cfg(feature = "symbolic")]
+pub use dyn_symbolic as symbolic;
 mod output;
 pub use output::output_dir;
 #[cfg(feature = "plot")]

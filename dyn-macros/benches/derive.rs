@@ -2,7 +2,8 @@
 //! for every example model, measured outside the compiler.
 //!
 //! A proc-macro crate exports nothing but macros, so this bench compiles the
-//! macro's modules into itself (`#[path]`), and reads each model's source
+//! macro's own modules into itself (`#[path]`; the derivation is the
+//! `dyn-symbolic` crate's), and reads each model's source
 //! from the example files and the library's model templates.
 //!
 //! `cargo bench -p dyn-macros --bench derive`
@@ -15,24 +16,14 @@ mod ctxt;
 mod emit;
 #[path = "../src/expand.rs"]
 mod expand;
-#[path = "../src/jacobian.rs"]
-mod jacobian;
-#[path = "../src/kane.rs"]
-mod kane;
-#[path = "../src/mech/mod.rs"]
-mod mech;
 #[path = "../src/parse.rs"]
 mod parse;
 #[path = "../src/plan.rs"]
 mod plan;
-#[path = "../src/solve.rs"]
-mod solve;
-#[path = "../src/sym/mod.rs"]
-mod sym;
-#[path = "../src/tree.rs"]
-mod tree;
 #[path = "../src/validate/mod.rs"]
 mod validate;
+
+use dyn_symbolic::{jacobian, kane, mech, solve, sym, tree};
 
 // expand.rs includes the same file in its tests.
 #[allow(clippy::duplicate_mod)]

@@ -1,5 +1,5 @@
-//! The `model!` procedural macro of rudy. Entry point only: parse, derive,
-//! emit; see `expand.rs` for the pipeline.
+//! The `model!` procedural macro of rudy. Entry point only: parse, derive
+//! (with `dyn-symbolic`), emit; see `expand.rs` for the pipeline.
 
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
@@ -7,15 +7,13 @@
 mod ctxt;
 mod emit;
 mod expand;
-mod jacobian;
-mod kane;
-mod mech;
 mod parse;
 mod plan;
-mod solve;
-mod sym;
-mod tree;
 mod validate;
+
+// The derivation is the symbolic crate's; the macro's rooms reach it by the
+// same paths as before (`crate::kane`, `crate::sym`, ...).
+use dyn_symbolic::{jacobian, kane, mech, solve, sym};
 
 use proc_macro::TokenStream;
 

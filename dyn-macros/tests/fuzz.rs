@@ -18,24 +18,14 @@ mod ctxt;
 mod emit;
 #[path = "../src/expand.rs"]
 mod expand;
-#[path = "../src/jacobian.rs"]
-mod jacobian;
-#[path = "../src/kane.rs"]
-mod kane;
-#[path = "../src/mech/mod.rs"]
-mod mech;
 #[path = "../src/parse.rs"]
 mod parse;
 #[path = "../src/plan.rs"]
 mod plan;
-#[path = "../src/solve.rs"]
-mod solve;
-#[path = "../src/sym/mod.rs"]
-mod sym;
-#[path = "../src/tree.rs"]
-mod tree;
 #[path = "../src/validate/mod.rs"]
 mod validate;
+
+use dyn_symbolic::{jacobian, kane, mech, solve, sym, tree};
 
 #[path = "support/sources.rs"]
 mod sources;

@@ -65,7 +65,7 @@ impl Mechanics {
         &self.frames[f.0 as usize].name
     }
 
-    pub(super) fn depth(&self, f: FrameId) -> usize {
+    pub fn depth(&self, f: FrameId) -> usize {
         self.frames[f.0 as usize].depth
     }
 

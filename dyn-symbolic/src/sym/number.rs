@@ -24,6 +24,10 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
     a
 }
 
+// The arithmetic is inherent (`a.add(b)`), not the operator traits: `div`
+// returns `None` for a zero divisor, and the engine's callers read each
+// exact operation as a call.
+#[allow(clippy::should_implement_trait)]
 impl Number {
     pub const ZERO: Number = Number::Rational(0, 1);
     pub const ONE: Number = Number::Rational(1, 1);

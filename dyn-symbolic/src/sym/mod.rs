@@ -8,8 +8,6 @@ mod expr;
 mod fxhash;
 mod number;
 mod optimize;
-// The printer and its parser serve the tests and debugging.
-#[cfg_attr(not(test), allow(dead_code))]
 mod print;
 mod symset;
 
