@@ -8,19 +8,26 @@ of the scale benchmarks, from the measurements in benches/results/:
   (the macro's expansion time, optimized macro);
 - `pydy_scaling.jsonl`: `benches/compare/pydy_scaling.py` (PyDy for the sizes
   RESULTS.md lacks);
-- `peers.jsonl`: `benches/compare/peers.py` (Pinocchio, MuJoCo);
+- `peers_native.jsonl`: `benches/compare/peers_native.py` (Pinocchio and
+  MuJoCo in their own C and C++ loops, the planar chain);
 - and PyDy's main table in tests/reference/pydy/RESULTS.md.
 
-    /tmp/peers/bin/python benches/compare/report.py   # needs matplotlib
+    /tmp/peers/bin/python benches/compare/report.py [RESULTS_DIR]   # needs matplotlib
+
+RESULTS_DIR (default benches/results) holds the rudy-side files of one
+measurement window (`window.sh` writes them); PyDy's are read from
+benches/results.
 """
 
 import json
 import math
 import os
 import re
+import sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-RESULTS = os.path.join(ROOT, "benches", "results")
+PYDY_RESULTS = os.path.join(ROOT, "benches", "results")
+RESULTS = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else PYDY_RESULTS
 DOCS = os.path.join(ROOT, "docs")
 FAMILIES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper",
             "chain": "n_body_pendulum_relative (recursive)", "chainkane": "n_body_pendulum_relative (Kane's method)"}
@@ -29,8 +36,8 @@ BENCH_NAMES = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_dam
                "chainkane": "n_body_pendulum_relative_kane"}
 
 
-def jsonl(name):
-    path = os.path.join(RESULTS, name)
+def jsonl(name, where=None):
+    path = os.path.join(where or RESULTS, name)
     if not os.path.exists(path):
         return {}
     out = {}
@@ -91,12 +98,12 @@ def fmt_time(s):
 def main():
     rudy = jsonl("scaling.jsonl")
     derive = derive_times()
-    pydy = jsonl("pydy_scaling.jsonl")
+    pydy = jsonl("pydy_scaling.jsonl", PYDY_RESULTS)
     # RESULTS.md's figures (a quiet machine, the reference method) where it
     # has the model; ours for the rest.
     for k, v in pydy_results().items():
         pydy[k] = v
-    peers = jsonl("peers.jsonl")
+    peers = jsonl("peers_native.jsonl")
     os.makedirs(DOCS, exist_ok=True)
     series = {}
     for fam in FAMILIES:
@@ -107,8 +114,8 @@ def main():
         head = ["n", "states", "derivation (release macro)", "PyDy derivation", "ops rhs", "ops M+f",
                 "SymPy ops after cse", "build debug", "build release", "code", "rhs", "PyDy Cython rhs",
                 "Cython / rudy"]
-        if fam in ("pend", "chain", "chainkane"):
-            head += ["Pinocchio aba", "MuJoCo mj_forward"]
+        if fam == "pend":
+            head += ["Pinocchio aba (C++ loop)", "MuJoCo mj_forward (C loop)"]
         head += ["10 s simulation"]
         print("| " + " | ".join(head) + " |")
         print("|" + "---|" * len(head))
@@ -130,10 +137,6 @@ def main():
                    f"{cy * 1e3 / rhs:.0f}x" if cy and rhs else ""]
             if fam == "pend":
                 row += [fmt_time(pe["pinocchio_aba_us"] * 1e-6) if "pinocchio_aba_us" in pe else "",
-                        fmt_time(pe["mujoco_mj_forward_us"] * 1e-6) if "mujoco_mj_forward_us" in pe else ""]
-            if fam in ("chain", "chainkane"):
-                z, qn = pe.get("pinocchio_aba_zyx_us"), pe.get("pinocchio_aba_quaternion_us")
-                row += [f"{fmt_time(z * 1e-6)} (ZYX), {fmt_time(qn * 1e-6)} (quat.)" if z else "",
                         fmt_time(pe["mujoco_mj_forward_us"] * 1e-6) if "mujoco_mj_forward_us" in pe else ""]
             row += [fmt_time(r["sim_ms"] * 1e-3) if "sim_ms" in r else ""]
             print("| " + " | ".join(row) + " |")
