@@ -28,10 +28,16 @@ for k in $(seq "$ROUNDS"); do
   log "simulate round $k"
   { echo "=== now simulate round $k"; cargo bench -q -p rudy-benches --bench simulate 2>&1; } >>"$OUT/simulate.txt"
 done
+log "derive (scale)"
+cargo bench -q -p dyn-macros --bench derive -- scale >"$OUT/derive_scale.txt" 2>&1
+log "accuracy"
+cargo bench -q -p rudy-benches --bench accuracy >"$OUT/accuracy.txt" 2>&1
 log "peers"
 ${PY:-python3} benches/compare/peers_native.py 7 >"$OUT/peers_native.jsonl" 2>"$OUT/peers_native.md"
 log "edit loop"
 python3 benches/compare/edit_loop.py 5 >"$OUT/edit_loop.jsonl"
 log "scaling"
 python3 benches/compare/scaling.py >"$OUT/scaling.jsonl"
+log "tape jacobian"
+bash benches/compare/tape_jacobian.sh 10 20 30 2>/dev/null | grep '^n ' >"$OUT/tape_jacobian.txt"
 log "done"

@@ -15,6 +15,55 @@
 //!
 //! No syn, no quote: tokens and spans are the macro's (items carry
 //! [`mech::Origin`] tags it maps back to the user's text).
+//!
+//! # At run time
+//!
+//! What `model!` does inside the compiler, a program does with the same
+//! calls: a pendulum of mass `m` and length `l` hinged about `N.z`, its
+//! equation of motion by Kane's method, printed. (This is the engine's own
+//! interface, by handles; the vocabulary of `sympy.physics.mechanics` on top
+//! of it is still to come.)
+//!
+//! ```
+//! use dyn_symbolic::kane;
+//! use dyn_symbolic::mech::{Body, BodyKind, Mechanics, Orientation, Origin, Vector};
+//!
+//! let mut m = Mechanics::new();
+//! let [mass, l, g] = ["m", "l", "g"].map(|name| {
+//!     let s = m.add_constant(name);
+//!     m.arena.sym(s)
+//! });
+//! let (q, u) = (m.add_coordinate("q"), m.add_speed("u"));
+//! let (q, u, qd) = (m.arena.sym(q), m.arena.sym(u), m.arena.sym(m.coordinate_rates[0]));
+//! // The kinematic differential equation q' = u, as its residual.
+//! let residual = m.arena.sub(qd, u);
+//! m.kinematics.push((residual, Origin(0)));
+//!
+//! let n = m.new_frame("N");
+//! m.newtonian = Some(n);
+//! let a = m.new_frame("A");
+//! let z = [m.arena.int(0), m.arena.int(0), m.arena.int(1)];
+//! m.orient(a, n, Orientation::Axis { angle: q, axis: z }).unwrap();
+//! let nz = m.basis(n, 2);
+//! let w = m.vscale(&nz, u);
+//! m.set_ang_vel_edge(a, n, w, true);
+//! let o = m.new_point("O");
+//! m.set_vel(o, n, Vector::zero()).unwrap();
+//! let ax = m.basis(a, 0);
+//! let r = m.vscale(&ax, l);
+//! let p = m.locatenew("P", o, r);
+//! m.v2pt_theory(p, o, n, a).unwrap();
+//! m.add_body(Body { name: "P".into(), point: p, mass, kind: BodyKind::Particle, origin: Origin(1) });
+//! let ny = m.basis(n, 1);
+//! let down = m.arena.neg(g);
+//! let gravity = m.vscale(&ny, down);
+//! m.gravity.push(gravity);
+//!
+//! let eqs = kane::derive(&mut m, false, false).unwrap();
+//! // M u' = f with M = m l^2 and f = -m g l cos(q) (the closed form).
+//! assert_eq!(m.arena.print(eqs.mass_matrix[0][0]), "m*l^2");
+//! assert_eq!(m.arena.print(eqs.forcing[0]), "-m*l*g*cos(q)");
+//! ```
 
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
