@@ -11,7 +11,8 @@
 //!   kinematics by blocks);
 //! - [`kane`]: Kane's method, giving [`kane::Equations`];
 //! - [`tree`]: the recursive algorithms for trees of bodies;
-//! - [`jacobian`]: the exact Jacobian of the state derivative.
+//! - [`jacobian`]: the exact Jacobian of the state derivative;
+//! - [`lambdify`]: expressions compiled into an allocation-free evaluator.
 //!
 //! No syn, no quote: tokens and spans are the macro's (items carry
 //! [`mech::Origin`] tags it maps back to the user's text).
@@ -63,6 +64,16 @@
 //! // M u' = f with M = m l^2 and f = -m g l cos(q) (the closed form).
 //! assert_eq!(m.arena.print(eqs.mass_matrix[0][0]), "m*l^2");
 //! assert_eq!(m.arena.print(eqs.forcing[0]), "-m*l*g*cos(q)");
+//!
+//! // Numbers at run time: M and f evaluated at (m, l, g, q), allocation-free
+//! // per call.
+//! let arguments = [m.constants[0], m.constants[1], m.constants[2], m.coordinates[0]];
+//! let exprs = [eqs.mass_matrix[0][0], eqs.forcing[0]];
+//! let mut mf = dyn_symbolic::lambdify::lambdify(&mut m.arena, &arguments, &exprs).unwrap();
+//! let mut out = [0.0; 2];
+//! mf.eval(&[2.0, 0.5, 9.81, 0.3], &mut out).unwrap();
+//! assert!((out[0] - 2.0 * 0.25).abs() < 1e-15);
+//! assert!((out[1] + 2.0 * 9.81 * 0.5 * 0.3f64.cos()).abs() < 1e-14);
 //! ```
 
 // Index loops read best in the symbolic matrix code.
@@ -70,6 +81,7 @@
 
 pub mod jacobian;
 pub mod kane;
+pub mod lambdify;
 pub mod mech;
 pub mod solve;
 pub mod sym;
