@@ -17,6 +17,8 @@ It writes, next to this script:
   pendulum).
 * ``chaos_scene.json`` -- PyDy's visualization transforms of the chaos
   pendulum's scene (1.13.11) at three states.
+* ``chaos_symbolic.json`` -- the chaos pendulum's (1.13) velocities, partial
+  velocities, kinetic energy, mass matrix and forcing at seeded points.
 * ``nbody2.json``     -- PyDy documentation example 1.20 (3D n-body pendulum)
   for n = 2, without collisions, as ``rudy::n_body_pendulum!`` writes it.
 
@@ -725,6 +727,64 @@ def chaos_scene():
     }
 
 
+def chaos_symbolic():
+    """The seed's chaos pendulum (1.13) as the seed writes it, its symbolic
+    intermediate results at seeded random points: the velocities of the
+    mass centers and the plate's angular velocity in N, their partial
+    velocities with respect to omega and alpha (components in N), the
+    kinetic energy, and KanesMethod's mass matrix and forcing."""
+    mA, mB, lB, w, h, g = sm.symbols('mA mB lB w h g')
+    theta, phi, omega, alpha = me.dynamicsymbols('theta phi omega alpha')
+    N, A, B = me.ReferenceFrame('N'), me.ReferenceFrame('A'), me.ReferenceFrame('B')
+    A.orient(N, 'Axis', (theta, N.y))
+    B.orient(A, 'Axis', (phi, A.z))
+    No, Ao, Bo = me.Point('No'), me.Point('Ao'), me.Point('Bo')
+    lA = (lB - h / 2) / 2
+    Ao.set_pos(No, lA * A.z)
+    Bo.set_pos(No, lB * A.z)
+    A.set_ang_vel(N, omega * N.y)
+    B.set_ang_vel(A, alpha * A.z)
+    No.set_vel(N, 0)
+    Ao.v2pt_theory(No, N, A)
+    Bo.v2pt_theory(No, N, A)
+    IAxx = sm.S(1) / 12 * mA * (2 * lA)**2
+    IA = (me.inertia(A, IAxx, IAxx, 0), Ao)
+    IB = (me.inertia(B, sm.S(1) / 12 * mB * h**2, sm.S(1) / 12 * mB * (w**2 + h**2), sm.S(1) / 12 * mB * w**2), Bo)
+    rod = me.RigidBody('rod', Ao, A, mA, IA)
+    plate = me.RigidBody('plate', Bo, B, mB, IB)
+    loads = [(Ao, mA * g * N.z), (Bo, mB * g * N.z)]
+    kin_diff = (omega - theta.diff(), alpha - phi.diff())
+    kane = me.KanesMethod(N, q_ind=(theta, phi), u_ind=(omega, alpha), kd_eqs=kin_diff)
+    kane.kanes_equations((rod, plate), loads=loads)
+    symbols = [theta, phi, omega, alpha, mA, mB, lB, w, h, g]
+    names = ["theta", "phi", "omega", "alpha", "mA", "mB", "lB", "w", "h", "g"]
+    quantities = {
+        "v_Ao_N": Ao.vel(N), "v_Bo_N": Bo.vel(N), "w_B_N": B.ang_vel_in(N),
+        "v_Ao_N_omega": Ao.vel(N).diff(omega, N), "v_Ao_N_alpha": Ao.vel(N).diff(alpha, N),
+        "v_Bo_N_omega": Bo.vel(N).diff(omega, N), "v_Bo_N_alpha": Bo.vel(N).diff(alpha, N),
+        "w_B_N_omega": B.ang_vel_in(N).diff(omega, N), "w_B_N_alpha": B.ang_vel_in(N).diff(alpha, N),
+    }
+    rng = np.random.default_rng(113)
+    samples = []
+    for _ in range(5):
+        x = list(rng.uniform(-2, 2, 4)) + list(rng.uniform(0.2, 2.0, 6))
+        subs = dict(zip(symbols, x))
+        entry = {"values": dict(zip(names, vec2s(x)))}
+        for key, v in quantities.items():
+            entry[key] = vec2s(sympy_num(v.to_matrix(N).subs(subs)))
+        entry["kinetic_energy"] = f2s(sm.N((rod.kinetic_energy(N) + plate.kinetic_energy(N)).subs(subs)))
+        entry["mass_matrix"] = mat2s(sympy_num(kane.mass_matrix.subs(subs)))
+        entry["forcing"] = vec2s(sympy_num(kane.forcing.subs(subs)))
+        samples.append(entry)
+    return {
+        "model": "chaos_symbolic",
+        "source": "PyDy documentation 1.13 (chaos pendulum), SymPy's intermediate results",
+        "versions": versions(),
+        "layout": "vectors as components in N; mass_matrix and forcing of KanesMethod (M u' = f, u = [omega, alpha])",
+        "samples": samples,
+    }
+
+
 # ---------------------------------------------------------------------------
 # Part b/c) points, rhs cross checks and trajectory for one model
 # ---------------------------------------------------------------------------
@@ -885,6 +945,8 @@ def main():
         write_json("sympy_dcm.json", make_dcm_reference())
     if not only or "chaos_scene" in only:
         write_json("chaos_scene.json", chaos_scene())
+    if not only or "chaos_symbolic" in only:
+        write_json("chaos_symbolic.json", chaos_symbolic())
     for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options):
         if only and build.__name__ not in only:
             continue

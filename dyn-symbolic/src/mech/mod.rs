@@ -432,6 +432,27 @@ impl Mechanics {
         })
     }
 
+    /// The partial velocity of `p` in `n` with respect to the speed `u`:
+    /// `d v_P/N / du` (SymPy's `Point.partial_velocity(N, u)`).
+    pub fn partial_velocity(&mut self, p: PointId, n: FrameId, u: SymId) -> Result<Vector, MechError> {
+        let v = self.vel(p, n)?;
+        self.partial(&v, u)
+    }
+
+    /// The partial angular velocity of `f` in `n` with respect to the speed
+    /// `u`: `d w_F/N / du` (SymPy's `ReferenceFrame.partial_velocity`).
+    pub fn partial_angular_velocity(&mut self, f: FrameId, n: FrameId, u: SymId) -> Result<Vector, MechError> {
+        let w = self.ang_vel_in(f, n)?;
+        self.partial(&w, u)
+    }
+
+    /// `dv/du`, component by component.
+    fn partial(&mut self, v: &Vector, u: SymId) -> Result<Vector, MechError> {
+        let mut d = Derivation::wrt(&self.arena, u);
+        self.vmap(v, |m, c| d.apply(&mut m.arena, c).map_err(MechError::math))
+    }
+
+    /// Kinetic energy of every body in `n`: `sum (m v.v + w.I.w) / 2`.
     pub fn kinetic_energy(&mut self, n: FrameId) -> Result<Id, MechError> {
         let mut parts = Vec::new();
         for b in self.bodies.clone() {

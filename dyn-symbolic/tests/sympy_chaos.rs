@@ -1,0 +1,157 @@
+//! The seed's chaos pendulum (1.13) built with the engine at run time, the
+//! way the seed builds it with `sympy.physics.mechanics`, against SymPy's
+//! own intermediate results at seeded random points
+//! (`tests/reference/chaos_symbolic.json`, written by
+//! `tests/reference/make_reference.py chaos_symbolic`): the mass centers'
+//! velocities and the plate's angular velocity in N, their partial
+//! velocities, the kinetic energy, and Kane's mass matrix and forcing.
+
+use dyn_symbolic::kane;
+use dyn_symbolic::lambdify::lambdify;
+use dyn_symbolic::mech::{Body, BodyKind, Load, Mechanics, Orientation, Origin, Vector};
+use dyn_symbolic::sym::{Id, SymId};
+use serde_json::Value;
+
+const NAMES: [&str; 10] = ["theta", "phi", "omega", "alpha", "mA", "mB", "lB", "w", "h", "g"];
+
+fn reference() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/reference/chaos_symbolic.json");
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_str().unwrap().parse().unwrap()
+}
+
+/// Every quantity the reference has, as named expressions, and the
+/// arguments in `NAMES` order.
+fn chaos() -> (Mechanics, Vec<SymId>, Vec<(String, Vec<Id>)>) {
+    let mut m = Mechanics::new();
+    let (theta, phi) = (m.add_coordinate("theta"), m.add_coordinate("phi"));
+    let (omega, alpha) = (m.add_speed("omega"), m.add_speed("alpha"));
+    let constants: Vec<SymId> = NAMES[4..].iter().map(|n| m.add_constant(n)).collect();
+    let [ma, mb, lb, w, h, g] = [0, 1, 2, 3, 4, 5].map(|k| m.arena.sym(constants[k]));
+    let arguments: Vec<SymId> = [theta, phi, omega, alpha].into_iter().chain(constants).collect();
+    let (th, ph, om, al) = (m.arena.sym(theta), m.arena.sym(phi), m.arena.sym(omega), m.arena.sym(alpha));
+    for (k, u) in [om, al].into_iter().enumerate() {
+        let rate = m.arena.sym(m.coordinate_rates[k]);
+        let residual = m.arena.sub(u, rate);
+        m.kinematics.push((residual, Origin(k as u32)));
+    }
+
+    let n = m.new_frame("N");
+    m.newtonian = Some(n);
+    let (a, b) = (m.new_frame("A"), m.new_frame("B"));
+    let (zero, one) = (m.arena.zero, m.arena.one);
+    m.orient(a, n, Orientation::Axis { angle: th, axis: [zero, one, zero] }).unwrap();
+    m.orient(b, a, Orientation::Axis { angle: ph, axis: [zero, zero, one] }).unwrap();
+    // lA = (lB - h / 2) / 2
+    let half = m.arena.rational(1, 2).unwrap();
+    let half_h = m.arena.mul(half, h);
+    let d = m.arena.sub(lb, half_h);
+    let la = m.arena.mul(half, d);
+    let no = m.new_point("No");
+    let az = m.basis(a, 2);
+    let (ra, rb) = (m.vscale(&az, la), m.vscale(&az, lb));
+    let ao = m.locatenew("Ao", no, ra);
+    let bo = m.locatenew("Bo", no, rb);
+    let ny = m.basis(n, 1);
+    let wa = m.vscale(&ny, om);
+    m.set_ang_vel_edge(a, n, wa, true);
+    let wb = m.vscale(&az, al);
+    m.set_ang_vel_edge(b, a, wb, true);
+    m.set_vel(no, n, Vector::zero()).unwrap();
+    m.v2pt_theory(ao, no, n, a).unwrap();
+    m.v2pt_theory(bo, no, n, a).unwrap();
+
+    let twelfth = m.arena.rational(1, 12).unwrap();
+    let two_la = m.arena.int(2);
+    let two_la = m.arena.mul(two_la, la);
+    let la2 = m.arena.mul(two_la, two_la);
+    let iaxx = m.arena.mul_all([twelfth, ma, la2]);
+    let inertia_a = m.inertia(a, iaxx, iaxx, zero, zero, zero, zero);
+    let (h2, w2) = (m.arena.mul(h, h), m.arena.mul(w, w));
+    let hw = m.arena.add(h2, w2);
+    let ibxx = m.arena.mul_all([twelfth, mb, h2]);
+    let ibyy = m.arena.mul_all([twelfth, mb, hw]);
+    let ibzz = m.arena.mul_all([twelfth, mb, w2]);
+    let inertia_b = m.inertia(b, ibxx, ibyy, ibzz, zero, zero, zero);
+    m.add_body(Body {
+        name: "rod".into(),
+        point: ao,
+        mass: ma,
+        kind: BodyKind::Rigid { frame: a, inertia: inertia_a },
+        origin: Origin(2),
+    });
+    m.add_body(Body {
+        name: "plate".into(),
+        point: bo,
+        mass: mb,
+        kind: BodyKind::Rigid { frame: b, inertia: inertia_b },
+        origin: Origin(3),
+    });
+    let nz = m.basis(n, 2);
+    for (p, mass) in [(ao, ma), (bo, mb)] {
+        let mg = m.arena.mul(mass, g);
+        let force = m.vscale(&nz, mg);
+        m.loads.push((Load::Force { point: p, force }, Origin(4)));
+    }
+
+    let mut quantities = Vec::new();
+    let mut vector = |m: &mut Mechanics, name: &str, v: Vector| {
+        let c = m.components_in(&v, n).unwrap();
+        quantities.push((name.to_string(), c.to_vec()));
+    };
+    for (name, p) in [("Ao", ao), ("Bo", bo)] {
+        let v = m.vel(p, n).unwrap();
+        vector(&mut m, &format!("v_{name}_N"), v);
+        for (speed, u) in [("omega", omega), ("alpha", alpha)] {
+            let pv = m.partial_velocity(p, n, u).unwrap();
+            vector(&mut m, &format!("v_{name}_N_{speed}"), pv);
+        }
+    }
+    let wbn = m.ang_vel_in(b, n).unwrap();
+    vector(&mut m, "w_B_N", wbn);
+    for (speed, u) in [("omega", omega), ("alpha", alpha)] {
+        let pw = m.partial_angular_velocity(b, n, u).unwrap();
+        vector(&mut m, &format!("w_B_N_{speed}"), pw);
+    }
+    let ke = m.kinetic_energy(n).unwrap();
+    quantities.push(("kinetic_energy".into(), vec![ke]));
+    let eqs = kane::derive(&mut m, false, false).unwrap();
+    quantities.push(("mass_matrix".into(), eqs.mass_matrix.iter().flatten().copied().collect()));
+    quantities.push(("forcing".into(), eqs.forcing.clone()));
+    (m, arguments, quantities)
+}
+
+#[test]
+fn the_chaos_pendulum_at_run_time_is_sympys() {
+    let reference = reference();
+    let (mut m, arguments, quantities) = chaos();
+    let exprs: Vec<Id> = quantities.iter().flat_map(|(_, e)| e.iter().copied()).collect();
+    let mut f = lambdify(&mut m.arena, &arguments, &exprs).unwrap();
+    let mut out = vec![0.0; exprs.len()];
+    let samples = reference["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 5);
+    for (k, sample) in samples.iter().enumerate() {
+        let x: Vec<f64> = NAMES.iter().map(|n| num(&sample["values"][*n])).collect();
+        f.eval(&x, &mut out).unwrap();
+        let mut at = 0;
+        for (name, e) in &quantities {
+            let want: Vec<f64> = match &sample[name.as_str()] {
+                Value::Array(rows) if rows.iter().all(|r| r.is_array()) => {
+                    rows.iter().flat_map(|r| r.as_array().unwrap().iter().map(num)).collect()
+                }
+                Value::Array(items) => items.iter().map(num).collect(),
+                v => vec![num(v)],
+            };
+            assert_eq!(want.len(), e.len(), "{name}");
+            for (i, want) in want.iter().enumerate() {
+                let got = out[at + i];
+                assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "sample {k}, {name}[{i}]: {got} vs {want}");
+            }
+            at += e.len();
+        }
+    }
+}
