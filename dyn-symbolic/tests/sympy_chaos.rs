@@ -24,9 +24,12 @@ fn num(v: &Value) -> f64 {
     v.as_str().unwrap().parse().unwrap()
 }
 
-/// Every quantity the reference has, as named expressions, and the
-/// arguments in `NAMES` order.
-fn chaos() -> (Mechanics, Vec<SymId>, Vec<(String, Vec<Id>)>) {
+/// Each quantity of the reference by name, as expressions (a vector's
+/// components in N, a matrix's entries row by row).
+type Quantities = Vec<(String, Vec<Id>)>;
+
+/// Every quantity the reference has, and the arguments in `NAMES` order.
+fn chaos() -> (Mechanics, Vec<SymId>, Quantities) {
     let mut m = Mechanics::new();
     let (theta, phi) = (m.add_coordinate("theta"), m.add_coordinate("phi"));
     let (omega, alpha) = (m.add_speed("omega"), m.add_speed("alpha"));
