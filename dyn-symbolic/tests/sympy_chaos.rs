@@ -158,3 +158,39 @@ fn the_chaos_pendulum_at_run_time_is_sympys() {
         }
     }
 }
+
+/// The mass matrix and forcing as SymPy source. `RUDY_WRITE_PRINTED=1`
+/// writes them to `tests/reference/chaos_printed.json`;
+/// `make_reference.py chaos_printed` has SymPy read each one back
+/// (`sympify`) and simplify its difference from KanesMethod's own entry,
+/// into `chaos_printed_checked.json`. Here the text printed now must be the
+/// text SymPy checked, and SymPy must have found every entry equal.
+#[test]
+fn the_printed_equations_are_sympys() {
+    let (m, _, quantities) = chaos();
+    let printed: Vec<(String, Vec<String>)> = quantities
+        .iter()
+        .filter(|(name, _)| name == "mass_matrix" || name == "forcing")
+        .map(|(name, e)| (name.clone(), e.iter().map(|&x| m.to_sympy(x)).collect()))
+        .collect();
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/reference");
+    if std::env::var_os("RUDY_WRITE_PRINTED").is_some() {
+        let json: serde_json::Map<String, Value> =
+            printed.iter().map(|(k, v)| (k.clone(), Value::from(v.clone()))).collect();
+        std::fs::write(format!("{dir}/chaos_printed.json"), serde_json::to_string_pretty(&json).unwrap()).unwrap();
+    }
+    let path = format!("{dir}/chaos_printed_checked.json");
+    let checked: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    for (name, entries) in &printed {
+        let theirs = checked[name.as_str()].as_array().unwrap_or_else(|| panic!("{path}: no {name}"));
+        assert_eq!(theirs.len(), entries.len(), "{name}");
+        for (i, (ours, theirs)) in entries.iter().zip(theirs).enumerate() {
+            assert_eq!(theirs["text"].as_str(), Some(ours.as_str()), "{name}[{i}] changed since SymPy checked it");
+            assert_eq!(theirs["equal"], Value::Bool(true), "{name}[{i}]: SymPy finds {ours} different");
+        }
+    }
+    // The LaTeX form of one entry, by hand: `m_A`-style names stay as
+    // written, the angle is `\phi`.
+    let latex = m.to_latex(quantities.iter().find(|(n, _)| n == "mass_matrix").unwrap().1[3]);
+    assert!(latex.contains("w^{2}") && latex.contains("mB") && latex.contains("\\frac{1}{12}"), "{latex}");
+}

@@ -727,12 +727,9 @@ def chaos_scene():
     }
 
 
-def chaos_symbolic():
-    """The seed's chaos pendulum (1.13) as the seed writes it, its symbolic
-    intermediate results at seeded random points: the velocities of the
-    mass centers and the plate's angular velocity in N, their partial
-    velocities with respect to omega and alpha (components in N), the
-    kinetic energy, and KanesMethod's mass matrix and forcing."""
+def chaos_model():
+    """The seed's chaos pendulum (1.13) as the seed writes it: its symbols,
+    frames, points, bodies and KanesMethod (equations formed)."""
     mA, mB, lB, w, h, g = sm.symbols('mA mB lB w h g')
     theta, phi, omega, alpha = me.dynamicsymbols('theta phi omega alpha')
     N, A, B = me.ReferenceFrame('N'), me.ReferenceFrame('A'), me.ReferenceFrame('B')
@@ -757,6 +754,17 @@ def chaos_symbolic():
     kane = me.KanesMethod(N, q_ind=(theta, phi), u_ind=(omega, alpha), kd_eqs=kin_diff)
     kane.kanes_equations((rod, plate), loads=loads)
     symbols = [theta, phi, omega, alpha, mA, mB, lB, w, h, g]
+    return symbols, N, A, B, Ao, Bo, rod, plate, kane
+
+
+def chaos_symbolic():
+    """The chaos pendulum's symbolic intermediate results at seeded random
+    points: the velocities of the mass centers and the plate's angular
+    velocity in N, their partial velocities with respect to omega and alpha
+    (components in N), the kinetic energy, and KanesMethod's mass matrix and
+    forcing."""
+    symbols, N, A, B, Ao, Bo, rod, plate, kane = chaos_model()
+    theta, phi, omega, alpha = symbols[:4]
     names = ["theta", "phi", "omega", "alpha", "mA", "mB", "lB", "w", "h", "g"]
     quantities = {
         "v_Ao_N": Ao.vel(N), "v_Bo_N": Bo.vel(N), "w_B_N": B.ang_vel_in(N),
@@ -783,6 +791,33 @@ def chaos_symbolic():
         "layout": "vectors as components in N; mass_matrix and forcing of KanesMethod (M u' = f, u = [omega, alpha])",
         "samples": samples,
     }
+
+
+def chaos_printed():
+    """rudy's SymPy source for the chaos pendulum's mass matrix and forcing
+    (`chaos_printed.json`, written by `RUDY_WRITE_PRINTED=1 cargo test -p
+    dyn-symbolic --test sympy_chaos`), read back with `sympify` and compared
+    with KanesMethod's own entries: `equal` when `simplify` of the
+    difference is 0 (and, as a second opinion, it vanishes at five random
+    points to 1e-12)."""
+    symbols, N, A, B, Ao, Bo, rod, plate, kane = chaos_model()
+    here = os.path.dirname(os.path.abspath(__file__))
+    ours = json.load(open(os.path.join(here, "chaos_printed.json")))
+    theirs = {"mass_matrix": list(kane.mass_matrix), "forcing": list(kane.forcing)}
+    t = sm.Symbol('t')
+    names = {str(s.func) if s.args else str(s): s.func if s.args else s for s in symbols}
+    rng = np.random.default_rng(7)
+    out = {"source": "rudy's dyn-symbolic printer (Mechanics::to_sympy), checked by SymPy", "versions": versions()}
+    for key, entries in ours.items():
+        checked = []
+        for text, want in zip(entries, theirs[key]):
+            got = sm.sympify(text, locals=dict(names, t=t))
+            diff = sm.simplify(got - want)
+            points = [dict(zip(symbols, rng.uniform(0.2, 2.0, len(symbols)))) for _ in range(5)]
+            numeric = all(abs(float(sm.N((got - want).subs(p)))) < 1e-12 for p in points)
+            checked.append({"text": text, "equal": bool(diff == 0 and numeric)})
+        out[key] = checked
+    return out
 
 
 # ---------------------------------------------------------------------------
@@ -947,6 +982,8 @@ def main():
         write_json("chaos_scene.json", chaos_scene())
     if not only or "chaos_symbolic" in only:
         write_json("chaos_symbolic.json", chaos_symbolic())
+    if not only or "chaos_printed" in only:
+        write_json("chaos_printed_checked.json", chaos_printed())
     for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options):
         if only and build.__name__ not in only:
             continue

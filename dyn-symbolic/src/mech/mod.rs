@@ -10,7 +10,7 @@ pub use frame::{rotation_axes, Orientation};
 pub use vector::{Dyadic, Vector};
 
 use crate::sym::FxMap as HashMap;
-use crate::sym::{Arena, Derivation, Id, MathError, SymId};
+use crate::sym::{Arena, Derivation, Id, MathError, SymId, Symbol};
 use std::fmt;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -430,6 +430,34 @@ impl Mechanics {
                 .find(|&p| self.points[p].vel.iter().any(|(f, v)| *f == n && v.is_zero()))
                 .map(|p| PointId(p as u32))
         })
+    }
+
+    /// What the printers should call symbol `s`: coordinates, speeds and
+    /// specified inputs are functions of time (`dynamicsymbols`), their
+    /// rates derivatives of them.
+    pub fn printed_symbol(&self, s: SymId) -> Symbol {
+        let name = |list: &[SymId], i: usize| self.arena.symbol_name(list[i]).to_string();
+        match self.kind(s) {
+            Some(SymbolKind::Time) => Symbol::Time,
+            Some(SymbolKind::Coordinate(i)) => Symbol::Dynamic(name(&self.coordinates, i), 0),
+            Some(SymbolKind::CoordinateRate(i)) => Symbol::Dynamic(name(&self.coordinates, i), 1),
+            Some(SymbolKind::CoordinateAccel(i)) => Symbol::Dynamic(name(&self.coordinates, i), 2),
+            Some(SymbolKind::Speed(i)) => Symbol::Dynamic(name(&self.speeds, i), 0),
+            Some(SymbolKind::SpeedRate(i)) => Symbol::Dynamic(name(&self.speeds, i), 1),
+            Some(SymbolKind::Specified(i)) => Symbol::Dynamic(name(&self.specified, i), 0),
+            Some(SymbolKind::SpecifiedRate(i)) => Symbol::Dynamic(name(&self.specified, i), 1),
+            Some(SymbolKind::Constant(_)) | None => Symbol::Constant(self.arena.symbol_name(s).to_string()),
+        }
+    }
+
+    /// `x` as SymPy source (`sympify` reads it back; coordinates as `q(t)`).
+    pub fn to_sympy(&self, x: Id) -> String {
+        self.arena.to_sympy(x, &|s| self.printed_symbol(s))
+    }
+
+    /// `x` as LaTeX in the style of SymPy's `mlatex` (`\dot{q}_{1}`).
+    pub fn to_latex(&self, x: Id) -> String {
+        self.arena.to_latex(x, &|s| self.printed_symbol(s))
     }
 
     /// The partial velocity of `p` in `n` with respect to the speed `u`:

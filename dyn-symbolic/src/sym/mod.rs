@@ -5,6 +5,7 @@
 mod collect;
 mod diff;
 mod expr;
+mod format;
 mod fxhash;
 mod number;
 mod optimize;
@@ -14,6 +15,7 @@ mod symset;
 pub use collect::Collector;
 pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
+pub use format::Symbol;
 pub use fxhash::FxMap;
 pub use number::Number;
 pub use optimize::optimize;
