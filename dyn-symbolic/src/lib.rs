@@ -12,7 +12,9 @@
 //! - [`kane`]: Kane's method, giving [`kane::Equations`];
 //! - [`tree`]: the recursive algorithms for trees of bodies;
 //! - [`jacobian`]: the exact Jacobian of the state derivative;
-//! - [`lambdify`]: expressions compiled into an allocation-free evaluator.
+//! - [`lambdify`]: expressions compiled into an allocation-free evaluator;
+//! - [`session`] (and [`prelude`]): the vocabulary of
+//!   `sympy.physics.mechanics` on a per-thread workspace, with operators.
 //!
 //! No syn, no quote: tokens and spans are the macro's (items carry
 //! [`mech::Origin`] tags it maps back to the user's text).
@@ -83,6 +85,15 @@ pub mod jacobian;
 pub mod kane;
 pub mod lambdify;
 pub mod mech;
+pub mod session;
 pub mod solve;
 pub mod sym;
 pub mod tree;
+
+/// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
+pub mod prelude {
+    pub use crate::lambdify::lambdify;
+    pub use crate::session::{
+        dynamicsymbols, expand, pi, reset, solve_linear, symbols, trigsimp, Error, Expr, Point, ReferenceFrame, Vector,
+    };
+}

@@ -9,6 +9,7 @@ mod reference;
 mod bicycle;
 mod bicycle_linear;
 mod closed_form;
+mod kane_levinson;
 mod language;
 mod linearize;
 mod no_alloc;

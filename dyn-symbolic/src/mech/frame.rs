@@ -328,7 +328,6 @@ impl Mechanics {
     }
 
     /// `dcm(a, b)`: maps components in `b` to components in `a`.
-    #[cfg(test)]
     pub fn dcm(&mut self, a: FrameId, b: FrameId) -> Result<[[Id; 3]; 3], MechError> {
         let mut cols = [[self.arena.zero; 3]; 3];
         for (j, col) in cols.iter_mut().enumerate() {

@@ -184,7 +184,7 @@ impl Arena {
         self.nodes.len()
     }
 
-    #[cfg(test)]
+    /// Symbols created so far (their ids are `0..symbol_count()`).
     pub fn symbol_count(&self) -> usize {
         self.names.len()
     }

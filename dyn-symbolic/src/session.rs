@@ -1,0 +1,785 @@
+//! The engine in the vocabulary of `sympy.physics.mechanics`, for programs:
+//! `dynamicsymbols`, `ReferenceFrame`, `Point`, vectors with operators,
+//! `solve_linear`, `trigsimp`.
+//!
+//! As in SymPy, expressions live in one workspace per thread (a
+//! [`Mechanics`] behind a thread-local), so that `a * b + c` needs no
+//! context argument; the handles ([`Expr`], [`Vector`], [`ReferenceFrame`],
+//! [`Point`]) are small copies of indices into it, and belong to the thread
+//! that made them. [`reset`] empties the workspace.
+//!
+//! ```
+//! use dyn_symbolic::prelude::*;
+//!
+//! // Seed 1.14.1 (Kane & Levinson, Exercise 2.7), first part.
+//! let [q1, q2, q3] = dynamicsymbols(["q1", "q2", "q3"]);
+//! let [ux, uy, uz] = dynamicsymbols(["ux", "uy", "uz"]);
+//! let a = ReferenceFrame::new("A");
+//! let b_prime = a.orientnew_axis("B_prime", q1, &a.z()).unwrap();
+//! let b = b_prime.orientnew_axis("B", pi() / 2 - q2, &b_prime.x()).unwrap();
+//! let c = b.orientnew_axis("C", q3, &b.z()).unwrap();
+//! let w_qd = c.ang_vel_in(&a).unwrap();
+//! let w_u = ux * a.x() + uy * a.y() + uz * a.z();
+//! let eqs: Vec<Expr> = a.basis().iter().map(|e| (&w_qd - &w_u).dot(e).unwrap()).collect();
+//! let rates = [q1.dt(), q2.dt(), q3.dt()];
+//! let soln = solve_linear(&eqs, &rates).unwrap();
+//! assert_eq!(trigsimp(soln[1]).to_string(), "-uy*sin(q1) - ux*cos(q1)");
+//! ```
+
+use crate::mech::{FrameId, MechError, Mechanics, Orientation, PointId};
+use crate::solve::{solve_blocks, SolveError};
+use crate::sym::{Func, Id, MathError, Node, Number, SymId};
+use std::cell::RefCell;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+thread_local! {
+    static WORKSPACE: RefCell<Mechanics> = RefCell::new(Mechanics::new());
+}
+
+/// Runs `f` on this thread's workspace (never re-entered: no handle
+/// operation calls another while it holds the workspace).
+fn with<R>(f: impl FnOnce(&mut Mechanics) -> R) -> R {
+    WORKSPACE.with(|w| f(&mut w.borrow_mut()))
+}
+
+/// Empties this thread's workspace; every handle made before is invalid.
+pub fn reset() {
+    with(|m| *m = Mechanics::new());
+}
+
+/// What went wrong, in the domain's words.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// Frames not connected, a point without a velocity, ...
+    Mechanics(MechError),
+    Math(MathError),
+    /// `solve_linear`: an equation is not linear in the unknowns.
+    NotLinear {
+        equation: usize,
+        unknown: String,
+    },
+    /// `solve_linear`: an unknown that is not a symbol.
+    NotASymbol {
+        unknown: usize,
+    },
+    /// `solve_linear`: the system does not determine this unknown.
+    Singular {
+        unknown: String,
+    },
+    /// `solve_linear`: as many equations as unknowns are needed.
+    Count {
+        equations: usize,
+        unknowns: usize,
+    },
+    /// `evalf`: a symbol without a value.
+    Unbound {
+        symbol: String,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Mechanics(e) => write!(f, "{e}"),
+            Error::Math(_) => write!(f, "division by zero"),
+            Error::NotLinear { equation, unknown } => write!(f, "equation {equation} is not linear in `{unknown}`"),
+            Error::NotASymbol { unknown } => write!(f, "unknown {unknown} is not a symbol"),
+            Error::Singular { unknown } => write!(f, "the equations do not determine `{unknown}`"),
+            Error::Count { equations, unknowns } => {
+                write!(f, "{equations} equations for {unknowns} unknowns: solve_linear needs as many of each")
+            }
+            Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<MechError> for Error {
+    fn from(e: MechError) -> Error {
+        Error::Mechanics(e)
+    }
+}
+
+impl From<MathError> for Error {
+    fn from(e: MathError) -> Error {
+        Error::Math(e)
+    }
+}
+
+/// A scalar expression.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Expr(pub Id);
+
+/// Constants (SymPy's `symbols`).
+pub fn symbols<const N: usize>(names: [&str; N]) -> [Expr; N] {
+    with(|m| {
+        names.map(|n| {
+            let s = m.add_constant(n);
+            Expr(m.arena.sym(s))
+        })
+    })
+}
+
+/// Functions of time (SymPy's `dynamicsymbols`): `.dt()` gives `q'`, then
+/// `q''`.
+pub fn dynamicsymbols<const N: usize>(names: [&str; N]) -> [Expr; N] {
+    with(|m| {
+        names.map(|n| {
+            let s = m.add_coordinate(n);
+            Expr(m.arena.sym(s))
+        })
+    })
+}
+
+/// pi.
+pub fn pi() -> Expr {
+    with(|m| Expr(m.arena.raw(Node::Pi)))
+}
+
+impl From<f64> for Expr {
+    fn from(x: f64) -> Expr {
+        with(|m| Expr(m.arena.float(x)))
+    }
+}
+
+impl From<i64> for Expr {
+    fn from(n: i64) -> Expr {
+        with(|m| Expr(m.arena.int(n)))
+    }
+}
+
+impl Expr {
+    /// The time derivative (`q -> q'`, constants -> 0).
+    pub fn dt(self) -> Expr {
+        with(|m| Expr(m.scalar_dt(self.0).unwrap_or(m.arena.zero)))
+    }
+
+    /// The derivative with respect to the symbol `x` (0 if `x` is not one).
+    pub fn diff(self, x: Expr) -> Expr {
+        with(|m| match m.arena.node(x.0) {
+            Node::Sym(s) => {
+                let mut d = crate::sym::Derivation::wrt(&m.arena, *s);
+                Expr(d.apply(&mut m.arena, self.0).unwrap_or(m.arena.zero))
+            }
+            _ => Expr(m.arena.zero),
+        })
+    }
+
+    fn call(self, f: Func) -> Expr {
+        // Only `ln` and `sqrt` of 0 can fail, and they are not offered here.
+        with(|m| Expr(m.arena.call(f, self.0).unwrap_or(self.0)))
+    }
+
+    pub fn sin(self) -> Expr {
+        self.call(Func::Sin)
+    }
+    pub fn cos(self) -> Expr {
+        self.call(Func::Cos)
+    }
+    pub fn tan(self) -> Expr {
+        self.call(Func::Tan)
+    }
+
+    /// `self^n`.
+    pub fn powi(self, n: i64) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.arena.powi(self.0, n)?)))
+    }
+
+    /// `self / other`, an error for a division by exact zero.
+    pub fn checked_div(self, other: Expr) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.arena.div(self.0, other.0)?)))
+    }
+
+    /// Replaces each symbol `from` by `to`.
+    pub fn subs(self, pairs: &[(Expr, Expr)]) -> Result<Expr, Error> {
+        with(|m| {
+            let map: Vec<(SymId, Id)> = pairs
+                .iter()
+                .filter_map(|(from, to)| match m.arena.node(from.0) {
+                    Node::Sym(s) => Some((*s, to.0)),
+                    _ => None,
+                })
+                .collect();
+            Ok(Expr(crate::sym::Substitution::new(map).apply(&mut m.arena, self.0)?))
+        })
+    }
+
+    /// The value with every symbol bound in `values`.
+    pub fn evalf(self, values: &[(Expr, f64)]) -> Result<f64, Error> {
+        with(|m| {
+            let mut v = vec![f64::NAN; m.arena.symbol_count()];
+            for (s, x) in values {
+                if let Node::Sym(s) = m.arena.node(s.0) {
+                    v[s.0 as usize] = *x;
+                }
+            }
+            if let Some(s) = m.arena.free(self.0).iter().find(|s| v[s.0 as usize].is_nan()) {
+                return Err(Error::Unbound { symbol: m.arena.symbol_name(s).to_string() });
+            }
+            Ok(crate::sym::evaluate(&m.arena, &[self.0], &v)[0])
+        })
+    }
+
+    /// SymPy source (`sympify` reads it back).
+    pub fn to_sympy(self) -> String {
+        with(|m| m.to_sympy(self.0))
+    }
+
+    /// LaTeX in the style of SymPy's `mlatex`.
+    pub fn to_latex(self) -> String {
+        with(|m| m.to_latex(self.0))
+    }
+}
+
+/// SymPy's mechanics printing: `q1'` for a derivative.
+impl fmt::Display for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&with(|m| m.arena.print(self.0)))
+    }
+}
+
+macro_rules! binary {
+    ($trait:ident, $method:ident, $arena:ident) => {
+        impl $trait for Expr {
+            type Output = Expr;
+            fn $method(self, other: Expr) -> Expr {
+                with(|m| Expr(m.arena.$arena(self.0, other.0)))
+            }
+        }
+        impl $trait<f64> for Expr {
+            type Output = Expr;
+            fn $method(self, other: f64) -> Expr {
+                self.$method(Expr::from(other))
+            }
+        }
+        impl $trait<Expr> for f64 {
+            type Output = Expr;
+            fn $method(self, other: Expr) -> Expr {
+                Expr::from(self).$method(other)
+            }
+        }
+        impl $trait<i64> for Expr {
+            type Output = Expr;
+            fn $method(self, other: i64) -> Expr {
+                self.$method(Expr::from(other))
+            }
+        }
+        impl $trait<Expr> for i64 {
+            type Output = Expr;
+            fn $method(self, other: Expr) -> Expr {
+                Expr::from(self).$method(other)
+            }
+        }
+    };
+}
+binary!(Add, add, add);
+binary!(Sub, sub, sub);
+binary!(Mul, mul, mul);
+
+/// `a / b`; a division by exact zero gives `nan` (use
+/// [`Expr::checked_div`] to get the error).
+impl Div for Expr {
+    type Output = Expr;
+    fn div(self, other: Expr) -> Expr {
+        self.checked_div(other).unwrap_or_else(|_| Expr::from(f64::NAN))
+    }
+}
+
+impl Div<i64> for Expr {
+    type Output = Expr;
+    fn div(self, other: i64) -> Expr {
+        with(|m| match Number::ratio(1, other as i128) {
+            Some(r) => Expr(m.arena.scale(self.0, r)),
+            None => Expr(m.arena.float(f64::NAN)),
+        })
+    }
+}
+
+impl Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        with(|m| Expr(m.arena.neg(self.0)))
+    }
+}
+
+/// A vector: components in one or more frames.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vector(pub crate::mech::Vector);
+
+impl Vector {
+    pub fn zero() -> Vector {
+        Vector(crate::mech::Vector::zero())
+    }
+
+    pub fn dot(&self, other: &Vector) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.dot(&self.0, &other.0)?)))
+    }
+
+    pub fn cross(&self, other: &Vector) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.cross(&self.0, &other.0)?)))
+    }
+
+    /// The same vector with components in `frame` only.
+    pub fn express(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.express(&self.0, frame.0)?)))
+    }
+
+    /// The components in `frame` (SymPy's `to_matrix(frame)`).
+    pub fn to_matrix(&self, frame: &ReferenceFrame) -> Result<[Expr; 3], Error> {
+        with(|m| Ok(m.components_in(&self.0, frame.0)?.map(Expr)))
+    }
+
+    pub fn magnitude(&self) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.magnitude(&self.0)?)))
+    }
+
+    /// The time derivative as seen in `frame`.
+    pub fn dt(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.vector_dt(&self.0, frame.0)?)))
+    }
+
+    /// The derivative with respect to the symbol `x` as seen in `frame`
+    /// (SymPy's `diff(x, frame)`: components in `frame` differentiated).
+    pub fn diff(&self, x: Expr, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        let c = self.to_matrix(frame)?.map(|e| e.diff(x));
+        with(|m| Ok(Vector(m.vector_in(frame.0, c.map(|e| e.0)))))
+    }
+}
+
+impl fmt::Display for Vector {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = with(|m| {
+            let mut parts = Vec::new();
+            for (frame, c) in &self.0.terms {
+                for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                    if m.arena.is_zero(c[k]) {
+                        continue;
+                    }
+                    let name = m.frame_name(*frame).to_string();
+                    let e = m.arena.print(c[k]);
+                    parts.push(if e == "1" { format!("{name}.{axis}") } else { format!("({e})*{name}.{axis}") });
+                }
+            }
+            if parts.is_empty() {
+                "0".to_string()
+            } else {
+                parts.join(" + ")
+            }
+        });
+        f.write_str(&text)
+    }
+}
+
+impl Add for &Vector {
+    type Output = Vector;
+    fn add(self, other: &Vector) -> Vector {
+        with(|m| Vector(m.vadd(&self.0, &other.0)))
+    }
+}
+impl Add for Vector {
+    type Output = Vector;
+    fn add(self, other: Vector) -> Vector {
+        &self + &other
+    }
+}
+impl Sub for &Vector {
+    type Output = Vector;
+    fn sub(self, other: &Vector) -> Vector {
+        with(|m| Vector(m.vsub(&self.0, &other.0)))
+    }
+}
+impl Sub for Vector {
+    type Output = Vector;
+    fn sub(self, other: Vector) -> Vector {
+        &self - &other
+    }
+}
+impl Mul<Vector> for Expr {
+    type Output = Vector;
+    fn mul(self, v: Vector) -> Vector {
+        with(|m| Vector(m.vscale(&v.0, self.0)))
+    }
+}
+impl Mul<&Vector> for Expr {
+    type Output = Vector;
+    fn mul(self, v: &Vector) -> Vector {
+        with(|m| Vector(m.vscale(&v.0, self.0)))
+    }
+}
+impl Neg for Vector {
+    type Output = Vector;
+    fn neg(self) -> Vector {
+        with(|m| {
+            let minus = m.arena.minus_one;
+            Vector(m.vscale(&self.0, minus))
+        })
+    }
+}
+
+/// A reference frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ReferenceFrame(pub FrameId);
+
+impl ReferenceFrame {
+    pub fn new(name: &str) -> ReferenceFrame {
+        with(|m| ReferenceFrame(m.new_frame(name)))
+    }
+
+    fn unit(self, axis: usize) -> Vector {
+        with(|m| Vector(m.basis(self.0, axis)))
+    }
+    pub fn x(&self) -> Vector {
+        self.unit(0)
+    }
+    pub fn y(&self) -> Vector {
+        self.unit(1)
+    }
+    pub fn z(&self) -> Vector {
+        self.unit(2)
+    }
+    /// `[x, y, z]` (iterating a frame in SymPy).
+    pub fn basis(&self) -> [Vector; 3] {
+        [self.x(), self.y(), self.z()]
+    }
+
+    /// A new frame rotated from this one by `angle` about `axis` (SymPy's
+    /// `orientnew(name, 'Axis', (angle, axis))`), with its angular velocity
+    /// `angle' axis`.
+    pub fn orientnew_axis(&self, name: &str, angle: Expr, axis: &Vector) -> Result<ReferenceFrame, Error> {
+        with(|m| {
+            let c = m.components_in(&axis.0, self.0)?;
+            let child = m.new_frame(name);
+            m.orient(child, self.0, Orientation::Axis { angle: angle.0, axis: c })?;
+            Ok(ReferenceFrame(child))
+        })
+    }
+
+    /// A new frame by three body-fixed rotations about `axes` (0, 1, 2 for
+    /// x, y, z; SymPy's `'Body'` with, say, `'123'`).
+    pub fn orientnew_body(&self, name: &str, angles: [Expr; 3], axes: [usize; 3]) -> Result<ReferenceFrame, Error> {
+        with(|m| {
+            let child = m.new_frame(name);
+            m.orient(child, self.0, Orientation::Body { angles: angles.map(|a| a.0), axes })?;
+            Ok(ReferenceFrame(child))
+        })
+    }
+
+    /// The angular velocity of this frame in `other`.
+    pub fn ang_vel_in(&self, other: &ReferenceFrame) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.ang_vel_in(self.0, other.0)?)))
+    }
+
+    /// Sets the angular velocity of this frame in `other` (replacing the one
+    /// its orientation implies).
+    pub fn set_ang_vel(&self, other: &ReferenceFrame, w: Vector) {
+        with(|m| m.set_ang_vel_edge(self.0, other.0, w.0, true));
+    }
+
+    /// SymPy's `self.dcm(other)`: components in `other` to components here.
+    pub fn dcm(&self, other: &ReferenceFrame) -> Result<[[Expr; 3]; 3], Error> {
+        with(|m| Ok(m.dcm(self.0, other.0)?.map(|r| r.map(Expr))))
+    }
+}
+
+/// A point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Point(pub PointId);
+
+impl Point {
+    pub fn new(name: &str) -> Point {
+        with(|m| Point(m.new_point(name)))
+    }
+
+    pub fn locatenew(&self, name: &str, r: Vector) -> Point {
+        with(|m| Point(m.locatenew(name, self.0, r.0)))
+    }
+
+    pub fn pos_from(&self, other: &Point) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.pos_from(self.0, other.0)?)))
+    }
+
+    pub fn set_vel(&self, frame: &ReferenceFrame, v: Vector) -> Result<(), Error> {
+        with(|m| Ok(m.set_vel(self.0, frame.0, v.0)?))
+    }
+
+    pub fn vel(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.vel(self.0, frame.0)?)))
+    }
+
+    /// `v_P = v_O + w_B/N x r_OP`, with this point and `other` fixed in
+    /// `body`; sets and returns it.
+    pub fn v2pt_theory(&self, other: &Point, frame: &ReferenceFrame, body: &ReferenceFrame) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.v2pt_theory(self.0, other.0, frame.0, body.0)?)))
+    }
+
+    /// `d v_P/N / du` for the speed (or any symbol) `u`.
+    pub fn partial_velocity(&self, frame: &ReferenceFrame, u: Expr) -> Result<Vector, Error> {
+        self.vel(frame)?.diff(u, frame)
+    }
+}
+
+/// Solves `eqs = 0`, linear in the symbols `unknowns`, for them: the
+/// coefficients by differentiation (an error if one still depends on an
+/// unknown), then the block solve of the kinematics (Cramer's rule up to
+/// 3x3 blocks: no pivot vanishes where the system is regular).
+pub fn solve_linear(eqs: &[Expr], unknowns: &[Expr]) -> Result<Vec<Expr>, Error> {
+    if eqs.len() != unknowns.len() {
+        return Err(Error::Count { equations: eqs.len(), unknowns: unknowns.len() });
+    }
+    with(|m| {
+        let syms: Vec<SymId> = unknowns
+            .iter()
+            .enumerate()
+            .map(|(k, u)| match m.arena.node(u.0) {
+                Node::Sym(s) => Ok(*s),
+                _ => Err(Error::NotASymbol { unknown: k }),
+            })
+            .collect::<Result<_, _>>()?;
+        let mut k = vec![vec![m.arena.zero; syms.len()]; eqs.len()];
+        let zero_all: Vec<(SymId, Id)> = syms.iter().map(|&s| (s, m.arena.zero)).collect();
+        let mut b = Vec::new();
+        for (i, e) in eqs.iter().enumerate() {
+            for (j, &s) in syms.iter().enumerate() {
+                let c = crate::sym::Derivation::wrt(&m.arena, s).apply(&mut m.arena, e.0)?;
+                if let Some(&u) = syms.iter().find(|&&u| m.arena.depends_on(c, u)) {
+                    return Err(Error::NotLinear { equation: i, unknown: m.arena.symbol_name(u).to_string() });
+                }
+                k[i][j] = c;
+            }
+            let rest = crate::sym::Substitution::new(zero_all.clone()).apply(&mut m.arena, e.0)?;
+            b.push(m.arena.neg(rest));
+        }
+        solve_blocks(&mut m.arena, &k, &b).map(|x| x.into_iter().map(Expr).collect()).map_err(|e| match e {
+            SolveError::NoPivot(j) => Error::Singular { unknown: m.arena.symbol_name(syms[j]).to_string() },
+            SolveError::Math(e) => Error::Math(e),
+        })
+    })
+}
+
+/// Products of sums multiplied out, and positive integer powers of sums
+/// (SymPy's `expand`, without its `log` and power rules).
+pub fn expand(e: Expr) -> Expr {
+    with(|m| Expr(expand_id(&mut m.arena, e.0, &mut crate::sym::FxMap::default())))
+}
+
+fn expand_id(a: &mut crate::sym::Arena, id: Id, memo: &mut crate::sym::FxMap<Id, Id>) -> Id {
+    if let Some(&done) = memo.get(&id) {
+        return done;
+    }
+    let out = match a.node(id).clone() {
+        Node::Add(c, terms) => {
+            let items: Vec<(Id, Number)> = terms.iter().map(|&(t, k)| (expand_id(a, t, memo), k)).collect();
+            a.add_terms(c, items)
+        }
+        Node::Mul(fs) => {
+            let mut acc = a.one;
+            for &(b, e) in fs.iter() {
+                let b = expand_id(a, b, memo);
+                match e {
+                    Number::Rational(n, 1) if (1..=8).contains(&n) && matches!(a.node(b), Node::Add(..)) => {
+                        for _ in 0..n {
+                            acc = distribute(a, acc, b);
+                        }
+                    }
+                    e => {
+                        let p = a.powr(b, e).unwrap_or(b);
+                        acc = distribute(a, acc, p);
+                    }
+                }
+            }
+            acc
+        }
+        _ => {
+            let mut children = Vec::new();
+            a.for_each_child(id, |c| children.push(c));
+            let map: crate::sym::FxMap<Id, Id> = children.iter().map(|&c| (c, expand_id(a, c, memo))).collect();
+            a.rebuild(id, &|c| map.get(&c).copied().unwrap_or(c)).unwrap_or(id)
+        }
+    };
+    memo.insert(id, out);
+    out
+}
+
+/// `x y` with sums on either side multiplied out.
+fn distribute(a: &mut crate::sym::Arena, x: Id, y: Id) -> Id {
+    for (sum, other) in [(x, y), (y, x)] {
+        if let Node::Add(c, terms) = a.node(sum).clone() {
+            let mut items: Vec<(Id, Number)> = terms.iter().map(|&(t, k)| (distribute(a, t, other), k)).collect();
+            if !c.is_zero() {
+                items.push((other, c));
+            }
+            return a.add_terms(Number::ZERO, items);
+        }
+    }
+    a.mul(x, y)
+}
+
+/// The Pythagorean identity applied everywhere: in every sum, a pair of
+/// terms `c X sin(a)^2 + c X cos(a)^2` becomes `c X` (so that
+/// `sin(q1)^2 cos(q2) + cos(q1)^2 cos(q2)` is `cos(q2)`), children first.
+/// Nothing else: angle sums and products of sines are left as they are.
+pub fn trigsimp(e: Expr) -> Expr {
+    with(|m| Expr(pythagoras(&mut m.arena, e.0, &mut crate::sym::FxMap::default())))
+}
+
+/// [`trigsimp`] of `id`, children first, each node once (`memo`).
+fn pythagoras(a: &mut crate::sym::Arena, id: Id, memo: &mut crate::sym::FxMap<Id, Id>) -> Id {
+    if let Some(&done) = memo.get(&id) {
+        return done;
+    }
+    let mut children = Vec::new();
+    a.for_each_child(id, |c| children.push(c));
+    let out = if children.is_empty() {
+        id
+    } else {
+        let images: Vec<(Id, Id)> = children.iter().map(|&c| (c, pythagoras(a, c, memo))).collect();
+        let map: crate::sym::FxMap<Id, Id> = images.into_iter().collect();
+        let rebuilt = a.rebuild(id, &|c| map.get(&c).copied().unwrap_or(c)).unwrap_or(id);
+        combine(a, rebuilt)
+    };
+    memo.insert(id, out);
+    out
+}
+
+/// The factors of a product term (`x` alone is `x^1`).
+fn factors_of(a: &crate::sym::Arena, t: Id) -> Vec<(Id, Number)> {
+    match a.node(t) {
+        Node::Mul(fs) => fs.to_vec(),
+        _ => vec![(t, Number::ONE)],
+    }
+}
+
+/// In a product `(X g + Y g) / g`, a divisor `g` common to every term of a
+/// sum cancels (the solved kinematics' `cos(q2)` once the Pythagorean
+/// identity has made it visible).
+fn cancel(a: &mut crate::sym::Arena, id: Id) -> Id {
+    let Node::Mul(fs) = a.node(id).clone() else { return id };
+    let mut fs = fs.to_vec();
+    for s in 0..fs.len() {
+        let (sum, e) = fs[s];
+        let Node::Add(c, terms) = a.node(sum).clone() else { continue };
+        if !c.is_zero() || e != Number::ONE {
+            continue;
+        }
+        for d in 0..fs.len() {
+            let (g, k) = fs[d];
+            if d == s || !k.is_negative() {
+                continue;
+            }
+            let divisible =
+                terms.iter().all(|&(t, _)| factors_of(a, t).iter().any(|&(b, x)| b == g && x == Number::ONE));
+            if !divisible {
+                continue;
+            }
+            // Each term divided by g; the divisor's power raised by one.
+            let reduced: Vec<(Id, Number)> = terms
+                .iter()
+                .map(|&(t, kt)| {
+                    let rest: Vec<Id> = factors_of(a, t)
+                        .into_iter()
+                        .filter(|&(b, _)| b != g)
+                        .map(|(b, x)| a.powr(b, x).unwrap_or(b))
+                        .collect();
+                    (a.mul_all(rest), kt)
+                })
+                .collect();
+            let new_sum = a.add_terms(Number::ZERO, reduced);
+            fs[s] = (new_sum, Number::ONE);
+            fs[d] = (g, k.add(Number::ONE));
+            let parts: Vec<Id> =
+                fs.iter().filter(|(_, x)| !x.is_zero()).map(|&(b, x)| a.powr(b, x).unwrap_or(b)).collect();
+            return a.mul_all(parts);
+        }
+    }
+    id
+}
+
+/// A term `X sin(a)^2` (or `cos`) as `X`'s factors, the function and `a`.
+type Squared = (Vec<(Id, Number)>, Func, Id);
+
+/// In a sum, each `c X sin(a)^2` with a matching `c X cos(a)^2` -> `c X`;
+/// in a product, a common divisor of a sum's terms cancels.
+fn combine(a: &mut crate::sym::Arena, id: Id) -> Id {
+    if matches!(a.node(id), Node::Mul(_)) {
+        return cancel(a, id);
+    }
+    let Node::Add(constant, terms) = a.node(id).clone() else { return id };
+    // A term's product may be new (a rebuilt sum's sign moves out of it).
+    let terms: Vec<(Id, Number)> = terms.iter().map(|&(t, k)| (cancel(a, t), k)).collect();
+    // Each term as (coefficient, the factors other than sin^2 / cos^2 of a,
+    // which function, a).
+    let split = |a: &crate::sym::Arena, t: Id| -> Option<Squared> {
+        let factors: Vec<(Id, Number)> = match a.node(t) {
+            Node::Mul(fs) => fs.to_vec(),
+            _ => vec![(t, Number::ONE)],
+        };
+        factors.iter().enumerate().find_map(|(k, &(b, e))| match (a.node(b), e) {
+            (Node::Call(f @ (Func::Sin | Func::Cos), x), Number::Rational(2, 1)) => {
+                let mut rest = factors.clone();
+                rest.remove(k);
+                Some((rest, *f, *x))
+            }
+            _ => None,
+        })
+    };
+    let mut used = vec![false; terms.len()];
+    let mut out: Vec<(Id, Number)> = Vec::new();
+    for i in 0..terms.len() {
+        if used[i] {
+            continue;
+        }
+        let (ti, ki) = terms[i];
+        if let Some((rest_i, fi, xi)) = split(a, ti) {
+            let partner = (i + 1..terms.len()).find(|&j| {
+                !used[j]
+                    && terms[j].1 == ki
+                    && split(a, terms[j].0).is_some_and(|(rest_j, fj, xj)| fj != fi && xj == xi && rest_j == rest_i)
+            });
+            if let Some(j) = partner {
+                used[i] = true;
+                used[j] = true;
+                let parts: Vec<Id> = rest_i.iter().map(|&(b, e)| a.powr(b, e).unwrap_or(b)).collect();
+                let cofactor = a.mul_all(parts);
+                out.push((cofactor, ki));
+                continue;
+            }
+        }
+        used[i] = true;
+        out.push((ti, ki));
+    }
+    a.add_terms(constant, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solve_linear_reports_what_it_cannot_solve() {
+        let [x, y] = dynamicsymbols(["x", "y"]);
+        let [k] = symbols(["k"]);
+        assert_eq!(
+            solve_linear(&[x * y - k, x - y], &[x, y]),
+            Err(Error::NotLinear { equation: 0, unknown: "y".into() })
+        );
+        assert_eq!(solve_linear(&[k * 1, k * 2], &[x, y]), Err(Error::Singular { unknown: "x".into() }));
+        assert_eq!(solve_linear(&[x], &[x, y]), Err(Error::Count { equations: 1, unknowns: 2 }));
+        let s = solve_linear(&[2 * x + y - k, x - y], &[x, y]).unwrap();
+        assert_eq!(s[0].evalf(&[(k, 3.0)]).unwrap(), 1.0);
+        assert_eq!(x.evalf(&[]), Err(Error::Unbound { symbol: "x".into() }));
+    }
+
+    #[test]
+    fn trigsimp_applies_the_pythagorean_identity() {
+        let [q1, q2] = dynamicsymbols(["q1", "q2"]);
+        let [u] = symbols(["u"]);
+        let s2 = q1.sin().powi(2).unwrap();
+        let c2 = q1.cos().powi(2).unwrap();
+        let den = s2 * q2.cos() + c2 * q2.cos();
+        assert_eq!(trigsimp(den).to_string(), "cos(q2)");
+        assert_eq!(trigsimp(u / (s2 + c2)).to_string(), "u");
+        assert_eq!(trigsimp(s2 + q1.cos()).to_string(), (s2 + q1.cos()).to_string());
+    }
+}
