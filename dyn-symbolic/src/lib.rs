@@ -92,8 +92,8 @@ pub mod tree;
 
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
-    pub use crate::lambdify::lambdify;
     pub use crate::session::{
-        dynamicsymbols, expand, pi, reset, solve_linear, symbols, trigsimp, Error, Expr, Point, ReferenceFrame, Vector,
+        dynamicsymbols, expand, lambdify, pi, reset, solve_linear, symbols, trigsimp, Error, Expr, Point,
+        ReferenceFrame, Vector,
     };
 }

@@ -520,6 +520,26 @@ impl Point {
     }
 }
 
+/// `exprs` compiled into an allocation-free evaluator of `arguments` (which
+/// must be symbols), as SymPy's `lambdify(arguments, exprs)`.
+pub fn lambdify(exprs: &[Expr], arguments: &[Expr]) -> Result<crate::lambdify::Lambdified, Error> {
+    with(|m| {
+        let syms: Vec<SymId> = arguments
+            .iter()
+            .enumerate()
+            .map(|(k, u)| match m.arena.node(u.0) {
+                Node::Sym(s) => Ok(*s),
+                _ => Err(Error::NotASymbol { unknown: k }),
+            })
+            .collect::<Result<_, _>>()?;
+        let ids: Vec<Id> = exprs.iter().map(|e| e.0).collect();
+        crate::lambdify::lambdify(&mut m.arena, &syms, &ids).map_err(|e| match e {
+            crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
+            other => Error::Unbound { symbol: other.to_string() },
+        })
+    })
+}
+
 /// Solves `eqs = 0`, linear in the symbols `unknowns`, for them: the
 /// coefficients by differentiation (an error if one still depends on an
 /// unknown), then the block solve of the kinematics (Cramer's rule up to
