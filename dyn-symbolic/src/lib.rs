@@ -93,7 +93,7 @@ pub mod tree;
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
     pub use crate::session::{
-        dynamicsymbols, expand, lambdify, pi, reset, solve_linear, symbols, trigsimp, Error, Expr, Point,
-        ReferenceFrame, Vector,
+        dynamicsymbols, expand, inertia, lambdify, pi, reset, solve_linear, symbols, trigsimp, Body, Dyadic, Error,
+        Expr, KanesMethod, Load, Point, ReferenceFrame, Vector,
     };
 }

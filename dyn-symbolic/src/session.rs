@@ -76,6 +76,8 @@ pub enum Error {
     Unbound {
         symbol: String,
     },
+    /// `KanesMethod`: the model cannot be solved (its first error).
+    Kane(String),
 }
 
 impl fmt::Display for Error {
@@ -90,6 +92,7 @@ impl fmt::Display for Error {
                 write!(f, "{equations} equations for {unknowns} unknowns: solve_linear needs as many of each")
             }
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
+            Error::Kane(e) => write!(f, "{e}"),
         }
     }
 }
@@ -517,6 +520,132 @@ impl Point {
     /// `d v_P/N / du` for the speed (or any symbol) `u`.
     pub fn partial_velocity(&self, frame: &ReferenceFrame, u: Expr) -> Result<Vector, Error> {
         self.vel(frame)?.diff(u, frame)
+    }
+}
+
+/// A central inertia dyadic in `frame` (SymPy's `inertia(frame, ixx, iyy,
+/// izz, ixy, iyz, izx)`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dyadic(pub crate::mech::Dyadic);
+
+/// `inertia(frame, ixx, iyy, izz)` with the products of inertia `[ixy, iyz,
+/// izx]`.
+pub fn inertia(frame: &ReferenceFrame, moments: [Expr; 3], products: [Expr; 3]) -> Dyadic {
+    with(|m| {
+        let ([ixx, iyy, izz], [ixy, iyz, izx]) = (moments.map(|e| e.0), products.map(|e| e.0));
+        Dyadic(m.inertia(frame.0, ixx, iyy, izz, ixy, iyz, izx))
+    })
+}
+
+/// A body of `KanesMethod`: a particle, or a rigid body with its frame and
+/// central inertia.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Body {
+    Particle { name: String, point: Point, mass: Expr },
+    RigidBody { name: String, point: Point, frame: ReferenceFrame, mass: Expr, inertia: Dyadic },
+}
+
+/// A load: a force at a point, or a torque on a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Load {
+    Force(Point, Vector),
+    Torque(ReferenceFrame, Vector),
+}
+
+/// Kane's method at run time, as SymPy's `KanesMethod(N, q_ind, u_ind,
+/// kd_eqs)`; [`KanesMethod::kanes_equations`] forms `M u' = f` with the
+/// kinematic equations solved (`q'` replaced in terms of `q, u`).
+pub struct KanesMethod {
+    frame: ReferenceFrame,
+    kinematics: Vec<Expr>,
+    mass_matrix: Vec<Vec<Expr>>,
+    forcing: Vec<Expr>,
+    kindiff: Vec<Expr>,
+}
+
+impl KanesMethod {
+    /// `q_ind` and `u_ind` must be functions of time ([`dynamicsymbols`]);
+    /// `kd_eqs` are expressions equal to zero, one per coordinate.
+    pub fn new(frame: &ReferenceFrame, q_ind: &[Expr], u_ind: &[Expr], kd_eqs: &[Expr]) -> Result<KanesMethod, Error> {
+        with(|m| {
+            let symbol = |m: &Mechanics, (k, e): (usize, &Expr)| match m.arena.node(e.0) {
+                Node::Sym(s) => Ok(*s),
+                _ => Err(Error::NotASymbol { unknown: k }),
+            };
+            let q: Vec<SymId> = q_ind.iter().enumerate().map(|x| symbol(m, x)).collect::<Result<_, _>>()?;
+            let u: Vec<SymId> = u_ind.iter().enumerate().map(|x| symbol(m, x)).collect::<Result<_, _>>()?;
+            m.declare_states(&q, &u);
+            Ok::<(), Error>(())
+        })?;
+        Ok(KanesMethod {
+            frame: *frame,
+            kinematics: kd_eqs.to_vec(),
+            mass_matrix: Vec::new(),
+            forcing: Vec::new(),
+            kindiff: Vec::new(),
+        })
+    }
+
+    /// Forms the equations of motion of `bodies` under `loads`.
+    pub fn kanes_equations(&mut self, bodies: &[Body], loads: &[Load]) -> Result<(), Error> {
+        let eqs = with(|m| {
+            m.newtonian = Some(self.frame.0);
+            m.kinematics =
+                self.kinematics.iter().enumerate().map(|(k, e)| (e.0, crate::mech::Origin(k as u32))).collect();
+            m.bodies.clear();
+            m.loads.clear();
+            for (k, b) in bodies.iter().enumerate() {
+                let origin = crate::mech::Origin(k as u32);
+                m.add_body(match b {
+                    Body::Particle { name, point, mass } => crate::mech::Body {
+                        name: name.clone(),
+                        point: point.0,
+                        mass: mass.0,
+                        kind: crate::mech::BodyKind::Particle,
+                        origin,
+                    },
+                    Body::RigidBody { name, point, frame, mass, inertia } => crate::mech::Body {
+                        name: name.clone(),
+                        point: point.0,
+                        mass: mass.0,
+                        kind: crate::mech::BodyKind::Rigid { frame: frame.0, inertia: inertia.0.clone() },
+                        origin,
+                    },
+                });
+            }
+            for (k, l) in loads.iter().enumerate() {
+                let load = match l {
+                    Load::Force(p, f) => crate::mech::Load::Force { point: p.0, force: f.0.clone() },
+                    Load::Torque(fr, t) => crate::mech::Load::Torque { frame: fr.0, torque: t.0.clone() },
+                };
+                m.loads.push((load, crate::mech::Origin(k as u32)));
+            }
+            crate::kane::derive(m, false, false)
+        });
+        let eqs = eqs.map_err(|errors| {
+            let (e, _) = errors.into_iter().next().expect("derive reports at least one error");
+            Error::Kane(e.to_string())
+        })?;
+        self.mass_matrix = eqs.mass_matrix.iter().map(|r| r.iter().copied().map(Expr).collect()).collect();
+        self.forcing = eqs.forcing.iter().copied().map(Expr).collect();
+        self.kindiff = eqs.qdot.iter().copied().map(Expr).collect();
+        Ok(())
+    }
+
+    /// `M` of `M u' = f` (PyDy's `mass_matrix`).
+    pub fn mass_matrix(&self) -> &[Vec<Expr>] {
+        &self.mass_matrix
+    }
+
+    /// `f` of `M u' = f` (PyDy's `forcing`).
+    pub fn forcing(&self) -> &[Expr] {
+        &self.forcing
+    }
+
+    /// `q'` in terms of `q` and `u` (SymPy's `kindiffdict()` values, in the
+    /// coordinates' order).
+    pub fn kindiff(&self) -> &[Expr] {
+        &self.kindiff
     }
 }
 

@@ -12,6 +12,9 @@ use dyn_symbolic::mech::{Body, BodyKind, Load, Mechanics, Orientation, Origin, V
 use dyn_symbolic::sym::{Id, SymId};
 use serde_json::Value;
 
+#[path = "support/chaos.rs"]
+mod support;
+
 const NAMES: [&str; 10] = ["theta", "phi", "omega", "alpha", "mA", "mB", "lB", "w", "h", "g"];
 
 fn reference() -> Value {
@@ -193,4 +196,30 @@ fn the_printed_equations_are_sympys() {
     // written, the angle is `\phi`.
     let latex = m.to_latex(quantities.iter().find(|(n, _)| n == "mass_matrix").unwrap().1[3]);
     assert!(latex.contains("w^{2}") && latex.contains("mB") && latex.contains("\\frac{1}{12}"), "{latex}");
+}
+
+/// The same model written as the seed writes it, in `rudy::symbolic`'s
+/// vocabulary (`dyn_symbolic::prelude`), against the same SymPy values.
+#[test]
+fn the_chaos_pendulum_in_sympys_words_is_sympys() {
+    use dyn_symbolic::prelude::*;
+    let (v_ao, v_bo, n, kane, args) = support::chaos();
+    let mut exprs: Vec<Expr> = v_ao.to_matrix(&n).unwrap().into_iter().chain(v_bo.to_matrix(&n).unwrap()).collect();
+    exprs.extend(kane.mass_matrix().iter().flatten());
+    exprs.extend(kane.forcing());
+    let mut f = lambdify(&exprs, &args).unwrap();
+    let mut out = vec![0.0; exprs.len()];
+    for (k, sample) in reference()["samples"].as_array().unwrap().iter().enumerate() {
+        let x: Vec<f64> = NAMES.iter().map(|name| num(&sample["values"][*name])).collect();
+        f.eval(&x, &mut out).unwrap();
+        let want: Vec<f64> = ["v_Ao_N", "v_Bo_N"]
+            .iter()
+            .flat_map(|key| sample[*key].as_array().unwrap().iter().map(num))
+            .chain(sample["mass_matrix"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap().iter().map(num)))
+            .chain(sample["forcing"].as_array().unwrap().iter().map(num))
+            .collect();
+        for (i, (got, want)) in out.iter().zip(&want).enumerate() {
+            assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "sample {k}, value {i}: {got} vs {want}");
+        }
+    }
 }

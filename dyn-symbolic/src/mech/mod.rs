@@ -432,6 +432,67 @@ impl Mechanics {
         })
     }
 
+    /// Declares which functions of time are the generalized coordinates and
+    /// which the generalized speeds (SymPy's `KanesMethod(q_ind=..,
+    /// u_ind=..)`), in that order; every other one becomes a specified
+    /// input. The symbols keep their ids (and their rate symbols, `u'` now
+    /// a speed's rate), so expressions built before stay valid.
+    pub fn declare_states(&mut self, coordinates: &[SymId], speeds: &[SymId]) {
+        let dynamic: Vec<SymId> = self.coordinates.iter().chain(&self.speeds).chain(&self.specified).copied().collect();
+        let mut rate = HashMap::default();
+        let mut accel = HashMap::default();
+        for (i, &q) in self.coordinates.iter().enumerate() {
+            rate.insert(q, self.coordinate_rates[i]);
+            accel.insert(q, self.coordinate_accels[i]);
+        }
+        for (i, &u) in self.speeds.iter().enumerate() {
+            rate.insert(u, self.speed_rates[i]);
+        }
+        for (i, &r) in self.specified.iter().enumerate() {
+            rate.insert(r, self.specified_rates[i]);
+        }
+        let specified: Vec<SymId> =
+            dynamic.iter().copied().filter(|s| !coordinates.contains(s) && !speeds.contains(s)).collect();
+        let set = |m: &mut Mechanics, s: SymId, kind: SymbolKind| m.symbols[s.0 as usize] = Some(kind);
+        self.coordinate_rates.clear();
+        self.coordinate_accels.clear();
+        for (i, &q) in coordinates.iter().enumerate() {
+            let r = rate[&q];
+            // A speed made a coordinate has no second-derivative symbol yet.
+            let a = match accel.get(&q) {
+                Some(&a) => a,
+                None => self.arena.new_symbol(&format!("{}''", self.arena.symbol_name(q))),
+            };
+            if self.symbols.len() <= a.0 as usize {
+                self.symbols.resize(a.0 as usize + 1, None);
+            }
+            set(self, q, SymbolKind::Coordinate(i));
+            set(self, r, SymbolKind::CoordinateRate(i));
+            set(self, a, SymbolKind::CoordinateAccel(i));
+            self.coordinate_rates.push(r);
+            self.coordinate_accels.push(a);
+        }
+        self.speed_rates.clear();
+        for (i, &u) in speeds.iter().enumerate() {
+            set(self, u, SymbolKind::Speed(i));
+            set(self, rate[&u], SymbolKind::SpeedRate(i));
+            self.speed_rates.push(rate[&u]);
+            if let Some(&a) = accel.get(&u) {
+                self.symbols[a.0 as usize] = None;
+            }
+        }
+        self.specified_rates.clear();
+        for (i, &r) in specified.iter().enumerate() {
+            set(self, r, SymbolKind::Specified(i));
+            set(self, rate[&r], SymbolKind::SpecifiedRate(i));
+            self.specified_rates.push(rate[&r]);
+        }
+        self.coordinates = coordinates.to_vec();
+        self.speeds = speeds.to_vec();
+        self.specified = specified;
+        self.raw_dt = None;
+    }
+
     /// What the printers should call symbol `s`: coordinates, speeds and
     /// specified inputs are functions of time (`dynamicsymbols`), their
     /// rates derivatives of them.

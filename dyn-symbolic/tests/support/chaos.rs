@@ -1,0 +1,47 @@
+//! The seed's chaos pendulum (1.13) in `rudy::symbolic`'s vocabulary, as
+//! the seed writes it with `sympy.physics.mechanics`: shared by the SymPy
+//! test and the run-time derivation bench.
+
+use dyn_symbolic::prelude::*;
+
+/// The model, its equations formed: the velocities of `Ao` and `Bo` in N,
+/// Kane's method, and the symbols `[theta, phi, omega, alpha, mA, mB, lB,
+/// w, h, g]`.
+pub fn chaos() -> (Vector, Vector, ReferenceFrame, KanesMethod, [Expr; 10]) {
+    let [ma, mb, lb, w, h, g] = symbols(["mA", "mB", "lB", "w", "h", "g"]);
+    let [theta, phi, omega, alpha] = dynamicsymbols(["theta", "phi", "omega", "alpha"]);
+    let n = ReferenceFrame::new("N");
+    let a = n.orientnew_axis("A", theta, &n.y()).unwrap();
+    let b = a.orientnew_axis("B", phi, &a.z()).unwrap();
+    let no = Point::new("No");
+    let la = (lb - h / 2) / 2;
+    let ao = no.locatenew("Ao", la * a.z());
+    let bo = no.locatenew("Bo", lb * a.z());
+    a.set_ang_vel(&n, omega * n.y());
+    b.set_ang_vel(&a, alpha * a.z());
+    no.set_vel(&n, Vector::zero()).unwrap();
+    let v_ao = ao.v2pt_theory(&no, &n, &a).unwrap();
+    let v_bo = bo.v2pt_theory(&no, &n, &a).unwrap();
+    let zero = Expr::from(0);
+    let iaxx = ma * ((2 * la).powi(2).unwrap()) / 12;
+    let rod = Body::RigidBody {
+        name: "rod".into(),
+        point: ao,
+        frame: a,
+        mass: ma,
+        inertia: inertia(&a, [iaxx, iaxx, zero], [zero; 3]),
+    };
+    let (h2, w2) = (h.powi(2).unwrap(), w.powi(2).unwrap());
+    let plate = Body::RigidBody {
+        name: "plate".into(),
+        point: bo,
+        frame: b,
+        mass: mb,
+        inertia: inertia(&b, [mb * h2 / 12, mb * (w2 + h2) / 12, mb * w2 / 12], [zero; 3]),
+    };
+    let loads = [Load::Force(ao, ma * g * n.z()), Load::Force(bo, mb * g * n.z())];
+    let kd = [omega - theta.dt(), alpha - phi.dt()];
+    let mut kane = KanesMethod::new(&n, &[theta, phi], &[omega, alpha], &kd).unwrap();
+    kane.kanes_equations(&[rod, plate], &loads).unwrap();
+    (v_ao, v_bo, n, kane, [theta, phi, omega, alpha, ma, mb, lb, w, h, g])
+}
