@@ -15,6 +15,5 @@ fn main() {
 #[divan::bench]
 fn chaos_pendulum_derivation() -> usize {
     dyn_symbolic::prelude::reset();
-    let (_, _, _, kane, _) = chaos::chaos();
-    kane.forcing().len()
+    chaos::chaos().kane.forcing().len()
 }

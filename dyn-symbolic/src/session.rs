@@ -225,6 +225,28 @@ impl Expr {
         })
     }
 
+    /// The constants `self` depends on (SymPy's `free_symbols` without the
+    /// functions of time), in creation order.
+    pub fn free_symbols(self) -> Vec<Expr> {
+        self.symbols_where(|k| matches!(k, Some(crate::mech::SymbolKind::Constant(_)) | None))
+    }
+
+    /// The functions of time and their derivatives in `self` (SymPy's
+    /// `find_dynamicsymbols`), in creation order.
+    pub fn find_dynamicsymbols(self) -> Vec<Expr> {
+        self.symbols_where(|k| {
+            !matches!(k, Some(crate::mech::SymbolKind::Constant(_) | crate::mech::SymbolKind::Time) | None)
+        })
+    }
+
+    fn symbols_where(self, keep: impl Fn(Option<crate::mech::SymbolKind>) -> bool) -> Vec<Expr> {
+        with(|m| {
+            let mut syms: Vec<SymId> = m.arena.free(self.0).iter().filter(|&s| keep(m.kind(s))).collect();
+            syms.sort();
+            syms.into_iter().map(|s| Expr(m.arena.sym(s))).collect()
+        })
+    }
+
     /// SymPy source (`sympify` reads it back).
     pub fn to_sympy(self) -> String {
         with(|m| m.to_sympy(self.0))
@@ -362,7 +384,12 @@ impl fmt::Display for Vector {
                     }
                     let name = m.frame_name(*frame).to_string();
                     let e = m.arena.print(c[k]);
-                    parts.push(if e == "1" { format!("{name}.{axis}") } else { format!("({e})*{name}.{axis}") });
+                    let sum = matches!(m.arena.node(c[k]), Node::Add(c0, terms) if terms.len() > 1 || !c0.is_zero());
+                    parts.push(match (e.as_str(), sum) {
+                        ("1", _) => format!("{name}.{axis}"),
+                        (_, true) => format!("({e})*{name}.{axis}"),
+                        (_, false) => format!("{e}*{name}.{axis}"),
+                    });
                 }
             }
             if parts.is_empty() {
@@ -517,6 +544,23 @@ impl Point {
         with(|m| Ok(Vector(m.v2pt_theory(self.0, other.0, frame.0, body.0)?)))
     }
 
+    /// The acceleration in `frame`: the time derivative of the velocity
+    /// there (SymPy's `acc` when none was set).
+    pub fn acc(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        self.vel(frame)?.dt(frame)
+    }
+
+    /// `a_P = a_O + alpha x r + w x (w x r)`, with this point and `other`
+    /// fixed in `body` (SymPy's `a2pt_theory`, returning the acceleration).
+    pub fn a2pt_theory(&self, other: &Point, frame: &ReferenceFrame, body: &ReferenceFrame) -> Result<Vector, Error> {
+        let r = self.pos_from(other)?;
+        let w = body.ang_vel_in(frame)?;
+        let alpha = w.dt(frame)?;
+        let ao = other.acc(frame)?;
+        let wr = w.cross(&r)?;
+        Ok(&(&ao + &alpha.cross(&r)?) + &w.cross(&wr)?)
+    }
+
     /// `d v_P/N / du` for the speed (or any symbol) `u`.
     pub fn partial_velocity(&self, frame: &ReferenceFrame, u: Expr) -> Result<Vector, Error> {
         self.vel(frame)?.diff(u, frame)
@@ -543,6 +587,50 @@ pub fn inertia(frame: &ReferenceFrame, moments: [Expr; 3], products: [Expr; 3]) 
 pub enum Body {
     Particle { name: String, point: Point, mass: Expr },
     RigidBody { name: String, point: Point, frame: ReferenceFrame, mass: Expr, inertia: Dyadic },
+}
+
+impl Body {
+    fn parts(&self) -> (Point, Expr, Option<(ReferenceFrame, &Dyadic)>) {
+        match self {
+            Body::Particle { point, mass, .. } => (*point, *mass, None),
+            Body::RigidBody { point, frame, mass, inertia, .. } => (*point, *mass, Some((*frame, inertia))),
+        }
+    }
+
+    /// `m v` in `frame`.
+    pub fn linear_momentum(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        let (p, mass, _) = self.parts();
+        Ok(mass * p.vel(frame)?)
+    }
+
+    /// The angular momentum about `point` in `frame`: `r x m v` plus, for a
+    /// rigid body, `I . w` (its central inertia).
+    pub fn angular_momentum(&self, point: &Point, frame: &ReferenceFrame) -> Result<Vector, Error> {
+        let (p, _, rigid) = self.parts();
+        let r = p.pos_from(point)?;
+        let h = r.cross(&self.linear_momentum(frame)?)?;
+        match rigid {
+            None => Ok(h),
+            Some((f, inertia)) => {
+                let w = f.ang_vel_in(frame)?;
+                let iw = with(|m| m.ddot_vec(&inertia.0, &w.0).map(Vector))?;
+                Ok(&h + &iw)
+            }
+        }
+    }
+
+    /// `(m v.v + w.I.w) / 2` in `frame`.
+    pub fn kinetic_energy(&self, frame: &ReferenceFrame) -> Result<Expr, Error> {
+        let (p, mass, rigid) = self.parts();
+        let v = p.vel(frame)?;
+        let mut twice = mass * v.dot(&v)?;
+        if let Some((f, inertia)) = rigid {
+            let w = f.ang_vel_in(frame)?;
+            let iw = with(|m| m.ddot_vec(&inertia.0, &w.0).map(Vector))?;
+            twice = twice + w.dot(&iw)?;
+        }
+        Ok(twice / 2)
+    }
 }
 
 /// A load: a force at a point, or a torque on a frame.
@@ -918,6 +1006,19 @@ mod tests {
         let s = solve_linear(&[2 * x + y - k, x - y], &[x, y]).unwrap();
         assert_eq!(s[0].evalf(&[(k, 3.0)]).unwrap(), 1.0);
         assert_eq!(x.evalf(&[]), Err(Error::Unbound { symbol: "x".into() }));
+    }
+
+    #[test]
+    fn symbols_and_vectors_print_as_sympy_mechanics_does() {
+        let [q] = dynamicsymbols(["q"]);
+        let [m] = symbols(["m"]);
+        let e = m * q.sin() + q.dt();
+        assert_eq!(e.free_symbols(), [m]);
+        assert_eq!(e.find_dynamicsymbols(), [q, q.dt()]);
+        assert_eq!(e.to_string(), "m*sin(q) + q'");
+        let a = ReferenceFrame::new("A");
+        let v = q * a.x() + (m + q) * a.z();
+        assert_eq!(v.to_string(), "q*A.x + (q + m)*A.z");
     }
 
     #[test]

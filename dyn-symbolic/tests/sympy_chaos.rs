@@ -199,25 +199,39 @@ fn the_printed_equations_are_sympys() {
 }
 
 /// The same model written as the seed writes it, in `rudy::symbolic`'s
-/// vocabulary (`dyn_symbolic::prelude`), against the same SymPy values.
+/// vocabulary (`dyn_symbolic::prelude`), against the same SymPy values, and
+/// the bodies' momenta and energy and `a2pt_theory`.
 #[test]
 fn the_chaos_pendulum_in_sympys_words_is_sympys() {
     use dyn_symbolic::prelude::*;
-    let (v_ao, v_bo, n, kane, args) = support::chaos();
-    let mut exprs: Vec<Expr> = v_ao.to_matrix(&n).unwrap().into_iter().chain(v_bo.to_matrix(&n).unwrap()).collect();
-    exprs.extend(kane.mass_matrix().iter().flatten());
-    exprs.extend(kane.forcing());
+    let c = support::chaos();
+    let n = &c.n;
+    let mut exprs: Vec<Expr> = c.v_ao.to_matrix(n).unwrap().into_iter().chain(c.v_bo.to_matrix(n).unwrap()).collect();
+    exprs.extend(c.kane.mass_matrix().iter().flatten());
+    exprs.extend(c.kane.forcing());
+    exprs.extend(c.rod.linear_momentum(n).unwrap().to_matrix(n).unwrap());
+    exprs.extend(c.plate.angular_momentum(&c.no, n).unwrap().to_matrix(n).unwrap());
+    exprs.push(c.plate.kinetic_energy(n).unwrap());
+    exprs.extend(c.bo.a2pt_theory(&c.no, n, &c.a).unwrap().to_matrix(n).unwrap());
+    let (omega, alpha) = (c.symbols[2], c.symbols[3]);
+    let args: Vec<Expr> = c.symbols.iter().copied().chain([omega.dt(), alpha.dt()]).collect();
     let mut f = lambdify(&exprs, &args).unwrap();
     let mut out = vec![0.0; exprs.len()];
     for (k, sample) in reference()["samples"].as_array().unwrap().iter().enumerate() {
-        let x: Vec<f64> = NAMES.iter().map(|name| num(&sample["values"][*name])).collect();
+        let mut x: Vec<f64> = NAMES.iter().map(|name| num(&sample["values"][*name])).collect();
+        x.extend([num(&sample["omega_dot"]), num(&sample["alpha_dot"])]);
         f.eval(&x, &mut out).unwrap();
-        let want: Vec<f64> = ["v_Ao_N", "v_Bo_N"]
-            .iter()
-            .flat_map(|key| sample[*key].as_array().unwrap().iter().map(num))
-            .chain(sample["mass_matrix"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap().iter().map(num)))
-            .chain(sample["forcing"].as_array().unwrap().iter().map(num))
-            .collect();
+        let list = |key: &str| sample[key].as_array().unwrap().iter().map(num).collect::<Vec<_>>();
+        let mut want = [list("v_Ao_N"), list("v_Bo_N")].concat();
+        want.extend(
+            sample["mass_matrix"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap().iter().map(num)),
+        );
+        want.extend(list("forcing"));
+        want.extend(list("L_rod_N"));
+        want.extend(list("H_plate_No_N"));
+        want.push(num(&sample["kinetic_energy_plate"]));
+        want.extend(list("a_Bo_N"));
+        assert_eq!(want.len(), out.len());
         for (i, (got, want)) in out.iter().zip(&want).enumerate() {
             assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "sample {k}, value {i}: {got} vs {want}");
         }

@@ -754,7 +754,7 @@ def chaos_model():
     kane = me.KanesMethod(N, q_ind=(theta, phi), u_ind=(omega, alpha), kd_eqs=kin_diff)
     kane.kanes_equations((rod, plate), loads=loads)
     symbols = [theta, phi, omega, alpha, mA, mB, lB, w, h, g]
-    return symbols, N, A, B, Ao, Bo, rod, plate, kane
+    return symbols, N, A, B, No, Ao, Bo, rod, plate, kane
 
 
 def chaos_symbolic():
@@ -763,7 +763,7 @@ def chaos_symbolic():
     velocity in N, their partial velocities with respect to omega and alpha
     (components in N), the kinetic energy, and KanesMethod's mass matrix and
     forcing."""
-    symbols, N, A, B, Ao, Bo, rod, plate, kane = chaos_model()
+    symbols, N, A, B, No, Ao, Bo, rod, plate, kane = chaos_model()
     theta, phi, omega, alpha = symbols[:4]
     names = ["theta", "phi", "omega", "alpha", "mA", "mB", "lB", "w", "h", "g"]
     quantities = {
@@ -773,6 +773,7 @@ def chaos_symbolic():
         "w_B_N_omega": B.ang_vel_in(N).diff(omega, N), "w_B_N_alpha": B.ang_vel_in(N).diff(alpha, N),
     }
     rng = np.random.default_rng(113)
+    rates = np.random.default_rng(114)
     samples = []
     for _ in range(5):
         x = list(rng.uniform(-2, 2, 4)) + list(rng.uniform(0.2, 2.0, 6))
@@ -781,6 +782,17 @@ def chaos_symbolic():
         for key, v in quantities.items():
             entry[key] = vec2s(sympy_num(v.to_matrix(N).subs(subs)))
         entry["kinetic_energy"] = f2s(sm.N((rod.kinetic_energy(N) + plate.kinetic_energy(N)).subs(subs)))
+        # Momenta, the plate's energy and an acceleration, with omega' and
+        # alpha' from their own generator (the values above stay as they
+        # were when these were added).
+        wd = list(rates.uniform(-2, 2, 2))
+        entry["omega_dot"], entry["alpha_dot"] = vec2s(wd)
+        with_rates = dict(subs)
+        with_rates.update({omega.diff(): wd[0], alpha.diff(): wd[1]})
+        entry["L_rod_N"] = vec2s(sympy_num(rod.linear_momentum(N).to_matrix(N).subs(subs)))
+        entry["H_plate_No_N"] = vec2s(sympy_num(plate.angular_momentum(No, N).to_matrix(N).subs(subs)))
+        entry["kinetic_energy_plate"] = f2s(sm.N(plate.kinetic_energy(N).subs(subs)))
+        entry["a_Bo_N"] = vec2s(sympy_num(Bo.a2pt_theory(No, N, A).to_matrix(N).subs(with_rates)))
         entry["mass_matrix"] = mat2s(sympy_num(kane.mass_matrix.subs(subs)))
         entry["forcing"] = vec2s(sympy_num(kane.forcing.subs(subs)))
         samples.append(entry)
@@ -800,7 +812,7 @@ def chaos_printed():
     with KanesMethod's own entries: `equal` when `simplify` of the
     difference is 0 (and, as a second opinion, it vanishes at five random
     points to 1e-12)."""
-    symbols, N, A, B, Ao, Bo, rod, plate, kane = chaos_model()
+    symbols, N, A, B, No, Ao, Bo, rod, plate, kane = chaos_model()
     here = os.path.dirname(os.path.abspath(__file__))
     ours = json.load(open(os.path.join(here, "chaos_printed.json")))
     theirs = {"mass_matrix": list(kane.mass_matrix), "forcing": list(kane.forcing)}

@@ -4,10 +4,23 @@
 
 use dyn_symbolic::prelude::*;
 
-/// The model, its equations formed: the velocities of `Ao` and `Bo` in N,
-/// Kane's method, and the symbols `[theta, phi, omega, alpha, mA, mB, lB,
-/// w, h, g]`.
-pub fn chaos() -> (Vector, Vector, ReferenceFrame, KanesMethod, [Expr; 10]) {
+/// The model with its equations formed.
+pub struct Chaos {
+    pub n: ReferenceFrame,
+    pub a: ReferenceFrame,
+    pub no: Point,
+    pub bo: Point,
+    /// The velocities of `Ao` and `Bo` in N.
+    pub v_ao: Vector,
+    pub v_bo: Vector,
+    pub rod: Body,
+    pub plate: Body,
+    pub kane: KanesMethod,
+    /// `[theta, phi, omega, alpha, mA, mB, lB, w, h, g]`.
+    pub symbols: [Expr; 10],
+}
+
+pub fn chaos() -> Chaos {
     let [ma, mb, lb, w, h, g] = symbols(["mA", "mB", "lB", "w", "h", "g"]);
     let [theta, phi, omega, alpha] = dynamicsymbols(["theta", "phi", "omega", "alpha"]);
     let n = ReferenceFrame::new("N");
@@ -42,6 +55,6 @@ pub fn chaos() -> (Vector, Vector, ReferenceFrame, KanesMethod, [Expr; 10]) {
     let loads = [Load::Force(ao, ma * g * n.z()), Load::Force(bo, mb * g * n.z())];
     let kd = [omega - theta.dt(), alpha - phi.dt()];
     let mut kane = KanesMethod::new(&n, &[theta, phi], &[omega, alpha], &kd).unwrap();
-    kane.kanes_equations(&[rod, plate], &loads).unwrap();
-    (v_ao, v_bo, n, kane, [theta, phi, omega, alpha, ma, mb, lb, w, h, g])
+    kane.kanes_equations(&[rod.clone(), plate.clone()], &loads).unwrap();
+    Chaos { n, a, no, bo, v_ao, v_bo, rod, plate, kane, symbols: [theta, phi, omega, alpha, ma, mb, lb, w, h, g] }
 }
