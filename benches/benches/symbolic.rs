@@ -5,6 +5,8 @@
 //!
 //! `cargo bench -p rudy-benches --bench symbolic`
 
+// The bench uses the model's equations only.
+#[allow(dead_code)]
 #[path = "../../dyn-symbolic/tests/support/chaos.rs"]
 mod chaos;
 
