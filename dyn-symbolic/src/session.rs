@@ -365,6 +365,21 @@ impl Vector {
         with(|m| Ok(Vector(m.vector_dt(&self.0, frame.0)?)))
     }
 
+    /// Each symbol `from` replaced by `to` in every component.
+    pub fn subs(&self, pairs: &[(Expr, Expr)]) -> Result<Vector, Error> {
+        with(|m| {
+            let map: Vec<(SymId, Id)> = pairs
+                .iter()
+                .filter_map(|(from, to)| match m.arena.node(from.0) {
+                    Node::Sym(s) => Some((*s, to.0)),
+                    _ => None,
+                })
+                .collect();
+            let mut subs = crate::sym::Substitution::new(map);
+            Ok(Vector(m.vmap(&self.0, |m, c| subs.apply(&mut m.arena, c).map_err(MechError::math))?))
+        })
+    }
+
     /// The derivative with respect to the symbol `x` as seen in `frame`
     /// (SymPy's `diff(x, frame)`: components in `frame` differentiated).
     pub fn diff(&self, x: Expr, frame: &ReferenceFrame) -> Result<Vector, Error> {
