@@ -72,13 +72,13 @@ fn astrobee_at_run_time_is_pydys() {
         let ff = list("forcing_full");
         // PyDy's full forms: identity and q' for the kinematics, then M, f.
         let mut want: Vec<f64> = ff[..6].to_vec();
-        for i in 6..12 {
-            want.extend(&mm[i][6..12]);
+        for row in &mm[6..] {
+            want.extend(&row[6..]);
         }
         want.extend(&ff[6..]);
-        for i in 0..6 {
-            for j in 0..12 {
-                assert_eq!(mm[i][j], if i == j { 1.0 } else { 0.0 }, "the kinematic rows are the identity");
+        for (i, row) in mm[..6].iter().enumerate() {
+            for (j, &v) in row.iter().enumerate() {
+                assert_eq!(v, if i == j { 1.0 } else { 0.0 }, "the kinematic rows are the identity");
             }
         }
         for (i, (got, want)) in out.iter().zip(&want).enumerate() {
