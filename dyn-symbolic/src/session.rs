@@ -545,8 +545,10 @@ impl Point {
         with(|m| Ok(Vector(m.pos_from(self.0, other.0)?)))
     }
 
+    /// Sets the velocity in `frame`, replacing one set before (as SymPy).
     pub fn set_vel(&self, frame: &ReferenceFrame, v: Vector) -> Result<(), Error> {
-        with(|m| Ok(m.set_vel(self.0, frame.0, v.0)?))
+        with(|m| m.replace_vel(self.0, frame.0, v.0));
+        Ok(())
     }
 
     pub fn vel(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
@@ -556,7 +558,15 @@ impl Point {
     /// `v_P = v_O + w_B/N x r_OP`, with this point and `other` fixed in
     /// `body`; sets and returns it.
     pub fn v2pt_theory(&self, other: &Point, frame: &ReferenceFrame, body: &ReferenceFrame) -> Result<Vector, Error> {
-        with(|m| Ok(Vector(m.v2pt_theory(self.0, other.0, frame.0, body.0)?)))
+        let v = with(|m| {
+            let r = m.pos_from(self.0, other.0)?;
+            let vo = m.vel(other.0, frame.0)?;
+            let w = m.ang_vel_in(body.0, frame.0)?;
+            let wr = m.cross(&w, &r)?;
+            Ok::<_, MechError>(m.vadd(&vo, &wr))
+        })?;
+        self.set_vel(frame, Vector(v.clone()))?;
+        Ok(Vector(v))
     }
 
     /// The acceleration in `frame`: the time derivative of the velocity

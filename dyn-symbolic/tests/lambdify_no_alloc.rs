@@ -1,18 +1,26 @@
-//! `Lambdified::eval` allocates nothing: a counting global allocator sees
-//! every allocation of this test binary.
+//! `Lambdified::eval` allocates nothing: a counting global allocator counts
+//! the allocations of each thread (the test harness's own threads allocate
+//! while a test runs).
 
 use dyn_symbolic::lambdify::lambdify;
 use dyn_symbolic::sym::{Arena, Node};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        // `try_with`: the thread-local may be gone while a thread shuts down.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -41,14 +49,14 @@ fn eval_does_not_allocate() {
     let mut f = lambdify(&mut a, &args, &exprs).unwrap();
     let mut out = [0.0; 3];
     // The guard sees an allocation when there is one.
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     std::hint::black_box(vec![1u8; 3]);
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    assert!(allocations() > before);
+    let before = allocations();
     for i in 0..1000 {
         let q = i as f64 * 1e-3;
         f.eval(std::hint::black_box(&[9.81, 0.7, 1.3, q]), &mut out).unwrap();
         std::hint::black_box(out);
     }
-    assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), before, "allocations in eval");
+    assert_eq!(allocations(), before, "allocations in eval");
 }

@@ -101,6 +101,14 @@ impl Mechanics {
         Ok(())
     }
 
+    /// Sets the velocity of `p` in `f`, replacing one set before (SymPy's
+    /// `set_vel`; the model language refuses a second one instead).
+    pub fn replace_vel(&mut self, p: PointId, f: FrameId, v: Vector) {
+        let point = &mut self.points[p.0 as usize];
+        point.vel.retain(|(g, _)| *g != f);
+        point.vel.push((f, v));
+    }
+
     /// Velocity of `p` in `f`: the one set, or else, as SymPy's `Point.vel`,
     /// from the nearest point (along positions) whose velocity in `f` is set:
     /// `v_Q + d/dt(r_P/Q)` in `f`.
