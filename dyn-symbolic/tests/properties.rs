@@ -90,3 +90,31 @@ fn random_expressions_keep_their_values() {
 fn expr_lambdify(exprs: &[Expr], vars: &[Expr]) -> dyn_symbolic::lambdify::Lambdified {
     dyn_symbolic::session::lambdify(exprs, vars).unwrap()
 }
+
+/// What can fail is an error or a value, never a panic: divisions by an
+/// exact zero, negative powers of zero, non-finite numbers, unknown
+/// symbols, frames that are not connected, points without velocities.
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let [x] = dynamicsymbols(["x"]);
+    let zero = Expr::from(0);
+    assert!(x.checked_div(zero).is_err());
+    assert!(zero.powi(-1).is_err());
+    assert!((x / zero).evalf(&[(x, 1.0)]).map(f64::is_nan).unwrap_or(true));
+    let _ = Expr::from(f64::NAN) + x;
+    let _ = Expr::from(f64::INFINITY) * x;
+    assert!(matches!(x.evalf(&[]), Err(Error::Unbound { .. })));
+    let (a, b) = (ReferenceFrame::new("A"), ReferenceFrame::new("B"));
+    assert!(a.ang_vel_in(&b).is_err());
+    assert!(a.x().dot(&b.x()).is_err());
+    assert!(a.dcm(&b).is_err());
+    let p = Point::new("P");
+    assert!(p.vel(&a).is_err());
+    assert!(p.pos_from(&Point::new("Q")).is_err());
+    let mut f = lambdify(&[x / (x - x + 1)], &[x]).unwrap();
+    assert!(f.eval(&[1.0, 2.0], &mut [0.0]).is_err());
+    assert!(lambdify(&[x], &[x + 1]).is_err());
+    assert!(solve_linear(&[x * x], &[x]).is_err());
+    let kd = [x.dt()];
+    assert!(KanesMethod::new(&a, &[x], &[x + 1], &kd).is_err());
+}
