@@ -402,15 +402,24 @@ impl fmt::Display for Vector {
                     let sum = matches!(m.arena.node(c[k]), Node::Add(c0, terms) if terms.len() > 1 || !c0.is_zero());
                     parts.push(match (e.as_str(), sum) {
                         ("1", _) => format!("{name}.{axis}"),
+                        ("-1", _) => format!("-{name}.{axis}"),
                         (_, true) => format!("({e})*{name}.{axis}"),
                         (_, false) => format!("{e}*{name}.{axis}"),
                     });
                 }
             }
-            if parts.is_empty() {
+            let mut out = String::new();
+            for (i, part) in parts.iter().enumerate() {
+                match (i, part.strip_prefix('-')) {
+                    (0, _) => out.push_str(part),
+                    (_, Some(rest)) => out.push_str(&format!(" - {rest}")),
+                    (_, None) => out.push_str(&format!(" + {part}")),
+                }
+            }
+            if out.is_empty() {
                 "0".to_string()
             } else {
-                parts.join(" + ")
+                out
             }
         });
         f.write_str(&text)
@@ -516,6 +525,12 @@ impl ReferenceFrame {
         with(|m| Ok(Vector(m.ang_vel_in(self.0, other.0)?)))
     }
 
+    /// The angular acceleration of this frame in `other`: the time
+    /// derivative of its angular velocity there.
+    pub fn ang_acc_in(&self, other: &ReferenceFrame) -> Result<Vector, Error> {
+        self.ang_vel_in(other)?.dt(other)
+    }
+
     /// Sets the angular velocity of this frame in `other` (replacing the one
     /// its orientation implies).
     pub fn set_ang_vel(&self, other: &ReferenceFrame, w: Vector) {
@@ -567,6 +582,18 @@ impl Point {
         })?;
         self.set_vel(frame, Vector(v.clone()))?;
         Ok(Vector(v))
+    }
+
+    /// `v_P = v_O + v_P/B + w_B/N x r_OP`, with `other` fixed in `body`
+    /// and this point moving in it; sets and returns it.
+    pub fn v1pt_theory(&self, other: &Point, frame: &ReferenceFrame, body: &ReferenceFrame) -> Result<Vector, Error> {
+        let r = self.pos_from(other)?;
+        let vo = other.vel(frame)?;
+        let vb = self.vel(body)?;
+        let w = body.ang_vel_in(frame)?;
+        let v = &(&vo + &vb) + &w.cross(&r)?;
+        self.set_vel(frame, v.clone())?;
+        Ok(v)
     }
 
     /// The acceleration in `frame`: the time derivative of the velocity
