@@ -520,6 +520,16 @@ impl ReferenceFrame {
         })
     }
 
+    /// A new frame by three rotations about this frame's fixed axes
+    /// (SymPy's `'Space'`, e.g. `'xyz'` as `[0, 1, 2]`).
+    pub fn orientnew_space(&self, name: &str, angles: [Expr; 3], axes: [usize; 3]) -> Result<ReferenceFrame, Error> {
+        with(|m| {
+            let child = m.new_frame(name);
+            m.orient(child, self.0, Orientation::Space { angles: angles.map(|a| a.0), axes })?;
+            Ok(ReferenceFrame(child))
+        })
+    }
+
     /// The angular velocity of this frame in `other`.
     pub fn ang_vel_in(&self, other: &ReferenceFrame) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.ang_vel_in(self.0, other.0)?)))

@@ -11,6 +11,7 @@ mod bicycle_linear;
 mod closed_form;
 mod kane_levinson;
 mod kane_levinson_3_15;
+mod kane_levinson_4;
 mod language;
 mod linearize;
 mod no_alloc;
