@@ -76,6 +76,11 @@ pub enum Error {
     Unbound {
         symbol: String,
     },
+    /// `solve_linear`: an equation left out of an overdetermined system does
+    /// not hold with the solution of the others.
+    Inconsistent {
+        equation: usize,
+    },
     /// `KanesMethod`: the model cannot be solved (its first error).
     Kane(String),
 }
@@ -92,6 +97,7 @@ impl fmt::Display for Error {
                 write!(f, "{equations} equations for {unknowns} unknowns: solve_linear needs as many of each")
             }
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
+            Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
             Error::Kane(e) => write!(f, "{e}"),
         }
     }
@@ -823,8 +829,14 @@ pub fn lambdify(exprs: &[Expr], arguments: &[Expr]) -> Result<crate::lambdify::L
 /// coefficients by differentiation (an error if one still depends on an
 /// unknown), then the block solve of the kinematics (Cramer's rule up to
 /// 3x3 blocks: no pivot vanishes where the system is regular).
+///
+/// More equations than unknowns (SymPy's `linsolve` of a consistent
+/// overdetermined system, as rolling constraints give): as many independent
+/// ones are chosen by the rank of the coefficients at sample values, the
+/// square system is solved, and each other equation must vanish with the
+/// solution at three sample points (else [`Error::Inconsistent`]).
 pub fn solve_linear(eqs: &[Expr], unknowns: &[Expr]) -> Result<Vec<Expr>, Error> {
-    if eqs.len() != unknowns.len() {
+    if eqs.len() < unknowns.len() {
         return Err(Error::Count { equations: eqs.len(), unknowns: unknowns.len() });
     }
     with(|m| {
@@ -850,11 +862,66 @@ pub fn solve_linear(eqs: &[Expr], unknowns: &[Expr]) -> Result<Vec<Expr>, Error>
             let rest = crate::sym::Substitution::new(zero_all.clone()).apply(&mut m.arena, e.0)?;
             b.push(m.arena.neg(rest));
         }
-        solve_blocks(&mut m.arena, &k, &b).map(|x| x.into_iter().map(Expr).collect()).map_err(|e| match e {
+        let rows = independent_rows(m, &k, syms.len())
+            .ok_or_else(|| Error::Singular { unknown: m.arena.symbol_name(syms[0]).to_string() })?;
+        let (ks, bs): (Vec<Vec<Id>>, Vec<Id>) = rows.iter().map(|&r| (k[r].clone(), b[r])).unzip();
+        let x = solve_blocks(&mut m.arena, &ks, &bs).map_err(|e| match e {
             SolveError::NoPivot(j) => Error::Singular { unknown: m.arena.symbol_name(syms[j]).to_string() },
             SolveError::Math(e) => Error::Math(e),
-        })
+        })?;
+        // The equations left out must hold with the solution.
+        let solution: Vec<(SymId, Id)> = syms.iter().copied().zip(x.iter().copied()).collect();
+        for (i, e) in eqs.iter().enumerate().filter(|(i, _)| !rows.contains(i)) {
+            let residual = crate::sym::Substitution::new(solution.clone()).apply(&mut m.arena, e.0)?;
+            for sample in 0..3 {
+                let values = sample_values(m, sample);
+                let r = crate::sym::evaluate(&m.arena, &[residual], &values)[0];
+                let scale = crate::sym::evaluate(&m.arena, &[e.0], &values)[0].abs().max(1.0);
+                // A NaN residual is no evidence either way: it fails too.
+                if r.is_nan() || r.abs() > 1e-9 * scale {
+                    return Err(Error::Inconsistent { equation: i });
+                }
+            }
+        }
+        Ok(x.into_iter().map(Expr).collect())
     })
+}
+
+/// Values for every symbol, fixed and unremarkable (no zeros, no simple
+/// ratios): the `sample`-th point at which numeric checks are made.
+fn sample_values(m: &Mechanics, sample: usize) -> Vec<f64> {
+    let phi = 0.618_033_988_749_894_9;
+    (0..m.arena.symbol_count()).map(|k| 0.3 + ((k + 7 * sample + 1) as f64 * phi).fract()).collect()
+}
+
+/// `n` rows of `k` independent at the first sample point (Gaussian
+/// elimination with partial pivoting over the rows), or `None`.
+fn independent_rows(m: &Mechanics, k: &[Vec<Id>], n: usize) -> Option<Vec<usize>> {
+    if k.len() == n {
+        return Some((0..n).collect());
+    }
+    let values = sample_values(m, 0);
+    let mut a: Vec<Vec<f64>> = k.iter().map(|row| crate::sym::evaluate(&m.arena, row, &values)).collect();
+    let mut free: Vec<usize> = (0..k.len()).collect();
+    let mut chosen = Vec::new();
+    for c in 0..n {
+        let (pos, &r) = free.iter().enumerate().max_by(|x, y| a[*x.1][c].abs().total_cmp(&a[*y.1][c].abs()))?;
+        let scale = a.iter().map(|row| row[c].abs()).fold(0.0, f64::max);
+        if a[r][c].is_nan() || a[r][c].abs() <= 1e-10 * scale.max(1e-300) {
+            return None;
+        }
+        free.remove(pos);
+        chosen.push(r);
+        let pivot = a[r].clone();
+        for &o in &free {
+            let f = a[o][c] / pivot[c];
+            for (x, p) in a[o].iter_mut().zip(&pivot).skip(c) {
+                *x -= f * p;
+            }
+        }
+    }
+    chosen.sort();
+    Some(chosen)
 }
 
 /// Products of sums multiplied out, and positive integer powers of sums
@@ -1065,6 +1132,14 @@ mod tests {
         );
         assert_eq!(solve_linear(&[k * 1, k * 2], &[x, y]), Err(Error::Singular { unknown: "x".into() }));
         assert_eq!(solve_linear(&[x], &[x, y]), Err(Error::Count { equations: 1, unknowns: 2 }));
+        // Overdetermined: consistent (the third is twice the first plus the
+        // second) and inconsistent.
+        let eqs = [x + y - k, x - y, 3 * x + y - 2 * k];
+        let s = solve_linear(&eqs, &[x, y]).unwrap();
+        assert_eq!(s[1].evalf(&[(k, 4.0)]).unwrap(), 2.0);
+        let bad = [x + y - k, x - y, x - 2 * k];
+        // Which equation is blamed depends on the rows chosen.
+        assert!(matches!(solve_linear(&bad, &[x, y]), Err(Error::Inconsistent { .. })));
         let s = solve_linear(&[2 * x + y - k, x - y], &[x, y]).unwrap();
         assert_eq!(s[0].evalf(&[(k, 3.0)]).unwrap(), 1.0);
         assert_eq!(x.evalf(&[]), Err(Error::Unbound { symbol: "x".into() }));
