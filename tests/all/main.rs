@@ -10,6 +10,7 @@ mod bicycle;
 mod bicycle_linear;
 mod closed_form;
 mod kane_levinson;
+mod kane_levinson_3_10;
 mod kane_levinson_3_15;
 mod kane_levinson_4;
 mod language;
