@@ -4,9 +4,12 @@ against the same run at rtol = atol = 1e-13: the largest absolute state error
 over the output times. rudy's simulate bench is then run at the tolerance
 that gives the same error, for a same-accuracy comparison.
 
-    /tmp/pydyenv/bin/python benches/compare/odeint_accuracy.py
+    $PY benches/compare/odeint_accuracy.py   # PY: a Python with pydy 0.9.4
+
+It writes target/odeint_accuracy.json in the repository.
 """
 import json
+import os
 import numpy as np
 from scipy.integrate import odeint
 from pydy.models import multi_mass_spring_damper, n_link_pendulum_on_cart
@@ -37,4 +40,6 @@ for name in ["mmsd1", "mmsd10", "pend1", "pend3", "pend10"]:
     err = float(np.max(np.abs(default - tight)))
     out[name] = err
     print(name, "max abs error of the default run:", err)
-json.dump(out, open("/tmp/odeint_accuracy.json", "w"), indent=1)
+target = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "target")
+os.makedirs(target, exist_ok=True)
+json.dump(out, open(os.path.join(target, "odeint_accuracy.json"), "w"), indent=1)

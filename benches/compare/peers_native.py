@@ -5,11 +5,11 @@
 at the same states, with the accelerations of the three checked equal
 before the timings are kept (BENCHMARKS.md).
 
-    python3 -m venv /tmp/peers && /tmp/peers/bin/pip install mujoco pin numpy
+    python3 -m venv target/venv-peers && target/venv-peers/bin/pip install mujoco pin numpy
     apt-get install libeigen3-dev pkg-config
-    PY=/tmp/peers/bin/python bash benches/compare/native/build.sh
+    PY=target/venv-peers/bin/python bash benches/compare/native/build.sh
     cargo build --release -p rudy-benches --bin chains
-    /tmp/peers/bin/python benches/compare/peers_native.py [ROUNDS]
+    target/venv-peers/bin/python benches/compare/peers_native.py [ROUNDS]
 
 The chain: a cart on a slide along x (mass 1), then n links on hinges about
 z, each a unit mass one unit along its link (MuJoCo and Pinocchio: bodies

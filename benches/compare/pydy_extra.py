@@ -34,7 +34,7 @@ reference script's later work (e.g. Astrobee's linearization) is never timed.
 
 Usage (from the repository root, with the PyDy venv)::
 
-    /tmp/pydyenv/bin/python benches/compare/pydy_extra.py [--json OUT.json]
+    target/venv-pydy/bin/python benches/compare/pydy_extra.py [--json OUT.json]
 
 runs everything sequentially (per model: 3 derivation processes, then 3
 bench processes) and prints a markdown table.  The machine is shared, so

@@ -5,9 +5,9 @@ not have: derivation time (model construction through `kanes_equations`),
 SymPy's operation count after a joint `cse` of `mass_matrix_full` and
 `forcing_full`, and PyDy's Cython rhs per call.
 
-    python3 -m venv /tmp/pydyenv
-    /tmp/pydyenv/bin/pip install pydy==0.9.4 sympy==1.14.0 numpy scipy cython
-    /tmp/pydyenv/bin/python benches/compare/pydy_scaling.py [family:n ...]
+    python3 -m venv target/venv-pydy
+    target/venv-pydy/bin/pip install pydy==0.9.4 sympy==1.14.0 numpy scipy cython
+    target/venv-pydy/bin/python benches/compare/pydy_scaling.py [family:n ...]
 
 Each model runs in its own process with a 10 minute limit; one JSON line per
 model on stdout (`"timeout": true` when SymPy did not finish).

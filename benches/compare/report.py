@@ -12,7 +12,7 @@ of the scale benchmarks, from the measurements in benches/results/:
   MuJoCo in their own C and C++ loops, the planar chain);
 - and PyDy's main table in tests/reference/pydy/RESULTS.md.
 
-    /tmp/peers/bin/python benches/compare/report.py [RESULTS_DIR]   # needs matplotlib
+    $PY benches/compare/report.py [RESULTS_DIR]   # PY: a Python with matplotlib
 
 RESULTS_DIR (default benches/results) holds the rudy-side files of one
 measurement window (`window.sh` writes them); PyDy's are read from

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every BENCHMARKS.md measurement in one window, in sequence (nothing else
 # compiling), raw output in benches/results/window_<date>/.
-#   PY=/tmp/peersenv/bin/python bash benches/compare/window.sh [ROUNDS]
+#   PY=target/venv-peers/bin/python bash benches/compare/window.sh [ROUNDS]
 # PY: a Python with mujoco, pin and numpy (peers_native.py, build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/../.."

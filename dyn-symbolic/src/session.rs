@@ -43,6 +43,31 @@ fn with<R>(f: impl FnOnce(&mut Mechanics) -> R) -> R {
     WORKSPACE.with(|w| f(&mut w.borrow_mut()))
 }
 
+/// The symbols of `exprs`, an error naming the first that is not one.
+fn symbol_ids(m: &Mechanics, exprs: &[Expr]) -> Result<Vec<SymId>, Error> {
+    exprs
+        .iter()
+        .enumerate()
+        .map(|(k, e)| match m.arena.node(e.0) {
+            Node::Sym(s) => Ok(*s),
+            _ => Err(Error::NotASymbol { unknown: k }),
+        })
+        .collect()
+}
+
+/// `(symbol, replacement)` pairs of `subs` (pairs whose first is not a
+/// symbol replace nothing, as in SymPy's `subs` of a non-atom that does not
+/// occur).
+fn substitution(m: &Mechanics, pairs: &[(Expr, Expr)]) -> Vec<(SymId, Id)> {
+    pairs
+        .iter()
+        .filter_map(|(from, to)| match m.arena.node(from.0) {
+            Node::Sym(s) => Some((*s, to.0)),
+            _ => None,
+        })
+        .collect()
+}
+
 /// Empties this thread's workspace; every handle made before is invalid.
 pub fn reset() {
     with(|m| *m = Mechanics::new());
@@ -204,13 +229,7 @@ impl Expr {
     /// Replaces each symbol `from` by `to`.
     pub fn subs(self, pairs: &[(Expr, Expr)]) -> Result<Expr, Error> {
         with(|m| {
-            let map: Vec<(SymId, Id)> = pairs
-                .iter()
-                .filter_map(|(from, to)| match m.arena.node(from.0) {
-                    Node::Sym(s) => Some((*s, to.0)),
-                    _ => None,
-                })
-                .collect();
+            let map = substitution(m, pairs);
             Ok(Expr(crate::sym::Substitution::new(map).apply(&mut m.arena, self.0)?))
         })
     }
@@ -374,13 +393,7 @@ impl Vector {
     /// Each symbol `from` replaced by `to` in every component.
     pub fn subs(&self, pairs: &[(Expr, Expr)]) -> Result<Vector, Error> {
         with(|m| {
-            let map: Vec<(SymId, Id)> = pairs
-                .iter()
-                .filter_map(|(from, to)| match m.arena.node(from.0) {
-                    Node::Sym(s) => Some((*s, to.0)),
-                    _ => None,
-                })
-                .collect();
+            let map = substitution(m, pairs);
             let mut subs = crate::sym::Substitution::new(map);
             Ok(Vector(m.vmap(&self.0, |m, c| subs.apply(&mut m.arena, c).map_err(MechError::math))?))
         })
@@ -724,12 +737,7 @@ impl KanesMethod {
     /// `kd_eqs` are expressions equal to zero, one per coordinate.
     pub fn new(frame: &ReferenceFrame, q_ind: &[Expr], u_ind: &[Expr], kd_eqs: &[Expr]) -> Result<KanesMethod, Error> {
         with(|m| {
-            let symbol = |m: &Mechanics, (k, e): (usize, &Expr)| match m.arena.node(e.0) {
-                Node::Sym(s) => Ok(*s),
-                _ => Err(Error::NotASymbol { unknown: k }),
-            };
-            let q: Vec<SymId> = q_ind.iter().enumerate().map(|x| symbol(m, x)).collect::<Result<_, _>>()?;
-            let u: Vec<SymId> = u_ind.iter().enumerate().map(|x| symbol(m, x)).collect::<Result<_, _>>()?;
+            let (q, u) = (symbol_ids(m, q_ind)?, symbol_ids(m, u_ind)?);
             m.declare_states(&q, &u);
             Ok::<(), Error>(())
         })?;
@@ -779,8 +787,8 @@ impl KanesMethod {
             crate::kane::derive(m, false, false)
         });
         let eqs = eqs.map_err(|errors| {
-            let (e, _) = errors.into_iter().next().expect("derive reports at least one error");
-            Error::Kane(e.to_string())
+            let first = errors.into_iter().next().map(|(e, _)| e.to_string());
+            Error::Kane(first.unwrap_or_else(|| "Kane's method failed".into()))
         })?;
         self.mass_matrix = eqs.mass_matrix.iter().map(|r| r.iter().copied().map(Expr).collect()).collect();
         self.forcing = eqs.forcing.iter().copied().map(Expr).collect();
@@ -809,14 +817,7 @@ impl KanesMethod {
 /// must be symbols), as SymPy's `lambdify(arguments, exprs)`.
 pub fn lambdify(exprs: &[Expr], arguments: &[Expr]) -> Result<crate::lambdify::Lambdified, Error> {
     with(|m| {
-        let syms: Vec<SymId> = arguments
-            .iter()
-            .enumerate()
-            .map(|(k, u)| match m.arena.node(u.0) {
-                Node::Sym(s) => Ok(*s),
-                _ => Err(Error::NotASymbol { unknown: k }),
-            })
-            .collect::<Result<_, _>>()?;
+        let syms = symbol_ids(m, arguments)?;
         let ids: Vec<Id> = exprs.iter().map(|e| e.0).collect();
         crate::lambdify::lambdify(&mut m.arena, &syms, &ids).map_err(|e| match e {
             crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
@@ -840,14 +841,7 @@ pub fn solve_linear(eqs: &[Expr], unknowns: &[Expr]) -> Result<Vec<Expr>, Error>
         return Err(Error::Count { equations: eqs.len(), unknowns: unknowns.len() });
     }
     with(|m| {
-        let syms: Vec<SymId> = unknowns
-            .iter()
-            .enumerate()
-            .map(|(k, u)| match m.arena.node(u.0) {
-                Node::Sym(s) => Ok(*s),
-                _ => Err(Error::NotASymbol { unknown: k }),
-            })
-            .collect::<Result<_, _>>()?;
+        let syms = symbol_ids(m, unknowns)?;
         let mut k = vec![vec![m.arena.zero; syms.len()]; eqs.len()];
         let zero_all: Vec<(SymId, Id)> = syms.iter().map(|&s| (s, m.arena.zero)).collect();
         let mut b = Vec::new();

@@ -6,7 +6,7 @@ firmware's constants (m0 = 1, m1 = 0.1, l0 = 0.5, g = 9.81), states
 [q0, q1, u0, u1]: the closed form below, which `tests/host.rs` checks
 `CartPole::linearize` against. Run with SciPy (for example the PyDy venv):
 
-    /tmp/pydyenv/bin/python examples/firmware/lqr.py
+    target/venv-pydy/bin/python examples/firmware/lqr.py
 """
 import numpy as np
 from scipy.linalg import solve_continuous_are

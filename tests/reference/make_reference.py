@@ -3,9 +3,9 @@
 
 Run with a Python that has ``pydy==0.9.4 sympy==1.14.0 numpy scipy``::
 
-    python3 -m venv /tmp/pydyenv
-    /tmp/pydyenv/bin/pip install pydy==0.9.4 sympy==1.14.0 numpy scipy
-    /tmp/pydyenv/bin/python tests/reference/make_reference.py
+    python3 -m venv target/venv-pydy
+    target/venv-pydy/bin/pip install pydy==0.9.4 sympy==1.14.0 numpy scipy
+    target/venv-pydy/bin/python tests/reference/make_reference.py
 
 It writes, next to this script:
 
