@@ -17,5 +17,5 @@ fn main() {
 #[divan::bench]
 fn chaos_pendulum_derivation() -> usize {
     dyn_symbolic::prelude::reset();
-    chaos::chaos().kane.forcing().len()
+    chaos::chaos().kane.forcing().unwrap().len()
 }

@@ -108,6 +108,8 @@ pub enum Error {
     },
     /// `KanesMethod`: the model cannot be solved (its first error).
     Kane(String),
+    /// `KanesMethod`: asked for its equations before `kanes_equations`.
+    NotFormed,
 }
 
 impl fmt::Display for Error {
@@ -124,6 +126,7 @@ impl fmt::Display for Error {
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
             Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
             Error::Kane(e) => write!(f, "{e}"),
+            Error::NotFormed => write!(f, "the equations of motion are not formed yet: call `kanes_equations` first"),
         }
     }
 }
@@ -385,6 +388,11 @@ impl Vector {
         with(|m| Ok(Expr(m.magnitude(&self.0)?)))
     }
 
+    /// The unit vector along this one (an error for the zero vector).
+    pub fn normalize(&self) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.normalize(&self.0)?)))
+    }
+
     /// The time derivative as seen in `frame`.
     pub fn dt(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.vector_dt(&self.0, frame.0)?)))
@@ -585,6 +593,12 @@ impl Point {
         with(|m| Point(m.locatenew(name, self.0, r.0)))
     }
 
+    /// Places this point at `r` from `other` (replacing a position between
+    /// the two set before).
+    pub fn set_pos(&self, other: &Point, r: Vector) {
+        with(|m| m.set_pos(self.0, other.0, r.0))
+    }
+
     pub fn pos_from(&self, other: &Point) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.pos_from(self.0, other.0)?)))
     }
@@ -722,59 +736,129 @@ pub enum Load {
 }
 
 /// Kane's method at run time, as SymPy's `KanesMethod(N, q_ind, u_ind,
-/// kd_eqs)`; [`KanesMethod::kanes_equations`] forms `M u' = f` with the
-/// kinematic equations solved (`q'` replaced in terms of `q, u`).
+/// kd_eqs, q_dependent, configuration_constraints, u_dependent,
+/// velocity_constraints)`.
+///
+/// [`KanesMethod::kanes_equations`] forms SymPy's quantities: with
+/// `A = -B_d^-1 B_i` from the velocity constraints `B u = 0` (dependent
+/// speeds `u_d = A u_i`), and Kane's `Fr`, `Fr*` over every speed, the
+/// constrained ones are `Fr~ = Fr_i + A^T Fr_d` (one per independent speed),
+/// the mass matrix stacks their `u'` coefficients `M_i + A^T M_d` on `B`,
+/// and the forcing stacks `Fr~ + Fr*~ (u' = 0)` on `-B' u` (the velocity
+/// constraints differentiated), so that `M u' = f` holds for every speed.
+/// Without constraints `A` is empty and these are Kane's equations as they
+/// are.
 pub struct KanesMethod {
     frame: ReferenceFrame,
+    coordinates: Vec<Expr>,
+    speeds: Vec<Expr>,
+    dependent_coordinates: usize,
+    dependent_speeds: usize,
     kinematics: Vec<Expr>,
+    configuration_constraints: Vec<Expr>,
+    velocity_constraints: Vec<Expr>,
+    equations: Option<Formed>,
+}
+
+/// What [`KanesMethod::kanes_equations`] formed.
+struct Formed {
+    fr: Vec<Expr>,
+    frstar: Vec<Expr>,
     mass_matrix: Vec<Vec<Expr>>,
     forcing: Vec<Expr>,
     kindiff: Vec<Expr>,
+    /// The engine's unconstrained form, for a run-time model.
+    engine: crate::kane::Equations,
 }
 
 impl KanesMethod {
     /// `q_ind` and `u_ind` must be functions of time ([`dynamicsymbols`]);
-    /// `kd_eqs` are expressions equal to zero, one per coordinate.
+    /// `kd_eqs` are expressions equal to zero, one per coordinate (dependent
+    /// ones included).
     pub fn new(frame: &ReferenceFrame, q_ind: &[Expr], u_ind: &[Expr], kd_eqs: &[Expr]) -> Result<KanesMethod, Error> {
-        with(|m| {
-            let (q, u) = (symbol_ids(m, q_ind)?, symbol_ids(m, u_ind)?);
-            m.declare_states(&q, &u);
-            Ok::<(), Error>(())
-        })?;
-        Ok(KanesMethod {
+        let km = KanesMethod {
             frame: *frame,
+            coordinates: q_ind.to_vec(),
+            speeds: u_ind.to_vec(),
+            dependent_coordinates: 0,
+            dependent_speeds: 0,
             kinematics: kd_eqs.to_vec(),
-            mass_matrix: Vec::new(),
-            forcing: Vec::new(),
-            kindiff: Vec::new(),
+            configuration_constraints: Vec::new(),
+            velocity_constraints: Vec::new(),
+            equations: None,
+        };
+        km.declare()?;
+        Ok(km)
+    }
+
+    /// Declares the coordinates and speeds, independent ones first, in the
+    /// workspace.
+    fn declare(&self) -> Result<(), Error> {
+        with(|m| {
+            let (q, u) = (symbol_ids(m, &self.coordinates)?, symbol_ids(m, &self.speeds)?);
+            m.declare_states(&q, &u);
+            m.dependent_coordinates = q[q.len() - self.dependent_coordinates..].to_vec();
+            m.dependent_speeds = u[u.len() - self.dependent_speeds..].to_vec();
+            Ok(())
         })
     }
 
-    /// Forms the equations of motion of `bodies` under `loads`.
-    pub fn kanes_equations(&mut self, bodies: &[Body], loads: &[Load]) -> Result<(), Error> {
-        let eqs = with(|m| {
+    /// SymPy's `q_dependent` and `configuration_constraints` (expressions
+    /// equal to zero): as many constraints as dependent coordinates.
+    pub fn dependent_coordinates(mut self, q_dep: &[Expr], constraints: &[Expr]) -> Result<KanesMethod, Error> {
+        if q_dep.len() != constraints.len() {
+            return Err(Error::Count { equations: constraints.len(), unknowns: q_dep.len() });
+        }
+        self.coordinates.truncate(self.coordinates.len() - self.dependent_coordinates);
+        self.coordinates.extend_from_slice(q_dep);
+        self.dependent_coordinates = q_dep.len();
+        self.configuration_constraints = constraints.to_vec();
+        self.declare()?;
+        Ok(self)
+    }
+
+    /// SymPy's `u_dependent` and `velocity_constraints` (expressions equal to
+    /// zero, linear in the speeds): as many constraints as dependent speeds.
+    pub fn dependent_speeds(mut self, u_dep: &[Expr], constraints: &[Expr]) -> Result<KanesMethod, Error> {
+        if u_dep.len() != constraints.len() {
+            return Err(Error::Count { equations: constraints.len(), unknowns: u_dep.len() });
+        }
+        self.speeds.truncate(self.speeds.len() - self.dependent_speeds);
+        self.speeds.extend_from_slice(u_dep);
+        self.dependent_speeds = u_dep.len();
+        self.velocity_constraints = constraints.to_vec();
+        self.declare()?;
+        Ok(self)
+    }
+
+    /// Forms the equations of motion of `bodies` under `loads` and returns
+    /// SymPy's `(fr, frstar)`, one entry per independent speed (`frstar` in
+    /// terms of every speed's rate `u'`).
+    pub fn kanes_equations(&mut self, bodies: &[Body], loads: &[Load]) -> Result<(Vec<Expr>, Vec<Expr>), Error> {
+        self.declare()?;
+        let engine = with(|m| {
             m.newtonian = Some(self.frame.0);
-            m.kinematics =
-                self.kinematics.iter().enumerate().map(|(k, e)| (e.0, crate::mech::Origin(k as u32))).collect();
+            let tag = |k: usize| crate::mech::Origin(k as u32);
+            m.kinematics = self.kinematics.iter().enumerate().map(|(k, e)| (e.0, tag(k))).collect();
+            m.configuration_constraints =
+                self.configuration_constraints.iter().enumerate().map(|(k, e)| (e.0, tag(k))).collect();
+            m.velocity_constraints = self.velocity_constraints.iter().enumerate().map(|(k, e)| (e.0, tag(k))).collect();
             m.bodies.clear();
             m.loads.clear();
+            m.gravity.clear();
             for (k, b) in bodies.iter().enumerate() {
-                let origin = crate::mech::Origin(k as u32);
-                m.add_body(match b {
-                    Body::Particle { name, point, mass } => crate::mech::Body {
-                        name: name.clone(),
-                        point: point.0,
-                        mass: mass.0,
-                        kind: crate::mech::BodyKind::Particle,
-                        origin,
-                    },
-                    Body::RigidBody { name, point, frame, mass, inertia } => crate::mech::Body {
-                        name: name.clone(),
-                        point: point.0,
-                        mass: mass.0,
-                        kind: crate::mech::BodyKind::Rigid { frame: frame.0, inertia: inertia.0.clone() },
-                        origin,
-                    },
+                let (name, point, mass, kind) = match b {
+                    Body::Particle { name, point, mass } => (name, point, mass, crate::mech::BodyKind::Particle),
+                    Body::RigidBody { name, point, frame, mass, inertia } => {
+                        (name, point, mass, crate::mech::BodyKind::Rigid { frame: frame.0, inertia: inertia.0.clone() })
+                    }
+                };
+                m.add_body(crate::mech::Body {
+                    name: name.clone(),
+                    point: point.0,
+                    mass: mass.0,
+                    kind,
+                    origin: tag(k),
                 });
             }
             for (k, l) in loads.iter().enumerate() {
@@ -782,34 +866,146 @@ impl KanesMethod {
                     Load::Force(p, f) => crate::mech::Load::Force { point: p.0, force: f.0.clone() },
                     Load::Torque(fr, t) => crate::mech::Load::Torque { frame: fr.0, torque: t.0.clone() },
                 };
-                m.loads.push((load, crate::mech::Origin(k as u32)));
+                m.loads.push((load, tag(k)));
             }
-            crate::kane::derive(m, false, false)
-        });
-        let eqs = eqs.map_err(|errors| {
+            // Kane's method over every speed; the constraints are applied
+            // below (and numerically by a run-time model).
+            crate::kane::derive(m, true, false)
+        })
+        .map_err(|errors| {
             let first = errors.into_iter().next().map(|(e, _)| e.to_string());
             Error::Kane(first.unwrap_or_else(|| "Kane's method failed".into()))
         })?;
-        self.mass_matrix = eqs.mass_matrix.iter().map(|r| r.iter().copied().map(Expr).collect()).collect();
-        self.forcing = eqs.forcing.iter().copied().map(Expr).collect();
-        self.kindiff = eqs.qdot.iter().copied().map(Expr).collect();
-        Ok(())
+        let formed = self.form(engine, loads)?;
+        let out = (formed.fr.clone(), formed.frstar.clone());
+        self.equations = Some(formed);
+        Ok(out)
     }
 
-    /// `M` of `M u' = f` (PyDy's `mass_matrix`).
-    pub fn mass_matrix(&self) -> &[Vec<Expr>] {
-        &self.mass_matrix
+    /// SymPy's constrained quantities from the engine's unconstrained ones.
+    fn form(&self, engine: crate::kane::Equations, loads: &[Load]) -> Result<Formed, Error> {
+        let nu = self.speeds.len();
+        let ni = nu - self.dependent_speeds;
+        let ex = |ids: &[Id]| -> Vec<Expr> { ids.iter().copied().map(Expr).collect() };
+        let mass_all: Vec<Vec<Expr>> = engine.mass_matrix.iter().map(|r| ex(r)).collect();
+        let forcing_all = ex(&engine.forcing);
+        // Fr over every speed, from the loads and the partial velocities
+        // (velocities in the workspace have q' replaced by now).
+        let mut fr_all = vec![Expr::from(0); nu];
+        for load in loads {
+            let (v, f) = match load {
+                Load::Force(p, f) => (p.vel(&self.frame)?, f),
+                Load::Torque(b, t) => (b.ang_vel_in(&self.frame)?, t),
+            };
+            for (r, &u) in self.speeds.iter().enumerate() {
+                fr_all[r] = fr_all[r] + f.dot(&v.diff(u, &self.frame)?)?;
+            }
+        }
+        let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
+        let frstar_all: Vec<Expr> = (0..nu)
+            .map(|r| {
+                let inertia = (0..nu).fold(Expr::from(0), |acc, s| acc + mass_all[r][s] * rates[s]);
+                forcing_all[r] - fr_all[r] - inertia
+            })
+            .collect();
+        // A = -B_d^-1 B_i, column by column.
+        let b = engine.constraint_matrix.clone();
+        let a: Vec<Vec<Expr>> = with(|m| {
+            let bd: Vec<Vec<Id>> = b.iter().map(|row| row[ni..].to_vec()).collect();
+            let mut columns = Vec::new();
+            for j in 0..ni {
+                let rhs: Vec<Id> = b.iter().map(|row| m.arena.neg(row[j])).collect();
+                columns.push(solve_blocks(&mut m.arena, &bd, &rhs).map_err(|e| match e {
+                    SolveError::NoPivot(k) => Error::Singular { unknown: self.speeds[ni + k].to_string() },
+                    SolveError::Math(e) => Error::Math(e),
+                })?);
+            }
+            // a[d][i]
+            Ok::<_, Error>((0..nu - ni).map(|d| (0..ni).map(|i| Expr(columns[i][d])).collect()).collect())
+        })?;
+        let tilde = |v: &[Expr]| -> Vec<Expr> {
+            (0..ni).map(|i| (0..nu - ni).fold(v[i], |acc, d| acc + a[d][i] * v[ni + d])).collect()
+        };
+        let fr = tilde(&fr_all);
+        let frstar = tilde(&frstar_all);
+        let mut mass_matrix: Vec<Vec<Expr>> = (0..ni)
+            .map(|i| {
+                (0..nu)
+                    .map(|s| (0..nu - ni).fold(mass_all[i][s], |acc, d| acc + a[d][i] * mass_all[ni + d][s]))
+                    .collect()
+            })
+            .collect();
+        let mut forcing = tilde(&forcing_all);
+        for (row, rate) in b.iter().zip(engine.constraint_rates.iter().flatten()) {
+            mass_matrix.push(ex(row));
+            forcing.push(-Expr(*rate));
+        }
+        Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), engine })
     }
 
-    /// `f` of `M u' = f` (PyDy's `forcing`).
-    pub fn forcing(&self) -> &[Expr] {
-        &self.forcing
+    fn formed(&self) -> Result<&Formed, Error> {
+        self.equations.as_ref().ok_or(Error::NotFormed)
     }
 
-    /// `q'` in terms of `q` and `u` (SymPy's `kindiffdict()` values, in the
-    /// coordinates' order).
-    pub fn kindiff(&self) -> &[Expr] {
-        &self.kindiff
+    /// `M` of `M u' = f` over every speed (SymPy's `mass_matrix`): the
+    /// constrained dynamic rows, then the velocity constraints' `B`.
+    pub fn mass_matrix(&self) -> Result<&[Vec<Expr>], Error> {
+        Ok(&self.formed()?.mass_matrix)
+    }
+
+    /// `f` of `M u' = f` (SymPy's `forcing`).
+    pub fn forcing(&self) -> Result<&[Expr], Error> {
+        Ok(&self.formed()?.forcing)
+    }
+
+    /// The mass matrix of the whole state, `[[I, 0], [0, M]]` (SymPy's
+    /// `mass_matrix_full` with its default `explicit_kinematics`: the
+    /// kinematic equations solved for `q'`).
+    pub fn mass_matrix_full(&self) -> Result<Vec<Vec<Expr>>, Error> {
+        let f = self.formed()?;
+        let (nq, nu) = (self.coordinates.len(), self.speeds.len());
+        let zero = Expr::from(0);
+        let mut full = Vec::with_capacity(nq + nu);
+        for i in 0..nq {
+            full.push((0..nq + nu).map(|j| if i == j { Expr::from(1) } else { zero }).collect());
+        }
+        for row in &f.mass_matrix {
+            full.push(std::iter::repeat(zero).take(nq).chain(row.iter().copied()).collect());
+        }
+        Ok(full)
+    }
+
+    /// `[q', f]` with `q'` in terms of `q` and `u` (SymPy's `forcing_full`).
+    pub fn forcing_full(&self) -> Result<Vec<Expr>, Error> {
+        let f = self.formed()?;
+        Ok(f.kindiff.iter().chain(&f.forcing).copied().collect())
+    }
+
+    /// `q'` in terms of `q` and `u`, one per coordinate (SymPy's
+    /// `kindiffdict()`, as `(q', value)` pairs).
+    pub fn kindiffdict(&self) -> Result<Vec<(Expr, Expr)>, Error> {
+        let f = self.formed()?;
+        Ok(self.coordinates.iter().map(|q| q.dt()).zip(f.kindiff.iter().copied()).collect())
+    }
+
+    /// Coordinates, independent ones first (SymPy's `q`).
+    pub fn q(&self) -> &[Expr] {
+        &self.coordinates
+    }
+
+    /// Speeds, independent ones first (SymPy's `u`).
+    pub fn u(&self) -> &[Expr] {
+        &self.speeds
+    }
+
+    /// How many speeds are dependent.
+    pub fn dependent_speed_count(&self) -> usize {
+        self.dependent_speeds
+    }
+
+    /// The engine's form over every speed (for [`crate::model`]).
+    pub(crate) fn engine(&self) -> Result<&crate::kane::Equations, Error> {
+        Ok(&self.formed()?.engine)
     }
 }
 

@@ -52,9 +52,9 @@ fn astrobee_at_run_time_is_pydys() {
 
     // In the reference's orders: states, constants (I_x I_y I_z m), inputs.
     let args = [x, y, z, q1, q2, q3, ux, uy, uz, u1, u2, u3, ix, iy, iz, m, fx, fy, fz, t1, t2, t3];
-    let mut exprs: Vec<Expr> = kane.kindiff().to_vec();
-    exprs.extend(kane.mass_matrix().iter().flatten());
-    exprs.extend(kane.forcing());
+    let mut exprs: Vec<Expr> = kane.kindiffdict().unwrap().into_iter().map(|(_, v)| v).collect();
+    exprs.extend(kane.mass_matrix().unwrap().iter().flatten());
+    exprs.extend(kane.forcing().unwrap());
     let mut f = lambdify(&exprs, &args).unwrap();
     let mut out = vec![0.0; exprs.len()];
     let points = reference["points"].as_array().unwrap();

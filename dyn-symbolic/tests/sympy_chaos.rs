@@ -207,8 +207,8 @@ fn the_chaos_pendulum_in_sympys_words_is_sympys() {
     let c = support::chaos();
     let n = &c.n;
     let mut exprs: Vec<Expr> = c.v_ao.to_matrix(n).unwrap().into_iter().chain(c.v_bo.to_matrix(n).unwrap()).collect();
-    exprs.extend(c.kane.mass_matrix().iter().flatten());
-    exprs.extend(c.kane.forcing());
+    exprs.extend(c.kane.mass_matrix().unwrap().iter().flatten());
+    exprs.extend(c.kane.forcing().unwrap());
     exprs.extend(c.rod.linear_momentum(n).unwrap().to_matrix(n).unwrap());
     exprs.extend(c.plate.angular_momentum(&c.no, n).unwrap().to_matrix(n).unwrap());
     exprs.push(c.plate.kinetic_energy(n).unwrap());

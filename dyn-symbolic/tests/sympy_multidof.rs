@@ -92,9 +92,9 @@ fn multidof_at_run_time_is_pydys() {
 
     // The reference's orders: states, constants by printed name, inputs.
     let args = [q1, q2, q3, u1, u2, u3, ib_bo, c, g, k, kt, l, ma, mb, mc, f, t];
-    let mut exprs: Vec<Expr> = kane.kindiff().to_vec();
-    exprs.extend(kane.mass_matrix().iter().flatten());
-    exprs.extend(kane.forcing());
+    let mut exprs: Vec<Expr> = kane.kindiffdict().unwrap().into_iter().map(|(_, v)| v).collect();
+    exprs.extend(kane.mass_matrix().unwrap().iter().flatten());
+    exprs.extend(kane.forcing().unwrap());
     let mut ev = lambdify(&exprs, &args).unwrap();
     let mut out = vec![0.0; exprs.len()];
     let points = reference["points"].as_array().unwrap();
