@@ -38,7 +38,7 @@
 pub use dyn_runtime::model;
 
 // What generated code implements and what generic code over models names.
-pub use dyn_runtime::{Model, ModelOde, NotConverged, Real, Shape, SingularMatrix, StateVector, VisualInfo};
+pub use dyn_runtime::{Dynamics, Model, ModelOde, NotConverged, Real, Shape, SingularMatrix, StateVector, VisualInfo};
 
 // Running a model: the driver, its settings and its results.
 pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};
@@ -62,7 +62,11 @@ pub mod models;
 #[cfg(feature = "symbolic")]
 pub use dyn_symbolic as symbolic;
 mod output;
+#[cfg(feature = "symbolic")]
+mod runtime;
 pub use output::output_dir;
+#[cfg(feature = "symbolic")]
+pub use runtime::RuntimeModel;
 #[cfg(feature = "plot")]
 pub mod plot;
 #[cfg(feature = "viz")]

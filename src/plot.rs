@@ -1,7 +1,7 @@
 //! Plots of trajectory columns against time, to SVG and PNG (what the seed's
 //! examples do with matplotlib).
 
-use dyn_runtime::{Model, SimError, Trajectory};
+use dyn_runtime::{Dynamics, SimError, Trajectory};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -31,7 +31,7 @@ pub trait PlotTrajectory {
     fn save_run(&self, dir: impl AsRef<Path>, stem: &str, columns: &[&str]) -> Result<std::path::PathBuf, SimError>;
 }
 
-impl<M: Model> PlotTrajectory for Trajectory<M> {
+impl<M: Dynamics> PlotTrajectory for Trajectory<M> {
     fn plot(&self, columns: &[&str]) -> Result<Plot, SimError> {
         let mut series = Vec::new();
         for &c in columns {

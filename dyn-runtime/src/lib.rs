@@ -30,7 +30,7 @@ pub mod visual;
 
 pub use dual::Dual;
 pub use linalg::{NotConverged, SingularMatrix};
-pub use model::{Model, ModelOde};
+pub use model::{Dynamics, Model, ModelOde};
 pub use nalgebra;
 pub use real::Real;
 #[cfg(feature = "std")]

@@ -110,13 +110,13 @@ pub trait Model {
 
 /// A model with its parameters and constant specifieds as an ODE for the
 /// integrators; works without std (the firmware loop's adapter).
-pub struct ModelOde<'a, M: Model> {
+pub struct ModelOde<'a, M: Dynamics> {
     pub model: &'a M,
     pub constants: &'a M::Constants,
     pub specifieds: M::Specifieds,
 }
 
-impl<M: Model> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M> {
+impl<M: Dynamics> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), crate::integrate::RhsError> {
         *dx = self
@@ -136,5 +136,143 @@ impl<M: Model> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M> {
         self.model
             .jacobian(t, x, &self.specifieds, self.constants, jac)
             .map_err(|e| crate::integrate::RhsError::SingularMassMatrix { column: e.column })
+    }
+}
+
+/// What the simulation driver needs of a model, with its sizes and names
+/// as values: every [`Model`] is one (from its constants), and so is a
+/// model built at run time (`rudy::symbolic::RuntimeModel`), whose sizes are
+/// known only then. Its state vector may be longer than its states (a
+/// fixed capacity): the entries beyond [`Dynamics::state_count`] are padding,
+/// which the driver leaves out of error control and of its outputs.
+pub trait Dynamics {
+    /// The parameters, by value.
+    type Constants;
+    type Specifieds: Copy + From<Self::SpecifiedVector> + Into<Self::SpecifiedVector>;
+    type SpecifiedVector: StateVector;
+    type OutputVector: StateVector;
+    type State: Copy + From<Self::StateVector> + Into<Self::StateVector>;
+    type StateVector: StateVector;
+
+    /// Generalized coordinates, dependent ones included.
+    fn coordinate_count(&self) -> usize;
+    /// Generalized speeds, dependent ones included.
+    fn speed_count(&self) -> usize;
+    /// Dependent coordinates plus dependent speeds.
+    fn dependent_count(&self) -> usize;
+    /// Coordinates plus speeds: the leading entries of the state vector.
+    fn state_count(&self) -> usize {
+        self.coordinate_count() + self.speed_count()
+    }
+    /// State `i`'s name (coordinates, then speeds).
+    fn state_name(&self, i: usize) -> &str;
+    fn output_count(&self) -> usize;
+    fn output_name(&self, i: usize) -> &str;
+
+    /// [`Model::rhs`].
+    fn rhs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Result<Self::StateVector, SingularMatrix>;
+
+    /// [`Model::complete_state`].
+    fn complete_state(
+        &self,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Result<Self::StateVector, crate::linalg::NotConverged>;
+
+    /// [`Model::outputs`].
+    fn outputs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Self::OutputVector;
+
+    /// [`Model::jacobian`].
+    fn jacobian(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+        jac: &mut <Self::StateVector as StateVector>::Matrix,
+    ) -> Result<bool, SingularMatrix>;
+}
+
+impl<M: Model> Dynamics for M {
+    type Constants = M::Constants;
+    type Specifieds = M::Specifieds;
+    type SpecifiedVector = M::SpecifiedVector;
+    type OutputVector = M::OutputVector;
+    type State = M::State;
+    type StateVector = M::StateVector;
+
+    #[inline]
+    fn coordinate_count(&self) -> usize {
+        M::N_COORDINATES
+    }
+    #[inline]
+    fn speed_count(&self) -> usize {
+        M::N_SPEEDS
+    }
+    #[inline]
+    fn dependent_count(&self) -> usize {
+        M::N_DEPENDENT
+    }
+    fn state_name(&self, i: usize) -> &str {
+        M::STATE_NAMES[i]
+    }
+    fn output_count(&self) -> usize {
+        M::OUTPUT_NAMES.len()
+    }
+    fn output_name(&self, i: usize) -> &str {
+        M::OUTPUT_NAMES[i]
+    }
+    #[inline]
+    fn rhs(
+        &self,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+    ) -> Result<M::StateVector, SingularMatrix> {
+        Model::rhs(self, t, x, specifieds, constants)
+    }
+    #[inline]
+    fn complete_state(
+        &self,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+    ) -> Result<M::StateVector, crate::linalg::NotConverged> {
+        Model::complete_state(self, x, specifieds, constants)
+    }
+    #[inline]
+    fn outputs(
+        &self,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+    ) -> M::OutputVector {
+        Model::outputs(self, t, x, specifieds, constants)
+    }
+    #[inline]
+    fn jacobian(
+        &self,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+        jac: &mut <M::StateVector as StateVector>::Matrix,
+    ) -> Result<bool, SingularMatrix> {
+        Model::jacobian(self, t, x, specifieds, constants, jac)
     }
 }

@@ -7,7 +7,7 @@
 use crate::integrate::{
     Dop853, DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
 };
-use crate::model::Model;
+use crate::model::Dynamics;
 use crate::vector::StateVector;
 use std::boxed::Box;
 use std::fmt;
@@ -52,11 +52,11 @@ pub enum SimError {
     Settings(String),
     SingularMassMatrix {
         t: f64,
-        speed: &'static str,
+        speed: String,
     },
     NonFinite {
         t: f64,
-        state: &'static str,
+        state: String,
     },
     StepSizeTooSmall {
         t: f64,
@@ -77,7 +77,7 @@ pub enum SimError {
     /// lock).
     SingularKinematics {
         t: f64,
-        coordinate: &'static str,
+        coordinate: String,
     },
     /// Projection onto the constraints failed.
     Constraints {
@@ -121,24 +121,20 @@ impl From<std::io::Error> for SimError {
     }
 }
 
-fn named<M: Model>(e: IntegrationError) -> SimError {
-    let speed_name = |c: usize| M::STATE_NAMES.get(M::N_COORDINATES + c).copied().unwrap_or("?");
+fn named<M: Dynamics>(model: &M, e: IntegrationError) -> SimError {
+    let (nq, nu) = (model.coordinate_count(), model.speed_count());
+    let name = |i: usize| if i < model.state_count() { String::from(model.state_name(i)) } else { String::from("?") };
     match e {
-        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * M::N_SPEEDS => {
-            SimError::SingularKinematics {
-                t,
-                coordinate: M::STATE_NAMES.get(column - 2 * M::N_SPEEDS).copied().unwrap_or("?"),
-            }
+        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * nu => {
+            SimError::SingularKinematics { t, coordinate: name(column - 2 * nu) }
         }
-        IntegrationError::SingularMassMatrix { t, column } if column >= M::N_SPEEDS => {
-            SimError::SingularConstraints { t, column: column - M::N_SPEEDS }
+        IntegrationError::SingularMassMatrix { t, column } if column >= nu => {
+            SimError::SingularConstraints { t, column: column - nu }
         }
         IntegrationError::SingularMassMatrix { t, column } => {
-            SimError::SingularMassMatrix { t, speed: speed_name(column) }
+            SimError::SingularMassMatrix { t, speed: name(nq + column) }
         }
-        IntegrationError::NonFinite { t, index } => {
-            SimError::NonFinite { t, state: M::STATE_NAMES.get(index).copied().unwrap_or("?") }
-        }
+        IntegrationError::NonFinite { t, index } => SimError::NonFinite { t, state: name(index) },
         IntegrationError::StepSizeTooSmall { t, h } => SimError::StepSizeTooSmall { t, h },
         IntegrationError::TooManySteps { t, steps } => SimError::TooManySteps { t, steps },
         IntegrationError::BadEndTime { t, t_end } => {
@@ -147,10 +143,10 @@ fn named<M: Model>(e: IntegrationError) -> SimError {
     }
 }
 
-type SpecifiedFn<'a, M> = Box<dyn FnMut(f64, &<M as Model>::StateVector) -> <M as Model>::Specifieds + 'a>;
+type SpecifiedFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::StateVector) -> <M as Dynamics>::Specifieds + 'a>;
 
 /// Where the specified inputs come from.
-enum SpecifiedSource<'a, M: Model> {
+enum SpecifiedSource<'a, M: Dynamics> {
     Constant(M::Specifieds),
     Function(SpecifiedFn<'a, M>),
 }
@@ -162,10 +158,10 @@ pub enum Control {
     Stop,
 }
 
-type Observer<'a, M> = Box<dyn FnMut(f64, &<M as Model>::State) -> Control + 'a>;
+type Observer<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State) -> Control + 'a>;
 
 /// A configured simulation of model `M`.
-pub struct Simulation<'a, M: Model> {
+pub struct Simulation<'a, M: Dynamics> {
     model: M,
     constants: M::Constants,
     initial: M::StateVector,
@@ -182,7 +178,7 @@ pub struct Simulation<'a, M: Model> {
     observer: Option<Observer<'a, M>>,
 }
 
-impl<'a, M: Model> Simulation<'a, M>
+impl<'a, M: Dynamics> Simulation<'a, M>
 where
     M::Specifieds: Default,
 {
@@ -193,9 +189,10 @@ where
     }
 }
 
-impl<'a, M: Model> Simulation<'a, M> {
+impl<'a, M: Dynamics> Simulation<'a, M> {
     /// A simulation with constant specifieds.
     pub fn with_specifieds(model: M, constants: M::Constants, initial: M::State, specifieds: M::Specifieds) -> Self {
+        let constrained = model.dependent_count() > 0;
         Simulation {
             model,
             constants,
@@ -208,7 +205,7 @@ impl<'a, M: Model> Simulation<'a, M> {
             tolerance_vectors: None,
             max_steps: 10_000_000,
             progress: false,
-            complete_states: M::N_DEPENDENT > 0,
+            complete_states: constrained,
             observer: None,
         }
     }
@@ -319,15 +316,20 @@ impl<'a, M: Model> Simulation<'a, M> {
         if !(rtol > 0.0) || !(atol >= 0.0) || !rtol.is_finite() || !atol.is_finite() {
             return Err(SimError::Settings(std::format!("tolerances must be positive: rtol = {rtol}, atol = {atol}")));
         }
-        let tolerances = self.tolerance_vectors.unwrap_or(Tolerances::scalar(rtol, atol));
-        for i in 0..M::N_STATES {
+        let mut tolerances = self.tolerance_vectors.unwrap_or(Tolerances::scalar(rtol, atol));
+        let n = self.model.state_count();
+        for i in 0..n {
             let (r, a) = (tolerances.rtol[i], tolerances.atol[i]);
             if !(r > 0.0) || !(a >= 0.0) || !r.is_finite() || !a.is_finite() {
                 return Err(SimError::Settings(std::format!(
                     "the tolerances of `{}` must be positive: rtol = {r}, atol = {a}",
-                    M::STATE_NAMES[i]
+                    self.model.state_name(i)
                 )));
             }
+        }
+        // A capacity's padding is not error-controlled.
+        for i in n..<M::StateVector as StateVector>::LEN {
+            (tolerances.rtol[i], tolerances.atol[i]) = (1.0, f64::INFINITY);
         }
         match self.method {
             Method::Rk4 { h } => {
@@ -358,7 +360,14 @@ impl<'a, M: Model> Simulation<'a, M> {
     pub fn run_with<I: Integrator<M::StateVector>>(mut self, mut integrator: I) -> Result<Trajectory<M>, SimError> {
         check_times(&self.times).map_err(SimError::Times)?;
         let n = self.times.len();
+        let names = (0..self.model.state_count())
+            .map(|i| self.model.state_name(i))
+            .chain((0..self.model.output_count()).map(|i| self.model.output_name(i)))
+            .map(String::from)
+            .collect();
         let mut traj = Trajectory {
+            names,
+            state_count: self.model.state_count(),
             times: Vec::with_capacity(n),
             states: Vec::with_capacity(n),
             outputs: Vec::with_capacity(n),
@@ -376,7 +385,7 @@ impl<'a, M: Model> Simulation<'a, M> {
             if k > 0 {
                 while integrator.time() < tk {
                     let target = if integrator.has_dense_output() { t_final } else { tk };
-                    integrator.step(&mut system, target).map_err(named::<M>)?;
+                    integrator.step(&mut system, target).map_err(|e| named(&self.model, e))?;
                     if self.complete_states {
                         let t = integrator.time();
                         let x = *integrator.state();
@@ -389,7 +398,7 @@ impl<'a, M: Model> Simulation<'a, M> {
                     }
                     progress.update(integrator.time());
                 }
-                integrator.prepare_dense(&mut system).map_err(named::<M>)?;
+                integrator.prepare_dense(&mut system).map_err(|e| named(&self.model, e))?;
                 if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
                     sample = *integrator.state();
                 } else if self.complete_states {
@@ -439,13 +448,13 @@ fn check_times(times: &[f64]) -> Result<(), String> {
 }
 
 /// A model with its parameters and specifieds, as an ODE.
-struct ModelSystem<'s, 'a, M: Model> {
+struct ModelSystem<'s, 'a, M: Dynamics> {
     model: &'s M,
     constants: &'s M::Constants,
     specifieds: &'s mut SpecifiedSource<'a, M>,
 }
 
-impl<M: Model> ModelSystem<'_, '_, M> {
+impl<M: Dynamics> ModelSystem<'_, '_, M> {
     fn specifieds_at(&mut self, t: f64, x: &M::StateVector) -> M::Specifieds {
         match self.specifieds {
             SpecifiedSource::Constant(r) => *r,
@@ -454,7 +463,7 @@ impl<M: Model> ModelSystem<'_, '_, M> {
     }
 }
 
-impl<M: Model> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
+impl<M: Dynamics> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
     fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
         let r = self.specifieds_at(t, x);
         *dx =
@@ -511,7 +520,11 @@ impl Progress {
 }
 
 /// The states of a run at its output times.
-pub struct Trajectory<M: Model> {
+pub struct Trajectory<M: Dynamics> {
+    /// The states' names, then the outputs'.
+    names: Vec<String>,
+    /// The leading entries of each state vector that are states.
+    state_count: usize,
     times: Vec<f64>,
     states: Vec<M::StateVector>,
     outputs: Vec<M::OutputVector>,
@@ -519,12 +532,13 @@ pub struct Trajectory<M: Model> {
     stopped_at: Option<f64>,
 }
 
-impl<M: Model> Trajectory<M> {
+impl<M: Dynamics> Trajectory<M> {
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
-    /// State vectors in the order of `M::STATE_NAMES`.
+    /// State vectors in the order of the model's states (a run-time
+    /// model's padded to its capacity).
     pub fn states(&self) -> &[M::StateVector] {
         &self.states
     }
@@ -542,24 +556,23 @@ impl<M: Model> Trajectory<M> {
         self.times.is_empty()
     }
 
-    /// The declared outputs at every sample, in the order of
-    /// `M::OUTPUT_NAMES`.
+    /// The declared outputs at every sample, in their declared order.
     pub fn outputs(&self) -> &[M::OutputVector] {
         &self.outputs
     }
 
     /// One state or output over time, by name (`"theta"`, `"energy"`).
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        if let Some(i) = M::STATE_NAMES.iter().position(|n| *n == name) {
-            return Some(self.states.iter().map(|x| x.as_ref()[i]).collect());
-        }
-        let i = M::OUTPUT_NAMES.iter().position(|n| *n == name)?;
-        Some(self.outputs.iter().map(|y| y.as_ref()[i]).collect())
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(match i.checked_sub(self.state_count) {
+            None => self.states.iter().map(|x| x.as_ref()[i]).collect(),
+            Some(k) => self.outputs.iter().map(|y| y.as_ref()[k]).collect(),
+        })
     }
 
     /// Every column name: the states, then the outputs.
-    pub fn column_names(&self) -> impl Iterator<Item = &'static str> {
-        M::STATE_NAMES.iter().chain(M::OUTPUT_NAMES.iter()).copied()
+    pub fn column_names(&self) -> impl Iterator<Item = &str> {
+        self.names.iter().map(String::as_str)
     }
 
     pub fn last(&self) -> M::State {
@@ -594,7 +607,7 @@ impl<M: Model> Trajectory<M> {
         writeln!(w)?;
         for ((t, x), y) in self.times.iter().zip(&self.states).zip(&self.outputs) {
             write!(w, "{t}")?;
-            for v in x.as_ref().iter().chain(y.as_ref()) {
+            for v in x.as_ref()[..self.state_count].iter().chain(y.as_ref()) {
                 write!(w, ",{v}")?;
             }
             writeln!(w)?;

@@ -85,6 +85,7 @@ pub mod jacobian;
 pub mod kane;
 pub mod lambdify;
 pub mod mech;
+pub mod model;
 pub mod session;
 pub mod solve;
 pub mod sym;
@@ -93,7 +94,7 @@ pub mod tree;
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
     pub use crate::session::{
-        dynamicsymbols, expand, inertia, lambdify, pi, reset, solve_linear, symbols, trigsimp, Body, Dyadic, Error,
-        Expr, KanesMethod, Load, Point, ReferenceFrame, Vector,
+        dynamicsymbols, dynamicsymbols_range, expand, inertia, lambdify, pi, reset, solve_linear, symbols,
+        symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load, Point, ReferenceFrame, Vector,
     };
 }

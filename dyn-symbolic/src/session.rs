@@ -39,12 +39,12 @@ thread_local! {
 
 /// Runs `f` on this thread's workspace (never re-entered: no handle
 /// operation calls another while it holds the workspace).
-fn with<R>(f: impl FnOnce(&mut Mechanics) -> R) -> R {
+pub(crate) fn with<R>(f: impl FnOnce(&mut Mechanics) -> R) -> R {
     WORKSPACE.with(|w| f(&mut w.borrow_mut()))
 }
 
 /// The symbols of `exprs`, an error naming the first that is not one.
-fn symbol_ids(m: &Mechanics, exprs: &[Expr]) -> Result<Vec<SymId>, Error> {
+pub(crate) fn symbol_ids(m: &Mechanics, exprs: &[Expr]) -> Result<Vec<SymId>, Error> {
     exprs
         .iter()
         .enumerate()
@@ -110,6 +110,18 @@ pub enum Error {
     Kane(String),
     /// `KanesMethod`: asked for its equations before `kanes_equations`.
     NotFormed,
+    /// A run-time model (`rudy::RuntimeModel`): more states, or speeds plus
+    /// velocity constraints, or specifieds, than its capacity.
+    Capacity {
+        states: usize,
+        constraints: usize,
+        capacity: usize,
+    },
+    /// A compiled model: a value given for a symbol that is not one of its
+    /// states, constants or specifieds.
+    NotInModel {
+        symbol: String,
+    },
 }
 
 impl fmt::Display for Error {
@@ -127,6 +139,12 @@ impl fmt::Display for Error {
             Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
             Error::Kane(e) => write!(f, "{e}"),
             Error::NotFormed => write!(f, "the equations of motion are not formed yet: call `kanes_equations` first"),
+            Error::Capacity { states, constraints, capacity } => write!(
+                f,
+                "{states} states and {constraints} velocity constraints do not fit a run-time model of capacity {capacity}: give a larger one, `RuntimeModel::<{}>`",
+                (states + constraints).next_power_of_two().max(2 * capacity)
+            ),
+            Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
         }
     }
 }
@@ -167,6 +185,35 @@ pub fn dynamicsymbols<const N: usize>(names: [&str; N]) -> [Expr; N] {
             let s = m.add_coordinate(n);
             Expr(m.arena.sym(s))
         })
+    })
+}
+
+/// Constants `prefix0, prefix1, ..` over `indices` (SymPy's
+/// `symbols('m:4')` is `symbols_range("m", 0..4)`), for models built in a
+/// loop.
+pub fn symbols_range(prefix: &str, indices: impl IntoIterator<Item = usize>) -> Vec<Expr> {
+    with(|m| {
+        indices
+            .into_iter()
+            .map(|i| {
+                let s = m.add_constant(&format!("{prefix}{i}"));
+                Expr(m.arena.sym(s))
+            })
+            .collect()
+    })
+}
+
+/// Functions of time `prefix0, prefix1, ..` over `indices` (SymPy's
+/// `dynamicsymbols('q:4')` is `dynamicsymbols_range("q", 0..4)`).
+pub fn dynamicsymbols_range(prefix: &str, indices: impl IntoIterator<Item = usize>) -> Vec<Expr> {
+    with(|m| {
+        indices
+            .into_iter()
+            .map(|i| {
+                let s = m.add_coordinate(&format!("{prefix}{i}"));
+                Expr(m.arena.sym(s))
+            })
+            .collect()
     })
 }
 
@@ -970,7 +1017,7 @@ impl KanesMethod {
             full.push((0..nq + nu).map(|j| if i == j { Expr::from(1) } else { zero }).collect());
         }
         for row in &f.mass_matrix {
-            full.push(std::iter::repeat(zero).take(nq).chain(row.iter().copied()).collect());
+            full.push(std::iter::repeat_n(zero, nq).chain(row.iter().copied()).collect());
         }
         Ok(full)
     }

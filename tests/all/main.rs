@@ -17,5 +17,6 @@ mod language;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
+mod runtime_model;
 mod tape;
 mod trajectories;

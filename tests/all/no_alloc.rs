@@ -154,3 +154,38 @@ fn embedded_path_and_linearize_do_not_allocate() {
     });
     assert_eq!(n, 0, "allocations in the embedded path or linearize");
 }
+
+/// A model built at run time: its rhs, `complete_state`, and adaptive steps
+/// over its padded state allocate nothing once it is built.
+#[test]
+fn run_time_model_steps_do_not_allocate() {
+    use crate::runtime_model::bicycle;
+    use rudy::integrate::{DormandPrince, Integrator, Radau5, Tolerances};
+    use rudy::{Dynamics, ModelOde, RuntimeModel};
+    let bike = bicycle::bicycle();
+    let model: RuntimeModel = RuntimeModel::new(&bike.kane).unwrap();
+    let values: Vec<_> = bike.constants.iter().map(|c| (c.1, 0.5)).collect();
+    let p = model.constants(&values).unwrap();
+    let r = [0.0; 32];
+    let mut tolerances: Tolerances<[f64; 32]> = Tolerances::scalar(1e-8, 1e-8);
+    tolerances.atol[10..].fill(f64::INFINITY);
+    let mut dp = DormandPrince::with_tolerances(tolerances);
+    let mut radau = Radau5::with_tolerances(tolerances);
+    let mut x0 = [0.0; 32];
+    x0[4] = 0.5;
+    x0[5] = -5.0;
+    let x0 = model.complete_state(&x0, &r, &p).unwrap();
+    dp.reset(0.0, &x0);
+    radau.reset(0.0, &x0);
+    let mut ode = ModelOde { model: &model, constants: &p, specifieds: r };
+    let n = allocations_during(|| {
+        for _ in 0..50 {
+            std::hint::black_box(model.rhs(0.0, std::hint::black_box(&x0), &r, &p).unwrap());
+            std::hint::black_box(model.complete_state(&x0, &r, &p).unwrap());
+            dp.step(&mut ode, 1.0).unwrap();
+            radau.step(&mut ode, 1.0).unwrap();
+        }
+    });
+    assert_eq!(n, 0, "allocations in a run-time model's steps");
+    assert!(dp.stats().accepted_steps > 10 && radau.stats().jacobian_evaluations > 0);
+}

@@ -495,8 +495,11 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
                 e5 += (a5 / scale) * (a5 / scale);
                 e3 += (a3 / scale) * (a3 / scale);
             }
-            let error =
-                if e5 == 0.0 && e3 == 0.0 { 0.0 } else { h * e5 / sqrt((e5 + 0.01 * e3) * V::LEN.max(1) as f64) };
+            let error = if e5 == 0.0 && e3 == 0.0 {
+                0.0
+            } else {
+                h * e5 / sqrt((e5 + 0.01 * e3) * self.tolerances.controlled() as f64)
+            };
             if error.is_finite() && error < 1.0 {
                 let mut factor =
                     if error == 0.0 { MAX_FACTOR } else { MAX_FACTOR.min(SAFETY * powf(error, ERROR_EXPONENT)) };

@@ -101,7 +101,9 @@ pub struct Stats {
     pub lu_decompositions: u64,
 }
 
-/// Relative and absolute error tolerances, scalar or per state.
+/// Relative and absolute error tolerances, scalar or per state. An entry
+/// with an infinite `atol` is not error-controlled and does not count in
+/// the norms (the padding of a run-time model's fixed-capacity state).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances<V> {
     pub rtol: V,
@@ -113,7 +115,8 @@ impl<V: StateVector> Tolerances<V> {
         Tolerances { rtol: V::filled(rtol), atol: V::filled(atol) }
     }
 
-    /// RMS norm of `err` scaled by `atol + rtol max(|x|, |y|)`.
+    /// RMS norm of `err` scaled by `atol + rtol max(|x|, |y|)`, over the
+    /// controlled entries.
     fn error_norm(&self, err: &V, x: &V, y: &V) -> f64 {
         let mut acc = 0.0;
         for i in 0..V::LEN {
@@ -121,7 +124,12 @@ impl<V: StateVector> Tolerances<V> {
             let e = err[i] / scale;
             acc += e * e;
         }
-        sqrt(acc / V::LEN.max(1) as f64)
+        sqrt(acc / self.controlled() as f64)
+    }
+
+    /// How many entries are error-controlled (finite `atol`); at least 1.
+    fn controlled(&self) -> usize {
+        (0..V::LEN).filter(|&i| self.atol[i].is_finite()).count().max(1)
     }
 }
 
@@ -201,7 +209,7 @@ fn initial_step<V: StateVector, S: OdeSystem<V>>(
         d0 += (x0[i] / scale) * (x0[i] / scale);
         d1 += (f0[i] / scale) * (f0[i] / scale);
     }
-    let n = V::LEN.max(1) as f64;
+    let n = tol.controlled() as f64;
     let (d0, d1) = (sqrt(d0 / n), sqrt(d1 / n));
     let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
     let h0 = h0.min(span);

@@ -102,7 +102,10 @@ impl<V: StateVector> Radau5<V> {
     }
 
     fn newton_tol(&self) -> f64 {
-        let rtol = (0..V::LEN).map(|i| self.tolerances.rtol[i]).fold(f64::INFINITY, f64::min);
+        let rtol = (0..V::LEN)
+            .filter(|&i| self.tolerances.atol[i].is_finite())
+            .map(|i| self.tolerances.rtol[i])
+            .fold(f64::INFINITY, f64::min);
         (10.0 * f64::EPSILON / rtol).max(sqrt(rtol).min(0.03))
     }
 
@@ -209,7 +212,7 @@ impl<V: StateVector> Radau5<V> {
                     acc += e * e;
                 }
             }
-            let dw_norm = sqrt(acc / (3 * V::LEN.max(1)) as f64);
+            let dw_norm = sqrt(acc / (3 * self.tolerances.controlled()) as f64);
             if let Some(old) = dw_norm_old {
                 rate = Some(dw_norm / old);
             }

@@ -1,0 +1,257 @@
+//! A model's equations compiled for evaluation at run time: a
+//! [`KanesMethod`] whose equations are formed becomes a [`CompiledModel`],
+//! the symbolic half of a run-time model (`rudy::RuntimeModel` adds the
+//! numerics and drives it with the simulation driver).
+//!
+//! Two interpreted programs ([`Lambdified`]) over `[q, u, constants,
+//! specifieds, t]`: the motion, `q'`, Kane's mass matrix `M` and forcing `f`
+//! over every speed and, with velocity constraints `B u = 0`, `B` and
+//! `B' u`; and the constraints, the configuration residuals `g`, their
+//! Jacobian in the dependent coordinates and `B`. Their buffers are
+//! allocated once, at construction: an evaluation allocates nothing.
+
+use crate::lambdify::Lambdified;
+use crate::mech::{Mechanics, SymbolKind};
+use crate::session::{with, Error, Expr, KanesMethod};
+use crate::sym::{Id, Node, SymId};
+
+/// The equations of a [`KanesMethod`], compiled; sizes and names known at
+/// run time.
+pub struct CompiledModel {
+    names: Vec<String>,
+    constant_names: Vec<String>,
+    specified_names: Vec<String>,
+    /// The symbols of the states, constants and specifieds, for binding
+    /// values by [`Expr`].
+    symbols: Vec<SymId>,
+    speeds: usize,
+    /// State slots of the dependent coordinates and speeds.
+    dependent_coordinates: Vec<usize>,
+    dependent_speeds: Vec<usize>,
+    motion: Program,
+    constraints: Program,
+}
+
+/// The motion at a state, as slices into the program's results.
+pub struct Motion<'a> {
+    pub qdot: &'a [f64],
+    /// Row-major, speeds by speeds.
+    pub mass_matrix: &'a [f64],
+    pub forcing: &'a [f64],
+    /// Row-major `B` of the velocity constraints, constraints by speeds.
+    pub constraint_matrix: &'a [f64],
+    /// `B' u`, one per velocity constraint.
+    pub constraint_rates: &'a [f64],
+}
+
+/// The constraints at a configuration.
+pub struct Constraints<'a> {
+    /// Configuration residuals, one per dependent coordinate.
+    pub residuals: &'a [f64],
+    /// Row-major, residuals by dependent coordinates.
+    pub jacobian: &'a [f64],
+    /// `B`, as in [`Motion`].
+    pub constraint_matrix: &'a [f64],
+}
+
+/// A compiled program with its argument and result buffers.
+struct Program {
+    code: Lambdified,
+    /// The lengths of the states, constants and specifieds in `arguments`
+    /// (then `t`).
+    segments: [usize; 3],
+    arguments: Vec<f64>,
+    out: Vec<f64>,
+}
+
+impl Program {
+    fn new(m: &mut Mechanics, arguments: &[SymId], segments: [usize; 3], exprs: &[Id]) -> Result<Program, Error> {
+        let code = crate::lambdify::lambdify(&mut m.arena, arguments, exprs)
+            .map_err(|e| Error::Unbound { symbol: e.to_string() })?;
+        Ok(Program { code, segments, arguments: vec![0.0; arguments.len()], out: vec![0.0; exprs.len()] })
+    }
+
+    /// Runs on the states, the constants, the specifieds and `t`; a part
+    /// given short (constants made for another model) reads as NaN, which
+    /// an integrator reports.
+    fn run(&mut self, parts: [&[f64]; 3], t: f64) -> &[f64] {
+        let mut k = 0;
+        for (part, &len) in parts.iter().zip(&self.segments) {
+            for i in 0..len {
+                self.arguments[k + i] = part.get(i).copied().unwrap_or(f64::NAN);
+            }
+            k += len;
+        }
+        self.arguments[k] = t;
+        // The argument count is the program's own: `eval` cannot fail.
+        let _ = self.code.eval(&self.arguments, &mut self.out);
+        &self.out
+    }
+}
+
+/// The parameters of a [`CompiledModel`], in the order of
+/// [`CompiledModel::constant_names`] (made by [`CompiledModel::constants`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constants(Vec<f64>);
+
+impl Constants {
+    pub fn values(&self) -> &[f64] {
+        &self.0
+    }
+}
+
+impl CompiledModel {
+    /// The model of `kane` (its equations formed): its constants and
+    /// specifieds are the free symbols and the functions of time other than
+    /// the states in its equations, each in alphabetical order. An error if
+    /// its equations need a rate that is not a state (a specified's
+    /// derivative).
+    pub fn new(kane: &KanesMethod) -> Result<CompiledModel, Error> {
+        let eqs = kane.engine()?;
+        with(|m| {
+            let mut motion: Vec<Id> = eqs.qdot.clone();
+            motion.extend(eqs.mass_matrix.iter().flatten());
+            motion.extend(&eqs.forcing);
+            motion.extend(eqs.constraint_matrix.iter().flatten());
+            motion.extend(eqs.constraint_rates.iter().flatten());
+            let mut constraints: Vec<Id> = eqs.configuration_residuals.clone();
+            constraints.extend(eqs.configuration_jacobian.iter().flatten());
+            constraints.extend(eqs.constraint_matrix.iter().flatten());
+            let states: Vec<SymId> = m.coordinates.iter().chain(&m.speeds).copied().collect();
+            let (mut constants, mut specifieds) = (Vec::new(), Vec::new());
+            for &id in motion.iter().chain(&constraints) {
+                for s in m.arena.free(id).iter() {
+                    match m.kind(s) {
+                        Some(SymbolKind::Constant(_)) | None => constants.push(s),
+                        Some(SymbolKind::Specified(_)) => specifieds.push(s),
+                        Some(SymbolKind::Coordinate(_) | SymbolKind::Speed(_) | SymbolKind::Time) => {}
+                        Some(_) => return Err(Error::Unbound { symbol: m.arena.symbol_name(s).to_string() }),
+                    }
+                }
+            }
+            for list in [&mut constants, &mut specifieds] {
+                list.sort_by(|a, b| m.arena.symbol_name(*a).cmp(m.arena.symbol_name(*b)));
+                list.dedup();
+            }
+            let mut arguments: Vec<SymId> = states.iter().chain(&constants).chain(&specifieds).copied().collect();
+            arguments.push(m.time);
+            let segments = [states.len(), constants.len(), specifieds.len()];
+            let name = |m: &Mechanics, s: &SymId| m.arena.symbol_name(*s).to_string();
+            let slot = |s: &SymId| states.iter().position(|x| x == s).unwrap_or(0);
+            Ok(CompiledModel {
+                names: states.iter().map(|s| name(m, s)).collect(),
+                constant_names: constants.iter().map(|s| name(m, s)).collect(),
+                specified_names: specifieds.iter().map(|s| name(m, s)).collect(),
+                symbols: arguments[..arguments.len() - 1].to_vec(),
+                speeds: m.speeds.len(),
+                dependent_coordinates: m.dependent_coordinates.iter().map(slot).collect(),
+                dependent_speeds: m.dependent_speeds.iter().map(slot).collect(),
+                motion: Program::new(m, &arguments, segments, &motion)?,
+                constraints: Program::new(m, &arguments, segments, &constraints)?,
+            })
+        })
+    }
+
+    /// Coordinates then speeds, independent ones first in each.
+    pub fn state_names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The constants' names, in the order [`CompiledModel::constants`] keeps.
+    pub fn constant_names(&self) -> &[String] {
+        &self.constant_names
+    }
+
+    /// The specifieds' names, in the order of a specified vector.
+    pub fn specified_names(&self) -> &[String] {
+        &self.specified_names
+    }
+
+    pub fn coordinate_count(&self) -> usize {
+        self.names.len() - self.speeds
+    }
+
+    pub fn speed_count(&self) -> usize {
+        self.speeds
+    }
+
+    /// Velocity constraints (as many as dependent speeds).
+    pub fn constraint_count(&self) -> usize {
+        self.dependent_speeds.len()
+    }
+
+    /// State slots of the dependent coordinates.
+    pub fn dependent_coordinates(&self) -> &[usize] {
+        &self.dependent_coordinates
+    }
+
+    /// State slots of the dependent speeds.
+    pub fn dependent_speeds(&self) -> &[usize] {
+        &self.dependent_speeds
+    }
+
+    /// Where `symbol` sits among the states, constants and specifieds.
+    fn position(&self, symbol: Expr) -> Option<usize> {
+        let s = with(|m| match m.arena.node(symbol.0) {
+            Node::Sym(s) => Some(*s),
+            _ => None,
+        })?;
+        self.symbols.iter().position(|&x| x == s)
+    }
+
+    /// Writes each value into `out` at its symbol's place in `range` of the
+    /// arguments; an error names a symbol outside it.
+    fn bind(&self, values: &[(Expr, f64)], range: std::ops::Range<usize>, out: &mut [f64]) -> Result<(), Error> {
+        for &(symbol, v) in values {
+            match self.position(symbol).filter(|p| range.contains(p)) {
+                Some(p) if p - range.start < out.len() => out[p - range.start] = v,
+                _ => return Err(Error::NotInModel { symbol: symbol.to_string() }),
+            }
+        }
+        Ok(())
+    }
+
+    /// The constants' values by symbol (PyDy's `System.constants`): every
+    /// constant must be given.
+    pub fn constants(&self, values: &[(Expr, f64)]) -> Result<Constants, Error> {
+        let n = self.names.len();
+        let mut out = vec![f64::NAN; self.constant_names.len()];
+        self.bind(values, n..n + out.len(), &mut out)?;
+        if let Some(k) = out.iter().position(|v| v.is_nan()) {
+            return Err(Error::Unbound { symbol: self.constant_names[k].clone() });
+        }
+        Ok(Constants(out))
+    }
+
+    /// States by symbol into `x` (PyDy's `initial_conditions`); states not
+    /// given keep their values.
+    pub fn state(&self, values: &[(Expr, f64)], x: &mut [f64]) -> Result<(), Error> {
+        self.bind(values, 0..self.names.len(), x)
+    }
+
+    /// Specifieds by symbol into `r`; those not given keep their values.
+    pub fn specifieds(&self, values: &[(Expr, f64)], r: &mut [f64]) -> Result<(), Error> {
+        let start = self.names.len() + self.constant_names.len();
+        self.bind(values, start..start + self.specified_names.len(), r)
+    }
+
+    /// The motion at state `x` (its first entries are read).
+    pub fn motion(&mut self, t: f64, x: &[f64], specifieds: &[f64], constants: &Constants) -> Motion<'_> {
+        let (nq, nu, nc) = (self.coordinate_count(), self.speeds, self.constraint_count());
+        let out = self.motion.run([x, &constants.0, specifieds], t);
+        let (qdot, rest) = out.split_at(nq);
+        let (mass_matrix, rest) = rest.split_at(nu * nu);
+        let (forcing, rest) = rest.split_at(nu);
+        let (constraint_matrix, constraint_rates) = rest.split_at(nc * nu);
+        Motion { qdot, mass_matrix, forcing, constraint_matrix, constraint_rates }
+    }
+
+    /// The constraints at state `x`.
+    pub fn constraints(&mut self, x: &[f64], specifieds: &[f64], constants: &Constants) -> Constraints<'_> {
+        let nd = self.dependent_coordinates.len();
+        let out = self.constraints.run([x, &constants.0, specifieds], 0.0);
+        let (residuals, rest) = out.split_at(nd);
+        let (jacobian, constraint_matrix) = rest.split_at(nd * nd);
+        Constraints { residuals, jacobian, constraint_matrix }
+    }
+}

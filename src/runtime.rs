@@ -1,0 +1,268 @@
+//! A model built at run time, integrated by the same [`Simulation`] as a
+//! `model!`: the numerical half of [`symbolic::model::CompiledModel`].
+//!
+//! The accelerations solve the saddle system of Kane's equations over every
+//! speed with the velocity constraints `B u = 0` differentiated,
+//!
+//! ```text
+//! [ M  B^T ] [ u'     ]   [ f     ]
+//! [ B  0   ] [ lambda ] = [ -B' u ]
+//! ```
+//!
+//! by LU with partial pivoting (for `M` positive definite and `B` of full
+//! rank it is regular, and `u'` is the macro's `T^T M T` reduction's, in
+//! one factorization). Sizes are known at run time, storage is not: the
+//! state, the specifieds and the saddle system are arrays of the capacity
+//! `CAP` (padding zero, and identity in the matrix), so a step allocates
+//! nothing; the padding is left out of the integrators' error control.
+//!
+//! [`Simulation`]: crate::Simulation
+
+// Index loops read best in the matrix assembly.
+#![allow(clippy::needless_range_loop)]
+
+use crate::symbolic::model::{CompiledModel, Constants};
+use crate::symbolic::session::{Error, Expr, KanesMethod};
+use crate::{Dynamics, NotConverged, SingularMatrix, StateVector};
+use dyn_runtime::linalg::lu_solve;
+use std::cell::RefCell;
+
+/// A model whose equations were formed at run time ([`KanesMethod`]),
+/// for [`Simulation`](crate::Simulation); `CAP` (default 32) bounds its
+/// states, and its speeds plus velocity constraints.
+///
+/// ```
+/// use rudy::symbolic::prelude::*;
+/// use rudy::{linspace, RuntimeModel, Simulation};
+///
+/// // A pendulum of mass m and length l, built at run time.
+/// let [m, l, g] = symbols(["m", "l", "g"]);
+/// let [q, u] = dynamicsymbols(["q", "u"]);
+/// let n = ReferenceFrame::new("N");
+/// let a = n.orientnew_axis("A", q, &n.z()).unwrap();
+/// a.set_ang_vel(&n, u * n.z());
+/// let o = Point::new("O");
+/// o.set_vel(&n, Vector::zero()).unwrap();
+/// let p = o.locatenew("P", l * a.x());
+/// p.v2pt_theory(&o, &n, &a).unwrap();
+/// let bob = Body::Particle { name: "P".into(), point: p, mass: m };
+/// let mut kane = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap();
+/// kane.kanes_equations(&[bob], &[Load::Force(p, -m * g * n.y())]).unwrap();
+///
+/// let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+/// let constants = model.constants(&[(m, 1.0), (l, 1.0), (g, 9.81)]).unwrap();
+/// let x0 = model.state(&[(q, 0.1)]).unwrap();
+/// let run = Simulation::new(model, constants, x0).times(linspace(0.0, 1.0, 11)).run().unwrap();
+/// assert_eq!(run.column_names().collect::<Vec<_>>(), ["q", "u"]);
+/// ```
+pub struct RuntimeModel<const CAP: usize = 32> {
+    compiled: RefCell<CompiledModel>,
+    names: Vec<String>,
+    nq: usize,
+    nu: usize,
+    nc: usize,
+    specifieds: usize,
+    dependent_coordinates: Vec<usize>,
+    dependent_speeds: Vec<usize>,
+}
+
+impl<const CAP: usize> RuntimeModel<CAP> {
+    /// The model of `kane`, whose equations are formed; its constants and
+    /// specifieds are those of [`CompiledModel::new`]. An error if it does
+    /// not fit `CAP`.
+    pub fn new(kane: &KanesMethod) -> Result<RuntimeModel<CAP>, Error> {
+        let compiled = CompiledModel::new(kane)?;
+        let (nq, nu, nc) = (compiled.coordinate_count(), compiled.speed_count(), compiled.constraint_count());
+        let specifieds = compiled.specified_names().len();
+        if nq + nu > CAP || nu + nc > CAP || specifieds > CAP {
+            return Err(Error::Capacity { states: nq + nu, constraints: nc, capacity: CAP });
+        }
+        Ok(RuntimeModel {
+            names: compiled.state_names().to_vec(),
+            dependent_coordinates: compiled.dependent_coordinates().to_vec(),
+            dependent_speeds: compiled.dependent_speeds().to_vec(),
+            compiled: RefCell::new(compiled),
+            nq,
+            nu,
+            nc,
+            specifieds,
+        })
+    }
+
+    /// The constants' values by symbol; every constant must be given.
+    pub fn constants(&self, values: &[(Expr, f64)]) -> Result<Constants, Error> {
+        self.compiled.borrow().constants(values)
+    }
+
+    /// The constants' names (alphabetical), as [`RuntimeModel::constants`]
+    /// orders them.
+    pub fn constant_names(&self) -> Vec<String> {
+        self.compiled.borrow().constant_names().to_vec()
+    }
+
+    /// The specifieds' names (alphabetical): the order of a specified vector.
+    pub fn specified_names(&self) -> Vec<String> {
+        self.compiled.borrow().specified_names().to_vec()
+    }
+
+    /// A state by symbol (PyDy's `initial_conditions`); states not given
+    /// are zero.
+    pub fn state(&self, values: &[(Expr, f64)]) -> Result<[f64; CAP], Error> {
+        let mut x = [0.0; CAP];
+        self.compiled.borrow().state(values, &mut x)?;
+        Ok(x)
+    }
+
+    /// Specified inputs by symbol; those not given are zero.
+    pub fn specifieds(&self, values: &[(Expr, f64)]) -> Result<[f64; CAP], Error> {
+        let mut r = [0.0; CAP];
+        self.compiled.borrow().specifieds(values, &mut r)?;
+        Ok(r)
+    }
+
+    /// The identity of the capacity, with `n x n` left to fill.
+    fn identity() -> [[f64; CAP]; CAP] {
+        let mut a = [[0.0; CAP]; CAP];
+        for (i, row) in a.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        a
+    }
+}
+
+impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
+    type Constants = Constants;
+    type Specifieds = [f64; CAP];
+    type SpecifiedVector = [f64; CAP];
+    type OutputVector = [f64; 0];
+    type State = [f64; CAP];
+    type StateVector = [f64; CAP];
+
+    fn coordinate_count(&self) -> usize {
+        self.nq
+    }
+    fn speed_count(&self) -> usize {
+        self.nu
+    }
+    fn dependent_count(&self) -> usize {
+        self.dependent_coordinates.len() + self.dependent_speeds.len()
+    }
+    fn state_name(&self, i: usize) -> &str {
+        &self.names[i]
+    }
+    fn output_count(&self) -> usize {
+        0
+    }
+    fn output_name(&self, _i: usize) -> &str {
+        ""
+    }
+
+    fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], SingularMatrix> {
+        let (nq, nu, nc) = (self.nq, self.nu, self.nc);
+        let mut compiled = self.compiled.borrow_mut();
+        let motion = compiled.motion(t, &x[..nq + nu], &r[..self.specifieds], p);
+        let mut dx = [0.0; CAP];
+        dx[..nq].copy_from_slice(motion.qdot);
+        let (mut a, mut b) = (Self::identity(), [0.0; CAP]);
+        for i in 0..nu {
+            a[i][..nu].copy_from_slice(&motion.mass_matrix[i * nu..(i + 1) * nu]);
+            b[i] = motion.forcing[i];
+        }
+        for c in 0..nc {
+            for j in 0..nu {
+                let bcj = motion.constraint_matrix[c * nu + j];
+                a[nu + c][j] = bcj;
+                a[j][nu + c] = bcj;
+            }
+            // The saddle's zero block (the identity padding starts after it).
+            a[nu + c][nu + c] = 0.0;
+            b[nu + c] = -motion.constraint_rates[c];
+        }
+        let accelerations = lu_solve(a, b)?;
+        dx[nq..nq + nu].copy_from_slice(&accelerations[..nu]);
+        Ok(dx)
+    }
+
+    /// Newton's method on the configuration constraints for the dependent
+    /// coordinates (from their values in `x`, at most 50 iterations, to a
+    /// residual of 1e-14), then the dependent speeds from `B u = 0`.
+    fn complete_state(&self, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], NotConverged> {
+        let mut x = *x;
+        let (nq, nu) = (self.nq, self.nu);
+        let nd = self.dependent_coordinates.len();
+        let mut compiled = self.compiled.borrow_mut();
+        let specifieds = &r[..self.specifieds];
+        let mut iterations = 0;
+        let residual = loop {
+            let c = compiled.constraints(&x[..nq + nu], specifieds, p);
+            let residual = c.residuals.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+            if nd == 0 || residual <= 1e-14 {
+                break residual;
+            }
+            if iterations == 50 || !residual.is_finite() {
+                return Err(NotConverged { iterations, residual });
+            }
+            let (mut jac, mut g) = (Self::identity(), [0.0; CAP]);
+            for i in 0..nd {
+                g[i] = c.residuals[i];
+                jac[i][..nd].copy_from_slice(&c.jacobian[i * nd..(i + 1) * nd]);
+            }
+            let step = lu_solve(jac, g).map_err(|_| NotConverged { iterations, residual })?;
+            for (k, &slot) in self.dependent_coordinates.iter().enumerate() {
+                x[slot] -= step[k];
+            }
+            iterations += 1;
+        };
+        if self.dependent_speeds.is_empty() {
+            return Ok(x);
+        }
+        // B_d u_d = -B_i u_i.
+        let c = compiled.constraints(&x[..nq + nu], specifieds, p);
+        let b = c.constraint_matrix;
+        let (mut bd, mut rhs) = (Self::identity(), [0.0; CAP]);
+        for i in 0..self.nc {
+            for (j, &slot) in self.dependent_speeds.iter().enumerate() {
+                bd[i][j] = b[i * nu + slot - nq];
+            }
+            rhs[i] = -(0..nu)
+                .filter(|k| !self.dependent_speeds.contains(&(nq + k)))
+                .map(|k| b[i * nu + k] * x[nq + k])
+                .sum::<f64>();
+        }
+        let speeds = lu_solve(bd, rhs).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
+        for (j, &slot) in self.dependent_speeds.iter().enumerate() {
+            x[slot] = speeds[j];
+        }
+        let _ = residual;
+        Ok(x)
+    }
+
+    fn outputs(&self, _t: f64, _x: &[f64; CAP], _r: &[f64; CAP], _p: &Constants) -> [f64; 0] {
+        []
+    }
+
+    /// Forward differences over the model's states only (not the padding).
+    fn jacobian(
+        &self,
+        t: f64,
+        x: &[f64; CAP],
+        r: &[f64; CAP],
+        p: &Constants,
+        jac: &mut <[f64; CAP] as StateVector>::Matrix,
+    ) -> Result<bool, SingularMatrix> {
+        let n = self.nq + self.nu;
+        let f = self.rhs(t, x, r, p)?;
+        let mut xp = *x;
+        *jac = [[0.0; CAP]; CAP];
+        for j in 0..n {
+            let h = f64::EPSILON.sqrt() * x[j].abs().max(1.0);
+            xp[j] = x[j] + h;
+            let fp = self.rhs(t, &xp, r, p)?;
+            for i in 0..n {
+                jac[i][j] = (fp[i] - f[i]) / h;
+            }
+            xp[j] = x[j];
+        }
+        Ok(true)
+    }
+}

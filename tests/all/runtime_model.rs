@@ -1,0 +1,196 @@
+//! Models built at run time (`rudy::symbolic`, then `RuntimeModel`) and
+//! integrated by the same `Simulation` as a `model!`: the seed's bicycle
+//! against the Basu-Mandal benchmark and PyDy's rhs, the chaos pendulum
+//! against PyDy's odeint trajectory, and a pendulum chain built in a loop
+//! over its length against the macro's own family member.
+
+use crate::reference::{nums, reference};
+use dyn_symbolic::prelude::*;
+use rudy::{Dynamics, Method, RuntimeModel, Simulation};
+
+#[allow(dead_code)]
+#[path = "../../dyn-symbolic/tests/support/bicycle.rs"]
+pub mod bicycle;
+#[allow(dead_code)]
+#[path = "../../dyn-symbolic/tests/support/chaos.rs"]
+mod chaos;
+
+/// The seed's bicycle at run time, with the benchmark's parameters.
+fn bicycle_model() -> (RuntimeModel, rudy::symbolic::model::Constants, bicycle::Bicycle) {
+    let bike = bicycle::bicycle();
+    let model: RuntimeModel = RuntimeModel::new(&bike.kane).unwrap();
+    let b = reference("bicycle/basu_mandal_2007.json");
+    let values: Vec<(Expr, f64)> =
+        bike.constants.iter().map(|&(name, s)| (s, b["moore_parameters"][name].as_f64().unwrap())).collect();
+    let constants = model.constants(&values).unwrap();
+    (model, constants, bike)
+}
+
+#[test]
+fn the_bicycle_built_at_run_time_meets_the_basu_mandal_benchmark() {
+    let (model, p, bike) = bicycle_model();
+    let b = reference("bicycle/basu_mandal_2007.json");
+    let input = &b["moore_input_from_basu"];
+    let expected = &b["moore_expected_derivatives"]["values"];
+    let names = model.constant_names();
+    assert_eq!(names.len(), 26);
+    // The independent state; complete_state solves the pitch (from a guess)
+    // and the dependent speeds.
+    let state =
+        |name: &str| bike.kane.q().iter().chain(bike.kane.u()).copied().find(|s| s.to_string() == name).unwrap();
+    let given: Vec<(Expr, f64)> = ["q3", "q4", "q7", "u4", "u6", "u7"]
+        .iter()
+        .map(|&n| (state(n), input[n].as_f64().unwrap()))
+        .chain([(state("q5"), 0.3)])
+        .collect();
+    let guess = model.state(&given).unwrap();
+    let r = [0.0; 32];
+    let x = model.complete_state(&guess, &r, &p).unwrap();
+    let slot = |name: &str| (0..model.state_count()).find(|&i| model.state_name(i) == name).unwrap();
+    let close = |got: f64, want: f64, what: &str, tol: f64| {
+        assert!((got - want).abs() <= tol * want.abs().max(1e-3), "{what}: rudy {got} benchmark {want}");
+    };
+    close(x[slot("q5")], input["q5"].as_f64().unwrap(), "pitch q5", 1e-10);
+    for u in ["u3", "u5", "u8"] {
+        close(x[slot(u)], expected[u].as_f64().unwrap(), u, 1e-9);
+    }
+    let dx = model.rhs(0.0, &x, &r, &p).unwrap();
+    // The table gives 13 significant digits; PyDy checks to 1e-7.
+    for u in ["u4", "u6", "u7", "u3", "u5", "u8"] {
+        close(dx[slot(u)], expected[&format!("{u}p")].as_f64().unwrap(), u, 1e-11);
+    }
+}
+
+#[test]
+fn the_bicycle_built_at_run_time_has_pydys_rhs() {
+    let (model, _, bike) = bicycle_model();
+    let pydy = reference("pydy/bicycle.json");
+    let mut worst = 0.0f64;
+    for point in pydy["points"].as_array().unwrap() {
+        let mut x = [0.0; 32];
+        x[..10].copy_from_slice(&nums(&point["state"]));
+        let values: Vec<(Expr, f64)> = bike.constants.iter().map(|c| c.1).zip(nums(&point["constants"])).collect();
+        let p = model.constants(&values).unwrap();
+        let torques: Vec<(Expr, f64)> = bike.specifieds.into_iter().zip(nums(&point["specifieds"])).collect();
+        let r = model.specifieds(&torques).unwrap();
+        let dx = model.rhs(0.0, &x, &r, &p).unwrap();
+        let expected = nums(&point["rhs"]);
+        let scale = expected.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for (i, want) in expected.iter().enumerate() {
+            let e = (dx[i] - want).abs() / scale;
+            assert!(e < 1e-11, "{}' = {} vs PyDy's {want}", model.state_name(i), dx[i]);
+            worst = worst.max(e);
+        }
+        assert!(dx[10..].iter().all(|&v| v == 0.0), "the padding stays zero");
+    }
+    eprintln!("run-time bicycle vs PyDy's rhs: {worst:.1e} of the largest entry");
+}
+
+#[test]
+fn the_chaos_pendulum_built_at_run_time_integrates_as_pydys_odeint() {
+    let c = chaos::chaos();
+    let model: RuntimeModel<8> = RuntimeModel::new(&c.kane).unwrap();
+    let [theta, phi, _, _, ma, mb, lb, w, h, g] = c.symbols;
+    let pydy = reference("pydy/chaos.json");
+    let t = &pydy["trajectory"];
+    // PyDy's constants by name, sorted: g, h, lB, mA, mB, w.
+    let values: Vec<(Expr, f64)> = [g, h, lb, ma, mb, w].into_iter().zip(nums(&t["constants"])).collect();
+    let p = model.constants(&values).unwrap();
+    let x0 = nums(&t["x0"]);
+    let initial = model.state(&[(theta, x0[0]), (phi, x0[1])]).unwrap();
+    let times = nums(&t["times"]);
+    let run = Simulation::new(model, p, initial)
+        .times(times.clone())
+        .method(Method::Dop853)
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    for (k, want) in t["states"].as_array().unwrap().iter().enumerate() {
+        let want = nums(want);
+        for (i, (got, want)) in run.states()[k].iter().zip(&want).enumerate() {
+            assert!((got - want).abs() < 1e-9, "t = {}: state {i} = {got}, PyDy's odeint {want}", times[k]);
+        }
+    }
+}
+
+/// PyDy's `n_link_pendulum_on_cart(n, cart_force=True)`, built in a loop as
+/// `pydy.models` builds it.
+fn pendulum_on_cart(n: usize) -> KanesMethod {
+    let q = dynamicsymbols_range("q", 0..=n);
+    let u = dynamicsymbols_range("u", 0..=n);
+    let m = symbols_range("m", 0..=n);
+    let l = symbols_range("l", 0..n);
+    let [g] = symbols(["g"]);
+    let [force] = dynamicsymbols(["F"]);
+    let frame = ReferenceFrame::new("I");
+    let o = Point::new("O");
+    o.set_vel(&frame, Vector::zero()).unwrap();
+    let p0 = Point::new("P0");
+    p0.set_pos(&o, q[0] * frame.x());
+    p0.set_vel(&frame, u[0] * frame.x()).unwrap();
+    let mut points = vec![p0];
+    let mut particles = vec![Body::Particle { name: "Pa0".into(), point: p0, mass: m[0] }];
+    let mut forces = vec![Load::Force(p0, -m[0] * g * frame.y())];
+    let mut kindiffs = vec![q[0].dt() - u[0]];
+    for i in 0..n {
+        let b = frame.orientnew_axis(&format!("B{i}"), q[i + 1], &frame.z()).unwrap();
+        b.set_ang_vel(&frame, u[i + 1] * frame.z());
+        let p = points[i].locatenew(&format!("P{}", i + 1), l[i] * b.x());
+        p.v2pt_theory(&points[i], &frame, &b).unwrap();
+        points.push(p);
+        particles.push(Body::Particle { name: format!("Pa{}", i + 1), point: p, mass: m[i + 1] });
+        forces.push(Load::Force(p, -m[i + 1] * g * frame.y()));
+        kindiffs.push(q[i + 1].dt() - u[i + 1]);
+    }
+    forces.push(Load::Force(p0, force * frame.x()));
+    let mut kane = KanesMethod::new(&frame, &q, &u, &kindiffs).unwrap();
+    kane.kanes_equations(&particles, &forces).unwrap();
+    kane
+}
+
+#[test]
+fn pendulums_built_in_a_loop_over_their_length_have_pydys_rhs() {
+    for (n, file) in [(1, "pydy/pend1.json"), (3, "pydy/pend3.json"), (10, "pydy/pend10.json")] {
+        let kane = pendulum_on_cart(n);
+        let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+        let pydy = reference(file);
+        let names: Vec<String> = (0..model.state_count()).map(|i| format!("{}(t)", model.state_name(i))).collect();
+        let expected: Vec<String> =
+            pydy["states"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
+        assert_eq!(names, expected);
+        let constants: Vec<String> =
+            pydy["constants"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
+        // Both alphabetical: the constants line up by position.
+        assert_eq!(model.constant_names(), constants);
+        assert_eq!(model.specified_names(), ["F"]);
+        for point in pydy["points"].as_array().unwrap() {
+            let mut x = [0.0; 32];
+            let state = nums(&point["state"]);
+            x[..state.len()].copy_from_slice(&state);
+            let mut r = [0.0; 32];
+            r[0] = nums(&point["specifieds"])[0];
+            let symbols: Vec<Expr> = kane_constants(&kane);
+            let p = model.constants(&symbols.into_iter().zip(nums(&point["constants"])).collect::<Vec<_>>()).unwrap();
+            let dx = model.rhs(0.0, &x, &r, &p).unwrap();
+            let want = nums(&point["rhs"]);
+            let scale = want.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+            for (i, w) in want.iter().enumerate() {
+                assert!((dx[i] - w).abs() < 1e-11 * scale, "pend{n} {}' = {} vs PyDy's {w}", names[i], dx[i]);
+            }
+        }
+    }
+}
+
+/// The constants of `kane`'s equations, alphabetical (the model's order).
+fn kane_constants(kane: &KanesMethod) -> Vec<Expr> {
+    let mut all: Vec<Expr> = kane
+        .forcing_full()
+        .unwrap()
+        .into_iter()
+        .chain(kane.mass_matrix_full().unwrap().into_iter().flatten())
+        .flat_map(|e| e.free_symbols())
+        .collect();
+    all.sort_by_key(|s| s.to_string());
+    all.dedup();
+    all
+}
