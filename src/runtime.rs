@@ -13,8 +13,9 @@
 //! rank it is regular, and `u'` is the macro's `T^T M T` reduction's, in
 //! one factorization). Sizes are known at run time, storage is not: the
 //! state, the specifieds and the saddle system are arrays of the capacity
-//! `CAP` (padding zero, and identity in the matrix), so a step allocates
-//! nothing; the padding is left out of the integrators' error control.
+//! `CAP` (the padding zero, and never touched by the solve), so a step
+//! allocates nothing; the padding is left out of the integrators' error
+//! control.
 //!
 //! [`Simulation`]: crate::Simulation
 
@@ -24,7 +25,6 @@
 use crate::symbolic::model::{CompiledModel, Constants};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
 use crate::{Dynamics, NotConverged, SingularMatrix, StateVector};
-use dyn_runtime::linalg::lu_solve;
 use std::cell::RefCell;
 
 /// A model whose equations were formed at run time ([`KanesMethod`]),
@@ -119,15 +119,41 @@ impl<const CAP: usize> RuntimeModel<CAP> {
         self.compiled.borrow().specifieds(values, &mut r)?;
         Ok(r)
     }
+}
 
-    /// The identity of the capacity, with `n x n` left to fill.
-    fn identity() -> [[f64; CAP]; CAP] {
-        let mut a = [[0.0; CAP]; CAP];
-        for (i, row) in a.iter_mut().enumerate() {
-            row[i] = 1.0;
+/// Solves the leading `n x n` block of `a` against `b` in place (LU with
+/// partial pivoting; the capacity's padding is never touched, which at the
+/// bicycle's 9 of 32 makes the solve 40 times cheaper than the whole
+/// array's). `column`: where no pivot was found.
+fn solve_leading<const CAP: usize>(
+    a: &mut [[f64; CAP]; CAP],
+    b: &mut [f64; CAP],
+    n: usize,
+) -> Result<(), SingularMatrix> {
+    let scale = (0..n).flat_map(|i| a[i][..n].iter()).fold(0.0f64, |m, v| m.max(v.abs()));
+    for c in 0..n {
+        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap_or(c);
+        if !(a[p][c].abs() > f64::EPSILON * scale) {
+            return Err(SingularMatrix { column: c });
         }
-        a
+        a.swap(c, p);
+        b.swap(c, p);
+        let pivot = a[c];
+        for i in c + 1..n {
+            let f = a[i][c] / pivot[c];
+            if f != 0.0 {
+                for j in c..n {
+                    a[i][j] -= f * pivot[j];
+                }
+                b[i] -= f * b[c];
+            }
+        }
     }
+    for i in (0..n).rev() {
+        let s: f64 = (i + 1..n).map(|j| a[i][j] * b[j]).sum();
+        b[i] = (b[i] - s) / a[i][i];
+    }
+    Ok(())
 }
 
 impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
@@ -163,7 +189,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         let motion = compiled.motion(t, &x[..nq + nu], &r[..self.specifieds], p);
         let mut dx = [0.0; CAP];
         dx[..nq].copy_from_slice(motion.qdot);
-        let (mut a, mut b) = (Self::identity(), [0.0; CAP]);
+        let (mut a, mut b) = ([[0.0; CAP]; CAP], [0.0; CAP]);
         for i in 0..nu {
             a[i][..nu].copy_from_slice(&motion.mass_matrix[i * nu..(i + 1) * nu]);
             b[i] = motion.forcing[i];
@@ -174,12 +200,10 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
                 a[nu + c][j] = bcj;
                 a[j][nu + c] = bcj;
             }
-            // The saddle's zero block (the identity padding starts after it).
-            a[nu + c][nu + c] = 0.0;
             b[nu + c] = -motion.constraint_rates[c];
         }
-        let accelerations = lu_solve(a, b)?;
-        dx[nq..nq + nu].copy_from_slice(&accelerations[..nu]);
+        solve_leading(&mut a, &mut b, nu + nc)?;
+        dx[nq..nq + nu].copy_from_slice(&b[..nu]);
         Ok(dx)
     }
 
@@ -202,12 +226,12 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
             if iterations == 50 || !residual.is_finite() {
                 return Err(NotConverged { iterations, residual });
             }
-            let (mut jac, mut g) = (Self::identity(), [0.0; CAP]);
+            let (mut jac, mut step) = ([[0.0; CAP]; CAP], [0.0; CAP]);
             for i in 0..nd {
-                g[i] = c.residuals[i];
+                step[i] = c.residuals[i];
                 jac[i][..nd].copy_from_slice(&c.jacobian[i * nd..(i + 1) * nd]);
             }
-            let step = lu_solve(jac, g).map_err(|_| NotConverged { iterations, residual })?;
+            solve_leading(&mut jac, &mut step, nd).map_err(|_| NotConverged { iterations, residual })?;
             for (k, &slot) in self.dependent_coordinates.iter().enumerate() {
                 x[slot] -= step[k];
             }
@@ -219,17 +243,17 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         // B_d u_d = -B_i u_i.
         let c = compiled.constraints(&x[..nq + nu], specifieds, p);
         let b = c.constraint_matrix;
-        let (mut bd, mut rhs) = (Self::identity(), [0.0; CAP]);
+        let (mut bd, mut speeds) = ([[0.0; CAP]; CAP], [0.0; CAP]);
         for i in 0..self.nc {
             for (j, &slot) in self.dependent_speeds.iter().enumerate() {
                 bd[i][j] = b[i * nu + slot - nq];
             }
-            rhs[i] = -(0..nu)
+            speeds[i] = -(0..nu)
                 .filter(|k| !self.dependent_speeds.contains(&(nq + k)))
                 .map(|k| b[i * nu + k] * x[nq + k])
                 .sum::<f64>();
         }
-        let speeds = lu_solve(bd, rhs).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
+        solve_leading(&mut bd, &mut speeds, self.nc).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
         for (j, &slot) in self.dependent_speeds.iter().enumerate() {
             x[slot] = speeds[j];
         }
@@ -264,5 +288,12 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
             xp[j] = x[j];
         }
         Ok(true)
+    }
+}
+
+impl<const CAP: usize> RuntimeModel<CAP> {
+    /// The instructions of the motion program (one evaluation of `rhs`).
+    pub fn operations(&self) -> usize {
+        self.compiled.borrow().operations()
     }
 }

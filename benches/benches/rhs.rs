@@ -254,3 +254,56 @@ fn bicycle_program_only(b: divan::Bencher) {
         (qd, mm, f, bm, bu)
     });
 }
+
+#[allow(dead_code)]
+#[path = "../../dyn-symbolic/tests/support/bicycle.rs"]
+mod bicycle_run_time;
+#[allow(dead_code)]
+#[path = "../../dyn-symbolic/tests/support/chaos.rs"]
+mod chaos_run_time;
+
+/// The bicycle built at run time (`rudy::RuntimeModel`, an interpreted
+/// program and the saddle-system LU over a 32-entry capacity) at the same
+/// state as `bicycle`.
+#[divan::bench]
+fn bicycle_run_time(b: divan::Bencher) {
+    use rudy::{Dynamics, RuntimeModel};
+    let bike = bicycle_run_time::bicycle();
+    let model: RuntimeModel = RuntimeModel::new(&bike.kane).unwrap();
+    let params = bicycle::benchmark_params();
+    let values: Vec<_> = bike
+        .constants
+        .iter()
+        .map(|&(name, s)| {
+            let v = bicycle_constant(&params, name);
+            (s, v)
+        })
+        .collect();
+    let p = model.constants(&values).unwrap();
+    let x: [f64; 10] = bicycle::seed_initial_state(&params).unwrap().into();
+    let mut xr = [0.0; 32];
+    xr[..10].copy_from_slice(&x);
+    let r = [0.0; 32];
+    eprintln!("run-time bicycle: {} instructions", model.operations());
+    b.bench_local(|| model.rhs(0.0, black_box(&xr), &r, black_box(&p)));
+}
+
+/// The bicycle's constants by name.
+fn bicycle_constant(p: &bicycle::CarvalloWhippleConstants, name: &str) -> f64 {
+    let names = bicycle::CarvalloWhipple::CONSTANT_NAMES;
+    let k = names.iter().position(|n| *n == name).unwrap();
+    p.to_array()[k]
+}
+
+/// The chaos pendulum built at run time, at the state of `chaos`.
+#[divan::bench]
+fn chaos_run_time(b: divan::Bencher) {
+    use rudy::{Dynamics, RuntimeModel};
+    let c = chaos_run_time::chaos();
+    let model: RuntimeModel<8> = RuntimeModel::new(&c.kane).unwrap();
+    let [theta, phi, _, _, ma, mb, lb, w, h, g] = c.symbols;
+    let p = model.constants(&[(lb, 0.2), (h, 0.1), (w, 0.2), (ma, 0.01), (mb, 0.1), (g, 9.81)]).unwrap();
+    let x = model.state(&[(theta, 45f64.to_radians()), (phi, 0.5f64.to_radians())]).unwrap();
+    let r = [0.0; 8];
+    b.bench_local(|| model.rhs(0.0, black_box(&x), &r, black_box(&p)));
+}

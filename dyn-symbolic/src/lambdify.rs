@@ -166,6 +166,10 @@ impl Lambdified {
                 Op::Product { start, end } => {
                     self.factors[*start as usize..*end as usize].iter().fold(1.0, |acc, &(b, e)| {
                         acc * match e {
+                            // The common exponents without `powi`'s call.
+                            Exponent::Integer(1) => v(b),
+                            Exponent::Integer(-1) => 1.0 / v(b),
+                            Exponent::Integer(2) => v(b) * v(b),
                             Exponent::Integer(n) => v(b).powi(n),
                             Exponent::Sqrt => v(b).sqrt(),
                             Exponent::Real(x) => v(b).powf(x),

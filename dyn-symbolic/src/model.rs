@@ -235,6 +235,11 @@ impl CompiledModel {
         self.bind(values, start..start + self.specified_names.len(), r)
     }
 
+    /// The instructions of the motion program.
+    pub fn operations(&self) -> usize {
+        self.motion.code.operations()
+    }
+
     /// The motion at state `x` (its first entries are read).
     pub fn motion(&mut self, t: f64, x: &[f64], specifieds: &[f64], constants: &Constants) -> Motion<'_> {
         let (nq, nu, nc) = (self.coordinate_count(), self.speeds, self.constraint_count());

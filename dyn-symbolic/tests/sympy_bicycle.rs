@@ -72,3 +72,40 @@ fn the_bicycle_at_run_time_is_sympys() {
     }
     eprintln!("largest difference from PyDy, relative to its row: {worst:.1e}");
 }
+
+/// Kane's `fr` and `frstar` with the constraints applied (one per
+/// independent speed, `frstar` in every speed's rate) are SymPy's at the
+/// same points (`tests/reference/bicycle_fr.json`).
+#[test]
+fn the_bicycles_fr_and_frstar_are_sympys() {
+    let pydy = reference();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/reference/bicycle_fr.json");
+    let sympy: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let mut bike = support::bicycle();
+    // Forming the equations again (as SymPy allows) gives them anew.
+    let (fr, frstar) = bike.kane.kanes_equations(&bike.bodies, &bike.loads).unwrap();
+    assert_eq!((fr.len(), frstar.len()), (3, 3));
+    let kane = &bike.kane;
+    let rates: Vec<Expr> = kane.u().iter().map(|u| u.dt()).collect();
+    let mut arguments = rates.clone();
+    arguments.extend(kane.q().iter().chain(kane.u()));
+    arguments.extend(bike.constants.iter().map(|c| c.1));
+    arguments.extend(bike.specifieds);
+    let exprs: Vec<Expr> = fr.iter().chain(&frstar).copied().collect();
+    let mut f = lambdify(&exprs, &arguments).unwrap();
+    for (point, expected) in pydy["points"].as_array().unwrap().iter().zip(sympy["points"].as_array().unwrap()) {
+        let mut x: Vec<f64> = expected["speed_rates"].as_array().unwrap().iter().map(num).collect();
+        for key in ["state", "constants", "specifieds"] {
+            x.extend(point[key].as_array().unwrap().iter().map(num));
+        }
+        let mut out = [0.0; 6];
+        f.eval(&x, &mut out).unwrap();
+        let want: Vec<f64> = ["fr", "frstar"]
+            .iter()
+            .flat_map(|k| expected[*k].as_array().unwrap().iter().map(num).collect::<Vec<_>>())
+            .collect();
+        for (k, (got, want)) in out.iter().zip(&want).enumerate() {
+            assert!((got - want).abs() < 1e-11 * want.abs().max(1.0), "entry {k}: {got} vs SymPy's {want}");
+        }
+    }
+}

@@ -19,6 +19,8 @@ It writes, next to this script:
   pendulum's scene (1.13.11) at three states.
 * ``chaos_symbolic.json`` -- the chaos pendulum's (1.13) velocities, partial
   velocities, kinetic energy, mass matrix and forcing at seeded points.
+* ``bicycle_fr.json`` -- SymPy's fr and frstar of the seed's bicycle (1.12)
+  at the points of ``pydy/bicycle.json``.
 * ``nbody2.json``     -- PyDy documentation example 1.20 (3D n-body pendulum)
   for n = 2, without collisions, as ``rudy::n_body_pendulum!`` writes it.
 
@@ -986,6 +988,110 @@ def model_reference(spec):
     return data
 
 
+def bicycle_kane():
+    """The seed's Carvallo-Whipple bicycle (1.12), as the seed writes it."""
+    N, A, B, C, D, E, F = [me.ReferenceFrame(n) for n in "NABCDEF"]
+    q3, q4, q5, q7 = me.dynamicsymbols("q3 q4 q5 q7")
+    u3, u4, u5, u6, u7, u8 = me.dynamicsymbols("u3 u4 u5 u6 u7 u8")
+    A.orient(N, "Axis", (q3, N.z))
+    B.orient(A, "Axis", (q4, A.x))
+    C.orient(B, "Axis", (q5, B.y))
+    E.orient(C, "Axis", (q7, C.z))
+    rf, rr = sm.symbols("rf rr")
+    d1, d2, d3 = sm.symbols("d1 d2 d3")
+    l1, l2, l3, l4 = sm.symbols("l1 l2 l3 l4")
+    g = sm.symbols("g")
+    mc, md, me_, mf = sm.symbols("mc md me mf")
+    ic11, ic22, ic33, ic31 = sm.symbols("ic11 ic22 ic33 ic31")
+    id11, id22 = sm.symbols("id11 id22")
+    ie11, ie22, ie33, ie31 = sm.symbols("ie11 ie22 ie33 ie31")
+    if11, if22 = sm.symbols("if11 if22")
+    T4, T6, T7 = me.dynamicsymbols("T4 T6 T7")
+    dn = me.Point("dn")
+    do = me.Point("do")
+    do.set_pos(dn, -rr * B.z)
+    co = me.Point("co")
+    co.set_pos(do, l1 * C.x + l2 * C.z)
+    ce = me.Point("ce")
+    ce.set_pos(do, d1 * C.x)
+    fo = me.Point("fo")
+    fo.set_pos(ce, d2 * E.z + d3 * E.x)
+    eo = me.Point("eo")
+    eo.set_pos(fo, l3 * E.x + l4 * E.z)
+    fn = me.Point("fn")
+    fn.set_pos(fo, rf * E.y.cross(A.z).cross(E.y).normalize())
+    holonomic = fn.pos_from(dn).dot(A.z)
+    t = me.dynamicsymbols._t
+    kinematical = [q3.diff(t) - u3, q4.diff(t) - u4, q5.diff(t) - u5, q7.diff(t) - u7]
+    A.set_ang_vel(N, u3 * N.z)
+    B.set_ang_vel(A, u4 * A.x)
+    C.set_ang_vel(B, u5 * B.y)
+    D.set_ang_vel(C, u6 * C.y)
+    E.set_ang_vel(C, u7 * C.z)
+    F.set_ang_vel(E, u8 * E.y)
+    dn.set_vel(N, 0.0 * N.x)
+    do.v2pt_theory(dn, N, D)
+    co.v2pt_theory(do, N, C)
+    ce.v2pt_theory(do, N, C)
+    fo.v2pt_theory(ce, N, E)
+    eo.v2pt_theory(fo, N, E)
+    fn.v2pt_theory(fo, N, F)
+    nonholonomic = [fn.vel(N).dot(A.x), fn.vel(N).dot(A.z), fn.vel(N).dot(A.y)]
+    Ic = me.inertia(C, ic11, ic22, ic33, 0.0, 0.0, ic31)
+    Id = me.inertia(C, id11, id22, id11, 0.0, 0.0, 0.0)
+    Ie = me.inertia(E, ie11, ie22, ie33, 0.0, 0.0, ie31)
+    If = me.inertia(E, if11, if22, if11, 0.0, 0.0, 0.0)
+    bodies = [
+        me.RigidBody("Rear Frame", co, C, mc, (Ic, co)),
+        me.RigidBody("Rear Wheel", do, D, md, (Id, do)),
+        me.RigidBody("Front Frame", eo, E, me_, (Ie, eo)),
+        me.RigidBody("Front Wheel", fo, F, mf, (If, fo)),
+    ]
+    loads = [
+        (co, mc * g * A.z), (do, md * g * A.z), (eo, me_ * g * A.z), (fo, mf * g * A.z),
+        (C, T4 * A.x - T6 * B.y - T7 * C.z), (D, T6 * C.y), (E, T7 * C.z),
+    ]
+    kane = me.KanesMethod(N, [q3, q4, q7], [u4, u6, u7], kd_eqs=kinematical, q_dependent=[q5],
+                          configuration_constraints=[holonomic], u_dependent=[u3, u5, u8],
+                          velocity_constraints=nonholonomic)
+    fr, frstar = kane.kanes_equations(bodies, loads)
+    return kane, fr, frstar
+
+
+def bicycle_fr():
+    """SymPy's fr and frstar of the seed's bicycle (three independent speeds,
+    frstar in terms of all six speed rates) at the five points of
+    pydy/bicycle.json, with the speed rates from their own seeded generator."""
+    kane, fr, frstar = bicycle_kane()
+    pydy = json.load(open(os.path.join(HERE, "pydy", "bicycle.json")))
+    states = list(kane.q) + list(kane.u)
+    free = sorted(set().union(*[e.free_symbols for e in list(fr) + list(frstar)]) - {me.dynamicsymbols._t},
+                  key=lambda s: s.name)
+    constants = [sm.Symbol(n) for n in pydy["constants"]]
+    specifieds = list(me.dynamicsymbols("T4 T6 T7"))
+    rates = [u.diff() for u in kane.u]
+    args = rates + states + constants + specifieds
+    f = sm.lambdify(args, [fr, frstar], cse=True)
+    rng = np.random.default_rng(115)
+    points = []
+    for p in pydy["points"]:
+        ud = list(rng.uniform(-2, 2, len(rates)))
+        values = ud + [float(v) for v in p["state"]] + [float(v) for v in p["constants"]] \
+            + [float(v) for v in p["specifieds"]]
+        fr_v, frstar_v = f(*values)
+        points.append({"speed_rates": vec2s(ud), "fr": vec2s(np.asarray(fr_v, dtype=float).ravel()),
+                       "frstar": vec2s(np.asarray(frstar_v, dtype=float).ravel())})
+    return {
+        "model": "bicycle_fr",
+        "source": "PyDy documentation 1.12 (Carvallo-Whipple bicycle), SymPy's KanesMethod fr and frstar",
+        "versions": versions(),
+        "layout": "points of pydy/bicycle.json in order (states, constants, specifieds there); speed_rates in the "
+                  "order of kane.u (u4, u6, u7, u3, u5, u8); fr, frstar one per independent speed (u4, u6, u7)",
+        "free_symbols": [str(s) for s in free],
+        "points": points,
+    }
+
+
 def main():
     only = sys.argv[1:]
     if not only:
@@ -994,6 +1100,8 @@ def main():
         write_json("chaos_scene.json", chaos_scene())
     if not only or "chaos_symbolic" in only:
         write_json("chaos_symbolic.json", chaos_symbolic())
+    if not only or "bicycle_fr" in only:
+        write_json("bicycle_fr.json", bicycle_fr())
     if not only or "chaos_printed" in only:
         write_json("chaos_printed_checked.json", chaos_printed())
     for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options):

@@ -8,6 +8,8 @@ use dyn_symbolic::prelude::*;
 /// The model with its equations formed.
 pub struct Bicycle {
     pub kane: KanesMethod,
+    pub bodies: Vec<Body>,
+    pub loads: Vec<Load>,
     /// By the names PyDy prints them.
     pub constants: Vec<(&'static str, Expr)>,
     pub specifieds: [Expr; 3],
@@ -129,5 +131,5 @@ pub fn bicycle() -> Bicycle {
         ("rf", rf),
         ("rr", rr),
     ];
-    Bicycle { kane, constants, specifieds: [t4, t6, t7] }
+    Bicycle { kane, bodies: bodies.to_vec(), loads: loads.to_vec(), constants, specifieds: [t4, t6, t7] }
 }
