@@ -84,6 +84,7 @@
 pub mod jacobian;
 pub mod kane;
 pub mod lambdify;
+pub mod matrix;
 pub mod mech;
 pub mod model;
 pub mod session;
@@ -93,8 +94,10 @@ pub mod tree;
 
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
+    pub use crate::matrix::Matrix;
     pub use crate::session::{
-        dynamicsymbols, dynamicsymbols_range, expand, inertia, lambdify, pi, reset, solve_linear, symbols,
-        symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load, Point, ReferenceFrame, Vector,
+        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, lambdify, pi, reset,
+        solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load, Point,
+        ReferenceFrame, Vector,
     };
 }

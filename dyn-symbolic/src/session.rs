@@ -117,6 +117,8 @@ pub enum Error {
         constraints: usize,
         capacity: usize,
     },
+    /// `Matrix`: sizes that do not fit the operation.
+    Shape(String),
     /// A compiled model: a value given for a symbol that is not one of its
     /// states, constants or specifieds.
     NotInModel {
@@ -144,6 +146,7 @@ impl fmt::Display for Error {
                 "{states} states and {constraints} velocity constraints do not fit a run-time model of capacity {capacity}: give a larger one, `RuntimeModel::<{}>`",
                 (states + constraints).next_power_of_two().max(2 * capacity)
             ),
+            Error::Shape(m) => write!(f, "{m}"),
             Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
         }
     }
@@ -572,36 +575,86 @@ impl ReferenceFrame {
         [self.x(), self.y(), self.z()]
     }
 
-    /// A new frame rotated from this one by `angle` about `axis` (SymPy's
-    /// `orientnew(name, 'Axis', (angle, axis))`), with its angular velocity
-    /// `angle' axis`.
-    pub fn orientnew_axis(&self, name: &str, angle: Expr, axis: &Vector) -> Result<ReferenceFrame, Error> {
+    /// Orients this frame in `parent` by `angle` about `axis` (SymPy's
+    /// `orient_axis(parent, axis, angle)`), with the angular velocity
+    /// `angle' axis`; an error if it is oriented already or `parent` is
+    /// oriented in it.
+    pub fn orient_axis(&self, parent: &ReferenceFrame, angle: Expr, axis: &Vector) -> Result<(), Error> {
         with(|m| {
-            let c = m.components_in(&axis.0, self.0)?;
-            let child = m.new_frame(name);
-            m.orient(child, self.0, Orientation::Axis { angle: angle.0, axis: c })?;
-            Ok(ReferenceFrame(child))
+            let c = m.components_in(&axis.0, parent.0)?;
+            Ok(m.orient(self.0, parent.0, Orientation::Axis { angle: angle.0, axis: c })?)
         })
+    }
+
+    /// Three rotations about this frame's rotating axes (0, 1, 2 for x, y,
+    /// z: SymPy's `orient_body_fixed(parent, angles, '123')`).
+    pub fn orient_body_fixed(&self, parent: &ReferenceFrame, angles: [Expr; 3], axes: [usize; 3]) -> Result<(), Error> {
+        self.orient(parent, Orientation::Body { angles: angles.map(|a| a.0), axes })
+    }
+
+    /// Three rotations about `parent`'s fixed axes (SymPy's
+    /// `orient_space_fixed`).
+    pub fn orient_space_fixed(
+        &self,
+        parent: &ReferenceFrame,
+        angles: [Expr; 3],
+        axes: [usize; 3],
+    ) -> Result<(), Error> {
+        self.orient(parent, Orientation::Space { angles: angles.map(|a| a.0), axes })
+    }
+
+    /// A unit quaternion `(q0, q1, q2, q3)`, scalar first (SymPy's
+    /// `orient_quaternion`).
+    pub fn orient_quaternion(&self, parent: &ReferenceFrame, q: [Expr; 4]) -> Result<(), Error> {
+        self.orient(parent, Orientation::Quaternion(q.map(|a| a.0)))
+    }
+
+    /// By a direction cosine matrix that maps this frame's components to
+    /// `parent`'s (SymPy's `orient_explicit(parent, dcm)`; `self.dcm(parent)`
+    /// is its transpose, as in SymPy).
+    pub fn orient_explicit(&self, parent: &ReferenceFrame, dcm: [[Expr; 3]; 3]) -> Result<(), Error> {
+        self.orient(parent, Orientation::Explicit(dcm.map(|r| r.map(|a| a.0))))
+    }
+
+    fn orient(&self, parent: &ReferenceFrame, o: Orientation) -> Result<(), Error> {
+        with(|m| Ok(m.orient(self.0, parent.0, o)?))
+    }
+
+    /// A new frame rotated from this one by `angle` about `axis` (SymPy's
+    /// `orientnew(name, 'Axis', (angle, axis))`).
+    pub fn orientnew_axis(&self, name: &str, angle: Expr, axis: &Vector) -> Result<ReferenceFrame, Error> {
+        let child = ReferenceFrame::new(name);
+        child.orient_axis(self, angle, axis)?;
+        Ok(child)
     }
 
     /// A new frame by three body-fixed rotations about `axes` (0, 1, 2 for
     /// x, y, z; SymPy's `'Body'` with, say, `'123'`).
     pub fn orientnew_body(&self, name: &str, angles: [Expr; 3], axes: [usize; 3]) -> Result<ReferenceFrame, Error> {
-        with(|m| {
-            let child = m.new_frame(name);
-            m.orient(child, self.0, Orientation::Body { angles: angles.map(|a| a.0), axes })?;
-            Ok(ReferenceFrame(child))
-        })
+        let child = ReferenceFrame::new(name);
+        child.orient_body_fixed(self, angles, axes)?;
+        Ok(child)
     }
 
     /// A new frame by three rotations about this frame's fixed axes
     /// (SymPy's `'Space'`, e.g. `'xyz'` as `[0, 1, 2]`).
     pub fn orientnew_space(&self, name: &str, angles: [Expr; 3], axes: [usize; 3]) -> Result<ReferenceFrame, Error> {
-        with(|m| {
-            let child = m.new_frame(name);
-            m.orient(child, self.0, Orientation::Space { angles: angles.map(|a| a.0), axes })?;
-            Ok(ReferenceFrame(child))
-        })
+        let child = ReferenceFrame::new(name);
+        child.orient_space_fixed(self, angles, axes)?;
+        Ok(child)
+    }
+
+    /// A new frame oriented by a quaternion (SymPy's `'Quaternion'`).
+    pub fn orientnew_quaternion(&self, name: &str, q: [Expr; 4]) -> Result<ReferenceFrame, Error> {
+        let child = ReferenceFrame::new(name);
+        child.orient_quaternion(self, q)?;
+        Ok(child)
+    }
+
+    /// `d w / du`: the partial angular velocity of this frame in `other`
+    /// with respect to the speed `u`.
+    pub fn partial_velocity(&self, other: &ReferenceFrame, u: Expr) -> Result<Vector, Error> {
+        self.ang_vel_in(other)?.diff(u, other)
     }
 
     /// The angular velocity of this frame in `other`.
@@ -703,24 +756,113 @@ impl Point {
         Ok(&(&ao + &alpha.cross(&r)?) + &w.cross(&wr)?)
     }
 
+    /// `a_P = a_O + a_P/B + 2 w x v_P/B + alpha x r + w x (w x r)`, with
+    /// `other` fixed in `body` and this point moving in it (SymPy's
+    /// `a1pt_theory`, returning the acceleration).
+    pub fn a1pt_theory(&self, other: &Point, frame: &ReferenceFrame, body: &ReferenceFrame) -> Result<Vector, Error> {
+        let r = self.pos_from(other)?;
+        let w = body.ang_vel_in(frame)?;
+        let alpha = w.dt(frame)?;
+        let (ao, ab, vb) = (other.acc(frame)?, self.acc(body)?, self.vel(body)?);
+        let coriolis = Expr::from(2) * w.cross(&vb)?;
+        let wr = w.cross(&r)?;
+        Ok(&(&(&(&ao + &ab) + &coriolis) + &alpha.cross(&r)?) + &w.cross(&wr)?)
+    }
+
     /// `d v_P/N / du` for the speed (or any symbol) `u`.
     pub fn partial_velocity(&self, frame: &ReferenceFrame, u: Expr) -> Result<Vector, Error> {
         self.vel(frame)?.diff(u, frame)
     }
 }
 
-/// A central inertia dyadic in `frame` (SymPy's `inertia(frame, ixx, iyy,
-/// izz, ixy, iyz, izx)`).
+/// A dyadic: a sum of outer products of vectors, held as a 3x3 matrix per
+/// frame (an inertia, `a.outer(b)`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Dyadic(pub crate::mech::Dyadic);
 
 /// `inertia(frame, ixx, iyy, izz)` with the products of inertia `[ixy, iyz,
-/// izx]`.
+/// izx]` (SymPy's `inertia(frame, ixx, iyy, izz, ixy, iyz, izx)`).
 pub fn inertia(frame: &ReferenceFrame, moments: [Expr; 3], products: [Expr; 3]) -> Dyadic {
     with(|m| {
         let ([ixx, iyy, izz], [ixy, iyz, izx]) = (moments.map(|e| e.0), products.map(|e| e.0));
         Dyadic(m.inertia(frame.0, ixx, iyy, izz, ixy, iyz, izx))
     })
+}
+
+/// The inertia of a point mass `mass` at `r` about the origin of `r`, in
+/// `frame`: `mass (|r|^2 U - r r)` (SymPy's `inertia_of_point_mass`).
+pub fn inertia_of_point_mass(mass: Expr, r: &Vector, frame: &ReferenceFrame) -> Result<Dyadic, Error> {
+    with(|m| Ok(Dyadic(m.inertia_of_point_mass(mass.0, &r.0, frame.0)?)))
+}
+
+impl Dyadic {
+    pub fn zero() -> Dyadic {
+        Dyadic(crate::mech::Dyadic { terms: Vec::new() })
+    }
+
+    /// `D . v`.
+    pub fn dot(&self, v: &Vector) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.ddot_vec(&self.0, &v.0)?)))
+    }
+
+    /// The 3x3 matrix of components in `frame`: entry `(i, j)` is
+    /// `e_i . D . e_j`.
+    pub fn to_matrix(&self, frame: &ReferenceFrame) -> Result<[[Expr; 3]; 3], Error> {
+        let basis = frame.basis();
+        let mut out = [[Expr::from(0); 3]; 3];
+        for (j, ej) in basis.iter().enumerate() {
+            let column = self.dot(ej)?;
+            for (i, ei) in basis.iter().enumerate() {
+                out[i][j] = ei.dot(&column)?;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The same dyadic with its components in `frame` only.
+    pub fn express(&self, frame: &ReferenceFrame) -> Result<Dyadic, Error> {
+        let c = self.to_matrix(frame)?;
+        Ok(Dyadic(crate::mech::Dyadic { terms: vec![(frame.0, c.map(|r| r.map(|e| e.0)))] }))
+    }
+}
+
+impl Vector {
+    /// The outer product `self b` (SymPy's `outer` / `|`): `(a b) . v = a (b
+    /// . v)`.
+    pub fn outer(&self, b: &Vector) -> Result<Dyadic, Error> {
+        // Components in the frame of this vector's first term (any frame
+        // connected to both will do).
+        let Some(&(frame, _)) = self.0.terms.first() else { return Ok(Dyadic::zero()) };
+        with(|m| {
+            let (a, b) = (m.components_in(&self.0, frame)?, m.components_in(&b.0, frame)?);
+            let c = [0, 1, 2].map(|i| [0, 1, 2].map(|j| m.arena.mul(a[i], b[j])));
+            Ok(Dyadic(crate::mech::Dyadic { terms: vec![(frame, c)] }))
+        })
+    }
+
+    /// `v . D`.
+    pub fn dot_dyadic(&self, d: &Dyadic) -> Result<Vector, Error> {
+        with(|m| Ok(Vector(m.vec_dot_dyadic(&self.0, &d.0)?)))
+    }
+}
+
+impl Add for &Dyadic {
+    type Output = Dyadic;
+    fn add(self, other: &Dyadic) -> Dyadic {
+        with(|m| Dyadic(m.dadd(&self.0, &other.0)))
+    }
+}
+impl Add for Dyadic {
+    type Output = Dyadic;
+    fn add(self, other: Dyadic) -> Dyadic {
+        &self + &other
+    }
+}
+impl Mul<Dyadic> for Expr {
+    type Output = Dyadic;
+    fn mul(self, d: Dyadic) -> Dyadic {
+        with(|m| Dyadic(m.dscale(&d.0, self.0)))
+    }
 }
 
 /// A body of `KanesMethod`: a particle, or a rigid body with its frame and
@@ -759,6 +901,15 @@ impl Body {
                 Ok(&h + &iw)
             }
         }
+    }
+
+    /// The potential energy in a uniform field of gravity `g` (the
+    /// acceleration it gives, as `-9.81 N.y`), from `origin`: `-m g . r`.
+    /// (SymPy stores a potential energy the user sets; this is the one
+    /// gravity implies.)
+    pub fn potential_energy(&self, gravity: &Vector, origin: &Point) -> Result<Expr, Error> {
+        let (p, mass, _) = self.parts();
+        Ok(-(mass * gravity.dot(&p.pos_from(origin)?)?))
     }
 
     /// `(m v.v + w.I.w) / 2` in `frame`.

@@ -194,3 +194,40 @@ fn kane_constants(kane: &KanesMethod) -> Vec<Expr> {
     all.dedup();
     all
 }
+
+#[test]
+fn run_time_models_report_bad_input() {
+    let [q, u] = dynamicsymbols(["q", "u"]);
+    let [m, k] = symbols(["m", "k"]);
+    let n = ReferenceFrame::new("N");
+    let o = Point::new("O");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let p = o.locatenew("P", q * n.x());
+    p.set_vel(&n, u * n.x()).unwrap();
+    let mut kane = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap();
+    assert_eq!(kane.mass_matrix().err(), Some(Error::NotFormed));
+    assert!(RuntimeModel::<8>::new(&kane).is_err(), "no equations yet");
+    let bodies = [Body::Particle { name: "P".into(), point: p, mass: m }];
+    kane.kanes_equations(&bodies, &[Load::Force(p, -k * q * n.x())]).unwrap();
+    let model: RuntimeModel<8> = RuntimeModel::new(&kane).unwrap();
+    let err = model.constants(&[(m, 1.0)]).unwrap_err();
+    assert_eq!(err.to_string(), "no value given for `k`");
+    let [stranger] = symbols(["stranger"]);
+    assert_eq!(model.state(&[(stranger, 1.0)]).unwrap_err(), Error::NotInModel { symbol: "stranger".into() });
+    assert_eq!(
+        model.state(&[(m, 1.0)]).unwrap_err(),
+        Error::NotInModel { symbol: "m".into() },
+        "a constant is not a state"
+    );
+    // Two states do not fit a capacity of one.
+    let err = RuntimeModel::<1>::new(&kane).err().unwrap();
+    assert!(err.to_string().contains("capacity 1"), "{err}");
+    // A singular mass matrix names the time and the speed.
+    let p0 = model.constants(&[(m, 0.0), (k, 1.0)]).unwrap();
+    let x0 = model.state(&[(q, 1.0)]).unwrap();
+    let err = Simulation::new(model, p0, x0).times(vec![0.0, 1.0]).run().err().unwrap();
+    assert_eq!(err.to_string(), "the mass matrix is singular at t = 0 (no pivot for speed `u`)");
+    // Dependent speeds need as many constraints.
+    let err = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap().dependent_speeds(&[u], &[]).err();
+    assert_eq!(err, Some(Error::Count { equations: 0, unknowns: 1 }));
+}
