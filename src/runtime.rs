@@ -133,7 +133,9 @@ fn solve_leading<const CAP: usize>(
     let scale = (0..n).flat_map(|i| a[i][..n].iter()).fold(0.0f64, |m, v| m.max(v.abs()));
     for c in 0..n {
         let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap_or(c);
-        if !(a[p][c].abs() > f64::EPSILON * scale) {
+        // A NaN pivot fails too.
+        let pivot_ok = a[p][c].abs() > f64::EPSILON * scale;
+        if !pivot_ok {
             return Err(SingularMatrix { column: c });
         }
         a.swap(c, p);
