@@ -14,7 +14,11 @@
 //! - [`jacobian`]: the exact Jacobian of the state derivative;
 //! - [`lambdify`]: expressions compiled into an allocation-free evaluator;
 //! - [`session`] (and [`prelude`]): the vocabulary of
-//!   `sympy.physics.mechanics` on a per-thread workspace, with operators.
+//!   `sympy.physics.mechanics` on a per-thread workspace, with operators,
+//!   through `KanesMethod` with constraints;
+//! - [`matrix`]: small symbolic matrices (Jacobians, determinants);
+//! - [`model`]: a formed `KanesMethod` compiled for evaluation, which
+//!   `rudy::RuntimeModel` hands to the simulation driver.
 //!
 //! No syn, no quote: tokens and spans are the macro's (items carry
 //! [`mech::Origin`] tags it maps back to the user's text).
@@ -23,9 +27,10 @@
 //!
 //! What `model!` does inside the compiler, a program does with the same
 //! calls: a pendulum of mass `m` and length `l` hinged about `N.z`, its
-//! equation of motion by Kane's method, printed. (This is the engine's own
-//! interface, by handles; the vocabulary of `sympy.physics.mechanics` on top
-//! of it is still to come.)
+//! equation of motion by Kane's method, printed. This is the engine's own
+//! interface, by handles into one [`Mechanics`](mech::Mechanics), as the
+//! macro uses it; [`prelude`] has the vocabulary of
+//! `sympy.physics.mechanics` on top of it (see [`session`]).
 //!
 //! ```
 //! use dyn_symbolic::kane;
