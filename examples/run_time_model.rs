@@ -10,9 +10,16 @@ use rudy::symbolic::prelude::*;
 use rudy::{linspace, Method, RuntimeModel, Simulation};
 use std::time::Instant;
 
-/// The n-link pendulum on a cart, its equations formed, and its symbols:
-/// coordinates, constants `g`, masses and lengths.
-pub fn pendulum_on_cart(n: usize) -> Result<(KanesMethod, Vec<Expr>, Vec<(Expr, f64)>), Error> {
+/// The n-link pendulum on a cart with its equations formed.
+pub struct PendulumOnCart {
+    pub kane: KanesMethod,
+    /// The coordinates: the cart's position, then the links' angles.
+    pub q: Vec<Expr>,
+    /// `g = 9.81`, masses `1 / (n + 1)`, lengths `1 / n`.
+    pub constants: Vec<(Expr, f64)>,
+}
+
+pub fn pendulum_on_cart(n: usize) -> Result<PendulumOnCart, Error> {
     let q = dynamicsymbols_range("q", 0..=n);
     let u = dynamicsymbols_range("u", 0..=n);
     let m = symbols_range("m", 0..=n);
@@ -44,7 +51,7 @@ pub fn pendulum_on_cart(n: usize) -> Result<(KanesMethod, Vec<Expr>, Vec<(Expr, 
     let mut constants: Vec<(Expr, f64)> = vec![(g, 9.81)];
     constants.extend(m.iter().map(|&mi| (mi, 1.0 / (n + 1) as f64)));
     constants.extend(l.iter().map(|&li| (li, 1.0 / n as f64)));
-    Ok((kane, q, constants))
+    Ok(PendulumOnCart { kane, q, constants })
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -60,7 +67,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for n in 1..=largest {
         reset();
         let start = Instant::now();
-        let (kane, q, constants) = pendulum_on_cart(n)?;
+        let PendulumOnCart { kane, q, constants } = pendulum_on_cart(n)?;
         let model: RuntimeModel = RuntimeModel::new(&kane)?;
         let derived = start.elapsed();
         let operations = model.operations();

@@ -108,6 +108,13 @@ impl CompiledModel {
     /// derivative).
     pub fn new(kane: &KanesMethod) -> Result<CompiledModel, Error> {
         let eqs = kane.engine()?;
+        let (nu, nc) = (kane.u().len(), eqs.constraint_matrix.len());
+        if eqs.kinematics_only || eqs.mass_matrix.len() != nu {
+            return Err(Error::Kane("the model has no bodies: there are no equations of motion to integrate".into()));
+        }
+        if eqs.constraint_rates.as_ref().map_or(0, Vec::len) != nc || nc != kane.dependent_speed_count() {
+            return Err(Error::Kane("the velocity constraints do not match the dependent speeds".into()));
+        }
         with(|m| {
             let mut motion: Vec<Id> = eqs.qdot.clone();
             motion.extend(eqs.mass_matrix.iter().flatten());

@@ -119,6 +119,15 @@ pub enum Error {
     },
     /// `Matrix`: sizes that do not fit the operation.
     Shape(String),
+    /// `KanesMethod`: a symbol given twice among the coordinates and speeds.
+    Repeated {
+        symbol: String,
+    },
+    /// `KanesMethod`: a coordinate or speed that is not a function of time
+    /// (`dynamicsymbols`).
+    NotDynamic {
+        symbol: String,
+    },
     /// A compiled model: a value given for a symbol that is not one of its
     /// states, constants or specifieds.
     NotInModel {
@@ -147,6 +156,10 @@ impl fmt::Display for Error {
                 (states + constraints).next_power_of_two().max(2 * capacity)
             ),
             Error::Shape(m) => write!(f, "{m}"),
+            Error::NotDynamic { symbol } => {
+                write!(f, "`{symbol}` is not a function of time: coordinates and speeds come from `dynamicsymbols`")
+            }
+            Error::Repeated { symbol } => write!(f, "`{symbol}` is given twice among the coordinates and speeds"),
             Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
         }
     }
@@ -279,7 +292,9 @@ impl Expr {
         with(|m| Ok(Expr(m.arena.div(self.0, other.0)?)))
     }
 
-    /// Replaces each symbol `from` by `to`.
+    /// Replaces each symbol `from` by `to` (derivatives `q'` are symbols
+    /// too: SymPy's `msubs` is the same call).
+    #[doc(alias = "msubs")]
     pub fn subs(self, pairs: &[(Expr, Expr)]) -> Result<Expr, Error> {
         with(|m| {
             let map = substitution(m, pairs);
@@ -994,6 +1009,17 @@ impl KanesMethod {
     fn declare(&self) -> Result<(), Error> {
         with(|m| {
             let (q, u) = (symbol_ids(m, &self.coordinates)?, symbol_ids(m, &self.speeds)?);
+            let all: Vec<SymId> = q.iter().chain(&u).copied().collect();
+            if let Some((k, _)) = all.iter().enumerate().find(|(k, s)| all[..*k].contains(s)) {
+                return Err(Error::Repeated { symbol: m.arena.symbol_name(all[k]).to_string() });
+            }
+            let dynamic = |s: &SymId| {
+                use crate::mech::SymbolKind::{Coordinate, Specified, Speed};
+                matches!(m.kind(*s), Some(Coordinate(_) | Speed(_) | Specified(_)))
+            };
+            if let Some(s) = all.iter().find(|s| !dynamic(s)) {
+                return Err(Error::NotDynamic { symbol: m.arena.symbol_name(*s).to_string() });
+            }
             m.declare_states(&q, &u);
             m.dependent_coordinates = q[q.len() - self.dependent_coordinates..].to_vec();
             m.dependent_speeds = u[u.len() - self.dependent_speeds..].to_vec();
@@ -1085,8 +1111,8 @@ impl KanesMethod {
         let nu = self.speeds.len();
         let ni = nu - self.dependent_speeds;
         let ex = |ids: &[Id]| -> Vec<Expr> { ids.iter().copied().map(Expr).collect() };
-        let mass_all: Vec<Vec<Expr>> = engine.mass_matrix.iter().map(|r| ex(r)).collect();
-        let forcing_all = ex(&engine.forcing);
+        let mut mass_all: Vec<Vec<Expr>> = engine.mass_matrix.iter().map(|r| ex(r)).collect();
+        let mut forcing_all = ex(&engine.forcing);
         // Fr over every speed, from the loads and the partial velocities
         // (velocities in the workspace have q' replaced by now).
         let mut fr_all = vec![Expr::from(0); nu];
@@ -1098,6 +1124,11 @@ impl KanesMethod {
             for (r, &u) in self.speeds.iter().enumerate() {
                 fr_all[r] = fr_all[r] + f.dot(&v.diff(u, &self.frame)?)?;
             }
+        }
+        if engine.kinematics_only {
+            // No bodies: no inertia, and Kane's equations are Fr = 0.
+            mass_all = vec![vec![Expr::from(0); nu]; nu];
+            forcing_all = fr_all.clone();
         }
         let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
         let frstar_all: Vec<Expr> = (0..nu)

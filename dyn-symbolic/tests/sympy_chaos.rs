@@ -237,3 +237,41 @@ fn the_chaos_pendulum_in_sympys_words_is_sympys() {
         }
     }
 }
+
+/// `trigsimp(fr)` and `trigsimp(frstar)` as the seed prints them (1.13.8):
+/// `fr = [g (-lB mA / 2 - lB mB + h mA / 4) sin(theta), 0]` and
+/// `frstar_0 = mB w^2 alpha omega sin(2 phi) / 12 - (lB^2 mA / 3 + lB^2 mB -
+/// lB h mA / 3 + h^2 mA / 12 + h^2 mB / 12 + mB w^2 cos^2(phi) / 12)
+/// omega'`, `frstar_1 = -mB w^2 (omega^2 sin(2 phi) + 2 alpha') / 24`:
+/// the library's equal them at seeded points to 1e-12, and `fr_1` is exactly
+/// zero.
+#[test]
+fn fr_and_frstar_are_the_seeds_printed_ones() {
+    use dyn_symbolic::prelude::*;
+    let mut c = support::chaos();
+    let (fr, frstar) = c.kane.kanes_equations(&[c.rod.clone(), c.plate.clone()], &c.loads).unwrap();
+    let [theta, phi, omega, alpha, ma, mb, lb, w, h, g] = c.symbols;
+    assert_eq!(trigsimp(fr[1]).to_string(), "0");
+    let two_phi = (2 * phi).sin();
+    let seed_fr = g * (-lb * ma / 2 - lb * mb + h * ma / 4) * theta.sin();
+    let (w2, h2, lb2) = (w * w, h * h, lb * lb);
+    let inertia =
+        lb2 * ma / 3 + lb2 * mb - lb * h * ma / 3 + h2 * ma / 12 + h2 * mb / 12 + mb * w2 * phi.cos() * phi.cos() / 12;
+    let seed_frstar0 = mb * w2 * alpha * omega * two_phi / 12 - inertia * omega.dt();
+    let seed_frstar1 = -(mb * w2 * (omega * omega * two_phi + 2 * alpha.dt())) / 24;
+    let mut state = 0.37f64;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * 7.31 + 0.19).fract();
+            0.2 + 1.6 * state
+        };
+        let values: Vec<(Expr, f64)> = [theta, phi, omega, alpha, ma, mb, lb, w, h, g, omega.dt(), alpha.dt()]
+            .into_iter()
+            .map(|s| (s, next()))
+            .collect();
+        for (ours, seeds) in [(fr[0], seed_fr), (frstar[0], seed_frstar0), (frstar[1], seed_frstar1)] {
+            let (a, b) = (trigsimp(ours).evalf(&values).unwrap(), seeds.evalf(&values).unwrap());
+            assert!((a - b).abs() < 1e-12 * b.abs().max(1.0), "{ours} = {a} vs the seed's {b}");
+        }
+    }
+}

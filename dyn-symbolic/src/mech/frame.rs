@@ -256,6 +256,11 @@ impl Mechanics {
     /// Orients `child` relative to `parent`. A frame is oriented once; the
     /// orientations form a tree.
     pub fn orient(&mut self, child: FrameId, parent: FrameId, o: Orientation) -> Result<(), MechError> {
+        if let Orientation::Body { axes, .. } | Orientation::Space { axes, .. } = &o {
+            if let Some(&axis) = axes.iter().find(|&&a| a > 2) {
+                return Err(MechError::Axis { axis });
+            }
+        }
         if self.frames[child.0 as usize].parent.is_some() {
             return Err(MechError::AlreadyOriented { frame: self.frame_name(child).to_string() });
         }

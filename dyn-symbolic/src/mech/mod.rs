@@ -80,6 +80,10 @@ pub enum MechError {
         frame: String,
     },
     NormalizeZero,
+    /// A rotation axis outside 0, 1, 2 (x, y, z).
+    Axis {
+        axis: usize,
+    },
 }
 
 impl MechError {
@@ -92,6 +96,7 @@ impl fmt::Display for MechError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             MechError::Math(MathError::DivisionByZero) => write!(f, "division by zero"),
+            MechError::Axis { axis } => write!(f, "rotation axis {axis} is not 0, 1 or 2 (x, y or z)"),
             MechError::AlreadyOriented { frame } => {
                 write!(f, "frame `{frame}` is already oriented: a frame has one parent in the orientation tree")
             }
@@ -478,6 +483,12 @@ impl Mechanics {
             set(self, rate[&u], SymbolKind::SpeedRate(i));
             self.speed_rates.push(rate[&u]);
             if let Some(&a) = accel.get(&u) {
+                self.symbols[a.0 as usize] = None;
+            }
+        }
+        // A coordinate made a specified has no second derivative any more.
+        for (q, a) in &accel {
+            if specified.contains(q) {
                 self.symbols[a.0 as usize] = None;
             }
         }

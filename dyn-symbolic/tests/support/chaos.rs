@@ -16,6 +16,7 @@ pub struct Chaos {
     pub rod: Body,
     pub plate: Body,
     pub kane: KanesMethod,
+    pub loads: Vec<Load>,
     /// `[theta, phi, omega, alpha, mA, mB, lB, w, h, g]`.
     pub symbols: [Expr; 10],
 }
@@ -56,5 +57,17 @@ pub fn chaos() -> Chaos {
     let kd = [omega - theta.dt(), alpha - phi.dt()];
     let mut kane = KanesMethod::new(&n, &[theta, phi], &[omega, alpha], &kd).unwrap();
     kane.kanes_equations(&[rod.clone(), plate.clone()], &loads).unwrap();
-    Chaos { n, a, no, bo, v_ao, v_bo, rod, plate, kane, symbols: [theta, phi, omega, alpha, ma, mb, lb, w, h, g] }
+    Chaos {
+        n,
+        a,
+        no,
+        bo,
+        v_ao,
+        v_bo,
+        rod,
+        plate,
+        kane,
+        loads: loads.to_vec(),
+        symbols: [theta, phi, omega, alpha, ma, mb, lb, w, h, g],
+    }
 }
