@@ -288,7 +288,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         self
     }
 
-    /// [`Model::complete_state`] after every accepted step and at every
+    /// [`Dynamics::complete_state`] after every accepted step and at every
     /// sample: the state projected back onto the constraints (on by default
     /// for constrained models, where it stops the drift PyDy's integration
     /// shows).
