@@ -87,7 +87,10 @@ rudy::model! {
 // The constrained equations reduced at run time from emitted matrices (the
 // default), and the same model with the dependent speeds eliminated
 // symbolically in the macro.
-carvallo_whipple!(CarvalloWhipple);
+carvallo_whipple!(
+    #[export]
+    CarvalloWhipple
+);
 carvallo_whipple!(
     #[symbolic_constraints]
     CarvalloWhippleSymbolic

@@ -6,6 +6,7 @@ use rudy::prelude::*;
 rudy::model! {
     /// A slender rod on a revolute joint with a plate on a second joint along
     /// the rod's axis.
+    #[export]
     pub struct ChaosPendulum;
     constants { mA, mB, lB, w, h, g }
     coordinates { theta, phi }

@@ -6,6 +6,7 @@ use rudy::prelude::*;
 
 rudy::model! {
     /// A mass under a spring, a damper, gravity and an external force.
+    #[export]
     pub struct MassSpringDamper;
     constants { m, k, c, g }
     coordinates { x }

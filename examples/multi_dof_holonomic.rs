@@ -7,6 +7,7 @@ use rudy::prelude::*;
 
 rudy::model! {
     /// Block, compound pendulum and simple pendulum with implicit kinematics.
+    #[export]
     pub struct MultiDof;
     constants { k, c, m_a, m_b, m_c, I_B_bo, l, k_T, g }
     coordinates { q1, q2, q3 }

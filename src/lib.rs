@@ -56,6 +56,7 @@ pub use dyn_runtime::nalgebra;
 #[cfg(feature = "viz")]
 pub use glam;
 
+pub mod export;
 pub mod models;
 /// The symbolic engine the `model!` macro derives with, at run time:
 /// expressions, frames, points, bodies, Kane's method (feature `symbolic`).

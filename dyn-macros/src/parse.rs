@@ -51,6 +51,8 @@ pub struct ModelAst {
     pub numeric_constraints: bool,
     /// `#[recursive]`: recursive dynamics for a tree of bodies (`tree.rs`).
     pub recursive: bool,
+    /// `#[export]`: the C, Octave, NumPy and LaTeX texts (`emit/export/`).
+    pub export: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -367,6 +369,9 @@ impl Parse for ModelAst {
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("recursive"));
         let recursive = attrs.len() != before;
+        let before = attrs.len();
+        attrs.retain(|a| !a.path().is_ident("export"));
+        let export = attrs.len() != before;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
             return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
@@ -386,6 +391,7 @@ impl Parse for ModelAst {
             tape_jacobian,
             numeric_constraints,
             recursive,
+            export,
         })
     }
 }

@@ -280,6 +280,8 @@ pub struct ModelPlan {
     pub outputs: Outputs,
     pub visuals: Visuals,
     pub unused: Vec<Unused>,
+    /// `#[export]`.
+    pub export: bool,
 }
 
 /// Schedules programs against one arena, folding closed subexpressions and
@@ -584,6 +586,7 @@ pub fn plan(
         outputs,
         visuals,
         unused,
+        export: ast.export,
     })
 }
 
@@ -910,6 +913,7 @@ impl ModelPlan {
             },
             unused: Vec::new(),
             layout,
+            export: false,
         }
     }
 

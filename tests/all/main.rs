@@ -9,6 +9,7 @@ mod reference;
 mod bicycle;
 mod bicycle_linear;
 mod closed_form;
+mod export;
 mod kane_levinson;
 mod kane_levinson_3_10;
 mod kane_levinson_3_15;

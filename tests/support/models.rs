@@ -48,7 +48,7 @@ carvallo_whipple!(
 rudy::n_link_pendulum_on_cart!(pub struct Cart1, 1);
 rudy::n_link_pendulum_on_cart!(pub struct Cart3, 3);
 rudy::n_link_pendulum_on_cart!(#[tape_jacobian] pub struct Cart3Tape, 3, true, true);
-rudy::n_link_pendulum_on_cart!(pub struct Cart10, 10);
+rudy::n_link_pendulum_on_cart!(#[export] pub struct Cart10, 10);
 rudy::multi_mass_spring_damper!(pub struct Springs1, 1);
 rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 rudy::n_body_pendulum_relative!(pub struct NBody2, 2);

@@ -12,11 +12,13 @@
 //!   `rhs_generic`;
 //! - `jacobian.rs`: `jacobian`, `linearize`;
 //! - `constraints.rs`: residuals and `complete_state`;
-//! - `outputs.rs`, `visuals.rs`, `lints.rs` (warnings for unused names).
+//! - `outputs.rs`, `visuals.rs`, `lints.rs` (warnings for unused names);
+//! - `export/`: `#[export]`'s C, Octave, NumPy and LaTeX texts.
 
 mod constraints;
 mod data;
 mod eval;
+mod export;
 mod jacobian;
 mod lints;
 mod outputs;
@@ -117,6 +119,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
     let summary = eval::summary(&cx);
     let data = data::structs(&cx);
     let lints = lints::unused(plan);
+    let exports = export::items(&cx);
     let (inherent, model) = (items.inherent, items.model);
     // A model of kinematics alone has no `rhs`: no `Model` implementation.
     let model_impl = if matches!(plan.dynamics, crate::plan::Dynamics::None) {
@@ -140,6 +143,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
         #[allow(non_snake_case, clippy::all, unused_variables, unused_mut, unused_parens, unused_assignments)]
         impl #name {
             #inherent
+            #exports
         }
 
         #model_impl

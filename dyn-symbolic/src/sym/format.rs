@@ -57,7 +57,7 @@ const GREEK: [&str; 24] = [
 
 /// `q1` -> `q_{1}`, `theta` -> `\theta`, `mA` -> `mA` (SymPy's rule: a name
 /// ending in digits has them as a subscript).
-fn latex_name(name: &str) -> String {
+pub fn latex_name(name: &str) -> String {
     let split = name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (base, digits) = name.split_at(split);
     let base = if GREEK.contains(&base) { format!("\\{base}") } else { base.to_string() };

@@ -15,7 +15,7 @@ mod symset;
 pub use collect::Collector;
 pub use diff::{evaluate, Derivation, Substitution};
 pub use expr::{Arena, Func, Id, MathError, Node, SymId};
-pub use format::Symbol;
+pub use format::{latex_name, Symbol};
 pub use fxhash::FxMap;
 pub use number::Number;
 pub use optimize::optimize;

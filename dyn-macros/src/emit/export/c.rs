@@ -1,0 +1,278 @@
+//! C99: a header and a source in the layout of PyDy's `CMatrixGenerator`
+//! (`evaluate(input_0, .., output_0, ..)` with inputs in the order
+//! coordinates, speeds, constants, specifieds), plus `rhs`, which solves for
+//! the state derivative as the Rust `rhs` does: the symbolic solve's program
+//! with its pivots checked (Cholesky of the evaluated mass matrix, else LU,
+//! where one vanishes), Cholesky for large models, and for velocity
+//! constraints Kane's saddle system `[M B^T; B 0]` by LU (the same
+//! accelerations as the Rust reduction). Fixed-size arrays on the stack;
+//! nothing but `math.h`.
+
+use super::{input_comment, Lang, Lines};
+use crate::plan::{Dynamics, ModelPlan};
+
+/// The statements assigning `q'`, `M` (row-major, mirrored) and `f`, and in
+/// the reduced form `B` and `B' u`, from `lines`.
+fn assign_eval(plan: &ModelPlan, lines: &Lines, reduced: bool) -> String {
+    let e = &plan.eval;
+    let nm = plan.layout.n_mass();
+    let mut out = String::new();
+    for (i, &id) in e.qdot.iter().enumerate() {
+        out.push_str(&format!("    qd[{i}] = {};\n", lines.root(id)));
+    }
+    for (r, row) in e.mass_matrix.iter().enumerate() {
+        for (s, &id) in row.iter().enumerate().skip(r) {
+            if plan.arena.is_zero(id) {
+                continue;
+            }
+            out.push_str(&format!("    mm[{}] = {};\n", r * nm + s, lines.root(id)));
+            if r != s {
+                out.push_str(&format!("    mm[{}] = mm[{}];\n", s * nm + r, r * nm + s));
+            }
+        }
+    }
+    for (i, &id) in e.forcing.iter().enumerate() {
+        out.push_str(&format!("    f[{i}] = {};\n", lines.root(id)));
+    }
+    if reduced {
+        let c = &plan.constraints;
+        let nu = plan.layout.n_speeds();
+        for (i, row) in c.b.iter().enumerate() {
+            for (j, &id) in row.iter().enumerate() {
+                if !plan.arena.is_zero(id) {
+                    out.push_str(&format!("    b[{}] = {};\n", i * nu + j, lines.root(id)));
+                }
+            }
+        }
+        for (i, &id) in c.b_dot_u.iter().enumerate() {
+            out.push_str(&format!("    bu[{i}] = {};\n", lines.root(id)));
+        }
+    }
+    out
+}
+
+/// `(void)x;` for every argument, so that `-Wextra` accepts a program that
+/// does not read one.
+const UNUSED: &str = "    (void)t; (void)x; (void)r; (void)p;\n";
+
+pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
+    let l = &plan.layout;
+    let (nq, nu, nm, nx, np, nr) = (l.nq(), l.n_speeds(), l.n_mass(), l.nx(), l.np(), l.nr());
+    let upper = prefix.to_uppercase();
+    let name = l.name.to_string();
+    let comment = input_comment(plan, " * ");
+    let header = format!(
+        "/* {name}: its equations of motion, exported by rudy's model! (#[export]).\n * C99, no allocation, nothing but math.h.\n *\n{comment} *\n * Arrays are indexed by position (names appear only here), matrices\n * row-major.\n */\n#ifndef {upper}_H\n#define {upper}_H\n\n#define {upper}_NQ {nq}\n#define {upper}_NU {nu}\n#define {upper}_NM {nm}\n#define {upper}_NX {nx}\n#define {upper}_NP {np}\n#define {upper}_NR {nr}\n\n/* M u' = f for the mass matrix's speeds and q' (PyDy's mass_matrix,\n * forcing; output_0[NM * NM], output_1[NM], output_2[NQ]), from\n * input_0 = q[NQ], input_1 = u[NU], input_2 = p[NP], input_3 = r[NR]. */\nvoid {prefix}_evaluate(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1, double *output_2);\n\n/* PyDy's mass_matrix_full and forcing_full for x = [q, u]:\n * output_0[NX * NX], output_1[NX]. */\nvoid {prefix}_evaluate_full(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1);\n\n/* The state derivative dx[NX] at time t, state x[NX], specifieds r[NR] and\n * constants p[NP]: 0, or 1 + the column where the mass matrix (then the\n * velocity constraints) has no pivot. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx);\n\n#endif\n"
+    );
+
+    let mut s = format!(
+        "/* {name}: exported by rudy's model! (#[export]); see {prefix}.h. */\n#include <math.h>\n#include \"{prefix}.h\"\n\n"
+    );
+    s.push_str(
+        "static inline double rudy_sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }\nstatic inline double rudy_heaviside(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? 0.0 : 0.5); }\n\n",
+    );
+    s.push_str(SOLVERS);
+    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
+    let eval_program = match &plan.dynamics {
+        Dynamics::Reduced { program } => program,
+        _ => &plan.eval.program,
+    };
+    let lines = Lines::new(plan, eval_program, Lang::C, "    ");
+    let (nc, nb) = (plan.constraints.b.len(), plan.constraints.b_dot_u.len());
+    let extra = if reduced { ", double *b, double *bu" } else { "" };
+    s.push_str(&format!(
+        "/* q', M (mirrored from its upper triangle) and f{}: the program rhs runs. */\nstatic void eval_x(double t, const double *x, const double *r, const double *p, double *qd,\n    double *mm, double *f{extra})\n{{\n{UNUSED}",
+        if reduced { ", B and B' u" } else { "" }
+    ));
+    s.push_str(&format!("    for (int i = 0; i < {}; ++i) mm[i] = 0.0;\n", nm * nm));
+    if reduced {
+        s.push_str(&format!("    for (int i = 0; i < {}; ++i) b[i] = 0.0;\n", nc * nu));
+    }
+    s.push_str(&lines.statements);
+    s.push_str(&assign_eval(plan, &lines, reduced));
+    s.push_str("}\n\n");
+
+    // The dependent speeds' rates from the independent accelerations
+    // (`#[symbolic_constraints]`).
+    let dependent = &plan.constraints.dependent_rates;
+    let nd = dependent.roots.len();
+    let dependent_slots: Vec<usize> = l.dependent_speeds.iter().map(|&d| nq + d).collect();
+    if nd > 0 {
+        let lines = Lines::new(plan, dependent, Lang::C, "    ");
+        s.push_str(&format!(
+            "static void dependent_rates(double t, const double *x, const double *r, const double *p, const double *ud,\n    double *out)\n{{\n{UNUSED}    (void)ud;\n{}",
+            lines.statements
+        ));
+        for (i, &id) in dependent.roots.iter().enumerate() {
+            s.push_str(&format!("    out[{i}] = {};\n", lines.root(id)));
+        }
+        s.push_str("}\n\n");
+    }
+    let mass_slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
+    let store = |s: &mut String, from: &str| {
+        for (k, slot) in mass_slots.iter().enumerate() {
+            s.push_str(&format!("    dx[{slot}] = {from}[{k}];\n"));
+        }
+        if nd > 0 {
+            s.push_str(&format!("    double rates[{nd}];\n    dependent_rates(t, x, r, p, {from}, rates);\n"));
+            for (k, slot) in dependent_slots.iter().enumerate() {
+                s.push_str(&format!("    dx[{slot}] = rates[{k}];\n"));
+            }
+        }
+    };
+
+    // The numeric solve: what `rhs` does for large models, and the symbolic
+    // solve's fallback.
+    let arrays = format!("    double qd[{}], mm[{}], f[{}];\n", nq.max(1), (nm * nm).max(1), nm.max(1));
+    if !reduced {
+        s.push_str(&format!(
+            "/* x' = [q', M^-1 f] from the evaluated M and f: Cholesky, LU when M is not\n * positive definite. */\nstatic int rhs_numeric(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    eval_x(t, x, r, p, qd, mm, f);\n    double work[{}];\n    int status = solve_symmetric({nm}, mm, f, work);\n    if (status) return status;\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n",
+            (nm * nm).max(1)
+        ));
+        store(&mut s, "f");
+        s.push_str("    return 0;\n}\n\n");
+    }
+
+    match &plan.dynamics {
+        Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
+            let lines = Lines::new(plan, program, Lang::C, "    ");
+            s.push_str(&format!(
+                "/* x' with u' from the symbolic LDL^T solve, and its pivots. */\nstatic void rhs_symbolic(double t, const double *x, const double *r, const double *p, double *dx,\n    double *piv)\n{{\n{UNUSED}{}",
+                lines.statements
+            ));
+            let slots = (0..nq).chain(mass_slots.iter().copied()).chain(dependent_slots.iter().copied());
+            let values = plan.eval.qdot.iter().chain(accelerations).chain(dependent_rates);
+            for (slot, &id) in slots.zip(values) {
+                s.push_str(&format!("    dx[{slot}] = {};\n", lines.root(id)));
+            }
+            for (k, &id) in pivots.iter().enumerate() {
+                s.push_str(&format!("    piv[{k}] = {};\n", lines.root(id)));
+            }
+            s.push_str(&format!(
+                "}}\n\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    double piv[{nm}];\n    rhs_symbolic(t, x, r, p, dx, piv);\n    for (int j = 0; j < {nm}; ++j) {{\n        /* A vanishing pivot: the pivoting solve decides. */\n        if (piv[j] == 0.0 || !isfinite(piv[j])) return rhs_numeric(t, x, r, p, dx);\n    }}\n    return 0;\n}}\n\n"
+            ));
+        }
+        Dynamics::Numeric => {
+            s.push_str(&format!(
+                "int {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    return rhs_numeric(t, x, r, p, dx);\n}}\n\n"
+            ));
+        }
+        Dynamics::Reduced { .. } => {
+            let n = nu + nc;
+            s.push_str(&format!(
+                "/* x' = [q', u']: Kane's equations over every speed with the velocity\n * constraints differentiated, [M B^T; B 0] [u'; lambda] = [f; -B' u], by LU. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    double b[{}], bu[{}];\n    eval_x(t, x, r, p, qd, mm, f, b, bu);\n    double a[{}], y[{n}];\n    for (int i = 0; i < {n}; ++i) {{\n        for (int j = 0; j < {n}; ++j) {{\n            double v = 0.0;\n            if (i < {nu} && j < {nu}) v = mm[i * {nu} + j];\n            else if (i >= {nu} && j < {nu}) v = b[(i - {nu}) * {nu} + j];\n            else if (i < {nu} && j >= {nu}) v = b[(j - {nu}) * {nu} + i];\n            a[i * {n} + j] = v;\n        }}\n        y[i] = i < {nu} ? f[i] : -bu[i - {nu}];\n    }}\n    int status = lu_solve({n}, a, y);\n    if (status) return status;\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n    for (int i = 0; i < {nu}; ++i) dx[{nq} + i] = y[i];\n    return 0;\n}}\n\n",
+                (nc * nu).max(1),
+                nb.max(1),
+                n * n
+            ));
+        }
+        Dynamics::None => {}
+    }
+
+    // PyDy's layout: inputs by kind, outputs M, f, q'.
+    let gather = "    double x[NX_];\n    for (int i = 0; i < NQ_; ++i) x[i] = input_0[i];\n    for (int i = 0; i < NU_; ++i) x[NQ_ + i] = input_1[i];\n";
+    let gather = gather.replace("NX_", &nx.to_string()).replace("NQ_", &nq.to_string()).replace("NU_", &nu.to_string());
+    let call_eval = if reduced {
+        format!(
+            "    double b[{}], bu[{}];\n    eval_x(0.0, x, input_3, input_2, qd, mm, f, b, bu);\n",
+            (nc * nu).max(1),
+            nb.max(1)
+        )
+    } else {
+        "    eval_x(0.0, x, input_3, input_2, qd, mm, f);\n".to_string()
+    };
+    s.push_str(&format!(
+        "void {prefix}_evaluate(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1, double *output_2)\n{{\n{gather}{arrays}{call_eval}    for (int i = 0; i < {}; ++i) output_0[i] = mm[i];\n    for (int i = 0; i < {nm}; ++i) output_1[i] = f[i];\n    for (int i = 0; i < {nq}; ++i) output_2[i] = qd[i];\n}}\n\n",
+        nm * nm
+    ));
+    // The full forms: identity for the explicit kinematics, M in the mass
+    // matrix's speeds, unit rows (and their rates) for eliminated speeds.
+    let eliminated = nu - nm;
+    let mut full = format!(
+        "void {prefix}_evaluate_full(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1)\n{{\n{gather}{arrays}{call_eval}    for (int i = 0; i < {}; ++i) output_0[i] = 0.0;\n    for (int i = 0; i < {nx}; ++i) {{ output_0[i * {nx} + i] = 1.0; output_1[i] = 0.0; }}\n    for (int i = 0; i < {nq}; ++i) output_1[i] = qd[i];\n",
+        nx * nx
+    );
+    let slots_list = mass_slots.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", ");
+    full.push_str(&format!(
+        "    static const int slot[{nm}] = {{{slots_list}}};\n    for (int a = 0; a < {nm}; ++a) {{\n        output_1[slot[a]] = f[a];\n        for (int c = 0; c < {nm}; ++c) output_0[slot[a] * {nx} + slot[c]] = mm[a * {nm} + c];\n    }}\n"
+    ));
+    if eliminated > 0 {
+        full.push_str(&format!("    double dx[{nx}];\n    if ({prefix}_rhs(0.0, x, input_3, input_2, dx) == 0) {{\n"));
+        for slot in &dependent_slots {
+            full.push_str(&format!("        output_1[{slot}] = dx[{slot}];\n"));
+        }
+        full.push_str("    }\n");
+    }
+    full.push_str("}\n");
+    s.push_str(&full);
+    (header, s)
+}
+
+/// The linear solves, as the Rust runtime writes them (`linalg.rs`).
+const SOLVERS: &str = r#"/* LU with partial pivoting of a[n * n] (row-major), solving a y = b in
+ * place: 0, or 1 + the column with no pivot. */
+static inline int lu_solve(int n, double *a, double *b)
+{
+    for (int col = 0; col < n; ++col) {
+        int p = col;
+        double best = fabs(a[col * n + col]);
+        for (int r = col + 1; r < n; ++r) {
+            double v = fabs(a[r * n + col]);
+            if (v > best) { best = v; p = r; }
+        }
+        if (!(best > 0.0) || !isfinite(best)) return col + 1;
+        if (p != col) {
+            for (int c = 0; c < n; ++c) { double s = a[p * n + c]; a[p * n + c] = a[col * n + c]; a[col * n + c] = s; }
+            double s = b[p]; b[p] = b[col]; b[col] = s;
+        }
+        double inv = 1.0 / a[col * n + col];
+        for (int r = col + 1; r < n; ++r) {
+            double factor = a[r * n + col] * inv;
+            if (factor != 0.0) {
+                for (int c = col + 1; c < n; ++c) a[r * n + c] -= factor * a[col * n + c];
+                b[r] -= factor * b[col];
+            }
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (int k = i + 1; k < n; ++k) s -= a[i * n + k] * b[k];
+        b[i] = s / a[i * n + i];
+    }
+    return 0;
+}
+
+/* Solves a y = b for a symmetric a: Cholesky (a physical mass matrix is
+ * positive definite) into work[n * n], else LU. */
+static inline int solve_symmetric(int n, double *a, double *b, double *work)
+{
+    int definite = 1;
+    for (int i = 0; i < n * n; ++i) work[i] = a[i];
+    for (int j = 0; j < n && definite; ++j) {
+        double d = work[j * n + j];
+        for (int k = 0; k < j; ++k) d -= work[j * n + k] * work[j * n + k];
+        if (!(d > 0.0) || !isfinite(d)) { definite = 0; break; }
+        double l = sqrt(d);
+        work[j * n + j] = l;
+        double inv = 1.0 / l;
+        for (int i = j + 1; i < n; ++i) {
+            double s = work[i * n + j];
+            for (int k = 0; k < j; ++k) s -= work[i * n + k] * work[j * n + k];
+            work[i * n + j] = s * inv;
+        }
+    }
+    if (!definite) return lu_solve(n, a, b);
+    for (int i = 0; i < n; ++i) {
+        double s = b[i];
+        for (int k = 0; k < i; ++k) s -= work[i * n + k] * b[k];
+        b[i] = s / work[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (int k = i + 1; k < n; ++k) s -= work[k * n + i] * b[k];
+        b[i] = s / work[i * n + i];
+    }
+    return 0;
+}
+
+"#;

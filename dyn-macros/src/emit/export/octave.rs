@@ -1,0 +1,93 @@
+//! Octave/MATLAB: `[M, F, qd] = name_eval(q, u, p, r)` (the mass matrix's
+//! speeds, as PyDy's `OctaveMatrixGenerator` evaluates matrices) and `dx =
+//! name_rhs(t, x, r, p)` for `ode45(@(t, x) name_rhs(t, x, r, p), ..)`,
+//! solving with the backslash (and Kane's saddle system for velocity
+//! constraints). One function per file, as Octave and MATLAB load them.
+
+use super::{input_comment, Lang, Lines};
+use crate::plan::{Dynamics, ModelPlan};
+
+/// The program's statements and the assignments of `qd`, `M`, `F` (and
+/// `B`, `Bu`), 1-based.
+fn body(plan: &ModelPlan) -> String {
+    let l = &plan.layout;
+    let (nq, nu, nm) = (l.nq(), l.n_speeds(), l.n_mass());
+    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
+    let program = match &plan.dynamics {
+        Dynamics::Reduced { program } => program,
+        _ => &plan.eval.program,
+    };
+    let lines = Lines::new(plan, program, Lang::Octave, "    ");
+    let nc = plan.constraints.b.len();
+    let mut s = format!("    qd = zeros({nq}, 1);\n    M = zeros({nm}, {nm});\n    F = zeros({nm}, 1);\n");
+    if reduced {
+        s.push_str(&format!("    B = zeros({nc}, {nu});\n    Bu = zeros({nc}, 1);\n"));
+    }
+    s.push_str(&lines.statements);
+    let e = &plan.eval;
+    for (i, &id) in e.qdot.iter().enumerate() {
+        s.push_str(&format!("    qd({}) = {};\n", i + 1, lines.root(id)));
+    }
+    for (r, row) in e.mass_matrix.iter().enumerate() {
+        for (c, &id) in row.iter().enumerate().skip(r) {
+            if !plan.arena.is_zero(id) {
+                s.push_str(&format!("    M({}, {}) = {};\n", r + 1, c + 1, lines.root(id)));
+                if r != c {
+                    s.push_str(&format!("    M({}, {}) = M({}, {});\n", c + 1, r + 1, r + 1, c + 1));
+                }
+            }
+        }
+    }
+    for (i, &id) in e.forcing.iter().enumerate() {
+        s.push_str(&format!("    F({}) = {};\n", i + 1, lines.root(id)));
+    }
+    if reduced {
+        for (i, row) in plan.constraints.b.iter().enumerate() {
+            for (j, &id) in row.iter().enumerate() {
+                if !plan.arena.is_zero(id) {
+                    s.push_str(&format!("    B({}, {}) = {};\n", i + 1, j + 1, lines.root(id)));
+                }
+            }
+        }
+        for (i, &id) in plan.constraints.b_dot_u.iter().enumerate() {
+            s.push_str(&format!("    Bu({}) = {};\n", i + 1, lines.root(id)));
+        }
+    }
+    s
+}
+
+pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
+    let l = &plan.layout;
+    let (nq, nu, nx) = (l.nq(), l.n_speeds(), l.nx());
+    let name = l.name.to_string();
+    let comment = input_comment(plan, "% ");
+    let program = body(plan);
+    let eval = format!(
+        "function [M, F, qd] = {prefix}_eval(q, u, p, r)\n% function [M, F, qd] = {prefix}_eval(q, u, p, r)\n%\n% {name}: M u' = f for the mass matrix's speeds and q', exported by rudy's\n% model! (#[export]).\n%\n{comment}    if nargin < 4\n        r = [];\n    end\n    x = [q(:); u(:)];\n    t = 0.0;\n{program}end\n"
+    );
+    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
+    let nc = plan.constraints.b.len();
+    let slots: Vec<String> = l.mass_speeds.iter().map(|&i| (nq + i + 1).to_string()).collect();
+    let dependent = &plan.constraints.dependent_rates;
+    let solve = if reduced {
+        format!("    y = [M, B'; B, zeros({nc}, {nc})] \\ [F; -Bu];\n    dx = [qd; y(1:{nu})];\n")
+    } else {
+        let mut s = format!(
+            "    ud = M \\ F;\n    dx = zeros({nx}, 1);\n    dx(1:{nq}) = qd;\n    dx([{}]) = ud;\n",
+            slots.join(", ")
+        );
+        if !dependent.roots.is_empty() {
+            let lines = Lines::new(plan, dependent, Lang::Octave, "    ");
+            s.push_str(&lines.statements);
+            for (k, (&d, &id)) in l.dependent_speeds.iter().zip(&dependent.roots).enumerate() {
+                let _ = k;
+                s.push_str(&format!("    dx({}) = {};\n", nq + d + 1, lines.root(id)));
+            }
+        }
+        s
+    };
+    let rhs = format!(
+        "function dx = {prefix}_rhs(t, x, r, p)\n% function dx = {prefix}_rhs(t, x, r, p)\n%\n% {name}: the state derivative at time t, state x (coordinates, then\n% speeds), specifieds r and constants p, exported by rudy's model!\n% (#[export]). With ode45: ode45(@(t, x) {prefix}_rhs(t, x, r, p), tspan, x0).\n%\n{comment}{program}{solve}end\n"
+    );
+    (eval, rhs)
+}
