@@ -79,3 +79,12 @@ fn scale(bencher: divan::Bencher, name: &str) {
     let input = tokens(name);
     bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
 }
+
+/// The example models that carry `#[export]`, with it and without: what the
+/// C, Octave, NumPy and LaTeX texts add to an expansion.
+#[divan::bench(args = ["chaos_pendulum", "carvallo_whipple", "multi_dof_holonomic"])]
+fn expand_without_export(bencher: divan::Bencher, name: &str) {
+    let src = sources::model_source(name).replacen("#[export]", "", 1);
+    let input: TokenStream = src.parse().unwrap();
+    bencher.bench_local(|| expand::expand(divan::black_box(input.clone())));
+}

@@ -219,7 +219,7 @@ fn exported_numpy_gives_pydys_values_and_odeint_follows_pydys_trajectory() {
         let dir = folder(&case, "python");
         let (nx, nr) = (case.states.len(), case.specifieds.len());
         let script = format!(
-            "import sys\nsys.path.insert(0, {dir:?})\nimport numpy as np\nimport {prefix} as m\nfor line in sys.stdin:\n    v = [float(s) for s in line.split()]\n    x, r, p = v[:{nx}], v[{nx}:{nx} + {nr}], v[{nx} + {nr}:]\n    out = list(m.rhs(np.array(x), 0.0, np.array(r), np.array(p)))\n    out += list(m.mass_matrix_full(x, r, p).ravel()) + list(m.forcing_full(x, r, p))\n    print(' '.join(repr(float(o)) for o in out))\n",
+            "import sys\nsys.path.insert(0, {dir:?})\nimport numpy as np\nimport {prefix} as m\nfor line in sys.stdin:\n    v = [float(s) for s in line.split()]\n    x, r, p = v[:{nx}], v[{nx}:{nx} + {nr}], v[{nx} + {nr}:]\n    out = list(m.rhs(np.array(x), 0.0, np.array(r), np.array(p)) if r else m.rhs(np.array(x), 0.0, np.array(p)))\n    out += list(m.mass_matrix_full(x, r, p).ravel()) + list(m.forcing_full(x, r, p))\n    print(' '.join(repr(float(o)) for o in out))\n",
             dir = dir.display().to_string(),
             prefix = case.prefix,
         );
@@ -237,9 +237,10 @@ fn exported_numpy_gives_pydys_values_and_odeint_follows_pydys_trajectory() {
         let s = reorder(&r["specifieds"], &nums(&t["specifieds"]), case.specifieds);
         let times = nums(&t["times"]);
         let script = format!(
-            "import sys\nsys.path.insert(0, {dir:?})\nimport numpy as np\nfrom scipy.integrate import odeint\nimport {prefix} as m\nx = odeint(m.rhs, np.array({x0:?}), np.array({times:?}), args=(np.array({s:?}), np.array({p:?})), rtol=1e-12, atol=1e-12)\nfor row in x:\n    print(' '.join(repr(float(v)) for v in row))\n",
+            "import sys\nsys.path.insert(0, {dir:?})\nimport numpy as np\nfrom scipy.integrate import odeint\nimport {prefix} as m\nargs = (np.array({s:?}), np.array({p:?})) if {nr} else (np.array({p:?}),)\nx = odeint(m.rhs, np.array({x0:?}), np.array({times:?}), args=args, rtol=1e-12, atol=1e-12)\nfor row in x:\n    print(' '.join(repr(float(v)) for v in row))\n",
             dir = dir.display().to_string(),
             prefix = case.prefix,
+            nr = case.specifieds.len(),
         );
         let output = run(Command::new(&py).args(["-c", &script]), "");
         for (k, (line, want)) in output.lines().zip(t["states"].as_array().unwrap()).enumerate() {

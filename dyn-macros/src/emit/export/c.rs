@@ -4,9 +4,9 @@
 //! the state derivative as the Rust `rhs` does: the symbolic solve's program
 //! with its pivots checked (Cholesky of the evaluated mass matrix, else LU,
 //! where one vanishes), Cholesky for large models, and for velocity
-//! constraints Kane's saddle system `[M B^T; B 0]` by LU (the same
-//! accelerations as the Rust reduction). Fixed-size arrays on the stack;
-//! nothing but `math.h`.
+//! constraints the reduction to the independent speeds (`T^T M T`, the
+//! runtime's `ConstrainedSolver`). Fixed-size arrays on the stack; nothing
+//! but `math.h`.
 
 use super::{input_comment, Lang, Lines};
 use crate::plan::{Dynamics, ModelPlan};
@@ -158,12 +158,20 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
             ));
         }
         Dynamics::Reduced { .. } => {
-            let n = nu + nc;
+            let ind = l.independent_speeds();
+            let dep = &l.dependent_speeds;
+            let ni = ind.len();
+            let list = |v: &[usize]| v.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(", ");
             s.push_str(&format!(
-                "/* x' = [q', u']: Kane's equations over every speed with the velocity\n * constraints differentiated, [M B^T; B 0] [u'; lambda] = [f; -B' u], by LU. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    double b[{}], bu[{}];\n    eval_x(t, x, r, p, qd, mm, f, b, bu);\n    double a[{}], y[{n}];\n    for (int i = 0; i < {n}; ++i) {{\n        for (int j = 0; j < {n}; ++j) {{\n            double v = 0.0;\n            if (i < {nu} && j < {nu}) v = mm[i * {nu} + j];\n            else if (i >= {nu} && j < {nu}) v = b[(i - {nu}) * {nu} + j];\n            else if (i < {nu} && j >= {nu}) v = b[(j - {nu}) * {nu} + i];\n            a[i * {n} + j] = v;\n        }}\n        y[i] = i < {nu} ? f[i] : -bu[i - {nu}];\n    }}\n    int status = lu_solve({n}, a, y);\n    if (status) return status;\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n    for (int i = 0; i < {nu}; ++i) dx[{nq} + i] = y[i];\n    return 0;\n}}\n\n",
+                "/* x' = [q', u']: Kane's equations over every speed reduced to the\n * independent ones with the velocity constraints B u' = -B' u, as the Rust\n * rhs does: C = -B_d^-1 B_i, T = [I; C], T^T M T u_i' = T^T (f - M w) with\n * w = B_d^-1 (-B' u) in the dependent speeds. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    double b[{}], bu[{}];\n    eval_x(t, x, r, p, qd, mm, f, b, bu);\n    static const int ind[{ni}] = {{{}}}, dep[{nc}] = {{{}}};\n    double bd[{}], c[{}], g[{nc}], col[{nc}], w[{}], red[{}], y[{ni}], rest[{nu}];\n    int bd_piv[{nc}], red_piv[{ni}];\n    for (int i = 0; i < {nc}; ++i) for (int j = 0; j < {nc}; ++j) bd[i * {nc} + j] = b[i * {nu} + dep[j]];\n    int status = lu_factor({nc}, bd, bd_piv);\n    if (status) return {nu} + status;\n    for (int k = 0; k < {ni}; ++k) {{\n        for (int i = 0; i < {nc}; ++i) col[i] = -b[i * {nu} + ind[k]];\n        lu_solve_factored({nc}, bd, bd_piv, col);\n        for (int i = 0; i < {nc}; ++i) c[i * {ni} + k] = col[i];\n    }}\n    for (int i = 0; i < {nc}; ++i) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[dep[i] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[dep[i] * {nu} + dep[j]] * c[j * {ni} + k];\n        w[i * {ni} + k] = v;\n    }}\n    for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[ind[a] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n        red[a * {ni} + k] = v;\n    }}\n    int definite = !cholesky_factor({ni}, red);\n    if (!definite) {{\n        for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n            double v = mm[ind[a] * {nu} + ind[k]];\n            for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n            red[a * {ni} + k] = v;\n        }}\n        status = lu_factor({ni}, red, red_piv);\n        if (status) return ind[status - 1] + 1;\n    }}\n    for (int i = 0; i < {nc}; ++i) g[i] = -bu[i];\n    lu_solve_factored({nc}, bd, bd_piv, g);\n    for (int r2 = 0; r2 < {nu}; ++r2) {{\n        rest[r2] = f[r2];\n        for (int i = 0; i < {nc}; ++i) rest[r2] -= mm[r2 * {nu} + dep[i]] * g[i];\n    }}\n    for (int a = 0; a < {ni}; ++a) {{\n        y[a] = rest[ind[a]];\n        for (int i = 0; i < {nc}; ++i) y[a] += c[i * {ni} + a] * rest[dep[i]];\n    }}\n    if (definite) cholesky_solve_factored({ni}, red, y); else lu_solve_factored({ni}, red, red_piv, y);\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n    for (int k = 0; k < {ni}; ++k) dx[{nq} + ind[k]] = y[k];\n    for (int i = 0; i < {nc}; ++i) {{\n        double v = g[i];\n        for (int k = 0; k < {ni}; ++k) v += c[i * {ni} + k] * y[k];\n        dx[{nq} + dep[i]] = v;\n    }}\n    return 0;\n}}\n\n",
                 (nc * nu).max(1),
                 nb.max(1),
-                n * n
+                list(&ind),
+                list(dep),
+                nc * nc,
+                nc * ni,
+                nc * ni,
+                ni * ni,
             ));
         }
         Dynamics::None => {}
@@ -242,36 +250,86 @@ static inline int lu_solve(int n, double *a, double *b)
     return 0;
 }
 
+/* LU with partial pivoting in place (L below the diagonal, unit; U on and
+ * above), the row swaps in piv: 0, or 1 + the column with no pivot. */
+static inline int lu_factor(int n, double *a, int *piv)
+{
+    for (int col = 0; col < n; ++col) {
+        int p = col;
+        double best = fabs(a[col * n + col]);
+        for (int r = col + 1; r < n; ++r) {
+            if (fabs(a[r * n + col]) > best) { best = fabs(a[r * n + col]); p = r; }
+        }
+        piv[col] = p;
+        if (!(best > 0.0) || !isfinite(best)) return col + 1;
+        for (int c = 0; c < n; ++c) { double s = a[p * n + c]; a[p * n + c] = a[col * n + c]; a[col * n + c] = s; }
+        double inv = 1.0 / a[col * n + col];
+        for (int r = col + 1; r < n; ++r) {
+            double factor = a[r * n + col] * inv;
+            a[r * n + col] = factor;
+            if (factor != 0.0) {
+                for (int c = col + 1; c < n; ++c) a[r * n + c] -= factor * a[col * n + c];
+            }
+        }
+    }
+    return 0;
+}
+
+/* Solves with lu_factor's factors, in place. */
+static inline void lu_solve_factored(int n, const double *lu, const int *piv, double *b)
+{
+    for (int i = 0; i < n; ++i) {
+        double s = b[i]; b[i] = b[piv[i]]; b[piv[i]] = s;
+        for (int k = 0; k < i; ++k) b[i] -= lu[i * n + k] * b[k];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k) b[i] -= lu[i * n + k] * b[k];
+        b[i] /= lu[i * n + i];
+    }
+}
+
+/* The lower Cholesky factor of a (in place): 0, or 1 when a is not
+ * positive definite. */
+static inline int cholesky_factor(int n, double *a)
+{
+    for (int j = 0; j < n; ++j) {
+        double d = a[j * n + j];
+        for (int k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
+        if (!(d > 0.0) || !isfinite(d)) return 1;
+        double l = sqrt(d);
+        a[j * n + j] = l;
+        double inv = 1.0 / l;
+        for (int i = j + 1; i < n; ++i) {
+            double s = a[i * n + j];
+            for (int k = 0; k < j; ++k) s -= a[i * n + k] * a[j * n + k];
+            a[i * n + j] = s * inv;
+        }
+    }
+    return 0;
+}
+
+/* Solves L L^T y = b in place. */
+static inline void cholesky_solve_factored(int n, const double *l, double *b)
+{
+    for (int i = 0; i < n; ++i) {
+        double s = b[i];
+        for (int k = 0; k < i; ++k) s -= l[i * n + k] * b[k];
+        b[i] = s / l[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (int k = i + 1; k < n; ++k) s -= l[k * n + i] * b[k];
+        b[i] = s / l[i * n + i];
+    }
+}
+
 /* Solves a y = b for a symmetric a: Cholesky (a physical mass matrix is
  * positive definite) into work[n * n], else LU. */
 static inline int solve_symmetric(int n, double *a, double *b, double *work)
 {
-    int definite = 1;
     for (int i = 0; i < n * n; ++i) work[i] = a[i];
-    for (int j = 0; j < n && definite; ++j) {
-        double d = work[j * n + j];
-        for (int k = 0; k < j; ++k) d -= work[j * n + k] * work[j * n + k];
-        if (!(d > 0.0) || !isfinite(d)) { definite = 0; break; }
-        double l = sqrt(d);
-        work[j * n + j] = l;
-        double inv = 1.0 / l;
-        for (int i = j + 1; i < n; ++i) {
-            double s = work[i * n + j];
-            for (int k = 0; k < j; ++k) s -= work[i * n + k] * work[j * n + k];
-            work[i * n + j] = s * inv;
-        }
-    }
-    if (!definite) return lu_solve(n, a, b);
-    for (int i = 0; i < n; ++i) {
-        double s = b[i];
-        for (int k = 0; k < i; ++k) s -= work[i * n + k] * b[k];
-        b[i] = s / work[i * n + i];
-    }
-    for (int i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (int k = i + 1; k < n; ++k) s -= work[k * n + i] * b[k];
-        b[i] = s / work[i * n + i];
-    }
+    if (cholesky_factor(n, work)) return lu_solve(n, a, b);
+    cholesky_solve_factored(n, work, b);
     return 0;
 }
 

@@ -103,7 +103,7 @@ pub fn module(plan: &ModelPlan, prefix: &str) -> String {
         body
     };
     s.push_str(&format!(
-        "def rhs(x, t, r=None, p=None):\n    \"\"\"dx/dt at state x and time t, with specifieds r (an array, a function\n    r(x, t), or None for zeros) and constants p: PyDy's generated rhs.\"\"\"\n    x, r, p = _inputs(x, t, r, p)\n{solve}\n\n"
+        "def rhs(x, t, *args):\n    \"\"\"dx/dt at state x and time t: PyDy's generated rhs(x, t, r, p), or\n    rhs(x, t, p) for a model without specifieds. r is an array, a function\n    r(x, t) or None (zeros); p the constants.\"\"\"\n    if len(args) == 1 and NR == 0:\n        r, p = None, args[0]\n    else:\n        r, p = args\n    x, r, p = _inputs(x, t, r, p)\n{solve}\n\n"
     ));
     s.push_str(&format!(
         "def mass_matrix_full(x, r, p):\n    \"\"\"PyDy's mass_matrix_full for x = [q, u].\"\"\"\n    out = np.eye(NX)\n    m = mass_matrix(x, r, p)\n    for a, sa in enumerate(_MASS_SLOTS):\n        for c, sc in enumerate(_MASS_SLOTS):\n            out[sa, sc] = m[a, c]\n    return out\n\n\ndef forcing_full(x, r, p):\n    \"\"\"PyDy's forcing_full for x = [q, u].\"\"\"\n    x, r, p = _inputs(x, 0.0, r, p)\n    {parts} = _eval(0.0, x, r, p)\n    out = np.zeros(NX)\n    out[:NQ] = qd\n    out[_MASS_SLOTS] = f\n{}    return out\n",
