@@ -321,3 +321,87 @@ fn render(katex: &Path, name: &str, tex: &str) {
     let out = run(Command::new("node").args(["-e", &script]), &input);
     assert_eq!(out.trim(), blocks.len().to_string(), "{name}");
 }
+
+rudy::model! {
+    /// A pendulum whose constants are named as other languages' keywords
+    /// and built-ins: `int` (C), `lambda` (Python), `end` (Octave).
+    #[export]
+    pub struct Keywords;
+    constants { int, lambda, end }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(lambda * A.x);
+    P.v2pt_theory(O, N, A);
+    Particle::new(P, int);
+    gravity(-end * N.y);
+}
+
+/// Names that are keywords elsewhere stay names: the C compiles, the
+/// module imports, Octave runs, and each gives the closed form
+/// `u' = -(g / l) cos q` (mass `int`, length `lambda`, gravity `end`).
+#[test]
+fn names_that_are_keywords_elsewhere_need_no_renaming() {
+    let case = Case {
+        prefix: "keywords",
+        files: Keywords::EXPORTS,
+        states: &Keywords::STATE_NAMES,
+        constants: &Keywords::CONSTANT_NAMES,
+        specifieds: &Keywords::SPECIFIED_NAMES,
+        reference: "",
+        full: false,
+        nq: 1,
+        mass_slots: vec![1],
+    };
+    let (q, u, m, l, g) = (0.4, -1.3, 2.0, 0.7, 9.81);
+    let want = [u, -(g / l) * f64::cos(q)];
+    let check = |what: &str, output: &str| {
+        let got: Vec<f64> = output.split_whitespace().map(|v| v.parse().unwrap()).collect();
+        for (i, (a, b)) in got.iter().zip(want).enumerate() {
+            assert!((a - b).abs() < 1e-14, "{what}: dx[{i}] = {a}, closed form {b}");
+        }
+        assert_eq!(got.len(), 2, "{what}: {output}");
+    };
+    if available("cc", Command::new("cc").arg("--version")) {
+        let dir = folder(&case, "c");
+        std::fs::write(
+            dir.join("driver.c"),
+            format!("#include <stdio.h>\n#include \"keywords.h\"\nint main(void) {{ double x[2] = {{{q:e}, {u:e}}}, p[3] = {{{m:e}, {l:e}, {g:e}}}, r[1] = {{0}}, dx[2]; if (keywords_rhs(0.0, x, r, p, dx)) return 1; printf(\"%.17g %.17g\\n\", dx[0], dx[1]); return 0; }}\n"),
+        )
+        .unwrap();
+        let exe = dir.join("driver");
+        let out = Command::new("cc")
+            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
+            .arg(&exe)
+            .arg(dir.join("driver.c"))
+            .arg(dir.join("keywords.c"))
+            .arg("-lm")
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        check("C", &run(&mut Command::new(&exe), ""));
+    }
+    let py = python();
+    if available("Python with NumPy", Command::new(&py).args(["-c", "import numpy"])) {
+        let dir = folder(&case, "python");
+        let script = format!(
+            "import sys\nsys.path.insert(0, {:?})\nimport keywords as k\nprint(' '.join(repr(float(v)) for v in k.rhs([{q:e}, {u:e}], 0.0, [{m:e}, {l:e}, {g:e}])))\n",
+            dir.display().to_string()
+        );
+        check("NumPy", &run(Command::new(&py).args(["-c", &script]), ""));
+    }
+    if available("octave-cli", Command::new("octave-cli").args(["--eval", "1;"])) {
+        let dir = folder(&case, "octave");
+        let script = format!(
+            "addpath('{}'); printf('%.17g ', keywords_rhs(0, [{q:e}; {u:e}], [], [{m:e}; {l:e}; {g:e}])); printf('\\n');",
+            dir.display()
+        );
+        check(
+            "Octave",
+            &run(Command::new("octave-cli").args(["--no-window-system", "--quiet", "--eval", &script]), ""),
+        );
+    }
+}
