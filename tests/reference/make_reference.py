@@ -21,6 +21,8 @@ It writes, next to this script:
   velocities, kinetic energy, mass matrix and forcing at seeded points.
 * ``bicycle_fr.json`` -- SymPy's fr and frstar of the seed's bicycle (1.12)
   at the points of ``pydy/bicycle.json``.
+* ``rocket_car.json`` -- the seed's rocket car (1.18): its extended Kane's
+  equations two ways in SymPy, at seeded points.
 * ``nbody2.json``     -- PyDy documentation example 1.20 (3D n-body pendulum)
   for n = 2, without collisions, as ``rudy::n_body_pendulum!`` writes it.
 
@@ -1092,6 +1094,186 @@ def bicycle_fr():
     }
 
 
+def rocket_car_model():
+    """The seed's rocket car (1.18): frames, points, the rolling constraints
+    solved with linsolve, as the seed writes them."""
+    N = me.ReferenceFrame("N")
+    q1, q2, q3, q4, q5, q6, q7, q8 = me.dynamicsymbols("q1:9")
+    A2 = N.orientnew("A_2", "Axis", [q3, N.z])
+    A1 = A2.orientnew("A_1", "Axis", [q4, A2.z])
+    B1 = A1.orientnew("B_1", "Axis", [q5, A1.y])
+    B2 = A1.orientnew("B_2", "Axis", [q6, A1.y])
+    B3 = A2.orientnew("B_3", "Axis", [q7, A2.y])
+    B4 = A2.orientnew("B_4", "Axis", [q8, A2.y])
+    t = me.dynamicsymbols._t
+    O = me.Point("O")
+    O.set_vel(N, 0)
+    L, l, a, b, r1, r2 = sm.symbols("L, l, a, b, r_1, r_2")
+    Q = O.locatenew("Q", q1 * N.x + q2 * N.y)
+    P = Q.locatenew("P", L * -A2.x)
+    C = P.locatenew("C", l * A2.x)
+    Q.set_vel(N, Q.pos_from(O).dt(N))
+    P.v2pt_theory(Q, N, A2)
+    C.v2pt_theory(P, N, A2)
+    u1, u2 = me.dynamicsymbols("u_1:3")
+    z1 = sm.Eq(u1, A1.ang_vel_in(A2).dot(A1.z))
+    z2 = sm.Eq(u2, Q.vel(N).dot(A1.x))
+    u = sm.trigsimp(sm.solve([z1, z2], A1.ang_vel_in(A2).dot(A1.z), Q.vel(N).dot(A1.x)))
+    cons = []
+    for center_of, frame, wheel, offset, radius in [
+        (Q, A1, B1, a * A1.y, r1), (Q, A1, B2, -a * A1.y, r1), (P, A2, B3, b * A2.y, r2), (P, A2, B4, -b * A2.y, r2),
+    ]:
+        center = center_of.locatenew("center", offset)
+        center.v2pt_theory(center_of, N, frame)
+        ground = center.locatenew("ground", radius * -frame.z)
+        ground.v2pt_theory(center, N, wheel)
+        cons.append([me.dot(ground.vel(N).simplify(), uv).simplify().subs(u) for uv in frame])
+    eqs = [cons[0][0], cons[0][1], cons[1][0], cons[2][0], cons[2][1], cons[3][0],
+           A1.ang_vel_in(A2).dot(A1.z) - u1, Q.vel(N).dot(A1.x) - u2]
+    qd = [qi.diff(t) for qi in (q1, q2, q3, q4, q5, q6, q7, q8)]
+    solution = sm.linsolve(eqs, qd)
+    soldict = dict(zip(qd, [sm.simplify(v) for v in list(solution.args[0])]))
+    return dict(N=N, A1=A1, A2=A2, B=[B1, B2, B3, B4], Q=Q, P=P, C=C, q=[q1, q2, q3, q4, q5, q6, q7, q8],
+                u=[u1, u2], consts=dict(L=L, l=l, a=a, b=b, r1=r1, r2=r2), soldict=soldict, t=t)
+
+
+def rocket_car():
+    """The rocket car's extended Kane's equations two ways, which must agree:
+    (1) the seed's steps (1.18.4-1.18.14) with the gyrostats' internal
+    inertia forces reconstructed from Kane & Levinson's formula (the seed's
+    code for them does not parse), and (2) SymPy's KanesMethod with each
+    wheel a massless rigid body of axial inertia J, the rocket a particle of
+    mass m(t) and the thrust a force m'(t) C(t) (-A2.x) at P. At seeded
+    points: q', the mass matrix and forcing of M u' = f, and u'."""
+    c = rocket_car_model()
+    N, A1, A2, Q, P, C, t = c["N"], c["A1"], c["A2"], c["Q"], c["P"], c["C"], c["t"]
+    B1, B2, B3, B4 = c["B"]
+    q1, q2, q3, q4, q5, q6, q7, q8 = c["q"]
+    u1, u2 = c["u"]
+    soldict = c["soldict"]
+    L, l, a, b, r1, r2 = [c["consts"][k] for k in ("L", "l", "a", "b", "r1", "r2")]
+    M1, M2 = sm.symbols("M_1, M_2")
+    m = me.dynamicsymbols("m")
+    Cth = me.dynamicsymbols("C")
+    I1x, I1y, I1z = sm.symbols("I_{1_x}, I_{1_y}, I_{1_z}")
+    I2x, I2y, I2z = sm.symbols("I_{2_x}, I_{2_y}, I_{2_z}")
+    J1, J2 = sm.symbols("J_1, J_2")
+    I1 = me.inertia(A1, I1x, I1y, I1z)
+    I2 = me.inertia(A2, I2x, I2y, I2z)
+    ud = [u1.diff(t), u2.diff(t)]
+
+    # (1) The seed's steps.
+    N_v_Q = Q.vel(N).subs(soldict).express(A1).simplify()
+    N_v_P = P.vel(N).subs(soldict).express(A2).simplify()
+    N_v_C = C.vel(N).subs(soldict).express(A2).simplify()
+    N_w_A1 = A1.ang_vel_in(N).subs(soldict).express(A1).simplify()
+    N_w_A2 = A2.ang_vel_in(N).subs(soldict).express(A2).simplify()
+    V_Q = [N_v_Q.diff(ui, N) for ui in (u1, u2)]
+    V_P = [N_v_P.diff(ui, N) for ui in (u1, u2)]
+    V_C = [N_v_C.diff(ui, N) for ui in (u1, u2)]
+    w_A1 = [N_w_A1.diff(ui, N) for ui in (u1, u2)]
+    w_A2 = [N_w_A2.diff(ui, N) for ui in (u1, u2)]
+    N_a_P = N_v_P.dt(N).subs(soldict)
+    N_a_C = N_v_C.dt(N).subs(soldict)
+    N_a_Q = N_v_Q.dt(N).subs(soldict)
+    N_aa_A1 = N_w_A1.dt(N).subs(soldict)
+    N_aa_A2 = N_w_A2.dt(N).subs(soldict)
+    Fstar_G1, Tstar_G1 = -M1 * N_a_Q, -(N_aa_A1.dot(I1) + me.cross(N_w_A1, I1.dot(N_w_A1)))
+    Fstar_G2, Tstar_G2 = -M2 * N_a_C, -(N_aa_A2.dot(I2) + me.cross(N_w_A2, I2.dot(N_w_A2)))
+    Fstar_P = -m * N_a_P
+
+    def gyrostat_internal(J, w, frame, rotor_rates, r):
+        """Kane & Levinson: -J {w_r . [q_k'' g1 + q_k' (w3 g2 - w2 g3)] +
+        C_kr (w1' + q_k'')} for each rotor k of axis g1 = frame.y, with
+        (g1, g2, g3) = (y, z, x) and w_i = w . g_i."""
+        g1, g2, g3 = frame.y, frame.z, frame.x
+        w1, w2, w3 = w.dot(g1), w.dot(g2), w.dot(g3)
+        total = 0
+        for qk in rotor_rates:
+            qkd = soldict[qk.diff(t)]
+            qkdd = qkd.diff(t).subs(soldict)
+            Ckr = qkd.diff(c["u"][r])
+            total += -J * (w_A_r(frame, r).dot(qkdd * g1 + qkd * (w3 * g2 - w2 * g3))
+                           + Ckr * ((w1.diff(t)).subs(soldict) + qkdd))
+        return total
+
+    def w_A_r(frame, r):
+        return (w_A1 if frame is A1 else w_A2)[r]
+
+    fstar = []
+    for r in range(2):
+        G1 = V_Q[r].dot(Fstar_G1) + w_A1[r].dot(Tstar_G1) + gyrostat_internal(J1, N_w_A1, A1, [q5, q6], r)
+        G2 = V_C[r].dot(Fstar_G2) + w_A2[r].dot(Tstar_G2) + gyrostat_internal(J2, N_w_A2, A2, [q7, q8], r)
+        Pr = V_P[r].dot(Fstar_P)
+        fstar.append(G1 + G2 + Pr)
+    fprime = [V_P[r].dot(-Cth * A2.x) * m.diff(t) for r in range(2)]
+    kane_seed = [sm.expand((fstar[r] + fprime[r]).subs(soldict)) for r in range(2)]
+
+    # (2) KanesMethod: wheels as massless rigid bodies of axial inertia J.
+    bodies = [me.RigidBody("G1", Q, A1, M1, (I1, Q)), me.RigidBody("G2", C, A2, M2, (I2, C)),
+              me.Particle("Pm", P, m)]
+    for wheel, J, center_of, frame, offset in [(B1, J1, Q, A1, a * A1.y), (B2, J1, Q, A1, -a * A1.y),
+                                             (B3, J2, P, A2, b * A2.y), (B4, J2, P, A2, -b * A2.y)]:
+        center = center_of.locatenew("wheel", offset)
+        center.v2pt_theory(center_of, N, frame)
+        bodies.append(me.RigidBody(wheel.name, center, wheel, 0, (me.inertia(frame, 0, J, 0), center)))
+    kd = [qdk - v for qdk, v in soldict.items()]
+    kane = me.KanesMethod(N, c["q"], [u1, u2], kd_eqs=kd)
+    # SymPy's KanesMethod takes a particle's inertia force as -d(m v)/dt =
+    # -m a - m' v; the extended Kane's equations take -m a and the thrust of
+    # the material leaving at C relative to the body: the load m' (C + v_P)
+    # gives exactly them.
+    loads = [(P, m.diff(t) * (-Cth * A2.x + P.vel(N)))]
+    kane.kanes_equations(bodies, loads)
+    MM, FF = kane.mass_matrix, kane.forcing
+
+    # The seed's kane_1_eq closed form (1.18.14).
+    kane_1_seed_eq = -(I1z * r1**2 + 2 * J1 * a**2) * (L * ud[0] + u1 * u2 * sm.cos(q4) + sm.sin(q4) * ud[1]) / (L * r1**2)
+
+    names = ["q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "u1", "u2"]
+    constant_syms = [L, l, a, b, r1, r2, M1, M2, I1x, I1y, I1z, I2x, I2y, I2z, J1, J2]
+    constant_names = ["L", "l", "a", "b", "r1", "r2", "M1", "M2", "I1x", "I1y", "I1z", "I2x", "I2y", "I2z", "J1", "J2"]
+    md, md_sym = m.diff(t), sm.Symbol("m_dt")
+    rng = np.random.default_rng(116)
+    samples, worst_two_ways, worst_closed_form = [], 0.0, 0.0
+    for _ in range(5):
+        state = list(rng.uniform(-1.5, 1.5, 8)) + list(rng.uniform(-2, 2, 2))
+        consts = list(rng.uniform(0.3, 2.0, len(constant_syms)))
+        mv, mdv, Cv = float(rng.uniform(0.5, 2.0)), float(rng.uniform(-1.0, -0.1)), float(rng.uniform(0.5, 3.0))
+        subs = dict(zip(c["q"] + [u1, u2], state))
+        subs.update(zip(constant_syms, consts))
+        subs.update({m: mv, Cth: Cv})
+        mm_num = np.array(sm.N(MM.subs(md, mdv).subs(subs)), dtype=float)
+        ff_num = np.array(sm.N(FF.subs(md, mdv).subs(subs)), dtype=float).ravel()
+        udot = np.linalg.solve(mm_num, ff_num)
+        # The seed's steps give the same equations: residual at u'.
+        rates = dict(zip(ud, udot))
+        for r in range(2):
+            res = float(sm.N(kane_seed[r].subs(md, mdv).subs(rates).subs(subs)))
+            worst_two_ways = max(worst_two_ways, abs(res))
+        res1 = float(sm.N(kane_1_seed_eq.subs(rates).subs(subs)))
+        worst_closed_form = max(worst_closed_form, abs(res1))
+        qdot = [float(sm.N(soldict[qk.diff(t)].subs(subs))) for qk in c["q"]]
+        samples.append({
+            "state": dict(zip(names, vec2s(state))),
+            "constants": dict(zip(constant_names, vec2s(consts))),
+            "m": f2s(mv), "m_dt": f2s(mdv), "C": f2s(Cv),
+            "qdot": vec2s(qdot), "mass_matrix": mat2s(mm_num), "forcing": vec2s(ff_num), "udot": vec2s(udot),
+        })
+    if worst_two_ways > 1e-9 or worst_closed_form > 1e-9:
+        raise SystemExit(f"the formulations disagree: {worst_two_ways}, {worst_closed_form}")
+    return {
+        "model": "rocket_car",
+        "source": "PyDy documentation 1.18 (rocket car, Ge 1982), SymPy: the seed's steps with the gyrostat terms "
+                  "reconstructed, and KanesMethod with massless rigid rotors; the two agree",
+        "versions": versions(),
+        "layout": "speeds u1 = q4', u2 = v_Q . A1.x; mass matrix and forcing of M [u1', u2'] = f (KanesMethod); "
+                  "qdot the linsolve solution; m_dt = m'(t), C the ejection speed",
+        "agreement": {"seed_steps_vs_kanes_method": worst_two_ways, "seed_kane_1_eq": worst_closed_form},
+        "samples": samples,
+    }
+
+
 def main():
     only = sys.argv[1:]
     if not only:
@@ -1100,6 +1282,8 @@ def main():
         write_json("chaos_scene.json", chaos_scene())
     if not only or "chaos_symbolic" in only:
         write_json("chaos_symbolic.json", chaos_symbolic())
+    if not only or "rocket_car" in only:
+        write_json("rocket_car.json", rocket_car())
     if not only or "bicycle_fr" in only:
         write_json("bicycle_fr.json", bicycle_fr())
     if not only or "chaos_printed" in only:
