@@ -43,16 +43,28 @@ impl Scene {
     /// The scene of `model`'s visuals along `trajectory` (specifieds at zero:
     /// a shape's pose depends on the state).
     pub fn new<M: Model>(model: &M, constants: &M::Constants, trajectory: &Trajectory<M>) -> Scene {
+        Self::with_specifieds(model, constants, trajectory, |_| M::Specifieds::from(M::SpecifiedVector::zeros()))
+    }
+
+    /// The scene with the specifieds at each sample time from `specifieds`
+    /// (the ones the run used), for shapes placed by them (a rocket's flame
+    /// while it burns).
+    pub fn with_specifieds<M: Model>(
+        model: &M,
+        constants: &M::Constants,
+        trajectory: &Trajectory<M>,
+        specifieds: impl Fn(f64) -> M::Specifieds,
+    ) -> Scene {
         let n = M::VISUALS.len();
         let mut dims = vec![[0.0; 3]; n];
         model.visual_dimensions(constants, &mut dims);
-        let specifieds = M::Specifieds::from(M::SpecifiedVector::zeros());
         let all: Vec<Vec<[f32; 16]>> = trajectory
             .states()
             .iter()
-            .map(|x| {
+            .zip(trajectory.times())
+            .map(|(x, &t)| {
                 let mut out = vec![[0.0f32; 16]; n];
-                model.visual_transforms(x, &specifieds, constants, &mut out);
+                model.visual_transforms(x, &specifieds(t), constants, &mut out);
                 out
             })
             .collect();

@@ -18,6 +18,7 @@ mod language;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
+mod rocket_car;
 mod runtime_model;
 mod tape;
 mod trajectories;

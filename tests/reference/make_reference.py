@@ -1245,6 +1245,7 @@ def rocket_car():
         subs.update({m: mv, Cth: Cv})
         mm_num = np.array(sm.N(MM.subs(md, mdv).subs(subs)), dtype=float)
         ff_num = np.array(sm.N(FF.subs(md, mdv).subs(subs)), dtype=float).ravel()
+        ff_zero = np.array(sm.N(FF.subs(md, 0).subs(subs)), dtype=float).ravel()
         udot = np.linalg.solve(mm_num, ff_num)
         # The seed's steps give the same equations: residual at u'.
         rates = dict(zip(ud, udot))
@@ -1259,6 +1260,7 @@ def rocket_car():
             "constants": dict(zip(constant_names, vec2s(consts))),
             "m": f2s(mv), "m_dt": f2s(mdv), "C": f2s(Cv),
             "qdot": vec2s(qdot), "mass_matrix": mat2s(mm_num), "forcing": vec2s(ff_num), "udot": vec2s(udot),
+            "udot_without_thrust": vec2s(np.linalg.solve(mm_num, ff_zero)),
         })
     if worst_two_ways > 1e-9 or worst_closed_form > 1e-9:
         raise SystemExit(f"the formulations disagree: {worst_two_ways}, {worst_closed_form}")
@@ -1268,7 +1270,8 @@ def rocket_car():
                   "reconstructed, and KanesMethod with massless rigid rotors; the two agree",
         "versions": versions(),
         "layout": "speeds u1 = q4', u2 = v_Q . A1.x; mass matrix and forcing of M [u1', u2'] = f (KanesMethod); "
-                  "qdot the linsolve solution; m_dt = m'(t), C the ejection speed",
+                  "qdot the linsolve solution; m_dt = m'(t), C the ejection speed; udot_without_thrust with m' = 0 "
+                  "(ordinary Kane's equations of a particle of mass m)",
         "agreement": {"seed_steps_vs_kanes_method": worst_two_ways, "seed_kane_1_eq": worst_closed_form},
         "samples": samples,
     }

@@ -23,6 +23,9 @@ pub mod multidof;
 #[allow(dead_code)]
 #[path = "../../examples/n_body_pendulum.rs"]
 pub mod nbody_seed;
+#[allow(dead_code)]
+#[path = "../../examples/rocket_car.rs"]
+pub mod rocket;
 
 carvallo_whipple!(
     /// The bicycle with the macro's symbolic Jacobian instead of dual numbers.

@@ -86,6 +86,7 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Constructor, "Vec::new", &[0], NONE, new_list),
     b(On::Constructor, "Particle::new", &[], "(point, mass), optionally after a name", body),
     b(On::Constructor, "RigidBody::new", &[], "(mass center, frame, mass, inertia), optionally after a name", body),
+    b(On::Constructor, "Rotor::new", &[4], "(center, frame, spin inertia, spin axis)", rotor),
     b(On::Function, "sin", &[1], ONE, math),
     b(On::Function, "cos", &[1], ONE, math),
     b(On::Function, "tan", &[1], ONE, math),
@@ -108,6 +109,7 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Function, "inertia_of_point_mass", &[3], "(mass, position, frame)", inertia_of_point_mass),
     b(On::Function, "load", &[2], "(point, force) or (frame, torque)", load),
     b(On::Function, "gravity", &[1], "one argument (the gravitational acceleration vector)", gravity),
+    b(On::Function, "thrust", &[2], "(point, velocity of the ejected material relative to the body)", thrust),
     b(On::Function, "kinetic_energy", &[1], "one argument (the frame of the velocities)", kinetic_energy),
     b(
         On::Function,
@@ -356,6 +358,81 @@ fn body(it: &mut Interp, c: &Call) -> R<Value> {
     let origin = it.origin(&c.at);
     let id = it.m.add_body(Body { name: label, point, mass, kind, origin });
     Ok(Value::Body(id))
+}
+
+/// `Rotor::new(center, frame, J, axis)`: a gyrostat's rotor, a massless
+/// rigid body spinning in `frame` with inertia `J` about `axis` through
+/// `center` and none across it (Kane and Levinson's gyrostat: its carrier's
+/// inertia holds the rest). Its generalized inertia forces are the
+/// gyrostat's internal ones, `-J {w_r . [q'' g + q' (w x g)] + C_r (w . g)' + q'')}`.
+fn rotor(it: &mut Interp, c: &Call) -> R<Value> {
+    let point = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let frame = it.frame(&c.args[1].0, c.args[1].1.clone())?;
+    let j = it.scalar(&c.args[2].0, c.args[2].1.clone())?;
+    let axis = it.vector(&c.args[3].0, c.args[3].1.clone())?;
+    let unit = it.m.normalize(&axis);
+    let unit = it.mech(&c.args[3].0, unit)?;
+    let k = it.m.components_in(&unit, frame);
+    let k = it.mech(&c.args[3].0, k)?;
+    let a = &mut it.m.arena;
+    let m = [0, 1, 2].map(|r| {
+        [0, 1, 2].map(|s| {
+            let kk = a.mul(k[r], k[s]);
+            a.mul(j, kk)
+        })
+    });
+    let inertia = crate::mech::Dyadic { terms: vec![(frame, m)] };
+    let label = match it.hint.take() {
+        Some(l) => format!("rotor `{l}`"),
+        None => format!("the rotor at `{}`", it.m.point_name(point)),
+    };
+    let origin = it.origin(&c.at);
+    let zero = it.m.arena.zero;
+    let id = it.m.add_body(Body { name: label, point, mass: zero, kind: BodyKind::Rigid { frame, inertia }, origin });
+    Ok(Value::Body(id))
+}
+
+/// `thrust(P, c)`: the material that the variable mass at `P` ejects at
+/// velocity `c` relative to its body, as the extended Kane's equations'
+/// generalized thrust `F_r' = V_r^P . c m'` (a force `m' c` at `P`; the
+/// particle's inertia force stays `-m a`).
+fn thrust(it: &mut Interp, c: &Call) -> R<Value> {
+    let point = match c.args[0].1.clone() {
+        Value::Body(b) => it.m.bodies[b.0 as usize].point,
+        other => it.point(&c.args[0].0, other)?,
+    };
+    let velocity = it.vector(&c.args[1].0, c.args[1].1.clone())?;
+    let time_dependent = |m: &crate::mech::Mechanics, mass| {
+        use crate::mech::SymbolKind::{Specified, SpecifiedRate, Time};
+        m.arena.free(mass).iter().any(|s| matches!(m.kind(s), Some(Specified(_) | SpecifiedRate(_) | Time)))
+    };
+    let Some(mass) = it.m.bodies.iter().find(|b| b.point == point && time_dependent(&it.m, b.mass)).map(|b| b.mass)
+    else {
+        let name = it.m.point_name(point).to_string();
+        return Err(it.err(
+            &c.args[0].0,
+            format!(
+                "a thrust at `{name}`, where no particle or body of variable mass is: a thrust is the material a variable mass ejects; declare its mass with its rate (`specified {{ m; rates m }}`) and put the particle at `{name}` first"
+            ),
+        ));
+    };
+    let rate = it.m.scalar_dt(mass);
+    let rate = it.mech(&c.at, rate)?;
+    let missing = it.m.arena.free(rate).iter().find(|s| {
+        matches!(it.m.kind(*s), Some(crate::mech::SymbolKind::SpecifiedRate(_))) && !it.m.given_rates.contains(s)
+    });
+    if let Some(s) = missing {
+        let k = it.m.specified_rates.iter().position(|r| *r == s).unwrap_or(0);
+        let name = it.m.arena.symbol_name(it.m.specified[k]).to_string();
+        return Err(it.err(
+            &c.at,
+            format!("the thrust needs the rate of `{name}`, which is not an input: declare `specified {{ {name}; rates {name} }}`"),
+        ));
+    }
+    let force = it.m.vscale(&velocity, rate);
+    let origin = it.origin(&c.at);
+    it.m.loads.push((Load::Force { point, force }, origin));
+    Ok(Value::Unit)
 }
 
 // ----- functions -----
