@@ -58,6 +58,7 @@ use std::cell::RefCell;
 pub struct RuntimeModel<const CAP: usize = 32> {
     compiled: RefCell<CompiledModel>,
     names: Vec<String>,
+    specified_names: Vec<String>,
     nq: usize,
     nu: usize,
     nc: usize,
@@ -79,6 +80,7 @@ impl<const CAP: usize> RuntimeModel<CAP> {
         }
         Ok(RuntimeModel {
             names: compiled.state_names().to_vec(),
+            specified_names: compiled.specified_names().to_vec(),
             dependent_coordinates: compiled.dependent_coordinates().to_vec(),
             dependent_speeds: compiled.dependent_speeds().to_vec(),
             compiled: RefCell::new(compiled),
@@ -183,6 +185,12 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
     }
     fn output_name(&self, _i: usize) -> &str {
         ""
+    }
+    fn specified_count(&self) -> usize {
+        self.specifieds
+    }
+    fn specified_name(&self, i: usize) -> &str {
+        &self.specified_names[i]
     }
 
     fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], SingularMatrix> {

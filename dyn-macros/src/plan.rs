@@ -282,6 +282,9 @@ pub struct ModelPlan {
     pub unused: Vec<Unused>,
     /// `#[export]`.
     pub export: bool,
+    /// The specified inputs that are masses (positions in `r`): `rhs` is an
+    /// error where one is not positive.
+    pub variable_masses: Vec<usize>,
 }
 
 /// Schedules programs against one arena, folding closed subexpressions and
@@ -486,6 +489,20 @@ pub fn plan(
     let dependent_count = layout.dependent_states().len();
     let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
     let sources = sources(m, &eqs, jacobian.as_ref(), &layout.specifieds);
+    // Masses that are specified inputs (a rocket's propellant): `rhs`
+    // checks them positive.
+    let mut variable_masses: Vec<usize> = m
+        .bodies
+        .iter()
+        .filter_map(|b| match m.arena.node(b.mass) {
+            crate::sym::Node::Sym(s) => match sources.get(s) {
+                Some(Source::Specified(k)) => Some(*k),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    variable_masses.dedup();
     let unused = unused(m, &layout, &eqs);
     let dimension_rows: Vec<Vec<Id>> = m.visuals.iter().map(|v| v.dimensions.clone()).collect();
     let infos = m
@@ -587,6 +604,7 @@ pub fn plan(
         visuals,
         unused,
         export: ast.export,
+        variable_masses,
     })
 }
 
@@ -914,6 +932,7 @@ impl ModelPlan {
             unused: Vec::new(),
             layout,
             export: false,
+            variable_masses: Vec::new(),
         }
     }
 

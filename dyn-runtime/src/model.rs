@@ -168,6 +168,9 @@ pub trait Dynamics {
     fn state_name(&self, i: usize) -> &str;
     fn output_count(&self) -> usize;
     fn output_name(&self, i: usize) -> &str;
+    fn specified_count(&self) -> usize;
+    /// Specified input `i`'s name (in a specified vector's order).
+    fn specified_name(&self, i: usize) -> &str;
 
     /// [`Model::rhs`].
     fn rhs(
@@ -234,6 +237,12 @@ impl<M: Model> Dynamics for M {
     }
     fn output_name(&self, i: usize) -> &str {
         M::OUTPUT_NAMES[i]
+    }
+    fn specified_count(&self) -> usize {
+        M::SPECIFIED_NAMES.len()
+    }
+    fn specified_name(&self, i: usize) -> &str {
+        M::SPECIFIED_NAMES[i]
     }
     #[inline]
     fn rhs(

@@ -79,6 +79,12 @@ pub enum SimError {
         t: f64,
         coordinate: String,
     },
+    /// A mass given as a specified input (a rocket's) is zero or negative
+    /// at time `t`.
+    NonPositiveMass {
+        t: f64,
+        mass: String,
+    },
     /// Projection onto the constraints failed.
     Constraints {
         t: f64,
@@ -100,6 +106,9 @@ impl fmt::Display for SimError {
             }
             SimError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
             SimError::Constraints { t, error } => write!(f, "at t = {t}: {error}"),
+            SimError::NonPositiveMass { t, mass } => {
+                write!(f, "the mass `{mass}` is not positive at t = {t}: a variable mass must stay above zero")
+            }
             SimError::SingularConstraints { t, column } => write!(
                 f,
                 "at t = {t} the velocity constraints do not determine the dependent speeds (their block is singular at dependent speed {column})"
@@ -125,6 +134,12 @@ fn named<M: Dynamics>(model: &M, e: IntegrationError) -> SimError {
     let (nq, nu) = (model.coordinate_count(), model.speed_count());
     let name = |i: usize| if i < model.state_count() { String::from(model.state_name(i)) } else { String::from("?") };
     match e {
+        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * nu + nq => {
+            let k = column - 2 * nu - nq;
+            let mass =
+                if k < model.specified_count() { String::from(model.specified_name(k)) } else { String::from("?") };
+            SimError::NonPositiveMass { t, mass }
+        }
         IntegrationError::SingularMassMatrix { t, column } if column >= 2 * nu => {
             SimError::SingularKinematics { t, coordinate: name(column - 2 * nu) }
         }

@@ -116,3 +116,27 @@ fn in_a_straight_run_the_speed_follows_the_rocket_equation() {
     let last = run.last();
     assert!(last.q2.abs() < 1e-12 && last.q3.abs() < 1e-12, "a straight run stays straight");
 }
+
+#[test]
+fn a_mass_that_burns_to_zero_stops_the_run_naming_it() {
+    let p = car();
+    // The propellant would be gone at t = 1.
+    let overburn = Burn { initial: 1.0, burn_out: -1.0, burn: 2.0, exhaust: 100.0 };
+    let mut x = RocketCarState::from([0.0; 16]);
+    x.u2 = 1.0;
+    let err = Simulation::new(RocketCar, p, x)
+        .specifieds_fn(move |t, _| overburn.at(t))
+        .times(rudy::linspace(0.0, 2.0, 21))
+        .run()
+        .err()
+        .unwrap();
+    match &err {
+        rudy::SimError::NonPositiveMass { t, mass } => {
+            // The first evaluation past the zero crossing: m(t) = 1 - t <= 0.
+            assert!(*t >= 1.0 && *t < 2.0, "t = {t}");
+            assert_eq!(mass, "m");
+        }
+        other => panic!("{other}"),
+    }
+    assert!(err.to_string().starts_with("the mass `m` is not positive at t = "), "{err}");
+}

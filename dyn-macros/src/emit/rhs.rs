@@ -22,6 +22,18 @@ pub fn items(cx: &Ctx) -> Items {
     // kinematic equations are singular there (Euler angles at gimbal lock).
     let kinematics_column = 2 * n_speeds;
     let check = quote!(#rt::__private::linalg::finite_rates(x, dx, #nq, #kinematics_column));
+    // A mass that is a specified input must be positive: column `2 N_SPEEDS
+    // + N_COORDINATES + k` names specified `k`.
+    let masses = &plan.variable_masses;
+    let mass_columns: Vec<usize> = masses.iter().map(|k| kinematics_column + nq + k).collect();
+    let mass_check = quote! {
+        #(
+            let mass = specifieds.to_array()[#masses];
+            if !(mass > 0.0) {
+                return Err(#rt::__private::SingularMatrix { column: #mass_columns });
+            }
+        )*
+    };
 
     // The numeric solve of the evaluated mass matrix, in any scalar type:
     // a division per speed when `M` is structurally diagonal, else
@@ -143,6 +155,7 @@ pub fn items(cx: &Ctx) -> Items {
                 /// error if the mass matrix is singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    #mass_check
                     let dx = 'solve: {
                         let mut dx = [0.0; #nx];
                         let mut piv = [0.0; #nu];
@@ -175,6 +188,7 @@ pub fn items(cx: &Ctx) -> Items {
                 /// singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    #mass_check
                     let dx = Self::rhs_pivoting(t, x, specifieds, constants);
                     #check
                 }
@@ -261,6 +275,7 @@ pub fn items(cx: &Ctx) -> Items {
                 /// constraints is singular at `x`.
                 #[inline]
                 pub fn rhs(t: f64, x: &[f64; #nx], #args) -> #result {
+                    #mass_check
                     let dx = Self::__rhs_reduced(t, x, &specifieds.to_array(), &constants.to_array());
                     #check
                 }

@@ -478,10 +478,10 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
             k[0] = self.f;
             for s in 1..N_STAGES {
                 let y = Self::combine(&x, h, &A[s], &k, s);
-                sys.rhs(t + C[s] * h, &y, &mut k[s]).map_err(rhs_err)?;
+                sys.rhs(t + C[s] * h, &y, &mut k[s]).map_err(|e| IntegrationError::from_rhs(e, t + C[s] * h))?;
             }
             let y_new = Self::combine(&x, h, &A[N_STAGES], &k, N_STAGES);
-            sys.rhs(t + h, &y_new, &mut k[N_STAGES]).map_err(rhs_err)?;
+            sys.rhs(t + h, &y_new, &mut k[N_STAGES]).map_err(|e| IntegrationError::from_rhs(e, t + h))?;
             self.stats.rhs_evaluations += N_STAGES as u64;
             // Hairer's combined 5th/3rd order error estimate.
             let (mut e5, mut e3) = (0.0, 0.0);
@@ -535,7 +535,7 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
         for s in N_STAGES + 1..16 {
             let y = Self::combine(&self.x_old, h, &A[s], &self.k, s);
             let mut ks = V::zeros();
-            sys.rhs(t + C[s] * h, &y, &mut ks).map_err(|e| IntegrationError::from_rhs(e, t))?;
+            sys.rhs(t + C[s] * h, &y, &mut ks).map_err(|e| IntegrationError::from_rhs(e, t + C[s] * h))?;
             self.k[s] = ks;
         }
         self.stats.rhs_evaluations += 3;

@@ -164,15 +164,15 @@ impl<V: StateVector> Integrator<V> for DormandPrince<V> {
             };
             let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
                 (V::zeros(), V::zeros(), V::zeros(), V::zeros(), V::zeros(), V::zeros());
-            sys.rhs(t + C2 * h, &stage(&[(A21, &k1)]), &mut k2).map_err(rhs_err(t))?;
-            sys.rhs(t + C3 * h, &stage(&[(A31, &k1), (A32, &k2)]), &mut k3).map_err(rhs_err(t))?;
-            sys.rhs(t + C4 * h, &stage(&[(A41, &k1), (A42, &k2), (A43, &k3)]), &mut k4).map_err(rhs_err(t))?;
+            sys.rhs(t + C2 * h, &stage(&[(A21, &k1)]), &mut k2).map_err(rhs_err(t + C2 * h))?;
+            sys.rhs(t + C3 * h, &stage(&[(A31, &k1), (A32, &k2)]), &mut k3).map_err(rhs_err(t + C3 * h))?;
+            sys.rhs(t + C4 * h, &stage(&[(A41, &k1), (A42, &k2), (A43, &k3)]), &mut k4).map_err(rhs_err(t + C4 * h))?;
             sys.rhs(t + C5 * h, &stage(&[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]), &mut k5)
-                .map_err(rhs_err(t))?;
+                .map_err(rhs_err(t + C5 * h))?;
             let y6 = stage(&[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
-            sys.rhs(t + h, &y6, &mut k6).map_err(rhs_err(t))?;
+            sys.rhs(t + h, &y6, &mut k6).map_err(rhs_err(t + h))?;
             let y = stage(&[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
-            sys.rhs(t + h, &y, &mut k7).map_err(rhs_err(t))?;
+            sys.rhs(t + h, &y, &mut k7).map_err(rhs_err(t + h))?;
             self.stats.rhs_evaluations += 6;
             let mut err = V::zeros();
             for i in 0..V::LEN {

@@ -41,7 +41,9 @@ pub trait OdeSystem<V: StateVector> {
     }
 }
 
-/// Every way an integration can fail, with the time it happened.
+/// Every way an integration can fail, with the time it happened (for a
+/// failed evaluation of the system, the time it was evaluated at: a stage's
+/// within the step).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum IntegrationError {
     /// The mass matrix was singular at time `t`.

@@ -179,7 +179,7 @@ impl<V: StateVector> Radau5<V> {
                 for n in 0..V::LEN {
                     y[n] += z[i][n];
                 }
-                sys.rhs(t + C[i] * h, &y, &mut f[i]).map_err(|e| IntegrationError::from_rhs(e, t))?;
+                sys.rhs(t + C[i] * h, &y, &mut f[i]).map_err(|e| IntegrationError::from_rhs(e, t + C[i] * h))?;
             }
             self.stats.rhs_evaluations += 3;
             if (0..3).any(|i| (0..V::LEN).any(|n| !f[i][n].is_finite())) {
