@@ -133,13 +133,19 @@ pub fn car() -> RocketCarConstants {
 /// over `burn` seconds, its material leaving at `exhaust` m/s.
 #[derive(Clone, Copy, Debug)]
 pub struct Burn {
+    /// The engine's mass at ignition, kg.
     pub initial: f64,
+    /// Its mass when the propellant is gone, kg.
     pub burn_out: f64,
+    /// The burn's duration, s.
     pub burn: f64,
+    /// The speed of the ejected material relative to the car, m/s.
     pub exhaust: f64,
 }
 
 impl Burn {
+    /// The specifieds at time `t`: the mass, the exhaust speed and the
+    /// mass's rate (zero and no exhaust after burn-out).
     pub fn at(&self, t: f64) -> RocketCarSpecifieds {
         let rate = (self.burn_out - self.initial) / self.burn;
         if t < self.burn {

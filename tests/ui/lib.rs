@@ -22,6 +22,9 @@ pub mod mass_spring_damper;
 #[path = "../../examples/multi_dof_holonomic.rs"]
 pub mod multi_dof_holonomic;
 #[allow(dead_code)]
+#[path = "../../examples/rocket_car.rs"]
+pub mod rocket_car;
+#[allow(dead_code)]
 #[path = "../../examples/three_link_conical_pendulum.rs"]
 pub mod three_link_conical_pendulum;
 

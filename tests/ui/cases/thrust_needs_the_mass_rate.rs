@@ -1,0 +1,16 @@
+rudy::model! {
+    pub struct Rocket;
+    constants { c }
+    coordinates { x }
+    speeds { v }
+    specified { m }
+    kinematics { x.dt() == v }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(x * N.x);
+    P.set_vel(N, v * N.x);
+    Particle::new(P, m);
+    thrust(P, -c * N.x);
+}
+
+fn main() {}
