@@ -101,7 +101,7 @@ pub mod tree;
 pub mod prelude {
     pub use crate::matrix::Matrix;
     pub use crate::session::{
-        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, lambdify, pi, reset,
+        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, lambdify, pi, reset, simplify,
         solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load, Point,
         ReferenceFrame, Vector,
     };

@@ -472,6 +472,21 @@ impl Vector {
         })
     }
 
+    /// Each component (in each of its frames) through [`simplify`] (SymPy's
+    /// `Vector.simplify()`).
+    pub fn simplify(&self) -> Result<Vector, Error> {
+        let terms: Vec<(FrameId, [Expr; 3])> =
+            self.0.terms.iter().map(|(f, c)| (*f, c.map(|e| simplify(Expr(e))))).collect();
+        with(|m| {
+            let mut out = crate::mech::Vector::zero();
+            for (f, c) in terms {
+                let v = m.vector_in(f, c.map(|e| e.0));
+                out = m.vadd(&out, &v);
+            }
+            Ok(Vector(out))
+        })
+    }
+
     /// The derivative with respect to the symbol `x` as seen in `frame`
     /// (SymPy's `diff(x, frame)`: components in `frame` differentiated).
     pub fn diff(&self, x: Expr, frame: &ReferenceFrame) -> Result<Vector, Error> {
@@ -1401,10 +1416,20 @@ fn distribute(a: &mut crate::sym::Arena, x: Id, y: Id) -> Id {
     a.mul(x, y)
 }
 
-/// The Pythagorean identity applied everywhere: in every sum, a pair of
-/// terms `c X sin(a)^2 + c X cos(a)^2` becomes `c X` (so that
-/// `sin(q1)^2 cos(q2) + cos(q1)^2 cos(q2)` is `cos(q2)`), children first.
-/// Nothing else: angle sums and products of sines are left as they are.
+/// [`trigsimp`] of [`expand`]: products multiplied out, then the
+/// Pythagorean identity and the cancellations it enables (what the seed's
+/// `simplify()` calls need of it; angle sums stay as products of sines and
+/// cosines).
+pub fn simplify(e: Expr) -> Expr {
+    trigsimp(expand(e))
+}
+
+/// The Pythagorean identity applied everywhere: in every sum, pairs of
+/// terms `c X sin(a)^2 + c X cos(a)^2` become `c X` until none is left (so
+/// that `sin(q1)^2 cos(q2) + cos(q1)^2 cos(q2)` is `cos(q2)`, and the four
+/// terms of `(c3 c4 - s3 s4)^2 + (s3 c4 + c3 s4)^2` expanded are 1),
+/// children first, and a divisor common to a sum's terms cancels. Nothing
+/// else: angle sums and products of sines are left as they are.
 pub fn trigsimp(e: Expr) -> Expr {
     with(|m| Expr(pythagoras(&mut m.arena, e.0, &mut crate::sym::FxMap::default())))
 }
@@ -1487,20 +1512,25 @@ type Squared = (Vec<(Id, Number)>, Func, Id);
 /// In a sum, each `c X sin(a)^2` with a matching `c X cos(a)^2` -> `c X`;
 /// in a product, a common divisor of a sum's terms cancels.
 fn combine(a: &mut crate::sym::Arena, id: Id) -> Id {
-    if matches!(a.node(id), Node::Mul(_)) {
-        return cancel(a, id);
+    // Until nothing pairs: `c2 c4 + s2 c4 + s4` pairs to `c4 + s4`, then 1.
+    let mut current = id;
+    for _ in 0..16 {
+        let next = combine_once(a, current);
+        if next == current {
+            break;
+        }
+        current = next;
     }
-    let Node::Add(constant, terms) = a.node(id).clone() else { return id };
-    // A term's product may be new (a rebuilt sum's sign moves out of it).
-    let terms: Vec<(Id, Number)> = terms.iter().map(|&(t, k)| (cancel(a, t), k)).collect();
-    // Each term as (coefficient, the factors other than sin^2 / cos^2 of a,
-    // which function, a).
-    let split = |a: &crate::sym::Arena, t: Id| -> Option<Squared> {
-        let factors: Vec<(Id, Number)> = match a.node(t) {
-            Node::Mul(fs) => fs.to_vec(),
-            _ => vec![(t, Number::ONE)],
-        };
-        factors.iter().enumerate().find_map(|(k, &(b, e))| match (a.node(b), e) {
+    current
+}
+
+/// Each way of writing term `t` as `X sin(a)^2` or `X cos(a)^2`.
+fn squares(a: &crate::sym::Arena, t: Id) -> Vec<Squared> {
+    let factors = factors_of(a, t);
+    factors
+        .iter()
+        .enumerate()
+        .filter_map(|(k, &(b, e))| match (a.node(b), e) {
             (Node::Call(f @ (Func::Sin | Func::Cos), x), Number::Rational(2, 1)) => {
                 let mut rest = factors.clone();
                 rest.remove(k);
@@ -1508,7 +1538,19 @@ fn combine(a: &mut crate::sym::Arena, id: Id) -> Id {
             }
             _ => None,
         })
-    };
+        .collect()
+}
+
+/// One pass of [`combine`]: each pair `c X sin(a)^2 + c X cos(a)^2` of a
+/// sum becomes `c X` (any squared factor of a term may pair).
+fn combine_once(a: &mut crate::sym::Arena, id: Id) -> Id {
+    if matches!(a.node(id), Node::Mul(_)) {
+        return cancel(a, id);
+    }
+    let Node::Add(constant, terms) = a.node(id).clone() else { return id };
+    // A term's product may be new (a rebuilt sum's sign moves out of it).
+    let terms: Vec<(Id, Number)> = terms.iter().map(|&(t, k)| (cancel(a, t), k)).collect();
+    let splits: Vec<Vec<Squared>> = terms.iter().map(|&(t, _)| squares(a, t)).collect();
     let mut used = vec![false; terms.len()];
     let mut out: Vec<(Id, Number)> = Vec::new();
     for i in 0..terms.len() {
@@ -1516,23 +1558,25 @@ fn combine(a: &mut crate::sym::Arena, id: Id) -> Id {
             continue;
         }
         let (ti, ki) = terms[i];
-        if let Some((rest_i, fi, xi)) = split(a, ti) {
-            let partner = (i + 1..terms.len()).find(|&j| {
-                !used[j]
-                    && terms[j].1 == ki
-                    && split(a, terms[j].0).is_some_and(|(rest_j, fj, xj)| fj != fi && xj == xi && rest_j == rest_i)
-            });
-            if let Some(j) = partner {
-                used[i] = true;
+        let partner = splits[i].iter().find_map(|(rest_i, fi, xi)| {
+            (i + 1..terms.len())
+                .find(|&j| {
+                    !used[j]
+                        && terms[j].1 == ki
+                        && splits[j].iter().any(|(rest_j, fj, xj)| fj != fi && xj == xi && rest_j == rest_i)
+                })
+                .map(|j| (j, rest_i.clone()))
+        });
+        used[i] = true;
+        match partner {
+            Some((j, rest)) => {
                 used[j] = true;
-                let parts: Vec<Id> = rest_i.iter().map(|&(b, e)| a.powr(b, e).unwrap_or(b)).collect();
+                let parts: Vec<Id> = rest.iter().map(|&(b, e)| a.powr(b, e).unwrap_or(b)).collect();
                 let cofactor = a.mul_all(parts);
                 out.push((cofactor, ki));
-                continue;
             }
+            None => out.push((ti, ki)),
         }
-        used[i] = true;
-        out.push((ti, ki));
     }
     a.add_terms(constant, out)
 }

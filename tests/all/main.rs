@@ -19,6 +19,7 @@ mod linearize;
 mod no_alloc;
 mod pydy_parity;
 mod rocket_car;
+mod rocket_car_derivation;
 mod runtime_model;
 mod tape;
 mod trajectories;

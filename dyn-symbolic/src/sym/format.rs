@@ -60,6 +60,8 @@ const GREEK: [&str; 24] = [
 pub fn latex_name(name: &str) -> String {
     let split = name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (base, digits) = name.split_at(split);
+    // `u_1` as `u1`: the subscript is written once.
+    let base = if digits.is_empty() { base } else { base.strip_suffix('_').unwrap_or(base) };
     let base = if GREEK.contains(&base) { format!("\\{base}") } else { base.to_string() };
     if digits.is_empty() || base.is_empty() {
         if base.is_empty() {
