@@ -15,10 +15,14 @@
 //! body's frame oriented from its parent body's frame (or the Newtonian
 //! frame), its angular velocity relative to that frame set linear in its own
 //! speeds, its mass center at a constant offset in its frame from a joint
-//! point that is fixed in the parent body (or in the Newtonian frame), and
-//! gravity the only load. Positions define the velocities (as
-//! `v2pt_theory` does). Spatial quantities are in each body's frame at its
-//! joint point; a spatial inertia is `[[A, B], [B^T, m 1]]`.
+//! point that is fixed in the parent body (or in the Newtonian frame).
+//! Particles ride on the body whose frame fixes them (their point masses
+//! join its spatial inertia); loads are any forces at points fixed in a
+//! body (functions of the state, the inputs and time, such as collision
+//! springs between bodies) and torques on bodies' frames, besides gravity.
+//! Positions define the velocities (as `v2pt_theory` does). Spatial
+//! quantities are in each body's frame at its joint point; a spatial
+//! inertia is `[[A, B], [B^T, m 1]]`.
 
 use crate::mech::{BodyKind, FrameId, Mechanics, SymbolKind, Vector};
 use crate::sym::{Arena, Derivation, Id, MathError, Substitution, SymId};
@@ -38,6 +42,9 @@ pub struct TreeDynamics {
 
 struct Joint {
     parent: Option<usize>,
+    /// The body's frame and mass center.
+    frame: FrameId,
+    point: crate::mech::PointId,
     /// Child to parent components.
     c: M3,
     /// Parent's joint point to this one, in the parent's components.
@@ -60,6 +67,8 @@ pub type NotATree = String;
 pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynamics, NotATree> {
     let joints = extract(m, n, qdot)?;
     let gravity = gravity(m, n)?;
+    let riders = particles(m, &joints)?;
+    let external = loads(m, n, &joints)?;
     let a = &mut m.arena;
     let math = |_: MathError| "division by zero in the recursive dynamics".to_string();
     let nu = m.speeds.len();
@@ -94,7 +103,20 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
     }
     // Rigid-body inertias at the joint points, and the bias forces.
     let mut inertia: Vec<Spatial> = joints.iter().map(|j| Spatial::rigid(a, j.mass, j.com, &j.inertia)).collect();
-    let bias: Vec<(V3, V3)> = (0..nb).map(|k| inertia[k].bias(a, w[k], v[k])).collect();
+    for &(k, mass, r) in &riders {
+        let none = [[a.zero; 3]; 3];
+        let t = Spatial::rigid(a, mass, r, &none);
+        inertia[k] = inertia[k].plus(a, &t);
+    }
+    // The velocity-product forces less the applied ones (the loads' spatial
+    // forces at each joint point).
+    let bias: Vec<(V3, V3)> = (0..nb)
+        .map(|k| {
+            let (n1, f1) = inertia[k].bias(a, w[k], v[k]);
+            let (ne, fe) = external[k];
+            ([0, 1, 2].map(|x| a.sub(n1[x], ne[x])), [0, 1, 2].map(|x| a.sub(f1[x], fe[x])))
+        })
+        .collect();
 
     // Forcing: recursive Newton-Euler with u' = 0 and the base accelerating
     // against gravity.
@@ -433,15 +455,13 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
         return Err("a model with constraints is not a tree of joints".into());
     }
-    if !m.loads.is_empty() {
-        return Err("the recursive form takes gravity as the only load".into());
-    }
-    let bodies = m.bodies.clone();
+    // The rigid bodies are the joints' bodies; particles ride on them.
+    let bodies: Vec<crate::mech::Body> =
+        m.bodies.iter().filter(|b| matches!(b.kind, BodyKind::Rigid { .. })).cloned().collect();
     let mut frames = Vec::new();
     for b in &bodies {
-        match &b.kind {
-            BodyKind::Rigid { frame, .. } => frames.push(*frame),
-            _ => return Err("the recursive form takes rigid bodies only (a particle is not a joint's body)".into()),
+        if let BodyKind::Rigid { frame, .. } = &b.kind {
+            frames.push(*frame);
         }
     }
     // Parents before children.
@@ -585,13 +605,95 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             return Err(format!("the mass of `{name}` is not a constant"));
         }
         index_of[k] = joints.len();
-        joints.push(Joint { parent, c, d, com, mass: b.mass, inertia: im, speeds, s, sdot_u });
+        joints.push(Joint { parent, frame: f, point: b.point, c, d, com, mass: b.mass, inertia: im, speeds, s, sdot_u });
     }
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
         return Err(format!("the speed `{speed}` moves no joint"));
     }
     Ok(joints)
+}
+
+/// The joint whose body carries point `p` (a constant offset in its
+/// frame from its mass center), and `p` from that joint's point in its
+/// components.
+fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Result<Option<(usize, V3)>, NotATree> {
+    for (k, j) in joints.iter().enumerate() {
+        let Ok(r) = m.pos_from(p, j.point) else { continue };
+        let c = components(m, &r, j.frame)?;
+        if c.iter().all(|&x| constant(m, x)) {
+            return Ok(Some((k, [0, 1, 2].map(|x| m.arena.add(j.com[x], c[x])))));
+        }
+    }
+    Ok(None)
+}
+
+/// Each particle as a point mass on the body that carries it: the joint,
+/// the mass, its offset from the joint point.
+fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3)>, NotATree> {
+    let mut out = Vec::new();
+    for b in m.bodies.clone() {
+        if !matches!(b.kind, BodyKind::Particle) {
+            continue;
+        }
+        if !constant(m, b.mass) {
+            return Err(format!("the mass of `{}` is not a constant", b.name));
+        }
+        match carrier(m, joints, b.point)? {
+            Some((k, r)) => out.push((k, b.mass, r)),
+            None => {
+                return Err(format!(
+                    "{} is fixed in no rigid body of the tree (the recursive form carries a particle on a body)",
+                    b.name
+                ))
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The loads as spatial forces at the joint points, in each body's frame:
+/// a force `F` at a point `r` from the joint point is `(r x F, F)`, a
+/// torque `T` on a body's frame `(T, 0)`. Forces may depend on anything but
+/// accelerations (the seed's collision springs between balls); a force on
+/// a point fixed in the Newtonian frame does no work and is dropped.
+fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)>, NotATree> {
+    let zero = m.arena.zero;
+    let mut out = vec![([zero; 3], [zero; 3]); joints.len()];
+    for (load, _) in m.loads.clone() {
+        match load {
+            crate::mech::Load::Force { point, force } => match carrier(m, joints, point)? {
+                Some((k, r)) => {
+                    let f = components(m, &force, joints[k].frame)?;
+                    let moment = cross(&mut m.arena, r, f);
+                    out[k] = (add(&mut m.arena, out[k].0, moment), add(&mut m.arena, out[k].1, f));
+                }
+                None => {
+                    let fixed = fixed_point(m, n)?;
+                    let still = match m.pos_from(point, fixed) {
+                        Ok(r) => components(m, &r, n)?.iter().all(|&x| constant(m, x)),
+                        Err(_) => false,
+                    };
+                    if !still {
+                        let name = m.point_name(point).to_string();
+                        return Err(format!("the force at `{name}` acts at a point fixed in no body of the tree"));
+                    }
+                }
+            },
+            crate::mech::Load::Torque { frame, torque } => match joints.iter().position(|j| j.frame == frame) {
+                Some(k) => {
+                    let t = components(m, &torque, frame)?;
+                    out[k].0 = add(&mut m.arena, out[k].0, t);
+                }
+                None if frame == n => {}
+                None => {
+                    let name = m.frame_name(frame).to_string();
+                    return Err(format!("the torque on `{name}` acts on a frame of no body of the tree"));
+                }
+            },
+        }
+    }
+    Ok(out)
 }
 
 /// The point the tree hangs from: one with zero velocity in the Newtonian

@@ -1,0 +1,89 @@
+//! The recursive form (`#[recursive]`) with what the seed's 3D n-body
+//! pendulum (1.20) puts on its tree besides gravity: a particle riding on
+//! each body (the red dots), forces at the bodies' centers that depend on
+//! other bodies' positions (the collision springs between the balls, which
+//! overlap at every state here), gravity stated as loads, and a joint torque
+//! from a specified input. Kane's method on the same model is the
+//! independent reference: the same rhs at seeded states.
+
+macro_rules! colliding_chain {
+    ($($attr:meta)*; $name:ident) => {
+        rudy::model! {
+            $(#[$attr])*
+            pub struct $name;
+            const n = 3;
+            constants { g, m, m1, l, r, k, iXX, iYY, iZZ }
+            specified { T }
+            coordinates { q[3 * n] }
+            speeds { u[3 * n] }
+            kinematics {
+                for i in 0..n {
+                    u[3 * i] == cos(q[3 * i + 1]) * cos(q[3 * i + 2]) * q[3 * i].dt() + sin(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 1] == -cos(q[3 * i + 1]) * sin(q[3 * i + 2]) * q[3 * i].dt() + cos(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 2] == sin(q[3 * i + 1]) * q[3 * i].dt() + q[3 * i + 2].dt();
+                }
+            }
+            let N = ReferenceFrame::newtonian();
+            let mut parent = N;
+            let mut joint = Point::fixed_in(N);
+            let mut centers = Vec::new();
+            let mut frames = Vec::new();
+            for i in 0..n {
+                let A = parent.orientnew_body_fixed(q[3 * i], q[3 * i + 1], q[3 * i + 2], "xyz");
+                A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z);
+                let center = joint.locatenew(l / 2 * A.y);
+                center.v2pt_theory(joint, N, A);
+                RigidBody::new(center, A, m, inertia(A, iXX, iYY, iZZ));
+                let dot = center.locatenew(r * A.z);
+                dot.v2pt_theory(center, N, A);
+                Particle::new(dot, m1);
+                load(center, -m * g * N.y);
+                load(dot, -m1 * g * N.y);
+                let end = joint.locatenew(l * A.y);
+                end.v2pt_theory(joint, N, A);
+                centers.push(center);
+                frames.push(A);
+                parent = A;
+                joint = end;
+            }
+            for i in 0..n {
+                for j in (i + 1)..n {
+                    let aa = centers[j].pos_from(centers[i]);
+                    let bb = aa.magnitude();
+                    let push = k * (2 * r - bb) * heaviside(2 * r - bb) * aa.normalize();
+                    load(centers[j], push);
+                    load(centers[i], -push);
+                }
+            }
+            // A motor at the top joint.
+            load(frames[0], T * frames[0].z);
+        }
+    };
+}
+
+colliding_chain!(recursive; CollidingRecursive);
+colliding_chain!(; CollidingKane);
+
+#[test]
+fn the_recursive_form_with_particles_and_collisions_is_kanes() {
+    let p = CollidingRecursiveConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
+    let pk = CollidingKaneConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
+    let mut state = 0.21f64;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * 9.7 + 0.13).fract();
+            1.6 * state - 0.8
+        };
+        let x: [f64; 18] = std::array::from_fn(|_| next());
+        let torque = next();
+        let a = CollidingRecursive::rhs(0.0, &x, &CollidingRecursiveSpecifieds { T: torque }, &p).unwrap();
+        let b = CollidingKane::rhs(0.0, &x, &CollidingKaneSpecifieds { T: torque }, &pk).unwrap();
+        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for i in 0..18 {
+            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
+        }
+    }
+    // The recursive form is the cheaper one here.
+    assert!(CollidingRecursive::OPS_EVAL < CollidingKane::OPS_EVAL, "{} vs {}", CollidingRecursive::OPS_EVAL, CollidingKane::OPS_EVAL);
+}
+
