@@ -609,7 +609,9 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     }
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
-        return Err(format!("the speed `{speed}` moves no joint"));
+        return Err(format!(
+            "the speed `{speed}` turns no joint (the recursive form takes rotational joints; a sliding one is not)"
+        ));
     }
     Ok(joints)
 }

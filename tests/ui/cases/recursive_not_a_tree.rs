@@ -1,5 +1,5 @@
-// `#[recursive]` asks for the tree algorithms; a particle on a spring is not
-// a rigid body on a joint.
+// `#[recursive]` asks for the tree algorithms; a block sliding on a spring
+// has no rotational joint.
 rudy::model! {
     #[recursive]
     pub struct Block;
