@@ -217,7 +217,7 @@ macro_rules! n_body_pendulum {
 #[macro_export]
 macro_rules! n_body_pendulum_relative {
     ($(#[$attr:meta])* kane: $vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_body_pendulum_relative!(@model [$(#[$attr])*] $vis $name, $n);
+        $crate::n_body_pendulum_relative!(@model [#[method(kane)] $(#[$attr])*] $vis $name, $n);
     };
     ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
         $crate::n_body_pendulum_relative!(@model [#[recursive] $(#[$attr])*] $vis $name, $n);

@@ -58,7 +58,15 @@ impl Timer {
 fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, validate::Meta> {
     let mut v = validate::validate(cx, ast)?;
     timer.lap("validate (mechanics)");
-    let eqs = match kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive) {
+    let chosen = if ast.recursive || ast.kane { None } else { choose(&v.mech, ast.numeric_constraints) };
+    let derived = match chosen {
+        Some((mech, eqs)) => {
+            v.mech = mech;
+            Ok(eqs)
+        }
+        None => kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive),
+    };
+    let eqs = match derived {
         Ok(eqs) => eqs,
         Err(errors) => {
             for (e, culprit) in errors {
@@ -80,6 +88,40 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, val
     let plan = plan::plan(cx, ast, v, eqs, timer).ok_or(meta)?;
     timer.lap("plan");
     Ok(plan)
+}
+
+/// Trees of at most this many rigid bodies get both forms derived and the
+/// smaller kept; beyond it the recursive form is taken without deriving
+/// Kane's (whose cost grows as n^3.5 there: already smaller at 3 bodies, the
+/// colliding 3-body chain's 1,606 operations against 2,628).
+const COMPARE_BODIES: usize = 4;
+
+/// Without `#[method(..)]`: the recursive form and its equations where the
+/// model is a tree and they are the smaller, else `None` (Kane's). The size
+/// is the number of nodes the accelerations reach, against those of Kane's
+/// mass matrix, forcing and kinematics plus an `n^3 / 3` solve.
+fn choose(mech: &crate::mech::Mechanics, numeric: bool) -> Option<(crate::mech::Mechanics, kane::Equations)> {
+    let bodies = mech.bodies.iter().filter(|b| matches!(b.kind, crate::mech::BodyKind::Rigid { .. })).count();
+    if bodies == 0 || !mech.dependent_speeds.is_empty() || !mech.dependent_coordinates.is_empty() {
+        return None;
+    }
+    let mut tree = mech.clone();
+    let tree_eqs = kane::derive(&mut tree, numeric, true).ok()?;
+    let (accelerations, _) = tree_eqs.accelerations.as_ref()?;
+    if bodies > COMPARE_BODIES {
+        return Some((tree, tree_eqs));
+    }
+    let mut plain = mech.clone();
+    let Ok(kane_eqs) = kane::derive(&mut plain, numeric, false) else { return Some((tree, tree_eqs)) };
+    let roots: Vec<_> = accelerations.iter().chain(&tree_eqs.qdot).copied().collect();
+    let tree_size = tree.arena.reachable(&roots).len();
+    let mut roots: Vec<_> = kane_eqs.forcing.iter().chain(&kane_eqs.qdot).copied().collect();
+    for (r, row) in kane_eqs.mass_matrix.iter().enumerate() {
+        roots.extend(&row[r..]);
+    }
+    let n = kane_eqs.mass_matrix.len();
+    let kane_size = plain.arena.reachable(&roots).len() + n * n * n / 3;
+    (tree_size < kane_size).then_some((tree, tree_eqs))
 }
 
 #[cfg(test)]

@@ -49,8 +49,12 @@ pub struct ModelAst {
     /// default: faster to derive and to run, BENCHMARKS.md);
     /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
     pub numeric_constraints: bool,
-    /// `#[recursive]`: recursive dynamics for a tree of bodies (`tree.rs`).
+    /// `#[recursive]` or `#[method(recursive)]`: recursive dynamics for a
+    /// tree of bodies (`tree.rs`).
     pub recursive: bool,
+    /// `#[method(kane)]`: Kane's method even for a tree. With neither, the
+    /// macro keeps the smaller form (`expand::choose`).
+    pub kane: bool,
     /// `#[export]`: the C, Octave, NumPy and LaTeX texts (`emit/export/`).
     pub export: bool,
 }
@@ -368,7 +372,32 @@ impl Parse for ModelAst {
         let numeric_constraints = attrs.len() == before;
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("recursive"));
-        let recursive = attrs.len() != before;
+        let mut recursive = attrs.len() != before;
+        // `#[method(kane)]` / `#[method(recursive)]` force a form; without
+        // either the macro keeps the smaller.
+        let mut kane = false;
+        let mut method_error = None;
+        attrs.retain(|a| {
+            if !a.path().is_ident("method") {
+                return true;
+            }
+            match a.parse_args::<Ident>() {
+                Ok(m) if m == "kane" => kane = true,
+                Ok(m) if m == "recursive" => recursive = true,
+                Ok(m) => {
+                    method_error =
+                        Some(syn::Error::new(m.span(), format!("unknown method `{m}`: `kane` or `recursive`")))
+                }
+                Err(e) => method_error = Some(e),
+            }
+            false
+        });
+        if let Some(e) = method_error {
+            return Err(e);
+        }
+        if kane && recursive {
+            return Err(input.error("a model takes one method: `#[method(kane)]` or `#[method(recursive)]`"));
+        }
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("export"));
         let export = attrs.len() != before;
@@ -391,6 +420,7 @@ impl Parse for ModelAst {
             tape_jacobian,
             numeric_constraints,
             recursive,
+            kane,
             export,
         })
     }

@@ -605,7 +605,19 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             return Err(format!("the mass of `{name}` is not a constant"));
         }
         index_of[k] = joints.len();
-        joints.push(Joint { parent, frame: f, point: b.point, c, d, com, mass: b.mass, inertia: im, speeds, s, sdot_u });
+        joints.push(Joint {
+            parent,
+            frame: f,
+            point: b.point,
+            c,
+            d,
+            com,
+            mass: b.mass,
+            inertia: im,
+            speeds,
+            s,
+            sdot_u,
+        });
     }
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();

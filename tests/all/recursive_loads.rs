@@ -62,12 +62,23 @@ macro_rules! colliding_chain {
 }
 
 colliding_chain!(recursive; CollidingRecursive);
-colliding_chain!(; CollidingKane);
+colliding_chain!(method(kane); CollidingKane);
 
 #[test]
 fn the_recursive_form_with_particles_and_collisions_is_kanes() {
-    let p = CollidingRecursiveConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
-    let pk = CollidingKaneConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
+    let p = CollidingRecursiveConstants {
+        g: 9.8,
+        m: 1.0,
+        m1: 0.2,
+        l: 1.0,
+        r: 1.5,
+        k: 1000.0,
+        iXX: 0.9,
+        iYY: 0.9,
+        iZZ: 0.9,
+    };
+    let pk =
+        CollidingKaneConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
     let mut state = 0.21f64;
     for _ in 0..5 {
         let mut next = || {
@@ -84,6 +95,17 @@ fn the_recursive_form_with_particles_and_collisions_is_kanes() {
         }
     }
     // The recursive form is the cheaper one here.
-    assert!(CollidingRecursive::OPS_EVAL < CollidingKane::OPS_EVAL, "{} vs {}", CollidingRecursive::OPS_EVAL, CollidingKane::OPS_EVAL);
+    let (recursive, kane) = (CollidingRecursive::OPS_EVAL, CollidingKane::OPS_EVAL);
+    assert!(recursive < kane, "{recursive} vs {kane}");
 }
 
+colliding_chain!(; CollidingAuto);
+
+/// Without `#[method(..)]` the macro keeps the smaller form: the recursive
+/// one for the colliding chain, Kane's for the chaos pendulum (57 operations,
+/// its Kane's count in BENCHMARKS.md).
+#[test]
+fn the_macro_keeps_the_smaller_form() {
+    assert_eq!(CollidingAuto::OPS_EVAL, CollidingRecursive::OPS_EVAL);
+    assert_eq!(crate::models::chaos::ChaosPendulum::OPS_EVAL, 57);
+}

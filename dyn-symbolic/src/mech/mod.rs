@@ -176,6 +176,7 @@ pub enum Load {
     Torque { frame: FrameId, torque: Vector },
 }
 
+#[derive(Clone)]
 pub struct Mechanics {
     pub arena: Arena,
     pub symbols: Vec<Option<SymbolKind>>,

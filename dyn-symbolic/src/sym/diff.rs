@@ -10,6 +10,7 @@ use super::fxhash::{FxMap, FxSet};
 use super::number::Number;
 use super::symset::SymSet;
 
+#[derive(Clone)]
 pub struct Derivation {
     rates: FxMap<SymId, Id>,
     moving: SymSet,
