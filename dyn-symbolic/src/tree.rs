@@ -16,6 +16,10 @@
 //! frame), its angular velocity relative to that frame set linear in its own
 //! speeds, its mass center at a constant offset in its frame from a joint
 //! point that is fixed in the parent body (or in the Newtonian frame).
+//! A body's speeds may instead be its absolute angular velocity (the
+//! seed's 1.20 model): the joint's variables are then its relative angular
+//! velocity, and the results are mapped back to the speeds
+//! ([`absolute_speeds`]).
 //! Particles ride on the body whose frame fixes them (their point masses
 //! join its spatial inertia); loads are any forces at points fixed in a
 //! body (functions of the state, the inputs and time, such as collision
@@ -59,6 +63,22 @@ struct Joint {
     s: Vec<V3>,
     /// `sum_j (d s_j / dt) u_j`.
     sdot_u: V3,
+    /// Speeds that are the body's absolute angular velocity (the seed's
+    /// 1.20): the joint's variables are then `nu = w_rel` (in this frame,
+    /// `s` the identity), and `nu = A u_own + sum_j B_j u_j + 0` over the
+    /// ancestors' speeds, with `c = (d nu / dt)` at `u' = 0`.
+    absolute: Option<Absolute>,
+}
+
+struct Absolute {
+    /// `w_rel`'s components: the joint's three variables.
+    nu: V3,
+    /// `d nu / d u_own`, rows by components.
+    a: M3,
+    /// `d nu / d u_j` for each ancestor speed `j`.
+    b: Vec<(usize, V3)>,
+    /// `d nu / dt` with every `u' = 0`.
+    c: V3,
 }
 
 /// Why a model is not a tree this module handles, in the domain's words.
@@ -90,6 +110,9 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
             let u = a.sym(m.speeds[i]);
             let t = scale(a, *col, u);
             rel = add(a, rel, t);
+        }
+        if let Some(abs) = &j.absolute {
+            rel = abs.nu;
         }
         w_rel[k] = rel;
         let wk = mat_t_vec(a, &j.c, wp);
@@ -256,6 +279,108 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
         }
         acc[k] = ak;
     }
+    if joints.iter().any(|j| j.absolute.is_some()) {
+        return absolute_speeds(a, &joints, mass_matrix, forcing, accelerations, pivots).map_err(math);
+    }
+    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots })
+}
+
+/// The recursions' results in the joints' variables `nu = J u + 0` (the
+/// absolute joints' relative angular velocities) turned into the speeds':
+/// `u' = J^-1 (nu' - c)` joint by joint from the base (`J` is
+/// block-triangular), `M_u = J^T M_nu J`, `f_u = J^T (f_nu - M_nu c)`.
+fn absolute_speeds(
+    a: &mut Arena,
+    joints: &[Joint],
+    mass_nu: Vec<Vec<Id>>,
+    forcing_nu: Vec<Id>,
+    nu_dot: Vec<Id>,
+    pivots: Vec<Id>,
+) -> Result<TreeDynamics, MathError> {
+    let n = nu_dot.len();
+    let mut jac = vec![vec![a.zero; n]; n];
+    let mut c = vec![a.zero; n];
+    for j in joints {
+        match &j.absolute {
+            None => {
+                for &i in &j.speeds {
+                    jac[i][i] = a.one;
+                }
+            }
+            Some(abs) => {
+                for (r, &row) in j.speeds.iter().enumerate() {
+                    for (col, &i) in j.speeds.iter().enumerate() {
+                        jac[row][i] = abs.a[r][col];
+                    }
+                    for &(i, b) in &abs.b {
+                        jac[row][i] = b[r];
+                    }
+                    c[row] = abs.c[r];
+                }
+            }
+        }
+    }
+    // u' from the base outwards.
+    let mut accelerations = nu_dot.clone();
+    for j in joints {
+        let Some(abs) = &j.absolute else { continue };
+        let rhs: Vec<Id> = (0..3)
+            .map(|r| {
+                let mut terms = vec![nu_dot[j.speeds[r]], a.neg(abs.c[r])];
+                for &(i, b) in &abs.b {
+                    let t = a.mul(b[r], accelerations[i]);
+                    terms.push(a.neg(t));
+                }
+                a.add_all(terms)
+            })
+            .collect();
+        let block: Vec<Vec<Id>> = (0..3).map(|r| abs.a[r].to_vec()).collect();
+        let (inv, _) = inverse(a, &block)?;
+        for r in 0..3 {
+            let terms: Vec<Id> = (0..3).map(|x| a.mul(inv[r][x], rhs[x])).collect();
+            accelerations[j.speeds[r]] = a.add_all(terms);
+        }
+    }
+    // M_u = J^T M_nu J and f_u = J^T (f_nu - M_nu c).
+    let product = |a: &mut Arena, x: &[Vec<Id>], y: &[Vec<Id>], transpose_x: bool| -> Vec<Vec<Id>> {
+        (0..n)
+            .map(|r| {
+                (0..n)
+                    .map(|col| {
+                        let terms: Vec<Id> = (0..n)
+                            .filter_map(|k| {
+                                let xe = if transpose_x { x[k][r] } else { x[r][k] };
+                                let ye = y[k][col];
+                                (!a.is_zero(xe) && !a.is_zero(ye)).then(|| a.mul(xe, ye))
+                            })
+                            .collect();
+                        a.add_all(terms)
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let mj = product(a, &mass_nu, &jac, false);
+    let mass_matrix = product(a, &jac, &mj, true);
+    let rest: Vec<Id> = (0..n)
+        .map(|r| {
+            let mut terms = vec![forcing_nu[r]];
+            for k in 0..n {
+                if !a.is_zero(c[k]) {
+                    let t = a.mul(mass_nu[r][k], c[k]);
+                    terms.push(a.neg(t));
+                }
+            }
+            a.add_all(terms)
+        })
+        .collect();
+    let forcing = (0..n)
+        .map(|r| {
+            let rows: Vec<usize> = (0..n).filter(|&k| !a.is_zero(jac[k][r])).collect();
+            let terms: Vec<Id> = rows.into_iter().map(|k| a.mul(jac[k][r], rest[k])).collect();
+            a.add_all(terms)
+        })
+        .collect();
     Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots })
 }
 
@@ -514,6 +639,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
         let w = components(m, &w, f)?;
         let mut speeds = Vec::new();
         let mut s = Vec::new();
+        let mut ancestors: Vec<(usize, V3)> = Vec::new();
         for (i, &u) in m.speeds.clone().iter().enumerate() {
             let mut d = Derivation::wrt(&m.arena, u);
             let mut col = [m.arena.zero; 3];
@@ -526,10 +652,26 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             if col.iter().any(|&x| m.speeds.iter().any(|&v| m.arena.depends_on(x, v))) {
                 return Err(format!("the angular velocity of `{name}` is not linear in the speeds"));
             }
-            if owner[i].replace(k).is_some() {
-                let speed = m.arena.symbol_name(u).to_string();
-                return Err(format!("the speed `{speed}` moves more than one joint"));
+            if let Some(o) = owner[i] {
+                // An ancestor's speed: allowed where the speeds are absolute
+                // angular velocities (checked below).
+                let mut at = parent;
+                let mut is_ancestor = false;
+                while let Some(p) = at {
+                    if order[p] == o {
+                        is_ancestor = true;
+                        break;
+                    }
+                    at = joints[p].parent;
+                }
+                if !is_ancestor {
+                    let speed = m.arena.symbol_name(u).to_string();
+                    return Err(format!("the speed `{speed}` moves more than one joint"));
+                }
+                ancestors.push((i, col));
+                continue;
             }
+            owner[i] = Some(k);
             speeds.push(i);
             s.push(col);
         }
@@ -545,13 +687,37 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             return Err(format!("the joint of `{name}` has {} speeds (1 to 3 are handled)", speeds.len()));
         }
         let mut sdot_u = [m.arena.zero; 3];
-        for (col, &i) in s.iter().zip(&speeds) {
-            let u = m.arena.sym(m.speeds[i]);
-            for x in 0..3 {
-                let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
-                let t = m.arena.mul(dc, u);
-                sdot_u[x] = m.arena.add(sdot_u[x], t);
+        let mut absolute = None;
+        if ancestors.is_empty() {
+            for (col, &i) in s.iter().zip(&speeds) {
+                let u = m.arena.sym(m.speeds[i]);
+                for x in 0..3 {
+                    let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
+                    let t = m.arena.mul(dc, u);
+                    sdot_u[x] = m.arena.add(sdot_u[x], t);
+                }
             }
+        } else {
+            if speeds.len() != 3 {
+                return Err(format!(
+                    "the angular velocity of `{name}` relative to its parent holds its parent's speeds: the recursive form takes that for three speeds of a body's angular velocity only"
+                ));
+            }
+            // nu = w_rel, and s the identity in this frame.
+            let mut a3 = [[m.arena.zero; 3]; 3];
+            for (c, col) in s.iter().enumerate() {
+                for r in 0..3 {
+                    a3[r][c] = col[r];
+                }
+            }
+            let mut c = [m.arena.zero; 3];
+            for x in 0..3 {
+                c[x] = kinetic.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
+            }
+            let one = m.arena.one;
+            let zero = m.arena.zero;
+            s = (0..3).map(|x| [0, 1, 2].map(|y| if x == y { one } else { zero })).collect();
+            absolute = Some(Absolute { nu: w, a: a3, b: ancestors, c });
         }
         // Mass center from the parent's (or the fixed point): a constant
         // offset in the parent frame plus one in this frame.
@@ -617,6 +783,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             speeds,
             s,
             sdot_u,
+            absolute,
         });
     }
     if let Some(i) = owner.iter().position(|o| o.is_none()) {

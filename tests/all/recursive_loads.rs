@@ -109,3 +109,38 @@ fn the_macro_keeps_the_smaller_form() {
     assert_eq!(CollidingAuto::OPS_EVAL, CollidingRecursive::OPS_EVAL);
     assert_eq!(crate::models::chaos::ChaosPendulum::OPS_EVAL, 57);
 }
+
+rudy::n_body_pendulum!(#[method(recursive)] pub struct SeedRecursive, 3);
+rudy::n_body_pendulum!(#[method(kane)] pub struct SeedKane, 3);
+
+/// The seed's own 1.20 model (speeds the bodies' absolute angular
+/// velocities, the red dots, the collision springs) in the recursive form
+/// has Kane's rhs at states where balls overlap.
+#[test]
+fn the_seeds_collision_model_runs_recursively() {
+    let p = SeedRecursiveConstants::from_array(&[1.0, 0.2, 9.8, 1.5, 0.9, 0.9, 0.9, 1000.0]);
+    let pk = SeedKaneConstants::from_array(&p.to_array());
+    let mut state = 0.43f64;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * 8.3 + 0.17).fract();
+            1.2 * state - 0.6
+        };
+        let x: [f64; 18] = std::array::from_fn(|_| next());
+        let a = SeedRecursive::rhs(0.0, &x, &SeedRecursiveSpecifieds {}, &p).unwrap();
+        let b = SeedKane::rhs(0.0, &x, &SeedKaneSpecifieds {}, &pk).unwrap();
+        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for i in 0..18 {
+            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
+        }
+    }
+    eprintln!(
+        "the seed's 1.20 model at n = 3: rhs {} operations recursive, {} Kane; M and f {} and {}",
+        SeedRecursive::OPS_RHS,
+        SeedKane::OPS_RHS,
+        SeedRecursive::OPS_EVAL,
+        SeedKane::OPS_EVAL
+    );
+    // Without a method the macro keeps Kane's here.
+    assert_eq!(crate::models::Seed3::OPS_RHS, SeedKane::OPS_RHS);
+}
