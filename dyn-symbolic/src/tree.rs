@@ -19,7 +19,7 @@
 //! A body's speeds may instead be its absolute angular velocity (the
 //! seed's 1.20 model): the joint's variables are then its relative angular
 //! velocity, and the results are mapped back to the speeds
-//! ([`absolute_speeds`]).
+//! (`absolute_speeds`).
 //! Particles ride on the body whose frame fixes them (their point masses
 //! join its spatial inertia); loads are any forces at points fixed in a
 //! body (functions of the state, the inputs and time, such as collision
