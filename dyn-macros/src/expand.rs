@@ -93,7 +93,11 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, val
 /// Trees of at most this many rigid bodies get both forms derived and the
 /// smaller kept; beyond it the recursive form is taken without deriving
 /// Kane's (whose cost grows as n^3.5 there: already smaller at 3 bodies, the
-/// colliding 3-body chain's 1,606 operations against 2,628).
+/// colliding 3-body chain's 1,606 operations against 2,628). Trees whose
+/// speeds are absolute angular velocities are always compared: mapping them
+/// back costs the recursive form (the seed's 1.20 model's rhs, recursive
+/// against Kane's: 2,367 / 1,161 operations at n = 3, 6,125 / 4,189 at 5,
+/// 15,805 / 9,521 at 8).
 const COMPARE_BODIES: usize = 4;
 
 /// Without `#[method(..)]`: the recursive form and its equations where the
@@ -108,7 +112,7 @@ fn choose(mech: &crate::mech::Mechanics, numeric: bool) -> Option<(crate::mech::
     let mut tree = mech.clone();
     let tree_eqs = kane::derive(&mut tree, numeric, true).ok()?;
     let (accelerations, _) = tree_eqs.accelerations.as_ref()?;
-    if bodies > COMPARE_BODIES {
+    if bodies > COMPARE_BODIES && !tree_eqs.absolute_joints {
         return Some((tree, tree_eqs));
     }
     let mut plain = mech.clone();

@@ -51,6 +51,9 @@ pub struct Equations {
     /// No bodies or no speeds: kinematics and outputs, no equations of
     /// motion.
     pub kinematics_only: bool,
+    /// The recursive form had joints whose speeds are absolute angular
+    /// velocities (mapped back to the speeds, which costs operations).
+    pub absolute_joints: bool,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -198,6 +201,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             accelerations: None,
             constraint_matrix: Vec::new(),
             kinematics_only: true,
+            absolute_joints: false,
         });
     }
 
@@ -226,6 +230,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             accelerations: Some((t.accelerations, t.pivots)),
             constraint_matrix: Vec::new(),
             kinematics_only: false,
+            absolute_joints: t.absolute,
         });
     }
 
@@ -425,6 +430,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let dependent_rates = if numeric { Vec::new() } else { dependent_rates };
     let eqs = Equations {
         kinematics_only: false,
+        absolute_joints: false,
         accelerations: None,
         constraint_matrix,
         constraint_rates,

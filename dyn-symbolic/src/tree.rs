@@ -42,6 +42,8 @@ pub struct TreeDynamics {
     /// One per speed: the determinant of its joint's `S^T I^A S`, which must
     /// not vanish (the run time's check, as for the LDL^T pivots).
     pub pivots: Vec<Id>,
+    /// Some joint's speeds are its body's absolute angular velocity.
+    pub absolute: bool,
 }
 
 struct Joint {
@@ -282,7 +284,7 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
     if joints.iter().any(|j| j.absolute.is_some()) {
         return absolute_speeds(a, &joints, mass_matrix, forcing, accelerations, pivots).map_err(math);
     }
-    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots })
+    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots, absolute: false })
 }
 
 /// The recursions' results in the joints' variables `nu = J u + 0` (the
@@ -381,7 +383,7 @@ fn absolute_speeds(
             a.add_all(terms)
         })
         .collect();
-    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots })
+    Ok(TreeDynamics { mass_matrix, forcing, accelerations, pivots, absolute: true })
 }
 
 /// What the articulated-body algorithm's backward pass leaves for the
