@@ -307,3 +307,21 @@ fn chaos_run_time(b: divan::Bencher) {
     let r = [0.0; 8];
     b.bench_local(|| model.rhs(0.0, black_box(&x), &r, black_box(&p)));
 }
+
+/// The seed's 1.20 model at n = 3 (the family's form, Kane's method, which
+/// the macro keeps) and its recursive form, at the seed's initial state.
+#[divan::bench]
+fn nbody_seed3(b: divan::Bencher) {
+    let p = nbody_seed::seed_constants();
+    let p = Seed3Constants::from_array(&p.to_array());
+    let x: [f64; 18] = nbody_seed::seed_initial_state().into();
+    b.bench(|| Seed3::rhs(0.0, black_box(&x), &Seed3Specifieds {}, black_box(&p)));
+}
+
+#[divan::bench]
+fn nbody_seed3_recursive(b: divan::Bencher) {
+    let p = nbody_seed::seed_constants();
+    let p = Seed3RecursiveConstants::from_array(&p.to_array());
+    let x: [f64; 18] = nbody_seed::seed_initial_state().into();
+    b.bench(|| Seed3Recursive::rhs(0.0, black_box(&x), &Seed3RecursiveSpecifieds {}, black_box(&p)));
+}

@@ -115,3 +115,18 @@ fn bicycle(project: bool) -> usize {
         .unwrap()
         .len()
 }
+
+/// The seed's 1.20 run: Radau over 2 s from its initial state with
+/// `solve_ivp`'s default tolerances (rtol 1e-3, atol 1e-6), as the seed
+/// calls it, 200 output times.
+#[divan::bench]
+fn nbody_seed3_radau() -> usize {
+    let p = nbody_seed::seed_constants();
+    Simulation::new(nbody_seed::NBodyPendulum, p, nbody_seed::seed_initial_state())
+        .times(linspace(0.0, 2.0, 200))
+        .method(Method::Radau)
+        .tolerances(1e-3, 1e-6)
+        .run()
+        .unwrap()
+        .rhs_evaluations() as usize
+}

@@ -99,7 +99,7 @@ fn program(rng: &mut Rng, steps: usize) {
             }
             1 => {
                 let e = pool.expr(rng);
-                pool.exprs.push(*rng.pick(&[expand(e), trigsimp(e)]));
+                pool.exprs.push(*rng.pick(&[expand(e), trigsimp(e), simplify(e)]));
                 let _ = (e.to_string(), e.to_latex(), e.to_sympy(), e.free_symbols(), e.find_dynamicsymbols());
             }
             2 => {
@@ -195,6 +195,9 @@ fn program(rng: &mut Rng, steps: usize) {
                     pool.exprs.push(e);
                 }
                 let _ = (a.magnitude(), a.to_matrix(&f), a.subs(&[(pool.expr(rng), pool.expr(rng))]), a.to_string());
+                if let Ok(v) = a.simplify() {
+                    pool.vectors.push(v);
+                }
             }
             13 => {
                 let (a, b, v) = (pool.vector(rng), pool.vector(rng), pool.vector(rng));
