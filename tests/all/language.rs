@@ -97,6 +97,16 @@ fn the_seeds_n_body_pendulum_near_its_initial_state() {
 #[test]
 fn the_seeds_n_body_pendulum_at_seeded_states() {
     rhs_by_name!(Seed3, Seed3Constants, Seed3State, Seed3Specifieds, "nbody_seed3.json", &[]);
+    // The recursive form (absolute speeds, particles, collision springs)
+    // against the same SymPy points.
+    rhs_by_name!(
+        Seed3Recursive,
+        Seed3RecursiveConstants,
+        Seed3RecursiveState,
+        Seed3RecursiveSpecifieds,
+        "nbody_seed3.json",
+        &[]
+    );
 }
 
 /// The seed's run from its initial state to its end time (2 s) against
