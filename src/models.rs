@@ -202,7 +202,7 @@ macro_rules! n_body_pendulum {
 
 /// A variant of the seed's 3D n-body pendulum ([`n_body_pendulum!`]) for
 /// the recursive algorithms: a 3D chain of `n` rigid bodies on spherical joints (the seed's 3D n-body
-/// pendulum, section 1.20, without its collisions): body `i` hangs from the
+/// pendulum, section 1.20, its collisions an option): body `i` hangs from the
 /// end of body `i - 1` (the first from a fixed point), oriented by
 /// body-fixed x-y-z angles relative to it; each is a ball of mass `m` and
 /// central inertia `iXX, iYY, iZZ` at the middle of a massless rod of length
@@ -213,23 +213,34 @@ macro_rules! n_body_pendulum {
 ///
 /// The equations come from the recursive algorithms (`#[recursive]`: O(n)
 /// operations for the accelerations); `n_body_pendulum_relative!(kane: pub
-/// struct X, n)` derives the same model by Kane's method instead.
+/// struct X, n)` derives the same model by Kane's method instead. A trailing
+/// `, collisions` adds the seed's collision springs between the balls
+/// (constants `r`, `k` after the others: a spring `k (2 r - d)` pushes two
+/// balls apart while their centers are `d < 2 r` apart).
 #[macro_export]
 macro_rules! n_body_pendulum_relative {
     ($(#[$attr:meta])* kane: $vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_body_pendulum_relative!(@model [#[method(kane)] $(#[$attr])*] $vis $name, $n);
+        $crate::n_body_pendulum_relative!(@model [#[method(kane)] $(#[$attr])*] $vis $name, $n, false);
+    };
+    ($(#[$attr:meta])* kane: $vis:vis struct $name:ident, $n:literal, collisions) => {
+        $crate::n_body_pendulum_relative!(@model [#[method(kane)] $(#[$attr])*] $vis $name, $n, true);
     };
     ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal) => {
-        $crate::n_body_pendulum_relative!(@model [#[recursive] $(#[$attr])*] $vis $name, $n);
+        $crate::n_body_pendulum_relative!(@model [#[recursive] $(#[$attr])*] $vis $name, $n, false);
     };
-    (@model [$($attr:tt)*] $vis:vis $name:ident, $n:literal) => {
+    ($(#[$attr:meta])* $vis:vis struct $name:ident, $n:literal, collisions) => {
+        $crate::n_body_pendulum_relative!(@model [#[recursive] $(#[$attr])*] $vis $name, $n, true);
+    };
+    (@model [$($attr:tt)*] $vis:vis $name:ident, $n:literal, $collide:literal) => {
         $crate::model! {
             /// The seed's 3D n-body pendulum: rigid bodies on spherical
             /// joints.
             $($attr)*
             $vis struct $name;
             const n = $n;
+            const collisions = $collide;
             constants { g, m, l, iXX, iYY, iZZ }
+            if collisions { constants { r, k } }
             coordinates { q[3 * n] }
             speeds { u[3 * n] }
             // Body-fixed x-y-z rates in the child's axes.
@@ -244,6 +255,7 @@ macro_rules! n_body_pendulum_relative {
             let N = ReferenceFrame::newtonian();
             let mut parent = N;
             let mut joint = Point::fixed_in(N);
+            let mut centers = Vec::new();
             for i in 0..n {
                 let A = parent.orientnew_body_fixed(q[3 * i], q[3 * i + 1], q[3 * i + 2], "xyz");
                 A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z);
@@ -252,10 +264,24 @@ macro_rules! n_body_pendulum_relative {
                 RigidBody::new(center, A, m, inertia(A, iXX, iYY, iZZ));
                 let end = joint.locatenew(l * A.y);
                 end.v2pt_theory(joint, N, A);
+                centers.push(center);
                 parent = A;
                 joint = end;
             }
             gravity(-g * N.y);
+            // The seed's collisions: a spring of stiffness k pushes two balls
+            // of radius r apart while they overlap.
+            if collisions {
+                for i in 0..n {
+                    for j in (i + 1)..n {
+                        let aa = centers[j].pos_from(centers[i]);
+                        let bb = aa.magnitude();
+                        let push = k * (2 * r - bb) * heaviside(2 * r - bb) * aa.normalize();
+                        load(centers[j], push);
+                        load(centers[i], -push);
+                    }
+                }
+            }
         }
     };
 }

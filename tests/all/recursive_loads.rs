@@ -144,3 +144,31 @@ fn the_seeds_collision_model_runs_recursively() {
     // Without a method the macro keeps Kane's here.
     assert_eq!(crate::models::Seed3::OPS_RHS, SeedKane::OPS_RHS);
 }
+
+rudy::n_body_pendulum_relative!(pub struct Colliding4, 4, collisions);
+rudy::n_body_pendulum_relative!(kane: pub struct Colliding4Kane, 4, collisions);
+
+/// The family's collision option: its recursive form has Kane's rhs.
+#[test]
+fn the_relative_family_with_collisions_is_kanes() {
+    let values = [9.81, 1.0, 1.0, 0.05, 0.02, 0.05, 0.8, 500.0];
+    let p = Colliding4Constants::from_array(&values);
+    let pk = Colliding4KaneConstants::from_array(&values);
+    let mut state = 0.77f64;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * 5.9 + 0.31).fract();
+            1.4 * state - 0.7
+        };
+        let x: [f64; 24] = std::array::from_fn(|_| next());
+        let a = Colliding4::rhs(0.0, &x, &Colliding4Specifieds {}, &p).unwrap();
+        let b = Colliding4Kane::rhs(0.0, &x, &Colliding4KaneSpecifieds {}, &pk).unwrap();
+        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for i in 0..24 {
+            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
+        }
+    }
+    let (recursive, kane) = (Colliding4::OPS_RHS, Colliding4Kane::OPS_RHS);
+    assert!(recursive < kane, "{recursive} vs {kane}");
+    eprintln!("relative chain of 4 with collisions: rhs {recursive} operations recursive, {kane} Kane");
+}
