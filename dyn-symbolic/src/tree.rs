@@ -20,8 +20,9 @@
 //! seed's 1.20 model): the joint's variables are then its relative angular
 //! velocity, and the results are mapped back to the speeds
 //! (`absolute_speeds`).
-//! Particles ride on the body whose frame fixes them (their point masses
-//! join its spatial inertia); loads are any forces at points fixed in a
+//! Particles, and rigid bodies fixed in another body's frame (sharing it,
+//! or on a fixed joint: a frame at constant angles from it), ride on that
+//! body (their inertias join its spatial inertia); loads are any forces at points fixed in a
 //! body (functions of the state, the inputs and time, such as collision
 //! springs between bodies) and torques on bodies' frames, besides gravity.
 //! Positions define the velocities (as `v2pt_theory` does). Spatial
@@ -128,10 +129,9 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
     }
     // Rigid-body inertias at the joint points, and the bias forces.
     let mut inertia: Vec<Spatial> = joints.iter().map(|j| Spatial::rigid(a, j.mass, j.com, &j.inertia)).collect();
-    for &(k, mass, r) in &riders {
-        let none = [[a.zero; 3]; 3];
-        let t = Spatial::rigid(a, mass, r, &none);
-        inertia[k] = inertia[k].plus(a, &t);
+    for (k, mass, r, central) in &riders {
+        let t = Spatial::rigid(a, *mass, *r, central);
+        inertia[*k] = inertia[*k].plus(a, &t);
     }
     // The velocity-product forces less the applied ones (the loads' spatial
     // forces at each joint point).
@@ -582,9 +582,12 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
         return Err("a model with constraints is not a tree of joints".into());
     }
-    // The rigid bodies are the joints' bodies; particles ride on them.
-    let bodies: Vec<crate::mech::Body> =
-        m.bodies.iter().filter(|b| matches!(b.kind, BodyKind::Rigid { .. })).cloned().collect();
+    // The rigid bodies are the joints' bodies; particles, and rigid bodies
+    // fixed in another's frame, ride on them.
+    let bodies: Vec<crate::mech::Body> = (0..m.bodies.len())
+        .filter(|&i| matches!(m.bodies[i].kind, BodyKind::Rigid { .. }) && !rides(m, i))
+        .map(|i| m.bodies[i].clone())
+        .collect();
     let mut frames = Vec::new();
     for b in &bodies {
         if let BodyKind::Rigid { frame, .. } = &b.kind {
@@ -811,19 +814,59 @@ fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Resu
     Ok(None)
 }
 
-/// Each particle as a point mass on the body that carries it: the joint,
-/// the mass, its offset from the joint point.
-fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3)>, NotATree> {
+/// Whether rigid body `b` is fixed in another rigid body's frame (the same
+/// frame as an earlier body, or one oriented from a body's frame with no
+/// speeds: a fixed joint), so that it rides on that body.
+fn rides(m: &Mechanics, index: usize) -> bool {
+    let BodyKind::Rigid { frame, .. } = &m.bodies[index].kind else { return false };
+    let shared = m.bodies[..index].iter().any(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if g == frame));
+    if shared {
+        return true;
+    }
+    let Some((parent, dcm)) = m.frames[frame.0 as usize].parent else { return false };
+    let carried = m.bodies.iter().any(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if *g == parent));
+    carried && dcm.iter().flatten().all(|&x| constant(m, x))
+}
+
+/// Each rider as a rigid body on the body that carries it: the joint, the
+/// mass, its mass center from the joint point, and its central inertia, in
+/// that joint's frame (particles have none).
+fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, M3)>, NotATree> {
     let mut out = Vec::new();
-    for b in m.bodies.clone() {
-        if !matches!(b.kind, BodyKind::Particle) {
+    for (index, b) in m.bodies.clone().into_iter().enumerate() {
+        if let BodyKind::Rigid { inertia, .. } = &b.kind {
+            if !rides(m, index) {
+                continue;
+            }
+            if !constant(m, b.mass) {
+                return Err(format!("the mass of `{}` is not a constant", b.name));
+            }
+            let Some((k, r)) = carrier(m, joints, b.point)? else {
+                return Err(format!("{} rides on a body but its mass center is not fixed in it", b.name));
+            };
+            let f = joints[k].frame;
+            let mut im = [[m.arena.zero; 3]; 3];
+            for col in 0..3 {
+                let mut e = [m.arena.zero; 3];
+                e[col] = m.arena.one;
+                let ev = m.vector_in(f, e);
+                let ie = m.ddot_vec(inertia, &ev).map_err(|e| e.to_string())?;
+                let ic = components(m, &ie, f)?;
+                for row in 0..3 {
+                    if !constant(m, ic[row]) {
+                        return Err(format!("the inertia of `{}` is not constant in the body it rides on", b.name));
+                    }
+                    im[row][col] = ic[row];
+                }
+            }
+            out.push((k, b.mass, r, im));
             continue;
         }
         if !constant(m, b.mass) {
             return Err(format!("the mass of `{}` is not a constant", b.name));
         }
         match carrier(m, joints, b.point)? {
-            Some((k, r)) => out.push((k, b.mass, r)),
+            Some((k, r)) => out.push((k, b.mass, r, [[m.arena.zero; 3]; 3])),
             None => {
                 return Err(format!(
                     "{} is fixed in no rigid body of the tree (the recursive form carries a particle on a body)",

@@ -172,3 +172,73 @@ fn the_relative_family_with_collisions_is_kanes() {
     assert!(recursive < kane, "{recursive} vs {kane}");
     eprintln!("relative chain of 4 with collisions: rhs {recursive} operations recursive, {kane} Kane");
 }
+
+macro_rules! chain_with_riders {
+    ($($attr:meta)*; $name:ident) => {
+        rudy::model! {
+            $(#[$attr])*
+            pub struct $name;
+            const n = 3;
+            constants { g, m, mb, l, iXX, iYY, iZZ, jb }
+            coordinates { q[3 * n] }
+            speeds { u[3 * n] }
+            kinematics {
+                for i in 0..n {
+                    u[3 * i] == cos(q[3 * i + 1]) * cos(q[3 * i + 2]) * q[3 * i].dt() + sin(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 1] == -cos(q[3 * i + 1]) * sin(q[3 * i + 2]) * q[3 * i].dt() + cos(q[3 * i + 2]) * q[3 * i + 1].dt();
+                    u[3 * i + 2] == sin(q[3 * i + 1]) * q[3 * i].dt() + q[3 * i + 2].dt();
+                }
+            }
+            let N = ReferenceFrame::newtonian();
+            let mut parent = N;
+            let mut joint = Point::fixed_in(N);
+            for i in 0..n {
+                let A = parent.orientnew_body_fixed(q[3 * i], q[3 * i + 1], q[3 * i + 2], "xyz");
+                A.set_ang_vel(parent, u[3 * i] * A.x + u[3 * i + 1] * A.y + u[3 * i + 2] * A.z);
+                let center = joint.locatenew(l / 2 * A.y);
+                center.v2pt_theory(joint, N, A);
+                RigidBody::new(center, A, m, inertia(A, iXX, iYY, iZZ));
+                // A second body sharing the link's frame, and a plate on a
+                // fixed joint: at a constant angle, off the link's axis.
+                let tip = joint.locatenew(l * A.y + l / 4 * A.x);
+                tip.v2pt_theory(joint, N, A);
+                RigidBody::new(tip, A, mb, inertia(A, jb, 2 * jb, jb));
+                let P = A.orientnew_axis(pi / 5, A.z);
+                let plate = joint.locatenew(l / 3 * A.y - l / 5 * A.z);
+                plate.v2pt_theory(joint, N, A);
+                RigidBody::new(plate, P, mb, inertia(P, jb, 3 * jb, 2 * jb, jb / 4, 0, 0));
+                let end = joint.locatenew(l * A.y);
+                end.v2pt_theory(joint, N, A);
+                parent = A;
+                joint = end;
+            }
+            gravity(-g * N.y);
+        }
+    };
+}
+
+chain_with_riders!(recursive; RidersRecursive);
+chain_with_riders!(method(kane); RidersKane);
+
+/// Rigid bodies sharing a link's frame or fixed to it at constant angles
+/// ride on the link in the recursive form: Kane's rhs.
+#[test]
+fn rigid_bodies_on_fixed_joints_ride_on_their_link() {
+    let values = [9.81, 1.0, 0.3, 1.0, 0.08, 0.02, 0.08, 0.01];
+    let p = RidersRecursiveConstants::from_array(&values);
+    let pk = RidersKaneConstants::from_array(&values);
+    let mut state = 0.29f64;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * 6.7 + 0.23).fract();
+            1.4 * state - 0.7
+        };
+        let x: [f64; 18] = std::array::from_fn(|_| next());
+        let a = RidersRecursive::rhs(0.0, &x, &RidersRecursiveSpecifieds {}, &p).unwrap();
+        let b = RidersKane::rhs(0.0, &x, &RidersKaneSpecifieds {}, &pk).unwrap();
+        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for i in 0..18 {
+            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
+        }
+    }
+}
