@@ -842,7 +842,10 @@ fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, 
                 return Err(format!("the mass of `{}` is not a constant", b.name));
             }
             let Some((k, r)) = carrier(m, joints, b.point)? else {
-                return Err(format!("{} rides on a body but its mass center is not fixed in it", b.name));
+                return Err(format!(
+                    "{} is fixed in a body's frame but its mass center moves in it (a sliding joint, which the recursive form does not take)",
+                    b.name
+                ));
             };
             let f = joints[k].frame;
             let mut im = [[m.arena.zero; 3]; 3];
