@@ -58,7 +58,7 @@ pub fn model_source(name: &str) -> String {
             // `family_kane:n`: a family written for `#[recursive]`, by
             // Kane's method instead.
             let (family, attr) = match family.strip_suffix("_kane") {
-                Some(f) => (f, ""),
+                Some(f) => (f, "#[method(kane)]"),
                 None => (family, "#[recursive]"),
             };
             let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
@@ -73,6 +73,7 @@ pub fn model_source(name: &str) -> String {
                 .replace("$forces", "false")
                 .replace("$cart_force", "true")
                 .replace("$joint_torques", "false")
+                .replace("$collide", "false")
         }
     };
     // A macro variable left over: the template changed and this function
