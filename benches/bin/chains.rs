@@ -4,8 +4,11 @@
 //!
 //! `chains pend N STATE.txt CALLS BLOCKS`: STATE.txt holds the n + 1
 //! coordinates then the n + 1 speeds in rudy's (PyDy's) convention, every
-//! angle absolute from the horizontal. Prints one per-call microseconds line
-//! per block, then `qacc` and the accelerations `u'` at the state.
+//! angle absolute from the horizontal. `chains chain3d N ..`: the 3D chain
+//! `n_body_pendulum_relative!` (spherical joints, body-fixed x-y-z angles
+//! relative to the parent, speeds the relative angular velocity in the
+//! child's axes). Prints one per-call microseconds line per block, then
+//! `qacc` and the accelerations `u'` at the state.
 
 use rudy::{Model, StateVector};
 use std::hint::black_box;
@@ -16,6 +19,11 @@ rudy::n_link_pendulum_on_cart!(pub struct Pend2, 2);
 rudy::n_link_pendulum_on_cart!(pub struct Pend5, 5);
 rudy::n_link_pendulum_on_cart!(pub struct Pend10, 10);
 rudy::n_link_pendulum_on_cart!(pub struct Pend20, 20);
+rudy::n_body_pendulum_relative!(pub struct Chain1, 1);
+rudy::n_body_pendulum_relative!(pub struct Chain2, 2);
+rudy::n_body_pendulum_relative!(pub struct Chain5, 5);
+rudy::n_body_pendulum_relative!(pub struct Chain10, 10);
+rudy::n_body_pendulum_relative!(pub struct Chain20, 20);
 
 /// Unit masses and lengths, gravity 9.81, as the peers' chains.
 fn run<M: Model>(model: M, constants: M::Constants, values: &[f64], calls: usize, blocks: usize) -> Result<(), String>
@@ -48,8 +56,8 @@ where
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: chains pend N STATE.txt CALLS BLOCKS";
-    if args.len() != 6 || args[1] != "pend" {
+    let usage = "usage: chains pend|chain3d N STATE.txt CALLS BLOCKS";
+    if args.len() != 6 || !["pend", "chain3d"].contains(&args[1].as_str()) {
         eprintln!("{usage}");
         std::process::exit(2);
     }
@@ -65,13 +73,25 @@ fn main() {
         std::process::exit(1)
     });
     let values: Vec<f64> = text.split_whitespace().filter_map(|v| v.parse().ok()).collect();
-    let result = match n {
-        1 => run(Pend1, Pend1Constants { g: 9.81, m: [1.0; 2], l: [1.0; 1] }, &values, calls, blocks),
-        2 => run(Pend2, Pend2Constants { g: 9.81, m: [1.0; 3], l: [1.0; 2] }, &values, calls, blocks),
-        5 => run(Pend5, Pend5Constants { g: 9.81, m: [1.0; 6], l: [1.0; 5] }, &values, calls, blocks),
-        10 => run(Pend10, Pend10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] }, &values, calls, blocks),
-        20 => run(Pend20, Pend20Constants { g: 9.81, m: [1.0; 21], l: [1.0; 20] }, &values, calls, blocks),
-        _ => Err(format!("no planar chain of {n} links here: 1, 2, 5, 10, 20")),
+    // The peers' 3D chain: unit masses and lengths, inertia (0.05, 0.02, 0.05).
+    macro_rules! chain {
+        ($model:ident, $constants:ident) => {
+            run($model, $constants { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 }, &values, calls, blocks)
+        };
+    }
+    let result = match (args[1].as_str(), n) {
+        ("chain3d", 1) => chain!(Chain1, Chain1Constants),
+        ("chain3d", 2) => chain!(Chain2, Chain2Constants),
+        ("chain3d", 5) => chain!(Chain5, Chain5Constants),
+        ("chain3d", 10) => chain!(Chain10, Chain10Constants),
+        ("chain3d", 20) => chain!(Chain20, Chain20Constants),
+        ("chain3d", _) => Err(format!("no 3D chain of {n} bodies here: 1, 2, 5, 10, 20")),
+        (_, 1) => run(Pend1, Pend1Constants { g: 9.81, m: [1.0; 2], l: [1.0; 1] }, &values, calls, blocks),
+        (_, 2) => run(Pend2, Pend2Constants { g: 9.81, m: [1.0; 3], l: [1.0; 2] }, &values, calls, blocks),
+        (_, 5) => run(Pend5, Pend5Constants { g: 9.81, m: [1.0; 6], l: [1.0; 5] }, &values, calls, blocks),
+        (_, 10) => run(Pend10, Pend10Constants { g: 9.81, m: [1.0; 11], l: [1.0; 10] }, &values, calls, blocks),
+        (_, 20) => run(Pend20, Pend20Constants { g: 9.81, m: [1.0; 21], l: [1.0; 20] }, &values, calls, blocks),
+        (_, _) => Err(format!("no planar chain of {n} links here: 1, 2, 5, 10, 20")),
     };
     if let Err(e) = result {
         eprintln!("{e}");

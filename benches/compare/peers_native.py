@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Forward dynamics per call of the planar chain (PyDy's
-`n_link_pendulum_on_cart`) in MuJoCo (`mj_forward`, a C loop), Pinocchio
+`n_link_pendulum_on_cart`) and the 3D chain (`n_body_pendulum_relative!`,
+ball joints) in MuJoCo (`mj_forward`, a C loop), Pinocchio
 (`aba`, a C++ loop) and rudy (`rhs`, a Rust loop: `benches/bin/chains.rs`),
 at the same states, with the accelerations of the three checked equal
 before the timings are kept (BENCHMARKS.md).
@@ -37,7 +38,7 @@ import numpy as np
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 PEERS = os.path.join(ROOT, "target", "peers")
 RUDY = os.path.join(ROOT, "target", "release", "chains")
-SIZES = (1, 2, 5, 10, 20)
+SIZES = tuple(int(s) for s in os.environ.get("PEER_SIZES", "1 2 5 10 20").split())
 TINY = 1e-9
 
 
@@ -52,6 +53,34 @@ def mjcf(n):
         close += "</body>"
     return ('<mujoco><option gravity="0 -9.81 0"><flag contact="disable"/></option><worldbody>'
             + body + close + "</worldbody></mujoco>")
+
+
+def mjcf_chain(n):
+    """The 3D chain: n bodies on ball joints, unit mass, inertia (0.05, 0.02,
+    0.05) at (0, 0.5, 0), the next joint at (0, 1, 0); gravity -9.81 y (as
+    bench_pin_chain.cpp and rudy's n_body_pendulum_relative!)."""
+    body, close = "", ""
+    for i in range(n):
+        pos = "0 0 0" if i == 0 else "0 1 0"
+        body += (f'<body pos="{pos}"><joint type="ball"/>'
+                 '<inertial pos="0 0.5 0" mass="1" diaginertia="0.05 0.02 0.05"/>')
+        close += "</body>"
+    return ('<mujoco><option gravity="0 -9.81 0"><flag contact="disable"/></option><worldbody>'
+            + body + close + "</worldbody></mujoco>")
+
+
+def quaternion_xyz(a, b, c):
+    """The rotation of body-fixed x-y-z angles (R = Rx(a) Ry(b) Rz(c)) as a
+    unit quaternion (w, x, y, z)."""
+    def mul(p, q):
+        w1, x1, y1, z1 = p
+        w2, x2, y2, z2 = q
+        return (w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2)
+    qx = (np.cos(a / 2), np.sin(a / 2), 0.0, 0.0)
+    qy = (np.cos(b / 2), 0.0, np.sin(b / 2), 0.0)
+    qz = (np.cos(c / 2), 0.0, 0.0, np.sin(c / 2))
+    return mul(mul(qx, qy), qz)
 
 
 def run(cmd):
@@ -122,11 +151,61 @@ def main():
                 sys.exit(f"pend:{n}: the accelerations differ by {worst:g}: not the same model, not timed")
             rows.append(row)
             print(json.dumps(row), flush=True)
-    print("| n | rudy rhs | MuJoCo mj_forward (C) | Pinocchio aba (C++) | max acceleration difference |", file=sys.stderr)
+        # The 3D chain: rudy's body-fixed x-y-z angles relative to the parent
+        # as the peers' joint quaternions (MuJoCo w x y z, Pinocchio x y z
+        # w); the speeds, each joint's angular velocity in the child's axes,
+        # are the same numbers in all three.
+        for n in SIZES:
+            angles = rng.uniform(-0.3, 0.3, (n, 3))
+            v = rng.uniform(-0.3, 0.3, 3 * n)
+            quats = [quaternion_xyz(*a) for a in angles]
+            xml, mj_state, pin_state, rudy_state = (os.path.join(tmp, f) for f in
+                                                     (f"chain{n}.xml", f"m{n}.txt", f"p{n}.txt", f"c{n}.txt"))
+            open(xml, "w").write(mjcf_chain(n))
+            mj_q = [x for q in quats for x in q]
+            pin_q = [x for q in quats for x in (q[1], q[2], q[3], q[0])]
+            open(mj_state, "w").write(" ".join(repr(float(x)) for x in list(mj_q) + list(v)))
+            open(pin_state, "w").write(" ".join(repr(float(x)) for x in list(pin_q) + list(v)))
+            open(rudy_state, "w").write(" ".join(repr(float(x)) for x in list(angles.ravel()) + list(v)))
+            tools = (
+                ("mujoco", lambda c: [os.path.join(PEERS, "bench_mj"), xml, mj_state, "forward", str(c), "1"]),
+                ("pinocchio", lambda c: [os.path.join(PEERS, "bench_pin_chain"), str(n), "quat", pin_state, str(c), "1"]),
+                ("rudy", lambda c: [RUDY, "chain3d", str(n), rudy_state, str(c), "1"]),
+            )
+            calls = {}
+            for name, cmd in tools:
+                t, _ = run(cmd(2000))
+                calls[name] = max(1000, int(0.05 / (t[0] * 1e-6)))
+            times = {"mujoco": [], "pinocchio": [], "rudy": []}
+            accelerations = {}
+            for _ in range(rounds):
+                for name, cmd in tools:
+                    t, a = run(cmd(calls[name]))
+                    times[name].extend(t)
+                    accelerations[name] = a
+            rudy = accelerations["rudy"]
+            scale = max(1.0, float(np.max(np.abs(rudy))))
+            row = {
+                "model": f"chain3d:{n}",
+                "rounds": rounds,
+                "mujoco_mj_forward_us": statistics.median(times["mujoco"]),
+                "pinocchio_aba_us": statistics.median(times["pinocchio"]),
+                "rudy_rhs_us": statistics.median(times["rudy"]),
+                "max_relative_acceleration_difference": {
+                    "mujoco_vs_rudy": float(np.max(np.abs(accelerations["mujoco"] - rudy))) / scale,
+                    "pinocchio_vs_rudy": float(np.max(np.abs(accelerations["pinocchio"] - rudy))) / scale,
+                },
+            }
+            worst = max(row["max_relative_acceleration_difference"].values())
+            if worst > 1e-6:
+                sys.exit(f"chain3d:{n}: the accelerations differ by {worst:g}: not the same model, not timed")
+            rows.append(row)
+            print(json.dumps(row), flush=True)
+    print("| model | rudy rhs | MuJoCo mj_forward (C) | Pinocchio aba (C++) | max acceleration difference |", file=sys.stderr)
     print("|---|---|---|---|---|", file=sys.stderr)
     for r in rows:
         d = max(r["max_relative_acceleration_difference"].values())
-        print(f"| {r['model'].split(':')[1]} | {r['rudy_rhs_us']:.3g} µs | {r['mujoco_mj_forward_us']:.3g} µs | "
+        print(f"| {r['model']} | {r['rudy_rhs_us']:.3g} µs | {r['mujoco_mj_forward_us']:.3g} µs | "
               f"{r['pinocchio_aba_us']:.3g} µs | {d:.1e} |", file=sys.stderr)
 
 
