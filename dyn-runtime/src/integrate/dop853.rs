@@ -484,8 +484,9 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
             sys.rhs(t + h, &y_new, &mut k[N_STAGES]).map_err(|e| IntegrationError::from_rhs(e, t + h))?;
             self.stats.rhs_evaluations += N_STAGES as u64;
             // Hairer's combined 5th/3rd order error estimate.
-            let (mut e5, mut e3) = (0.0, 0.0);
+            let (mut e5, mut e3, mut controlled) = (0.0, 0.0, 0usize);
             for i in 0..V::LEN {
+                controlled += usize::from(self.tolerances.atol[i].is_finite());
                 let scale = self.tolerances.atol[i] + self.tolerances.rtol[i] * x[i].abs().max(y_new[i].abs());
                 let (mut a5, mut a3) = (0.0, 0.0);
                 for j in 0..=N_STAGES {
@@ -495,11 +496,8 @@ impl<V: StateVector> Integrator<V> for Dop853<V> {
                 e5 += (a5 / scale) * (a5 / scale);
                 e3 += (a3 / scale) * (a3 / scale);
             }
-            let error = if e5 == 0.0 && e3 == 0.0 {
-                0.0
-            } else {
-                h * e5 / sqrt((e5 + 0.01 * e3) * self.tolerances.controlled() as f64)
-            };
+            let error =
+                if e5 == 0.0 && e3 == 0.0 { 0.0 } else { h * e5 / sqrt((e5 + 0.01 * e3) * controlled.max(1) as f64) };
             if error.is_finite() && error < 1.0 {
                 let mut factor =
                     if error == 0.0 { MAX_FACTOR } else { MAX_FACTOR.min(SAFETY * powf(error, ERROR_EXPONENT)) };

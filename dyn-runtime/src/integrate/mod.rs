@@ -118,20 +118,19 @@ impl<V: StateVector> Tolerances<V> {
     }
 
     /// RMS norm of `err` scaled by `atol + rtol max(|x|, |y|)`, over the
-    /// controlled entries.
+    /// controlled entries (counted in the same pass).
     fn error_norm(&self, err: &V, x: &V, y: &V) -> f64 {
-        let mut acc = 0.0;
+        let (mut acc, mut controlled) = (0.0, 0usize);
         for i in 0..V::LEN {
-            let scale = self.atol[i] + self.rtol[i] * abs(x[i]).max(abs(y[i]));
-            let e = err[i] / scale;
-            acc += e * e;
+            // Padding has an infinite atol; a NaN state still makes a NaN norm.
+            if self.atol[i].is_finite() {
+                let scale = self.atol[i] + self.rtol[i] * abs(x[i]).max(abs(y[i]));
+                let e = err[i] / scale;
+                acc += e * e;
+                controlled += 1;
+            }
         }
-        sqrt(acc / self.controlled() as f64)
-    }
-
-    /// How many entries are error-controlled (finite `atol`); at least 1.
-    fn controlled(&self) -> usize {
-        (0..V::LEN).filter(|&i| self.atol[i].is_finite()).count().max(1)
+        sqrt(acc / controlled.max(1) as f64)
     }
 }
 
@@ -205,13 +204,16 @@ fn initial_step<V: StateVector, S: OdeSystem<V>>(
     if span <= 0.0 {
         return Ok(span.max(0.0));
     }
-    let (mut d0, mut d1) = (0.0, 0.0);
+    let (mut d0, mut d1, mut controlled) = (0.0, 0.0, 0usize);
     for i in 0..V::LEN {
-        let scale = tol.atol[i] + abs(x0[i]) * tol.rtol[i];
-        d0 += (x0[i] / scale) * (x0[i] / scale);
-        d1 += (f0[i] / scale) * (f0[i] / scale);
+        if tol.atol[i].is_finite() {
+            let scale = tol.atol[i] + abs(x0[i]) * tol.rtol[i];
+            d0 += (x0[i] / scale) * (x0[i] / scale);
+            d1 += (f0[i] / scale) * (f0[i] / scale);
+            controlled += 1;
+        }
     }
-    let n = tol.controlled() as f64;
+    let n = controlled.max(1) as f64;
     let (d0, d1) = (sqrt(d0 / n), sqrt(d1 / n));
     let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
     let h0 = h0.min(span);

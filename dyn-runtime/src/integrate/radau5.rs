@@ -205,14 +205,15 @@ impl<V: StateVector> Radau5<V> {
                 V::complex_lu_solve(re, im, piv, &mut fc_re, &mut fc_im);
             }
             let dw = [fr, fc_re, fc_im];
-            let mut acc = 0.0;
+            let (mut acc, mut controlled) = (0.0, 0usize);
             for d in &dw {
                 for n in 0..V::LEN {
                     let e = d[n] / scale[n];
                     acc += e * e;
+                    controlled += usize::from(self.tolerances.atol[n].is_finite());
                 }
             }
-            let dw_norm = sqrt(acc / (3 * self.tolerances.controlled()) as f64);
+            let dw_norm = sqrt(acc / controlled.max(1) as f64);
             if let Some(old) = dw_norm_old {
                 rate = Some(dw_norm / old);
             }
