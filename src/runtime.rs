@@ -227,11 +227,24 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         let mut compiled = self.compiled.borrow_mut();
         let specifieds = &r[..self.specifieds];
         let mut iterations = 0;
-        let residual = loop {
+        // Newton's iterations; the last evaluation, at the solution, also
+        // gives `B` for the dependent speeds: `B_d u_d = -B_i u_i`.
+        let (mut bd, mut speeds) = ([[0.0; CAP]; CAP], [0.0; CAP]);
+        loop {
             let c = compiled.constraints(&x[..nq + nu], specifieds, p);
             let residual = c.residuals.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
             if nd == 0 || residual <= 1e-14 {
-                break residual;
+                let b = c.constraint_matrix;
+                for i in 0..self.nc {
+                    for (j, &slot) in self.dependent_speeds.iter().enumerate() {
+                        bd[i][j] = b[i * nu + slot - nq];
+                    }
+                    speeds[i] = -(0..nu)
+                        .filter(|k| !self.dependent_speeds.contains(&(nq + k)))
+                        .map(|k| b[i * nu + k] * x[nq + k])
+                        .sum::<f64>();
+                }
+                break;
             }
             if iterations == 50 || !residual.is_finite() {
                 return Err(NotConverged { iterations, residual });
@@ -246,28 +259,14 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
                 x[slot] -= step[k];
             }
             iterations += 1;
-        };
+        }
         if self.dependent_speeds.is_empty() {
             return Ok(x);
-        }
-        // B_d u_d = -B_i u_i.
-        let c = compiled.constraints(&x[..nq + nu], specifieds, p);
-        let b = c.constraint_matrix;
-        let (mut bd, mut speeds) = ([[0.0; CAP]; CAP], [0.0; CAP]);
-        for i in 0..self.nc {
-            for (j, &slot) in self.dependent_speeds.iter().enumerate() {
-                bd[i][j] = b[i * nu + slot - nq];
-            }
-            speeds[i] = -(0..nu)
-                .filter(|k| !self.dependent_speeds.contains(&(nq + k)))
-                .map(|k| b[i * nu + k] * x[nq + k])
-                .sum::<f64>();
         }
         solve_leading(&mut bd, &mut speeds, self.nc).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
         for (j, &slot) in self.dependent_speeds.iter().enumerate() {
             x[slot] = speeds[j];
         }
-        let _ = residual;
         Ok(x)
     }
 
