@@ -132,6 +132,8 @@ impl Interp {
                     }
                     x
                 }
+                // Required dimensions come first (a test keeps `SHAPES` so):
+                // the arity check above leaves only defaulted ones unset.
                 None => self.m.arena.float(d.expect("checked above")),
             };
             dimensions.push(value);
@@ -244,5 +246,19 @@ impl Interp {
             }
         }
         Ok((color, material, place))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every shape lists its required dimensions before its defaulted ones:
+    /// the arity check then leaves no required dimension unset, which the
+    /// `expect` in building a shape's dimensions relies on.
+    #[test]
+    fn required_dimensions_come_first() {
+        for (shape, defaults) in super::SHAPES {
+            let first_default = defaults.iter().position(|d| d.is_some()).unwrap_or(defaults.len());
+            assert!(defaults[first_default..].iter().all(|d| d.is_some()), "{shape}: {defaults:?}");
+        }
     }
 }
