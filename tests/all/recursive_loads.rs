@@ -64,6 +64,31 @@ macro_rules! colliding_chain {
 colliding_chain!(recursive; CollidingRecursive);
 colliding_chain!(method(kane); CollidingKane);
 
+/// Five seeded states (`width * (s - 1/2)` for `s` the fractional sequence
+/// `s -> frac(s * mul + add)` from `start`, one more draw per state when
+/// `input`), and at each the two forms' rhs, which must agree to 1e-10 of
+/// the largest entry.
+fn same_rhs<const N: usize>(
+    (start, mul, add, width): (f64, f64, f64, f64),
+    input: bool,
+    forms: impl Fn(&[f64; N], f64) -> ([f64; N], [f64; N]),
+) {
+    let mut state = start;
+    for _ in 0..5 {
+        let mut next = || {
+            state = (state * mul + add).fract();
+            width * state - width / 2.0
+        };
+        let x: [f64; N] = std::array::from_fn(|_| next());
+        let extra = if input { next() } else { 0.0 };
+        let (a, b) = forms(&x, extra);
+        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+        for i in 0..N {
+            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
+        }
+    }
+}
+
 #[test]
 fn the_recursive_form_with_particles_and_collisions_is_kanes() {
     let p = CollidingRecursiveConstants {
@@ -79,21 +104,11 @@ fn the_recursive_form_with_particles_and_collisions_is_kanes() {
     };
     let pk =
         CollidingKaneConstants { g: 9.8, m: 1.0, m1: 0.2, l: 1.0, r: 1.5, k: 1000.0, iXX: 0.9, iYY: 0.9, iZZ: 0.9 };
-    let mut state = 0.21f64;
-    for _ in 0..5 {
-        let mut next = || {
-            state = (state * 9.7 + 0.13).fract();
-            1.6 * state - 0.8
-        };
-        let x: [f64; 18] = std::array::from_fn(|_| next());
-        let torque = next();
-        let a = CollidingRecursive::rhs(0.0, &x, &CollidingRecursiveSpecifieds { T: torque }, &p).unwrap();
-        let b = CollidingKane::rhs(0.0, &x, &CollidingKaneSpecifieds { T: torque }, &pk).unwrap();
-        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
-        for i in 0..18 {
-            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
-        }
-    }
+    same_rhs((0.21, 9.7, 0.13, 1.6), true, |x, extra| {
+        let a = CollidingRecursive::rhs(0.0, x, &CollidingRecursiveSpecifieds { T: extra }, &p).unwrap();
+        let b = CollidingKane::rhs(0.0, x, &CollidingKaneSpecifieds { T: extra }, &pk).unwrap();
+        (a, b)
+    });
     // The recursive form is the cheaper one here.
     let (recursive, kane) = (CollidingRecursive::OPS_EVAL, CollidingKane::OPS_EVAL);
     assert!(recursive < kane, "{recursive} vs {kane}");
@@ -120,20 +135,12 @@ rudy::n_body_pendulum!(#[method(kane)] pub struct SeedKane, 3);
 fn the_seeds_collision_model_runs_recursively() {
     let p = SeedRecursiveConstants::from_array(&[1.0, 0.2, 9.8, 1.5, 0.9, 0.9, 0.9, 1000.0]);
     let pk = SeedKaneConstants::from_array(&p.to_array());
-    let mut state = 0.43f64;
-    for _ in 0..5 {
-        let mut next = || {
-            state = (state * 8.3 + 0.17).fract();
-            1.2 * state - 0.6
-        };
-        let x: [f64; 18] = std::array::from_fn(|_| next());
-        let a = SeedRecursive::rhs(0.0, &x, &SeedRecursiveSpecifieds {}, &p).unwrap();
-        let b = SeedKane::rhs(0.0, &x, &SeedKaneSpecifieds {}, &pk).unwrap();
-        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
-        for i in 0..18 {
-            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
-        }
-    }
+    same_rhs((0.43, 8.3, 0.17, 1.2), false, |x, _| {
+        (
+            SeedRecursive::rhs(0.0, x, &SeedRecursiveSpecifieds {}, &p).unwrap(),
+            SeedKane::rhs(0.0, x, &SeedKaneSpecifieds {}, &pk).unwrap(),
+        )
+    });
     eprintln!(
         "the seed's 1.20 model at n = 3: rhs {} operations recursive, {} Kane; M and f {} and {}",
         SeedRecursive::OPS_RHS,
@@ -154,20 +161,12 @@ fn the_relative_family_with_collisions_is_kanes() {
     let values = [9.81, 1.0, 1.0, 0.05, 0.02, 0.05, 0.8, 500.0];
     let p = Colliding4Constants::from_array(&values);
     let pk = Colliding4KaneConstants::from_array(&values);
-    let mut state = 0.77f64;
-    for _ in 0..5 {
-        let mut next = || {
-            state = (state * 5.9 + 0.31).fract();
-            1.4 * state - 0.7
-        };
-        let x: [f64; 24] = std::array::from_fn(|_| next());
-        let a = Colliding4::rhs(0.0, &x, &Colliding4Specifieds {}, &p).unwrap();
-        let b = Colliding4Kane::rhs(0.0, &x, &Colliding4KaneSpecifieds {}, &pk).unwrap();
-        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
-        for i in 0..24 {
-            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
-        }
-    }
+    same_rhs((0.77, 5.9, 0.31, 1.4), false, |x, _| {
+        (
+            Colliding4::rhs(0.0, x, &Colliding4Specifieds {}, &p).unwrap(),
+            Colliding4Kane::rhs(0.0, x, &Colliding4KaneSpecifieds {}, &pk).unwrap(),
+        )
+    });
     let (recursive, kane) = (Colliding4::OPS_RHS, Colliding4Kane::OPS_RHS);
     assert!(recursive < kane, "{recursive} vs {kane}");
     eprintln!("relative chain of 4 with collisions: rhs {recursive} operations recursive, {kane} Kane");
@@ -227,18 +226,10 @@ fn rigid_bodies_on_fixed_joints_ride_on_their_link() {
     let values = [9.81, 1.0, 0.3, 1.0, 0.08, 0.02, 0.08, 0.01];
     let p = RidersRecursiveConstants::from_array(&values);
     let pk = RidersKaneConstants::from_array(&values);
-    let mut state = 0.29f64;
-    for _ in 0..5 {
-        let mut next = || {
-            state = (state * 6.7 + 0.23).fract();
-            1.4 * state - 0.7
-        };
-        let x: [f64; 18] = std::array::from_fn(|_| next());
-        let a = RidersRecursive::rhs(0.0, &x, &RidersRecursiveSpecifieds {}, &p).unwrap();
-        let b = RidersKane::rhs(0.0, &x, &RidersKaneSpecifieds {}, &pk).unwrap();
-        let scale = b.iter().fold(1.0f64, |s, v| s.max(v.abs()));
-        for i in 0..18 {
-            assert!((a[i] - b[i]).abs() < 1e-10 * scale, "x'[{i}]: recursive {}, Kane {}", a[i], b[i]);
-        }
-    }
+    same_rhs((0.29, 6.7, 0.23, 1.4), false, |x, _| {
+        (
+            RidersRecursive::rhs(0.0, x, &RidersRecursiveSpecifieds {}, &p).unwrap(),
+            RidersKane::rhs(0.0, x, &RidersKaneSpecifieds {}, &pk).unwrap(),
+        )
+    });
 }
