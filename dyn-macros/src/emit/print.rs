@@ -36,6 +36,29 @@ pub trait Printer {
     fn atan2(&self, y: Self::Expr, x: Self::Expr) -> Self::Expr;
 }
 
+/// `terms[0] ± terms[1] ± .. ± constant` in parentheses, for the infix
+/// printers: `number` writes a coefficient's magnitude, `times` joins it to
+/// its term.
+pub fn infix_sum(terms: Vec<Term<String>>, constant: f64, number: impl Fn(f64) -> String, times: &str) -> String {
+    let mut out = String::from("(");
+    for (i, term) in terms.into_iter().enumerate() {
+        if i > 0 || term.negative {
+            out.push_str(if term.negative { " - " } else { " + " });
+        }
+        if let Some(c) = term.coefficient {
+            out.push_str(&number(c));
+            out.push_str(times);
+        }
+        out.push_str(&term.value);
+    }
+    if constant != 0.0 {
+        out.push_str(if constant < 0.0 { " - " } else { " + " });
+        out.push_str(&number(constant.abs()));
+    }
+    out.push(')');
+    out
+}
+
 /// A program in a printer's terms: each temporary's definition (in order)
 /// and each root's expression (a temporary's name when it is one).
 pub struct Printed<E> {

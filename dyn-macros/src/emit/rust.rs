@@ -4,7 +4,7 @@
 //! temporaries, writes into one slot array in debug builds (rustc's debug
 //! build overflows its stack near 2,500 nested `let`s).
 
-use super::print::{print, Printer, Term};
+use super::print::{infix_sum, print, Printer, Term};
 use crate::plan::{ModelPlan, Program, Source};
 use crate::sym::{Func, FxMap, Id};
 use proc_macro2::TokenStream;
@@ -68,23 +68,7 @@ impl Printer for Rust {
     }
 
     fn sum(&self, terms: Vec<Term<String>>, constant: f64) -> String {
-        let mut out = String::from("(");
-        for (i, term) in terms.into_iter().enumerate() {
-            if i > 0 || term.negative {
-                out.push_str(if term.negative { " - " } else { " + " });
-            }
-            if let Some(c) = term.coefficient {
-                out.push_str(&self.number(c));
-                out.push_str(" * ");
-            }
-            out.push_str(&term.value);
-        }
-        if constant != 0.0 {
-            out.push_str(if constant < 0.0 { " - " } else { " + " });
-            out.push_str(&self.number(constant.abs()));
-        }
-        out.push(')');
-        out
+        infix_sum(terms, constant, |c| self.number(c), " * ")
     }
 
     fn product(&self, numerator: Vec<String>, denominator: Vec<String>) -> String {

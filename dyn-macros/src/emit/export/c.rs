@@ -8,45 +8,26 @@
 //! runtime's `ConstrainedSolver`). Fixed-size arrays on the stack; nothing
 //! but `math.h`.
 
-use super::{input_comment, Lang, Lines};
+use super::{assignments, input_comment, Lang, Lines, Slot};
 use crate::plan::{Dynamics, ModelPlan};
 
 /// The statements assigning `q'`, `M` (row-major, mirrored) and `f`, and in
 /// the reduced form `B` and `B' u`, from `lines`.
 fn assign_eval(plan: &ModelPlan, lines: &Lines, reduced: bool) -> String {
-    let e = &plan.eval;
-    let nm = plan.layout.n_mass();
+    let (nm, nu) = (plan.layout.n_mass(), plan.layout.n_speeds());
     let mut out = String::new();
-    for (i, &id) in e.qdot.iter().enumerate() {
-        out.push_str(&format!("    qd[{i}] = {};\n", lines.root(id)));
-    }
-    for (r, row) in e.mass_matrix.iter().enumerate() {
-        for (s, &id) in row.iter().enumerate().skip(r) {
-            if plan.arena.is_zero(id) {
-                continue;
+    for (slot, id) in assignments(plan, reduced) {
+        let e = lines.root(id);
+        out.push_str(&match slot {
+            Slot::Qdot(i) => format!("    qd[{i}] = {e};\n"),
+            Slot::Mass(r, c) if r == c => format!("    mm[{}] = {e};\n", r * nm + c),
+            Slot::Mass(r, c) => {
+                format!("    mm[{}] = {e};\n    mm[{}] = mm[{}];\n", r * nm + c, c * nm + r, r * nm + c)
             }
-            out.push_str(&format!("    mm[{}] = {};\n", r * nm + s, lines.root(id)));
-            if r != s {
-                out.push_str(&format!("    mm[{}] = mm[{}];\n", s * nm + r, r * nm + s));
-            }
-        }
-    }
-    for (i, &id) in e.forcing.iter().enumerate() {
-        out.push_str(&format!("    f[{i}] = {};\n", lines.root(id)));
-    }
-    if reduced {
-        let c = &plan.constraints;
-        let nu = plan.layout.n_speeds();
-        for (i, row) in c.b.iter().enumerate() {
-            for (j, &id) in row.iter().enumerate() {
-                if !plan.arena.is_zero(id) {
-                    out.push_str(&format!("    b[{}] = {};\n", i * nu + j, lines.root(id)));
-                }
-            }
-        }
-        for (i, &id) in c.b_dot_u.iter().enumerate() {
-            out.push_str(&format!("    bu[{i}] = {};\n", lines.root(id)));
-        }
+            Slot::Forcing(i) => format!("    f[{i}] = {e};\n"),
+            Slot::Constraint(i, j) => format!("    b[{}] = {e};\n", i * nu + j),
+            Slot::ConstraintRate(i) => format!("    bu[{i}] = {e};\n"),
+        });
     }
     out
 }

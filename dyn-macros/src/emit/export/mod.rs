@@ -17,7 +17,7 @@ mod latex;
 mod octave;
 mod python;
 
-use super::print::{print, Printer, Term};
+use super::print::{infix_sum, print, Printer, Term};
 use super::Ctx;
 use crate::plan::{ModelPlan, Program, Source};
 use crate::sym::{Func, FxMap, Id};
@@ -88,23 +88,7 @@ impl Printer for Scalar {
     }
 
     fn sum(&self, terms: Vec<Term<String>>, constant: f64) -> String {
-        let mut out = String::from("(");
-        for (i, term) in terms.into_iter().enumerate() {
-            if i > 0 || term.negative {
-                out.push_str(if term.negative { " - " } else { " + " });
-            }
-            if let Some(c) = term.coefficient {
-                out.push_str(&float(c));
-                out.push('*');
-            }
-            out.push_str(&term.value);
-        }
-        if constant != 0.0 {
-            out.push_str(if constant < 0.0 { " - " } else { " + " });
-            out.push_str(&float(constant.abs()));
-        }
-        out.push(')');
-        out
+        infix_sum(terms, constant, float, "*")
     }
 
     fn product(&self, numerator: Vec<String>, denominator: Vec<String>) -> String {
@@ -190,6 +174,48 @@ impl Lines {
     fn root(&self, id: Id) -> &str {
         self.roots.get(&id).map_or("0.0", String::as_str)
     }
+}
+
+/// What one statement of the evaluation sets (0-based).
+enum Slot {
+    Qdot(usize),
+    /// An entry of `M` on or above the diagonal (its mirror is the same).
+    Mass(usize, usize),
+    Forcing(usize),
+    /// `B` of the velocity constraints, and `B' u`, in the reduced form.
+    Constraint(usize, usize),
+    ConstraintRate(usize),
+}
+
+/// The evaluation's statements in order: `q'`, the structurally non-zero
+/// upper triangle of `M`, `f`, and with `reduced` the non-zero `B` and `B' u`
+/// (what every target language assigns, each in its own syntax).
+fn assignments(plan: &ModelPlan, reduced: bool) -> Vec<(Slot, Id)> {
+    let e = &plan.eval;
+    let mut out: Vec<(Slot, Id)> = e.qdot.iter().enumerate().map(|(i, &id)| (Slot::Qdot(i), id)).collect();
+    for (r, row) in e.mass_matrix.iter().enumerate() {
+        out.extend(
+            row.iter()
+                .enumerate()
+                .skip(r)
+                .filter(|(_, &id)| !plan.arena.is_zero(id))
+                .map(|(c, &id)| (Slot::Mass(r, c), id)),
+        );
+    }
+    out.extend(e.forcing.iter().enumerate().map(|(i, &id)| (Slot::Forcing(i), id)));
+    if reduced {
+        let c = &plan.constraints;
+        for (i, row) in c.b.iter().enumerate() {
+            out.extend(
+                row.iter()
+                    .enumerate()
+                    .filter(|(_, &id)| !plan.arena.is_zero(id))
+                    .map(|(j, &id)| (Slot::Constraint(i, j), id)),
+            );
+        }
+        out.extend(c.b_dot_u.iter().enumerate().map(|(i, &id)| (Slot::ConstraintRate(i), id)));
+    }
+    out
 }
 
 /// `ChaosPendulum` -> `chaos_pendulum`: the files' and functions' prefix.

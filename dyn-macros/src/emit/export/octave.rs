@@ -4,7 +4,7 @@
 //! solving with the backslash (and Kane's saddle system for velocity
 //! constraints). One function per file, as Octave and MATLAB load them.
 
-use super::{input_comment, Lang, Lines};
+use super::{assignments, input_comment, Lang, Lines, Slot};
 use crate::plan::{Dynamics, ModelPlan};
 
 /// The program's statements and the assignments of `qd`, `M`, `F` (and
@@ -24,34 +24,18 @@ fn body(plan: &ModelPlan) -> String {
         s.push_str(&format!("    B = zeros({nc}, {nu});\n    Bu = zeros({nc}, 1);\n"));
     }
     s.push_str(&lines.statements);
-    let e = &plan.eval;
-    for (i, &id) in e.qdot.iter().enumerate() {
-        s.push_str(&format!("    qd({}) = {};\n", i + 1, lines.root(id)));
-    }
-    for (r, row) in e.mass_matrix.iter().enumerate() {
-        for (c, &id) in row.iter().enumerate().skip(r) {
-            if !plan.arena.is_zero(id) {
-                s.push_str(&format!("    M({}, {}) = {};\n", r + 1, c + 1, lines.root(id)));
-                if r != c {
-                    s.push_str(&format!("    M({}, {}) = M({}, {});\n", c + 1, r + 1, r + 1, c + 1));
-                }
+    for (slot, id) in assignments(plan, reduced) {
+        let e = lines.root(id);
+        s.push_str(&match slot {
+            Slot::Qdot(i) => format!("    qd({}) = {e};\n", i + 1),
+            Slot::Mass(r, c) if r == c => format!("    M({}, {}) = {e};\n", r + 1, c + 1),
+            Slot::Mass(r, c) => {
+                format!("    M({}, {}) = {e};\n    M({}, {}) = M({}, {});\n", r + 1, c + 1, c + 1, r + 1, r + 1, c + 1)
             }
-        }
-    }
-    for (i, &id) in e.forcing.iter().enumerate() {
-        s.push_str(&format!("    F({}) = {};\n", i + 1, lines.root(id)));
-    }
-    if reduced {
-        for (i, row) in plan.constraints.b.iter().enumerate() {
-            for (j, &id) in row.iter().enumerate() {
-                if !plan.arena.is_zero(id) {
-                    s.push_str(&format!("    B({}, {}) = {};\n", i + 1, j + 1, lines.root(id)));
-                }
-            }
-        }
-        for (i, &id) in plan.constraints.b_dot_u.iter().enumerate() {
-            s.push_str(&format!("    Bu({}) = {};\n", i + 1, lines.root(id)));
-        }
+            Slot::Forcing(i) => format!("    F({}) = {e};\n", i + 1),
+            Slot::Constraint(i, j) => format!("    B({}, {}) = {e};\n", i + 1, j + 1),
+            Slot::ConstraintRate(i) => format!("    Bu({}) = {e};\n", i + 1),
+        });
     }
     s
 }

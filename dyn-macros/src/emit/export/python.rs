@@ -3,7 +3,7 @@
 //! (`r` an array, a function `r(x, t)` or nothing; `p` an array), usable
 //! with `scipy.integrate.odeint` as PyDy's generated function is.
 
-use super::{input_comment, Lang, Lines};
+use super::{assignments, input_comment, Lang, Lines, Slot};
 use crate::plan::{Dynamics, ModelPlan};
 
 fn list(names: &[String]) -> String {
@@ -36,34 +36,18 @@ pub fn module(plan: &ModelPlan, prefix: &str) -> String {
         s.push_str(&format!("    b = np.zeros(({nc}, {nu}))\n    bu = np.zeros({nc})\n"));
     }
     s.push_str(&lines.statements);
-    let e = &plan.eval;
-    for (i, &id) in e.qdot.iter().enumerate() {
-        s.push_str(&format!("    qd[{i}] = {}\n", lines.root(id)));
-    }
-    for (r, row) in e.mass_matrix.iter().enumerate() {
-        for (c, &id) in row.iter().enumerate().skip(r) {
-            if !plan.arena.is_zero(id) {
-                s.push_str(&format!("    mm[{r}, {c}] = {}\n", lines.root(id)));
-                if r != c {
-                    s.push_str(&format!("    mm[{c}, {r}] = mm[{r}, {c}]\n"));
-                }
-            }
-        }
-    }
-    for (i, &id) in e.forcing.iter().enumerate() {
-        s.push_str(&format!("    f[{i}] = {}\n", lines.root(id)));
+    for (slot, id) in assignments(plan, reduced) {
+        let e = lines.root(id);
+        s.push_str(&match slot {
+            Slot::Qdot(i) => format!("    qd[{i}] = {e}\n"),
+            Slot::Mass(r, c) if r == c => format!("    mm[{r}, {c}] = {e}\n"),
+            Slot::Mass(r, c) => format!("    mm[{r}, {c}] = {e}\n    mm[{c}, {r}] = mm[{r}, {c}]\n"),
+            Slot::Forcing(i) => format!("    f[{i}] = {e}\n"),
+            Slot::Constraint(i, j) => format!("    b[{i}, {j}] = {e}\n"),
+            Slot::ConstraintRate(i) => format!("    bu[{i}] = {e}\n"),
+        });
     }
     if reduced {
-        for (i, row) in plan.constraints.b.iter().enumerate() {
-            for (j, &id) in row.iter().enumerate() {
-                if !plan.arena.is_zero(id) {
-                    s.push_str(&format!("    b[{i}, {j}] = {}\n", lines.root(id)));
-                }
-            }
-        }
-        for (i, &id) in plan.constraints.b_dot_u.iter().enumerate() {
-            s.push_str(&format!("    bu[{i}] = {}\n", lines.root(id)));
-        }
         s.push_str("    return qd, mm, f, b, bu\n\n\n");
     } else {
         s.push_str("    return qd, mm, f\n\n\n");
