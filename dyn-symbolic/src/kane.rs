@@ -132,7 +132,7 @@ impl std::fmt::Display for KaneError {
                 f,
                 "constraints need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain"
             ),
-            KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on rotational joints: {reason}"),
+            KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on joints: {reason}"),
             KaneError::RateInEquations { name } => write!(
                 f,
                 "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear; a specified input's rate can be given with it: `specified {{ m; rates m }}`"

@@ -11,11 +11,17 @@
 //! nodes, so the accelerations cost O(n) operations and the mass matrix
 //! O(n^2).
 //!
-//! The model must be a tree of rigid bodies on rotational joints: each
-//! body's frame oriented from its parent body's frame (or the Newtonian
-//! frame), its angular velocity relative to that frame set linear in its own
-//! speeds, its mass center at a constant offset in its frame from a joint
-//! point that is fixed in the parent body (or in the Newtonian frame).
+//! The model must be a tree of rigid bodies on joints: each body's frame
+//! oriented from its parent body's frame (or the Newtonian frame), its
+//! angular velocity relative to that frame and its joint point's velocity
+//! relative to the parent linear in its own speeds (revolute, spherical,
+//! prismatic, fixed, or all six of a floating base), its mass center at a
+//! constant offset in its frame from that joint point. A joint's motion
+//! subspace `S` is then six-dimensional (angular over linear, in the body's
+//! frame) and may depend on the coordinates; its derivative `S' u` joins
+//! the velocity-product term `c = v x (S u) + S' u` (Featherstone, RBDA
+//! 4.4), and a joint of more than three speeds inverts `S^T I^A S` by
+//! Gauss-Jordan.
 //! A body's speeds may instead be its absolute angular velocity (the
 //! seed's 1.20 model): the joint's variables are then its relative angular
 //! velocity, and the results are mapped back to the speeds
@@ -62,10 +68,12 @@ struct Joint {
     /// About the mass center, this frame's components.
     inertia: M3,
     speeds: Vec<usize>,
-    /// `d w_rel / d u_j` for each of `speeds`, this frame's components.
-    s: Vec<V3>,
-    /// `sum_j (d s_j / dt) u_j`.
-    sdot_u: V3,
+    /// The motion subspace: `d (w_rel, v_rel) / d u_j` for each of
+    /// `speeds` (the body's angular velocity and its joint point's
+    /// velocity relative to the parent), this frame's components.
+    s: Vec<(V3, V3)>,
+    /// `sum_j (d s_j / dt) u_j`, the derivative of the components.
+    sdot_u: (V3, V3),
     /// Speeds that are the body's absolute angular velocity (the seed's
     /// 1.20): the joint's variables are then `nu = w_rel` (in this frame,
     /// `s` the identity), and `nu = A u_own + sum_j B_j u_j + 0` over the
@@ -108,11 +116,13 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
             Some(p) => (w[p], v[p]),
             None => ([a.zero; 3], [a.zero; 3]),
         };
-        let mut rel = [a.zero; 3];
+        let (mut rel, mut rel_v) = ([a.zero; 3], [a.zero; 3]);
         for (col, &i) in j.s.iter().zip(&j.speeds) {
             let u = a.sym(m.speeds[i]);
-            let t = scale(a, *col, u);
+            let t = scale(a, col.0, u);
             rel = add(a, rel, t);
+            let t = scale(a, col.1, u);
+            rel_v = add(a, rel_v, t);
         }
         if let Some(abs) = &j.absolute {
             rel = abs.nu;
@@ -122,10 +132,15 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
         w[k] = add(a, wk, rel);
         let shifted = cross(a, wp, j.d);
         let vsum = add(a, vp, shifted);
-        v[k] = mat_t_vec(a, &j.c, vsum);
+        let vk = mat_t_vec(a, &j.c, vsum);
+        v[k] = add(a, vk, rel_v);
+        // c = v x v_J + S' u, the spatial cross product.
         let t = cross(a, w[k], rel);
-        cw[k] = add(a, t, j.sdot_u);
-        cv[k] = cross(a, v[k], rel);
+        cw[k] = add(a, t, j.sdot_u.0);
+        let t1 = cross(a, v[k], rel);
+        let t2 = cross(a, w[k], rel_v);
+        let t = add(a, t1, t2);
+        cv[k] = add(a, t, j.sdot_u.1);
     }
     // Rigid-body inertias at the joint points, and the bias forces.
     let mut inertia: Vec<Spatial> = joints.iter().map(|j| Spatial::rigid(a, j.mass, j.com, &j.inertia)).collect();
@@ -164,7 +179,7 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
     let mut forcing = vec![a.zero; nu];
     for k in (0..nb).rev() {
         for (col, &i) in joints[k].s.iter().zip(&joints[k].speeds) {
-            let t = dot(a, *col, force[k].0);
+            let t = spatial_dot(a, *col, force[k]);
             forcing[i] = a.neg(t);
         }
         if let Some(p) = joints[k].parent {
@@ -185,11 +200,11 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
     let mut mass_matrix = vec![vec![a.zero; nu]; nu];
     for k in 0..nb {
         for (col, &i) in joints[k].s.iter().zip(&joints[k].speeds) {
-            let mut f = composite[k].apply(a, *col, [a.zero; 3]);
+            let mut f = composite[k].apply(a, col.0, col.1);
             let mut at = k;
             loop {
                 for (row, &r) in joints[at].s.iter().zip(&joints[at].speeds) {
-                    let e = dot(a, *row, f.0);
+                    let e = spatial_dot(a, *row, f);
                     mass_matrix[r][i] = e;
                     mass_matrix[i][r] = e;
                 }
@@ -212,11 +227,12 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
         let j = &joints[k];
         let dof = j.s.len();
         let ia = inertia[k].clone();
-        let u_cols: Vec<(V3, V3)> = j.s.iter().map(|s| ia.apply(a, *s, [a.zero; 3])).collect();
-        let d: Vec<Vec<Id>> = (0..dof).map(|r| (0..dof).map(|c| dot(a, j.s[r], u_cols[c].0)).collect()).collect();
+        let u_cols: Vec<(V3, V3)> = j.s.iter().map(|s| ia.apply(a, s.0, s.1)).collect();
+        let d: Vec<Vec<Id>> =
+            (0..dof).map(|r| (0..dof).map(|c| spatial_dot(a, j.s[r], u_cols[c])).collect()).collect();
         let uu: Vec<Id> = (0..dof)
             .map(|r| {
-                let t = dot(a, j.s[r], p_art[k].0);
+                let t = spatial_dot(a, j.s[r], p_art[k]);
                 a.neg(t)
             })
             .collect();
@@ -276,8 +292,10 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
                 ud = a.add(ud, t);
             }
             accelerations[j.speeds[r]] = ud;
-            let t = scale(a, j.s[r], ud);
+            let t = scale(a, j.s[r].0, ud);
             ak.0 = add(a, ak.0, t);
+            let t = scale(a, j.s[r].1, ud);
+            ak.1 = add(a, ak.1, t);
         }
         acc[k] = ak;
     }
@@ -514,8 +532,8 @@ fn force_to_parent(a: &mut Arena, j: &Joint, (n, f): (V3, V3)) -> (V3, V3) {
     (add(a, np, t), fp)
 }
 
-/// The inverse of a small symmetric matrix by cofactors, and its
-/// determinant.
+/// The inverse of a small symmetric matrix (by cofactors up to 3x3), and
+/// its determinant.
 fn inverse(a: &mut Arena, d: &[Vec<Id>]) -> Result<(Vec<Vec<Id>>, Id), MathError> {
     let n = d.len();
     match n {
@@ -564,7 +582,37 @@ fn inverse(a: &mut Arena, d: &[Vec<Id>]) -> Result<(Vec<Vec<Id>>, Id), MathError
             }
             Ok((out, det))
         }
-        _ => Err(MathError::DivisionByZero),
+        _ => {
+            // Gauss-Jordan without pivoting: `D = S^T I^A S` is positive
+            // definite (a floating base's six speeds).
+            let mut rows: Vec<Vec<Id>> = (0..n)
+                .map(|r| {
+                    let mut row = d[r].clone();
+                    row.extend((0..n).map(|c| if r == c { a.one } else { a.zero }));
+                    row
+                })
+                .collect();
+            let mut det = a.one;
+            for col in 0..n {
+                let pivot = rows[col][col];
+                det = a.mul(det, pivot);
+                let inv = a.recip(pivot)?;
+                rows[col] = rows[col].iter().map(|&x| a.mul(x, inv)).collect();
+                for r in 0..n {
+                    let factor = rows[r][col];
+                    if r == col || a.is_zero(factor) {
+                        continue;
+                    }
+                    rows[r] = (0..2 * n)
+                        .map(|c| {
+                            let t = a.mul(factor, rows[col][c]);
+                            a.sub(rows[r][c], t)
+                        })
+                        .collect();
+                }
+            }
+            Ok((rows.into_iter().map(|row| row[n..].to_vec()).collect(), det))
+        }
     }
 }
 
@@ -585,9 +633,15 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     // The rigid bodies are the joints' bodies; particles, and rigid bodies
     // fixed in another's frame, ride on them.
     let bodies: Vec<crate::mech::Body> = (0..m.bodies.len())
-        .filter(|&i| matches!(m.bodies[i].kind, BodyKind::Rigid { .. }) && !rides(m, i))
-        .map(|i| m.bodies[i].clone())
-        .collect();
+        .filter(|&i| matches!(m.bodies[i].kind, BodyKind::Rigid { .. }))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .filter_map(|i| match rides(m, i) {
+            Ok(true) => None,
+            Ok(false) => Some(Ok(m.bodies[i].clone())),
+            Err(e) => Some(Err(e)),
+        })
+        .collect::<Result<_, _>>()?;
     let mut frames = Vec::new();
     for b in &bodies {
         if let BodyKind::Rigid { frame, .. } = &b.kind {
@@ -639,23 +693,64 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
         let (pf, c) = m.frames[f.0 as usize].parent.expect("checked above");
         let parent = (pf != n).then(|| index_of[frames.iter().position(|&g| g == pf).expect("a body's frame")]);
         let name = m.frame_name(f).to_string();
-        // The relative angular velocity, linear in this joint's speeds.
+        // The joint point (the mass center less a constant offset in this
+        // frame) from the parent's, in the parent's components: constant
+        // for a rotational joint, a function of the coordinates for a
+        // sliding one or a floating base.
+        let from = match parent {
+            Some(p) => bodies[order[p]].point,
+            None => fixed,
+        };
+        let r = m.pos_from(b.point, from).map_err(|e| e.to_string())?;
+        let mut off_parent = [m.arena.zero; 3];
+        let mut com = [m.arena.zero; 3];
+        for &(g, comps) in &r.terms {
+            let part = if g == f && comps.iter().all(|&x| constant(m, x)) {
+                com = add(&mut m.arena, com, comps);
+                continue;
+            } else if g == pf {
+                comps
+            } else {
+                let v = m.vector_in(g, comps);
+                components(m, &v, pf)?
+            };
+            off_parent = add(&mut m.arena, off_parent, part);
+        }
+        if off_parent.iter().any(|&x| m.speeds.iter().any(|&u| m.arena.depends_on(x, u))) {
+            return Err(format!("the mass center of `{name}` is placed by an expression of the speeds"));
+        }
+        let d = match parent {
+            Some(p) => {
+                let pc = joints[p].com;
+                add(&mut m.arena, off_parent, pc)
+            }
+            None => off_parent,
+        };
+        // The relative angular velocity and the joint point's velocity
+        // relative to the parent, linear in this joint's speeds.
         let w = m.ang_vel_in(f, pf).map_err(|e| e.to_string())?;
         let w = components(m, &w, f)?;
+        let mut d_rate = [m.arena.zero; 3];
+        for x in 0..3 {
+            d_rate[x] = kinetic.apply(&mut m.arena, d[x]).map_err(|_| "division by zero".to_string())?;
+        }
+        let v_rel = mat_t_vec(&mut m.arena, &c, d_rate);
         let mut speeds = Vec::new();
-        let mut s = Vec::new();
+        let mut s: Vec<(V3, V3)> = Vec::new();
         let mut ancestors: Vec<(usize, V3)> = Vec::new();
         for (i, &u) in m.speeds.clone().iter().enumerate() {
-            let mut d = Derivation::wrt(&m.arena, u);
-            let mut col = [m.arena.zero; 3];
+            let mut du = Derivation::wrt(&m.arena, u);
+            let mut col = ([m.arena.zero; 3], [m.arena.zero; 3]);
             for x in 0..3 {
-                col[x] = d.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
+                col.0[x] = du.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
+                col.1[x] = du.apply(&mut m.arena, v_rel[x]).map_err(|_| "division by zero".to_string())?;
             }
-            if col.iter().all(|&x| m.arena.is_zero(x)) {
+            let entries = col.0.iter().chain(&col.1);
+            if entries.clone().all(|&x| m.arena.is_zero(x)) {
                 continue;
             }
-            if col.iter().any(|&x| m.speeds.iter().any(|&v| m.arena.depends_on(x, v))) {
-                return Err(format!("the angular velocity of `{name}` is not linear in the speeds"));
+            if entries.clone().any(|&x| m.speeds.iter().any(|&v| m.arena.depends_on(x, v))) {
+                return Err(format!("the velocity of `{name}` relative to its parent is not linear in the speeds"));
             }
             if let Some(o) = owner[i] {
                 // An ancestor's speed: allowed where the speeds are absolute
@@ -669,50 +764,50 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
                     }
                     at = joints[p].parent;
                 }
-                if !is_ancestor {
+                if !is_ancestor || col.1.iter().any(|&x| !m.arena.is_zero(x)) {
                     let speed = m.arena.symbol_name(u).to_string();
                     return Err(format!("the speed `{speed}` moves more than one joint"));
                 }
-                ancestors.push((i, col));
+                ancestors.push((i, col.0));
                 continue;
             }
             owner[i] = Some(k);
             speeds.push(i);
             s.push(col);
         }
-        for &x in &w {
+        for &x in w.iter().chain(&v_rel) {
             let rest = at_rest.apply(&mut m.arena, x).map_err(|_| "division by zero".to_string())?;
             if !m.arena.is_zero(rest) {
-                return Err(format!(
-                    "the angular velocity of `{name}` relative to its parent has a part without speeds"
-                ));
+                return Err(format!("the velocity of `{name}` relative to its parent has a part without speeds"));
             }
         }
-        if speeds.is_empty() || speeds.len() > 3 {
-            return Err(format!("the joint of `{name}` has {} speeds (1 to 3 are handled)", speeds.len()));
+        if speeds.is_empty() || speeds.len() > 6 {
+            return Err(format!("the joint of `{name}` has {} speeds (1 to 6 are handled)", speeds.len()));
         }
-        let mut sdot_u = [m.arena.zero; 3];
+        let mut sdot_u = ([m.arena.zero; 3], [m.arena.zero; 3]);
         let mut absolute = None;
         if ancestors.is_empty() {
             for (col, &i) in s.iter().zip(&speeds) {
                 let u = m.arena.sym(m.speeds[i]);
-                for x in 0..3 {
-                    let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
-                    let t = m.arena.mul(dc, u);
-                    sdot_u[x] = m.arena.add(sdot_u[x], t);
+                for (part, out) in [(col.0, &mut sdot_u.0), (col.1, &mut sdot_u.1)] {
+                    for x in 0..3 {
+                        let dc = kinetic.apply(&mut m.arena, part[x]).map_err(|_| "division by zero".to_string())?;
+                        let t = m.arena.mul(dc, u);
+                        out[x] = m.arena.add(out[x], t);
+                    }
                 }
             }
         } else {
-            if speeds.len() != 3 {
+            if speeds.len() != 3 || s.iter().any(|col| col.1.iter().any(|&x| !m.arena.is_zero(x))) {
                 return Err(format!(
-                    "the angular velocity of `{name}` relative to its parent holds its parent's speeds: the recursive form takes that for three speeds of a body's angular velocity only"
+                    "the angular velocity of `{name}` relative to its parent holds its parent's speeds: the recursive form takes that for three speeds of a body's angular velocity only (no sliding)"
                 ));
             }
             // nu = w_rel, and s the identity in this frame.
             let mut a3 = [[m.arena.zero; 3]; 3];
             for (c, col) in s.iter().enumerate() {
                 for r in 0..3 {
-                    a3[r][c] = col[r];
+                    a3[r][c] = col.0[r];
                 }
             }
             let mut c = [m.arena.zero; 3];
@@ -721,42 +816,9 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             }
             let one = m.arena.one;
             let zero = m.arena.zero;
-            s = (0..3).map(|x| [0, 1, 2].map(|y| if x == y { one } else { zero })).collect();
+            s = (0..3).map(|x| ([0, 1, 2].map(|y| if x == y { one } else { zero }), [zero; 3])).collect();
             absolute = Some(Absolute { nu: w, a: a3, b: ancestors, c });
         }
-        // Mass center from the parent's (or the fixed point): a constant
-        // offset in the parent frame plus one in this frame.
-        let from = match parent {
-            Some(p) => bodies[order[p]].point,
-            None => fixed,
-        };
-        let r = m.pos_from(b.point, from).map_err(|e| e.to_string())?;
-        let mut off_parent = [m.arena.zero; 3];
-        let mut com = [m.arena.zero; 3];
-        for &(g, comps) in &r.terms {
-            let target = if g == f {
-                &mut com
-            } else if g == pf {
-                &mut off_parent
-            } else {
-                return Err(format!(
-                    "the mass center of `{name}` is placed along a frame other than its own and its parent's"
-                ));
-            };
-            for x in 0..3 {
-                target[x] = m.arena.add(target[x], comps[x]);
-            }
-        }
-        if !com.iter().chain(&off_parent).all(|&x| constant(m, x)) {
-            return Err(format!("the mass center of `{name}` is not at a constant offset (a sliding joint?)"));
-        }
-        let d = match parent {
-            Some(p) => {
-                let pc = joints[p].com;
-                [0, 1, 2].map(|x| m.arena.add(off_parent[x], pc[x]))
-            }
-            None => off_parent,
-        };
         let BodyKind::Rigid { inertia, .. } = &b.kind else { unreachable!() };
         let mut im = [[m.arena.zero; 3]; 3];
         for col in 0..3 {
@@ -794,7 +856,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
         return Err(format!(
-            "the speed `{speed}` turns no joint (the recursive form takes rotational joints; a sliding one is not)"
+            "the speed `{speed}` moves no rigid body's joint (a particle moving on its own is no joint: a rigid body with a frame of its own is)"
         ));
     }
     Ok(joints)
@@ -814,18 +876,38 @@ fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Resu
     Ok(None)
 }
 
-/// Whether rigid body `b` is fixed in another rigid body's frame (the same
-/// frame as an earlier body, or one oriented from a body's frame with no
-/// speeds: a fixed joint), so that it rides on that body.
-fn rides(m: &Mechanics, index: usize) -> bool {
-    let BodyKind::Rigid { frame, .. } = &m.bodies[index].kind else { return false };
-    let shared = m.bodies[..index].iter().any(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if g == frame));
-    if shared {
-        return true;
+/// Whether rigid body `b` is fixed in another rigid body (its frame the
+/// same as an earlier body's, or oriented from a body's frame at constant
+/// angles: a fixed joint, and its mass center at a constant offset in that
+/// body), so that it rides on that body. A body at constant angles whose
+/// mass center moves is on a sliding joint; one sharing a frame must not
+/// move in it.
+fn rides(m: &mut Mechanics, index: usize) -> Result<bool, NotATree> {
+    let BodyKind::Rigid { frame, .. } = m.bodies[index].kind.clone() else { return Ok(false) };
+    let rigid_in = |m: &Mechanics, f: FrameId, upto: usize| {
+        m.bodies[..upto].iter().position(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if *g == f))
+    };
+    let (carrier, shared) = match rigid_in(m, frame, index) {
+        Some(o) => (o, true),
+        None => {
+            let Some((parent, dcm)) = m.frames[frame.0 as usize].parent else { return Ok(false) };
+            match rigid_in(m, parent, m.bodies.len()) {
+                Some(o) if dcm.iter().flatten().all(|&x| constant(m, x)) => (o, false),
+                _ => return Ok(false),
+            }
+        }
+    };
+    let (point, base) = (m.bodies[index].point, m.bodies[carrier].point);
+    let BodyKind::Rigid { frame: carrier_frame, .. } = m.bodies[carrier].kind.clone() else { return Ok(false) };
+    let fixed = match m.pos_from(point, base) {
+        Ok(r) => components(m, &r, carrier_frame)?.iter().all(|&x| constant(m, x)),
+        Err(_) => false,
+    };
+    if !fixed && shared {
+        let name = m.bodies[index].name.clone();
+        return Err(format!("{name} moves in the frame of another body: a sliding body needs a frame of its own"));
     }
-    let Some((parent, dcm)) = m.frames[frame.0 as usize].parent else { return false };
-    let carried = m.bodies.iter().any(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if *g == parent));
-    carried && dcm.iter().flatten().all(|&x| constant(m, x))
+    Ok(fixed)
 }
 
 /// Each rider as a rigid body on the body that carries it: the joint, the
@@ -835,7 +917,7 @@ fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, 
     let mut out = Vec::new();
     for (index, b) in m.bodies.clone().into_iter().enumerate() {
         if let BodyKind::Rigid { inertia, .. } = &b.kind {
-            if !rides(m, index) {
+            if !rides(m, index)? {
                 continue;
             }
             if !constant(m, b.mass) {
@@ -963,6 +1045,12 @@ fn scale(a: &mut Arena, x: V3, k: Id) -> V3 {
 
 fn dot(a: &mut Arena, x: V3, y: V3) -> Id {
     let t: Vec<Id> = (0..3).map(|i| a.mul(x[i], y[i])).collect();
+    a.add_all(t)
+}
+
+/// A motion vector's pairing with a force vector, `(w, v) . (n, f)`.
+fn spatial_dot(a: &mut Arena, (w, v): (V3, V3), (n, f): (V3, V3)) -> Id {
+    let t: Vec<Id> = (0..3).flat_map(|i| [(w[i], n[i]), (v[i], f[i])]).map(|(x, y)| a.mul(x, y)).collect();
     a.add_all(t)
 }
 

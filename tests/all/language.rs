@@ -14,13 +14,13 @@ use approx::relative_eq;
 use rudy::{Method, Simulation};
 use serde_json::Value;
 
-fn close(got: f64, want: f64, tol: f64, what: &str) {
+pub(crate) fn close(got: f64, want: f64, tol: f64, what: &str) {
     assert!(relative_eq!(got, want, epsilon = tol, max_relative = tol), "{what}: rudy {got:e}, SymPy {want:e}");
 }
 
 /// The reference's names with `rename` applied (`T1` -> `T0`: PyDy counts
 /// some arrays from 1), as a JSON list for `reorder`.
-fn renamed(names: &Value, rename: &[(&str, &str)]) -> Value {
+pub(crate) fn renamed(names: &Value, rename: &[(&str, &str)]) -> Value {
     let list = names.as_array().unwrap().iter().map(|n| {
         let n = plain(n.as_str().unwrap());
         let ours = rename.iter().find(|(theirs, _)| *theirs == n).map_or(n.clone(), |(_, o)| o.to_string());
@@ -51,6 +51,8 @@ macro_rules! rhs_by_name {
         }
     }};
 }
+
+pub(crate) use rhs_by_name;
 
 #[test]
 fn the_seeds_n_body_pendulum_at_its_initial_state() {

@@ -18,6 +18,7 @@ mod language;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
+mod recursive_joints;
 mod recursive_loads;
 mod rocket_car;
 mod rocket_car_derivation;

@@ -68,7 +68,7 @@ colliding_chain!(method(kane); CollidingKane);
 /// `s -> frac(s * mul + add)` from `start`, one more draw per state when
 /// `input`), and at each the two forms' rhs, which must agree to 1e-10 of
 /// the largest entry.
-fn same_rhs<const N: usize>(
+pub(crate) fn same_rhs<const N: usize>(
     (start, mul, add, width): (f64, f64, f64, f64),
     input: bool,
     forms: impl Fn(&[f64; N], f64) -> ([f64; N], [f64; N]),

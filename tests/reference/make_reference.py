@@ -652,6 +652,118 @@ def nbody_seed3():
     }
 
 
+def body_fixed_xyz_kinematics(q, u):
+    """u = the body-fixed 'xyz' angles' angular velocity in the body's axes
+    (the kinematics of rudy's tree tests), as kd_eqs."""
+    t = me.dynamicsymbols._t
+    a, b, c = (qi.diff(t) for qi in q)
+    return [u[0] - (sm.cos(q[1]) * sm.cos(q[2]) * a + sm.sin(q[2]) * b),
+            u[1] - (-sm.cos(q[1]) * sm.sin(q[2]) * a + sm.cos(q[2]) * b),
+            u[2] - (sm.sin(q[1]) * a + c)]
+
+
+def slider_tree():
+    """A tree with sliding joints (rudy's `tests/all/recursive_joints.rs`,
+    `slider_tree!`): a cart on a rail along N.x (q0), a link hinged to it
+    about z (q1), a slider along the link (q2) with a spring k and damper c
+    in its joint, a ball-jointed body on the slider (body-fixed 'xyz' angles
+    q3..q5, speeds its angular velocity relative to the slider in its own
+    axes), a motor torque T between cart and link, a damper c on the cart,
+    gravity -g N.y."""
+    g, mc, m, l, k, c, i1, i2, i3 = sm.symbols('g mc m l k c i1 i2 i3')
+    T = me.dynamicsymbols('T')
+    q = me.dynamicsymbols('q0:6')
+    u = me.dynamicsymbols('u0:6')
+    t = me.dynamicsymbols._t
+    N = me.ReferenceFrame('N')
+    O = me.Point('O')
+    O.set_vel(N, 0)
+    C = N.orientnew('C', 'Axis', (0, N.z))
+    P = O.locatenew('P', q[0] * N.x)
+    P.set_vel(N, u[0] * N.x)
+    A = C.orientnew('A', 'Axis', (q[1], C.z))
+    A.set_ang_vel(C, u[1] * C.z)
+    G = P.locatenew('G', l / 2 * A.y)
+    G.v2pt_theory(P, N, A)
+    S = A.orientnew('S', 'Axis', (0, A.z))
+    Q = P.locatenew('Q', q[2] * A.y)
+    Q.set_vel(A, u[2] * A.y)
+    Q.v1pt_theory(P, N, A)
+    B = me.ReferenceFrame('B')
+    B.orient_body_fixed(S, (q[3], q[4], q[5]), 'xyz')
+    B.set_ang_vel(S, u[3] * B.x + u[4] * B.y + u[5] * B.z)
+    H = Q.locatenew('H', l / 3 * B.y + l / 7 * B.x)
+    H.v2pt_theory(Q, N, B)
+    bodies = [
+        me.RigidBody('cart', P, C, mc, (me.inertia(C, i1, i2, i3), P)),
+        me.RigidBody('link', G, A, m, (me.inertia(A, i1, i2, i1), G)),
+        me.RigidBody('slider', Q, S, m / 2, (me.inertia(S, i2, i1, i3), Q)),
+        me.RigidBody('ball', H, B, m, (me.inertia(B, i1, i3, i2, i3 / 5, 0, 0), H)),
+    ]
+    spring = -(k * q[2] + c * u[2]) * A.y
+    loads = [(pt, -b.mass * g * N.y) for b, pt in zip(bodies, (P, G, Q, H))]
+    loads += [(Q, spring), (P, -spring), (A, T * A.z), (C, -T * A.z), (P, -c * u[0] * N.x)]
+    kd = [u[i] - q[i].diff(t) for i in range(3)] + body_fixed_xyz_kinematics(q[3:], u[3:])
+    kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
+    kane.kanes_equations(bodies, loads)
+    values = {g: 9.81, mc: 2.0, m: 1.0, l: 1.2, k: 30.0, c: 0.4, i1: 0.07, i2: 0.03, i3: 0.05}
+    y0 = [0.1, 0.5, 0.3, 0.2, -0.3, 0.1, 0.0, 0.5, -0.4, 1.0, 0.2, -0.7]
+    return {
+        "model": "slider_tree",
+        "source": "rudy's sliding-joint tree (tests/all/recursive_joints.rs slider_tree!), by SymPy's KanesMethod",
+        "kane": kane,
+        "doc": {"constants": values, "initial": dict(zip(list(q) + list(u), y0)), "specifieds": {T: 0.3},
+                "t_end": 1.0},
+        "extra": {},
+        "g": g,
+    }
+
+
+def floating_tree():
+    """A floating base with a hinged pendulum (rudy's `floating_tree!`): a
+    free body (translations q0..q2 along N, body-fixed 'xyz' angles q3..q5,
+    speeds the mass center's velocity in N and the angular velocity in the
+    body's axes) with a product of inertia, and a pendulum hinged about its
+    x axis at h B.z + h/2 B.y from its mass center (q6); gravity -g N.z."""
+    g, m, ma, l, h, i1, i2, i3 = sm.symbols('g m ma l h i1 i2 i3')
+    q = me.dynamicsymbols('q0:7')
+    u = me.dynamicsymbols('u0:7')
+    t = me.dynamicsymbols._t
+    N = me.ReferenceFrame('N')
+    O = me.Point('O')
+    O.set_vel(N, 0)
+    B = me.ReferenceFrame('B')
+    B.orient_body_fixed(N, (q[3], q[4], q[5]), 'xyz')
+    B.set_ang_vel(N, u[3] * B.x + u[4] * B.y + u[5] * B.z)
+    G = O.locatenew('G', q[0] * N.x + q[1] * N.y + q[2] * N.z)
+    G.set_vel(N, u[0] * N.x + u[1] * N.y + u[2] * N.z)
+    A = B.orientnew('A', 'Axis', (q[6], B.x))
+    A.set_ang_vel(B, u[6] * B.x)
+    J = G.locatenew('J', h * B.z + h / 2 * B.y)
+    J.v2pt_theory(G, N, B)
+    E = J.locatenew('E', l / 2 * A.y)
+    E.v2pt_theory(J, N, A)
+    bodies = [
+        me.RigidBody('base', G, B, m, (me.inertia(B, i1, i2, i3, i3 / 4, i1 / 5, 0), G)),
+        me.RigidBody('pendulum', E, A, ma, (me.inertia(A, i2, i1, i2), E)),
+    ]
+    loads = [(G, -m * g * N.z), (E, -ma * g * N.z)]
+    kd = ([u[i] - q[i].diff(t) for i in range(3)] + body_fixed_xyz_kinematics(q[3:6], u[3:6])
+          + [u[6] - q[6].diff(t)])
+    kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
+    kane.kanes_equations(bodies, loads)
+    values = {g: 9.81, m: 3.0, ma: 0.7, l: 0.9, h: 0.4, i1: 0.2, i2: 0.3, i3: 0.4}
+    y0 = [0.0, 0.0, 1.0, 0.1, 0.2, 0.3, 0.4, 0.5, -0.2, 0.3, 0.7, -0.4, 0.2, 1.1]
+    return {
+        "model": "floating_tree",
+        "source": "rudy's floating-base tree (tests/all/recursive_joints.rs floating_tree!), by SymPy's KanesMethod",
+        "kane": kane,
+        "doc": {"constants": values, "initial": dict(zip(list(q) + list(u), y0)), "specifieds": {}, "t_end": 1.0},
+        "extra": {},
+        "g": g,
+    }
+
+
 def pydy_model_options(name, system, constants, x0, t_end):
     """A `pydy.models` system built with its options on, as a reference
     spec: KanesMethod from the System, odeint from x0."""
@@ -1291,7 +1403,8 @@ def main():
         write_json("bicycle_fr.json", bicycle_fr())
     if not only or "chaos_printed" in only:
         write_json("chaos_printed_checked.json", chaos_printed())
-    for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options):
+    for build in (astrobee, conical3, nbody2, nbody_seed3, pend2_options, mmsd2_options, slider_tree,
+                  floating_tree):
         if only and build.__name__ not in only:
             continue
         spec = build()

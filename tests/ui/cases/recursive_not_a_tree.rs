@@ -1,5 +1,5 @@
-// `#[recursive]` asks for the tree algorithms; a block sliding on a spring
-// has no rotational joint.
+// `#[recursive]` asks for the tree algorithms; a particle sliding on a
+// spring on its own is no joint of a tree of rigid bodies.
 rudy::model! {
     #[recursive]
     pub struct Block;
