@@ -322,9 +322,9 @@ fn dump_generated_eval() {
 
 #[cfg(test)]
 #[test]
-fn large_programs_switch_to_slots() {
+fn large_programs_are_emitted_in_parts() {
     let out = expand(sources::model_source("n_body_pendulum_relative:10").parse().unwrap()).to_string();
-    assert!(out.contains("let mut __t"), "the 10-body 3D chain has more than MAX_LETS temporaries");
+    assert!(out.contains("let mut __carry"), "the 10-body 3D chain has more than PART_LETS temporaries");
 }
 
 /// A developer's profile target: `PROFILE_MODEL=carvallo_whipple REPEAT=20 cargo

@@ -302,12 +302,12 @@ fn radau_with_and_without_the_exact_jacobian() {
 
 rudy::n_link_pendulum_on_cart!(pub struct Cart20, 20);
 
-/// The 20-link chain is big enough that its generated programs keep their
-/// temporaries in a slot array (the debug-build-safe form): its rhs agrees
-/// with the numeric solve of its mass matrix, and its Jacobian with finite
-/// differences.
+/// The 20-link chain is big enough that its generated programs are emitted
+/// in parts (functions of their own, the values between them carried in an
+/// array): its rhs agrees with the numeric solve of its mass matrix, and its
+/// Jacobian with finite differences.
 #[test]
-fn a_twenty_link_chain_in_slot_form() {
+fn a_twenty_link_chain_in_parts() {
     let p = Cart20Constants { g: 9.81, m: [0.7; 21], l: [0.9; 20] };
     let r = Cart20Specifieds { F: 0.2 };
     let x: [f64; 42] = core::array::from_fn(|i| 0.05 * (i as f64 * 0.37).sin());

@@ -103,12 +103,14 @@ pub fn items(cx: &Ctx) -> Items {
     } else {
         quote! {
         /// Mass matrix of the speeds, `M` in `M u' = f` (PyDy's `mass_matrix`).
+        #[inline]
         pub fn mass_matrix(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nu, #nu> {
             let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
             #rt::__private::nalgebra::SMatrix::<f64, #nu, #nu>::from_fn(|i, j| mm[i][j])
         }
 
         /// Forcing vector of the speeds, `f` in `M u' = f` (PyDy's `forcing`).
+        #[inline]
         pub fn forcing(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nu> {
             let (_, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
             #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
@@ -116,6 +118,7 @@ pub fn items(cx: &Ctx) -> Items {
 
         /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
         /// identity for the explicit kinematics, then `M`).
+        #[inline]
         pub fn mass_matrix_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #nx, #nx> {
             let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
             const SLOTS: [usize; #nu] = [#(#slots),*];
@@ -127,6 +130,7 @@ pub fn items(cx: &Ctx) -> Items {
         }
 
         /// Full forcing vector for `[q, u]` (PyDy's `forcing_full`).
+        #[inline]
         pub fn forcing_full(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #nx> {
             let (qd, _, f) = Self::__eval_f64(0.0, x, specifieds, constants);
             const SLOTS: [usize; #nu] = [#(#slots),*];
@@ -198,6 +202,7 @@ pub fn items(cx: &Ctx) -> Items {
         #eval_tape
 
         #[doc(hidden)]
+        #[inline]
         fn __eval_f64(t: f64, x: &[f64; #nx], #args) -> ([f64; #nq], [[f64; #nu]; #nu], [f64; #nu]) {
             let mut qd = [0.0; #nq];
             let mut mm = [[0.0; #nu]; #nu];
@@ -207,6 +212,7 @@ pub fn items(cx: &Ctx) -> Items {
         }
 
         /// `q'` from the kinematic differential equations.
+        #[inline]
         pub fn coordinate_rates(x: &[f64; #nx], #args) -> [f64; #nq] {
             Self::__eval_f64(0.0, x, specifieds, constants).0
         }
@@ -234,6 +240,10 @@ pub fn items(cx: &Ctx) -> Items {
     Items { inherent, model }
 }
 
+/// Up to this many speeds the mass matrix's lower triangle is copied
+/// statement by statement (small models' code as before), beyond by a loop.
+const MIRROR_STATEMENTS: usize = 16;
+
 /// The body of `__eval`: the evaluation program and its assignments.
 fn eval_body(cx: &Ctx, prog: &super::rust::Code) -> proc_macro2::TokenStream {
     let plan = cx.plan;
@@ -245,10 +255,15 @@ fn eval_body(cx: &Ctx, prog: &super::rust::Code) -> proc_macro2::TokenStream {
                 continue;
             }
             assigns.push_str(&format!("mm[{r}][{s}] = {};\n", prog.root(id)));
-            if r != s {
+            if r != s && e.mass_matrix.len() <= MIRROR_STATEMENTS {
                 assigns.push_str(&format!("mm[{s}][{r}] = mm[{r}][{s}];\n"));
             }
         }
+    }
+    if e.mass_matrix.len() > MIRROR_STATEMENTS {
+        // The lower triangle by a loop: thousands of copies as statements
+        // took LLVM's SLP vectorizer seconds (the 20-body 3D chain).
+        assigns.push_str("for r in 1..mm.len() { for s in 0..r { mm[r][s] = mm[s][r]; } }\n");
     }
     assigns.push_str(&prog.assign("f", &e.forcing));
     prog.finish(&[assigns])

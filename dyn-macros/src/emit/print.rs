@@ -5,6 +5,7 @@
 
 use crate::plan::{small_power, ModelPlan, Program, Source};
 use crate::sym::{Func, FxMap, Id, Node, Number};
+use std::cell::RefCell;
 
 /// One term of a sum: `- 2.5 * x` is `{ negative: true, coefficient:
 /// Some(2.5), value: x }`.
@@ -60,24 +61,39 @@ pub fn infix_sum(terms: Vec<Term<String>>, constant: f64, number: impl Fn(f64) -
 }
 
 /// A program in a printer's terms: each temporary's definition (in order)
-/// and each root's expression (a temporary's name when it is one).
+/// and each root's expression (a temporary's name when it is one), with
+/// the temporaries each of them reads.
 pub struct Printed<E> {
     pub temporaries: Vec<E>,
     pub roots: FxMap<Id, E>,
+    pub temporary_reads: Vec<Vec<usize>>,
+    pub root_reads: Vec<Vec<usize>>,
 }
 
 pub fn print<P: Printer>(plan: &ModelPlan, program: &Program, printer: &P) -> Printed<P::Expr> {
     let bound: FxMap<Id, usize> = program.bound.iter().enumerate().map(|(k, &id)| (id, k)).collect();
-    let walk = Walk { plan, bound: &bound, printer };
-    let temporaries = program.bound.iter().map(|&id| walk.expr(id, true)).collect();
-    let roots = program.roots.iter().zip(&program.optimized).map(|(&root, &id)| (root, walk.expr(id, false))).collect();
-    Printed { temporaries, roots }
+    let walk = Walk { plan, bound: &bound, printer, reads: RefCell::new(Vec::new()) };
+    let mut temporaries = Vec::with_capacity(program.bound.len());
+    let mut temporary_reads = Vec::with_capacity(program.bound.len());
+    for &id in &program.bound {
+        temporaries.push(walk.expr(id, true));
+        temporary_reads.push(walk.reads.take());
+    }
+    let mut roots = FxMap::default();
+    let mut root_reads = Vec::with_capacity(program.roots.len());
+    for (&root, &id) in program.roots.iter().zip(&program.optimized) {
+        roots.insert(root, walk.expr(id, false));
+        root_reads.push(walk.reads.take());
+    }
+    Printed { temporaries, roots, temporary_reads, root_reads }
 }
 
 struct Walk<'a, P> {
     plan: &'a ModelPlan,
     bound: &'a FxMap<Id, usize>,
     printer: &'a P,
+    /// The temporaries read by the expression being printed.
+    reads: RefCell<Vec<usize>>,
 }
 
 impl<P: Printer> Walk<'_, P> {
@@ -87,6 +103,7 @@ impl<P: Printer> Walk<'_, P> {
         let p = self.printer;
         if !defining {
             if let Some(&k) = self.bound.get(&id) {
+                self.reads.borrow_mut().push(k);
                 return p.temporary(k);
             }
         }
