@@ -228,8 +228,7 @@ pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynami
         let dof = j.s.len();
         let ia = inertia[k].clone();
         let u_cols: Vec<(V3, V3)> = j.s.iter().map(|s| ia.apply(a, s.0, s.1)).collect();
-        let d: Vec<Vec<Id>> =
-            (0..dof).map(|r| (0..dof).map(|c| spatial_dot(a, j.s[r], u_cols[c])).collect()).collect();
+        let d: Vec<Vec<Id>> = (0..dof).map(|r| (0..dof).map(|c| spatial_dot(a, j.s[r], u_cols[c])).collect()).collect();
         let uu: Vec<Id> = (0..dof)
             .map(|r| {
                 let t = spatial_dot(a, j.s[r], p_art[k]);

@@ -194,11 +194,8 @@ fn a_free_body_falls_and_turns_by_eulers_equations() {
     let x = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7, -0.8, 0.9, 1.3, -2.1, 0.8];
     let dx = FreeBody::rhs(0.0, &x, &FreeBodySpecifieds {}, &p).unwrap();
     let w = [x[9], x[10], x[11]];
-    let euler = [
-        (i[1] - i[2]) * w[1] * w[2] / i[0],
-        (i[2] - i[0]) * w[2] * w[0] / i[1],
-        (i[0] - i[1]) * w[0] * w[1] / i[2],
-    ];
+    let euler =
+        [(i[1] - i[2]) * w[1] * w[2] / i[0], (i[2] - i[0]) * w[2] * w[0] / i[1], (i[0] - i[1]) * w[0] * w[1] / i[2]];
     let expected = [0.0, 0.0, -g, euler[0], euler[1], euler[2]];
     for k in 0..6 {
         assert!((dx[6 + k] - expected[k]).abs() < 1e-12, "u{k}': {} against {}", dx[6 + k], expected[k]);

@@ -262,29 +262,23 @@ fn parted(plan: &ModelPlan, program: &Program, mut printed: Printed<String>, sou
     let names = [("t", ""), ("x", "NX"), ("r", "NR"), ("p", "NP"), ("ud", "NU"), ("lam", "NL")];
     let used: Vec<(&str, &str)> =
         names.iter().enumerate().filter(|(i, _)| sources & (1 << i) != 0).map(|(_, &n)| n).collect();
-    let generics: String = used.iter().filter(|(_, c)| !c.is_empty()).map(|(_, c)| format!(", const {c}: usize")).collect();
+    let generics: String =
+        used.iter().filter(|(_, c)| !c.is_empty()).map(|(_, c)| format!(", const {c}: usize")).collect();
     let params: String = used
         .iter()
         .map(|(v, c)| if c.is_empty() { format!("{v}: S, ") } else { format!("{v}: &[S; {c}], ") })
         .collect();
     let args: String = used.iter().map(|(v, _)| format!("{v}, ")).collect();
     let id = PARTS.fetch_add(1, Ordering::Relaxed);
-    let mut text = format!(
-        "let mut __carry = [S::ZERO; {}];\nlet mut __roots = [S::ZERO; {}];\n",
-        width.max(1),
-        n_roots.max(1)
-    );
+    let mut text =
+        format!("let mut __carry = [S::ZERO; {}];\nlet mut __roots = [S::ZERO; {}];\n", width.max(1), n_roots.max(1));
     let mut temporaries = printed.temporaries.into_iter();
     for part in 0..parts {
         let range = part * PART_LETS..((part + 1) * PART_LETS).min(n);
         let mut body = String::new();
         // Reads of earlier parts' temporaries, once each.
-        let mut loaded: Vec<usize> = printed.temporary_reads[range.clone()]
-            .iter()
-            .flatten()
-            .copied()
-            .filter(|&j| j < range.start)
-            .collect();
+        let mut loaded: Vec<usize> =
+            printed.temporary_reads[range.clone()].iter().flatten().copied().filter(|&j| j < range.start).collect();
         if part == parts - 1 {
             loaded.extend(inline_reads.iter().copied().filter(|&j| j < range.start));
         }
