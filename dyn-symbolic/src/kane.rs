@@ -290,6 +290,29 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             loads.push((Load::Force { point: b.point, force: f }, Culprit::At(b.origin)));
         }
     }
+    // Forces at one point are summed first: one dot product per partial
+    // velocity instead of one per force (the seed's collision springs give
+    // each ball a force per other ball). Only vectors that are oriented
+    // relative to each other's frames are merged, so that a bad load is
+    // still reported at its own statement.
+    let mut merged: Vec<(Load, Culprit)> = Vec::new();
+    for (load, culprit) in loads {
+        if let Load::Force { point, force } = &load {
+            let at = merged.iter().position(|(l, _)| matches!(l, Load::Force { point: p, .. } if p == point));
+            if let Some(k) = at {
+                if let Load::Force { force: sum, .. } = &merged[k].0 {
+                    let orientable = m.components_in(force, n).is_ok() && m.components_in(sum, n).is_ok();
+                    if orientable {
+                        let total = m.vadd(sum, force);
+                        merged[k].0 = Load::Force { point: *point, force: total };
+                        continue;
+                    }
+                }
+            }
+        }
+        merged.push((load, culprit));
+    }
+    let loads = merged;
     for (load, culprit) in &loads {
         let r = (|| -> Located<()> {
             let (partials, v) = match load {

@@ -970,14 +970,18 @@ fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, 
 fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)>, NotATree> {
     let zero = m.arena.zero;
     let mut out = vec![([zero; 3], [zero; 3]); joints.len()];
+    // Forces at the same point of the same body are summed as vectors
+    // first and brought into the body's frame once (the seed's springs: one
+    // conversion per ball, not one per pair; at 20 bodies rhs 231,124
+    // operations converting each force, 67,975 summed).
+    let mut at_points: Vec<(usize, V3, Vector)> = Vec::new();
     for (load, _) in m.loads.clone() {
         match load {
             crate::mech::Load::Force { point, force } => match carrier(m, joints, point)? {
-                Some((k, r)) => {
-                    let f = components(m, &force, joints[k].frame)?;
-                    let moment = cross(&mut m.arena, r, f);
-                    out[k] = (add(&mut m.arena, out[k].0, moment), add(&mut m.arena, out[k].1, f));
-                }
+                Some((k, r)) => match at_points.iter_mut().find(|(j, s, _)| *j == k && *s == r) {
+                    Some(entry) => entry.2 = m.vadd(&entry.2, &force),
+                    None => at_points.push((k, r, force)),
+                },
                 None => {
                     let fixed = fixed_point(m, n)?;
                     let still = match m.pos_from(point, fixed) {
@@ -1002,6 +1006,11 @@ fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)
                 }
             },
         }
+    }
+    for (k, r, force) in at_points {
+        let f = components(m, &force, joints[k].frame)?;
+        let moment = cross(&mut m.arena, r, f);
+        out[k] = (add(&mut m.arena, out[k].0, moment), add(&mut m.arena, out[k].1, f));
     }
     Ok(out)
 }

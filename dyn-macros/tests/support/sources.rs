@@ -61,6 +61,11 @@ pub fn model_source(name: &str) -> String {
                 Some(f) => (f, "#[method(kane)]"),
                 None => (family, "#[recursive]"),
             };
+            // `family_collisions:n`: with the seed's collision springs.
+            let (family, collide) = match family.strip_suffix("_collisions") {
+                Some(f) => (f, "true"),
+                None => (family, "false"),
+            };
             let text = std::fs::read_to_string(root().join("src/models.rs")).unwrap();
             let rule = braced_after(&text, &format!("macro_rules! {family}"));
             braced_after(&rule, "$crate::model!")
@@ -73,7 +78,7 @@ pub fn model_source(name: &str) -> String {
                 .replace("$forces", "false")
                 .replace("$cart_force", "true")
                 .replace("$joint_torques", "false")
-                .replace("$collide", "false")
+                .replace("$collide", collide)
         }
     };
     // A macro variable left over: the template changed and this function

@@ -28,6 +28,19 @@ impl Vector {
     }
 }
 
+/// Up to this many terms (frames) a vector's magnitude is its dot product
+/// with itself term by term, and its direction keeps its terms; beyond, both
+/// are formed in the Newtonian frame. A vector between two bodies far apart
+/// on a chain has a term per frame between them: term by term its dot
+/// product costs the square of their number, and the terms of a force along
+/// it share their conversions with nothing; in N every pair shares the
+/// axes' components, and the forces on a body, summed there, are brought
+/// into its frame once. Measured (rhs operations): the 20-body chain with
+/// the seed's collision springs 67,975 term by term, 35,108 always in N,
+/// 36,323 with this threshold; the seed's 1.20 model at n = 3 (vectors of
+/// up to 4 terms) 1,162, 1,299 and 1,162.
+pub const TERM_BY_TERM: usize = 4;
+
 impl Mechanics {
     pub fn basis(&mut self, f: FrameId, axis: usize) -> Vector {
         let mut c = [self.arena.zero; 3];
@@ -148,7 +161,14 @@ impl Mechanics {
     }
 
     pub fn magnitude(&mut self, v: &Vector) -> Result<Id, MechError> {
-        let d = self.dot(v, v)?;
+        if v.terms.len() <= TERM_BY_TERM {
+            let d = self.dot(v, v)?;
+            return self.arena.sqrt(d).map_err(MechError::math);
+        }
+        let c = self.in_one_frame(v)?;
+        let c = c.terms.first().map_or([self.arena.zero; 3], |t| t.1);
+        let squares: Vec<Id> = c.iter().map(|&x| self.arena.mul(x, x)).collect();
+        let d = self.arena.add_all(squares);
         self.arena.sqrt(d).map_err(MechError::math)
     }
 
@@ -158,7 +178,24 @@ impl Mechanics {
         }
         let m = self.magnitude(v)?;
         let inv = self.arena.recip(m).map_err(MechError::math)?;
-        Ok(self.vscale(v, inv))
+        if v.terms.len() <= TERM_BY_TERM {
+            return Ok(self.vscale(v, inv));
+        }
+        let v = self.in_one_frame(v)?;
+        Ok(self.vscale(&v, inv))
+    }
+
+    /// `v` with its terms summed in the Newtonian frame (else the deepest of
+    /// their frames), for [`Self::magnitude`] and [`Self::normalize`] of a
+    /// vector of more than [`TERM_BY_TERM`] terms.
+    fn in_one_frame(&mut self, v: &Vector) -> Result<Vector, MechError> {
+        let Some(&(first, _)) = v.terms.first() else { return Ok(v.clone()) };
+        let f = match self.newtonian {
+            Some(n) => n,
+            None => v.terms.iter().fold(first, |f, &(g, _)| self.meeting_frame(f, g)),
+        };
+        let c = self.components_in(v, f)?;
+        Ok(self.vector_in(f, c))
     }
 
     /// Time derivative of `v` as seen in frame `n`: each frame's components
