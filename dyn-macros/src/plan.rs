@@ -122,6 +122,8 @@ pub struct Layout {
     pub dependent_speeds: Vec<usize>,
     /// Positions among the coordinates of the dependent coordinates.
     pub dependent_coordinates: Vec<usize>,
+    /// The equations came from the recursive algorithms (else Kane's method).
+    pub recursive: bool,
 }
 
 impl Layout {
@@ -479,6 +481,7 @@ pub fn plan(
         mass_speeds: eqs.independent.clone(),
         dependent_speeds: eqs.dependent_speeds.iter().map(|&(d, _)| d).collect(),
         dependent_coordinates: eqs.dependent_coordinates.clone(),
+        recursive: eqs.accelerations.is_some(),
         constants: meta.constants,
         coordinates: meta.coordinates,
         speeds: meta.speeds,
@@ -891,6 +894,7 @@ impl ModelPlan {
             mass_speeds: (0..n_speeds).filter(|i| !dependent_speeds.contains(i)).collect(),
             dependent_coordinates: position(&meta.coordinates),
             dependent_speeds,
+            recursive: ast.recursive,
             constants: meta.constants,
             coordinates: meta.coordinates,
             speeds: meta.speeds,

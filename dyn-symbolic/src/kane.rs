@@ -213,8 +213,10 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
     let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
     if recursive {
-        let t = crate::tree::dynamics(m, n, &qdot)
-            .map_err(|reason| vec![(KaneError::NotATree { reason }, Culprit::Model)])?;
+        let t = crate::tree::dynamics(m, n, &qdot).map_err(|e| {
+            let culprit = e.origin.map_or(Culprit::Model, Culprit::At);
+            vec![(KaneError::NotATree { reason: e.reason }, culprit)]
+        })?;
         return Ok(Equations {
             qdot,
             mass_matrix: t.mass_matrix,

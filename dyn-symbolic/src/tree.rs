@@ -35,7 +35,7 @@
 //! quantities are in each body's frame at its joint point; a spatial
 //! inertia is `[[A, B], [B^T, m 1]]`.
 
-use crate::mech::{BodyKind, FrameId, Mechanics, SymbolKind, Vector};
+use crate::mech::{BodyKind, FrameId, Mechanics, Origin, SymbolKind, Vector};
 use crate::sym::{Arena, Derivation, Id, MathError, Substitution, SymId};
 
 type V3 = [Id; 3];
@@ -92,16 +92,24 @@ struct Absolute {
     c: V3,
 }
 
-/// Why a model is not a tree this module handles, in the domain's words.
-pub type NotATree = String;
+/// Why a model is not a tree this module handles, in the domain's words,
+/// and the statement it is about (the body or the load) when there is one.
+#[derive(Debug)]
+pub struct NotATree {
+    pub reason: String,
+    pub origin: Option<Origin>,
+}
 
 pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynamics, NotATree> {
-    let joints = extract(m, n, qdot)?;
-    let gravity = gravity(m, n)?;
-    let riders = particles(m, &joints)?;
-    let external = loads(m, n, &joints)?;
+    // The statement being read when a reason arises.
+    let mut at = None;
+    let located = |reason: String, at: Option<Origin>| NotATree { reason, origin: at };
+    let joints = extract(m, n, qdot, &mut at).map_err(|r| located(r, at))?;
+    let gravity = gravity(m, n).map_err(|r| located(r, None))?;
+    let riders = particles(m, &joints, &mut at).map_err(|r| located(r, at))?;
+    let external = loads(m, n, &joints, &mut at).map_err(|r| located(r, at))?;
     let a = &mut m.arena;
-    let math = |_: MathError| "division by zero in the recursive dynamics".to_string();
+    let math = |_: MathError| NotATree { reason: "division by zero in the recursive dynamics".into(), origin: None };
     let nu = m.speeds.len();
     let nb = joints.len();
 
@@ -621,11 +629,11 @@ fn constant(m: &Mechanics, id: Id) -> bool {
     m.arena.free(id).iter().all(|s| matches!(m.kind(s), Some(SymbolKind::Constant(_))))
 }
 
-fn components(m: &mut Mechanics, v: &Vector, f: FrameId) -> Result<V3, NotATree> {
+fn components(m: &mut Mechanics, v: &Vector, f: FrameId) -> Result<V3, String> {
     m.components_in(v, f).map_err(|e| e.to_string())
 }
 
-fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, NotATree> {
+fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) -> Result<Vec<Joint>, String> {
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
         return Err("a model with constraints is not a tree of joints".into());
     }
@@ -635,10 +643,13 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
         .filter(|&i| matches!(m.bodies[i].kind, BodyKind::Rigid { .. }))
         .collect::<Vec<_>>()
         .into_iter()
-        .filter_map(|i| match rides(m, i) {
-            Ok(true) => None,
-            Ok(false) => Some(Ok(m.bodies[i].clone())),
-            Err(e) => Some(Err(e)),
+        .filter_map(|i| {
+            *at = Some(m.bodies[i].origin);
+            match rides(m, i) {
+                Ok(true) => None,
+                Ok(false) => Some(Ok(m.bodies[i].clone())),
+                Err(e) => Some(Err(e)),
+            }
         })
         .collect::<Result<_, _>>()?;
     let mut frames = Vec::new();
@@ -656,6 +667,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             if placed[k] {
                 continue;
             }
+            *at = Some(bodies[k].origin);
             let Some((parent, _)) = m.frames[frames[k].0 as usize].parent else {
                 return Err(format!("frame `{}` is not oriented in the model", m.frame_name(frames[k])));
             };
@@ -688,6 +700,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
     let mut index_of = vec![0; bodies.len()];
     for &k in &order {
         let b = &bodies[k];
+        *at = Some(b.origin);
         let f = frames[k];
         let (pf, c) = m.frames[f.0 as usize].parent.expect("checked above");
         let parent = (pf != n).then(|| index_of[frames.iter().position(|&g| g == pf).expect("a body's frame")]);
@@ -852,6 +865,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
             absolute,
         });
     }
+    *at = None;
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
         return Err(format!(
@@ -864,7 +878,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<Vec<Joint>, Not
 /// The joint whose body carries point `p` (a constant offset in its
 /// frame from its mass center), and `p` from that joint's point in its
 /// components.
-fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Result<Option<(usize, V3)>, NotATree> {
+fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Result<Option<(usize, V3)>, String> {
     for (k, j) in joints.iter().enumerate() {
         let Ok(r) = m.pos_from(p, j.point) else { continue };
         let c = components(m, &r, j.frame)?;
@@ -881,7 +895,7 @@ fn carrier(m: &mut Mechanics, joints: &[Joint], p: crate::mech::PointId) -> Resu
 /// body), so that it rides on that body. A body at constant angles whose
 /// mass center moves is on a sliding joint; one sharing a frame must not
 /// move in it.
-fn rides(m: &mut Mechanics, index: usize) -> Result<bool, NotATree> {
+fn rides(m: &mut Mechanics, index: usize) -> Result<bool, String> {
     let BodyKind::Rigid { frame, .. } = m.bodies[index].kind.clone() else { return Ok(false) };
     let rigid_in = |m: &Mechanics, f: FrameId, upto: usize| {
         m.bodies[..upto].iter().position(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if *g == f))
@@ -912,9 +926,10 @@ fn rides(m: &mut Mechanics, index: usize) -> Result<bool, NotATree> {
 /// Each rider as a rigid body on the body that carries it: the joint, the
 /// mass, its mass center from the joint point, and its central inertia, in
 /// that joint's frame (particles have none).
-fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, M3)>, NotATree> {
+fn particles(m: &mut Mechanics, joints: &[Joint], at: &mut Option<Origin>) -> Result<Vec<(usize, Id, V3, M3)>, String> {
     let mut out = Vec::new();
     for (index, b) in m.bodies.clone().into_iter().enumerate() {
+        *at = Some(b.origin);
         if let BodyKind::Rigid { inertia, .. } = &b.kind {
             if !rides(m, index)? {
                 continue;
@@ -967,7 +982,7 @@ fn particles(m: &mut Mechanics, joints: &[Joint]) -> Result<Vec<(usize, Id, V3, 
 /// torque `T` on a body's frame `(T, 0)`. Forces may depend on anything but
 /// accelerations (the seed's collision springs between balls); a force on
 /// a point fixed in the Newtonian frame does no work and is dropped.
-fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)>, NotATree> {
+fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint], at: &mut Option<Origin>) -> Result<Vec<(V3, V3)>, String> {
     let zero = m.arena.zero;
     let mut out = vec![([zero; 3], [zero; 3]); joints.len()];
     // Forces at the same point of the same body are summed as vectors
@@ -975,7 +990,8 @@ fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)
     // conversion per ball, not one per pair; at 20 bodies rhs 231,124
     // operations converting each force, 67,975 summed).
     let mut at_points: Vec<(usize, V3, Vector)> = Vec::new();
-    for (load, _) in m.loads.clone() {
+    for (load, origin) in m.loads.clone() {
+        *at = Some(origin);
         match load {
             crate::mech::Load::Force { point, force } => match carrier(m, joints, point)? {
                 Some((k, r)) => match at_points.iter_mut().find(|(j, s, _)| *j == k && *s == r) {
@@ -1017,7 +1033,7 @@ fn loads(m: &mut Mechanics, n: FrameId, joints: &[Joint]) -> Result<Vec<(V3, V3)
 
 /// The point the tree hangs from: one with zero velocity in the Newtonian
 /// frame.
-fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, NotATree> {
+fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, String> {
     (0..m.points.len())
         .find(|&p| m.points[p].vel.iter().any(|(f, v)| *f == n && v.is_zero()))
         .map(|p| crate::mech::PointId(p as u32))
@@ -1027,7 +1043,7 @@ fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, NotATr
 }
 
 /// The gravitational acceleration in the Newtonian frame's components.
-fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, NotATree> {
+fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, String> {
     let mut g = [m.arena.zero; 3];
     for v in m.gravity.clone() {
         let c = components(m, &v, n)?;

@@ -123,6 +123,9 @@ colliding_chain!(; CollidingAuto);
 fn the_macro_keeps_the_smaller_form() {
     assert_eq!(CollidingAuto::OPS_EVAL, CollidingRecursive::OPS_EVAL);
     assert_eq!(crate::models::chaos::ChaosPendulum::OPS_EVAL, 57);
+    // And says which it kept.
+    assert_eq!((CollidingAuto::METHOD, CollidingKane::METHOD), ("recursive", "kane"));
+    assert_eq!(crate::models::chaos::ChaosPendulum::METHOD, "kane");
 }
 
 rudy::n_body_pendulum!(#[method(recursive)] pub struct SeedRecursive, 3);
