@@ -152,6 +152,9 @@ impl<const N: usize> DivAssign for Dual<N> {
 }
 
 impl<const N: usize> Real for Dual<N> {
+    fn run_tape(tape: &[crate::tape::Instr], t: Self, x: &[Self], r: &[Self], p: &[Self], slots: &mut [Self]) {
+        crate::tape::run_dual(tape, t, x, r, p, slots)
+    }
     const ZERO: Self = Dual::constant(0.0);
     const ONE: Self = Dual::constant(1.0);
     const PI: Self = Dual::constant(core::f64::consts::PI);

@@ -38,6 +38,13 @@ pub trait Real:
     fn powi(self, n: i32) -> Self;
     fn powf(self, e: Self) -> Self;
     fn is_finite(self) -> bool;
+    /// Runs a tape of the macro's interpreter in this scalar type
+    /// ([`crate::tape::run`]; dual numbers run it with their derivative
+    /// rules inlined, [`crate::tape::run_dual`]).
+    #[doc(hidden)]
+    fn run_tape(tape: &[crate::tape::Instr], t: Self, x: &[Self], r: &[Self], p: &[Self], slots: &mut [Self]) {
+        crate::tape::run(tape, t, x, r, p, slots)
+    }
     /// SymPy's `sign`: -1, 0 or 1.
     fn sign(self) -> Self {
         if self > Self::ZERO {

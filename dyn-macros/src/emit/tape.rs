@@ -153,7 +153,7 @@ impl Printer for Tape {
 
 /// The names the tape's text uses, for the function that holds it.
 pub fn prelude(rt: &TokenStream) -> TokenStream {
-    quote!(#[allow(unused_imports)] use #rt::__private::tape::{run as __run, Instr as I, Op as O};)
+    quote!(#[allow(unused_imports)] use #rt::__private::{tape::{Instr as I, Op as O}, Real as __TapeReal};)
 }
 
 /// `program` as a tape run by the runtime's interpreter (the function
@@ -223,7 +223,7 @@ pub fn code(plan: &ModelPlan, program: &Program) -> Option<Code> {
         "static __TAPE: [I; {n}] = [
 {text}];
 let mut __v = [S::ZERO; {slots}];
-__run(&__TAPE, t, x, r, p, &mut __v);
+<S as __TapeReal>::run_tape(&__TAPE, t, x, r, p, &mut __v);
 "
     );
     let roots = roots.into_iter().map(|(id, r)| (id, format!("__v[{}]", slot[r as usize]))).collect();
