@@ -78,6 +78,9 @@ fn jacobian<M: Model>(
 where
     M::Specifieds: Default,
 {
+    if values.len() != M::N_STATES {
+        return Err(format!("the state file holds {} values, the model has {} states", values.len(), M::N_STATES));
+    }
     let mut x = M::StateVector::zeros();
     x.as_mut().copy_from_slice(values);
     let r = M::Specifieds::default();
