@@ -87,6 +87,22 @@ fn the_3d_chain_matches_central_differences_and_compiled_duals() {
     assert_close("A (tape vs compiled)", &j, &jk, 1e-12);
 }
 
+/// The recursive form's closed-form accelerations on the interpreter (no
+/// mass matrix, no solve on dual numbers): central differences, and the
+/// compiled duals of the same model.
+#[test]
+fn the_recursive_chain_on_the_interpreter_matches_compiled_duals() {
+    let p = NBody2TapeConstants::from_array(&[9.81, 1.2, 0.8, 0.05, 0.04, 0.03]);
+    let x = [0.3, -0.2, 0.5, 0.1, 0.7, -0.4, 0.6, -1.1, 0.2, 0.9, 0.4, -0.3];
+    let rhs = |x: &[f64; 12], _: &[f64; 0]| NBody2Tape::rhs(0.0, x, &NBody2TapeSpecifieds {}, &p).unwrap();
+    let j = NBody2Tape::jacobian(0.0, &x, &NBody2TapeSpecifieds {}, &p).unwrap();
+    let (fa, _) = central_differences(rhs, &x, &[]);
+    assert_close("A", &j, &fa, 1e-6);
+    let pc = NBody2Constants::from_array(&p.to_array());
+    let jc = NBody2::jacobian(0.0, &x, &NBody2Specifieds {}, &pc).unwrap();
+    assert_close("A (tape vs compiled)", &j, &jc, 1e-12);
+}
+
 /// The bicycle (its constraints reduced at run time, and eliminated in the
 /// macro) against the macro's symbolic derivatives, away from upright.
 #[test]

@@ -57,6 +57,7 @@ rudy::multi_mass_spring_damper!(pub struct Springs10, 10);
 rudy::n_body_pendulum_relative!(pub struct NBody2, 2);
 rudy::n_body_pendulum_relative!(kane: pub struct NBody2Kane, 2);
 rudy::n_body_pendulum_relative!(#[tape_jacobian] kane: pub struct NBody2KaneTape, 2);
+rudy::n_body_pendulum_relative!(#[tape_jacobian] pub struct NBody2Tape, 2);
 rudy::n_body_pendulum!(pub struct Seed3, 3);
 rudy::n_body_pendulum!(#[method(recursive)] pub struct Seed3Recursive, 3);
 rudy::n_link_pendulum_on_cart!(pub struct Cart2Options, 2, true, true);

@@ -94,8 +94,11 @@ pub fn items(cx: &Ctx) -> Items {
         " `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing and a numeric solve (a division per speed when `M` is structurally diagonal; Cholesky, else LU), in any scalar type: `rhs_pivoting` and the fallback of `rhs_generic`.",
     );
     if cx.tape() && !matches!(plan.dynamics, Dynamics::Reduced { .. }) {
+        // A model with accelerations in closed form runs them on the tape
+        // (`__rhs_tape` below), and this only where their pivots vanish.
+        let name = if matches!(plan.dynamics, Dynamics::Symbolic { .. }) { "__rhs_tape_numeric" } else { "__rhs_tape" };
         rhs_numeric.extend(numeric_fn(
-            &format_ident!("__rhs_tape"),
+            &format_ident!("{name}"),
             &format_ident!("__eval_tape"),
             " The same through `__eval_tape`: the automatic Jacobian's program.",
         ));
@@ -122,16 +125,50 @@ pub fn items(cx: &Ctx) -> Items {
         // Kinematics alone: no equations of motion to solve.
         Dynamics::None => return Items::default(),
         Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
-            let prog = code(plan, program);
+            // `dx` and `piv` from a printed program.
+            let body_of = |prog: &super::rust::Code| {
+                let all_slots = (0..nq).chain(slots.iter().copied()).chain(dependent_slots.iter().copied());
+                let values = plan.eval.qdot.iter().chain(accelerations).chain(dependent_rates);
+                let mut assigns = String::new();
+                for (slot, e) in all_slots.zip(values) {
+                    assigns.push_str(&format!("dx[{slot}] = {};\n", prog.root(*e)));
+                }
+                assigns.push_str(&prog.assign("piv", pivots));
+                prog.finish(&[assigns])
+            };
+            let body = body_of(&code(plan, program));
+            // The automatic Jacobian of a large model: the same program on
+            // the interpreter (O(n) operations for a tree, where the
+            // numeric path's LU on dual numbers is O(n^3): the 20-body 3D
+            // chain's Jacobian 8.8 ms through it).
+            let tape_rhs = if cx.tape() {
+                let prelude = super::tape::prelude(rt);
+                let tape_body = body_of(&super::tape::code_or_compiled(plan, program));
+                quote! {
+                    /// [`Self::__rhs`] as a table run by the runtime's
+                    /// interpreter, for the automatic Jacobian.
+                    #[doc(hidden)]
+                    pub fn __rhs_symbolic_tape<S: #rt::__private::Real>(#generic, dx: &mut [S; #nx], piv: &mut [S; #nu]) {
+                        #prelude
+                        #tape_body
+                    }
 
-            let all_slots = (0..nq).chain(slots.iter().copied()).chain(dependent_slots.iter().copied());
-            let values = plan.eval.qdot.iter().chain(accelerations).chain(dependent_rates);
-            let mut assigns = String::new();
-            for (slot, e) in all_slots.zip(values) {
-                assigns.push_str(&format!("dx[{slot}] = {};\n", prog.root(*e)));
-            }
-            assigns.push_str(&prog.assign("piv", pivots));
-            let body = prog.finish(&[assigns]);
+                    /// The automatic Jacobian's `rhs`: the closed form on the
+                    /// interpreter, the numeric solve where a pivot vanishes.
+                    #[doc(hidden)]
+                    pub fn __rhs_tape<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                        let mut dx = [S::ZERO; #nx];
+                        let mut piv = [S::ZERO; #nu];
+                        Self::__rhs_symbolic_tape(t, x, r, p, &mut dx, &mut piv);
+                        if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
+                            return Ok(dx);
+                        }
+                        Self::__rhs_tape_numeric(t, x, r, p)
+                    }
+                }
+            } else {
+                TokenStream::new()
+            };
             let generic_rhs = generic_fn(quote! {
                 let mut dx = [S::ZERO; #nx];
                 let mut piv = [S::ZERO; #nu];
@@ -176,6 +213,7 @@ pub fn items(cx: &Ctx) -> Items {
 
                 #pivoting
                 #rhs_numeric
+                #tape_rhs
                 #generic_rhs
             }
         }
