@@ -21,8 +21,9 @@ Per model it records:
 
 Standard library only. `python3 benches/compare/scaling.py [family:n ...]`;
 one JSON line per model on stdout. Families: pend (n_link_pendulum_on_cart),
-mmsd (multi_mass_spring_damper), chain (n_body_pendulum_relative, recursive) and
-chainkane (the same by Kane's method).
+mmsd (multi_mass_spring_damper), chain (n_body_pendulum_relative, recursive),
+chainkane (the same by Kane's method) and chaincollide (the recursive chain with
+the seed's collision springs, r = 0.6, k = 100).
 """
 
 import json
@@ -41,7 +42,7 @@ DEFAULT = ([f"pend:{n}" for n in (1, 2, 5, 10, 20, 40)]
            + [f"chainkane:{n}" for n in (1, 2, 5, 10)])
 
 MACRO = {"pend": "n_link_pendulum_on_cart", "mmsd": "multi_mass_spring_damper", "chain": "n_body_pendulum_relative",
-         "chainkane": "n_body_pendulum_relative"}
+         "chainkane": "n_body_pendulum_relative", "chaincollide": "n_body_pendulum_relative"}
 
 
 def setup(family, n):
@@ -60,7 +61,8 @@ def setup(family, n):
     q = []
     for i in range(n):
         q += ["std::f64::consts::PI + 0.2" if i == 0 else "0.2", "0.1", "-0.1"]
-    return ("ScaleModelConstants { g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05 }",
+    collide = ", r: 0.6, k: 100.0" if family == "chaincollide" else ""
+    return (f"ScaleModelConstants {{ g: 9.81, m: 1.0, l: 1.0, iXX: 0.05, iYY: 0.02, iZZ: 0.05{collide} }}",
             f"ScaleModelState {{ q: [{', '.join(q)}], u: [0.0; {3 * n}] }}",
             "ScaleModelSpecifieds {}")
 
@@ -69,7 +71,7 @@ MAIN = """use rudy::prelude::*;
 use std::hint::black_box;
 use std::time::Instant;
 
-rudy::{macro}!({kane}pub struct ScaleModel, {n});
+rudy::{macro}!({kane}pub struct ScaleModel, {n}{collide});
 
 const NX: usize = ScaleModel::N_STATES;
 
@@ -141,6 +143,7 @@ def write_crate(family, n):
                 f'[dependencies]\nrudy = {{ path = "{ROOT}" }}\n\n[workspace]\n')
     with open(os.path.join(d, "src", "main.rs"), "w") as f:
         f.write(MAIN.format(macro=MACRO[family], kane="kane: " if family == "chainkane" else "", n=n,
+                            collide=", collisions" if family == "chaincollide" else "",
                             params=params, state=state, inputs=inputs))
     return name, d
 
