@@ -213,6 +213,10 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
     let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
     if recursive {
+        if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
+            let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
+            return Err(vec![(KaneError::NotATree { reason }, Culprit::ConstraintBlock)]);
+        }
         let t = crate::tree::dynamics(m, n, &qdot).map_err(|e| {
             let culprit = e.origin.map_or(Culprit::Model, Culprit::At);
             vec![(KaneError::NotATree { reason: e.reason }, culprit)]

@@ -28,7 +28,8 @@
 //! (`absolute_speeds`).
 //! Particles, and rigid bodies fixed in another body's frame (sharing it,
 //! or on a fixed joint: a frame at constant angles from it), ride on that
-//! body (their inertias join its spatial inertia); loads are any forces at points fixed in a
+//! body (their inertias join its spatial inertia); a particle that moves on
+//! a body is a joint of its own (`sliding_particles`); loads are any forces at points fixed in a
 //! body (functions of the state, the inputs and time, such as collision
 //! springs between bodies) and torques on bodies' frames, besides gravity.
 //! Positions define the velocities (as `v2pt_theory` does). Spatial
@@ -74,6 +75,8 @@ struct Joint {
     s: Vec<(V3, V3)>,
     /// `sum_j (d s_j / dt) u_j`, the derivative of the components.
     sdot_u: (V3, V3),
+    /// A sliding particle's joint: its frame is its parent's.
+    particle: bool,
     /// Speeds that are the body's absolute angular velocity (the seed's
     /// 1.20): the joint's variables are then `nu = w_rel` (in this frame,
     /// `s` the identity), and `nu = A u_own + sum_j B_j u_j + 0` over the
@@ -863,8 +866,10 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
             s,
             sdot_u,
             absolute,
+            particle: false,
         });
     }
+    sliding_particles(m, n, fixed, &mut joints, &mut owner, &mut kinetic, &mut at_rest, at)?;
     *at = None;
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
@@ -873,6 +878,119 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
         ));
     }
     Ok(joints)
+}
+
+/// Particles that move on a body of the tree (a bead on a rod, a mass on a
+/// spring at a link's tip), or in the Newtonian frame, each as a joint of
+/// its own speeds: the joint point is the particle, its frame the parent's
+/// (no rotation), its inertia a point mass. The parent is the deepest joint
+/// (or the fixed point) from which the particle's velocity, in that joint's
+/// frame, holds only speeds no other joint has.
+#[allow(clippy::too_many_arguments)]
+fn sliding_particles(
+    m: &mut Mechanics,
+    n: FrameId,
+    fixed: crate::mech::PointId,
+    joints: &mut Vec<Joint>,
+    owner: &mut [Option<usize>],
+    kinetic: &mut Derivation,
+    at_rest: &mut Substitution,
+    at: &mut Option<Origin>,
+) -> Result<(), String> {
+    let zero = m.arena.zero;
+    let identity = [0, 1, 2].map(|r| [0, 1, 2].map(|c| if r == c { m.arena.one } else { zero }));
+    for b in m.bodies.clone() {
+        if !matches!(b.kind, BodyKind::Particle) || carrier(m, joints, b.point)?.is_some() {
+            continue;
+        }
+        *at = Some(b.origin);
+        let name = m.point_name(b.point).to_string();
+        // Candidates from the deepest joint to the fixed point.
+        let mut found = None;
+        let candidates: Vec<Option<usize>> = (0..joints.len()).rev().map(Some).chain([None]).collect();
+        for candidate in candidates {
+            let (parent, frame, d) = match candidate {
+                None => {
+                    let r = m.pos_from(b.point, fixed).map_err(|e| e.to_string())?;
+                    (None, n, components(m, &r, n)?)
+                }
+                Some(k) => {
+                    let j = &joints[k];
+                    let (point, frame, com) = (j.point, j.frame, j.com);
+                    let r = m.pos_from(b.point, point).map_err(|e| e.to_string())?;
+                    let c = components(m, &r, frame)?;
+                    (Some(k), frame, add(&mut m.arena, c, com))
+                }
+            };
+            if d.iter().any(|&x| m.speeds.iter().any(|&u| m.arena.depends_on(x, u))) {
+                return Err(format!("the position of {name} is an expression of the speeds"));
+            }
+            let mut v = [zero; 3];
+            for x in 0..3 {
+                v[x] = kinetic.apply(&mut m.arena, d[x]).map_err(|_| "division by zero".to_string())?;
+            }
+            let moved_by: Vec<usize> =
+                (0..m.speeds.len()).filter(|&i| v.iter().any(|&x| m.arena.depends_on(x, m.speeds[i]))).collect();
+            if moved_by.iter().all(|&i| owner[i].is_none()) {
+                found = Some((parent, frame, d, v, moved_by));
+                break;
+            }
+        }
+        let Some((parent, frame, d, v, moved_by)) = found else {
+            return Err(format!(
+                "{name} moves, but not on one body of the tree (its velocity holds the speeds of joints on more than one branch)"
+            ));
+        };
+        if moved_by.is_empty() {
+            return Err(format!("{name} is fixed in the Newtonian frame: it has no motion to take part in"));
+        }
+        let mut s = Vec::new();
+        let mut sdot = [zero; 3];
+        for &i in &moved_by {
+            let u = m.speeds[i];
+            let mut du = Derivation::wrt(&m.arena, u);
+            let mut col = [zero; 3];
+            for x in 0..3 {
+                col[x] = du.apply(&mut m.arena, v[x]).map_err(|_| "division by zero".to_string())?;
+            }
+            if col.iter().any(|&x| m.speeds.iter().any(|&w| m.arena.depends_on(x, w))) {
+                return Err(format!("the velocity of {name} is not linear in the speeds"));
+            }
+            let uu = m.arena.sym(u);
+            for x in 0..3 {
+                let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
+                let t = m.arena.mul(dc, uu);
+                sdot[x] = m.arena.add(sdot[x], t);
+            }
+            owner[i] = Some(usize::MAX);
+            s.push(([zero; 3], col));
+        }
+        for &x in &v {
+            let rest = at_rest.apply(&mut m.arena, x).map_err(|_| "division by zero".to_string())?;
+            if !m.arena.is_zero(rest) {
+                return Err(format!("the velocity of {name} has a part without speeds"));
+            }
+        }
+        if !constant(m, b.mass) {
+            return Err(format!("the mass of {name} is not a constant"));
+        }
+        joints.push(Joint {
+            parent,
+            frame,
+            point: b.point,
+            c: identity,
+            d,
+            com: [zero; 3],
+            mass: b.mass,
+            inertia: [[zero; 3]; 3],
+            speeds: moved_by,
+            s,
+            sdot_u: ([zero; 3], sdot),
+            absolute: None,
+            particle: true,
+        });
+    }
+    Ok(())
 }
 
 /// The joint whose body carries point `p` (a constant offset in its
@@ -959,6 +1077,9 @@ fn particles(m: &mut Mechanics, joints: &[Joint], at: &mut Option<Origin>) -> Re
                 }
             }
             out.push((k, b.mass, r, im));
+            continue;
+        }
+        if joints.iter().any(|j| j.particle && j.point == b.point) {
             continue;
         }
         if !constant(m, b.mass) {

@@ -260,3 +260,63 @@ fn the_heavy_top_precesses_as_its_closed_form_says() {
         assert!(a.abs() < 1e-10, "steady precession: acceleration {k} is {a}");
     }
 }
+
+macro_rules! beads {
+    ($($attr:meta)*; $name:ident) => {
+        rudy::model! {
+            $(#[$attr])*
+            pub struct $name;
+            constants { g, m, mb, l, k, c, i1 }
+            coordinates { q, s, x, phi }
+            speeds { u, v, w, omega }
+            kinematics { u == q.dt(); v == s.dt(); w == x.dt(); omega == phi.dt() }
+            let N = ReferenceFrame::newtonian();
+            let O = Point::fixed_in(N);
+            // A rod turning about N.z with a bead sliding along it, and a
+            // second bead on a spring hanging from the first.
+            let A = N.orientnew_axis(q, N.z);
+            A.set_ang_vel(N, u * N.z);
+            let G = O.locatenew(l / 2 * A.x);
+            G.v2pt_theory(O, N, A);
+            RigidBody::new(G, A, m, inertia(A, i1, i1, i1));
+            let P = O.locatenew(s * A.x);
+            P.set_vel(A, v * A.x);
+            P.v1pt_theory(O, N, A);
+            Particle::new(P, mb);
+            let Q = P.locatenew(x * A.y);
+            Q.set_vel(A, v * A.x + w * A.y);
+            Q.v1pt_theory(O, N, A);
+            Particle::new(Q, mb / 2);
+            // A bead on a hoop of radius l / 2 fixed to the rod's tip (its
+            // direction of motion turns with phi, and the pull towards the
+            // hoop's center has a moment about the pivot).
+            let H = O.locatenew(l * A.x + l / 2 * (cos(phi) * A.x + sin(phi) * A.y));
+            H.set_vel(A, omega * l / 2 * (-sin(phi) * A.x + cos(phi) * A.y));
+            H.v1pt_theory(O, N, A);
+            Particle::new(H, mb);
+            gravity(-g * N.y);
+            load(Q, -(k * x + c * w) * A.y);
+            load(P, (k * x + c * w) * A.y);
+            load(A, -c * u * A.z);
+        }
+    };
+}
+
+beads!(method(recursive); BeadsRecursive);
+beads!(method(kane); BeadsKane);
+
+/// Particles sliding on a turning rod (a bead on it, a second bead on a
+/// spring from the first, a bead on a hoop fixed to the rod) are joints of
+/// their own in the recursive form: Kane's rhs.
+#[test]
+fn sliding_particles_are_joints_of_their_own() {
+    let values = [9.81, 1.5, 0.4, 1.1, 20.0, 0.3, 0.15];
+    let p = BeadsRecursiveConstants::from_array(&values);
+    let pk = BeadsKaneConstants::from_array(&values);
+    same_rhs((0.61, 7.9, 0.37, 1.6), false, |x, _| {
+        (
+            BeadsRecursive::rhs(0.0, x, &BeadsRecursiveSpecifieds {}, &p).unwrap(),
+            BeadsKane::rhs(0.0, x, &BeadsKaneSpecifieds {}, &pk).unwrap(),
+        )
+    });
+}
