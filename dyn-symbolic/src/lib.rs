@@ -92,6 +92,7 @@ pub mod lambdify;
 pub mod matrix;
 pub mod mech;
 pub mod model;
+pub mod quadrature;
 pub mod session;
 pub mod solve;
 pub mod sym;
@@ -100,9 +101,10 @@ pub mod tree;
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
     pub use crate::matrix::Matrix;
+    pub use crate::quadrature::{Estimate, Tolerance};
     pub use crate::session::{
-        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, lambdify, pi, reset, simplify,
-        solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load, Point,
-        ReferenceFrame, Vector,
+        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate_numeric, lambdify, pi,
+        reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load,
+        Point, ReferenceFrame, Vector,
     };
 }

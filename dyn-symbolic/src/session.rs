@@ -133,6 +133,8 @@ pub enum Error {
     NotInModel {
         symbol: String,
     },
+    /// `integrate_numeric`: the quadrature gives no number.
+    Quadrature(crate::quadrature::QuadratureError),
 }
 
 impl fmt::Display for Error {
@@ -161,6 +163,7 @@ impl fmt::Display for Error {
             }
             Error::Repeated { symbol } => write!(f, "`{symbol}` is given twice among the coordinates and speeds"),
             Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
+            Error::Quadrature(e) => write!(f, "{e}"),
         }
     }
 }
@@ -280,6 +283,23 @@ impl Expr {
     }
     pub fn tan(self) -> Expr {
         self.call(Func::Tan)
+    }
+    pub fn asin(self) -> Expr {
+        self.call(Func::Asin)
+    }
+    pub fn acos(self) -> Expr {
+        self.call(Func::Acos)
+    }
+    pub fn atan(self) -> Expr {
+        self.call(Func::Atan)
+    }
+    pub fn exp(self) -> Expr {
+        self.call(Func::Exp)
+    }
+
+    /// `self^(1/2)`, an error for an exact negative number.
+    pub fn sqrt(self) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.arena.sqrt(self.0)?)))
     }
 
     /// `self^n`.
@@ -1264,6 +1284,72 @@ pub fn lambdify(exprs: &[Expr], arguments: &[Expr]) -> Result<crate::lambdify::L
             other => Error::Unbound { symbol: other.to_string() },
         })
     })
+}
+
+/// `integrate(integrand, limits[0], limits[1], ..)` by adaptive
+/// Gauss-Kronrod quadrature ([`crate::quadrature`]): `limits` are `(x, lo,
+/// hi)`, innermost first, each bound an expression of the variables outside
+/// it (SymPy's order: `integrate(f, (y, 0, x), (x, 0, 1))`); every other
+/// symbol takes its number from `values`. The estimate carries its error;
+/// a singularity inside the bounds, a bound that is not finite or no
+/// convergence is [`Error::Quadrature`].
+pub fn integrate_numeric(
+    integrand: &Expr,
+    limits: &[(Expr, Expr, Expr)],
+    values: &[(Expr, f64)],
+    tolerance: crate::quadrature::Tolerance,
+) -> Result<crate::quadrature::Estimate, Error> {
+    use crate::quadrature::{integrate_nested, QuadratureError};
+    use std::cell::RefCell;
+    let n = limits.len();
+    let mut arguments: Vec<Expr> = limits.iter().map(|l| l.0).collect();
+    arguments.extend(values.iter().map(|v| v.0));
+    let fixed: Vec<f64> = values.iter().map(|v| v.1).collect();
+    let mut f = lambdify(&[*integrand], &arguments)?;
+    let bounds: Vec<RefCell<crate::lambdify::Lambdified>> =
+        limits.iter().map(|l| lambdify(&[l.1, l.2], &arguments).map(RefCell::new)).collect::<Result<_, _>>()?;
+    // Every evaluator takes all arguments; variables not yet bound are 0
+    // (a bound that used one would be an error of the limits' order).
+    let args = |point: &[f64], from: usize| -> Vec<f64> {
+        let mut a = vec![0.0; n];
+        a[from..].copy_from_slice(&point[..n - from]);
+        a.extend(&fixed);
+        a
+    };
+    for (k, l) in limits.iter().enumerate() {
+        for b in [l.1, l.2] {
+            let inner: Vec<Expr> = b.free_symbols().into_iter().filter(|s| arguments[..=k].contains(s)).collect();
+            if let Some(s) = inner.first() {
+                return Err(Error::Shape(format!(
+                    "a bound of `{}` depends on `{}`, which is integrated inside it",
+                    arguments[k].to_sympy(),
+                    s.to_sympy()
+                )));
+            }
+        }
+    }
+    let closures: Vec<Box<crate::quadrature::Range<'_>>> = (0..n)
+        .map(|k| {
+            let cell = &bounds[k];
+            let args = &args;
+            Box::new(move |outer: &[f64]| {
+                let mut out = [0.0; 2];
+                match cell.borrow_mut().eval(&args(outer, k + 1), &mut out) {
+                    Ok(()) => (out[0], out[1]),
+                    Err(_) => (f64::NAN, f64::NAN),
+                }
+            }) as Box<crate::quadrature::Range<'_>>
+        })
+        .collect();
+    let refs: Vec<&crate::quadrature::Range<'_>> = closures.iter().map(|c| c.as_ref()).collect();
+    let mut integrand_at = |point: &[f64]| {
+        let mut out = [0.0];
+        match f.eval(&args(point, 0), &mut out) {
+            Ok(()) => out[0],
+            Err(_) => f64::NAN,
+        }
+    };
+    integrate_nested(&mut integrand_at, &refs, tolerance).map_err(|e: QuadratureError| Error::Quadrature(e))
 }
 
 /// Solves `eqs = 0`, linear in the symbols `unknowns`, for them: the
