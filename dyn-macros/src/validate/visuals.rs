@@ -134,7 +134,10 @@ impl Interp {
                 }
                 // Required dimensions come first (a test keeps `SHAPES` so):
                 // the arity check above leaves only defaulted ones unset.
-                None => self.m.arena.float(d.expect("checked above")),
+                None => match d {
+                    Some(default) => self.m.arena.float(*default),
+                    None => return Err(self.err(base, format!("`{shape}::new` is missing dimension {}", k + 1))),
+                },
             };
             dimensions.push(value);
         }
