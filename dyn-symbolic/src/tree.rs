@@ -745,21 +745,15 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
         // relative to the parent, linear in this joint's speeds.
         let w = m.ang_vel_in(f, pf).map_err(|e| e.to_string())?;
         let w = components(m, &w, f)?;
-        let mut d_rate = [m.arena.zero; 3];
-        for x in 0..3 {
-            d_rate[x] = kinetic.apply(&mut m.arena, d[x]).map_err(|_| "division by zero".to_string())?;
-        }
+        let d_rate = each(&mut m.arena, d, |a, x| kinetic.apply(a, x))?;
         let v_rel = mat_t_vec(&mut m.arena, &c, d_rate);
         let mut speeds = Vec::new();
         let mut s: Vec<(V3, V3)> = Vec::new();
         let mut ancestors: Vec<(usize, V3)> = Vec::new();
         for (i, &u) in m.speeds.clone().iter().enumerate() {
             let mut du = Derivation::wrt(&m.arena, u);
-            let mut col = ([m.arena.zero; 3], [m.arena.zero; 3]);
-            for x in 0..3 {
-                col.0[x] = du.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
-                col.1[x] = du.apply(&mut m.arena, v_rel[x]).map_err(|_| "division by zero".to_string())?;
-            }
+            let col =
+                (each(&mut m.arena, w, |a, x| du.apply(a, x))?, each(&mut m.arena, v_rel, |a, x| du.apply(a, x))?);
             let entries = col.0.iter().chain(&col.1);
             if entries.clone().all(|&x| m.arena.is_zero(x)) {
                 continue;
@@ -790,11 +784,8 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
             speeds.push(i);
             s.push(col);
         }
-        for &x in w.iter().chain(&v_rel) {
-            let rest = at_rest.apply(&mut m.arena, x).map_err(|_| "division by zero".to_string())?;
-            if !m.arena.is_zero(rest) {
-                return Err(format!("the velocity of `{name}` relative to its parent has a part without speeds"));
-            }
+        if has_rest_part(m, &mut at_rest, &[w, v_rel])? {
+            return Err(format!("the velocity of `{name}` relative to its parent has a part without speeds"));
         }
         if speeds.is_empty() || speeds.len() > 6 {
             return Err(format!("the joint of `{name}` has {} speeds (1 to 6 are handled)", speeds.len()));
@@ -802,16 +793,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
         let mut sdot_u = ([m.arena.zero; 3], [m.arena.zero; 3]);
         let mut absolute = None;
         if ancestors.is_empty() {
-            for (col, &i) in s.iter().zip(&speeds) {
-                let u = m.arena.sym(m.speeds[i]);
-                for (part, out) in [(col.0, &mut sdot_u.0), (col.1, &mut sdot_u.1)] {
-                    for x in 0..3 {
-                        let dc = kinetic.apply(&mut m.arena, part[x]).map_err(|_| "division by zero".to_string())?;
-                        let t = m.arena.mul(dc, u);
-                        out[x] = m.arena.add(out[x], t);
-                    }
-                }
-            }
+            sdot_u = subspace_rate(m, &mut kinetic, &s, &speeds)?;
         } else {
             if speeds.len() != 3 || s.iter().any(|col| col.1.iter().any(|&x| !m.arena.is_zero(x))) {
                 return Err(format!(
@@ -825,10 +807,7 @@ fn extract(m: &mut Mechanics, n: FrameId, qdot: &[Id], at: &mut Option<Origin>) 
                     a3[r][c] = col.0[r];
                 }
             }
-            let mut c = [m.arena.zero; 3];
-            for x in 0..3 {
-                c[x] = kinetic.apply(&mut m.arena, w[x]).map_err(|_| "division by zero".to_string())?;
-            }
+            let c = each(&mut m.arena, w, |a, x| kinetic.apply(a, x))?;
             let one = m.arena.one;
             let zero = m.arena.zero;
             s = (0..3).map(|x| ([0, 1, 2].map(|y| if x == y { one } else { zero }), [zero; 3])).collect();
@@ -925,10 +904,7 @@ fn sliding_particles(
             if d.iter().any(|&x| m.speeds.iter().any(|&u| m.arena.depends_on(x, u))) {
                 return Err(format!("the position of {name} is an expression of the speeds"));
             }
-            let mut v = [zero; 3];
-            for x in 0..3 {
-                v[x] = kinetic.apply(&mut m.arena, d[x]).map_err(|_| "division by zero".to_string())?;
-            }
+            let v = each(&mut m.arena, d, |a, x| kinetic.apply(a, x))?;
             let moved_by: Vec<usize> =
                 (0..m.speeds.len()).filter(|&i| v.iter().any(|&x| m.arena.depends_on(x, m.speeds[i]))).collect();
             if moved_by.iter().all(|&i| owner[i].is_none()) {
@@ -945,32 +921,19 @@ fn sliding_particles(
             return Err(format!("{name} is fixed in the Newtonian frame: it has no motion to take part in"));
         }
         let mut s = Vec::new();
-        let mut sdot = [zero; 3];
         for &i in &moved_by {
-            let u = m.speeds[i];
-            let mut du = Derivation::wrt(&m.arena, u);
-            let mut col = [zero; 3];
-            for x in 0..3 {
-                col[x] = du.apply(&mut m.arena, v[x]).map_err(|_| "division by zero".to_string())?;
-            }
+            let mut du = Derivation::wrt(&m.arena, m.speeds[i]);
+            let col = each(&mut m.arena, v, |a, x| du.apply(a, x))?;
             if col.iter().any(|&x| m.speeds.iter().any(|&w| m.arena.depends_on(x, w))) {
                 return Err(format!("the velocity of {name} is not linear in the speeds"));
-            }
-            let uu = m.arena.sym(u);
-            for x in 0..3 {
-                let dc = kinetic.apply(&mut m.arena, col[x]).map_err(|_| "division by zero".to_string())?;
-                let t = m.arena.mul(dc, uu);
-                sdot[x] = m.arena.add(sdot[x], t);
             }
             owner[i] = Some(usize::MAX);
             s.push(([zero; 3], col));
         }
-        for &x in &v {
-            let rest = at_rest.apply(&mut m.arena, x).map_err(|_| "division by zero".to_string())?;
-            if !m.arena.is_zero(rest) {
-                return Err(format!("the velocity of {name} has a part without speeds"));
-            }
+        if has_rest_part(m, at_rest, &[v])? {
+            return Err(format!("the velocity of {name} has a part without speeds"));
         }
+        let sdot_u = subspace_rate(m, kinetic, &s, &moved_by)?;
         if !constant(m, b.mass) {
             return Err(format!("the mass of {name} is not a constant"));
         }
@@ -985,12 +948,53 @@ fn sliding_particles(
             inertia: [[zero; 3]; 3],
             speeds: moved_by,
             s,
-            sdot_u: ([zero; 3], sdot),
+            sdot_u,
             absolute: None,
             particle: true,
         });
     }
     Ok(())
+}
+
+/// `f` (a derivative, a substitution) on each component.
+fn each(a: &mut Arena, v: V3, mut f: impl FnMut(&mut Arena, Id) -> Result<Id, MathError>) -> Result<V3, String> {
+    let mut out = v;
+    for x in out.iter_mut() {
+        *x = f(a, *x).map_err(|_| "division by zero".to_string())?;
+    }
+    Ok(out)
+}
+
+/// `sum_j (d s_j / dt) u_j` over a joint's motion subspace.
+fn subspace_rate(
+    m: &mut Mechanics,
+    kinetic: &mut Derivation,
+    s: &[(V3, V3)],
+    speeds: &[usize],
+) -> Result<(V3, V3), String> {
+    let zero = m.arena.zero;
+    let mut out = ([zero; 3], [zero; 3]);
+    for (col, &i) in s.iter().zip(speeds) {
+        let u = m.arena.sym(m.speeds[i]);
+        for (part, acc) in [(col.0, &mut out.0), (col.1, &mut out.1)] {
+            let rate = each(&mut m.arena, part, |a, x| kinetic.apply(a, x))?;
+            let t = scale(&mut m.arena, rate, u);
+            *acc = add(&mut m.arena, *acc, t);
+        }
+    }
+    Ok(out)
+}
+
+/// Whether a velocity keeps a part with every speed zero (motion the
+/// speeds do not describe).
+fn has_rest_part(m: &mut Mechanics, at_rest: &mut Substitution, velocities: &[V3]) -> Result<bool, String> {
+    for &v in velocities {
+        let rest = each(&mut m.arena, v, |a, x| at_rest.apply(a, x))?;
+        if rest.iter().any(|&x| !m.arena.is_zero(x)) {
+            return Ok(true);
+        }
+    }
+    Ok(false)
 }
 
 /// The joint whose body carries point `p` (a constant offset in its
