@@ -137,6 +137,20 @@ pub fn items(cx: &Ctx) -> Items {
                 prog.finish(&[assigns])
             };
             let body = body_of(&code(plan, program));
+            // The closed form where its pivots are non-zero, else the numeric
+            // solve.
+            let pivoted = |closed: &str, numeric: &str| {
+                let (closed, numeric) = (format_ident!("{closed}"), format_ident!("{numeric}"));
+                quote! {
+                    let mut dx = [S::ZERO; #nx];
+                    let mut piv = [S::ZERO; #nu];
+                    Self::#closed(t, x, r, p, &mut dx, &mut piv);
+                    if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
+                        return Ok(dx);
+                    }
+                    Self::#numeric(t, x, r, p)
+                }
+            };
             // The automatic Jacobian of a large model: the same program on
             // the interpreter (O(n) operations for a tree, where the
             // numeric path's LU on dual numbers is O(n^3): the 20-body 3D
@@ -144,6 +158,7 @@ pub fn items(cx: &Ctx) -> Items {
             let tape_rhs = if cx.tape() {
                 let prelude = super::tape::prelude(rt);
                 let tape_body = body_of(&super::tape::code_or_compiled(plan, program));
+                let solve = pivoted("__rhs_symbolic_tape", "__rhs_tape_numeric");
                 quote! {
                     /// [`Self::__rhs`] as a table run by the runtime's
                     /// interpreter, for the automatic Jacobian.
@@ -157,27 +172,13 @@ pub fn items(cx: &Ctx) -> Items {
                     /// interpreter, the numeric solve where a pivot vanishes.
                     #[doc(hidden)]
                     pub fn __rhs_tape<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
-                        let mut dx = [S::ZERO; #nx];
-                        let mut piv = [S::ZERO; #nu];
-                        Self::__rhs_symbolic_tape(t, x, r, p, &mut dx, &mut piv);
-                        if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
-                            return Ok(dx);
-                        }
-                        Self::__rhs_tape_numeric(t, x, r, p)
+                        #solve
                     }
                 }
             } else {
                 TokenStream::new()
             };
-            let generic_rhs = generic_fn(quote! {
-                let mut dx = [S::ZERO; #nx];
-                let mut piv = [S::ZERO; #nu];
-                Self::__rhs(t, x, r, p, &mut dx, &mut piv);
-                if piv.iter().all(|v| *v != S::ZERO && v.is_finite()) {
-                    return Ok(dx);
-                }
-                Self::__rhs_numeric(t, x, r, p)
-            });
+            let generic_rhs = generic_fn(pivoted("__rhs", "__rhs_numeric"));
             quote! {
                 /// `x' = [q', u']` as one straight-line program (generic over the
                 /// scalar type), with `u'` from a symbolic LDL^T solve of the mass
