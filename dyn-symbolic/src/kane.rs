@@ -307,8 +307,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             let at = merged.iter().position(|(l, _)| matches!(l, Load::Force { point: p, .. } if p == point));
             if let Some(k) = at {
                 if let Load::Force { force: sum, .. } = &merged[k].0 {
-                    let orientable = m.components_in(force, n).is_ok() && m.components_in(sum, n).is_ok();
-                    if orientable {
+                    if oriented_from(m, force, n) && oriented_from(m, sum, n) {
                         let total = m.vadd(sum, force);
                         merged[k].0 = Load::Force { point: *point, force: total };
                         continue;
@@ -652,6 +651,20 @@ fn rate_culprit(m: &Mechanics, rate: SymId) -> Culprit {
         }
     }
     Culprit::Model
+}
+
+/// Whether every frame of `v` is oriented, through its parents, from the
+/// same root as `n` (so that `v` can be expressed there); no conversion is
+/// formed.
+fn oriented_from(m: &Mechanics, v: &Vector, n: FrameId) -> bool {
+    let root = |mut f: FrameId| {
+        while let Some((p, _)) = m.frames[f.0 as usize].parent {
+            f = p;
+        }
+        f
+    };
+    let r = root(n);
+    v.terms.iter().all(|&(f, _)| root(f) == r)
 }
 
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
