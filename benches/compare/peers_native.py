@@ -134,6 +134,13 @@ def chain3d_row(kind, n, rng, tmp, rounds):
                                  *extra]),
         ("rudy", lambda c: [RUDY, kind, str(n), rudy_state, str(c), "1"]),
     )
+    return timed_row(f"{kind}:{n}", tools, rounds)
+
+
+def timed_row(model, tools, rounds, peers_to_rudy=lambda a: a):
+    """Times the three tools (`tools`: (name, calls -> command)) round by
+    round, about 50 ms a block, and checks their accelerations agree (the
+    peers' through `peers_to_rudy`, into rudy's convention)."""
     calls = {}
     for name, cmd in tools:
         t, _ = run(cmd(2000))
@@ -147,16 +154,15 @@ def chain3d_row(kind, n, rng, tmp, rounds):
             accelerations[name] = a
     rudy = accelerations["rudy"]
     scale = max(1.0, float(np.max(np.abs(rudy))))
+    difference = {f"{peer}_vs_rudy": float(np.max(np.abs(peers_to_rudy(accelerations[peer]) - rudy))) / scale
+                  for peer in ("mujoco", "pinocchio")}
     row = {
-        "model": f"{kind}:{n}",
+        "model": model,
         "rounds": rounds,
         "mujoco_mj_forward_us": statistics.median(times["mujoco"]),
         "pinocchio_aba_us": statistics.median(times["pinocchio"]),
         "rudy_rhs_us": statistics.median(times["rudy"]),
-        "max_relative_acceleration_difference": {
-            "mujoco_vs_rudy": float(np.max(np.abs(accelerations["mujoco"] - rudy))) / scale,
-            "pinocchio_vs_rudy": float(np.max(np.abs(accelerations["pinocchio"] - rudy))) / scale,
-        },
+        "max_relative_acceleration_difference": difference,
     }
     agreement(row)
     return row
@@ -174,44 +180,15 @@ def main():
             open(xml, "w").write(mjcf(n))
             open(peer_state, "w").write(" ".join(repr(float(x)) for x in np.concatenate([q, v])))
             open(rudy_state, "w").write(" ".join(repr(float(x)) for x in np.concatenate([to_absolute(q), to_absolute(v)])))
-            # Calls per block for about 50 ms, from a first short run each.
-            calls = {}
-            for name, cmd in (("mujoco", [os.path.join(PEERS, "bench_mj"), xml, peer_state, "forward", "2000", "1"]),
-                              ("pinocchio", [os.path.join(PEERS, "bench_pin"), str(n), peer_state, "2000", "1"]),
-                              ("rudy", [RUDY, "pend", str(n), rudy_state, "2000", "1"])):
-                t, _ = run(cmd)
-                calls[name] = max(1000, int(0.05 / (t[0] * 1e-6)))
-            times = {"mujoco": [], "pinocchio": [], "rudy": []}
-            accelerations = {}
-            for _ in range(rounds):
-                for name, cmd in (
-                        ("mujoco", [os.path.join(PEERS, "bench_mj"), xml, peer_state, "forward",
-                                    str(calls["mujoco"]), "1"]),
-                        ("pinocchio", [os.path.join(PEERS, "bench_pin"), str(n), peer_state,
-                                       str(calls["pinocchio"]), "1"]),
-                        ("rudy", [RUDY, "pend", str(n), rudy_state, str(calls["rudy"]), "1"])):
-                    t, a = run(cmd)
-                    times[name].extend(t)
-                    accelerations[name] = a
-            # The peers' relative accelerations as absolute ones.
-            mj = to_absolute(accelerations["mujoco"])
-            pin = to_absolute(accelerations["pinocchio"])
-            rudy = accelerations["rudy"]
-            scale = max(1.0, float(np.max(np.abs(rudy))))
-            row = {
-                "model": f"pend:{n}",
-                "rounds": rounds,
-                "mujoco_mj_forward_us": statistics.median(times["mujoco"]),
-                "pinocchio_aba_us": statistics.median(times["pinocchio"]),
-                "rudy_rhs_us": statistics.median(times["rudy"]),
-                "max_relative_acceleration_difference": {
-                    "mujoco_vs_rudy": float(np.max(np.abs(mj - rudy))) / scale,
-                    "pinocchio_vs_rudy": float(np.max(np.abs(pin - rudy))) / scale,
-                },
-            }
-            # MuJoCo's bodies carry 1e-9 rotational inertia, rudy's particles
-            # none: agreement to about 1e-8 relative is the same dynamics.
-            agreement(row)
+            tools = (
+                ("mujoco", lambda c: [os.path.join(PEERS, "bench_mj"), xml, peer_state, "forward", str(c), "1"]),
+                ("pinocchio", lambda c: [os.path.join(PEERS, "bench_pin"), str(n), peer_state, str(c), "1"]),
+                ("rudy", lambda c: [RUDY, "pend", str(n), rudy_state, str(c), "1"]),
+            )
+            # The peers' relative accelerations as absolute ones. MuJoCo's
+            # bodies carry 1e-9 rotational inertia, rudy's particles none:
+            # agreement to about 1e-8 relative is the same dynamics.
+            row = timed_row(f"pend:{n}", tools, rounds, to_absolute)
             rows.append(row)
             print(json.dumps(row), flush=True)
         # The 3D chain: rudy's body-fixed x-y-z angles relative to the parent
