@@ -127,12 +127,12 @@ pub fn integrate(
         f(x)
     };
     let mut intervals: Vec<(f64, f64, f64, f64)> = Vec::new();
-    let (value, error) = rule(&mut counted, a, b)?;
+    let (mut value, mut error) = rule(&mut counted, a, b)?;
     intervals.push((a, b, value, error));
     loop {
-        let value: f64 = intervals.iter().map(|i| i.2).sum();
-        let error: f64 = intervals.iter().map(|i| i.3).sum();
         if error <= tolerance.absolute.max(tolerance.relative * value.abs()) {
+            // The running sums decide; the result is summed afresh.
+            let value = intervals.iter().map(|i| i.2).sum();
             return Ok(Estimate { value, error, evaluations });
         }
         let worst = intervals.iter().enumerate().max_by(|x, y| x.1 .3.total_cmp(&y.1 .3)).map_or(0, |(k, _)| k);
@@ -143,6 +143,9 @@ pub fn integrate(
         }
         let (left, left_error) = rule(&mut counted, lo, mid)?;
         let (right, right_error) = rule(&mut counted, mid, hi)?;
+        let (_, _, old_value, old_error) = intervals[worst];
+        value += left + right - old_value;
+        error += left_error + right_error - old_error;
         intervals[worst] = (lo, mid, left, left_error);
         intervals.push((mid, hi, right, right_error));
     }
