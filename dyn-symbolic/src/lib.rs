@@ -92,6 +92,8 @@ pub mod lambdify;
 pub mod matrix;
 pub mod mech;
 pub mod model;
+pub mod integrate;
+pub mod mass;
 pub mod quadrature;
 pub mod session;
 pub mod solve;
@@ -103,7 +105,7 @@ pub mod prelude {
     pub use crate::matrix::Matrix;
     pub use crate::quadrature::{Estimate, Tolerance};
     pub use crate::session::{
-        dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate_numeric, lambdify, pi,
+        definite_integral, dynamicsymbols, parse, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate, integrate_numeric, lambdify, pi, Definite, Method,
         reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load,
         Point, ReferenceFrame, Vector,
     };

@@ -135,6 +135,11 @@ pub enum Error {
     },
     /// `integrate_numeric`: the quadrature gives no number.
     Quadrature(crate::quadrature::QuadratureError),
+    /// `integrate`: no closed form (or a pole the bounds may hold).
+    Integrate(crate::integrate::IntegrateError),
+    /// A mass distribution that is not one: a negative density, a
+    /// parametrization whose Jacobian vanishes, ...
+    Distribution(String),
 }
 
 impl fmt::Display for Error {
@@ -164,6 +169,8 @@ impl fmt::Display for Error {
             Error::Repeated { symbol } => write!(f, "`{symbol}` is given twice among the coordinates and speeds"),
             Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
             Error::Quadrature(e) => write!(f, "{e}"),
+            Error::Integrate(e) => write!(f, "{e}"),
+            Error::Distribution(m) => write!(f, "{m}"),
         }
     }
 }
@@ -173,6 +180,12 @@ impl std::error::Error for Error {}
 impl From<MechError> for Error {
     fn from(e: MechError) -> Error {
         Error::Mechanics(e)
+    }
+}
+
+impl From<crate::integrate::IntegrateError> for Error {
+    fn from(e: crate::integrate::IntegrateError) -> Error {
+        Error::Integrate(e)
     }
 }
 
@@ -233,6 +246,23 @@ pub fn dynamicsymbols_range(prefix: &str, indices: impl IntoIterator<Item = usiz
                 Expr(m.arena.sym(s))
             })
             .collect()
+    })
+}
+
+/// The expression `text` in the printer's syntax (`x^2*sin(t) + 1/2`, as
+/// `Display` writes it; SymPy's `sympify` with `symbols` as its locals):
+/// names are looked up among `symbols` by name, and `pi` is pi.
+pub fn parse(text: &str, symbols: &[Expr]) -> Result<Expr, Error> {
+    with(|m| {
+        let mut names: std::collections::HashMap<String, Id> =
+            symbols.iter().map(|s| (m.arena.print(s.0), s.0)).collect();
+        let known = names.len();
+        let id = m.arena.parse(text, &mut names).map_err(|e| Error::Shape(format!("`{text}`: {e}")))?;
+        if names.len() > known {
+            let extra: Vec<&String> = names.keys().filter(|n| !symbols.iter().any(|s| m.arena.print(s.0) == **n)).collect();
+            return Err(Error::Unbound { symbol: extra[0].clone() });
+        }
+        Ok(Expr(id))
     })
 }
 
@@ -1316,18 +1346,7 @@ pub fn integrate_numeric(
         a.extend(&fixed);
         a
     };
-    for (k, l) in limits.iter().enumerate() {
-        for b in [l.1, l.2] {
-            let inner: Vec<Expr> = b.free_symbols().into_iter().filter(|s| arguments[..=k].contains(s)).collect();
-            if let Some(s) = inner.first() {
-                return Err(Error::Shape(format!(
-                    "a bound of `{}` depends on `{}`, which is integrated inside it",
-                    arguments[k].to_sympy(),
-                    s.to_sympy()
-                )));
-            }
-        }
-    }
+    check_limits(limits)?;
     let closures: Vec<Box<crate::quadrature::Range<'_>>> = (0..n)
         .map(|k| {
             let cell = &bounds[k];
@@ -1350,6 +1369,220 @@ pub fn integrate_numeric(
         }
     };
     integrate_nested(&mut integrand_at, &refs, tolerance).map_err(|e: QuadratureError| Error::Quadrature(e))
+}
+
+/// A bound of `limits[k]` may not depend on its own variable or one
+/// integrated inside it.
+fn check_limits(limits: &[(Expr, Expr, Expr)]) -> Result<(), Error> {
+    for (k, l) in limits.iter().enumerate() {
+        for b in [l.1, l.2] {
+            if let Some(s) = b.free_symbols().into_iter().find(|s| limits[..=k].iter().any(|l| l.0 == *s)) {
+                return Err(Error::Shape(format!(
+                    "a bound of `{}` depends on `{}`, which is integrated inside it",
+                    l.0.to_sympy(),
+                    s.to_sympy()
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// SymPy's `integrate(f, (x, lo, hi), ...)`, exactly: `limits` innermost
+/// first, each bound an expression of the variables outside it; the rules
+/// are [`crate::integrate`]'s (polynomials, powers of linear expressions,
+/// sines and cosines of linear arguments, square roots of quadratics,
+/// inverse trigonometric functions). An integrand outside them, or a pole
+/// the bounds may contain, is [`Error::Integrate`]: never a guess
+/// ([`definite_integral`] then falls back on quadrature).
+///
+/// ```
+/// use dyn_symbolic::prelude::*;
+/// let [x, a] = symbols(["x", "a"]);
+/// // ∫_0^a x sin(x) dx = sin(a) - a cos(a)
+/// let f = integrate(&(x * x.sin()), &[(x, 0.into(), a)]).unwrap();
+/// assert_eq!(simplify(f - (a.sin() - a * a.cos())).to_string(), "0");
+/// ```
+pub fn integrate(integrand: &Expr, limits: &[(Expr, Expr, Expr)]) -> Result<Expr, Error> {
+    check_limits(limits)?;
+    with(|m| {
+        let variables = symbol_ids(m, &limits.iter().map(|l| l.0).collect::<Vec<_>>())?;
+        let mut f = integrand.0;
+        for (s, (_, lo, hi)) in variables.into_iter().zip(limits) {
+            f = crate::integrate::definite(&mut m.arena, f, s, lo.0, hi.0)?;
+        }
+        Ok(Expr(f))
+    })
+}
+
+/// How [`definite_integral`] found its number.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Method {
+    /// The closed form (with the values not yet substituted when it was
+    /// found without them).
+    Exact(Expr),
+    /// Adaptive Gauss-Kronrod quadrature, with its error estimate.
+    Quadrature(crate::quadrature::Estimate),
+}
+
+/// A definite integral's value and how it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Definite {
+    pub value: f64,
+    pub method: Method,
+}
+
+/// The number of `integrate(f, limits..)` with `values` for the other
+/// symbols: the closed form where [`integrate`] finds one (first without
+/// the values, then with them, which decides on which side of the bounds a
+/// pole lies), else quadrature ([`integrate_numeric`]); [`Definite::method`]
+/// says which. A singularity inside the bounds is an error either way.
+pub fn definite_integral(
+    integrand: &Expr,
+    limits: &[(Expr, Expr, Expr)],
+    values: &[(Expr, f64)],
+    tolerance: crate::quadrature::Tolerance,
+) -> Result<Definite, Error> {
+    let exact = |f: &Expr, limits: &[(Expr, Expr, Expr)]| -> Result<Option<Definite>, Error> {
+        match integrate(f, limits) {
+            Ok(e) => match e.evalf(values) {
+                Ok(v) if v.is_finite() => Ok(Some(Definite { value: v, method: Method::Exact(e) })),
+                Ok(_) => Ok(None),
+                Err(e @ Error::Unbound { .. }) => Err(e),
+                Err(_) => Ok(None),
+            },
+            Err(Error::Integrate(_)) => Ok(None),
+            Err(e) => Err(e),
+        }
+    };
+    if let Some(d) = exact(integrand, limits)? {
+        return Ok(d);
+    }
+    let pairs: Vec<(Expr, Expr)> = values.iter().map(|&(s, v)| (s, Expr::from(v))).collect();
+    let bound = integrand.subs(&pairs)?;
+    let bound_limits: Vec<(Expr, Expr, Expr)> =
+        limits.iter().map(|&(x, lo, hi)| Ok((x, lo.subs(&pairs)?, hi.subs(&pairs)?))).collect::<Result<_, Error>>()?;
+    if let Some(d) = exact(&bound, &bound_limits)? {
+        return Ok(d);
+    }
+    let estimate = integrate_numeric(integrand, limits, values, tolerance)?;
+    Ok(Definite { value: estimate.value, method: Method::Quadrature(estimate) })
+}
+
+impl Vector {
+    /// [`integrate`] of each component in `frame` (the seed's
+    /// `integrate_v`).
+    pub fn integrate(&self, frame: &ReferenceFrame, limits: &[(Expr, Expr, Expr)]) -> Result<Vector, Error> {
+        let c = self.to_matrix(frame)?;
+        let mut out = Vector::zero();
+        for (e, axis) in c.iter().zip(frame.basis()) {
+            out = out + integrate(e, limits)? * axis;
+        }
+        Ok(out)
+    }
+}
+
+impl Dyadic {
+    /// The dyadic of the matrix `c` in `frame`: `sum c[i][j] e_i e_j`.
+    pub fn from_matrix(frame: &ReferenceFrame, c: [[Expr; 3]; 3]) -> Dyadic {
+        Dyadic(crate::mech::Dyadic { terms: vec![(frame.0, c.map(|r| r.map(|e| e.0)))] })
+    }
+
+    /// [`integrate`] of each component in `frame`.
+    pub fn integrate(&self, frame: &ReferenceFrame, limits: &[(Expr, Expr, Expr)]) -> Result<Dyadic, Error> {
+        let mut c = self.to_matrix(frame)?;
+        for row in c.iter_mut() {
+            for e in row.iter_mut() {
+                *e = integrate(e, limits)?;
+            }
+        }
+        Ok(Dyadic::from_matrix(frame, c))
+    }
+
+    /// Each component in `frame` through [`simplify`].
+    pub fn simplify(&self, frame: &ReferenceFrame) -> Result<Dyadic, Error> {
+        Ok(Dyadic::from_matrix(frame, self.to_matrix(frame)?.map(|r| r.map(simplify))))
+    }
+
+    /// Each symbol replaced as in [`Expr::subs`].
+    pub fn subs(&self, pairs: &[(Expr, Expr)]) -> Result<Dyadic, Error> {
+        let terms = self
+            .0
+            .terms
+            .iter()
+            .map(|(f, c)| {
+                let mut out = *c;
+                for row in out.iter_mut() {
+                    for e in row.iter_mut() {
+                        *e = Expr(*e).subs(pairs)?.0;
+                    }
+                }
+                Ok((*f, out))
+            })
+            .collect::<Result<_, Error>>()?;
+        Ok(Dyadic(crate::mech::Dyadic { terms }))
+    }
+}
+
+impl Sub for &Dyadic {
+    type Output = Dyadic;
+    fn sub(self, other: &Dyadic) -> Dyadic {
+        self + &(Expr::from(-1) * other.clone())
+    }
+}
+impl Sub for Dyadic {
+    type Output = Dyadic;
+    fn sub(self, other: Dyadic) -> Dyadic {
+        &self - &other
+    }
+}
+impl Neg for Dyadic {
+    type Output = Dyadic;
+    fn neg(self) -> Dyadic {
+        Expr::from(-1) * self
+    }
+}
+
+/// SymPy's dyadic printing: `c*(N.x|N.y)` terms, rows in order.
+impl fmt::Display for Dyadic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = with(|m| {
+            let mut parts = Vec::new();
+            for (frame, c) in &self.0.terms {
+                let name = m.frame_name(*frame).to_string();
+                for (i, a) in ["x", "y", "z"].iter().enumerate() {
+                    for (j, b) in ["x", "y", "z"].iter().enumerate() {
+                        if m.arena.is_zero(c[i][j]) {
+                            continue;
+                        }
+                        let e = m.arena.print(c[i][j]);
+                        let sum =
+                            matches!(m.arena.node(c[i][j]), Node::Add(c0, t) if t.len() > 1 || !c0.is_zero());
+                        let unit = format!("({name}.{a}|{name}.{b})");
+                        parts.push(match (e.as_str(), sum) {
+                            ("1", _) => unit,
+                            ("-1", _) => format!("-{unit}"),
+                            (_, true) => format!("({e})*{unit}"),
+                            (_, false) => format!("{e}*{unit}"),
+                        });
+                    }
+                }
+            }
+            parts
+        });
+        let mut out = String::new();
+        for (i, part) in text.iter().enumerate() {
+            match (i, part.strip_prefix('-')) {
+                (0, _) => out.push_str(part),
+                (_, Some(rest)) => out.push_str(&format!(" - {rest}")),
+                (_, None) => out.push_str(&format!(" + {part}")),
+            }
+        }
+        if out.is_empty() {
+            out.push('0');
+        }
+        write!(f, "{out}")
+    }
 }
 
 /// Solves `eqs = 0`, linear in the symbols `unknowns`, for them: the
@@ -1450,7 +1683,7 @@ pub fn expand(e: Expr) -> Expr {
     with(|m| Expr(expand_id(&mut m.arena, e.0, &mut crate::sym::FxMap::default())))
 }
 
-fn expand_id(a: &mut crate::sym::Arena, id: Id, memo: &mut crate::sym::FxMap<Id, Id>) -> Id {
+pub(crate) fn expand_id(a: &mut crate::sym::Arena, id: Id, memo: &mut crate::sym::FxMap<Id, Id>) -> Id {
     if let Some(&done) = memo.get(&id) {
         return done;
     }

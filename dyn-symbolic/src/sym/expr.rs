@@ -530,11 +530,30 @@ impl Arena {
                         return Ok(self.int(if n.is_negative() { -1 } else { 1 }));
                     }
                 }
+                // asin(1/2) = pi/6, asin(1) = pi/2, atan(1) = pi/4.
+                let angle = match (f, self.as_number(a)) {
+                    (Func::Asin, Some(Number::Rational(1, 2))) => Some((1, 6)),
+                    (Func::Asin, Some(Number::Rational(1, 1))) => Some((1, 2)),
+                    (Func::Atan, Some(Number::Rational(1, 1))) => Some((1, 4)),
+                    _ => None,
+                };
+                if let Some((n, d)) = angle {
+                    return Ok(self.scale(self.pi, Number::Rational(n, d)));
+                }
                 Ok(self.intern(Node::Call(f, a)))
             }
             Func::Acos => {
-                if a == self.one {
-                    return Ok(self.zero);
+                // acos(v) at 1, 1/2, 0, -1/2, -1: 0, pi/3, pi/2, 2 pi/3, pi.
+                let angle = match self.as_number(a) {
+                    Some(Number::Rational(1, 1)) => Some((0, 1)),
+                    Some(Number::Rational(1, 2)) => Some((1, 3)),
+                    Some(Number::Rational(0, 1)) => Some((1, 2)),
+                    Some(Number::Rational(-1, 2)) => Some((2, 3)),
+                    Some(Number::Rational(-1, 1)) => Some((1, 1)),
+                    _ => None,
+                };
+                if let Some((n, d)) = angle {
+                    return Ok(self.scale(self.pi, Number::Rational(n, d)));
                 }
                 Ok(self.intern(Node::Call(f, a)))
             }
