@@ -95,6 +95,7 @@ pub mod model;
 pub mod integrate;
 pub mod mass;
 pub mod quadrature;
+pub mod roots;
 pub mod session;
 pub mod solve;
 pub mod sym;
@@ -102,8 +103,14 @@ pub mod tree;
 
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
+    pub use crate::mass::{
+        moment_of_inertia, product_of_inertia, radius_of_gyration, Distribution, Extent, MassNumbers, MassProperties,
+    };
+    #[cfg(feature = "eigen")]
+    pub use crate::mass::{principal_axes, principal_moments, Principal};
     pub use crate::matrix::Matrix;
     pub use crate::quadrature::{Estimate, Tolerance};
+    pub use crate::roots::{roots_in, Root};
     pub use crate::session::{
         definite_integral, dynamicsymbols, parse, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate, integrate_numeric, lambdify, pi, Definite, Method,
         reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load,

@@ -619,6 +619,15 @@ impl Mul<&Vector> for Expr {
         with(|m| Vector(m.vscale(&v.0, self.0)))
     }
 }
+impl Div<Expr> for Vector {
+    type Output = Vector;
+    /// Each component divided by `k` (a division by an exact zero leaves
+    /// an infinite component, as `Expr`'s `/` does).
+    fn div(self, k: Expr) -> Vector {
+        (Expr::from(1) / k) * self
+    }
+}
+
 impl Neg for Vector {
     type Output = Vector;
     fn neg(self) -> Vector {

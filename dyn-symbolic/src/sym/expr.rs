@@ -631,6 +631,26 @@ impl Arena {
                 }
             }
             if self.is_zero(rest) && !k.is_zero() {
+                // A number times pi: peel whole quarter turns first (2 pi/3 =
+                // pi/2 + pi/6), so that every multiple of pi/6 and pi/4 is exact.
+                let quarters = (2 * n).div_euclid(d);
+                if quarters != 0 {
+                    let reduced = Number::Rational(n, d).sub(Number::Rational(quarters, 2));
+                    let angle = self.scale(self.pi, reduced);
+                    let (use_cos, negate) = match (f, quarters.rem_euclid(4)) {
+                        (Func::Sin, 0) => (false, false),
+                        (Func::Sin, 1) => (true, false),
+                        (Func::Sin, 2) => (false, true),
+                        (Func::Sin, _) => (true, true),
+                        (_, 0) => (true, false),
+                        (_, 1) => (false, true),
+                        (_, 2) => (true, true),
+                        (_, _) => (false, false),
+                    };
+                    let g = if use_cos { Func::Cos } else { Func::Sin };
+                    let v = self.trig(g, angle);
+                    return if negate { self.neg(v) } else { v };
+                }
                 if let Some(v) = self.exact_trig(f, n, d) {
                     return v;
                 }
