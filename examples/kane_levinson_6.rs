@@ -151,8 +151,8 @@ pub fn exercise_6_10() -> Result<Plate, Error> {
 /// Exercise 6.13: four particles of mass m at O, P = -3 N.y, Q = -4 N.z,
 /// R = 2 N.x; their mass center, central inertia, the smallest central
 /// principal moment's radius of gyration (m = 1) and the angle of its axis
-/// to line OP (degrees).
-pub fn exercise_6_13() -> Result<(Vector, Dyadic, f64, f64, Expr), Error> {
+/// to line OP (degrees), `[m]` and N.
+pub fn exercise_6_13() -> Result<(Vector, Dyadic, f64, f64, [Expr; 1], ReferenceFrame), Error> {
     let [m] = symbols(["m"]);
     let n = ReferenceFrame::new("N");
     let o = Point::new("O");
@@ -164,7 +164,7 @@ pub fn exercise_6_13() -> Result<(Vector, Dyadic, f64, f64, Expr), Error> {
     let [smallest, _, _] = principal_axes(&body.central, &n, &[(m, 1.0)])?;
     let k = (smallest.moment / 4.0).sqrt();
     let angle = angle_between([0.0, 1.0, 0.0], smallest.components);
-    Ok((body.center, body.central, k, angle, m))
+    Ok((body.center, body.central, k, angle, [m], n))
 }
 
 /// Exercise 6.14's results: the triangle's inertia vector for N.z, the
@@ -276,7 +276,7 @@ fn main() -> Result<(), Error> {
     }
 
     println!("\nExercise 6.13");
-    let (center, central, k, angle, _) = exercise_6_13()?;
+    let (center, central, k, angle, _, _) = exercise_6_13()?;
     println!("{center}");
     println!("I_C_Cs = {central}");
     println!("\nradius of gyration, k = {k} m");

@@ -38,10 +38,10 @@
 //! sample (a left-handed order of the coordinates) is negated.
 
 use crate::session::{
-    definite_integral, inertia_of_point_mass, integrate, simplify, with, Definite, Dyadic, Error, Expr, Method, Point,
-    ReferenceFrame, Vector,
+    definite_integral, inertia_of_point_mass, integrate, simplify, simplify_id, symbol_ids, with, Definite, Dyadic, Error,
+    Expr, Method, Point, ReferenceFrame, Vector,
 };
-use crate::sym::{MathError, Node, Number};
+use crate::sym::{Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
 
 /// What a [`Distribution`]'s coordinates span.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,6 +60,14 @@ impl Extent {
             Extent::Curve => 1,
             Extent::Surface => 2,
             Extent::Solid => 3,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Extent::Curve => "curve",
+            Extent::Surface => "surface",
+            Extent::Solid => "solid",
         }
     }
 
@@ -100,40 +108,20 @@ impl Distribution {
         limits: &[(Expr, Expr, Expr)],
         density: Expr,
     ) -> Result<Distribution, Error> {
-        if limits.len() != extent.dimension() {
-            return Err(Error::Distribution(format!(
-                "a {extent:?} has {} coordinates, {} limits given",
-                extent.dimension(),
-                limits.len()
-            )));
-        }
-        let partials: Vec<Vector> =
-            limits.iter().map(|l| position.diff(l.0, frame)).collect::<Result<Vec<_>, Error>>()?;
-        for (p, l) in partials.iter().zip(limits) {
-            if p.to_matrix(frame)?.iter().all(|c| simplify(*c).to_string() == "0") {
-                return Err(Error::Distribution(format!(
-                    "the position does not depend on `{}`: its Jacobian vanishes everywhere, the matter has no {}",
-                    l.0.to_sympy(),
-                    extent.measure()
-                )));
-            }
-        }
-        let element = match extent {
-            Extent::Curve => root(simplify(partials[0].dot(&partials[0])?))?,
-            Extent::Surface => {
-                let n = partials[0].cross(&partials[1])?;
-                root(simplify(n.dot(&n)?))?
-            }
-            Extent::Solid => {
-                let c: Vec<[Expr; 3]> = partials.iter().map(|p| p.to_matrix(frame)).collect::<Result<_, _>>()?;
-                let rows: Vec<Vec<Expr>> = (0..3).map(|i| (0..3).map(|j| c[j][i]).collect()).collect();
-                simplify(crate::matrix::Matrix::new(rows)?.det()?)
-            }
-        };
-        let mut d =
-            Distribution { extent, frame: *frame, origin: *origin, position, limits: limits.to_vec(), density, element };
-        d.element = d.oriented(&[])?;
-        Ok(d)
+        let components = position.to_matrix(frame)?.map(|e| e.0);
+        let element = with(|m| {
+            let shape = Shape::new(m, extent, components, limits)?;
+            shape.element(&mut m.arena, density.0, &[])
+        })?;
+        Ok(Distribution {
+            extent,
+            frame: *frame,
+            origin: *origin,
+            position,
+            limits: limits.to_vec(),
+            density,
+            element: Expr(element),
+        })
     }
 
     /// A uniform distribution of total `mass` (density `mass` over the
@@ -149,86 +137,27 @@ impl Distribution {
         let mut d = Distribution::new(extent, frame, origin, position, limits, Expr::from(1))?;
         let measure = simplify(integrate(&d.element, &d.limits)?);
         d.density = mass.checked_div(measure)?;
-        d.check(&[])?;
         Ok(d)
     }
 
-    /// The element with its sign made positive, after the density and
-    /// element checks at the sample grid (`values` for the other symbols).
-    fn oriented(&self, values: &[(Expr, f64)]) -> Result<Expr, Error> {
-        let samples = self.samples(values)?;
-        let (mut positive, mut negative, mut zero) = (0, 0, 0);
-        for point in &samples {
-            let rho = self.density.evalf(point)?;
-            if rho < 0.0 {
-                return Err(Error::Distribution(format!(
-                    "the density `{}` is negative ({rho}) at {}",
-                    self.density.to_sympy(),
-                    describe(point)
-                )));
-            }
-            let j = self.element.evalf(point)?;
-            if j > 1e-12 {
-                positive += 1;
-            } else if j < -1e-12 {
-                negative += 1;
-            } else {
-                zero += 1;
-            }
-        }
-        if zero == samples.len() || 2 * zero > samples.len() {
-            return Err(Error::Distribution(format!(
-                "the parametrization's Jacobian `{}` vanishes at {zero} of {} sample points: it is degenerate on a set of positive measure",
-                self.element.to_sympy(),
-                samples.len()
-            )));
-        }
-        match (positive, negative) {
-            (_, 0) => Ok(self.element),
-            (0, _) => Ok(-self.element),
-            _ => Err(Error::Distribution(format!(
-                "the parametrization's Jacobian `{}` changes sign inside the limits: the parametrization folds over itself",
-                self.element.to_sympy()
-            ))),
-        }
+    fn shape(&self, m: &mut crate::mech::Mechanics) -> Result<Shape, Error> {
+        let components = m.components_in(&self.position.0, self.frame.0)?;
+        Shape::new(m, self.extent, components, &self.limits)
     }
 
     /// The checks with `values` for the symbols that are not coordinates.
     pub fn check(&self, values: &[(Expr, f64)]) -> Result<(), Error> {
-        self.oriented(values).map(|_| ())
-    }
-
-    /// Points inside the limits: for each coordinate, outermost first, 1/8,
-    /// 3/8, 5/8 and 7/8 of the way between its bounds at the outer ones.
-    fn samples(&self, values: &[(Expr, f64)]) -> Result<Vec<Vec<(Expr, f64)>>, Error> {
-        let coordinates: Vec<Expr> = self.limits.iter().map(|l| l.0).collect();
-        let mut others: Vec<(Expr, f64)> = Vec::new();
-        let mut exprs = vec![self.density, self.element];
-        for l in &self.limits {
-            exprs.extend([l.1, l.2]);
-        }
-        for e in exprs {
-            for s in e.free_symbols() {
-                if !coordinates.contains(&s) && !others.iter().any(|o| o.0 == s) {
-                    let v = values.iter().find(|v| v.0 == s).map_or(1.0, |v| v.1);
-                    others.push((s, v));
-                }
-            }
-        }
-        let mut points = vec![others];
-        for l in self.limits.iter().rev() {
-            let mut next = Vec::with_capacity(4 * points.len());
-            for p in &points {
-                let (lo, hi) = (l.1.evalf(p)?, l.2.evalf(p)?);
-                for k in [1.0, 3.0, 5.0, 7.0] {
-                    let mut q = p.clone();
-                    q.push((l.0, lo + (hi - lo) * k / 8.0));
-                    next.push(q);
-                }
-            }
-            points = next;
-        }
-        Ok(points)
+        with(|m| {
+            let values: Vec<(crate::sym::SymId, f64)> = values
+                .iter()
+                .filter_map(|(s, v)| match m.arena.node(s.0) {
+                    Node::Sym(s) => Some((*s, *v)),
+                    _ => None,
+                })
+                .collect();
+            let shape = self.shape(m)?;
+            shape.element(&mut m.arena, self.density.0, &values).map(|_| ())
+        })
     }
 
     /// `∫ ρ f dV`, exactly.
@@ -251,30 +180,12 @@ impl Distribution {
 
     /// The mass center's position from `origin`.
     pub fn mass_center(&self) -> Result<Vector, Error> {
-        let m = self.mass()?;
-        let first = self.integral_vector(&self.position)?;
-        let c = first.to_matrix(&self.frame)?;
-        let mut out = Vector::zero();
-        for (x, e) in c.into_iter().zip(self.frame.basis()) {
-            out = out + simplify(x.checked_div(m)?) * e;
-        }
-        Ok(out)
+        Ok(self.properties()?.center)
     }
 
     /// The inertia dyadic about `point`, in the distribution's frame.
     pub fn inertia(&self, point: &Point) -> Result<Dyadic, Error> {
-        let p = &self.position - &point.pos_from(&self.origin)?;
-        let c = p.to_matrix(&self.frame)?;
-        let r2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-        let mut m = [[Expr::from(0); 3]; 3];
-        for i in 0..3 {
-            for j in i..3 {
-                let e = if i == j { r2 - c[i] * c[j] } else { -(c[i] * c[j]) };
-                m[i][j] = self.integral(e)?;
-                m[j][i] = m[i][j];
-            }
-        }
-        Ok(Dyadic::from_matrix(&self.frame, m))
+        self.properties()?.inertia_about(point)
     }
 
     /// Kane & Levinson's inertia vector of the matter about `point` for the
@@ -286,12 +197,18 @@ impl Distribution {
 
     /// Mass, mass center and central inertia, exactly.
     pub fn properties(&self) -> Result<MassProperties, Error> {
-        let mass = self.mass()?;
-        let center = self.mass_center()?;
-        let about_origin = self.inertia(&self.origin)?;
-        let shift = inertia_of_point_mass(mass, &center, &self.frame)?;
-        let central = (about_origin - shift).simplify(&self.frame)?;
-        Ok(MassProperties { frame: self.frame, origin: self.origin, mass, center, central })
+        let (mass, center, central) = with(|m| {
+            let shape = self.shape(m)?;
+            let weight = m.arena.mul(self.density.0, self.element.0);
+            shape.moments(&mut m.arena, weight).map_err(Error::from)
+        })?;
+        let basis = self.frame.basis();
+        let mut c = Vector::zero();
+        for (x, e) in center.iter().zip(&basis) {
+            c = c + Expr(*x) * e;
+        }
+        let central = Dyadic::from_matrix(&self.frame, central.map(|r| r.map(Expr)));
+        Ok(MassProperties { frame: self.frame, origin: self.origin, mass: Expr(mass), center: c, central })
     }
 
     /// Mass, mass center (from `origin`) and central inertia as numbers,
@@ -325,17 +242,269 @@ impl Distribution {
                 second[j][i] = second[i][j];
             }
         }
-        // I* = ∫ ρ (|p|² U - p p) with p = r - r*: from the second moments.
-        let mut central = [[0.0; 3]; 3];
-        let moment = |i: usize, j: usize| second[i][j] - mass * center[i] * center[j];
-        let trace = moment(0, 0) + moment(1, 1) + moment(2, 2);
-        for i in 0..3 {
-            for j in 0..3 {
-                central[i][j] = if i == j { trace - moment(i, i) } else { -moment(i, j) };
-            }
-        }
+        let central = central_from_moments(mass, center, |i, j| second[i][j]);
         Ok(MassNumbers { mass, center, central, by_quadrature })
     }
+}
+
+/// `I* = ∫ ρ (|p|² U - p p)`, `p = r - r*`, from the mass, the center and
+/// the second moments `S_ij = ∫ ρ r_i r_j`: with `M_ij = S_ij - m r*_i r*_j`,
+/// `I*_ii = tr M - M_ii` and `I*_ij = -M_ij`.
+fn central_from_moments<T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<Output = T> + std::ops::Neg<Output = T>>(
+    mass: T,
+    center: [T; 3],
+    second: impl Fn(usize, usize) -> T,
+) -> [[T; 3]; 3] {
+    let moment = |i: usize, j: usize| second(i, j) - mass * center[i] * center[j];
+    let trace = moment(0, 0) + moment(1, 1) + moment(2, 2);
+    let mut out = [[trace; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = if i == j { trace - moment(i, i) } else { -moment(i, j) };
+        }
+    }
+    out
+}
+
+/// The engine-level shape of a distribution: its position's components in
+/// one frame and its limits, what the `model!` macro's `RigidBody::from_*`
+/// and [`Distribution`] both integrate over.
+pub struct Shape {
+    pub extent: Extent,
+    pub position: [Id; 3],
+    /// `(coordinate, lo, hi)`, innermost first.
+    pub limits: Vec<(SymId, Id, Id)>,
+}
+
+impl Shape {
+    fn new(
+        m: &crate::mech::Mechanics,
+        extent: Extent,
+        position: [Id; 3],
+        limits: &[(Expr, Expr, Expr)],
+    ) -> Result<Shape, Error> {
+        let coordinates = symbol_ids(m, &limits.iter().map(|l| l.0).collect::<Vec<_>>())?;
+        Shape::from_ids(extent, position, coordinates.into_iter().zip(limits).map(|(s, l)| (s, l.1 .0, l.2 .0)).collect())
+    }
+
+    /// A shape of `extent` with one limit per coordinate.
+    pub fn from_ids(extent: Extent, position: [Id; 3], limits: Vec<(SymId, Id, Id)>) -> Result<Shape, Error> {
+        if limits.len() != extent.dimension() {
+            return Err(Error::Distribution(format!(
+                "a {} has {} coordinates, {} limits given",
+                extent.name(),
+                extent.dimension(),
+                limits.len()
+            )));
+        }
+        Ok(Shape { extent, position, limits })
+    }
+
+    /// The element of the integrals (`|∂r/∂u|`, `|∂r/∂u × ∂r/∂v|` or
+    /// `det ∂r/∂(u, v, w)`), its sign made positive after the checks of the
+    /// module's doc at the sample grid; `values` for the other symbols
+    /// (default 1).
+    pub fn element(&self, a: &mut Arena, density: Id, values: &[(SymId, f64)]) -> Result<Id, Error> {
+        let mut partials = Vec::new();
+        for &(s, _, _) in &self.limits {
+            let mut d = Derivation::wrt(a, s);
+            let p = [0, 1, 2].map(|k| d.apply(a, self.position[k]).map(|x| simplify_id(a, x)));
+            let p = [p[0].clone()?, p[1].clone()?, p[2].clone()?];
+            if p.iter().all(|&c| a.is_zero(c)) {
+                return Err(Error::Distribution(format!(
+                    "the position does not depend on `{}`: its Jacobian vanishes everywhere, the matter has no {}",
+                    a.symbol_name(s),
+                    self.extent.measure()
+                )));
+            }
+            partials.push(p);
+        }
+        let cross = |a: &mut Arena, u: [Id; 3], v: [Id; 3]| -> [Id; 3] {
+            [0, 1, 2].map(|i| {
+                let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+                let (x, y) = (a.mul(u[j], v[k]), a.mul(u[k], v[j]));
+                a.sub(x, y)
+            })
+        };
+        let norm_squared = |a: &mut Arena, u: [Id; 3]| -> Id {
+            let sq = u.map(|x| a.mul(x, x));
+            let s = a.add_all(sq);
+            simplify_id(a, s)
+        };
+        let element = match self.extent {
+            Extent::Curve => {
+                let n = norm_squared(a, partials[0]);
+                root(a, n)?
+            }
+            Extent::Surface => {
+                let n = cross(a, partials[0], partials[1]);
+                let n = norm_squared(a, n);
+                root(a, n)?
+            }
+            Extent::Solid => {
+                let n = cross(a, partials[1], partials[2]);
+                let terms = [0, 1, 2].map(|k| a.mul(partials[0][k], n[k]));
+                let det = a.add_all(terms);
+                simplify_id(a, det)
+            }
+        };
+        self.oriented(a, element, density, values)
+    }
+
+    fn oriented(&self, a: &mut Arena, element: Id, density: Id, values: &[(SymId, f64)]) -> Result<Id, Error> {
+        let samples = self.samples(a, &[element, density], values);
+        let (mut positive, mut negative, mut zero) = (0, 0, 0);
+        for point in &samples {
+            let [j, rho] = crate::sym::evaluate(a, &[element, density], point)[..] else { unreachable!("two roots") };
+            if rho < 0.0 {
+                return Err(Error::Distribution(format!(
+                    "the density `{}` is negative ({rho}) at {}",
+                    a.print(density),
+                    self.describe(a, point)
+                )));
+            }
+            if !(j.is_finite() && rho.is_finite()) {
+                return Err(Error::Distribution(format!(
+                    "the density or the parametrization's Jacobian `{}` is not finite at {}",
+                    a.print(element),
+                    self.describe(a, point)
+                )));
+            }
+            if j > 1e-12 {
+                positive += 1;
+            } else if j < -1e-12 {
+                negative += 1;
+            } else {
+                zero += 1;
+            }
+        }
+        if zero > 0 {
+            return Err(Error::Distribution(format!(
+                "the parametrization's Jacobian `{}` vanishes at {zero} of {} sample points inside the limits: it is degenerate on a set of positive measure",
+                a.print(element),
+                samples.len()
+            )));
+        }
+        match (positive, negative) {
+            (_, 0) => Ok(element),
+            (0, _) => Ok(a.neg(element)),
+            _ => Err(Error::Distribution(format!(
+                "the parametrization's Jacobian `{}` changes sign inside the limits: the parametrization folds over itself",
+                a.print(element)
+            ))),
+        }
+    }
+
+    /// Points inside the limits, as values indexed by symbol: for each
+    /// coordinate, outermost first, 1/8, 3/8, 5/8 and 7/8 of the way between
+    /// its bounds at the outer ones; every other symbol of `exprs` and the
+    /// bounds at its value in `values`, else 1.
+    fn samples(&self, a: &Arena, exprs: &[Id], values: &[(SymId, f64)]) -> Vec<Vec<f64>> {
+        let mut base = vec![f64::NAN; a.symbol_count()];
+        let mut roots = exprs.to_vec();
+        roots.extend(self.limits.iter().flat_map(|l| [l.1, l.2]));
+        for &r in &roots {
+            for s in a.free(r).iter() {
+                base[s.0 as usize] = values.iter().find(|v| v.0 == s).map_or(1.0, |v| v.1);
+            }
+        }
+        let mut points = vec![base];
+        for &(s, lo, hi) in self.limits.iter().rev() {
+            let mut next = Vec::with_capacity(4 * points.len());
+            for p in &points {
+                let [l, h] = crate::sym::evaluate(a, &[lo, hi], p)[..] else { unreachable!("two roots") };
+                for k in [1.0, 3.0, 5.0, 7.0] {
+                    let mut q = p.clone();
+                    q[s.0 as usize] = l + (h - l) * k / 8.0;
+                    next.push(q);
+                }
+            }
+            points = next;
+        }
+        points
+    }
+
+    fn describe(&self, a: &Arena, point: &[f64]) -> String {
+        self.limits
+            .iter()
+            .map(|l| format!("{} = {:.4}", a.symbol_name(l.0), point[l.0 .0 as usize]))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// `∫ f` over the limits, simplified; the factors of `f` free of the
+    /// coordinates stay outside (a uniform density `m / V` then cancels
+    /// against the integral `V` instead of dividing each of its terms).
+    fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integrate::IntegrateError> {
+        let (k, body) = a.split_coefficient(f);
+        let factors: Vec<(Id, Number)> = match a.node(body) {
+            Node::Mul(fs) => fs.to_vec(),
+            _ => vec![(body, Number::ONE)],
+        };
+        let moving = |a: &Arena, b: Id| self.limits.iter().any(|l| a.depends_on(b, l.0));
+        let (mut outside, mut inside) = (vec![a.num(k)], Vec::new());
+        for (b, e) in factors {
+            let p = a.powr(b, e)?;
+            if moving(a, b) {
+                inside.push(p);
+            } else {
+                outside.push(p);
+            }
+        }
+        let mut g = a.mul_all(inside);
+        for &(s, lo, hi) in &self.limits {
+            g = crate::integrate::definite(a, g, s, lo, hi)?;
+        }
+        let g = simplify_id(a, g);
+        outside.push(g);
+        Ok(a.mul_all(outside))
+    }
+
+    /// Mass, mass center (components) and central inertia (matrix) of the
+    /// matter with `weight` = density times element.
+    pub fn moments(&self, a: &mut Arena, weight: Id) -> Result<(Id, [Id; 3], [[Id; 3]; 3]), crate::integrate::IntegrateError> {
+        let mass = self.integral(a, weight)?;
+        let inv = a.recip(mass)?;
+        let mut center = [a.zero; 3];
+        for k in 0..3 {
+            let f = a.mul(weight, self.position[k]);
+            let first = self.integral(a, f)?;
+            let c = a.mul(first, inv);
+            let c = simplify_id(a, c);
+            center[k] = cancel(a, c);
+        }
+        let mut second = [[a.zero; 3]; 3];
+        for i in 0..3 {
+            for j in i..3 {
+                let f = a.mul_all([weight, self.position[i], self.position[j]]);
+                second[i][j] = self.integral(a, f)?;
+                second[j][i] = second[i][j];
+            }
+        }
+        let central = central_from_ids(a, mass, center, second);
+        Ok((mass, center, central))
+    }
+}
+
+/// [`central_from_moments`] on the arena.
+fn central_from_ids(a: &mut Arena, mass: Id, center: [Id; 3], second: [[Id; 3]; 3]) -> [[Id; 3]; 3] {
+    let mut m = [[a.zero; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let p = a.mul_all([mass, center[i], center[j]]);
+            m[i][j] = a.sub(second[i][j], p);
+        }
+    }
+    let trace = a.add_all([m[0][0], m[1][1], m[2][2]]);
+    let mut out = [[a.zero; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let e = if i == j { a.sub(trace, m[i][i]) } else { a.neg(m[i][j]) };
+            let e = simplify_id(a, e);
+            out[i][j] = cancel(a, e);
+        }
+    }
+    out
 }
 
 /// [`Distribution::properties_at`]'s numbers.
@@ -350,20 +519,16 @@ pub struct MassNumbers {
     pub by_quadrature: usize,
 }
 
-fn describe(point: &[(Expr, f64)]) -> String {
-    point.iter().map(|(s, v)| format!("{} = {v:.4}", s.to_sympy())).collect::<Vec<_>>().join(", ")
-}
 
 /// `sqrt(e)` with the square factors of `e` taken out: `sqrt(k X² Y) =
 /// sqrt(k) X sqrt(Y)` for a rational `k >= 0`, `X` the even powers of `e`'s
 /// factors (of every term's, for a sum: their common factor), `Y` the rest.
 /// The sign of `X` is the caller's (its samples, or a positive symbol).
-pub(crate) fn root(e: Expr) -> Result<Expr, Error> {
-    with(|m| {
-        let a = &mut m.arena;
-        let (mut k, mut body) = a.split_coefficient(e.0);
+pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
+    {
+        let (mut k, mut body) = a.split_coefficient(e);
         if k.is_negative() {
-            return Ok(Expr(a.sqrt(e.0)?));
+            return a.sqrt(e);
         }
         // A sum's rational content moves into k: 35/576 - sqrt(241)/576 is
         // 1/576 (35 - sqrt(241)).
@@ -424,10 +589,118 @@ pub(crate) fn root(e: Expr) -> Result<Expr, Error> {
         }
         let inside = a.mul_all(divide.into_iter().chain([body, kk]));
         let inside = crate::session::expand_id(a, inside, &mut crate::sym::FxMap::default());
+        let inside = reduce_sines(a, inside)?;
         let r = a.sqrt(inside)?;
         outside.push(r);
-        Ok(Expr(a.mul_all(outside)))
-    })
+        Ok(a.mul_all(outside))
+    }
+}
+
+/// `id` expanded, with a sum's terms over one common divisor `D` (a sum)
+/// divided out when `D` divides their numerator exactly: `(r2^4 - r1^4) /
+/// (r2^2 - r1^2)` is `r2^2 + r1^2`. Long division in a symbol of `D` whose
+/// leading coefficient in it is a single term; anything else stays.
+pub(crate) fn cancel(a: &mut Arena, id: Id) -> Id {
+    let e = crate::session::expand_id(a, id, &mut Default::default());
+    let Node::Add(constant, terms) = a.node(e).clone() else { return e };
+    let divisor = terms.iter().find_map(|&(t, _)| match a.node(t) {
+        Node::Mul(fs) => fs.iter().find(|(b, x)| *x == Number::MINUS_ONE && matches!(a.node(*b), Node::Add(..))).map(|f| f.0),
+        _ => None,
+    });
+    let Some(d) = divisor else { return e };
+    let (mut over, mut rest) = (Vec::new(), vec![a.num(constant)]);
+    for (t, k) in terms {
+        let has = matches!(a.node(t), Node::Mul(fs) if fs.iter().any(|f| f.0 == d && f.1 == Number::MINUS_ONE));
+        let scaled = a.scale(t, k);
+        if has {
+            let times = a.mul(scaled, d);
+            over.push(times);
+        } else {
+            rest.push(scaled);
+        }
+    }
+    let numerator = a.add_all(over);
+    let candidates: Vec<SymId> = a.free(d).iter().collect();
+    for v in candidates {
+        if let Some(q) = divide(a, numerator, d, v) {
+            rest.push(q);
+            let sum = a.add_all(rest);
+            return crate::session::expand_id(a, sum, &mut Default::default());
+        }
+    }
+    e
+}
+
+/// `n / d` as polynomials in `v` when the division is exact.
+fn divide(a: &mut Arena, n: Id, d: Id, v: SymId) -> Option<Id> {
+    let mut num = crate::integrate::polynomial(a, n, v)?;
+    let den = crate::integrate::polynomial(a, d, v)?;
+    let lead = *den.last()?;
+    if den.len() < 2 || matches!(a.node(lead), Node::Add(..)) || num.len() < den.len() {
+        return None;
+    }
+    let inv = a.recip(lead).ok()?;
+    let vs = a.sym(v);
+    let mut quotient = Vec::new();
+    for k in (0..=num.len() - den.len()).rev() {
+        let c = a.mul(num[k + den.len() - 1], inv);
+        let c = crate::session::expand_id(a, c, &mut Default::default());
+        for (j, &dj) in den.iter().enumerate() {
+            let t = a.mul(c, dj);
+            let diff = a.sub(num[k + j], t);
+            num[k + j] = crate::session::expand_id(a, diff, &mut Default::default());
+        }
+        let p = a.powi(vs, k as i64).ok()?;
+        quotient.push(a.mul(c, p));
+    }
+    if num.iter().all(|&r| simplify_id(a, r) == a.zero) {
+        Some(a.add_all(quotient))
+    } else {
+        None
+    }
+}
+
+/// `id` expanded with every `sin(u)^k`, `k >= 2`, written `sin(u)^(k mod 2)
+/// (1 - cos(u)^2)^(k div 2)`: a form in which a sum that the Pythagorean
+/// identity makes a number (`sin⁴ + 2 sin² cos² + cos⁴`) is that number.
+fn reduce_sines(a: &mut Arena, id: Id) -> Result<Id, MathError> {
+    fn walk(a: &mut Arena, id: Id, memo: &mut crate::sym::FxMap<Id, Id>) -> Result<Id, MathError> {
+        if let Some(&done) = memo.get(&id) {
+            return Ok(done);
+        }
+        let mut children = Vec::new();
+        a.for_each_child(id, |c| children.push(c));
+        let mut map = crate::sym::FxMap::default();
+        for c in children {
+            let r = walk(a, c, memo)?;
+            map.insert(c, r);
+        }
+        let out = match a.node(id).clone() {
+            Node::Mul(fs) => {
+                let mut parts = Vec::with_capacity(fs.len());
+                for (b, e) in fs.iter() {
+                    let b = map.get(b).copied().unwrap_or(*b);
+                    match (a.node(b).clone(), e.as_integer()) {
+                        (Node::Call(Func::Sin, u), Some(k)) if k >= 2 => {
+                            let cos = a.call(Func::Cos, u)?;
+                            let c2 = a.powi(cos, 2)?;
+                            let one_minus = a.sub(a.one, c2);
+                            let p = a.powi(one_minus, k / 2)?;
+                            let rest = a.powi(b, k % 2)?;
+                            parts.push(a.mul(p, rest));
+                        }
+                        _ => parts.push(a.powr(b, *e)?),
+                    }
+                }
+                a.mul_all(parts)
+            }
+            _ => a.rebuild(id, &|c| map.get(&c).copied().unwrap_or(c))?,
+        };
+        memo.insert(id, out);
+        Ok(out)
+    }
+    let r = walk(a, id, &mut Default::default())?;
+    Ok(crate::session::expand_id(a, r, &mut Default::default()))
 }
 
 /// `(s, r)` with `n = s² r` and `r` free of squares (`n` small enough to
@@ -552,7 +825,8 @@ pub fn product_of_inertia(inertia: &Dyadic, a: &Vector, b: &Vector) -> Result<Ex
 
 /// `k` with `moment = mass k²`.
 pub fn radius_of_gyration(moment: Expr, mass: Expr) -> Result<Expr, Error> {
-    root(simplify(moment.checked_div(mass)?))
+    let k = simplify(moment.checked_div(mass)?);
+    with(|m| Ok(Expr(root(&mut m.arena, k.0)?)))
 }
 
 /// A principal moment of inertia and its axis (a unit vector in the
@@ -688,7 +962,7 @@ fn principal_moments_of(c: &[[Expr; 3]; 3], frame: &ReferenceFrame) -> Result<[E
         let s = simplify(p2 - first);
         let q = simplify(p1 - first * s);
         let disc = simplify(s * s - Expr::from(4) * q);
-        let r = root(disc)?;
+        let r = with(|m| root(&mut m.arena, disc.0)).map(Expr)?;
         let half = Expr::from(1) / Expr::from(2);
         return Ok([first, simplify(half * (s - r)), simplify(half * (s + r))]);
     }

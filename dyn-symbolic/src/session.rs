@@ -1749,7 +1749,13 @@ fn distribute(a: &mut crate::sym::Arena, x: Id, y: Id) -> Id {
 /// `simplify()` calls need of it; angle sums stay as products of sines and
 /// cosines).
 pub fn simplify(e: Expr) -> Expr {
-    trigsimp(expand(e))
+    with(|m| Expr(simplify_id(&mut m.arena, e.0)))
+}
+
+/// [`simplify`] on the engine's arena.
+pub(crate) fn simplify_id(a: &mut crate::sym::Arena, id: Id) -> Id {
+    let e = expand_id(a, id, &mut crate::sym::FxMap::default());
+    pythagoras(a, e, &mut crate::sym::FxMap::default())
 }
 
 /// The Pythagorean identity applied everywhere: in every sum, pairs of

@@ -14,6 +14,8 @@ mod kane_levinson;
 mod kane_levinson_3_10;
 mod kane_levinson_3_15;
 mod kane_levinson_4;
+mod kane_levinson_5;
+mod kane_levinson_6;
 mod language;
 mod linearize;
 mod no_alloc;
