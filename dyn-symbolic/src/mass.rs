@@ -435,7 +435,7 @@ impl Shape {
     /// `∫ f` over the limits, simplified; the factors of `f` free of the
     /// coordinates stay outside (a uniform density `m / V` then cancels
     /// against the integral `V` instead of dividing each of its terms).
-    fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integrate::IntegrateError> {
+    pub fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integrate::IntegrateError> {
         let (k, body) = a.split_coefficient(f);
         let factors: Vec<(Id, Number)> = match a.node(body) {
             Node::Mul(fs) => fs.to_vec(),

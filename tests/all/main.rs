@@ -25,5 +25,6 @@ mod recursive_loads;
 mod rocket_car;
 mod rocket_car_derivation;
 mod runtime_model;
+mod shapes;
 mod tape;
 mod trajectories;

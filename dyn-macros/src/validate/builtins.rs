@@ -4,7 +4,7 @@
 //! count is wrong, and the function that runs it. Dispatch, argument
 //! checking, usage messages and "did you mean" hints all read [`BUILTINS`].
 
-use super::{Interp, Reported, Value, R};
+use super::{shapes, Interp, Reported, Value, R};
 use crate::mech::{rotation_axes, Body, BodyKind, FrameId, Load, Orientation, PointId, Vector};
 use crate::sym::{Func, Id};
 use proc_macro2::TokenStream;
@@ -86,6 +86,9 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Constructor, "Vec::new", &[0], NONE, new_list),
     b(On::Constructor, "Particle::new", &[], "(point, mass), optionally after a name", body),
     b(On::Constructor, "RigidBody::new", &[], "(mass center, frame, mass, inertia), optionally after a name", body),
+    b(On::Constructor, "RigidBody::from_curve", &[], shapes::SHAPE_USAGE, shapes::unevaluated),
+    b(On::Constructor, "RigidBody::from_surface", &[], shapes::SHAPE_USAGE, shapes::unevaluated),
+    b(On::Constructor, "RigidBody::from_solid", &[], shapes::SHAPE_USAGE, shapes::unevaluated),
     b(On::Constructor, "Rotor::new", &[4], "(center, frame, spin inertia, spin axis)", rotor),
     b(On::Function, "sin", &[1], ONE, math),
     b(On::Function, "cos", &[1], ONE, math),

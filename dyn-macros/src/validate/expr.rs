@@ -379,6 +379,9 @@ impl Interp {
             self.visual_expr(shape)?;
             return Ok(Value::Unit);
         }
+        if let Some(extent) = super::shapes::extent(&name) {
+            return self.from_shape(c, &name, extent);
+        }
         let args = self.args(&c.args)?;
         let on = if segs.len() == 1 { On::Function } else { On::Constructor };
         let call = Call { at: c.to_token_stream(), name: &name, receiver: Value::Unit, args };

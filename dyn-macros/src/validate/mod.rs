@@ -8,6 +8,7 @@
 
 mod builtins;
 mod expr;
+mod shapes;
 mod visuals;
 
 use crate::ctxt::Ctxt;
