@@ -104,7 +104,8 @@ pub mod tree;
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
     pub use crate::mass::{
-        moment_of_inertia, product_of_inertia, radius_of_gyration, Distribution, Extent, MassNumbers, MassProperties,
+        moment_of_inertia, parallel_axis, product_of_inertia, radius_of_gyration, Distribution, Extent, MassNumbers,
+        MassProperties,
     };
     #[cfg(feature = "eigen")]
     pub use crate::mass::{principal_axes, principal_moments, Principal};

@@ -810,6 +810,13 @@ impl MassProperties {
     }
 }
 
+/// The parallel-axis theorem: the inertia about a point `P` of a body of
+/// `mass` and central inertia `central`, `r` the mass center's position from
+/// `P`: `I_P = I* + mass (|r|² U - r r)`, in `frame`.
+pub fn parallel_axis(central: &Dyadic, mass: Expr, r: &Vector, frame: &ReferenceFrame) -> Result<Dyadic, Error> {
+    Ok((central + &inertia_of_point_mass(mass, r, frame)?).simplify(frame)?)
+}
+
 /// The moment of inertia of `inertia` about the line along `n` through its
 /// point: `n . I . n / (n . n)`.
 pub fn moment_of_inertia(inertia: &Dyadic, n: &Vector) -> Result<Expr, Error> {

@@ -49,7 +49,8 @@ fn by_formula(c: &[Expr], lo: f64, hi: f64, values: &[(Expr, f64)]) -> Result<Ve
             if disc.evalf(values)? < 0.0 {
                 return Ok(Vec::new());
             }
-            let r = disc.sqrt()?;
+            let disc = crate::session::simplify(disc);
+            let r = with(|m| crate::mass::root(&mut m.arena, disc.0)).map(Expr)?;
             let two_a = Expr::from(2) * c[2];
             vec![(-c[1] - r).checked_div(two_a)?, (-c[1] + r).checked_div(two_a)?]
         }
