@@ -119,7 +119,9 @@ pub fn exercise_5_4() -> Result<Assembly, Error> {
     )?;
     let pas2 = pa0.locatenew(
         "A*_2",
-        b * n.z() + wedge_z.checked_div(vol_a2)? * n.z() + wedge_x.checked_div(vol_a2)? * n.x()
+        b * n.z()
+            + wedge_z.checked_div(vol_a2)? * n.z()
+            + wedge_x.checked_div(vol_a2)? * n.x()
             + wedge_y.checked_div(vol_a2)? * n.y(),
     );
     let a_star = (vol_a1 * pas1.pos_from(&pa0)? + vol_a2 * pas2.pos_from(&pa0)?) / vol_a;

@@ -33,11 +33,11 @@ pub fn exercise_6_6() -> Result<Shifts, Error> {
     let o = Point::new("O");
     let b_star = o.locatenew("B*", Expr::from(-3) * n.x() + Expr::from(2) * n.y() - Expr::from(4) * n.z());
     let k = m / Expr::from(12);
-    let about_o = inertia(&n, [Expr::from(260) * k, Expr::from(325) * k, Expr::from(169) * k], [
-        Expr::from(72) * k,
-        Expr::from(96) * k,
-        Expr::from(-144) * k,
-    ]);
+    let about_o = inertia(
+        &n,
+        [Expr::from(260) * k, Expr::from(325) * k, Expr::from(169) * k],
+        [Expr::from(72) * k, Expr::from(96) * k, Expr::from(-144) * k],
+    );
     let point_about_o = inertia_of_point_mass(m, &b_star.pos_from(&o)?, &n)?;
     let central = (&about_o - &point_about_o).simplify(&n)?;
     let pq = o.locatenew("Q", Expr::from(-4) * n.z());
@@ -136,7 +136,8 @@ pub fn exercise_6_10() -> Result<Plate, Error> {
         ],
         [zero; 3],
     );
-    let disc = inertia(&n, [m_c * r * r / Expr::from(4), m_c * r * r / Expr::from(4), m_c * r * r / Expr::from(2)], [zero; 3]);
+    let disc =
+        inertia(&n, [m_c * r * r / Expr::from(4), m_c * r * r / Expr::from(4), m_c * r * r / Expr::from(2)], [zero; 3]);
     let plate = MassProperties::body(&n, &a, m_r, center.clone(), rectangle)
         .minus(&MassProperties::body(&n, &a, m_c, center, disc))?;
     let about_a = plate.inertia_about(&a)?;
@@ -148,11 +149,21 @@ pub fn exercise_6_10() -> Result<Plate, Error> {
     Ok(Plate { about_a, moments, axes, symbols: [rho, r], frame: n })
 }
 
+/// Exercise 6.13's mass center, central inertia, the smallest central
+/// principal moment's radius of gyration (m = 1), the angle of its axis to
+/// line OP (degrees), `[m]` and N.
+pub struct Particles {
+    pub center: Vector,
+    pub central: Dyadic,
+    pub radius: f64,
+    pub angle: f64,
+    pub symbols: [Expr; 1],
+    pub frame: ReferenceFrame,
+}
+
 /// Exercise 6.13: four particles of mass m at O, P = -3 N.y, Q = -4 N.z,
-/// R = 2 N.x; their mass center, central inertia, the smallest central
-/// principal moment's radius of gyration (m = 1) and the angle of its axis
-/// to line OP (degrees), `[m]` and N.
-pub fn exercise_6_13() -> Result<(Vector, Dyadic, f64, f64, [Expr; 1], ReferenceFrame), Error> {
+/// R = 2 N.x.
+pub fn exercise_6_13() -> Result<Particles, Error> {
     let [m] = symbols(["m"]);
     let n = ReferenceFrame::new("N");
     let o = Point::new("O");
@@ -164,7 +175,7 @@ pub fn exercise_6_13() -> Result<(Vector, Dyadic, f64, f64, [Expr; 1], Reference
     let [smallest, _, _] = principal_axes(&body.central, &n, &[(m, 1.0)])?;
     let k = (smallest.moment / 4.0).sqrt();
     let angle = angle_between([0.0, 1.0, 0.0], smallest.components);
-    Ok((body.center, body.central, k, angle, [m], n))
+    Ok(Particles { center: body.center, central: body.central, radius: k, angle, symbols: [m], frame: n })
 }
 
 /// Exercise 6.14's results: the triangle's inertia vector for N.z, the
@@ -203,19 +214,24 @@ pub fn exercise_6_14() -> Result<Triangles, Error> {
     let i3 = triangle.inertia_vector(&c_star, &n.z())?.simplify()?;
     let i3z = i3.dot(&n.z())?;
     let triangle_inertia = |frame: &ReferenceFrame, b_: Expr, c_: Expr| -> Result<Dyadic, Error> {
-        let d = inertia(frame, [m * c * c / Expr::from(18), m * b * b / Expr::from(18), i3z], [
-            m * b * c / Expr::from(36),
-            i3.dot(&n.y())?,
-            i3.dot(&n.x())?,
-        ]);
+        let d = inertia(
+            frame,
+            [m * c * c / Expr::from(18), m * b * b / Expr::from(18), i3z],
+            [m * b * c / Expr::from(36), i3.dot(&n.y())?, i3.dot(&n.x())?],
+        );
         d.subs(&[(b, b_), (c, c_)])
     };
     let theta = Expr::from(120) * pi() / Expr::from(180);
     let n2 = n.orientnew_axis("N2", theta, &n.x())?;
     let c1 = (a * n.y() + b * n.x()) / Expr::from(3);
     let c2 = (a * n2.y() + b * n2.x()) / Expr::from(3);
-    let plates = MassProperties::body(&n, &o, m, c1, triangle_inertia(&n, b, a)?)
-        .plus(&MassProperties::body(&n, &o, m, c2, triangle_inertia(&n2, b, a)?.express(&n)?))?;
+    let plates = MassProperties::body(&n, &o, m, c1, triangle_inertia(&n, b, a)?).plus(&MassProperties::body(
+        &n,
+        &o,
+        m,
+        c2,
+        triangle_inertia(&n2, b, a)?.express(&n)?,
+    ))?;
     let moments = principal_moments(&plates.central, &n)?;
     let mut ratios = Vec::new();
     for ratio in [Expr::from(2), q(1, 2)] {
@@ -276,11 +292,11 @@ fn main() -> Result<(), Error> {
     }
 
     println!("\nExercise 6.13");
-    let (center, central, k, angle, _, _) = exercise_6_13()?;
-    println!("{center}");
-    println!("I_C_Cs = {central}");
-    println!("\nradius of gyration, k = {k} m");
-    println!("\nangle between associated principal axis and line OP = {angle}°");
+    let p = exercise_6_13()?;
+    println!("{}", p.center);
+    println!("I_C_Cs = {}", p.central);
+    println!("\nradius of gyration, k = {} m", p.radius);
+    println!("\nangle between associated principal axis and line OP = {}°", p.angle);
 
     println!("\nExercise 6.14");
     let t = exercise_6_14()?;

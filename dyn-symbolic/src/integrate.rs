@@ -24,17 +24,23 @@
 //! forms for the next one. Any other term is [`IntegrateError::NoRule`]:
 //! the caller falls back on quadrature, never on a guess.
 
-use crate::sym::{Arena, Derivation, FxMap, Func, Id, MathError, Node, Number, Substitution, SymId};
+use crate::sym::{Arena, Derivation, Func, FxMap, Id, MathError, Node, Number, Substitution, SymId};
 use std::fmt;
 
 /// Why there is no exact integral.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IntegrateError {
     /// No rule of this module integrates `term` in `variable`.
-    NoRule { term: String, variable: String },
+    NoRule {
+        term: String,
+        variable: String,
+    },
     /// `integrand` has a pole where `at` vanishes, and the bounds do not
     /// show it to lie outside them.
-    Pole { integrand: String, at: String },
+    Pole {
+        integrand: String,
+        at: String,
+    },
     Math(MathError),
 }
 
@@ -167,13 +173,14 @@ fn term(a: &mut Arena, t: Id, x: SymId, lo: Id, hi: Id) -> Result<Id, IntegrateE
         None => polynomial_trig(a, degree, &trig, x, lo, hi)?,
         Some(_) if !trig.is_empty() => return Err(no_rule(a, t, x)),
         Some(Special::Inverse(f)) => by_parts(a, degree, f, x, lo, hi)?,
-        Some(Special::Linear { alpha, beta, exponent }) => {
-            power_of_linear(a, degree, alpha, beta, exponent, x, lo, hi).map_err(|e| match e {
+        Some(Special::Linear { alpha, beta, exponent }) => power_of_linear(a, degree, alpha, beta, exponent, x, lo, hi)
+            .map_err(|e| match e {
                 IntegrateError::Pole { at, .. } => IntegrateError::Pole { integrand: a.print(t), at },
                 e => e,
-            })?
+            })?,
+        Some(Special::Reciprocal(q)) => {
+            reciprocal_quadratic(a, degree, q, x, lo, hi).ok_or_else(|| no_rule(a, t, x))??
         }
-        Some(Special::Reciprocal(q)) => reciprocal_quadratic(a, degree, q, x, lo, hi).ok_or_else(|| no_rule(a, t, x))??,
         Some(Special::Root { q, exponent }) => {
             root_of_quadratic(a, degree, q, exponent, lo, hi).ok_or_else(|| no_rule(a, t, x))??
         }
@@ -440,7 +447,14 @@ fn root_of_quadratic(
 /// a polynomial, and
 /// `∫ (α x + β)/Q = α/(2 q2) ln Q + (β - α q1/(2 q2)) 2/sqrt(D) atan((2 q2 x + q1)/sqrt(D))`,
 /// `D = 4 q0 q2 - q1²`. `None` when the sign of `D` is not a number.
-fn reciprocal_quadratic(a: &mut Arena, n: i64, q: [Id; 3], x: SymId, lo: Id, hi: Id) -> Option<Result<Id, IntegrateError>> {
+fn reciprocal_quadratic(
+    a: &mut Arena,
+    n: i64,
+    q: [Id; 3],
+    x: SymId,
+    lo: Id,
+    hi: Id,
+) -> Option<Result<Id, IntegrateError>> {
     let [q0, q1, q2] = q;
     let four = a.int(4);
     let p = a.mul_all([four, q0, q2]);

@@ -17,6 +17,11 @@
 //!   `sympy.physics.mechanics` on a per-thread workspace, with operators,
 //!   through `KanesMethod` with constraints;
 //! - [`matrix`]: small symbolic matrices (Jacobians, determinants);
+//! - [`integrate`]: exact definite integrals, [`quadrature`]: adaptive
+//!   Gauss-Kronrod for the rest, [`roots`]: the roots of one equation in an
+//!   interval;
+//! - [`mass`]: matter along curves, over surfaces and through solids, their
+//!   mass centers and inertia, composites, principal moments and axes;
 //! - [`model`]: a formed `KanesMethod` compiled for evaluation, which
 //!   `rudy::RuntimeModel` hands to the simulation driver.
 //!
@@ -86,14 +91,14 @@
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
 
+pub mod integrate;
 pub mod jacobian;
 pub mod kane;
 pub mod lambdify;
+pub mod mass;
 pub mod matrix;
 pub mod mech;
 pub mod model;
-pub mod integrate;
-pub mod mass;
 pub mod quadrature;
 pub mod roots;
 pub mod session;
@@ -113,8 +118,8 @@ pub mod prelude {
     pub use crate::quadrature::{Estimate, Tolerance};
     pub use crate::roots::{roots_in, Root};
     pub use crate::session::{
-        definite_integral, dynamicsymbols, parse, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate, integrate_numeric, lambdify, pi, Definite, Method,
-        reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body, Dyadic, Error, Expr, KanesMethod, Load,
-        Point, ReferenceFrame, Vector,
+        definite_integral, dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate,
+        integrate_numeric, lambdify, parse, pi, reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body,
+        Definite, Dyadic, Error, Expr, KanesMethod, Load, Method, Point, ReferenceFrame, Vector,
     };
 }

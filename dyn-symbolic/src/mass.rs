@@ -38,8 +38,8 @@
 //! sample (a left-handed order of the coordinates) is negated.
 
 use crate::session::{
-    definite_integral, inertia_of_point_mass, integrate, simplify, simplify_id, symbol_ids, with, Definite, Dyadic, Error,
-    Expr, Method, Point, ReferenceFrame, Vector,
+    definite_integral, inertia_of_point_mass, integrate, simplify, simplify_id, symbol_ids, with, Definite, Dyadic,
+    Error, Expr, Method, Point, ReferenceFrame, Vector,
 };
 use crate::sym::{Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
 
@@ -197,7 +197,7 @@ impl Distribution {
 
     /// Mass, mass center and central inertia, exactly.
     pub fn properties(&self) -> Result<MassProperties, Error> {
-        let (mass, center, central) = with(|m| {
+        let Moments { mass, center, central } = with(|m| {
             let shape = self.shape(m)?;
             let weight = m.arena.mul(self.density.0, self.element.0);
             shape.moments(&mut m.arena, weight).map_err(Error::from)
@@ -250,7 +250,13 @@ impl Distribution {
 /// `I* = ∫ ρ (|p|² U - p p)`, `p = r - r*`, from the mass, the center and
 /// the second moments `S_ij = ∫ ρ r_i r_j`: with `M_ij = S_ij - m r*_i r*_j`,
 /// `I*_ii = tr M - M_ii` and `I*_ij = -M_ij`.
-fn central_from_moments<T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<Output = T> + std::ops::Neg<Output = T>>(
+fn central_from_moments<
+    T: Copy
+        + std::ops::Add<Output = T>
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<Output = T>
+        + std::ops::Neg<Output = T>,
+>(
     mass: T,
     center: [T; 3],
     second: impl Fn(usize, usize) -> T,
@@ -264,6 +270,15 @@ fn central_from_moments<T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Outp
         }
     }
     out
+}
+
+/// A shape's mass, mass center (components in its frame, from its origin)
+/// and central inertia (matrix in its frame).
+#[derive(Clone, Copy, Debug)]
+pub struct Moments {
+    pub mass: Id,
+    pub center: [Id; 3],
+    pub central: [[Id; 3]; 3],
 }
 
 /// The engine-level shape of a distribution: its position's components in
@@ -284,7 +299,11 @@ impl Shape {
         limits: &[(Expr, Expr, Expr)],
     ) -> Result<Shape, Error> {
         let coordinates = symbol_ids(m, &limits.iter().map(|l| l.0).collect::<Vec<_>>())?;
-        Shape::from_ids(extent, position, coordinates.into_iter().zip(limits).map(|(s, l)| (s, l.1 .0, l.2 .0)).collect())
+        Shape::from_ids(
+            extent,
+            position,
+            coordinates.into_iter().zip(limits).map(|(s, l)| (s, l.1 .0, l.2 .0)).collect(),
+        )
     }
 
     /// A shape of `extent` with one limit per coordinate.
@@ -462,7 +481,7 @@ impl Shape {
 
     /// Mass, mass center (components) and central inertia (matrix) of the
     /// matter with `weight` = density times element.
-    pub fn moments(&self, a: &mut Arena, weight: Id) -> Result<(Id, [Id; 3], [[Id; 3]; 3]), crate::integrate::IntegrateError> {
+    pub fn moments(&self, a: &mut Arena, weight: Id) -> Result<Moments, crate::integrate::IntegrateError> {
         let mass = self.integral(a, weight)?;
         let inv = a.recip(mass)?;
         let mut center = [a.zero; 3];
@@ -482,7 +501,7 @@ impl Shape {
             }
         }
         let central = central_from_ids(a, mass, center, second);
-        Ok((mass, center, central))
+        Ok(Moments { mass, center, central })
     }
 }
 
@@ -519,7 +538,6 @@ pub struct MassNumbers {
     pub by_quadrature: usize,
 }
 
-
 /// `sqrt(e)` with the square factors of `e` taken out: `sqrt(k X² Y) =
 /// sqrt(k) X sqrt(Y)` for a rational `k >= 0`, `X` the even powers of `e`'s
 /// factors (of every term's, for a sum: their common factor), `Y` the rest.
@@ -533,8 +551,7 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
         // A sum's rational content moves into k: 35/576 - sqrt(241)/576 is
         // 1/576 (35 - sqrt(241)).
         if let Node::Add(c, terms) = a.node(body).clone() {
-            let coefficients: Vec<Number> =
-                terms.iter().map(|t| t.1).chain((!c.is_zero()).then_some(c)).collect();
+            let coefficients: Vec<Number> = terms.iter().map(|t| t.1).chain((!c.is_zero()).then_some(c)).collect();
             if let Some(g) = content(&coefficients) {
                 let inv = Number::ONE.div(g).ok_or(MathError::DivisionByZero)?;
                 body = a.scale(body, inv);
@@ -604,7 +621,9 @@ pub(crate) fn cancel(a: &mut Arena, id: Id) -> Id {
     let e = crate::session::expand_id(a, id, &mut Default::default());
     let Node::Add(constant, terms) = a.node(e).clone() else { return e };
     let divisor = terms.iter().find_map(|&(t, _)| match a.node(t) {
-        Node::Mul(fs) => fs.iter().find(|(b, x)| *x == Number::MINUS_ONE && matches!(a.node(*b), Node::Add(..))).map(|f| f.0),
+        Node::Mul(fs) => {
+            fs.iter().find(|(b, x)| *x == Number::MINUS_ONE && matches!(a.node(*b), Node::Add(..))).map(|f| f.0)
+        }
         _ => None,
     });
     let Some(d) = divisor else { return e };
@@ -814,7 +833,7 @@ impl MassProperties {
 /// `mass` and central inertia `central`, `r` the mass center's position from
 /// `P`: `I_P = I* + mass (|r|² U - r r)`, in `frame`.
 pub fn parallel_axis(central: &Dyadic, mass: Expr, r: &Vector, frame: &ReferenceFrame) -> Result<Dyadic, Error> {
-    Ok((central + &inertia_of_point_mass(mass, r, frame)?).simplify(frame)?)
+    (central + &inertia_of_point_mass(mass, r, frame)?).simplify(frame)
 }
 
 /// The moment of inertia of `inertia` about the line along `n` through its
@@ -851,7 +870,11 @@ pub struct Principal {
 /// for its symbols, smallest moment first: nalgebra's symmetric eigen
 /// decomposition of the inertia matrix.
 #[cfg(feature = "eigen")]
-pub fn principal_axes(inertia: &Dyadic, frame: &ReferenceFrame, values: &[(Expr, f64)]) -> Result<[Principal; 3], Error> {
+pub fn principal_axes(
+    inertia: &Dyadic,
+    frame: &ReferenceFrame,
+    values: &[(Expr, f64)],
+) -> Result<[Principal; 3], Error> {
     let c = inertia.to_matrix(frame)?;
     let mut m = nalgebra::Matrix3::zeros();
     for i in 0..3 {
@@ -886,9 +909,9 @@ pub fn principal_moments(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<[Ex
     // proportional to r^4 at every sample), and pi again in the result.
     let [pi_symbol] = crate::session::symbols(["pi"]);
     let (pi_id, symbol_id) = (crate::session::pi().0, pi_symbol.0);
-    let c = inertia
-        .to_matrix(frame)?
-        .map(|r| r.map(|e| simplify(Expr(with(|m| replace(&mut m.arena, e.0, pi_id, symbol_id, &mut Default::default()))))));
+    let c = inertia.to_matrix(frame)?.map(|r| {
+        r.map(|e| simplify(Expr(with(|m| replace(&mut m.arena, e.0, pi_id, symbol_id, &mut Default::default())))))
+    });
     let back = [(pi_symbol, crate::session::pi())];
     let moments = principal_moments_of(&c, frame)?;
     Ok([moments[0].subs(&back)?, moments[1].subs(&back)?, moments[2].subs(&back)?].map(simplify))
@@ -959,9 +982,7 @@ fn principal_moments_of(c: &[[Expr; 3]; 3], frame: &ReferenceFrame) -> Result<[E
     for k in 0..3 {
         let Some(first) = fit(&eigen_at, k, &monomials) else { continue };
         // Verified: λ1 is a first of the characteristic polynomial.
-        let residual = simplify(
-            first.powi(3)? - p2 * first.powi(2)? + p1 * first - p0,
-        );
+        let residual = simplify(first.powi(3)? - p2 * first.powi(2)? + p1 * first - p0);
         if residual.to_string() != "0" {
             continue;
         }

@@ -259,7 +259,8 @@ pub fn parse(text: &str, symbols: &[Expr]) -> Result<Expr, Error> {
         let known = names.len();
         let id = m.arena.parse(text, &mut names).map_err(|e| Error::Shape(format!("`{text}`: {e}")))?;
         if names.len() > known {
-            let extra: Vec<&String> = names.keys().filter(|n| !symbols.iter().any(|s| m.arena.print(s.0) == **n)).collect();
+            let extra: Vec<&String> =
+                names.keys().filter(|n| !symbols.iter().any(|s| m.arena.print(s.0) == **n)).collect();
             return Err(Error::Unbound { symbol: extra[0].clone() });
         }
         Ok(Expr(id))
@@ -1565,8 +1566,7 @@ impl fmt::Display for Dyadic {
                             continue;
                         }
                         let e = m.arena.print(c[i][j]);
-                        let sum =
-                            matches!(m.arena.node(c[i][j]), Node::Add(c0, t) if t.len() > 1 || !c0.is_zero());
+                        let sum = matches!(m.arena.node(c[i][j]), Node::Add(c0, t) if t.len() > 1 || !c0.is_zero());
                         let unit = format!("({name}.{a}|{name}.{b})");
                         parts.push(match (e.as_str(), sum) {
                             ("1", _) => unit,

@@ -46,7 +46,10 @@ fn closed_forms_equal_sympys() {
                 assert!(err < 1e-12, "{name}: {} = {} vs SymPy's {expected}", e, d.value);
             }
             Method::Quadrature(q) => {
-                assert!(!sympy_exact || name.contains("x^2 sqrt"), "{name}: SymPy has a closed form, rudy used quadrature");
+                assert!(
+                    !sympy_exact || name.contains("x^2 sqrt"),
+                    "{name}: SymPy has a closed form, rudy used quadrature"
+                );
                 assert!(err < 1e-10 && q.error < 1e-10, "{name}: {} vs {expected}", d.value);
             }
         }

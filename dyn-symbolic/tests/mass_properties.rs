@@ -8,6 +8,8 @@
 //! to 0); then the bad input of the issue: a negative density, a
 //! parametrization whose Jacobian vanishes, a singular integrand.
 
+#![allow(clippy::needless_range_loop)]
+
 use dyn_symbolic::prelude::*;
 
 struct Case {
@@ -111,8 +113,7 @@ fn cylinders_solid_thick_walled_and_shell() {
     );
     let side = "m*(3*r1^2 + 3*r2^2 + l^2)/12";
     c.check(&thick, ["0", "0", "0"], [side, side, "m*(r1^2 + r2^2)/2"]);
-    let shell =
-        c.uniform(Extent::Surface, cylindrical(&c.frame, r, t, z), &[(t, 0.into(), two_pi), (z, -half, half)]);
+    let shell = c.uniform(Extent::Surface, cylindrical(&c.frame, r, t, z), &[(t, 0.into(), two_pi), (z, -half, half)]);
     c.check(&shell, ["0", "0", "0"], ["m*(6*r^2 + l^2)/12", "m*(6*r^2 + l^2)/12", "m*r^2"]);
 }
 
@@ -121,8 +122,11 @@ fn sphere_shell_and_hemisphere() {
     let c = case(&["r", "s", "p", "t"]);
     let [_, r, s, p, t] = c.symbols[..] else { unreachable!() };
     let two_pi = Expr::from(2) * pi();
-    let ball =
-        c.uniform(Extent::Solid, spherical(&c.frame, s, p, t), &[(s, 0.into(), r), (p, 0.into(), pi()), (t, 0.into(), two_pi)]);
+    let ball = c.uniform(
+        Extent::Solid,
+        spherical(&c.frame, s, p, t),
+        &[(s, 0.into(), r), (p, 0.into(), pi()), (t, 0.into(), two_pi)],
+    );
     c.check(&ball, ["0", "0", "0"], ["2*m*r^2/5", "2*m*r^2/5", "2*m*r^2/5"]);
     let shell = c.uniform(Extent::Surface, spherical(&c.frame, r, p, t), &[(p, 0.into(), pi()), (t, 0.into(), two_pi)]);
     c.check(&shell, ["0", "0", "0"], ["2*m*r^2/3", "2*m*r^2/3", "2*m*r^2/3"]);
@@ -161,8 +165,15 @@ fn cone_and_block() {
 fn a_negative_density_is_an_error() {
     let c = case(&["x", "l"]);
     let (x, l) = (c.symbols[1], c.symbols[2]);
-    let e = Distribution::new(Extent::Curve, &c.frame, &c.origin, x * c.frame.x(), &[(x, 0.into(), l)], x - l / Expr::from(2))
-        .unwrap_err();
+    let e = Distribution::new(
+        Extent::Curve,
+        &c.frame,
+        &c.origin,
+        x * c.frame.x(),
+        &[(x, 0.into(), l)],
+        x - l / Expr::from(2),
+    )
+    .unwrap_err();
     assert!(e.to_string().starts_with("the density `x - 1/2*l` is negative"), "{e}");
 }
 

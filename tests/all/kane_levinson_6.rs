@@ -36,8 +36,18 @@ fn digits(value: f64, printed: f64) {
 fn exercise_6_6_shifts_are_the_seeds() {
     let s = ex6::exercise_6_6().unwrap();
     let (n, syms) = (&s.frame, [s.mass]);
-    same_dyadic(&s.about_o, [["65*m/3", "6*m", "-12*m"], ["6*m", "325*m/12", "8*m"], ["-12*m", "8*m", "169*m/12"]], n, &syms);
-    same_dyadic(&s.point_about_o, [["20*m", "6*m", "-12*m"], ["6*m", "25*m", "8*m"], ["-12*m", "8*m", "13*m"]], n, &syms);
+    same_dyadic(
+        &s.about_o,
+        [["65*m/3", "6*m", "-12*m"], ["6*m", "325*m/12", "8*m"], ["-12*m", "8*m", "169*m/12"]],
+        n,
+        &syms,
+    );
+    same_dyadic(
+        &s.point_about_o,
+        [["20*m", "6*m", "-12*m"], ["6*m", "25*m", "8*m"], ["-12*m", "8*m", "13*m"]],
+        n,
+        &syms,
+    );
     same_dyadic(&s.central, [["5*m/3", "0", "0"], ["0", "25*m/12", "0"], ["0", "0", "13*m/12"]], n, &syms);
     same_dyadic(&s.point_about_q, [["4*m", "6*m", "0"], ["6*m", "9*m", "0"], ["0", "0", "13*m"]], n, &syms);
     same_dyadic(&s.about_q, [["17*m/3", "6*m", "0"], ["6*m", "133*m/12", "0"], ["0", "0", "169*m/12"]], n, &syms);
@@ -83,7 +93,11 @@ fn exercise_6_10_principal_axes_are_the_seeds() {
     same_dyadic(&p.about_a, [[xx, xy, "0"], [xy, yy, "0"], ["0", "0", zz]], &p.frame, &syms);
     // N.z 90; -1.73073714765796*N.x + N.y 30.0188275011498;
     // 0.57778848819025*N.x + N.y 59.9811724988502
-    let seed = [([0.0, 0.0, 1.0], 90.0), ([-1.73073714765796, 1.0, 0.0], 30.0188275011498), ([0.57778848819025, 1.0, 0.0], 59.9811724988502)];
+    let seed = [
+        ([0.0, 0.0, 1.0], 90.0),
+        ([-1.73073714765796, 1.0, 0.0], 30.0188275011498),
+        ([0.57778848819025, 1.0, 0.0], 59.9811724988502),
+    ];
     for (axis, angle) in seed {
         let found = p.axes.iter().find(|(v, _)| ex6::angle_between(*v, axis) < 1e-9);
         let (_, ours) = found.unwrap_or_else(|| panic!("no principal axis along {axis:?}: {:?}", p.axes));
@@ -105,7 +119,7 @@ fn exercise_6_10_principal_axes_are_the_seeds() {
 
 #[test]
 fn exercise_6_13_central_inertia_is_the_seeds() {
-    let (center, central, k, angle, syms, n) = ex6::exercise_6_13().unwrap();
+    let ex6::Particles { center, central, radius: k, angle, symbols: syms, frame: n } = ex6::exercise_6_13().unwrap();
     assert_eq!(center.to_string(), "1/2*N.x - 3/4*N.y - N.z");
     // I_C-Cs = 75*m/4*(N.x|N.x) + 15*m*(N.y|N.y) + 39*m/4*(N.z|N.z) - 3*m/2*(N.x|N.y)
     //   - 2*m*(N.x|N.z) + 3*m*(N.y|N.z) (and the transposes)

@@ -380,7 +380,7 @@ impl Interp {
             return Ok(Value::Unit);
         }
         if let Some(extent) = super::shapes::extent(&name) {
-            return self.from_shape(c, &name, extent);
+            return self.shaped_body(c, &name, extent);
         }
         let args = self.args(&c.args)?;
         let on = if segs.len() == 1 { On::Function } else { On::Constructor };

@@ -38,10 +38,13 @@ pub fn extent(name: &str) -> Option<Extent> {
 /// The way out when the macro finds no closed form.
 const NUMERIC: &str = " (the macro integrates exactly; at run time `rudy::symbolic::Distribution::properties_at` integrates numerically, and `RigidBody::new` takes the numbers)";
 
+/// `(coordinate, lo, hi)`.
+type Limit = (crate::sym::SymId, crate::sym::Id, crate::sym::Id);
+
 const USAGE: &str = "(frame, mass, origin point, |u, v, w| (position, [(u, lo, hi), (v, lo, hi), (w, lo, hi)]))";
 
 impl Interp {
-    pub(super) fn from_shape(&mut self, c: &syn::ExprCall, name: &str, extent: Extent) -> R<Value> {
+    pub(super) fn shaped_body(&mut self, c: &syn::ExprCall, name: &str, extent: Extent) -> R<Value> {
         let mut args: Vec<&Expr> = c.args.iter().collect();
         let label = match args.first() {
             Some(Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. })) => {
@@ -73,8 +76,12 @@ impl Interp {
         if closure.inputs.len() != count {
             return Err(self.err(
                 &closure.inputs,
-                format!("a {:?}'s matter is spread over {count} coordinates; this closure has {}", extent, closure.inputs.len())
-                    .to_lowercase(),
+                format!(
+                    "a {:?}'s matter is spread over {count} coordinates; this closure has {}",
+                    extent,
+                    closure.inputs.len()
+                )
+                .to_lowercase(),
             ));
         }
         // The coordinates: symbols of their own, bound inside the closure.
@@ -94,8 +101,9 @@ impl Interp {
         let inv = self.math(closure_e, inv)?;
         let density = self.m.arena.mul(mass, inv);
         let weight = self.m.arena.mul(density, element);
-        let (_, center, central) =
-            shape.moments(&mut self.m.arena, weight).map_err(|e| self.err(closure_e, format!("the shape's inertia: {e}{NUMERIC}")))?;
+        let dyn_symbolic::mass::Moments { center, central, .. } = shape
+            .moments(&mut self.m.arena, weight)
+            .map_err(|e| self.err(closure_e, format!("the shape's inertia: {e}{NUMERIC}")))?;
         let r = self.m.vector_in(frame, center);
         let point_name = self.fresh_name("mass_center");
         let point = self.m.locatenew(&point_name, origin, r);
@@ -110,10 +118,7 @@ impl Interp {
     }
 
     /// The closure's position and limits, its inputs bound to fresh symbols.
-    fn shape_body(
-        &mut self,
-        closure: &syn::ExprClosure,
-    ) -> R<(crate::mech::Vector, Vec<(crate::sym::SymId, crate::sym::Id, crate::sym::Id)>)> {
+    fn shape_body(&mut self, closure: &syn::ExprClosure) -> R<(crate::mech::Vector, Vec<Limit>)> {
         let mut coordinates = Vec::new();
         for input in &closure.inputs {
             let syn::Pat::Ident(p) = input else {
@@ -151,7 +156,9 @@ impl Interp {
             let name = c_e.to_token_stream().to_string();
             let Some(&(_, s)) = coordinates.iter().find(|(n, _)| *n == name) else {
                 let known: Vec<&str> = coordinates.iter().map(|(n, _)| n.as_str()).collect();
-                return Err(self.err(c_e, format!("`{name}` is not one of the closure's coordinates ({})", known.join(", "))));
+                return Err(
+                    self.err(c_e, format!("`{name}` is not one of the closure's coordinates ({})", known.join(", ")))
+                );
             };
             if seen.contains(&s) {
                 return Err(self.err(c_e, format!("`{name}` has its limits twice")));
