@@ -104,6 +104,8 @@ pub fn exercise_6_7() -> Result<Gyration, Error> {
 pub struct Plate {
     pub about_a: Dyadic,
     pub moments: [Expr; 3],
+    /// The exact principal directions (not normalized).
+    pub directions: [Vector; 3],
     pub axes: Vec<([f64; 3], f64)>,
     pub symbols: [Expr; 2],
     pub frame: ReferenceFrame,
@@ -142,11 +144,12 @@ pub fn exercise_6_10() -> Result<Plate, Error> {
         .minus(&MassProperties::body(&n, &a, m_c, center, disc))?;
     let about_a = plate.inertia_about(&a)?;
     let moments = principal_moments(&about_a, &n)?;
+    let directions = principal_directions(&about_a, &n)?.map(|(_, v)| v);
     let axes = principal_axes(&about_a, &n, &[(rho, 1.0), (r, 1.0)])?
         .iter()
         .map(|p| (p.components, angle_between([1.0, 0.0, 0.0], p.components)))
         .collect();
-    Ok(Plate { about_a, moments, axes, symbols: [rho, r], frame: n })
+    Ok(Plate { about_a, moments, directions, axes, symbols: [rho, r], frame: n })
 }
 
 /// Exercise 6.13's mass center, central inertia, the smallest central

@@ -113,7 +113,7 @@ pub mod prelude {
         MassProperties,
     };
     #[cfg(feature = "eigen")]
-    pub use crate::mass::{principal_axes, principal_moments, Principal};
+    pub use crate::mass::{principal_axes, principal_directions, principal_moments, Principal};
     pub use crate::matrix::Matrix;
     pub use crate::quadrature::{Estimate, Tolerance};
     pub use crate::roots::{roots_in, Root};

@@ -917,6 +917,75 @@ pub fn principal_moments(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<[Ex
     Ok([moments[0].subs(&back)?, moments[1].subs(&back)?, moments[2].subs(&back)?].map(simplify))
 }
 
+/// [`principal_moments`] with their axes, exactly: for each moment `λ`, a
+/// vector along the null space of `I - λ U` (the cross product of two of its
+/// rows that are not parallel; for a repeated moment, whose rows are all
+/// parallel, two vectors across them), not normalized, in `frame`.
+#[cfg(feature = "eigen")]
+pub fn principal_directions(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<[(Expr, Vector); 3], Error> {
+    let moments = principal_moments(inertia, frame)?;
+    let c = inertia.to_matrix(frame)?;
+    let basis = frame.basis();
+    let vector = |v: [Expr; 3]| -> Vector {
+        let mut out = Vector::zero();
+        for (x, e) in v.iter().zip(&basis) {
+            out = out + *x * e;
+        }
+        out
+    };
+    let cross = |u: [Expr; 3], v: [Expr; 3]| -> [Expr; 3] {
+        [0, 1, 2].map(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            simplify(u[j] * v[k] - u[k] * v[j])
+        })
+    };
+    // Zero when it vanishes at a sample of the symbols: a cross product of
+    // rows that are parallel only through a square root's value does not
+    // simplify to 0.
+    let mut sample: Vec<(Expr, f64)> = Vec::new();
+    for e in c.iter().flatten() {
+        for x in e.free_symbols() {
+            if !sample.iter().any(|s| s.0 == x) {
+                sample.push((x, 1.0 + 0.1 * sample.len() as f64));
+            }
+        }
+    }
+    let scale = c.iter().flatten().map(|e| e.evalf(&sample).map(f64::abs)).sum::<Result<f64, Error>>()?.max(1e-300);
+    let size =
+        |v: &[Expr; 3]| -> f64 { v.iter().map(|x| x.evalf(&sample).map_or(f64::NAN, |y| y * y)).sum::<f64>().sqrt() };
+    let is_zero = |v: &[Expr; 3]| !(size(v) > 1e-9 * scale * scale);
+    let mut out: Vec<(Expr, Vector)> = Vec::new();
+    let mut previous: Option<(Expr, [Expr; 3])> = None;
+    for lambda in moments {
+        let rows: Vec<[Expr; 3]> =
+            (0..3).map(|i| [0, 1, 2].map(|j| if i == j { simplify(c[i][j] - lambda) } else { c[i][j] })).collect();
+        let candidates = [cross(rows[0], rows[1]), cross(rows[1], rows[2]), cross(rows[0], rows[2])];
+        let best = candidates.iter().copied().max_by(|u, v| size(u).total_cmp(&size(v)));
+        let axis = if let Some(v) = best.filter(|v| !is_zero(v)) {
+            v
+        } else {
+            // A repeated moment: every row along one direction r (or none).
+            let r = rows.iter().find(|r| !is_zero(r)).copied();
+            let units = [0, 1, 2].map(|k| [0, 1, 2].map(|j| Expr::from(i64::from(j == k))));
+            match (r, &previous) {
+                (Some(r), Some((p, v))) if simplify(*p - lambda).to_string() == "0" => cross(r, *v),
+                (Some(r), _) => *units
+                    .iter()
+                    .map(|e| cross(r, *e))
+                    .collect::<Vec<_>>()
+                    .iter()
+                    .find(|v| !is_zero(v))
+                    .unwrap_or(&units[0]),
+                (None, _) => units[out.len()],
+            }
+        };
+        previous = Some((lambda, axis));
+        out.push((lambda, vector(axis)));
+    }
+    let [a, b, c] = <[(Expr, Vector); 3]>::try_from(out).map_err(|_| Error::Shape("three principal axes".into()))?;
+    Ok([a, b, c])
+}
+
 /// `id` with the node `from` replaced by `to` everywhere.
 #[cfg(feature = "eigen")]
 fn replace(

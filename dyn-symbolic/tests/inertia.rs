@@ -83,3 +83,38 @@ fn roots_of_cos_and_tan_are_found_and_poles_are_not_roots() {
     assert_eq!(r.len(), 1);
     assert!((r[0].value - 1.0).abs() < 1e-6, "{:?}", r);
 }
+
+#[test]
+fn exact_principal_directions() {
+    let [k] = symbols(["k"]);
+    let n = ReferenceFrame::new("N");
+    let along = |v: &Vector, w: [f64; 3]| {
+        let c = v.to_matrix(&n).unwrap().map(|x| x.evalf(&[(k, 1.3)]).unwrap());
+        let norm = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+        let wn = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+        let dot = (c[0] * w[0] + c[1] * w[1] + c[2] * w[2]) / (norm * wn);
+        assert!((dot.abs() - 1.0).abs() < 1e-12, "{c:?} vs {w:?}");
+    };
+    let i = inertia(&n, [2 * k, 2 * k, 5 * k], [k, 0.into(), 0.into()]);
+    for (moment, axis) in principal_directions(&i, &n).unwrap() {
+        let expected = match moment.to_string().as_str() {
+            "k" => [1.0, -1.0, 0.0],
+            "3*k" => [1.0, 1.0, 0.0],
+            "5*k" => [0.0, 0.0, 1.0],
+            other => panic!("moment {other}"),
+        };
+        along(&axis, expected);
+    }
+    // A repeated moment (a symmetric top, 2k, 2k, 5k): two axes across N.z, orthogonal.
+    let top = inertia(&n, [2 * k, 2 * k, 5 * k], [0.into(), 0.into(), 0.into()]);
+    let d = principal_directions(&top, &n).unwrap();
+    let c: Vec<[f64; 3]> =
+        d.iter().map(|(_, v)| v.to_matrix(&n).unwrap().map(|x| x.evalf(&[(k, 1.0)]).unwrap())).collect();
+    for i in 0..3 {
+        for j in 0..i {
+            let dot: f64 = (0..3).map(|r| c[i][r] * c[j][r]).sum();
+            assert!(dot.abs() < 1e-12, "{c:?}");
+        }
+        assert!(c[i].iter().any(|x| x.abs() > 1e-12), "{c:?}");
+    }
+}

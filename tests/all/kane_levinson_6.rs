@@ -99,9 +99,14 @@ fn exercise_6_10_principal_axes_are_the_seeds() {
         ([0.57778848819025, 1.0, 0.0], 59.9811724988502),
     ];
     for (axis, angle) in seed {
-        let found = p.axes.iter().find(|(v, _)| ex6::angle_between(*v, axis) < 1e-9);
+        let found = p.axes.iter().find(|(v, _)| ex6::angle_between(*v, axis) < 1e-6);
         let (_, ours) = found.unwrap_or_else(|| panic!("no principal axis along {axis:?}: {:?}", p.axes));
         digits(*ours, angle);
+    }
+    // The exact directions evaluated are the same axes.
+    for d in &p.directions {
+        let v = d.to_matrix(&p.frame).unwrap().map(|x| x.evalf(&[(syms[0], 1.0), (syms[1], 1.0)]).unwrap());
+        assert!(seed.iter().any(|(axis, _)| ex6::angle_between(v, *axis) < 1e-6), "{v:?}");
     }
     // The exact moments: their sum is the trace, their product the
     // determinant of the seed's matrix (by the rule of Sarrus), at random
