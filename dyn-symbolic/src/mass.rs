@@ -953,7 +953,8 @@ pub fn principal_directions(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<
     let scale = c.iter().flatten().map(|e| e.evalf(&sample).map(f64::abs)).sum::<Result<f64, Error>>()?.max(1e-300);
     let size =
         |v: &[Expr; 3]| -> f64 { v.iter().map(|x| x.evalf(&sample).map_or(f64::NAN, |y| y * y)).sum::<f64>().sqrt() };
-    let is_zero = |v: &[Expr; 3]| !(size(v) > 1e-9 * scale * scale);
+    // A NaN size (a symbol without a sample) counts as zero.
+    let is_zero = |v: &[Expr; 3]| size(v).partial_cmp(&(1e-9 * scale * scale)) != Some(std::cmp::Ordering::Greater);
     let mut out: Vec<(Expr, Vector)> = Vec::new();
     let mut previous: Option<(Expr, [Expr; 3])> = None;
     for lambda in moments {
