@@ -98,3 +98,17 @@ fn a_bound_may_not_use_an_inner_variable() {
     let e = integrate(&x, &[(x, 0.into(), y), (y, 0.into(), x)]).unwrap_err();
     assert!(e.to_string().contains("depends on `x`"), "{e}");
 }
+
+#[test]
+fn vectors_and_dyadics_integrate_component_by_component() {
+    // ∫_0^1 (x N.x + x^2 N.y) dx = 1/2 N.x + 1/3 N.y; the outer product's
+    // ∫ = [[1/3, 1/4, 0], [1/4, 1/5, 0], [0, 0, 0]].
+    let [x] = symbols(["x"]);
+    let n = ReferenceFrame::new("N");
+    let v = x * n.x() + x * x * n.y();
+    let limits = [(x, 0.into(), 1.into())];
+    assert_eq!(v.integrate(&n, &limits).unwrap().to_string(), "1/2*N.x + 1/3*N.y");
+    let d = v.outer(&v).unwrap().integrate(&n, &limits).unwrap().to_matrix(&n).unwrap();
+    let printed = d.map(|r| r.map(|e| e.to_string()));
+    assert_eq!(printed, [["1/3", "1/4", "0"], ["1/4", "1/5", "0"], ["0", "0", "0"]].map(|r| r.map(String::from)));
+}
