@@ -1,0 +1,662 @@
+//! rudy's compiled models in Python.
+//!
+//! [`python_module!`] turns `model!` models into one Python extension
+//! module, a class per model:
+//!
+//! ```text
+//! rudy_python::python_module!("my_models", [ChaosPendulum, CarvalloWhipple]);
+//! ```
+//!
+//! Each class has, as static methods, PyDy's `generate_ode_function`
+//! conventions and more:
+//! - `rhs(x, t, r, p)` (also `rhs(x, t, p)` for a model without specifieds):
+//!   `p` an array in the model's constant order (`constants`) or a dict by
+//!   name (PyDy's `constants_arg_type`), `r` an array, a callable `r(x, t)`
+//!   or a dict of values or callables by name (`specifieds_arg_type`);
+//!   drops into `scipy.integrate.odeint` (`args=(r, p)`) and `solve_ivp`;
+//! - `mass_matrix_full`, `forcing_full`, `mass_matrix`, `forcing`,
+//!   `jacobian`, `linearize`, `outputs`, `complete_state`, and the names `coordinates`,
+//!   `speeds`, `states`, `constants`, `specifieds`, `output_names`;
+//! - `simulate(x0, times, p, r=None, method="dopri5", rtol=1e-8, atol=1e-8)`:
+//!   rudy's integrators in Rust, returning `(states, outputs)` arrays;
+//! - `simulate_batch(x0s, times, ps, r=None, ...)`: many runs on all cores
+//!   (rayon) with the GIL released, stacked `(runs, times, states)`.
+//!
+//! Bad input is a Python exception naming the problem: `ValueError` for a
+//! shape or a value (NaN in a state, times not increasing), `KeyError` for
+//! a constant missing from a dict, `rudy.SimulationError` (its `t` and
+//! `state` attributes) for a run that fails.
+
+pub use numpy;
+pub use pyo3;
+pub use rayon;
+pub use rudy;
+
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyKeyError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+pyo3::create_exception!(rudy, SimulationError, pyo3::exceptions::PyRuntimeError, "A simulation that stopped: `t` is the time, `state` the quantity at fault.");
+
+/// A float array of `n` entries from any array-like (`what` names it in
+/// errors).
+pub fn vector(obj: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>> {
+    let v = float_array(obj, what)?;
+    let shape = v.shape();
+    if shape.len() != 1 || shape[0] != n {
+        return Err(PyValueError::new_err(format!("{what} must have shape ({n},), not {shape:?}")));
+    }
+    Ok(v.as_slice()?.to_vec())
+}
+
+/// `np.require(obj, float, "CA")`: contiguous and aligned (an array that
+/// Dask unpickled from a network buffer may be neither).
+fn float_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<numpy::PyReadonlyArrayDyn<'py, f64>> {
+    let np = obj.py().import("numpy")?;
+    let a = np
+        .call_method1("require", (obj, np.getattr("float64")?, "CA"))
+        .map_err(|e| PyValueError::new_err(format!("{what} is not an array of numbers: {e}")))?;
+    Ok(a.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()?)
+}
+
+/// A 2-D float array with `columns` columns: its rows.
+pub fn matrix(obj: &Bound<'_, PyAny>, columns: usize, what: &str) -> PyResult<Vec<Vec<f64>>> {
+    let v = float_array(obj, what)?;
+    let shape = v.shape().to_vec();
+    if shape.len() != 2 || shape[1] != columns {
+        return Err(PyValueError::new_err(format!("{what} must have shape (k, {columns}), not {shape:?}")));
+    }
+    let flat = v.as_slice()?;
+    Ok(flat.chunks(columns).map(|c| c.to_vec()).collect())
+}
+
+/// The constants `p`: an array in `names`' order or a dict by name.
+pub fn constants(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
+    if let Ok(d) = p.cast::<PyDict>() {
+        let mut out = Vec::with_capacity(names.len());
+        for n in names {
+            let v = d.get_item(n)?.ok_or_else(|| {
+                PyKeyError::new_err(format!("constant `{n}` is missing from p (the model's constants: {})", names.join(", ")))
+            })?;
+            out.push(v.extract::<f64>().map_err(|_| PyValueError::new_err(format!("constant `{n}` is not a number")))?);
+        }
+        for k in d.keys() {
+            let k: String = k.extract()?;
+            if !names.contains(&k.as_str()) {
+                return Err(PyKeyError::new_err(format!("p has `{k}`, which is not a constant of the model ({})", names.join(", "))));
+            }
+        }
+        return Ok(out);
+    }
+    vector(p, names.len(), "p (the constants)")
+}
+
+/// The specifieds `r` at `(x, t)`: None (no specifieds), an array, a
+/// callable `r(x, t)`, or a dict of numbers or callables by name.
+pub fn specifieds(r: Option<&Bound<'_, PyAny>>, names: &[&str], x: &[f64], t: f64) -> PyResult<Vec<f64>> {
+    let Some(r) = r.filter(|r| !r.is_none()) else {
+        if names.is_empty() {
+            return Ok(Vec::new());
+        }
+        return Err(PyValueError::new_err(format!("the model has specifieds ({}): give r", names.join(", "))));
+    };
+    let py = r.py();
+    let xs = || numpy::PyArray1::from_slice(py, x);
+    if let Ok(d) = r.cast::<PyDict>() {
+        let mut out = Vec::with_capacity(names.len());
+        for n in names {
+            let v = d.get_item(n)?.ok_or_else(|| PyKeyError::new_err(format!("specified `{n}` is missing from r")))?;
+            let v = if v.is_callable() { v.call1((xs(), t))? } else { v };
+            out.push(v.extract::<f64>().map_err(|_| PyValueError::new_err(format!("specified `{n}` is not a number")))?);
+        }
+        return Ok(out);
+    }
+    if r.is_callable() {
+        let v = r.call1((xs(), t))?;
+        return vector(&v, names.len(), "r(x, t)");
+    }
+    vector(r, names.len(), "r (the specifieds)")
+}
+
+/// A state with every entry finite.
+pub fn finite_state(x: &[f64], names: &[&str], what: &str) -> PyResult<()> {
+    match x.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(PyValueError::new_err(format!("{what}: `{}` is {}", names[k], x[k]))),
+        None => Ok(()),
+    }
+}
+
+/// Output times: finite and increasing.
+pub fn times(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let v = float_array(obj, "times")?;
+    if v.shape().len() != 1 || v.shape()[0] == 0 {
+        return Err(PyValueError::new_err(format!("times must be a non-empty 1-D array, not of shape {:?}", v.shape())));
+    }
+    let t = v.as_slice()?.to_vec();
+    if let Some(k) = (1..t.len()).find(|&k| !(t[k] > t[k - 1])) {
+        return Err(PyValueError::new_err(format!("times must increase: times[{k}] = {} after {}", t[k], t[k - 1])));
+    }
+    if let Some(k) = t.iter().position(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(format!("times[{k}] is {}", t[k])));
+    }
+    Ok(t)
+}
+
+/// The integrator named `method` (`"dopri5"`, `"dop853"`, `"radau"`,
+/// `"rk4"` with `h`).
+pub fn method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
+    Ok(match name.to_ascii_lowercase().as_str() {
+        "dopri5" | "rk45" | "dormand_prince" => rudy::Method::DormandPrince,
+        "dop853" => rudy::Method::Dop853,
+        "radau" => rudy::Method::Radau,
+        "rk4" => rudy::Method::Rk4 {
+            h: h.ok_or_else(|| PyValueError::new_err("method 'rk4' needs its step h"))?,
+        },
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown method '{other}': 'dopri5', 'dop853', 'radau' or 'rk4' (with h)"
+            )))
+        }
+    })
+}
+
+/// A failed run as `rudy.SimulationError`, with the time and the quantity.
+pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -> PyErr {
+    use rudy::SimError as S;
+    let (t, state): (Option<f64>, Option<String>) = match &e {
+        S::SingularMassMatrix { t, speed } => (Some(*t), Some(speed.clone())),
+        S::NonFinite { t, state } => (Some(*t), Some(state.clone())),
+        S::StepSizeTooSmall { t, .. } | S::TooManySteps { t, .. } => (Some(*t), None),
+        _ => (None, None),
+    };
+    let text = match run {
+        Some(k) => format!("run {k}: {e}"),
+        None => e.to_string(),
+    };
+    let err = SimulationError::new_err(text);
+    let value = err.value(py);
+    let _ = value.setattr("t", t);
+    let _ = value.setattr("state", state);
+    let _ = value.setattr("run", run);
+    err
+}
+
+/// `(array)` of `rows` x `columns` from a flat vector.
+pub fn array2<'py>(py: Python<'py>, flat: Vec<f64>, rows: usize, columns: usize) -> PyResult<Bound<'py, PyAny>> {
+    let a = numpy::PyArray1::from_vec(py, flat);
+    Ok(a.reshape([rows, columns])?.into_any())
+}
+
+/// `(array)` of `runs` x `rows` x `columns` from a flat vector.
+pub fn array3<'py>(py: Python<'py>, flat: Vec<f64>, shape: [usize; 3]) -> PyResult<Bound<'py, PyAny>> {
+    let a = numpy::PyArray1::from_vec(py, flat);
+    Ok(a.reshape(shape)?.into_any())
+}
+
+/// `rhs(x, t, r, p)` or `rhs(x, t, p)`: the arguments after `t`.
+pub fn rhs_args<'a, 'py>(
+    args: &'a Bound<'py, PyTuple>,
+    has_specifieds: bool,
+) -> PyResult<(Option<Bound<'py, PyAny>>, Bound<'py, PyAny>)> {
+    match args.len() {
+        1 if !has_specifieds => Ok((None, args.get_item(0)?)),
+        2 => Ok((Some(args.get_item(0)?), args.get_item(1)?)),
+        n => Err(PyValueError::new_err(format!(
+            "rhs takes (x, t, r, p){}; got {} arguments after t",
+            if has_specifieds { "" } else { " or (x, t, p)" },
+            n
+        ))),
+    }
+}
+
+/// The module's classes, one per model: see the crate's documentation.
+#[macro_export]
+macro_rules! python_module {
+    ($name:literal, [$($model:ident),* $(,)?]) => {
+        #[allow(non_snake_case)]
+        mod __rudy_bindings {
+            #[allow(unused_imports)]
+            use $crate::pyo3::prelude::*;
+            #[allow(unused_imports)]
+            use $crate::pyo3::types::{PyDictMethods, PyTupleMethods};
+            $( $crate::__binding!($model); )*
+        }
+
+        #[$crate::pyo3::pymodule]
+        #[pyo3(name = $name)]
+        fn __rudy_module(m: &$crate::pyo3::Bound<'_, $crate::pyo3::types::PyModule>) -> $crate::pyo3::PyResult<()> {
+            use $crate::pyo3::types::PyModuleMethods;
+            m.add("SimulationError", m.py().get_type::<$crate::SimulationError>())?;
+            $( m.add_class::<__rudy_bindings::$model>()?; )*
+            Ok(())
+        }
+    };
+}
+
+/// One model's class (see [`python_module!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __binding {
+    ($model:ident) => {
+        #[$crate::pyo3::pyclass(frozen)]
+        pub struct $model;
+
+        #[$crate::pyo3::pymethods]
+        impl $model {
+            #[classattr]
+            fn states() -> Vec<&'static str> {
+                <super::$model as $crate::rudy::Model>::STATE_NAMES.to_vec()
+            }
+            #[classattr]
+            fn coordinates() -> Vec<&'static str> {
+                let n = <super::$model as $crate::rudy::Model>::N_COORDINATES;
+                <super::$model as $crate::rudy::Model>::STATE_NAMES[..n].to_vec()
+            }
+            #[classattr]
+            fn speeds() -> Vec<&'static str> {
+                let n = <super::$model as $crate::rudy::Model>::N_COORDINATES;
+                <super::$model as $crate::rudy::Model>::STATE_NAMES[n..].to_vec()
+            }
+            #[classattr]
+            fn constants() -> Vec<&'static str> {
+                <super::$model as $crate::rudy::Model>::CONSTANT_NAMES.to_vec()
+            }
+            #[classattr]
+            fn specifieds() -> Vec<&'static str> {
+                <super::$model as $crate::rudy::Model>::SPECIFIED_NAMES.to_vec()
+            }
+            #[classattr]
+            fn output_names() -> Vec<&'static str> {
+                <super::$model as $crate::rudy::Model>::OUTPUT_NAMES.to_vec()
+            }
+
+            /// PyDy's `rhs(x, t, r, p)` (or `rhs(x, t, p)` without specifieds).
+            #[staticmethod]
+            #[pyo3(signature = (x, t, *args))]
+            fn rhs<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                t: f64,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                type M = super::$model;
+                let (r, p) = $crate::rhs_args(args, <M as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (x, r, p) = Self::arguments(x, t, r.as_ref(), &p)?;
+                let dx = M::rhs(t, &x, &r, &p).map_err(|e| {
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!(
+                        "the mass matrix is singular at t = {t} (column {})",
+                        e.column
+                    ))
+                })?;
+                Ok($crate::numpy::PyArray1::from_slice(py, &dx))
+            }
+
+            /// `M(x)` of `[q, u]` (PyDy's `mass_matrix_full`).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn mass_matrix_full<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let m = super::$model::mass_matrix_full(&x, &r, &p);
+                let n = x.len();
+                $crate::array2(py, (0..n * n).map(|k| m[(k / n, k % n)]).collect(), n, n)
+            }
+
+            /// `f(x)` of `[q, u]` (PyDy's `forcing_full`).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn forcing_full<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let f = super::$model::forcing_full(&x, &r, &p);
+                Ok($crate::numpy::PyArray1::from_slice(py, f.as_slice()))
+            }
+
+            /// `M` of the speeds (PyDy's `mass_matrix`).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn mass_matrix<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let m = super::$model::mass_matrix(&x, &r, &p);
+                let (rows, cols) = m.shape();
+                $crate::array2(py, (0..rows * cols).map(|k| m[(k / cols, k % cols)]).collect(), rows, cols)
+            }
+
+            /// `f` of the speeds (PyDy's `forcing`).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn forcing<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let f = super::$model::forcing(&x, &r, &p);
+                Ok($crate::numpy::PyArray1::from_slice(py, f.as_slice()))
+            }
+
+            /// The exact Jacobian `d rhs / dx` at `(x, t)`.
+            #[staticmethod]
+            #[pyo3(signature = (x, t, p, r = None))]
+            fn jacobian<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                t: f64,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                use $crate::rudy::{Model, StateVector};
+                type M = super::$model;
+                let (x, r, p) = Self::arguments(x, t, r, &p)?;
+                let mut jac = <<M as Model>::StateVector as StateVector>::zero_matrix();
+                let exact = super::$model.jacobian(t, &x, &r, &p, &mut jac).map_err(|e| {
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the mass matrix is singular at t = {t} (column {})", e.column))
+                })?;
+                if !exact {
+                    return Err($crate::pyo3::exceptions::PyValueError::new_err("this model has no exact Jacobian (#[no_jacobian])"));
+                }
+                let n = x.len();
+                $crate::array2(py, jac.iter().flat_map(|row| row.iter().copied()).collect(), n, n)
+            }
+
+            /// `(A, B)` of the linearization at `x` (`x' = A dx + B dr`).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn linearize<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let (a, b) = super::$model::linearize(&x, &r, &p)
+                    .map_err(|e| $crate::pyo3::exceptions::PyValueError::new_err(format!("no linearization at x: {e:?}")))?;
+                let flat = |m: &dyn Fn(usize, usize) -> f64, rows: usize, cols: usize| -> Vec<f64> {
+                    (0..rows * cols).map(|k| m(k / cols, k % cols)).collect()
+                };
+                let (ar, ac) = a.shape();
+                let (br, bc) = b.shape();
+                Ok((
+                    $crate::array2(py, flat(&|i, j| a[(i, j)], ar, ac), ar, ac)?,
+                    $crate::array2(py, flat(&|i, j| b[(i, j)], br, bc), br, bc)?,
+                ))
+            }
+
+            /// `x` completed on the constraint manifold: its dependent
+            /// coordinates by Newton's method from their values in `x`, its
+            /// dependent speeds from the velocity constraints (`x` itself for
+            /// a model without constraints).
+            #[staticmethod]
+            #[pyo3(signature = (x, p, r = None))]
+            fn complete_state<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                use $crate::rudy::Model;
+                let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
+                let done = super::$model.complete_state(&x, &r, &p).map_err(|e| {
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the constraints have no solution near x: {e:?}"))
+                })?;
+                Ok($crate::numpy::PyArray1::from_slice(py, &done))
+            }
+
+            /// The declared outputs at `(x, t)`.
+            #[staticmethod]
+            #[pyo3(signature = (x, t, p, r = None))]
+            fn outputs<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                t: f64,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                use $crate::rudy::Model;
+                let (x, r, p) = Self::arguments(x, t, r, p)?;
+                let y = super::$model.outputs(t, &x, &r, &p);
+                Ok($crate::numpy::PyArray1::from_slice(py, &y))
+            }
+
+            /// rudy's integrator in Rust from `x0` over `times`: `(states,
+            /// outputs)`, of shapes `(len(times), states)` and `(len(times),
+            /// outputs)`. `r` constant (an array or dict) or a callable
+            /// `r(x, t)`.
+            #[staticmethod]
+            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000))]
+            #[allow(clippy::too_many_arguments)]
+            fn simulate<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x0: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                times: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                method: &str,
+                rtol: f64,
+                atol: f64,
+                h: Option<f64>,
+                max_steps: u64,
+            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                use $crate::rudy::Model;
+                type M = super::$model;
+                let times = $crate::times(times)?;
+                let method = $crate::method(method, h)?;
+                let (x0, r0, p) = Self::arguments(x0, times[0], r, p)?;
+                let callable = r.filter(|r| r.is_callable() || r.cast::<$crate::pyo3::types::PyDict>().is_ok_and(|d| d.values().iter().any(|v| v.is_callable())));
+                let build = || {
+                    $crate::rudy::Simulation::with_specifieds(super::$model, p, x0.into(), r0)
+                        .times(times.clone())
+                        .method(method)
+                        .tolerances(rtol, atol)
+                        .max_steps(max_steps)
+                };
+                let traj = {
+                    match callable {
+                        None => py.detach(|| build().run()),
+                        Some(f) => {
+                            let sim = build();
+                            // A Python r(x, t) is called with the GIL held; its
+                            // error stops the run and is raised.
+                            let failure: std::cell::RefCell<Option<$crate::pyo3::PyErr>> = Default::default();
+                            let names = <M as Model>::SPECIFIED_NAMES;
+                            let run = sim
+                                .specifieds_fn(|t, x| {
+                                    let xs: [f64; <M as Model>::N_STATES] = (*x).into();
+                                    match $crate::specifieds(Some(f), names, &xs, t) {
+                                        Ok(v) => {
+                                            let mut a = [0.0; <M as Model>::N_SPECIFIEDS];
+                                            a.copy_from_slice(&v);
+                                            a.into()
+                                        }
+                                        Err(e) => {
+                                            failure.borrow_mut().get_or_insert(e);
+                                            [f64::NAN; <M as Model>::N_SPECIFIEDS].into()
+                                        }
+                                    }
+                                })
+                                .run();
+                            if let Some(e) = failure.into_inner() {
+                                return Err(e);
+                            }
+                            run
+                        }
+                    }
+                };
+                let traj = traj.map_err(|e| $crate::simulation_error(py, e, None))?;
+                Self::arrays(py, &[traj])
+                    .and_then(|(s, o)| Ok((s.call_method1("reshape", ((times.len(), <M as Model>::N_STATES),))?, o.call_method1("reshape", ((times.len(), <M as Model>::OUTPUT_NAMES.len()),))?)))
+            }
+
+            /// `simulate` for each row of `x0s` (and of `ps`, or one `p` for
+            /// all), in parallel on all cores with the GIL released:
+            /// `(states, outputs)` of shapes `(runs, len(times), states)` and
+            /// `(runs, len(times), outputs)`, equal to the serial runs bit for
+            /// bit. `r` constant (an array or dict), for all runs.
+            #[staticmethod]
+            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000))]
+            #[allow(clippy::too_many_arguments)]
+            fn simulate_batch<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x0s: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                times: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                ps: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                method: &str,
+                rtol: f64,
+                atol: f64,
+                h: Option<f64>,
+                max_steps: u64,
+            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                use $crate::rayon::prelude::*;
+                use $crate::rudy::Model;
+                type M = super::$model;
+                let n = <M as Model>::N_STATES;
+                let times = $crate::times(times)?;
+                let method = $crate::method(method, h)?;
+                let x0s = $crate::matrix(x0s, n, "x0s (one initial state per row)")?;
+                let names = <M as Model>::CONSTANT_NAMES;
+                let ps: Vec<Vec<f64>> = match $crate::matrix(ps, names.len(), "ps") {
+                    Ok(rows) => rows,
+                    Err(_) => vec![$crate::constants(ps, names)?; x0s.len()],
+                };
+                if ps.len() != x0s.len() {
+                    return Err($crate::pyo3::exceptions::PyValueError::new_err(format!(
+                        "{} initial states and {} constant sets: give one p per run (or one for all)",
+                        x0s.len(),
+                        ps.len()
+                    )));
+                }
+                for (k, x) in x0s.iter().enumerate() {
+                    $crate::finite_state(x, <M as Model>::STATE_NAMES, &format!("x0s[{k}]"))?;
+                }
+                if r.is_some_and(|r| r.is_callable()) {
+                    return Err($crate::pyo3::exceptions::PyValueError::new_err(
+                        "simulate_batch takes constant specifieds (an array or dict); a callable r needs simulate",
+                    ));
+                }
+                let r0 = $crate::specifieds(r, <M as Model>::SPECIFIED_NAMES, &x0s.first().cloned().unwrap_or_default(), times[0])?;
+                let mut r_array = [0.0; <M as Model>::N_SPECIFIEDS];
+                r_array.copy_from_slice(&r0);
+                let runs: Vec<Result<_, (usize, $crate::rudy::SimError)>> = py.detach(|| {
+                    x0s.par_iter()
+                        .zip(ps.par_iter())
+                        .enumerate()
+                        .map(|(k, (x, p))| {
+                            let mut xa = [0.0; <M as Model>::N_STATES];
+                            xa.copy_from_slice(x);
+                            let mut pa = [0.0; <M as Model>::N_CONSTANTS];
+                            pa.copy_from_slice(p);
+                            $crate::rudy::Simulation::with_specifieds(
+                                super::$model,
+                                <<M as Model>::Constants>::from_array(&pa),
+                                xa.into(),
+                                r_array.into(),
+                            )
+                            .times(times.clone())
+                            .method(method)
+                            .tolerances(rtol, atol)
+                            .max_steps(max_steps)
+                            .run()
+                            .map_err(|e| (k, e))
+                        })
+                        .collect()
+                });
+                let mut trajectories = Vec::with_capacity(runs.len());
+                for run in runs {
+                    trajectories.push(run.map_err(|(k, e)| $crate::simulation_error(py, e, Some(k)))?);
+                }
+                let runs = trajectories.len();
+                let (s, o) = Self::arrays(py, &trajectories)?;
+                Ok((
+                    s.call_method1("reshape", ((runs, times.len(), n),))?,
+                    o.call_method1("reshape", ((runs, times.len(), <M as Model>::OUTPUT_NAMES.len()),))?,
+                ))
+            }
+        }
+
+        impl $model {
+            /// `(x, r, p)` typed, from Python's arguments.
+            #[allow(clippy::type_complexity)]
+            fn arguments(
+                x: &$crate::pyo3::Bound<'_, $crate::pyo3::PyAny>,
+                t: f64,
+                r: Option<&$crate::pyo3::Bound<'_, $crate::pyo3::PyAny>>,
+                p: &$crate::pyo3::Bound<'_, $crate::pyo3::PyAny>,
+            ) -> $crate::pyo3::PyResult<(
+                [f64; <super::$model as $crate::rudy::Model>::N_STATES],
+                <super::$model as $crate::rudy::Model>::Specifieds,
+                <super::$model as $crate::rudy::Model>::Constants,
+            )> {
+                use $crate::rudy::Model;
+                type M = super::$model;
+                let names = <M as Model>::STATE_NAMES;
+                let xv = $crate::vector(x, <M as Model>::N_STATES, "x (the state)")?;
+                $crate::finite_state(&xv, names, "x")?;
+                let mut xa = [0.0; <M as Model>::N_STATES];
+                xa.copy_from_slice(&xv);
+                let pv = $crate::constants(p, <M as Model>::CONSTANT_NAMES)?;
+                let mut pa = [0.0; <M as Model>::N_CONSTANTS];
+                pa.copy_from_slice(&pv);
+                let rv = $crate::specifieds(r, <M as Model>::SPECIFIED_NAMES, &xv, t)?;
+                let mut ra = [0.0; <M as Model>::N_SPECIFIEDS];
+                ra.copy_from_slice(&rv);
+                Ok((xa, ra.into(), <<M as Model>::Constants>::from_array(&pa)))
+            }
+
+            /// The trajectories' states and outputs, flat, as two arrays.
+            fn arrays<'py>(
+                py: $crate::pyo3::Python<'py>,
+                trajectories: &[$crate::rudy::Trajectory<super::$model>],
+            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                let mut states = Vec::new();
+                let mut outputs = Vec::new();
+                for t in trajectories {
+                    for s in t.states() {
+                        states.extend_from_slice(&s[..]);
+                    }
+                    for o in t.outputs() {
+                        outputs.extend_from_slice(&o[..]);
+                    }
+                }
+                Ok((
+                    $crate::numpy::PyArray1::from_vec(py, states).into_any(),
+                    $crate::numpy::PyArray1::from_vec(py, outputs).into_any(),
+                ))
+            }
+        }
+    };
+}
+
+#[allow(dead_code, clippy::all)]
+#[path = "../../examples/chaos_pendulum.rs"]
+mod chaos;
+#[allow(dead_code, clippy::all)]
+#[macro_use]
+#[path = "../../examples/carvallo_whipple.rs"]
+mod bicycle;
+
+rudy::n_link_pendulum_on_cart!(
+    /// PyDy's `n_link_pendulum_on_cart(10)` (the benchmark's pend10).
+    pub struct Pend10,
+    10
+);
+
+use bicycle::CarvalloWhipple;
+use chaos::ChaosPendulum;
+
+python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10]);
