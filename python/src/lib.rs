@@ -37,7 +37,12 @@ use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-pyo3::create_exception!(rudy, SimulationError, pyo3::exceptions::PyRuntimeError, "A simulation that stopped: `t` is the time, `state` the quantity at fault.");
+pyo3::create_exception!(
+    rudy,
+    SimulationError,
+    pyo3::exceptions::PyRuntimeError,
+    "A simulation that stopped: `t` is the time, `state` the quantity at fault."
+);
 
 /// A float array of `n` entries from any array-like (`what` names it in
 /// errors).
@@ -57,7 +62,7 @@ fn float_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<numpy::PyRe
     let a = np
         .call_method1("require", (obj, np.getattr("float64")?, "CA"))
         .map_err(|e| PyValueError::new_err(format!("{what} is not an array of numbers: {e}")))?;
-    Ok(a.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()?)
+    a.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()
 }
 
 /// A 2-D float array with `columns` columns: its rows.
@@ -77,14 +82,20 @@ pub fn constants(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
         let mut out = Vec::with_capacity(names.len());
         for n in names {
             let v = d.get_item(n)?.ok_or_else(|| {
-                PyKeyError::new_err(format!("constant `{n}` is missing from p (the model's constants: {})", names.join(", ")))
+                PyKeyError::new_err(format!(
+                    "constant `{n}` is missing from p (the model's constants: {})",
+                    names.join(", ")
+                ))
             })?;
             out.push(v.extract::<f64>().map_err(|_| PyValueError::new_err(format!("constant `{n}` is not a number")))?);
         }
         for k in d.keys() {
             let k: String = k.extract()?;
             if !names.contains(&k.as_str()) {
-                return Err(PyKeyError::new_err(format!("p has `{k}`, which is not a constant of the model ({})", names.join(", "))));
+                return Err(PyKeyError::new_err(format!(
+                    "p has `{k}`, which is not a constant of the model ({})",
+                    names.join(", ")
+                )));
             }
         }
         return Ok(out);
@@ -108,7 +119,9 @@ pub fn specifieds(r: Option<&Bound<'_, PyAny>>, names: &[&str], x: &[f64], t: f6
         for n in names {
             let v = d.get_item(n)?.ok_or_else(|| PyKeyError::new_err(format!("specified `{n}` is missing from r")))?;
             let v = if v.is_callable() { v.call1((xs(), t))? } else { v };
-            out.push(v.extract::<f64>().map_err(|_| PyValueError::new_err(format!("specified `{n}` is not a number")))?);
+            out.push(
+                v.extract::<f64>().map_err(|_| PyValueError::new_err(format!("specified `{n}` is not a number")))?,
+            );
         }
         return Ok(out);
     }
@@ -131,14 +144,18 @@ pub fn finite_state(x: &[f64], names: &[&str], what: &str) -> PyResult<()> {
 pub fn times(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     let v = float_array(obj, "times")?;
     if v.shape().len() != 1 || v.shape()[0] == 0 {
-        return Err(PyValueError::new_err(format!("times must be a non-empty 1-D array, not of shape {:?}", v.shape())));
+        return Err(PyValueError::new_err(format!(
+            "times must be a non-empty 1-D array, not of shape {:?}",
+            v.shape()
+        )));
     }
     let t = v.as_slice()?.to_vec();
-    if let Some(k) = (1..t.len()).find(|&k| !(t[k] > t[k - 1])) {
-        return Err(PyValueError::new_err(format!("times must increase: times[{k}] = {} after {}", t[k], t[k - 1])));
-    }
+    // NaN compares false: checked first, then the order.
     if let Some(k) = t.iter().position(|v| !v.is_finite()) {
         return Err(PyValueError::new_err(format!("times[{k}] is {}", t[k])));
+    }
+    if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
+        return Err(PyValueError::new_err(format!("times must increase: times[{k}] = {} after {}", t[k], t[k - 1])));
     }
     Ok(t)
 }
@@ -150,9 +167,7 @@ pub fn method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
         "dopri5" | "rk45" | "dormand_prince" => rudy::Method::DormandPrince,
         "dop853" => rudy::Method::Dop853,
         "radau" => rudy::Method::Radau,
-        "rk4" => rudy::Method::Rk4 {
-            h: h.ok_or_else(|| PyValueError::new_err("method 'rk4' needs its step h"))?,
-        },
+        "rk4" => rudy::Method::Rk4 { h: h.ok_or_else(|| PyValueError::new_err("method 'rk4' needs its step h"))? },
         other => {
             return Err(PyValueError::new_err(format!(
                 "unknown method '{other}': 'dopri5', 'dop853', 'radau' or 'rk4' (with h)"
@@ -195,8 +210,8 @@ pub fn array3<'py>(py: Python<'py>, flat: Vec<f64>, shape: [usize; 3]) -> PyResu
 }
 
 /// `rhs(x, t, r, p)` or `rhs(x, t, p)`: the arguments after `t`.
-pub fn rhs_args<'a, 'py>(
-    args: &'a Bound<'py, PyTuple>,
+pub fn rhs_args<'py>(
+    args: &Bound<'py, PyTuple>,
     has_specifieds: bool,
 ) -> PyResult<(Option<Bound<'py, PyAny>>, Bound<'py, PyAny>)> {
     match args.len() {
