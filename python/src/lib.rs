@@ -58,11 +58,30 @@ pub fn vector(obj: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>
 /// `np.require(obj, float, "CA")`: contiguous and aligned (an array that
 /// Dask unpickled from a network buffer may be neither).
 fn float_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<numpy::PyReadonlyArrayDyn<'py, f64>> {
-    let np = obj.py().import("numpy")?;
-    let a = np
-        .call_method1("require", (obj, np.getattr("float64")?, "CA"))
+    // The common case first (odeint's x, an array p): a float64 array that
+    // is contiguous and aligned needs no conversion (a call into NumPy costs
+    // microseconds, the check nanoseconds).
+    if let Ok(a) = obj.cast::<numpy::PyArrayDyn<f64>>() {
+        if a.is_c_contiguous() && aligned(a) {
+            if let Ok(r) = a.try_readonly() {
+                return Ok(r);
+            }
+        }
+    }
+    static REQUIRE: pyo3::sync::PyOnceLock<Py<PyAny>> = pyo3::sync::PyOnceLock::new();
+    let py = obj.py();
+    let require = REQUIRE
+        .get_or_try_init(py, || -> PyResult<Py<PyAny>> { Ok(py.import("numpy")?.getattr("require")?.unbind()) })?;
+    let a = require
+        .bind(py)
+        .call1((obj, "float64", "CA"))
         .map_err(|e| PyValueError::new_err(format!("{what} is not an array of numbers: {e}")))?;
     a.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()
+}
+
+/// Whether the array's data is aligned for `f64` (an unpickled one may not be).
+fn aligned(a: &Bound<'_, numpy::PyArrayDyn<f64>>) -> bool {
+    (a.data() as usize).is_multiple_of(std::mem::align_of::<f64>())
 }
 
 /// A 2-D float array with `columns` columns: its rows.
