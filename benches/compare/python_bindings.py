@@ -45,7 +45,7 @@ def builders():
     return m
 
 
-def median_time(f, repeat=5):
+def median_time(f, repeat=9):
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
@@ -165,6 +165,9 @@ def main():
         # default method and DOP853.
         t_sim = median_time(lambda: model.simulate(x0, times, p_rudy, r, rtol=1.49012e-8, atol=1.49012e-8))
         t_853 = median_time(lambda: model.simulate(x0, times, p_rudy, r, method="dop853", rtol=1.49012e-8, atol=1.49012e-8))
+        # Without the projection onto the constraints (PyDy does none).
+        t_free = median_time(lambda: model.simulate(x0, times, p_rudy, r, method="dop853", rtol=1.49012e-8,
+                                                    atol=1.49012e-8, project=False))
         t_sys = median_time(system.integrate, repeat=3)
         rows.append((name, t_rudy, n_rudy[0], t_pydy, n_pydy[0], per, t_sim, t_sys))
         print(f"{name}: odeint rudy {t_rudy * 1e3:.2f} ms ({n_rudy[0]} calls, {t_rudy / n_rudy[0] * 1e6:.2f} us/call), "
@@ -172,8 +175,8 @@ def main():
               f"ratio {t_pydy / t_rudy:.2f}x")
         print(f"  per call from Python: rudy {per['rudy'] * 1e6:.3f} us, PyDy Cython {per['pydy'] * 1e6:.3f} us, "
               f"Python no-op {per['noop'] * 1e6:.3f} us; rudy's overhead over the no-op {(per['rudy'] - per['noop']) * 1e6:.3f} us")
-        print(f"  simulate (Rust) {t_sim * 1e3:.3f} ms (dop853 {t_853 * 1e3:.3f} ms), System.integrate (Cython) "
-              f"{t_sys * 1e3:.2f} ms: {t_sys / t_sim:.0f}x ({t_sys / t_853:.0f}x)")
+        print(f"  simulate (Rust) {t_sim * 1e3:.3f} ms (dop853 {t_853 * 1e3:.3f} ms, unprojected {t_free * 1e3:.3f} ms), "
+              f"System.integrate (Cython) {t_sys * 1e3:.2f} ms: {t_sys / t_sim:.0f}x ({t_sys / t_853:.0f}x, {t_sys / t_free:.0f}x)")
 
     # simulate_batch on 1 and 2 cores, a process each (rayon's pool is global).
     code = ("import numpy as np, rudy, time\n"

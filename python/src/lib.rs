@@ -470,9 +470,11 @@ macro_rules! __binding {
             /// rudy's integrator in Rust from `x0` over `times`: `(states,
             /// outputs)`, of shapes `(len(times), states)` and `(len(times),
             /// outputs)`. `r` constant (an array or dict) or a callable
-            /// `r(x, t)`.
+            /// `r(x, t)`. `project`: a constrained model's state completed on
+            /// its constraints after every step (rudy's default; PyDy does
+            /// not, and drifts).
             #[staticmethod]
-            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000))]
+            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true))]
             #[allow(clippy::too_many_arguments)]
             fn simulate<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -485,6 +487,7 @@ macro_rules! __binding {
                 atol: f64,
                 h: Option<f64>,
                 max_steps: u64,
+                project: bool,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
                 use $crate::rudy::Model;
                 type M = super::$model;
@@ -498,6 +501,7 @@ macro_rules! __binding {
                         .method(method)
                         .tolerances(rtol, atol)
                         .max_steps(max_steps)
+                        .complete_state_each_step(project)
                 };
                 let traj = {
                     match callable {
@@ -542,7 +546,7 @@ macro_rules! __binding {
             /// `(runs, len(times), outputs)`, equal to the serial runs bit for
             /// bit. `r` constant (an array or dict), for all runs.
             #[staticmethod]
-            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000))]
+            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true))]
             #[allow(clippy::too_many_arguments)]
             fn simulate_batch<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -555,6 +559,7 @@ macro_rules! __binding {
                 atol: f64,
                 h: Option<f64>,
                 max_steps: u64,
+                project: bool,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
                 use $crate::rayon::prelude::*;
                 use $crate::rudy::Model;
@@ -605,6 +610,7 @@ macro_rules! __binding {
                             .method(method)
                             .tolerances(rtol, atol)
                             .max_steps(max_steps)
+                            .complete_state_each_step(project)
                             .run()
                             .map_err(|e| (k, e))
                         })

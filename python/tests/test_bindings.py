@@ -188,3 +188,28 @@ def test_bad_input_is_a_python_exception():
     # A failing r(x, t) is raised as itself.
     with pytest.raises(ZeroDivisionError):
         rudy.Pend10.simulate(np.zeros(22), times, dict.fromkeys(rudy.Pend10.constants, 1.0), r=lambda x, t: 1 / 0)
+
+
+def central_differences(f, x, h=1e-6):
+    cols = []
+    for k in range(len(x)):
+        e = np.zeros(len(x))
+        e[k] = h
+        cols.append((f(x + e) - f(x - e)) / (2 * h))
+    return np.column_stack(cols)
+
+
+def test_jacobian_and_linearization_against_finite_differences():
+    p, _, _, _ = chaos_reference_run()
+    x = np.array([0.3, -0.2, 0.5, 0.1])
+    jac = rudy.ChaosPendulum.jacobian(x, 0.0, p)
+    np.testing.assert_allclose(jac, central_differences(lambda y: rudy.ChaosPendulum.rhs(y, 0.0, p), x), rtol=1e-6, atol=1e-7)
+    # pend10 hanging at rest: A = d rhs/dx, B = d rhs/dF.
+    P = rudy.Pend10
+    pp = {n: (9.81 if n == "g" else 1.0 if n.startswith("m") else 0.5) for n in P.constants}
+    x0 = np.zeros(22)
+    x0[1:11] = 0.05
+    a, b = P.linearize(x0, pp, [0.0])
+    np.testing.assert_allclose(a, central_differences(lambda y: P.rhs(y, 0.0, [0.0], pp), x0), rtol=1e-6, atol=1e-6)
+    db = (P.rhs(x0, 0.0, [1e-6], pp) - P.rhs(x0, 0.0, [-1e-6], pp)) / 2e-6
+    np.testing.assert_allclose(b[:, 0], db, rtol=1e-6, atol=1e-6)
