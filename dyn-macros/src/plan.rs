@@ -62,6 +62,9 @@ pub enum Source {
     Acceleration(usize),
     /// A constraint multiplier (an input of the constrained Jacobian).
     Multiplier(usize),
+    /// Entry `k` of the state derivative `x'` (an input of the outputs:
+    /// accelerations, `u.dt()`), from the same solve as `rhs`.
+    Rate(usize),
     Time,
 }
 
@@ -241,6 +244,8 @@ pub struct JacobianPlan {
 
 pub struct Outputs {
     pub program: Program,
+    /// Whether an output reads the state derivative (an acceleration).
+    pub rates: bool,
 }
 
 /// One visual, as `VISUALS` lists it.
@@ -491,7 +496,7 @@ pub fn plan(
     // dependent state (Kane's method checked the counts).
     let dependent_count = layout.dependent_states().len();
     let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
-    let sources = sources(m, &eqs, jacobian.as_ref(), &layout.specifieds);
+    let mut sources = sources(m, &eqs, jacobian.as_ref(), &layout.specifieds);
     // Masses that are specified inputs (a rocket's propellant): `rhs`
     // checks them positive.
     let mut variable_masses: Vec<usize> = m
@@ -519,7 +524,7 @@ pub fn plan(
             path: v.path.clone(),
         })
         .collect();
-    let outputs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    let (outputs, output_rates) = output_roots(m, &eqs.qdot, &mut sources);
 
     let mut s = Scheduler {
         arena: std::mem::take(&mut m.arena),
@@ -577,7 +582,7 @@ pub fn plan(
         _ => None,
     };
     let constraints = s.constraints(&eqs, reduction);
-    let outputs = Outputs { program: s.program(&outputs) };
+    let outputs = Outputs { program: s.program(&outputs), rates: output_rates };
     let visuals = Visuals {
         infos,
         poses: s.program(&pose_rows.iter().flatten().copied().collect::<Vec<_>>()),
@@ -747,6 +752,47 @@ fn sources(
         }
     }
     sources
+}
+
+/// The outputs' expressions with every coordinate and speed rate (`q'`,
+/// `u'`: accelerations) replaced by a symbol of its own that reads the state
+/// derivative (`Source::Rate`): the speed rates' own symbols are the
+/// Jacobian's solved accelerations, a different input.
+fn output_roots(m: &mut Mechanics, qdot: &[Id], sources: &mut FxMap<SymId, Source>) -> (Vec<Id>, bool) {
+    let mut exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    // A velocity written with q' (an orientation's rate) differentiates to
+    // q'': the derivative of the kinematics, q'' = d(qdot(q, u))/dt, in u'.
+    if qdot.len() == m.coordinates.len() {
+        let one = m.arena.one;
+        let along: Vec<(SymId, Id)> = m
+            .coordinates
+            .iter()
+            .zip(qdot)
+            .map(|(&q, &qd)| (q, qd))
+            .chain(m.speeds.iter().zip(&m.speed_rates).map(|(&u, &ud)| (u, m.arena.sym(ud))))
+            .chain(std::iter::once((m.time, one)))
+            .collect();
+        let mut d = crate::sym::Derivation::along(&m.arena, along);
+        let accels: Vec<(SymId, Id)> = m
+            .coordinate_accels
+            .iter()
+            .zip(qdot)
+            .map(|(&a, &qd)| (a, d.apply(&mut m.arena, qd).unwrap_or(qd)))
+            .collect();
+        let mut subs = crate::sym::Substitution::new(accels);
+        exprs = exprs.into_iter().map(|x| subs.apply(&mut m.arena, x).unwrap_or(x)).collect();
+    }
+    let rates: Vec<SymId> = m.coordinate_rates.iter().chain(&m.speed_rates).copied().collect();
+    let mut map = Vec::with_capacity(rates.len());
+    for (k, &rate) in rates.iter().enumerate() {
+        let name = format!("{}_rate", m.arena.symbol_name(rate));
+        let s = m.arena.new_symbol(&name);
+        sources.insert(s, Source::Rate(k));
+        map.push((rate, m.arena.sym(s)));
+    }
+    let uses = exprs.iter().any(|&x| rates.iter().any(|&r| m.arena.depends_on(x, r)));
+    let mut subs = crate::sym::Substitution::new(map);
+    (exprs.into_iter().map(|x| subs.apply(&mut m.arena, x).unwrap_or(x)).collect(), uses)
 }
 
 /// The declared constants and specified inputs that no equation,
@@ -925,7 +971,7 @@ impl ModelPlan {
                 dependent_rates: Program::empty(),
             },
             jacobian,
-            outputs: Outputs { program: Program::empty() },
+            outputs: Outputs { program: Program::empty(), rates: false },
             visuals: Visuals {
                 infos: Vec::new(),
                 poses: Program::empty(),

@@ -6,6 +6,7 @@ mod models;
 #[path = "../support/reference.rs"]
 mod reference;
 
+mod accelerations;
 mod bicycle;
 mod bicycle_linear;
 mod closed_form;

@@ -140,6 +140,7 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Frame, "orient_explicit", &[], "the parent frame and a 3x3 array", orient),
     b(On::Frame, "set_ang_vel", &[2], "(frame, angular velocity)", set_ang_vel),
     b(On::Frame, "ang_vel_in", &[1], A_FRAME, ang_vel_in),
+    b(On::Frame, "ang_acc_in", &[1], A_FRAME, ang_acc_in),
     b(On::Point, "locatenew", &[1], "one argument (the position vector)", locatenew),
     b(On::Point, "set_pos", &[2], "(point, position vector)", set_pos),
     b(On::Point, "pos_from", &[1], "one argument (a point)", pos_from),
@@ -147,6 +148,9 @@ pub static BUILTINS: &[Builtin] = &[
     b(On::Point, "vel", &[1], A_FRAME, vel),
     b(On::Point, "v2pt_theory", &[3], THEORY, theory),
     b(On::Point, "v1pt_theory", &[3], THEORY, theory),
+    b(On::Point, "acc", &[1], A_FRAME, acc),
+    b(On::Point, "a2pt_theory", &[3], THEORY, acc_theory),
+    b(On::Point, "a1pt_theory", &[3], THEORY, acc_theory),
     b(On::Vector, "dot", &[1], A_VECTOR, vector_method),
     b(On::Vector, "cross", &[1], A_VECTOR, vector_method),
     b(On::Vector, "magnitude", &[0], NONE, vector_method),
@@ -762,6 +766,62 @@ fn theory(it: &mut Interp, c: &Call) -> R<Value> {
         it.m.v1pt_theory(p, other, out, body)
     };
     Ok(Value::Vector(it.mech(&c.at, r)?))
+}
+
+/// `A.ang_acc_in(N)`: the time derivative in `N` of `A`'s angular
+/// velocity there. In `outputs { .. }` its speed rates are the solved ones.
+fn ang_acc_in(it: &mut Interp, c: &Call) -> R<Value> {
+    let f = receiver_frame(c)?;
+    let other = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let w = it.m.ang_vel_in(f, other);
+    let w = it.mech(&c.at, w)?;
+    let a = it.m.vector_dt(&w, other);
+    Ok(Value::Vector(it.mech(&c.at, a)?))
+}
+
+/// `P.acc(N)`: the time derivative in `N` of `P`'s velocity there (SymPy's
+/// `acc` when none was set).
+fn acc(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
+    let v = it.m.vel(p, f);
+    let v = it.mech(&c.at, v)?;
+    let a = it.m.vector_dt(&v, f);
+    Ok(Value::Vector(it.mech(&c.at, a)?))
+}
+
+/// `P.a2pt_theory(O, N, B)`: `a_O + alpha x r + w x (w x r)` (both points
+/// fixed in `B`); `a1pt_theory` adds `a_P/B + 2 w x v_P/B` (`P` moving in `B`).
+fn acc_theory(it: &mut Interp, c: &Call) -> R<Value> {
+    let p = receiver_point(c)?;
+    let other = it.point(&c.args[0].0, c.args[0].1.clone())?;
+    let out = it.frame(&c.args[1].0, c.args[1].1.clone())?;
+    let body = it.frame(&c.args[2].0, c.args[2].1.clone())?;
+    let at = c.at.clone();
+    let step = |it: &mut Interp| -> Result<crate::mech::Vector, crate::mech::MechError> {
+        let m = &mut it.m;
+        let r = m.pos_from(p, other)?;
+        let w = m.ang_vel_in(body, out)?;
+        let alpha = m.vector_dt(&w, out)?;
+        let vo = m.vel(other, out)?;
+        let ao = m.vector_dt(&vo, out)?;
+        let ar = m.cross(&alpha, &r)?;
+        let wr = m.cross(&w, &r)?;
+        let wwr = m.cross(&w, &wr)?;
+        let mut a = m.vadd(&ao, &ar);
+        a = m.vadd(&a, &wwr);
+        if c.name == "a1pt_theory" {
+            let vb = m.vel(p, body)?;
+            let ab = m.vector_dt(&vb, body)?;
+            let wv = m.cross(&w, &vb)?;
+            let coriolis = m.vscale_num(&wv, crate::sym::Number::int(2));
+            a = m.vadd(&a, &ab);
+            a = m.vadd(&a, &coriolis);
+        }
+        Ok(a)
+    };
+    let a = step(it);
+    Ok(Value::Vector(it.mech(&at, a)?))
 }
 
 // ----- vectors, scalars, dyadics -----

@@ -106,6 +106,7 @@ impl Printer for Math<'_> {
             Source::Specified(i) => self.name(&l.specified_names[i]),
             Source::Acceleration(k) => self.state(l.nq() + l.mass_speeds[k], true),
             Source::Multiplier(k) => self.name(&format!("lambda{k}")),
+            Source::Rate(k) => self.state(k, true),
             Source::Time => "t".into(),
         })
     }

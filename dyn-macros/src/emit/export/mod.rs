@@ -75,6 +75,7 @@ impl Printer for Scalar {
             Source::Constant(i) => ("p", i),
             Source::Acceleration(i) => ("ud", i),
             Source::Multiplier(i) => ("lam", i),
+            Source::Rate(i) => ("xd", i),
             Source::Time => return "t".into(),
         };
         match self.lang {
