@@ -97,3 +97,18 @@ fn accelerations_are_the_velocities_derivatives_along_a_trajectory() {
         assert!((a3[k] - a3d[k]).abs() < 1e-12, "a1pt_theory {} vs acc {}", a3[k], a3d[k]);
     }
 }
+
+#[test]
+fn acceleration_outputs_do_not_allocate() {
+    let p = AccDoubleConstants { m1: 1.0, m2: 0.6, l1: 0.8, l2: 0.5, g: 9.81 };
+    let mut x = [0.7, -0.4, 0.3, 1.2];
+    let mut sum = 0.0;
+    let n = super::no_alloc::allocations_during(|| {
+        for i in 0..1000 {
+            x[0] = i as f64 * 1e-3;
+            sum += AccDouble::outputs(0.0, std::hint::black_box(&x), &AccDoubleSpecifieds {}, &p)[2];
+        }
+    });
+    assert!(sum.is_finite());
+    assert_eq!(n, 0);
+}

@@ -25,7 +25,7 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn allocations_during(f: impl FnOnce()) -> usize {
+pub fn allocations_during(f: impl FnOnce()) -> usize {
     let before = ALLOCATIONS.with(|c| c.get());
     f();
     ALLOCATIONS.with(|c| c.get()) - before
