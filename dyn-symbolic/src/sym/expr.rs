@@ -604,6 +604,27 @@ impl Arena {
         }
     }
 
+    /// `f(x + q pi/2)` in terms of `sin x` and `cos x`.
+    fn quarter_turns(&mut self, f: Func, x: Id, q: i64) -> Id {
+        let (use_cos, negate) = match (f, q.rem_euclid(4)) {
+            (Func::Sin, 0) => (false, false),
+            (Func::Sin, 1) => (true, false),
+            (Func::Sin, 2) => (false, true),
+            (Func::Sin, _) => (true, true),
+            (_, 0) => (true, false),
+            (_, 1) => (false, true),
+            (_, 2) => (true, true),
+            (_, _) => (false, false),
+        };
+        let g = if use_cos { Func::Cos } else { Func::Sin };
+        let v = self.trig(g, x);
+        if negate {
+            self.neg(v)
+        } else {
+            v
+        }
+    }
+
     /// sin and cos with exact values at multiples of pi/6 and pi/4, shifts by
     /// multiples of pi/2, and the odd/even symmetry.
     fn trig(&mut self, f: Func, a: Id) -> Id {
@@ -613,21 +634,7 @@ impl Arena {
             let twice = Number::Rational(n, d).mul(Number::int(2));
             if let Some(quarter) = twice.as_integer() {
                 if quarter != 0 {
-                    let q = quarter.rem_euclid(4);
-                    // sin(x + q pi/2), cos(x + q pi/2) in terms of sin x, cos x.
-                    let (use_cos, negate) = match (f, q) {
-                        (Func::Sin, 0) => (false, false),
-                        (Func::Sin, 1) => (true, false),
-                        (Func::Sin, 2) => (false, true),
-                        (Func::Sin, _) => (true, true),
-                        (_, 0) => (true, false),
-                        (_, 1) => (false, true),
-                        (_, 2) => (true, true),
-                        (_, _) => (false, false),
-                    };
-                    let g = if use_cos { Func::Cos } else { Func::Sin };
-                    let v = self.trig(g, rest);
-                    return if negate { self.neg(v) } else { v };
+                    return self.quarter_turns(f, rest, quarter);
                 }
             }
             if self.is_zero(rest) && !k.is_zero() {
@@ -637,19 +644,7 @@ impl Arena {
                 if quarters != 0 {
                     let reduced = Number::Rational(n, d).sub(Number::Rational(quarters, 2));
                     let angle = self.scale(self.pi, reduced);
-                    let (use_cos, negate) = match (f, quarters.rem_euclid(4)) {
-                        (Func::Sin, 0) => (false, false),
-                        (Func::Sin, 1) => (true, false),
-                        (Func::Sin, 2) => (false, true),
-                        (Func::Sin, _) => (true, true),
-                        (_, 0) => (true, false),
-                        (_, 1) => (false, true),
-                        (_, 2) => (true, true),
-                        (_, _) => (false, false),
-                    };
-                    let g = if use_cos { Func::Cos } else { Func::Sin };
-                    let v = self.trig(g, angle);
-                    return if negate { self.neg(v) } else { v };
+                    return self.quarter_turns(f, angle, quarters);
                 }
                 if let Some(v) = self.exact_trig(f, n, d) {
                     return v;
