@@ -94,8 +94,9 @@ fn terms_of(a: &Arena, f: Id) -> (Number, Vec<(Id, Number)>) {
     }
 }
 
-/// `f`'s factors `(base, exponent)` (a lone base is one factor).
-fn factors(a: &Arena, f: Id) -> Vec<(Id, Number)> {
+/// `f`'s factors `(base, exponent)` (a lone base is one factor, a number
+/// none).
+pub(crate) fn factors(a: &Arena, f: Id) -> Vec<(Id, Number)> {
     match a.node(f) {
         Node::Mul(fs) => fs.to_vec(),
         Node::Num(_) => Vec::new(),

@@ -456,10 +456,7 @@ impl Shape {
     /// against the integral `V` instead of dividing each of its terms).
     pub fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integrate::IntegrateError> {
         let (k, body) = a.split_coefficient(f);
-        let factors: Vec<(Id, Number)> = match a.node(body) {
-            Node::Mul(fs) => fs.to_vec(),
-            _ => vec![(body, Number::ONE)],
-        };
+        let factors = crate::integrate::factors(a, body);
         let moving = |a: &Arena, b: Id| self.limits.iter().any(|l| a.depends_on(b, l.0));
         let (mut outside, mut inside) = (vec![a.num(k)], Vec::new());
         for (b, e) in factors {
@@ -558,19 +555,12 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
                 k = k.mul(g);
             }
         }
-        let factors_of = |a: &crate::sym::Arena, t: crate::sym::Id| -> Vec<(crate::sym::Id, Number)> {
-            match a.node(t) {
-                Node::Mul(fs) => fs.to_vec(),
-                Node::Num(_) => Vec::new(),
-                _ => vec![(t, Number::ONE)],
-            }
-        };
         // The factors common to every term, at their smallest exponent.
         let common: Vec<(crate::sym::Id, Number)> = match a.node(body).clone() {
             Node::Add(c, terms) if c.is_zero() => {
-                let mut common = factors_of(a, terms[0].0);
+                let mut common = crate::integrate::factors(a, terms[0].0);
                 for (t, _) in terms.iter().skip(1) {
-                    let fs = factors_of(a, *t);
+                    let fs = crate::integrate::factors(a, *t);
                     common = common
                         .into_iter()
                         .filter_map(|(b, x)| {
@@ -581,7 +571,7 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
                 common
             }
             Node::Add(..) => Vec::new(),
-            _ => factors_of(a, body),
+            _ => crate::integrate::factors(a, body),
         };
         let mut outside = vec![a.num(Number::ONE)];
         let mut divide = Vec::new();
@@ -1083,10 +1073,7 @@ fn monomials_of(c: &[[Expr; 3]; 3]) -> Vec<Expr> {
             };
             for t in terms {
                 // Numeric factors (sqrt(3)) belong to the coefficient.
-                let fs: Vec<(crate::sym::Id, Number)> = match a.node(t) {
-                    Node::Mul(fs) => fs.to_vec(),
-                    _ => vec![(t, Number::ONE)],
-                };
+                let fs = crate::integrate::factors(a, t);
                 let symbolic: Vec<(crate::sym::Id, Number)> =
                     fs.into_iter().filter(|(b, _)| a.as_number(*b).is_none()).collect();
                 let kept: Vec<crate::sym::Id> = symbolic.into_iter().map(|(b, x)| a.powr(b, x).unwrap_or(b)).collect();
