@@ -222,6 +222,17 @@ pub fn array2<'py>(py: Python<'py>, flat: Vec<f64>, rows: usize, columns: usize)
     Ok(a.reshape([rows, columns])?.into_any())
 }
 
+/// A `rows` x `columns` array with entry `(i, j)` from `entry` (a
+/// nalgebra matrix's `|i, j| m[(i, j)]`).
+pub fn matrix_array<'py>(
+    py: Python<'py>,
+    rows: usize,
+    columns: usize,
+    entry: impl Fn(usize, usize) -> f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    array2(py, (0..rows * columns).map(|k| entry(k / columns, k % columns)).collect(), rows, columns)
+}
+
 /// `(array)` of `runs` x `rows` x `columns` from a flat vector.
 pub fn array3<'py>(py: Python<'py>, flat: Vec<f64>, shape: [usize; 3]) -> PyResult<Bound<'py, PyAny>> {
     let a = numpy::PyArray1::from_vec(py, flat);
@@ -338,7 +349,7 @@ macro_rules! __binding {
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let m = super::$model::mass_matrix_full(&x, &r, &p);
                 let n = x.len();
-                $crate::array2(py, (0..n * n).map(|k| m[(k / n, k % n)]).collect(), n, n)
+                $crate::matrix_array(py, n, n, |i, j| m[(i, j)])
             }
 
             /// `f(x)` of `[q, u]` (PyDy's `forcing_full`).
@@ -367,7 +378,7 @@ macro_rules! __binding {
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let m = super::$model::mass_matrix(&x, &r, &p);
                 let (rows, cols) = m.shape();
-                $crate::array2(py, (0..rows * cols).map(|k| m[(k / cols, k % cols)]).collect(), rows, cols)
+                $crate::matrix_array(py, rows, cols, |i, j| m[(i, j)])
             }
 
             /// `f` of the speeds (PyDy's `forcing`).
@@ -420,15 +431,8 @@ macro_rules! __binding {
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let (a, b) = super::$model::linearize(&x, &r, &p)
                     .map_err(|e| $crate::pyo3::exceptions::PyValueError::new_err(format!("no linearization at x: {e:?}")))?;
-                let flat = |m: &dyn Fn(usize, usize) -> f64, rows: usize, cols: usize| -> Vec<f64> {
-                    (0..rows * cols).map(|k| m(k / cols, k % cols)).collect()
-                };
-                let (ar, ac) = a.shape();
-                let (br, bc) = b.shape();
-                Ok((
-                    $crate::array2(py, flat(&|i, j| a[(i, j)], ar, ac), ar, ac)?,
-                    $crate::array2(py, flat(&|i, j| b[(i, j)], br, bc), br, bc)?,
-                ))
+                let ((ar, ac), (br, bc)) = (a.shape(), b.shape());
+                Ok(($crate::matrix_array(py, ar, ac, |i, j| a[(i, j)])?, $crate::matrix_array(py, br, bc, |i, j| b[(i, j)])?))
             }
 
             /// `x` completed on the constraint manifold: its dependent
