@@ -58,7 +58,9 @@ impl Timer {
 fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, validate::Meta> {
     let mut v = validate::validate(cx, ast)?;
     timer.lap("validate (mechanics)");
-    let chosen = if ast.recursive || ast.kane { None } else { choose(&v.mech, ast.numeric_constraints) };
+    // Lagrange's method and auxiliary speeds are Kane's form's alone.
+    let plain = v.mech.lagrangian.is_some() || !v.mech.auxiliary_speeds.is_empty();
+    let chosen = if ast.recursive || ast.kane || plain { None } else { choose(&v.mech, ast.numeric_constraints) };
     let derived = match chosen {
         Some((mech, eqs)) => {
             v.mech = mech;
@@ -78,6 +80,10 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, val
                     Culprit::KinematicBlock => cx.error(v.kinematics_span, e),
                     Culprit::ConstraintBlock => cx.error(v.constraints_span, e),
                     Culprit::Model => cx.error(v.model_span, e),
+                    Culprit::Declaration(s) => match v.meta.field_of(s) {
+                        Some(f) => cx.error(f.name.span(), e),
+                        None => cx.error(v.model_span, e),
+                    },
                 }
             }
             return Err(std::mem::take(&mut v.meta));

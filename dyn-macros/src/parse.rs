@@ -25,6 +25,8 @@ pub mod kw {
     syn::custom_keyword!(rates);
     syn::custom_keyword!(configuration);
     syn::custom_keyword!(velocity);
+    syn::custom_keyword!(auxiliary);
+    syn::custom_keyword!(reactions);
 }
 
 pub struct ModelAst {
@@ -65,6 +67,9 @@ pub enum DeclKind {
     Coordinates,
     Speeds,
     Specified,
+    /// `reactions { R1, R2 }`: unknown force and torque measures, solved
+    /// from the auxiliary speeds' equations.
+    Reactions,
 }
 
 /// `m` or `m[n + 1]` in a declaration block, after its doc comment
@@ -79,6 +84,9 @@ pub struct DeclEntry {
     /// Listed after `; rates` (specified inputs only): the input's time
     /// derivative is given with it, as `name_dt`.
     pub rate: bool,
+    /// Listed after `; auxiliary` (speeds only): zero in the motion, they
+    /// open a constraint for its force (SymPy's `u_auxiliary`).
+    pub auxiliary: bool,
 }
 
 /// Which kind of constraint an equation in `constraints { .. }` is.
@@ -197,7 +205,7 @@ impl Parse for DeclEntry {
         } else {
             None
         };
-        Ok(DeclEntry { doc, name, len, dependent: false, rate: false })
+        Ok(DeclEntry { doc, name, len, dependent: false, rate: false, auxiliary: false })
     }
 }
 
@@ -220,11 +228,17 @@ fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<
     let content;
     braced!(content in input);
     let mut entries = Vec::new();
-    let (mut dependent, mut rate) = (false, false);
+    let (mut dependent, mut rate, mut auxiliary) = (false, false, false);
     while !content.is_empty() {
         if content.peek(Token![;]) {
             content.parse::<Token![;]>()?;
-            if content.peek(kw::rates) {
+            if content.peek(kw::auxiliary) {
+                let k = content.parse::<kw::auxiliary>()?;
+                if kind != DeclKind::Speeds {
+                    return Err(syn::Error::new(k.span, "only speeds can be auxiliary: `speeds { u1; auxiliary ua1 }`"));
+                }
+                (auxiliary, dependent) = (true, false);
+            } else if content.peek(kw::rates) {
                 let k = content.parse::<kw::rates>()?;
                 if kind != DeclKind::Specified {
                     return Err(syn::Error::new(
@@ -238,13 +252,14 @@ fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<
                 if !matches!(kind, DeclKind::Coordinates | DeclKind::Speeds) {
                     return Err(syn::Error::new(k.span, "only coordinates and speeds can be dependent"));
                 }
-                dependent = true;
+                (dependent, auxiliary) = (true, false);
             }
             continue;
         }
         let mut e: DeclEntry = content.parse()?;
         e.dependent = dependent;
         e.rate = rate;
+        e.auxiliary = auxiliary;
         entries.push(e);
         if content.peek(Token![,]) {
             content.parse::<Token![,]>()?;
@@ -273,6 +288,10 @@ impl Parse for Item {
         if input.peek(kw::specified) && brace_follows {
             let k = input.parse::<kw::specified>()?.span;
             return decl_block(input, DeclKind::Specified, k);
+        }
+        if input.peek(kw::reactions) && brace_follows {
+            let k = input.parse::<kw::reactions>()?.span;
+            return decl_block(input, DeclKind::Reactions, k);
         }
         if input.peek(kw::kinematics) && brace_follows {
             let keyword = input.parse::<kw::kinematics>()?.span;

@@ -246,6 +246,19 @@ pub struct Outputs {
     pub program: Program,
     /// Whether an output reads the state derivative (an acceleration).
     pub rates: bool,
+    /// Whether an output reads the constraints' multipliers.
+    pub multipliers: bool,
+}
+
+/// The unknown forces of the auxiliary speeds (`reactions { .. }`): their
+/// equations `A R + c = 0`, linear in the forces `R`, with `u'` read from
+/// the state derivative.
+pub struct Reactions {
+    pub names: Vec<String>,
+    pub program: Program,
+    /// `A` (row-major, one row per auxiliary speed) and `c`.
+    pub matrix: Vec<Vec<Id>>,
+    pub rest: Vec<Id>,
 }
 
 /// One visual, as `VISUALS` lists it.
@@ -285,6 +298,7 @@ pub struct ModelPlan {
     pub constraints: Constraints,
     pub jacobian: Jacobians,
     pub outputs: Outputs,
+    pub reactions: Reactions,
     pub visuals: Visuals,
     pub unused: Vec<Unused>,
     /// `#[export]`.
@@ -524,7 +538,12 @@ pub fn plan(
             path: v.path.clone(),
         })
         .collect();
-    let (outputs, output_rates) = output_roots(m, &eqs.qdot, &mut sources);
+    let output_exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
+    let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
+    let (reaction_matrix, reaction_rest) = reaction_equations(m, &eqs.auxiliary);
+    let reaction_roots: Vec<Id> = reaction_matrix.iter().flatten().chain(&reaction_rest).copied().collect();
+    let (reaction_roots, _) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources);
 
     let mut s = Scheduler {
         arena: std::mem::take(&mut m.arena),
@@ -582,7 +601,14 @@ pub fn plan(
         _ => None,
     };
     let constraints = s.constraints(&eqs, reduction);
-    let outputs = Outputs { program: s.program(&outputs), rates: output_rates };
+    let outputs = Outputs { program: s.program(&outputs), rates: output_rates, multipliers: output_multipliers };
+    let nr = reaction_rest.len();
+    let reactions = Reactions {
+        names: names(&meta.reactions),
+        program: s.program(&reaction_roots),
+        matrix: reaction_roots.chunks(nr.max(1)).take(nr).map(|r| r.to_vec()).collect(),
+        rest: reaction_roots[nr * nr..].to_vec(),
+    };
     let visuals = Visuals {
         infos,
         poses: s.program(&pose_rows.iter().flatten().copied().collect::<Vec<_>>()),
@@ -609,6 +635,7 @@ pub fn plan(
         constraints,
         jacobian,
         outputs,
+        reactions,
         visuals,
         unused,
         export: ast.export,
@@ -746,6 +773,11 @@ fn sources(
     for (i, &s) in jacobian.iter().flat_map(|j| &j.multipliers).enumerate() {
         sources.insert(s, Source::Multiplier(i));
     }
+    // The outputs' multipliers (`multipliers()`): other symbols, the same
+    // input in the outputs' function.
+    for (i, &s) in m.multipliers.iter().enumerate() {
+        sources.insert(s, Source::Multiplier(i));
+    }
     for (s, k) in m.symbols.iter().enumerate() {
         if let Some(SymbolKind::Time) = k {
             sources.insert(SymId(s as u32), Source::Time);
@@ -758,8 +790,7 @@ fn sources(
 /// `u'`: accelerations) replaced by a symbol of its own that reads the state
 /// derivative (`Source::Rate`): the speed rates' own symbols are the
 /// Jacobian's solved accelerations, a different input.
-fn output_roots(m: &mut Mechanics, qdot: &[Id], sources: &mut FxMap<SymId, Source>) -> (Vec<Id>, bool) {
-    let mut exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+fn with_rates(m: &mut Mechanics, qdot: &[Id], mut exprs: Vec<Id>, sources: &mut FxMap<SymId, Source>) -> (Vec<Id>, bool) {
     // A velocity written with q' (an orientation's rate) differentiates to
     // q'': the derivative of the kinematics, q'' = d(qdot(q, u))/dt, in u'.
     if qdot.len() == m.coordinates.len() {
@@ -793,6 +824,25 @@ fn output_roots(m: &mut Mechanics, qdot: &[Id], sources: &mut FxMap<SymId, Sourc
     let uses = exprs.iter().any(|&x| rates.iter().any(|&r| m.arena.depends_on(x, r)));
     let mut subs = crate::sym::Substitution::new(map);
     (exprs.into_iter().map(|x| subs.apply(&mut m.arena, x).unwrap_or(x)).collect(), uses)
+}
+
+/// The auxiliary equations `E = A R + c` split into `A = dE/dR` and
+/// `c = E` at `R = 0` (exact: `E` is linear in the forces).
+fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> (Vec<Vec<Id>>, Vec<Id>) {
+    let reactions = m.reactions.clone();
+    let zero = m.arena.zero;
+    let mut at_zero = crate::sym::Substitution::new(reactions.iter().map(|&r| (r, zero)));
+    let mut matrix = Vec::new();
+    let mut rest = Vec::new();
+    for &e in auxiliary {
+        let row = reactions
+            .iter()
+            .map(|&r| crate::sym::Derivation::wrt(&m.arena, r).apply(&mut m.arena, e).unwrap_or(zero))
+            .collect();
+        matrix.push(row);
+        rest.push(at_zero.apply(&mut m.arena, e).unwrap_or(e));
+    }
+    (matrix, rest)
 }
 
 /// The declared constants and specified inputs that no equation,
@@ -971,7 +1021,13 @@ impl ModelPlan {
                 dependent_rates: Program::empty(),
             },
             jacobian,
-            outputs: Outputs { program: Program::empty(), rates: false },
+            outputs: Outputs { program: Program::empty(), rates: false, multipliers: false },
+            reactions: Reactions {
+                names: names(&meta.reactions),
+                program: Program::empty(),
+                matrix: Vec::new(),
+                rest: Vec::new(),
+            },
             visuals: Visuals {
                 infos: Vec::new(),
                 poses: Program::empty(),

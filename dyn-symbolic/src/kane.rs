@@ -54,6 +54,10 @@ pub struct Equations {
     /// The recursive form had joints whose speeds are absolute angular
     /// velocities (mapped back to the speeds, which costs operations).
     pub absolute_joints: bool,
+    /// One per auxiliary speed: `Fr + Fr*` of that speed with every
+    /// auxiliary speed zero, in the states, the speeds' rates `u'` and the
+    /// unknown forces (linearly), SymPy's `auxiliary_eqs`.
+    pub auxiliary: Vec<Id>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -67,6 +71,8 @@ pub enum Culprit {
     /// One statement of the model: a body, a load, a kinematic equation, a
     /// constraint.
     At(Origin),
+    /// A declared name (an auxiliary speed, an unknown force).
+    Declaration(SymId),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -84,6 +90,13 @@ pub enum KaneError {
     RateInEquations { name: String },
     NotATree { reason: String },
     ConstraintsWithoutDynamics,
+    /// An unknown force whose point moves with a speed of the motion.
+    ReactionDoesWork { reaction: String, speed: String },
+    AuxiliaryUnused { speed: String },
+    ReactionUnused { reaction: String },
+    ReactionCount { reactions: usize, auxiliary: usize },
+    /// Lagrange's method needs `q' = u`.
+    LagrangeSpeeds { coordinate: String, speed: String },
     Mech(MechError),
 }
 
@@ -136,6 +149,32 @@ impl std::fmt::Display for KaneError {
             KaneError::RateInEquations { name } => write!(
                 f,
                 "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear; a specified input's rate can be given with it: `specified {{ m; rates m }}`"
+            ),
+            KaneError::ReactionDoesWork { reaction, speed } => write!(
+                f,
+                "the unknown force `{reaction}` does work in the speed `{speed}`: apply it at a point whose velocity has only auxiliary speeds (`P.set_vel(N, ua1 * N.x + ..)`), or it would enter the equations of motion"
+            ),
+            KaneError::AuxiliaryUnused { speed } => write!(
+                f,
+                "the auxiliary speed `{speed}` appears in no velocity of a body or a loaded point: add it to the velocity of the point where its unknown force acts (`P.set_vel(N, ua * N.x)`)"
+            ),
+            KaneError::ReactionUnused { reaction } => write!(
+                f,
+                "the unknown force `{reaction}` does no work in any auxiliary speed: apply it with `load(P, {reaction} * ..)` at a point that moves with an auxiliary speed"
+            ),
+            KaneError::ReactionCount { reactions, auxiliary } if reactions > auxiliary => write!(
+                f,
+                "{reactions} unknown forces but {auxiliary} auxiliary speed{}: each unknown force needs an auxiliary equation (an auxiliary speed along it)",
+                if *auxiliary == 1 { "" } else { "s" }
+            ),
+            KaneError::ReactionCount { reactions, auxiliary } => write!(
+                f,
+                "{auxiliary} auxiliary speeds but {reactions} unknown force{}: each auxiliary speed's equation solves for one unknown force (declare it in `reactions {{ .. }}`)",
+                if *reactions == 1 { "" } else { "s" }
+            ),
+            KaneError::LagrangeSpeeds { coordinate, speed } => write!(
+                f,
+                "Lagrange's method takes the speeds as the coordinates' rates: write `{coordinate}.dt() == {speed}`"
             ),
             KaneError::Mech(e) => write!(f, "{e}"),
         }
@@ -202,6 +241,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             constraint_matrix: Vec::new(),
             kinematics_only: true,
             absolute_joints: false,
+            auxiliary: Vec::new(),
         });
     }
 
@@ -210,8 +250,16 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let mut subs = Substitution::new(rates.clone());
     m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
         .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+    let lagrange = m.lagrangian.is_some();
+    if lagrange {
+        lagrange_constraints(m, &qdot)?;
+    }
     let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
     let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
+    if recursive && (lagrange || !m.auxiliary_speeds.is_empty()) {
+        let reason = "Lagrange's method and auxiliary speeds are not recursive".to_string();
+        return Err(vec![(KaneError::NotATree { reason }, Culprit::Model)]);
+    }
     if recursive {
         if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
             let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
@@ -237,12 +285,13 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             constraint_matrix: Vec::new(),
             kinematics_only: false,
             absolute_joints: t.absolute,
+            auxiliary: Vec::new(),
         });
     }
 
     // Dependent speeds: solved from the velocity constraints and substituted
     // everywhere, so that Kane's method runs on the independent speeds.
-    let numeric = numeric && !m.dependent_speeds.is_empty();
+    let numeric = (numeric || lagrange) && !m.dependent_speeds.is_empty();
     let dependent_speeds = eliminate_dependent_speeds(m, &mut qdot, !numeric).map_err(|e| vec![e])?;
     let independent: Vec<usize> = if numeric {
         (0..nu).collect()
@@ -260,13 +309,17 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     }
     kinetic_rates.push((m.time, m.arena.one));
     let mut kinetic = Derivation::along(&m.arena, kinetic_rates);
-    let mut by_speed: Vec<Derivation> = speeds.iter().map(|&u| Derivation::wrt(&m.arena, u)).collect();
+    // The auxiliary speeds' partial velocities follow the speeds' (rows
+    // `nu..` of the forcing and the mass matrix).
+    let auxiliary = m.auxiliary_speeds.clone();
+    let mut by_speed: Vec<Derivation> =
+        speeds.iter().chain(&auxiliary).map(|&u| Derivation::wrt(&m.arena, u)).collect();
     // The rate of each dependent speed u_d(q, u): sum_i du_d/du_i u_i' plus
     // its time derivative with u' = 0.
     let mut dependent_rates = Vec::new();
     for &(d, e) in dependent_speeds.iter().filter(|_| !numeric) {
         let mut terms = Vec::new();
-        for (i, der) in by_speed.iter_mut().enumerate() {
+        for (i, der) in by_speed.iter_mut().take(nu).enumerate() {
             let c =
                 der.apply(&mut m.arena, e).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?;
             let rate = m.arena.sym(m.speed_rates[independent[i]]);
@@ -288,9 +341,11 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     };
 
     // Generalized active forces.
-    let mut forcing: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
+    let rows = nu + auxiliary.len();
+    let mut forcing: Vec<Collector> = (0..rows).map(|_| Collector::default()).collect();
     let mut loads: Vec<(Load, Culprit)> = m.loads.iter().map(|(l, o)| (l.clone(), Culprit::At(*o))).collect();
-    for b in m.bodies.clone().iter() {
+    // Lagrange's method: gravity is in the Lagrangian's potential energy.
+    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
         for g in m.gravity.clone() {
             let f = m.vscale(&g, b.mass);
             loads.push((Load::Force { point: b.point, force: f }, Culprit::At(b.origin)));
@@ -329,6 +384,13 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
                     continue;
                 }
                 let d = m.dot(v, vr).map_err(at(culprit.clone()))?;
+                if r < nu {
+                    if let Some(&f) = m.reactions.iter().find(|&&f| m.arena.depends_on(d, f)) {
+                        let reaction = m.arena.symbol_name(f).to_string();
+                        let speed = m.arena.symbol_name(speeds[r]).to_string();
+                        return Err((KaneError::ReactionDoesWork { reaction, speed }, culprit.clone()));
+                    }
+                }
                 let one = m.arena.one;
                 forcing[r].add(&mut m.arena, one, d);
             }
@@ -340,8 +402,16 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     }
 
     // Generalized inertia forces: mass matrix and the rest.
-    let mut mass: Vec<Vec<Collector>> = (0..nu).map(|_| (0..nu).map(|_| Collector::default()).collect()).collect();
-    for b in m.bodies.clone().iter() {
+    let mut mass: Vec<Vec<Collector>> =
+        (0..rows).map(|_| (0..rows).map(|_| Collector::default()).collect()).collect();
+    if let Some((l, origin)) = m.lagrangian {
+        if let Err(e) = lagrange_terms(m, l, &speeds, ctx.kinetic, &mut forcing, &mut mass) {
+            errors.push((KaneError::Mech(MechError::Math(e)), Culprit::At(origin)));
+        }
+    }
+    let nu_all = nu;
+    let nu = rows;
+    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
         let culprit = Culprit::At(b.origin);
         let r = (|| -> Located<()> {
             let motion = ctx.point(m, b.point, culprit.clone())?;
@@ -398,12 +468,23 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     if !errors.is_empty() {
         return Err(errors);
     }
-    let forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
-    let mut upper: Vec<Vec<Id>> = Vec::with_capacity(nu);
+    let nu = nu_all;
+    let mut forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
+    let mut upper: Vec<Vec<Id>> = Vec::with_capacity(rows);
     for row in mass {
         upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
     }
-    let mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| upper[r.min(s)][r.max(s)]).collect()).collect();
+    let full = |r: usize, s: usize| upper[r.min(s)][r.max(s)];
+    let mut mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| full(r, s)).collect()).collect();
+    let auxiliary_rows: Vec<(Vec<Id>, Id)> =
+        (nu..rows).map(|a| ((0..nu).map(|s| full(a, s)).collect(), forcing[a])).collect();
+    forcing.truncate(nu);
+    let auxiliary = if auxiliary.is_empty() {
+        Vec::new()
+    } else {
+        let rates: Vec<SymId> = independent.iter().map(|&k| m.speed_rates[k]).collect();
+        auxiliary_equations(m, &auxiliary, auxiliary_rows, &rates, &mut forcing, &mut mass_matrix)?
+    };
     // Each configuration constraint must involve a dependent coordinate, and
     // each dependent coordinate some constraint.
     for (i, &g) in configuration_residuals.iter().enumerate() {
@@ -472,8 +553,120 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         dependent_speeds,
         configuration_residuals,
         velocity_residuals,
+        auxiliary,
     };
     check_symbols(m, &eqs).map_err(|e| vec![e])?;
+    Ok(eqs)
+}
+
+/// Lagrange's method: each speed must be its coordinate's rate, and the
+/// configuration constraints' time derivatives join the velocity
+/// constraints, first (`LagrangesMethod`'s `coneqs`: holonomic, then
+/// nonholonomic; the multipliers follow that order).
+fn lagrange_constraints(m: &mut Mechanics, qdot: &[Id]) -> Result<(), Vec<(KaneError, Culprit)>> {
+    let name = |m: &Mechanics, s: SymId| m.arena.symbol_name(s).to_string();
+    for (i, &q) in m.coordinates.iter().enumerate() {
+        match m.speeds.get(i) {
+            Some(&u) if qdot[i] == m.arena.sym(u) => {}
+            u => {
+                let speed = u.map_or_else(|| format!("u_{}", name(m, q)), |&u| name(m, u));
+                let error = KaneError::LagrangeSpeeds { coordinate: name(m, q), speed };
+                return Err(vec![(error, Culprit::KinematicBlock)]);
+            }
+        }
+    }
+    if let Some(&u) = m.speeds.get(m.coordinates.len()) {
+        let error = KaneError::LagrangeSpeeds { coordinate: "q".into(), speed: name(m, u) };
+        return Err(vec![(error, Culprit::KinematicBlock)]);
+    }
+    let mut along: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
+    for i in 0..m.specified.len() {
+        along.push((m.specified[i], m.arena.sym(m.specified_rates[i])));
+    }
+    along.push((m.time, m.arena.one));
+    let mut d = Derivation::along(&m.arena, along);
+    let mut constraints = Vec::new();
+    for (c, origin) in m.configuration_constraints.clone() {
+        constraints.push((d.apply(&mut m.arena, c).map_err(|e| vec![math_at(Culprit::At(origin))(e)])?, origin));
+    }
+    constraints.append(&mut m.velocity_constraints);
+    m.velocity_constraints = constraints;
+    Ok(())
+}
+
+/// Lagrange's equations `d/dt(dL/du) - dL/dq = Q` in `M u' = f` form, with
+/// `u = q'`: `M_rs = d2L/du_r du_s` and `f_r = dL/dq_r - (d/dt dL/du_r)`
+/// at `u' = 0` (the loads' `Q` are added by the caller).
+fn lagrange_terms(
+    m: &mut Mechanics,
+    l: Id,
+    speeds: &[SymId],
+    kinetic: &mut Derivation,
+    forcing: &mut [Collector],
+    mass: &mut [Vec<Collector>],
+) -> Result<(), MathError> {
+    let (one, minus_one) = (m.arena.one, m.arena.minus_one);
+    for (r, &u) in speeds.iter().enumerate() {
+        let k = m.speeds.iter().position(|&s| s == u).unwrap_or(r);
+        let p = Derivation::wrt(&m.arena, u).apply(&mut m.arena, l)?;
+        let dl = Derivation::wrt(&m.arena, m.coordinates[k]).apply(&mut m.arena, l)?;
+        let dp = kinetic.apply(&mut m.arena, p)?;
+        forcing[r].add(&mut m.arena, one, dl);
+        forcing[r].add(&mut m.arena, minus_one, dp);
+        for s in r..speeds.len() {
+            let c = Derivation::wrt(&m.arena, speeds[s]).apply(&mut m.arena, p)?;
+            mass[r][s].add(&mut m.arena, one, c);
+        }
+    }
+    Ok(())
+}
+
+/// SymPy's auxiliary equations: the auxiliary speeds' rows `f_a - M_a u'`
+/// with every auxiliary speed zero (zero in the motion, and their rates too:
+/// the kinetic derivative held them constant); the motion's own equations
+/// get them zero as well. Each equation must involve an unknown force and
+/// each unknown force an equation, one for one.
+fn auxiliary_equations(
+    m: &mut Mechanics,
+    auxiliary: &[SymId],
+    rows: Vec<(Vec<Id>, Id)>,
+    rates: &[SymId],
+    forcing: &mut [Id],
+    mass: &mut [Vec<Id>],
+) -> Result<Vec<Id>, Vec<(KaneError, Culprit)>> {
+    let zero = m.arena.zero;
+    let mut subs = Substitution::new(auxiliary.iter().map(|&a| (a, zero)));
+    let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
+    for x in forcing.iter_mut().chain(mass.iter_mut().flatten()) {
+        *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+    }
+    let (nr, na) = (m.reactions.len(), auxiliary.len());
+    if nr != na {
+        let culprit = if nr > na { m.reactions[na] } else { auxiliary[nr] };
+        return Err(vec![(KaneError::ReactionCount { reactions: nr, auxiliary: na }, Culprit::Declaration(culprit))]);
+    }
+    let mut eqs = Vec::new();
+    for (a, (row, f)) in rows.into_iter().enumerate() {
+        let mut terms = vec![f];
+        for (s, c) in row.into_iter().enumerate() {
+            let rate = m.arena.sym(rates[s]);
+            let t = m.arena.mul(c, rate);
+            terms.push(m.arena.neg(t));
+        }
+        let e = m.arena.add_all(terms);
+        let e = subs.apply(&mut m.arena, e).map_err(math)?;
+        if m.arena.is_zero(e) {
+            let speed = m.arena.symbol_name(auxiliary[a]).to_string();
+            return Err(vec![(KaneError::AuxiliaryUnused { speed }, Culprit::Declaration(auxiliary[a]))]);
+        }
+        eqs.push(e);
+    }
+    for &f in &m.reactions {
+        if !eqs.iter().any(|&e| m.arena.depends_on(e, f)) {
+            let reaction = m.arena.symbol_name(f).to_string();
+            return Err(vec![(KaneError::ReactionUnused { reaction }, Culprit::Declaration(f))]);
+        }
+    }
     Ok(eqs)
 }
 
@@ -495,7 +688,7 @@ impl Ctx<'_> {
                 m.vmap(v, |mm, x| d.apply(&mut mm.arena, x).map_err(MechError::Math)).map_err(at(culprit.clone()))?;
             for (_, c) in &vr.terms {
                 for &x in c {
-                    if let Some(s) = m.speeds.iter().find(|&&u| m.arena.depends_on(x, u)) {
+                    if let Some(s) = m.speeds.iter().chain(&m.auxiliary_speeds).find(|&&u| m.arena.depends_on(x, u)) {
                         let _ = r;
                         let speed = m.arena.symbol_name(*s).to_string();
                         return Err((KaneError::NotLinearInSpeeds { speed, of: of.to_string() }, culprit.clone()));

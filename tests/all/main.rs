@@ -21,6 +21,7 @@ mod language;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
+mod reactions;
 mod recursive_joints;
 mod recursive_loads;
 mod rocket_car;

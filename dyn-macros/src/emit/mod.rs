@@ -19,6 +19,7 @@ mod constraints;
 mod data;
 mod eval;
 mod export;
+mod forces;
 mod jacobian;
 mod lints;
 mod outputs;
@@ -111,6 +112,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
         jacobian::items(&cx),
         constraints::items(&cx),
         outputs::items(&cx),
+        forces::items(&cx),
         visuals::items(&cx),
     ] {
         items.extend(part);

@@ -16,33 +16,41 @@ pub fn items(cx: &Ctx) -> Items {
     let body = prog.finish(&[prog.assign("out", &program.roots)]);
     let names = plan.layout.output_names.iter().map(|s| s.as_str());
     let no = plan.layout.output_names.len();
-    let rates = if plan.outputs.rates {
-        quote!(Self::rhs(t, x, specifieds, constants).unwrap_or([f64::NAN; #nx]))
+    // The state derivative and the multipliers, when outputs read them:
+    // from one solve (NaN where it is singular).
+    let nvc = super::forces::multiplier_count(cx);
+    let inputs = if plan.outputs.multipliers {
+        quote! {
+            Self::__solve_multipliers(t, x, &specifieds.to_array(), &constants.to_array())
+                .unwrap_or(([f64::NAN; #nx], [f64::NAN; #nvc]))
+        }
+    } else if plan.outputs.rates {
+        quote!((Self::rhs(t, x, specifieds, constants).unwrap_or([f64::NAN; #nx]), [0.0; #nvc]))
     } else {
-        quote!([0.0; #nx])
+        quote!(([0.0; #nx], [0.0; #nvc]))
     };
     let inherent = quote! {
         /// Names of the outputs declared in `outputs { .. }`, in order.
         pub const OUTPUT_NAMES: [&'static str; #no] = [#(#names),*];
 
         /// `xd`: the state derivative, read by outputs that are
-        /// accelerations.
+        /// accelerations; `lam`: the constraints' multipliers.
         #[doc(hidden)]
         #[inline]
         #[allow(unused_variables)]
-        pub fn __outputs<S: #rt::__private::Real>(#generic, xd: &[S; #nx], out: &mut [S; #no]) {
+        pub fn __outputs<S: #rt::__private::Real>(#generic, xd: &[S; #nx], lam: &[S; #nvc], out: &mut [S; #no]) {
             #body
         }
 
         /// The outputs declared in `outputs { .. }` (energies, positions,
-        /// accelerations, ...) at state `x`, in the order of `OUTPUT_NAMES`;
-        /// accelerations from the rhs's solve at `x` (NaN where its mass
-        /// matrix is singular).
+        /// accelerations, multipliers, ...) at state `x`, in the order of
+        /// `OUTPUT_NAMES`; accelerations and multipliers from the rhs's
+        /// solve at `x` (NaN where its mass matrix is singular).
         #[inline]
         pub fn outputs(t: f64, x: &[f64; #nx], #args) -> [f64; #no] {
             let mut out = [0.0; #no];
-            let xd = #rates;
-            Self::__outputs(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &mut out);
+            let (xd, lam) = #inputs;
+            Self::__outputs(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &lam, &mut out);
             out
         }
     };

@@ -122,6 +122,8 @@ pub static BUILTINS: &[Builtin] = &[
         potential_energy,
     ),
     b(On::Function, "signum", &[1], ONE, math),
+    b(On::Function, "lagrangian", &[1], "one argument (the Lagrangian: `kinetic_energy(N) - potential_energy(O)`)", lagrangian),
+    b(On::Function, "multipliers", &[0], NONE, multipliers),
     b(On::Frame, "x", &[0], NONE, basis),
     b(On::Frame, "y", &[0], NONE, basis),
     b(On::Frame, "z", &[0], NONE, basis),
@@ -529,6 +531,55 @@ fn kinetic_energy(it: &mut Interp, c: &Call) -> R<Value> {
     let f = it.frame(&c.args[0].0, c.args[0].1.clone())?;
     let r = it.m.kinetic_energy(f);
     Ok(Value::Scalar(it.mech(&c.at, r)?))
+}
+
+/// `lagrangian(L)`: the model's equations by Lagrange's method with
+/// Lagrangian `L` (a scalar in the coordinates and speeds, `u = q'`).
+fn lagrangian(it: &mut Interp, c: &Call) -> R<Value> {
+    let (e, v) = (&c.args[0].0, c.args[0].1.clone());
+    let l = match v {
+        Value::Vector(_) | Value::Dyadic(_) | Value::Frame(_) | Value::Point(_) | Value::Body(_) | Value::Array(_) => {
+            return Err(it.err(
+                e,
+                format!(
+                    "the Lagrangian is a scalar, an energy (`kinetic_energy(N) - potential_energy(O)`), not {}",
+                    v.kind()
+                ),
+            ))
+        }
+        other => it.scalar(e, other)?,
+    };
+    if it.m.lagrangian.is_some() {
+        return Err(it.err(&c.at, "the Lagrangian is given twice: a model has one `lagrangian(..)`"));
+    }
+    let origin = it.origin(&c.at);
+    it.m.lagrangian = Some((l, origin));
+    Ok(Value::Unit)
+}
+
+/// `multipliers()` in outputs: the constraints' multipliers `lambda`, one
+/// per velocity constraint (with Lagrange's method the configuration
+/// constraints' derivatives first), in SymPy's sign: `M u' = f - B^T lambda`.
+fn multipliers(it: &mut Interp, c: &Call) -> R<Value> {
+    if !it.in_outputs {
+        return Err(it.err(&c.at, "the multipliers are solved at a state: use `multipliers()` in `outputs { .. }`"));
+    }
+    let (ncc, nvc) = (it.m.configuration_constraints.len(), it.m.velocity_constraints.len());
+    let n = if it.m.lagrangian.is_some() { ncc + nvc } else { nvc };
+    if n == 0 {
+        return Err(it.err(
+            &c.at,
+            "this model has no constraints, so no multipliers: a multiplier is the force of a constraint in `constraints { .. }`",
+        ));
+    }
+    if !it.numeric_constraints {
+        return Err(it.err(
+            &c.at,
+            "the multipliers need the constraints at run time: remove `#[symbolic_constraints]`, which eliminates them in the macro",
+        ));
+    }
+    let syms = it.m.multiplier_symbols(n);
+    Ok(Value::Array(syms.into_iter().map(|s| Value::Scalar(it.m.arena.sym(s))).collect()))
 }
 
 fn potential_energy(it: &mut Interp, c: &Call) -> R<Value> {

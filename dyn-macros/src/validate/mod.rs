@@ -38,6 +38,19 @@ pub struct Meta {
     pub coordinates: Vec<Field>,
     pub speeds: Vec<Field>,
     pub specified: Vec<Field>,
+    /// `speeds { ..; auxiliary ua }` and `reactions { R }`.
+    pub auxiliary: Vec<Field>,
+    pub reactions: Vec<Field>,
+}
+
+impl Meta {
+    /// The declaration of symbol `s`, for errors at it.
+    pub fn field_of(&self, s: SymId) -> Option<&Field> {
+        [&self.constants, &self.coordinates, &self.speeds, &self.specified, &self.auxiliary, &self.reactions]
+            .into_iter()
+            .flatten()
+            .find(|f| f.syms.contains(&s))
+    }
 }
 
 /// The validated model: the mechanics it describes, its declared names, and
@@ -125,6 +138,11 @@ struct Interp {
     counter: usize,
     /// Loop iterations so far, bounded so that no model can hang the compiler.
     iterations: u64,
+    /// Evaluating `outputs { .. }` (where multipliers may appear), and
+    /// whether the constraints stay for the run time (`multipliers()` needs
+    /// them: without `#[symbolic_constraints]`).
+    in_outputs: bool,
+    numeric_constraints: bool,
 }
 
 const MAX_ARRAY: i64 = 100_000;
@@ -143,6 +161,8 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
         hint: None,
         counter: 0,
         iterations: 0,
+        in_outputs: false,
+        numeric_constraints: ast.numeric_constraints,
     };
     for item in &ast.items {
         if let Item::Const { name, value } = item {
@@ -167,7 +187,8 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
     // Dependent speeds with configuration constraints only: their velocity
     // constraints are the configuration constraints' time derivatives, as
     // SymPy's `System` forms them.
-    if it.m.velocity_constraints.is_empty() && !it.m.dependent_speeds.is_empty() {
+    // (Lagrange's method differentiates them itself, `kane.rs`.)
+    if it.m.velocity_constraints.is_empty() && !it.m.dependent_speeds.is_empty() && it.m.lagrangian.is_none() {
         for (g, origin) in it.m.configuration_constraints.clone() {
             match it.m.scalar_dt(g) {
                 Ok(v) => it.m.velocity_constraints.push((v, origin)),
@@ -182,9 +203,11 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
     for item in &ast.items {
         match item {
             Item::Outputs { body, .. } => {
+                it.in_outputs = true;
                 for s in body {
                     let _ = it.output(s);
                 }
+                it.in_outputs = false;
             }
             Item::Visuals { body, .. } => {
                 for s in body {
@@ -345,8 +368,10 @@ impl Interp {
             syms.push(match kind {
                 DeclKind::Constants => self.m.add_constant(n),
                 DeclKind::Coordinates => self.m.add_coordinate(n),
+                DeclKind::Speeds if entry.auxiliary => self.m.add_auxiliary_speed(n),
                 DeclKind::Speeds => self.m.add_speed(n),
                 DeclKind::Specified => self.m.add_specified(n),
+                DeclKind::Reactions => self.m.add_reaction(n),
             });
         }
         let values: Vec<Value> = syms.iter().map(|&s| Value::Scalar(self.m.arena.sym(s))).collect();
@@ -365,8 +390,10 @@ impl Interp {
         match kind {
             DeclKind::Constants => self.meta.constants.push(field),
             DeclKind::Coordinates => self.meta.coordinates.push(field),
+            DeclKind::Speeds if entry.auxiliary => self.meta.auxiliary.push(field),
             DeclKind::Speeds => self.meta.speeds.push(field),
             DeclKind::Specified => self.meta.specified.push(field),
+            DeclKind::Reactions => self.meta.reactions.push(field),
         }
     }
 

@@ -42,6 +42,13 @@ pub enum SymbolKind {
     /// `r'` of a specified input.
     SpecifiedRate(usize),
     Time,
+    /// An auxiliary speed (`speeds { ..; auxiliary ua }`): zero in the
+    /// motion, it opens a constraint so that its force appears.
+    Auxiliary(usize),
+    /// An unknown force or torque measure (`reactions { R }`).
+    Reaction(usize),
+    /// A constraint's multiplier (`multipliers()` in outputs).
+    Multiplier(usize),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -219,6 +226,14 @@ pub struct Mechanics {
     /// from (the scene's origin).
     pub visuals: Vec<Visual>,
     pub visual_origin: Option<PointId>,
+    /// Auxiliary speeds (not states: zero in the motion) and the unknown
+    /// forces their equations solve for.
+    pub auxiliary_speeds: Vec<SymId>,
+    pub reactions: Vec<SymId>,
+    /// `lagrangian(L)`: Lagrange's method with this Lagrangian.
+    pub lagrangian: Option<(Id, Origin)>,
+    /// The constraints' multipliers, created when outputs ask for them.
+    pub multipliers: Vec<SymId>,
     raw_dt: Option<Derivation>,
 }
 
@@ -261,6 +276,10 @@ impl Mechanics {
             dependent_speeds: Vec::new(),
             configuration_constraints: Vec::new(),
             velocity_constraints: Vec::new(),
+            auxiliary_speeds: Vec::new(),
+            reactions: Vec::new(),
+            lagrangian: None,
+            multipliers: Vec::new(),
             raw_dt: None,
         }
     }
@@ -303,6 +322,29 @@ impl Mechanics {
         self.speeds.push(s);
         self.speed_rates.push(r);
         s
+    }
+
+    pub fn add_auxiliary_speed(&mut self, name: &str) -> SymId {
+        let s = self.symbol(name, SymbolKind::Auxiliary(self.auxiliary_speeds.len()));
+        self.auxiliary_speeds.push(s);
+        s
+    }
+
+    pub fn add_reaction(&mut self, name: &str) -> SymId {
+        let s = self.symbol(name, SymbolKind::Reaction(self.reactions.len()));
+        self.reactions.push(s);
+        s
+    }
+
+    /// One multiplier per velocity constraint (the configuration ones'
+    /// derivatives included), created once.
+    pub fn multiplier_symbols(&mut self, count: usize) -> Vec<SymId> {
+        while self.multipliers.len() < count {
+            let i = self.multipliers.len();
+            let s = self.symbol(&format!("lam{}", i + 1), SymbolKind::Multiplier(i));
+            self.multipliers.push(s);
+        }
+        self.multipliers[..count].to_vec()
     }
 
     pub fn add_specified(&mut self, name: &str) -> SymId {
@@ -402,6 +444,9 @@ impl Mechanics {
             *x = f(&mut self.arena, *x)?;
         }
         self.outputs = outputs;
+        if let Some((l, _)) = &mut self.lagrangian {
+            *l = f(&mut self.arena, *l)?;
+        }
         self.raw_dt = None;
         Ok(())
     }
@@ -519,6 +564,9 @@ impl Mechanics {
             Some(SymbolKind::SpeedRate(i)) => Symbol::Dynamic(name(&self.speeds, i), 1),
             Some(SymbolKind::Specified(i)) => Symbol::Dynamic(name(&self.specified, i), 0),
             Some(SymbolKind::SpecifiedRate(i)) => Symbol::Dynamic(name(&self.specified, i), 1),
+            Some(SymbolKind::Auxiliary(_) | SymbolKind::Reaction(_) | SymbolKind::Multiplier(_)) => {
+                Symbol::Dynamic(self.arena.symbol_name(s).to_string(), 0)
+            }
             Some(SymbolKind::Constant(_)) | None => Symbol::Constant(self.arena.symbol_name(s).to_string()),
         }
     }
