@@ -17,6 +17,7 @@ mod kane_levinson_3_15;
 mod kane_levinson_4;
 mod kane_levinson_5;
 mod kane_levinson_6;
+mod lagrange;
 mod language;
 mod linearize;
 mod no_alloc;
