@@ -94,7 +94,6 @@ pub enum KaneError {
     ReactionDoesWork { reaction: String, speed: String },
     AuxiliaryUnused { speed: String },
     ReactionUnused { reaction: String },
-    ReactionCount { reactions: usize, auxiliary: usize },
     /// Lagrange's method needs `q' = u`.
     LagrangeSpeeds { coordinate: String, speed: String },
     Mech(MechError),
@@ -161,16 +160,6 @@ impl std::fmt::Display for KaneError {
             KaneError::ReactionUnused { reaction } => write!(
                 f,
                 "the unknown force `{reaction}` does no work in any auxiliary speed: apply it with `load(P, {reaction} * ..)` at a point that moves with an auxiliary speed"
-            ),
-            KaneError::ReactionCount { reactions, auxiliary } if reactions > auxiliary => write!(
-                f,
-                "{reactions} unknown forces but {auxiliary} auxiliary speed{}: each unknown force needs an auxiliary equation (an auxiliary speed along it)",
-                if *auxiliary == 1 { "" } else { "s" }
-            ),
-            KaneError::ReactionCount { reactions, auxiliary } => write!(
-                f,
-                "{auxiliary} auxiliary speeds but {reactions} unknown force{}: each auxiliary speed's equation solves for one unknown force (declare it in `reactions {{ .. }}`)",
-                if *reactions == 1 { "" } else { "s" }
             ),
             KaneError::LagrangeSpeeds { coordinate, speed } => write!(
                 f,
@@ -302,8 +291,10 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let speeds: Vec<SymId> = independent.iter().map(|&i| m.speeds[i]).collect();
 
     // Time derivative with u' = 0: q -> qdot(q, u), r -> r', t -> 1.
+    // (Auxiliary speeds are constant here, their rates zero, even where
+    // the workspace declared them functions of time.)
     let mut kinetic_rates: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();
-    for i in 0..m.specified.len() {
+    for i in (0..m.specified.len()).filter(|&i| !m.auxiliary_speeds.contains(&m.specified[i])) {
         let r = m.arena.sym(m.specified_rates[i]);
         kinetic_rates.push((m.specified[i], r));
     }
@@ -624,8 +615,8 @@ fn lagrange_terms(
 /// SymPy's auxiliary equations: the auxiliary speeds' rows `f_a - M_a u'`
 /// with every auxiliary speed zero (zero in the motion, and their rates too:
 /// the kinetic derivative held them constant); the motion's own equations
-/// get them zero as well. Each equation must involve an unknown force and
-/// each unknown force an equation, one for one.
+/// get them zero as well. Each equation must involve an unknown force (the
+/// counts agree: the macro checks its declarations).
 fn auxiliary_equations(
     m: &mut Mechanics,
     auxiliary: &[SymId],
@@ -639,11 +630,6 @@ fn auxiliary_equations(
     let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
     for x in forcing.iter_mut().chain(mass.iter_mut().flatten()) {
         *x = subs.apply(&mut m.arena, *x).map_err(math)?;
-    }
-    let (nr, na) = (m.reactions.len(), auxiliary.len());
-    if nr != na {
-        let culprit = if nr > na { m.reactions[na] } else { auxiliary[nr] };
-        return Err(vec![(KaneError::ReactionCount { reactions: nr, auxiliary: na }, Culprit::Declaration(culprit))]);
     }
     let mut eqs = Vec::new();
     for (a, (row, f)) in rows.into_iter().enumerate() {

@@ -15,7 +15,9 @@
 //! - [`lambdify`]: expressions compiled into an allocation-free evaluator;
 //! - [`session`] (and [`prelude`]): the vocabulary of
 //!   `sympy.physics.mechanics` on a per-thread workspace, with operators,
-//!   through `KanesMethod` with constraints;
+//!   through `KanesMethod` with constraints and auxiliary speeds;
+//! - [`lagrange`]: `LagrangesMethod` and `Lagrangian`, with constraints and
+//!   their multipliers;
 //! - [`matrix`]: small symbolic matrices (Jacobians, determinants);
 //! - [`integrate`]: exact definite integrals, [`quadrature`]: adaptive
 //!   Gauss-Kronrod for the rest, [`roots`]: the roots of one equation in an
@@ -94,6 +96,7 @@
 pub mod integrate;
 pub mod jacobian;
 pub mod kane;
+pub mod lagrange;
 pub mod lambdify;
 pub mod mass;
 pub mod matrix;
@@ -108,6 +111,7 @@ pub mod tree;
 
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {
+    pub use crate::lagrange::{LagrangesMethod, Lagrangian};
     pub use crate::mass::{
         moment_of_inertia, parallel_axis, product_of_inertia, radius_of_gyration, Distribution, Extent, MassNumbers,
         MassProperties,

@@ -1045,6 +1045,7 @@ pub struct KanesMethod {
     kinematics: Vec<Expr>,
     configuration_constraints: Vec<Expr>,
     velocity_constraints: Vec<Expr>,
+    auxiliary: Vec<Expr>,
     equations: Option<Formed>,
 }
 
@@ -1055,6 +1056,7 @@ struct Formed {
     mass_matrix: Vec<Vec<Expr>>,
     forcing: Vec<Expr>,
     kindiff: Vec<Expr>,
+    auxiliary: Vec<Expr>,
     /// The engine's unconstrained form, for a run-time model.
     engine: crate::kane::Equations,
 }
@@ -1073,6 +1075,7 @@ impl KanesMethod {
             kinematics: kd_eqs.to_vec(),
             configuration_constraints: Vec::new(),
             velocity_constraints: Vec::new(),
+            auxiliary: Vec::new(),
             equations: None,
         };
         km.declare()?;
@@ -1130,11 +1133,30 @@ impl KanesMethod {
         Ok(self)
     }
 
+    /// SymPy's `u_auxiliary`: speeds that are zero in the motion and open a
+    /// constraint (a contact point's velocity `u4 * L.x`), so that Kane's
+    /// equations for them ([`KanesMethod::auxiliary_eqs`]) hold the force
+    /// that keeps it: `Fr + Fr*` of each auxiliary speed, with the
+    /// auxiliary speeds and their rates zero.
+    pub fn auxiliary_speeds(mut self, u_aux: &[Expr]) -> Result<KanesMethod, Error> {
+        with(|m| symbol_ids(m, u_aux))?;
+        self.auxiliary = u_aux.to_vec();
+        Ok(self)
+    }
+
+    /// SymPy's `auxiliary_eqs`: one per auxiliary speed, in the states, the
+    /// speeds' rates `u'` and the loads (an unknown force appears linearly:
+    /// [`solve_linear`] gives it).
+    pub fn auxiliary_eqs(&self) -> Result<&[Expr], Error> {
+        Ok(&self.formed()?.auxiliary)
+    }
+
     /// Forms the equations of motion of `bodies` under `loads` and returns
     /// SymPy's `(fr, frstar)`, one entry per independent speed (`frstar` in
     /// terms of every speed's rate `u'`).
     pub fn kanes_equations(&mut self, bodies: &[Body], loads: &[Load]) -> Result<(Vec<Expr>, Vec<Expr>), Error> {
         self.declare()?;
+        let auxiliary = with(|m| symbol_ids(m, &self.auxiliary))?;
         let engine = with(|m| {
             m.newtonian = Some(self.frame.0);
             let tag = |k: usize| crate::mech::Origin(k as u32);
@@ -1145,6 +1167,8 @@ impl KanesMethod {
             m.bodies.clear();
             m.loads.clear();
             m.gravity.clear();
+            m.auxiliary_speeds = auxiliary;
+            m.reactions.clear();
             for (k, b) in bodies.iter().enumerate() {
                 let (name, point, mass, kind) = match b {
                     Body::Particle { name, point, mass } => (name, point, mass, crate::mech::BodyKind::Particle),
@@ -1244,7 +1268,7 @@ impl KanesMethod {
             mass_matrix.push(ex(row));
             forcing.push(-Expr(*rate));
         }
-        Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), engine })
+        Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), auxiliary: ex(&engine.auxiliary), engine })
     }
 
     fn formed(&self) -> Result<&Formed, Error> {

@@ -29,5 +29,6 @@ mod rocket_car;
 mod rocket_car_derivation;
 mod runtime_model;
 mod shapes;
+mod symbolic_lagrange;
 mod tape;
 mod trajectories;

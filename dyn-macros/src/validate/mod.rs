@@ -199,6 +199,33 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
             }
         }
     }
+    // One unknown force per auxiliary speed: the auxiliary equations are
+    // solved for them. The error goes to the first name past the other
+    // count.
+    let count = |fields: &[Field]| fields.iter().map(|f| f.syms.len()).sum::<usize>();
+    fn past(fields: &[Field], n: usize) -> Option<&Field> {
+        let mut seen = 0;
+        fields.iter().find(|f| {
+            seen += f.syms.len();
+            seen > n
+        })
+    }
+    let (na, nr) = (count(&it.meta.auxiliary), count(&it.meta.reactions));
+    let plural = |n: usize| if n == 1 { "" } else { "s" };
+    let mismatch = if nr > na {
+        past(&it.meta.reactions, na).map(|f| (f.name.clone(), format!(
+            "{nr} unknown forces but {na} auxiliary speed{}: each unknown force needs an auxiliary equation (declare an auxiliary speed along it: `speeds {{ ..; auxiliary ua }}`)",
+            plural(na)
+        )))
+    } else {
+        past(&it.meta.auxiliary, nr).map(|f| (f.name.clone(), format!(
+            "{na} auxiliary speeds but {nr} unknown force{}: each auxiliary speed's equation solves for one unknown force (declare them in `reactions {{ .. }}`)",
+            plural(nr)
+        )))
+    };
+    if let Some((name, message)) = mismatch {
+        it.err(&name, message);
+    }
     // Outputs and visuals last, when every body and load exists.
     for item in &ast.items {
         match item {
