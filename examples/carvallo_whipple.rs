@@ -5,8 +5,9 @@
 use rudy::prelude::*;
 
 /// The model, written once for both ways of handling its constraints.
+/// Further outputs may follow the name (`Name; front_normal = ..;`).
 macro_rules! carvallo_whipple {
-    ($(#[$attr:meta])* $name:ident) => {
+    ($(#[$attr:meta])* $name:ident $(; $($outputs:tt)*)?) => {
 rudy::model! {
     /// The Carvallo-Whipple bicycle: rear frame C, rear wheel D, front frame
     /// E, front wheel F.
@@ -65,6 +66,7 @@ rudy::model! {
 
     outputs {
         holonomic = fn_.pos_from(dn).dot(A.z);
+        $($($outputs)*)?
     }
 
     // The seed's scene (1.12.19): the wheels, the frames' bars and their
@@ -207,5 +209,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     scene.write_glb(dir.join("scene.glb"))?;
     scene.write_html(dir.join("scene.html"), "Carvallo-Whipple bicycle", 0.5)?;
     println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
+    // The ground's force on the front wheel: the multiplier of the contact's
+    // A.z constraint (A.z points down; the force on the wheel is -lambda A.z).
+    let normal = |t: f64, x: &CarvalloWhippleState| -> Result<f64, rudy::SingularMatrix> {
+        Ok(CarvalloWhipple::constraint_forces(t, &(*x).into(), &CarvalloWhippleSpecifieds::default(), &p)?[1])
+    };
+    println!("front wheel normal force: {:.2} N at 0 s, {:.2} N at 6 s", normal(0.0, &x0)?, normal(6.0, &traj.last())?);
     Ok(())
 }

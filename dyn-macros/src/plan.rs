@@ -846,7 +846,7 @@ fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> (Vec<Vec<Id>>, Vec
 }
 
 /// The declared constants and specified inputs that no equation,
-/// constraint or output uses.
+/// constraint, auxiliary equation or output uses.
 fn unused(m: &Mechanics, layout: &Layout, eqs: &Equations) -> Vec<Unused> {
     let mut used = crate::sym::SymSet::default();
     let roots = eqs
@@ -857,6 +857,7 @@ fn unused(m: &Mechanics, layout: &Layout, eqs: &Equations) -> Vec<Unused> {
         .chain(&eqs.qdot)
         .chain(&eqs.configuration_residuals)
         .chain(&eqs.velocity_residuals)
+        .chain(&eqs.auxiliary)
         .copied()
         .chain(m.outputs.iter().map(|(_, x)| *x));
     for id in roots {

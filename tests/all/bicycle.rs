@@ -175,3 +175,27 @@ fn the_seed_run_keeps_the_wheels_on_the_ground() {
     let (a, b) = (projected.last(), free.last());
     assert!((a.q4 - b.q4).abs() < 1e-6 && (a.q7 - b.q7).abs() < 1e-6, "{} {} vs {} {}", a.q4, a.q7, b.q4, b.q7);
 }
+
+/// Upright and straight ahead at a constant speed, the ground carries the
+/// weight as statics says: the front wheel's share is `g sum(m x) / w`
+/// with the benchmark's wheelbase `w = 1.02 m` and masses at their
+/// distances ahead of the rear contact (Meijaard et al. 2007, Table 1: rear
+/// wheel 2 kg at 0, rear frame 85 kg at 0.3 m, front frame 4 kg at 0.9 m,
+/// front wheel 3 kg at w), 309.30 N at any speed, and no friction force
+/// along or across the wheel. By `constraint_forces` and by an output.
+#[test]
+fn the_front_wheel_carries_its_static_share_of_the_weight() {
+    let p = benchmark_params();
+    let r = CarvalloWhippleSpecifieds::default();
+    let expected = 9.81 * (2.0 * 0.0 + 85.0 * 0.3 + 4.0 * 0.9 + 3.0 * 1.02) / 1.02;
+    let q = crate::models::BicycleNormalForceConstants::from_array(&p.to_array());
+    let at = crate::models::BicycleNormalForce::OUTPUT_NAMES.iter().position(|n| *n == "front_normal").unwrap();
+    for v in [1.0, 4.6, 8.0] {
+        let x = upright_state(&p, v).unwrap();
+        let lam = CarvalloWhipple::constraint_forces(0.0, &x, &r, &p).unwrap();
+        assert!((lam[1] - expected).abs() < 1e-9 * expected, "{lam:?} vs {expected}");
+        assert!(lam[0].abs() < 1e-9 && lam[2].abs() < 1e-9, "{lam:?}");
+        let out = crate::models::BicycleNormalForce::outputs(0.0, &x, &Default::default(), &q);
+        assert!((out[at] - expected).abs() < 1e-9 * expected, "{out:?}");
+    }
+}

@@ -61,6 +61,49 @@ rudy::model! {
     outputs { lambda = multipliers()[0]; }
 }
 
+rudy::model! {
+    /// A bead on a horizontal circular track of radius rho about N.z,
+    /// pushed along it by F; the track's force in the plane (along A.x)
+    /// and up (N.z) by auxiliary speeds.
+    pub struct Track;
+    constants { m, rho, g }
+    coordinates { q }
+    speeds { u; auxiliary ur, uz }
+    specified { F }
+    reactions { Rr, Rz }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(rho * A.x);
+    P.set_vel(N, rho * u * A.y + ur * A.x + uz * N.z);
+    Particle::new(P, m);
+    gravity(-g * N.z);
+    load(P, F * A.y + Rr * A.x + Rz * N.z);
+}
+
+rudy::model! {
+    /// A uniform rod of length L whose lower end A slides on a frictionless
+    /// floor (along N.x), theta from the vertical; the floor's force on A
+    /// by an auxiliary speed along N.y.
+    pub struct FallingRod;
+    constants { m, L, g }
+    coordinates { x, th }
+    speeds { ux, uth; auxiliary ua }
+    reactions { Rn }
+    kinematics { x.dt() == ux; th.dt() == uth }
+    let N = ReferenceFrame::newtonian();
+    let B = N.orientnew_axis(th, N.z);
+    let O = Point::fixed_in(N);
+    let A = O.locatenew(x * N.x);
+    A.set_vel(N, ux * N.x + ua * N.y);
+    let G = A.locatenew(L / 2 * B.y);
+    G.v2pt_theory(A, N, B);
+    RigidBody::new(G, B, m, inertia(B, m * L.powi(2) / 12, 0, m * L.powi(2) / 12));
+    gravity(-g * N.y);
+    load(A, Rn * N.y);
+}
+
 const M: f64 = 1.3;
 const L: f64 = 0.7;
 const G: f64 = 9.81;
@@ -107,4 +150,62 @@ fn the_multiplier_of_the_constraint_is_the_rod_tension() {
         let dx = LagrangePendulum::rhs(0.0, &x, &r, &p).unwrap();
         assert!((dx[2] - xdd).abs() < 1e-12 && (dx[3] - ydd).abs() < 1e-12, "{dx:?}");
     }
+}
+
+#[test]
+fn the_track_pushes_the_bead_inward_and_up() {
+    let (rho, f) = (0.8, 0.4);
+    let p = TrackConstants { m: M, rho, g: G };
+    let r = TrackSpecifieds { F: f };
+    for (q, u) in [(0.3, -1.2), (2.0, 0.5)] {
+        let dx = Track::rhs(0.0, &[q, u], &r, &p).unwrap();
+        assert!((dx[1] - f / (M * rho)).abs() < 1e-12, "{dx:?}");
+        let reaction = Track::reactions(0.0, &[q, u], &r, &p).unwrap();
+        // The centripetal force -m rho u^2 along A.x, the weight m g up.
+        assert!((reaction[0] + M * rho * u * u).abs() < 1e-12, "{reaction:?}");
+        assert!((reaction[1] - M * G).abs() < 1e-12, "{reaction:?}");
+    }
+}
+
+/// The rod's mass center falls straight down (no horizontal force): with
+/// `I = m L^2 / 12` about it, `I th'' = Rn (L/2) sin(th)` and
+/// `m y_G'' = Rn - m g`, `y_G = (L/2) cos(th)`, so
+/// `th'' = 6 sin(th) (g - (L/2) th'^2 cos(th)) / (L (1 + 3 sin(th)^2))` and
+/// `Rn = m (g - (L/2) (th'' sin(th) + th'^2 cos(th)))`.
+#[test]
+fn the_floor_holds_a_falling_rod_as_its_closed_form() {
+    let l = 1.1;
+    let p = FallingRodConstants { m: M, L: l, g: G };
+    let r = FallingRodSpecifieds::default();
+    for (th, w, v) in [(0.3, -1.2, 0.2), (1.0, 0.5, -0.4), (-0.7, 2.0, 0.0)] {
+        let x = [0.1, th, v, w];
+        let thdd = 6.0 * f64::sin(th) * (G - l / 2.0 * w * w * th.cos()) / (l * (1.0 + 3.0 * th.sin().powi(2)));
+        let dx = FallingRod::rhs(0.0, &x, &r, &p).unwrap();
+        assert!((dx[3] - thdd).abs() < 1e-12, "{dx:?} vs {thdd}");
+        let normal = M * (G - l / 2.0 * (thdd * th.sin() + w * w * th.cos()));
+        let reaction = FallingRod::reactions(0.0, &x, &r, &p).unwrap();
+        assert!((reaction[0] - normal).abs() < 1e-12, "{reaction:?} vs {normal}");
+    }
+}
+
+/// Reactions, multipliers and the outputs that read them allocate nothing.
+#[test]
+fn the_forces_allocate_nothing() {
+    let p = PivotForceConstants { m: M, l: L, g: G };
+    let pc = ConstrainedPendulumConstants { m: M, l: L, g: G };
+    let pl = LagrangePendulumConstants { m: M, l: L, g: G };
+    let mut sum = 0.0;
+    let n = super::no_alloc::allocations_during(|| {
+        for i in 0..1000 {
+            // (Away from y = 0, where y's rate is not determined.)
+            let q = 0.5 + i as f64 * 1e-3;
+            let x = std::hint::black_box([L * q.cos(), L * q.sin(), -L * q.sin(), L * q.cos()]);
+            sum += PivotForce::reactions(0.0, std::hint::black_box(&[q, 1.0]), &PivotForceSpecifieds {}, &p).unwrap()[0];
+            sum += ConstrainedPendulum::constraint_forces(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc).unwrap()[0];
+            sum += ConstrainedPendulum::outputs(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc)[0];
+            sum += LagrangePendulum::rhs(0.0, &x, &LagrangePendulumSpecifieds {}, &pl).unwrap()[2];
+        }
+    });
+    assert!(sum.is_finite());
+    assert_eq!(n, 0);
 }

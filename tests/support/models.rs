@@ -28,6 +28,13 @@ pub mod nbody_seed;
 pub mod rocket;
 
 carvallo_whipple!(
+    /// The bicycle with the ground's normal force on the front wheel as an
+    /// output: the multiplier of the contact's `A.z` constraint.
+    #[allow(dead_code)]
+    BicycleNormalForce; front_normal = multipliers()[1];
+);
+
+carvallo_whipple!(
     /// The bicycle with the macro's symbolic Jacobian instead of dual numbers.
     #[symbolic_jacobian]
     #[allow(dead_code)]
