@@ -29,7 +29,7 @@ pub fn expand(input: TokenStream) -> TokenStream {
     let mut out: TokenStream = cx.take().iter().map(syn::Error::to_compile_error).collect();
     match plan {
         Ok(plan) => out.extend(emit::emit(&plan)),
-        Err(meta) => out.extend(emit::emit(&ModelPlan::placeholder(&ast, meta))),
+        Err(meta) => out.extend(emit::emit(&ModelPlan::placeholder(&ast, *meta))),
     }
     timer.lap("emit");
     out
@@ -55,7 +55,8 @@ impl Timer {
 
 /// The model's plan, or its declarations (for the placeholder) with the
 /// errors in `cx`.
-fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, validate::Meta> {
+/// (The declarations are boxed: they are the rare, failed path.)
+fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box<validate::Meta>> {
     let mut v = validate::validate(cx, ast)?;
     timer.lap("validate (mechanics)");
     // Lagrange's method and auxiliary speeds are Kane's form's alone.
@@ -86,12 +87,12 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, val
                     },
                 }
             }
-            return Err(std::mem::take(&mut v.meta));
+            return Err(Box::new(std::mem::take(&mut v.meta)));
         }
     };
     timer.lap("Kane's method");
     let meta = v.meta.clone();
-    let plan = plan::plan(cx, ast, v, eqs, timer).ok_or(meta)?;
+    let plan = plan::plan(cx, ast, v, eqs, timer).ok_or_else(|| Box::new(meta))?;
     timer.lap("plan");
     Ok(plan)
 }

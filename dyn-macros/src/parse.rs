@@ -235,7 +235,10 @@ fn decl_block(input: ParseStream, kind: DeclKind, keyword: Span) -> syn::Result<
             if content.peek(kw::auxiliary) {
                 let k = content.parse::<kw::auxiliary>()?;
                 if kind != DeclKind::Speeds {
-                    return Err(syn::Error::new(k.span, "only speeds can be auxiliary: `speeds { u1; auxiliary ua1 }`"));
+                    return Err(syn::Error::new(
+                        k.span,
+                        "only speeds can be auxiliary: `speeds { u1; auxiliary ua1 }`",
+                    ));
                 }
                 (auxiliary, dependent) = (true, false);
             } else if content.peek(kw::rates) {

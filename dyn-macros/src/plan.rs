@@ -790,7 +790,12 @@ fn sources(
 /// `u'`: accelerations) replaced by a symbol of its own that reads the state
 /// derivative (`Source::Rate`): the speed rates' own symbols are the
 /// Jacobian's solved accelerations, a different input.
-fn with_rates(m: &mut Mechanics, qdot: &[Id], mut exprs: Vec<Id>, sources: &mut FxMap<SymId, Source>) -> (Vec<Id>, bool) {
+fn with_rates(
+    m: &mut Mechanics,
+    qdot: &[Id],
+    mut exprs: Vec<Id>,
+    sources: &mut FxMap<SymId, Source>,
+) -> (Vec<Id>, bool) {
     // A velocity written with q' (an orientation's rate) differentiates to
     // q'': the derivative of the kinematics, q'' = d(qdot(q, u))/dt, in u'.
     if qdot.len() == m.coordinates.len() {

@@ -8,6 +8,17 @@
 //! `f_r = Fr - sum m v_r.a0 - w_r.(I.alpha0 + w x I.w)`, where `a0`, `alpha0`
 //! are the accelerations with `u' = 0`. This is SymPy's `mass_matrix` and
 //! `forcing`, formed without ever building `u'` terms.
+//!
+//! Auxiliary speeds `ua` (SymPy's `u_auxiliary`) get partial velocities and
+//! rows of their own; with every `ua` (and `ua'`) zero their rows
+//! `f_a - M_a u' = Fr_a + Fr*_a` are the auxiliary equations, linear in the
+//! unknown forces that only they see.
+//!
+//! With a Lagrangian `L(q, u, t)` and `u = q'`, the inertia forces come from
+//! it instead of the bodies: `M_rs = d2L/du_r du_s` and
+//! `f_r = Q_r + dL/dq_r - d/dt(dL/du_r)` at `u' = 0` (Lagrange's equations
+//! of the second kind; `Q_r` from the loads as `Fr`, gravity left to `L`),
+//! and the configuration constraints' derivatives join the velocity ones.
 
 use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, Origin, PointId, SymbolKind, Vector};
 use crate::solve::SolveError;
@@ -78,24 +89,60 @@ pub enum Culprit {
 #[derive(Clone, Debug, PartialEq)]
 pub enum KaneError {
     NoNewtonian,
-    KinematicCount { coordinates: usize, equations: usize },
-    ConstraintCount { what: &'static str, dependent: usize, constraints: usize },
-    UndeterminedSpeed { speed: String },
-    UndeterminedCoordinate { coordinate: String },
-    ConstraintWithoutDependent { index: usize },
-    NotLinearConstraint { speed: String },
-    NotLinearInRates { coordinate: String },
-    Underdetermined { coordinate: String },
-    NotLinearInSpeeds { speed: String, of: String },
-    RateInEquations { name: String },
-    NotATree { reason: String },
+    KinematicCount {
+        coordinates: usize,
+        equations: usize,
+    },
+    ConstraintCount {
+        what: &'static str,
+        dependent: usize,
+        constraints: usize,
+    },
+    UndeterminedSpeed {
+        speed: String,
+    },
+    UndeterminedCoordinate {
+        coordinate: String,
+    },
+    ConstraintWithoutDependent {
+        index: usize,
+    },
+    NotLinearConstraint {
+        speed: String,
+    },
+    NotLinearInRates {
+        coordinate: String,
+    },
+    Underdetermined {
+        coordinate: String,
+    },
+    NotLinearInSpeeds {
+        speed: String,
+        of: String,
+    },
+    RateInEquations {
+        name: String,
+    },
+    NotATree {
+        reason: String,
+    },
     ConstraintsWithoutDynamics,
     /// An unknown force whose point moves with a speed of the motion.
-    ReactionDoesWork { reaction: String, speed: String },
-    AuxiliaryUnused { speed: String },
-    ReactionUnused { reaction: String },
+    ReactionDoesWork {
+        reaction: String,
+        speed: String,
+    },
+    AuxiliaryUnused {
+        speed: String,
+    },
+    ReactionUnused {
+        reaction: String,
+    },
     /// Lagrange's method needs `q' = u`.
-    LagrangeSpeeds { coordinate: String, speed: String },
+    LagrangeSpeeds {
+        coordinate: String,
+        speed: String,
+    },
     Mech(MechError),
 }
 
@@ -393,8 +440,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     }
 
     // Generalized inertia forces: mass matrix and the rest.
-    let mut mass: Vec<Vec<Collector>> =
-        (0..rows).map(|_| (0..rows).map(|_| Collector::default()).collect()).collect();
+    let mut mass: Vec<Vec<Collector>> = (0..rows).map(|_| (0..rows).map(|_| Collector::default()).collect()).collect();
     if let Some((l, origin)) = m.lagrangian {
         if let Err(e) = lagrange_terms(m, l, &speeds, ctx.kinetic, &mut forcing, &mut mass) {
             errors.push((KaneError::Mech(MechError::Math(e)), Culprit::At(origin)));

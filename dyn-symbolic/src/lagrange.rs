@@ -99,8 +99,7 @@ impl LagrangesMethod {
             self.holonomic.iter().map(|c| c.dt()).chain(self.nonholonomic.iter().copied()).collect();
         let m = constraints.len();
         let lam = if m == 0 { Vec::new() } else { dynamicsymbols_range("lam", 1..m + 1) };
-        let lam_coeffs: Vec<Vec<Expr>> =
-            constraints.iter().map(|c| qd.iter().map(|&v| -c.diff(v)).collect()).collect();
+        let lam_coeffs: Vec<Vec<Expr>> = constraints.iter().map(|c| qd.iter().map(|&v| -c.diff(v)).collect()).collect();
         // Q_r = sum F . dv/dq'_r.
         let mut generalized = vec![Expr::from(0); n];
         if !self.forcelist.is_empty() {
@@ -122,9 +121,8 @@ impl LagrangesMethod {
         }
         let mass: Vec<Vec<Expr>> = without_lam.iter().map(|e| qdd.iter().map(|&a| e.diff(a)).collect()).collect();
         let forcing = without_lam.iter().map(|e| Ok(-e.subs(&zero_qdd)?)).collect::<Result<Vec<_>, Error>>()?;
-        let eom: Vec<Expr> = (0..n)
-            .map(|r| (0..m).fold(without_lam[r], |acc, i| acc - lam_coeffs[i][r] * lam[i]))
-            .collect();
+        let eom: Vec<Expr> =
+            (0..n).map(|r| (0..m).fold(without_lam[r], |acc, i| acc - lam_coeffs[i][r] * lam[i])).collect();
         let diffed: Vec<Expr> = constraints.iter().map(|c| c.dt()).collect();
         let m_cd: Vec<Vec<Expr>> = diffed.iter().map(|e| qdd.iter().map(|&a| e.diff(a)).collect()).collect();
         let f_cd = diffed.iter().map(|e| Ok(-e.subs(&zero_qdd)?)).collect::<Result<Vec<_>, Error>>()?;
@@ -165,7 +163,9 @@ impl LagrangesMethod {
             rows.push(std::iter::repeat_n(zero, n).chain(row).collect());
         }
         for row in &f.m_cd {
-            rows.push(std::iter::repeat_n(zero, n).chain(row.iter().copied()).chain(std::iter::repeat_n(zero, m)).collect());
+            rows.push(
+                std::iter::repeat_n(zero, n).chain(row.iter().copied()).chain(std::iter::repeat_n(zero, m)).collect(),
+            );
         }
         Ok(rows)
     }

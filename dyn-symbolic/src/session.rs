@@ -1268,7 +1268,15 @@ impl KanesMethod {
             mass_matrix.push(ex(row));
             forcing.push(-Expr(*rate));
         }
-        Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), auxiliary: ex(&engine.auxiliary), engine })
+        Ok(Formed {
+            fr,
+            frstar,
+            mass_matrix,
+            forcing,
+            kindiff: ex(&engine.qdot),
+            auxiliary: ex(&engine.auxiliary),
+            engine,
+        })
     }
 
     fn formed(&self) -> Result<&Formed, Error> {

@@ -408,8 +408,17 @@ fn kane_and_lagrange_give_the_same_accelerations() {
             close(b[i], a[i], &format!("cart x'[{i}]"));
         }
     }
-    let pk =
-        MultiDofKaneConstants { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
+    let pk = MultiDofKaneConstants {
+        m_a: 1.0,
+        m_b: 2.0,
+        m_c: 1.0,
+        g: 9.81,
+        l: 2.0,
+        I_B_bo: 2.0,
+        c: 10.0,
+        k: 60.0,
+        k_T: 10.0,
+    };
     let pl = MultiDofLagrangeConstants::from_array(&pk.to_array());
     for _ in 0..10 {
         let x: [f64; 6] = core::array::from_fn(|_| 2.0 * seeded(&mut seed));

@@ -127,7 +127,8 @@ fn the_pivot_force_by_auxiliary_speeds_is_the_rod_tension() {
 }
 
 /// The constraint force `-B^T lambda` with `B = [2x, 2y]` is `2 lambda l`
-/// toward O: `lambda = T / (2 l)`, the same in Kane's and Lagrange's forms.
+/// toward O: `lambda = T / (2 l)`, the same in Kane's and Lagrange's forms,
+/// and the same force as the auxiliary speeds give.
 #[test]
 fn the_multiplier_of_the_constraint_is_the_rod_tension() {
     for (q, u) in [(0.3, -1.2), (2.0, 0.5), (-1.1, 3.0)] {
@@ -143,6 +144,11 @@ fn the_multiplier_of_the_constraint_is_the_rod_tension() {
         let lam = LagrangePendulum::constraint_forces(0.0, &x, &r, &p).unwrap();
         assert!((lam[0] - expected).abs() < 1e-12, "{lam:?} vs {expected}");
         assert!((LagrangePendulum::outputs(0.0, &x, &r, &p)[0] - expected).abs() < 1e-12);
+        // Multipliers and auxiliary speeds agree: the pivot's pull -R1 is
+        // the constraint force's magnitude 2 lambda l.
+        let pivot =
+            PivotForce::reactions(0.0, &[q, u], &PivotForceSpecifieds {}, &PivotForceConstants { m: M, l: L, g: G });
+        assert!((-pivot.unwrap()[0] - 2.0 * lam[0] * L).abs() < 1e-12);
         // And the accelerations: the pendulum's u' = -g/l sin q.
         let ud = -G / L * q.sin();
         let xdd = -L * (ud * q.sin() + u * u * q.cos());
@@ -200,7 +206,8 @@ fn the_forces_allocate_nothing() {
             // (Away from y = 0, where y's rate is not determined.)
             let q = 0.5 + i as f64 * 1e-3;
             let x = std::hint::black_box([L * q.cos(), L * q.sin(), -L * q.sin(), L * q.cos()]);
-            sum += PivotForce::reactions(0.0, std::hint::black_box(&[q, 1.0]), &PivotForceSpecifieds {}, &p).unwrap()[0];
+            sum +=
+                PivotForce::reactions(0.0, std::hint::black_box(&[q, 1.0]), &PivotForceSpecifieds {}, &p).unwrap()[0];
             sum += ConstrainedPendulum::constraint_forces(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc).unwrap()[0];
             sum += ConstrainedPendulum::outputs(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc)[0];
             sum += LagrangePendulum::rhs(0.0, &x, &LagrangePendulumSpecifieds {}, &pl).unwrap()[2];

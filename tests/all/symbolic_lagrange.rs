@@ -118,7 +118,11 @@ fn auxiliary_eqs_give_sympys_contact_forces() {
     c.set_vel(&n, u4 * l.x() + u5 * y.z().cross(&l.x()).unwrap() + u6 * y.z()).unwrap();
     let dmc = c.locatenew("Dmc", r * l.z());
     dmc.v2pt_theory(&c, &n, &rf).unwrap();
-    let i = inertia(&l, [m / 4 * r.powi(2).unwrap(), m / 2 * r.powi(2).unwrap(), m / 4 * r.powi(2).unwrap()], [0.into(); 3]);
+    let i = inertia(
+        &l,
+        [m / 4 * r.powi(2).unwrap(), m / 2 * r.powi(2).unwrap(), m / 4 * r.powi(2).unwrap()],
+        [0.into(); 3],
+    );
     let w = rf.ang_vel_in(&n).unwrap() - w_qd;
     let kd: Vec<Expr> = l.basis().iter().map(|e| w.dot(e).unwrap()).collect();
     let forces = [
@@ -126,7 +130,8 @@ fn auxiliary_eqs_give_sympys_contact_forces() {
         Load::Force(c, f1 * l.x() + f2 * y.z().cross(&l.x()).unwrap() + f3 * y.z()),
     ];
     let disc = Body::RigidBody { name: "BodyD".into(), point: dmc, frame: rf, mass: m, inertia: i };
-    let mut km = KanesMethod::new(&n, &[q1, q2, q3], &[u1, u2, u3], &kd).unwrap().auxiliary_speeds(&[u4, u5, u6]).unwrap();
+    let mut km =
+        KanesMethod::new(&n, &[q1, q2, q3], &[u1, u2, u3], &kd).unwrap().auxiliary_speeds(&[u4, u5, u6]).unwrap();
     km.kanes_equations(&[disc], &forces).unwrap();
     let kdd = km.kindiffdict().unwrap();
     let aux = km.auxiliary_eqs().unwrap().to_vec();
@@ -135,7 +140,8 @@ fn auxiliary_eqs_give_sympys_contact_forces() {
         let x = nums(&row["x"]);
         let xd = nums(&row["xd"]);
         // u' from SymPy's solve, q' from the kinematics.
-        let mut point: Vec<(Expr, Expr)> = [u1, u2, u3].iter().zip(&xd[3..]).map(|(u, &v)| (u.dt(), Expr::from(v))).collect();
+        let mut point: Vec<(Expr, Expr)> =
+            [u1, u2, u3].iter().zip(&xd[3..]).map(|(u, &v)| (u.dt(), Expr::from(v))).collect();
         point.extend(kdd.iter().copied());
         let eqs: Vec<Expr> = aux.iter().map(|e| e.subs(&point).unwrap()).collect();
         let forces = solve_linear(&eqs, &[f1, f2, f3]).unwrap();

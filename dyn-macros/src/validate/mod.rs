@@ -150,7 +150,7 @@ const MAX_ITERATIONS: u64 = 1_000_000;
 
 /// The validated model, or (every error in `cx`) the declared names, for
 /// the placeholder that keeps user code from cascading errors.
-pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
+pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Box<Meta>> {
     let mut it = Interp {
         m: Mechanics::new(),
         errors: Vec::new(),
@@ -254,7 +254,7 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Meta> {
         for e in it.errors {
             cx.push(e);
         }
-        return Err(it.meta);
+        return Err(Box::new(it.meta));
     }
     Ok(Validated {
         mech: it.m,

@@ -52,7 +52,10 @@ pub fn model_source(name: &str) -> String {
             let text = std::fs::read_to_string(root().join("examples").join(format!("{name}.rs"))).unwrap();
             // A model written inside a `macro_rules!` (the bicycle) names itself
             // through the macro's arguments.
-            braced_after(&text, "rudy::model!").replace("$(#[$attr])* pub struct $name", "pub struct Model")
+            // Its further outputs (`$($($outputs)*)?`) are left out.
+            braced_after(&text, "rudy::model!")
+                .replace("$(#[$attr])* pub struct $name", "pub struct Model")
+                .replace("$($($outputs)*)?", "")
         }
         Some((family, n)) => {
             // `family_kane:n`: a family written for `#[recursive]`, by
