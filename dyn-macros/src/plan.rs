@@ -538,12 +538,27 @@ pub fn plan(
             path: v.path.clone(),
         })
         .collect();
-    let output_exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
+    // Auxiliary speeds are zero in the motion (an energy's velocities have
+    // them).
+    let zero = m.arena.zero;
+    let mut no_auxiliary = crate::sym::Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
+    let output_exprs: Vec<Id> =
+        m.outputs.iter().map(|(_, x)| no_auxiliary.apply(&mut m.arena, *x).unwrap_or(*x)).collect();
     let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
     let (reaction_matrix, reaction_rest) = reaction_equations(m, &eqs.auxiliary);
     let reaction_roots: Vec<Id> = reaction_matrix.iter().flatten().chain(&reaction_rest).copied().collect();
     let (reaction_roots, _) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources);
+    // Every symbol the outputs and the reactions read has a value at run
+    // time (the printer would read an unknown one as the time).
+    let named = outputs.iter().zip(&m.outputs).map(|(&r, (n, _))| (r, format!("the output `{n}`")));
+    for (root, what) in named.chain(reaction_roots.iter().map(|&r| (r, "the reactions".to_string()))) {
+        if let Some(s) = m.arena.free(root).iter().find(|s| !sources.contains_key(s)) {
+            let name = m.arena.symbol_name(s).to_string();
+            cx.error(model_span, format!("`{name}` has no value at a state, so {what} cannot be evaluated"));
+            return None;
+        }
+    }
 
     let mut s = Scheduler {
         arena: std::mem::take(&mut m.arena),

@@ -71,8 +71,10 @@ rudy::model! {
 }
 
 rudy::model! {
-    /// test_rolling_disc: the disc formed from its contact point up.
-    pub struct RollingDiscLagrange;
+    /// test_rolling_disc: the disc formed from its contact point up (held
+    /// there: a disc on a spherical joint at its rim, whose kinetic energy is
+    /// a rolling disc's but whose motion is not).
+    pub struct PinnedDisc;
     constants { r, m, g }
     coordinates { q1, q2, q3 }
     speeds { u1, u2, u3 }
@@ -108,33 +110,13 @@ rudy::model! {
     load(P2, -nu * u2 * N.x);
 }
 
-rudy::model! {
-    /// test_aux's rolling disc: R's angular velocity in L's axes as the
-    /// speeds, the contact point opened along L.x, Y.z x L.x and (beyond
-    /// SymPy's test) Y.z, for the contact force's three components.
-    pub struct RollingDiscAux;
-    constants { r, m, g }
-    coordinates { q1, q2, q3 }
-    speeds { u1, u2, u3; auxiliary u4, u5, u6 }
-    reactions { f1, f2, f3 }
-    kinematics {
-        q2.dt() == u1;
-        q3.dt() + q1.dt() * sin(q2) == u2;
-        q1.dt() * cos(q2) == u3;
-    }
-    let N = ReferenceFrame::newtonian();
-    let Y = N.orientnew_axis(q1, N.z);
-    let L = Y.orientnew_axis(q2, Y.x);
-    let R = L.orientnew_axis(q3, L.y);
-    R.set_ang_vel(N, u1 * L.x + u2 * L.y + u3 * L.z);
-    let C = Point::new();
-    C.set_vel(N, u4 * L.x + u5 * Y.z.cross(L.x) + u6 * Y.z);
-    let Dmc = C.locatenew(r * L.z);
-    Dmc.v2pt_theory(C, N, R);
-    RigidBody::new(Dmc, R, m, inertia(L, m / 4 * r.powi(2), m / 2 * r.powi(2), m / 4 * r.powi(2)));
-    load(Dmc, -m * g * Y.z);
-    load(C, f1 * L.x + f2 * Y.z.cross(L.x) + f3 * Y.z);
-}
+// test_aux's rolling disc, with a third auxiliary speed (along Y.z, for
+// the normal force), and the same disc by Lagrange's method with its
+// rolling as constraints.
+#[allow(dead_code)]
+#[path = "../../examples/rolling_disc.rs"]
+mod rolling_disc;
+use rolling_disc::*;
 
 fn close(a: f64, b: f64, what: &str) {
     assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{what}: rudy {a} vs SymPy {b}");
@@ -210,10 +192,10 @@ fn lagrange_matches_sympy_without_constraints() {
     for row in states("double_pendulum") {
         check_rhs!(DubPen, <[f64; 4]>::try_from(nums(&row["x"])).unwrap(), DubPenSpecifieds::default(), p, row);
     }
-    let p = constants!("rolling_disc_lagrange", RollingDiscLagrangeConstants { r, m, g });
+    let p = constants!("rolling_disc_lagrange", PinnedDiscConstants { r, m, g });
     for row in states("rolling_disc_lagrange") {
         let x = <[f64; 6]>::try_from(nums(&row["x"])).unwrap();
-        check_rhs!(RollingDiscLagrange, x, RollingDiscLagrangeSpecifieds::default(), p, row);
+        check_rhs!(PinnedDisc, x, PinnedDiscSpecifieds::default(), p, row);
     }
     let p = constants!("two_forces", TwoForcesConstants { m, k, nu });
     for row in states("two_forces") {
@@ -223,13 +205,13 @@ fn lagrange_matches_sympy_without_constraints() {
 
 #[test]
 fn auxiliary_speeds_give_sympys_contact_forces_of_the_rolling_disc() {
-    let p = constants!("rolling_disc_aux", RollingDiscAuxConstants { r, m, g });
-    let r = RollingDiscAuxSpecifieds::default();
-    assert_eq!(RollingDiscAux::REACTION_NAMES, ["f1", "f2", "f3"]);
+    let p = constants!("rolling_disc_aux", RollingDiscConstants { r, m, g });
+    let r = RollingDiscSpecifieds::default();
+    assert_eq!(RollingDisc::REACTION_NAMES, ["f1", "f2", "f3"]);
     for row in states("rolling_disc_aux") {
         let x = <[f64; 6]>::try_from(nums(&row["x"])).unwrap();
-        check_rhs!(RollingDiscAux, x, r, p, row);
-        let f = RollingDiscAux::reactions(0.0, &x, &r, &p).unwrap();
+        check_rhs!(RollingDisc, x, r, p, row);
+        let f = RollingDisc::reactions(0.0, &x, &r, &p).unwrap();
         for (i, e) in nums(&row["reactions"]).iter().enumerate() {
             close(f[i], *e, &format!("f{}", i + 1));
         }
@@ -435,6 +417,42 @@ fn kane_and_lagrange_give_the_same_accelerations() {
         let (ok, ol) = (MultiDofKane::outputs(0.0, &x, &rk, &pk), MultiDofLagrange::outputs(0.0, &xl, &rl, &pl));
         for (i, name) in MultiDofKane::OUTPUT_NAMES.iter().enumerate() {
             close(ol[i], ok[i], &format!("multi-DOF {name}"));
+        }
+    }
+}
+
+/// The rolling disc's ground force two ways: the multipliers of Lagrange's
+/// method with the rolling as constraints (on the disc at the contact,
+/// `-lambda` along N.z, N.x, N.y) and the auxiliary speeds of Kane's
+/// method (along Y.x, Y.y, Y.z), at seeded states.
+#[test]
+fn multipliers_and_auxiliary_speeds_give_the_same_contact_force() {
+    let p = RollingDiscConstants { r: 0.3, m: 2.0, g: 9.81 };
+    let pl = RollingDiscLagrangeConstants::from_array(&p.to_array());
+    let (r, rl) = (RollingDiscSpecifieds {}, RollingDiscLagrangeSpecifieds {});
+    let mut seed = 7;
+    for _ in 0..10 {
+        let x: [f64; 6] = core::array::from_fn(|_| 2.0 * seeded(&mut seed));
+        let xd = RollingDisc::rhs(0.0, &x, &r, &p).unwrap();
+        let guess = [x[0], x[1], x[2], 0.0, 0.0, p.r * x[1].cos(), xd[0], xd[1], xd[2], 0.0, 0.0, 0.0];
+        let xl = RollingDiscLagrange::complete_state(&guess, &rl, &pl).unwrap();
+        let lam = RollingDiscLagrange::constraint_forces(0.0, &xl, &rl, &pl).unwrap();
+        let f = RollingDisc::reactions(0.0, &x, &r, &p).unwrap();
+        let (c, s) = (x[0].cos(), x[0].sin());
+        close(f[0], -(lam[1] * c + lam[2] * s), "along Y.x");
+        close(f[1], -(-lam[1] * s + lam[2] * c), "along Y.y");
+        close(f[2], -lam[0], "normal");
+        // And the same motion: the angles' second derivatives.
+        let dl = RollingDiscLagrange::rhs(0.0, &xl, &rl, &pl).unwrap();
+        let h = 1e-6;
+        let step = |sign: f64| {
+            let xs: [f64; 6] = core::array::from_fn(|i| x[i] + sign * h * xd[i]);
+            RollingDisc::rhs(0.0, &xs, &r, &p).unwrap()
+        };
+        let (plus, minus) = (step(1.0), step(-1.0));
+        for i in 0..3 {
+            let qdd = (plus[i] - minus[i]) / (2.0 * h);
+            assert!((dl[6 + i] - qdd).abs() < 1e-6 * qdd.abs().max(1.0), "q{}'': {} vs {qdd}", i + 1, dl[6 + i]);
         }
     }
 }

@@ -11,6 +11,7 @@ pub const MODELS: &[&str] = &[
     "astrobee",
     "three_link_conical_pendulum",
     "carvallo_whipple",
+    "rolling_disc",
     "multi_mass_spring_damper:1",
     "multi_mass_spring_damper:10",
     "n_link_pendulum_on_cart:1",
