@@ -325,3 +325,31 @@ fn nbody_seed3_recursive(b: divan::Bencher) {
     let x: [f64; 18] = nbody_seed::seed_initial_state().into();
     b.bench(|| Seed3Recursive::rhs(0.0, black_box(&x), &Seed3RecursiveSpecifieds {}, black_box(&p)));
 }
+
+/// The bicycle's constraint multipliers (the same solve as `rhs`, and the
+/// multipliers from its dependent rows) against its `rhs`.
+#[divan::bench]
+fn bicycle_constraint_forces(b: divan::Bencher) {
+    use bicycle::*;
+    let p = benchmark_params();
+    let x = upright_state(&p, 4.6).unwrap();
+    b.bench(|| CarvalloWhipple::constraint_forces(0.0, black_box(&x), &CarvalloWhippleSpecifieds::default(), black_box(&p)));
+}
+
+#[divan::bench]
+fn rolling_disc(b: divan::Bencher) {
+    use rolling_disc::*;
+    let p = RollingDiscConstants { r: 0.3, m: 2.0, g: 9.81 };
+    let x = [0.1, 0.2, 0.3, 0.5, 8.0, 0.5];
+    b.bench(|| RollingDisc::rhs(0.0, black_box(&x), &RollingDiscSpecifieds {}, black_box(&p)));
+}
+
+/// The rolling disc's contact force: `rhs`, then the auxiliary equations'
+/// 3x3 solve.
+#[divan::bench]
+fn rolling_disc_reactions(b: divan::Bencher) {
+    use rolling_disc::*;
+    let p = RollingDiscConstants { r: 0.3, m: 2.0, g: 9.81 };
+    let x = [0.1, 0.2, 0.3, 0.5, 8.0, 0.5];
+    b.bench(|| RollingDisc::reactions(0.0, black_box(&x), &RollingDiscSpecifieds {}, black_box(&p)));
+}

@@ -90,7 +90,7 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
             return Err(Box::new(std::mem::take(&mut v.meta)));
         }
     };
-    timer.lap("Kane's method");
+    timer.lap(if v.mech.lagrangian.is_some() { "Lagrange's method" } else { "Kane's method" });
     let meta = v.meta.clone();
     let plan = plan::plan(cx, ast, v, eqs, timer).ok_or_else(|| Box::new(meta))?;
     timer.lap("plan");

@@ -113,10 +113,7 @@ rudy::model! {
 // test_aux's rolling disc, with a third auxiliary speed (along Y.z, for
 // the normal force), and the same disc by Lagrange's method with its
 // rolling as constraints.
-#[allow(dead_code)]
-#[path = "../../examples/rolling_disc.rs"]
-mod rolling_disc;
-use rolling_disc::*;
+use crate::models::rolling_disc::*;
 
 fn close(a: f64, b: f64, what: &str) {
     assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{what}: rudy {a} vs SymPy {b}");

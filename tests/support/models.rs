@@ -12,6 +12,9 @@ pub mod bicycle;
 #[path = "../../examples/chaos_pendulum.rs"]
 pub mod chaos;
 #[allow(dead_code)]
+#[path = "../../examples/rolling_disc.rs"]
+pub mod rolling_disc;
+#[allow(dead_code)]
 #[path = "../../examples/three_link_conical_pendulum.rs"]
 pub mod conical;
 #[allow(dead_code)]
