@@ -333,7 +333,9 @@ fn bicycle_constraint_forces(b: divan::Bencher) {
     use bicycle::*;
     let p = benchmark_params();
     let x = upright_state(&p, 4.6).unwrap();
-    b.bench(|| CarvalloWhipple::constraint_forces(0.0, black_box(&x), &CarvalloWhippleSpecifieds::default(), black_box(&p)));
+    b.bench(|| {
+        CarvalloWhipple::constraint_forces(0.0, black_box(&x), &CarvalloWhippleSpecifieds::default(), black_box(&p))
+    });
 }
 
 #[divan::bench]

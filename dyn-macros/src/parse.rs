@@ -54,6 +54,9 @@ pub struct ModelAst {
     /// `#[recursive]` or `#[method(recursive)]`: recursive dynamics for a
     /// tree of bodies (`tree.rs`).
     pub recursive: bool,
+    /// `#[method(lagrange)]`: Lagrange's method with `L = T - V` (gravity's
+    /// potential) unless the model gives `lagrangian(..)`.
+    pub lagrange: bool,
     /// `#[method(kane)]`: Kane's method even for a tree. With neither, the
     /// macro keeps the smaller form (`expand::choose`).
     pub kane: bool,
@@ -397,7 +400,7 @@ impl Parse for ModelAst {
         let mut recursive = attrs.len() != before;
         // `#[method(kane)]` / `#[method(recursive)]` force a form; without
         // either the macro keeps the smaller.
-        let mut kane = false;
+        let (mut kane, mut lagrange) = (false, false);
         let mut method_error = None;
         attrs.retain(|a| {
             if !a.path().is_ident("method") {
@@ -406,9 +409,12 @@ impl Parse for ModelAst {
             match a.parse_args::<Ident>() {
                 Ok(m) if m == "kane" => kane = true,
                 Ok(m) if m == "recursive" => recursive = true,
+                Ok(m) if m == "lagrange" => lagrange = true,
                 Ok(m) => {
-                    method_error =
-                        Some(syn::Error::new(m.span(), format!("unknown method `{m}`: `kane` or `recursive`")))
+                    method_error = Some(syn::Error::new(
+                        m.span(),
+                        format!("unknown method `{m}`: `kane`, `lagrange` or `recursive`"),
+                    ))
                 }
                 Err(e) => method_error = Some(e),
             }
@@ -417,8 +423,10 @@ impl Parse for ModelAst {
         if let Some(e) = method_error {
             return Err(e);
         }
-        if kane && recursive {
-            return Err(input.error("a model takes one method: `#[method(kane)]` or `#[method(recursive)]`"));
+        if [kane, recursive, lagrange].iter().filter(|&&m| m).count() > 1 {
+            return Err(input.error(
+                "a model takes one method: `#[method(kane)]`, `#[method(lagrange)]` or `#[method(recursive)]`",
+            ));
         }
         let before = attrs.len();
         attrs.retain(|a| !a.path().is_ident("export"));
@@ -443,6 +451,7 @@ impl Parse for ModelAst {
             numeric_constraints,
             recursive,
             kane,
+            lagrange,
             export,
         })
     }

@@ -125,8 +125,10 @@ pub struct Layout {
     pub dependent_speeds: Vec<usize>,
     /// Positions among the coordinates of the dependent coordinates.
     pub dependent_coordinates: Vec<usize>,
-    /// The equations came from the recursive algorithms (else Kane's method).
+    /// The equations came from the recursive algorithms, or Lagrange's
+    /// method (else Kane's).
     pub recursive: bool,
+    pub lagrange: bool,
 }
 
 impl Layout {
@@ -501,6 +503,7 @@ pub fn plan(
         dependent_speeds: eqs.dependent_speeds.iter().map(|&(d, _)| d).collect(),
         dependent_coordinates: eqs.dependent_coordinates.clone(),
         recursive: eqs.accelerations.is_some(),
+        lagrange: m.lagrangian.is_some(),
         constants: meta.constants,
         coordinates: meta.coordinates,
         speeds: meta.speeds,
@@ -1012,6 +1015,7 @@ impl ModelPlan {
             dependent_coordinates: position(&meta.coordinates),
             dependent_speeds,
             recursive: ast.recursive,
+            lagrange: ast.lagrange,
             constants: meta.constants,
             coordinates: meta.coordinates,
             speeds: meta.speeds,

@@ -138,6 +138,8 @@ pub enum KaneError {
     ReactionUnused {
         reaction: String,
     },
+    /// Auxiliary speeds are Kane's: Lagrange's method has the multipliers.
+    LagrangeWithAuxiliary,
     /// Lagrange's method needs `q' = u`.
     LagrangeSpeeds {
         coordinate: String,
@@ -208,6 +210,10 @@ impl std::fmt::Display for KaneError {
                 f,
                 "the unknown force `{reaction}` does no work in any auxiliary speed: apply it with `load(P, {reaction} * ..)` at a point that moves with an auxiliary speed"
             ),
+            KaneError::LagrangeWithAuxiliary => write!(
+                f,
+                "auxiliary speeds belong to Kane's method: with a Lagrangian, a constraint's force is its multiplier (`multipliers()` in outputs, `constraint_forces`)"
+            ),
             KaneError::LagrangeSpeeds { coordinate, speed } => write!(
                 f,
                 "Lagrange's method takes the speeds as the coordinates' rates: write `{coordinate}.dt() == {speed}`"
@@ -244,7 +250,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let (nq, nu) = (m.coordinates.len(), m.speeds.len());
     // A model of kinematics alone (the Kane & Levinson exercises: no
     // bodies, or no speeds) gets its kinematics and outputs, no dynamics.
-    let kinematics_only = nu == 0 || m.bodies.is_empty();
+    let kinematics_only = nu == 0 || (m.bodies.is_empty() && m.lagrangian.is_none());
     let equations = m.kinematics.len();
     if nq != equations && !(nu == 0 && equations == 0) {
         errors.push((KaneError::KinematicCount { coordinates: nq, equations }, Culprit::KinematicBlock));
@@ -292,6 +298,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     }
     let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
     let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
+    if let (Some((_, origin)), false) = (m.lagrangian, m.auxiliary_speeds.is_empty()) {
+        return Err(vec![(KaneError::LagrangeWithAuxiliary, Culprit::At(origin))]);
+    }
     if recursive && (lagrange || !m.auxiliary_speeds.is_empty()) {
         let reason = "Lagrange's method and auxiliary speeds are not recursive".to_string();
         return Err(vec![(KaneError::NotATree { reason }, Culprit::Model)]);

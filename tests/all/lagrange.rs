@@ -453,3 +453,45 @@ fn multipliers_and_auxiliary_speeds_give_the_same_contact_force() {
         }
     }
 }
+
+rudy::model! {
+    /// A Lagrangian alone, no bodies: a mass on a spring, L = m u^2/2 - k q^2/2.
+    pub struct Oscillator;
+    constants { m, k }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    lagrangian(m * u.powi(2) / 2 - k * q.powi(2) / 2);
+}
+
+rudy::model! {
+    /// `#[method(lagrange)]` without a Lagrangian: L = T - V from gravity.
+    #[method(lagrange)]
+    pub struct DefaultLagrangian;
+    constants { m, l, g }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(l * A.x);
+    P.v2pt_theory(O, N, A);
+    Particle::new(P, m);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn a_lagrangian_alone_and_the_default_one_give_the_closed_forms() {
+    let (m, k, l, g) = (1.5, 20.0, 0.8, 9.81);
+    assert_eq!((Oscillator::METHOD, DefaultLagrangian::METHOD, ChaosKane::METHOD), ("lagrange", "lagrange", "kane"));
+    let dx = Oscillator::rhs(0.0, &[0.3, -1.0], &OscillatorSpecifieds {}, &OscillatorConstants { m, k }).unwrap();
+    close(dx[1], -k / m * 0.3, "q''");
+    for q in [0.3, -2.0] {
+        let p = DefaultLagrangianConstants { m, l, g };
+        let dx = DefaultLagrangian::rhs(0.0, &[q, 0.7], &DefaultLagrangianSpecifieds {}, &p).unwrap();
+        // Angle from N.x, gravity along -N.y: l q'' = -g cos(q).
+        close(dx[1], -g / l * f64::cos(q), "pendulum q''");
+    }
+}

@@ -12,9 +12,6 @@ pub mod bicycle;
 #[path = "../../examples/chaos_pendulum.rs"]
 pub mod chaos;
 #[allow(dead_code)]
-#[path = "../../examples/rolling_disc.rs"]
-pub mod rolling_disc;
-#[allow(dead_code)]
 #[path = "../../examples/three_link_conical_pendulum.rs"]
 pub mod conical;
 #[allow(dead_code)]
@@ -29,6 +26,9 @@ pub mod nbody_seed;
 #[allow(dead_code)]
 #[path = "../../examples/rocket_car.rs"]
 pub mod rocket;
+#[allow(dead_code)]
+#[path = "../../examples/rolling_disc.rs"]
+pub mod rolling_disc;
 
 carvallo_whipple!(
     /// The bicycle with the ground's normal force on the front wheel as an

@@ -65,7 +65,13 @@ pub fn items(cx: &Ctx) -> Items {
     let coordinate_names = l.coordinate_names.iter().map(|s| s.as_str());
     let speed_names = l.speed_names.iter().map(|s| s.as_str());
     let ops = plan.eval.program.ops;
-    let method = if l.recursive { "recursive" } else { "kane" };
+    let method = if l.recursive {
+        "recursive"
+    } else if l.lagrange {
+        "lagrange"
+    } else {
+        "kane"
+    };
     let rhs_ops = plan.rhs_ops();
     let jacobian_ops = match &plan.jacobian {
         crate::plan::Jacobians::Symbolic(j) => j.program.ops,
@@ -177,10 +183,10 @@ pub fn items(cx: &Ctx) -> Items {
         /// Arithmetic operations and function calls in the generated
         /// evaluation of the mass matrix, forcing vector and kinematics.
         pub const OPS_EVAL: usize = #ops;
-        /// How the equations were derived: `"kane"` (Kane's method) or
+        /// How the equations were derived: `"kane"` (Kane's method),
         /// `"recursive"` (the articulated-body, composite-rigid-body and
         /// Newton-Euler algorithms), the smaller by operation count unless
-        /// `#[method(..)]` chose.
+        /// `#[method(..)]` chose, or `"lagrange"` (a Lagrangian).
         pub const METHOD: &'static str = #method;
         /// Operations in `rhs`'s straight-line program: the evaluation
         /// and the symbolic solve; for a model solved numerically (more

@@ -184,6 +184,7 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Box<Meta>> {
     for item in &ast.items {
         let _ = it.item(item, Place::Top);
     }
+    it.lagrangian(ast);
     // Dependent speeds with configuration constraints only: their velocity
     // constraints are the configuration constraints' time derivatives, as
     // SymPy's `System` forms them.
@@ -421,6 +422,69 @@ impl Interp {
             DeclKind::Speeds => self.meta.speeds.push(field),
             DeclKind::Specified => self.meta.specified.push(field),
             DeclKind::Reactions => self.meta.reactions.push(field),
+        }
+    }
+
+    /// `#[method(lagrange)]` without `lagrangian(..)`: `L = T - V` with
+    /// gravity's potential, heights from the first point at rest in N. With
+    /// a Lagrangian, gravity is its business: a field it never mentions is
+    /// an error (it would be silently dropped).
+    fn lagrangian(&mut self, ast: &ModelAst) {
+        if ast.kane && self.m.lagrangian.is_some() {
+            let at = self.m.lagrangian.map(|(_, o)| self.origins[o.0 as usize].clone());
+            self.err(at, "`#[method(kane)]` and `lagrangian(..)`: a model takes one method");
+            return;
+        }
+        let Some(n) = self.m.newtonian else { return };
+        if ast.lagrange && self.m.lagrangian.is_none() {
+            let zero = |m: &Mechanics, v: &crate::mech::Vector| {
+                v.terms.iter().all(|(_, c)| c.iter().all(|&x| m.arena.is_zero(x)))
+            };
+            let at_rest: Vec<_> = (0..self.m.points.len())
+                .map(|i| crate::mech::PointId(i as u32))
+                .filter(|p| self.m.points[p.0 as usize].vel.iter().any(|(f, v)| *f == n && zero(&self.m, v)))
+                .collect();
+            let potential = at_rest.into_iter().find_map(|o| self.m.potential_energy(o).ok());
+            let potential = match potential {
+                Some(v) => v,
+                None if self.m.gravity.is_empty() => self.m.arena.zero,
+                None => {
+                    self.err(
+                        &ast.name,
+                        "`#[method(lagrange)]` takes gravity's potential energy from a point at rest in the Newtonian frame: declare one (`Point::fixed_in(N)`) or give `lagrangian(..)`",
+                    );
+                    return;
+                }
+            };
+            let t = match self.m.kinetic_energy(n) {
+                Ok(t) => t,
+                Err(e) => {
+                    self.err(&ast.name, e);
+                    return;
+                }
+            };
+            let l = self.m.arena.sub(t, potential);
+            let origin = self.origin(&ast.name);
+            self.m.lagrangian = Some((l, origin));
+            return;
+        }
+        if let Some((l, origin)) = self.m.lagrangian {
+            let mut field = crate::sym::SymSet::default();
+            for g in &self.m.gravity {
+                for (_, c) in &g.terms {
+                    for &x in c {
+                        field.union_with(self.m.arena.free(x));
+                    }
+                }
+            }
+            let used = self.m.arena.free(l);
+            if !self.m.gravity.is_empty() && field.iter().next().is_some() && !field.iter().any(|s| used.contains(s)) {
+                let at = self.origins[origin.0 as usize].clone();
+                self.err(
+                    at,
+                    "the Lagrangian leaves out gravity: in Lagrange's method `gravity(..)` is a field for `potential_energy(O)`, so write `lagrangian(kinetic_energy(N) - potential_energy(O))` (or apply the weights with `load`)",
+                );
+            }
         }
     }
 

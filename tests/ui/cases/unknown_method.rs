@@ -1,5 +1,5 @@
 rudy::model! {
-    #[method(lagrange)]
+    #[method(hamilton)]
     pub struct Pendulum;
     constants { m, l, g }
     coordinates { q }
