@@ -308,6 +308,9 @@ pub struct ModelPlan {
     /// The specified inputs that are masses (positions in `r`): `rhs` is an
     /// error where one is not positive.
     pub variable_masses: Vec<usize>,
+    /// The placeholder of a failed model: its API from the declarations
+    /// alone, never run.
+    pub failed: bool,
 }
 
 /// Schedules programs against one arena, folding closed subexpressions and
@@ -658,6 +661,7 @@ pub fn plan(
         unused,
         export: ast.export,
         variable_masses,
+        failed: false,
     })
 }
 
@@ -1064,6 +1068,7 @@ impl ModelPlan {
             layout,
             export: false,
             variable_masses: Vec::new(),
+            failed: true,
         }
     }
 

@@ -68,6 +68,41 @@ pub trait Model {
         Ok(*x)
     }
 
+    /// The constraints' multipliers `constraint_forces` gives: one per
+    /// velocity constraint of a model whose constraints are reduced at run
+    /// time, else none.
+    const N_MULTIPLIERS: usize = 0;
+
+    /// The unknown forces of `reactions { .. }`, in order (none without).
+    const REACTION_NAMES: &'static [&'static str] = &[];
+
+    /// The constraints' multipliers at `x` into `out` (`N_MULTIPLIERS`
+    /// long; SymPy's sign, `M u' = f - B^T lambda`), as the inherent
+    /// `Name::constraint_forces`.
+    fn constraint_forces(
+        &self,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) -> Result<(), SingularMatrix> {
+        Ok(())
+    }
+
+    /// The unknown forces at `x` into `out` (`REACTION_NAMES` long), as the
+    /// inherent `Name::reactions`.
+    fn reactions(
+        &self,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) -> Result<(), SingularMatrix> {
+        Ok(())
+    }
+
     /// The declared outputs at state `x`.
     fn outputs(
         &self,

@@ -191,7 +191,7 @@ impl std::fmt::Display for KaneError {
             ),
             KaneError::ConstraintsWithoutDynamics => write!(
                 f,
-                "constraints need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain"
+                "constraints and auxiliary speeds need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain or to open"
             ),
             KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on joints: {reason}"),
             KaneError::RateInEquations { name } => write!(
@@ -259,7 +259,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         return Err(errors);
     }
     let mut qdot = if nu == 0 { Vec::new() } else { kinematic_map(m).map_err(|e| vec![e])? };
-    if kinematics_only && !(m.configuration_constraints.is_empty() && m.velocity_constraints.is_empty()) {
+    let constrained = !(m.configuration_constraints.is_empty() && m.velocity_constraints.is_empty());
+    if kinematics_only && (constrained || !m.auxiliary_speeds.is_empty()) {
         return Err(vec![(KaneError::ConstraintsWithoutDynamics, Culprit::ConstraintBlock)]);
     }
     if kinematics_only {

@@ -16,10 +16,12 @@ use crate::plan::Dynamics;
 use quote::quote;
 
 /// The multipliers' count: one per row of `B` when the constraints are
-/// reduced at run time, else none.
+/// reduced at run time, else none (a failed model's: one per dependent
+/// speed, so that code using them sees only the model's own errors).
 pub fn multiplier_count(cx: &Ctx) -> usize {
     match cx.plan.dynamics {
         Dynamics::Reduced { .. } => cx.plan.constraints.b.len(),
+        _ if cx.plan.failed => cx.plan.layout.dependent_speeds.len(),
         _ => 0,
     }
 }
@@ -27,7 +29,39 @@ pub fn multiplier_count(cx: &Ctx) -> usize {
 pub fn items(cx: &Ctx) -> Items {
     let mut inherent = multipliers(cx);
     inherent.extend(reactions(cx));
-    Items { inherent, model: quote!() }
+    Items { inherent, model: model_items(cx) }
+}
+
+/// The `Model` trait's twins (into slices: the trait has no sizes of its
+/// own for them).
+fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
+    let (rt, name, nx) = (cx.rt, cx.name, cx.nx);
+    let args = cx.data_args();
+    let error = quote!(#rt::__private::SingularMatrix);
+    let mut out = quote!();
+    let nvc = multiplier_count(cx);
+    if nvc > 0 {
+        out.extend(quote! {
+            const N_MULTIPLIERS: usize = #nvc;
+            fn constraint_forces(&self, t: f64, x: &[f64; #nx], #args, out: &mut [f64]) -> ::core::result::Result<(), #error> {
+                let lam = #name::constraint_forces(t, x, specifieds, constants)?;
+                out[..#nvc].copy_from_slice(&lam);
+                Ok(())
+            }
+        });
+    }
+    let n = cx.plan.reactions.names.len();
+    if n > 0 && !matches!(cx.plan.dynamics, Dynamics::None) {
+        out.extend(quote! {
+            const REACTION_NAMES: &'static [&'static str] = &#name::REACTION_NAMES;
+            fn reactions(&self, t: f64, x: &[f64; #nx], #args, out: &mut [f64]) -> ::core::result::Result<(), #error> {
+                let f = #name::reactions(t, x, specifieds, constants)?;
+                out[..#n].copy_from_slice(&f);
+                Ok(())
+            }
+        });
+    }
+    out
 }
 
 fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
@@ -41,10 +75,31 @@ fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
     if nvc == 0 {
         return quote!();
     }
+    let na = nx + nvc;
+    if plan.failed {
+        return quote! {
+            /// The constraints' multipliers (a model that failed: never run).
+            #[doc(hidden)]
+            pub fn __solve_multipliers(t: f64, x: &[f64; #nx], r: &[f64; #nr], p: &[f64; #np]) -> ::core::result::Result<([f64; #nx], [f64; #nvc]), #error> {
+                Err(#error { column: 0 })
+            }
+            /// The constraints' multipliers (a model that failed: never run).
+            pub fn constraint_forces(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nvc], #error> {
+                Err(#error { column: 0 })
+            }
+            /// SymPy's augmented mass matrix (a model that failed: never run).
+            pub fn mass_matrix_augmented(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #na, #na> {
+                #rt::__private::nalgebra::SMatrix::<f64, #na, #na>::zeros()
+            }
+            /// SymPy's augmented forcing (a model that failed: never run).
+            pub fn forcing_augmented(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SVector<f64, #na> {
+                #rt::__private::nalgebra::SVector::<f64, #na>::zeros()
+            }
+        };
+    }
     let ind = l.independent_speeds();
     let dep = &l.dependent_speeds;
     let ni = ind.len();
-    let na = nx + nvc;
     quote! {
         /// `x'` and the constraints' multipliers from one solve of the
         /// equations over every speed.
@@ -125,7 +180,8 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
     let nx = cx.nx;
     let re = &plan.reactions;
     let n = re.names.len();
-    if n == 0 {
+    // (A model of kinematics alone has no `rhs`; Kane's method reported it.)
+    if n == 0 || matches!(plan.dynamics, Dynamics::None) {
         return quote!();
     }
     let args = cx.data_args();

@@ -25,5 +25,6 @@ fn main() {
     let full = Slider::complete_state(&x.into(), &r, &constants).unwrap();
     let (a, _) = Slider::linearize(&full, &r, &constants).unwrap();
     let dx = Slider::rhs(0.0, &full, &r, &constants).unwrap();
-    println!("{a} {dx:?} {:?}", Slider::INDEPENDENT_STATE_NAMES);
+    let lam = Slider::constraint_forces(0.0, &full, &r, &constants).unwrap();
+    println!("{a} {dx:?} {lam:?} {:?}", Slider::INDEPENDENT_STATE_NAMES);
 }
