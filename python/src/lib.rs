@@ -15,8 +15,9 @@
 //!   or a dict of values or callables by name (`specifieds_arg_type`);
 //!   drops into `scipy.integrate.odeint` (`args=(r, p)`) and `solve_ivp`;
 //! - `mass_matrix_full`, `forcing_full`, `mass_matrix`, `forcing`,
-//!   `jacobian`, `linearize`, `outputs`, `complete_state`, and the names `coordinates`,
-//!   `speeds`, `states`, `constants`, `specifieds`, `output_names`;
+//!   `jacobian`, `linearize`, `outputs`, `complete_state`, `constraint_forces`,
+//!   `reactions`, and the names `coordinates`, `speeds`, `states`, `constants`,
+//!   `specifieds`, `output_names`, `reaction_names`;
 //! - `simulate(x0, times, p, r=None, method="dopri5", rtol=1e-8, atol=1e-8)`:
 //!   rudy's integrators in Rust, returning `(states, outputs)` arrays;
 //! - `simulate_batch(x0s, times, ps, r=None, ...)`: many runs on all cores
@@ -471,6 +472,62 @@ macro_rules! __binding {
                 Ok($crate::numpy::PyArray1::from_slice(py, &y))
             }
 
+            #[classattr]
+            fn reaction_names() -> Vec<&'static str> {
+                <super::$model as $crate::rudy::Model>::REACTION_NAMES.to_vec()
+            }
+
+            /// The constraints' multipliers at `(x, t)` (SymPy's sign: `M u'
+            /// = f - B^T lambda`), one per velocity constraint.
+            #[staticmethod]
+            #[pyo3(signature = (x, t, p, r = None))]
+            fn constraint_forces<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                t: f64,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                use $crate::rudy::Model;
+                if <super::$model as Model>::N_MULTIPLIERS == 0 {
+                    return Err($crate::pyo3::exceptions::PyValueError::new_err(
+                        "this model has no constraints reduced at run time, so no multipliers",
+                    ));
+                }
+                let (x, r, p) = Self::arguments(x, t, r, p)?;
+                let mut out = [0.0; <super::$model as Model>::N_MULTIPLIERS];
+                super::$model.constraint_forces(t, &x, &r, &p, &mut out).map_err(|e| {
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the constrained solve is singular at t = {t} (column {})", e.column))
+                })?;
+                Ok($crate::numpy::PyArray1::from_slice(py, &out))
+            }
+
+            /// The unknown forces of `reactions { .. }` at `(x, t)`, in the
+            /// order of `reaction_names`.
+            #[staticmethod]
+            #[pyo3(signature = (x, t, p, r = None))]
+            fn reactions<'py>(
+                py: $crate::pyo3::Python<'py>,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                t: f64,
+                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                use $crate::rudy::Model;
+                let n = <super::$model as Model>::REACTION_NAMES.len();
+                if n == 0 {
+                    return Err($crate::pyo3::exceptions::PyValueError::new_err(
+                        "this model declares no unknown forces (`reactions { .. }`)",
+                    ));
+                }
+                let (x, r, p) = Self::arguments(x, t, r, p)?;
+                let mut out = vec![0.0; n];
+                super::$model.reactions(t, &x, &r, &p, &mut out).map_err(|e| {
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the reactions' solve is singular at t = {t} (column {})", e.column))
+                })?;
+                Ok($crate::numpy::PyArray1::from_slice(py, &out))
+            }
+
             /// rudy's integrator in Rust from `x0` over `times`: `(states,
             /// outputs)`, of shapes `(len(times), states)` and `(len(times),
             /// outputs)`. `r` constant (an array or dict) or a callable
@@ -693,6 +750,9 @@ mod chaos;
 #[macro_use]
 #[path = "../../examples/carvallo_whipple.rs"]
 mod bicycle;
+#[allow(dead_code, clippy::all)]
+#[path = "../../examples/rolling_disc.rs"]
+mod disc;
 
 rudy::n_link_pendulum_on_cart!(
     /// PyDy's `n_link_pendulum_on_cart(10)` (the benchmark's pend10).
@@ -702,5 +762,6 @@ rudy::n_link_pendulum_on_cart!(
 
 use bicycle::CarvalloWhipple;
 use chaos::ChaosPendulum;
+use disc::{RollingDisc, RollingDiscLagrange};
 
-python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10]);
+python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange]);
