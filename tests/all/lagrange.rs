@@ -495,3 +495,20 @@ fn a_lagrangian_alone_and_the_default_one_give_the_closed_forms() {
         close(dx[1], -g / l * f64::cos(q), "pendulum q''");
     }
 }
+
+/// Linearized about hanging straight down, the double pendulum of equal
+/// masses and lengths swings at `w^2 = (g / l) (2 -+ sqrt(2))` (the normal
+/// modes of the textbook double pendulum), from Lagrange's equations.
+#[test]
+fn lagranges_double_pendulum_linearizes_to_its_normal_modes() {
+    let p = DubPenConstants { l: 0.9, m: 1.7, g: 9.81 };
+    let (a, _) = DubPen::linearize(&[0.0; 4], &DubPenSpecifieds {}, &p).unwrap();
+    let mut w2: Vec<f64> = rudy::linear::eigenvalues(&a).unwrap().iter().map(|e| e.im * e.im - e.re * e.re).collect();
+    w2.sort_by(f64::total_cmp);
+    w2.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let expected = [p.g / p.l * (2.0 - 2f64.sqrt()), p.g / p.l * (2.0 + 2f64.sqrt())];
+    assert_eq!(w2.len(), 2, "{w2:?}");
+    for (w, e) in w2.iter().zip(expected) {
+        close(*w, e, "w^2");
+    }
+}
