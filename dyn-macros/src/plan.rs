@@ -261,6 +261,9 @@ pub struct Reactions {
     /// `A` (row-major, one row per auxiliary speed) and `c`.
     pub matrix: Vec<Vec<Id>>,
     pub rest: Vec<Id>,
+    /// `B_a` of velocity constraints that involve the auxiliary speeds (one
+    /// row per constraint; empty when none do): `c` gains `-B_a^T lambda`.
+    pub constraint: Vec<Vec<Id>>,
 }
 
 /// One visual, as `VISUALS` lists it.
@@ -553,7 +556,13 @@ pub fn plan(
     let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
     let (reaction_matrix, reaction_rest) = reaction_equations(m, &eqs.auxiliary);
-    let reaction_roots: Vec<Id> = reaction_matrix.iter().flatten().chain(&reaction_rest).copied().collect();
+    let reaction_roots: Vec<Id> = reaction_matrix
+        .iter()
+        .flatten()
+        .chain(&reaction_rest)
+        .chain(eqs.auxiliary_constraints.iter().flatten())
+        .copied()
+        .collect();
     let (reaction_roots, _) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources);
     // Every symbol the outputs and the reactions read has a value at run
     // time (the printer would read an unknown one as the time).
@@ -628,7 +637,8 @@ pub fn plan(
         names: names(&meta.reactions),
         program: s.program(&reaction_roots),
         matrix: reaction_roots.chunks(nr.max(1)).take(nr).map(|r| r.to_vec()).collect(),
-        rest: reaction_roots[nr * nr..].to_vec(),
+        rest: reaction_roots[nr * nr..nr * nr + nr].to_vec(),
+        constraint: reaction_roots[nr * nr + nr..].chunks(nr.max(1)).map(|r| r.to_vec()).collect(),
     };
     let visuals = Visuals {
         infos,
@@ -1056,6 +1066,7 @@ impl ModelPlan {
                 program: Program::empty(),
                 matrix: Vec::new(),
                 rest: Vec::new(),
+                constraint: Vec::new(),
             },
             visuals: Visuals {
                 infos: Vec::new(),

@@ -69,6 +69,10 @@ pub struct Equations {
     /// auxiliary speed zero, in the states, the speeds' rates `u'` and the
     /// unknown forces (linearly), SymPy's `auxiliary_eqs`.
     pub auxiliary: Vec<Id>,
+    /// In the run-time reduction, when the velocity constraints involve the
+    /// auxiliary speeds: `B_a` (one row per constraint, one column per
+    /// auxiliary speed), whose `B_a^T lambda` joins the auxiliary equations.
+    pub auxiliary_constraints: Vec<Vec<Id>>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -285,6 +289,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             kinematics_only: true,
             absolute_joints: false,
             auxiliary: Vec::new(),
+            auxiliary_constraints: Vec::new(),
         });
     }
 
@@ -332,6 +337,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             kinematics_only: false,
             absolute_joints: t.absolute,
             auxiliary: Vec::new(),
+            auxiliary_constraints: Vec::new(),
         });
     }
 
@@ -583,7 +589,47 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     } else {
         None
     };
-    let dependent_rates = if numeric { Vec::new() } else { dependent_rates };
+    let mut dependent_rates = if numeric { Vec::new() } else { dependent_rates };
+    // Velocity constraints that involve the auxiliary speeds (a contact
+    // point's velocity in them): in the run-time reduction their forces do
+    // work in the auxiliary speeds, `B_a^T lambda` (the symbolic
+    // elimination carries it in the dependent speeds' expressions). Then
+    // every auxiliary speed is zero.
+    let mut auxiliary_constraints = Vec::new();
+    let mut velocity_residuals = velocity_residuals;
+    let mut qdot = qdot;
+    let mut dependent_speeds = dependent_speeds;
+    let mut constraint_matrix = constraint_matrix;
+    let mut constraint_rates = constraint_rates;
+    if !m.auxiliary_speeds.is_empty() {
+        let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
+        if numeric {
+            for &c in &velocity_residuals {
+                let mut row = Vec::new();
+                for &a in &m.auxiliary_speeds.clone() {
+                    row.push(Derivation::wrt(&m.arena, a).apply(&mut m.arena, c).map_err(math)?);
+                }
+                auxiliary_constraints.push(row);
+            }
+            if auxiliary_constraints.iter().flatten().all(|&x| m.arena.is_zero(x)) {
+                auxiliary_constraints.clear();
+            }
+        }
+        let zero = m.arena.zero;
+        let mut subs = Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
+        let lists = [&mut velocity_residuals, &mut qdot]
+            .into_iter()
+            .chain(constraint_matrix.iter_mut())
+            .chain(constraint_rates.iter_mut());
+        for list in lists {
+            for x in list.iter_mut() {
+                *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+            }
+        }
+        for (_, x) in dependent_rates.iter_mut().chain(dependent_speeds.iter_mut()) {
+            *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+        }
+    }
     let eqs = Equations {
         kinematics_only: false,
         absolute_joints: false,
@@ -601,6 +647,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         configuration_residuals,
         velocity_residuals,
         auxiliary,
+        auxiliary_constraints,
     };
     check_symbols(m, &eqs).map_err(|e| vec![e])?;
     Ok(eqs)

@@ -3,7 +3,8 @@ method (issue 23), computed with SymPy 1.14's own mechanics classes on the
 models of its test suite (sympy/physics/mechanics/tests/test_kane.py's
 test_aux, test_lagrange.py's test_nonminimal_pendulum, test_dub_pen,
 test_rolling_disc and test_disc_on_an_incline_plane, test_lagrange2.py's
-test_lagrange_2forces), at seeded states, to 30 digits.
+test_lagrange_2forces, test_kane2.py's test_aux_dep), at seeded states, to 30
+digits.
 
     python3 make_lagrange.py > lagrange.json
 
@@ -217,6 +218,65 @@ def rolling_disc_aux():
     return {"constants": c, "states": rows}
 
 
+def rolling_disc_aux_dep():
+    """test_aux_dep's rolling disc: dependent height and center velocity,
+    the auxiliary speeds in the velocity constraints; the contact force
+    (Fx, Fy, Fz) from auxiliary_eqs."""
+    from sympy import solve
+    from sympy.physics.mechanics import cross
+    r, m, g, I, J = symbols("r m g I J")
+    Fx, Fy, Fz = symbols("Fx Fy Fz")
+    t = dynamicsymbols._t
+    q = dynamicsymbols("q:4")
+    qd = [qi.diff(t) for qi in q]
+    u = dynamicsymbols("u:6")
+    ua = dynamicsymbols("ua:3")
+    N = ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", [q[0], N.z])
+    B = A.orientnew("B", "Axis", [q[1], A.x])
+    C = B.orientnew("C", "Axis", [q[2], B.y])
+    C.set_ang_vel(N, u[0] * B.x + u[1] * B.y + u[2] * B.z)
+    P = Point("P")
+    P.set_vel(N, ua[0] * A.x + ua[1] * A.y + ua[2] * A.z)
+    O = P.locatenew("O", q[3] * A.z + r * sin(q[1]) * A.y)
+    O.set_vel(N, u[3] * A.x + u[4] * A.y + u[5] * A.z)
+    w_c_n_qd = qd[0] * A.z + qd[1] * B.x + qd[2] * B.y
+    v_o_n_qd = O.pos_from(P).diff(t, A) + cross(A.ang_vel_in(N), O.pos_from(P))
+    kindiffs = Matrix([dot(w_c_n_qd - C.ang_vel_in(N), uv) for uv in B] + [dot(v_o_n_qd - O.vel(N), A.z)])
+    f_c = Matrix([dot(-r * B.z, A.z) - q[3]])
+    f_v = Matrix([dot(O.vel(N) - (P.vel(N) + cross(C.ang_vel_in(N), O.pos_from(P))), ai).expand() for ai in A])
+    disc = RigidBody("disc", O, C, m, (inertia(B, I, J, I), O))
+    forces = [(O, m * g * A.z), (P, Fx * A.x + Fy * A.y + Fz * A.z)]
+    km = KanesMethod(N, q_ind=q[:3], u_ind=u[:3], kd_eqs=kindiffs, q_dependent=q[3:],
+                     configuration_constraints=f_c, u_dependent=u[3:], velocity_constraints=f_v, u_auxiliary=ua)
+    km.kanes_equations([disc], forces)
+    aux = km.auxiliary_eqs
+    kdd = km.kindiffdict()
+    c = {"r": 0.3, "m": 2.0, "g": 9.81, "I": 0.045, "J": 0.09}
+    constants = {r: 0.3, m: 2.0, g: 9.81, I: 0.045, J: 0.09}
+    ud = [x.diff(t) for x in u]
+    zero_aux = dict.fromkeys([x.diff(t) for x in ua] + list(ua), 0)
+    rows = []
+    for _ in range(3):
+        qs = [rng.uniform(-1, 1) for _ in range(3)]
+        qs.append(-0.3 * float(cos(qs[1])))
+        us = [rng.uniform(-1, 1) for _ in range(3)]
+        values = dict(constants)
+        values.update({a: sympy.Float(b, DIGITS) for a, b in zip(u[:3], us)})
+        values.update({a: sympy.Float(b, DIGITS) for a, b in zip(q, qs)})
+        dep = solve([e.xreplace(zero_aux).xreplace(values) for e in f_v], u[3:], dict=True)[0]
+        us = us + [num(dep[x]) for x in u[3:]]
+        values.update({a: sympy.Float(b, DIGITS) for a, b in zip(u[3:], us[3:])})
+        mm = evaluate(km.mass_matrix_full.xreplace(zero_aux), values)
+        f = evaluate(km.forcing_full.xreplace(zero_aux), values)
+        sol = mm.LUsolve(f)
+        assert all(not v.free_symbols for v in sol), [v.free_symbols for v in sol]
+        e = aux.xreplace(kdd).xreplace(dict(zip(ud, sol[4:]))).xreplace(zero_aux).xreplace(values)
+        fs = sympy.solve(list(e), [Fx, Fy, Fz], dict=True)[0]
+        rows.append({"x": qs + us, "xd": [num(v) for v in sol], "reactions": [num(fs[Fx]), num(fs[Fy]), num(fs[Fz])]})
+    return {"constants": c, "states": rows}
+
+
 def as_text(v):
     """Floats as their shortest round-trip text (the test's reader parses
     them exactly)."""
@@ -237,4 +297,5 @@ print(json.dumps(as_text({
     "rolling_disc_lagrange": rolling_disc_lagrange(),
     "two_forces": two_forces(),
     "rolling_disc_aux": rolling_disc_aux(),
+    "rolling_disc_aux_dep": rolling_disc_aux_dep(),
 }), indent=1))

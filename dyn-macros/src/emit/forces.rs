@@ -190,10 +190,24 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
     let names = re.names.iter().map(|s| s.as_str());
     let prog = code(plan, &re.program);
     // (The placeholder of a failed model has no equations: an empty body.)
+    let nvc = re.constraint.len();
     let body = if re.rest.len() == n {
-        prog.finish(&[prog.assign_matrix(plan, "a", &re.matrix), prog.assign("c", &re.rest)])
+        prog.finish(&[
+            prog.assign_matrix(plan, "a", &re.matrix),
+            prog.assign("c", &re.rest),
+            prog.assign_matrix(plan, "ba", &re.constraint),
+        ])
     } else {
         quote!()
+    };
+    // The velocity constraints' forces where they involve the auxiliary
+    // speeds: `c - B_a^T lambda`, lambda and `x'` from one solve.
+    let solve = if nvc > 0 {
+        quote! {
+            let (xd, lam) = Self::__solve_multipliers(t, x, &specifieds.to_array(), &constants.to_array())?;
+        }
+    } else {
+        quote!(let (xd, lam) = (Self::rhs(t, x, specifieds, constants)?, [0.0; 0]);)
     };
     quote! {
         /// Names of the unknown forces declared in `reactions { .. }`, in
@@ -205,7 +219,7 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
         #[doc(hidden)]
         #[inline]
         #[allow(unused_variables)]
-        pub fn __reactions<S: #rt::__private::Real>(#generic, xd: &[S; #nx], a: &mut [[S; #n]; #n], c: &mut [S; #n]) {
+        pub fn __reactions<S: #rt::__private::Real>(#generic, xd: &[S; #nx], a: &mut [[S; #n]; #n], c: &mut [S; #n], ba: &mut [[S; #n]; #nvc]) {
             #body
         }
 
@@ -216,11 +230,17 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
         /// rhs's solve at `x`. Allocation-free; an error where that solve or
         /// the forces' matrix is singular.
         pub fn reactions(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #n], #error> {
-            let xd = Self::rhs(t, x, specifieds, constants)?;
+            #solve
             let mut a = [[0.0; #n]; #n];
             let mut c = [0.0; #n];
-            Self::__reactions(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &mut a, &mut c);
+            let mut ba = [[0.0; #n]; #nvc];
+            Self::__reactions(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &mut a, &mut c, &mut ba);
             let mut forces = c.map(|v| -v);
+            for (row, l) in ba.iter().zip(lam) {
+                for (f, b) in forces.iter_mut().zip(row) {
+                    *f += b * l;
+                }
+            }
             let piv = #rt::__private::linalg::lu_factor(&mut a)?;
             #rt::__private::linalg::lu_solve_factored(&a, &piv, &mut forces);
             Ok(forces)
