@@ -1236,21 +1236,35 @@ impl KanesMethod {
                 forcing_all[r] - fr_all[r] - inertia
             })
             .collect();
-        // A = -B_d^-1 B_i, column by column.
+        // A = -B_d^-1 B_i, column by column, and likewise the auxiliary
+        // speeds' columns where the velocity constraints involve them.
         let b = engine.constraint_matrix.clone();
-        let a: Vec<Vec<Expr>> = with(|m| {
-            let bd: Vec<Vec<Id>> = b.iter().map(|row| row[ni..].to_vec()).collect();
-            let mut columns = Vec::new();
-            for j in 0..ni {
-                let rhs: Vec<Id> = b.iter().map(|row| m.arena.neg(row[j])).collect();
-                columns.push(solve_blocks(&mut m.arena, &bd, &rhs).map_err(|e| match e {
-                    SolveError::NoPivot(k) => Error::Singular { unknown: self.speeds[ni + k].to_string() },
-                    SolveError::Math(e) => Error::Math(e),
-                })?);
+        let columns_of = |b: &[Vec<Id>], count: usize| -> Result<Vec<Vec<Expr>>, Error> {
+            with(|m| {
+                let bd: Vec<Vec<Id>> = engine.constraint_matrix.iter().map(|row| row[ni..].to_vec()).collect();
+                let mut columns = Vec::new();
+                for j in 0..count {
+                    let rhs: Vec<Id> = b.iter().map(|row| m.arena.neg(row[j])).collect();
+                    columns.push(solve_blocks(&mut m.arena, &bd, &rhs).map_err(|e| match e {
+                        SolveError::NoPivot(k) => Error::Singular { unknown: self.speeds[ni + k].to_string() },
+                        SolveError::Math(e) => Error::Math(e),
+                    })?);
+                }
+                // a[d][j]
+                Ok((0..nu - ni).map(|d| (0..count).map(|j| Expr(columns[j][d])).collect()).collect())
+            })
+        };
+        let a = columns_of(&b, ni)?;
+        let b_aux = &engine.auxiliary_constraints;
+        let a_aux = if b_aux.is_empty() { Vec::new() } else { columns_of(b_aux, self.auxiliary.len())? };
+        // SymPy's auxiliary equations: the auxiliary rows plus the dependent
+        // rows' share through the constraints.
+        let mut auxiliary = ex(&engine.auxiliary);
+        for (j, e) in auxiliary.iter_mut().enumerate() {
+            for (d, row) in a_aux.iter().enumerate() {
+                *e = *e + row[j] * (fr_all[ni + d] + frstar_all[ni + d]);
             }
-            // a[d][i]
-            Ok::<_, Error>((0..nu - ni).map(|d| (0..ni).map(|i| Expr(columns[i][d])).collect()).collect())
-        })?;
+        }
         let tilde = |v: &[Expr]| -> Vec<Expr> {
             (0..ni).map(|i| (0..nu - ni).fold(v[i], |acc, d| acc + a[d][i] * v[ni + d])).collect()
         };
@@ -1268,15 +1282,7 @@ impl KanesMethod {
             mass_matrix.push(ex(row));
             forcing.push(-Expr(*rate));
         }
-        Ok(Formed {
-            fr,
-            frstar,
-            mass_matrix,
-            forcing,
-            kindiff: ex(&engine.qdot),
-            auxiliary: ex(&engine.auxiliary),
-            engine,
-        })
+        Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), auxiliary, engine })
     }
 
     fn formed(&self) -> Result<&Formed, Error> {

@@ -156,3 +156,73 @@ fn auxiliary_eqs_give_sympys_contact_forces() {
         }
     }
 }
+
+/// test_aux_dep's disc (SymPy's `test_kane2.py`) built as SymPy's test
+/// builds it: dependent height and center velocity, the auxiliary speeds in
+/// the velocity constraints; `auxiliary_eqs` solved for the contact force.
+#[test]
+fn auxiliary_eqs_with_dependent_speeds_give_sympys_contact_force() {
+    reset();
+    let [r, m, g, ii, jj] = symbols(["r", "m", "g", "I", "J"]);
+    let [fx, fy, fz] = symbols(["Fx", "Fy", "Fz"]);
+    let q = dynamicsymbols_range("q", 0..4);
+    let u = dynamicsymbols_range("u", 0..6);
+    let ua = dynamicsymbols_range("ua", 0..3);
+    let n = ReferenceFrame::new("N");
+    let a = n.orientnew_axis("A", q[0], &n.z()).unwrap();
+    let b = a.orientnew_axis("B", q[1], &a.x()).unwrap();
+    let c = b.orientnew_axis("C", q[2], &b.y()).unwrap();
+    c.set_ang_vel(&n, u[0] * b.x() + u[1] * b.y() + u[2] * b.z());
+    let p = Point::new("P");
+    p.set_vel(&n, ua[0] * a.x() + ua[1] * a.y() + ua[2] * a.z()).unwrap();
+    let o = p.locatenew("O", q[3] * a.z() + r * q[1].sin() * a.y());
+    o.set_vel(&n, u[3] * a.x() + u[4] * a.y() + u[5] * a.z()).unwrap();
+    let w_qd = q[0].dt() * a.z() + q[1].dt() * b.x() + q[2].dt() * b.y();
+    let r_op = o.pos_from(&p).unwrap();
+    let v_qd = &r_op.dt(&a).unwrap() + &a.ang_vel_in(&n).unwrap().cross(&r_op).unwrap();
+    let w_rel = &w_qd - &c.ang_vel_in(&n).unwrap();
+    let mut kd: Vec<Expr> = b.basis().iter().map(|e| w_rel.dot(e).unwrap()).collect();
+    kd.push((&v_qd - &o.vel(&n).unwrap()).dot(&a.z()).unwrap());
+    let f_c = (-r * b.z()).dot(&a.z()).unwrap() - q[3];
+    let slip = &o.vel(&n).unwrap() - &(&p.vel(&n).unwrap() + &c.ang_vel_in(&n).unwrap().cross(&r_op).unwrap());
+    let f_v: Vec<Expr> = a.basis().iter().map(|e| slip.dot(e).unwrap()).collect();
+    let disc = Body::RigidBody {
+        name: "disc".into(),
+        point: o,
+        frame: c,
+        mass: m,
+        inertia: inertia(&b, [ii, jj, ii], [0.into(); 3]),
+    };
+    let loads = [Load::Force(o, m * g * a.z()), Load::Force(p, fx * a.x() + fy * a.y() + fz * a.z())];
+    let mut km = KanesMethod::new(&n, &q[..3], &u[..3], &kd)
+        .unwrap()
+        .dependent_coordinates(&q[3..], &[f_c])
+        .unwrap()
+        .dependent_speeds(&u[3..], &f_v)
+        .unwrap()
+        .auxiliary_speeds(&ua)
+        .unwrap();
+    km.kanes_equations(&[disc], &loads).unwrap();
+    let kdd = km.kindiffdict().unwrap();
+    let aux = km.auxiliary_eqs().unwrap().to_vec();
+    let zero_aux: Vec<(Expr, Expr)> = ua.iter().map(|&s| (s, Expr::from(0))).collect();
+    for row in states("rolling_disc_aux_dep") {
+        let x = nums(&row["x"]);
+        let xd = nums(&row["xd"]);
+        let mut point: Vec<(Expr, Expr)> = u.iter().zip(&xd[4..]).map(|(s, &v)| (s.dt(), Expr::from(v))).collect();
+        point.extend(kdd.iter().copied());
+        point.extend(zero_aux.iter().copied());
+        let eqs: Vec<Expr> = aux.iter().map(|e| e.subs(&point).unwrap()).collect();
+        let forces = solve_linear(&eqs, &[fx, fy, fz]).unwrap();
+        let values: Vec<(Expr, f64)> = q
+            .iter()
+            .chain(&u)
+            .copied()
+            .zip(x.iter().copied())
+            .chain([(r, 0.3), (m, 2.0), (g, 9.81), (ii, 0.045), (jj, 0.09)])
+            .collect();
+        for (k, e) in nums(&row["reactions"]).iter().enumerate() {
+            close(forces[k].evalf(&values).unwrap(), *e, &format!("F[{k}]"));
+        }
+    }
+}
