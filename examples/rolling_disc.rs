@@ -78,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Simulation::new(RollingDisc, constants, x0).times(linspace(0.0, 4.0, 401)).tolerances(1e-10, 1e-10).run()?;
     let mut normal = (f64::INFINITY, f64::NEG_INFINITY);
     for (t, x) in traj.times().iter().zip(traj.states()) {
-        let [_, _, f3] = RollingDisc::reactions(*t, &(*x).into(), &RollingDiscSpecifieds {}, &constants)?;
+        let [_, _, f3] = RollingDisc::reactions(*t, x, &RollingDiscSpecifieds {}, &constants)?;
         normal = (normal.0.min(f3), normal.1.max(f3));
     }
     let energy = traj.column("energy").expect("declared output");
@@ -97,7 +97,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rl = RollingDiscLagrangeSpecifieds {};
     let mut gap = 0.0f64;
     for (t, x) in traj.times().iter().zip(traj.states()) {
-        let x: [f64; 6] = (*x).into();
+        let x: [f64; 6] = *x;
         let xd = RollingDisc::rhs(*t, &x, &RollingDiscSpecifieds {}, &constants)?;
         let guess = [x[0], x[1], x[2], 0.0, 0.0, constants.r * x[1].cos(), xd[0], xd[1], xd[2], 0.0, 0.0, 0.0];
         let xl = RollingDiscLagrange::complete_state(&guess, &rl, &pl)?;

@@ -597,9 +597,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     // every auxiliary speed is zero.
     let mut auxiliary_constraints = Vec::new();
     let mut velocity_residuals = velocity_residuals;
-    let mut qdot = qdot;
     let mut dependent_speeds = dependent_speeds;
-    let mut constraint_matrix = constraint_matrix;
     let mut constraint_rates = constraint_rates;
     if !m.auxiliary_speeds.is_empty() {
         let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
