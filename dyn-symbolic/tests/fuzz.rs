@@ -1,7 +1,8 @@
 //! The library never panics, whatever a program asks of it: random
 //! sequences of its public entry points (expressions, frames of every
 //! orientation kind, points, vectors, dyadics, matrices, `solve_linear`,
-//! `KanesMethod` with and without constraints, `lambdify`, a compiled
+//! `KanesMethod` with and without constraints and auxiliary speeds,
+//! `LagrangesMethod`, `lambdify`, a compiled
 //! model's evaluation) run under `catch_unwind`. Errors are fine; a panic is
 //! a failure that prints the seed.
 //!
@@ -228,6 +229,7 @@ fn program(rng: &mut Rng, steps: usize) {
                 let _ = Matrix::jacobian(&xs, &pool.states).det();
             }
             16 | 17 => kane(rng, &pool, &q, &u, &c),
+            20 => lagrange(rng, &pool, &q),
             18 => {
                 let exprs: Vec<Expr> = (0..rng.below(4)).map(|_| pool.expr(rng)).collect();
                 let arguments: Vec<Expr> = (0..rng.below(4)).map(|_| pool.expr(rng)).collect();
@@ -264,6 +266,34 @@ fn random_body(rng: &mut Rng, pool: &Pool, step: usize) -> Body {
     }
 }
 
+/// A random `LagrangesMethod`: a Lagrangian from the pool, random
+/// coordinates, loads and constraints; then every query.
+fn lagrange(rng: &mut Rng, pool: &Pool, q: &[Expr]) {
+    let qs: Vec<Expr> = (0..rng.below(3) + 1).map(|_| *rng.pick(q)).collect();
+    let bodies: Vec<Body> = (0..rng.below(3)).map(|i| random_body(rng, pool, 2000 + i)).collect();
+    let frame = pool.frame(rng);
+    let l = match Lagrangian(&frame, &bodies, pool.expr(rng)) {
+        Ok(l) if rng.below(3) > 0 => l,
+        _ => pool.expr(rng),
+    };
+    let mut lm = LagrangesMethod::new(l, &qs);
+    if rng.below(2) == 0 {
+        lm = lm.forcelist(&[Load::Force(pool.point(rng), pool.vector(rng))], &frame);
+    }
+    if rng.below(3) == 0 {
+        lm = lm.hol_coneqs(&[pool.expr(rng)]);
+    }
+    if rng.below(3) == 0 {
+        lm = lm.nonhol_coneqs(&[pool.expr(rng)]);
+    }
+    let _ = (lm.mass_matrix(), lm.rhs());
+    if lm.form_lagranges_equations().is_err() {
+        return;
+    }
+    let _ = (lm.mass_matrix(), lm.forcing(), lm.mass_matrix_full(), lm.forcing_full(), lm.lam_vec(), lm.eom());
+    let _ = (lm.rhs(), lm.solve_multipliers(&[]));
+}
+
 /// A random `KanesMethod`: random coordinates among the states, kinematic
 /// equations, constraints, bodies and loads; then every query, and the
 /// compiled model's evaluation at random values.
@@ -289,6 +319,13 @@ fn kane(rng: &mut Rng, pool: &Pool, q: &[Expr], u: &[Expr], c: &[Expr]) {
             Err(_) => return,
         }
     }
+    if rng.below(4) == 0 {
+        let aux = [*rng.pick(u)];
+        match km.auxiliary_speeds(&aux) {
+            Ok(k) => km = k,
+            Err(_) => return,
+        }
+    }
     let bodies: Vec<Body> = (0..rng.below(3)).map(|i| random_body(rng, pool, 1000 + i)).collect();
     let loads: Vec<Load> = (0..rng.below(3))
         .map(|_| {
@@ -305,6 +342,7 @@ fn kane(rng: &mut Rng, pool: &Pool, q: &[Expr], u: &[Expr], c: &[Expr]) {
     }
     FORMED.fetch_add(1, Relaxed);
     let _ = (km.mass_matrix(), km.forcing(), km.mass_matrix_full(), km.forcing_full(), km.kindiffdict());
+    let _ = km.auxiliary_eqs();
     if let Ok(mut model) = CompiledModel::new(&km) {
         // The model's own constants (sometimes one short), and a stranger.
         let names = model.constant_names().to_vec();
