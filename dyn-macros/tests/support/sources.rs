@@ -3,7 +3,8 @@
 
 use std::path::PathBuf;
 
-/// Examples by file stem, and library families as `family:n`.
+/// Examples by file stem (`stem#k`: its `k`-th model), and library
+/// families as `family:n`.
 pub const MODELS: &[&str] = &[
     "mass_spring_damper",
     "chaos_pendulum",
@@ -12,6 +13,7 @@ pub const MODELS: &[&str] = &[
     "three_link_conical_pendulum",
     "carvallo_whipple",
     "rolling_disc",
+    "rolling_disc#2",
     "multi_mass_spring_damper:1",
     "multi_mass_spring_damper:10",
     "n_link_pendulum_on_cart:1",
@@ -50,7 +52,10 @@ fn braced_after(text: &str, marker: &str) -> String {
 pub fn model_source(name: &str) -> String {
     let body = match name.split_once(':') {
         None => {
-            let text = std::fs::read_to_string(root().join("examples").join(format!("{name}.rs"))).unwrap();
+            let (stem, k) = name.split_once('#').map_or((name, 1), |(s, k)| (s, k.parse().unwrap()));
+            let text = std::fs::read_to_string(root().join("examples").join(format!("{stem}.rs"))).unwrap();
+            // The text from the `k`-th model on.
+            let text = text.match_indices("rudy::model!").nth(k - 1).map_or(&text[..], |(i, _)| &text[i..]);
             // A model written inside a `macro_rules!` (the bicycle) names itself
             // through the macro's arguments.
             // Its further outputs (`$($($outputs)*)?`) are left out.
