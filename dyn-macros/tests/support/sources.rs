@@ -59,7 +59,7 @@ pub fn model_source(name: &str) -> String {
             // A model written inside a `macro_rules!` (the bicycle) names itself
             // through the macro's arguments.
             // Its further outputs (`$($($outputs)*)?`) are left out.
-            braced_after(&text, "rudy::model!")
+            braced_after(text, "rudy::model!")
                 .replace("$(#[$attr])* pub struct $name", "pub struct Model")
                 .replace("$($($outputs)*)?", "")
         }
