@@ -430,10 +430,19 @@ impl Interp {
     /// a Lagrangian, gravity is its business: a field it never mentions is
     /// an error (it would be silently dropped).
     fn lagrangian(&mut self, ast: &ModelAst) {
-        if ast.kane && self.m.lagrangian.is_some() {
-            let at = self.m.lagrangian.map(|(_, o)| self.origins[o.0 as usize].clone());
-            self.err(at, "`#[method(kane)]` and `lagrangian(..)`: a model takes one method");
-            return;
+        if let Some((_, o)) = self.m.lagrangian {
+            let at = self.origins[o.0 as usize].clone();
+            if ast.kane {
+                self.err(at, "`#[method(kane)]` and `lagrangian(..)`: a model takes one method");
+                return;
+            }
+            if !ast.numeric_constraints {
+                self.err(
+                    at,
+                    "`#[symbolic_constraints]` is Kane's method's: Lagrange's method keeps its constraints, with their multipliers, for the run time",
+                );
+                return;
+            }
         }
         let Some(n) = self.m.newtonian else { return };
         if ast.lagrange && self.m.lagrangian.is_none() {
