@@ -462,21 +462,20 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             errors.push((KaneError::Mech(MechError::Math(e)), Culprit::At(origin)));
         }
     }
-    let nu_all = nu;
-    let nu = rows;
+    // The bodies' rows and columns span the auxiliary speeds too.
     for b in m.bodies.clone().iter().filter(|_| !lagrange) {
         let culprit = Culprit::At(b.origin);
         let r = (|| -> Located<()> {
             let motion = ctx.point(m, b.point, culprit.clone())?;
             let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
             let minus_mass = m.arena.neg(b.mass);
-            for r in 0..nu {
+            for r in 0..rows {
                 if partials[r].is_zero() {
                     continue;
                 }
                 let d = m.dot(&partials[r], &a0).map_err(at(culprit.clone()))?;
                 forcing[r].add(&mut m.arena, minus_mass, d);
-                for s in r..nu {
+                for s in r..rows {
                     if partials[s].is_zero() {
                         continue;
                     }
@@ -495,14 +494,14 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
                 let rest = m.vadd(&ia, &gyro);
                 let iwp: Vec<Vector> =
                     wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
-                for r in 0..nu {
+                for r in 0..rows {
                     if wp[r].is_zero() {
                         continue;
                     }
                     let d = m.dot(&wp[r], &rest).map_err(&e)?;
                     let minus_one = m.arena.minus_one;
                     forcing[r].add(&mut m.arena, minus_one, d);
-                    for s in r..nu {
+                    for s in r..rows {
                         if wp[s].is_zero() {
                             continue;
                         }
@@ -521,7 +520,6 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     if !errors.is_empty() {
         return Err(errors);
     }
-    let nu = nu_all;
     let mut forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
     let mut upper: Vec<Vec<Id>> = Vec::with_capacity(rows);
     for row in mass {
