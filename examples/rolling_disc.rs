@@ -37,6 +37,7 @@ rudy::model! {
     outputs {
         energy = kinetic_energy(N) + potential_energy(C);
         height = dot(Dmc.pos_from(C), Y.z);
+        normal = f3;
     }
 }
 
@@ -76,11 +77,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let x0 = RollingDiscState { q1: 0.0, q2: 0.2, q3: 0.0, u1: 0.0, u2: 8.0, u3: 0.5 };
     let traj =
         Simulation::new(RollingDisc, constants, x0).times(linspace(0.0, 4.0, 401)).tolerances(1e-10, 1e-10).run()?;
-    let mut normal = (f64::INFINITY, f64::NEG_INFINITY);
-    for (t, x) in traj.times().iter().zip(traj.states()) {
-        let [_, _, f3] = RollingDisc::reactions(*t, x, &RollingDiscSpecifieds {}, &constants)?;
-        normal = (normal.0.min(f3), normal.1.max(f3));
-    }
+    // The normal force is an output, recorded with the states.
+    let normal = traj.column("normal").expect("declared output");
+    let normal = normal.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &f| (lo.min(f), hi.max(f)));
     let energy = traj.column("energy").expect("declared output");
     let drift = energy.iter().map(|e| (e - energy[0]).abs()).fold(0.0, f64::max);
     println!(

@@ -65,6 +65,9 @@ pub enum Source {
     /// Entry `k` of the state derivative `x'` (an input of the outputs:
     /// accelerations, `u.dt()`), from the same solve as `rhs`.
     Rate(usize),
+    /// Unknown force `k` of `reactions { .. }` (an input of the outputs),
+    /// solved at the state by `reactions`.
+    Reaction(usize),
     Time,
 }
 
@@ -248,8 +251,10 @@ pub struct Outputs {
     pub program: Program,
     /// Whether an output reads the state derivative (an acceleration).
     pub rates: bool,
-    /// Whether an output reads the constraints' multipliers.
+    /// Whether an output reads the constraints' multipliers, or the unknown
+    /// forces.
     pub multipliers: bool,
+    pub reactions: bool,
 }
 
 /// The unknown forces of the auxiliary speeds (`reactions { .. }`): their
@@ -555,6 +560,7 @@ pub fn plan(
         m.outputs.iter().map(|(_, x)| no_auxiliary.apply(&mut m.arena, *x).unwrap_or(*x)).collect();
     let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
+    let output_reactions = outputs.iter().any(|&x| m.reactions.iter().any(|&f| m.arena.depends_on(x, f)));
     let (reaction_matrix, reaction_rest) = reaction_equations(m, &eqs.auxiliary);
     let reaction_roots: Vec<Id> = reaction_matrix
         .iter()
@@ -631,7 +637,12 @@ pub fn plan(
         _ => None,
     };
     let constraints = s.constraints(&eqs, reduction);
-    let outputs = Outputs { program: s.program(&outputs), rates: output_rates, multipliers: output_multipliers };
+    let outputs = Outputs {
+        program: s.program(&outputs),
+        rates: output_rates,
+        multipliers: output_multipliers,
+        reactions: output_reactions,
+    };
     let nr = reaction_rest.len();
     let reactions = Reactions {
         names: names(&meta.reactions),
@@ -809,6 +820,11 @@ fn sources(
     // input in the outputs' function.
     for (i, &s) in m.multipliers.iter().enumerate() {
         sources.insert(s, Source::Multiplier(i));
+    }
+    // The unknown forces, in outputs (in the auxiliary equations they are
+    // the unknowns, never read).
+    for (i, &s) in m.reactions.iter().enumerate() {
+        sources.insert(s, Source::Reaction(i));
     }
     for (s, k) in m.symbols.iter().enumerate() {
         if let Some(SymbolKind::Time) = k {
@@ -1060,7 +1076,7 @@ impl ModelPlan {
                 dependent_rates: Program::empty(),
             },
             jacobian,
-            outputs: Outputs { program: Program::empty(), rates: false, multipliers: false },
+            outputs: Outputs { program: Program::empty(), rates: false, multipliers: false, reactions: false },
             reactions: Reactions {
                 names: names(&meta.reactions),
                 program: Program::empty(),

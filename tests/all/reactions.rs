@@ -3,7 +3,9 @@
 //! (`reactions`), by the multiplier of the particle's constraint
 //! `x^2 + y^2 = l^2` (`constraint_forces`, `multipliers()` in outputs), and
 //! by Lagrange's method with that constraint; the normal force on a bead on
-//! a vertical circular track; a falling rod's end reaction.
+//! a horizontal circular track; a falling rod's end reaction.
+
+use rudy::prelude::*;
 
 rudy::model! {
     /// A particle at l along A.x from a pivot O, A turning about N.z by q,
@@ -23,6 +25,7 @@ rudy::model! {
     Particle::new(P, m);
     gravity(g * N.x);
     load(O, R1 * A.x + R2 * A.y);
+    outputs { tension = -R1; }
 }
 
 rudy::model! {
@@ -123,6 +126,16 @@ fn the_pivot_force_by_auxiliary_speeds_is_the_rod_tension() {
         // force (the bob's tangential acceleration is gravity's alone).
         assert!((f[0] + tension(q, u)).abs() < 1e-12, "{f:?}");
         assert!(f[1].abs() < 1e-12, "{f:?}");
+        // An output that reads the force.
+        assert!((PivotForce::outputs(0.0, &[q, u], &r, &p)[0] - tension(q, u)).abs() < 1e-12);
+    }
+    // Recorded along a run: the tension at every sample, as the closed form
+    // says at the sampled state.
+    let traj =
+        Simulation::new(PivotForce, p, PivotForceState { q: 0.4, u: 0.0 }).times(linspace(0.0, 2.0, 21)).run().unwrap();
+    let column = traj.column("tension").unwrap();
+    for (x, t) in traj.states().iter().zip(column) {
+        assert!((t - tension(x[0], x[1])).abs() < 1e-12);
     }
 }
 
@@ -208,6 +221,7 @@ fn the_forces_allocate_nothing() {
             let x = std::hint::black_box([L * q.cos(), L * q.sin(), -L * q.sin(), L * q.cos()]);
             sum +=
                 PivotForce::reactions(0.0, std::hint::black_box(&[q, 1.0]), &PivotForceSpecifieds {}, &p).unwrap()[0];
+            sum += PivotForce::outputs(0.0, std::hint::black_box(&[q, 1.0]), &PivotForceSpecifieds {}, &p)[0];
             sum += ConstrainedPendulum::constraint_forces(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc).unwrap()[0];
             sum += ConstrainedPendulum::outputs(0.0, &x, &ConstrainedPendulumSpecifieds {}, &pc)[0];
             sum += LagrangePendulum::rhs(0.0, &x, &LagrangePendulumSpecifieds {}, &pl).unwrap()[2];

@@ -19,6 +19,12 @@ pub fn items(cx: &Ctx) -> Items {
     // The state derivative and the multipliers, when outputs read them:
     // from one solve (NaN where it is singular).
     let nvc = super::forces::multiplier_count(cx);
+    let nrf = plan.reactions.names.len();
+    let forces = if plan.outputs.reactions {
+        quote!(Self::reactions(t, x, specifieds, constants).unwrap_or([f64::NAN; #nrf]))
+    } else {
+        quote!([0.0; #nrf])
+    };
     let inputs = if plan.outputs.multipliers {
         quote! {
             Self::__solve_multipliers(t, x, &specifieds.to_array(), &constants.to_array())
@@ -34,23 +40,25 @@ pub fn items(cx: &Ctx) -> Items {
         pub const OUTPUT_NAMES: [&'static str; #no] = [#(#names),*];
 
         /// `xd`: the state derivative, read by outputs that are
-        /// accelerations; `lam`: the constraints' multipliers.
+        /// accelerations; `lam`: the constraints' multipliers; `rf`: the
+        /// unknown forces.
         #[doc(hidden)]
         #[inline]
-        #[allow(unused_variables)]
-        pub fn __outputs<S: #rt::__private::Real>(#generic, xd: &[S; #nx], lam: &[S; #nvc], out: &mut [S; #no]) {
+        #[allow(unused_variables, clippy::too_many_arguments)]
+        pub fn __outputs<S: #rt::__private::Real>(#generic, xd: &[S; #nx], lam: &[S; #nvc], rf: &[S; #nrf], out: &mut [S; #no]) {
             #body
         }
 
         /// The outputs declared in `outputs { .. }` (energies, positions,
-        /// accelerations, multipliers, ...) at state `x`, in the order of
-        /// `OUTPUT_NAMES`; accelerations and multipliers from the rhs's
-        /// solve at `x` (NaN where its mass matrix is singular).
+        /// accelerations, multipliers, unknown forces, ...) at state `x`, in
+        /// the order of `OUTPUT_NAMES`; accelerations, multipliers and
+        /// forces from the rhs's solve at `x` (NaN where it is singular).
         #[inline]
         pub fn outputs(t: f64, x: &[f64; #nx], #args) -> [f64; #no] {
             let mut out = [0.0; #no];
             let (xd, lam) = #inputs;
-            Self::__outputs(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &lam, &mut out);
+            let rf = #forces;
+            Self::__outputs(t, x, &specifieds.to_array(), &constants.to_array(), &xd, &lam, &rf, &mut out);
             out
         }
     };

@@ -56,6 +56,7 @@ impl Printer for Rust {
             Source::Acceleration(_) => 4,
             Source::Multiplier(_) => 5,
             Source::Rate(_) => 6,
+            Source::Reaction(_) => 7,
         };
         self.sources.set(self.sources.get() | 1 << bit);
         match source {
@@ -65,6 +66,7 @@ impl Printer for Rust {
             Source::Acceleration(i) => format!("ud[{i}]"),
             Source::Multiplier(i) => format!("lam[{i}]"),
             Source::Rate(i) => format!("xd[{i}]"),
+            Source::Reaction(i) => format!("rf[{i}]"),
             Source::Time => "t".into(),
         }
     }
@@ -261,7 +263,8 @@ fn parted(plan: &ModelPlan, program: &Program, mut printed: Printed<String>, sou
     // The trait by a name the parts can spell (the crate's path may be
     // `$crate`, which no text parses into): `finish` imports it.
     let real = "__RudyReal";
-    let names = [("t", ""), ("x", "NX"), ("r", "NR"), ("p", "NP"), ("ud", "NU"), ("lam", "NL"), ("xd", "NXD")];
+    let names =
+        [("t", ""), ("x", "NX"), ("r", "NR"), ("p", "NP"), ("ud", "NU"), ("lam", "NL"), ("xd", "NXD"), ("rf", "NRF")];
     let used: Vec<(&str, &str)> =
         names.iter().enumerate().filter(|(i, _)| sources & (1 << i) != 0).map(|(_, &n)| n).collect();
     let generics: String =

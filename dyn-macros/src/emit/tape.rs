@@ -88,7 +88,7 @@ impl Printer for Tape {
             Source::Specified(i) => format!("Specified({i})"),
             Source::Constant(i) => format!("Constant({i})"),
             Source::Time => "Time".into(),
-            Source::Acceleration(_) | Source::Multiplier(_) | Source::Rate(_) => {
+            Source::Acceleration(_) | Source::Multiplier(_) | Source::Rate(_) | Source::Reaction(_) => {
                 *self.unsupported.borrow_mut() = true;
                 "Time".into()
             }

@@ -730,13 +730,6 @@ impl Interp {
             other => vec![(name.clone(), self.scalar(&a.right, other)?)],
         };
         for (n, x) in entries {
-            if let Some(&f) = self.m.reactions.iter().find(|&&f| self.m.arena.depends_on(x, f)) {
-                let name = self.m.arena.symbol_name(f).to_string();
-                return Err(self.err(
-                    &a.right,
-                    format!("the unknown force `{name}` is solved at a state by `reactions(..)`, not in an output"),
-                ));
-            }
             if names.contains(&n) || self.m.outputs.iter().any(|(m, _)| *m == n) {
                 return Err(self.err(&a.left, format!("output `{n}` is declared twice")));
             }

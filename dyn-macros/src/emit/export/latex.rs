@@ -107,6 +107,7 @@ impl Printer for Math<'_> {
             Source::Acceleration(k) => self.state(l.nq() + l.mass_speeds[k], true),
             Source::Multiplier(k) => self.name(&format!("lambda{k}")),
             Source::Rate(k) => self.state(k, true),
+            Source::Reaction(k) => self.name(&self.plan.reactions.names[k]),
             Source::Time => "t".into(),
         })
     }

@@ -76,6 +76,7 @@ impl Printer for Scalar {
             Source::Acceleration(i) => ("ud", i),
             Source::Multiplier(i) => ("lam", i),
             Source::Rate(i) => ("xd", i),
+            Source::Reaction(i) => ("rf", i),
             Source::Time => return "t".into(),
         };
         match self.lang {
