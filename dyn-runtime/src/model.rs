@@ -76,9 +76,9 @@ pub trait Model {
     /// The unknown forces of `reactions { .. }`, in order (none without).
     const REACTION_NAMES: &'static [&'static str] = &[];
 
-    /// The constraints' multipliers at `x` into `out` (`N_MULTIPLIERS`
-    /// long; SymPy's sign, `M u' = f - B^T lambda`), as the inherent
-    /// `Name::constraint_forces`.
+    /// The constraints' multipliers at `x` into `out` (its first
+    /// `N_MULTIPLIERS` entries, fewer if it is shorter; SymPy's sign,
+    /// `M u' = f - B^T lambda`), as the inherent `Name::constraint_forces`.
     fn constraint_forces(
         &self,
         _t: f64,
@@ -90,8 +90,9 @@ pub trait Model {
         Ok(())
     }
 
-    /// The unknown forces at `x` into `out` (`REACTION_NAMES` long), as the
-    /// inherent `Name::reactions`.
+    /// The unknown forces at `x` into `out` (in the order of
+    /// `REACTION_NAMES`, fewer if it is shorter), as the inherent
+    /// `Name::reactions`.
     fn reactions(
         &self,
         _t: f64,

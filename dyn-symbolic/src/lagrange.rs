@@ -34,8 +34,8 @@ pub fn Lagrangian(frame: &ReferenceFrame, bodies: &[Body], potential: Expr) -> R
 pub struct LagrangesMethod {
     lagrangian: Expr,
     q: Vec<Expr>,
-    frame: Option<ReferenceFrame>,
-    forcelist: Vec<Load>,
+    /// The loads and the frame of their velocities.
+    forcelist: Option<(Vec<Load>, ReferenceFrame)>,
     holonomic: Vec<Expr>,
     nonholonomic: Vec<Expr>,
     formed: Option<Formed>,
@@ -60,8 +60,7 @@ impl LagrangesMethod {
         LagrangesMethod {
             lagrangian,
             q: q.to_vec(),
-            frame: None,
-            forcelist: Vec::new(),
+            forcelist: None,
             holonomic: Vec::new(),
             nonholonomic: Vec::new(),
             formed: None,
@@ -71,8 +70,7 @@ impl LagrangesMethod {
     /// SymPy's `forcelist` and `frame`: the loads whose generalized forces
     /// join the equations (velocities in `frame`).
     pub fn forcelist(mut self, loads: &[Load], frame: &ReferenceFrame) -> LagrangesMethod {
-        self.forcelist = loads.to_vec();
-        self.frame = Some(*frame);
+        self.forcelist = Some((loads.to_vec(), *frame));
         self
     }
 
@@ -102,15 +100,14 @@ impl LagrangesMethod {
         let lam_coeffs: Vec<Vec<Expr>> = constraints.iter().map(|c| qd.iter().map(|&v| -c.diff(v)).collect()).collect();
         // Q_r = sum F . dv/dq'_r.
         let mut generalized = vec![Expr::from(0); n];
-        if !self.forcelist.is_empty() {
-            let frame = self.frame.ok_or_else(|| Error::Kane("a forcelist needs its frame".into()))?;
-            for load in &self.forcelist {
+        if let Some((loads, frame)) = &self.forcelist {
+            for load in loads {
                 let (v, f) = match load {
-                    Load::Force(p, f) => (p.vel(&frame)?, f),
-                    Load::Torque(b, t) => (b.ang_vel_in(&frame)?, t),
+                    Load::Force(p, f) => (p.vel(frame)?, f),
+                    Load::Torque(b, t) => (b.ang_vel_in(frame)?, t),
                 };
                 for (r, &rate) in qd.iter().enumerate() {
-                    generalized[r] = generalized[r] + f.dot(&v.diff(rate, &frame)?)?;
+                    generalized[r] = generalized[r] + f.dot(&v.diff(rate, frame)?)?;
                 }
             }
         }
@@ -186,37 +183,32 @@ impl LagrangesMethod {
         Ok(&self.formed()?.eom)
     }
 
+    /// `[q'', lambda]` solved from `eom = 0` and the differentiated
+    /// constraints `m_cd q'' = f_cd`, at `op_point`.
+    fn solve(&self, op_point: &[(Expr, Expr)]) -> Result<Vec<Expr>, Error> {
+        let f = self.formed()?;
+        let unknowns: Vec<Expr> = self.q.iter().map(|q| q.dt().dt()).chain(f.lam.iter().copied()).collect();
+        let mut equations = f.eom.clone();
+        for (row, rest) in f.m_cd.iter().zip(&f.f_cd) {
+            equations.push(row.iter().zip(&unknowns).fold(-*rest, |acc, (&c, &a)| acc + c * a));
+        }
+        let equations = equations.iter().map(|e| e.subs(op_point)).collect::<Result<Vec<_>, Error>>()?;
+        solve_linear(&equations, &unknowns)
+    }
+
     /// SymPy's `solve_multipliers(op_point)`: the multipliers (the sign of
     /// `eom`) in the states, after substituting `op_point`.
     pub fn solve_multipliers(&self, op_point: &[(Expr, Expr)]) -> Result<Vec<Expr>, Error> {
-        let f = self.formed()?;
-        if f.lam.is_empty() {
+        if self.formed()?.lam.is_empty() {
             return Err(Error::Kane("the system has no Lagrange multipliers to solve for".into()));
         }
-        let unknowns: Vec<Expr> = self.q.iter().map(|q| q.dt().dt()).chain(f.lam.iter().copied()).collect();
-        let mut equations = Vec::new();
-        for e in f.eom.iter() {
-            equations.push(e.subs(op_point)?);
-        }
-        for (row, rest) in f.m_cd.iter().zip(&f.f_cd) {
-            let e = row.iter().zip(&unknowns).fold(-*rest, |acc, (&c, &a)| acc + c * a);
-            equations.push(e.subs(op_point)?);
-        }
-        let solution = solve_linear(&equations, &unknowns)?;
-        Ok(solution[self.q.len()..].to_vec())
+        Ok(self.solve(op_point)?[self.q.len()..].to_vec())
     }
 
     /// SymPy's `rhs()`: `[q', q'', lambda]` solved from the full equations
     /// (the multipliers in `eom`'s sign).
     pub fn rhs(&self) -> Result<Vec<Expr>, Error> {
-        let f = self.formed()?;
-        let n = self.q.len();
-        let unknowns: Vec<Expr> = self.q.iter().map(|q| q.dt().dt()).chain(f.lam.iter().copied()).collect();
-        let mut equations: Vec<Expr> = f.eom.clone();
-        for (row, rest) in f.m_cd.iter().zip(&f.f_cd) {
-            equations.push(row.iter().zip(&unknowns).fold(-*rest, |acc, (&c, &a)| acc + c * a));
-        }
-        let solution = solve_linear(&equations, &unknowns)?;
-        Ok(self.q.iter().map(|q| q.dt()).chain(solution).take(2 * n + f.lam.len()).collect())
+        let solution = self.solve(&[])?;
+        Ok(self.q.iter().map(|q| q.dt()).chain(solution).collect())
     }
 }

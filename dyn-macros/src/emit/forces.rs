@@ -45,7 +45,9 @@ fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
             const N_MULTIPLIERS: usize = #nvc;
             fn constraint_forces(&self, t: f64, x: &[f64; #nx], #args, out: &mut [f64]) -> ::core::result::Result<(), #error> {
                 let lam = #name::constraint_forces(t, x, specifieds, constants)?;
-                out[..#nvc].copy_from_slice(&lam);
+                for (o, l) in out.iter_mut().zip(lam) {
+                    *o = l;
+                }
                 Ok(())
             }
         });
@@ -56,7 +58,9 @@ fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
             const REACTION_NAMES: &'static [&'static str] = &#name::REACTION_NAMES;
             fn reactions(&self, t: f64, x: &[f64; #nx], #args, out: &mut [f64]) -> ::core::result::Result<(), #error> {
                 let f = #name::reactions(t, x, specifieds, constants)?;
-                out[..#n].copy_from_slice(&f);
+                for (o, v) in out.iter_mut().zip(f) {
+                    *o = v;
+                }
                 Ok(())
             }
         });
