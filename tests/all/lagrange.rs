@@ -3,8 +3,9 @@
 //! models of its own test suite (`tests/reference/make_lagrange.py` ->
 //! `lagrange.json`: state derivatives, multipliers, the augmented mass
 //! matrix and forcing, unknown forces), and against Kane's method on seed
-//! models both can express (the chaos pendulum, the n-link cart pendulum,
-//! the multi-DOF system: the same accelerations at the same states).
+//! models both can express (the mass-spring-damper, the chaos pendulum, the
+//! n-link cart pendulum, the multi-DOF system: the same accelerations at
+//! the same states), and the rolling disc's contact force both ways.
 
 use crate::models::{Cart3, Cart3Constants, Cart3Specifieds};
 use crate::reference::{num, nums, reference};
@@ -357,6 +358,24 @@ rudy::model! {
     outputs { a = Pc.acc(N); alpha = dot(C.ang_acc_in(N), N.z); }
 }
 
+rudy::model! {
+    /// The seed's mass-spring-damper (1.2) by Lagrange's method: the
+    /// spring's energy in the Lagrangian, weight, damping and force as loads.
+    pub struct MsdLagrange;
+    constants { m, k, c, g }
+    coordinates { x }
+    speeds { v }
+    specified { F }
+    kinematics { x.dt() == v }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(x * N.x);
+    P.set_vel(N, v * N.x);
+    Particle::new(P, m);
+    load(P, (m * g - c * v + F) * N.x);
+    lagrangian(kinetic_energy(N) - k * x.powi(2) / 2);
+}
+
 /// A seeded generator of states in [-1, 1).
 fn seeded(seed: &mut u64) -> f64 {
     *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -366,6 +385,17 @@ fn seeded(seed: &mut u64) -> f64 {
 #[test]
 fn kane_and_lagrange_give_the_same_accelerations() {
     let mut seed = 23;
+    {
+        use crate::models::msd::*;
+        let p = MassSpringDamperConstants { m: 1.3, k: 10.0, c: 0.4, g: 9.8 };
+        let pl = MsdLagrangeConstants::from_array(&p.to_array());
+        for _ in 0..5 {
+            let (x, f) = ([seeded(&mut seed), seeded(&mut seed)], seeded(&mut seed));
+            let a = MassSpringDamper::rhs(0.0, &x, &MassSpringDamperSpecifieds { F: f }, &p).unwrap();
+            let b = MsdLagrange::rhs(0.0, &x, &MsdLagrangeSpecifieds { F: f }, &pl).unwrap();
+            close(b[1], a[1], "mass-spring-damper x''");
+        }
+    }
     let pc = ChaosKaneConstants { mA: 0.01, mB: 0.1, lB: 0.2, w: 0.2, h: 0.1, g: 9.81 };
     let pl = ChaosLagrangeConstants::from_array(&pc.to_array());
     for _ in 0..10 {
