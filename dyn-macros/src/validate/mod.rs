@@ -446,54 +446,62 @@ impl Interp {
         }
         let Some(n) = self.m.newtonian else { return };
         if ast.lagrange && self.m.lagrangian.is_none() {
-            let zero = |m: &Mechanics, v: &crate::mech::Vector| {
-                v.terms.iter().all(|(_, c)| c.iter().all(|&x| m.arena.is_zero(x)))
-            };
-            let at_rest: Vec<_> = (0..self.m.points.len())
-                .map(|i| crate::mech::PointId(i as u32))
-                .filter(|p| self.m.points[p.0 as usize].vel.iter().any(|(f, v)| *f == n && zero(&self.m, v)))
-                .collect();
-            let potential = at_rest.into_iter().find_map(|o| self.m.potential_energy(o).ok());
-            let potential = match potential {
-                Some(v) => v,
-                None if self.m.gravity.is_empty() => self.m.arena.zero,
-                None => {
-                    self.err(
-                        &ast.name,
-                        "`#[method(lagrange)]` takes gravity's potential energy from a point at rest in the Newtonian frame: declare one (`Point::fixed_in(N)`) or give `lagrangian(..)`",
-                    );
-                    return;
-                }
-            };
-            let t = match self.m.kinetic_energy(n) {
-                Ok(t) => t,
-                Err(e) => {
-                    self.err(&ast.name, e);
-                    return;
-                }
-            };
-            let l = self.m.arena.sub(t, potential);
-            let origin = self.origin(&ast.name);
-            self.m.lagrangian = Some((l, origin));
-            return;
+            self.default_lagrangian(ast, n);
+        } else if let Some((l, origin)) = self.m.lagrangian {
+            self.check_gravity(l, origin);
         }
-        if let Some((l, origin)) = self.m.lagrangian {
-            let mut field = crate::sym::SymSet::default();
-            for g in &self.m.gravity {
-                for (_, c) in &g.terms {
-                    for &x in c {
-                        field.union_with(self.m.arena.free(x));
-                    }
+    }
+
+    /// `L = T - V`, `V` gravity's potential from the first point at rest in
+    /// `n` that every body is located from.
+    fn default_lagrangian(&mut self, ast: &ModelAst, n: crate::mech::FrameId) {
+        let zero =
+            |m: &Mechanics, v: &crate::mech::Vector| v.terms.iter().all(|(_, c)| c.iter().all(|&x| m.arena.is_zero(x)));
+        let at_rest: Vec<_> = (0..self.m.points.len())
+            .map(|i| crate::mech::PointId(i as u32))
+            .filter(|p| self.m.points[p.0 as usize].vel.iter().any(|(f, v)| *f == n && zero(&self.m, v)))
+            .collect();
+        let potential = match at_rest.into_iter().find_map(|o| self.m.potential_energy(o).ok()) {
+            Some(v) => v,
+            None if self.m.gravity.is_empty() => self.m.arena.zero,
+            None => {
+                self.err(
+                    &ast.name,
+                    "`#[method(lagrange)]` takes gravity's potential energy from a point at rest in the Newtonian frame: declare one (`Point::fixed_in(N)`) or give `lagrangian(..)`",
+                );
+                return;
+            }
+        };
+        let t = match self.m.kinetic_energy(n) {
+            Ok(t) => t,
+            Err(e) => {
+                self.err(&ast.name, e);
+                return;
+            }
+        };
+        let l = self.m.arena.sub(t, potential);
+        let origin = self.origin(&ast.name);
+        self.m.lagrangian = Some((l, origin));
+    }
+
+    /// A Lagrangian that mentions none of the declared gravity's symbols
+    /// would drop it silently.
+    fn check_gravity(&mut self, l: Id, origin: crate::mech::Origin) {
+        let mut field = crate::sym::SymSet::default();
+        for g in &self.m.gravity {
+            for (_, c) in &g.terms {
+                for &x in c {
+                    field.union_with(self.m.arena.free(x));
                 }
             }
-            let used = self.m.arena.free(l);
-            if !self.m.gravity.is_empty() && field.iter().next().is_some() && !field.iter().any(|s| used.contains(s)) {
-                let at = self.origins[origin.0 as usize].clone();
-                self.err(
-                    at,
-                    "the Lagrangian leaves out gravity: in Lagrange's method `gravity(..)` is a field for `potential_energy(O)`, so write `lagrangian(kinetic_energy(N) - potential_energy(O))` (or apply the weights with `load`)",
-                );
-            }
+        }
+        let used = self.m.arena.free(l);
+        if field.iter().next().is_some() && !field.iter().any(|s| used.contains(s)) {
+            let at = self.origins[origin.0 as usize].clone();
+            self.err(
+                at,
+                "the Lagrangian leaves out gravity: in Lagrange's method `gravity(..)` is a field for `potential_energy(O)`, so write `lagrangian(kinetic_energy(N) - potential_energy(O))` (or apply the weights with `load`)",
+            );
         }
     }
 
