@@ -234,6 +234,26 @@ pub fn matrix_array<'py>(
     array2(py, (0..rows * columns).map(|k| entry(k / columns, k % columns)).collect(), rows, columns)
 }
 
+/// `n` forces (multipliers or reactions) as an array, from `fill`; a
+/// `ValueError` saying `none` when the model has none, or naming the time
+/// where `fill`'s solve is singular.
+pub fn forces_array<'py>(
+    py: Python<'py>,
+    n: usize,
+    none: &str,
+    t: f64,
+    fill: impl FnOnce(&mut [f64]) -> Result<(), rudy::SingularMatrix>,
+) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    if n == 0 {
+        return Err(PyValueError::new_err(none.to_string()));
+    }
+    let mut out = vec![0.0; n];
+    fill(&mut out).map_err(|e| {
+        PyValueError::new_err(format!("the forces' solve is singular at t = {t} (column {})", e.column))
+    })?;
+    Ok(numpy::PyArray1::from_vec(py, out))
+}
+
 /// `(array)` of `runs` x `rows` x `columns` from a flat vector.
 pub fn array3<'py>(py: Python<'py>, flat: Vec<f64>, shape: [usize; 3]) -> PyResult<Bound<'py, PyAny>> {
     let a = numpy::PyArray1::from_vec(py, flat);
@@ -489,17 +509,11 @@ macro_rules! __binding {
                 r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
                 use $crate::rudy::Model;
-                if <super::$model as Model>::N_MULTIPLIERS == 0 {
-                    return Err($crate::pyo3::exceptions::PyValueError::new_err(
-                        "this model has no constraints reduced at run time, so no multipliers",
-                    ));
-                }
                 let (x, r, p) = Self::arguments(x, t, r, p)?;
-                let mut out = [0.0; <super::$model as Model>::N_MULTIPLIERS];
-                super::$model.constraint_forces(t, &x, &r, &p, &mut out).map_err(|e| {
-                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the constrained solve is singular at t = {t} (column {})", e.column))
-                })?;
-                Ok($crate::numpy::PyArray1::from_slice(py, &out))
+                let none = "this model has no constraints reduced at run time, so no multipliers";
+                $crate::forces_array(py, <super::$model as Model>::N_MULTIPLIERS, none, t, |out| {
+                    super::$model.constraint_forces(t, &x, &r, &p, out)
+                })
             }
 
             /// The unknown forces of `reactions { .. }` at `(x, t)`, in the
@@ -514,18 +528,11 @@ macro_rules! __binding {
                 r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
                 use $crate::rudy::Model;
-                let n = <super::$model as Model>::REACTION_NAMES.len();
-                if n == 0 {
-                    return Err($crate::pyo3::exceptions::PyValueError::new_err(
-                        "this model declares no unknown forces (`reactions { .. }`)",
-                    ));
-                }
                 let (x, r, p) = Self::arguments(x, t, r, p)?;
-                let mut out = vec![0.0; n];
-                super::$model.reactions(t, &x, &r, &p, &mut out).map_err(|e| {
-                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the reactions' solve is singular at t = {t} (column {})", e.column))
-                })?;
-                Ok($crate::numpy::PyArray1::from_slice(py, &out))
+                let none = "this model declares no unknown forces (`reactions { .. }`)";
+                $crate::forces_array(py, <super::$model as Model>::REACTION_NAMES.len(), none, t, |out| {
+                    super::$model.reactions(t, &x, &r, &p, out)
+                })
             }
 
             /// rudy's integrator in Rust from `x0` over `times`: `(states,
