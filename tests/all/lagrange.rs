@@ -240,28 +240,6 @@ rudy::model! {
 }
 
 rudy::model! {
-    /// The chaos pendulum by Kane's method, written alike.
-    pub struct ChaosKane;
-    constants { mA, mB, lB, w, h, g }
-    coordinates { theta, phi }
-    speeds { omega, alpha }
-    kinematics { omega == theta.dt(); alpha == phi.dt() }
-    let N = ReferenceFrame::newtonian();
-    let A = N.orientnew_axis(theta, N.y);
-    let B = A.orientnew_axis(phi, A.z);
-    let lA = (lB - h / 2) / 2;
-    let No = Point::fixed_in(N);
-    let Ao = No.locatenew(lA * A.z);
-    let Bo = No.locatenew(lB * A.z);
-    Ao.v2pt_theory(No, N, A);
-    Bo.v2pt_theory(No, N, A);
-    let IA = mA * (2 * lA).powi(2) / 12;
-    RigidBody::new(Ao, A, mA, inertia(A, IA, IA, 0));
-    RigidBody::new(Bo, B, mB, inertia(B, mB * h.powi(2) / 12, mB * (w.powi(2) + h.powi(2)) / 12, mB * w.powi(2) / 12));
-    gravity(g * N.z);
-}
-
-rudy::model! {
     /// `n_link_pendulum_on_cart(3)` by Lagrange's method: the weights and
     /// the cart force are loads, the Lagrangian the kinetic energy.
     pub struct Cart3Lagrange;
@@ -290,7 +268,7 @@ rudy::model! {
 
 rudy::model! {
     /// The multi-DOF system (seed 1.17) by Lagrange's method: its speeds
-    /// are the coordinates' rates, its bob's acceleration an output.
+    /// are the coordinates' rates.
     pub struct MultiDofLagrange;
     constants { k, c, m_a, m_b, m_c, I_B_bo, l, k_T, g }
     coordinates { q1, q2, q3 }
@@ -318,44 +296,6 @@ rudy::model! {
     load(B, (T + k_T * q3) * N.z);
     load(C, -k_T * q3 * N.z);
     lagrangian(kinetic_energy(N));
-    outputs { a = Pc.acc(N); alpha = dot(C.ang_acc_in(N), N.z); }
-}
-
-rudy::model! {
-    /// The seed's multi-DOF system (Kane, its speeds defined through
-    /// velocities) with the same outputs.
-    pub struct MultiDofKane;
-    constants { k, c, m_a, m_b, m_c, I_B_bo, l, k_T, g }
-    coordinates { q1, q2, q3 }
-    speeds { u1, u2, u3 }
-    specified { F, T }
-    let N = ReferenceFrame::newtonian();
-    let B = N.orientnew_axis(q2, N.z);
-    let C = B.orientnew_axis(q3, N.z);
-    let O = Point::fixed_in(N);
-    let Pab = O.locatenew(q1 * N.x);
-    let Bo = Pab.locatenew(-2 * l / 3 * B.y);
-    let Pbc = Pab.locatenew(-l * B.y);
-    let Pc = Pbc.locatenew(-l * C.y);
-    Pab.set_vel(N, Pab.pos_from(O).dt(N));
-    Bo.v2pt_theory(Pab, N, B);
-    Pbc.v2pt_theory(Pab, N, B);
-    Pc.v2pt_theory(Pbc, N, C);
-    kinematics {
-        u1 == Pab.vel(N).dot(N.x);
-        u2 == Bo.vel(N).dot(B.x);
-        u3 == C.ang_vel_in(B).dot(B.z);
-    }
-    C.set_ang_vel(B, u3 * N.z);
-    Particle::new(Pab, m_a);
-    RigidBody::new(Bo, B, m_b, inertia(B, 0, 0, I_B_bo));
-    Particle::new(Pc, m_c);
-    load(Pab, (F - k * q1 - c * q1.dt()) * N.x);
-    load(Bo, -(m_b * g) * N.y);
-    load(Pc, -(m_c * g) * N.y);
-    load(B, (T + k_T * q3) * N.z);
-    load(C, -k_T * q3 * N.z);
-    outputs { a = Pc.acc(N); alpha = dot(C.ang_acc_in(N), N.z); }
 }
 
 rudy::model! {
@@ -396,11 +336,12 @@ fn kane_and_lagrange_give_the_same_accelerations() {
             close(b[1], a[1], "mass-spring-damper x''");
         }
     }
-    let pc = ChaosKaneConstants { mA: 0.01, mB: 0.1, lB: 0.2, w: 0.2, h: 0.1, g: 9.81 };
+    use crate::models::chaos::{ChaosPendulum, ChaosPendulumConstants, ChaosPendulumSpecifieds};
+    let pc = ChaosPendulumConstants { mA: 0.01, mB: 0.1, lB: 0.2, w: 0.2, h: 0.1, g: 9.81 };
     let pl = ChaosLagrangeConstants::from_array(&pc.to_array());
     for _ in 0..10 {
         let x: [f64; 4] = core::array::from_fn(|_| 3.0 * seeded(&mut seed));
-        let a = ChaosKane::rhs(0.0, &x, &ChaosKaneSpecifieds::default(), &pc).unwrap();
+        let a = ChaosPendulum::rhs(0.0, &x, &ChaosPendulumSpecifieds::default(), &pc).unwrap();
         let b = ChaosLagrange::rhs(0.0, &x, &ChaosLagrangeSpecifieds::default(), &pl).unwrap();
         for i in 0..4 {
             close(b[i], a[i], &format!("chaos x'[{i}]"));
@@ -417,33 +358,25 @@ fn kane_and_lagrange_give_the_same_accelerations() {
             close(b[i], a[i], &format!("cart x'[{i}]"));
         }
     }
-    let pk = MultiDofKaneConstants {
-        m_a: 1.0,
-        m_b: 2.0,
-        m_c: 1.0,
-        g: 9.81,
-        l: 2.0,
-        I_B_bo: 2.0,
-        c: 10.0,
-        k: 60.0,
-        k_T: 10.0,
-    };
+    // The seed's multi-DOF system, its speeds defined through velocities:
+    // Lagrange's speeds are its q', Lagrange's q'' its q' differentiated
+    // along the motion, d(q')/dx x' (the exact Jacobian's kinematic rows).
+    use crate::models::multidof::{MultiDof, MultiDofConstants, MultiDofSpecifieds};
+    let pk =
+        MultiDofConstants { m_a: 1.0, m_b: 2.0, m_c: 1.0, g: 9.81, l: 2.0, I_B_bo: 2.0, c: 10.0, k: 60.0, k_T: 10.0 };
     let pl = MultiDofLagrangeConstants::from_array(&pk.to_array());
     for _ in 0..10 {
         let x: [f64; 6] = core::array::from_fn(|_| 2.0 * seeded(&mut seed));
         let (force, torque) = (seeded(&mut seed), seeded(&mut seed));
-        let rk = MultiDofKaneSpecifieds { F: force, T: torque };
+        let rk = MultiDofSpecifieds { F: force, T: torque };
         let rl = MultiDofLagrangeSpecifieds { F: force, T: torque };
-        // The same motion: Lagrange's speeds are Kane's q'.
-        let dk = MultiDofKane::rhs(0.0, &x, &rk, &pk).unwrap();
+        let dk = MultiDof::rhs(0.0, &x, &rk, &pk).unwrap();
+        let jk = MultiDof::jacobian(0.0, &x, &rk, &pk).unwrap();
         let xl = [x[0], x[1], x[2], dk[0], dk[1], dk[2]];
         let dl = MultiDofLagrange::rhs(0.0, &xl, &rl, &pl).unwrap();
         for i in 0..3 {
-            close(dl[i], dk[i], &format!("multi-DOF q'[{i}]"));
-        }
-        let (ok, ol) = (MultiDofKane::outputs(0.0, &x, &rk, &pk), MultiDofLagrange::outputs(0.0, &xl, &rl, &pl));
-        for (i, name) in MultiDofKane::OUTPUT_NAMES.iter().enumerate() {
-            close(ol[i], ok[i], &format!("multi-DOF {name}"));
+            let qdd: f64 = (0..6).map(|j| jk[i][j] * dk[j]).sum();
+            close(dl[3 + i], qdd, &format!("multi-DOF q{}''", i + 1));
         }
     }
 }
@@ -515,7 +448,8 @@ rudy::model! {
 #[test]
 fn a_lagrangian_alone_and_the_default_one_give_the_closed_forms() {
     let (m, k, l, g) = (1.5, 20.0, 0.8, 9.81);
-    assert_eq!((Oscillator::METHOD, DefaultLagrangian::METHOD, ChaosKane::METHOD), ("lagrange", "lagrange", "kane"));
+    assert_eq!((Oscillator::METHOD, DefaultLagrangian::METHOD), ("lagrange", "lagrange"));
+    assert_eq!(crate::models::chaos::ChaosPendulum::METHOD, "kane");
     let dx = Oscillator::rhs(0.0, &[0.3, -1.0], &OscillatorSpecifieds {}, &OscillatorConstants { m, k }).unwrap();
     close(dx[1], -k / m * 0.3, "q''");
     for q in [0.3, -2.0] {
