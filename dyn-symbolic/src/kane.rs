@@ -534,7 +534,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         Vec::new()
     } else {
         let rates: Vec<SymId> = independent.iter().map(|&k| m.speed_rates[k]).collect();
-        auxiliary_equations(m, &auxiliary, auxiliary_rows, &rates, &mut forcing, &mut mass_matrix)?
+        auxiliary_equations(m, &auxiliary, auxiliary_rows, &rates)?
     };
     // Each configuration constraint must involve a dependent coordinate, and
     // each dependent coordinate some constraint.
@@ -613,8 +613,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         }
         let zero = m.arena.zero;
         let mut subs = Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
-        let lists = [&mut velocity_residuals, &mut qdot]
+        let lists = [&mut velocity_residuals, &mut qdot, &mut forcing]
             .into_iter()
+            .chain(mass_matrix.iter_mut())
             .chain(constraint_matrix.iter_mut())
             .chain(constraint_rates.iter_mut());
         for list in lists {
@@ -713,23 +714,18 @@ fn lagrange_terms(
 
 /// SymPy's auxiliary equations: the auxiliary speeds' rows `f_a - M_a u'`
 /// with every auxiliary speed zero (zero in the motion, and their rates too:
-/// the kinetic derivative held them constant); the motion's own equations
-/// get them zero as well. Each equation must involve an unknown force (the
+/// the kinetic derivative held them constant; the caller sets them zero in
+/// the motion's own equations). Each equation must involve an unknown force (the
 /// counts agree: the macro checks its declarations).
 fn auxiliary_equations(
     m: &mut Mechanics,
     auxiliary: &[SymId],
     rows: Vec<(Vec<Id>, Id)>,
     rates: &[SymId],
-    forcing: &mut [Id],
-    mass: &mut [Vec<Id>],
 ) -> Result<Vec<Id>, Vec<(KaneError, Culprit)>> {
     let zero = m.arena.zero;
     let mut subs = Substitution::new(auxiliary.iter().map(|&a| (a, zero)));
     let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
-    for x in forcing.iter_mut().chain(mass.iter_mut().flatten()) {
-        *x = subs.apply(&mut m.arena, *x).map_err(math)?;
-    }
     let mut eqs = Vec::new();
     for (a, (row, f)) in rows.into_iter().enumerate() {
         let mut terms = vec![f];
