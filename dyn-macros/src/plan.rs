@@ -552,12 +552,7 @@ pub fn plan(
             path: v.path.clone(),
         })
         .collect();
-    // Auxiliary speeds are zero in the motion (an energy's velocities have
-    // them).
-    let zero = m.arena.zero;
-    let mut no_auxiliary = crate::sym::Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
-    let output_exprs: Vec<Id> =
-        m.outputs.iter().map(|(_, x)| no_auxiliary.apply(&mut m.arena, *x).unwrap_or(*x)).collect();
+    let output_exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
     let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
     let output_reactions = outputs.iter().any(|&x| m.reactions.iter().any(|&f| m.arena.depends_on(x, f)));

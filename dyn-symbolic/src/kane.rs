@@ -626,6 +626,10 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         for (_, x) in dependent_rates.iter_mut().chain(dependent_speeds.iter_mut()) {
             *x = subs.apply(&mut m.arena, *x).map_err(math)?;
         }
+        // And the outputs (an energy's velocities have them).
+        for (_, x) in m.outputs.iter_mut() {
+            *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+        }
     }
     let eqs = Equations {
         kinematics_only: false,
