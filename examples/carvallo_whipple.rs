@@ -211,7 +211,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("wrote {} and {}", dir.join("scene.html").display(), dir.join("scene.glb").display());
     // The ground's force on the front wheel: the multiplier of the contact's
     // A.z constraint (A.z points down; the force on the wheel is -lambda A.z).
-    let normal = |t: f64, x: &CarvalloWhippleState| -> Result<f64, rudy::SingularMatrix> {
+    let normal = |t: f64, x: &CarvalloWhippleState| -> Result<f64, rudy::RhsError> {
         Ok(CarvalloWhipple::constraint_forces(t, &(*x).into(), &CarvalloWhippleSpecifieds::default(), &p)?[1])
     };
     println!("front wheel normal force: {:.2} N at 0 s, {:.2} N at 6 s", normal(0.0, &x0)?, normal(6.0, &traj.last())?);

@@ -38,7 +38,10 @@
 pub use dyn_runtime::model;
 
 // What generated code implements and what generic code over models names.
-pub use dyn_runtime::{Dynamics, Model, ModelOde, NotConverged, Real, Shape, SingularMatrix, StateVector, VisualInfo};
+pub use dyn_runtime::{
+    Dynamics, Input, Model, ModelOde, NotConverged, Quantity, Real, RhsError, Shape, SingularMatrix, StateVector,
+    VisualInfo,
+};
 
 // Running a model: the driver, its settings and its results.
 pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};
@@ -79,7 +82,7 @@ pub mod viz;
 pub mod prelude {
     #[cfg(feature = "plot")]
     pub use crate::plot::PlotTrajectory;
-    pub use dyn_runtime::{linspace, Control, Method, Model, SimError, Simulation, Trajectory};
+    pub use dyn_runtime::{linspace, Control, Method, Model, RhsError, SimError, Simulation, Trajectory};
 }
 
 /// The README's code blocks, compiled and run as doctests so that the README

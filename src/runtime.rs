@@ -24,8 +24,29 @@
 
 use crate::symbolic::model::{CompiledModel, Constants};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
-use crate::{Dynamics, NotConverged, SingularMatrix, StateVector};
+use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, SingularMatrix, StateVector};
 use std::cell::RefCell;
+use std::collections::HashSet;
+use std::sync::{Mutex, OnceLock};
+
+/// `name` for the life of the program: errors name quantities by
+/// `&'static str` (a generated model's are constants), so a run-time
+/// model's names are kept once per process, each distinct name once.
+fn intern(name: &str) -> &'static str {
+    static NAMES: OnceLock<Mutex<HashSet<&'static str>>> = OnceLock::new();
+    let mut names = NAMES.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(&kept) = names.get(name) {
+        return kept;
+    }
+    let kept: &'static str = Box::leak(name.to_owned().into_boxed_str());
+    names.insert(kept);
+    kept
+}
+
+/// The names of one kind of quantity, interned.
+fn interned(names: &[String]) -> Vec<&'static str> {
+    names.iter().map(|n| intern(n)).collect()
+}
 
 /// A model whose equations were formed at run time ([`KanesMethod`]),
 /// for [`Simulation`](crate::Simulation); `CAP` (default 32) bounds its
@@ -57,8 +78,10 @@ use std::cell::RefCell;
 /// ```
 pub struct RuntimeModel<const CAP: usize = 32> {
     compiled: RefCell<CompiledModel>,
-    names: Vec<String>,
-    specified_names: Vec<String>,
+    names: Vec<&'static str>,
+    specified_names: Vec<&'static str>,
+    constant_names: Vec<&'static str>,
+    constraint_names: Vec<&'static str>,
     nq: usize,
     nu: usize,
     nc: usize,
@@ -79,8 +102,10 @@ impl<const CAP: usize> RuntimeModel<CAP> {
             return Err(Error::Capacity { states: nq + nu, constraints: nc, capacity: CAP });
         }
         Ok(RuntimeModel {
-            names: compiled.state_names().to_vec(),
-            specified_names: compiled.specified_names().to_vec(),
+            names: interned(compiled.state_names()),
+            specified_names: interned(compiled.specified_names()),
+            constant_names: interned(compiled.constant_names()),
+            constraint_names: interned(compiled.constraint_names()),
             dependent_coordinates: compiled.dependent_coordinates().to_vec(),
             dependent_speeds: compiled.dependent_speeds().to_vec(),
             compiled: RefCell::new(compiled),
@@ -99,12 +124,18 @@ impl<const CAP: usize> RuntimeModel<CAP> {
     /// The constants' names (alphabetical), as [`RuntimeModel::constants`]
     /// orders them.
     pub fn constant_names(&self) -> Vec<String> {
-        self.compiled.borrow().constant_names().to_vec()
+        self.constant_names.iter().map(|n| n.to_string()).collect()
     }
 
     /// The specifieds' names (alphabetical): the order of a specified vector.
     pub fn specified_names(&self) -> Vec<String> {
-        self.compiled.borrow().specified_names().to_vec()
+        self.specified_names.iter().map(|n| n.to_string()).collect()
+    }
+
+    /// Each constraint as `expression = 0`: the configuration constraints,
+    /// then the velocity ones.
+    pub fn constraint_names(&self) -> Vec<String> {
+        self.constraint_names.iter().map(|n| n.to_string()).collect()
     }
 
     /// A state by symbol (PyDy's `initial_conditions`); states not given
@@ -178,7 +209,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         self.dependent_coordinates.len() + self.dependent_speeds.len()
     }
     fn state_name(&self, i: usize) -> &str {
-        &self.names[i]
+        self.names[i]
     }
     fn output_count(&self) -> usize {
         0
@@ -190,10 +221,42 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         self.specifieds
     }
     fn specified_name(&self, i: usize) -> &str {
-        &self.specified_names[i]
+        self.specified_names[i]
     }
 
-    fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], SingularMatrix> {
+    fn check_inputs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<(), RhsError> {
+        if !t.is_finite() {
+            return Err(RhsError::NonFinite { input: Input::Time, value: t });
+        }
+        let first = |values: &[f64], names: &[&'static str], kind: fn(Quantity) -> Input| match values
+            .iter()
+            .position(|v| !v.is_finite())
+        {
+            Some(k) => {
+                Err(RhsError::NonFinite { input: kind(Quantity { index: k, name: names[k] }), value: values[k] })
+            }
+            None => Ok(()),
+        };
+        first(&x[..self.nq + self.nu], &self.names, Input::State)?;
+        first(&r[..self.specifieds], &self.specified_names, Input::Specified)?;
+        first(p.values(), &self.constant_names, Input::Constant)
+    }
+
+    fn constraint_count(&self) -> usize {
+        self.constraint_names.len()
+    }
+    fn constraint_name(&self, i: usize) -> &str {
+        self.constraint_names[i]
+    }
+    fn constraint_residuals(&self, x: &[f64; CAP], r: &[f64; CAP], p: &Constants, out: &mut [f64]) {
+        let mut compiled = self.compiled.borrow_mut();
+        let c = compiled.constraints(&x[..self.nq + self.nu], &r[..self.specifieds], p);
+        for (o, g) in out.iter_mut().zip(c.residuals.iter().chain(c.velocity_residuals)) {
+            *o = *g;
+        }
+    }
+
+    fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], RhsError> {
         let (nq, nu, nc) = (self.nq, self.nu, self.nc);
         let mut compiled = self.compiled.borrow_mut();
         let motion = compiled.motion(t, &x[..nq + nu], &r[..self.specifieds], p);
@@ -212,7 +275,17 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
             }
             b[nu + c] = -motion.constraint_rates[c];
         }
-        solve_leading(&mut a, &mut b, nu + nc)?;
+        // The saddle system's column without a pivot: a speed's, or a
+        // constraint's multiplier (the dependent speed it fixes).
+        solve_leading(&mut a, &mut b, nu + nc).map_err(|e| match e.column.checked_sub(nu) {
+            None => {
+                RhsError::SingularMassMatrix { speed: Quantity { index: e.column, name: self.names[nq + e.column] } }
+            }
+            Some(c) => {
+                let slot = self.dependent_speeds.get(c).copied().unwrap_or(nq + c.min(nu - 1));
+                RhsError::SingularConstraints { speed: Quantity { index: slot - nq, name: self.names[slot] } }
+            }
+        })?;
         dx[nq..nq + nu].copy_from_slice(&b[..nu]);
         Ok(dx)
     }
@@ -282,7 +355,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         r: &[f64; CAP],
         p: &Constants,
         jac: &mut <[f64; CAP] as StateVector>::Matrix,
-    ) -> Result<bool, SingularMatrix> {
+    ) -> Result<bool, RhsError> {
         let n = self.nq + self.nu;
         let f = self.rhs(t, x, r, p)?;
         let mut xp = *x;

@@ -121,6 +121,10 @@ pub struct Layout {
     pub speed_names: Vec<String>,
     pub specified_names: Vec<String>,
     pub output_names: Vec<String>,
+    /// Each constraint as written: the configuration constraints, then the
+    /// velocity ones (a configuration constraint differentiated for the
+    /// velocity level as `d/dt(..)`).
+    pub constraint_names: Vec<String>,
     /// Positions among the speeds of the mass matrix's rows: the independent
     /// speeds, or every speed when the constraints are reduced at run time.
     pub mass_speeds: Vec<usize>,
@@ -473,7 +477,7 @@ pub fn plan(
     eqs: Equations,
     timer: &mut crate::expand::Timer,
 ) -> Option<ModelPlan> {
-    let Validated { mut mech, meta, model_span, visuals_span, .. } = v;
+    let Validated { mut mech, meta, model_span, visuals_span, origins, .. } = v;
     let m = &mut mech;
     let reduced = eqs.constraint_rates.is_some();
     let symbolic = !reduced
@@ -510,6 +514,7 @@ pub fn plan(
         speed_names: names(&meta.speeds),
         specified_names: names(&meta.specified),
         output_names: m.outputs.iter().map(|(n, _)| n.clone()).collect(),
+        constraint_names: constraint_names(m, &origins),
         mass_speeds: eqs.independent.clone(),
         dependent_speeds: eqs.dependent_speeds.iter().map(|&(d, _)| d).collect(),
         dependent_coordinates: eqs.dependent_coordinates.clone(),
@@ -731,9 +736,14 @@ fn solve(
             }
         }
     } else {
-        // Solved at run time; a speed that moves nothing still fails here,
-        // on the mass matrix's diagonal.
-        if let Some(j) = (0..eqs.forcing.len()).find(|&j| m.arena.is_zero(eqs.mass_matrix[j][j])) {
+        // Solved at run time. What is solved is the constrained system
+        // (`T^T M T`, with the velocity constraints' `B`): a speed that
+        // moves nothing fails here only when no constraint ties it to the
+        // others (a dependent contact point's speeds move no mass of their
+        // own, SymPy's test_kane5 disc, and are fixed by the constraints).
+        // Any other singularity is the run time's typed error.
+        let constrained = |j: usize| eqs.constraint_matrix.iter().any(|row| !m.arena.is_zero(row[eqs.independent[j]]));
+        if let Some(j) = (0..eqs.forcing.len()).find(|&j| m.arena.is_zero(eqs.mass_matrix[j][j]) && !constrained(j)) {
             singular(m, j);
             return None;
         }
@@ -993,6 +1003,56 @@ impl Scheduler {
     }
 }
 
+/// Each constraint's text as the user wrote it (`x.powi(2) + y.powi(2) ==
+/// l.powi(2)`), configuration constraints first; a velocity constraint that
+/// is a configuration constraint differentiated is `d/dt(..)` of it, and a
+/// text that repeats (a constraint written in a loop) gets its position.
+fn constraint_names(m: &Mechanics, origins: &[TokenStream]) -> Vec<String> {
+    let text = |o: crate::mech::Origin| tidy(&origins[o.0 as usize].to_string());
+    let configuration: Vec<_> = m.configuration_constraints.iter().map(|&(_, o)| o).collect();
+    let mut names: Vec<String> = configuration.iter().map(|&o| text(o)).collect();
+    for &(_, o) in &m.velocity_constraints {
+        names.push(if configuration.contains(&o) { format!("d/dt({})", text(o)) } else { text(o) });
+    }
+    let counts: Vec<usize> = names.iter().map(|n| names.iter().filter(|m| *m == n).count()).collect();
+    names
+        .iter()
+        .zip(counts)
+        .enumerate()
+        .map(|(k, (n, c))| if c > 1 { format!("{n} (#{})", k + 1) } else { n.clone() })
+        .collect()
+}
+
+/// Tokens printed as a person writes them: no spaces around `.`, inside
+/// brackets or before `,` and `(` (`x . powi (2)` is `x.powi(2)`).
+fn tidy(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let chars: Vec<char> = text.chars().collect();
+    for (i, &c) in chars.iter().enumerate() {
+        if c == ' ' {
+            let prev = out.chars().last().unwrap_or(' ');
+            let next = chars.get(i + 1).copied().unwrap_or(' ');
+            if matches!(prev, '.' | '(' | '[') || matches!(next, '.' | ')' | ']' | ',' | '(' | '[') || unary_minus(&out)
+            {
+                // `a == (b)` keeps its space: an operator before a bracket.
+                if !(matches!(next, '(' | '[') && !(prev.is_alphanumeric() || prev == '_' || prev == ')')) {
+                    continue;
+                }
+            }
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// `text` ends in a minus sign that negates (at the start, or after an
+/// opening bracket, a comma or an operator).
+fn unary_minus(text: &str) -> bool {
+    let Some(before) = text.strip_suffix('-') else { return false };
+    let before = before.trim_end();
+    before.is_empty() || before.ends_with(['(', '[', ',', '=', '+', '-', '*', '/', '<', '>'])
+}
+
 /// Every symbol's name in declaration order (`l0`, `l1`, .. for an array),
 /// as validation names them.
 fn names(fields: &[Field]) -> Vec<String> {
@@ -1036,6 +1096,7 @@ impl ModelPlan {
             speed_names: names(&meta.speeds),
             specified_names: names(&meta.specified),
             output_names: Vec::new(),
+            constraint_names: Vec::new(),
             mass_speeds: (0..n_speeds).filter(|i| !dependent_speeds.contains(i)).collect(),
             dependent_coordinates: position(&meta.coordinates),
             dependent_speeds,

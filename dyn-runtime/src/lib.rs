@@ -12,6 +12,7 @@
 extern crate std;
 
 mod dual;
+mod error;
 pub mod integrate;
 // Solves for generated code, reached through `__private`.
 #[doc(hidden)]
@@ -29,6 +30,7 @@ pub mod vector;
 pub mod visual;
 
 pub use dual::Dual;
+pub use error::{Input, Quantity, RhsError};
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Dynamics, Model, ModelOde};
 pub use nalgebra;
@@ -51,6 +53,7 @@ macro_rules! model {
 #[doc(hidden)]
 pub mod __private {
     pub use crate::dual::Dual;
+    pub use crate::error::{check_finite, check_inputs, finite_rates, finite_result, Input, Quantity, RhsError};
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
     pub use crate::real::Real;

@@ -3,14 +3,12 @@
 
 use crate::real::Real;
 
-/// A matrix that could not be factored: the column where elimination found
-/// no usable pivot. A model's `rhs` numbers the unknowns of the systems it
-/// solves one after the other: the speeds' rates `u'` from the mass matrix
-/// (`0..N_SPEEDS`), the dependent speeds from the velocity constraints
-/// (`N_SPEEDS + k`), the coordinates' rates `q'` from the kinematic
-/// equations (`2 N_SPEEDS + k`, [`finite_rates`]).
+/// A matrix that could not be factored: the column of that matrix where
+/// elimination found no usable pivot. A model's functions turn it into a
+/// [`crate::RhsError`] naming the quantity of that column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SingularMatrix {
+    /// The column (of the matrix factored) with no pivot.
     pub column: usize,
 }
 
@@ -20,29 +18,17 @@ impl core::fmt::Display for SingularMatrix {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for SingularMatrix {}
+impl core::error::Error for SingularMatrix {}
 
-/// `dx` unless a coordinate's rate `dx[k]` (`k < nq`) is not finite while
-/// the state `x` is: the kinematic equations are singular at `x` (Euler
-/// angles at gimbal lock), reported as column `base + k`. A state that is
-/// already not finite passes through, for the integrator to name.
-#[inline]
-pub fn finite_rates<const NX: usize>(
-    x: &[f64; NX],
-    dx: Result<[f64; NX], SingularMatrix>,
-    nq: usize,
-    base: usize,
-) -> Result<[f64; NX], SingularMatrix> {
-    let dx = dx?;
-    let mut k = 0;
-    while k < nq {
-        if !dx[k].is_finite() {
-            return if x.iter().all(|v| v.is_finite()) { Err(SingularMatrix { column: base + k }) } else { Ok(dx) };
-        }
-        k += 1;
-    }
-    Ok(dx)
+/// Which part of a constrained system ([`ConstrainedSolver`]) is singular.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SingularSystem {
+    /// The velocity constraints' block in the dependent speeds: they do not
+    /// determine this dependent speed (its position among all speeds).
+    Constraints { speed: usize },
+    /// The mass matrix reduced to the independent speeds has no pivot for
+    /// this speed (its position among all speeds).
+    MassMatrix { speed: usize },
 }
 
 /// Solves `a x = b` for a symmetric matrix: Cholesky (the mass matrix of a
@@ -437,8 +423,7 @@ impl core::fmt::Display for NotConverged {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for NotConverged {}
+impl core::error::Error for NotConverged {}
 
 /// The accelerations of a model with velocity constraints `B u = 0`, from
 /// the unconstrained mass matrix `m`, forcing `f` (all speeds), the
@@ -453,7 +438,7 @@ pub fn constrained_accelerations<S: Real, const NU: usize, const NI: usize, cons
     bu: &[S; ND],
     independent: &[usize; NI],
     dependent: &[usize; ND],
-) -> Result<[S; NU], SingularMatrix> {
+) -> Result<[S; NU], SingularSystem> {
     Ok(ConstrainedSolver::new(m, b, independent, dependent)?.solve(m, f, bu))
 }
 
@@ -480,21 +465,21 @@ pub struct ConstrainedSolver<S: Real, const NU: usize, const NI: usize, const ND
 }
 
 impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<S, NU, NI, ND> {
-    /// Factors `B_d` and the reduced mass matrix: an error where either is
-    /// singular (for `B_d`, `column = NU + j` for its column `j`).
+    /// Factors `B_d` and the reduced mass matrix: an error naming the speed
+    /// where either is singular.
     pub fn new(
         m: &[[S; NU]; NU],
         b: &[[S; NU]; ND],
         independent: &[usize; NI],
         dependent: &[usize; ND],
-    ) -> Result<Self, SingularMatrix> {
+    ) -> Result<Self, SingularSystem> {
         let mut bd = [[S::ZERO; ND]; ND];
         for i in 0..ND {
             for j in 0..ND {
                 bd[i][j] = b[i][dependent[j]];
             }
         }
-        let bd_piv = lu_factor(&mut bd).map_err(|e| SingularMatrix { column: NU + e.column })?;
+        let bd_piv = lu_factor(&mut bd).map_err(|e| SingularSystem::Constraints { speed: dependent[e.column] })?;
         let mut c = [[S::ZERO; NI]; ND];
         let mut col = [S::ZERO; ND];
         for k in 0..NI {
@@ -533,7 +518,8 @@ impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolv
         let (reduced, reduced_piv) = match cholesky_factor(reduced) {
             Some(l) => (l, None),
             None => {
-                let piv = lu_factor(&mut reduced).map_err(|e| SingularMatrix { column: independent[e.column] })?;
+                let piv =
+                    lu_factor(&mut reduced).map_err(|e| SingularSystem::MassMatrix { speed: independent[e.column] })?;
                 (reduced, Some(piv))
             }
         };

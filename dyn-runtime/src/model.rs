@@ -1,6 +1,6 @@
 //! The trait every generated model implements. Knows nothing of solvers.
 
-use crate::linalg::SingularMatrix;
+use crate::error::RhsError;
 use crate::vector::StateVector;
 
 /// A multibody model derived by `model!`: named, fixed-size states, constants
@@ -41,15 +41,60 @@ pub trait Model {
     /// `[f64; N_STATES]`.
     type StateVector: StateVector;
 
-    /// `x' = f(t, x, specifieds, constants)`; an error when the mass matrix is
-    /// singular at `x`.
+    /// `x' = f(t, x, specifieds, constants)`; an error naming the speed,
+    /// dependent speed or coordinate where the mass matrix, the velocity
+    /// constraints or the kinematic equations are singular at `x`. Checks
+    /// no input: see [`Model::rhs_checked`].
     fn rhs(
         &self,
         t: f64,
         x: &Self::StateVector,
         specifieds: &Self::Specifieds,
         constants: &Self::Constants,
-    ) -> Result<Self::StateVector, SingularMatrix>;
+    ) -> Result<Self::StateVector, RhsError>;
+
+    /// An error naming the first input that is NaN or infinite: the time,
+    /// then the states, the specifieds and the constants.
+    fn check_inputs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Result<(), RhsError>;
+
+    /// [`Model::rhs`] with every input checked finite first
+    /// ([`Model::check_inputs`]) and the result after
+    /// ([`RhsError::NonFiniteRate`]): what a hand call should use, so that a
+    /// NaN constant is an error naming it, not a NaN derivative.
+    fn rhs_checked(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Result<Self::StateVector, RhsError> {
+        self.check_inputs(t, x, specifieds, constants)?;
+        let dx = self.rhs(t, x, specifieds, constants)?;
+        crate::error::finite_result(dx.as_ref(), Self::STATE_NAMES)?;
+        Ok(dx)
+    }
+
+    /// Each constraint as the model wrote it: the configuration
+    /// constraints, then the velocity ones (none by default).
+    const CONSTRAINT_NAMES: &'static [&'static str] = &[];
+
+    /// The residuals of [`Model::CONSTRAINT_NAMES`] at `x` into `out` (its
+    /// first entries, fewer if it is shorter): zero on the constraint
+    /// manifold.
+    fn constraint_residuals(
+        &self,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
 
     /// Dependent coordinates plus dependent speeds (constrained models).
     const N_DEPENDENT: usize = 0;
@@ -86,7 +131,7 @@ pub trait Model {
         _specifieds: &Self::Specifieds,
         _constants: &Self::Constants,
         _out: &mut [f64],
-    ) -> Result<(), SingularMatrix> {
+    ) -> Result<(), RhsError> {
         Ok(())
     }
 
@@ -100,7 +145,7 @@ pub trait Model {
         _specifieds: &Self::Specifieds,
         _constants: &Self::Constants,
         _out: &mut [f64],
-    ) -> Result<(), SingularMatrix> {
+    ) -> Result<(), RhsError> {
         Ok(())
     }
 
@@ -122,7 +167,7 @@ pub trait Model {
         _specifieds: &Self::Specifieds,
         _constants: &Self::Constants,
         _jac: &mut <Self::StateVector as StateVector>::Matrix,
-    ) -> Result<bool, SingularMatrix> {
+    ) -> Result<bool, RhsError> {
         Ok(false)
     }
 
@@ -154,11 +199,8 @@ pub struct ModelOde<'a, M: Dynamics> {
 
 impl<M: Dynamics> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M> {
     #[inline]
-    fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), crate::integrate::RhsError> {
-        *dx = self
-            .model
-            .rhs(t, x, &self.specifieds, self.constants)
-            .map_err(|e| crate::integrate::RhsError::SingularMassMatrix { column: e.column })?;
+    fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
+        *dx = self.model.rhs(t, x, &self.specifieds, self.constants)?;
         Ok(())
     }
 
@@ -168,10 +210,8 @@ impl<M: Dynamics> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M
         t: f64,
         x: &M::StateVector,
         jac: &mut <M::StateVector as StateVector>::Matrix,
-    ) -> Result<bool, crate::integrate::RhsError> {
-        self.model
-            .jacobian(t, x, &self.specifieds, self.constants, jac)
-            .map_err(|e| crate::integrate::RhsError::SingularMassMatrix { column: e.column })
+    ) -> Result<bool, RhsError> {
+        self.model.jacobian(t, x, &self.specifieds, self.constants, jac)
     }
 }
 
@@ -215,7 +255,16 @@ pub trait Dynamics {
         x: &Self::StateVector,
         specifieds: &Self::Specifieds,
         constants: &Self::Constants,
-    ) -> Result<Self::StateVector, SingularMatrix>;
+    ) -> Result<Self::StateVector, RhsError>;
+
+    /// [`Model::check_inputs`].
+    fn check_inputs(
+        &self,
+        t: f64,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+    ) -> Result<(), RhsError>;
 
     /// [`Model::complete_state`].
     fn complete_state(
@@ -224,6 +273,19 @@ pub trait Dynamics {
         specifieds: &Self::Specifieds,
         constants: &Self::Constants,
     ) -> Result<Self::StateVector, crate::linalg::NotConverged>;
+
+    /// Configuration plus velocity constraints.
+    fn constraint_count(&self) -> usize;
+    /// Constraint `i` as the model wrote it ([`Model::CONSTRAINT_NAMES`]).
+    fn constraint_name(&self, i: usize) -> &str;
+    /// [`Model::constraint_residuals`].
+    fn constraint_residuals(
+        &self,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+        out: &mut [f64],
+    );
 
     /// [`Model::outputs`].
     fn outputs(
@@ -242,7 +304,7 @@ pub trait Dynamics {
         specifieds: &Self::Specifieds,
         constants: &Self::Constants,
         jac: &mut <Self::StateVector as StateVector>::Matrix,
-    ) -> Result<bool, SingularMatrix>;
+    ) -> Result<bool, RhsError>;
 }
 
 impl<M: Model> Dynamics for M {
@@ -287,8 +349,18 @@ impl<M: Model> Dynamics for M {
         x: &M::StateVector,
         specifieds: &M::Specifieds,
         constants: &M::Constants,
-    ) -> Result<M::StateVector, SingularMatrix> {
+    ) -> Result<M::StateVector, RhsError> {
         Model::rhs(self, t, x, specifieds, constants)
+    }
+    #[inline]
+    fn check_inputs(
+        &self,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+    ) -> Result<(), RhsError> {
+        Model::check_inputs(self, t, x, specifieds, constants)
     }
     #[inline]
     fn complete_state(
@@ -298,6 +370,21 @@ impl<M: Model> Dynamics for M {
         constants: &M::Constants,
     ) -> Result<M::StateVector, crate::linalg::NotConverged> {
         Model::complete_state(self, x, specifieds, constants)
+    }
+    fn constraint_count(&self) -> usize {
+        M::CONSTRAINT_NAMES.len()
+    }
+    fn constraint_name(&self, i: usize) -> &str {
+        M::CONSTRAINT_NAMES[i]
+    }
+    fn constraint_residuals(
+        &self,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+        out: &mut [f64],
+    ) {
+        Model::constraint_residuals(self, x, specifieds, constants, out)
     }
     #[inline]
     fn outputs(
@@ -317,7 +404,7 @@ impl<M: Model> Dynamics for M {
         specifieds: &M::Specifieds,
         constants: &M::Constants,
         jac: &mut <M::StateVector as StateVector>::Matrix,
-    ) -> Result<bool, SingularMatrix> {
+    ) -> Result<bool, RhsError> {
         Model::jacobian(self, t, x, specifieds, constants, jac)
     }
 }

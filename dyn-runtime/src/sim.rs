@@ -50,10 +50,14 @@ pub enum SimError {
     Specifieds(String),
     /// Tolerances or step size out of range.
     Settings(String),
-    SingularMassMatrix {
+    /// The model could not be evaluated at time `t`: a singular mass
+    /// matrix, constraints or kinematics, a non-positive variable mass or an
+    /// input that is not finite (a NaN constant), each naming its quantity.
+    Rhs {
         t: f64,
-        speed: String,
+        error: RhsError,
     },
+    /// State `state` became NaN or infinite at time `t`.
     NonFinite {
         t: f64,
         state: String,
@@ -66,24 +70,13 @@ pub enum SimError {
         t: f64,
         steps: u64,
     },
-    /// The velocity constraints do not determine the dependent speeds at
-    /// time `t` (their block is singular at `column`).
-    SingularConstraints {
-        t: f64,
-        column: usize,
-    },
-    /// The kinematic differential equations do not determine the rate of
-    /// `coordinate` at time `t` (singular there, as Euler angles at gimbal
-    /// lock).
-    SingularKinematics {
-        t: f64,
-        coordinate: String,
-    },
-    /// A mass given as a specified input (a rocket's) is zero or negative
-    /// at time `t`.
-    NonPositiveMass {
-        t: f64,
-        mass: String,
+    /// The initial state is off a constraint of the model (and
+    /// [`Simulation::complete_initial_state`] was not asked for).
+    InitialConstraint {
+        /// The constraint as the model wrote it.
+        constraint: String,
+        /// Its residual at the initial state.
+        residual: f64,
     },
     /// Projection onto the constraints failed.
     Constraints {
@@ -97,32 +90,32 @@ impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SimError::Times(m) | SimError::Specifieds(m) | SimError::Settings(m) => write!(f, "{m}"),
-            SimError::SingularMassMatrix { t, speed } => {
-                write!(f, "the mass matrix is singular at t = {t} (no pivot for speed `{speed}`)")
-            }
+            SimError::Rhs { t, error } => write!(f, "at t = {t}: {error}"),
             SimError::NonFinite { t, state } => write!(f, "state `{state}` became NaN or infinite at t = {t}"),
             SimError::StepSizeTooSmall { t, h } => {
                 write!(f, "the step size fell to {h:e} at t = {t}: the model is too stiff or singular there")
             }
             SimError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
             SimError::Constraints { t, error } => write!(f, "at t = {t}: {error}"),
-            SimError::NonPositiveMass { t, mass } => {
-                write!(f, "the mass `{mass}` is not positive at t = {t}: a variable mass must stay above zero")
-            }
-            SimError::SingularConstraints { t, column } => write!(
+            SimError::InitialConstraint { constraint, residual } => write!(
                 f,
-                "at t = {t} the velocity constraints do not determine the dependent speeds (their block is singular at dependent speed {column})"
-            ),
-            SimError::SingularKinematics { t, coordinate } => write!(
-                f,
-                "at t = {t} the kinematic equations are singular: they do not determine the rate of `{coordinate}` (as Euler angles at gimbal lock; choose other angles or quaternions)"
+                "the initial state is off the constraint `{constraint}` (residual {residual:e}): give dependent states that satisfy it, or ask `.complete_initial_state()` to solve them from the independent ones"
             ),
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for SimError {}
+impl std::error::Error for SimError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SimError::Rhs { error, .. } => Some(error),
+            SimError::Constraints { error, .. } => Some(error),
+            SimError::Io(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 impl From<std::io::Error> for SimError {
     fn from(e: std::io::Error) -> Self {
@@ -131,24 +124,9 @@ impl From<std::io::Error> for SimError {
 }
 
 fn named<M: Dynamics>(model: &M, e: IntegrationError) -> SimError {
-    let (nq, nu) = (model.coordinate_count(), model.speed_count());
     let name = |i: usize| if i < model.state_count() { String::from(model.state_name(i)) } else { String::from("?") };
     match e {
-        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * nu + nq => {
-            let k = column - 2 * nu - nq;
-            let mass =
-                if k < model.specified_count() { String::from(model.specified_name(k)) } else { String::from("?") };
-            SimError::NonPositiveMass { t, mass }
-        }
-        IntegrationError::SingularMassMatrix { t, column } if column >= 2 * nu => {
-            SimError::SingularKinematics { t, coordinate: name(column - 2 * nu) }
-        }
-        IntegrationError::SingularMassMatrix { t, column } if column >= nu => {
-            SimError::SingularConstraints { t, column: column - nu }
-        }
-        IntegrationError::SingularMassMatrix { t, column } => {
-            SimError::SingularMassMatrix { t, speed: name(nq + column) }
-        }
+        IntegrationError::Rhs { t, error } => SimError::Rhs { t, error },
         IntegrationError::NonFinite { t, index } => SimError::NonFinite { t, state: name(index) },
         IntegrationError::StepSizeTooSmall { t, h } => SimError::StepSizeTooSmall { t, h },
         IntegrationError::TooManySteps { t, steps } => SimError::TooManySteps { t, steps },
@@ -190,8 +168,14 @@ pub struct Simulation<'a, M: Dynamics> {
     max_steps: u64,
     progress: bool,
     complete_states: bool,
+    complete_initial: bool,
     observer: Option<Observer<'a, M>>,
 }
+
+/// A constraint residual at the initial state above this is an error
+/// ([`SimError::InitialConstraint`]): a state typed to eight significant
+/// digits passes, one whose dependent states were not solved does not.
+pub const INITIAL_CONSTRAINT_TOLERANCE: f64 = 1e-8;
 
 impl<'a, M: Dynamics> Simulation<'a, M>
 where
@@ -221,6 +205,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             max_steps: 10_000_000,
             progress: false,
             complete_states: constrained,
+            complete_initial: false,
             observer: None,
         }
     }
@@ -312,6 +297,17 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         self
     }
 
+    /// Solves the initial state's dependent coordinates and speeds from its
+    /// independent ones before the run ([`Dynamics::complete_state`]:
+    /// Newton's method from the values given, as `Name::complete_state`).
+    /// Without it, an initial state off the constraints is an error
+    /// ([`SimError::InitialConstraint`]) rather than silently moved onto
+    /// them.
+    pub fn complete_initial_state(mut self) -> Self {
+        self.complete_initial = true;
+        self
+    }
+
     /// A progress bar on stderr (off by default).
     pub fn progress(mut self, on: bool) -> Self {
         self.progress = on;
@@ -391,9 +387,23 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         };
         let t0 = self.times[0];
         let t_final = self.times[n - 1];
-        integrator.reset(t0, &self.initial);
         let mut system =
             ModelSystem { model: &self.model, constants: &self.constants, specifieds: &mut self.specifieds };
+        let r0 = system.specifieds_at(t0, &self.initial);
+        // Every input finite (a NaN constant is named here, not met as a NaN
+        // state later), and the initial state on the constraints.
+        self.model
+            .check_inputs(t0, &self.initial, &r0, &self.constants)
+            .map_err(|error| SimError::Rhs { t: t0, error })?;
+        if self.complete_initial {
+            self.initial = self
+                .model
+                .complete_state(&self.initial, &r0, &self.constants)
+                .map_err(|error| SimError::Constraints { t: t0, error })?;
+        } else {
+            check_constraints(&self.model, &self.initial, &r0, &self.constants)?;
+        }
+        integrator.reset(t0, &self.initial);
         let mut progress = Progress::new(self.progress, t0, t_final);
         let mut sample = self.initial;
         for (k, &tk) in self.times.iter().enumerate() {
@@ -441,6 +451,29 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
     }
 }
 
+/// An error naming the first constraint whose residual at `x` exceeds
+/// [`INITIAL_CONSTRAINT_TOLERANCE`].
+fn check_constraints<M: Dynamics>(
+    model: &M,
+    x: &M::StateVector,
+    r: &M::Specifieds,
+    p: &M::Constants,
+) -> Result<(), SimError> {
+    let n = model.constraint_count();
+    if n == 0 {
+        return Ok(());
+    }
+    let mut residuals = std::vec![0.0; n];
+    model.constraint_residuals(x, r, p, &mut residuals);
+    match residuals.iter().position(|g| !(g.abs() <= INITIAL_CONSTRAINT_TOLERANCE)) {
+        Some(i) => Err(SimError::InitialConstraint {
+            constraint: String::from(model.constraint_name(i)),
+            residual: residuals[i],
+        }),
+        None => Ok(()),
+    }
+}
+
 fn check_times(times: &[f64]) -> Result<(), String> {
     if times.is_empty() {
         return Err("no output times: give at least the initial time, e.g. `.times(linspace(0.0, 10.0, 1000))`".into());
@@ -481,8 +514,7 @@ impl<M: Dynamics> ModelSystem<'_, '_, M> {
 impl<M: Dynamics> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
     fn rhs(&mut self, t: f64, x: &M::StateVector, dx: &mut M::StateVector) -> Result<(), RhsError> {
         let r = self.specifieds_at(t, x);
-        *dx =
-            self.model.rhs(t, x, &r, self.constants).map_err(|e| RhsError::SingularMassMatrix { column: e.column })?;
+        *dx = self.model.rhs(t, x, &r, self.constants)?;
         Ok(())
     }
 
@@ -495,9 +527,7 @@ impl<M: Dynamics> OdeSystem<M::StateVector> for ModelSystem<'_, '_, M> {
         jac: &mut <M::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError> {
         let r = self.specifieds_at(t, x);
-        self.model
-            .jacobian(t, x, &r, self.constants, jac)
-            .map_err(|e| RhsError::SingularMassMatrix { column: e.column })
+        self.model.jacobian(t, x, &r, self.constants, jac)
     }
 }
 

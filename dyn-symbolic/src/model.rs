@@ -25,6 +25,8 @@ pub struct CompiledModel {
     /// values by [`Expr`].
     symbols: Vec<SymId>,
     speeds: usize,
+    /// Each constraint as `expression = 0`: configuration, then velocity.
+    constraint_names: Vec<String>,
     /// State slots of the dependent coordinates and speeds.
     dependent_coordinates: Vec<usize>,
     dependent_speeds: Vec<usize>,
@@ -52,6 +54,8 @@ pub struct Constraints<'a> {
     pub jacobian: &'a [f64],
     /// `B`, as in [`Motion`].
     pub constraint_matrix: &'a [f64],
+    /// The velocity constraints' residuals, one per velocity constraint.
+    pub velocity_residuals: &'a [f64],
 }
 
 /// A compiled program with its argument and result buffers.
@@ -115,6 +119,10 @@ impl CompiledModel {
         if eqs.constraint_rates.as_ref().map_or(0, Vec::len) != nc || nc != kane.dependent_speed_count() {
             return Err(Error::Kane("the velocity constraints do not match the dependent speeds".into()));
         }
+        // The workspace's states are this method's (another may have
+        // declared its own since).
+        kane.declare()?;
+        let constraint_names = kane.constraint_names();
         with(|m| {
             let mut motion: Vec<Id> = eqs.qdot.clone();
             motion.extend(eqs.mass_matrix.iter().flatten());
@@ -124,6 +132,7 @@ impl CompiledModel {
             let mut constraints: Vec<Id> = eqs.configuration_residuals.clone();
             constraints.extend(eqs.configuration_jacobian.iter().flatten());
             constraints.extend(eqs.constraint_matrix.iter().flatten());
+            constraints.extend(&eqs.velocity_residuals);
             let states: Vec<SymId> = m.coordinates.iter().chain(&m.speeds).copied().collect();
             let (mut constants, mut specifieds) = (Vec::new(), Vec::new());
             for &id in motion.iter().chain(&constraints) {
@@ -151,6 +160,7 @@ impl CompiledModel {
                 specified_names: specifieds.iter().map(|s| name(m, s)).collect(),
                 symbols: arguments[..arguments.len() - 1].to_vec(),
                 speeds: m.speeds.len(),
+                constraint_names,
                 dependent_coordinates: m.dependent_coordinates.iter().map(slot).collect(),
                 dependent_speeds: m.dependent_speeds.iter().map(slot).collect(),
                 motion: Program::new(m, &arguments, segments, &motion)?,
@@ -180,6 +190,13 @@ impl CompiledModel {
 
     pub fn speed_count(&self) -> usize {
         self.speeds
+    }
+
+    /// Each constraint as `expression = 0`: the configuration constraints,
+    /// then the velocity ones (the order of [`Constraints::residuals`] and
+    /// [`Constraints::velocity_residuals`]).
+    pub fn constraint_names(&self) -> &[String] {
+        &self.constraint_names
     }
 
     /// Velocity constraints (as many as dependent speeds).
@@ -263,7 +280,8 @@ impl CompiledModel {
         let nd = self.dependent_coordinates.len();
         let out = self.constraints.run([x, &constants.0, specifieds], 0.0);
         let (residuals, rest) = out.split_at(nd);
-        let (jacobian, constraint_matrix) = rest.split_at(nd * nd);
-        Constraints { residuals, jacobian, constraint_matrix }
+        let (jacobian, rest) = rest.split_at(nd * nd);
+        let (constraint_matrix, velocity_residuals) = rest.split_at(self.dependent_speeds.len() * self.speeds);
+        Constraints { residuals, jacobian, constraint_matrix, velocity_residuals }
     }
 }

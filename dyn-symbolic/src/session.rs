@@ -1084,7 +1084,7 @@ impl KanesMethod {
 
     /// Declares the coordinates and speeds, independent ones first, in the
     /// workspace.
-    fn declare(&self) -> Result<(), Error> {
+    pub(crate) fn declare(&self) -> Result<(), Error> {
         with(|m| {
             let (q, u) = (symbol_ids(m, &self.coordinates)?, symbol_ids(m, &self.speeds)?);
             let all: Vec<SymId> = q.iter().chain(&u).copied().collect();
@@ -1343,6 +1343,11 @@ impl KanesMethod {
     /// How many speeds are dependent.
     pub fn dependent_speed_count(&self) -> usize {
         self.dependent_speeds
+    }
+
+    /// Each constraint as `expression = 0`: configuration, then velocity.
+    pub(crate) fn constraint_names(&self) -> Vec<String> {
+        self.configuration_constraints.iter().chain(&self.velocity_constraints).map(|e| format!("{e} = 0")).collect()
     }
 
     /// The engine's form over every speed (for [`crate::model`]).

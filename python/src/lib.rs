@@ -98,6 +98,18 @@ pub fn matrix(obj: &Bound<'_, PyAny>, columns: usize, what: &str) -> PyResult<Ve
 
 /// The constants `p`: an array in `names`' order or a dict by name.
 pub fn constants(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
+    let values = constant_values(p, names)?;
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(PyValueError::new_err(format!(
+            "the constant `{}` is {}: every constant must be finite",
+            names[k], values[k]
+        ))),
+        None => Ok(values),
+    }
+}
+
+/// The constants' values, by name from a dict or in order from an array.
+fn constant_values(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
     if let Ok(d) = p.cast::<PyDict>() {
         let mut out = Vec::with_capacity(names.len());
         for n in names {
@@ -200,7 +212,7 @@ pub fn method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
 pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -> PyErr {
     use rudy::SimError as S;
     let (t, state): (Option<f64>, Option<String>) = match &e {
-        S::SingularMassMatrix { t, speed } => (Some(*t), Some(speed.clone())),
+        S::Rhs { t, error } => (Some(*t), quantity(error).map(String::from)),
         S::NonFinite { t, state } => (Some(*t), Some(state.clone())),
         S::StepSizeTooSmall { t, .. } | S::TooManySteps { t, .. } => (Some(*t), None),
         _ => (None, None),
@@ -215,6 +227,34 @@ pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -
     let _ = value.setattr("state", state);
     let _ = value.setattr("run", run);
     err
+}
+
+/// A `ValueError` saying why a model's function failed at time `t`, in
+/// the error's words (the quantity named), with `t` and `quantity` as
+/// attributes.
+pub fn rhs_error(t: f64, e: rudy::RhsError) -> PyErr {
+    let err = PyValueError::new_err(format!("at t = {t}: {e}"));
+    Python::attach(|py| {
+        let value = err.value(py);
+        let _ = value.setattr("t", t);
+        let _ = value.setattr("quantity", quantity(&e));
+    });
+    err
+}
+
+/// The name of the quantity an [`rudy::RhsError`] is about (`None` for
+/// the time).
+fn quantity(e: &rudy::RhsError) -> Option<&'static str> {
+    use rudy::{Input, RhsError as E};
+    match *e {
+        E::SingularMassMatrix { speed } | E::SingularConstraints { speed } => Some(speed.name),
+        E::SingularManifold { state } | E::NonFiniteRate { state } => Some(state.name),
+        E::SingularReactions { reaction } => Some(reaction.name),
+        E::SingularKinematics { coordinate } => Some(coordinate.name),
+        E::NonPositiveMass { specified, .. } => Some(specified.name),
+        E::NonFinite { input: Input::Time, .. } => None,
+        E::NonFinite { input: Input::State(q) | Input::Specified(q) | Input::Constant(q), .. } => Some(q.name),
+    }
 }
 
 /// `(array)` of `rows` x `columns` from a flat vector.
@@ -242,15 +282,13 @@ pub fn forces_array<'py>(
     n: usize,
     none: &str,
     t: f64,
-    fill: impl FnOnce(&mut [f64]) -> Result<(), rudy::SingularMatrix>,
+    fill: impl FnOnce(&mut [f64]) -> Result<(), rudy::RhsError>,
 ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
     if n == 0 {
         return Err(PyValueError::new_err(none.to_string()));
     }
     let mut out = vec![0.0; n];
-    fill(&mut out).map_err(|e| {
-        PyValueError::new_err(format!("the forces' solve is singular at t = {t} (column {})", e.column))
-    })?;
+    fill(&mut out).map_err(|e| rhs_error(t, e))?;
     Ok(numpy::PyArray1::from_vec(py, out))
 }
 
@@ -349,12 +387,7 @@ macro_rules! __binding {
                 type M = super::$model;
                 let (r, p) = $crate::rhs_args(args, <M as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
                 let (x, r, p) = Self::arguments(x, t, r.as_ref(), &p)?;
-                let dx = M::rhs(t, &x, &r, &p).map_err(|e| {
-                    $crate::pyo3::exceptions::PyValueError::new_err(format!(
-                        "the mass matrix is singular at t = {t} (column {})",
-                        e.column
-                    ))
-                })?;
+                let dx = M::rhs_checked(t, &x, &r, &p).map_err(|e| $crate::rhs_error(t, e))?;
                 Ok($crate::numpy::PyArray1::from_slice(py, &dx))
             }
 
@@ -430,9 +463,7 @@ macro_rules! __binding {
                 type M = super::$model;
                 let (x, r, p) = Self::arguments(x, t, r, &p)?;
                 let mut jac = <<M as Model>::StateVector as StateVector>::zero_matrix();
-                let exact = super::$model.jacobian(t, &x, &r, &p, &mut jac).map_err(|e| {
-                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the mass matrix is singular at t = {t} (column {})", e.column))
-                })?;
+                let exact = super::$model.jacobian(t, &x, &r, &p, &mut jac).map_err(|e| $crate::rhs_error(t, e))?;
                 if !exact {
                     return Err($crate::pyo3::exceptions::PyValueError::new_err("this model has no exact Jacobian (#[no_jacobian])"));
                 }
@@ -450,8 +481,7 @@ macro_rules! __binding {
                 r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
-                let (a, b) = super::$model::linearize(&x, &r, &p)
-                    .map_err(|e| $crate::pyo3::exceptions::PyValueError::new_err(format!("no linearization at x: {e:?}")))?;
+                let (a, b) = super::$model::linearize(&x, &r, &p).map_err(|e| $crate::rhs_error(0.0, e))?;
                 let ((ar, ac), (br, bc)) = (a.shape(), b.shape());
                 Ok(($crate::matrix_array(py, ar, ac, |i, j| a[(i, j)])?, $crate::matrix_array(py, br, bc, |i, j| b[(i, j)])?))
             }
@@ -471,7 +501,7 @@ macro_rules! __binding {
                 use $crate::rudy::Model;
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let done = super::$model.complete_state(&x, &r, &p).map_err(|e| {
-                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the constraints have no solution near x: {e:?}"))
+                    $crate::pyo3::exceptions::PyValueError::new_err(format!("the constraints have no solution near x: {e}"))
                 })?;
                 Ok($crate::numpy::PyArray1::from_slice(py, &done))
             }
@@ -540,9 +570,12 @@ macro_rules! __binding {
             /// outputs)`. `r` constant (an array or dict) or a callable
             /// `r(x, t)`. `project`: a constrained model's state completed on
             /// its constraints after every step (rudy's default; PyDy does
-            /// not, and drifts).
+            /// not, and drifts). `complete`: `x0`'s dependent states solved
+            /// from its independent ones first (`complete_state`); without
+            /// it, an `x0` off the constraints is an error naming the
+            /// constraint.
             #[staticmethod]
-            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true))]
+            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false))]
             #[allow(clippy::too_many_arguments)]
             fn simulate<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -556,6 +589,7 @@ macro_rules! __binding {
                 h: Option<f64>,
                 max_steps: u64,
                 project: bool,
+                complete: bool,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
                 use $crate::rudy::Model;
                 type M = super::$model;
@@ -564,12 +598,13 @@ macro_rules! __binding {
                 let (x0, r0, p) = Self::arguments(x0, times[0], r, p)?;
                 let callable = r.filter(|r| r.is_callable() || r.cast::<$crate::pyo3::types::PyDict>().is_ok_and(|d| d.values().iter().any(|v| v.is_callable())));
                 let build = || {
-                    $crate::rudy::Simulation::with_specifieds(super::$model, p, x0.into(), r0)
+                    let sim = $crate::rudy::Simulation::with_specifieds(super::$model, p, x0.into(), r0)
                         .times(times.clone())
                         .method(method)
                         .tolerances(rtol, atol)
                         .max_steps(max_steps)
-                        .complete_state_each_step(project)
+                        .complete_state_each_step(project);
+                    if complete { sim.complete_initial_state() } else { sim }
                 };
                 let traj = {
                     match callable {
@@ -612,9 +647,10 @@ macro_rules! __binding {
             /// all), in parallel on all cores with the GIL released:
             /// `(states, outputs)` of shapes `(runs, len(times), states)` and
             /// `(runs, len(times), outputs)`, equal to the serial runs bit for
-            /// bit. `r` constant (an array or dict), for all runs.
+            /// bit. `r` constant (an array or dict), for all runs; `complete`
+            /// as in `simulate`.
             #[staticmethod]
-            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true))]
+            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false))]
             #[allow(clippy::too_many_arguments)]
             fn simulate_batch<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -628,6 +664,7 @@ macro_rules! __binding {
                 h: Option<f64>,
                 max_steps: u64,
                 project: bool,
+                complete: bool,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
                 use $crate::rayon::prelude::*;
                 use $crate::rudy::Model;
@@ -651,6 +688,14 @@ macro_rules! __binding {
                 for (k, x) in x0s.iter().enumerate() {
                     $crate::finite_state(x, <M as Model>::STATE_NAMES, &format!("x0s[{k}]"))?;
                 }
+                for (k, p) in ps.iter().enumerate() {
+                    if let Some(i) = p.iter().position(|v| !v.is_finite()) {
+                        return Err($crate::pyo3::exceptions::PyValueError::new_err(format!(
+                            "ps[{k}]: the constant `{}` is {}: every constant must be finite",
+                            names[i], p[i]
+                        )));
+                    }
+                }
                 if r.is_some_and(|r| r.is_callable()) {
                     return Err($crate::pyo3::exceptions::PyValueError::new_err(
                         "simulate_batch takes constant specifieds (an array or dict); a callable r needs simulate",
@@ -668,7 +713,7 @@ macro_rules! __binding {
                             xa.copy_from_slice(x);
                             let mut pa = [0.0; <M as Model>::N_CONSTANTS];
                             pa.copy_from_slice(p);
-                            $crate::rudy::Simulation::with_specifieds(
+                            let sim = $crate::rudy::Simulation::with_specifieds(
                                 super::$model,
                                 <<M as Model>::Constants>::from_array(&pa),
                                 xa.into(),
@@ -678,9 +723,9 @@ macro_rules! __binding {
                             .method(method)
                             .tolerances(rtol, atol)
                             .max_steps(max_steps)
-                            .complete_state_each_step(project)
-                            .run()
-                            .map_err(|e| (k, e))
+                            .complete_state_each_step(project);
+                            let sim = if complete { sim.complete_initial_state() } else { sim };
+                            sim.run().map_err(|e| (k, e))
                         })
                         .collect()
                 });

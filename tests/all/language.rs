@@ -394,11 +394,18 @@ fn a_gimbal_lock_is_an_error_naming_the_coordinate() {
     away.q2 = 0.5;
     assert!(Tumbler::rhs(0.0, &away.into(), &Default::default(), &p).unwrap().iter().all(|v| v.is_finite()));
     let e = Tumbler::rhs(0.0, &lock.into(), &Default::default(), &p).unwrap_err();
-    assert!(e.column >= 2 * 3, "{e:?}");
+    assert!(matches!(e, rudy::RhsError::SingularKinematics { coordinate } if coordinate.name == "q1"), "{e:?}");
+    assert!(
+        e.to_string().starts_with("the kinematic equations are singular: they do not determine the rate of `q1`"),
+        "{e}"
+    );
     let Err(error) = Simulation::new(Tumbler, p, lock).times(rudy::linspace(0.0, 1.0, 3)).run() else {
         panic!("the run through the gimbal lock succeeded");
     };
     let message = error.to_string();
-    assert!(matches!(error, rudy::SimError::SingularKinematics { t: 0.0, .. }), "{error:?}");
+    assert!(
+        matches!(error, rudy::SimError::Rhs { t: 0.0, error: rudy::RhsError::SingularKinematics { .. } }),
+        "{error:?}"
+    );
     assert!(message.contains("kinematic equations are singular") && message.contains("`q1`"), "{message}");
 }

@@ -126,17 +126,20 @@ fn a_mass_that_burns_to_zero_stops_the_run_naming_it() {
     x.u2 = 1.0;
     let err = Simulation::new(RocketCar, p, x)
         .specifieds_fn(move |t, _| overburn.at(t))
+        .complete_initial_state()
         .times(rudy::linspace(0.0, 2.0, 21))
         .run()
         .err()
         .unwrap();
     match &err {
-        rudy::SimError::NonPositiveMass { t, mass } => {
+        rudy::SimError::Rhs { t, error: rudy::RhsError::NonPositiveMass { specified, value } } => {
             // The first evaluation past the zero crossing: m(t) = 1 - t <= 0.
             assert!(*t >= 1.0 && *t < 2.0, "t = {t}");
-            assert_eq!(mass, "m");
+            assert_eq!(specified.name, "m");
+            assert!((value - (1.0 - t)).abs() < 1e-12, "{value} at {t}");
         }
         other => panic!("{other}"),
     }
-    assert!(err.to_string().starts_with("the mass `m` is not positive at t = "), "{err}");
+    assert!(err.to_string().starts_with("at t = "), "{err}");
+    assert!(err.to_string().contains(": the mass `m` is -"), "{err}");
 }

@@ -226,7 +226,7 @@ fn run_time_models_report_bad_input() {
     let p0 = model.constants(&[(m, 0.0), (k, 1.0)]).unwrap();
     let x0 = model.state(&[(q, 1.0)]).unwrap();
     let err = Simulation::new(model, p0, x0).times(vec![0.0, 1.0]).run().err().unwrap();
-    assert_eq!(err.to_string(), "the mass matrix is singular at t = 0 (no pivot for speed `u`)");
+    assert_eq!(err.to_string(), "at t = 0: the mass matrix is singular: no pivot for the speed `u` (it moves no mass or inertia that the other speeds do not, at this state)");
     // Dependent speeds need as many constraints.
     let err = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap().dependent_speeds(&[u], &[]).err();
     assert_eq!(err, Some(Error::Count { equations: 0, unknowns: 1 }));

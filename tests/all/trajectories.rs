@@ -192,7 +192,7 @@ fn bad_times_and_failures_are_errors_that_name_what_failed() {
     // A zero mass makes the mass matrix singular.
     let zero_mass = MassSpringDamperConstants { m: 0.0, ..p };
     let err = Simulation::new(MassSpringDamper, zero_mass, x0).times(vec![0.0, 1.0]).run().err().unwrap();
-    assert_eq!(err.to_string(), "the mass matrix is singular at t = 0 (no pivot for speed `v`)");
+    assert_eq!(err.to_string(), "at t = 0: the mass matrix is singular: no pivot for the speed `v` (it moves no mass or inertia that the other speeds do not, at this state)");
 }
 
 #[test]

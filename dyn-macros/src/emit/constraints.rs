@@ -5,7 +5,6 @@
 
 use super::rust::code;
 use super::{Ctx, Items};
-use proc_macro2::TokenStream;
 use quote::quote;
 
 pub fn items(cx: &Ctx) -> Items {
@@ -157,17 +156,46 @@ pub fn items(cx: &Ctx) -> Items {
             Ok(x)
         }
     };
+    let constraint_names = l.constraint_names.iter().map(String::as_str);
+    let n_constraints = l.constraint_names.len();
+    let named = quote! {
+        /// Each constraint as the model wrote it: the configuration
+        /// constraints, then the velocity ones (a configuration constraint
+        /// differentiated for the velocity level as `d/dt(..)`), in the
+        /// order of [`Self::constraint_residuals`].
+        pub const CONSTRAINT_NAMES: [&'static str; #n_constraints] = [#(#constraint_names),*];
+
+        /// The residuals of [`Self::CONSTRAINT_NAMES`] at `x`: the
+        /// configuration residuals, then the velocity ones.
+        pub fn constraint_residuals(x: &[f64; #nx], #args) -> [f64; #n_constraints] {
+            let mut out = [0.0; #n_constraints];
+            let g = Self::configuration_residuals(x, specifieds, constants);
+            let v = Self::velocity_residuals(x, specifieds, constants);
+            for (o, r) in out.iter_mut().zip(g.iter().chain(v.iter())) {
+                *o = *r;
+            }
+            out
+        }
+    };
+    let inherent = quote!(#inherent #named);
     let n_dependent = nds + dependent_coordinates.len();
-    let model = if n_dependent > 0 {
-        quote! {
+    let mut model = quote! {
+        const CONSTRAINT_NAMES: &'static [&'static str] = &#name::CONSTRAINT_NAMES;
+
+        fn constraint_residuals(&self, x: &[f64; #nx], #args, out: &mut [f64]) {
+            for (o, r) in out.iter_mut().zip(#name::constraint_residuals(x, specifieds, constants)) {
+                *o = r;
+            }
+        }
+    };
+    if n_dependent > 0 {
+        model.extend(quote! {
             const N_DEPENDENT: usize = #n_dependent;
 
             fn complete_state(&self, x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nx], #not_converged> {
                 #name::complete_state(x, specifieds, constants)
             }
-        }
-    } else {
-        TokenStream::new()
-    };
+        });
+    }
     Items { inherent, model }
 }

@@ -37,7 +37,7 @@ pub fn items(cx: &Ctx) -> Items {
 fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
     let (rt, name, nx) = (cx.rt, cx.name, cx.nx);
     let args = cx.data_args();
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
     let mut out = quote!();
     let nvc = multiplier_count(cx);
     if nvc > 0 {
@@ -75,7 +75,7 @@ fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
     let (nq, n_speeds, nx, nr, np) = (cx.nq, cx.n_speeds, cx.nx, cx.nr, cx.np);
     let nvc = multiplier_count(cx);
     let args = cx.data_args();
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
     if nvc == 0 {
         return quote!();
     }
@@ -85,11 +85,11 @@ fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
             /// The constraints' multipliers (a model that failed: never run).
             #[doc(hidden)]
             pub fn __solve_multipliers(t: f64, x: &[f64; #nx], r: &[f64; #nr], p: &[f64; #np]) -> ::core::result::Result<([f64; #nx], [f64; #nvc]), #error> {
-                Err(#error { column: 0 })
+                Err(#error::NonFinite { input: #rt::__private::Input::Time, value: f64::NAN })
             }
             /// The constraints' multipliers (a model that failed: never run).
             pub fn constraint_forces(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nvc], #error> {
-                Err(#error { column: 0 })
+                Err(#error::NonFinite { input: #rt::__private::Input::Time, value: f64::NAN })
             }
             /// SymPy's augmented mass matrix (a model that failed: never run).
             pub fn mass_matrix_augmented(x: &[f64; #nx], #args) -> #rt::__private::nalgebra::SMatrix<f64, #na, #na> {
@@ -117,7 +117,8 @@ fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
             Self::__reduced_parts(t, x, r, p, &mut qd, &mut mm, &mut f, &mut b, &mut bu);
             const IND: [usize; #ni] = [#(#ind),*];
             const DEP: [usize; #nvc] = [#(#dep),*];
-            let solver = #rt::__private::linalg::ConstrainedSolver::new(&mm, &b, &IND, &DEP)?;
+            let solver = #rt::__private::linalg::ConstrainedSolver::new(&mm, &b, &IND, &DEP)
+                .map_err(|e| #error::constrained(e, &Self::SPEED_NAMES))?;
             let ud = solver.solve(&mm, &f, &bu);
             let lam = solver.multipliers(&mm, &f, &ud);
             let mut dx = [0.0; #nx];
@@ -190,7 +191,7 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
     }
     let args = cx.data_args();
     let generic = cx.generic_args();
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
     let names = re.names.iter().map(|s| s.as_str());
     let prog = code(plan, &re.program);
     // (The placeholder of a failed model has no equations: an empty body.)
@@ -245,7 +246,9 @@ fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
                     *f += b * l;
                 }
             }
-            let piv = #rt::__private::linalg::lu_factor(&mut a)?;
+            let piv = #rt::__private::linalg::lu_factor(&mut a).map_err(|e| #error::SingularReactions {
+                reaction: #rt::__private::Quantity::of(e.column, &Self::REACTION_NAMES),
+            })?;
             #rt::__private::linalg::lu_solve_factored(&a, &piv, &mut forces);
             Ok(forces)
         }

@@ -31,7 +31,7 @@ fn automatic(cx: &Ctx) -> TokenStream {
     let rt = cx.rt;
     let (nx, nr, np) = (cx.nx, cx.nr, cx.np);
     let args = cx.data_args();
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
     let n = nx + nr;
     let nc = l.dependent_states().len();
     let (ncc, nvc) = (plan.constraints.configuration_residuals.len(), plan.constraints.velocity_residuals.len());
@@ -122,7 +122,7 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
     let (nq, n_speeds, nu, nx, nr, np) = (cx.nq, cx.n_speeds, cx.nu, cx.nx, cx.nr, cx.np);
     let args = cx.data_args();
     let generic = cx.generic_args();
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
 
     let prog = code(plan, &j.program);
     let p = &j.parts;
@@ -147,7 +147,8 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
             Self::__constraint_matrices(t, x, &ra, &pa, &mut cb, &mut cbu);
             const IND: [usize; #ni] = [#(#ind),*];
             const DEP: [usize; #nlam] = [#(#dep),*];
-            let solver = #rt::__private::linalg::ConstrainedSolver::new(&mm, &cb, &IND, &DEP)?;
+            let solver = #rt::__private::linalg::ConstrainedSolver::new(&mm, &cb, &IND, &DEP)
+                .map_err(|e| #error::constrained(e, &Self::SPEED_NAMES))?;
             let ud = solver.solve(&mm, &f, &cbu);
             let lam = solver.multipliers(&mm, &f, &ud);
         }
@@ -157,7 +158,9 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
             let mut ud = [0.0; #nu];
             #(
                 if mm[#idx][#idx] == 0.0 || !mm[#idx][#idx].is_finite() {
-                    return Err(#error { column: #idx });
+                    return Err(#error::SingularMassMatrix {
+                        speed: #rt::__private::Quantity::of(Self::__MASS_SPEEDS[#idx], &Self::SPEED_NAMES),
+                    });
                 }
                 ud[#idx] = f[#idx] / mm[#idx][#idx];
             )*
@@ -165,7 +168,8 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
         }
     } else {
         quote! {
-            let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;
+            let ud = #rt::__private::linalg::solve_symmetric(mm, f)
+                .map_err(|e| #error::mass_matrix(e, &Self::__MASS_SPEEDS, &Self::SPEED_NAMES))?;
             let lam = [0.0; 0];
         }
     };
@@ -176,8 +180,10 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
         }
     } else {
         quote! {
-            let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)?;
-            let bd = #rt::__private::linalg::solve_symmetric_columns(mm, bd)?;
+            let jd = #rt::__private::linalg::solve_symmetric_columns(mm, jd)
+                .map_err(|e| #error::mass_matrix(e, &Self::__MASS_SPEEDS, &Self::SPEED_NAMES))?;
+            let bd = #rt::__private::linalg::solve_symmetric_columns(mm, bd)
+                .map_err(|e| #error::mass_matrix(e, &Self::__MASS_SPEEDS, &Self::SPEED_NAMES))?;
         }
     };
 
@@ -275,7 +281,7 @@ fn common(cx: &Ctx, parts: TokenStream) -> Items {
     let (nx, nr) = (cx.nx, cx.nr);
     let args = cx.data_args();
     let nalgebra = quote!(#rt::__private::nalgebra);
-    let error = quote!(#rt::__private::SingularMatrix);
+    let error = quote!(#rt::__private::RhsError);
     let dependent = l.dependent_states();
     let independent = l.independent_states();
     let nxi = independent.len();
@@ -309,7 +315,8 @@ fn common(cx: &Ctx, parts: TokenStream) -> Items {
                 const DEP: [usize; #nc] = [#(#dependent),*];
                 let (a, b) = Self::__jacobians(0.0, x, specifieds, constants)?;
                 let phi = Self::__manifold(x, &specifieds.to_array(), &constants.to_array());
-                let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)?;
+                let basis = #rt::__private::linalg::tangent_basis(&phi, &IND, &DEP)
+                    .map_err(|e| #error::manifold(e, &Self::STATE_NAMES))?;
                 Ok((
                     #nalgebra::SMatrix::<f64, #nxi, #nxi>::from_fn(|i, k| {
                         (0..#nx).map(|j| a[IND[i]][j] * basis[j][k]).sum()

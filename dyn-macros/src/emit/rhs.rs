@@ -15,25 +15,29 @@ pub fn items(cx: &Ctx) -> Items {
     let (nq, n_speeds, nu, nx) = (cx.nq, cx.n_speeds, cx.nu, cx.nx);
     let args = cx.data_args();
     let generic = cx.generic_args();
-    let result = quote!(::core::result::Result<[f64; #nx], #rt::__private::SingularMatrix>);
+    let error = quote!(#rt::__private::RhsError);
+    let result = quote!(::core::result::Result<[f64; #nx], #error>);
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
     let idx: Vec<usize> = (0..nu).collect();
+    let mass_speeds = &l.mass_speeds;
     // A coordinate's rate that is not finite at a finite state: the
     // kinematic equations are singular there (Euler angles at gimbal lock).
-    let kinematics_column = 2 * n_speeds;
-    let check = quote!(#rt::__private::linalg::finite_rates(x, dx, #nq, #kinematics_column));
-    // A mass that is a specified input must be positive: column `2 N_SPEEDS
-    // + N_COORDINATES + k` names specified `k`.
+    let check = quote!(#rt::__private::finite_rates(x, dx, &Self::COORDINATE_NAMES));
+    // A mass that is a specified input must be positive.
     let masses = &plan.variable_masses;
-    let mass_columns: Vec<usize> = masses.iter().map(|k| kinematics_column + nq + k).collect();
     let mass_check = quote! {
         #(
             let mass = specifieds.to_array()[#masses];
             if !(mass > 0.0) {
-                return Err(#rt::__private::SingularMatrix { column: #mass_columns });
+                return Err(#error::NonPositiveMass {
+                    specified: #rt::__private::Quantity::of(#masses, &Self::SPECIFIED_NAMES),
+                    value: mass,
+                });
             }
         )*
     };
+    // The mass matrix's speeds, for naming the one without a pivot.
+    let singular_mass = quote!(|e| #error::mass_matrix(e, &Self::__MASS_SPEEDS, &Self::SPEED_NAMES));
 
     // The numeric solve of the evaluated mass matrix, in any scalar type:
     // a division per speed when `M` is structurally diagonal, else
@@ -43,13 +47,15 @@ pub fn items(cx: &Ctx) -> Items {
             let mut ud = [S::ZERO; #nu];
             #(
                 if mm[#idx][#idx] == S::ZERO || !mm[#idx][#idx].is_finite() {
-                    return Err(#rt::__private::SingularMatrix { column: #idx });
+                    return Err(#error::SingularMassMatrix {
+                        speed: #rt::__private::Quantity::of(#mass_speeds, &Self::SPEED_NAMES),
+                    });
                 }
                 ud[#idx] = f[#idx] / mm[#idx][#idx];
             )*
         }
     } else {
-        quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f)?;)
+        quote!(let ud = #rt::__private::linalg::solve_symmetric(mm, f).map_err(#singular_mass)?;)
     };
     // With dependent speeds eliminated symbolically, their rates from the
     // independent accelerations.
@@ -70,7 +76,7 @@ pub fn items(cx: &Ctx) -> Items {
         quote! {
             #[doc = #doc]
             #[doc(hidden)]
-            pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+            pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #error> {
                 let mut qd = [S::ZERO; #nq];
                 let mut mm = [[S::ZERO; #nu]; #nu];
                 let mut f = [S::ZERO; #nu];
@@ -115,7 +121,7 @@ pub fn items(cx: &Ctx) -> Items {
             /// arrays (`NameConstants::to_scalars`, `NameState::to_scalars`):
             /// the same straight-line program, allocation-free and `no_std`.
             #[inline]
-            pub fn rhs_generic<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+            pub fn rhs_generic<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #error> {
                 #body
             }
         }
@@ -171,7 +177,7 @@ pub fn items(cx: &Ctx) -> Items {
                     /// The automatic Jacobian's `rhs`: the closed form on the
                     /// interpreter, the numeric solve where a pivot vanishes.
                     #[doc(hidden)]
-                    pub fn __rhs_tape<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                    pub fn __rhs_tape<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #error> {
                         #solve
                     }
                 }
@@ -270,7 +276,7 @@ pub fn items(cx: &Ctx) -> Items {
                     /// (`B u' + B' u = 0`), numerically, in any scalar type.
                     #[doc(hidden)]
                     #[inline]
-                    pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #rt::__private::SingularMatrix> {
+                    pub fn #name<S: #rt::__private::Real>(#generic) -> ::core::result::Result<[S; #nx], #error> {
                         let mut qd = [S::ZERO; #nq];
                         let mut mm = [[S::ZERO; #nu]; #nu];
                         let mut f = [S::ZERO; #nu];
@@ -279,7 +285,8 @@ pub fn items(cx: &Ctx) -> Items {
                         Self::#parts(t, x, r, p, &mut qd, &mut mm, &mut f, &mut b, &mut bu);
                         const IND: [usize; #ni] = [#(#ind),*];
                         const DEP: [usize; #nvc] = [#(#dep),*];
-                        let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)?;
+                        let ud = #rt::__private::linalg::constrained_accelerations(&mm, &f, &b, &bu, &IND, &DEP)
+                            .map_err(|e| #error::constrained(e, &Self::SPEED_NAMES))?;
                         let mut dx = [S::ZERO; #nx];
                         let mut i = 0;
                         while i < #nq {
@@ -328,9 +335,41 @@ pub fn items(cx: &Ctx) -> Items {
             }
         }
     };
+    let (state, specified, constant) = (&cx.state, &cx.specifieds, &cx.constants);
+    let checked = quote! {
+        #[doc(hidden)]
+        pub const __MASS_SPEEDS: [usize; #nu] = [#(#mass_speeds),*];
+
+        /// An error naming the first input that is NaN or infinite: the
+        /// time, then the states, the specifieds and the constants.
+        pub fn check_inputs(t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<(), #error> {
+            #rt::__private::check_inputs(
+                t,
+                (x, &#state::NAMES),
+                (&specifieds.to_array(), &#specified::NAMES),
+                (&constants.to_array(), &#constant::NAMES),
+            )
+        }
+
+        /// [`Self::rhs`] with every input checked finite first
+        /// ([`Self::check_inputs`]: a NaN constant is an error naming it)
+        /// and the derivative after (`RhsError::NonFiniteRate`): the entry
+        /// point for calls by hand.
+        pub fn rhs_checked(t: f64, x: &[f64; #nx], #args) -> #result {
+            Self::check_inputs(t, x, specifieds, constants)?;
+            let dx = Self::rhs(t, x, specifieds, constants)?;
+            #rt::__private::finite_result(&dx, &#state::NAMES)?;
+            Ok(dx)
+        }
+    };
+    let inherent = quote!(#inherent #checked);
     let model = quote! {
         fn rhs(&self, t: f64, x: &[f64; #nx], #args) -> #result {
             #name::rhs(t, x, specifieds, constants)
+        }
+
+        fn check_inputs(&self, t: f64, x: &[f64; #nx], #args) -> ::core::result::Result<(), #error> {
+            #name::check_inputs(t, x, specifieds, constants)
         }
     };
     Items { inherent, model }

@@ -20,14 +20,8 @@ pub use dopri5::DormandPrince;
 pub use radau5::Radau5;
 pub use rk4::{rk4_step, rk4_step_generic, Rk4};
 
+pub use crate::error::RhsError;
 use crate::vector::StateVector;
-
-/// Why the right-hand side could not be evaluated.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum RhsError {
-    /// The mass matrix has no pivot in this column.
-    SingularMassMatrix { column: usize },
-}
 
 /// An ODE `x' = f(t, x)` on fixed-size states.
 pub trait OdeSystem<V: StateVector> {
@@ -46,8 +40,9 @@ pub trait OdeSystem<V: StateVector> {
 /// within the step).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum IntegrationError {
-    /// The mass matrix was singular at time `t`.
-    SingularMassMatrix { t: f64, column: usize },
+    /// The system could not be evaluated at time `t` (a model's singular
+    /// mass matrix, constraints or kinematics, named by `error`).
+    Rhs { t: f64, error: RhsError },
     /// State `index` became NaN or infinite at time `t`.
     NonFinite { t: f64, index: usize },
     /// The step size fell below what the floating-point time can resolve.
@@ -61,7 +56,7 @@ pub enum IntegrationError {
 impl IntegrationError {
     pub fn time(&self) -> f64 {
         match *self {
-            IntegrationError::SingularMassMatrix { t, .. }
+            IntegrationError::Rhs { t, .. }
             | IntegrationError::NonFinite { t, .. }
             | IntegrationError::StepSizeTooSmall { t, .. }
             | IntegrationError::TooManySteps { t, .. }
@@ -70,18 +65,14 @@ impl IntegrationError {
     }
 
     fn from_rhs(e: RhsError, t: f64) -> IntegrationError {
-        match e {
-            RhsError::SingularMassMatrix { column } => IntegrationError::SingularMassMatrix { t, column },
-        }
+        IntegrationError::Rhs { t, error: e }
     }
 }
 
 impl core::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            IntegrationError::SingularMassMatrix { t, column } => {
-                write!(f, "singular mass matrix at t = {t} (no pivot for speed {column})")
-            }
+            IntegrationError::Rhs { t, error } => write!(f, "at t = {t}: {error}"),
             IntegrationError::NonFinite { t, index } => write!(f, "state {index} is not finite at t = {t}"),
             IntegrationError::StepSizeTooSmall { t, h } => write!(f, "step size {h:e} too small at t = {t}"),
             IntegrationError::TooManySteps { t, steps } => write!(f, "more than {steps} steps before t = {t}"),
@@ -90,8 +81,14 @@ impl core::fmt::Display for IntegrationError {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for IntegrationError {}
+impl core::error::Error for IntegrationError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            IntegrationError::Rhs { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+}
 
 /// Counts of work done.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -287,15 +287,16 @@ fn failures_are_errors_with_the_time() {
     }
     let e = r.unwrap_err();
     assert!((e.time() - 1.0).abs() < 1e-3, "{e:?}");
+    const SINGULAR: RhsError = RhsError::SingularMassMatrix { speed: crate::error::Quantity { index: 0, name: "u" } };
     struct Singular;
     impl OdeSystem<[f64; 1]> for Singular {
         fn rhs(&mut self, _t: f64, _x: &[f64; 1], _dx: &mut [f64; 1]) -> Result<(), RhsError> {
-            Err(RhsError::SingularMassMatrix { column: 0 })
+            Err(SINGULAR)
         }
     }
     let mut rk = Rk4::new(0.1);
     rk.reset(0.5, &[1.0]);
-    assert_eq!(rk.step(&mut Singular, 1.0), Err(IntegrationError::SingularMassMatrix { t: 0.5, column: 0 }));
+    assert_eq!(rk.step(&mut Singular, 1.0), Err(IntegrationError::Rhs { t: 0.5, error: SINGULAR }));
     assert!(matches!(rk.step(&mut Oscillator1, 0.1), Err(IntegrationError::BadEndTime { .. })));
 }
 

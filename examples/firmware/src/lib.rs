@@ -6,7 +6,7 @@
 #![no_std]
 
 use dyn_runtime::integrate::rk4_step_generic;
-use dyn_runtime::{Real, SingularMatrix};
+use dyn_runtime::{Real, RhsError};
 
 dyn_runtime::model! {
     /// `pydy.models.n_link_pendulum_on_cart(1)`: a cart on `I.x` under a
@@ -62,7 +62,7 @@ pub fn control<S: Real>(x: &[S; 4]) -> S {
 /// `steps` periods of the loop from `x`: measure, command (held over the
 /// period), integrate one RK4 step. An error if the model's mass matrix is
 /// singular (it is not for positive masses).
-pub fn run<S: Real>(x: &mut [S; 4], steps: usize) -> Result<(), SingularMatrix> {
+pub fn run<S: Real>(x: &mut [S; 4], steps: usize) -> Result<(), RhsError> {
     let p: [S; 4] = PARAMS.to_scalars();
     let h = S::from_f64(STEP);
     let mut t = S::ZERO;
@@ -77,12 +77,12 @@ pub fn run<S: Real>(x: &mut [S; 4], steps: usize) -> Result<(), SingularMatrix> 
 /// The loop in single precision (what a Cortex-M4F runs), as one symbol for
 /// size and stack measurements.
 #[inline(never)]
-pub fn run_f32(x: &mut [f32; 4], steps: usize) -> Result<(), SingularMatrix> {
+pub fn run_f32(x: &mut [f32; 4], steps: usize) -> Result<(), RhsError> {
     run(x, steps)
 }
 
 /// The loop in double precision.
 #[inline(never)]
-pub fn run_f64(x: &mut [f64; 4], steps: usize) -> Result<(), SingularMatrix> {
+pub fn run_f64(x: &mut [f64; 4], steps: usize) -> Result<(), RhsError> {
     run(x, steps)
 }

@@ -25,7 +25,7 @@ dyn_runtime::model! {
 }
 
 /// One explicit Euler step, to show the generated code in use.
-pub fn step(x: &mut [f64; 4], force: f64, dt: f64) -> Result<(), dyn_runtime::SingularMatrix> {
+pub fn step(x: &mut [f64; 4], force: f64, dt: f64) -> Result<(), dyn_runtime::RhsError> {
     let p = CartPoleConstants { g: 9.81, mc: 1.0, mp: 0.1, l: 0.5 };
     let dx = CartPole::rhs(0.0, x, &CartPoleSpecifieds { F: force }, &p)?;
     for i in 0..4 {

@@ -42,8 +42,18 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
     let upper = prefix.to_uppercase();
     let name = l.name.to_string();
     let comment = input_comment(plan, " * ");
+    let quoted = |names: &[String]| {
+        let list = names.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", ");
+        if list.is_empty() {
+            "\"\"".to_string()
+        } else {
+            list
+        }
+    };
+    let (speed_names, coordinate_names) = (quoted(&l.speed_names), quoted(&l.coordinate_names));
+    let nq_names = nq.max(1);
     let header = format!(
-        "/* {name}: its equations of motion, exported by rudy's model! (#[export]).\n * C99, no allocation, nothing but math.h.\n *\n{comment} *\n * Arrays are indexed by position (names appear only here), matrices\n * row-major.\n */\n#ifndef {upper}_H\n#define {upper}_H\n\n#define {upper}_NQ {nq}\n#define {upper}_NU {nu}\n#define {upper}_NM {nm}\n#define {upper}_NX {nx}\n#define {upper}_NP {np}\n#define {upper}_NR {nr}\n\n/* M u' = f for the mass matrix's speeds and q' (PyDy's mass_matrix,\n * forcing; output_0[NM * NM], output_1[NM], output_2[NQ]), from\n * input_0 = q[NQ], input_1 = u[NU], input_2 = p[NP], input_3 = r[NR]. */\nvoid {prefix}_evaluate(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1, double *output_2);\n\n/* PyDy's mass_matrix_full and forcing_full for x = [q, u]:\n * output_0[NX * NX], output_1[NX]. */\nvoid {prefix}_evaluate_full(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1);\n\n/* The state derivative dx[NX] at time t, state x[NX], specifieds r[NR] and\n * constants p[NP]: 0, or 1 + the column where the mass matrix (then the\n * velocity constraints) has no pivot. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx);\n\n#endif\n"
+        "/* {name}: its equations of motion, exported by rudy's model! (#[export]).\n * C99, no allocation, nothing but math.h.\n *\n{comment} *\n * Arrays are indexed by position (names appear only here), matrices\n * row-major.\n */\n#ifndef {upper}_H\n#define {upper}_H\n\n#define {upper}_NQ {nq}\n#define {upper}_NU {nu}\n#define {upper}_NM {nm}\n#define {upper}_NX {nx}\n#define {upper}_NP {np}\n#define {upper}_NR {nr}\n\n/* M u' = f for the mass matrix's speeds and q' (PyDy's mass_matrix,\n * forcing; output_0[NM * NM], output_1[NM], output_2[NQ]), from\n * input_0 = q[NQ], input_1 = u[NU], input_2 = p[NP], input_3 = r[NR]. */\nvoid {prefix}_evaluate(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1, double *output_2);\n\n/* PyDy's mass_matrix_full and forcing_full for x = [q, u]:\n * output_0[NX * NX], output_1[NX]. */\nvoid {prefix}_evaluate_full(const double *input_0, const double *input_1, const double *input_2,\n    const double *input_3, double *output_0, double *output_1);\n\n/* The state derivative dx[NX] at time t, state x[NX], specifieds r[NR] and\n * constants p[NP]. Returns 0, or a status naming what failed: its kind\n * {upper}_STATUS_KIND(s) and the index {upper}_STATUS_INDEX(s) of the quantity\n * ({prefix}_speed_names[k] or {prefix}_coordinate_names[k]). */\n#define {upper}_SINGULAR_MASS_MATRIX 0x10000 /* + k: no pivot for speed k */\n#define {upper}_SINGULAR_CONSTRAINTS 0x20000 /* + k: the velocity constraints do not determine speed k */\n#define {upper}_SINGULAR_KINEMATICS 0x30000 /* + k: the rate of coordinate k is not finite at a finite state */\n#define {upper}_STATUS_KIND(s) ((s) & ~0xFFFF)\n#define {upper}_STATUS_INDEX(s) ((s) & 0xFFFF)\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx);\n\nstatic const char *const {prefix}_speed_names[{nu}] = {{{speed_names}}};\nstatic const char *const {prefix}_coordinate_names[{nq_names}] = {{{coordinate_names}}};\n\n#endif\n"
     );
 
     let mut s = format!(
@@ -52,6 +62,9 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
     s.push_str(
         "static inline double rudy_sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }\nstatic inline double rudy_heaviside(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? 0.0 : 0.5); }\n\n",
     );
+    s.push_str(&format!(
+        "#define SINGULAR_MASS_MATRIX {upper}_SINGULAR_MASS_MATRIX\n#define SINGULAR_CONSTRAINTS {upper}_SINGULAR_CONSTRAINTS\n#define SINGULAR_KINEMATICS {upper}_SINGULAR_KINEMATICS\n\n"
+    ));
     s.push_str(SOLVERS);
     let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
     let eval_program = match &plan.dynamics {
@@ -105,9 +118,10 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
     // The numeric solve: what `rhs` does for large models, and the symbolic
     // solve's fallback.
     let arrays = format!("    double qd[{}], mm[{}], f[{}];\n", nq.max(1), (nm * nm).max(1), nm.max(1));
+    let mass_list = l.mass_speeds.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(", ");
     if !reduced {
         s.push_str(&format!(
-            "/* x' = [q', M^-1 f] from the evaluated M and f: Cholesky, LU when M is not\n * positive definite. */\nstatic int rhs_numeric(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    eval_x(t, x, r, p, qd, mm, f);\n    double work[{}];\n    int status = solve_symmetric({nm}, mm, f, work);\n    if (status) return status;\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n",
+            "/* x' = [q', M^-1 f] from the evaluated M and f: Cholesky, LU when M is not\n * positive definite. */\nstatic int rhs_numeric(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    eval_x(t, x, r, p, qd, mm, f);\n    double work[{}];\n    int status = solve_symmetric({nm}, mm, f, work);\n    static const int speed[{nm}] = {{{mass_list}}};\n    if (status) return SINGULAR_MASS_MATRIX + speed[status - 1];\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n",
             (nm * nm).max(1)
         ));
         store(&mut s, "f");
@@ -130,12 +144,12 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
                 s.push_str(&format!("    piv[{k}] = {};\n", lines.root(id)));
             }
             s.push_str(&format!(
-                "}}\n\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    double piv[{nm}];\n    rhs_symbolic(t, x, r, p, dx, piv);\n    for (int j = 0; j < {nm}; ++j) {{\n        /* A vanishing pivot: the pivoting solve decides. */\n        if (piv[j] == 0.0 || !isfinite(piv[j])) return rhs_numeric(t, x, r, p, dx);\n    }}\n    return 0;\n}}\n\n"
+                "}}\n\nstatic int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    double piv[{nm}];\n    rhs_symbolic(t, x, r, p, dx, piv);\n    for (int j = 0; j < {nm}; ++j) {{\n        /* A vanishing pivot: the pivoting solve decides. */\n        if (piv[j] == 0.0 || !isfinite(piv[j])) return rhs_numeric(t, x, r, p, dx);\n    }}\n    return 0;\n}}\n\n"
             ));
         }
         Dynamics::Numeric => {
             s.push_str(&format!(
-                "int {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    return rhs_numeric(t, x, r, p, dx);\n}}\n\n"
+                "static int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    return rhs_numeric(t, x, r, p, dx);\n}}\n\n"
             ));
         }
         Dynamics::Reduced { .. } => {
@@ -144,7 +158,7 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
             let ni = ind.len();
             let list = |v: &[usize]| v.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(", ");
             s.push_str(&format!(
-                "/* x' = [q', u']: Kane's equations over every speed reduced to the\n * independent ones with the velocity constraints B u' = -B' u, as the Rust\n * rhs does: C = -B_d^-1 B_i, T = [I; C], T^T M T u_i' = T^T (f - M w) with\n * w = B_d^-1 (-B' u) in the dependent speeds. */\nint {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    double b[{}], bu[{}];\n    eval_x(t, x, r, p, qd, mm, f, b, bu);\n    static const int ind[{ni}] = {{{}}}, dep[{nc}] = {{{}}};\n    double bd[{}], c[{}], g[{nc}], col[{nc}], w[{}], red[{}], y[{ni}], rest[{nu}];\n    int bd_piv[{nc}], red_piv[{ni}];\n    for (int i = 0; i < {nc}; ++i) for (int j = 0; j < {nc}; ++j) bd[i * {nc} + j] = b[i * {nu} + dep[j]];\n    int status = lu_factor({nc}, bd, bd_piv);\n    if (status) return {nu} + status;\n    for (int k = 0; k < {ni}; ++k) {{\n        for (int i = 0; i < {nc}; ++i) col[i] = -b[i * {nu} + ind[k]];\n        lu_solve_factored({nc}, bd, bd_piv, col);\n        for (int i = 0; i < {nc}; ++i) c[i * {ni} + k] = col[i];\n    }}\n    for (int i = 0; i < {nc}; ++i) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[dep[i] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[dep[i] * {nu} + dep[j]] * c[j * {ni} + k];\n        w[i * {ni} + k] = v;\n    }}\n    for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[ind[a] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n        red[a * {ni} + k] = v;\n    }}\n    int definite = !cholesky_factor({ni}, red);\n    if (!definite) {{\n        for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n            double v = mm[ind[a] * {nu} + ind[k]];\n            for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n            red[a * {ni} + k] = v;\n        }}\n        status = lu_factor({ni}, red, red_piv);\n        if (status) return ind[status - 1] + 1;\n    }}\n    for (int i = 0; i < {nc}; ++i) g[i] = -bu[i];\n    lu_solve_factored({nc}, bd, bd_piv, g);\n    for (int r2 = 0; r2 < {nu}; ++r2) {{\n        rest[r2] = f[r2];\n        for (int i = 0; i < {nc}; ++i) rest[r2] -= mm[r2 * {nu} + dep[i]] * g[i];\n    }}\n    for (int a = 0; a < {ni}; ++a) {{\n        y[a] = rest[ind[a]];\n        for (int i = 0; i < {nc}; ++i) y[a] += c[i * {ni} + a] * rest[dep[i]];\n    }}\n    if (definite) cholesky_solve_factored({ni}, red, y); else lu_solve_factored({ni}, red, red_piv, y);\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n    for (int k = 0; k < {ni}; ++k) dx[{nq} + ind[k]] = y[k];\n    for (int i = 0; i < {nc}; ++i) {{\n        double v = g[i];\n        for (int k = 0; k < {ni}; ++k) v += c[i * {ni} + k] * y[k];\n        dx[{nq} + dep[i]] = v;\n    }}\n    return 0;\n}}\n\n",
+                "/* x' = [q', u']: Kane's equations over every speed reduced to the\n * independent ones with the velocity constraints B u' = -B' u, as the Rust\n * rhs does: C = -B_d^-1 B_i, T = [I; C], T^T M T u_i' = T^T (f - M w) with\n * w = B_d^-1 (-B' u) in the dependent speeds. */\nstatic int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n{arrays}    double b[{}], bu[{}];\n    eval_x(t, x, r, p, qd, mm, f, b, bu);\n    static const int ind[{ni}] = {{{}}}, dep[{nc}] = {{{}}};\n    double bd[{}], c[{}], g[{nc}], col[{nc}], w[{}], red[{}], y[{ni}], rest[{nu}];\n    int bd_piv[{nc}], red_piv[{ni}];\n    for (int i = 0; i < {nc}; ++i) for (int j = 0; j < {nc}; ++j) bd[i * {nc} + j] = b[i * {nu} + dep[j]];\n    int status = lu_factor({nc}, bd, bd_piv);\n    if (status) return SINGULAR_CONSTRAINTS + dep[status - 1];\n    for (int k = 0; k < {ni}; ++k) {{\n        for (int i = 0; i < {nc}; ++i) col[i] = -b[i * {nu} + ind[k]];\n        lu_solve_factored({nc}, bd, bd_piv, col);\n        for (int i = 0; i < {nc}; ++i) c[i * {ni} + k] = col[i];\n    }}\n    for (int i = 0; i < {nc}; ++i) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[dep[i] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[dep[i] * {nu} + dep[j]] * c[j * {ni} + k];\n        w[i * {ni} + k] = v;\n    }}\n    for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n        double v = mm[ind[a] * {nu} + ind[k]];\n        for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n        red[a * {ni} + k] = v;\n    }}\n    int definite = !cholesky_factor({ni}, red);\n    if (!definite) {{\n        for (int a = 0; a < {ni}; ++a) for (int k = 0; k < {ni}; ++k) {{\n            double v = mm[ind[a] * {nu} + ind[k]];\n            for (int j = 0; j < {nc}; ++j) v += mm[ind[a] * {nu} + dep[j]] * c[j * {ni} + k] + c[j * {ni} + a] * w[j * {ni} + k];\n            red[a * {ni} + k] = v;\n        }}\n        status = lu_factor({ni}, red, red_piv);\n        if (status) return SINGULAR_MASS_MATRIX + ind[status - 1];\n    }}\n    for (int i = 0; i < {nc}; ++i) g[i] = -bu[i];\n    lu_solve_factored({nc}, bd, bd_piv, g);\n    for (int r2 = 0; r2 < {nu}; ++r2) {{\n        rest[r2] = f[r2];\n        for (int i = 0; i < {nc}; ++i) rest[r2] -= mm[r2 * {nu} + dep[i]] * g[i];\n    }}\n    for (int a = 0; a < {ni}; ++a) {{\n        y[a] = rest[ind[a]];\n        for (int i = 0; i < {nc}; ++i) y[a] += c[i * {ni} + a] * rest[dep[i]];\n    }}\n    if (definite) cholesky_solve_factored({ni}, red, y); else lu_solve_factored({ni}, red, red_piv, y);\n    for (int i = 0; i < {nq}; ++i) dx[i] = qd[i];\n    for (int k = 0; k < {ni}; ++k) dx[{nq} + ind[k]] = y[k];\n    for (int i = 0; i < {nc}; ++i) {{\n        double v = g[i];\n        for (int k = 0; k < {ni}; ++k) v += c[i * {ni} + k] * y[k];\n        dx[{nq} + dep[i]] = v;\n    }}\n    return 0;\n}}\n\n",
                 (nc * nu).max(1),
                 nb.max(1),
                 list(&ind),
@@ -156,6 +170,13 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
             ));
         }
         Dynamics::None => {}
+    }
+    if !matches!(plan.dynamics, Dynamics::None) {
+        // A coordinate's rate that is not finite at a finite state: the
+        // kinematic equations are singular there (as the Rust rhs says).
+        s.push_str(&format!(
+            "int {prefix}_rhs(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    int status = rhs_solve(t, x, r, p, dx);\n    if (status) return status;\n    for (int i = 0; i < {nx}; ++i) if (!isfinite(x[i])) return 0;\n    for (int i = 0; i < {nq}; ++i) if (!isfinite(dx[i])) return SINGULAR_KINEMATICS + i;\n    return 0;\n}}\n\n"
+        ));
     }
 
     // PyDy's layout: inputs by kind, outputs M, f, q'.
