@@ -49,7 +49,7 @@ pub fn exercise_5_1() -> Result<MassCenters, Error> {
     // (b) The solid with R = 1, the seed's bounds: z within the circle, y
     // from -R to R (1 - x).
     let rho_b = m.checked_div(Expr::from(2) * pi())?;
-    let h = (one - y * y).sqrt()?;
+    let h = (one - y * y).sqrt();
     let solid = Distribution::new(
         Extent::Solid,
         &a,
@@ -113,7 +113,7 @@ pub fn exercise_5_4() -> Result<Assembly, Error> {
         &[(z, 0.into(), a)],
     )?;
     let wedge_y = integrate(
-        &(Expr::from(2) * big_r.powi(3)? / Expr::from(3) * Expr::from(4) * a / pi() * theta.sin().powi(2)?)
+        &(Expr::from(2) * big_r.powi(3) / Expr::from(3) * Expr::from(4) * a / pi() * theta.sin().powi(2))
             .subs(&[(big_r, a)])?,
         &[(theta, 0.into(), quarter)],
     )?;

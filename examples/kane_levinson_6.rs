@@ -85,7 +85,7 @@ pub fn exercise_6_7() -> Result<Gyration, Error> {
         assembly = assembly.plus(&MassProperties::body(&n, &o, m, c.clone(), i.clone()))?;
     }
     let about_o = assembly.inertia_about(&o)?;
-    let n_a = Expr::from(2).sqrt()? / Expr::from(2) * (n.x() + n.z());
+    let n_a = Expr::from(2).sqrt() / Expr::from(2) * (n.x() + n.z());
     let moment = moment_of_inertia(&about_o, &n_a)?;
     let radius = radius_of_gyration(moment, Expr::from(3) * m)?;
     let derivative = simplify(radius.diff(theta));
@@ -132,9 +132,9 @@ pub fn exercise_6_10() -> Result<Plate, Error> {
     let rectangle = inertia(
         &n,
         [
-            m_r * (Expr::from(4) * r).powi(2)? / Expr::from(12),
-            m_r * (Expr::from(6) * r).powi(2)? / Expr::from(12),
-            m_r * ((Expr::from(4) * r).powi(2)? + (Expr::from(6) * r).powi(2)?) / Expr::from(12),
+            m_r * (Expr::from(4) * r).powi(2) / Expr::from(12),
+            m_r * (Expr::from(6) * r).powi(2) / Expr::from(12),
+            m_r * ((Expr::from(4) * r).powi(2) + (Expr::from(6) * r).powi(2)) / Expr::from(12),
         ],
         [zero; 3],
     );

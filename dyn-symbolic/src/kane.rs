@@ -73,6 +73,12 @@ pub struct Equations {
     /// auxiliary speeds: `B_a` (one row per constraint, one column per
     /// auxiliary speed), whose `B_a^T lambda` joins the auxiliary equations.
     pub auxiliary_constraints: Vec<Vec<Id>>,
+    /// Kane's method over the speeds of `forcing` (not Lagrange's, not the
+    /// recursive form): its two parts apart, `F_r` (the loads' generalized
+    /// active forces, gravity's included) and `F_r*` with `u' = 0` (the
+    /// inertia forces' rest); `forcing` is their sum. Empty otherwise.
+    pub active_forces: Vec<Id>,
+    pub inertia_forces: Vec<Id>,
 }
 
 /// Where in the model an error was found, for the caller to place it.
@@ -290,6 +296,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             absolute_joints: false,
             auxiliary: Vec::new(),
             auxiliary_constraints: Vec::new(),
+            active_forces: Vec::new(),
+            inertia_forces: Vec::new(),
         });
     }
 
@@ -338,6 +346,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
             absolute_joints: t.absolute,
             auxiliary: Vec::new(),
             auxiliary_constraints: Vec::new(),
+            active_forces: Vec::new(),
+            inertia_forces: Vec::new(),
         });
     }
 
@@ -397,6 +407,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     // Generalized active forces.
     let rows = nu + auxiliary.len();
     let mut forcing: Vec<Collector> = (0..rows).map(|_| Collector::default()).collect();
+    // F_r and F_r* apart, for the symbolic library's `fr` and `frstar`.
+    let mut active: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
+    let mut inertial: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
     let mut loads: Vec<(Load, Culprit)> = m.loads.iter().map(|(l, o)| (l.clone(), Culprit::At(*o))).collect();
     // Lagrange's method: gravity is in the Lagrangian's potential energy.
     for b in m.bodies.clone().iter().filter(|_| !lagrange) {
@@ -447,6 +460,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
                 }
                 let one = m.arena.one;
                 forcing[r].add(&mut m.arena, one, d);
+                if r < nu {
+                    active[r].add(&mut m.arena, one, d);
+                }
             }
             Ok(())
         })();
@@ -475,6 +491,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
                 }
                 let d = m.dot(&partials[r], &a0).map_err(at(culprit.clone()))?;
                 forcing[r].add(&mut m.arena, minus_mass, d);
+                if r < nu {
+                    inertial[r].add(&mut m.arena, minus_mass, d);
+                }
                 for s in r..rows {
                     if partials[s].is_zero() {
                         continue;
@@ -501,6 +520,9 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
                     let d = m.dot(&wp[r], &rest).map_err(&e)?;
                     let minus_one = m.arena.minus_one;
                     forcing[r].add(&mut m.arena, minus_one, d);
+                    if r < nu {
+                        inertial[r].add(&mut m.arena, minus_one, d);
+                    }
                     for s in r..rows {
                         if wp[s].is_zero() {
                             continue;
@@ -521,6 +543,14 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         return Err(errors);
     }
     let mut forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
+    let (mut active_forces, mut inertia_forces): (Vec<Id>, Vec<Id>) = if lagrange {
+        (Vec::new(), Vec::new())
+    } else {
+        (
+            active.into_iter().map(|c| c.finish(&mut m.arena)).collect(),
+            inertial.into_iter().map(|c| c.finish(&mut m.arena)).collect(),
+        )
+    };
     let mut upper: Vec<Vec<Id>> = Vec::with_capacity(rows);
     for row in mass {
         upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
@@ -613,7 +643,7 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         }
         let zero = m.arena.zero;
         let mut subs = Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
-        let lists = [&mut velocity_residuals, &mut qdot, &mut forcing]
+        let lists = [&mut velocity_residuals, &mut qdot, &mut forcing, &mut active_forces, &mut inertia_forces]
             .into_iter()
             .chain(mass_matrix.iter_mut())
             .chain(constraint_matrix.iter_mut())
@@ -649,6 +679,8 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
         velocity_residuals,
         auxiliary,
         auxiliary_constraints,
+        active_forces,
+        inertia_forces,
     };
     check_symbols(m, &eqs).map_err(|e| vec![e])?;
     Ok(eqs)

@@ -1042,7 +1042,7 @@ fn principal_moments_of(c: &[[Expr; 3]; 3], frame: &ReferenceFrame) -> Result<[E
     for k in 0..3 {
         let Some(first) = fit(&eigen_at, k, &monomials) else { continue };
         // Verified: λ1 is a first of the characteristic polynomial.
-        let residual = simplify(first.powi(3)? - p2 * first.powi(2)? + p1 * first - p0);
+        let residual = simplify(first.powi(3) - p2 * first.powi(2) + p1 * first - p0);
         if residual.to_string() != "0" {
             continue;
         }

@@ -158,7 +158,7 @@ mod tests {
         // A 4x4 against its numbers: the Vandermonde determinant.
         let x = [1.0, 2.0, 4.0, 7.0];
         let xs = symbols(["x0", "x1", "x2", "x3"]);
-        let v = Matrix::new(xs.iter().map(|&s| (0..4).map(|k| s.powi(k).unwrap()).collect()).collect()).unwrap();
+        let v = Matrix::new(xs.iter().map(|&s| (0..4).map(|k| s.powi(k)).collect()).collect()).unwrap();
         let values: Vec<(Expr, f64)> = xs.iter().copied().zip(x).collect();
         let want: f64 = (0..4).flat_map(|i| (i + 1..4).map(move |j| x[j] - x[i])).product();
         assert!((v.det().unwrap().evalf(&values).unwrap() - want).abs() < 1e-9);

@@ -328,13 +328,22 @@ impl Expr {
         self.call(Func::Exp)
     }
 
-    /// `self^(1/2)`, an error for an exact negative number.
-    pub fn sqrt(self) -> Result<Expr, Error> {
-        with(|m| Ok(Expr(m.arena.sqrt(self.0)?)))
+    /// `self^(1/2)` (SymPy's `sqrt(self)`; of a negative number it
+    /// evaluates to NaN, as f64's).
+    pub fn sqrt(self) -> Expr {
+        with(|m| Expr(m.arena.pow_nonnegative(self.0, Number::Rational(1, 2))))
     }
 
-    /// `self^n`.
-    pub fn powi(self, n: i64) -> Result<Expr, Error> {
+    /// `self^n` (SymPy's `self**n`): a non-negative power divides by
+    /// nothing, so it cannot fail (`m * r.powi(2) / 4`). A negative one:
+    /// [`Expr::checked_powi`].
+    pub fn powi(self, n: u32) -> Expr {
+        with(|m| Expr(m.arena.pow_nonnegative(self.0, Number::int(i64::from(n)))))
+    }
+
+    /// `self^n` for any integer `n`: an error where a negative power divides
+    /// by an exact zero.
+    pub fn checked_powi(self, n: i64) -> Result<Expr, Error> {
         with(|m| Ok(Expr(m.arena.powi(self.0, n)?)))
     }
 
@@ -1157,6 +1166,28 @@ impl KanesMethod {
     pub fn kanes_equations(&mut self, bodies: &[Body], loads: &[Load]) -> Result<(Vec<Expr>, Vec<Expr>), Error> {
         self.declare()?;
         let auxiliary = with(|m| symbol_ids(m, &self.auxiliary))?;
+        // Kane's method rewrites the workspace (q' by the kinematic map in
+        // every velocity, its bodies and loads in place of the model's): it
+        // runs on the workspace and the workspace is put back after, but
+        // for the expressions it made, so that frames, points, vectors and
+        // every other method are as they were (SymPy leaves them so).
+        let before = with(|m| m.clone());
+        let formed = self.derive_and_form(bodies, loads, &auxiliary);
+        with(|m| {
+            let arena = std::mem::take(&mut m.arena);
+            let symbols = std::mem::take(&mut m.symbols);
+            *m = before;
+            m.arena = arena;
+            m.symbols = symbols;
+        });
+        let formed = formed?;
+        let out = (formed.fr.clone(), formed.frstar.clone());
+        self.equations = Some(formed);
+        Ok(out)
+    }
+
+    /// Kane's method on the workspace, then SymPy's quantities.
+    fn derive_and_form(&self, bodies: &[Body], loads: &[Load], auxiliary: &[SymId]) -> Result<Formed, Error> {
         let engine = with(|m| {
             m.newtonian = Some(self.frame.0);
             let tag = |k: usize| crate::mech::Origin(k as u32);
@@ -1167,7 +1198,7 @@ impl KanesMethod {
             m.bodies.clear();
             m.loads.clear();
             m.gravity.clear();
-            m.auxiliary_speeds = auxiliary;
+            m.auxiliary_speeds = auxiliary.to_vec();
             m.reactions.clear();
             for (k, b) in bodies.iter().enumerate() {
                 let (name, point, mass, kind) = match b {
@@ -1199,10 +1230,7 @@ impl KanesMethod {
             let first = errors.into_iter().next().map(|(e, _)| e.to_string());
             Error::Kane(first.unwrap_or_else(|| "Kane's method failed".into()))
         })?;
-        let formed = self.form(engine, loads)?;
-        let out = (formed.fr.clone(), formed.frstar.clone());
-        self.equations = Some(formed);
-        Ok(out)
+        self.form(engine, loads)
     }
 
     /// SymPy's constrained quantities from the engine's unconstrained ones.
@@ -1212,30 +1240,31 @@ impl KanesMethod {
         let ex = |ids: &[Id]| -> Vec<Expr> { ids.iter().copied().map(Expr).collect() };
         let mut mass_all: Vec<Vec<Expr>> = engine.mass_matrix.iter().map(|r| ex(r)).collect();
         let mut forcing_all = ex(&engine.forcing);
-        // Fr over every speed, from the loads and the partial velocities
-        // (velocities in the workspace have q' replaced by now).
-        let mut fr_all = vec![Expr::from(0); nu];
-        for load in loads {
-            let (v, f) = match load {
-                Load::Force(p, f) => (p.vel(&self.frame)?, f),
-                Load::Torque(b, t) => (b.ang_vel_in(&self.frame)?, t),
-            };
-            for (r, &u) in self.speeds.iter().enumerate() {
-                fr_all[r] = fr_all[r] + f.dot(&v.diff(u, &self.frame)?)?;
+        let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
+        let inertia = |r: usize| (0..nu).fold(Expr::from(0), |acc, s| acc + mass_all[r][s] * rates[s]);
+        let (fr_all, frstar_all): (Vec<Expr>, Vec<Expr>) = if engine.kinematics_only {
+            // No bodies: no inertia, and Kane's equations are Fr = 0, Fr
+            // from the loads and the partial velocities (velocities in the
+            // workspace have q' replaced by now).
+            let mut fr_all = vec![Expr::from(0); nu];
+            for load in loads {
+                let (v, f) = match load {
+                    Load::Force(p, f) => (p.vel(&self.frame)?, f),
+                    Load::Torque(b, t) => (b.ang_vel_in(&self.frame)?, t),
+                };
+                for (r, &u) in self.speeds.iter().enumerate() {
+                    fr_all[r] = fr_all[r] + f.dot(&v.diff(u, &self.frame)?)?;
+                }
             }
-        }
-        if engine.kinematics_only {
-            // No bodies: no inertia, and Kane's equations are Fr = 0.
             mass_all = vec![vec![Expr::from(0); nu]; nu];
             forcing_all = fr_all.clone();
-        }
-        let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
-        let frstar_all: Vec<Expr> = (0..nu)
-            .map(|r| {
-                let inertia = (0..nu).fold(Expr::from(0), |acc, s| acc + mass_all[r][s] * rates[s]);
-                forcing_all[r] - fr_all[r] - inertia
-            })
-            .collect();
+            (fr_all, vec![Expr::from(0); nu])
+        } else {
+            // Kane's two parts as the engine collected them: Fr* holds the
+            // inertia forces alone (gravity is a load, in Fr).
+            let frstar = (0..nu).map(|r| Expr(engine.inertia_forces[r]) - inertia(r)).collect();
+            (ex(&engine.active_forces), frstar)
+        };
         // A = -B_d^-1 B_i, column by column, and likewise the auxiliary
         // speeds' columns where the velocity constraints involve them.
         let b = engine.constraint_matrix.clone();
@@ -2002,8 +2031,8 @@ mod tests {
     fn trigsimp_applies_the_pythagorean_identity() {
         let [q1, q2] = dynamicsymbols(["q1", "q2"]);
         let [u] = symbols(["u"]);
-        let s2 = q1.sin().powi(2).unwrap();
-        let c2 = q1.cos().powi(2).unwrap();
+        let s2 = q1.sin().powi(2);
+        let c2 = q1.cos().powi(2);
         let den = s2 * q2.cos() + c2 * q2.cos();
         assert_eq!(trigsimp(den).to_string(), "cos(q2)");
         assert_eq!(trigsimp(u / (s2 + c2)).to_string(), "u");

@@ -93,7 +93,7 @@ fn program(rng: &mut Rng, steps: usize) {
                     1 => a - b,
                     2 => a * b,
                     3 => a.checked_div(b).unwrap_or(a),
-                    4 => a.powi(rng.below(7) as i64 - 3).unwrap_or(a),
+                    4 => a.checked_powi(rng.below(7) as i64 - 3).unwrap_or(a),
                     _ => *rng.pick(&[a.sin(), a.cos(), a.tan(), a.dt(), a.diff(b), -a]),
                 };
                 pool.exprs.push(e);
@@ -248,7 +248,7 @@ fn program(rng: &mut Rng, steps: usize) {
             }
             _ => {
                 let e = pool.expr(rng);
-                let _ = e.powi(rng.below(5) as i64 - 2);
+                let _ = e.checked_powi(rng.below(5) as i64 - 2);
                 pool.exprs.push(e * Expr::from(rng.value()));
             }
         }

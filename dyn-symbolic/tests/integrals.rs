@@ -63,9 +63,9 @@ fn results_print_as_closed_forms() {
     let [x, a, t] = symbols(["x", "a", "t"]);
     let one = Expr::from(1);
     let show = |f: Expr, l: &[(Expr, Expr, Expr)]| simplify(integrate(&f, l).unwrap()).to_string();
-    assert_eq!(show(x.powi(3).unwrap(), &[(x, 0.into(), a)]), "1/4*a^4");
-    assert_eq!(show(t.sin().powi(2).unwrap(), &[(t, 0.into(), pi())]), "1/2*pi");
-    assert_eq!(show((one - x.powi(2).unwrap()).sqrt().unwrap(), &[(x, (-1).into(), one)]), "1/2*pi");
+    assert_eq!(show(x.powi(3), &[(x, 0.into(), a)]), "1/4*a^4");
+    assert_eq!(show(t.sin().powi(2), &[(t, 0.into(), pi())]), "1/2*pi");
+    assert_eq!(show((one - x.powi(2)).sqrt(), &[(x, (-1).into(), one)]), "1/2*pi");
     assert_eq!(show(x * (one - x).acos(), &[(x, 0.into(), 2.into())]), "5/4*pi");
     assert_eq!(show(one.checked_div(x + one).unwrap(), &[(x, 0.into(), one)]), "ln(2)");
 }

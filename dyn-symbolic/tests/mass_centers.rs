@@ -50,7 +50,7 @@ fn exercise_5_1_surface() {
 fn exercise_5_1_solid() {
     let [x, y, z, r] = symbols(["x", "y", "z", "R"]);
     let one: Expr = 1i64.into();
-    let h = (r.powi(2).unwrap() - y.powi(2).unwrap()).sqrt().unwrap();
+    let h = (r.powi(2) - y.powi(2)).sqrt();
     let limits =
         [(z, Expr::from(-1i64) * h, h), (y, Expr::from(-1i64) * r, r * (one - x)), (x, 0i64.into(), 2i64.into())];
     let values = [(r, 1.0)];

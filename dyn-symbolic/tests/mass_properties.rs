@@ -239,7 +239,7 @@ fn a_singular_density_gives_no_number() {
     let one = Expr::from(1);
     // 1/(x - 1/2) is negative below 1/2: a density must not be; 1/|x - 1/2|
     // is positive and not integrable across 1/2.
-    let rho = one.checked_div((x - one / Expr::from(2)).powi(2).unwrap()).unwrap();
+    let rho = one.checked_div((x - one / Expr::from(2)).powi(2)).unwrap();
     let d = Distribution::new(Extent::Curve, &c.frame, &c.origin, x * c.frame.x(), &[(x, 0.into(), one)], rho).unwrap();
     assert!(d.mass().is_err());
     assert!(d.properties_at(&[], Tolerance::default()).is_err());

@@ -37,10 +37,10 @@ fn random(rng: &mut Rng, vars: &[Expr], depth: u32) -> Expr {
         0 => a + random(rng, vars, depth - 1),
         1 => a - random(rng, vars, depth - 1),
         2 => a * random(rng, vars, depth - 1),
-        3 => a.powi(2 + rng.below(2) as i64).unwrap(),
+        3 => a.powi(2 + rng.below(2) as u32),
         4 => a.sin(),
         5 => a.cos(),
-        _ => a / (1 + random(rng, vars, depth - 1).powi(2).unwrap()),
+        _ => a / (1 + random(rng, vars, depth - 1).powi(2)),
     }
 }
 
@@ -99,7 +99,7 @@ fn bad_input_is_an_error_not_a_panic() {
     let [x] = dynamicsymbols(["x"]);
     let zero = Expr::from(0);
     assert!(x.checked_div(zero).is_err());
-    assert!(zero.powi(-1).is_err());
+    assert!(zero.checked_powi(-1).is_err());
     assert!((x / zero).evalf(&[(x, 1.0)]).map(f64::is_nan).unwrap_or(true));
     let _ = Expr::from(f64::NAN) + x;
     let _ = Expr::from(f64::INFINITY) * x;

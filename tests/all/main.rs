@@ -10,6 +10,7 @@ mod accelerations;
 mod bicycle;
 mod bicycle_linear;
 mod closed_form;
+mod edges;
 mod export;
 mod kane_levinson;
 mod kane_levinson_3_10;

@@ -36,7 +36,7 @@ fn lagranges_method_on_sympys_nonminimal_pendulum() {
     let particle = Body::Particle { name: "pP".into(), point: p, mass: m };
     let lag = Lagrangian(&n, &[particle], Expr::from(0)).unwrap();
     let mut lm = LagrangesMethod::new(lag, &[q1, q2])
-        .hol_coneqs(&[q1.powi(2).unwrap() + q2.powi(2).unwrap() - l.powi(2).unwrap()])
+        .hol_coneqs(&[q1.powi(2) + q2.powi(2) - l.powi(2)])
         .forcelist(&[Load::Force(p, m * g * n.x())], &n);
     let eom = lm.form_lagranges_equations().unwrap();
     // SymPy's test: eom = [m q1'' - g m + 2 lam1 q1, m q2'' + 2 lam1 q2].
@@ -118,11 +118,7 @@ fn auxiliary_eqs_give_sympys_contact_forces() {
     c.set_vel(&n, u4 * l.x() + u5 * y.z().cross(&l.x()).unwrap() + u6 * y.z()).unwrap();
     let dmc = c.locatenew("Dmc", r * l.z());
     dmc.v2pt_theory(&c, &n, &rf).unwrap();
-    let i = inertia(
-        &l,
-        [m / 4 * r.powi(2).unwrap(), m / 2 * r.powi(2).unwrap(), m / 4 * r.powi(2).unwrap()],
-        [0.into(); 3],
-    );
+    let i = inertia(&l, [m / 4 * r.powi(2), m / 2 * r.powi(2), m / 4 * r.powi(2)], [0.into(); 3]);
     let w = rf.ang_vel_in(&n).unwrap() - w_qd;
     let kd: Vec<Expr> = l.basis().iter().map(|e| w.dot(e).unwrap()).collect();
     let forces = [

@@ -455,6 +455,20 @@ impl Arena {
         self.powr(a, Number::Rational(1, 2))
     }
 
+    /// `a^e` for a non-negative `e`, which divides by nothing: exact where
+    /// [`Arena::powr`] is, else (an exact form that overflows) the power
+    /// kept unevaluated.
+    pub fn pow_nonnegative(&mut self, a: Id, e: Number) -> Id {
+        debug_assert!(!e.is_negative());
+        match self.powr(a, e) {
+            Ok(id) => id,
+            Err(_) => {
+                let e = self.num(e);
+                self.intern(Node::Pow(a, e))
+            }
+        }
+    }
+
     // ----- functions -----
 
     /// Whether the canonical sign of `id` is negative: a negative number, or a

@@ -37,7 +37,7 @@ pub fn chaos() -> Chaos {
     let v_ao = ao.v2pt_theory(&no, &n, &a).unwrap();
     let v_bo = bo.v2pt_theory(&no, &n, &a).unwrap();
     let zero = Expr::from(0);
-    let iaxx = ma * ((2 * la).powi(2).unwrap()) / 12;
+    let iaxx = ma * ((2 * la).powi(2)) / 12;
     let rod = Body::RigidBody {
         name: "rod".into(),
         point: ao,
@@ -45,7 +45,7 @@ pub fn chaos() -> Chaos {
         mass: ma,
         inertia: inertia(&a, [iaxx, iaxx, zero], [zero; 3]),
     };
-    let (h2, w2) = (h.powi(2).unwrap(), w.powi(2).unwrap());
+    let (h2, w2) = (h.powi(2), w.powi(2));
     let plate = Body::RigidBody {
         name: "plate".into(),
         point: bo,

@@ -148,9 +148,9 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
             ));
         }
         Dynamics::Numeric => {
-            s.push_str(&format!(
-                "static int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    return rhs_numeric(t, x, r, p, dx);\n}}\n\n"
-            ));
+            s.push_str(
+                "static int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{\n    return rhs_numeric(t, x, r, p, dx);\n}\n\n",
+            );
         }
         Dynamics::Reduced { .. } => {
             let ind = l.independent_speeds();
