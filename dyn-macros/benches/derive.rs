@@ -16,6 +16,8 @@ mod ctxt;
 mod emit;
 #[path = "../src/expand.rs"]
 mod expand;
+#[path = "../src/options.rs"]
+mod options;
 #[path = "../src/parse.rs"]
 mod parse;
 #[path = "../src/plan.rs"]

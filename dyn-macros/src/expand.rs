@@ -9,6 +9,7 @@
 
 use crate::ctxt::Ctxt;
 use crate::kane::{self, Culprit};
+use crate::options::Formulation;
 use crate::parse::ModelAst;
 use crate::plan::{self, ModelPlan};
 use crate::{emit, validate};
@@ -61,13 +62,17 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
     timer.lap("validate (mechanics)");
     // Lagrange's method and auxiliary speeds are Kane's form's alone.
     let plain = v.mech.lagrangian.is_some() || !v.mech.auxiliary_speeds.is_empty();
-    let chosen = if ast.recursive || ast.kane || plain { None } else { choose(&v.mech, ast.numeric_constraints) };
+    let chosen = if ast.options.formulation != Formulation::Smaller || plain {
+        None
+    } else {
+        choose(&v.mech, ast.options.numeric_constraints())
+    };
     let derived = match chosen {
         Some((mech, eqs)) => {
             v.mech = mech;
             Ok(eqs)
         }
-        None => kane::derive(&mut v.mech, ast.numeric_constraints, ast.recursive),
+        None => kane::derive(&mut v.mech, ast.options.numeric_constraints(), ast.options.recursive()),
     };
     let eqs = match derived {
         Ok(eqs) => eqs,
@@ -85,6 +90,17 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
                         Some(f) => cx.error(f.name.span(), e),
                         None => cx.error(v.model_span, e),
                     },
+                    Culprit::Declarations(syms) => {
+                        // From the first name to the last.
+                        let fields: Vec<_> = syms.iter().filter_map(|&s| v.meta.field_of(s)).collect();
+                        match (fields.first(), fields.last()) {
+                            (Some(first), Some(last)) => {
+                                let (a, b) = (&first.name, &last.name);
+                                cx.error_spanned_by(quote::quote!(#a #b), e)
+                            }
+                            _ => cx.error(v.model_span, e),
+                        }
+                    }
                 }
             }
             return Err(Box::new(std::mem::take(&mut v.meta)));

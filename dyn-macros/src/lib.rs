@@ -7,6 +7,7 @@
 mod ctxt;
 mod emit;
 mod expand;
+mod options;
 mod parse;
 mod plan;
 mod validate;

@@ -37,31 +37,8 @@ pub struct ModelAst {
     pub vis: Visibility,
     pub name: Ident,
     pub items: Vec<Item>,
-    /// Emit the exact Jacobian (`#[no_jacobian]` on the struct opts out, and
-    /// implicit integrators then use finite differences).
-    pub exact_jacobian: bool,
-    /// `#[symbolic_jacobian]`: differentiate the equations in the macro
-    /// instead of evaluating them on dual numbers at run time.
-    pub symbolic_jacobian: bool,
-    /// `#[tape_jacobian]`: run the automatic Jacobian's program on the
-    /// runtime's interpreter whatever its size (by default only large
-    /// programs are, `plan::TAPE_MIN_OPS`).
-    pub tape_jacobian: bool,
-    /// Constrained models are reduced at run time from emitted matrices (the
-    /// default: faster to derive and to run, BENCHMARKS.md);
-    /// `#[symbolic_constraints]` eliminates the dependent speeds in the macro.
-    pub numeric_constraints: bool,
-    /// `#[recursive]` or `#[method(recursive)]`: recursive dynamics for a
-    /// tree of bodies (`tree.rs`).
-    pub recursive: bool,
-    /// `#[method(lagrange)]`: Lagrange's method with `L = T - V` (gravity's
-    /// potential) unless the model gives `lagrangian(..)`.
-    pub lagrange: bool,
-    /// `#[method(kane)]`: Kane's method even for a tree. With neither, the
-    /// macro keeps the smaller form (`expand::choose`).
-    pub kane: bool,
-    /// `#[export]`: the C, Octave, NumPy and LaTeX texts (`emit/export/`).
-    pub export: bool,
+    /// The model's attributes, typed ([`crate::options`]).
+    pub options: crate::options::Options,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -383,54 +360,7 @@ impl Parse for ModelAst {
         input.parse::<Token![;]>()?;
 
         let mut attrs = input.call(Attribute::parse_outer)?;
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("no_jacobian"));
-        let exact_jacobian = attrs.len() == before;
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("symbolic_jacobian"));
-        let symbolic_jacobian = attrs.len() != before;
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("tape_jacobian"));
-        let tape_jacobian = attrs.len() != before;
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("symbolic_constraints"));
-        let numeric_constraints = attrs.len() == before;
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("recursive"));
-        let mut recursive = attrs.len() != before;
-        // `#[method(kane)]` / `#[method(recursive)]` force a form; without
-        // either the macro keeps the smaller.
-        let (mut kane, mut lagrange) = (false, false);
-        let mut method_error = None;
-        attrs.retain(|a| {
-            if !a.path().is_ident("method") {
-                return true;
-            }
-            match a.parse_args::<Ident>() {
-                Ok(m) if m == "kane" => kane = true,
-                Ok(m) if m == "recursive" => recursive = true,
-                Ok(m) if m == "lagrange" => lagrange = true,
-                Ok(m) => {
-                    method_error = Some(syn::Error::new(
-                        m.span(),
-                        format!("unknown method `{m}`: `kane`, `lagrange` or `recursive`"),
-                    ))
-                }
-                Err(e) => method_error = Some(e),
-            }
-            false
-        });
-        if let Some(e) = method_error {
-            return Err(e);
-        }
-        if [kane, recursive, lagrange].iter().filter(|&&m| m).count() > 1 {
-            return Err(input.error(
-                "a model takes one method: `#[method(kane)]`, `#[method(lagrange)]` or `#[method(recursive)]`",
-            ));
-        }
-        let before = attrs.len();
-        attrs.retain(|a| !a.path().is_ident("export"));
-        let export = attrs.len() != before;
+        let options = crate::options::options(&mut attrs)?;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
             return Err(input.error("a model starts with its name: `pub struct MyModel;`"));
@@ -439,20 +369,38 @@ impl Parse for ModelAst {
         let name: Ident = input.parse()?;
         input.parse::<Token![;]>()?;
         let items = items(input)?;
-        Ok(ModelAst {
-            krate,
-            attrs,
-            vis,
-            name,
-            items,
-            exact_jacobian,
-            symbolic_jacobian,
-            tape_jacobian,
-            numeric_constraints,
-            recursive,
-            kane,
-            lagrange,
-            export,
-        })
+        Ok(ModelAst { krate, attrs, vis, name, items, options })
     }
+}
+
+/// Tokens printed as a person writes them, for messages and names: no
+/// spaces around `.`, inside brackets or before `,` and `(` (`x . powi (2)`
+/// is `x.powi(2)`), none after a negating minus.
+pub fn source_text(tokens: &TokenStream) -> String {
+    let text = tokens.to_string();
+    let mut out = String::with_capacity(text.len());
+    let chars: Vec<char> = text.chars().collect();
+    for (i, &c) in chars.iter().enumerate() {
+        if c == ' ' {
+            let prev = out.chars().last().unwrap_or(' ');
+            let next = chars.get(i + 1).copied().unwrap_or(' ');
+            if matches!(prev, '.' | '(' | '[') || matches!(next, '.' | ')' | ']' | ',' | '(' | '[') || unary_minus(&out)
+            {
+                // `a == (b)` keeps its space: an operator before a bracket.
+                if !(matches!(next, '(' | '[') && !(prev.is_alphanumeric() || prev == '_' || prev == ')')) {
+                    continue;
+                }
+            }
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// `text` ends in a minus sign that negates (at the start, or after an
+/// opening bracket, a comma or an operator).
+fn unary_minus(text: &str) -> bool {
+    let Some(before) = text.strip_suffix('-') else { return false };
+    let before = before.trim_end();
+    before.is_empty() || before.ends_with(['(', '[', ',', '=', '+', '-', '*', '/', '<', '>'])
 }

@@ -20,6 +20,7 @@ use crate::ctxt::Ctxt;
 use crate::jacobian::{self, Jacobian};
 use crate::kane::Equations;
 use crate::mech::{Mechanics, SymbolKind};
+use crate::options::JacobianKind;
 use crate::parse::ModelAst;
 use crate::solve::{self, SolveError};
 use crate::sym::{Arena, FxMap, Id, Node, Number, SymId};
@@ -487,7 +488,8 @@ pub fn plan(
     // The symbolic Jacobian only when asked for (`#[symbolic_jacobian]`):
     // automatic differentiation costs the macro nothing. It exists for the
     // unconstrained and the run-time-reduced forms.
-    let symbolic_jacobian = ast.exact_jacobian && ast.symbolic_jacobian && (eqs.dependent_speeds.is_empty() || reduced);
+    let symbolic_jacobian =
+        ast.options.jacobian == JacobianKind::Symbolic && (eqs.dependent_speeds.is_empty() || reduced);
     let jacobian = if symbolic_jacobian {
         let eval_roots: Vec<Id> =
             eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
@@ -558,10 +560,19 @@ pub fn plan(
         })
         .collect();
     let output_exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
-    let (outputs, output_rates) = with_rates(m, &eqs.qdot, output_exprs, &mut sources);
+    let division = |cx: &Ctxt, what: &str| {
+        cx.error(model_span, format!("division by zero while differentiating {what}"));
+    };
+    let Ok((outputs, output_rates)) = with_rates(m, &eqs.qdot, output_exprs, &mut sources) else {
+        division(cx, "the outputs' velocities");
+        return None;
+    };
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
     let output_reactions = outputs.iter().any(|&x| m.reactions.iter().any(|&f| m.arena.depends_on(x, f)));
-    let (reaction_matrix, reaction_rest) = reaction_equations(m, &eqs.auxiliary);
+    let Ok((reaction_matrix, reaction_rest)) = reaction_equations(m, &eqs.auxiliary) else {
+        division(cx, "the auxiliary equations in the unknown forces");
+        return None;
+    };
     let reaction_roots: Vec<Id> = reaction_matrix
         .iter()
         .flatten()
@@ -569,7 +580,10 @@ pub fn plan(
         .chain(eqs.auxiliary_constraints.iter().flatten())
         .copied()
         .collect();
-    let (reaction_roots, _) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources);
+    let Ok((reaction_roots, _)) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources) else {
+        division(cx, "the auxiliary equations' velocities");
+        return None;
+    };
     // Every symbol the outputs and the reactions read has a value at run
     // time (the printer would read an unknown one as the time).
     let named = outputs.iter().zip(&m.outputs).map(|(&r, (n, _))| (r, format!("the output `{n}`")));
@@ -619,7 +633,7 @@ pub fn plan(
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
-        None if ast.exact_jacobian && !eqs.kinematics_only => {
+        None if ast.options.exact_jacobian() && !eqs.kinematics_only => {
             // The largest function a compiled Jacobian instantiates on dual
             // numbers: the rhs program, or the evaluation it falls back on.
             let differentiated = match &dynamics {
@@ -627,7 +641,7 @@ pub fn plan(
                 Dynamics::Reduced { program } => program.ops,
                 _ => eval.program.ops,
             };
-            Jacobians::Automatic { tape: ast.tape_jacobian || differentiated > TAPE_MIN_OPS }
+            Jacobians::Automatic { tape: ast.options.jacobian == JacobianKind::Tape || differentiated > TAPE_MIN_OPS }
         }
         None => Jacobians::None,
     };
@@ -680,7 +694,7 @@ pub fn plan(
         reactions,
         visuals,
         unused,
-        export: ast.export,
+        export: ast.options.export,
         variable_masses,
         failed: false,
     })
@@ -848,7 +862,7 @@ fn with_rates(
     qdot: &[Id],
     mut exprs: Vec<Id>,
     sources: &mut FxMap<SymId, Source>,
-) -> (Vec<Id>, bool) {
+) -> Result<(Vec<Id>, bool), crate::sym::MathError> {
     // A velocity written with q' (an orientation's rate) differentiates to
     // q'': the derivative of the kinematics, q'' = d(qdot(q, u))/dt, in u'.
     if qdot.len() == m.coordinates.len() {
@@ -866,10 +880,10 @@ fn with_rates(
             .coordinate_accels
             .iter()
             .zip(qdot)
-            .map(|(&a, &qd)| (a, d.apply(&mut m.arena, qd).unwrap_or(qd)))
-            .collect();
+            .map(|(&a, &qd)| Ok((a, d.apply(&mut m.arena, qd)?)))
+            .collect::<Result<_, _>>()?;
         let mut subs = crate::sym::Substitution::new(accels);
-        exprs = exprs.into_iter().map(|x| subs.apply(&mut m.arena, x).unwrap_or(x)).collect();
+        exprs = exprs.into_iter().map(|x| subs.apply(&mut m.arena, x)).collect::<Result<_, _>>()?;
     }
     let rates: Vec<SymId> = m.coordinate_rates.iter().chain(&m.speed_rates).copied().collect();
     let mut map = Vec::with_capacity(rates.len());
@@ -881,12 +895,14 @@ fn with_rates(
     }
     let uses = exprs.iter().any(|&x| rates.iter().any(|&r| m.arena.depends_on(x, r)));
     let mut subs = crate::sym::Substitution::new(map);
-    (exprs.into_iter().map(|x| subs.apply(&mut m.arena, x).unwrap_or(x)).collect(), uses)
+    Ok((exprs.into_iter().map(|x| subs.apply(&mut m.arena, x)).collect::<Result<_, _>>()?, uses))
 }
 
 /// The auxiliary equations `E = A R + c` split into `A = dE/dR` and
 /// `c = E` at `R = 0` (exact: `E` is linear in the forces).
-fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> (Vec<Vec<Id>>, Vec<Id>) {
+type Split = (Vec<Vec<Id>>, Vec<Id>);
+
+fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> Result<Split, crate::sym::MathError> {
     let reactions = m.reactions.clone();
     let zero = m.arena.zero;
     let mut at_zero = crate::sym::Substitution::new(reactions.iter().map(|&r| (r, zero)));
@@ -895,12 +911,12 @@ fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> (Vec<Vec<Id>>, Vec
     for &e in auxiliary {
         let row = reactions
             .iter()
-            .map(|&r| crate::sym::Derivation::wrt(&m.arena, r).apply(&mut m.arena, e).unwrap_or(zero))
-            .collect();
+            .map(|&r| crate::sym::Derivation::wrt(&m.arena, r).apply(&mut m.arena, e))
+            .collect::<Result<_, _>>()?;
         matrix.push(row);
-        rest.push(at_zero.apply(&mut m.arena, e).unwrap_or(e));
+        rest.push(at_zero.apply(&mut m.arena, e)?);
     }
-    (matrix, rest)
+    Ok((matrix, rest))
 }
 
 /// The declared constants and specified inputs that no equation,
@@ -1008,7 +1024,7 @@ impl Scheduler {
 /// is a configuration constraint differentiated is `d/dt(..)` of it, and a
 /// text that repeats (a constraint written in a loop) gets its position.
 fn constraint_names(m: &Mechanics, origins: &[TokenStream]) -> Vec<String> {
-    let text = |o: crate::mech::Origin| tidy(&origins[o.0 as usize].to_string());
+    let text = |o: crate::mech::Origin| crate::parse::source_text(&origins[o.0 as usize]);
     let configuration: Vec<_> = m.configuration_constraints.iter().map(|&(_, o)| o).collect();
     let mut names: Vec<String> = configuration.iter().map(|&o| text(o)).collect();
     for &(_, o) in &m.velocity_constraints {
@@ -1021,36 +1037,6 @@ fn constraint_names(m: &Mechanics, origins: &[TokenStream]) -> Vec<String> {
         .enumerate()
         .map(|(k, (n, c))| if c > 1 { format!("{n} (#{})", k + 1) } else { n.clone() })
         .collect()
-}
-
-/// Tokens printed as a person writes them: no spaces around `.`, inside
-/// brackets or before `,` and `(` (`x . powi (2)` is `x.powi(2)`).
-fn tidy(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let chars: Vec<char> = text.chars().collect();
-    for (i, &c) in chars.iter().enumerate() {
-        if c == ' ' {
-            let prev = out.chars().last().unwrap_or(' ');
-            let next = chars.get(i + 1).copied().unwrap_or(' ');
-            if matches!(prev, '.' | '(' | '[') || matches!(next, '.' | ')' | ']' | ',' | '(' | '[') || unary_minus(&out)
-            {
-                // `a == (b)` keeps its space: an operator before a bracket.
-                if !(matches!(next, '(' | '[') && !(prev.is_alphanumeric() || prev == '_' || prev == ')')) {
-                    continue;
-                }
-            }
-        }
-        out.push(c);
-    }
-    out
-}
-
-/// `text` ends in a minus sign that negates (at the start, or after an
-/// opening bracket, a comma or an operator).
-fn unary_minus(text: &str) -> bool {
-    let Some(before) = text.strip_suffix('-') else { return false };
-    let before = before.trim_end();
-    before.is_empty() || before.ends_with(['(', '[', ',', '=', '+', '-', '*', '/', '<', '>'])
 }
 
 /// Every symbol's name in declaration order (`l0`, `l1`, .. for an array),
@@ -1100,14 +1086,15 @@ impl ModelPlan {
             mass_speeds: (0..n_speeds).filter(|i| !dependent_speeds.contains(i)).collect(),
             dependent_coordinates: position(&meta.coordinates),
             dependent_speeds,
-            recursive: ast.recursive,
-            lagrange: ast.lagrange,
+            recursive: ast.options.recursive(),
+            lagrange: ast.options.formulation == crate::options::Formulation::Lagrange,
             constants: meta.constants,
             coordinates: meta.coordinates,
             speeds: meta.speeds,
             specifieds: meta.specified,
         };
-        let jacobian = if ast.exact_jacobian { Jacobians::Automatic { tape: false } } else { Jacobians::None };
+        let jacobian =
+            if ast.options.exact_jacobian() { Jacobians::Automatic { tape: false } } else { Jacobians::None };
         ModelPlan {
             arena: Arena::new(),
             sources: FxMap::default(),

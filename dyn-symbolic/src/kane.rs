@@ -94,6 +94,18 @@ pub enum Culprit {
     At(Origin),
     /// A declared name (an auxiliary speed, an unknown force).
     Declaration(SymId),
+    /// Declared names, from the first to the last (the dependent speeds).
+    Declarations(Vec<SymId>),
+}
+
+/// `` `a`, `b` and `c` ``.
+fn quoted(names: &[String]) -> String {
+    let q: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    match q.split_last() {
+        None => String::new(),
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -102,10 +114,13 @@ pub enum KaneError {
     KinematicCount {
         coordinates: usize,
         equations: usize,
+        /// The coordinates whose rate no equation has.
+        missing: Vec<String>,
     },
     ConstraintCount {
         what: &'static str,
-        dependent: usize,
+        /// The dependent coordinates or speeds, by name.
+        dependent: Vec<String>,
         constraints: usize,
     },
     UndeterminedSpeed {
@@ -162,19 +177,31 @@ impl std::fmt::Display for KaneError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             KaneError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
-            KaneError::KinematicCount { coordinates, equations } => write!(
-                f,
-                "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
-                if *coordinates == 1 { "" } else { "s" },
-                if *equations == 1 { "" } else { "s" }
-            ),
-            KaneError::ConstraintCount { what, dependent, constraints } => write!(
-                f,
-                "{dependent} dependent {what}{} but {constraints} {} constraint{}",
-                if *dependent == 1 { "" } else { "s" },
-                if *what == "speed" { "velocity" } else { "configuration" },
-                if *constraints == 1 { "" } else { "s" }
-            ),
+            KaneError::KinematicCount { coordinates, equations, missing } => {
+                write!(
+                    f,
+                    "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
+                    if *coordinates == 1 { "" } else { "s" },
+                    if *equations == 1 { "" } else { "s" }
+                )?;
+                match missing.as_slice() {
+                    [] if equations > coordinates => write!(f, ": one per coordinate, no more"),
+                    [] => Ok(()),
+                    [one] => write!(f, ": no equation gives the rate of `{one}` (write `{one}.dt() == ..`)"),
+                    many => write!(f, ": no equation gives the rates of {}", quoted(many)),
+                }
+            }
+            KaneError::ConstraintCount { what, dependent, constraints } => {
+                let n = dependent.len();
+                write!(
+                    f,
+                    "{n} dependent {what}{} ({}) but {constraints} {} constraint{}: each dependent {what} needs one",
+                    if n == 1 { "" } else { "s" },
+                    quoted(dependent),
+                    if *what == "speed" { "velocity" } else { "configuration" },
+                    if *constraints == 1 { "" } else { "s" }
+                )
+            }
             KaneError::UndeterminedCoordinate { coordinate } => {
                 write!(f, "dependent coordinate `{coordinate}` is not determined by any configuration constraint")
             }
@@ -254,8 +281,13 @@ struct Motion {
 /// eliminating them symbolically.
 pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equations, Vec<(KaneError, Culprit)>> {
     let mut errors = Vec::new();
-    let Some(n) = m.newtonian else {
-        return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]);
+    // A Lagrangian of no bodies and no loads (`m u^2 / 2 - k q^2 / 2`)
+    // moves in no frame: any frame serves for the (empty) velocities.
+    let frameless = m.lagrangian.is_some() && m.bodies.is_empty() && m.loads.is_empty() && m.gravity.is_empty();
+    let n = match m.newtonian {
+        Some(n) => n,
+        None if frameless => m.new_frame("N"),
+        None => return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]),
     };
     let (nq, nu) = (m.coordinates.len(), m.speeds.len());
     // A model of kinematics alone (the Kane & Levinson exercises: no
@@ -263,7 +295,11 @@ pub fn derive(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equat
     let kinematics_only = nu == 0 || (m.bodies.is_empty() && m.lagrangian.is_none());
     let equations = m.kinematics.len();
     if nq != equations && !(nu == 0 && equations == 0) {
-        errors.push((KaneError::KinematicCount { coordinates: nq, equations }, Culprit::KinematicBlock));
+        let missing = (0..nq)
+            .filter(|&i| !m.kinematics.iter().any(|&(k, _)| m.arena.depends_on(k, m.coordinate_rates[i])))
+            .map(|i| m.arena.symbol_name(m.coordinates[i]).to_string())
+            .collect();
+        errors.push((KaneError::KinematicCount { coordinates: nq, equations, missing }, Culprit::KinematicBlock));
     }
     if !errors.is_empty() {
         return Err(errors);
@@ -855,19 +891,24 @@ fn eliminate_dependent_speeds(
     qdot: &mut [Id],
     substitute: bool,
 ) -> Result<Vec<(usize, Id)>, (KaneError, Culprit)> {
+    // Too few constraints: the error is at the dependent declaration; too
+    // many, at the constraints.
+    let count = |m: &Mechanics, what, dependent: &[SymId], constraints: usize| {
+        let names = dependent.iter().map(|&s| m.arena.symbol_name(s).to_string()).collect();
+        let culprit = if dependent.len() > constraints {
+            Culprit::Declarations(dependent.to_vec())
+        } else {
+            Culprit::ConstraintBlock
+        };
+        (KaneError::ConstraintCount { what, dependent: names, constraints }, culprit)
+    };
     let (nd, nc) = (m.dependent_speeds.len(), m.velocity_constraints.len());
     if nd != nc {
-        return Err((
-            KaneError::ConstraintCount { what: "speed", dependent: nd, constraints: nc },
-            Culprit::ConstraintBlock,
-        ));
+        return Err(count(m, "speed", &m.dependent_speeds, nc));
     }
     let (nqd, ncc) = (m.dependent_coordinates.len(), m.configuration_constraints.len());
     if nqd != ncc {
-        return Err((
-            KaneError::ConstraintCount { what: "coordinate", dependent: nqd, constraints: ncc },
-            Culprit::ConstraintBlock,
-        ));
+        return Err(count(m, "coordinate", &m.dependent_coordinates, ncc));
     }
     if nd == 0 {
         return Ok(Vec::new());

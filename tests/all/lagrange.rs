@@ -429,6 +429,17 @@ rudy::model! {
 }
 
 rudy::model! {
+    /// The same with no frame at all: a Lagrangian of coordinates and
+    /// speeds alone needs no Newtonian frame.
+    pub struct FramelessOscillator;
+    constants { m, k }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    lagrangian(m * u.powi(2) / 2 - k * q.powi(2) / 2);
+}
+
+rudy::model! {
     /// `#[method(lagrange)]` without a Lagrangian: L = T - V from gravity.
     #[method(lagrange)]
     pub struct DefaultLagrangian;
@@ -452,6 +463,14 @@ fn a_lagrangian_alone_and_the_default_one_give_the_closed_forms() {
     assert_eq!(crate::models::chaos::ChaosPendulum::METHOD, "kane");
     let dx = Oscillator::rhs(0.0, &[0.3, -1.0], &OscillatorSpecifieds {}, &OscillatorConstants { m, k }).unwrap();
     close(dx[1], -k / m * 0.3, "q''");
+    let dx = FramelessOscillator::rhs(
+        0.0,
+        &[0.3, -1.0],
+        &FramelessOscillatorSpecifieds {},
+        &FramelessOscillatorConstants { m, k },
+    )
+    .unwrap();
+    close(dx[1], -k / m * 0.3, "frameless q''");
     for q in [0.3, -2.0] {
         let p = DefaultLagrangianConstants { m, l, g };
         let dx = DefaultLagrangian::rhs(0.0, &[q, 0.7], &DefaultLagrangianSpecifieds {}, &p).unwrap();

@@ -197,6 +197,19 @@ pub fn find(on: On, name: &str) -> Option<&'static Builtin> {
     BUILTINS.iter().find(|b| b.on == on && b.name == name)
 }
 
+/// Whether some value has a method `name` (a receiver that failed
+/// still tells a misspelt method).
+pub fn is_method(name: &str) -> bool {
+    BUILTINS.iter().any(|b| !matches!(b.on, On::Constructor | On::Function) && b.name == name)
+}
+
+/// `; did you mean `x`?` for the method of any value closest to `name`.
+pub fn method_hint(name: &str) -> String {
+    let known: Vec<&str> =
+        BUILTINS.iter().filter(|b| !matches!(b.on, On::Constructor | On::Function)).map(|b| b.name).collect();
+    suggest(name, &known)
+}
+
 /// `; did you mean `x`?` for the builtin on `on` closest to `name`, or
 /// nothing.
 pub fn hint(on: On, name: &str) -> String {
@@ -244,6 +257,14 @@ impl Interp {
                 On::Constructor => format!("unknown constructor `{name}`{}", hint(on, name)),
                 On::Function => format!("unknown function `{name}`{}", hint(on, name)),
                 On::Dyadic if hint(on, name).is_empty() => format!("a dyadic has no method `{name}`; it has `dot`"),
+                // SymPy's `q.diff()` is the time derivative.
+                On::Scalar if name == "diff" => {
+                    "a scalar has no method `diff`: its time derivative (SymPy's `q.diff()`) is `q.dt()`".to_string()
+                }
+                On::Vector if name == "diff" => {
+                    "a vector has no method `diff`: its time derivative in a frame (SymPy's `v.diff(t, N)`) is `v.dt(N)`"
+                        .to_string()
+                }
                 _ => format!("{} has no method `{name}`{}", on.what(), hint(on, name)),
             };
             return Err(self.err(name_at, message));

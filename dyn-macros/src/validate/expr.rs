@@ -175,7 +175,10 @@ impl Interp {
             "pi" => Ok(Value::Scalar(self.m.arena.pi)),
             "t" => Ok(Value::Scalar(self.m.arena.sym(self.m.time))),
             _ => {
-                let known: Vec<String> = self.scopes.iter().flat_map(|s| s.keys().cloned()).collect();
+                // Sorted: the scopes are hash maps, and a tie between equally
+                // close names must not depend on their order.
+                let mut known: Vec<String> = self.scopes.iter().flat_map(|s| s.keys().cloned()).collect();
+                known.sort();
                 let known: Vec<&str> = known.iter().map(|s| s.as_str()).collect();
                 Err(self.err(
                     p,
@@ -206,6 +209,13 @@ impl Interp {
     }
 
     pub(super) fn binary(&mut self, b: &syn::ExprBinary) -> R<Value> {
+        // Python's `x**3` parses as `x * (*3)`.
+        if let (BinOp::Mul(_), Expr::Unary(u)) = (&b.op, &*b.right) {
+            if matches!(u.op, UnOp::Deref(_)) {
+                let hint = power_hint(&b.left, &u.expr);
+                return Err(self.err(b, format!("`**` is not a power in Rust: write {hint}")));
+            }
+        }
         let l = self.eval(&b.left);
         let r = self.eval(&b.right);
         let (l, r) = (l?, r?);
@@ -307,7 +317,13 @@ impl Interp {
                 "a comparison in a model is between compile-time integers (a loop variable, a `const`), as `i > 0`; a force that switches at run time is written with `heaviside(x)`",
             )),
             BinOp::Eq(_) => Err(self.err(b, "an equation `a == b` belongs in `kinematics { .. }`")),
-            BinOp::BitXor(_) => Err(self.err(b, "`^` is not a power in Rust: write `x.powi(2)`, or `a.cross(b)` for vectors")),
+            BinOp::BitXor(_) => match (l, r) {
+                (Value::Vector(_), Value::Vector(_)) => {
+                    let (a, c) = (source_text(&b.left), source_text(&b.right));
+                    Err(self.err(b, format!("`^` is not the cross product in Rust: write `{a}.cross({c})`")))
+                }
+                _ => Err(self.err(b, format!("`^` is not a power in Rust: write {}", power_hint(&b.left, &b.right)))),
+            },
             _ => Err(self.err(b, "this operator is not part of the model language (use + - * /)")),
         }
     }
@@ -392,9 +408,19 @@ impl Interp {
         if mc.method == "push" {
             return self.push(mc);
         }
-        let recv = self.eval(&mc.receiver)?;
+        // A receiver that failed (its error reported) still has its
+        // arguments and its method name checked.
+        let recv = self.eval(&mc.receiver).unwrap_or(Value::Poison);
         let name = mc.method.to_string();
-        let args = self.args(&mc.args)?;
+        let args = self.args(&mc.args);
+        if matches!(recv, Value::Poison) {
+            if !builtins::is_method(&name) && name != "push" {
+                let hint = builtins::method_hint(&name);
+                return Err(self.err(&mc.method, format!("no value has a method `{name}`{hint}")));
+            }
+            return Err(Reported);
+        }
+        let args = args?;
         let (on, receiver) = match recv {
             Value::Frame(_) => (On::Frame, recv),
             Value::Point(_) => (On::Point, recv),
@@ -463,4 +489,48 @@ impl Interp {
             _ => Ok(Value::Unit),
         }
     }
+}
+
+/// `x.powi(3)` for `x` and `3`, `x.powf(y)` for a non-integer exponent,
+/// the base bracketed where a method call would bind tighter than it. A
+/// product on the left took the power's place (`m * r**2` parses as `(m *
+/// r) * *2`, `a * x ^ 3` as `(a * x) ^ 3`): its last factor is the base.
+fn power_hint(base: &Expr, exponent: &Expr) -> String {
+    fn power(base: &Expr, e: &str, integer: bool) -> String {
+        if let Expr::Binary(b) = base {
+            if matches!(b.op, BinOp::Mul(_) | BinOp::Div(_)) {
+                let op = if matches!(b.op, BinOp::Mul(_)) { "*" } else { "/" };
+                return format!("{} {op} {}", source_text(&b.left), power(&b.right, e, integer));
+            }
+        }
+        let mut text = source_text(base);
+        let atomic = matches!(
+            base,
+            Expr::Path(_)
+                | Expr::Lit(_)
+                | Expr::Call(_)
+                | Expr::MethodCall(_)
+                | Expr::Paren(_)
+                | Expr::Field(_)
+                | Expr::Index(_)
+        );
+        if !atomic {
+            text = format!("({text})");
+        }
+        if integer {
+            format!("{text}.powi({e})")
+        } else {
+            format!("{text}.powf({e})")
+        }
+    }
+    let e = source_text(exponent);
+    match exponent {
+        Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(_), .. }) => format!("`{}`", power(base, &e, true)),
+        _ => format!("`{}` (`.powi(n)` for an integer `n`)", power(base, &e, false)),
+    }
+}
+
+/// An expression as the user wrote it.
+fn source_text(e: &Expr) -> String {
+    crate::parse::source_text(&e.to_token_stream())
 }

@@ -162,7 +162,7 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Box<Meta>> {
         counter: 0,
         iterations: 0,
         in_outputs: false,
-        numeric_constraints: ast.numeric_constraints,
+        numeric_constraints: ast.options.numeric_constraints(),
     };
     for item in &ast.items {
         if let Item::Const { name, value } = item {
@@ -245,7 +245,9 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Box<Meta>> {
             _ => {}
         }
     }
-    if it.m.newtonian.is_none() && it.errors.is_empty() {
+    // (A Lagrangian of no bodies and no loads needs no frame.)
+    let frameless = it.m.lagrangian.is_some() && it.m.bodies.is_empty() && it.m.loads.is_empty();
+    if it.m.newtonian.is_none() && it.errors.is_empty() && !frameless {
         it.errors.push(syn::Error::new(
             ast.name.span(),
             "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`",
@@ -432,11 +434,11 @@ impl Interp {
     fn lagrangian(&mut self, ast: &ModelAst) {
         if let Some((_, o)) = self.m.lagrangian {
             let at = self.origins[o.0 as usize].clone();
-            if ast.kane {
+            if ast.options.formulation == crate::options::Formulation::Kane {
                 self.err(at, "`#[method(kane)]` and `lagrangian(..)`: a model takes one method");
                 return;
             }
-            if !ast.numeric_constraints {
+            if !ast.options.numeric_constraints() {
                 self.err(
                     at,
                     "`#[symbolic_constraints]` is Kane's method's: Lagrange's method keeps its constraints, with their multipliers, for the run time",
@@ -445,7 +447,7 @@ impl Interp {
             }
         }
         let Some(n) = self.m.newtonian else { return };
-        if ast.lagrange && self.m.lagrangian.is_none() {
+        if ast.options.formulation == crate::options::Formulation::Lagrange && self.m.lagrangian.is_none() {
             self.default_lagrangian(ast, n);
         } else if let Some((l, origin)) = self.m.lagrangian {
             self.check_gravity(l, origin);

@@ -7,7 +7,7 @@ rudy::model! {
     let N = ReferenceFrame::newtonian();
     let A = N.orientnew_axis(q, N.z);
     let O = Point::fixed_in(N);
-    let P = O.locatenew((l ^ 2) * A.x);
+    let P = O.locatenew((l ^ 3) * A.x);
     P.v2pt_theory(O, N, A);
     Particle::new(P, m);
     gravity(-g * N.y);
