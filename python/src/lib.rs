@@ -108,6 +108,17 @@ pub fn constants(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
     }
 }
 
+/// One set of constants per run from a list of dicts (`[p0, p1, ..]`), or
+/// `None` when `ps` is not such a list. Not checked finite: the caller
+/// names the run.
+pub fn constants_per_run(ps: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Option<Vec<Vec<f64>>>> {
+    let Ok(list) = ps.cast::<pyo3::types::PyList>() else { return Ok(None) };
+    if list.is_empty() || !list.iter().all(|p| p.cast::<PyDict>().is_ok()) {
+        return Ok(None);
+    }
+    list.iter().map(|p| constant_values(&p, names)).collect::<PyResult<Vec<_>>>().map(Some)
+}
+
 /// The constants' values, by name from a dict or in order from an array.
 fn constant_values(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
     if let Ok(d) = p.cast::<PyDict>() {
@@ -208,7 +219,8 @@ pub fn method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
     })
 }
 
-/// A failed run as `rudy.SimulationError`, with the time and the quantity.
+/// A failed run as `rudy.SimulationError`, with the time, the quantity and
+/// (for an initial state off its constraints) the constraint.
 pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -> PyErr {
     use rudy::SimError as S;
     let (t, state): (Option<f64>, Option<String>) = match &e {
@@ -217,15 +229,27 @@ pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -
         S::StepSizeTooSmall { t, .. } | S::TooManySteps { t, .. } => (Some(*t), None),
         _ => (None, None),
     };
+    // Python's way to complete the state is an argument, not a method.
+    let message = match &e {
+        S::InitialConstraint { constraint, residual } => format!(
+            "the initial state is off the constraint `{constraint}` (residual {residual:e}): give dependent states that satisfy it, or pass complete=True to solve them from the independent ones"
+        ),
+        _ => e.to_string(),
+    };
+    let constraint = match &e {
+        S::InitialConstraint { constraint, .. } => Some(constraint.to_string()),
+        _ => None,
+    };
     let text = match run {
-        Some(k) => format!("run {k}: {e}"),
-        None => e.to_string(),
+        Some(k) => format!("run {k}: {message}"),
+        None => message,
     };
     let err = SimulationError::new_err(text);
     let value = err.value(py);
     let _ = value.setattr("t", t);
     let _ = value.setattr("state", state);
     let _ = value.setattr("run", run);
+    let _ = value.setattr("constraint", constraint);
     err
 }
 
@@ -643,7 +667,7 @@ macro_rules! __binding {
                     .and_then(|(s, o)| Ok((s.call_method1("reshape", ((times.len(), <M as Model>::N_STATES),))?, o.call_method1("reshape", ((times.len(), <M as Model>::OUTPUT_NAMES.len()),))?)))
             }
 
-            /// `simulate` for each row of `x0s` (and of `ps`, or one `p` for
+            /// `simulate` for each row of `x0s` (and of `ps`, a row or a dict per run, or one `p` for
             /// all), in parallel on all cores with the GIL released:
             /// `(states, outputs)` of shapes `(runs, len(times), states)` and
             /// `(runs, len(times), outputs)`, equal to the serial runs bit for
@@ -676,7 +700,10 @@ macro_rules! __binding {
                 let names = <M as Model>::CONSTANT_NAMES;
                 let ps: Vec<Vec<f64>> = match $crate::matrix(ps, names.len(), "ps") {
                     Ok(rows) => rows,
-                    Err(_) => vec![$crate::constants(ps, names)?; x0s.len()],
+                    Err(_) => match $crate::constants_per_run(ps, names)? {
+                        Some(rows) => rows,
+                        None => vec![$crate::constants(ps, names)?; x0s.len()],
+                    },
                 };
                 if ps.len() != x0s.len() {
                     return Err($crate::pyo3::exceptions::PyValueError::new_err(format!(

@@ -213,3 +213,56 @@ def test_jacobian_and_linearization_against_finite_differences():
     np.testing.assert_allclose(a, central_differences(lambda y: P.rhs(y, 0.0, [0.0], pp), x0), rtol=1e-6, atol=1e-6)
     db = (P.rhs(x0, 0.0, [1e-6], pp) - P.rhs(x0, 0.0, [-1e-6], pp)) / 2e-6
     np.testing.assert_allclose(b[:, 0], db, rtol=1e-6, atol=1e-6)
+
+
+def test_a_non_finite_constant_is_named_by_every_entry_point():
+    p, x0, times, _ = chaos_reference_run()
+    C = rudy.ChaosPendulum
+    bad = dict(p, g=math.nan)
+    for call in (
+        lambda: C.rhs(x0, 0.0, bad),
+        lambda: C.mass_matrix(x0, bad),
+        lambda: C.forcing_full(x0, bad),
+        lambda: C.jacobian(x0, 0.0, bad),
+        lambda: C.linearize(x0, bad),
+        lambda: C.simulate(x0, times, bad),
+        lambda: C.simulate_batch(np.array([x0, x0]), times, [p, bad]),
+    ):
+        with pytest.raises(ValueError, match="the constant `g` is NaN"):
+            call()
+    with pytest.raises(ValueError, match="the constant `mB` is inf"):
+        C.rhs(x0, 0.0, dict(p, mB=math.inf))
+
+
+def test_rhs_names_the_speed_of_a_singular_mass_matrix():
+    p, x0, _, _ = chaos_reference_run()
+    # Massless plate and rod: nothing resists either speed.
+    massless = dict(p, mA=0.0, mB=0.0)
+    with pytest.raises(ValueError, match=r"at t = 0.5: the mass matrix is singular: no pivot for the speed") as e:
+        rudy.ChaosPendulum.rhs(x0, 0.5, massless)
+    assert e.value.t == 0.5
+    assert e.value.quantity in rudy.ChaosPendulum.speeds
+
+
+def test_a_constrained_run_checks_or_completes_its_initial_state():
+    D = rudy.RollingDiscLagrange
+    p = {"r": 0.3, "m": 2.0, "g": 9.81}
+    names = D.states
+    x0 = np.zeros(len(names))
+    x0[names.index("q2")] = 0.2
+    x0[names.index("w2")] = 8.0
+    x0[names.index("z")] = 1.0  # off z = r cos(q2)
+    times = np.linspace(0.0, 0.1, 5)
+    with pytest.raises(rudy.SimulationError, match=r"off the constraint `z == r \* cos\(q2\)`.*complete=True") as e:
+        D.simulate(x0, times, p)
+    assert e.value.constraint == "z == r * cos(q2)"
+    xs, _ = D.simulate(x0, times, p, complete=True)
+    first = xs[0]
+    # The closed forms of the contact: z = r cos(q2), so z' = -r sin(q2) q2'.
+    assert first[names.index("z")] == pytest.approx(0.3 * math.cos(0.2), abs=1e-10)
+    assert first[names.index("wz")] == pytest.approx(-0.3 * math.sin(0.2) * 8.0, abs=1e-10)
+    assert first[names.index("q2")] == 0.2 and first[names.index("w2")] == 8.0
+    with pytest.raises(rudy.SimulationError, match="off the constraint"):
+        D.simulate_batch(np.array([x0]), times, [p])
+    batch, _ = D.simulate_batch(np.array([x0]), times, [p], complete=True)
+    np.testing.assert_array_equal(batch[0][0], first)

@@ -405,3 +405,38 @@ fn names_that_are_keywords_elsewhere_need_no_renaming() {
         );
     }
 }
+
+/// The exported C's `rhs` names what failed as the Rust one does: the
+/// chaos pendulum without mass has a zero mass matrix, so the first pivot
+/// (the first speed) fails, as `SINGULAR_MASS_MATRIX + k` with
+/// `speed_names[k]`.
+#[test]
+fn exported_c_returns_a_status_naming_the_speed() {
+    if !available("cc", Command::new("cc").arg("--version")) {
+        return;
+    }
+    use chaos::ChaosPendulum as Chaos;
+    let case = cases().into_iter().find(|c| c.prefix == "chaos_pendulum").unwrap();
+    let dir = folder(&case, "c-status");
+    let p: Vec<String> =
+        Chaos::CONSTANT_NAMES.iter().map(|c| if c.starts_with('m') { "0.0".into() } else { "0.2".into() }).collect();
+    let driver = format!(
+        "#include <stdio.h>\n#include \"chaos_pendulum.h\"\n\nint main(void)\n{{\n    double x[4] = {{0.1, 0.2, 0.3, 0.4}}, r[1] = {{0.0}}, p[{np}] = {{{p}}}, dx[4];\n    int s = chaos_pendulum_rhs(0.0, x, r, p, dx);\n    if (CHAOS_PENDULUM_STATUS_KIND(s) != CHAOS_PENDULUM_SINGULAR_MASS_MATRIX) return 3;\n    printf(\"%s\\n\", chaos_pendulum_speed_names[CHAOS_PENDULUM_STATUS_INDEX(s)]);\n    return 0;\n}}\n",
+        np = p.len(),
+        p = p.join(", "),
+    );
+    std::fs::write(dir.join("driver.c"), driver).unwrap();
+    let exe = dir.join("driver");
+    let out = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2", "-o"])
+        .arg(&exe)
+        .arg(dir.join("driver.c"))
+        .arg(dir.join("chaos_pendulum.c"))
+        .arg("-lm")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "cc:\n{}", String::from_utf8_lossy(&out.stderr));
+    let named = run(&mut Command::new(&exe), "");
+    let first_speed = Chaos::STATE_NAMES[case.mass_slots[0]];
+    assert_eq!(named.trim(), first_speed);
+}
