@@ -258,3 +258,50 @@ fn regressions() {
         run(c).unwrap_or_else(|m| panic!("panic `{m}` on {c}"));
     }
 }
+
+/// Every corpus model's expansion written to `$RUDY_EXPANSIONS/<model>.rs`,
+/// for checking that a refactor leaves the emitted code byte-identical:
+///
+/// ```text
+/// RUDY_EXPANSIONS=/tmp/before cargo test -p dyn-macros --test fuzz -- --ignored expansions
+/// ```
+///
+/// (then again into another folder, and `diff -r`). Besides the corpus, the
+/// examples' other models and their variants under each formulation.
+#[test]
+#[ignore = "a dev tool: writes files when RUDY_EXPANSIONS is set"]
+fn expansions() {
+    let Ok(dir) = std::env::var("RUDY_EXPANSIONS") else {
+        panic!("set RUDY_EXPANSIONS to a folder");
+    };
+    std::fs::create_dir_all(&dir).unwrap();
+    let extra = [
+        "kane_levinson_2_7",
+        "kane_levinson_3_10",
+        "kane_levinson_3_15",
+        "kane_levinson_4",
+        "kane_levinson_5",
+        "kane_levinson_6",
+        "rocket_car",
+        "bicycle_stability",
+        "n_link_pendulum_on_cart:5",
+    ];
+    let variants = [
+        ("", ""),
+        ("-kane", "#[method(kane)] "),
+        ("-recursive", "#[method(recursive)] "),
+        ("-symbolic-jacobian", "#[symbolic_jacobian] "),
+        ("-symbolic-constraints", "#[symbolic_constraints] "),
+        ("-export", "#[export] "),
+    ];
+    for name in sources::MODELS.iter().chain(&extra) {
+        let Ok(src) = std::panic::catch_unwind(|| sources::model_source(name)) else { continue };
+        for (suffix, attr) in variants {
+            let text = src.replacen("pub struct", &format!("{attr}pub struct"), 1);
+            let tokens: proc_macro2::TokenStream = text.parse().unwrap();
+            let out = expand::expand(tokens).to_string();
+            let file = format!("{}{suffix}.rs", name.replace([':', '#'], "_"));
+            std::fs::write(std::path::Path::new(&dir).join(file), out).unwrap();
+        }
+    }
+}
