@@ -25,7 +25,7 @@ mod plan;
 #[path = "../src/validate/mod.rs"]
 mod validate;
 
-use dyn_symbolic::{jacobian, kane, mech, solve, sym, tree};
+use dyn_symbolic::{derive, jacobian, mech, solve, sym};
 
 // expand.rs includes the same file in its tests.
 #[allow(clippy::duplicate_mod)]

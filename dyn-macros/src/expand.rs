@@ -8,8 +8,7 @@
 //! using it does not add a cascade of unrelated errors.
 
 use crate::ctxt::Ctxt;
-use crate::kane::{self, Culprit};
-use crate::options::Formulation;
+use crate::derive::{self, Culprit};
 use crate::parse::ModelAst;
 use crate::plan::{self, ModelPlan};
 use crate::{emit, validate};
@@ -60,22 +59,9 @@ impl Timer {
 fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box<validate::Meta>> {
     let mut v = validate::validate(cx, ast)?;
     timer.lap("validate (mechanics)");
-    // Lagrange's method and auxiliary speeds are Kane's form's alone.
-    let plain = v.mech.lagrangian.is_some() || !v.mech.auxiliary_speeds.is_empty();
-    let chosen = if ast.options.formulation != Formulation::Smaller || plain {
-        None
-    } else {
-        choose(&v.mech, ast.options.numeric_constraints())
-    };
-    let derived = match chosen {
-        Some((mech, eqs)) => {
-            v.mech = mech;
-            Ok(eqs)
-        }
-        None => kane::derive(&mut v.mech, ast.options.numeric_constraints(), ast.options.recursive()),
-    };
-    let eqs = match derived {
-        Ok(eqs) => eqs,
+    let derived = derive::derive(&v.mech, ast.options.request());
+    let derived = match derived {
+        Ok(derived) => derived,
         Err(errors) => {
             for (e, culprit) in errors {
                 match culprit {
@@ -85,6 +71,7 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
                     },
                     Culprit::KinematicBlock => cx.error(v.kinematics_span, e),
                     Culprit::ConstraintBlock => cx.error(v.constraints_span, e),
+                    Culprit::VisualBlock => cx.error(v.visuals_span, e),
                     Culprit::Model => cx.error(v.model_span, e),
                     Culprit::Declaration(s) => match v.meta.field_of(s) {
                         Some(f) => cx.error(f.name.span(), e),
@@ -108,47 +95,9 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
     };
     timer.lap(if v.mech.lagrangian.is_some() { "Lagrange's method" } else { "Kane's method" });
     let meta = v.meta.clone();
-    let plan = plan::plan(cx, ast, v, eqs, timer).ok_or_else(|| Box::new(meta))?;
+    let plan = plan::plan(cx, &ast.header(), ast.options, v, derived).ok_or_else(|| Box::new(meta))?;
     timer.lap("plan");
     Ok(plan)
-}
-
-/// Trees of at most this many rigid bodies get both forms derived and the
-/// smaller kept; beyond it the recursive form is taken without deriving
-/// Kane's (whose cost grows as n^3.5 there: already smaller at 3 bodies, the
-/// colliding 3-body chain's 1,606 operations against 2,628). Trees whose
-/// speeds are absolute angular velocities are always compared: mapping them
-/// back costs the recursive form (the seed's 1.20 model's rhs, recursive
-/// against Kane's: 2,367 / 1,161 operations at n = 3, 6,125 / 4,189 at 5,
-/// 15,805 / 9,521 at 8).
-const COMPARE_BODIES: usize = 4;
-
-/// Without `#[method(..)]`: the recursive form and its equations where the
-/// model is a tree and they are the smaller, else `None` (Kane's). The size
-/// is the number of nodes the accelerations reach, against those of Kane's
-/// mass matrix, forcing and kinematics plus an `n^3 / 3` solve.
-fn choose(mech: &crate::mech::Mechanics, numeric: bool) -> Option<(crate::mech::Mechanics, kane::Equations)> {
-    let bodies = mech.bodies.iter().filter(|b| matches!(b.kind, crate::mech::BodyKind::Rigid { .. })).count();
-    if bodies == 0 || !mech.dependent_speeds.is_empty() || !mech.dependent_coordinates.is_empty() {
-        return None;
-    }
-    let mut tree = mech.clone();
-    let tree_eqs = kane::derive(&mut tree, numeric, true).ok()?;
-    let (accelerations, _) = tree_eqs.accelerations.as_ref()?;
-    if bodies > COMPARE_BODIES && !tree_eqs.absolute_joints {
-        return Some((tree, tree_eqs));
-    }
-    let mut plain = mech.clone();
-    let Ok(kane_eqs) = kane::derive(&mut plain, numeric, false) else { return Some((tree, tree_eqs)) };
-    let roots: Vec<_> = accelerations.iter().chain(&tree_eqs.qdot).copied().collect();
-    let tree_size = tree.arena.reachable(&roots).len();
-    let mut roots: Vec<_> = kane_eqs.forcing.iter().chain(&kane_eqs.qdot).copied().collect();
-    for (r, row) in kane_eqs.mass_matrix.iter().enumerate() {
-        roots.extend(&row[r..]);
-    }
-    let n = kane_eqs.mass_matrix.len();
-    let kane_size = plain.arena.reachable(&roots).len() + n * n * n / 3;
-    (tree_size < kane_size).then_some((tree, tree_eqs))
 }
 
 #[cfg(test)]

@@ -14,7 +14,7 @@ mod validate;
 
 // The derivation is the symbolic crate's; the macro's rooms reach it by the
 // same paths as before (`crate::kane`, `crate::sym`, ...).
-use dyn_symbolic::{jacobian, kane, mech, solve, sym};
+use dyn_symbolic::{derive, jacobian, mech, sym};
 
 use proc_macro::TokenStream;
 

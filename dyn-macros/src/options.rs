@@ -7,21 +7,7 @@
 use proc_macro2::Span;
 use syn::{Attribute, Ident};
 
-/// How the equations of motion are formed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Formulation {
-    /// No attribute: Kane's method or the recursive form, whichever is
-    /// smaller (`expand::choose`).
-    Smaller,
-    /// `#[method(kane)]`.
-    Kane,
-    /// `#[method(lagrange)]`: Lagrange's method (with `L = T - V` of
-    /// gravity unless the model gives `lagrangian(..)`).
-    Lagrange,
-    /// `#[method(recursive)]` or `#[recursive]`: the recursive algorithms
-    /// for a tree of bodies.
-    Recursive,
-}
+pub use crate::derive::{ConstraintForm, Formulation};
 
 /// How `jacobian` and `linearize` are computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,15 +21,6 @@ pub enum JacobianKind {
     Symbolic,
     /// `#[no_jacobian]`: none (implicit integrators difference).
     None,
-}
-
-/// Where a constrained model's dependent speeds are eliminated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ConstraintForm {
-    /// The default: at run time, from emitted matrices.
-    RunTime,
-    /// `#[symbolic_constraints]`: in the macro.
-    Symbolic,
 }
 
 /// Every option a model's attributes set.
@@ -78,8 +55,18 @@ impl Options {
         self.constraints == ConstraintForm::RunTime
     }
 
+    /// The recursive form is asked for.
     pub fn recursive(&self) -> bool {
         self.formulation == Formulation::Recursive
+    }
+
+    /// What the derivation is asked for.
+    pub fn request(&self) -> crate::derive::Request {
+        crate::derive::Request {
+            formulation: self.formulation,
+            constraints: self.constraints,
+            symbolic_jacobian: self.jacobian == JacobianKind::Symbolic,
+        }
     }
 }
 

@@ -41,6 +41,23 @@ pub struct ModelAst {
     pub options: crate::options::Options,
 }
 
+/// The model's name and how its items are written into the user's crate:
+/// all the plan takes of the syntax.
+#[derive(Clone)]
+pub struct Header {
+    pub krate: TokenStream,
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+}
+
+impl ModelAst {
+    /// The header of the model's items.
+    pub fn header(&self) -> Header {
+        Header { krate: self.krate.clone(), attrs: self.attrs.clone(), vis: self.vis.clone(), name: self.name.clone() }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DeclKind {
     Constants,

@@ -17,27 +17,15 @@
 //! user sees only the real errors.
 
 use crate::ctxt::Ctxt;
-use crate::jacobian::{self, Jacobian};
-use crate::kane::Equations;
+use crate::derive::{Derived, Equations, Solution};
+use crate::jacobian::Jacobian;
 use crate::mech::{Mechanics, SymbolKind};
-use crate::options::JacobianKind;
-use crate::parse::ModelAst;
-use crate::solve::{self, SolveError};
+use crate::options::{JacobianKind, Options};
+use crate::parse::{Header, ModelAst};
 use crate::sym::{Arena, FxMap, Id, Node, Number, SymId};
 use crate::validate::{Field, Meta, Validated};
-use proc_macro2::{Span, TokenStream};
+use proc_macro2::TokenStream;
 
-/// Above this many independent speeds `rhs` solves the evaluated mass
-/// matrix numerically (Cholesky) instead of a symbolic LDL^T: the symbolic
-/// solve's operations grow as n^3 and, measured on the planar chain
-/// (BENCHMARKS.md), it is faster at 11 speeds (268 vs 404 ns) and slower at
-/// 21 (1.90 vs 1.43 us), while it dominates the macro's time there.
-pub const SYMBOLIC_SOLVE_MAX: usize = 16;
-/// The exact Jacobian is derived unless differentiating creates more than
-/// this many nodes and more than `JACOBIAN_SWELL` times the equations' (the
-/// 3D chain's swells 13x at n = 5; past the budget implicit integrators
-/// difference numerically).
-const MAX_JACOBIAN_NODES: usize = 20_000;
 /// Past this many operations in one function differentiated (the rhs
 /// program, or the evaluation it falls back on), the automatic Jacobian runs
 /// on the runtime's interpreter (`dyn_runtime::tape`) instead of compiling
@@ -48,7 +36,6 @@ const MAX_JACOBIAN_NODES: usize = 20_000;
 /// at run time from 20 links on (BENCHMARKS.md). The 5-body 3D chain (3,100
 /// and 2,866 in its two functions) builds compiled in 4.6 s.
 pub const TAPE_MIN_OPS: usize = 4_000;
-const JACOBIAN_SWELL: usize = 8;
 /// Inlining deeper than this binds a temporary, to keep emitted expressions
 /// (and the printers' recursion) shallow.
 const MAX_INLINE_DEPTH: u32 = 48;
@@ -186,7 +173,7 @@ pub enum Dynamics {
     /// numeric solve. With `#[symbolic_constraints]` the dependent speeds'
     /// rates follow from the independent ones.
     Symbolic { program: Program, accelerations: Vec<Id>, pivots: Vec<Id>, dependent_rates: Vec<Id> },
-    /// More than [`SYMBOLIC_SOLVE_MAX`] speeds: the evaluated mass matrix
+    /// More than [`SYMBOLIC_SOLVE_MAX`](crate::derive::SYMBOLIC_SOLVE_MAX) speeds: the evaluated mass matrix
     /// solved numerically.
     Numeric,
     /// Kane's equations over all speeds, reduced to the independent ones at
@@ -471,46 +458,26 @@ fn local_ops(a: &Arena, id: Id) -> usize {
 }
 
 /// The plan of a validated model, or `None` with the errors in `cx`.
-pub fn plan(
-    cx: &Ctxt,
-    ast: &ModelAst,
-    v: Validated,
-    eqs: Equations,
-    timer: &mut crate::expand::Timer,
-) -> Option<ModelPlan> {
-    let Validated { mut mech, meta, model_span, visuals_span, origins, .. } = v;
-    let m = &mut mech;
-    let reduced = eqs.constraint_rates.is_some();
-    let symbolic = !reduced
-        && (eqs.accelerations.is_some() || eqs.forcing.len() <= SYMBOLIC_SOLVE_MAX || !eqs.dependent_speeds.is_empty());
-    let solved = solve(cx, m, &eqs, &meta, model_span, symbolic)?;
-    timer.lap("symbolic solve");
-    // The symbolic Jacobian only when asked for (`#[symbolic_jacobian]`):
-    // automatic differentiation costs the macro nothing. It exists for the
-    // unconstrained and the run-time-reduced forms.
-    let symbolic_jacobian =
-        ast.options.jacobian == JacobianKind::Symbolic && (eqs.dependent_speeds.is_empty() || reduced);
-    let jacobian = if symbolic_jacobian {
-        let eval_roots: Vec<Id> =
-            eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
-        let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
-        match jacobian::jacobian(m, &eqs, budget) {
-            Ok(j) => j,
-            Err(_) => {
-                cx.error(model_span, "division by zero while differentiating the equations");
-                return None;
-            }
-        }
-    } else {
-        None
-    };
-    timer.lap("Jacobian");
-    let pose_rows = poses(cx, m, visuals_span)?;
+pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Derived) -> Option<ModelPlan> {
+    let Validated { meta, model_span, origins, .. } = v;
+    let Derived {
+        mut mechanics,
+        equations: eqs,
+        solution,
+        jacobian,
+        poses: pose_rows,
+        outputs,
+        outputs_read_rates,
+        reactions,
+        rate_reads,
+    } = d;
+    let m = &mut mechanics;
+    let reduced = eqs.constraint_rates().is_some();
     let layout = Layout {
-        krate: ast.krate.clone(),
-        vis: ast.vis.clone(),
-        name: ast.name.clone(),
-        attrs: ast.attrs.clone(),
+        krate: header.krate.clone(),
+        vis: header.vis.clone(),
+        name: header.name.clone(),
+        attrs: header.attrs.clone(),
         constant_names: names(&meta.constants),
         coordinate_names: names(&meta.coordinates),
         speed_names: names(&meta.speeds),
@@ -520,17 +487,14 @@ pub fn plan(
         mass_speeds: eqs.independent.clone(),
         dependent_speeds: eqs.dependent_speeds.iter().map(|&(d, _)| d).collect(),
         dependent_coordinates: eqs.dependent_coordinates.clone(),
-        recursive: eqs.accelerations.is_some(),
+        recursive: eqs.recursive().is_some(),
         lagrange: m.lagrangian.is_some(),
         constants: meta.constants,
         coordinates: meta.coordinates,
         speeds: meta.speeds,
         specifieds: meta.specified,
     };
-    // A reduction to the independent states needs one constraint row per
-    // dependent state (Kane's method checked the counts).
     let dependent_count = layout.dependent_states().len();
-    let jacobian = jacobian.filter(|parts| dependent_count == 0 || parts.manifold.len() == dependent_count);
     let mut sources = sources(m, &eqs, jacobian.as_ref(), &layout.specifieds);
     // Masses that are specified inputs (a rocket's propellant): `rhs`
     // checks them positive.
@@ -559,31 +523,19 @@ pub fn plan(
             path: v.path.clone(),
         })
         .collect();
-    let output_exprs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
-    let division = |cx: &Ctxt, what: &str| {
-        cx.error(model_span, format!("division by zero while differentiating {what}"));
-    };
-    let Ok((outputs, output_rates)) = with_rates(m, &eqs.qdot, output_exprs, &mut sources) else {
-        division(cx, "the outputs' velocities");
-        return None;
-    };
+    for &(s, k) in &rate_reads {
+        sources.insert(s, Source::Rate(k));
+    }
     let output_multipliers = outputs.iter().any(|&x| m.multipliers.iter().any(|&l| m.arena.depends_on(x, l)));
     let output_reactions = outputs.iter().any(|&x| m.reactions.iter().any(|&f| m.arena.depends_on(x, f)));
-    let Ok((reaction_matrix, reaction_rest)) = reaction_equations(m, &eqs.auxiliary) else {
-        division(cx, "the auxiliary equations in the unknown forces");
-        return None;
-    };
-    let reaction_roots: Vec<Id> = reaction_matrix
+    let reaction_roots: Vec<Id> = reactions
+        .matrix
         .iter()
         .flatten()
-        .chain(&reaction_rest)
-        .chain(eqs.auxiliary_constraints.iter().flatten())
+        .chain(&reactions.rest)
+        .chain(reactions.constraint.iter().flatten())
         .copied()
         .collect();
-    let Ok((reaction_roots, _)) = with_rates(m, &eqs.qdot, reaction_roots, &mut sources) else {
-        division(cx, "the auxiliary equations' velocities");
-        return None;
-    };
     // Every symbol the outputs and the reactions read has a value at run
     // time (the printer would read an unknown one as the time).
     let named = outputs.iter().zip(&m.outputs).map(|(&r, (n, _))| (r, format!("the output `{n}`")));
@@ -605,20 +557,19 @@ pub fn plan(
     // matrices), which share their subexpressions: optimized once, each
     // function printing its part.
     let eval_roots = Scheduler::eval_roots(&eqs);
-    let (eval, dynamics) = if eqs.kinematics_only {
+    let (eval, dynamics) = if eqs.kinematics_only() {
         let program = s.program(&eval_roots);
         (s.eval(&eqs, program), Dynamics::None)
     } else if reduced {
         let roots: Vec<Id> = eval_roots
             .iter()
             .chain(eqs.constraint_matrix.iter().flatten())
-            .chain(eqs.constraint_rates.iter().flatten())
+            .chain(eqs.constraint_rates().into_iter().flatten())
             .copied()
             .collect();
         let combined = s.program(&roots);
         (s.eval(&eqs, combined.part(&s.arena, &eval_roots)), Dynamics::Reduced { program: combined })
-    } else if symbolic {
-        let Solved { accelerations, pivots, dependent_rates } = solved;
+    } else if let Some(Solution { accelerations, pivots, dependent_rates }) = solution {
         let rhs_roots: Vec<Id> =
             eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
         let combined = s.program(&[eval_roots.clone(), rhs_roots.clone()].concat());
@@ -633,7 +584,7 @@ pub fn plan(
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
-        None if ast.options.exact_jacobian() && !eqs.kinematics_only => {
+        None if options.exact_jacobian() && !eqs.kinematics_only() => {
             // The largest function a compiled Jacobian instantiates on dual
             // numbers: the rhs program, or the evaluation it falls back on.
             let differentiated = match &dynamics {
@@ -641,7 +592,7 @@ pub fn plan(
                 Dynamics::Reduced { program } => program.ops,
                 _ => eval.program.ops,
             };
-            Jacobians::Automatic { tape: ast.options.jacobian == JacobianKind::Tape || differentiated > TAPE_MIN_OPS }
+            Jacobians::Automatic { tape: options.jacobian == JacobianKind::Tape || differentiated > TAPE_MIN_OPS }
         }
         None => Jacobians::None,
     };
@@ -653,11 +604,11 @@ pub fn plan(
     let constraints = s.constraints(&eqs, reduction);
     let outputs = Outputs {
         program: s.program(&outputs),
-        rates: output_rates,
+        rates: outputs_read_rates,
         multipliers: output_multipliers,
         reactions: output_reactions,
     };
-    let nr = reaction_rest.len();
+    let nr = reactions.rest.len();
     let reactions = Reactions {
         names: names(&meta.reactions),
         program: s.program(&reaction_roots),
@@ -694,116 +645,10 @@ pub fn plan(
         reactions,
         visuals,
         unused,
-        export: ast.options.export,
+        export: options.export,
         variable_masses,
         failed: false,
     })
-}
-
-/// The accelerations in closed form (when `symbolic`), their pivots and the
-/// dependent speeds' rates.
-struct Solved {
-    accelerations: Vec<Id>,
-    pivots: Vec<Id>,
-    dependent_rates: Vec<Id>,
-}
-
-/// Solves `M u' = f` symbolically where `rhs` will, and checks the mass
-/// matrix where it will not: a structurally zero pivot is an error at the
-/// speed that moves nothing.
-fn solve(
-    cx: &Ctxt,
-    m: &mut Mechanics,
-    eqs: &Equations,
-    meta: &Meta,
-    model_span: Span,
-    symbolic: bool,
-) -> Option<Solved> {
-    let singular = |m: &Mechanics, j: usize| {
-        let sym = m.speeds[eqs.independent[j]];
-        let at = meta.speeds.iter().find(|f| f.syms.contains(&sym)).map(|f| f.name.span()).unwrap_or(model_span);
-        let speed = m.arena.symbol_name(sym).to_string();
-        let massless: Vec<String> =
-            m.bodies.iter().filter(|b| m.arena.is_zero(b.mass)).map(|b| b.name.clone()).collect();
-        let note = if massless.is_empty() {
-            String::new()
-        } else {
-            format!(" ({} {} no mass)", massless.join(", "), if massless.len() == 1 { "has" } else { "have" })
-        };
-        cx.error(
-            at,
-            format!("the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not{note}"),
-        );
-    };
-    let (accelerations, pivots) = if let Some((a, p)) = &eqs.accelerations {
-        (a.clone(), p.clone())
-    } else if symbolic {
-        match solve::ldlt_solve(&mut m.arena, &eqs.mass_matrix, &eqs.forcing) {
-            Ok(s) => (s.solution, s.pivots),
-            Err(SolveError::NoPivot(j)) => {
-                singular(m, j);
-                return None;
-            }
-            Err(SolveError::Math(_)) => {
-                cx.error(model_span, "division by zero while solving the mass matrix");
-                return None;
-            }
-        }
-    } else {
-        // Solved at run time. What is solved is the constrained system
-        // (`T^T M T`, with the velocity constraints' `B`): a speed that
-        // moves nothing fails here only when no constraint ties it to the
-        // others (a dependent contact point's speeds move no mass of their
-        // own, SymPy's test_kane5 disc, and are fixed by the constraints).
-        // Any other singularity is the run time's typed error.
-        let constrained = |j: usize| eqs.constraint_matrix.iter().any(|row| !m.arena.is_zero(row[eqs.independent[j]]));
-        if let Some(j) = (0..eqs.forcing.len()).find(|&j| m.arena.is_zero(eqs.mass_matrix[j][j]) && !constrained(j)) {
-            singular(m, j);
-            return None;
-        }
-        (Vec::new(), Vec::new())
-    };
-    // The dependent speeds' rates with the solved accelerations in place.
-    let mut dependent_rates = Vec::new();
-    if symbolic {
-        let rates: Vec<_> = eqs.independent.iter().zip(&accelerations).map(|(&k, &a)| (m.speed_rates[k], a)).collect();
-        let mut with_solution = crate::sym::Substitution::new(rates);
-        for &(_, e) in &eqs.dependent_rates {
-            match with_solution.apply(&mut m.arena, e) {
-                Ok(r) => dependent_rates.push(r),
-                Err(_) => {
-                    cx.error(model_span, "division by zero in the dependent speeds' rates");
-                    return None;
-                }
-            }
-        }
-    }
-    Some(Solved { accelerations, pivots, dependent_rates })
-}
-
-/// Each visual's pose, in the Newtonian frame from the scene's origin.
-fn poses(cx: &Ctxt, m: &mut Mechanics, visuals_span: Span) -> Option<Vec<[Id; 12]>> {
-    let mut rows = Vec::new();
-    if m.visuals.is_empty() {
-        return Some(rows);
-    }
-    let (Some(n), Some(origin)) = (m.newtonian, m.scene_origin()) else {
-        cx.error(
-            visuals_span,
-            "visuals need a point to place them from: `origin(O);` in `visuals { .. }` or a `Point::fixed_in(N)`",
-        );
-        return None;
-    };
-    for vis in m.visuals.clone() {
-        match m.visual_pose(&vis, n, origin) {
-            Ok(p) => rows.push(p),
-            Err(e) => {
-                cx.error(visuals_span, format!("visual `{}`: {e}", vis.name));
-                return None;
-            }
-        }
-    }
-    Some(rows)
 }
 
 /// Where each symbol's value comes from in the generated functions.
@@ -851,72 +696,6 @@ fn sources(
         }
     }
     sources
-}
-
-/// The outputs' expressions with every coordinate and speed rate (`q'`,
-/// `u'`: accelerations) replaced by a symbol of its own that reads the state
-/// derivative (`Source::Rate`): the speed rates' own symbols are the
-/// Jacobian's solved accelerations, a different input.
-fn with_rates(
-    m: &mut Mechanics,
-    qdot: &[Id],
-    mut exprs: Vec<Id>,
-    sources: &mut FxMap<SymId, Source>,
-) -> Result<(Vec<Id>, bool), crate::sym::MathError> {
-    // A velocity written with q' (an orientation's rate) differentiates to
-    // q'': the derivative of the kinematics, q'' = d(qdot(q, u))/dt, in u'.
-    if qdot.len() == m.coordinates.len() {
-        let one = m.arena.one;
-        let along: Vec<(SymId, Id)> = m
-            .coordinates
-            .iter()
-            .zip(qdot)
-            .map(|(&q, &qd)| (q, qd))
-            .chain(m.speeds.iter().zip(&m.speed_rates).map(|(&u, &ud)| (u, m.arena.sym(ud))))
-            .chain(std::iter::once((m.time, one)))
-            .collect();
-        let mut d = crate::sym::Derivation::along(&m.arena, along);
-        let accels: Vec<(SymId, Id)> = m
-            .coordinate_accels
-            .iter()
-            .zip(qdot)
-            .map(|(&a, &qd)| Ok((a, d.apply(&mut m.arena, qd)?)))
-            .collect::<Result<_, _>>()?;
-        let mut subs = crate::sym::Substitution::new(accels);
-        exprs = exprs.into_iter().map(|x| subs.apply(&mut m.arena, x)).collect::<Result<_, _>>()?;
-    }
-    let rates: Vec<SymId> = m.coordinate_rates.iter().chain(&m.speed_rates).copied().collect();
-    let mut map = Vec::with_capacity(rates.len());
-    for (k, &rate) in rates.iter().enumerate() {
-        let name = format!("{}_rate", m.arena.symbol_name(rate));
-        let s = m.arena.new_symbol(&name);
-        sources.insert(s, Source::Rate(k));
-        map.push((rate, m.arena.sym(s)));
-    }
-    let uses = exprs.iter().any(|&x| rates.iter().any(|&r| m.arena.depends_on(x, r)));
-    let mut subs = crate::sym::Substitution::new(map);
-    Ok((exprs.into_iter().map(|x| subs.apply(&mut m.arena, x)).collect::<Result<_, _>>()?, uses))
-}
-
-/// The auxiliary equations `E = A R + c` split into `A = dE/dR` and
-/// `c = E` at `R = 0` (exact: `E` is linear in the forces).
-type Split = (Vec<Vec<Id>>, Vec<Id>);
-
-fn reaction_equations(m: &mut Mechanics, auxiliary: &[Id]) -> Result<Split, crate::sym::MathError> {
-    let reactions = m.reactions.clone();
-    let zero = m.arena.zero;
-    let mut at_zero = crate::sym::Substitution::new(reactions.iter().map(|&r| (r, zero)));
-    let mut matrix = Vec::new();
-    let mut rest = Vec::new();
-    for &e in auxiliary {
-        let row = reactions
-            .iter()
-            .map(|&r| crate::sym::Derivation::wrt(&m.arena, r).apply(&mut m.arena, e))
-            .collect::<Result<_, _>>()?;
-        matrix.push(row);
-        rest.push(at_zero.apply(&mut m.arena, e)?);
-    }
-    Ok((matrix, rest))
 }
 
 /// The declared constants and specified inputs that no equation,
@@ -999,7 +778,7 @@ impl Scheduler {
     fn constraints(&mut self, eqs: &Equations, scheduled: Option<&Program>) -> Constraints {
         let configuration_roots: Vec<Id> =
             eqs.configuration_residuals.iter().chain(eqs.configuration_jacobian.iter().flatten()).copied().collect();
-        let b_dot_u = eqs.constraint_rates.clone().unwrap_or_default();
+        let b_dot_u = eqs.constraint_rates().map(<[Id]>::to_vec).unwrap_or_default();
         let matrix_roots: Vec<Id> = eqs.constraint_matrix.iter().flatten().chain(&b_dot_u).copied().collect();
         let dependent_rate_roots: Vec<Id> = eqs.dependent_rates.iter().map(|&(_, e)| e).collect();
         Constraints {

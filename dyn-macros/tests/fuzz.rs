@@ -27,7 +27,7 @@ mod plan;
 #[path = "../src/validate/mod.rs"]
 mod validate;
 
-use dyn_symbolic::{jacobian, kane, mech, solve, sym, tree};
+use dyn_symbolic::{derive, jacobian, mech, solve, sym};
 
 #[path = "support/sources.rs"]
 mod sources;

@@ -17,7 +17,7 @@
 //! the same saddle system as the accelerations' with other right-hand
 //! sides, so the run time solves it with the same reduction.
 
-use crate::kane::Equations;
+use crate::derive::Equations;
 use crate::mech::Mechanics;
 use crate::sym::{Derivation, Id, MathError, SymId};
 
@@ -50,7 +50,7 @@ pub struct Jacobian {
 /// Jacobian would swell past what is worth emitting).
 pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Option<Jacobian>, MathError> {
     let limit = m.arena.node_count().saturating_add(budget);
-    let multipliers: Vec<SymId> = match &eqs.constraint_rates {
+    let multipliers: Vec<SymId> = match eqs.constraint_rates() {
         Some(_) => (0..eqs.constraint_matrix.len()).map(|i| m.arena.new_symbol(&format!("lambda_{i}"))).collect(),
         None => Vec::new(),
     };
@@ -96,7 +96,7 @@ fn derivatives(
     let nu = eqs.forcing.len();
     let ud: Vec<Id> = m.speed_rates.iter().map(|&s| m.arena.sym(s)).collect();
     let lambda: Vec<Id> = multipliers.iter().map(|&s| m.arena.sym(s)).collect();
-    let (bmat, bdot): (&[Vec<Id>], &[Id]) = match &eqs.constraint_rates {
+    let (bmat, bdot): (&[Vec<Id>], &[Id]) = match eqs.constraint_rates() {
         Some(bd) => (&eqs.constraint_matrix, bd),
         None => (&[], &[]),
     };

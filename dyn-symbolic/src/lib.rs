@@ -9,8 +9,9 @@
 //!   rigid bodies and loads, errors in the domain's words ([`mech::MechError`]);
 //! - [`solve`]: symbolic linear solves (LDL^T of the mass matrix, the
 //!   kinematics by blocks);
-//! - [`kane`]: Kane's method, giving [`kane::Equations`];
-//! - [`tree`]: the recursive algorithms for trees of bodies;
+//! - [`derive`]: the equations of motion (Kane's method, Lagrange's, the
+//!   recursive algorithms for trees of bodies) as one product,
+//!   [`derive::Derived`];
 //! - [`jacobian`]: the exact Jacobian of the state derivative;
 //! - [`lambdify`]: expressions compiled into an allocation-free evaluator;
 //! - [`session`] (and [`prelude`]): the vocabulary of
@@ -40,7 +41,7 @@
 //! `sympy.physics.mechanics` on top of it (see [`session`]).
 //!
 //! ```
-//! use dyn_symbolic::kane;
+//! use dyn_symbolic::derive;
 //! use dyn_symbolic::mech::{Body, BodyKind, Mechanics, Orientation, Origin, Vector};
 //!
 //! let mut m = Mechanics::new();
@@ -74,16 +75,18 @@
 //! let gravity = m.vscale(&ny, down);
 //! m.gravity.push(gravity);
 //!
-//! let eqs = kane::derive(&mut m, false, false).unwrap();
+//! let derived = derive::derive(&m, derive::Request::default()).unwrap();
+//! let eqs = &derived.equations;
 //! // M u' = f with M = m l^2 and f = -m g l cos(q) (the closed form).
-//! assert_eq!(m.arena.print(eqs.mass_matrix[0][0]), "m*l^2");
-//! assert_eq!(m.arena.print(eqs.forcing[0]), "-m*l*g*cos(q)");
+//! assert_eq!(derived.mechanics.arena.print(eqs.mass_matrix[0][0]), "m*l^2");
+//! assert_eq!(derived.mechanics.arena.print(eqs.forcing[0]), "-m*l*g*cos(q)");
 //!
 //! // Numbers at run time: M and f evaluated at (m, l, g, q), allocation-free
 //! // per call.
 //! let arguments = [m.constants[0], m.constants[1], m.constants[2], m.coordinates[0]];
 //! let exprs = [eqs.mass_matrix[0][0], eqs.forcing[0]];
-//! let mut mf = dyn_symbolic::lambdify::lambdify(&mut m.arena, &arguments, &exprs).unwrap();
+//! let mut arena = derived.mechanics.arena;
+//! let mut mf = dyn_symbolic::lambdify::lambdify(&mut arena, &arguments, &exprs).unwrap();
 //! let mut out = [0.0; 2];
 //! mf.eval(&[2.0, 0.5, 9.81, 0.3], &mut out).unwrap();
 //! assert!((out[0] - 2.0 * 0.25).abs() < 1e-15);
@@ -93,9 +96,9 @@
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
 
+pub mod derive;
 pub mod integrate;
 pub mod jacobian;
-pub mod kane;
 pub mod lagrange;
 pub mod lambdify;
 pub mod mass;
@@ -107,7 +110,6 @@ pub mod roots;
 pub mod session;
 pub mod solve;
 pub mod sym;
-pub mod tree;
 
 /// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
 pub mod prelude {

@@ -113,10 +113,10 @@ impl CompiledModel {
     pub fn new(kane: &KanesMethod) -> Result<CompiledModel, Error> {
         let eqs = kane.engine()?;
         let (nu, nc) = (kane.u().len(), eqs.constraint_matrix.len());
-        if eqs.kinematics_only || eqs.mass_matrix.len() != nu {
+        if eqs.kinematics_only() || eqs.mass_matrix.len() != nu {
             return Err(Error::Kane("the model has no bodies: there are no equations of motion to integrate".into()));
         }
-        if eqs.constraint_rates.as_ref().map_or(0, Vec::len) != nc || nc != kane.dependent_speed_count() {
+        if eqs.constraint_rates().map_or(0, <[_]>::len) != nc || nc != kane.dependent_speed_count() {
             return Err(Error::Kane("the velocity constraints do not match the dependent speeds".into()));
         }
         // The workspace's states are this method's (another may have
@@ -128,7 +128,7 @@ impl CompiledModel {
             motion.extend(eqs.mass_matrix.iter().flatten());
             motion.extend(&eqs.forcing);
             motion.extend(eqs.constraint_matrix.iter().flatten());
-            motion.extend(eqs.constraint_rates.iter().flatten());
+            motion.extend(eqs.constraint_rates().into_iter().flatten());
             let mut constraints: Vec<Id> = eqs.configuration_residuals.clone();
             constraints.extend(eqs.configuration_jacobian.iter().flatten());
             constraints.extend(eqs.constraint_matrix.iter().flatten());

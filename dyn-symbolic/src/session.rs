@@ -1067,7 +1067,7 @@ struct Formed {
     kindiff: Vec<Expr>,
     auxiliary: Vec<Expr>,
     /// The engine's unconstrained form, for a run-time model.
-    engine: crate::kane::Equations,
+    engine: crate::derive::Equations,
 }
 
 impl KanesMethod {
@@ -1224,7 +1224,7 @@ impl KanesMethod {
             }
             // Kane's method over every speed; the constraints are applied
             // below (and numerically by a run-time model).
-            crate::kane::derive(m, true, false)
+            crate::derive::equations(m, true, false)
         })
         .map_err(|errors| {
             let first = errors.into_iter().next().map(|(e, _)| e.to_string());
@@ -1234,7 +1234,7 @@ impl KanesMethod {
     }
 
     /// SymPy's constrained quantities from the engine's unconstrained ones.
-    fn form(&self, engine: crate::kane::Equations, loads: &[Load]) -> Result<Formed, Error> {
+    fn form(&self, engine: crate::derive::Equations, loads: &[Load]) -> Result<Formed, Error> {
         let nu = self.speeds.len();
         let ni = nu - self.dependent_speeds;
         let ex = |ids: &[Id]| -> Vec<Expr> { ids.iter().copied().map(Expr).collect() };
@@ -1242,7 +1242,7 @@ impl KanesMethod {
         let mut forcing_all = ex(&engine.forcing);
         let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
         let inertia = |r: usize| (0..nu).fold(Expr::from(0), |acc, s| acc + mass_all[r][s] * rates[s]);
-        let (fr_all, frstar_all): (Vec<Expr>, Vec<Expr>) = if engine.kinematics_only {
+        let (fr_all, frstar_all): (Vec<Expr>, Vec<Expr>) = if engine.kinematics_only() {
             // No bodies: no inertia, and Kane's equations are Fr = 0, Fr
             // from the loads and the partial velocities (velocities in the
             // workspace have q' replaced by now).
@@ -1307,7 +1307,7 @@ impl KanesMethod {
             })
             .collect();
         let mut forcing = tilde(&forcing_all);
-        for (row, rate) in b.iter().zip(engine.constraint_rates.iter().flatten()) {
+        for (row, rate) in b.iter().zip(engine.constraint_rates().into_iter().flatten()) {
             mass_matrix.push(ex(row));
             forcing.push(-Expr(*rate));
         }
@@ -1380,7 +1380,7 @@ impl KanesMethod {
     }
 
     /// The engine's form over every speed (for [`crate::model`]).
-    pub(crate) fn engine(&self) -> Result<&crate::kane::Equations, Error> {
+    pub(crate) fn engine(&self) -> Result<&crate::derive::Equations, Error> {
         Ok(&self.formed()?.engine)
     }
 }

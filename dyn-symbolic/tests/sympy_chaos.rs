@@ -6,7 +6,7 @@
 //! velocities and the plate's angular velocity in N, their partial
 //! velocities, the kinetic energy, and Kane's mass matrix and forcing.
 
-use dyn_symbolic::kane;
+use dyn_symbolic::derive;
 use dyn_symbolic::lambdify::lambdify;
 use dyn_symbolic::mech::{Body, BodyKind, Load, Mechanics, Orientation, Origin, Vector};
 use dyn_symbolic::sym::{Id, SymId};
@@ -125,10 +125,11 @@ fn chaos() -> (Mechanics, Vec<SymId>, Quantities) {
     }
     let ke = m.kinetic_energy(n).unwrap();
     quantities.push(("kinetic_energy".into(), vec![ke]));
-    let eqs = kane::derive(&mut m, false, false).unwrap();
+    let derived = derive::derive(&m, derive::Request::default()).unwrap();
+    let eqs = &derived.equations;
     quantities.push(("mass_matrix".into(), eqs.mass_matrix.iter().flatten().copied().collect()));
     quantities.push(("forcing".into(), eqs.forcing.clone()));
-    (m, arguments, quantities)
+    (derived.mechanics, arguments, quantities)
 }
 
 #[test]

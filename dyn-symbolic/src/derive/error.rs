@@ -1,0 +1,231 @@
+//! What a derivation can fail on, and where in the model.
+
+use crate::mech::{MechError, Origin};
+use crate::sym::{MathError, SymId};
+
+/// Where in the model an error was found, for the caller to place it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Culprit {
+    Model,
+    /// The kinematic equations as a whole.
+    KinematicBlock,
+    /// The constraints block as a whole.
+    ConstraintBlock,
+    /// One statement of the model: a body, a load, a kinematic equation, a
+    /// constraint.
+    At(Origin),
+    /// A declared name (an auxiliary speed, an unknown force).
+    Declaration(SymId),
+    /// Declared names, from the first to the last (the dependent speeds).
+    Declarations(Vec<SymId>),
+    /// The visuals block as a whole.
+    VisualBlock,
+}
+
+/// `` `a`, `b` and `c` ``.
+pub(super) fn quoted(names: &[String]) -> String {
+    let q: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    match q.split_last() {
+        None => String::new(),
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum KaneError {
+    NoNewtonian,
+    KinematicCount {
+        coordinates: usize,
+        equations: usize,
+        /// The coordinates whose rate no equation has.
+        missing: Vec<String>,
+    },
+    ConstraintCount {
+        what: &'static str,
+        /// The dependent coordinates or speeds, by name.
+        dependent: Vec<String>,
+        constraints: usize,
+    },
+    UndeterminedSpeed {
+        speed: String,
+    },
+    UndeterminedCoordinate {
+        coordinate: String,
+    },
+    ConstraintWithoutDependent {
+        index: usize,
+    },
+    NotLinearConstraint {
+        speed: String,
+    },
+    NotLinearInRates {
+        coordinate: String,
+    },
+    Underdetermined {
+        coordinate: String,
+    },
+    NotLinearInSpeeds {
+        speed: String,
+        of: String,
+    },
+    RateInEquations {
+        name: String,
+    },
+    NotATree {
+        reason: String,
+    },
+    ConstraintsWithoutDynamics,
+    /// An unknown force whose point moves with a speed of the motion.
+    ReactionDoesWork {
+        reaction: String,
+        speed: String,
+    },
+    AuxiliaryUnused {
+        speed: String,
+    },
+    ReactionUnused {
+        reaction: String,
+    },
+    /// Auxiliary speeds are Kane's: Lagrange's method has the multipliers.
+    LagrangeWithAuxiliary,
+    /// Lagrange's method needs `q' = u`.
+    LagrangeSpeeds {
+        coordinate: String,
+        speed: String,
+    },
+    /// A speed that moves no mass or inertia the others do not, and that
+    /// no constraint ties to them.
+    SingularMassMatrix {
+        speed: String,
+        /// The bodies of zero mass, for the note.
+        massless: Vec<String>,
+    },
+    /// A symbolic step divided by an exact zero.
+    DivisionByZero {
+        /// What was being done, "while solving the mass matrix".
+        what: &'static str,
+    },
+    /// Visuals without a point to place them from.
+    VisualsWithoutOrigin,
+    /// A visual whose pose cannot be formed.
+    Visual {
+        name: String,
+        error: MechError,
+    },
+    Mech(MechError),
+}
+
+impl std::fmt::Display for KaneError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            KaneError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
+            KaneError::KinematicCount { coordinates, equations, missing } => {
+                write!(
+                    f,
+                    "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
+                    if *coordinates == 1 { "" } else { "s" },
+                    if *equations == 1 { "" } else { "s" }
+                )?;
+                match missing.as_slice() {
+                    [] if equations > coordinates => write!(f, ": one per coordinate, no more"),
+                    [] => Ok(()),
+                    [one] => write!(f, ": no equation gives the rate of `{one}` (write `{one}.dt() == ..`)"),
+                    many => write!(f, ": no equation gives the rates of {}", quoted(many)),
+                }
+            }
+            KaneError::ConstraintCount { what, dependent, constraints } => {
+                let n = dependent.len();
+                write!(
+                    f,
+                    "{n} dependent {what}{} ({}) but {constraints} {} constraint{}: each dependent {what} needs one",
+                    if n == 1 { "" } else { "s" },
+                    quoted(dependent),
+                    if *what == "speed" { "velocity" } else { "configuration" },
+                    if *constraints == 1 { "" } else { "s" }
+                )
+            }
+            KaneError::UndeterminedCoordinate { coordinate } => {
+                write!(f, "dependent coordinate `{coordinate}` is not determined by any configuration constraint")
+            }
+            KaneError::ConstraintWithoutDependent { index } => write!(
+                f,
+                "configuration constraint {} involves no dependent coordinate: declare one with `coordinates {{ ..; dependent q }}`",
+                index + 1
+            ),
+            KaneError::UndeterminedSpeed { speed } => {
+                write!(f, "dependent speed `{speed}` is not determined by any velocity constraint")
+            }
+            KaneError::NotLinearConstraint { speed } => {
+                write!(f, "a velocity constraint must be linear in the speeds, and this one is not in `{speed}`")
+            }
+            KaneError::NotLinearInRates { coordinate } => {
+                write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
+            }
+            KaneError::Underdetermined { coordinate } => {
+                write!(f, "the kinematic differential equations do not determine `{coordinate}.dt()`")
+            }
+            KaneError::NotLinearInSpeeds { speed, of } => write!(
+                f,
+                "the velocity of {of} is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
+            ),
+            KaneError::ConstraintsWithoutDynamics => write!(
+                f,
+                "constraints and auxiliary speeds need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain or to open"
+            ),
+            KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on joints: {reason}"),
+            KaneError::RateInEquations { name } => write!(
+                f,
+                "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear; a specified input's rate can be given with it: `specified {{ m; rates m }}`"
+            ),
+            KaneError::ReactionDoesWork { reaction, speed } => write!(
+                f,
+                "the unknown force `{reaction}` does work in the speed `{speed}`: apply it at a point whose velocity has only auxiliary speeds (`P.set_vel(N, ua1 * N.x + ..)`), or it would enter the equations of motion"
+            ),
+            KaneError::AuxiliaryUnused { speed } => write!(
+                f,
+                "the auxiliary speed `{speed}` appears in no velocity of a body or a loaded point: add it to the velocity of the point where its unknown force acts (`P.set_vel(N, ua * N.x)`)"
+            ),
+            KaneError::ReactionUnused { reaction } => write!(
+                f,
+                "the unknown force `{reaction}` does no work in any auxiliary speed: apply it with `load(P, {reaction} * ..)` at a point that moves with an auxiliary speed"
+            ),
+            KaneError::LagrangeWithAuxiliary => write!(
+                f,
+                "auxiliary speeds belong to Kane's method: with a Lagrangian, a constraint's force is its multiplier (`multipliers()` in outputs, `constraint_forces`)"
+            ),
+            KaneError::LagrangeSpeeds { coordinate, speed } => write!(
+                f,
+                "Lagrange's method takes the speeds as the coordinates' rates: write `{coordinate}.dt() == {speed}`"
+            ),
+            KaneError::SingularMassMatrix { speed, massless } => {
+                write!(
+                    f,
+                    "the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"
+                )?;
+                match massless.len() {
+                    0 => Ok(()),
+                    1 => write!(f, " ({} has no mass)", massless[0]),
+                    _ => write!(f, " ({} have no mass)", massless.join(", ")),
+                }
+            }
+            KaneError::DivisionByZero { what } => write!(f, "division by zero {what}"),
+            KaneError::VisualsWithoutOrigin => write!(
+                f,
+                "visuals need a point to place them from: `origin(O);` in `visuals {{ .. }}` or a `Point::fixed_in(N)`"
+            ),
+            KaneError::Visual { name, error } => write!(f, "visual `{name}`: {error}"),
+            KaneError::Mech(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+pub(super) type Located<T> = Result<T, (KaneError, Culprit)>;
+
+pub(super) fn at(c: Culprit) -> impl Fn(MechError) -> (KaneError, Culprit) {
+    move |e| (KaneError::Mech(e), c.clone())
+}
+
+pub(super) fn math_at(c: Culprit) -> impl Fn(MathError) -> (KaneError, Culprit) {
+    move |e| (KaneError::Mech(MechError::Math(e)), c.clone())
+}
