@@ -34,7 +34,10 @@
 
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
-// The model language.
+// The model language. Its reference, `src/language.md`, documents the
+// re-export (rustdoc puts these lines before the macro's own).
+#[doc = include_str!("language.md")]
+#[doc = ""]
 pub use dyn_runtime::model;
 
 // What generated code implements and what generic code over models names.

@@ -40,8 +40,10 @@ pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
 pub use vector::StateVector;
 pub use visual::{Shape, VisualInfo};
 
-/// Derives a model's equations of motion at compile time; see the `rudy`
-/// crate for the language.
+/// Derives a model's equations of motion at compile time. This is the
+/// `model!` that `rudy` re-exports as `rudy::model!`, whose documentation is
+/// the language's reference; it hands the model to the `dyn-macros`
+/// procedural macro with the path of this crate.
 #[macro_export]
 macro_rules! model {
     ($($body:tt)*) => {
