@@ -20,6 +20,7 @@ mod kane_levinson_5;
 mod kane_levinson_6;
 mod lagrange;
 mod language;
+mod language_reference;
 mod linearize;
 mod no_alloc;
 mod pydy_parity;
