@@ -12,6 +12,8 @@ use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, Vector
 use crate::sym::{Collector, Derivation, Id, Substitution, SymId};
 use std::collections::HashMap;
 
+type Errors = Vec<(KaneError, Culprit)>;
+
 /// The motion of one mass (or load point / frame) needed by Kane's method.
 pub(super) struct Motion {
     partials: Vec<Vector>,
@@ -21,7 +23,7 @@ pub(super) struct Motion {
 /// `numeric`: keep the dependent speeds (Kane over all speeds) and emit the
 /// constraint matrix for a numeric reduction at run time, instead of
 /// eliminating them symbolically.
-pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equations, Vec<(KaneError, Culprit)>> {
+pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Equations, Errors> {
     let mut errors = Vec::new();
     // A Lagrangian of no bodies and no loads (`m u^2 / 2 - k q^2 / 2`)
     // moves in no frame: any frame serves for the (empty) velocities.
@@ -52,28 +54,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         return Err(vec![(KaneError::ConstraintsWithoutDynamics, Culprit::ConstraintBlock)]);
     }
     if kinematics_only {
-        let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
-        let mut subs = Substitution::new(rates);
-        m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
-            .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
-        return Ok(Equations {
-            qdot,
-            mass_matrix: Vec::new(),
-            forcing: Vec::new(),
-            independent: Vec::new(),
-            dependent_rates: Vec::new(),
-            dependent_speeds: Vec::new(),
-            configuration_residuals: Vec::new(),
-            velocity_residuals: Vec::new(),
-            configuration_jacobian: Vec::new(),
-            dependent_coordinates: Vec::new(),
-            constraint_matrix: Vec::new(),
-            form: Form::KinematicsOnly,
-            auxiliary: Vec::new(),
-            auxiliary_constraints: Vec::new(),
-            active_forces: Vec::new(),
-            inertia_forces: Vec::new(),
-        });
+        return kinematics_alone(m, qdot);
     }
 
     // Replace q' everywhere by the kinematic map.
@@ -95,32 +76,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         return Err(vec![(KaneError::NotATree { reason }, Culprit::Model)]);
     }
     if recursive {
-        if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
-            let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
-            return Err(vec![(KaneError::NotATree { reason }, Culprit::ConstraintBlock)]);
-        }
-        let t = super::tree::dynamics(m, n, &qdot).map_err(|e| {
-            let culprit = e.origin.map_or(Culprit::Model, Culprit::At);
-            vec![(KaneError::NotATree { reason: e.reason }, culprit)]
-        })?;
-        return Ok(Equations {
-            qdot,
-            mass_matrix: t.mass_matrix,
-            forcing: t.forcing,
-            independent: (0..nu).collect(),
-            dependent_rates: Vec::new(),
-            dependent_speeds: Vec::new(),
-            configuration_residuals,
-            velocity_residuals,
-            configuration_jacobian: Vec::new(),
-            dependent_coordinates: Vec::new(),
-            constraint_matrix: Vec::new(),
-            form: Form::Recursive { accelerations: t.accelerations, pivots: t.pivots, absolute_joints: t.absolute },
-            auxiliary: Vec::new(),
-            auxiliary_constraints: Vec::new(),
-            active_forces: Vec::new(),
-            inertia_forces: Vec::new(),
-        });
+        return recursive_form(m, n, qdot, configuration_residuals, velocity_residuals);
     }
 
     // Dependent speeds: solved from the velocity constraints and substituted
@@ -178,142 +134,21 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
 
     // Generalized active forces.
     let rows = nu + auxiliary.len();
-    let mut forcing: Vec<Collector> = (0..rows).map(|_| Collector::default()).collect();
-    // F_r and F_r* apart, for the symbolic library's `fr` and `frstar`.
-    let mut active: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
-    let mut inertial: Vec<Collector> = (0..nu).map(|_| Collector::default()).collect();
-    let mut loads: Vec<(Load, Culprit)> = m.loads.iter().map(|(l, o)| (l.clone(), Culprit::At(*o))).collect();
-    // Lagrange's method: gravity is in the Lagrangian's potential energy.
-    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
-        for g in m.gravity.clone() {
-            let f = m.vscale(&g, b.mass);
-            loads.push((Load::Force { point: b.point, force: f }, Culprit::At(b.origin)));
-        }
-    }
-    // Forces at one point are summed first: one dot product per partial
-    // velocity instead of one per force (the seed's collision springs give
-    // each ball a force per other ball). Only vectors that are oriented
-    // relative to each other's frames are merged, so that a bad load is
-    // still reported at its own statement.
-    let mut merged: Vec<(Load, Culprit)> = Vec::new();
-    for (load, culprit) in loads {
-        if let Load::Force { point, force } = &load {
-            let at = merged.iter().position(|(l, _)| matches!(l, Load::Force { point: p, .. } if p == point));
-            if let Some(k) = at {
-                if let Load::Force { force: sum, .. } = &merged[k].0 {
-                    if oriented_from(m, force, n) && oriented_from(m, sum, n) {
-                        let total = m.vadd(sum, force);
-                        merged[k].0 = Load::Force { point: *point, force: total };
-                        continue;
-                    }
-                }
-            }
-        }
-        merged.push((load, culprit));
-    }
-    let loads = merged;
-    for (load, culprit) in &loads {
-        let r = (|| -> Located<()> {
-            let (partials, v) = match load {
-                Load::Force { point, force } => (ctx.point(m, *point, culprit.clone())?.partials.clone(), force),
-                Load::Torque { frame, torque } => (ctx.frame(m, *frame, culprit.clone())?.0.partials.clone(), torque),
-            };
-            for (r, vr) in partials.iter().enumerate() {
-                if vr.is_zero() {
-                    continue;
-                }
-                let d = m.dot(v, vr).map_err(at(culprit.clone()))?;
-                if r < nu {
-                    if let Some(&f) = m.reactions.iter().find(|&&f| m.arena.depends_on(d, f)) {
-                        let reaction = m.arena.symbol_name(f).to_string();
-                        let speed = m.arena.symbol_name(speeds[r]).to_string();
-                        return Err((KaneError::ReactionDoesWork { reaction, speed }, culprit.clone()));
-                    }
-                }
-                let one = m.arena.one;
-                forcing[r].add(&mut m.arena, one, d);
-                if r < nu {
-                    active[r].add(&mut m.arena, one, d);
-                }
-            }
-            Ok(())
-        })();
-        if let Err(e) = r {
-            errors.push(e);
-        }
-    }
+    let mut sums = Sums::new(rows, nu);
+    let loads = merged_loads(m, n, lagrange);
+    add_active_forces(m, &mut ctx, &loads, &speeds, &mut sums, &mut errors);
 
     // Generalized inertia forces: mass matrix and the rest.
-    let mut mass: Vec<Vec<Collector>> = (0..rows).map(|_| (0..rows).map(|_| Collector::default()).collect()).collect();
     if let Some((l, origin)) = m.lagrangian {
-        if let Err(e) = lagrange_terms(m, l, &speeds, ctx.kinetic, &mut forcing, &mut mass) {
+        if let Err(e) = lagrange_terms(m, l, &speeds, ctx.kinetic, &mut sums.forcing, &mut sums.mass) {
             errors.push((KaneError::Mech(MechError::Math(e)), Culprit::At(origin)));
         }
     }
-    // The bodies' rows and columns span the auxiliary speeds too.
-    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
-        let culprit = Culprit::At(b.origin);
-        let r = (|| -> Located<()> {
-            let motion = ctx.point(m, b.point, culprit.clone())?;
-            let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
-            let minus_mass = m.arena.neg(b.mass);
-            for r in 0..rows {
-                if partials[r].is_zero() {
-                    continue;
-                }
-                let d = m.dot(&partials[r], &a0).map_err(at(culprit.clone()))?;
-                forcing[r].add(&mut m.arena, minus_mass, d);
-                if r < nu {
-                    inertial[r].add(&mut m.arena, minus_mass, d);
-                }
-                for s in r..rows {
-                    if partials[s].is_zero() {
-                        continue;
-                    }
-                    let d = m.dot(&partials[r], &partials[s]).map_err(at(culprit.clone()))?;
-                    mass[r][s].add(&mut m.arena, b.mass, d);
-                }
-            }
-            if let BodyKind::Rigid { frame, inertia } = &b.kind {
-                let (motion, w) = ctx.frame(m, *frame, culprit.clone())?;
-                let (wp, alpha0) = (motion.partials.clone(), motion.accel0.clone());
-                let e = at(culprit.clone());
-                // I.alpha0 + w x (I.w)
-                let ia = m.ddot_vec(inertia, &alpha0).map_err(&e)?;
-                let iw = m.ddot_vec(inertia, w).map_err(&e)?;
-                let gyro = m.cross(w, &iw).map_err(&e)?;
-                let rest = m.vadd(&ia, &gyro);
-                let iwp: Vec<Vector> =
-                    wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
-                for r in 0..rows {
-                    if wp[r].is_zero() {
-                        continue;
-                    }
-                    let d = m.dot(&wp[r], &rest).map_err(&e)?;
-                    let minus_one = m.arena.minus_one;
-                    forcing[r].add(&mut m.arena, minus_one, d);
-                    if r < nu {
-                        inertial[r].add(&mut m.arena, minus_one, d);
-                    }
-                    for s in r..rows {
-                        if wp[s].is_zero() {
-                            continue;
-                        }
-                        let d = m.dot(&wp[r], &iwp[s]).map_err(&e)?;
-                        let one = m.arena.one;
-                        mass[r][s].add(&mut m.arena, one, d);
-                    }
-                }
-            }
-            Ok(())
-        })();
-        if let Err(e) = r {
-            errors.push(e);
-        }
-    }
+    add_inertia_forces(m, &mut ctx, lagrange, &mut sums, &mut errors);
     if !errors.is_empty() {
         return Err(errors);
     }
+    let Sums { forcing, active, inertial, mass } = sums;
     let mut forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
     let (mut active_forces, mut inertia_forces): (Vec<Id>, Vec<Id>) = if lagrange {
         (Vec::new(), Vec::new())
@@ -338,57 +173,8 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         let rates: Vec<SymId> = independent.iter().map(|&k| m.speed_rates[k]).collect();
         auxiliary_equations(m, &auxiliary, auxiliary_rows, &rates)?
     };
-    // Each configuration constraint must involve a dependent coordinate, and
-    // each dependent coordinate some constraint.
-    for (i, &g) in configuration_residuals.iter().enumerate() {
-        if !m.dependent_coordinates.iter().any(|&q| m.arena.depends_on(g, q)) {
-            return Err(vec![(KaneError::ConstraintWithoutDependent { index: i }, Culprit::ConstraintBlock)]);
-        }
-    }
-    for &q in &m.dependent_coordinates.clone() {
-        if !configuration_residuals.iter().any(|&g| m.arena.depends_on(g, q)) {
-            let coordinate = m.arena.symbol_name(q).to_string();
-            return Err(vec![(KaneError::UndeterminedCoordinate { coordinate }, Culprit::ConstraintBlock)]);
-        }
-    }
-    let dependent_coordinates: Vec<usize> =
-        m.dependent_coordinates.iter().filter_map(|q| m.coordinates.iter().position(|c| c == q)).collect();
-    let mut configuration_jacobian = Vec::new();
-    for &g in &configuration_residuals {
-        let mut row = Vec::new();
-        for &q in &m.dependent_coordinates.clone() {
-            let mut d = Derivation::wrt(&m.arena, q);
-            row.push(
-                d.apply(&mut m.arena, g).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
-            );
-        }
-        configuration_jacobian.push(row);
-    }
-    let mut constraint_matrix = Vec::new();
-    for &c in &velocity_residuals {
-        let mut row = Vec::new();
-        for &u in &m.speeds.clone() {
-            let mut d = Derivation::wrt(&m.arena, u);
-            row.push(
-                d.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
-            );
-        }
-        constraint_matrix.push(row);
-    }
-    // The run-time reduction also needs `B' u` (B is `constraint_matrix`).
-    let constraint_rates = if numeric {
-        let mut kin =
-            Derivation::along(&m.arena, m.coordinates.iter().copied().zip(qdot.iter().copied()).collect::<Vec<_>>());
-        let mut rates = Vec::new();
-        for &c in &velocity_residuals {
-            rates.push(
-                kin.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
-            );
-        }
-        Some(rates)
-    } else {
-        None
-    };
+    let Constrained { dependent_coordinates, configuration_jacobian, mut constraint_matrix, constraint_rates } =
+        constraint_matrices(m, &configuration_residuals, &velocity_residuals, &qdot, numeric)?;
     let mut dependent_rates = if numeric { Vec::new() } else { dependent_rates };
     // Velocity constraints that involve the auxiliary speeds (a contact
     // point's velocity in them): in the run-time reduction their forces do
@@ -531,4 +317,301 @@ pub(super) fn oriented_from(m: &Mechanics, v: &Vector, n: FrameId) -> bool {
     };
     let r = root(n);
     v.terms.iter().all(|&(f, _)| root(f) == r)
+}
+
+/// A model of kinematics alone: `q'` substituted everywhere, no dynamics.
+fn kinematics_alone(m: &mut Mechanics, qdot: Vec<Id>) -> Result<Equations, Errors> {
+    let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
+    let mut subs = Substitution::new(rates);
+    m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
+        .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+    Ok(Equations {
+        qdot,
+        mass_matrix: Vec::new(),
+        forcing: Vec::new(),
+        independent: Vec::new(),
+        dependent_rates: Vec::new(),
+        dependent_speeds: Vec::new(),
+        configuration_residuals: Vec::new(),
+        velocity_residuals: Vec::new(),
+        configuration_jacobian: Vec::new(),
+        dependent_coordinates: Vec::new(),
+        constraint_matrix: Vec::new(),
+        form: Form::KinematicsOnly,
+        auxiliary: Vec::new(),
+        auxiliary_constraints: Vec::new(),
+        active_forces: Vec::new(),
+        inertia_forces: Vec::new(),
+    })
+}
+
+/// The recursive algorithms' equations, for a tree of joints.
+fn recursive_form(
+    m: &mut Mechanics,
+    n: FrameId,
+    qdot: Vec<Id>,
+    configuration_residuals: Vec<Id>,
+    velocity_residuals: Vec<Id>,
+) -> Result<Equations, Errors> {
+    let nu = m.speeds.len();
+    if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
+        let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
+        return Err(vec![(KaneError::NotATree { reason }, Culprit::ConstraintBlock)]);
+    }
+    let t = super::tree::dynamics(m, n, &qdot).map_err(|e| {
+        let culprit = e.origin.map_or(Culprit::Model, Culprit::At);
+        vec![(KaneError::NotATree { reason: e.reason }, culprit)]
+    })?;
+    Ok(Equations {
+        qdot,
+        mass_matrix: t.mass_matrix,
+        forcing: t.forcing,
+        independent: (0..nu).collect(),
+        dependent_rates: Vec::new(),
+        dependent_speeds: Vec::new(),
+        configuration_residuals,
+        velocity_residuals,
+        configuration_jacobian: Vec::new(),
+        dependent_coordinates: Vec::new(),
+        constraint_matrix: Vec::new(),
+        form: Form::Recursive { accelerations: t.accelerations, pivots: t.pivots, absolute_joints: t.absolute },
+        auxiliary: Vec::new(),
+        auxiliary_constraints: Vec::new(),
+        active_forces: Vec::new(),
+        inertia_forces: Vec::new(),
+    })
+}
+
+/// The loads with gravity on each body (Kane's method: Lagrange's has it in
+/// the potential energy), forces at one point summed first: one dot product
+/// per partial velocity instead of one per force (the seed's collision
+/// springs give each ball a force per other ball). Only vectors that are
+/// oriented relative to each other's frames are merged, so that a bad load
+/// is still reported at its own statement.
+fn merged_loads(m: &mut Mechanics, n: FrameId, lagrange: bool) -> Vec<(Load, Culprit)> {
+    let mut loads: Vec<(Load, Culprit)> = m.loads.iter().map(|(l, o)| (l.clone(), Culprit::At(*o))).collect();
+    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
+        for g in m.gravity.clone() {
+            let f = m.vscale(&g, b.mass);
+            loads.push((Load::Force { point: b.point, force: f }, Culprit::At(b.origin)));
+        }
+    }
+    let mut merged: Vec<(Load, Culprit)> = Vec::new();
+    for (load, culprit) in loads {
+        if let Load::Force { point, force } = &load {
+            let at = merged.iter().position(|(l, _)| matches!(l, Load::Force { point: p, .. } if p == point));
+            if let Some(k) = at {
+                if let Load::Force { force: sum, .. } = &merged[k].0 {
+                    if oriented_from(m, force, n) && oriented_from(m, sum, n) {
+                        let total = m.vadd(sum, force);
+                        merged[k].0 = Load::Force { point: *point, force: total };
+                        continue;
+                    }
+                }
+            }
+        }
+        merged.push((load, culprit));
+    }
+    merged
+}
+
+/// What the constraints give the equations: the dependent coordinates'
+/// slots, `dg/dq_d` for Newton, `B` and (for the run-time reduction) `B' u`.
+struct Constrained {
+    dependent_coordinates: Vec<usize>,
+    configuration_jacobian: Vec<Vec<Id>>,
+    constraint_matrix: Vec<Vec<Id>>,
+    constraint_rates: Option<Vec<Id>>,
+}
+
+fn constraint_matrices(
+    m: &mut Mechanics,
+    configuration_residuals: &[Id],
+    velocity_residuals: &[Id],
+    qdot: &[Id],
+    numeric: bool,
+) -> Result<Constrained, Errors> {
+    // Each configuration constraint must involve a dependent coordinate, and
+    // each dependent coordinate some constraint.
+    for (i, &g) in configuration_residuals.iter().enumerate() {
+        if !m.dependent_coordinates.iter().any(|&q| m.arena.depends_on(g, q)) {
+            return Err(vec![(KaneError::ConstraintWithoutDependent { index: i }, Culprit::ConstraintBlock)]);
+        }
+    }
+    for &q in &m.dependent_coordinates.clone() {
+        if !configuration_residuals.iter().any(|&g| m.arena.depends_on(g, q)) {
+            let coordinate = m.arena.symbol_name(q).to_string();
+            return Err(vec![(KaneError::UndeterminedCoordinate { coordinate }, Culprit::ConstraintBlock)]);
+        }
+    }
+    let dependent_coordinates: Vec<usize> =
+        m.dependent_coordinates.iter().filter_map(|q| m.coordinates.iter().position(|c| c == q)).collect();
+    let mut configuration_jacobian = Vec::new();
+    for &g in configuration_residuals {
+        let mut row = Vec::new();
+        for &q in &m.dependent_coordinates.clone() {
+            let mut d = Derivation::wrt(&m.arena, q);
+            row.push(
+                d.apply(&mut m.arena, g).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        configuration_jacobian.push(row);
+    }
+    let mut constraint_matrix = Vec::new();
+    for &c in velocity_residuals {
+        let mut row = Vec::new();
+        for &u in &m.speeds.clone() {
+            let mut d = Derivation::wrt(&m.arena, u);
+            row.push(
+                d.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        constraint_matrix.push(row);
+    }
+    // The run-time reduction also needs `B' u` (B is `constraint_matrix`).
+    let constraint_rates = if numeric {
+        let mut kin =
+            Derivation::along(&m.arena, m.coordinates.iter().copied().zip(qdot.iter().copied()).collect::<Vec<_>>());
+        let mut rates = Vec::new();
+        for &c in velocity_residuals {
+            rates.push(
+                kin.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            );
+        }
+        Some(rates)
+    } else {
+        None
+    };
+    Ok(Constrained { dependent_coordinates, configuration_jacobian, constraint_matrix, constraint_rates })
+}
+
+/// The sums Kane's method collects: `f` and `M` over the speeds and the
+/// auxiliary speeds, and `F_r`, `F_r*` apart (for the symbolic library's
+/// `fr` and `frstar`) over the speeds.
+struct Sums {
+    forcing: Vec<Collector>,
+    active: Vec<Collector>,
+    inertial: Vec<Collector>,
+    mass: Vec<Vec<Collector>>,
+}
+
+impl Sums {
+    fn new(rows: usize, nu: usize) -> Sums {
+        let sums = |n: usize| (0..n).map(|_| Collector::default()).collect::<Vec<_>>();
+        Sums {
+            forcing: sums(rows),
+            active: sums(nu),
+            inertial: sums(nu),
+            mass: (0..rows).map(|_| sums(rows)).collect(),
+        }
+    }
+}
+
+/// The generalized active forces of the loads, `F_r = sum v_r . F`; an
+/// unknown force that does work in a speed of the motion is an error.
+fn add_active_forces(
+    m: &mut Mechanics,
+    ctx: &mut Ctx<'_>,
+    loads: &[(Load, Culprit)],
+    speeds: &[SymId],
+    sums: &mut Sums,
+    errors: &mut Errors,
+) {
+    let nu = speeds.len();
+    for (load, culprit) in loads {
+        let r = (|| -> Located<()> {
+            let (partials, v) = match load {
+                Load::Force { point, force } => (ctx.point(m, *point, culprit.clone())?.partials.clone(), force),
+                Load::Torque { frame, torque } => (ctx.frame(m, *frame, culprit.clone())?.0.partials.clone(), torque),
+            };
+            for (r, vr) in partials.iter().enumerate() {
+                if vr.is_zero() {
+                    continue;
+                }
+                let d = m.dot(v, vr).map_err(at(culprit.clone()))?;
+                if r < nu {
+                    if let Some(&f) = m.reactions.iter().find(|&&f| m.arena.depends_on(d, f)) {
+                        let reaction = m.arena.symbol_name(f).to_string();
+                        let speed = m.arena.symbol_name(speeds[r]).to_string();
+                        return Err((KaneError::ReactionDoesWork { reaction, speed }, culprit.clone()));
+                    }
+                }
+                let one = m.arena.one;
+                sums.forcing[r].add(&mut m.arena, one, d);
+                if r < nu {
+                    sums.active[r].add(&mut m.arena, one, d);
+                }
+            }
+            Ok(())
+        })();
+        if let Err(e) = r {
+            errors.push(e);
+        }
+    }
+}
+
+/// The bodies' generalized inertia forces: `M` and the rest of `F_r*`
+/// (their rows and columns span the auxiliary speeds too).
+fn add_inertia_forces(m: &mut Mechanics, ctx: &mut Ctx<'_>, lagrange: bool, sums: &mut Sums, errors: &mut Errors) {
+    let (rows, nu) = (sums.forcing.len(), sums.active.len());
+    for b in m.bodies.clone().iter().filter(|_| !lagrange) {
+        let culprit = Culprit::At(b.origin);
+        let r = (|| -> Located<()> {
+            let motion = ctx.point(m, b.point, culprit.clone())?;
+            let (partials, a0) = (motion.partials.clone(), motion.accel0.clone());
+            let minus_mass = m.arena.neg(b.mass);
+            for r in 0..rows {
+                if partials[r].is_zero() {
+                    continue;
+                }
+                let d = m.dot(&partials[r], &a0).map_err(at(culprit.clone()))?;
+                sums.forcing[r].add(&mut m.arena, minus_mass, d);
+                if r < nu {
+                    sums.inertial[r].add(&mut m.arena, minus_mass, d);
+                }
+                for s in r..rows {
+                    if partials[s].is_zero() {
+                        continue;
+                    }
+                    let d = m.dot(&partials[r], &partials[s]).map_err(at(culprit.clone()))?;
+                    sums.mass[r][s].add(&mut m.arena, b.mass, d);
+                }
+            }
+            if let BodyKind::Rigid { frame, inertia } = &b.kind {
+                let (motion, w) = ctx.frame(m, *frame, culprit.clone())?;
+                let (wp, alpha0) = (motion.partials.clone(), motion.accel0.clone());
+                let e = at(culprit.clone());
+                // I.alpha0 + w x (I.w)
+                let ia = m.ddot_vec(inertia, &alpha0).map_err(&e)?;
+                let iw = m.ddot_vec(inertia, w).map_err(&e)?;
+                let gyro = m.cross(w, &iw).map_err(&e)?;
+                let rest = m.vadd(&ia, &gyro);
+                let iwp: Vec<Vector> =
+                    wp.iter().map(|ws| m.ddot_vec(inertia, ws)).collect::<Result<_, _>>().map_err(&e)?;
+                for r in 0..rows {
+                    if wp[r].is_zero() {
+                        continue;
+                    }
+                    let d = m.dot(&wp[r], &rest).map_err(&e)?;
+                    let minus_one = m.arena.minus_one;
+                    sums.forcing[r].add(&mut m.arena, minus_one, d);
+                    if r < nu {
+                        sums.inertial[r].add(&mut m.arena, minus_one, d);
+                    }
+                    for s in r..rows {
+                        if wp[s].is_zero() {
+                            continue;
+                        }
+                        let d = m.dot(&wp[r], &iwp[s]).map_err(&e)?;
+                        let one = m.arena.one;
+                        sums.mass[r][s].add(&mut m.arena, one, d);
+                    }
+                }
+            }
+            Ok(())
+        })();
+        if let Err(e) = r {
+            errors.push(e);
+        }
+    }
 }
