@@ -24,7 +24,7 @@
 //! forms for the next one. Any other term is [`IntegrateError::NoRule`]:
 //! the caller falls back on quadrature, never on a guess.
 
-use crate::sym::{Arena, Derivation, Func, FxMap, Id, MathError, Node, Number, Substitution, SymId};
+use crate::sym::{expand, Arena, Derivation, Func, FxMap, Id, MathError, Node, Number, Substitution, SymId};
 use std::fmt;
 
 /// Why there is no exact integral.
@@ -79,10 +79,6 @@ pub fn definite(a: &mut Arena, f: Id, x: SymId, lo: Id, hi: Id) -> Result<Id, In
         parts.push(a.scale(v, k));
     }
     Ok(a.add_all(parts))
-}
-
-fn expand(a: &mut Arena, f: Id) -> Id {
-    crate::session::expand_id(a, f, &mut FxMap::default())
 }
 
 /// `constant + sum(k t)`.

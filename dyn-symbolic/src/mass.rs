@@ -38,10 +38,10 @@
 //! sample (a left-handed order of the coordinates) is negated.
 
 use crate::session::{
-    definite_integral, inertia_of_point_mass, integrate, simplify, simplify_id, symbol_ids, with, Definite, Dyadic,
-    Error, Expr, Method, Point, ReferenceFrame, Vector,
+    definite_integral, inertia_of_point_mass, integrate, simplify, symbol_ids, with, Definite, Dyadic, Error, Expr,
+    Method, Point, ReferenceFrame, Vector,
 };
-use crate::sym::{Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
+use crate::sym::{self, Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
 
 /// What a [`Distribution`]'s coordinates span.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -327,7 +327,7 @@ impl Shape {
         let mut partials = Vec::new();
         for &(s, _, _) in &self.limits {
             let mut d = Derivation::wrt(a, s);
-            let p = [0, 1, 2].map(|k| d.apply(a, self.position[k]).map(|x| simplify_id(a, x)));
+            let p = [0, 1, 2].map(|k| d.apply(a, self.position[k]).map(|x| sym::simplify(a, x)));
             let p = [p[0].clone()?, p[1].clone()?, p[2].clone()?];
             if p.iter().all(|&c| a.is_zero(c)) {
                 return Err(Error::Distribution(format!(
@@ -348,7 +348,7 @@ impl Shape {
         let norm_squared = |a: &mut Arena, u: [Id; 3]| -> Id {
             let sq = u.map(|x| a.mul(x, x));
             let s = a.add_all(sq);
-            simplify_id(a, s)
+            sym::simplify(a, s)
         };
         let element = match self.extent {
             Extent::Curve => {
@@ -364,7 +364,7 @@ impl Shape {
                 let n = cross(a, partials[1], partials[2]);
                 let terms = [0, 1, 2].map(|k| a.mul(partials[0][k], n[k]));
                 let det = a.add_all(terms);
-                simplify_id(a, det)
+                sym::simplify(a, det)
             }
         };
         self.oriented(a, element, density, values)
@@ -471,7 +471,7 @@ impl Shape {
         for &(s, lo, hi) in &self.limits {
             g = crate::integrate::definite(a, g, s, lo, hi)?;
         }
-        let g = simplify_id(a, g);
+        let g = sym::simplify(a, g);
         outside.push(g);
         Ok(a.mul_all(outside))
     }
@@ -486,7 +486,7 @@ impl Shape {
             let f = a.mul(weight, self.position[k]);
             let first = self.integral(a, f)?;
             let c = a.mul(first, inv);
-            let c = simplify_id(a, c);
+            let c = sym::simplify(a, c);
             center[k] = cancel(a, c);
         }
         let mut second = [[a.zero; 3]; 3];
@@ -516,7 +516,7 @@ fn central_from_ids(a: &mut Arena, mass: Id, center: [Id; 3], second: [[Id; 3]; 
     for i in 0..3 {
         for j in 0..3 {
             let e = if i == j { a.sub(trace, m[i][i]) } else { a.neg(m[i][j]) };
-            let e = simplify_id(a, e);
+            let e = sym::simplify(a, e);
             out[i][j] = cancel(a, e);
         }
     }
@@ -595,7 +595,7 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
             }
         }
         let inside = a.mul_all(divide.into_iter().chain([body, kk]));
-        let inside = crate::session::expand_id(a, inside, &mut crate::sym::FxMap::default());
+        let inside = sym::expand(a, inside);
         let inside = reduce_sines(a, inside)?;
         let r = a.sqrt(inside)?;
         outside.push(r);
@@ -608,7 +608,7 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
 /// (r2^2 - r1^2)` is `r2^2 + r1^2`. Long division in a symbol of `D` whose
 /// leading coefficient in it is a single term; anything else stays.
 pub(crate) fn cancel(a: &mut Arena, id: Id) -> Id {
-    let e = crate::session::expand_id(a, id, &mut Default::default());
+    let e = sym::expand(a, id);
     let Node::Add(constant, terms) = a.node(e).clone() else { return e };
     let divisor = terms.iter().find_map(|&(t, _)| match a.node(t) {
         Node::Mul(fs) => {
@@ -634,7 +634,7 @@ pub(crate) fn cancel(a: &mut Arena, id: Id) -> Id {
         if let Some(q) = divide(a, numerator, d, v) {
             rest.push(q);
             let sum = a.add_all(rest);
-            return crate::session::expand_id(a, sum, &mut Default::default());
+            return sym::expand(a, sum);
         }
     }
     e
@@ -653,16 +653,16 @@ fn divide(a: &mut Arena, n: Id, d: Id, v: SymId) -> Option<Id> {
     let mut quotient = Vec::new();
     for k in (0..=num.len() - den.len()).rev() {
         let c = a.mul(num[k + den.len() - 1], inv);
-        let c = crate::session::expand_id(a, c, &mut Default::default());
+        let c = sym::expand(a, c);
         for (j, &dj) in den.iter().enumerate() {
             let t = a.mul(c, dj);
             let diff = a.sub(num[k + j], t);
-            num[k + j] = crate::session::expand_id(a, diff, &mut Default::default());
+            num[k + j] = sym::expand(a, diff);
         }
         let p = a.powi(vs, k as i64).ok()?;
         quotient.push(a.mul(c, p));
     }
-    if num.iter().all(|&r| simplify_id(a, r) == a.zero) {
+    if num.iter().all(|&r| sym::simplify(a, r) == a.zero) {
         Some(a.add_all(quotient))
     } else {
         None
@@ -709,7 +709,7 @@ fn reduce_sines(a: &mut Arena, id: Id) -> Result<Id, MathError> {
         Ok(out)
     }
     let r = walk(a, id, &mut Default::default())?;
-    Ok(crate::session::expand_id(a, r, &mut Default::default()))
+    Ok(sym::expand(a, r))
 }
 
 /// `(s, r)` with `n = s² r` and `r` free of squares (`n` small enough to
@@ -1065,7 +1065,7 @@ fn monomials_of(c: &[[Expr; 3]; 3]) -> Vec<Expr> {
         let a = &mut m.arena;
         let mut out: Vec<crate::sym::Id> = Vec::new();
         for e in c.iter().flatten() {
-            let e = crate::session::expand_id(a, e.0, &mut crate::sym::FxMap::default());
+            let e = sym::expand(a, e.0);
             let terms: Vec<crate::sym::Id> = match a.node(e) {
                 Node::Add(_, t) => t.iter().map(|x| x.0).collect(),
                 Node::Num(_) => Vec::new(),

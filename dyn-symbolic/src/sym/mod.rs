@@ -1,6 +1,6 @@
 //! The symbolic engine: a hash-consed expression DAG with exact rationals,
-//! differentiation, substitution, evaluation and printing. Knows nothing of
-//! syn, quote or mechanics.
+//! differentiation, substitution, evaluation, simplification and printing.
+//! Knows nothing of syn, quote or mechanics.
 
 mod collect;
 mod diff;
@@ -10,6 +10,7 @@ mod fxhash;
 mod number;
 mod optimize;
 mod print;
+mod simplify;
 mod symset;
 
 pub use collect::Collector;
@@ -19,6 +20,7 @@ pub use format::{latex_name, Symbol};
 pub use fxhash::FxMap;
 pub use number::Number;
 pub use optimize::optimize;
+pub use simplify::{expand, simplify, trigsimp};
 pub use symset::SymSet;
 
 #[cfg(test)]
