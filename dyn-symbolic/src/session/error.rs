@@ -1,0 +1,127 @@
+//! The session's [`Error`]: what went wrong, in the domain's words.
+
+use crate::mech::MechError;
+use crate::sym::MathError;
+use std::fmt;
+
+/// What went wrong, in the domain's words.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// Frames not connected, a point without a velocity, ...
+    Mechanics(MechError),
+    Math(MathError),
+    /// `solve_linear`: an equation is not linear in the unknowns.
+    NotLinear {
+        equation: usize,
+        unknown: String,
+    },
+    /// `solve_linear`: an unknown that is not a symbol.
+    NotASymbol {
+        unknown: usize,
+    },
+    /// `solve_linear`: the system does not determine this unknown.
+    Singular {
+        unknown: String,
+    },
+    /// `solve_linear`: as many equations as unknowns are needed.
+    Count {
+        equations: usize,
+        unknowns: usize,
+    },
+    /// `evalf`: a symbol without a value.
+    Unbound {
+        symbol: String,
+    },
+    /// `solve_linear`: an equation left out of an overdetermined system does
+    /// not hold with the solution of the others.
+    Inconsistent {
+        equation: usize,
+    },
+    /// `KanesMethod`: the model cannot be solved (its first error).
+    Kane(String),
+    /// `KanesMethod`: asked for its equations before `kanes_equations`.
+    NotFormed,
+    /// A run-time model (`rudy::RuntimeModel`): more states, or speeds plus
+    /// velocity constraints, or specifieds, than its capacity.
+    Capacity {
+        states: usize,
+        constraints: usize,
+        capacity: usize,
+    },
+    /// `Matrix`: sizes that do not fit the operation.
+    Shape(String),
+    /// `KanesMethod`: a symbol given twice among the coordinates and speeds.
+    Repeated {
+        symbol: String,
+    },
+    /// `KanesMethod`: a coordinate or speed that is not a function of time
+    /// (`dynamicsymbols`).
+    NotDynamic {
+        symbol: String,
+    },
+    /// A compiled model: a value given for a symbol that is not one of its
+    /// states, constants or specifieds.
+    NotInModel {
+        symbol: String,
+    },
+    /// `integrate_numeric`: the quadrature gives no number.
+    Quadrature(crate::quadrature::QuadratureError),
+    /// `integrate`: no closed form (or a pole the bounds may hold).
+    Integrate(crate::integrate::IntegrateError),
+    /// A mass distribution that is not one: a negative density, a
+    /// parametrization whose Jacobian vanishes, ...
+    Distribution(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Mechanics(e) => write!(f, "{e}"),
+            Error::Math(_) => write!(f, "division by zero"),
+            Error::NotLinear { equation, unknown } => write!(f, "equation {equation} is not linear in `{unknown}`"),
+            Error::NotASymbol { unknown } => write!(f, "unknown {unknown} is not a symbol"),
+            Error::Singular { unknown } => write!(f, "the equations do not determine `{unknown}`"),
+            Error::Count { equations, unknowns } => {
+                write!(f, "{equations} equations for {unknowns} unknowns: solve_linear needs as many of each")
+            }
+            Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
+            Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
+            Error::Kane(e) => write!(f, "{e}"),
+            Error::NotFormed => write!(f, "the equations of motion are not formed yet: call `kanes_equations` first"),
+            Error::Capacity { states, constraints, capacity } => write!(
+                f,
+                "{states} states and {constraints} velocity constraints do not fit a run-time model of capacity {capacity}: give a larger one, `RuntimeModel::<{}>`",
+                (states + constraints).next_power_of_two().max(2 * capacity)
+            ),
+            Error::Shape(m) => write!(f, "{m}"),
+            Error::NotDynamic { symbol } => {
+                write!(f, "`{symbol}` is not a function of time: coordinates and speeds come from `dynamicsymbols`")
+            }
+            Error::Repeated { symbol } => write!(f, "`{symbol}` is given twice among the coordinates and speeds"),
+            Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
+            Error::Quadrature(e) => write!(f, "{e}"),
+            Error::Integrate(e) => write!(f, "{e}"),
+            Error::Distribution(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<MechError> for Error {
+    fn from(e: MechError) -> Error {
+        Error::Mechanics(e)
+    }
+}
+
+impl From<crate::integrate::IntegrateError> for Error {
+    fn from(e: crate::integrate::IntegrateError) -> Error {
+        Error::Integrate(e)
+    }
+}
+
+impl From<MathError> for Error {
+    fn from(e: MathError) -> Error {
+        Error::Math(e)
+    }
+}
