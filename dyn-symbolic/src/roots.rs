@@ -82,7 +82,7 @@ fn numeric(f: &Expr, x: Expr, lo: f64, hi: f64, values: &[(Expr, f64)]) -> Resul
             return Err(Error::Unbound { symbol: s.to_sympy() });
         }
     }
-    let mut g = lambdify(&[*f], &arguments)?;
+    let mut g = lambdify(&arguments, &[*f])?;
     let mut input: Vec<f64> = std::iter::once(0.0).chain(values.iter().map(|v| v.1)).collect();
     let mut at = |t: f64| {
         input[0] = t;

@@ -233,7 +233,7 @@ fn program(rng: &mut Rng, steps: usize) {
             18 => {
                 let exprs: Vec<Expr> = (0..rng.below(4)).map(|_| pool.expr(rng)).collect();
                 let arguments: Vec<Expr> = (0..rng.below(4)).map(|_| pool.expr(rng)).collect();
-                if let Ok(mut f) = lambdify(&exprs, &arguments) {
+                if let Ok(mut f) = lambdify(&arguments, &exprs) {
                     let values: Vec<f64> = (0..arguments.len()).map(|_| rng.value()).collect();
                     let mut out = vec![0.0; exprs.len()];
                     let _ = f.eval(&values, &mut out);

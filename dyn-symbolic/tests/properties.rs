@@ -79,7 +79,7 @@ fn random_expressions_keep_their_values() {
         }
 
         // lambdify agrees with evalf.
-        let mut m = expr_lambdify(&[e], &vars);
+        let mut m = expr_lambdify(&vars, &[e]);
         let mut out = [0.0];
         m.eval(&point, &mut out).unwrap();
         assert!(close(out[0], value, 1e-12), "case {case}: lambdify {e}");
@@ -87,8 +87,8 @@ fn random_expressions_keep_their_values() {
 }
 
 /// `lambdify` over the session's workspace.
-fn expr_lambdify(exprs: &[Expr], vars: &[Expr]) -> dyn_symbolic::lambdify::Lambdified {
-    dyn_symbolic::session::lambdify(exprs, vars).unwrap()
+fn expr_lambdify(vars: &[Expr], exprs: &[Expr]) -> dyn_symbolic::lambdify::Lambdified {
+    dyn_symbolic::session::lambdify(vars, exprs).unwrap()
 }
 
 /// What can fail is an error or a value, never a panic: divisions by an
@@ -111,9 +111,9 @@ fn bad_input_is_an_error_not_a_panic() {
     let p = Point::new("P");
     assert!(p.vel(&a).is_err());
     assert!(p.pos_from(&Point::new("Q")).is_err());
-    let mut f = lambdify(&[x / (x - x + 1)], &[x]).unwrap();
+    let mut f = lambdify(&[x], &[x / (x - x + 1)]).unwrap();
     assert!(f.eval(&[1.0, 2.0], &mut [0.0]).is_err());
-    assert!(lambdify(&[x], &[x + 1]).is_err());
+    assert!(lambdify(&[x + 1], &[x]).is_err());
     assert!(solve_linear(&[x * x], &[x]).is_err());
     let kd = [x.dt()];
     assert!(KanesMethod::new(&a, &[x], &[x + 1], &kd).is_err());

@@ -40,7 +40,7 @@ fn the_bicycle_at_run_time_is_sympys() {
     let full = kane.mass_matrix_full().unwrap();
     let mut exprs: Vec<Expr> = full.iter().flatten().copied().collect();
     exprs.extend(kane.forcing_full().unwrap());
-    let mut f = lambdify(&exprs, &arguments).unwrap();
+    let mut f = lambdify(&arguments, &exprs).unwrap();
     let n = states.len();
     let mut worst = 0.0f64;
     for point in reference["points"].as_array().unwrap() {
@@ -92,7 +92,7 @@ fn the_bicycles_fr_and_frstar_are_sympys() {
     arguments.extend(bike.constants.iter().map(|c| c.1));
     arguments.extend(bike.specifieds);
     let exprs: Vec<Expr> = fr.iter().chain(&frstar).copied().collect();
-    let mut f = lambdify(&exprs, &arguments).unwrap();
+    let mut f = lambdify(&arguments, &exprs).unwrap();
     for (point, expected) in pydy["points"].as_array().unwrap().iter().zip(sympy["points"].as_array().unwrap()) {
         let mut x: Vec<f64> = expected["speed_rates"].as_array().unwrap().iter().map(num).collect();
         for key in ["state", "constants", "specifieds"] {

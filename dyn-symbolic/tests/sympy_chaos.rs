@@ -215,7 +215,7 @@ fn the_chaos_pendulum_in_sympys_words_is_sympys() {
     exprs.extend(c.bo.a2pt_theory(&c.no, n, &c.a).unwrap().to_matrix(n).unwrap());
     let (omega, alpha) = (c.symbols[2], c.symbols[3]);
     let args: Vec<Expr> = c.symbols.iter().copied().chain([omega.dt(), alpha.dt()]).collect();
-    let mut f = lambdify(&exprs, &args).unwrap();
+    let mut f = lambdify(&args, &exprs).unwrap();
     let mut out = vec![0.0; exprs.len()];
     for (k, sample) in reference()["samples"].as_array().unwrap().iter().enumerate() {
         let mut x: Vec<f64> = NAMES.iter().map(|name| num(&sample["values"][*name])).collect();

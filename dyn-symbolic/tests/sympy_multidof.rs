@@ -95,7 +95,7 @@ fn multidof_at_run_time_is_pydys() {
     let mut exprs: Vec<Expr> = kane.kindiffdict().unwrap().into_iter().map(|(_, v)| v).collect();
     exprs.extend(kane.mass_matrix().unwrap().iter().flatten());
     exprs.extend(kane.forcing().unwrap());
-    let mut ev = lambdify(&exprs, &args).unwrap();
+    let mut ev = lambdify(&args, &exprs).unwrap();
     let mut out = vec![0.0; exprs.len()];
     let points = reference["points"].as_array().unwrap();
     assert_eq!(points.len(), 5);

@@ -23,9 +23,9 @@ pub fn integrate_numeric(
     let mut arguments: Vec<Expr> = limits.iter().map(|l| l.0).collect();
     arguments.extend(values.iter().map(|v| v.0));
     let fixed: Vec<f64> = values.iter().map(|v| v.1).collect();
-    let mut f = lambdify(&[*integrand], &arguments)?;
+    let mut f = lambdify(&arguments, &[*integrand])?;
     let bounds: Vec<RefCell<crate::lambdify::Lambdified>> =
-        limits.iter().map(|l| lambdify(&[l.1, l.2], &arguments).map(RefCell::new)).collect::<Result<_, _>>()?;
+        limits.iter().map(|l| lambdify(&arguments, &[l.1, l.2]).map(RefCell::new)).collect::<Result<_, _>>()?;
     // Every evaluator takes all arguments; variables not yet bound are 0
     // (a bound that used one would be an error of the limits' order).
     let args = |point: &[f64], from: usize| -> Vec<f64> {
