@@ -23,8 +23,29 @@ pub fn inertia_of_point_mass(mass: Expr, r: &Vector, frame: &ReferenceFrame) -> 
 /// central inertia.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Body {
-    Particle { name: String, point: Point, mass: Expr },
-    RigidBody { name: String, point: Point, frame: ReferenceFrame, mass: Expr, inertia: Dyadic },
+    /// A point mass (SymPy's `Particle(name, point, mass)`).
+    Particle {
+        /// The name the equations' errors use.
+        name: String,
+        /// Where the mass is.
+        point: Point,
+        /// Its mass.
+        mass: Expr,
+    },
+    /// A rigid body (SymPy's `RigidBody(name, masscenter, frame, mass,
+    /// (inertia, masscenter))`).
+    RigidBody {
+        /// The name the equations' errors use.
+        name: String,
+        /// The mass center.
+        point: Point,
+        /// The frame fixed in the body.
+        frame: ReferenceFrame,
+        /// Its mass.
+        mass: Expr,
+        /// The central inertia (about the mass center).
+        inertia: Dyadic,
+    },
 }
 
 impl Body {
@@ -83,6 +104,8 @@ impl Body {
 /// A load: a force at a point, or a torque on a frame.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Load {
+    /// A force applied at a point (SymPy's `(point, force)`).
     Force(Point, Vector),
+    /// A torque acting on the frame of a body (SymPy's `(frame, torque)`).
     Torque(ReferenceFrame, Vector),
 }

@@ -116,7 +116,9 @@ pub enum Method {
 /// A definite integral's value and how it was found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Definite {
+    /// The integral's number.
     pub value: f64,
+    /// The closed form, or the quadrature with its error estimate.
     pub method: Method,
 }
 

@@ -9,32 +9,44 @@ use std::fmt;
 pub enum Error {
     /// Frames not connected, a point without a velocity, ...
     Mechanics(MechError),
+    /// A division by an exact zero.
     Math(MathError),
     /// `solve_linear`: an equation is not linear in the unknowns.
     NotLinear {
+        /// The equation's index.
         equation: usize,
+        /// The unknown it is not linear in.
         unknown: String,
     },
-    /// `solve_linear`: an unknown that is not a symbol.
+    /// `solve_linear`, `lambdify`, `KanesMethod`, `integrate`: an unknown
+    /// (argument, coordinate, variable) that is not a symbol.
     NotASymbol {
+        /// Its index among them.
         unknown: usize,
     },
     /// `solve_linear`: the system does not determine this unknown.
     Singular {
+        /// The unknown's name.
         unknown: String,
     },
-    /// `solve_linear`: as many equations as unknowns are needed.
+    /// `solve_linear`: as many equations as unknowns are needed (or, for
+    /// `KanesMethod`, as many constraints as dependent quantities).
     Count {
+        /// How many equations were given.
         equations: usize,
+        /// How many unknowns.
         unknowns: usize,
     },
-    /// `evalf`: a symbol without a value.
+    /// `evalf`, `lambdify`, `parse`: a symbol without a value (or not among
+    /// the arguments).
     Unbound {
+        /// The symbol's name.
         symbol: String,
     },
     /// `solve_linear`: an equation left out of an overdetermined system does
     /// not hold with the solution of the others.
     Inconsistent {
+        /// The equation's index.
         equation: usize,
     },
     /// `KanesMethod`: the model cannot be solved (its first error).
@@ -44,24 +56,30 @@ pub enum Error {
     /// A run-time model (`rudy::RuntimeModel`): more states, or speeds plus
     /// velocity constraints, or specifieds, than its capacity.
     Capacity {
+        /// The model's states.
         states: usize,
+        /// Its velocity constraints.
         constraints: usize,
+        /// The run-time model's capacity.
         capacity: usize,
     },
     /// `Matrix`: sizes that do not fit the operation.
     Shape(String),
     /// `KanesMethod`: a symbol given twice among the coordinates and speeds.
     Repeated {
+        /// The symbol's name.
         symbol: String,
     },
     /// `KanesMethod`: a coordinate or speed that is not a function of time
     /// (`dynamicsymbols`).
     NotDynamic {
+        /// The symbol's name.
         symbol: String,
     },
     /// A compiled model: a value given for a symbol that is not one of its
     /// states, constants or specifieds.
     NotInModel {
+        /// The symbol's name.
         symbol: String,
     },
     /// `integrate_numeric`: the quadrature gives no number.

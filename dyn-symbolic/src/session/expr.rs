@@ -118,24 +118,31 @@ impl Expr {
         with(|m| Expr(m.arena.call(f, self.0).unwrap_or(self.0)))
     }
 
+    /// `sin(self)`.
     pub fn sin(self) -> Expr {
         self.call(Func::Sin)
     }
+    /// `cos(self)`.
     pub fn cos(self) -> Expr {
         self.call(Func::Cos)
     }
+    /// `tan(self)`.
     pub fn tan(self) -> Expr {
         self.call(Func::Tan)
     }
+    /// `asin(self)`, the inverse sine.
     pub fn asin(self) -> Expr {
         self.call(Func::Asin)
     }
+    /// `acos(self)`, the inverse cosine.
     pub fn acos(self) -> Expr {
         self.call(Func::Acos)
     }
+    /// `atan(self)`, the inverse tangent.
     pub fn atan(self) -> Expr {
         self.call(Func::Atan)
     }
+    /// `e^self`.
     pub fn exp(self) -> Expr {
         self.call(Func::Exp)
     }

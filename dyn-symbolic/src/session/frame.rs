@@ -10,6 +10,7 @@ use crate::mech::{FrameId, MechError, Orientation, PointId};
 pub struct ReferenceFrame(pub FrameId);
 
 impl ReferenceFrame {
+    /// A new frame named `name`, not yet oriented in any other.
     pub fn new(name: &str) -> ReferenceFrame {
         with(|m| ReferenceFrame(m.new_frame(name)))
     }
@@ -17,12 +18,15 @@ impl ReferenceFrame {
     fn unit(self, axis: usize) -> Vector {
         with(|m| Vector(m.basis(self.0, axis)))
     }
+    /// The first basis vector (SymPy's `N.x`).
     pub fn x(&self) -> Vector {
         self.unit(0)
     }
+    /// The second basis vector.
     pub fn y(&self) -> Vector {
         self.unit(1)
     }
+    /// The third basis vector.
     pub fn z(&self) -> Vector {
         self.unit(2)
     }
@@ -141,10 +145,12 @@ impl ReferenceFrame {
 pub struct Point(pub PointId);
 
 impl Point {
+    /// A new point named `name`, located from no other yet.
     pub fn new(name: &str) -> Point {
         with(|m| Point(m.new_point(name)))
     }
 
+    /// A new point at `r` from this one.
     pub fn locatenew(&self, name: &str, r: Vector) -> Point {
         with(|m| Point(m.locatenew(name, self.0, r.0)))
     }
@@ -155,6 +161,8 @@ impl Point {
         with(|m| m.set_pos(self.0, other.0, r.0))
     }
 
+    /// The position of this point from `other` (an error if no chain of
+    /// positions joins them).
     pub fn pos_from(&self, other: &Point) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.pos_from(self.0, other.0)?)))
     }
@@ -165,6 +173,9 @@ impl Point {
         Ok(())
     }
 
+    /// The velocity in `frame`: the one set, or else, as SymPy's `vel`,
+    /// `v_Q + d/dt(r_P/Q)` from the nearest point `Q` (along positions)
+    /// whose velocity there is set (an error if there is none).
     pub fn vel(&self, frame: &ReferenceFrame) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.vel(self.0, frame.0)?)))
     }

@@ -46,7 +46,7 @@ struct Formed {
 }
 
 impl KanesMethod {
-    /// `q_ind` and `u_ind` must be functions of time ([`dynamicsymbols`]);
+    /// `q_ind` and `u_ind` must be functions of time ([`dynamicsymbols`](super::dynamicsymbols));
     /// `kd_eqs` are expressions equal to zero, one per coordinate (dependent
     /// ones included).
     pub fn new(frame: &ReferenceFrame, q_ind: &[Expr], u_ind: &[Expr], kd_eqs: &[Expr]) -> Result<KanesMethod, Error> {
@@ -130,7 +130,7 @@ impl KanesMethod {
 
     /// SymPy's `auxiliary_eqs`: one per auxiliary speed, in the states, the
     /// speeds' rates `u'` and the loads (an unknown force appears linearly:
-    /// [`solve_linear`] gives it).
+    /// [`solve_linear`](super::solve_linear) gives it).
     pub fn auxiliary_eqs(&self) -> Result<&[Expr], Error> {
         Ok(&self.formed()?.auxiliary)
     }
@@ -218,19 +218,8 @@ impl KanesMethod {
         let rates: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
         let inertia = |r: usize| (0..nu).fold(Expr::from(0), |acc, s| acc + mass_all[r][s] * rates[s]);
         let (fr_all, frstar_all): (Vec<Expr>, Vec<Expr>) = if engine.kinematics_only {
-            // No bodies: no inertia, and Kane's equations are Fr = 0, Fr
-            // from the loads and the partial velocities (velocities in the
-            // workspace have q' replaced by now).
-            let mut fr_all = vec![Expr::from(0); nu];
-            for load in loads {
-                let (v, f) = match load {
-                    Load::Force(p, f) => (p.vel(&self.frame)?, f),
-                    Load::Torque(b, t) => (b.ang_vel_in(&self.frame)?, t),
-                };
-                for (r, &u) in self.speeds.iter().enumerate() {
-                    fr_all[r] = fr_all[r] + f.dot(&v.diff(u, &self.frame)?)?;
-                }
-            }
+            // No bodies: no inertia, and Kane's equations are Fr = 0.
+            let fr_all = self.active_forces_of(loads)?;
             mass_all = vec![vec![Expr::from(0); nu]; nu];
             forcing_all = fr_all.clone();
             (fr_all, vec![Expr::from(0); nu])
@@ -243,24 +232,13 @@ impl KanesMethod {
         // A = -B_d^-1 B_i, column by column, and likewise the auxiliary
         // speeds' columns where the velocity constraints involve them.
         let b = engine.constraint_matrix.clone();
-        let columns_of = |b: &[Vec<Id>], count: usize| -> Result<Vec<Vec<Expr>>, Error> {
-            with(|m| {
-                let bd: Vec<Vec<Id>> = engine.constraint_matrix.iter().map(|row| row[ni..].to_vec()).collect();
-                let mut columns = Vec::new();
-                for j in 0..count {
-                    let rhs: Vec<Id> = b.iter().map(|row| m.arena.neg(row[j])).collect();
-                    columns.push(solve_blocks(&mut m.arena, &bd, &rhs).map_err(|e| match e {
-                        SolveError::NoPivot(k) => Error::Singular { unknown: self.speeds[ni + k].to_string() },
-                        SolveError::Math(e) => Error::Math(e),
-                    })?);
-                }
-                // a[d][j]
-                Ok((0..nu - ni).map(|d| (0..count).map(|j| Expr(columns[j][d])).collect()).collect())
-            })
-        };
-        let a = columns_of(&b, ni)?;
+        let a = self.dependent_columns(&engine.constraint_matrix, &b, ni)?;
         let b_aux = &engine.auxiliary_constraints;
-        let a_aux = if b_aux.is_empty() { Vec::new() } else { columns_of(b_aux, self.auxiliary.len())? };
+        let a_aux = if b_aux.is_empty() {
+            Vec::new()
+        } else {
+            self.dependent_columns(&engine.constraint_matrix, b_aux, self.auxiliary.len())?
+        };
         // SymPy's auxiliary equations: the auxiliary rows plus the dependent
         // rows' share through the constraints.
         let mut auxiliary = ex(&engine.auxiliary);
@@ -287,6 +265,42 @@ impl KanesMethod {
             forcing.push(-Expr(*rate));
         }
         Ok(Formed { fr, frstar, mass_matrix, forcing, kindiff: ex(&engine.qdot), auxiliary, engine })
+    }
+
+    /// Kane's `Fr` of `loads` alone, one per speed, from the partial
+    /// velocities (the workspace's velocities have `q'` replaced by now).
+    fn active_forces_of(&self, loads: &[Load]) -> Result<Vec<Expr>, Error> {
+        let mut fr = vec![Expr::from(0); self.speeds.len()];
+        for load in loads {
+            let (v, f) = match load {
+                Load::Force(p, f) => (p.vel(&self.frame)?, f),
+                Load::Torque(b, t) => (b.ang_vel_in(&self.frame)?, t),
+            };
+            for (r, &u) in self.speeds.iter().enumerate() {
+                fr[r] = fr[r] + f.dot(&v.diff(u, &self.frame)?)?;
+            }
+        }
+        Ok(fr)
+    }
+
+    /// `-B_d^-1 b`, `b`'s first `count` columns solved for the dependent
+    /// speeds (`B_d` the dependent columns of the velocity constraints
+    /// `constraints`), as `a[d][j]`.
+    fn dependent_columns(&self, constraints: &[Vec<Id>], b: &[Vec<Id>], count: usize) -> Result<Vec<Vec<Expr>>, Error> {
+        let nu = self.speeds.len();
+        let ni = nu - self.dependent_speeds;
+        with(|m| {
+            let bd: Vec<Vec<Id>> = constraints.iter().map(|row| row[ni..].to_vec()).collect();
+            let mut columns = Vec::new();
+            for j in 0..count {
+                let rhs: Vec<Id> = b.iter().map(|row| m.arena.neg(row[j])).collect();
+                columns.push(solve_blocks(&mut m.arena, &bd, &rhs).map_err(|e| match e {
+                    SolveError::NoPivot(k) => Error::Singular { unknown: self.speeds[ni + k].to_string() },
+                    SolveError::Math(e) => Error::Math(e),
+                })?);
+            }
+            Ok((0..nu - ni).map(|d| (0..count).map(|j| Expr(columns[j][d])).collect()).collect())
+        })
     }
 
     fn formed(&self) -> Result<&Formed, Error> {

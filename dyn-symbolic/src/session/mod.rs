@@ -36,6 +36,8 @@
 //! (`calculus.rs`); [`lambdify`] (`lambdify.rs`); [`Error`] (`error.rs`).
 //! This file holds the workspace they share.
 
+#![warn(missing_docs)]
+
 mod algebra;
 mod body;
 mod calculus;

@@ -2,8 +2,8 @@
 //! matrix per frame, as an inertia), with their operators and printing.
 
 use super::{integrate, simplify, substitution, with, Error, Expr, ReferenceFrame};
-use crate::mech::{FrameId, MechError};
-use crate::sym::Node;
+use crate::mech::{FrameId, MechError, Mechanics};
+use crate::sym::{Id, Node};
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -12,14 +12,17 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 pub struct Vector(pub crate::mech::Vector);
 
 impl Vector {
+    /// The zero vector (in no frame).
     pub fn zero() -> Vector {
         Vector(crate::mech::Vector::zero())
     }
 
+    /// The scalar product (an error if the frames are not connected).
     pub fn dot(&self, other: &Vector) -> Result<Expr, Error> {
         with(|m| Ok(Expr(m.dot(&self.0, &other.0)?)))
     }
 
+    /// The vector product (an error if the frames are not connected).
     pub fn cross(&self, other: &Vector) -> Result<Vector, Error> {
         with(|m| Ok(Vector(m.cross(&self.0, &other.0)?)))
     }
@@ -34,6 +37,7 @@ impl Vector {
         with(|m| Ok(m.components_in(&self.0, frame.0)?.map(Expr)))
     }
 
+    /// The length, `sqrt(v . v)`.
     pub fn magnitude(&self) -> Result<Expr, Error> {
         with(|m| Ok(Expr(m.magnitude(&self.0)?)))
     }
@@ -109,41 +113,22 @@ impl Vector {
     }
 }
 
+/// SymPy's vector printing: `c*N.x` terms, frame by frame, axes in order.
 impl fmt::Display for Vector {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let text = with(|m| {
+        let parts = with(|m| {
             let mut parts = Vec::new();
             for (frame, c) in &self.0.terms {
+                let name = m.frame_name(*frame).to_string();
                 for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-                    if m.arena.is_zero(c[k]) {
-                        continue;
+                    if !m.arena.is_zero(c[k]) {
+                        parts.push(scaled(m, c[k], &format!("{name}.{axis}")));
                     }
-                    let name = m.frame_name(*frame).to_string();
-                    let e = m.arena.print(c[k]);
-                    let sum = matches!(m.arena.node(c[k]), Node::Add(c0, terms) if terms.len() > 1 || !c0.is_zero());
-                    parts.push(match (e.as_str(), sum) {
-                        ("1", _) => format!("{name}.{axis}"),
-                        ("-1", _) => format!("-{name}.{axis}"),
-                        (_, true) => format!("({e})*{name}.{axis}"),
-                        (_, false) => format!("{e}*{name}.{axis}"),
-                    });
                 }
             }
-            let mut out = String::new();
-            for (i, part) in parts.iter().enumerate() {
-                match (i, part.strip_prefix('-')) {
-                    (0, _) => out.push_str(part),
-                    (_, Some(rest)) => out.push_str(&format!(" - {rest}")),
-                    (_, None) => out.push_str(&format!(" + {part}")),
-                }
-            }
-            if out.is_empty() {
-                "0".to_string()
-            } else {
-                out
-            }
+            parts
         });
-        f.write_str(&text)
+        f.write_str(&join_terms(&parts))
     }
 }
 
@@ -208,6 +193,7 @@ impl Neg for Vector {
 pub struct Dyadic(pub crate::mech::Dyadic);
 
 impl Dyadic {
+    /// The zero dyadic.
     pub fn zero() -> Dyadic {
         Dyadic(crate::mech::Dyadic { terms: Vec::new() })
     }
@@ -319,40 +305,49 @@ impl Neg for Dyadic {
 /// SymPy's dyadic printing: `c*(N.x|N.y)` terms, rows in order.
 impl fmt::Display for Dyadic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let text = with(|m| {
+        let parts = with(|m| {
             let mut parts = Vec::new();
             for (frame, c) in &self.0.terms {
                 let name = m.frame_name(*frame).to_string();
                 for (i, a) in ["x", "y", "z"].iter().enumerate() {
                     for (j, b) in ["x", "y", "z"].iter().enumerate() {
-                        if m.arena.is_zero(c[i][j]) {
-                            continue;
+                        if !m.arena.is_zero(c[i][j]) {
+                            parts.push(scaled(m, c[i][j], &format!("({name}.{a}|{name}.{b})")));
                         }
-                        let e = m.arena.print(c[i][j]);
-                        let sum = matches!(m.arena.node(c[i][j]), Node::Add(c0, t) if t.len() > 1 || !c0.is_zero());
-                        let unit = format!("({name}.{a}|{name}.{b})");
-                        parts.push(match (e.as_str(), sum) {
-                            ("1", _) => unit,
-                            ("-1", _) => format!("-{unit}"),
-                            (_, true) => format!("({e})*{unit}"),
-                            (_, false) => format!("{e}*{unit}"),
-                        });
                     }
                 }
             }
             parts
         });
-        let mut out = String::new();
-        for (i, part) in text.iter().enumerate() {
-            match (i, part.strip_prefix('-')) {
-                (0, _) => out.push_str(part),
-                (_, Some(rest)) => out.push_str(&format!(" - {rest}")),
-                (_, None) => out.push_str(&format!(" + {part}")),
-            }
-        }
-        if out.is_empty() {
-            out.push('0');
-        }
-        write!(f, "{out}")
+        f.write_str(&join_terms(&parts))
     }
+}
+
+/// The component `e` times the basis element `unit`, as SymPy prints it:
+/// `unit`, `-unit`, `(a + b)*unit` for a sum, else `e*unit`.
+fn scaled(m: &Mechanics, e: Id, unit: &str) -> String {
+    let text = m.arena.print(e);
+    let sum = matches!(m.arena.node(e), Node::Add(c0, terms) if terms.len() > 1 || !c0.is_zero());
+    match (text.as_str(), sum) {
+        ("1", _) => unit.to_string(),
+        ("-1", _) => format!("-{unit}"),
+        (_, true) => format!("({text})*{unit}"),
+        (_, false) => format!("{text}*{unit}"),
+    }
+}
+
+/// Terms joined by ` + `, or ` - ` before a negative one; `0` for none.
+fn join_terms(parts: &[String]) -> String {
+    let mut out = String::new();
+    for (i, part) in parts.iter().enumerate() {
+        match (i, part.strip_prefix('-')) {
+            (0, _) => out.push_str(part),
+            (_, Some(rest)) => out.push_str(&format!(" - {rest}")),
+            (_, None) => out.push_str(&format!(" + {part}")),
+        }
+    }
+    if out.is_empty() {
+        out.push('0');
+    }
+    out
 }

@@ -4,6 +4,8 @@
 //! `simplify()` and `trigsimp()` calls need, nothing more: angle sums stay as
 //! products of sines and cosines, and no `log` or power rules are applied.
 
+#![warn(missing_docs)]
+
 use super::expr::{Arena, Func, Id, Node};
 use super::fxhash::FxMap;
 use super::number::Number;
