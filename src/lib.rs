@@ -44,7 +44,7 @@ pub use dyn_runtime::{
 };
 
 // Running a model: the driver, its settings and its results.
-pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};
+pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, TimesError, Trajectory};
 
 // The integrators (`Rk4`, `DormandPrince`, `Dop853`, `Radau5`, the
 // `Integrator` and `OdeSystem` traits, the firmware's `rk4_step`) and the

@@ -35,9 +35,9 @@ impl<M: Dynamics> PlotTrajectory for Trajectory<M> {
     fn plot(&self, columns: &[&str]) -> Result<Plot, SimError> {
         let mut series = Vec::new();
         for &c in columns {
-            let values = self.column(c).ok_or_else(|| {
-                let known: Vec<&str> = self.column_names().collect();
-                SimError::Settings(format!("no column `{c}` to plot: the columns are {}", known.join(", ")))
+            let values = self.column(c).ok_or_else(|| SimError::UnknownColumn {
+                name: c.to_string(),
+                columns: self.column_names().map(String::from).collect(),
             })?;
             series.push((c.to_string(), self.times().iter().copied().zip(values).collect()));
         }

@@ -36,7 +36,7 @@ pub use model::{Dynamics, Model, ModelOde};
 pub use nalgebra;
 pub use real::Real;
 #[cfg(feature = "std")]
-pub use sim::{linspace, Control, Method, SimError, Simulation, Trajectory};
+pub use sim::{linspace, Control, Method, SimError, Simulation, TimesError, Trajectory};
 pub use vector::StateVector;
 pub use visual::{Shape, VisualInfo};
 

@@ -41,33 +41,123 @@ pub enum Method {
     Radau,
 }
 
+/// What is wrong with a grid of times: the output times of a run, or the
+/// sample times of sampled specifieds. `index` is the position in the grid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TimesError {
+    /// The grid is empty.
+    Empty,
+    /// `times[index] = value` does not come after `times[index - 1] =
+    /// previous` (a NaN on either side fails this test too).
+    NotIncreasing {
+        /// The position of the time out of order.
+        index: usize,
+        /// The time before it, `times[index - 1]`.
+        previous: f64,
+        /// The time out of order, `times[index]`.
+        value: f64,
+    },
+    /// `times[index] = value` is infinite or NaN.
+    NotFinite {
+        /// The position of the time.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+}
+
+impl fmt::Display for TimesError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            TimesError::Empty => write!(f, "no times"),
+            TimesError::NotIncreasing { index, previous, value } => write!(
+                f,
+                "times must increase: times[{index}] = {value} follows times[{}] = {previous}",
+                index.saturating_sub(1)
+            ),
+            TimesError::NotFinite { index, value } => write!(f, "times[{index}] = {value} is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for TimesError {}
+
 /// Everything that can stop a run, with the time and the quantity at fault.
+/// Times `t` are in the model's time unit; states are named as the model
+/// declared them.
 #[derive(Debug)]
 pub enum SimError {
-    /// The output times are empty, not finite or not increasing.
-    Times(String),
-    /// The sampled specifieds do not match their sample times.
-    Specifieds(String),
-    /// Tolerances or step size out of range.
-    Settings(String),
+    /// The output times are empty, not increasing or not finite
+    /// ([`Simulation::times`]).
+    Times(TimesError),
+    /// The integrator was asked to go from `t` to an earlier or non-finite
+    /// `t_end` (only a custom [`Integrator`] or output times the driver did
+    /// not check get here).
+    BadEndTime {
+        /// Where the integrator stood.
+        t: f64,
+        /// Where it was asked to go.
+        t_end: f64,
+    },
+    /// [`Simulation::specifieds_sampled`] got a different number of samples
+    /// than of sample times, or none.
+    SpecifiedSamples {
+        /// How many samples were given.
+        samples: usize,
+        /// How many sample times were given.
+        times: usize,
+    },
+    /// The sample times of [`Simulation::specifieds_sampled`] are not
+    /// increasing or not finite.
+    SpecifiedTimes(TimesError),
+    /// A relative tolerance that is not positive or an absolute one that is
+    /// negative, or either not finite ([`Simulation::tolerances`],
+    /// [`Simulation::tolerances_per_state`]).
+    Tolerances {
+        /// The state whose tolerances these are; `None` for the scalar
+        /// tolerances that apply to every state.
+        state: Option<String>,
+        /// The relative tolerance given.
+        rtol: f64,
+        /// The absolute tolerance given (in the state's unit).
+        atol: f64,
+    },
+    /// The step of [`Method::Rk4`] is not positive or not finite.
+    Rk4Step {
+        /// The step given.
+        h: f64,
+    },
     /// The model could not be evaluated at time `t`: a singular mass
     /// matrix, constraints or kinematics, a non-positive variable mass or an
     /// input that is not finite (a NaN constant), each naming its quantity.
     Rhs {
+        /// The time of the failed evaluation (a stage's within a step).
         t: f64,
+        /// Why it failed; also the error's `source()`.
         error: RhsError,
     },
     /// State `state` became NaN or infinite at time `t`.
     NonFinite {
+        /// The time of the step that produced it.
         t: f64,
+        /// The state's name (`"?"` for a custom integrator's index past the
+        /// model's states).
         state: String,
     },
+    /// An adaptive method's step fell below what the time `t` can resolve:
+    /// the model is too stiff for the method there (try [`Method::Radau`])
+    /// or singular.
     StepSizeTooSmall {
+        /// The time at which the step collapsed.
         t: f64,
+        /// The step size reached.
         h: f64,
     },
+    /// The run took more than [`Simulation::max_steps`] steps.
     TooManySteps {
+        /// The time reached.
         t: f64,
+        /// The limit.
         steps: u64,
     },
     /// The initial state is off a constraint of the model (and
@@ -80,16 +170,42 @@ pub enum SimError {
     },
     /// Projection onto the constraints failed.
     Constraints {
+        /// The time of the state that could not be projected.
         t: f64,
+        /// How far Newton's method got; also the error's `source()`.
         error: crate::linalg::NotConverged,
     },
+    /// A state or output asked for by name that the trajectory does not
+    /// have ([`Trajectory::column`]'s `None`, as plotting reports it).
+    UnknownColumn {
+        /// The name asked for.
+        name: String,
+        /// The names there are: the states, then the outputs.
+        columns: Vec<String>,
+    },
+    /// Writing a file (CSV, plot) failed; the message names the path.
     Io(std::io::Error),
 }
 
 impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SimError::Times(m) | SimError::Specifieds(m) | SimError::Settings(m) => write!(f, "{m}"),
+            SimError::Times(TimesError::Empty) => {
+                write!(f, "no output times: give at least the initial time, e.g. `.times(linspace(0.0, 10.0, 1000))`")
+            }
+            SimError::Times(e) => write!(f, "{e}"),
+            SimError::BadEndTime { t, t_end } => write!(f, "cannot integrate from {t} to {t_end}"),
+            SimError::SpecifiedSamples { samples, times } => {
+                write!(f, "{samples} input samples for {times} sample times")
+            }
+            SimError::SpecifiedTimes(e) => write!(f, "input sample times: {e}"),
+            SimError::Tolerances { state: None, rtol, atol } => {
+                write!(f, "tolerances must be positive: rtol = {rtol}, atol = {atol}")
+            }
+            SimError::Tolerances { state: Some(state), rtol, atol } => {
+                write!(f, "the tolerances of `{state}` must be positive: rtol = {rtol}, atol = {atol}")
+            }
+            SimError::Rk4Step { h } => write!(f, "the RK4 step must be positive, not {h}"),
             SimError::Rhs { t, error } => write!(f, "at t = {t}: {error}"),
             SimError::NonFinite { t, state } => write!(f, "state `{state}` became NaN or infinite at t = {t}"),
             SimError::StepSizeTooSmall { t, h } => {
@@ -101,6 +217,9 @@ impl fmt::Display for SimError {
                 f,
                 "the initial state is off the constraint `{constraint}` (residual {residual:e}): give dependent states that satisfy it, or ask `.complete_initial_state()` to solve them from the independent ones"
             ),
+            SimError::UnknownColumn { name, columns } => {
+                write!(f, "no column `{name}`: the columns are {}", columns.join(", "))
+            }
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
@@ -109,6 +228,7 @@ impl fmt::Display for SimError {
 impl std::error::Error for SimError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
+            SimError::Times(e) | SimError::SpecifiedTimes(e) => Some(e),
             SimError::Rhs { error, .. } => Some(error),
             SimError::Constraints { error, .. } => Some(error),
             SimError::Io(e) => Some(e),
@@ -130,9 +250,7 @@ fn named<M: Dynamics>(model: &M, e: IntegrationError) -> SimError {
         IntegrationError::NonFinite { t, index } => SimError::NonFinite { t, state: name(index) },
         IntegrationError::StepSizeTooSmall { t, h } => SimError::StepSizeTooSmall { t, h },
         IntegrationError::TooManySteps { t, steps } => SimError::TooManySteps { t, steps },
-        IntegrationError::BadEndTime { t, t_end } => {
-            SimError::Times(std::format!("cannot integrate from {t} to {t_end}"))
-        }
+        IntegrationError::BadEndTime { t, t_end } => SimError::BadEndTime { t, t_end },
     }
 }
 
@@ -236,13 +354,9 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         M::Specifieds: Into<M::SpecifiedVector> + From<M::SpecifiedVector>,
     {
         if times.len() != samples.len() || times.is_empty() {
-            return Err(SimError::Specifieds(std::format!(
-                "{} input samples for {} sample times",
-                samples.len(),
-                times.len()
-            )));
+            return Err(SimError::SpecifiedSamples { samples: samples.len(), times: times.len() });
         }
-        check_times(&times).map_err(|m| SimError::Specifieds(std::format!("input sample times: {m}")))?;
+        check_times(&times).map_err(SimError::SpecifiedTimes)?;
         let values: Vec<M::SpecifiedVector> = samples.into_iter().map(Into::into).collect();
         self.specifieds = SpecifiedSource::Function(Box::new(move |t, _x| {
             let k = times.partition_point(|&s| s <= t);
@@ -325,17 +439,15 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
     pub fn run(self) -> Result<Trajectory<M>, SimError> {
         let (rtol, atol) = (self.rtol, self.atol);
         if !(rtol > 0.0) || !(atol >= 0.0) || !rtol.is_finite() || !atol.is_finite() {
-            return Err(SimError::Settings(std::format!("tolerances must be positive: rtol = {rtol}, atol = {atol}")));
+            return Err(SimError::Tolerances { state: None, rtol, atol });
         }
         let mut tolerances = self.tolerance_vectors.unwrap_or(Tolerances::scalar(rtol, atol));
         let n = self.model.state_count();
         for i in 0..n {
             let (r, a) = (tolerances.rtol[i], tolerances.atol[i]);
             if !(r > 0.0) || !(a >= 0.0) || !r.is_finite() || !a.is_finite() {
-                return Err(SimError::Settings(std::format!(
-                    "the tolerances of `{}` must be positive: rtol = {r}, atol = {a}",
-                    self.model.state_name(i)
-                )));
+                let state = Some(String::from(self.model.state_name(i)));
+                return Err(SimError::Tolerances { state, rtol: r, atol: a });
             }
         }
         // A capacity's padding is not error-controlled.
@@ -345,7 +457,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         match self.method {
             Method::Rk4 { h } => {
                 if !(h > 0.0) || !h.is_finite() {
-                    return Err(SimError::Settings(std::format!("the RK4 step must be positive, not {h}")));
+                    return Err(SimError::Rk4Step { h });
                 }
                 self.run_with(Rk4::new(h))
             }
@@ -474,23 +586,19 @@ fn check_constraints<M: Dynamics>(
     }
 }
 
-fn check_times(times: &[f64]) -> Result<(), String> {
+/// The first fault of a grid of times: empty, then out of order, then not
+/// finite.
+fn check_times(times: &[f64]) -> Result<(), TimesError> {
     if times.is_empty() {
-        return Err("no output times: give at least the initial time, e.g. `.times(linspace(0.0, 10.0, 1000))`".into());
+        return Err(TimesError::Empty);
     }
     for (k, w) in times.windows(2).enumerate() {
         if !(w[1] > w[0]) {
-            return Err(std::format!(
-                "times must increase: times[{}] = {} follows times[{}] = {}",
-                k + 1,
-                w[1],
-                k,
-                w[0]
-            ));
+            return Err(TimesError::NotIncreasing { index: k + 1, previous: w[0], value: w[1] });
         }
     }
-    if let Some(k) = times.iter().position(|t| !t.is_finite()) {
-        return Err(std::format!("times[{k}] = {} is not finite", times[k]));
+    if let Some(index) = times.iter().position(|t| !t.is_finite()) {
+        return Err(TimesError::NotFinite { index, value: times[index] });
     }
     Ok(())
 }

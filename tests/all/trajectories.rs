@@ -161,7 +161,7 @@ fn inputs_as_closures_and_samples() {
     assert!(matches!(
         Simulation::new(MassSpringDamper, p, x0)
             .specifieds_sampled(vec![0.0, 1.0], vec![MassSpringDamperSpecifieds { F: 0.0 }]),
-        Err(rudy::SimError::Specifieds(_))
+        Err(rudy::SimError::SpecifiedSamples { samples: 1, times: 2 })
     ));
 }
 
