@@ -17,7 +17,10 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 /// A value and its derivatives along `N` directions.
 #[derive(Clone, Copy, Debug)]
 pub struct Dual<const N: usize> {
+    /// The value, as `f64` arithmetic would give it.
     pub value: f64,
+    /// Its derivatives along the `N` directions of the independent
+    /// variables ([`Dual::variable`]).
     pub tangent: [f64; N],
 }
 

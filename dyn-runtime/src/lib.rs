@@ -3,6 +3,7 @@
 //! fixed-size solves it needs. `no_std` without the `std` feature; nothing
 //! here allocates.
 #![no_std]
+#![warn(missing_docs)]
 // Index loops read best in the small dense solves.
 #![allow(clippy::needless_range_loop)]
 // `!(x > 0.0)` is how this crate rejects NaN along with the out-of-range.
@@ -33,6 +34,8 @@ pub use dual::Dual;
 pub use error::{Input, Quantity, RhsError};
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Dynamics, Model, ModelOde};
+/// nalgebra, whose fixed-size matrices the generated `mass_matrix`,
+/// `forcing` and `linearize` return.
 pub use nalgebra;
 pub use real::Real;
 #[cfg(feature = "std")]

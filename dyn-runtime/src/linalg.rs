@@ -24,12 +24,33 @@ impl core::error::Error for SingularMatrix {}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SingularSystem {
     /// The velocity constraints' block in the dependent speeds: they do not
-    /// determine this dependent speed (its position among all speeds).
-    Constraints { speed: usize },
+    /// determine this dependent speed.
+    Constraints {
+        /// The dependent speed's position among all speeds.
+        speed: usize,
+    },
     /// The mass matrix reduced to the independent speeds has no pivot for
-    /// this speed (its position among all speeds).
-    MassMatrix { speed: usize },
+    /// this speed.
+    MassMatrix {
+        /// The speed's position among all speeds.
+        speed: usize,
+    },
 }
+
+impl core::fmt::Display for SingularSystem {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            SingularSystem::Constraints { speed } => {
+                write!(f, "the velocity constraints do not determine dependent speed {speed}")
+            }
+            SingularSystem::MassMatrix { speed } => {
+                write!(f, "the reduced mass matrix has no pivot for speed {speed}")
+            }
+        }
+    }
+}
+
+impl core::error::Error for SingularSystem {}
 
 /// Solves `a x = b` for a symmetric matrix: Cholesky (the mass matrix of a
 /// physical model is positive definite), falling back to LU with partial
@@ -408,6 +429,7 @@ mod factored_tests {
 /// Newton's method on the configuration constraints did not converge.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NotConverged {
+    /// The Newton iterations taken.
     pub iterations: usize,
     /// The largest constraint residual at the last iterate.
     pub residual: f64,

@@ -192,8 +192,12 @@ pub trait Model {
 /// A model with its parameters and constant specifieds as an ODE for the
 /// integrators; works without std (the firmware loop's adapter).
 pub struct ModelOde<'a, M: Dynamics> {
+    /// The model whose `rhs` and Jacobian the integrator calls.
     pub model: &'a M,
+    /// Its parameters, fixed for the run.
     pub constants: &'a M::Constants,
+    /// The specified inputs, held constant (a firmware loop sets them
+    /// between steps).
     pub specifieds: M::Specifieds,
 }
 
@@ -224,10 +228,16 @@ impl<M: Dynamics> crate::integrate::OdeSystem<M::StateVector> for ModelOde<'_, M
 pub trait Dynamics {
     /// The parameters, by value.
     type Constants;
+    /// The specified inputs at one time ([`Model::Specifieds`]).
     type Specifieds: Copy + From<Self::SpecifiedVector> + Into<Self::SpecifiedVector>;
+    /// The specified inputs as numbers, in [`Dynamics::specified_name`]'s
+    /// order.
     type SpecifiedVector: StateVector;
+    /// The declared outputs as numbers, in [`Dynamics::output_name`]'s order.
     type OutputVector: StateVector;
+    /// The state with named fields ([`Model::State`]).
     type State: Copy + From<Self::StateVector> + Into<Self::StateVector>;
+    /// The state as numbers: coordinates, then speeds, then any padding.
     type StateVector: StateVector;
 
     /// Generalized coordinates, dependent ones included.
@@ -242,8 +252,12 @@ pub trait Dynamics {
     }
     /// State `i`'s name (coordinates, then speeds).
     fn state_name(&self, i: usize) -> &str;
+    /// The declared outputs (`outputs { .. }`), the leading entries of an
+    /// output vector.
     fn output_count(&self) -> usize;
+    /// Output `i`'s name, as declared.
     fn output_name(&self, i: usize) -> &str;
+    /// The specified inputs, the leading entries of a specified vector.
     fn specified_count(&self) -> usize;
     /// Specified input `i`'s name (in a specified vector's order).
     fn specified_name(&self, i: usize) -> &str;

@@ -4,6 +4,9 @@
 
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
+/// A floating-point scalar: the arithmetic and the elementary functions
+/// the generated programs call, angles in radians. Implemented by `f64`,
+/// `f32` and [`crate::Dual`] (for exact Jacobians).
 pub trait Real:
     Copy
     + PartialOrd
@@ -19,24 +22,44 @@ pub trait Real:
     + core::fmt::Debug
     + 'static
 {
+    /// `0`.
     const ZERO: Self;
+    /// `1`.
     const ONE: Self;
+    /// π, rounded to the type.
     const PI: Self;
+    /// A constant of the program, rounded to the type (exact for `f64`).
     fn from_f64(x: f64) -> Self;
+    /// The value as `f64` (a dual number's value, without its derivatives).
     fn to_f64(self) -> f64;
+    /// Sine of an angle in radians.
     fn sin(self) -> Self;
+    /// Cosine of an angle in radians.
     fn cos(self) -> Self;
+    /// Tangent of an angle in radians.
     fn tan(self) -> Self;
+    /// Arcsine, in radians in `[-π/2, π/2]`; NaN outside `[-1, 1]`.
     fn asin(self) -> Self;
+    /// Arccosine, in radians in `[0, π]`; NaN outside `[-1, 1]`.
     fn acos(self) -> Self;
+    /// Arctangent, in radians in `(-π/2, π/2)`.
     fn atan(self) -> Self;
+    /// The angle of the point `(x, self)` in radians in `[-π, π]`, as
+    /// SymPy's `atan2(y, x)`.
     fn atan2(self, x: Self) -> Self;
+    /// `e` to the power `self`.
     fn exp(self) -> Self;
+    /// Natural logarithm; NaN for a negative argument.
     fn ln(self) -> Self;
+    /// Square root; NaN for a negative argument.
     fn sqrt(self) -> Self;
+    /// Absolute value.
     fn abs(self) -> Self;
+    /// `self` to an integer power (repeated multiplication).
     fn powi(self, n: i32) -> Self;
+    /// `self` to a real power.
     fn powf(self, e: Self) -> Self;
+    /// Neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Runs a tape of the macro's interpreter in this scalar type
     /// ([`crate::tape::run`]; dual numbers run it with their derivative

@@ -30,7 +30,10 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
 pub enum Method {
     /// Fixed-step classic Runge-Kutta with step `h` (output times are hit
     /// exactly by shortening a step).
-    Rk4 { h: f64 },
+    Rk4 {
+        /// The step, in the model's time unit.
+        h: f64,
+    },
     /// Adaptive Dormand-Prince 5(4) with dense output (the default).
     DormandPrince,
     /// Adaptive DOP853 (order 8) with dense output: fewer steps at tight
@@ -138,7 +141,7 @@ pub enum SimError {
     },
     /// State `state` became NaN or infinite at time `t`.
     NonFinite {
-        /// The time of the step that produced it.
+        /// The end of the step that produced it.
         t: f64,
         /// The state's name (`"?"` for a custom integrator's index past the
         /// model's states).
@@ -265,7 +268,9 @@ enum SpecifiedSource<'a, M: Dynamics> {
 /// Whether to go on after a sample.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Control {
+    /// Integrate on to the next output time.
     Continue,
+    /// End the run at this sample ([`Trajectory::stopped_at`]).
     Stop,
 }
 
@@ -378,6 +383,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         Ok(self)
     }
 
+    /// The integrator to run with ([`Method::DormandPrince`] by default).
     pub fn method(mut self, method: Method) -> Self {
         self.method = method;
         self
@@ -397,6 +403,9 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         self
     }
 
+    /// The adaptive methods' limit on steps, accepted and rejected
+    /// together (ten million by default); past it the run is
+    /// [`SimError::TooManySteps`].
     pub fn max_steps(mut self, n: u64) -> Self {
         self.max_steps = n;
         self
@@ -686,6 +695,8 @@ pub struct Trajectory<M: Dynamics> {
 }
 
 impl<M: Dynamics> Trajectory<M> {
+    /// The output times reached, in order (all that were asked for,
+    /// unless an observer stopped the run).
     pub fn times(&self) -> &[f64] {
         &self.times
     }
@@ -701,10 +712,12 @@ impl<M: Dynamics> Trajectory<M> {
         M::State::from(self.states[k])
     }
 
+    /// The number of samples.
     pub fn len(&self) -> usize {
         self.times.len()
     }
 
+    /// No samples (a run always has the initial one).
     pub fn is_empty(&self) -> bool {
         self.times.is_empty()
     }
@@ -728,6 +741,7 @@ impl<M: Dynamics> Trajectory<M> {
         self.names.iter().map(String::as_str)
     }
 
+    /// The state at the last sample: where the run ended.
     pub fn last(&self) -> M::State {
         self.state(self.len() - 1)
     }
@@ -737,10 +751,12 @@ impl<M: Dynamics> Trajectory<M> {
         self.stats
     }
 
+    /// Evaluations of the model's `rhs` ([`Stats::rhs_evaluations`]).
     pub fn rhs_evaluations(&self) -> u64 {
         self.stats.rhs_evaluations
     }
 
+    /// Steps accepted ([`Stats::accepted_steps`]).
     pub fn steps(&self) -> u64 {
         self.stats.accepted_steps
     }

@@ -7,17 +7,23 @@ use crate::linalg::{self, SingularMatrix};
 use core::fmt::Debug;
 use core::ops::{Index, IndexMut};
 
+/// A fixed-size vector of `f64` (in practice `[f64; N]`) with its square
+/// matrix and the LU solves the implicit integrators need.
 pub trait StateVector:
     Copy + Debug + PartialEq + AsRef<[f64]> + AsMut<[f64]> + Index<usize, Output = f64> + IndexMut<usize> + 'static
 {
+    /// The number of entries, `N`.
     const LEN: usize;
     /// Row-major square matrix; `m[i][j]`.
     type Matrix: Copy + Debug + Index<usize, Output = Self> + IndexMut<usize>;
     /// Row permutation of an LU factorization.
     type Pivots: Copy + Debug;
 
+    /// Every entry zero.
     fn zeros() -> Self;
+    /// Every entry `v`.
     fn filled(v: f64) -> Self;
+    /// The `N x N` zero matrix.
     fn zero_matrix() -> Self::Matrix;
     /// LU with partial pivoting, in place.
     fn lu_factor(m: &mut Self::Matrix) -> Result<Self::Pivots, SingularMatrix>;
@@ -25,6 +31,8 @@ pub trait StateVector:
     fn lu_solve(lu: &Self::Matrix, piv: &Self::Pivots, b: &mut Self);
     /// Complex LU of `re + i im`, in place.
     fn complex_lu_factor(re: &mut Self::Matrix, im: &mut Self::Matrix) -> Result<Self::Pivots, SingularMatrix>;
+    /// Solves `(re + i im) z = br + i bi` with the factors of
+    /// [`StateVector::complex_lu_factor`], `z` written over `br` and `bi`.
     fn complex_lu_solve(re: &Self::Matrix, im: &Self::Matrix, piv: &Self::Pivots, br: &mut Self, bi: &mut Self);
 }
 

@@ -8,25 +8,40 @@
 #[non_exhaustive]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Shape {
+    /// A cuboid: `width`, `height`, `depth` along its local x, y, z.
     Box,
+    /// A cube of edge `length`.
     Cube,
     /// Along its local y axis, as three.js builds it.
     Cylinder,
     /// Along its local y axis, the apex at +y.
     Cone,
+    /// A sphere of `radius`.
     Sphere,
+    /// A flat disc of `radius`.
     Circle,
+    /// A flat rectangle, `length` by `width`.
     Plane,
+    /// A regular tetrahedron inscribed in a sphere of `radius`.
     Tetrahedron,
+    /// A regular octahedron inscribed in a sphere of `radius`.
     Octahedron,
+    /// A regular icosahedron inscribed in a sphere of `radius`.
     Icosahedron,
+    /// A ring of `radius` (to the tube's centre) and `tube_radius`.
     Torus,
+    /// A torus knot of `radius` and `tube_radius` (three.js's default
+    /// (2, 3) knot).
     TorusKnot,
     /// A tube of a radius around a numeric centre line
     /// ([`VisualInfo::path`]).
     Tube,
+    /// A camera with a field of view `fov` (degrees) and clipping planes at
+    /// `near` and `far`.
     PerspectiveCamera,
+    /// A camera without perspective, clipping planes at `near` and `far`.
     OrthographicCamera,
+    /// A light shining from its origin in every direction.
     PointLight,
 }
 
@@ -129,7 +144,9 @@ impl Shape {
 /// One visual of a model's `visuals { .. }` (PyDy's `Shape` fields).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VisualInfo {
+    /// The name the `visuals { .. }` block gave it (scene files key on it).
     pub name: &'static str,
+    /// What it is, and so what its dimensions mean.
     pub shape: Shape,
     /// A three.js / CSS color keyword, as PyDy takes (`"grey"` by default).
     pub color: &'static str,

@@ -361,9 +361,13 @@ const ERROR_EXPONENT: f64 = -1.0 / 8.0;
 /// Adaptive DOP853 with dense output.
 #[derive(Clone, Debug)]
 pub struct Dop853<V: StateVector> {
+    /// The error tolerances each step is held to.
     pub tolerances: Tolerances<V>,
+    /// Upper bound on the step size.
     pub max_step: f64,
+    /// Limit on accepted plus rejected steps over one integration.
     pub max_steps: u64,
+    /// The first step to try; chosen automatically when `None`.
     pub first_step: Option<f64>,
     t: f64,
     x: V,
@@ -384,10 +388,13 @@ pub struct Dop853<V: StateVector> {
 }
 
 impl<V: StateVector> Dop853<V> {
+    /// With the same `rtol` and `atol` for every state.
     pub fn new(rtol: f64, atol: f64) -> Self {
         Self::with_tolerances(Tolerances::scalar(rtol, atol))
     }
 
+    /// With per-state tolerances; no bound on the step size, at most ten
+    /// million steps.
     pub fn with_tolerances(tolerances: Tolerances<V>) -> Self {
         Dop853 {
             tolerances,

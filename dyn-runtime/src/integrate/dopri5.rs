@@ -53,6 +53,7 @@ const MAX_FACTOR: f64 = 10.0;
 /// Adaptive Dormand-Prince 5(4) with dense output.
 #[derive(Clone, Debug)]
 pub struct DormandPrince<V: StateVector> {
+    /// The error tolerances each step is held to.
     pub tolerances: Tolerances<V>,
     /// Upper bound on the step size.
     pub max_step: f64,
@@ -76,10 +77,13 @@ pub struct DormandPrince<V: StateVector> {
 }
 
 impl<V: StateVector> DormandPrince<V> {
+    /// With the same `rtol` and `atol` for every state.
     pub fn new(rtol: f64, atol: f64) -> Self {
         Self::with_tolerances(Tolerances::scalar(rtol, atol))
     }
 
+    /// With per-state tolerances; no bound on the step size, at most ten
+    /// million steps.
     pub fn with_tolerances(tolerances: Tolerances<V>) -> Self {
         DormandPrince {
             tolerances,

@@ -25,6 +25,9 @@ use crate::vector::StateVector;
 
 /// An ODE `x' = f(t, x)` on fixed-size states.
 pub trait OdeSystem<V: StateVector> {
+    /// The derivative `f(t, x)` into `dx` (every entry written); an error
+    /// says why the system cannot be evaluated at `(t, x)`, and the
+    /// integrator reports it with the time.
     fn rhs(&mut self, t: f64, x: &V, dx: &mut V) -> Result<(), RhsError>;
 
     /// The exact Jacobian `df/dx` into `jac` (row `i`: derivatives of `f_i`);
@@ -42,18 +45,46 @@ pub trait OdeSystem<V: StateVector> {
 pub enum IntegrationError {
     /// The system could not be evaluated at time `t` (a model's singular
     /// mass matrix, constraints or kinematics, named by `error`).
-    Rhs { t: f64, error: RhsError },
+    Rhs {
+        /// The time the system was evaluated at.
+        t: f64,
+        /// Why the evaluation failed; also the error's `source()`.
+        error: RhsError,
+    },
     /// State `index` became NaN or infinite at time `t`.
-    NonFinite { t: f64, index: usize },
+    NonFinite {
+        /// The end of the step that produced it (the start of the
+        /// integration for an initial state, or its derivative, that is not
+        /// finite).
+        t: f64,
+        /// The state's position in the state vector.
+        index: usize,
+    },
     /// The step size fell below what the floating-point time can resolve.
-    StepSizeTooSmall { t: f64, h: f64 },
+    StepSizeTooSmall {
+        /// The time at which the step collapsed.
+        t: f64,
+        /// The step size reached.
+        h: f64,
+    },
     /// More steps than the configured limit.
-    TooManySteps { t: f64, steps: u64 },
+    TooManySteps {
+        /// The time reached.
+        t: f64,
+        /// The limit (`max_steps`).
+        steps: u64,
+    },
     /// The integration was asked to go backwards or to a non-finite time.
-    BadEndTime { t: f64, t_end: f64 },
+    BadEndTime {
+        /// The integrator's time.
+        t: f64,
+        /// The time it was asked to reach.
+        t_end: f64,
+    },
 }
 
 impl IntegrationError {
+    /// The time of the failure, whichever it is.
     pub fn time(&self) -> f64 {
         match *self {
             IntegrationError::Rhs { t, .. }
@@ -93,10 +124,17 @@ impl core::error::Error for IntegrationError {
 /// Counts of work done.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
+    /// Evaluations of [`OdeSystem::rhs`], finite-difference Jacobians'
+    /// included.
     pub rhs_evaluations: u64,
+    /// Jacobians formed (exact or by finite differences; Radau only).
     pub jacobian_evaluations: u64,
+    /// Steps taken (every step of a fixed-step method).
     pub accepted_steps: u64,
+    /// Steps retried with a smaller size after the error estimate failed.
     pub rejected_steps: u64,
+    /// LU factorizations of the Newton matrices (Radau only; its real and
+    /// complex matrices count one each).
     pub lu_decompositions: u64,
 }
 
@@ -105,11 +143,14 @@ pub struct Stats {
 /// the norms (the padding of a run-time model's fixed-capacity state).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances<V> {
+    /// Relative tolerance of each state (dimensionless).
     pub rtol: V,
+    /// Absolute tolerance of each state, in that state's unit.
     pub atol: V,
 }
 
 impl<V: StateVector> Tolerances<V> {
+    /// The same `rtol` and `atol` for every entry.
     pub fn scalar(rtol: f64, atol: f64) -> Self {
         Tolerances { rtol: V::filled(rtol), atol: V::filled(atol) }
     }
@@ -138,7 +179,9 @@ pub trait Integrator<V: StateVector> {
     /// Takes one step towards `t_end`, never past it, and returns the new
     /// time.
     fn step<S: OdeSystem<V>>(&mut self, sys: &mut S, t_end: f64) -> Result<f64, IntegrationError>;
+    /// The time reached by the last step (or the reset).
     fn time(&self) -> f64;
+    /// The state at [`Integrator::time`].
     fn state(&self) -> &V;
     /// Replaces the current state (constraint projection), keeping the step
     /// size; derivatives cached from the old state are recomputed.
@@ -154,6 +197,7 @@ pub trait Integrator<V: StateVector> {
     /// Whether [`Integrator::interpolate`] works (so that output times need
     /// not be hit by steps).
     fn has_dense_output(&self) -> bool;
+    /// The work done since the last [`Integrator::reset`].
     fn stats(&self) -> Stats;
 }
 

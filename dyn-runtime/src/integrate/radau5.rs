@@ -47,8 +47,11 @@ const MAX_FACTOR: f64 = 10.0;
 /// Radau IIA (order 5) for stiff systems.
 #[derive(Clone, Debug)]
 pub struct Radau5<V: StateVector> {
+    /// The error tolerances each step is held to.
     pub tolerances: Tolerances<V>,
+    /// Upper bound on the step size.
     pub max_step: f64,
+    /// Limit on accepted plus rejected steps over one integration.
     pub max_steps: u64,
     t: f64,
     x: V,
@@ -72,10 +75,13 @@ pub struct Radau5<V: StateVector> {
 }
 
 impl<V: StateVector> Radau5<V> {
+    /// With the same `rtol` and `atol` for every state.
     pub fn new(rtol: f64, atol: f64) -> Self {
         Self::with_tolerances(Tolerances::scalar(rtol, atol))
     }
 
+    /// With per-state tolerances; no bound on the step size, at most ten
+    /// million steps.
     pub fn with_tolerances(tolerances: Tolerances<V>) -> Self {
         Radau5 {
             tolerances,

@@ -67,6 +67,7 @@ pub fn rk4_step_generic<S: Real, const N: usize, E>(
 /// the requested end time.
 #[derive(Clone, Debug)]
 pub struct Rk4<V: StateVector> {
+    /// The step, in the system's time unit.
     pub h: f64,
     t: f64,
     x: V,
@@ -74,6 +75,8 @@ pub struct Rk4<V: StateVector> {
 }
 
 impl<V: StateVector> Rk4<V> {
+    /// Steps of `h`; one that is not positive fails every
+    /// [`Integrator::step`] as [`IntegrationError::StepSizeTooSmall`].
     pub fn new(h: f64) -> Self {
         Rk4 { h, t: 0.0, x: V::zeros(), stats: Stats::default() }
     }
