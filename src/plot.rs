@@ -93,6 +93,7 @@ impl Plot {
         }
     }
 
+    /// The horizontal axis's label (`"time [s]"` by default).
     pub fn x_label(mut self, label: &str) -> Self {
         self.x_label = label.to_string();
         self
@@ -116,16 +117,19 @@ impl Plot {
         self
     }
 
+    /// The caption above the plot (none by default).
     pub fn title(mut self, title: &str) -> Self {
         self.title = title.to_string();
         self
     }
 
+    /// The vertical axis's label (none by default).
     pub fn y_label(mut self, label: &str) -> Self {
         self.y_label = label.to_string();
         self
     }
 
+    /// The image's width and height in pixels (900 x 540 by default).
     pub fn size(mut self, width: u32, height: u32) -> Self {
         self.size = (width, height);
         self

@@ -11,18 +11,24 @@ use std::path::Path;
 /// One shape with its mesh.
 #[derive(Clone, Debug)]
 pub struct SceneShape {
+    /// Its name, shape, color and material as `visuals { .. }` declared them.
     pub info: VisualInfo,
+    /// Its dimensions in [`Shape::dimension_names`]'s order, in the model's
+    /// length unit (zero past the shape's count).
     pub dimensions: [f64; 3],
+    /// The triangles drawn for it, in its own frame ([`mesh`]).
     pub mesh: Mesh,
 }
 
 /// A camera or light of `visuals { .. }` with its pose at every sample.
 #[derive(Clone, Debug)]
 pub struct SceneView {
+    /// Its name and kind as `visuals { .. }` declared them.
     pub info: VisualInfo,
     /// A perspective camera's field of view (degrees), near and far; an
     /// orthographic one's near and far.
     pub dimensions: [f64; 3],
+    /// Its column-major 4x4 pose at each of the scene's times.
     pub poses: Vec<[f32; 16]>,
 }
 
@@ -30,8 +36,12 @@ pub struct SceneView {
 /// poses at every sample of a trajectory.
 #[derive(Clone, Debug)]
 pub struct Scene {
+    /// The shapes drawn (every visual but the cameras and lights), in
+    /// declaration order; `poses[k][i]` is shape `i`'s.
     pub shapes: Vec<SceneShape>,
+    /// The cameras, in declaration order.
     pub cameras: Vec<SceneView>,
+    /// The lights, in declaration order.
     pub lights: Vec<SceneView>,
     /// The trajectory's times.
     pub times: Vec<f64>,

@@ -16,8 +16,11 @@ pub use dyn_runtime::{Shape, VisualInfo};
 /// triangle (counter-clockwise seen from outside).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
+    /// Vertex positions in the shape's frame, in the model's length unit.
     pub positions: Vec<[f32; 3]>,
+    /// Unit outward normals, one per vertex.
     pub normals: Vec<[f32; 3]>,
+    /// Three vertex indices per triangle.
     pub indices: Vec<u32>,
 }
 
