@@ -33,6 +33,7 @@
 //! ```
 
 #![cfg_attr(docsrs, feature(doc_cfg))]
+#![warn(missing_docs)]
 
 // The model language.
 pub use dyn_runtime::model;
