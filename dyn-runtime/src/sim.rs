@@ -794,3 +794,53 @@ impl<M: Dynamics> Trajectory<M> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error as _;
+    use std::string::ToString;
+
+    #[test]
+    fn a_grid_of_times_names_its_first_fault() {
+        assert_eq!(check_times(&[]), Err(TimesError::Empty));
+        assert_eq!(
+            check_times(&[0.0, 1.0, 0.5]),
+            Err(TimesError::NotIncreasing { index: 2, previous: 1.0, value: 0.5 })
+        );
+        // A NaN fails the order test before the finiteness test sees it.
+        assert!(matches!(check_times(&[0.0, f64::NAN]), Err(TimesError::NotIncreasing { index: 1, .. })));
+        assert_eq!(check_times(&[0.0, f64::INFINITY]), Err(TimesError::NotFinite { index: 1, value: f64::INFINITY }));
+        assert_eq!(check_times(&[0.0, 1.0]), Ok(()));
+    }
+
+    #[test]
+    fn the_typed_settings_errors_say_what_the_strings_said() {
+        let order = TimesError::NotIncreasing { index: 2, previous: 1.0, value: 0.5 };
+        assert_eq!(SimError::Times(order).to_string(), "times must increase: times[2] = 0.5 follows times[1] = 1");
+        assert!(SimError::Times(TimesError::Empty).to_string().starts_with("no output times: give at least"));
+        assert_eq!(
+            SimError::SpecifiedSamples { samples: 1, times: 2 }.to_string(),
+            "1 input samples for 2 sample times"
+        );
+        assert_eq!(
+            SimError::SpecifiedTimes(TimesError::NotFinite { index: 0, value: f64::INFINITY }).to_string(),
+            "input sample times: times[0] = inf is not finite"
+        );
+        assert_eq!(
+            SimError::Tolerances { state: None, rtol: 0.0, atol: 1.0 }.to_string(),
+            "tolerances must be positive: rtol = 0, atol = 1"
+        );
+        assert_eq!(
+            SimError::Tolerances { state: Some("x".into()), rtol: 1.0, atol: -1.0 }.to_string(),
+            "the tolerances of `x` must be positive: rtol = 1, atol = -1"
+        );
+        assert_eq!(SimError::Rk4Step { h: -1.0 }.to_string(), "the RK4 step must be positive, not -1");
+        assert_eq!(SimError::BadEndTime { t: 1.0, t_end: 0.0 }.to_string(), "cannot integrate from 1 to 0");
+        let column = SimError::UnknownColumn { name: "th".into(), columns: std::vec!["q".into(), "u".into()] };
+        assert_eq!(column.to_string(), "no column `th`: the columns are q, u");
+        // The grid's fault is the source, typed.
+        let source = SimError::Times(order).source().and_then(|e| e.downcast_ref::<TimesError>()).copied();
+        assert_eq!(source, Some(order));
+    }
+}
