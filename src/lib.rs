@@ -33,6 +33,7 @@
 //! ```
 
 #![cfg_attr(docsrs, feature(doc_cfg))]
+#![warn(missing_docs)]
 
 // The model language. Its reference, `src/language.md`, documents the
 // re-export (rustdoc puts these lines before the macro's own).
@@ -47,7 +48,7 @@ pub use dyn_runtime::{
 };
 
 // Running a model: the driver, its settings and its results.
-pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, Trajectory};
+pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, TimesError, Trajectory};
 
 // The integrators (`Rk4`, `DormandPrince`, `Dop853`, `Radau5`, the
 // `Integrator` and `OdeSystem` traits, the firmware's `rk4_step`) and the

@@ -35,9 +35,9 @@ impl<M: Dynamics> PlotTrajectory for Trajectory<M> {
     fn plot(&self, columns: &[&str]) -> Result<Plot, SimError> {
         let mut series = Vec::new();
         for &c in columns {
-            let values = self.column(c).ok_or_else(|| {
-                let known: Vec<&str> = self.column_names().collect();
-                SimError::Settings(format!("no column `{c}` to plot: the columns are {}", known.join(", ")))
+            let values = self.column(c).ok_or_else(|| SimError::UnknownColumn {
+                name: c.to_string(),
+                columns: self.column_names().map(String::from).collect(),
             })?;
             series.push((c.to_string(), self.times().iter().copied().zip(values).collect()));
         }
@@ -93,6 +93,7 @@ impl Plot {
         }
     }
 
+    /// The horizontal axis's label (`"time [s]"` by default).
     pub fn x_label(mut self, label: &str) -> Self {
         self.x_label = label.to_string();
         self
@@ -116,16 +117,19 @@ impl Plot {
         self
     }
 
+    /// The caption above the plot (none by default).
     pub fn title(mut self, title: &str) -> Self {
         self.title = title.to_string();
         self
     }
 
+    /// The vertical axis's label (none by default).
     pub fn y_label(mut self, label: &str) -> Self {
         self.y_label = label.to_string();
         self
     }
 
+    /// The image's width and height in pixels (900 x 540 by default).
     pub fn size(mut self, width: u32, height: u32) -> Self {
         self.size = (width, height);
         self
