@@ -7,6 +7,7 @@ mod models;
 mod reference;
 
 mod accelerations;
+mod architecture;
 mod bicycle;
 mod bicycle_linear;
 mod closed_form;
