@@ -59,6 +59,8 @@ impl fmt::Display for IntegrateError {
     }
 }
 
+impl std::error::Error for IntegrateError {}
+
 impl From<MathError> for IntegrateError {
     fn from(e: MathError) -> IntegrateError {
         IntegrateError::Math(e)

@@ -200,7 +200,7 @@ impl LagrangesMethod {
     /// `eom`) in the states, after substituting `op_point`.
     pub fn solve_multipliers(&self, op_point: &[(Expr, Expr)]) -> Result<Vec<Expr>, Error> {
         if self.formed()?.lam.is_empty() {
-            return Err(Error::Kane("the system has no Lagrange multipliers to solve for".into()));
+            return Err(Error::NoMultipliers);
         }
         Ok(self.solve(op_point)?[self.q.len()..].to_vec())
     }

@@ -114,10 +114,10 @@ impl CompiledModel {
         let eqs = kane.engine()?;
         let (nu, nc) = (kane.u().len(), eqs.constraint_matrix.len());
         if eqs.kinematics_only() || eqs.mass_matrix.len() != nu {
-            return Err(Error::Kane("the model has no bodies: there are no equations of motion to integrate".into()));
+            return Err(Error::NoEquationsOfMotion);
         }
         if eqs.constraint_rates().map_or(0, <[_]>::len) != nc || nc != kane.dependent_speed_count() {
-            return Err(Error::Kane("the velocity constraints do not match the dependent speeds".into()));
+            return Err(Error::ConstraintCount { constraints: nc, dependent: kane.dependent_speed_count() });
         }
         // The workspace's states are this method's (another may have
         // declared its own since).

@@ -23,7 +23,26 @@ pub enum SolveError {
     /// Column `j` has no structurally non-zero pivot (for the mass matrix:
     /// no inertia at all for speed `j` once the others are eliminated).
     NoPivot(usize),
+    /// A division by an exact zero while eliminating.
     Math(MathError),
+}
+
+impl std::fmt::Display for SolveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolveError::NoPivot(j) => write!(f, "column {j} has no structurally nonzero pivot"),
+            SolveError::Math(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SolveError::Math(e) => Some(e),
+            SolveError::NoPivot(_) => None,
+        }
+    }
 }
 
 /// `NoPivot(j)` when pivot `j` is structurally zero.

@@ -1,6 +1,6 @@
 //! SymPy's auxiliary equations: the auxiliary speeds' rows.
 
-use super::error::{Culprit, KaneError};
+use super::error::{Culprit, DeriveError};
 use crate::mech::{MechError, Mechanics};
 use crate::sym::{Id, Substitution, SymId};
 
@@ -14,10 +14,10 @@ pub(super) fn auxiliary_equations(
     auxiliary: &[SymId],
     rows: Vec<(Vec<Id>, Id)>,
     rates: &[SymId],
-) -> Result<Vec<Id>, Vec<(KaneError, Culprit)>> {
+) -> Result<Vec<Id>, Vec<(DeriveError, Culprit)>> {
     let zero = m.arena.zero;
     let mut subs = Substitution::new(auxiliary.iter().map(|&a| (a, zero)));
-    let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
+    let math = |e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)];
     let mut eqs = Vec::new();
     for (a, (row, f)) in rows.into_iter().enumerate() {
         let mut terms = vec![f];
@@ -30,14 +30,14 @@ pub(super) fn auxiliary_equations(
         let e = subs.apply(&mut m.arena, e).map_err(math)?;
         if m.arena.is_zero(e) {
             let speed = m.arena.symbol_name(auxiliary[a]).to_string();
-            return Err(vec![(KaneError::AuxiliaryUnused { speed }, Culprit::Declaration(auxiliary[a]))]);
+            return Err(vec![(DeriveError::AuxiliaryUnused { speed }, Culprit::Declaration(auxiliary[a]))]);
         }
         eqs.push(e);
     }
     for &f in &m.reactions {
         if !eqs.iter().any(|&e| m.arena.depends_on(e, f)) {
             let reaction = m.arena.symbol_name(f).to_string();
-            return Err(vec![(KaneError::ReactionUnused { reaction }, Culprit::Declaration(f))]);
+            return Err(vec![(DeriveError::ReactionUnused { reaction }, Culprit::Declaration(f))]);
         }
     }
     Ok(eqs)

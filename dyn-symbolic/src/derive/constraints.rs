@@ -1,6 +1,6 @@
 //! The dependent speeds from the velocity constraints.
 
-use super::error::{math_at, Culprit, KaneError};
+use super::error::{math_at, Culprit, DeriveError};
 use crate::mech::{MechError, Mechanics};
 use crate::solve::SolveError;
 use crate::sym::{Derivation, Id, Substitution, SymId};
@@ -12,7 +12,7 @@ pub(super) fn eliminate_dependent_speeds(
     m: &mut Mechanics,
     qdot: &mut [Id],
     substitute: bool,
-) -> Result<Vec<(usize, Id)>, (KaneError, Culprit)> {
+) -> Result<Vec<(usize, Id)>, (DeriveError, Culprit)> {
     // Too few constraints: the error is at the dependent declaration; too
     // many, at the constraints.
     let count = |m: &Mechanics, what, dependent: &[SymId], constraints: usize| {
@@ -22,7 +22,7 @@ pub(super) fn eliminate_dependent_speeds(
         } else {
             Culprit::ConstraintBlock
         };
-        (KaneError::ConstraintCount { what, dependent: names, constraints }, culprit)
+        (DeriveError::ConstraintCount { what, dependent: names, constraints }, culprit)
     };
     let (nd, nc) = (m.dependent_speeds.len(), m.velocity_constraints.len());
     if nd != nc {
@@ -46,7 +46,7 @@ pub(super) fn eliminate_dependent_speeds(
             let mut d = Derivation::wrt(&m.arena, u);
             let kij = d.apply(&mut m.arena, c).map_err(math_at(at.clone()))?;
             if let Some(&s) = m.speeds.iter().find(|&&s| m.arena.depends_on(kij, s)) {
-                return Err((KaneError::NotLinearConstraint { speed: m.arena.symbol_name(s).to_string() }, at));
+                return Err((DeriveError::NotLinearConstraint { speed: m.arena.symbol_name(s).to_string() }, at));
             }
             k[i][j] = kij;
         }
@@ -54,16 +54,17 @@ pub(super) fn eliminate_dependent_speeds(
         rest[i] = m.arena.neg(r);
     }
     let solution = crate::solve::solve_blocks(&mut m.arena, &k, &rest).map_err(|e| match e {
-        SolveError::NoPivot(j) => {
-            (KaneError::UndeterminedSpeed { speed: m.arena.symbol_name(dep[j]).to_string() }, Culprit::ConstraintBlock)
-        }
-        SolveError::Math(e) => (KaneError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
+        SolveError::NoPivot(j) => (
+            DeriveError::UndeterminedSpeed { speed: m.arena.symbol_name(dep[j]).to_string() },
+            Culprit::ConstraintBlock,
+        ),
+        SolveError::Math(e) => (DeriveError::Mech(MechError::Math(e)), Culprit::ConstraintBlock),
     })?;
     if substitute {
         let map: Vec<(SymId, Id)> = dep.iter().copied().zip(solution.iter().copied()).collect();
         let mut subs = Substitution::new(map);
         m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
-            .map_err(|e| (KaneError::Mech(e), Culprit::Model))?;
+            .map_err(|e| (DeriveError::Mech(e), Culprit::Model))?;
         for q in qdot.iter_mut() {
             *q = subs.apply(&mut m.arena, *q).map_err(math_at(Culprit::Model))?;
         }

@@ -33,7 +33,7 @@ pub(super) fn quoted(names: &[String]) -> String {
 }
 
 #[derive(Clone, Debug, PartialEq)]
-pub enum KaneError {
+pub enum DeriveError {
     NoNewtonian,
     KinematicCount {
         coordinates: usize,
@@ -116,11 +116,11 @@ pub enum KaneError {
     Mech(MechError),
 }
 
-impl std::fmt::Display for KaneError {
+impl std::fmt::Display for DeriveError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            KaneError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
-            KaneError::KinematicCount { coordinates, equations, missing } => {
+            DeriveError::NoNewtonian => write!(f, "the model has no Newtonian frame: declare one with `let N = ReferenceFrame::newtonian();`"),
+            DeriveError::KinematicCount { coordinates, equations, missing } => {
                 write!(
                     f,
                     "{coordinates} coordinate{} but {equations} kinematic differential equation{}",
@@ -134,7 +134,7 @@ impl std::fmt::Display for KaneError {
                     many => write!(f, ": no equation gives the rates of {}", quoted(many)),
                 }
             }
-            KaneError::ConstraintCount { what, dependent, constraints } => {
+            DeriveError::ConstraintCount { what, dependent, constraints } => {
                 let n = dependent.len();
                 write!(
                     f,
@@ -145,60 +145,60 @@ impl std::fmt::Display for KaneError {
                     if *constraints == 1 { "" } else { "s" }
                 )
             }
-            KaneError::UndeterminedCoordinate { coordinate } => {
+            DeriveError::UndeterminedCoordinate { coordinate } => {
                 write!(f, "dependent coordinate `{coordinate}` is not determined by any configuration constraint")
             }
-            KaneError::ConstraintWithoutDependent { index } => write!(
+            DeriveError::ConstraintWithoutDependent { index } => write!(
                 f,
                 "configuration constraint {} involves no dependent coordinate: declare one with `coordinates {{ ..; dependent q }}`",
                 index + 1
             ),
-            KaneError::UndeterminedSpeed { speed } => {
+            DeriveError::UndeterminedSpeed { speed } => {
                 write!(f, "dependent speed `{speed}` is not determined by any velocity constraint")
             }
-            KaneError::NotLinearConstraint { speed } => {
+            DeriveError::NotLinearConstraint { speed } => {
                 write!(f, "a velocity constraint must be linear in the speeds, and this one is not in `{speed}`")
             }
-            KaneError::NotLinearInRates { coordinate } => {
+            DeriveError::NotLinearInRates { coordinate } => {
                 write!(f, "the kinematic differential equations must be linear in `{coordinate}.dt()`")
             }
-            KaneError::Underdetermined { coordinate } => {
+            DeriveError::Underdetermined { coordinate } => {
                 write!(f, "the kinematic differential equations do not determine `{coordinate}.dt()`")
             }
-            KaneError::NotLinearInSpeeds { speed, of } => write!(
+            DeriveError::NotLinearInSpeeds { speed, of } => write!(
                 f,
                 "the velocity of {of} is not linear in the generalized speed `{speed}`: Kane's method needs velocities linear in the speeds"
             ),
-            KaneError::ConstraintsWithoutDynamics => write!(
+            DeriveError::ConstraintsWithoutDynamics => write!(
                 f,
                 "constraints and auxiliary speeds need a model with bodies and speeds: a model of kinematics alone has no equations of motion to constrain or to open"
             ),
-            KaneError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on joints: {reason}"),
-            KaneError::RateInEquations { name } => write!(
+            DeriveError::NotATree { reason } => write!(f, "`#[recursive]` needs a tree of rigid bodies on joints: {reason}"),
+            DeriveError::RateInEquations { name } => write!(
                 f,
                 "the time derivative `{name}` appears in the equations of motion (a velocity depends on a specified input, or a rate was used where a speed belongs): only coordinates, speeds, constants and specified inputs may appear; a specified input's rate can be given with it: `specified {{ m; rates m }}`"
             ),
-            KaneError::ReactionDoesWork { reaction, speed } => write!(
+            DeriveError::ReactionDoesWork { reaction, speed } => write!(
                 f,
                 "the unknown force `{reaction}` does work in the speed `{speed}`: apply it at a point whose velocity has only auxiliary speeds (`P.set_vel(N, ua1 * N.x + ..)`), or it would enter the equations of motion"
             ),
-            KaneError::AuxiliaryUnused { speed } => write!(
+            DeriveError::AuxiliaryUnused { speed } => write!(
                 f,
                 "the auxiliary speed `{speed}` appears in no velocity of a body or a loaded point: add it to the velocity of the point where its unknown force acts (`P.set_vel(N, ua * N.x)`)"
             ),
-            KaneError::ReactionUnused { reaction } => write!(
+            DeriveError::ReactionUnused { reaction } => write!(
                 f,
                 "the unknown force `{reaction}` does no work in any auxiliary speed: apply it with `load(P, {reaction} * ..)` at a point that moves with an auxiliary speed"
             ),
-            KaneError::LagrangeWithAuxiliary => write!(
+            DeriveError::LagrangeWithAuxiliary => write!(
                 f,
                 "auxiliary speeds belong to Kane's method: with a Lagrangian, a constraint's force is its multiplier (`multipliers()` in outputs, `constraint_forces`)"
             ),
-            KaneError::LagrangeSpeeds { coordinate, speed } => write!(
+            DeriveError::LagrangeSpeeds { coordinate, speed } => write!(
                 f,
                 "Lagrange's method takes the speeds as the coordinates' rates: write `{coordinate}.dt() == {speed}`"
             ),
-            KaneError::SingularMassMatrix { speed, massless } => {
+            DeriveError::SingularMassMatrix { speed, massless } => {
                 write!(
                     f,
                     "the mass matrix is singular: the speed `{speed}` moves no mass or inertia that the other speeds do not"
@@ -209,23 +209,32 @@ impl std::fmt::Display for KaneError {
                     _ => write!(f, " ({} have no mass)", massless.join(", ")),
                 }
             }
-            KaneError::DivisionByZero { what } => write!(f, "division by zero {what}"),
-            KaneError::VisualsWithoutOrigin => write!(
+            DeriveError::DivisionByZero { what } => write!(f, "division by zero {what}"),
+            DeriveError::VisualsWithoutOrigin => write!(
                 f,
                 "visuals need a point to place them from: `origin(O);` in `visuals {{ .. }}` or a `Point::fixed_in(N)`"
             ),
-            KaneError::Visual { name, error } => write!(f, "visual `{name}`: {error}"),
-            KaneError::Mech(e) => write!(f, "{e}"),
+            DeriveError::Visual { name, error } => write!(f, "visual `{name}`: {error}"),
+            DeriveError::Mech(e) => write!(f, "{e}"),
         }
     }
 }
 
-pub(super) type Located<T> = Result<T, (KaneError, Culprit)>;
-
-pub(super) fn at(c: Culprit) -> impl Fn(MechError) -> (KaneError, Culprit) {
-    move |e| (KaneError::Mech(e), c.clone())
+impl std::error::Error for DeriveError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            DeriveError::Mech(e) | DeriveError::Visual { error: e, .. } => Some(e),
+            _ => None,
+        }
+    }
 }
 
-pub(super) fn math_at(c: Culprit) -> impl Fn(MathError) -> (KaneError, Culprit) {
-    move |e| (KaneError::Mech(MechError::Math(e)), c.clone())
+pub(super) type Located<T> = Result<T, (DeriveError, Culprit)>;
+
+pub(super) fn at(c: Culprit) -> impl Fn(MechError) -> (DeriveError, Culprit) {
+    move |e| (DeriveError::Mech(e), c.clone())
+}
+
+pub(super) fn math_at(c: Culprit) -> impl Fn(MathError) -> (DeriveError, Culprit) {
+    move |e| (DeriveError::Mech(MechError::Math(e)), c.clone())
 }

@@ -5,7 +5,7 @@
 //! rates as symbols of their own, and the auxiliary equations split in the
 //! unknown forces.
 
-use super::error::{Culprit, KaneError};
+use super::error::{Culprit, DeriveError};
 use super::{Equations, Form};
 use crate::jacobian::{self, Jacobian};
 use crate::mech::Mechanics;
@@ -76,10 +76,10 @@ pub struct ReactionSplit {
     pub constraint: Vec<Vec<Id>>,
 }
 
-type Errors = Vec<(KaneError, Culprit)>;
+type Errors = Vec<(DeriveError, Culprit)>;
 
 fn division(what: &'static str) -> impl Fn(MathError) -> Errors {
-    move |_| vec![(KaneError::DivisionByZero { what }, Culprit::Model)]
+    move |_| vec![(DeriveError::DivisionByZero { what }, Culprit::Model)]
 }
 
 /// The steps after the equations, in the order that keeps the arena's
@@ -139,7 +139,7 @@ fn solution(m: &mut Mechanics, eqs: &Equations, closed: bool) -> Result<Option<S
         let sym = m.speeds[eqs.independent[j]];
         let speed = m.arena.symbol_name(sym).to_string();
         let massless = m.bodies.iter().filter(|b| m.arena.is_zero(b.mass)).map(|b| b.name.clone()).collect();
-        vec![(KaneError::SingularMassMatrix { speed, massless }, Culprit::Declaration(sym))]
+        vec![(DeriveError::SingularMassMatrix { speed, massless }, Culprit::Declaration(sym))]
     };
     let (accelerations, pivots) = if let Form::Recursive { accelerations, pivots, .. } = &eqs.form {
         (accelerations.clone(), pivots.clone())
@@ -181,13 +181,13 @@ fn poses(m: &mut Mechanics) -> Result<Vec<[Id; 12]>, Errors> {
         return Ok(rows);
     }
     let (Some(n), Some(origin)) = (m.newtonian, m.scene_origin()) else {
-        return Err(vec![(KaneError::VisualsWithoutOrigin, Culprit::VisualBlock)]);
+        return Err(vec![(DeriveError::VisualsWithoutOrigin, Culprit::VisualBlock)]);
     };
     for vis in m.visuals.clone() {
         match m.visual_pose(&vis, n, origin) {
             Ok(p) => rows.push(p),
             Err(error) => {
-                return Err(vec![(KaneError::Visual { name: vis.name.clone(), error }, Culprit::VisualBlock)])
+                return Err(vec![(DeriveError::Visual { name: vis.name.clone(), error }, Culprit::VisualBlock)])
             }
         }
     }

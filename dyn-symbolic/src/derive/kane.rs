@@ -4,7 +4,7 @@
 
 use super::auxiliary::auxiliary_equations;
 use super::constraints::eliminate_dependent_speeds;
-use super::error::{at, Culprit, KaneError, Located};
+use super::error::{at, Culprit, DeriveError, Located};
 use super::kinematics::{check_symbols, kinematic_map};
 use super::lagrange::{lagrange_constraints, lagrange_terms};
 use super::{Equations, Form};
@@ -12,7 +12,7 @@ use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, Vector
 use crate::sym::{Collector, Derivation, Id, Substitution, SymId};
 use std::collections::HashMap;
 
-type Errors = Vec<(KaneError, Culprit)>;
+type Errors = Vec<(DeriveError, Culprit)>;
 
 /// The motion of one mass (or load point / frame) needed by Kane's method.
 pub(super) struct Motion {
@@ -31,7 +31,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     let n = match m.newtonian {
         Some(n) => n,
         None if frameless => m.new_frame("N"),
-        None => return Err(vec![(KaneError::NoNewtonian, Culprit::Model)]),
+        None => return Err(vec![(DeriveError::NoNewtonian, Culprit::Model)]),
     };
     let (nq, nu) = (m.coordinates.len(), m.speeds.len());
     // A model of kinematics alone (the Kane & Levinson exercises: no
@@ -43,7 +43,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
             .filter(|&i| !m.kinematics.iter().any(|&(k, _)| m.arena.depends_on(k, m.coordinate_rates[i])))
             .map(|i| m.arena.symbol_name(m.coordinates[i]).to_string())
             .collect();
-        errors.push((KaneError::KinematicCount { coordinates: nq, equations, missing }, Culprit::KinematicBlock));
+        errors.push((DeriveError::KinematicCount { coordinates: nq, equations, missing }, Culprit::KinematicBlock));
     }
     if !errors.is_empty() {
         return Err(errors);
@@ -51,7 +51,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     let mut qdot = if nu == 0 { Vec::new() } else { kinematic_map(m).map_err(|e| vec![e])? };
     let constrained = !(m.configuration_constraints.is_empty() && m.velocity_constraints.is_empty());
     if kinematics_only && (constrained || !m.auxiliary_speeds.is_empty()) {
-        return Err(vec![(KaneError::ConstraintsWithoutDynamics, Culprit::ConstraintBlock)]);
+        return Err(vec![(DeriveError::ConstraintsWithoutDynamics, Culprit::ConstraintBlock)]);
     }
     if kinematics_only {
         return kinematics_alone(m, qdot);
@@ -61,7 +61,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
     let mut subs = Substitution::new(rates.clone());
     m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
-        .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+        .map_err(|e| vec![(DeriveError::Mech(e), Culprit::Model)])?;
     let lagrange = m.lagrangian.is_some();
     if lagrange {
         lagrange_constraints(m, &qdot)?;
@@ -69,11 +69,11 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     let configuration_residuals: Vec<Id> = m.configuration_constraints.iter().map(|&(c, _)| c).collect();
     let velocity_residuals: Vec<Id> = m.velocity_constraints.iter().map(|&(c, _)| c).collect();
     if let (Some((_, origin)), false) = (m.lagrangian, m.auxiliary_speeds.is_empty()) {
-        return Err(vec![(KaneError::LagrangeWithAuxiliary, Culprit::At(origin))]);
+        return Err(vec![(DeriveError::LagrangeWithAuxiliary, Culprit::At(origin))]);
     }
     if recursive && (lagrange || !m.auxiliary_speeds.is_empty()) {
         let reason = "Lagrange's method and auxiliary speeds are not recursive".to_string();
-        return Err(vec![(KaneError::NotATree { reason }, Culprit::Model)]);
+        return Err(vec![(DeriveError::NotATree { reason }, Culprit::Model)]);
     }
     if recursive {
         return recursive_form(m, n, qdot, configuration_residuals, velocity_residuals);
@@ -112,13 +112,16 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     for &(d, e) in dependent_speeds.iter().filter(|_| !numeric) {
         let mut terms = Vec::new();
         for (i, der) in by_speed.iter_mut().take(nu).enumerate() {
-            let c =
-                der.apply(&mut m.arena, e).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?;
+            let c = der
+                .apply(&mut m.arena, e)
+                .map_err(|e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)])?;
             let rate = m.arena.sym(m.speed_rates[independent[i]]);
             terms.push(m.arena.mul(c, rate));
         }
         terms.push(
-            kinetic.apply(&mut m.arena, e).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+            kinetic
+                .apply(&mut m.arena, e)
+                .map_err(|e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)])?,
         );
         dependent_rates.push((d, m.arena.add_all(terms)));
     }
@@ -141,7 +144,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     // Generalized inertia forces: mass matrix and the rest.
     if let Some((l, origin)) = m.lagrangian {
         if let Err(e) = lagrange_terms(m, l, &speeds, ctx.kinetic, &mut sums.forcing, &mut sums.mass) {
-            errors.push((KaneError::Mech(MechError::Math(e)), Culprit::At(origin)));
+            errors.push((DeriveError::Mech(MechError::Math(e)), Culprit::At(origin)));
         }
     }
     add_inertia_forces(m, &mut ctx, lagrange, &mut sums, &mut errors);
@@ -186,7 +189,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     let mut dependent_speeds = dependent_speeds;
     let mut constraint_rates = constraint_rates;
     if !m.auxiliary_speeds.is_empty() {
-        let math = |e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)];
+        let math = |e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)];
         if numeric {
             for &c in &velocity_residuals {
                 let mut row = Vec::new();
@@ -266,7 +269,7 @@ impl Ctx<'_> {
                     if let Some(s) = m.speeds.iter().chain(&m.auxiliary_speeds).find(|&&u| m.arena.depends_on(x, u)) {
                         let _ = r;
                         let speed = m.arena.symbol_name(*s).to_string();
-                        return Err((KaneError::NotLinearInSpeeds { speed, of: of.to_string() }, culprit.clone()));
+                        return Err((DeriveError::NotLinearInSpeeds { speed, of: of.to_string() }, culprit.clone()));
                     }
                 }
             }
@@ -324,7 +327,7 @@ fn kinematics_alone(m: &mut Mechanics, qdot: Vec<Id>) -> Result<Equations, Error
     let rates: Vec<(SymId, Id)> = m.coordinate_rates.iter().copied().zip(qdot.iter().copied()).collect();
     let mut subs = Substitution::new(rates);
     m.map_all(|a, x| subs.apply(a, x).map_err(MechError::Math))
-        .map_err(|e| vec![(KaneError::Mech(e), Culprit::Model)])?;
+        .map_err(|e| vec![(DeriveError::Mech(e), Culprit::Model)])?;
     Ok(Equations {
         qdot,
         mass_matrix: Vec::new(),
@@ -356,11 +359,11 @@ fn recursive_form(
     let nu = m.speeds.len();
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
         let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
-        return Err(vec![(KaneError::NotATree { reason }, Culprit::ConstraintBlock)]);
+        return Err(vec![(DeriveError::NotATree { reason }, Culprit::ConstraintBlock)]);
     }
     let t = super::tree::dynamics(m, n, &qdot).map_err(|e| {
         let culprit = e.origin.map_or(Culprit::Model, Culprit::At);
-        vec![(KaneError::NotATree { reason: e.reason }, culprit)]
+        vec![(DeriveError::NotATree { reason: e.reason }, culprit)]
     })?;
     Ok(Equations {
         qdot,
@@ -435,13 +438,13 @@ fn constraint_matrices(
     // each dependent coordinate some constraint.
     for (i, &g) in configuration_residuals.iter().enumerate() {
         if !m.dependent_coordinates.iter().any(|&q| m.arena.depends_on(g, q)) {
-            return Err(vec![(KaneError::ConstraintWithoutDependent { index: i }, Culprit::ConstraintBlock)]);
+            return Err(vec![(DeriveError::ConstraintWithoutDependent { index: i }, Culprit::ConstraintBlock)]);
         }
     }
     for &q in &m.dependent_coordinates.clone() {
         if !configuration_residuals.iter().any(|&g| m.arena.depends_on(g, q)) {
             let coordinate = m.arena.symbol_name(q).to_string();
-            return Err(vec![(KaneError::UndeterminedCoordinate { coordinate }, Culprit::ConstraintBlock)]);
+            return Err(vec![(DeriveError::UndeterminedCoordinate { coordinate }, Culprit::ConstraintBlock)]);
         }
     }
     let dependent_coordinates: Vec<usize> =
@@ -452,7 +455,7 @@ fn constraint_matrices(
         for &q in &m.dependent_coordinates.clone() {
             let mut d = Derivation::wrt(&m.arena, q);
             row.push(
-                d.apply(&mut m.arena, g).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+                d.apply(&mut m.arena, g).map_err(|e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)])?,
             );
         }
         configuration_jacobian.push(row);
@@ -463,7 +466,7 @@ fn constraint_matrices(
         for &u in &m.speeds.clone() {
             let mut d = Derivation::wrt(&m.arena, u);
             row.push(
-                d.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+                d.apply(&mut m.arena, c).map_err(|e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)])?,
             );
         }
         constraint_matrix.push(row);
@@ -475,7 +478,8 @@ fn constraint_matrices(
         let mut rates = Vec::new();
         for &c in velocity_residuals {
             rates.push(
-                kin.apply(&mut m.arena, c).map_err(|e| vec![(KaneError::Mech(MechError::Math(e)), Culprit::Model)])?,
+                kin.apply(&mut m.arena, c)
+                    .map_err(|e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)])?,
             );
         }
         Some(rates)
@@ -533,7 +537,7 @@ fn add_active_forces(
                     if let Some(&f) = m.reactions.iter().find(|&&f| m.arena.depends_on(d, f)) {
                         let reaction = m.arena.symbol_name(f).to_string();
                         let speed = m.arena.symbol_name(speeds[r]).to_string();
-                        return Err((KaneError::ReactionDoesWork { reaction, speed }, culprit.clone()));
+                        return Err((DeriveError::ReactionDoesWork { reaction, speed }, culprit.clone()));
                     }
                 }
                 let one = m.arena.one;

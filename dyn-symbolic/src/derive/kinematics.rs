@@ -1,14 +1,14 @@
 //! The kinematic map `q' = qdot(q, u)` and the check that no rate is left
 //! in the equations.
 
-use super::error::{math_at, Culprit, KaneError};
+use super::error::{math_at, Culprit, DeriveError};
 use super::Equations;
 use crate::mech::{Load, MechError, Mechanics, SymbolKind, Vector};
 use crate::solve::SolveError;
 use crate::sym::{Derivation, Id, Substitution, SymId};
 
 /// Solves the kinematic differential equations for `q'`.
-pub(super) fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Culprit)> {
+pub(super) fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (DeriveError, Culprit)> {
     let nq = m.coordinates.len();
     let rates = m.coordinate_rates.clone();
     let name = |m: &Mechanics, j: usize| m.arena.symbol_name(m.coordinates[j]).to_string();
@@ -22,7 +22,7 @@ pub(super) fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Cu
             let mut d = Derivation::wrt(&m.arena, r);
             let kij = d.apply(&mut m.arena, res).map_err(math_at(c.clone()))?;
             if rates.iter().any(|&s| m.arena.depends_on(kij, s)) {
-                return Err((KaneError::NotLinearInRates { coordinate: name(m, j) }, c));
+                return Err((DeriveError::NotLinearInRates { coordinate: name(m, j) }, c));
             }
             k[i][j] = kij;
         }
@@ -31,8 +31,8 @@ pub(super) fn kinematic_map(m: &mut Mechanics) -> Result<Vec<Id>, (KaneError, Cu
         rest[i] = neg;
     }
     crate::solve::solve_blocks(&mut m.arena, &k, &rest).map_err(|e| match e {
-        SolveError::NoPivot(j) => (KaneError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
-        SolveError::Math(e) => (KaneError::Mech(MechError::Math(e)), Culprit::Model),
+        SolveError::NoPivot(j) => (DeriveError::Underdetermined { coordinate: name(m, j) }, Culprit::KinematicBlock),
+        SolveError::Math(e) => (DeriveError::Mech(MechError::Math(e)), Culprit::Model),
     })
 }
 
@@ -64,7 +64,7 @@ pub(super) fn rate_culprit(m: &Mechanics, rate: SymId) -> Culprit {
 
 /// Rejects equations that still contain rates (`u'` from a user's `dt`, `r'`
 /// of a specified input, `q''`).
-pub(super) fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), (KaneError, Culprit)> {
+pub(super) fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), (DeriveError, Culprit)> {
     let roots: Vec<Id> =
         eqs.qdot.iter().chain(eqs.forcing.iter()).chain(eqs.mass_matrix.iter().flatten()).copied().collect();
     for &r in &roots {
@@ -79,7 +79,7 @@ pub(super) fn check_symbols(m: &Mechanics, eqs: &Equations) -> Result<(), (KaneE
                 ) => {}
                 Some(SymbolKind::SpecifiedRate(_)) if m.given_rates.contains(&s) => {}
                 _ => {
-                    let error = KaneError::RateInEquations { name: m.arena.symbol_name(s).to_string() };
+                    let error = DeriveError::RateInEquations { name: m.arena.symbol_name(s).to_string() };
                     return Err((error, rate_culprit(m, s)));
                 }
             }

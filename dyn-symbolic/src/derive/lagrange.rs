@@ -1,6 +1,6 @@
 //! Lagrange's method in `M u' = f` form, and its constraints.
 
-use super::error::{math_at, Culprit, KaneError};
+use super::error::{math_at, Culprit, DeriveError};
 use crate::mech::Mechanics;
 use crate::sym::{Collector, Derivation, Id, MathError, SymId};
 
@@ -8,20 +8,20 @@ use crate::sym::{Collector, Derivation, Id, MathError, SymId};
 /// configuration constraints' time derivatives join the velocity
 /// constraints, first (`LagrangesMethod`'s `coneqs`: holonomic, then
 /// nonholonomic; the multipliers follow that order).
-pub(super) fn lagrange_constraints(m: &mut Mechanics, qdot: &[Id]) -> Result<(), Vec<(KaneError, Culprit)>> {
+pub(super) fn lagrange_constraints(m: &mut Mechanics, qdot: &[Id]) -> Result<(), Vec<(DeriveError, Culprit)>> {
     let name = |m: &Mechanics, s: SymId| m.arena.symbol_name(s).to_string();
     for (i, &q) in m.coordinates.iter().enumerate() {
         match m.speeds.get(i) {
             Some(&u) if qdot[i] == m.arena.sym(u) => {}
             u => {
                 let speed = u.map_or_else(|| format!("u_{}", name(m, q)), |&u| name(m, u));
-                let error = KaneError::LagrangeSpeeds { coordinate: name(m, q), speed };
+                let error = DeriveError::LagrangeSpeeds { coordinate: name(m, q), speed };
                 return Err(vec![(error, Culprit::KinematicBlock)]);
             }
         }
     }
     if let Some(&u) = m.speeds.get(m.coordinates.len()) {
-        let error = KaneError::LagrangeSpeeds { coordinate: "q".into(), speed: name(m, u) };
+        let error = DeriveError::LagrangeSpeeds { coordinate: "q".into(), speed: name(m, u) };
         return Err(vec![(error, Culprit::KinematicBlock)]);
     }
     let mut along: Vec<(SymId, Id)> = m.coordinates.iter().copied().zip(qdot.iter().copied()).collect();

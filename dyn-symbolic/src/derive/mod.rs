@@ -42,7 +42,7 @@ mod lagrange;
 pub mod tree;
 
 pub use equations::{Equations, Form};
-pub use error::{Culprit, KaneError};
+pub use error::{Culprit, DeriveError};
 pub use finish::{Derived, ReactionSplit, Solution, SYMBOLIC_SOLVE_MAX};
 pub use kane::equations;
 
@@ -93,7 +93,7 @@ impl Default for Request {
 
 /// The equations of motion of `m` as `request` asks, and everything the
 /// plan needs of them; `m` is left as it was.
-pub fn derive(m: &Mechanics, request: Request) -> Result<Derived, Vec<(KaneError, Culprit)>> {
+pub fn derive(m: &Mechanics, request: Request) -> Result<Derived, Vec<(DeriveError, Culprit)>> {
     let numeric = request.constraints == ConstraintForm::RunTime;
     // Lagrange's method and auxiliary speeds are Kane's form's alone.
     let plain = m.lagrangian.is_some() || !m.auxiliary_speeds.is_empty();

@@ -139,6 +139,15 @@ impl fmt::Display for MechError {
     }
 }
 
+impl std::error::Error for MechError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            MechError::Math(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub enum BodyKind {
     Particle,

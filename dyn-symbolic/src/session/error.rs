@@ -49,8 +49,21 @@ pub enum Error {
         /// The equation's index.
         equation: usize,
     },
-    /// `KanesMethod`: the model cannot be solved (its first error).
-    Kane(String),
+    /// `KanesMethod`: the derivation failed (its first error).
+    Derive(crate::derive::DeriveError),
+    /// A run-time model of a `KanesMethod` without bodies: no equations of
+    /// motion to integrate.
+    NoEquationsOfMotion,
+    /// A run-time model whose velocity constraints do not match its
+    /// dependent speeds in number.
+    ConstraintCount {
+        /// Velocity constraints.
+        constraints: usize,
+        /// Dependent speeds.
+        dependent: usize,
+    },
+    /// `LagrangesMethod::solve_multipliers` of a system without constraints.
+    NoMultipliers,
     /// `KanesMethod`: asked for its equations before `kanes_equations`.
     NotFormed,
     /// A run-time model (`rudy::RuntimeModel`): more states, or speeds plus
@@ -104,7 +117,15 @@ impl fmt::Display for Error {
             }
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
             Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
-            Error::Kane(e) => write!(f, "{e}"),
+            Error::Derive(e) => write!(f, "{e}"),
+            Error::NoEquationsOfMotion => {
+                write!(f, "the model has no bodies: there are no equations of motion to integrate")
+            }
+            Error::ConstraintCount { constraints, dependent } => write!(
+                f,
+                "{constraints} velocity constraints for {dependent} dependent speeds: the velocity constraints do not match the dependent speeds"
+            ),
+            Error::NoMultipliers => write!(f, "the system has no Lagrange multipliers to solve for"),
             Error::NotFormed => write!(f, "the equations of motion are not formed yet: call `kanes_equations` first"),
             Error::Capacity { states, constraints, capacity } => write!(
                 f,
@@ -124,7 +145,18 @@ impl fmt::Display for Error {
     }
 }
 
-impl std::error::Error for Error {}
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Mechanics(e) => Some(e),
+            Error::Math(e) => Some(e),
+            Error::Derive(e) => Some(e),
+            Error::Quadrature(e) => Some(e),
+            Error::Integrate(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 impl From<MechError> for Error {
     fn from(e: MechError) -> Error {

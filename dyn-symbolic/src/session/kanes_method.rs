@@ -201,9 +201,9 @@ impl KanesMethod {
             // below (and numerically by a run-time model).
             crate::derive::equations(m, true, false)
         })
-        .map_err(|errors| {
-            let first = errors.into_iter().next().map(|(e, _)| e.to_string());
-            Error::Kane(first.unwrap_or_else(|| "Kane's method failed".into()))
+        .map_err(|errors| match errors.into_iter().next() {
+            Some((e, _)) => Error::Derive(e),
+            None => Error::Derive(crate::derive::DeriveError::NoNewtonian),
         })?;
         self.form(engine, loads)
     }

@@ -122,8 +122,19 @@ pub enum Node {
 /// Errors the constructors can raise on exact arithmetic.
 #[derive(Clone, Debug, PartialEq)]
 pub enum MathError {
+    /// A division by an exact zero (`1/0`, `0^-1`).
     DivisionByZero,
 }
+
+impl std::fmt::Display for MathError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MathError::DivisionByZero => write!(f, "division by zero"),
+        }
+    }
+}
+
+impl std::error::Error for MathError {}
 
 #[derive(Clone)]
 pub struct Arena {
