@@ -3,7 +3,7 @@
 //!
 //! [`plan`] takes the validated model and its equations (Kane's method or the
 //! recursive algorithms) and
-//! - chooses how `rhs` obtains the accelerations ([`Dynamics`]),
+//! - chooses how `rhs` obtains the accelerations ([`RhsSolve`]),
 //! - derives the exact Jacobian within its size budget,
 //! - schedules every straight-line program ([`Program`]: optimized,
 //!   temporaries chosen, closed subexpressions folded to numbers),
@@ -166,7 +166,7 @@ impl Layout {
 }
 
 /// How `rhs` obtains the accelerations `u'`.
-pub enum Dynamics {
+pub enum RhsSolve {
     /// In closed form, in one program with `q'`: a symbolic LDL^T of the
     /// mass matrix, or the articulated-body algorithm (`#[recursive]`). Each
     /// pivot is checked at run time; a vanishing one falls back to the
@@ -296,7 +296,7 @@ pub struct ModelPlan {
     /// Values of the closed subexpressions the programs use.
     pub folded: FxMap<Id, f64>,
     pub eval: Eval,
-    pub dynamics: Dynamics,
+    pub solve: RhsSolve,
     pub constraints: Constraints,
     pub jacobian: Jacobians,
     pub outputs: Outputs,
@@ -557,9 +557,9 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
     // matrices), which share their subexpressions: optimized once, each
     // function printing its part.
     let eval_roots = Scheduler::eval_roots(&eqs);
-    let (eval, dynamics) = if eqs.kinematics_only() {
+    let (eval, solve) = if eqs.kinematics_only() {
         let program = s.program(&eval_roots);
-        (s.eval(&eqs, program), Dynamics::None)
+        (s.eval(&eqs, program), RhsSolve::None)
     } else if reduced {
         let roots: Vec<Id> = eval_roots
             .iter()
@@ -568,7 +568,7 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
             .copied()
             .collect();
         let combined = s.program(&roots);
-        (s.eval(&eqs, combined.part(&s.arena, &eval_roots)), Dynamics::Reduced { program: combined })
+        (s.eval(&eqs, combined.part(&s.arena, &eval_roots)), RhsSolve::Reduced { program: combined })
     } else if let Some(Solution { accelerations, pivots, dependent_rates }) = solution {
         let rhs_roots: Vec<Id> =
             eqs.qdot.iter().chain(&accelerations).chain(&pivots).chain(&dependent_rates).copied().collect();
@@ -576,20 +576,20 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         let program = combined.part(&s.arena, &rhs_roots);
         (
             s.eval(&eqs, combined.part(&s.arena, &eval_roots)),
-            Dynamics::Symbolic { program, accelerations, pivots, dependent_rates },
+            RhsSolve::Symbolic { program, accelerations, pivots, dependent_rates },
         )
     } else {
         let program = s.program(&eval_roots);
-        (s.eval(&eqs, program), Dynamics::Numeric)
+        (s.eval(&eqs, program), RhsSolve::Numeric)
     };
     let jacobian = match jacobian {
         Some(parts) => Jacobians::Symbolic(Box::new(s.jacobian(parts, dependent_count))),
         None if options.exact_jacobian() && !eqs.kinematics_only() => {
             // The largest function a compiled Jacobian instantiates on dual
             // numbers: the rhs program, or the evaluation it falls back on.
-            let differentiated = match &dynamics {
-                Dynamics::Symbolic { program, .. } => program.ops.max(eval.program.ops),
-                Dynamics::Reduced { program } => program.ops,
+            let differentiated = match &solve {
+                RhsSolve::Symbolic { program, .. } => program.ops.max(eval.program.ops),
+                RhsSolve::Reduced { program } => program.ops,
                 _ => eval.program.ops,
             };
             Jacobians::Automatic { tape: options.jacobian == JacobianKind::Tape || differentiated > TAPE_MIN_OPS }
@@ -597,8 +597,8 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         None => Jacobians::None,
     };
     // The run-time reduction's B and B' u are already in rhs's schedule.
-    let reduction = match &dynamics {
-        Dynamics::Reduced { program } => Some(program),
+    let reduction = match &solve {
+        RhsSolve::Reduced { program } => Some(program),
         _ => None,
     };
     let constraints = s.constraints(&eqs, reduction);
@@ -638,7 +638,7 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         sources,
         folded: s.folded,
         eval,
-        dynamics,
+        solve,
         constraints,
         jacobian,
         outputs,
@@ -885,7 +885,7 @@ impl ModelPlan {
                 forcing: Vec::new(),
                 diagonal: false,
             },
-            dynamics: Dynamics::Numeric,
+            solve: RhsSolve::Numeric,
             constraints: Constraints {
                 configuration: Program::empty(),
                 configuration_residuals: Vec::new(),
@@ -925,11 +925,11 @@ impl ModelPlan {
     /// model solved numerically, the evaluation's, the solve's flops not
     /// counted).
     pub fn rhs_ops(&self) -> usize {
-        match &self.dynamics {
-            Dynamics::Symbolic { program, .. } => program.ops,
-            Dynamics::Reduced { program } => program.ops,
-            Dynamics::Numeric => self.eval.program.ops,
-            Dynamics::None => 0,
+        match &self.solve {
+            RhsSolve::Symbolic { program, .. } => program.ops,
+            RhsSolve::Reduced { program } => program.ops,
+            RhsSolve::Numeric => self.eval.program.ops,
+            RhsSolve::None => 0,
         }
     }
 }

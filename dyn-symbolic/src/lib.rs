@@ -20,7 +20,7 @@
 //! - [`lagrange`]: `LagrangesMethod` and `Lagrangian`, with constraints and
 //!   their multipliers;
 //! - [`matrix`]: small symbolic matrices (Jacobians, determinants);
-//! - [`integrate`]: exact definite integrals, [`quadrature`]: adaptive
+//! - [`integral`]: exact definite integrals, [`quadrature`]: adaptive
 //!   Gauss-Kronrod for the rest, [`roots`]: the roots of one equation in an
 //!   interval;
 //! - [`mass`]: matter along curves, over surfaces and through solids, their
@@ -97,7 +97,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod derive;
-pub mod integrate;
+pub mod integral;
 pub mod jacobian;
 pub mod lagrange;
 pub mod lambdify;
@@ -126,6 +126,6 @@ pub mod prelude {
     pub use crate::session::{
         definite_integral, dynamicsymbols, dynamicsymbols_range, expand, inertia, inertia_of_point_mass, integrate,
         integrate_numeric, lambdify, parse, pi, reset, simplify, solve_linear, symbols, symbols_range, trigsimp, Body,
-        Definite, Dyadic, Error, Expr, KanesMethod, Load, Method, Point, ReferenceFrame, Vector,
+        Definite, Dyadic, Error, Evaluation, Expr, KanesMethod, Load, Point, ReferenceFrame, Vector,
     };
 }

@@ -38,8 +38,8 @@
 //! sample (a left-handed order of the coordinates) is negated.
 
 use crate::session::{
-    definite_integral, inertia_of_point_mass, integrate, simplify, symbol_ids, with, Definite, Dyadic, Error, Expr,
-    Method, Point, ReferenceFrame, Vector,
+    definite_integral, inertia_of_point_mass, integrate, simplify, symbol_ids, with, Definite, Dyadic, Error,
+    Evaluation, Expr, Point, ReferenceFrame, Vector,
 };
 use crate::sym::{self, Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
 
@@ -222,9 +222,9 @@ impl Distribution {
         self.check(values)?;
         let mut by_quadrature = 0;
         let mut integral = |f: Expr| -> Result<f64, Error> {
-            let Definite { value, method } =
+            let Definite { value, evaluation } =
                 definite_integral(&(self.density * self.element * f), &self.limits, values, tolerance)?;
-            if matches!(method, Method::Quadrature(_)) {
+            if matches!(evaluation, Evaluation::Quadrature(_)) {
                 by_quadrature += 1;
             }
             Ok(value)
@@ -454,9 +454,9 @@ impl Shape {
     /// `∫ f` over the limits, simplified; the factors of `f` free of the
     /// coordinates stay outside (a uniform density `m / V` then cancels
     /// against the integral `V` instead of dividing each of its terms).
-    pub fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integrate::IntegrateError> {
+    pub fn integral(&self, a: &mut Arena, f: Id) -> Result<Id, crate::integral::IntegrateError> {
         let (k, body) = a.split_coefficient(f);
-        let factors = crate::integrate::factors(a, body);
+        let factors = crate::integral::factors(a, body);
         let moving = |a: &Arena, b: Id| self.limits.iter().any(|l| a.depends_on(b, l.0));
         let (mut outside, mut inside) = (vec![a.num(k)], Vec::new());
         for (b, e) in factors {
@@ -469,7 +469,7 @@ impl Shape {
         }
         let mut g = a.mul_all(inside);
         for &(s, lo, hi) in &self.limits {
-            g = crate::integrate::definite(a, g, s, lo, hi)?;
+            g = crate::integral::definite(a, g, s, lo, hi)?;
         }
         let g = sym::simplify(a, g);
         outside.push(g);
@@ -478,7 +478,7 @@ impl Shape {
 
     /// Mass, mass center (components) and central inertia (matrix) of the
     /// matter with `weight` = density times element.
-    pub fn moments(&self, a: &mut Arena, weight: Id) -> Result<Moments, crate::integrate::IntegrateError> {
+    pub fn moments(&self, a: &mut Arena, weight: Id) -> Result<Moments, crate::integral::IntegrateError> {
         let mass = self.integral(a, weight)?;
         let inv = a.recip(mass)?;
         let mut center = [a.zero; 3];
@@ -558,9 +558,9 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
         // The factors common to every term, at their smallest exponent.
         let common: Vec<(crate::sym::Id, Number)> = match a.node(body).clone() {
             Node::Add(c, terms) if c.is_zero() => {
-                let mut common = crate::integrate::factors(a, terms[0].0);
+                let mut common = crate::integral::factors(a, terms[0].0);
                 for (t, _) in terms.iter().skip(1) {
-                    let fs = crate::integrate::factors(a, *t);
+                    let fs = crate::integral::factors(a, *t);
                     common = common
                         .into_iter()
                         .filter_map(|(b, x)| {
@@ -571,7 +571,7 @@ pub(crate) fn root(a: &mut Arena, e: Id) -> Result<Id, MathError> {
                 common
             }
             Node::Add(..) => Vec::new(),
-            _ => crate::integrate::factors(a, body),
+            _ => crate::integral::factors(a, body),
         };
         let mut outside = vec![a.num(Number::ONE)];
         let mut divide = Vec::new();
@@ -642,8 +642,8 @@ pub(crate) fn cancel(a: &mut Arena, id: Id) -> Id {
 
 /// `n / d` as polynomials in `v` when the division is exact.
 fn divide(a: &mut Arena, n: Id, d: Id, v: SymId) -> Option<Id> {
-    let mut num = crate::integrate::polynomial(a, n, v)?;
-    let den = crate::integrate::polynomial(a, d, v)?;
+    let mut num = crate::integral::polynomial(a, n, v)?;
+    let den = crate::integral::polynomial(a, d, v)?;
     let lead = *den.last()?;
     if den.len() < 2 || matches!(a.node(lead), Node::Add(..)) || num.len() < den.len() {
         return None;
@@ -1073,7 +1073,7 @@ fn monomials_of(c: &[[Expr; 3]; 3]) -> Vec<Expr> {
             };
             for t in terms {
                 // Numeric factors (sqrt(3)) belong to the coefficient.
-                let fs = crate::integrate::factors(a, t);
+                let fs = crate::integral::factors(a, t);
                 let symbolic: Vec<(crate::sym::Id, Number)> =
                     fs.into_iter().filter(|(b, _)| a.as_number(*b).is_none()).collect();
                 let kept: Vec<crate::sym::Id> = symbolic.into_iter().map(|(b, x)| a.powr(b, x).unwrap_or(b)).collect();

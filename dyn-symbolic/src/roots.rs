@@ -33,7 +33,7 @@ pub fn roots_in(f: &Expr, x: Expr, lo: f64, hi: f64, values: &[(Expr, f64)]) -> 
     }
     let coefficients = with(|m| {
         let Node::Sym(s) = *m.arena.node(x.0) else { return Err(Error::NotASymbol { unknown: 0 }) };
-        Ok(crate::integrate::polynomial(&mut m.arena, f.0, s).map(|c| c.into_iter().map(Expr).collect::<Vec<_>>()))
+        Ok(crate::integral::polynomial(&mut m.arena, f.0, s).map(|c| c.into_iter().map(Expr).collect::<Vec<_>>()))
     })?;
     if let Some(c) = coefficients.filter(|c| c.len() <= 3) {
         return by_formula(&c, lo, hi, values);

@@ -40,12 +40,12 @@ fn closed_forms_equal_sympys() {
         let sympy_exact = !case["closed_form"].is_null();
         let d = definite_integral(&f, &limits, &values, Tolerance { absolute: 1e-13, relative: 1e-13 }).unwrap();
         let err = (d.value - expected).abs() / expected.abs().max(1.0);
-        match &d.method {
-            Method::Exact(e) => {
+        match &d.evaluation {
+            Evaluation::Exact(e) => {
                 exact += 1;
                 assert!(err < 1e-12, "{name}: {} = {} vs SymPy's {expected}", e, d.value);
             }
-            Method::Quadrature(q) => {
+            Evaluation::Quadrature(q) => {
                 assert!(
                     !sympy_exact || name.contains("x^2 sqrt"),
                     "{name}: SymPy has a closed form, rudy used quadrature"

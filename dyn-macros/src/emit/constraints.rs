@@ -4,10 +4,10 @@
 //! speeds from `B u = 0`.
 
 use super::rust::code;
-use super::{Ctx, Items};
+use super::{Emitter, Items};
 use quote::quote;
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let plan = cx.plan;
     let c = &plan.constraints;
     let l = &plan.layout;

@@ -2,7 +2,7 @@
 //! and `NameSpecifieds`, one named field per declaration, with array
 //! conversions in declaration order.
 
-use super::Ctx;
+use super::Emitter;
 use crate::validate::Field;
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -39,7 +39,7 @@ fn fields(fields: &[Field], what: &str) -> TokenStream {
         .collect()
 }
 
-pub fn structs(cx: &Ctx) -> TokenStream {
+pub fn structs(cx: &Emitter) -> TokenStream {
     let l = &cx.plan.layout;
     let name = cx.name;
     let constants = data_struct(
@@ -71,7 +71,7 @@ pub fn structs(cx: &Ctx) -> TokenStream {
 
 /// A data struct with array conversions.
 fn data_struct(
-    cx: &Ctx,
+    cx: &Emitter,
     name: &syn::Ident,
     doc: &str,
     groups: &[(&Vec<Field>, &str)],

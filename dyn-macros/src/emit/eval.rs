@@ -4,11 +4,11 @@
 
 use super::data::name_list;
 use super::rust::code;
-use super::{Ctx, Items};
+use super::{Emitter, Items};
 use quote::quote;
 
 /// The model struct's doc line: its states and what was generated.
-pub fn summary(cx: &Ctx) -> String {
+pub fn summary(cx: &Emitter) -> String {
     let (nq, n_speeds, np, nr) = (cx.nq, cx.n_speeds, cx.np, cx.nr);
     let ops = cx.plan.eval.program.ops;
     format!(
@@ -17,7 +17,7 @@ pub fn summary(cx: &Ctx) -> String {
     )
 }
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let plan = cx.plan;
     let l = &plan.layout;
     let (rt, name) = (cx.rt, cx.name);
@@ -80,7 +80,7 @@ pub fn items(cx: &Ctx) -> Items {
 
     // q', M (upper triangle) and f: their part of the model's schedule.
     let body = eval_body(cx, &code(plan, &plan.eval.program));
-    let eval_tape = if cx.tape() && !matches!(plan.dynamics, crate::plan::Dynamics::Reduced { .. }) {
+    let eval_tape = if cx.tape() && !matches!(plan.solve, crate::plan::RhsSolve::Reduced { .. }) {
         let prelude = super::tape::prelude(rt);
         let body = eval_body(cx, &super::tape::code_or_compiled(plan, &plan.eval.program));
         quote! {
@@ -105,7 +105,7 @@ pub fn items(cx: &Ctx) -> Items {
     let slots: Vec<usize> = l.mass_speeds.iter().map(|&i| nq + i).collect();
     let eliminated = n_speeds - nu;
 
-    let dynamics_fns = if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+    let dynamics_fns = if matches!(plan.solve, crate::plan::RhsSolve::None) {
         quote!()
     } else {
         quote! {
@@ -257,7 +257,7 @@ pub fn items(cx: &Ctx) -> Items {
 const MIRROR_STATEMENTS: usize = 16;
 
 /// The body of `__eval`: the evaluation program and its assignments.
-fn eval_body(cx: &Ctx, prog: &super::rust::Code) -> proc_macro2::TokenStream {
+fn eval_body(cx: &Emitter, prog: &super::rust::Code) -> proc_macro2::TokenStream {
     let plan = cx.plan;
     let e = &plan.eval;
     let mut assigns = prog.assign("qd", &e.qdot);

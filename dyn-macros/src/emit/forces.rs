@@ -11,22 +11,22 @@
 //! `lambda` solves `M u' - f = B^T lambda` and is negated here.
 
 use super::rust::code;
-use super::{Ctx, Items};
-use crate::plan::Dynamics;
+use super::{Emitter, Items};
+use crate::plan::RhsSolve;
 use quote::quote;
 
 /// The multipliers' count: one per row of `B` when the constraints are
 /// reduced at run time, else none (a failed model's: one per dependent
 /// speed, so that code using them sees only the model's own errors).
-pub fn multiplier_count(cx: &Ctx) -> usize {
-    match cx.plan.dynamics {
-        Dynamics::Reduced { .. } => cx.plan.constraints.b.len(),
+pub fn multiplier_count(cx: &Emitter) -> usize {
+    match cx.plan.solve {
+        RhsSolve::Reduced { .. } => cx.plan.constraints.b.len(),
         _ if cx.plan.failed => cx.plan.layout.dependent_speeds.len(),
         _ => 0,
     }
 }
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let mut inherent = multipliers(cx);
     inherent.extend(reactions(cx));
     Items { inherent, model: model_items(cx) }
@@ -34,7 +34,7 @@ pub fn items(cx: &Ctx) -> Items {
 
 /// The `Model` trait's twins (into slices: the trait has no sizes of its
 /// own for them).
-fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
+fn model_items(cx: &Emitter) -> proc_macro2::TokenStream {
     let (rt, name, nx) = (cx.rt, cx.name, cx.nx);
     let args = cx.data_args();
     let error = quote!(#rt::__private::RhsError);
@@ -53,7 +53,7 @@ fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
         });
     }
     let n = cx.plan.reactions.names.len();
-    if n > 0 && !matches!(cx.plan.dynamics, Dynamics::None) {
+    if n > 0 && !matches!(cx.plan.solve, RhsSolve::None) {
         out.extend(quote! {
             const REACTION_NAMES: &'static [&'static str] = &#name::REACTION_NAMES;
             fn reactions(&self, t: f64, x: &[f64; #nx], #args, out: &mut [f64]) -> ::core::result::Result<(), #error> {
@@ -68,7 +68,7 @@ fn model_items(cx: &Ctx) -> proc_macro2::TokenStream {
     out
 }
 
-fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
+fn multipliers(cx: &Emitter) -> proc_macro2::TokenStream {
     let plan = cx.plan;
     let l = &plan.layout;
     let rt = cx.rt;
@@ -179,14 +179,14 @@ fn multipliers(cx: &Ctx) -> proc_macro2::TokenStream {
     }
 }
 
-fn reactions(cx: &Ctx) -> proc_macro2::TokenStream {
+fn reactions(cx: &Emitter) -> proc_macro2::TokenStream {
     let plan = cx.plan;
     let rt = cx.rt;
     let nx = cx.nx;
     let re = &plan.reactions;
     let n = re.names.len();
     // (A model of kinematics alone has no `rhs`; Kane's method reported it.)
-    if n == 0 || matches!(plan.dynamics, Dynamics::None) {
+    if n == 0 || matches!(plan.solve, RhsSolve::None) {
         return quote!();
     }
     let args = cx.data_args();

@@ -8,12 +8,12 @@
 //! (and, constrained, the same saddle system) as the accelerations.
 
 use super::rust::code;
-use super::{Ctx, Items};
+use super::{Emitter, Items};
 use crate::plan::{JacobianPlan, Jacobians};
 use proc_macro2::TokenStream;
 use quote::quote;
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     match &cx.plan.jacobian {
         Jacobians::None => Items::default(),
         Jacobians::Automatic { .. } => common(cx, automatic(cx)),
@@ -25,7 +25,7 @@ pub fn items(cx: &Ctx) -> Items {
 const CHUNK: usize = 8;
 
 /// `__jacobians` and `__manifold` by automatic differentiation.
-fn automatic(cx: &Ctx) -> TokenStream {
+fn automatic(cx: &Emitter) -> TokenStream {
     let plan = cx.plan;
     let l = &plan.layout;
     let rt = cx.rt;
@@ -115,7 +115,7 @@ fn automatic(cx: &Ctx) -> TokenStream {
 }
 
 /// `__jacobians` and `__manifold` from the macro's symbolic derivatives.
-fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
+fn symbolic(cx: &Emitter, j: &JacobianPlan) -> TokenStream {
     let plan = cx.plan;
     let l = &plan.layout;
     let rt = cx.rt;
@@ -274,7 +274,7 @@ fn symbolic(cx: &Ctx, j: &JacobianPlan) -> TokenStream {
 /// What both forms share: `jacobian`, `linearize_all_states`,
 /// `linearize` (in the independent states when there are dependent ones,
 /// through `__manifold`) and the `Model` twin.
-fn common(cx: &Ctx, parts: TokenStream) -> Items {
+fn common(cx: &Emitter, parts: TokenStream) -> Items {
     let plan = cx.plan;
     let l = &plan.layout;
     let (rt, name) = (cx.rt, cx.name);

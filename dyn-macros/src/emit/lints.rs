@@ -10,7 +10,7 @@ use quote::{format_ident, quote, quote_spanned};
 
 pub fn unused(plan: &ModelPlan) -> TokenStream {
     let mut out = TokenStream::new();
-    if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+    if matches!(plan.solve, crate::plan::RhsSolve::None) {
         let name = &plan.layout.name;
         let note = format!(
             "rudy: `{name}` has no particles or rigid bodies, or no speeds: it gets its kinematics and outputs, and no equations of motion (no `rhs`)"

@@ -8,7 +8,7 @@
 //! - `data.rs`: `NameConstants`, `NameState`, `NameSpecifieds`;
 //! - `eval.rs`: the sizes, names and operation counts, `q'`, `M`, `f` and
 //!   PyDy's full forms;
-//! - `rhs.rs`: `rhs` for each [`Dynamics`](crate::plan::Dynamics),
+//! - `rhs.rs`: `rhs` for each [`RhsSolve`](crate::plan::RhsSolve),
 //!   `rhs_generic`;
 //! - `jacobian.rs`: `jacobian`, `linearize`;
 //! - `constraints.rs`: residuals and `complete_state`;
@@ -48,7 +48,7 @@ impl Items {
 }
 
 /// The names and sizes every artifact uses.
-struct Ctx<'a> {
+struct Emitter<'a> {
     plan: &'a ModelPlan,
     /// The runtime crate's path in the user's crate.
     rt: &'a TokenStream,
@@ -66,7 +66,7 @@ struct Ctx<'a> {
     nr: usize,
 }
 
-impl Ctx<'_> {
+impl Emitter<'_> {
     /// `specifieds: &NameSpecifieds, constants: &NameConstants`, the public
     /// functions' last two arguments.
     fn data_args(&self) -> TokenStream {
@@ -91,7 +91,7 @@ impl Ctx<'_> {
 
 pub fn emit(plan: &ModelPlan) -> TokenStream {
     let l = &plan.layout;
-    let cx = Ctx {
+    let cx = Emitter {
         plan,
         rt: &l.krate,
         name: &l.name,
@@ -124,7 +124,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
     let exports = export::items(&cx);
     let (inherent, model) = (items.inherent, items.model);
     // A model of kinematics alone has no `rhs`: no `Model` implementation.
-    let model_impl = if matches!(plan.dynamics, crate::plan::Dynamics::None) {
+    let model_impl = if matches!(plan.solve, crate::plan::RhsSolve::None) {
         TokenStream::new()
     } else {
         quote! {

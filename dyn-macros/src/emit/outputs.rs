@@ -2,10 +2,10 @@
 //! positions, any expression in the states.
 
 use super::rust::code;
-use super::{Ctx, Items};
+use super::{Emitter, Items};
 use quote::quote;
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let plan = cx.plan;
     let (rt, name) = (cx.rt, cx.name);
     let nx = cx.nx;

@@ -1,14 +1,14 @@
 //! The state derivative `x' = [q', u']`, one form per
-//! [`Dynamics`] variant, and `rhs_generic` in any scalar type.
+//! [`RhsSolve`] variant, and `rhs_generic` in any scalar type.
 
 use super::rust::code;
-use super::{Ctx, Items};
-use crate::plan::Dynamics;
+use super::{Emitter, Items};
+use crate::plan::RhsSolve;
 use proc_macro2::Ident;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let plan = cx.plan;
     let l = &plan.layout;
     let (rt, name) = (cx.rt, cx.name);
@@ -99,10 +99,10 @@ pub fn items(cx: &Ctx) -> Items {
         &format_ident!("__eval"),
         " `x' = [q', M^-1 f]` from the evaluated mass matrix and forcing and a numeric solve (a division per speed when `M` is structurally diagonal; Cholesky, else LU), in any scalar type: `rhs_pivoting` and the fallback of `rhs_generic`.",
     );
-    if cx.tape() && !matches!(plan.dynamics, Dynamics::Reduced { .. }) {
+    if cx.tape() && !matches!(plan.solve, RhsSolve::Reduced { .. }) {
         // A model with accelerations in closed form runs them on the tape
         // (`__rhs_tape` below), and this only where their pivots vanish.
-        let name = if matches!(plan.dynamics, Dynamics::Symbolic { .. }) { "__rhs_tape_numeric" } else { "__rhs_tape" };
+        let name = if matches!(plan.solve, RhsSolve::Symbolic { .. }) { "__rhs_tape_numeric" } else { "__rhs_tape" };
         rhs_numeric.extend(numeric_fn(
             &format_ident!("{name}"),
             &format_ident!("__eval_tape"),
@@ -127,10 +127,10 @@ pub fn items(cx: &Ctx) -> Items {
         }
     };
 
-    let inherent = match &plan.dynamics {
+    let inherent = match &plan.solve {
         // Kinematics alone: no equations of motion to solve.
-        Dynamics::None => return Items::default(),
-        Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
+        RhsSolve::None => return Items::default(),
+        RhsSolve::Symbolic { program, accelerations, pivots, dependent_rates } => {
             // `dx` and `piv` from a printed program.
             let body_of = |prog: &super::rust::Code| {
                 let all_slots = (0..nq).chain(slots.iter().copied()).chain(dependent_slots.iter().copied());
@@ -224,7 +224,7 @@ pub fn items(cx: &Ctx) -> Items {
                 #generic_rhs
             }
         }
-        Dynamics::Numeric => {
+        RhsSolve::Numeric => {
             let generic_rhs = generic_fn(quote!(Self::__rhs_numeric(t, x, r, p)));
             quote! {
                 /// State derivative `x' = [q', M^-1 f]`: the emitted mass matrix
@@ -243,7 +243,7 @@ pub fn items(cx: &Ctx) -> Items {
                 #generic_rhs
             }
         }
-        Dynamics::Reduced { program } => {
+        RhsSolve::Reduced { program } => {
             let c = &plan.constraints;
             let nvc = c.b.len();
             let ind = l.independent_speeds();

@@ -2,10 +2,10 @@
 //! (column-major 4x4, as glam and glTF take it) and its dimensions.
 
 use super::rust::code;
-use super::{Ctx, Items};
+use super::{Emitter, Items};
 use quote::{format_ident, quote};
 
-pub fn items(cx: &Ctx) -> Items {
+pub fn items(cx: &Emitter) -> Items {
     let plan = cx.plan;
     let v = &plan.visuals;
     let (rt, name) = (cx.rt, cx.name);

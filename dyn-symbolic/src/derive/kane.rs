@@ -126,7 +126,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         dependent_rates.push((d, m.arena.add_all(terms)));
     }
 
-    let mut ctx = Ctx {
+    let mut ctx = Motions {
         n,
         subs: &mut subs,
         kinetic: &mut kinetic,
@@ -248,7 +248,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     Ok(eqs)
 }
 
-pub(super) struct Ctx<'a> {
+pub(super) struct Motions<'a> {
     n: FrameId,
     subs: &'a mut Substitution,
     kinetic: &'a mut Derivation,
@@ -258,7 +258,7 @@ pub(super) struct Ctx<'a> {
     frames: HashMap<FrameId, (Motion, Vector)>,
 }
 
-impl Ctx<'_> {
+impl Motions<'_> {
     fn motion(&mut self, m: &mut Mechanics, v: &Vector, of: &str, culprit: &Culprit) -> Located<Motion> {
         let mut partials = Vec::with_capacity(self.by_speed.len());
         for (r, d) in self.by_speed.iter_mut().enumerate() {
@@ -515,7 +515,7 @@ impl Sums {
 /// unknown force that does work in a speed of the motion is an error.
 fn add_active_forces(
     m: &mut Mechanics,
-    ctx: &mut Ctx<'_>,
+    ctx: &mut Motions<'_>,
     loads: &[(Load, Culprit)],
     speeds: &[SymId],
     sums: &mut Sums,
@@ -556,7 +556,7 @@ fn add_active_forces(
 
 /// The bodies' generalized inertia forces: `M` and the rest of `F_r*`
 /// (their rows and columns span the auxiliary speeds too).
-fn add_inertia_forces(m: &mut Mechanics, ctx: &mut Ctx<'_>, lagrange: bool, sums: &mut Sums, errors: &mut Errors) {
+fn add_inertia_forces(m: &mut Mechanics, ctx: &mut Motions<'_>, lagrange: bool, sums: &mut Sums, errors: &mut Errors) {
     let (rows, nu) = (sums.forcing.len(), sums.active.len());
     for b in m.bodies.clone().iter().filter(|_| !lagrange) {
         let culprit = Culprit::At(b.origin);

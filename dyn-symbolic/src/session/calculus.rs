@@ -1,4 +1,4 @@
-//! Definite integrals: exact ([`integrate`], by [`crate::integrate`]'s
+//! Definite integrals: exact ([`integrate`], by [`crate::integral`]'s
 //! rules), by quadrature ([`integrate_numeric`]) or the one then the other
 //! ([`definite_integral`]).
 
@@ -78,7 +78,7 @@ fn check_limits(limits: &[(Expr, Expr, Expr)]) -> Result<(), Error> {
 
 /// SymPy's `integrate(f, (x, lo, hi), ...)`, exactly: `limits` innermost
 /// first, each bound an expression of the variables outside it; the rules
-/// are [`crate::integrate`]'s (polynomials, powers of linear expressions,
+/// are [`crate::integral`]'s (polynomials, powers of linear expressions,
 /// sines and cosines of linear arguments, square roots of quadratics,
 /// inverse trigonometric functions). An integrand outside them, or a pole
 /// the bounds may contain, is [`Error::Integrate`]: never a guess
@@ -97,7 +97,7 @@ pub fn integrate(integrand: &Expr, limits: &[(Expr, Expr, Expr)]) -> Result<Expr
         let variables = symbol_ids(m, &limits.iter().map(|l| l.0).collect::<Vec<_>>())?;
         let mut f = integrand.0;
         for (s, (_, lo, hi)) in variables.into_iter().zip(limits) {
-            f = crate::integrate::definite(&mut m.arena, f, s, lo.0, hi.0)?;
+            f = crate::integral::definite(&mut m.arena, f, s, lo.0, hi.0)?;
         }
         Ok(Expr(f))
     })
@@ -105,7 +105,7 @@ pub fn integrate(integrand: &Expr, limits: &[(Expr, Expr, Expr)]) -> Result<Expr
 
 /// How [`definite_integral`] found its number.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Method {
+pub enum Evaluation {
     /// The closed form (with the values not yet substituted when it was
     /// found without them).
     Exact(Expr),
@@ -119,7 +119,7 @@ pub struct Definite {
     /// The integral's number.
     pub value: f64,
     /// The closed form, or the quadrature with its error estimate.
-    pub method: Method,
+    pub evaluation: Evaluation,
 }
 
 /// The number of `integrate(f, limits..)` with `values` for the other
@@ -136,7 +136,7 @@ pub fn definite_integral(
     let exact = |f: &Expr, limits: &[(Expr, Expr, Expr)]| -> Result<Option<Definite>, Error> {
         match integrate(f, limits) {
             Ok(e) => match e.evalf(values) {
-                Ok(v) if v.is_finite() => Ok(Some(Definite { value: v, method: Method::Exact(e) })),
+                Ok(v) if v.is_finite() => Ok(Some(Definite { value: v, evaluation: Evaluation::Exact(e) })),
                 Ok(_) => Ok(None),
                 Err(e @ Error::Unbound { .. }) => Err(e),
                 Err(_) => Ok(None),
@@ -156,5 +156,5 @@ pub fn definite_integral(
         return Ok(d);
     }
     let estimate = integrate_numeric(integrand, limits, values, tolerance)?;
-    Ok(Definite { value: estimate.value, method: Method::Quadrature(estimate) })
+    Ok(Definite { value: estimate.value, evaluation: Evaluation::Quadrature(estimate) })
 }

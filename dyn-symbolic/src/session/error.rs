@@ -98,7 +98,7 @@ pub enum Error {
     /// `integrate_numeric`: the quadrature gives no number.
     Quadrature(crate::quadrature::QuadratureError),
     /// `integrate`: no closed form (or a pole the bounds may hold).
-    Integrate(crate::integrate::IntegrateError),
+    Integrate(crate::integral::IntegrateError),
     /// A mass distribution that is not one: a negative density, a
     /// parametrization whose Jacobian vanishes, ...
     Distribution(String),
@@ -164,8 +164,8 @@ impl From<MechError> for Error {
     }
 }
 
-impl From<crate::integrate::IntegrateError> for Error {
-    fn from(e: crate::integrate::IntegrateError) -> Error {
+impl From<crate::integral::IntegrateError> for Error {
+    fn from(e: crate::integral::IntegrateError) -> Error {
         Error::Integrate(e)
     }
 }

@@ -50,7 +50,7 @@ mod vector;
 
 pub use algebra::{expand, simplify, solve_linear, trigsimp};
 pub use body::{inertia, inertia_of_point_mass, Body, Load};
-pub use calculus::{definite_integral, integrate, integrate_numeric, Definite, Method};
+pub use calculus::{definite_integral, integrate, integrate_numeric, Definite, Evaluation};
 pub use error::Error;
 pub use expr::{dynamicsymbols, dynamicsymbols_range, parse, pi, symbols, symbols_range, Expr};
 pub use frame::{Point, ReferenceFrame};

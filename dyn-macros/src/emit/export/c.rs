@@ -9,7 +9,7 @@
 //! but `math.h`.
 
 use super::{assignments, input_comment, Lang, Lines, Slot};
-use crate::plan::{Dynamics, ModelPlan};
+use crate::plan::{ModelPlan, RhsSolve};
 
 /// The statements assigning `q'`, `M` (row-major, mirrored) and `f`, and in
 /// the reduced form `B` and `B' u`, from `lines`.
@@ -66,9 +66,9 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
         "#define SINGULAR_MASS_MATRIX {upper}_SINGULAR_MASS_MATRIX\n#define SINGULAR_CONSTRAINTS {upper}_SINGULAR_CONSTRAINTS\n#define SINGULAR_KINEMATICS {upper}_SINGULAR_KINEMATICS\n\n"
     ));
     s.push_str(SOLVERS);
-    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
-    let eval_program = match &plan.dynamics {
-        Dynamics::Reduced { program } => program,
+    let reduced = matches!(plan.solve, RhsSolve::Reduced { .. });
+    let eval_program = match &plan.solve {
+        RhsSolve::Reduced { program } => program,
         _ => &plan.eval.program,
     };
     let lines = Lines::new(plan, eval_program, Lang::C, "    ");
@@ -128,8 +128,8 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
         s.push_str("    return 0;\n}\n\n");
     }
 
-    match &plan.dynamics {
-        Dynamics::Symbolic { program, accelerations, pivots, dependent_rates } => {
+    match &plan.solve {
+        RhsSolve::Symbolic { program, accelerations, pivots, dependent_rates } => {
             let lines = Lines::new(plan, program, Lang::C, "    ");
             s.push_str(&format!(
                 "/* x' with u' from the symbolic LDL^T solve, and its pivots. */\nstatic void rhs_symbolic(double t, const double *x, const double *r, const double *p, double *dx,\n    double *piv)\n{{\n{UNUSED}{}",
@@ -147,12 +147,12 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
                 "}}\n\nstatic int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{{\n    double piv[{nm}];\n    rhs_symbolic(t, x, r, p, dx, piv);\n    for (int j = 0; j < {nm}; ++j) {{\n        /* A vanishing pivot: the pivoting solve decides. */\n        if (piv[j] == 0.0 || !isfinite(piv[j])) return rhs_numeric(t, x, r, p, dx);\n    }}\n    return 0;\n}}\n\n"
             ));
         }
-        Dynamics::Numeric => {
+        RhsSolve::Numeric => {
             s.push_str(
                 "static int rhs_solve(double t, const double *x, const double *r, const double *p, double *dx)\n{\n    return rhs_numeric(t, x, r, p, dx);\n}\n\n",
             );
         }
-        Dynamics::Reduced { .. } => {
+        RhsSolve::Reduced { .. } => {
             let ind = l.independent_speeds();
             let dep = &l.dependent_speeds;
             let ni = ind.len();
@@ -169,9 +169,9 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
                 ni * ni,
             ));
         }
-        Dynamics::None => {}
+        RhsSolve::None => {}
     }
-    if !matches!(plan.dynamics, Dynamics::None) {
+    if !matches!(plan.solve, RhsSolve::None) {
         // A coordinate's rate that is not finite at a finite state: the
         // kinematic equations are singular there (as the Rust rhs says).
         s.push_str(&format!(

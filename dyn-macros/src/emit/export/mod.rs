@@ -18,7 +18,7 @@ mod octave;
 mod python;
 
 use super::print::{infix_sum, print, Printer, Term};
-use super::Ctx;
+use super::Emitter;
 use crate::plan::{ModelPlan, Program, Source};
 use crate::sym::{Func, FxMap, Id};
 use proc_macro2::TokenStream;
@@ -256,9 +256,9 @@ fn input_comment(plan: &ModelPlan, prefix: &str) -> String {
 }
 
 /// The `EXPORTS`, `LATEX` and `TEXT` constants of a `#[export]` model.
-pub fn items(cx: &Ctx) -> TokenStream {
+pub fn items(cx: &Emitter) -> TokenStream {
     let plan = cx.plan;
-    if !plan.export || matches!(plan.dynamics, crate::plan::Dynamics::None) {
+    if !plan.export || matches!(plan.solve, crate::plan::RhsSolve::None) {
         return TokenStream::new();
     }
     let prefix = snake(&plan.layout.name.to_string());

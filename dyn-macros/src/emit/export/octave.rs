@@ -5,16 +5,16 @@
 //! constraints). One function per file, as Octave and MATLAB load them.
 
 use super::{assignments, input_comment, Lang, Lines, Slot};
-use crate::plan::{Dynamics, ModelPlan};
+use crate::plan::{ModelPlan, RhsSolve};
 
 /// The program's statements and the assignments of `qd`, `M`, `F` (and
 /// `B`, `Bu`), 1-based.
 fn body(plan: &ModelPlan) -> String {
     let l = &plan.layout;
     let (nq, nu, nm) = (l.nq(), l.n_speeds(), l.n_mass());
-    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
-    let program = match &plan.dynamics {
-        Dynamics::Reduced { program } => program,
+    let reduced = matches!(plan.solve, RhsSolve::Reduced { .. });
+    let program = match &plan.solve {
+        RhsSolve::Reduced { program } => program,
         _ => &plan.eval.program,
     };
     let lines = Lines::new(plan, program, Lang::Octave, "    ");
@@ -49,7 +49,7 @@ pub fn files(plan: &ModelPlan, prefix: &str) -> (String, String) {
     let eval = format!(
         "function [M, F, qd] = {prefix}_eval(q, u, p, r)\n% function [M, F, qd] = {prefix}_eval(q, u, p, r)\n%\n% {name}: M u' = f for the mass matrix's speeds and q', exported by rudy's\n% model! (#[export]).\n%\n{comment}    if nargin < 4\n        r = [];\n    end\n    x = [q(:); u(:)];\n    t = 0.0;\n{program}end\n"
     );
-    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
+    let reduced = matches!(plan.solve, RhsSolve::Reduced { .. });
     let nc = plan.constraints.b.len();
     let slots: Vec<String> = l.mass_speeds.iter().map(|&i| (nq + i + 1).to_string()).collect();
     let dependent = &plan.constraints.dependent_rates;

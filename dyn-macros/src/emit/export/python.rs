@@ -4,7 +4,7 @@
 //! with `scipy.integrate.odeint` as PyDy's generated function is.
 
 use super::{assignments, input_comment, Lang, Lines, Slot};
-use crate::plan::{Dynamics, ModelPlan};
+use crate::plan::{ModelPlan, RhsSolve};
 
 fn list(names: &[String]) -> String {
     names.iter().map(|n| format!("{n:?}")).collect::<Vec<_>>().join(", ")
@@ -14,9 +14,9 @@ pub fn module(plan: &ModelPlan, prefix: &str) -> String {
     let l = &plan.layout;
     let (nq, nu, nm, nx, np, nr) = (l.nq(), l.n_speeds(), l.n_mass(), l.nx(), l.np(), l.nr());
     let name = l.name.to_string();
-    let reduced = matches!(plan.dynamics, Dynamics::Reduced { .. });
-    let program = match &plan.dynamics {
-        Dynamics::Reduced { program } => program,
+    let reduced = matches!(plan.solve, RhsSolve::Reduced { .. });
+    let program = match &plan.solve {
+        RhsSolve::Reduced { program } => program,
         _ => &plan.eval.program,
     };
     let nc = plan.constraints.b.len();
