@@ -264,12 +264,13 @@ mod tests {
 mod sources;
 
 /// A developer's view of what the emitter writes for one model:
-/// `MODEL=chaos_pendulum cargo test -p dyn-macros dump_generated_eval -- --nocapture`
-/// (names as in `tests/support/sources.rs`). Does nothing without `MODEL`.
+/// `MODEL=chaos_pendulum cargo test -p dyn-macros dump_generated_eval -- --ignored --nocapture`
+/// (names as in `tests/support/sources.rs`).
 #[cfg(test)]
 #[test]
+#[ignore = "a dev tool: prints a model's emitted functions (MODEL=..)"]
 fn dump_generated_eval() {
-    let Ok(name) = std::env::var("MODEL") else { return };
+    let name = std::env::var("MODEL").expect("set MODEL to a model of tests/support/sources.rs");
     let out = expand(sources::model_source(&name).parse().unwrap()).to_string();
     for key in ["OPS_EVAL", "OPS_RHS", "OPS_JACOBIAN"] {
         let at = out.find(&format!("const {key}")).unwrap();
@@ -300,12 +301,13 @@ fn large_programs_are_emitted_in_parts() {
 }
 
 /// A developer's profile target: `PROFILE_MODEL=carvallo_whipple REPEAT=20 cargo
-/// test -p dyn-macros --lib profile_expansion -- --nocapture` under
+/// test -p dyn-macros --lib profile_expansion -- --ignored --nocapture` under
 /// `valgrind --tool=callgrind` (names as in `tests/support/sources.rs`).
 #[cfg(test)]
 #[test]
+#[ignore = "a dev tool: times a model's expansion (PROFILE_MODEL=..)"]
 fn profile_expansion() {
-    let Ok(name) = std::env::var("PROFILE_MODEL") else { return };
+    let name = std::env::var("PROFILE_MODEL").expect("set PROFILE_MODEL to a model of tests/support/sources.rs");
     let n: usize = std::env::var("REPEAT").ok().and_then(|r| r.parse().ok()).unwrap_or(1);
     let source = sources::model_source(&name);
     let t = std::time::Instant::now();

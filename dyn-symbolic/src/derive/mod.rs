@@ -39,6 +39,8 @@ mod finish;
 mod kane;
 mod kinematics;
 mod lagrange;
+#[cfg(test)]
+mod tests;
 pub mod tree;
 
 pub use equations::{Equations, Form};
