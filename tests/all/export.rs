@@ -116,6 +116,22 @@ fn run(command: &mut Command, input: &str) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Compiles `driver.c` in `dir` with the exported `prefix.c` (C99, every
+/// warning an error) and gives the executable.
+fn compile_c(dir: &Path, prefix: &str) -> PathBuf {
+    let exe = dir.join("driver");
+    let out = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2", "-o"])
+        .arg(&exe)
+        .arg(dir.join("driver.c"))
+        .arg(dir.join(format!("{prefix}.c")))
+        .arg("-lm")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "cc on {prefix}.c:\n{}", String::from_utf8_lossy(&out.stderr));
+    exe
+}
+
 fn folder(case: &Case, what: &str) -> PathBuf {
     let dir = rudy::output_dir("export-tests").unwrap().join(what).join(case.prefix);
     rudy::export::write(&dir, case.files).unwrap();
@@ -189,16 +205,7 @@ fn exported_c_compiles_cleanly_and_gives_pydys_values() {
             nx * nx,
         );
         std::fs::write(dir.join("driver.c"), driver).unwrap();
-        let exe = dir.join("driver");
-        let out = Command::new("cc")
-            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2", "-o"])
-            .arg(&exe)
-            .arg(dir.join("driver.c"))
-            .arg(dir.join(format!("{prefix}.c")))
-            .arg("-lm")
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "cc on {prefix}.c:\n{}", String::from_utf8_lossy(&out.stderr));
+        let exe = compile_c(&dir, prefix);
         let (input, points) = inputs(&case);
         let output = run(&mut Command::new(&exe), &input);
         compare(&case, &output, &points, "C", case.full);
@@ -372,16 +379,7 @@ fn names_that_are_keywords_elsewhere_need_no_renaming() {
             format!("#include <stdio.h>\n#include \"keywords.h\"\nint main(void) {{ double x[2] = {{{q:e}, {u:e}}}, p[3] = {{{m:e}, {l:e}, {g:e}}}, r[1] = {{0}}, dx[2]; if (keywords_rhs(0.0, x, r, p, dx)) return 1; printf(\"%.17g %.17g\\n\", dx[0], dx[1]); return 0; }}\n"),
         )
         .unwrap();
-        let exe = dir.join("driver");
-        let out = Command::new("cc")
-            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-o"])
-            .arg(&exe)
-            .arg(dir.join("driver.c"))
-            .arg(dir.join("keywords.c"))
-            .arg("-lm")
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let exe = compile_c(&dir, "keywords");
         check("C", &run(&mut Command::new(&exe), ""));
     }
     let py = python();
@@ -426,16 +424,7 @@ fn exported_c_returns_a_status_naming_the_speed() {
         p = p.join(", "),
     );
     std::fs::write(dir.join("driver.c"), driver).unwrap();
-    let exe = dir.join("driver");
-    let out = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2", "-o"])
-        .arg(&exe)
-        .arg(dir.join("driver.c"))
-        .arg(dir.join("chaos_pendulum.c"))
-        .arg("-lm")
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "cc:\n{}", String::from_utf8_lossy(&out.stderr));
+    let exe = compile_c(&dir, "chaos_pendulum");
     let named = run(&mut Command::new(&exe), "");
     let first_speed = Chaos::STATE_NAMES[case.mass_slots[0]];
     assert_eq!(named.trim(), first_speed);
