@@ -24,7 +24,8 @@
 
 use crate::symbolic::model::{CompiledModel, Constants};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
-use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, SingularMatrix, StateVector};
+use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
+use dyn_runtime::linalg::lu_solve_leading;
 use std::cell::RefCell;
 use std::collections::HashSet;
 use std::sync::{Mutex, OnceLock};
@@ -154,43 +155,6 @@ impl<const CAP: usize> RuntimeModel<CAP> {
     }
 }
 
-/// Solves the leading `n x n` block of `a` against `b` in place (LU with
-/// partial pivoting; the capacity's padding is never touched, which at the
-/// bicycle's 9 of 32 makes the solve 40 times cheaper than the whole
-/// array's). `column`: where no pivot was found.
-fn solve_leading<const CAP: usize>(
-    a: &mut [[f64; CAP]; CAP],
-    b: &mut [f64; CAP],
-    n: usize,
-) -> Result<(), SingularMatrix> {
-    let scale = (0..n).flat_map(|i| a[i][..n].iter()).fold(0.0f64, |m, v| m.max(v.abs()));
-    for c in 0..n {
-        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap_or(c);
-        // A NaN pivot fails too.
-        let pivot_ok = a[p][c].abs() > f64::EPSILON * scale;
-        if !pivot_ok {
-            return Err(SingularMatrix { column: c });
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        let pivot = a[c];
-        for i in c + 1..n {
-            let f = a[i][c] / pivot[c];
-            if f != 0.0 {
-                for j in c..n {
-                    a[i][j] -= f * pivot[j];
-                }
-                b[i] -= f * b[c];
-            }
-        }
-    }
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|j| a[i][j] * b[j]).sum();
-        b[i] = (b[i] - s) / a[i][i];
-    }
-    Ok(())
-}
-
 impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
     type Constants = Constants;
     type Specifieds = [f64; CAP];
@@ -277,7 +241,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         }
         // The saddle system's column without a pivot: a speed's, or a
         // constraint's multiplier (the dependent speed it fixes).
-        solve_leading(&mut a, &mut b, nu + nc).map_err(|e| match e.column.checked_sub(nu) {
+        lu_solve_leading(&mut a, &mut b, nu + nc).map_err(|e| match e.column.checked_sub(nu) {
             None => {
                 RhsError::SingularMassMatrix { speed: Quantity { index: e.column, name: self.names[nq + e.column] } }
             }
@@ -327,7 +291,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
                 step[i] = c.residuals[i];
                 jac[i][..nd].copy_from_slice(&c.jacobian[i * nd..(i + 1) * nd]);
             }
-            solve_leading(&mut jac, &mut step, nd).map_err(|_| NotConverged { iterations, residual })?;
+            lu_solve_leading(&mut jac, &mut step, nd).map_err(|_| NotConverged { iterations, residual })?;
             for (k, &slot) in self.dependent_coordinates.iter().enumerate() {
                 x[slot] -= step[k];
             }
@@ -336,7 +300,7 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         if self.dependent_speeds.is_empty() {
             return Ok(x);
         }
-        solve_leading(&mut bd, &mut speeds, self.nc).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
+        lu_solve_leading(&mut bd, &mut speeds, self.nc).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
         for (j, &slot) in self.dependent_speeds.iter().enumerate() {
             x[slot] = speeds[j];
         }
