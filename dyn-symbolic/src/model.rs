@@ -36,9 +36,11 @@ pub struct CompiledModel {
 
 /// The motion at a state, as slices into the program's results.
 pub struct Motion<'a> {
+    /// `q'` of each coordinate.
     pub qdot: &'a [f64],
     /// Row-major, speeds by speeds.
     pub mass_matrix: &'a [f64],
+    /// `f`, one per speed.
     pub forcing: &'a [f64],
     /// Row-major `B` of the velocity constraints, constraints by speeds.
     pub constraint_matrix: &'a [f64],
@@ -99,6 +101,7 @@ impl Program {
 pub struct Constants(Vec<f64>);
 
 impl Constants {
+    /// The values, in the model's order of constants.
     pub fn values(&self) -> &[f64] {
         &self.0
     }
@@ -184,10 +187,12 @@ impl CompiledModel {
         &self.specified_names
     }
 
+    /// How many coordinates (the state's leading entries).
     pub fn coordinate_count(&self) -> usize {
         self.names.len() - self.speeds
     }
 
+    /// How many speeds, the dependent ones included.
     pub fn speed_count(&self) -> usize {
         self.speeds
     }
