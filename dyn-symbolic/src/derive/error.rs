@@ -73,7 +73,7 @@ pub enum DeriveError {
         name: String,
     },
     NotATree {
-        reason: String,
+        reason: super::tree::TreeError,
     },
     ConstraintsWithoutDynamics,
     /// An unknown force whose point moves with a speed of the motion.
@@ -224,6 +224,7 @@ impl std::error::Error for DeriveError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             DeriveError::Mech(e) | DeriveError::Visual { error: e, .. } => Some(e),
+            DeriveError::NotATree { reason } => Some(reason),
             _ => None,
         }
     }

@@ -7,6 +7,7 @@ use super::constraints::eliminate_dependent_speeds;
 use super::error::{at, Culprit, DeriveError, Located};
 use super::kinematics::{check_symbols, kinematic_map};
 use super::lagrange::{lagrange_constraints, lagrange_terms};
+use super::tree::TreeError;
 use super::{Equations, Form};
 use crate::mech::{BodyKind, FrameId, Load, MechError, Mechanics, PointId, Vector};
 use crate::sym::{Collector, Derivation, Id, Substitution, SymId};
@@ -72,8 +73,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         return Err(vec![(DeriveError::LagrangeWithAuxiliary, Culprit::At(origin))]);
     }
     if recursive && (lagrange || !m.auxiliary_speeds.is_empty()) {
-        let reason = "Lagrange's method and auxiliary speeds are not recursive".to_string();
-        return Err(vec![(DeriveError::NotATree { reason }, Culprit::Model)]);
+        return Err(vec![(DeriveError::NotATree { reason: TreeError::LagrangeOrAuxiliary }, Culprit::Model)]);
     }
     if recursive {
         return recursive_form(m, n, qdot, configuration_residuals, velocity_residuals);
@@ -358,8 +358,7 @@ fn recursive_form(
 ) -> Result<Equations, Errors> {
     let nu = m.speeds.len();
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
-        let reason = "a model with constraints (a closed loop, rolling) is not a tree of joints".to_string();
-        return Err(vec![(DeriveError::NotATree { reason }, Culprit::ConstraintBlock)]);
+        return Err(vec![(DeriveError::NotATree { reason: TreeError::ClosedLoop }, Culprit::ConstraintBlock)]);
     }
     let t = super::tree::dynamics(m, n, &qdot).map_err(|e| {
         let culprit = e.origin.map_or(Culprit::Model, Culprit::At);

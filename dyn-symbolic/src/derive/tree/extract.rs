@@ -10,8 +10,8 @@ pub(super) fn constant(m: &Mechanics, id: Id) -> bool {
     m.arena.free(id).iter().all(|s| matches!(m.kind(s), Some(SymbolKind::Constant(_))))
 }
 
-pub(super) fn components(m: &mut Mechanics, v: &Vector, f: FrameId) -> Result<V3, String> {
-    m.components_in(v, f).map_err(|e| e.to_string())
+pub(super) fn components(m: &mut Mechanics, v: &Vector, f: FrameId) -> Result<V3, TreeError> {
+    m.components_in(v, f).map_err(TreeError::Mech)
 }
 
 pub(super) fn extract(
@@ -19,9 +19,9 @@ pub(super) fn extract(
     n: FrameId,
     qdot: &[Id],
     at: &mut Option<Origin>,
-) -> Result<Vec<Joint>, String> {
+) -> Result<Vec<Joint>, TreeError> {
     if !m.dependent_speeds.is_empty() || !m.dependent_coordinates.is_empty() {
-        return Err("a model with constraints is not a tree of joints".into());
+        return Err(TreeError::Constrained);
     }
     // The rigid bodies are the joints' bodies; particles, and rigid bodies
     // fixed in another's frame, ride on them.
@@ -55,25 +55,24 @@ pub(super) fn extract(
             }
             *at = Some(bodies[k].origin);
             let Some((parent, _)) = m.frames[frames[k].0 as usize].parent else {
-                return Err(format!("frame `{}` is not oriented in the model", m.frame_name(frames[k])));
+                return Err(TreeError::FrameNotOriented { frame: m.frame_name(frames[k]).to_string() });
             };
             let ready = parent == n || frames.iter().enumerate().any(|(i, &f)| f == parent && placed[i]);
             if ready {
                 if parent != n && !frames.contains(&parent) {
-                    return Err(format!("frame `{}` is oriented from a frame with no body", m.frame_name(frames[k])));
+                    return Err(TreeError::OrientedFromNoBody { frame: m.frame_name(frames[k]).to_string() });
                 }
                 placed[k] = true;
                 order.push(k);
             } else if parent != n && !frames.contains(&parent) {
-                return Err(format!(
-                    "frame `{}` is oriented from `{}`, which is neither the Newtonian frame nor a body's",
-                    m.frame_name(frames[k]),
-                    m.frame_name(parent)
-                ));
+                return Err(TreeError::OrientedFromOther {
+                    frame: m.frame_name(frames[k]).to_string(),
+                    parent: m.frame_name(parent).to_string(),
+                });
             }
         }
         if order.len() == before {
-            return Err("the bodies' frames do not form a tree from the Newtonian frame".into());
+            return Err(TreeError::NotATree);
         }
     }
     let fixed = fixed_point(m, n)?;
@@ -99,7 +98,7 @@ pub(super) fn extract(
             Some(p) => bodies[order[p]].point,
             None => fixed,
         };
-        let r = m.pos_from(b.point, from).map_err(|e| e.to_string())?;
+        let r = m.pos_from(b.point, from).map_err(TreeError::Mech)?;
         let mut off_parent = [m.arena.zero; 3];
         let mut com = [m.arena.zero; 3];
         for &(g, comps) in &r.terms {
@@ -115,7 +114,7 @@ pub(super) fn extract(
             off_parent = add(&mut m.arena, off_parent, part);
         }
         if off_parent.iter().any(|&x| m.speeds.iter().any(|&u| m.arena.depends_on(x, u))) {
-            return Err(format!("the mass center of `{name}` is placed by an expression of the speeds"));
+            return Err(TreeError::CenterInSpeeds { body: name.to_string() });
         }
         let d = match parent {
             Some(p) => {
@@ -126,7 +125,7 @@ pub(super) fn extract(
         };
         // The relative angular velocity and the joint point's velocity
         // relative to the parent, linear in this joint's speeds.
-        let w = m.ang_vel_in(f, pf).map_err(|e| e.to_string())?;
+        let w = m.ang_vel_in(f, pf).map_err(TreeError::Mech)?;
         let w = components(m, &w, f)?;
         let d_rate = each(&mut m.arena, d, |a, x| kinetic.apply(a, x))?;
         let v_rel = mat_t_vec(&mut m.arena, &c, d_rate);
@@ -142,7 +141,7 @@ pub(super) fn extract(
                 continue;
             }
             if entries.clone().any(|&x| m.speeds.iter().any(|&v| m.arena.depends_on(x, v))) {
-                return Err(format!("the velocity of `{name}` relative to its parent is not linear in the speeds"));
+                return Err(TreeError::JointNotLinear { body: name.to_string() });
             }
             if let Some(o) = owner[i] {
                 // An ancestor's speed: allowed where the speeds are absolute
@@ -158,7 +157,7 @@ pub(super) fn extract(
                 }
                 if !is_ancestor || col.1.iter().any(|&x| !m.arena.is_zero(x)) {
                     let speed = m.arena.symbol_name(u).to_string();
-                    return Err(format!("the speed `{speed}` moves more than one joint"));
+                    return Err(TreeError::SpeedInTwoJoints { speed });
                 }
                 ancestors.push((i, col.0));
                 continue;
@@ -168,10 +167,10 @@ pub(super) fn extract(
             s.push(col);
         }
         if has_rest_part(m, &mut at_rest, &[w, v_rel])? {
-            return Err(format!("the velocity of `{name}` relative to its parent has a part without speeds"));
+            return Err(TreeError::JointRestPart { body: name.to_string() });
         }
         if speeds.is_empty() || speeds.len() > 6 {
-            return Err(format!("the joint of `{name}` has {} speeds (1 to 6 are handled)", speeds.len()));
+            return Err(TreeError::JointSpeeds { body: name.to_string(), count: speeds.len() });
         }
         let mut sdot_u = ([m.arena.zero; 3], [m.arena.zero; 3]);
         let mut absolute = None;
@@ -179,9 +178,7 @@ pub(super) fn extract(
             sdot_u = subspace_rate(m, &mut kinetic, &s, &speeds)?;
         } else {
             if speeds.len() != 3 || s.iter().any(|col| col.1.iter().any(|&x| !m.arena.is_zero(x))) {
-                return Err(format!(
-                    "the angular velocity of `{name}` relative to its parent holds its parent's speeds: the recursive form takes that for three speeds of a body's angular velocity only (no sliding)"
-                ));
+                return Err(TreeError::AbsoluteNotAngular { body: name.to_string() });
             }
             // nu = w_rel, and s the identity in this frame.
             let mut a3 = [[m.arena.zero; 3]; 3];
@@ -202,17 +199,17 @@ pub(super) fn extract(
             let mut e = [m.arena.zero; 3];
             e[col] = m.arena.one;
             let ev = m.vector_in(f, e);
-            let ie = m.ddot_vec(inertia, &ev).map_err(|e| e.to_string())?;
+            let ie = m.ddot_vec(inertia, &ev).map_err(TreeError::Mech)?;
             let ic = components(m, &ie, f)?;
             for row in 0..3 {
                 if !constant(m, ic[row]) {
-                    return Err(format!("the inertia of `{name}` is not constant in its own frame"));
+                    return Err(TreeError::InertiaNotConstant { body: name.to_string() });
                 }
                 im[row][col] = ic[row];
             }
         }
         if !constant(m, b.mass) {
-            return Err(format!("the mass of `{name}` is not a constant"));
+            return Err(TreeError::MassNotConstant { body: format!("`{name}`") });
         }
         index_of[k] = joints.len();
         joints.push(Joint {
@@ -235,9 +232,7 @@ pub(super) fn extract(
     *at = None;
     if let Some(i) = owner.iter().position(|o| o.is_none()) {
         let speed = m.arena.symbol_name(m.speeds[i]).to_string();
-        return Err(format!(
-            "the speed `{speed}` moves no rigid body's joint (a particle moving on its own is no joint: a rigid body with a frame of its own is)"
-        ));
+        return Err(TreeError::SpeedMovesNoJoint { speed });
     }
     Ok(joints)
 }
@@ -258,7 +253,7 @@ pub(super) fn sliding_particles(
     kinetic: &mut Derivation,
     at_rest: &mut Substitution,
     at: &mut Option<Origin>,
-) -> Result<(), String> {
+) -> Result<(), TreeError> {
     let zero = m.arena.zero;
     let identity = [0, 1, 2].map(|r| [0, 1, 2].map(|c| if r == c { m.arena.one } else { zero }));
     for b in m.bodies.clone() {
@@ -273,19 +268,19 @@ pub(super) fn sliding_particles(
         for candidate in candidates {
             let (parent, frame, d) = match candidate {
                 None => {
-                    let r = m.pos_from(b.point, fixed).map_err(|e| e.to_string())?;
+                    let r = m.pos_from(b.point, fixed).map_err(TreeError::Mech)?;
                     (None, n, components(m, &r, n)?)
                 }
                 Some(k) => {
                     let j = &joints[k];
                     let (point, frame, com) = (j.point, j.frame, j.com);
-                    let r = m.pos_from(b.point, point).map_err(|e| e.to_string())?;
+                    let r = m.pos_from(b.point, point).map_err(TreeError::Mech)?;
                     let c = components(m, &r, frame)?;
                     (Some(k), frame, add(&mut m.arena, c, com))
                 }
             };
             if d.iter().any(|&x| m.speeds.iter().any(|&u| m.arena.depends_on(x, u))) {
-                return Err(format!("the position of {name} is an expression of the speeds"));
+                return Err(TreeError::PositionInSpeeds { what: name.to_string() });
             }
             let v = each(&mut m.arena, d, |a, x| kinetic.apply(a, x))?;
             let moved_by: Vec<usize> =
@@ -296,29 +291,27 @@ pub(super) fn sliding_particles(
             }
         }
         let Some((parent, frame, d, v, moved_by)) = found else {
-            return Err(format!(
-                "{name} moves, but not on one body of the tree (its velocity holds the speeds of joints on more than one branch)"
-            ));
+            return Err(TreeError::OnTwoBranches { what: name.to_string() });
         };
         if moved_by.is_empty() {
-            return Err(format!("{name} is fixed in the Newtonian frame: it has no motion to take part in"));
+            return Err(TreeError::FixedInNewtonian { what: name.to_string() });
         }
         let mut s = Vec::new();
         for &i in &moved_by {
             let mut du = Derivation::wrt(&m.arena, m.speeds[i]);
             let col = each(&mut m.arena, v, |a, x| du.apply(a, x))?;
             if col.iter().any(|&x| m.speeds.iter().any(|&w| m.arena.depends_on(x, w))) {
-                return Err(format!("the velocity of {name} is not linear in the speeds"));
+                return Err(TreeError::VelocityNotLinear { what: name.to_string() });
             }
             owner[i] = Some(usize::MAX);
             s.push(([zero; 3], col));
         }
         if has_rest_part(m, at_rest, &[v])? {
-            return Err(format!("the velocity of {name} has a part without speeds"));
+            return Err(TreeError::VelocityRestPart { what: name.to_string() });
         }
         let sdot_u = subspace_rate(m, kinetic, &s, &moved_by)?;
         if !constant(m, b.mass) {
-            return Err(format!("the mass of {name} is not a constant"));
+            return Err(TreeError::MassNotConstant { body: name.to_string() });
         }
         joints.push(Joint {
             parent,
@@ -344,10 +337,10 @@ pub(super) fn each(
     a: &mut Arena,
     v: V3,
     mut f: impl FnMut(&mut Arena, Id) -> Result<Id, MathError>,
-) -> Result<V3, String> {
+) -> Result<V3, TreeError> {
     let mut out = v;
     for x in out.iter_mut() {
-        *x = f(a, *x).map_err(|_| "division by zero".to_string())?;
+        *x = f(a, *x).map_err(|_| TreeError::DivisionByZero)?;
     }
     Ok(out)
 }
@@ -358,7 +351,7 @@ pub(super) fn subspace_rate(
     kinetic: &mut Derivation,
     s: &[(V3, V3)],
     speeds: &[usize],
-) -> Result<(V3, V3), String> {
+) -> Result<(V3, V3), TreeError> {
     let zero = m.arena.zero;
     let mut out = ([zero; 3], [zero; 3]);
     for (col, &i) in s.iter().zip(speeds) {
@@ -374,7 +367,11 @@ pub(super) fn subspace_rate(
 
 /// Whether a velocity keeps a part with every speed zero (motion the
 /// speeds do not describe).
-pub(super) fn has_rest_part(m: &mut Mechanics, at_rest: &mut Substitution, velocities: &[V3]) -> Result<bool, String> {
+pub(super) fn has_rest_part(
+    m: &mut Mechanics,
+    at_rest: &mut Substitution,
+    velocities: &[V3],
+) -> Result<bool, TreeError> {
     for &v in velocities {
         let rest = each(&mut m.arena, v, |a, x| at_rest.apply(a, x))?;
         if rest.iter().any(|&x| !m.arena.is_zero(x)) {
@@ -391,7 +388,7 @@ pub(super) fn carrier(
     m: &mut Mechanics,
     joints: &[Joint],
     p: crate::mech::PointId,
-) -> Result<Option<(usize, V3)>, String> {
+) -> Result<Option<(usize, V3)>, TreeError> {
     for (k, j) in joints.iter().enumerate() {
         let Ok(r) = m.pos_from(p, j.point) else { continue };
         let c = components(m, &r, j.frame)?;
@@ -408,7 +405,7 @@ pub(super) fn carrier(
 /// body), so that it rides on that body. A body at constant angles whose
 /// mass center moves is on a sliding joint; one sharing a frame must not
 /// move in it.
-pub(super) fn rides(m: &mut Mechanics, index: usize) -> Result<bool, String> {
+pub(super) fn rides(m: &mut Mechanics, index: usize) -> Result<bool, TreeError> {
     let BodyKind::Rigid { frame, .. } = m.bodies[index].kind.clone() else { return Ok(false) };
     let rigid_in = |m: &Mechanics, f: FrameId, upto: usize| {
         m.bodies[..upto].iter().position(|o| matches!(&o.kind, BodyKind::Rigid { frame: g, .. } if *g == f))
@@ -431,7 +428,7 @@ pub(super) fn rides(m: &mut Mechanics, index: usize) -> Result<bool, String> {
     };
     if !fixed && shared {
         let name = m.bodies[index].name.clone();
-        return Err(format!("{name} moves in the frame of another body: a sliding body needs a frame of its own"));
+        return Err(TreeError::SlidesInAnotherFrame { what: name.to_string() });
     }
     Ok(fixed)
 }
@@ -443,7 +440,7 @@ pub(super) fn particles(
     m: &mut Mechanics,
     joints: &[Joint],
     at: &mut Option<Origin>,
-) -> Result<Vec<(usize, Id, V3, M3)>, String> {
+) -> Result<Vec<(usize, Id, V3, M3)>, TreeError> {
     let mut out = Vec::new();
     for (index, b) in m.bodies.clone().into_iter().enumerate() {
         *at = Some(b.origin);
@@ -452,13 +449,10 @@ pub(super) fn particles(
                 continue;
             }
             if !constant(m, b.mass) {
-                return Err(format!("the mass of `{}` is not a constant", b.name));
+                return Err(TreeError::MassNotConstant { body: format!("`{}`", b.name) });
             }
             let Some((k, r)) = carrier(m, joints, b.point)? else {
-                return Err(format!(
-                    "{} is fixed in a body's frame but its mass center moves in it (a sliding joint, which the recursive form does not take)",
-                    b.name
-                ));
+                return Err(TreeError::CenterMovesInFrame { body: b.name.clone() });
             };
             let f = joints[k].frame;
             let mut im = [[m.arena.zero; 3]; 3];
@@ -466,11 +460,11 @@ pub(super) fn particles(
                 let mut e = [m.arena.zero; 3];
                 e[col] = m.arena.one;
                 let ev = m.vector_in(f, e);
-                let ie = m.ddot_vec(inertia, &ev).map_err(|e| e.to_string())?;
+                let ie = m.ddot_vec(inertia, &ev).map_err(TreeError::Mech)?;
                 let ic = components(m, &ie, f)?;
                 for row in 0..3 {
                     if !constant(m, ic[row]) {
-                        return Err(format!("the inertia of `{}` is not constant in the body it rides on", b.name));
+                        return Err(TreeError::InertiaNotConstantOnCarrier { body: b.name.clone() });
                     }
                     im[row][col] = ic[row];
                 }
@@ -482,16 +476,11 @@ pub(super) fn particles(
             continue;
         }
         if !constant(m, b.mass) {
-            return Err(format!("the mass of `{}` is not a constant", b.name));
+            return Err(TreeError::MassNotConstant { body: format!("`{}`", b.name) });
         }
         match carrier(m, joints, b.point)? {
             Some((k, r)) => out.push((k, b.mass, r, [[m.arena.zero; 3]; 3])),
-            None => {
-                return Err(format!(
-                    "{} is fixed in no rigid body of the tree (the recursive form carries a particle on a body)",
-                    b.name
-                ))
-            }
+            None => return Err(TreeError::ParticleOnNoBody { particle: b.name.clone() }),
         }
     }
     Ok(out)
@@ -507,7 +496,7 @@ pub(super) fn loads(
     n: FrameId,
     joints: &[Joint],
     at: &mut Option<Origin>,
-) -> Result<Vec<(V3, V3)>, String> {
+) -> Result<Vec<(V3, V3)>, TreeError> {
     let zero = m.arena.zero;
     let mut out = vec![([zero; 3], [zero; 3]); joints.len()];
     // Forces at the same point of the same body are summed as vectors
@@ -531,7 +520,7 @@ pub(super) fn loads(
                     };
                     if !still {
                         let name = m.point_name(point).to_string();
-                        return Err(format!("the force at `{name}` acts at a point fixed in no body of the tree"));
+                        return Err(TreeError::ForceOnNoBody { point: name.to_string() });
                     }
                 }
             },
@@ -543,7 +532,7 @@ pub(super) fn loads(
                 None if frame == n => {}
                 None => {
                     let name = m.frame_name(frame).to_string();
-                    return Err(format!("the torque on `{name}` acts on a frame of no body of the tree"));
+                    return Err(TreeError::TorqueOnNoBody { frame: name.to_string() });
                 }
             },
         }
@@ -558,17 +547,15 @@ pub(super) fn loads(
 
 /// The point the tree hangs from: one with zero velocity in the Newtonian
 /// frame.
-pub(super) fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, String> {
+pub(super) fn fixed_point(m: &Mechanics, n: FrameId) -> Result<crate::mech::PointId, TreeError> {
     (0..m.points.len())
         .find(|&p| m.points[p].vel.iter().any(|(f, v)| *f == n && v.is_zero()))
         .map(|p| crate::mech::PointId(p as u32))
-        .ok_or_else(|| {
-            "no point is fixed in the Newtonian frame (`Point::fixed_in(N)`) for the tree to hang from".into()
-        })
+        .ok_or(TreeError::NoFixedPoint)
 }
 
 /// The gravitational acceleration in the Newtonian frame's components.
-pub(super) fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, String> {
+pub(super) fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, TreeError> {
     let mut g = [m.arena.zero; 3];
     for v in m.gravity.clone() {
         let c = components(m, &v, n)?;
@@ -577,7 +564,7 @@ pub(super) fn gravity(m: &mut Mechanics, n: FrameId) -> Result<V3, String> {
         }
     }
     if !g.iter().all(|&x| constant(m, x)) {
-        return Err("gravity must be constant".into());
+        return Err(TreeError::GravityNotConstant);
     }
     Ok(g)
 }

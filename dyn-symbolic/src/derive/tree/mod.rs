@@ -36,7 +36,7 @@
 //! quantities are in each body's frame at its joint point; a spatial
 //! inertia is `[[A, B], [B^T, m 1]]`.
 
-use crate::mech::{FrameId, Origin};
+use crate::mech::{FrameId, MechError, Origin};
 use crate::sym::Id;
 
 mod extract;
@@ -107,6 +107,188 @@ struct Absolute {
 /// and the statement it is about (the body or the load) when there is one.
 #[derive(Debug)]
 pub struct NotATree {
-    pub reason: String,
+    /// Why.
+    pub reason: TreeError,
+    /// The body or load it is about.
     pub origin: Option<Origin>,
+}
+
+/// Why a model is not a tree the recursive algorithms take.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TreeError {
+    /// Lagrange's method or auxiliary speeds asked for recursively.
+    LagrangeOrAuxiliary,
+    /// Constraints: a closed loop, rolling.
+    ClosedLoop,
+    /// Dependent coordinates or speeds met while reading the joints.
+    Constrained,
+    FrameNotOriented {
+        frame: String,
+    },
+    OrientedFromNoBody {
+        frame: String,
+    },
+    OrientedFromOther {
+        frame: String,
+        parent: String,
+    },
+    /// The bodies' frames do not reach the Newtonian frame as a tree.
+    NotATree,
+    CenterInSpeeds {
+        body: String,
+    },
+    JointNotLinear {
+        body: String,
+    },
+    SpeedInTwoJoints {
+        speed: String,
+    },
+    JointRestPart {
+        body: String,
+    },
+    JointSpeeds {
+        body: String,
+        count: usize,
+    },
+    AbsoluteNotAngular {
+        body: String,
+    },
+    InertiaNotConstant {
+        body: String,
+    },
+    /// `body` as the message names it (a body in backticks, or "the
+    /// particle at `P`").
+    MassNotConstant {
+        body: String,
+    },
+    SpeedMovesNoJoint {
+        speed: String,
+    },
+    PositionInSpeeds {
+        what: String,
+    },
+    OnTwoBranches {
+        what: String,
+    },
+    FixedInNewtonian {
+        what: String,
+    },
+    VelocityNotLinear {
+        what: String,
+    },
+    VelocityRestPart {
+        what: String,
+    },
+    SlidesInAnotherFrame {
+        what: String,
+    },
+    CenterMovesInFrame {
+        body: String,
+    },
+    InertiaNotConstantOnCarrier {
+        body: String,
+    },
+    ParticleOnNoBody {
+        particle: String,
+    },
+    ForceOnNoBody {
+        point: String,
+    },
+    TorqueOnNoBody {
+        frame: String,
+    },
+    /// Gravity that is not constant.
+    GravityNotConstant,
+    /// No point fixed in the Newtonian frame to hang the tree from.
+    NoFixedPoint,
+    /// A division by an exact zero while reading the joints.
+    DivisionByZero,
+    /// A division by an exact zero in the recursions.
+    RecursionDivisionByZero,
+    /// A velocity or orientation the mechanics layer could not form.
+    Mech(MechError),
+}
+
+impl std::fmt::Display for TreeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use TreeError as E;
+        match self {
+            E::LagrangeOrAuxiliary => write!(f, "Lagrange's method and auxiliary speeds are not recursive"),
+            E::ClosedLoop => write!(f, "a model with constraints (a closed loop, rolling) is not a tree of joints"),
+            E::Constrained => write!(f, "a model with constraints is not a tree of joints"),
+            E::FrameNotOriented { frame } => write!(f, "frame `{frame}` is not oriented in the model"),
+            E::OrientedFromNoBody { frame } => write!(f, "frame `{frame}` is oriented from a frame with no body"),
+            E::OrientedFromOther { frame, parent } => write!(
+                f,
+                "frame `{frame}` is oriented from `{parent}`, which is neither the Newtonian frame nor a body's"
+            ),
+            E::NotATree => write!(f, "the bodies' frames do not form a tree from the Newtonian frame"),
+            E::CenterInSpeeds { body } => {
+                write!(f, "the mass center of `{body}` is placed by an expression of the speeds")
+            }
+            E::JointNotLinear { body } => {
+                write!(f, "the velocity of `{body}` relative to its parent is not linear in the speeds")
+            }
+            E::SpeedInTwoJoints { speed } => write!(f, "the speed `{speed}` moves more than one joint"),
+            E::JointRestPart { body } => {
+                write!(f, "the velocity of `{body}` relative to its parent has a part without speeds")
+            }
+            E::JointSpeeds { body, count } => {
+                write!(f, "the joint of `{body}` has {count} speeds (1 to 6 are handled)")
+            }
+            E::AbsoluteNotAngular { body } => write!(
+                f,
+                "the angular velocity of `{body}` relative to its parent holds its parent's speeds: the recursive form takes that for three speeds of a body's angular velocity only (no sliding)"
+            ),
+            E::InertiaNotConstant { body } => write!(f, "the inertia of `{body}` is not constant in its own frame"),
+            E::MassNotConstant { body } => write!(f, "the mass of {body} is not a constant"),
+            E::SpeedMovesNoJoint { speed } => write!(
+                f,
+                "the speed `{speed}` moves no rigid body's joint (a particle moving on its own is no joint: a rigid body with a frame of its own is)"
+            ),
+            E::PositionInSpeeds { what } => write!(f, "the position of {what} is an expression of the speeds"),
+            E::OnTwoBranches { what } => write!(
+                f,
+                "{what} moves, but not on one body of the tree (its velocity holds the speeds of joints on more than one branch)"
+            ),
+            E::FixedInNewtonian { what } => {
+                write!(f, "{what} is fixed in the Newtonian frame: it has no motion to take part in")
+            }
+            E::VelocityNotLinear { what } => write!(f, "the velocity of {what} is not linear in the speeds"),
+            E::VelocityRestPart { what } => write!(f, "the velocity of {what} has a part without speeds"),
+            E::SlidesInAnotherFrame { what } => {
+                write!(f, "{what} moves in the frame of another body: a sliding body needs a frame of its own")
+            }
+            E::CenterMovesInFrame { body } => write!(
+                f,
+                "{body} is fixed in a body's frame but its mass center moves in it (a sliding joint, which the recursive form does not take)"
+            ),
+            E::InertiaNotConstantOnCarrier { body } => {
+                write!(f, "the inertia of `{body}` is not constant in the body it rides on")
+            }
+            E::ParticleOnNoBody { particle } => write!(
+                f,
+                "{particle} is fixed in no rigid body of the tree (the recursive form carries a particle on a body)"
+            ),
+            E::ForceOnNoBody { point } => write!(f, "the force at `{point}` acts at a point fixed in no body of the tree"),
+            E::TorqueOnNoBody { frame } => write!(f, "the torque on `{frame}` acts on a frame of no body of the tree"),
+            E::GravityNotConstant => write!(f, "gravity must be constant"),
+            E::NoFixedPoint => write!(
+                f,
+                "no point is fixed in the Newtonian frame (`Point::fixed_in(N)`) for the tree to hang from"
+            ),
+            E::DivisionByZero => write!(f, "division by zero"),
+            E::RecursionDivisionByZero => write!(f, "division by zero in the recursive dynamics"),
+            E::Mech(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for TreeError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            TreeError::Mech(e) => Some(e),
+            _ => None,
+        }
+    }
 }

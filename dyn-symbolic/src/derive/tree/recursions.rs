@@ -9,13 +9,13 @@ use crate::sym::{Arena, Id, MathError};
 pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynamics, NotATree> {
     // The statement being read when a reason arises.
     let mut at = None;
-    let located = |reason: String, at: Option<Origin>| NotATree { reason, origin: at };
+    let located = |reason: TreeError, at: Option<Origin>| NotATree { reason, origin: at };
     let joints = extract(m, n, qdot, &mut at).map_err(|r| located(r, at))?;
     let gravity = gravity(m, n).map_err(|r| located(r, None))?;
     let riders = particles(m, &joints, &mut at).map_err(|r| located(r, at))?;
     let external = loads(m, n, &joints, &mut at).map_err(|r| located(r, at))?;
     let a = &mut m.arena;
-    let math = |_: MathError| NotATree { reason: "division by zero in the recursive dynamics".into(), origin: None };
+    let math = |_: MathError| NotATree { reason: TreeError::RecursionDivisionByZero, origin: None };
     let nu = m.speeds.len();
     let nb = joints.len();
 
