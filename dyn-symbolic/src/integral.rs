@@ -32,15 +32,20 @@ use std::fmt;
 pub enum IntegrateError {
     /// No rule of this module integrates `term` in `variable`.
     NoRule {
+        /// The term, as printed.
         term: String,
+        /// The variable of integration.
         variable: String,
     },
     /// `integrand` has a pole where `at` vanishes, and the bounds do not
     /// show it to lie outside them.
     Pole {
+        /// The integrand, as printed.
         integrand: String,
+        /// The expression that vanishes at the pole.
         at: String,
     },
+    /// An exact division by zero while integrating.
     Math(MathError),
 }
 

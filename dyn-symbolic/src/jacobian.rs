@@ -24,6 +24,10 @@ use crate::sym::{Derivation, Id, MathError, SymId};
 /// Rows of expressions.
 type Matrix = Vec<Vec<Id>>;
 
+/// The symbolic parts of the Jacobian of the state derivative with respect
+/// to the state `x = (q, u)` (`n_x` columns) and the specified inputs `r`
+/// (`n_r` columns), for `#[symbolic_jacobian]`; matrices are rows of
+/// expressions.
 pub struct Jacobian {
     /// `n_q x n_x`.
     pub kinematic: Matrix,
@@ -35,7 +39,9 @@ pub struct Jacobian {
     /// The same three with respect to the specified inputs (`n_r` columns),
     /// for the linearization's `B`.
     pub input_kinematic: Matrix,
+    /// `n_u x n_r`.
     pub input_dynamic: Matrix,
+    /// `n_c x n_r`.
     pub input_acceleration: Matrix,
     /// The multipliers' symbols, one per velocity constraint.
     pub multipliers: Vec<SymId>,

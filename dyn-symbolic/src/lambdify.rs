@@ -14,12 +14,27 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq)]
 pub enum LambdifyError {
     /// An expression depends on a symbol that is not an argument.
-    UnknownSymbol { name: String },
+    UnknownSymbol {
+        /// The symbol's name.
+        name: String,
+    },
     /// `eval` was given the wrong number of arguments or outputs.
-    Length { what: &'static str, expected: usize, got: usize },
+    Length {
+        /// `"arguments"` or `"outputs"`.
+        what: &'static str,
+        /// How many the evaluator was made for.
+        expected: usize,
+        /// How many it was given.
+        got: usize,
+    },
     /// An output is not finite at these arguments (a division by zero, the
     /// logarithm of a negative number, ...).
-    NonFinite { output: usize, value: f64 },
+    NonFinite {
+        /// The output's index.
+        output: usize,
+        /// What it evaluated to (NaN or an infinity).
+        value: f64,
+    },
 }
 
 impl fmt::Display for LambdifyError {

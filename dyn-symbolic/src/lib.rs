@@ -9,7 +9,7 @@
 //!   rigid bodies and loads, errors in the domain's words ([`mech::MechError`]);
 //! - [`solve`]: symbolic linear solves (LDL^T of the mass matrix, the
 //!   kinematics by blocks);
-//! - [`derive`]: the equations of motion (Kane's method, Lagrange's, the
+//! - [`derive`](mod@derive): the equations of motion (Kane's method, Lagrange's, the
 //!   recursive algorithms for trees of bodies) as one product,
 //!   [`derive::Derived`];
 //! - [`jacobian`]: the exact Jacobian of the state derivative;
@@ -93,6 +93,7 @@
 //! assert!((out[1] + 2.0 * 9.81 * 0.5 * 0.3f64.cos()).abs() < 1e-14);
 //! ```
 
+#![warn(missing_docs)]
 // Index loops read best in the symbolic matrix code.
 #![allow(clippy::needless_range_loop)]
 
@@ -104,6 +105,9 @@ pub mod lambdify;
 pub mod mass;
 pub mod matrix;
 pub mod mech;
+// model.rs is being reworked elsewhere; its few undocumented items are
+// documented with that change.
+#[allow(missing_docs)]
 pub mod model;
 pub mod quadrature;
 pub mod roots;

@@ -83,8 +83,11 @@ impl Extent {
 /// Matter spread along a curve, over a surface or through a solid.
 #[derive(Clone, Debug)]
 pub struct Distribution {
+    /// Curve, surface or solid: what `density` is per.
     pub extent: Extent,
+    /// The frame of `position`'s components, and of the inertia.
     pub frame: ReferenceFrame,
+    /// The point `position` is measured from.
     pub origin: Point,
     /// The matter's point from `origin`, in the coordinates.
     pub position: Vector,
@@ -174,6 +177,7 @@ impl Distribution {
         Ok(out)
     }
 
+    /// The mass: the density integrated over the limits.
     pub fn mass(&self) -> Result<Expr, Error> {
         self.integral(Expr::from(1))
     }
@@ -276,8 +280,11 @@ fn central_from_moments<
 /// and central inertia (matrix in its frame).
 #[derive(Clone, Copy, Debug)]
 pub struct Moments {
+    /// The mass.
     pub mass: Id,
+    /// The mass center's components in the frame, from the origin.
     pub center: [Id; 3],
+    /// The inertia about the mass center, as a matrix in the frame.
     pub central: [[Id; 3]; 3],
 }
 
@@ -285,7 +292,10 @@ pub struct Moments {
 /// one frame and its limits, what the `model!` macro's `RigidBody::from_*`
 /// and [`Distribution`] both integrate over.
 pub struct Shape {
+    /// Curve, surface or solid.
     pub extent: Extent,
+    /// The matter's point from the origin, components in one frame, as
+    /// expressions in the coordinates of `limits`.
     pub position: [Id; 3],
     /// `(coordinate, lo, hi)`, innermost first.
     pub limits: Vec<(SymId, Id, Id)>,
@@ -526,6 +536,7 @@ fn central_from_ids(a: &mut Arena, mass: Id, center: [Id; 3], second: [[Id; 3]; 
 /// [`Distribution::properties_at`]'s numbers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MassNumbers {
+    /// The mass.
     pub mass: f64,
     /// From the distribution's origin, in its frame.
     pub center: [f64; 3],
@@ -754,10 +765,15 @@ fn content(coefficients: &[Number]) -> Option<Number> {
 /// composite; `center` is from `origin`, the inertia in `frame`.
 #[derive(Clone, Debug)]
 pub struct MassProperties {
+    /// The frame `center` and `central` are in.
     pub frame: ReferenceFrame,
+    /// The point `center` is measured from.
     pub origin: Point,
+    /// The mass.
     pub mass: Expr,
+    /// The mass center, from `origin`.
     pub center: Vector,
+    /// The inertia dyadic about the mass center.
     pub central: Dyadic,
 }
 
@@ -850,7 +866,9 @@ pub fn radius_of_gyration(moment: Expr, mass: Expr) -> Result<Expr, Error> {
 #[cfg(feature = "eigen")]
 #[derive(Clone, Debug)]
 pub struct Principal {
+    /// The principal moment (mass times length squared).
     pub moment: f64,
+    /// The principal axis, a unit vector in the frame.
     pub axis: Vector,
     /// The axis's components in the frame.
     pub components: [f64; 3],

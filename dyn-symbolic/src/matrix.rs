@@ -44,10 +44,12 @@ impl Matrix {
         (self.rows, self.cols)
     }
 
+    /// Row `i`: its `cols` entries (the storage is row-major).
     pub fn row(&self, i: usize) -> &[Expr] {
         &self.data[i * self.cols..(i + 1) * self.cols]
     }
 
+    /// The transpose (SymPy's `.T`).
     pub fn transpose(&self) -> Matrix {
         let data =
             (0..self.cols).flat_map(|j| (0..self.rows).map(move |i| (i, j))).map(|(i, j)| self[(i, j)]).collect();

@@ -46,7 +46,9 @@ pub const MAX_INTERVALS: usize = 2000;
 /// `max(absolute, relative * |value|)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerance {
+    /// The largest acceptable error estimate, in the integral's units.
     pub absolute: f64,
+    /// The largest acceptable error estimate as a fraction of `|value|`.
     pub relative: f64,
 }
 
@@ -60,8 +62,11 @@ impl Default for Tolerance {
 /// An integral's value, its estimated error and the integrand's evaluations.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Estimate {
+    /// The integral.
     pub value: f64,
+    /// Its estimated absolute error.
     pub error: f64,
+    /// How many times the integrand was evaluated.
     pub evaluations: usize,
 }
 
@@ -70,13 +75,30 @@ pub struct Estimate {
 pub enum QuadratureError {
     /// The integrand is not finite at `at` (for an iterated integral, the
     /// point in every variable, innermost first).
-    NonFinite { at: Vec<f64>, value: f64 },
+    NonFinite {
+        /// Where, innermost variable first.
+        at: Vec<f64>,
+        /// The integrand's value there (NaN or an infinity).
+        value: f64,
+    },
     /// A bound is not finite (infinite ranges are not handled).
-    Bound { at: Vec<f64>, value: f64 },
+    Bound {
+        /// The outer variables' values where the bound was evaluated.
+        at: Vec<f64>,
+        /// The bound's value there.
+        value: f64,
+    },
     /// The error estimate did not meet the tolerance within
     /// [`MAX_INTERVALS`] intervals; `worst` is the interval with the
     /// largest remaining error.
-    NotConverged { value: f64, error: f64, worst: (f64, f64) },
+    NotConverged {
+        /// The integral reached.
+        value: f64,
+        /// Its estimated absolute error.
+        error: f64,
+        /// The interval `(lo, hi)` with the largest remaining error.
+        worst: (f64, f64),
+    },
 }
 
 impl fmt::Display for QuadratureError {

@@ -21,7 +21,9 @@ pub const SAMPLES: usize = 4000;
 /// A root and, when found by formula, its closed form.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Root {
+    /// The root.
     pub value: f64,
+    /// Its closed form, when a formula found it (a quadratic).
     pub exact: Option<Expr>,
 }
 

@@ -11,7 +11,9 @@
 
 use crate::sym::{Arena, Id, MathError};
 
+/// The solution of `M u' = f` by `M = L D L^T`, and its pivots.
 pub struct SymbolicSolve {
+    /// `u'`, one expression per unknown.
     pub solution: Vec<Id>,
     /// `D_j` of `M = L D L^T`.
     pub pivots: Vec<Id>,

@@ -6,6 +6,8 @@ use crate::sym::{MathError, SymId};
 /// Where in the model an error was found, for the caller to place it.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Culprit {
+    /// The model as a whole (no Newtonian frame, a failure of no one
+    /// statement).
     Model,
     /// The kinematic equations as a whole.
     KinematicBlock,
@@ -32,71 +34,115 @@ pub(super) fn quoted(names: &[String]) -> String {
     }
 }
 
+/// Why a model's equations of motion cannot be derived, in the domain's
+/// words (`Display` says what to write instead); the derivation pairs each
+/// with a [`Culprit`]. Names are the model's own.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DeriveError {
+    /// The model has no Newtonian frame.
     NoNewtonian,
+    /// Not one kinematic differential equation per coordinate.
     KinematicCount {
+        /// How many coordinates the model has.
         coordinates: usize,
+        /// How many kinematic differential equations it has.
         equations: usize,
         /// The coordinates whose rate no equation has.
         missing: Vec<String>,
     },
+    /// Not one constraint per dependent coordinate (configuration
+    /// constraints) or dependent speed (velocity constraints).
     ConstraintCount {
+        /// `"coordinate"` or `"speed"`.
         what: &'static str,
         /// The dependent coordinates or speeds, by name.
         dependent: Vec<String>,
+        /// How many constraints of that kind the model has.
         constraints: usize,
     },
+    /// A dependent speed that no velocity constraint determines.
     UndeterminedSpeed {
+        /// The speed's name.
         speed: String,
     },
+    /// A dependent coordinate that no configuration constraint determines.
     UndeterminedCoordinate {
+        /// The coordinate's name.
         coordinate: String,
     },
+    /// A configuration constraint that involves no dependent coordinate.
     ConstraintWithoutDependent {
+        /// Its place among the configuration constraints, from 0.
         index: usize,
     },
+    /// A velocity constraint that is not linear in a speed.
     NotLinearConstraint {
+        /// The speed's name.
         speed: String,
     },
+    /// Kinematic differential equations not linear in a coordinate's rate.
     NotLinearInRates {
+        /// The coordinate's name.
         coordinate: String,
     },
+    /// Kinematic differential equations that do not determine a coordinate's
+    /// rate (singular in the rates).
     Underdetermined {
+        /// The coordinate's name.
         coordinate: String,
     },
+    /// A velocity not linear in a speed: Kane's partial velocities need
+    /// velocities linear in the speeds.
     NotLinearInSpeeds {
+        /// The speed's name.
         speed: String,
+        /// What moves, as the message names it: ``point `P` `` or
+        /// ``frame `A` (its angular velocity)``.
         of: String,
     },
+    /// A time derivative left in the equations of motion: only coordinates,
+    /// speeds, constants and specified inputs may appear.
     RateInEquations {
+        /// The rate's name (`q'`, `r'`).
         name: String,
     },
+    /// `#[recursive]` on a model the recursive algorithms do not handle.
     NotATree {
+        /// Why, in the domain's words.
         reason: String,
     },
+    /// Constraints or auxiliary speeds in a model of kinematics alone.
     ConstraintsWithoutDynamics,
     /// An unknown force whose point moves with a speed of the motion.
     ReactionDoesWork {
+        /// The unknown force's name.
         reaction: String,
+        /// The speed of the motion it does work in.
         speed: String,
     },
+    /// An auxiliary speed in no velocity of a body or of a loaded point.
     AuxiliaryUnused {
+        /// The auxiliary speed's name.
         speed: String,
     },
+    /// An unknown force that does no work in any auxiliary speed.
     ReactionUnused {
+        /// The unknown force's name.
         reaction: String,
     },
     /// Auxiliary speeds are Kane's: Lagrange's method has the multipliers.
     LagrangeWithAuxiliary,
     /// Lagrange's method needs `q' = u`.
     LagrangeSpeeds {
+        /// The coordinate whose rate is not a speed.
         coordinate: String,
+        /// The speed its rate should be.
         speed: String,
     },
     /// A speed that moves no mass or inertia the others do not, and that
     /// no constraint ties to them.
     SingularMassMatrix {
+        /// The speed's name.
         speed: String,
         /// The bodies of zero mass, for the note.
         massless: Vec<String>,
@@ -110,9 +156,13 @@ pub enum DeriveError {
     VisualsWithoutOrigin,
     /// A visual whose pose cannot be formed.
     Visual {
+        /// The visual's name.
         name: String,
+        /// Why its pose cannot be formed.
         error: MechError,
     },
+    /// A mechanics error met while deriving (a velocity not found, an exact
+    /// division by zero).
     Mech(MechError),
 }
 

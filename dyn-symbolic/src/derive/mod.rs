@@ -20,7 +20,7 @@
 //! of the second kind; `Q_r` from the loads as `Fr`, gravity left to `L`),
 //! and the configuration constraints' derivatives join the velocity ones.
 //!
-//! [`derive`] is the one entry point: it takes the validated model, leaves
+//! [`derive()`] is the one entry point: it takes the validated model, leaves
 //! it as it was, and gives one immutable product, [`Derived`]: the
 //! rewritten model's arena and everything the plan schedules (the form of
 //! the equations, the closed-form solution, the symbolic Jacobian, the

@@ -14,11 +14,27 @@ use std::collections::VecDeque;
 #[derive(Clone, Debug)]
 pub enum Orientation {
     /// Rotation by `angle` about a (normalised) `axis` given in the parent.
-    Axis { angle: Id, axis: [Id; 3] },
+    Axis {
+        /// The angle of rotation, in radians.
+        angle: Id,
+        /// The axis's components in the parent.
+        axis: [Id; 3],
+    },
     /// Three successive rotations about the rotating (body-fixed) axes.
-    Body { angles: [Id; 3], axes: [usize; 3] },
+    Body {
+        /// The three angles, in the order of the rotations.
+        angles: [Id; 3],
+        /// The axes of the rotations, 0, 1, 2 for x, y, z (as
+        /// [`rotation_axes`] reads `"xyz"`).
+        axes: [usize; 3],
+    },
     /// Three successive rotations about the parent's fixed (space) axes.
-    Space { angles: [Id; 3], axes: [usize; 3] },
+    Space {
+        /// The three angles, in the order of the rotations.
+        angles: [Id; 3],
+        /// The axes of the rotations, 0, 1, 2 for x, y, z.
+        axes: [usize; 3],
+    },
     /// Unit quaternion `(q0, q1, q2, q3)`, scalar first.
     Quaternion([Id; 4]),
     /// `dcm_parent_child` given directly.
@@ -56,15 +72,19 @@ pub fn rotation_axes(order: &str) -> Option<[usize; 3]> {
 }
 
 impl Mechanics {
+    /// A new frame, not yet oriented: the root of a tree of its own.
     pub fn new_frame(&mut self, name: &str) -> FrameId {
         self.frames.push(Frame { name: name.to_string(), parent: None, depth: 0 });
         FrameId(self.frames.len() as u32 - 1)
     }
 
+    /// The name the frame was created with.
     pub fn frame_name(&self, f: FrameId) -> &str {
         &self.frames[f.0 as usize].name
     }
 
+    /// The frame's depth in its orientation tree (0 for a root). Vector terms
+    /// in two frames meet in the deeper one.
     pub fn depth(&self, f: FrameId) -> usize {
         self.frames[f.0 as usize].depth
     }
@@ -93,6 +113,8 @@ impl Mechanics {
         })
     }
 
+    /// The product `x y` of two 3x3 matrices of expressions (row-major),
+    /// as direction cosine matrices compose: `C_ac = C_ab C_bc`.
     pub fn matmul(&mut self, x: [[Id; 3]; 3], y: [[Id; 3]; 3]) -> [[Id; 3]; 3] {
         let a = &mut self.arena;
         let mut out = [[a.zero; 3]; 3];

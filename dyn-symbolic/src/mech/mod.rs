@@ -13,10 +13,14 @@ use crate::sym::FxMap as HashMap;
 use crate::sym::{Arena, Derivation, Id, MathError, SymId, Symbol};
 use std::fmt;
 
+/// A reference frame of a [`Mechanics`]: its index in [`Mechanics::frames`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FrameId(pub u32);
+/// A point of a [`Mechanics`]: its index in [`Mechanics::points`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PointId(pub u32);
+/// A particle or rigid body of a [`Mechanics`]: its index in
+/// [`Mechanics::bodies`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BodyId(pub u32);
 
@@ -29,9 +33,13 @@ pub struct Origin(pub u32);
 /// What a symbol stands for; the index is its position in its own list.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SymbolKind {
+    /// A constant: a mass, a length, `g`.
     Constant(usize),
+    /// A generalized coordinate `q`.
     Coordinate(usize),
+    /// A generalized speed `u`.
     Speed(usize),
+    /// A specified input `r(t)`, a function of time given at run time.
     Specified(usize),
     /// `q'`, before the kinematic equations replace it.
     CoordinateRate(usize),
@@ -41,6 +49,7 @@ pub enum SymbolKind {
     SpeedRate(usize),
     /// `r'` of a specified input.
     SpecifiedRate(usize),
+    /// The time `t`.
     Time,
     /// An auxiliary speed (`speeds { ..; auxiliary ua }`): zero in the
     /// motion, it opens a constraint so that its force appears.
@@ -51,49 +60,82 @@ pub enum SymbolKind {
     Multiplier(usize),
 }
 
+/// What the mechanics layer can fail on, in the domain's words; `Display`
+/// says what to write instead. Names are the frames' and points' own.
 #[derive(Clone, Debug, PartialEq)]
 pub enum MechError {
+    /// An exact division by zero while forming an expression.
     Math(MathError),
+    /// A frame oriented a second time: in the orientation tree each frame has
+    /// one parent.
     AlreadyOriented {
+        /// The frame's name.
         frame: String,
     },
+    /// Orienting `frame` relative to `parent` would close a loop of
+    /// orientations.
     OrientationLoop {
+        /// The frame being oriented.
         frame: String,
+        /// The frame it was to be oriented from.
         parent: String,
     },
+    /// No chain of orientations joins `frame` and `other`: their direction
+    /// cosine matrix is unknown.
     NotOriented {
+        /// The frame asked about.
         frame: String,
+        /// The frame it was to be related to.
         other: String,
     },
+    /// The angular velocity of `frame` in `other` is unknown: neither
+    /// orientations nor `set_ang_vel` connect them.
     NoAngularVelocity {
+        /// The frame whose angular velocity was asked.
         frame: String,
+        /// The frame it was asked in.
         other: String,
+        /// Whether `other` is the Newtonian frame (the message says so).
         newtonian: bool,
     },
     /// A point with no position relative to anything and no velocity.
     NotInModel {
+        /// The point's name.
         point: String,
     },
+    /// No chain of positions joins `point` and `other`.
     NoPosition {
+        /// The point whose position was asked.
         point: String,
+        /// The point it was to be measured from.
         other: String,
     },
+    /// The velocity of `point` in `frame` is neither set nor found from a
+    /// point whose velocity is known (SymPy's search along positions).
     NoVelocity {
+        /// The point's name.
         point: String,
+        /// The frame the velocity was asked in.
         frame: String,
     },
+    /// `set_vel` a second time for the same point and frame.
     VelocityAlreadySet {
+        /// The point's name.
         point: String,
+        /// The frame whose velocity was already set.
         frame: String,
     },
+    /// The zero vector cannot be normalized.
     NormalizeZero,
     /// A rotation axis outside 0, 1, 2 (x, y, z).
     Axis {
+        /// The axis given.
         axis: usize,
     },
 }
 
 impl MechError {
+    /// Wraps an arithmetic error (for `map_err`).
     pub fn math(e: MathError) -> MechError {
         MechError::Math(e)
     }
@@ -148,23 +190,34 @@ impl std::error::Error for MechError {
     }
 }
 
+/// Whether a body has rotational inertia: SymPy's `Particle` or
+/// `RigidBody`.
 #[derive(Clone, Debug)]
 pub enum BodyKind {
+    /// A point mass: no frame, no inertia of its own.
     Particle,
     /// A rigid body: its frame and its central inertia dyadic.
     Rigid {
+        /// The frame fixed in the body.
         frame: FrameId,
+        /// The inertia dyadic about the mass center ([`Body::point`]).
         inertia: Dyadic,
     },
 }
 
+/// A particle or a rigid body: its mass at its mass center, and for a
+/// rigid body its frame and central inertia.
 #[derive(Clone, Debug)]
 pub struct Body {
     /// For messages (`body `wheel``, `the particle at `P``).
     pub name: String,
+    /// The mass center (the particle itself for a particle).
     pub point: PointId,
+    /// The mass, an expression in the constants.
     pub mass: Id,
+    /// Particle or rigid body.
     pub kind: BodyKind,
+    /// The statement that declared the body, for errors found later.
     pub origin: Origin,
 }
 
@@ -172,72 +225,121 @@ pub struct Body {
 /// as PyDy's `VisualizationFrame(frame, point, shape)`.
 #[derive(Clone, Debug)]
 pub struct Visual {
+    /// The visual's name, in the scene and in errors.
     pub name: String,
     /// PyDy's class name: `Box`, `Cube`, `Cylinder`, ...
     pub shape: String,
     /// The shape's dimensions in PyDy's order (`Box`: width, height, depth;
     /// `Cylinder`: length, radius; ...), expressions in the constants.
     pub dimensions: Vec<Id>,
+    /// Its colour as written (PyDy's `color`).
     pub color: String,
+    /// PyDy's material name.
     pub material: String,
+    /// The frame the shape turns with.
     pub frame: FrameId,
+    /// Where the shape is placed: its centre (PyDy's `VisualizationFrame`
+    /// point).
     pub point: PointId,
     /// A `Tube`'s centre line, as numbers.
     pub path: Vec<[f64; 3]>,
 }
 
+/// A load: a force at a point or a torque on a frame, SymPy's
+/// `(point, force)` and `(frame, torque)` pairs.
 #[derive(Clone, Debug)]
 pub enum Load {
-    Force { point: PointId, force: Vector },
-    Torque { frame: FrameId, torque: Vector },
+    /// A force whose line of action passes through `point`.
+    Force {
+        /// The point the force is applied at.
+        point: PointId,
+        /// The force vector.
+        force: Vector,
+    },
+    /// A torque on the body whose frame is `frame` (a couple: no point).
+    Torque {
+        /// The frame of the body the torque acts on.
+        frame: FrameId,
+        /// The torque vector.
+        torque: Vector,
+    },
 }
 
+/// A model as the mechanics layer holds it: the symbols and what they stand
+/// for, frames, points, bodies, loads, the kinematic equations and the
+/// constraints, every expression in one [`Arena`]. What `model!` validates a
+/// model into, and what [`derive`](crate::derive::derive) derives from.
 #[derive(Clone)]
 pub struct Mechanics {
+    /// Every expression of the model.
     pub arena: Arena,
+    /// What each symbol stands for, by [`SymId`]; `None` for a symbol the
+    /// model did not declare (an integration variable, a temporary).
     pub symbols: Vec<Option<SymbolKind>>,
+    /// The constants, in declaration order.
     pub constants: Vec<SymId>,
+    /// The generalized coordinates `q`, in declaration order (dependent ones
+    /// included).
     pub coordinates: Vec<SymId>,
+    /// The generalized speeds `u`, in declaration order (dependent ones
+    /// included, auxiliary ones not).
     pub speeds: Vec<SymId>,
+    /// The specified inputs `r(t)`, in declaration order.
     pub specified: Vec<SymId>,
+    /// `q'`, one per coordinate, in the same order.
     pub coordinate_rates: Vec<SymId>,
+    /// `q''`, one per coordinate.
     pub coordinate_accels: Vec<SymId>,
+    /// `u'`, one per speed.
     pub speed_rates: Vec<SymId>,
+    /// `r'`, one per specified input.
     pub specified_rates: Vec<SymId>,
     /// The rates of specified inputs the user gives with them
     /// (`specified { m; rates m }`): inputs of their own, allowed in the
     /// equations.
     pub given_rates: Vec<SymId>,
+    /// The time `t`.
     pub time: SymId,
+    /// The frames, by [`FrameId`]: names and the orientation tree.
     pub frames: Vec<frame::Frame>,
     /// `(a, b, w_a/b, explicit)`, both directions stored.
     ang_vel: Vec<(FrameId, FrameId, Vector, bool)>,
     convert_cache: HashMap<(FrameId, FrameId, [Id; 3]), [Id; 3]>,
+    /// The points, by [`PointId`]: relative positions and velocities.
     pub points: Vec<point::Point>,
+    /// The particles and rigid bodies, by [`BodyId`].
     pub bodies: Vec<Body>,
+    /// Forces and torques, each with the statement it came from.
     pub loads: Vec<(Load, Origin)>,
     /// Gravitational accelerations, applied to every mass at the end.
     pub gravity: Vec<Vector>,
+    /// The inertial frame, in which Kane's method takes velocities and
+    /// accelerations; `None` until declared.
     pub newtonian: Option<FrameId>,
     /// Residuals `lhs - rhs` of the kinematic differential equations.
     pub kinematics: Vec<(Id, Origin)>,
     /// Coordinates fixed by the configuration constraints, and speeds fixed
     /// by the velocity constraints (subsets of `coordinates`, `speeds`).
     pub dependent_coordinates: Vec<SymId>,
+    /// The speeds fixed by the velocity constraints (a subset of `speeds`).
     pub dependent_speeds: Vec<SymId>,
     /// Residuals `lhs - rhs` of the configuration (holonomic) and velocity
     /// (nonholonomic or differentiated holonomic) constraints.
     pub configuration_constraints: Vec<(Id, Origin)>,
+    /// Residuals of the velocity constraints (see
+    /// `configuration_constraints`).
     pub velocity_constraints: Vec<(Id, Origin)>,
     /// Named scalar outputs (energies, positions, ...).
     pub outputs: Vec<(String, Id)>,
     /// Shapes to draw (`visuals { .. }`), and the point they are placed
     /// from (the scene's origin).
     pub visuals: Vec<Visual>,
+    /// The point the visuals are placed from (`origin(O)`).
     pub visual_origin: Option<PointId>,
     /// Auxiliary speeds (not states: zero in the motion) and the unknown
     /// forces their equations solve for.
     pub auxiliary_speeds: Vec<SymId>,
+    /// The unknown force and torque measures (`reactions { R }`).
     pub reactions: Vec<SymId>,
     /// `lagrangian(L)`: Lagrange's method with this Lagrangian.
     pub lagrangian: Option<(Id, Origin)>,
@@ -253,6 +355,8 @@ impl Default for Mechanics {
 }
 
 impl Mechanics {
+    /// An empty model: no frames or points, and of the symbols only the time
+    /// `t`.
     pub fn new() -> Mechanics {
         let mut arena = Arena::new();
         let time = arena.new_symbol("t");
@@ -303,16 +407,20 @@ impl Mechanics {
         s
     }
 
+    /// What symbol `s` stands for; `None` for one the model did not declare.
     pub fn kind(&self, s: SymId) -> Option<SymbolKind> {
         self.symbols.get(s.0 as usize).copied().flatten()
     }
 
+    /// Declares a constant.
     pub fn add_constant(&mut self, name: &str) -> SymId {
         let s = self.symbol(name, SymbolKind::Constant(self.constants.len()));
         self.constants.push(s);
         s
     }
 
+    /// Declares a coordinate `q`, and with it the symbols of its rate `q'`
+    /// and its acceleration `q''`.
     pub fn add_coordinate(&mut self, name: &str) -> SymId {
         let i = self.coordinates.len();
         let s = self.symbol(name, SymbolKind::Coordinate(i));
@@ -324,6 +432,7 @@ impl Mechanics {
         s
     }
 
+    /// Declares a speed `u`, and with it the symbol of its rate `u'`.
     pub fn add_speed(&mut self, name: &str) -> SymId {
         let i = self.speeds.len();
         let s = self.symbol(name, SymbolKind::Speed(i));
@@ -333,12 +442,16 @@ impl Mechanics {
         s
     }
 
+    /// Declares an auxiliary speed (SymPy's `u_auxiliary`): zero in the
+    /// motion, it brings the force it works with into the equations.
     pub fn add_auxiliary_speed(&mut self, name: &str) -> SymId {
         let s = self.symbol(name, SymbolKind::Auxiliary(self.auxiliary_speeds.len()));
         self.auxiliary_speeds.push(s);
         s
     }
 
+    /// Declares an unknown force or torque measure, which the auxiliary
+    /// speeds' equations solve for.
     pub fn add_reaction(&mut self, name: &str) -> SymId {
         let s = self.symbol(name, SymbolKind::Reaction(self.reactions.len()));
         self.reactions.push(s);
@@ -356,6 +469,8 @@ impl Mechanics {
         self.multipliers[..count].to_vec()
     }
 
+    /// Declares a specified input `r(t)`, and with it the symbol of its rate
+    /// `r'`.
     pub fn add_specified(&mut self, name: &str) -> SymId {
         let i = self.specified.len();
         let s = self.symbol(name, SymbolKind::Specified(i));
@@ -408,6 +523,7 @@ impl Mechanics {
         r
     }
 
+    /// Adds a particle or a rigid body; its id is its place in `bodies`.
     pub fn add_body(&mut self, body: Body) -> BodyId {
         self.bodies.push(body);
         BodyId(self.bodies.len() as u32 - 1)

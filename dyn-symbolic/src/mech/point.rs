@@ -15,11 +15,13 @@ pub struct Point {
 }
 
 impl Mechanics {
+    /// A new point, with no position and no velocity yet.
     pub fn new_point(&mut self, name: &str) -> PointId {
         self.points.push(Point { name: name.to_string(), pos: Vec::new(), vel: Vec::new() });
         PointId(self.points.len() as u32 - 1)
     }
 
+    /// The name the point was created with.
     pub fn point_name(&self, p: PointId) -> &str {
         &self.points[p.0 as usize].name
     }
@@ -33,6 +35,7 @@ impl Mechanics {
         self.points[other.0 as usize].pos.push((p, neg));
     }
 
+    /// SymPy's `locatenew`: a new point at `r` from `from`.
     pub fn locatenew(&mut self, name: &str, from: PointId, r: Vector) -> PointId {
         let p = self.new_point(name);
         self.set_pos(p, from, r);
@@ -89,6 +92,8 @@ impl Mechanics {
         acc
     }
 
+    /// SymPy's `set_vel`: the velocity of `p` in `f` is `v`. A velocity set
+    /// once for a point and frame is an error to set again.
     pub fn set_vel(&mut self, p: PointId, f: FrameId, v: Vector) -> Result<(), MechError> {
         let point = &mut self.points[p.0 as usize];
         if point.vel.iter().any(|(g, _)| *g == f) {

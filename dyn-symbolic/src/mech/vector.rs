@@ -9,20 +9,27 @@ use crate::sym::{Derivation, Id, Number};
 /// frame, no all-zero entries.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Vector {
+    /// `(frame, [x, y, z])`: the components along the frame's basis.
     pub terms: Vec<(FrameId, [Id; 3])>,
 }
 
 /// `sum over frames F of (F-basis outer products weighted by a 3x3 matrix)`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Dyadic {
+    /// `(frame, m)` for `sum_ij m[i][j] e_i e_j` over the frame's basis
+    /// vectors `e` (row `i`, column `j`).
     pub terms: Vec<(FrameId, [[Id; 3]; 3])>,
 }
 
 impl Vector {
+    /// The zero vector: no terms.
     pub fn zero() -> Vector {
         Vector::default()
     }
 
+    /// Whether the vector has no terms; terms whose components are all
+    /// structurally zero are dropped as they form, so this is exact for the
+    /// expressions as built (not after simplification).
     pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }
@@ -42,12 +49,14 @@ impl Vector {
 pub const TERM_BY_TERM: usize = 4;
 
 impl Mechanics {
+    /// The unit vector along axis `axis` (0, 1, 2 for x, y, z) of `f`.
     pub fn basis(&mut self, f: FrameId, axis: usize) -> Vector {
         let mut c = [self.arena.zero; 3];
         c[axis] = self.arena.one;
         Vector { terms: vec![(f, c)] }
     }
 
+    /// The vector of components `c` in `f`.
     pub fn vector_in(&mut self, f: FrameId, c: [Id; 3]) -> Vector {
         let mut v = Vector::zero();
         self.push_term(&mut v, f, c);
@@ -66,6 +75,7 @@ impl Mechanics {
         v.terms.retain(|(_, c)| !c.iter().all(|&x| arena.is_zero(x)));
     }
 
+    /// `a + b`, term by term; no frame is converted.
     pub fn vadd(&mut self, a: &Vector, b: &Vector) -> Vector {
         let mut out = a.clone();
         for &(f, c) in &b.terms {
@@ -74,11 +84,13 @@ impl Mechanics {
         out
     }
 
+    /// `a - b`.
     pub fn vsub(&mut self, a: &Vector, b: &Vector) -> Vector {
         let nb = self.vscale(b, self.arena.minus_one);
         self.vadd(a, &nb)
     }
 
+    /// `k v` for a scalar expression `k`.
     pub fn vscale(&mut self, v: &Vector, k: Id) -> Vector {
         let mut out = Vector::zero();
         for &(f, c) in &v.terms {
@@ -88,6 +100,7 @@ impl Mechanics {
         out
     }
 
+    /// `k v` for a number `k`.
     pub fn vscale_num(&mut self, v: &Vector, k: Number) -> Vector {
         let k = self.arena.num(k);
         self.vscale(v, k)
@@ -105,6 +118,7 @@ impl Mechanics {
         Ok(acc)
     }
 
+    /// SymPy's `express`: `v` as one term in `f`.
     pub fn express(&mut self, v: &Vector, f: FrameId) -> Result<Vector, MechError> {
         let c = self.components_in(v, f)?;
         Ok(self.vector_in(f, c))
@@ -121,6 +135,7 @@ impl Mechanics {
         }
     }
 
+    /// `a . b`: each pair of terms in the deeper of their two frames.
     pub fn dot(&mut self, a: &Vector, b: &Vector) -> Result<Id, MechError> {
         let mut parts = Vec::new();
         for &(fa, ca) in &a.terms {
@@ -136,6 +151,7 @@ impl Mechanics {
         Ok(self.arena.add_all(parts))
     }
 
+    /// `a x b`: each pair of terms in the deeper of their two frames.
     pub fn cross(&mut self, a: &Vector, b: &Vector) -> Result<Vector, MechError> {
         let mut out = Vector::zero();
         for &(fa, ca) in &a.terms {
@@ -160,6 +176,8 @@ impl Mechanics {
         [comp(1, 2), comp(2, 0), comp(0, 1)]
     }
 
+    /// `|v| = sqrt(v . v)`: term by term for a vector of a few terms, else
+    /// in the Newtonian frame (the measured threshold is `TERM_BY_TERM`).
     pub fn magnitude(&mut self, v: &Vector) -> Result<Id, MechError> {
         if v.terms.len() <= TERM_BY_TERM {
             let d = self.dot(v, v)?;
@@ -172,6 +190,7 @@ impl Mechanics {
         self.arena.sqrt(d).map_err(MechError::math)
     }
 
+    /// `v / |v|`; an error for the zero vector.
     pub fn normalize(&mut self, v: &Vector) -> Result<Vector, MechError> {
         if v.is_zero() {
             return Err(MechError::NormalizeZero);
@@ -258,6 +277,7 @@ impl Mechanics {
         Ok(Dyadic { terms: vec![(f, mat)] })
     }
 
+    /// `a + b` for dyadics, frame by frame.
     pub fn dadd(&mut self, a: &Dyadic, b: &Dyadic) -> Dyadic {
         let mut out = a.clone();
         for &(f, m) in &b.terms {
@@ -274,6 +294,7 @@ impl Mechanics {
         out
     }
 
+    /// `k D` for a scalar expression `k`.
     pub fn dscale(&mut self, d: &Dyadic, k: Id) -> Dyadic {
         let terms = d.terms.iter().map(|&(f, m)| (f, m.map(|row| row.map(|x| self.arena.mul(x, k))))).collect();
         Dyadic { terms }

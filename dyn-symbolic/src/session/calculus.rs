@@ -125,7 +125,7 @@ pub struct Definite {
 /// The number of `integrate(f, limits..)` with `values` for the other
 /// symbols: the closed form where [`integrate`] finds one (first without
 /// the values, then with them, which decides on which side of the bounds a
-/// pole lies), else quadrature ([`integrate_numeric`]); [`Definite::method`]
+/// pole lies), else quadrature ([`integrate_numeric`]); [`Definite::evaluation`]
 /// says which. A singularity inside the bounds is an error either way.
 pub fn definite_integral(
     integrand: &Expr,

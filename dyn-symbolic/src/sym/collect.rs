@@ -8,6 +8,8 @@ use super::expr::{Arena, Id, Node};
 use super::number::Number;
 use std::collections::HashMap;
 
+/// A sum being gathered term by term (see the module): the coefficients of
+/// equal terms are added before they multiply the term.
 #[derive(Default)]
 pub struct Collector {
     order: Vec<Id>,
@@ -43,6 +45,8 @@ impl Collector {
         }
     }
 
+    /// The collected sum, `sum over terms t of (t's coefficients added) * t`,
+    /// in the order the terms first came.
     pub fn finish(self, a: &mut Arena) -> Id {
         let mut parts = Vec::with_capacity(self.order.len());
         for t in self.order {

@@ -10,6 +10,8 @@ use super::fxhash::{FxMap, FxSet};
 use super::number::Number;
 use super::symset::SymSet;
 
+/// A derivative along a direction (the rate of each symbol that moves),
+/// with the memo of what it has differentiated.
 #[derive(Clone)]
 pub struct Derivation {
     rates: FxMap<SymId, Id>,
@@ -37,6 +39,8 @@ impl Derivation {
         Derivation { rates: map, moving, memo: FxMap::default() }
     }
 
+    /// The derivative of `root`: zero without a walk when `root` depends on
+    /// no moving symbol, memoized across calls.
     pub fn apply(&mut self, arena: &mut Arena, root: Id) -> Result<Id, MathError> {
         if !arena.free(root).intersects(&self.moving) {
             return Ok(arena.zero);
@@ -158,6 +162,7 @@ pub struct Substitution {
 }
 
 impl Substitution {
+    /// Replaces each symbol of `map` by its expression; the others stay.
     pub fn new(map: impl IntoIterator<Item = (SymId, Id)>) -> Substitution {
         let map: FxMap<SymId, Id> = map.into_iter().collect();
         let mut touched = SymSet::default();
@@ -167,6 +172,8 @@ impl Substitution {
         Substitution { map, touched, memo: FxMap::default() }
     }
 
+    /// `root` with the symbols replaced, in canonical form; memoized across
+    /// calls.
     pub fn apply(&mut self, arena: &mut Arena, root: Id) -> Result<Id, MathError> {
         if !arena.free(root).intersects(&self.touched) {
             return Ok(root);

@@ -24,22 +24,36 @@ pub struct Id(pub u32);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct SymId(pub u32);
 
+/// A function of one argument the engine knows, with SymPy's names but
+/// `ln` for `log`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Func {
+    /// `sin`, of an angle in radians.
     Sin,
+    /// `cos`, of an angle in radians.
     Cos,
+    /// `tan`, of an angle in radians.
     Tan,
+    /// `asin`, in `[-pi/2, pi/2]`.
     Asin,
+    /// `acos`, in `[0, pi]`.
     Acos,
+    /// `atan`, in `(-pi/2, pi/2)`.
     Atan,
+    /// `e^x`.
     Exp,
+    /// The natural logarithm (SymPy's `log`).
     Ln,
+    /// `|x|` (SymPy's `Abs`).
     Abs,
+    /// `-1`, `0` or `1` (SymPy's `sign`).
     Sign,
+    /// The unit step, `1/2` at 0 (SymPy's `Heaviside`).
     Heaviside,
 }
 
 impl Func {
+    /// The name the engine prints and parses.
     pub fn name(self) -> &'static str {
         match self {
             Func::Sin => "sin",
@@ -56,6 +70,7 @@ impl Func {
         }
     }
 
+    /// Every function, for tables and parsers that go through them all.
     pub const ALL: [Func; 11] = [
         Func::Sin,
         Func::Cos,
@@ -70,6 +85,8 @@ impl Func {
         Func::Heaviside,
     ];
 
+    /// The function at a float, with SymPy's values at 0 for `sign` and
+    /// `Heaviside`.
     pub fn eval(self, x: f64) -> f64 {
         match self {
             Func::Sin => x.sin(),
@@ -104,10 +121,15 @@ impl Func {
     }
 }
 
+/// One node of the DAG, in the canonical forms the module describes;
+/// children are [`Id`]s created before it.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
+    /// A number, exact or float.
     Num(Number),
+    /// `pi`, kept exact.
     Pi,
+    /// A symbol.
     Sym(SymId),
     /// `constant + sum(coef * term)`.
     Add(Number, Box<[(Id, Number)]>),
@@ -115,7 +137,9 @@ pub enum Node {
     Mul(Box<[(Id, Number)]>),
     /// A power whose exponent is not a rational number.
     Pow(Id, Id),
+    /// A function of one argument.
     Call(Func, Id),
+    /// `atan2(y, x)`: the angle of the point `(x, y)`, in `(-pi, pi]`.
     Atan2(Id, Id),
 }
 
@@ -136,15 +160,22 @@ impl std::fmt::Display for MathError {
 
 impl std::error::Error for MathError {}
 
+/// The expressions of one workspace: interned nodes (equal expressions share
+/// an [`Id`]), each with the set of symbols it depends on, and the symbols'
+/// names. Ids are valid only in the arena that made them.
 #[derive(Clone)]
 pub struct Arena {
     nodes: Vec<Node>,
     free: Vec<SymSet>,
     interned: FxMap<Node, Id>,
     names: Vec<String>,
+    /// `0`.
     pub zero: Id,
+    /// `1`.
     pub one: Id,
+    /// `-1`.
     pub minus_one: Id,
+    /// `pi`.
     pub pi: Id,
 }
 
@@ -155,6 +186,7 @@ impl Default for Arena {
 }
 
 impl Arena {
+    /// An arena holding `0`, `1`, `-1` and `pi`, and no symbols.
     pub fn new() -> Arena {
         let mut arena = Arena {
             nodes: Vec::new(),
@@ -173,6 +205,7 @@ impl Arena {
         arena
     }
 
+    /// The node behind `id`.
     pub fn node(&self, id: Id) -> &Node {
         &self.nodes[id.0 as usize]
     }
@@ -182,10 +215,13 @@ impl Arena {
         &self.free[id.0 as usize]
     }
 
+    /// Whether `id` depends on `s` (a look-up in its free symbols, not a
+    /// walk).
     pub fn depends_on(&self, id: Id, s: SymId) -> bool {
         self.free(id).contains(s)
     }
 
+    /// The name `s` was created with.
     pub fn symbol_name(&self, s: SymId) -> &str {
         &self.names[s.0 as usize]
     }
@@ -206,10 +242,12 @@ impl Arena {
         SymId(self.names.len() as u32 - 1)
     }
 
+    /// The expression of the symbol `s`.
     pub fn sym(&mut self, s: SymId) -> Id {
         self.intern(Node::Sym(s))
     }
 
+    /// The number `id` is, if it is one.
     pub fn as_number(&self, id: Id) -> Option<Number> {
         match self.node(id) {
             Node::Num(n) => Some(*n),
@@ -217,6 +255,7 @@ impl Arena {
         }
     }
 
+    /// Whether `id` is the number 0, exact or float.
     pub fn is_zero(&self, id: Id) -> bool {
         id == self.zero || matches!(self.node(id), Node::Num(n) if n.is_zero())
     }
@@ -248,18 +287,22 @@ impl Arena {
         id
     }
 
+    /// The expression of a number.
     pub fn num(&mut self, n: Number) -> Id {
         self.intern(Node::Num(n))
     }
 
+    /// An exact integer.
     pub fn int(&mut self, n: i64) -> Id {
         self.num(Number::int(n))
     }
 
+    /// A float; one that is an integer stays a float (`2.0` is not `2`).
     pub fn float(&mut self, x: f64) -> Id {
         self.num(Number::float(x))
     }
 
+    /// The exact `n / d` in lowest terms; an error when `d` is 0.
     pub fn rational(&mut self, n: i64, d: i64) -> Result<Id, MathError> {
         let r = Number::ratio(n as i128, d as i128).ok_or(MathError::DivisionByZero)?;
         Ok(self.num(r))
@@ -311,18 +354,22 @@ impl Arena {
         }
     }
 
+    /// `a + b`.
     pub fn add(&mut self, a: Id, b: Id) -> Id {
         self.add_terms(Number::ZERO, [(a, Number::ONE), (b, Number::ONE)])
     }
 
+    /// The sum of `items` (0 when there are none).
     pub fn add_all(&mut self, items: impl IntoIterator<Item = Id>) -> Id {
         self.add_terms(Number::ZERO, items.into_iter().map(|i| (i, Number::ONE)))
     }
 
+    /// `a - b`.
     pub fn sub(&mut self, a: Id, b: Id) -> Id {
         self.add_terms(Number::ZERO, [(a, Number::ONE), (b, Number::MINUS_ONE)])
     }
 
+    /// `-a`.
     pub fn neg(&mut self, a: Id) -> Id {
         self.scale(a, Number::MINUS_ONE)
     }
@@ -384,10 +431,12 @@ impl Arena {
         Ok(self.scale(body, coef))
     }
 
+    /// `a * b`.
     pub fn mul(&mut self, a: Id, b: Id) -> Id {
         self.mul_all([a, b])
     }
 
+    /// The product of `items` (1 when there are none).
     pub fn mul_all(&mut self, items: impl IntoIterator<Item = Id>) -> Id {
         let mut coef = Number::ONE;
         let mut factors = Vec::new();
@@ -429,10 +478,13 @@ impl Arena {
         self.build_product(Number::ONE, vec![(a, e)])
     }
 
+    /// `a^e` for an integer `e`; an error for a negative power of an exact 0.
     pub fn powi(&mut self, a: Id, e: i64) -> Result<Id, MathError> {
         self.powr(a, Number::int(e))
     }
 
+    /// `a^e`: a rational `e` as [`Arena::powr`], a float power of a number
+    /// evaluated, anything else kept as [`Node::Pow`].
     pub fn pow(&mut self, a: Id, e: Id) -> Result<Id, MathError> {
         match self.as_number(e) {
             Some(n @ Number::Rational(..)) => self.powr(a, n),
@@ -453,15 +505,18 @@ impl Arena {
         }
     }
 
+    /// `1 / a`; an error when `a` is an exact 0.
     pub fn recip(&mut self, a: Id) -> Result<Id, MathError> {
         self.powr(a, Number::MINUS_ONE)
     }
 
+    /// `a / b`; an error when `b` is an exact 0.
     pub fn div(&mut self, a: Id, b: Id) -> Result<Id, MathError> {
         let r = self.recip(b)?;
         Ok(self.mul(a, r))
     }
 
+    /// `a^(1/2)`, exact for the square of a rational.
     pub fn sqrt(&mut self, a: Id) -> Result<Id, MathError> {
         self.powr(a, Number::Rational(1, 2))
     }
@@ -517,6 +572,8 @@ impl Arena {
         }
     }
 
+    /// `f(a)`, with what is exact folded (the values at multiples of `pi`,
+    /// odd and even symmetry, periods); a float argument is evaluated.
     pub fn call(&mut self, f: Func, a: Id) -> Result<Id, MathError> {
         if let Some(Number::Float(x)) = self.as_number(a) {
             return Ok(self.float(f.eval(x)));
@@ -727,6 +784,8 @@ impl Arena {
         })
     }
 
+    /// `atan2(y, x)`: evaluated for floats, `0` for `y = 0` and a positive
+    /// number `x`, else kept.
     pub fn atan2(&mut self, y: Id, x: Id) -> Id {
         if let (Some(a), Some(b)) = (self.as_number(y), self.as_number(x)) {
             if a.is_float() || b.is_float() {
@@ -759,6 +818,9 @@ impl Arena {
         out
     }
 
+    /// Calls `f` on each child of `id`: a sum's terms, a product's bases, a
+    /// power's or a call's operands (coefficients and exponents are numbers,
+    /// not children).
     pub fn for_each_child(&self, id: Id, mut f: impl FnMut(Id)) {
         match self.node(id) {
             Node::Num(_) | Node::Pi | Node::Sym(_) => {}

@@ -56,5 +56,8 @@ impl Hasher for FxHasher {
     }
 }
 
+/// A `HashMap` with the Fx hasher (rustc's): fast on the small integer keys
+/// (ids, nodes) the engine hashes, and not meant to resist adversarial keys.
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+/// A `HashSet` with the hasher of [`FxMap`].
 pub type FxSet<K> = HashSet<K, BuildHasherDefault<FxHasher>>;

@@ -6,10 +6,13 @@
 use std::fmt;
 use std::hash::{Hash, Hasher};
 
+/// A number of the engine: an exact rational, or a float once a float is
+/// involved or a rational overflows.
 #[derive(Clone, Copy, Debug)]
 pub enum Number {
     /// `num / den` in lowest terms with `den > 0`.
     Rational(i64, i64),
+    /// A float (never `-0.0`).
     Float(f64),
 }
 
@@ -29,10 +32,14 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
 // exact operation as a call.
 #[allow(clippy::should_implement_trait)]
 impl Number {
+    /// The exact 0.
     pub const ZERO: Number = Number::Rational(0, 1);
+    /// The exact 1.
     pub const ONE: Number = Number::Rational(1, 1);
+    /// The exact -1.
     pub const MINUS_ONE: Number = Number::Rational(-1, 1);
 
+    /// The exact integer `n`.
     pub fn int(n: i64) -> Number {
         Number::Rational(n, 1)
     }
@@ -62,6 +69,7 @@ impl Number {
         }
     }
 
+    /// The value as a float (a rational rounded).
     pub fn to_f64(self) -> f64 {
         match self {
             Number::Rational(n, d) => n as f64 / d as f64,
@@ -69,6 +77,7 @@ impl Number {
         }
     }
 
+    /// Whether it is 0, exact or float.
     pub fn is_zero(self) -> bool {
         match self {
             Number::Rational(n, _) => n == 0,
@@ -76,10 +85,12 @@ impl Number {
         }
     }
 
+    /// Whether it is 1, exact or float.
     pub fn is_one(self) -> bool {
         matches!(self, Number::Rational(1, 1)) || matches!(self, Number::Float(x) if x == 1.0)
     }
 
+    /// Whether it is below 0.
     pub fn is_negative(self) -> bool {
         match self {
             Number::Rational(n, _) => n < 0,
@@ -87,10 +98,12 @@ impl Number {
         }
     }
 
+    /// Whether it is an exact integer (a float never is).
     pub fn is_integer(self) -> bool {
         matches!(self, Number::Rational(_, 1))
     }
 
+    /// The exact integer it is, if it is one.
     pub fn as_integer(self) -> Option<i64> {
         match self {
             Number::Rational(n, 1) => Some(n),
@@ -98,10 +111,12 @@ impl Number {
         }
     }
 
+    /// Whether it is a float.
     pub fn is_float(self) -> bool {
         matches!(self, Number::Float(_))
     }
 
+    /// `-self`, exact unless it overflows.
     pub fn neg(self) -> Number {
         match self {
             Number::Rational(n, d) => match n.checked_neg() {
@@ -112,6 +127,8 @@ impl Number {
         }
     }
 
+    /// `self + other`: exact for two rationals (a float on overflow), else a
+    /// float.
     pub fn add(self, other: Number) -> Number {
         match (self, other) {
             (Number::Rational(a, b), Number::Rational(c, d)) => {
@@ -122,10 +139,12 @@ impl Number {
         }
     }
 
+    /// `self - other`, as [`Number::add`].
     pub fn sub(self, other: Number) -> Number {
         self.add(other.neg())
     }
 
+    /// `self * other`, as [`Number::add`].
     pub fn mul(self, other: Number) -> Number {
         match (self, other) {
             (Number::Rational(a, b), Number::Rational(c, d)) => {
@@ -193,6 +212,7 @@ impl Number {
         }
     }
 
+    /// `|self|`.
     pub fn abs(self) -> Number {
         if self.is_negative() {
             self.neg()

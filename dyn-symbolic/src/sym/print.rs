@@ -12,6 +12,8 @@ const POW: u8 = 3;
 const ATOM: u8 = 4;
 
 impl Arena {
+    /// The expression as text in the engine's syntax (`m*l^2`,
+    /// `-m*l*g*cos(q)`): what the string-in, string-out tests compare.
     pub fn print(&self, id: Id) -> String {
         let mut s = String::new();
         self.write(&mut s, id, 0);

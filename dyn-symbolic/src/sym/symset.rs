@@ -3,18 +3,21 @@
 
 use super::expr::SymId;
 
+/// A set of symbols, one bit per [`SymId`].
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct SymSet {
     words: Vec<u64>,
 }
 
 impl SymSet {
+    /// The set of one symbol.
     pub fn single(s: SymId) -> SymSet {
         let mut set = SymSet::default();
         set.insert(s);
         set
     }
 
+    /// Adds `s`.
     pub fn insert(&mut self, s: SymId) {
         let (w, b) = (s.0 as usize / 64, s.0 % 64);
         if self.words.len() <= w {
@@ -23,19 +26,23 @@ impl SymSet {
         self.words[w] |= 1 << b;
     }
 
+    /// Whether `s` is in the set.
     pub fn contains(&self, s: SymId) -> bool {
         let (w, b) = (s.0 as usize / 64, s.0 % 64);
         self.words.get(w).is_some_and(|x| x & (1 << b) != 0)
     }
 
+    /// Whether the set has no symbol.
     pub fn is_empty(&self) -> bool {
         self.words.iter().all(|&w| w == 0)
     }
 
+    /// Whether the two sets share a symbol.
     pub fn intersects(&self, other: &SymSet) -> bool {
         self.words.iter().zip(&other.words).any(|(a, b)| a & b != 0)
     }
 
+    /// Adds every symbol of `other`.
     pub fn union_with(&mut self, other: &SymSet) {
         if self.words.len() < other.words.len() {
             self.words.resize(other.words.len(), 0);
@@ -45,6 +52,7 @@ impl SymSet {
         }
     }
 
+    /// The union of `sets`.
     pub fn union_all<'a>(sets: impl IntoIterator<Item = &'a SymSet>) -> SymSet {
         let mut out = SymSet::default();
         for s in sets {
@@ -53,6 +61,7 @@ impl SymSet {
         out
     }
 
+    /// The symbols, by increasing id.
     pub fn iter(&self) -> impl Iterator<Item = SymId> + '_ {
         self.words.iter().enumerate().flat_map(|(w, &bits)| {
             (0..64).filter(move |b| bits & (1u64 << b) != 0).map(move |b| SymId((w * 64 + b) as u32))

@@ -52,8 +52,11 @@ type M3 = [[Id; 3]; 3];
 
 /// The recursions' results, in the model's speed order.
 pub struct TreeDynamics {
+    /// `M` of `M u' = f`, rows by speeds (the composite-rigid-body algorithm).
     pub mass_matrix: Vec<Vec<Id>>,
+    /// `f` of `M u' = f` (Newton-Euler with every `u'` zero).
     pub forcing: Vec<Id>,
+    /// `u'`, one per speed (the articulated-body algorithm).
     pub accelerations: Vec<Id>,
     /// One per speed: the determinant of its joint's `S^T I^A S`, which must
     /// not vanish (the run time's check, as for the LDL^T pivots).
@@ -107,6 +110,8 @@ struct Absolute {
 /// and the statement it is about (the body or the load) when there is one.
 #[derive(Debug)]
 pub struct NotATree {
+    /// Why, in the domain's words.
     pub reason: String,
+    /// The body or load statement at fault, when there is one.
     pub origin: Option<Origin>,
 }

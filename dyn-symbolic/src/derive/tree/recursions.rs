@@ -6,6 +6,10 @@ use super::*;
 use crate::mech::{FrameId, Mechanics, Origin};
 use crate::sym::{Arena, Id, MathError};
 
+/// The equations of motion of a tree of bodies on joints, in the Newtonian
+/// frame `n`, given the kinematic map `qdot` (`q'` as expressions in `q`
+/// and `u`, one per coordinate); [`NotATree`] when the model is not a tree
+/// these recursions handle.
 pub fn dynamics(m: &mut Mechanics, n: FrameId, qdot: &[Id]) -> Result<TreeDynamics, NotATree> {
     // The statement being read when a reason arises.
     let mut at = None;
