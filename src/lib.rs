@@ -65,10 +65,44 @@ pub use glam;
 
 pub mod export;
 pub mod models;
-/// The symbolic engine the `model!` macro derives with, at run time:
-/// expressions, frames, points, bodies, Kane's method (feature `symbolic`).
+/// The symbolic engine the `model!` macro derives with, at run time, in the
+/// vocabulary of `sympy.physics.mechanics` (feature `symbolic`).
+///
+/// `use rudy::symbolic::prelude::*;` brings in what a derivation names:
+/// [`symbols`](symbolic::symbols) and
+/// [`dynamicsymbols`](symbolic::dynamicsymbols), [`Expr`](symbolic::Expr),
+/// [`ReferenceFrame`](symbolic::ReferenceFrame), [`Point`](symbolic::Point),
+/// [`Vector`](symbolic::Vector) and [`Dyadic`](symbolic::Dyadic),
+/// [`Body`](symbolic::Body) and [`Load`](symbolic::Load),
+/// [`KanesMethod`](symbolic::KanesMethod),
+/// [`LagrangesMethod`](symbolic::LagrangesMethod) and
+/// [`Lagrangian`](symbolic::Lagrangian), `solve_linear`, `simplify`,
+/// `integrate`, [`lambdify`](symbolic::lambdify), [`Matrix`](symbolic::Matrix),
+/// mass distributions and their inertia, [`roots_in`](symbolic::roots_in).
+/// The same items are here at the top level, with the error types a program
+/// matches on ([`Error`](symbolic::Error) and the causes it carries) and the
+/// modules of numbers ([`roots`](symbolic::roots),
+/// [`quadrature`](symbolic::quadrature)). A formed `KanesMethod` becomes a
+/// [`RuntimeModel`] for the simulation driver ([`model`](symbolic::model)
+/// holds its compiled programs).
+///
+/// This is the curated surface: the engine's rooms that only the macro needs
+/// (the expression arena, the mechanics layer over it, the derivation, the
+/// symbolic solves and Jacobian, `lambdify` over an arena) are the
+/// `dyn-symbolic` crate's own and not re-exported.
 #[cfg(feature = "symbolic")]
-pub use dyn_symbolic as symbolic;
+pub mod symbolic {
+    pub use dyn_symbolic::prelude::*;
+    pub use dyn_symbolic::{matrix, model, prelude, quadrature, roots, session};
+
+    // What the session's calls hand back, and the causes its `Error` carries.
+    pub use dyn_symbolic::derive::DeriveError;
+    pub use dyn_symbolic::integral::IntegrateError;
+    pub use dyn_symbolic::lambdify::{Lambdified, LambdifyError};
+    pub use dyn_symbolic::mech::MechError;
+    pub use dyn_symbolic::quadrature::QuadratureError;
+    pub use dyn_symbolic::sym::MathError;
+}
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;

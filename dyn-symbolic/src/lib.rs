@@ -1,6 +1,17 @@
 //! The symbolic engine of rudy, shared by the `model!` macro (which runs it
 //! inside the compiler) and by programs at run time (`rudy::symbolic`).
 //!
+//! Every room is public because the macro reaches into them. Programs use
+//! `rudy::symbolic`, the curated surface: the [`prelude`] (the vocabulary of
+//! `sympy.physics.mechanics` from [`session`], [`lagrange`] and [`mass`])
+//! with its items also at the top level, the modules [`session`],
+//! [`matrix`], [`roots`], [`quadrature`] and [`model`] (what a
+//! `rudy::RuntimeModel` evaluates), and the error types. The engine's own
+//! rooms ([`sym`], [`mech`], [`derive`](mod@derive), [`solve`],
+//! [`jacobian`], [`integral`], [`lambdify`] over an arena, [`mass::Shape`])
+//! work by handles into an arena, change with the macro's needs, and are not
+//! re-exported there.
+//!
 //! The rooms, each using only those before it:
 //! - [`sym`]: expressions as handles into an [`Arena`](sym::Arena) (a
 //!   hash-consed DAG with exact rationals): differentiation, substitution,
@@ -9,9 +20,9 @@
 //!   rigid bodies and loads, errors in the domain's words ([`mech::MechError`]);
 //! - [`solve`]: symbolic linear solves (LDL^T of the mass matrix, the
 //!   kinematics by blocks);
-//! - [`derive`](mod@derive): the equations of motion (Kane's method, Lagrange's, the
-//!   recursive algorithms for trees of bodies) as one product,
-//!   [`derive::Derived`];
+//! - [`derive`](mod@derive): the equations of motion (Kane's method,
+//!   Lagrange's, the recursive algorithms for trees of bodies) as one
+//!   product, [`derive::Derived`];
 //! - [`jacobian`]: the exact Jacobian of the state derivative;
 //! - [`lambdify`]: expressions compiled into an allocation-free evaluator;
 //! - [`session`] (and [`prelude`]): the vocabulary of
@@ -115,7 +126,9 @@ pub mod session;
 pub mod solve;
 pub mod sym;
 
-/// `use dyn_symbolic::prelude::*;`: the interactive vocabulary.
+/// `use rudy::symbolic::prelude::*;` (in this crate,
+/// `dyn_symbolic::prelude`): the vocabulary of `sympy.physics.mechanics`
+/// at run time, on the per-thread workspace of [`session`].
 pub mod prelude {
     pub use crate::lagrange::{LagrangesMethod, Lagrangian};
     pub use crate::mass::{
