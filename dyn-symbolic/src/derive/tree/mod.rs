@@ -52,8 +52,11 @@ type M3 = [[Id; 3]; 3];
 
 /// The recursions' results, in the model's speed order.
 pub struct TreeDynamics {
+    /// `M` of `M u' = f`, rows by speeds (the composite-rigid-body algorithm).
     pub mass_matrix: Vec<Vec<Id>>,
+    /// `f` of `M u' = f` (Newton-Euler with every `u'` zero).
     pub forcing: Vec<Id>,
+    /// `u'`, one per speed (the articulated-body algorithm).
     pub accelerations: Vec<Id>,
     /// One per speed: the determinant of its joint's `S^T I^A S`, which must
     /// not vanish (the run time's check, as for the LDL^T pivots).
@@ -107,9 +110,9 @@ struct Absolute {
 /// and the statement it is about (the body or the load) when there is one.
 #[derive(Debug)]
 pub struct NotATree {
-    /// Why.
+    /// Why, in the domain's words.
     pub reason: TreeError,
-    /// The body or load it is about.
+    /// The body or load statement at fault, when there is one.
     pub origin: Option<Origin>,
 }
 
@@ -122,79 +125,126 @@ pub enum TreeError {
     ClosedLoop,
     /// Dependent coordinates or speeds met while reading the joints.
     Constrained,
+    /// A body's frame with no orientation.
     FrameNotOriented {
+        /// The frame.
         frame: String,
     },
+    /// A body's frame oriented from a frame that belongs to no body.
     OrientedFromNoBody {
+        /// The frame.
         frame: String,
     },
+    /// A body's frame oriented from neither the Newtonian frame nor a body's.
     OrientedFromOther {
+        /// The frame.
         frame: String,
+        /// The frame it is oriented from.
         parent: String,
     },
     /// The bodies' frames do not reach the Newtonian frame as a tree.
     NotATree,
+    /// A mass center placed by an expression of the speeds.
     CenterInSpeeds {
+        /// The body.
         body: String,
     },
+    /// A joint's relative velocity not linear in the speeds.
     JointNotLinear {
+        /// The body.
         body: String,
     },
+    /// A speed that moves two joints.
     SpeedInTwoJoints {
+        /// The speed.
         speed: String,
     },
+    /// A joint's relative velocity with a part without speeds.
     JointRestPart {
+        /// The body.
         body: String,
     },
+    /// A joint of more than six speeds.
     JointSpeeds {
+        /// The body.
         body: String,
+        /// How many speeds.
         count: usize,
     },
+    /// Absolute speeds that are not three angular ones.
     AbsoluteNotAngular {
+        /// The body.
         body: String,
     },
+    /// An inertia that changes in its own frame.
     InertiaNotConstant {
+        /// The body.
         body: String,
     },
     /// `body` as the message names it (a body in backticks, or "the
     /// particle at `P`").
     MassNotConstant {
+        /// The body.
         body: String,
     },
+    /// A speed that moves no rigid body's joint.
     SpeedMovesNoJoint {
+        /// The speed.
         speed: String,
     },
+    /// A particle placed by an expression of the speeds.
     PositionInSpeeds {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A particle moved by joints of two branches.
     OnTwoBranches {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A particle fixed in the Newtonian frame.
     FixedInNewtonian {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A particle's velocity not linear in the speeds.
     VelocityNotLinear {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A particle's velocity with a part without speeds.
     VelocityRestPart {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A body sliding in another body's frame.
     SlidesInAnotherFrame {
+        /// The particle, as the message names it.
         what: String,
     },
+    /// A body fixed in a frame whose mass center moves in it.
     CenterMovesInFrame {
+        /// The body.
         body: String,
     },
+    /// An inertia that changes in the body it rides on.
     InertiaNotConstantOnCarrier {
+        /// The body.
         body: String,
     },
+    /// A particle fixed in no rigid body.
     ParticleOnNoBody {
+        /// The particle, as the message names it.
         particle: String,
     },
+    /// A force at a point fixed in no body.
     ForceOnNoBody {
+        /// The point.
         point: String,
     },
+    /// A torque on a frame of no body.
     TorqueOnNoBody {
+        /// The frame.
         frame: String,
     },
     /// Gravity that is not constant.
