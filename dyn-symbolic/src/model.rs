@@ -72,8 +72,10 @@ struct Program {
 
 impl Program {
     fn new(m: &mut Mechanics, arguments: &[SymId], segments: [usize; 3], exprs: &[Id]) -> Result<Program, Error> {
-        let code = crate::lambdify::lambdify(&mut m.arena, arguments, exprs)
-            .map_err(|e| Error::Unbound { symbol: e.to_string() })?;
+        let code = crate::lambdify::lambdify(&mut m.arena, arguments, exprs).map_err(|e| match e {
+            crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
+            other => Error::Lambdify(other),
+        })?;
         Ok(Program { code, segments, arguments: vec![0.0; arguments.len()], out: vec![0.0; exprs.len()] })
     }
 

@@ -95,6 +95,9 @@ pub enum Error {
         /// The symbol's name.
         symbol: String,
     },
+    /// `lambdify`, a compiled model: the expressions cannot be compiled
+    /// (a non-finite constant, wrong lengths).
+    Lambdify(crate::lambdify::LambdifyError),
     /// `integrate_numeric`: the quadrature gives no number.
     Quadrature(crate::quadrature::QuadratureError),
     /// `integrate`: no closed form (or a pole the bounds may hold).
@@ -138,6 +141,7 @@ impl fmt::Display for Error {
             }
             Error::Repeated { symbol } => write!(f, "`{symbol}` is given twice among the coordinates and speeds"),
             Error::NotInModel { symbol } => write!(f, "`{symbol}` is not a state, constant or specified of this model"),
+            Error::Lambdify(e) => write!(f, "{e}"),
             Error::Quadrature(e) => write!(f, "{e}"),
             Error::Integrate(e) => write!(f, "{e}"),
             Error::Distribution(m) => write!(f, "{m}"),
@@ -152,6 +156,7 @@ impl std::error::Error for Error {
             Error::Math(e) => Some(e),
             Error::Derive(e) => Some(e),
             Error::Quadrature(e) => Some(e),
+            Error::Lambdify(e) => Some(e),
             Error::Integrate(e) => Some(e),
             _ => None,
         }

@@ -24,7 +24,7 @@ pub fn lambdify(arguments: &[Expr], exprs: &[Expr]) -> Result<crate::lambdify::L
         let ids: Vec<Id> = exprs.iter().map(|e| e.0).collect();
         crate::lambdify::lambdify(&mut m.arena, &syms, &ids).map_err(|e| match e {
             crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
-            other => Error::Unbound { symbol: other.to_string() },
+            other => Error::Lambdify(other),
         })
     })
 }
