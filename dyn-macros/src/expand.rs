@@ -100,6 +100,10 @@ fn derive(cx: &Ctxt, ast: &ModelAst, timer: &mut Timer) -> Result<ModelPlan, Box
     Ok(plan)
 }
 
+/// What the compile-fail cases of `tests/ui` cannot check: that a valid
+/// model expands without errors, that refused sizes do not hang, and that
+/// syntax errors do not panic. Each kind of model error is a ui case, with
+/// its exact text and span.
 #[cfg(test)]
 mod tests {
     use super::expand;
@@ -137,100 +141,8 @@ mod tests {
         assert!(errors(PENDULUM).is_empty(), "{:?}", errors(PENDULUM));
     }
 
-    fn with(from: &str, to: &str) -> Vec<String> {
-        assert!(PENDULUM.contains(from));
-        errors(&PENDULUM.replacen(from, to, 1))
-    }
-
     fn expect(errs: Vec<String>, needle: &str) {
         assert!(errs.iter().any(|e| e.contains(needle)), "expected an error containing {needle:?}, got {errs:?}");
-    }
-
-    #[test]
-    fn unknown_symbol() {
-        expect(with("l * A.x", "l2 * A.x"), "`l2` is not a coordinate, speed, constant, specified input");
-    }
-
-    #[test]
-    fn point_without_velocity() {
-        expect(with("let O = Point::fixed_in(N);", "let O = Point::new();"), "point `O` has no velocity in `N`");
-    }
-
-    #[test]
-    fn kinematic_equation_count() {
-        expect(
-            with("kinematics { q.dt() == u }", "kinematics { }"),
-            "1 coordinate but 0 kinematic differential equations",
-        );
-    }
-
-    #[test]
-    fn frame_not_connected() {
-        let errs = with("let A = N.orientnew_axis(q, N.z);", "let A = ReferenceFrame::new();");
-        expect(errs, "frame `A` is not connected to the Newtonian frame `N`");
-    }
-
-    #[test]
-    fn a_massless_body_alone_makes_the_mass_matrix_singular() {
-        expect(with("Particle::new(P, m);", "Particle::new(P, 0);"), "the mass matrix is singular");
-        expect(with("Particle::new(P, m);", "Particle::new(P, 0);"), "has no mass");
-    }
-
-    #[test]
-    fn vector_where_a_scalar_is_needed_and_the_reverse() {
-        expect(with("l * A.x", "A.x * A.x"), "cannot multiply two vectors: use `a.dot(b)`");
-        expect(
-            with("P.v2pt_theory(O, N, A);", "P.v2pt_theory(O, N, A); let s = sin(A.x);"),
-            "expected a scalar, found a vector",
-        );
-        expect(with("gravity(-g * N.y);", "gravity(-g);"), "expected a vector, found a scalar");
-    }
-
-    #[test]
-    fn unknown_method_suggests_the_closest_name() {
-        expect(with("P.v2pt_theory(O, N, A);", "P.v2pt_theroy(O, N, A);"), "did you mean `v2pt_theory`?");
-        expect(with("N.orientnew_axis(q, N.z)", "N.orientnew_axes(q, N.z)"), "did you mean `orientnew_axis`?");
-    }
-
-    #[test]
-    fn wrong_argument_count() {
-        expect(with("Particle::new(P, m);", "Particle::new(P);"), "`Particle::new` takes (point, mass)");
-    }
-
-    #[test]
-    fn missing_newtonian_frame() {
-        let errs = errors("coordinates { q } speeds { u } kinematics { q.dt() == u } let N = ReferenceFrame::new();");
-        expect(errs, "no Newtonian frame");
-    }
-
-    #[test]
-    fn several_errors_are_reported_together() {
-        let errs = with("l * A.x", "l2 * A.x")
-            .into_iter()
-            .chain(with("Particle::new(P, m);", "Particle::new(P, m2);"))
-            .count();
-        assert!(errs >= 2);
-        let both = errors(&PENDULUM.replacen("l * A.x", "l2 * A.x", 1).replacen(
-            "gravity(-g * N.y);",
-            "gravity(-h * N.y);",
-            1,
-        ));
-        assert_eq!(both.len(), 2, "{both:?}");
-    }
-
-    #[test]
-    fn a_speed_that_moves_nothing_is_a_singular_mass_matrix() {
-        let body = PENDULUM.replacen("speeds { u }", "speeds { u, w }", 1).replacen(
-            "kinematics { q.dt() == u }",
-            "coordinates { r } kinematics { q.dt() == u; r.dt() == w }",
-            1,
-        );
-        expect(errors(&body), "the mass matrix is singular: the speed `w` moves no mass");
-    }
-
-    #[test]
-    fn a_constant_that_is_not_a_number_is_an_error() {
-        expect(with("Particle::new(P, m);", "Particle::new(P, m * (-1.0).sqrt());"), "evaluates to NaN");
     }
 
     #[test]
