@@ -1,4 +1,4 @@
-//! Lagrange's method (`lagrangian(L)`) and auxiliary speeds against SymPy
+//! Lagrange's method (`lagrangian(L)`) against SymPy
 //! 1.14's `LagrangesMethod` and `KanesMethod(.., u_auxiliary=..)` on the
 //! models of its own test suite (`tests/reference/make_lagrange.py` ->
 //! `lagrange.json`: state derivatives, multipliers, the augmented mass
@@ -116,16 +116,16 @@ rudy::model! {
 // rolling as constraints.
 use crate::models::rolling_disc::*;
 
-fn close(a: f64, b: f64, what: &str) {
+pub(crate) fn close(a: f64, b: f64, what: &str) {
     assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{what}: rudy {a} vs SymPy {b}");
 }
 
-fn case(name: &str) -> serde_json::Value {
+pub(crate) fn case(name: &str) -> serde_json::Value {
     reference("lagrange.json")[name].clone()
 }
 
 /// Each state of a case: `x`, and the reference's entries by name.
-fn states(name: &str) -> Vec<serde_json::Value> {
+pub(crate) fn states(name: &str) -> Vec<serde_json::Value> {
     case(name)["states"].as_array().expect("states").clone()
 }
 
@@ -145,6 +145,7 @@ macro_rules! check_rhs {
         }
     }};
 }
+pub(crate) use {check_rhs, constants};
 
 #[test]
 fn lagrange_matches_sympy_on_the_nonminimal_pendulum_with_its_multiplier() {
@@ -198,21 +199,6 @@ fn lagrange_matches_sympy_without_constraints() {
     let p = constants!("two_forces", TwoForcesConstants { m, k, nu });
     for row in states("two_forces") {
         check_rhs!(TwoForces, <[f64; 4]>::try_from(nums(&row["x"])).unwrap(), TwoForcesSpecifieds::default(), p, row);
-    }
-}
-
-#[test]
-fn auxiliary_speeds_give_sympys_contact_forces_of_the_rolling_disc() {
-    let p = constants!("rolling_disc_aux", RollingDiscConstants { r, m, g });
-    let r = RollingDiscSpecifieds::default();
-    assert_eq!(RollingDisc::REACTION_NAMES, ["f1", "f2", "f3"]);
-    for row in states("rolling_disc_aux") {
-        let x = <[f64; 6]>::try_from(nums(&row["x"])).unwrap();
-        check_rhs!(RollingDisc, x, r, p, row);
-        let f = RollingDisc::reactions(0.0, &x, &r, &p).unwrap();
-        for (i, e) in nums(&row["reactions"]).iter().enumerate() {
-            close(f[i], *e, &format!("f{}", i + 1));
-        }
     }
 }
 
@@ -493,72 +479,5 @@ fn lagranges_double_pendulum_linearizes_to_its_normal_modes() {
     assert_eq!(w2.len(), 2, "{w2:?}");
     for (w, e) in w2.iter().zip(expected) {
         close(*w, e, "w^2");
-    }
-}
-
-/// test_aux_dep's rolling disc (SymPy's `test_kane2.py`): a dependent
-/// height, the center's velocity as dependent speeds, the velocity
-/// constraints written with the contact point's velocity (so the auxiliary
-/// speeds are in them, and the constraints' forces do work in the
-/// auxiliary speeds).
-macro_rules! aux_dep_disc {
-    ($(#[$attr:meta])* $name:ident) => {
-        rudy::model! {
-            $(#[$attr])*
-            pub struct $name;
-            constants { r, m, g, I, J }
-            coordinates { q0, q1, q2; dependent q3 }
-            speeds { u0, u1, u2; dependent u3, u4, u5; auxiliary ua0, ua1, ua2 }
-            reactions { Fx, Fy, Fz }
-            let N = ReferenceFrame::newtonian();
-            let A = N.orientnew_axis(q0, N.z);
-            let B = A.orientnew_axis(q1, A.x);
-            let C = B.orientnew_axis(q2, B.y);
-            C.set_ang_vel(N, u0 * B.x + u1 * B.y + u2 * B.z);
-            let P = Point::new();
-            P.set_vel(N, ua0 * A.x + ua1 * A.y + ua2 * A.z);
-            let O = P.locatenew(q3 * A.z + r * sin(q1) * A.y);
-            O.set_vel(N, u3 * A.x + u4 * A.y + u5 * A.z);
-            let w = q0.dt() * A.z + q1.dt() * B.x + q2.dt() * B.y;
-            kinematics {
-                dot(w, B.x) == u0;
-                dot(w, B.y) == u1;
-                dot(w, B.z) == u2;
-                q3.dt() == u5;
-            }
-            let slip = O.vel(N) - (P.vel(N) + cross(C.ang_vel_in(N), O.pos_from(P)));
-            constraints {
-                configuration: dot(-r * B.z, A.z) - q3 == 0;
-                velocity: dot(slip, A.x) == 0;
-                          dot(slip, A.y) == 0;
-                          dot(slip, A.z) == 0;
-            }
-            RigidBody::new(O, C, m, inertia(B, I, J, I));
-            load(O, m * g * A.z);
-            load(P, Fx * A.x + Fy * A.y + Fz * A.z);
-        }
-    };
-}
-aux_dep_disc!(AuxDepDisc);
-aux_dep_disc!(
-    #[symbolic_constraints]
-    AuxDepDiscSymbolic
-);
-
-#[test]
-fn auxiliary_speeds_in_the_velocity_constraints_give_sympys_contact_force() {
-    let p = constants!("rolling_disc_aux_dep", AuxDepDiscConstants { r, m, g, I, J });
-    let ps = AuxDepDiscSymbolicConstants::from_array(&p.to_array());
-    for row in states("rolling_disc_aux_dep") {
-        let x = <[f64; 10]>::try_from(nums(&row["x"])).unwrap();
-        check_rhs!(AuxDepDisc, x, AuxDepDiscSpecifieds {}, p, row);
-        check_rhs!(AuxDepDiscSymbolic, x, AuxDepDiscSymbolicSpecifieds {}, ps, row);
-        let expected = nums(&row["reactions"]);
-        let f = AuxDepDisc::reactions(0.0, &x, &AuxDepDiscSpecifieds {}, &p).unwrap();
-        let fs = AuxDepDiscSymbolic::reactions(0.0, &x, &AuxDepDiscSymbolicSpecifieds {}, &ps).unwrap();
-        for k in 0..3 {
-            close(f[k], expected[k], &format!("F[{k}] (run-time reduction)"));
-            close(fs[k], expected[k], &format!("F[{k}] (symbolic elimination)"));
-        }
     }
 }

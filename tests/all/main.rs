@@ -15,8 +15,9 @@ mod language_reference; // src/language.md's examples against closed forms
 mod shapes; // bodies from curves, surfaces and solids
 
 // The equations of motion, by method.
+mod auxiliary; // auxiliary speeds and unknown forces against SymPy
 mod closed_form; // models with known closed forms
-mod lagrange; // Lagrange's method and auxiliary speeds against SymPy
+mod lagrange; // Lagrange's method against SymPy
 mod recursive_joints; // the recursive form: sliding joints, a floating base
 mod recursive_loads; // the recursive form with the seed's loads
 mod symbolic_lagrange; // rudy::symbolic's LagrangesMethod
