@@ -1,21 +1,14 @@
 //! A model built at run time, integrated by the same [`Simulation`] as a
 //! `model!`: the numerical half of [`symbolic::model::CompiledModel`].
 //!
-//! The accelerations solve the saddle system of Kane's equations over every
-//! speed with the velocity constraints `B u = 0` differentiated,
-//!
-//! ```text
-//! [ M  B^T ] [ u'     ]   [ f     ]
-//! [ B  0   ] [ lambda ] = [ -B' u ]
-//! ```
-//!
-//! by LU with partial pivoting (for `M` positive definite and `B` of full
-//! rank it is regular, and `u'` is the macro's `T^T M T` reduction's, in
-//! one factorization). Sizes are known at run time, storage is not: the
-//! state, the specifieds and the saddle system are arrays of the capacity
-//! `CAP` (the padding zero, and never touched by the solve), so a step
-//! allocates nothing; the padding is left out of the integrators' error
-//! control.
+//! The accelerations are Kane's equations over every speed with the
+//! velocity constraints `B u = 0` differentiated, reduced to the
+//! independent speeds (`T^T M T`) by the runtime's constrained solver
+//! (`dyn_runtime::linalg::constrained`), the one the generated code uses.
+//! Sizes are known at run time, storage is not: the state, the specifieds
+//! and the solver's factors are arrays of the capacity `CAP` (the padding
+//! zero, and never touched by the solve), so a step allocates nothing; the
+//! padding is left out of the integrators' error control.
 //!
 //! [`Simulation`]: crate::Simulation
 
@@ -25,7 +18,7 @@
 use crate::symbolic::model::{CompiledModel, Constants};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
-use dyn_runtime::linalg::lu_solve_leading;
+use dyn_runtime::linalg::{constrained, lu_solve_leading, SingularSystem};
 use std::cell::RefCell;
 use std::collections::HashSet;
 use std::sync::{Mutex, OnceLock};
@@ -89,6 +82,11 @@ pub struct RuntimeModel<const CAP: usize = 32> {
     specifieds: usize,
     dependent_coordinates: Vec<usize>,
     dependent_speeds: Vec<usize>,
+    /// The speeds' positions among the speeds: the independent ones and
+    /// the dependent ones (one per velocity constraint), for the
+    /// constrained solver.
+    independent: Vec<usize>,
+    dependent: Vec<usize>,
 }
 
 impl<const CAP: usize> RuntimeModel<CAP> {
@@ -109,6 +107,8 @@ impl<const CAP: usize> RuntimeModel<CAP> {
             constraint_names: interned(compiled.constraint_names()),
             dependent_coordinates: compiled.dependent_coordinates().to_vec(),
             dependent_speeds: compiled.dependent_speeds().to_vec(),
+            independent: (0..nu).filter(|k| !compiled.dependent_speeds().contains(&(nq + k))).collect(),
+            dependent: compiled.dependent_speeds().iter().map(|slot| slot - nq).collect(),
             compiled: RefCell::new(compiled),
             nq,
             nu,
@@ -226,31 +226,60 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         let motion = compiled.motion(t, &x[..nq + nu], &r[..self.specifieds], p);
         let mut dx = [0.0; CAP];
         dx[..nq].copy_from_slice(motion.qdot);
-        let (mut a, mut b) = ([[0.0; CAP]; CAP], [0.0; CAP]);
-        for i in 0..nu {
-            a[i][..nu].copy_from_slice(&motion.mass_matrix[i * nu..(i + 1) * nu]);
-            b[i] = motion.forcing[i];
-        }
-        for c in 0..nc {
-            for j in 0..nu {
-                let bcj = motion.constraint_matrix[c * nu + j];
-                a[nu + c][j] = bcj;
-                a[j][nu + c] = bcj;
+        // The runtime's constrained solver (the generated code's), on
+        // storage of the capacity: T^T M T for the independent speeds.
+        let speeds = constrained::Speeds { count: nu, independent: &self.independent, dependent: &self.dependent };
+        let (ni, nd) = (self.independent.len(), nc);
+        // The four factors fill nd^2 + 2 nd ni + ni^2 = nu^2 <= CAP^2: one
+        // capacity-sized array, split (zeroing one such array per call, as
+        // the saddle system did).
+        let mut storage = [[0.0; CAP]; CAP];
+        let (bd, rest_of) = storage.as_flattened_mut().split_at_mut(nd * nd);
+        let (c, rest_of) = rest_of.split_at_mut(nd * ni);
+        let (reduced, rest_of) = rest_of.split_at_mut(ni * ni);
+        let w = &mut rest_of[..nd * ni];
+        let (mut bd_piv, mut reduced_piv, mut col) = ([0; CAP], [0; CAP], [0.0; CAP]);
+        let definite = constrained::factor(
+            speeds,
+            motion.mass_matrix,
+            motion.constraint_matrix,
+            constrained::FactorsMut {
+                bd: &mut *bd,
+                bd_piv: &mut bd_piv[..nd],
+                c: &mut *c,
+                reduced: &mut *reduced,
+                reduced_piv: &mut reduced_piv[..ni],
+            },
+            w,
+            &mut col[..nd],
+        )
+        .map_err(|e| match e {
+            SingularSystem::MassMatrix { speed } => {
+                RhsError::SingularMassMatrix { speed: Quantity { index: speed, name: self.names[nq + speed] } }
             }
-            b[nu + c] = -motion.constraint_rates[c];
-        }
-        // The saddle system's column without a pivot: a speed's, or a
-        // constraint's multiplier (the dependent speed it fixes).
-        lu_solve_leading(&mut a, &mut b, nu + nc).map_err(|e| match e.column.checked_sub(nu) {
-            None => {
-                RhsError::SingularMassMatrix { speed: Quantity { index: e.column, name: self.names[nq + e.column] } }
-            }
-            Some(c) => {
-                let slot = self.dependent_speeds.get(c).copied().unwrap_or(nq + c.min(nu - 1));
-                RhsError::SingularConstraints { speed: Quantity { index: slot - nq, name: self.names[slot] } }
+            SingularSystem::Constraints { speed } => {
+                RhsError::SingularConstraints { speed: Quantity { index: speed, name: self.names[nq + speed] } }
             }
         })?;
-        dx[nq..nq + nu].copy_from_slice(&b[..nu]);
+        let factors = constrained::Factors {
+            speeds,
+            bd,
+            bd_piv: &bd_piv[..nd],
+            c,
+            reduced,
+            reduced_piv: &reduced_piv[..ni],
+            definite,
+        };
+        let (mut rest, mut g, mut y) = ([0.0; CAP], [0.0; CAP], [0.0; CAP]);
+        rest[..nu].copy_from_slice(motion.forcing);
+        factors.solve(
+            motion.mass_matrix,
+            motion.constraint_rates,
+            &mut rest[..nu],
+            &mut g[..nd],
+            &mut y[..ni],
+            &mut dx[nq..nq + nu],
+        );
         Ok(dx)
     }
 

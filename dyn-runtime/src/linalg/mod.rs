@@ -3,6 +3,8 @@
 
 use crate::real::Real;
 
+pub mod constrained;
+
 /// A matrix that could not be factored: the column of that matrix where
 /// elimination found no usable pivot. A model's functions turn it into a
 /// [`crate::RhsError`] naming the quantity of that column.
@@ -521,115 +523,67 @@ pub struct ConstrainedSolver<S: Real, const NU: usize, const NI: usize, const ND
     /// The factors of `T^T M T`: Cholesky's `L` (positive definite, as a
     /// physical model's is) or else LU with its pivots.
     reduced: [[S; NI]; NI],
-    reduced_piv: Option<[usize; NI]>,
+    reduced_piv: [usize; NI],
+    definite: bool,
 }
 
 impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolver<S, NU, NI, ND> {
     /// Factors `B_d` and the reduced mass matrix: an error naming the speed
     /// where either is singular.
+    #[inline]
     pub fn new(
         m: &[[S; NU]; NU],
         b: &[[S; NU]; ND],
         independent: &[usize; NI],
         dependent: &[usize; ND],
     ) -> Result<Self, SingularSystem> {
-        let mut bd = [[S::ZERO; ND]; ND];
-        for i in 0..ND {
-            for j in 0..ND {
-                bd[i][j] = b[i][dependent[j]];
-            }
-        }
-        let bd_piv = lu_factor(&mut bd).map_err(|e| SingularSystem::Constraints { speed: dependent[e.column] })?;
-        let mut c = [[S::ZERO; NI]; ND];
-        let mut col = [S::ZERO; ND];
-        for k in 0..NI {
-            for i in 0..ND {
-                col[i] = -b[i][independent[k]];
-            }
-            lu_solve_factored(&bd, &bd_piv, &mut col);
-            for i in 0..ND {
-                c[i][k] = col[i];
-            }
-        }
-        // T^T M T with T = [I; C] (rows in the speeds' order), by blocks:
-        // M_ii + M_id C + C^T (M_di + M_dd C), without forming T.
-        let mut w = [[S::ZERO; NI]; ND];
-        for (i, row) in w.iter_mut().enumerate() {
-            let r = m[dependent[i]];
-            for (k, wk) in row.iter_mut().enumerate() {
-                let mut v = r[independent[k]];
-                for j in 0..ND {
-                    v += r[dependent[j]] * c[j][k];
-                }
-                *wk = v;
-            }
-        }
-        let mut reduced = [[S::ZERO; NI]; NI];
-        for a in 0..NI {
-            let r = m[independent[a]];
-            for k in 0..NI {
-                let mut v = r[independent[k]];
-                for j in 0..ND {
-                    v += r[dependent[j]] * c[j][k] + c[j][a] * w[j][k];
-                }
-                reduced[a][k] = v;
-            }
-        }
-        let (reduced, reduced_piv) = match cholesky_factor(reduced) {
-            Some(l) => (l, None),
-            None => {
-                let piv =
-                    lu_factor(&mut reduced).map_err(|e| SingularSystem::MassMatrix { speed: independent[e.column] })?;
-                (reduced, Some(piv))
-            }
+        let mut solver = ConstrainedSolver {
+            independent: *independent,
+            dependent: *dependent,
+            bd: [[S::ZERO; ND]; ND],
+            bd_piv: [0; ND],
+            c: [[S::ZERO; NI]; ND],
+            reduced: [[S::ZERO; NI]; NI],
+            reduced_piv: [0; NI],
+            definite: false,
         };
-        Ok(ConstrainedSolver { independent: *independent, dependent: *dependent, bd, bd_piv, c, reduced, reduced_piv })
+        let mut w = [[S::ZERO; NI]; ND];
+        let mut col = [S::ZERO; ND];
+        solver.definite = constrained::factor(
+            constrained::Speeds { count: NU, independent, dependent },
+            m.as_flattened(),
+            b.as_flattened(),
+            constrained::FactorsMut {
+                bd: solver.bd.as_flattened_mut(),
+                bd_piv: &mut solver.bd_piv,
+                c: solver.c.as_flattened_mut(),
+                reduced: solver.reduced.as_flattened_mut(),
+                reduced_piv: &mut solver.reduced_piv,
+            },
+            w.as_flattened_mut(),
+            &mut col,
+        )?;
+        Ok(solver)
     }
 
-    /// `T^T v`.
-    fn project(&self, v: &[S; NU]) -> [S; NI] {
-        let mut out = [S::ZERO; NI];
-        for a in 0..NI {
-            out[a] = v[self.independent[a]];
-            for i in 0..ND {
-                let x = self.c[i][a] * v[self.dependent[i]];
-                out[a] += x;
-            }
+    fn factors(&self) -> constrained::Factors<'_, S> {
+        constrained::Factors {
+            speeds: constrained::Speeds { count: NU, independent: &self.independent, dependent: &self.dependent },
+            bd: self.bd.as_flattened(),
+            bd_piv: &self.bd_piv,
+            c: self.c.as_flattened(),
+            reduced: self.reduced.as_flattened(),
+            reduced_piv: &self.reduced_piv,
+            definite: self.definite,
         }
-        out
     }
 
     /// The `a` of `M a - f = B^T lambda`, `B a = -h`.
+    #[inline]
     pub fn solve(&self, m: &[[S; NU]; NU], f: &[S; NU], h: &[S; ND]) -> [S; NU] {
-        let mut g = [S::ZERO; ND];
-        for i in 0..ND {
-            g[i] = -h[i];
-        }
-        lu_solve_factored(&self.bd, &self.bd_piv, &mut g);
+        let (mut a, mut g, mut y) = ([S::ZERO; NU], [S::ZERO; ND], [S::ZERO; NI]);
         let mut rest = *f;
-        for r in 0..NU {
-            for i in 0..ND {
-                let x = m[r][self.dependent[i]] * g[i];
-                rest[r] -= x;
-            }
-        }
-        let mut y = self.project(&rest);
-        match &self.reduced_piv {
-            None => cholesky_solve_factored(&self.reduced, &mut y),
-            Some(piv) => lu_solve_factored(&self.reduced, piv, &mut y),
-        }
-        let mut a = [S::ZERO; NU];
-        for k in 0..NI {
-            a[self.independent[k]] = y[k];
-        }
-        for i in 0..ND {
-            let mut v = g[i];
-            for k in 0..NI {
-                let x = self.c[i][k] * y[k];
-                v += x;
-            }
-            a[self.dependent[i]] = v;
-        }
+        self.factors().solve(m.as_flattened(), h, &mut rest, &mut g, &mut y, &mut a);
         a
     }
 
@@ -650,19 +604,9 @@ impl<S: Real, const NU: usize, const NI: usize, const ND: usize> ConstrainedSolv
     /// The multipliers `lambda` of `M a - f = B^T lambda` at a solution `a`,
     /// from the dependent rows: `B_d^T lambda = (M a - f)_d`.
     pub fn multipliers(&self, m: &[[S; NU]; NU], f: &[S; NU], a: &[S; NU]) -> [S; ND] {
-        let mut w = [S::ZERO; ND];
-        for i in 0..ND {
-            let r = self.dependent[i];
-            w[i] = -f[r];
-            for s in 0..NU {
-                let x = m[r][s] * a[s];
-                w[i] += x;
-            }
-        }
-        // B_d = P^-1 L U (rows permuted by the pivots), so B_d^T y = w is
-        // U^T z = w, L^T v = z, y = P^T v.
-        lu_solve_transposed(&self.bd, &self.bd_piv, &mut w);
-        w
+        let mut lambda = [S::ZERO; ND];
+        self.factors().multipliers(m.as_flattened(), f, a, &mut lambda);
+        lambda
     }
 }
 
