@@ -991,7 +991,8 @@ pub fn principal_directions(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<
         previous = Some((lambda, axis));
         out.push((lambda, vector(axis)));
     }
-    let [a, b, c] = <[(Expr, Vector); 3]>::try_from(out).map_err(|_| Error::Shape("three principal axes".into()))?;
+    let [a, b, c] = <[(Expr, Vector); 3]>::try_from(out)
+        .map_err(|_| Error::Distribution("three principal axes were expected".into()))?;
     Ok([a, b, c])
 }
 

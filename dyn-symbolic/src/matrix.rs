@@ -28,7 +28,7 @@ impl Matrix {
     pub fn new(rows: Vec<Vec<Expr>>) -> Result<Matrix, Error> {
         let cols = rows.first().map_or(0, Vec::len);
         if let Some(r) = rows.iter().position(|r| r.len() != cols) {
-            return Err(Error::Shape(format!("row {r} has {} entries, row 0 has {cols}", rows[r].len())));
+            return Err(Error::RaggedRows { row: r, len: rows[r].len(), first: cols });
         }
         Ok(Matrix { rows: rows.len(), cols, data: rows.into_iter().flatten().collect() })
     }
@@ -59,10 +59,7 @@ impl Matrix {
     /// `self other`; an error when the inner sizes differ.
     pub fn mul(&self, other: &Matrix) -> Result<Matrix, Error> {
         if self.cols != other.rows {
-            return Err(Error::Shape(format!(
-                "a {}x{} matrix times a {}x{} one",
-                self.rows, self.cols, other.rows, other.cols
-            )));
+            return Err(Error::ProductShapes { left: (self.rows, self.cols), right: (other.rows, other.cols) });
         }
         let mut data = Vec::with_capacity(self.rows * other.cols);
         for i in 0..self.rows {
@@ -88,10 +85,10 @@ impl Matrix {
     /// minors along the rows.
     pub fn det(&self) -> Result<Expr, Error> {
         if self.rows != self.cols {
-            return Err(Error::Shape(format!("the determinant of a {}x{} matrix", self.rows, self.cols)));
+            return Err(Error::NotSquare { rows: self.rows, cols: self.cols });
         }
         if self.rows > DET_MAX {
-            return Err(Error::Shape(format!("a determinant of {} rows (at most {DET_MAX} are expanded)", self.rows)));
+            return Err(Error::DeterminantTooLarge { rows: self.rows, max: DET_MAX });
         }
         let mut memo = HashMap::new();
         Ok(self.minor(0, (1u32 << self.cols) - 1, &mut memo))
@@ -165,7 +162,7 @@ mod tests {
         let want: f64 = (0..4).flat_map(|i| (i + 1..4).map(move |j| x[j] - x[i])).product();
         assert!((v.det().unwrap().evalf(&values).unwrap() - want).abs() < 1e-9);
         assert_eq!(v.transpose().mul(&v).unwrap().shape(), (4, 4));
-        assert!(matches!(m.mul(&Matrix::new(vec![vec![a]]).unwrap()), Err(Error::Shape(_))));
-        assert!(matches!(Matrix::new(vec![vec![a, b], vec![c]]), Err(Error::Shape(_))));
+        assert!(matches!(m.mul(&Matrix::new(vec![vec![a]]).unwrap()), Err(Error::ProductShapes { .. })));
+        assert!(matches!(Matrix::new(vec![vec![a, b], vec![c]]), Err(Error::RaggedRows { row: 1, len: 1, first: 2 })));
     }
 }

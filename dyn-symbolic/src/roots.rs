@@ -31,7 +31,7 @@ pub struct Root {
 /// with `values` for every other symbol.
 pub fn roots_in(f: &Expr, x: Expr, lo: f64, hi: f64, values: &[(Expr, f64)]) -> Result<Vec<Root>, Error> {
     if !(lo < hi && lo.is_finite() && hi.is_finite()) {
-        return Err(Error::Shape(format!("roots_in needs a finite interval lo < hi, not [{lo}, {hi}]")));
+        return Err(Error::Interval { lo, hi });
     }
     let coefficients = with(|m| {
         let Node::Sym(s) = *m.arena.node(x.0) else { return Err(Error::NotASymbol { unknown: 0 }) };
@@ -59,7 +59,7 @@ fn by_formula(c: &[Expr], lo: f64, hi: f64, values: &[(Expr, f64)]) -> Result<Ve
         (2.., _) if n[1] != 0.0 => vec![(-c[0]).checked_div(c[1])?],
         _ => {
             if n.iter().all(|&v| v == 0.0) {
-                return Err(Error::Shape("the equation holds for every value of the unknown".into()));
+                return Err(Error::Identity);
             }
             return Ok(Vec::new());
         }

@@ -65,11 +65,7 @@ fn check_limits(limits: &[(Expr, Expr, Expr)]) -> Result<(), Error> {
     for (k, l) in limits.iter().enumerate() {
         for b in [l.1, l.2] {
             if let Some(s) = b.free_symbols().into_iter().find(|s| limits[..=k].iter().any(|l| l.0 == *s)) {
-                return Err(Error::Shape(format!(
-                    "a bound of `{}` depends on `{}`, which is integrated inside it",
-                    l.0.to_sympy(),
-                    s.to_sympy()
-                )));
+                return Err(Error::BoundDependsOnVariable { variable: l.0.to_sympy(), depends_on: s.to_sympy() });
             }
         }
     }

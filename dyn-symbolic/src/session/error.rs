@@ -76,8 +76,60 @@ pub enum Error {
         /// The run-time model's capacity.
         capacity: usize,
     },
-    /// `Matrix`: sizes that do not fit the operation.
-    Shape(String),
+    /// `Matrix::new`: a row of another length than the first.
+    RaggedRows {
+        /// The row.
+        row: usize,
+        /// Its length.
+        len: usize,
+        /// The first row's.
+        first: usize,
+    },
+    /// `Matrix::mul`: the left's columns are not the right's rows.
+    ProductShapes {
+        /// The left matrix's rows and columns.
+        left: (usize, usize),
+        /// The right one's.
+        right: (usize, usize),
+    },
+    /// `Matrix::det` of a matrix that is not square.
+    NotSquare {
+        /// Rows.
+        rows: usize,
+        /// Columns.
+        cols: usize,
+    },
+    /// `Matrix::det` past the size it expands.
+    DeterminantTooLarge {
+        /// Rows.
+        rows: usize,
+        /// The most it expands.
+        max: usize,
+    },
+    /// `roots_in` on an interval that is not finite and increasing.
+    Interval {
+        /// Its lower bound.
+        lo: f64,
+        /// Its upper bound.
+        hi: f64,
+    },
+    /// `roots_in`: the equation holds for every value of the unknown.
+    Identity,
+    /// `parse`: text that is not an expression.
+    Parse {
+        /// The text.
+        text: String,
+        /// What the parser found wrong.
+        reason: String,
+    },
+    /// `integrate`: a bound that depends on its own variable or one
+    /// integrated inside it.
+    BoundDependsOnVariable {
+        /// The variable whose bound it is.
+        variable: String,
+        /// The variable it depends on.
+        depends_on: String,
+    },
     /// `KanesMethod`: a symbol given twice among the coordinates and speeds.
     Repeated {
         /// The symbol's name.
@@ -135,7 +187,20 @@ impl fmt::Display for Error {
                 "{states} states and {constraints} velocity constraints do not fit a run-time model of capacity {capacity}: give a larger one, `RuntimeModel::<{}>`",
                 (states + constraints).next_power_of_two().max(2 * capacity)
             ),
-            Error::Shape(m) => write!(f, "{m}"),
+            Error::RaggedRows { row, len, first } => write!(f, "row {row} has {len} entries, row 0 has {first}"),
+            Error::ProductShapes { left, right } => {
+                write!(f, "a {}x{} matrix times a {}x{} one", left.0, left.1, right.0, right.1)
+            }
+            Error::NotSquare { rows, cols } => write!(f, "the determinant of a {rows}x{cols} matrix"),
+            Error::DeterminantTooLarge { rows, max } => {
+                write!(f, "a determinant of {rows} rows (at most {max} are expanded)")
+            }
+            Error::Interval { lo, hi } => write!(f, "roots_in needs a finite interval lo < hi, not [{lo}, {hi}]"),
+            Error::Identity => write!(f, "the equation holds for every value of the unknown"),
+            Error::Parse { text, reason } => write!(f, "`{text}`: {reason}"),
+            Error::BoundDependsOnVariable { variable, depends_on } => {
+                write!(f, "a bound of `{variable}` depends on `{depends_on}`, which is integrated inside it")
+            }
             Error::NotDynamic { symbol } => {
                 write!(f, "`{symbol}` is not a function of time: coordinates and speeds come from `dynamicsymbols`")
             }

@@ -69,7 +69,7 @@ pub fn parse(text: &str, symbols: &[Expr]) -> Result<Expr, Error> {
         let mut names: std::collections::HashMap<String, Id> =
             symbols.iter().map(|s| (m.arena.print(s.0), s.0)).collect();
         let known = names.len();
-        let id = m.arena.parse(text, &mut names).map_err(|e| Error::Shape(format!("`{text}`: {e}")))?;
+        let id = m.arena.parse(text, &mut names).map_err(|reason| Error::Parse { text: text.to_string(), reason })?;
         if names.len() > known {
             let extra: Vec<&String> =
                 names.keys().filter(|n| !symbols.iter().any(|s| m.arena.print(s.0) == **n)).collect();
