@@ -105,31 +105,13 @@ pub fn factor<S: Real>(
             w[i * ni + k] = v;
         }
     }
-    for a in 0..ni {
-        let r = &m[independent[a] * nu..independent[a] * nu + nu];
-        for k in 0..ni {
-            let mut v = r[independent[k]];
-            for j in 0..nd {
-                v += r[dependent[j]] * c[j * ni + k] + c[j * ni + a] * w[j * ni + k];
-            }
-            reduced[a * ni + k] = v;
-        }
-    }
+    reduce(speeds, m, c, w, reduced);
     // Cholesky on a copy would cost a second matrix: factor in place, and
     // rebuild from the blocks for LU in the rare indefinite case.
     if cholesky_factor(reduced, ni) {
         return Ok(true);
     }
-    for a in 0..ni {
-        let r = &m[independent[a] * nu..independent[a] * nu + nu];
-        for k in 0..ni {
-            let mut v = r[independent[k]];
-            for j in 0..nd {
-                v += r[dependent[j]] * c[j * ni + k] + c[j * ni + a] * w[j * ni + k];
-            }
-            reduced[a * ni + k] = v;
-        }
-    }
+    reduce(speeds, m, c, w, reduced);
     lu_factor(reduced, ni, reduced_piv).map_err(|e| SingularSystem::MassMatrix { speed: independent[e.column] })?;
     Ok(false)
 }
@@ -194,6 +176,24 @@ impl<S: Real> Factors<'_, S> {
         // B_d = P^-1 L U (rows permuted by the pivots), so B_d^T y = w is
         // U^T z = w, L^T v = z, y = P^T v.
         lu_solve_transposed(self.bd, nd, self.bd_piv, lambda);
+    }
+}
+
+/// `T^T M T = M_ii + M_id C + C^T w` into `reduced` (`ni x ni`), with
+/// `w = M_di + M_dd C`.
+#[inline]
+fn reduce<S: Real>(speeds: Speeds<'_>, m: &[S], c: &[S], w: &[S], reduced: &mut [S]) {
+    let Speeds { count: nu, independent, dependent } = speeds;
+    let (ni, nd) = (independent.len(), dependent.len());
+    for a in 0..ni {
+        let r = &m[independent[a] * nu..independent[a] * nu + nu];
+        for k in 0..ni {
+            let mut v = r[independent[k]];
+            for j in 0..nd {
+                v += r[dependent[j]] * c[j * ni + k] + c[j * ni + a] * w[j * ni + k];
+            }
+            reduced[a * ni + k] = v;
+        }
     }
 }
 
