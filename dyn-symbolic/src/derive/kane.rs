@@ -153,7 +153,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
     }
     let Sums { forcing, active, inertial, mass } = sums;
     let mut forcing: Vec<Id> = forcing.into_iter().map(|c| c.finish(&mut m.arena)).collect();
-    let (mut active_forces, mut inertia_forces): (Vec<Id>, Vec<Id>) = if lagrange {
+    let (active_forces, inertia_forces): (Vec<Id>, Vec<Id>) = if lagrange {
         (Vec::new(), Vec::new())
     } else {
         (
@@ -166,7 +166,7 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         upper.push(row.into_iter().map(|c| c.finish(&mut m.arena)).collect());
     }
     let full = |r: usize, s: usize| upper[r.min(s)][r.max(s)];
-    let mut mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| full(r, s)).collect()).collect();
+    let mass_matrix: Vec<Vec<Id>> = (0..nu).map(|r| (0..nu).map(|s| full(r, s)).collect()).collect();
     let auxiliary_rows: Vec<(Vec<Id>, Id)> =
         (nu..rows).map(|a| ((0..nu).map(|s| full(a, s)).collect(), forcing[a])).collect();
     forcing.truncate(nu);
@@ -176,57 +176,14 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         let rates: Vec<SymId> = independent.iter().map(|&k| m.speed_rates[k]).collect();
         auxiliary_equations(m, &auxiliary, auxiliary_rows, &rates)?
     };
-    let Constrained { dependent_coordinates, configuration_jacobian, mut constraint_matrix, constraint_rates } =
+    let Constrained { dependent_coordinates, configuration_jacobian, constraint_matrix, constraint_rates } =
         constraint_matrices(m, &configuration_residuals, &velocity_residuals, &qdot, numeric)?;
-    let mut dependent_rates = if numeric { Vec::new() } else { dependent_rates };
-    // Velocity constraints that involve the auxiliary speeds (a contact
-    // point's velocity in them): in the run-time reduction their forces do
-    // work in the auxiliary speeds, `B_a^T lambda` (the symbolic
-    // elimination carries it in the dependent speeds' expressions). Then
-    // every auxiliary speed is zero.
-    let mut auxiliary_constraints = Vec::new();
-    let mut velocity_residuals = velocity_residuals;
-    let mut dependent_speeds = dependent_speeds;
-    let mut constraint_rates = constraint_rates;
-    if !m.auxiliary_speeds.is_empty() {
-        let math = |e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)];
-        if numeric {
-            for &c in &velocity_residuals {
-                let mut row = Vec::new();
-                for &a in &m.auxiliary_speeds.clone() {
-                    row.push(Derivation::wrt(&m.arena, a).apply(&mut m.arena, c).map_err(math)?);
-                }
-                auxiliary_constraints.push(row);
-            }
-            if auxiliary_constraints.iter().flatten().all(|&x| m.arena.is_zero(x)) {
-                auxiliary_constraints.clear();
-            }
-        }
-        let zero = m.arena.zero;
-        let mut subs = Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
-        let lists = [&mut velocity_residuals, &mut qdot, &mut forcing, &mut active_forces, &mut inertia_forces]
-            .into_iter()
-            .chain(mass_matrix.iter_mut())
-            .chain(constraint_matrix.iter_mut())
-            .chain(constraint_rates.iter_mut());
-        for list in lists {
-            for x in list.iter_mut() {
-                *x = subs.apply(&mut m.arena, *x).map_err(math)?;
-            }
-        }
-        for (_, x) in dependent_rates.iter_mut().chain(dependent_speeds.iter_mut()) {
-            *x = subs.apply(&mut m.arena, *x).map_err(math)?;
-        }
-        // And the outputs (an energy's velocities have them).
-        for (_, x) in m.outputs.iter_mut() {
-            *x = subs.apply(&mut m.arena, *x).map_err(math)?;
-        }
-    }
+    let dependent_rates = if numeric { Vec::new() } else { dependent_rates };
     let form = match constraint_rates {
         Some(constraint_rates) => Form::Reduced { constraint_rates },
         None => Form::Closed,
     };
-    let eqs = Equations {
+    let mut eqs = Equations {
         form,
         constraint_matrix,
         configuration_jacobian,
@@ -240,10 +197,13 @@ pub fn equations(m: &mut Mechanics, numeric: bool, recursive: bool) -> Result<Eq
         configuration_residuals,
         velocity_residuals,
         auxiliary,
-        auxiliary_constraints,
+        auxiliary_constraints: Vec::new(),
         active_forces,
         inertia_forces,
     };
+    if !m.auxiliary_speeds.is_empty() {
+        zero_auxiliary_speeds(m, &mut eqs, numeric)?;
+    }
     check_symbols(m, &eqs).map_err(|e| vec![e])?;
     Ok(eqs)
 }
@@ -617,4 +577,50 @@ fn add_inertia_forces(m: &mut Mechanics, ctx: &mut Motions<'_>, lagrange: bool, 
             errors.push(e);
         }
     }
+}
+
+/// With the auxiliary equations formed, every auxiliary speed is zero in
+/// the equations and the outputs (an energy's velocities have them). Before
+/// that, velocity constraints that involve them (a contact point's velocity
+/// in them) give the run-time reduction `B_a`: their forces do work in the
+/// auxiliary speeds, `B_a^T lambda` (the symbolic elimination carries it in
+/// the dependent speeds' expressions).
+fn zero_auxiliary_speeds(m: &mut Mechanics, eqs: &mut Equations, numeric: bool) -> Result<(), Errors> {
+    let math = |e| vec![(DeriveError::Mech(MechError::Math(e)), Culprit::Model)];
+    if numeric {
+        for &c in &eqs.velocity_residuals {
+            let mut row = Vec::new();
+            for &a in &m.auxiliary_speeds.clone() {
+                row.push(Derivation::wrt(&m.arena, a).apply(&mut m.arena, c).map_err(math)?);
+            }
+            eqs.auxiliary_constraints.push(row);
+        }
+        if eqs.auxiliary_constraints.iter().flatten().all(|&x| m.arena.is_zero(x)) {
+            eqs.auxiliary_constraints.clear();
+        }
+    }
+    let zero = m.arena.zero;
+    let mut subs = Substitution::new(m.auxiliary_speeds.iter().map(|&a| (a, zero)));
+    let constraint_rates = match &mut eqs.form {
+        Form::Reduced { constraint_rates } => Some(constraint_rates),
+        _ => None,
+    };
+    let lists =
+        [&mut eqs.velocity_residuals, &mut eqs.qdot, &mut eqs.forcing, &mut eqs.active_forces, &mut eqs.inertia_forces]
+            .into_iter()
+            .chain(eqs.mass_matrix.iter_mut())
+            .chain(eqs.constraint_matrix.iter_mut())
+            .chain(constraint_rates);
+    for list in lists {
+        for x in list.iter_mut() {
+            *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+        }
+    }
+    for (_, x) in eqs.dependent_rates.iter_mut().chain(eqs.dependent_speeds.iter_mut()) {
+        *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+    }
+    for (_, x) in m.outputs.iter_mut() {
+        *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+    }
+    Ok(())
 }
