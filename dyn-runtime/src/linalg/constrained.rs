@@ -181,7 +181,7 @@ impl<S: Real> Factors<'_, S> {
 
 /// `T^T M T = M_ii + M_id C + C^T w` into `reduced` (`ni x ni`), with
 /// `w = M_di + M_dd C`.
-#[inline]
+#[inline(always)]
 fn reduce<S: Real>(speeds: Speeds<'_>, m: &[S], c: &[S], w: &[S], reduced: &mut [S]) {
     let Speeds { count: nu, independent, dependent } = speeds;
     let (ni, nd) = (independent.len(), dependent.len());
