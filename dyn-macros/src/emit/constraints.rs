@@ -42,12 +42,11 @@ pub fn items(cx: &Emitter) -> Items {
     let matrix_body = matrix.finish(&[matrix_assign]);
 
     let dependent_coordinates = &l.dependent_coordinates;
-    let dependent_idx: Vec<usize> = (0..dependent_coordinates.len()).collect();
     let dependent_speeds = &l.dependent_speeds;
     let nds = dependent_speeds.len();
-    let speed_slots: Vec<usize> = dependent_speeds.iter().map(|&d| nq + d).collect();
-    let speed_idx: Vec<usize> = (0..nds).collect();
     let independent_speeds = l.independent_speeds();
+    let (ncc_squared, nds_squared, nb_by_speeds) = (ncc * ncc, nds * nds, nb * n_speeds);
+    let pivots = ncc.max(nds);
 
     let inherent = quote! {
         #[doc(hidden)]
@@ -109,50 +108,42 @@ pub fn items(cx: &Emitter) -> Items {
         pub fn complete_state(x: &[f64; #nx], #args) -> ::core::result::Result<[f64; #nx], #not_converged> {
             let mut x = *x;
             let (ra, pa) = (specifieds.to_array(), constants.to_array());
-            let mut converged = #ncc == 0;
-            let mut residual = 0.0;
-            let mut iterations = 0;
-            while !converged && iterations < 50 {
-                let mut g = [0.0; #ncc];
-                let mut jg = [[0.0; #ncc]; #ncc];
-                Self::__configuration(0.0, &x, &ra, &pa, &mut g, &mut jg);
-                residual = g.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
-                if residual <= 1e-14 {
-                    converged = true;
-                    break;
-                }
-                let step = match #rt::__private::linalg::lu_solve(jg, g) {
-                    Ok(s) => s,
-                    Err(_) => break,
-                };
-                #( x[#dependent_coordinates] -= step[#dependent_idx]; )*
-                iterations += 1;
-            }
-            if !converged || !residual.is_finite() {
-                return Err(#not_converged { iterations, residual });
-            }
-            // The dependent speeds from B_d u_d = -B_i u_i, solved numerically.
-            let mut b = [[0.0; #n_speeds]; #nb];
-            let mut bu = [0.0; #nbu];
-            Self::__velocity_matrix::<f64, false>(0.0, &x, &ra, &pa, &mut b, &mut bu);
-            let mut bd = [[0.0; #nds]; #nds];
-            let mut rhs = [0.0; #nds];
-            for i in 0..#nds {
-                let dep: [usize; #nds] = [#(#dependent_speeds),*];
-                let ind: [usize; #n_speeds - #nds] = [#(#independent_speeds),*];
-                for j in 0..#nds {
-                    bd[i][j] = b[i][dep[j]];
-                }
-                for &k in ind.iter() {
-                    rhs[i] -= b[i][k] * x[#nq + k];
-                }
-            }
-            let speeds = match #rt::__private::linalg::lu_solve(bd, rhs) {
-                Ok(s) => s,
-                // The velocity constraints do not fix the dependent speeds here.
-                Err(_) => return Err(#not_converged { iterations, residual: f64::NAN }),
+            let dependents = #rt::__private::linalg::constrained::Dependents {
+                coordinates: #nq,
+                coordinate_slots: &[#(#dependent_coordinates),*],
+                speeds: #rt::__private::linalg::constrained::Speeds {
+                    count: #n_speeds,
+                    independent: &[#(#independent_speeds),*],
+                    dependent: &[#(#dependent_speeds),*],
+                },
             };
-            #( x[#speed_slots] = speeds[#speed_idx]; )*
+            let (mut g, mut jacobian, mut b, mut bd, mut values) =
+                ([0.0; #ncc], [0.0; #ncc_squared], [0.0; #nb_by_speeds], [0.0; #nds_squared], [0.0; #nds]);
+            #rt::__private::linalg::constrained::complete_state(
+                dependents,
+                &mut x,
+                |x, request| match request {
+                    #rt::__private::linalg::constrained::Request::Configuration { residuals, jacobian } => {
+                        let (mut g, mut jg) = ([0.0; #ncc], [[0.0; #ncc]; #ncc]);
+                        Self::__configuration(0.0, x, &ra, &pa, &mut g, &mut jg);
+                        residuals.copy_from_slice(&g);
+                        jacobian.copy_from_slice(jg.as_flattened());
+                    }
+                    #rt::__private::linalg::constrained::Request::VelocityMatrix(out) => {
+                        let (mut b, mut bu) = ([[0.0; #n_speeds]; #nb], [0.0; #nbu]);
+                        Self::__velocity_matrix::<f64, false>(0.0, x, &ra, &pa, &mut b, &mut bu);
+                        out.copy_from_slice(b.as_flattened());
+                    }
+                },
+                #rt::__private::linalg::constrained::CompletionMut {
+                    residuals: &mut g,
+                    jacobian: &mut jacobian,
+                    constraint_matrix: &mut b,
+                    bd: &mut bd,
+                    values: &mut values,
+                    pivots: &mut [0; #pivots],
+                },
+            )?;
             Ok(x)
         }
     };

@@ -393,3 +393,115 @@ mod tests {
         assert_eq!(e, SingularSystem::Constraints { speed: 1 });
     }
 }
+
+/// Where the dependent quantities of a state are, for [`complete_state`]:
+/// the dependent coordinates' slots in the state, the coordinates' count
+/// (the speeds follow them) and which speeds are which.
+#[derive(Clone, Copy)]
+pub struct Dependents<'a> {
+    /// The coordinates in the state (the speeds start at this slot).
+    pub coordinates: usize,
+    /// The state slots of the coordinates solved from the configuration
+    /// constraints, one per constraint.
+    pub coordinate_slots: &'a [usize],
+    /// The speeds: the dependent ones solved from `B u = 0`.
+    pub speeds: Speeds<'a>,
+}
+
+/// Storage for [`complete_state`]: `residuals` `ng`, `jacobian` `ng x ng`,
+/// `constraint_matrix` `nd x nu`, `bd` `nd x nd`, `values` `nd`, `pivots`
+/// `max(ng, nd)` (`ng` configuration constraints, `nd` velocity ones).
+pub struct CompletionMut<'a> {
+    /// The configuration constraints' residuals.
+    pub residuals: &'a mut [f64],
+    /// Their Jacobian in the dependent coordinates, row-major.
+    pub jacobian: &'a mut [f64],
+    /// `B`, row-major.
+    pub constraint_matrix: &'a mut [f64],
+    /// `B_d`, then its LU factors.
+    pub bd: &'a mut [f64],
+    /// The dependent speeds' right-hand side, then their values.
+    pub values: &'a mut [f64],
+    /// Row interchanges.
+    pub pivots: &'a mut [usize],
+}
+
+/// What [`complete_state`] asks its caller to evaluate at a state.
+pub enum Request<'a> {
+    /// The configuration constraints' residuals and their Jacobian in the
+    /// dependent coordinates (row-major).
+    Configuration {
+        /// One per configuration constraint.
+        residuals: &'a mut [f64],
+        /// Residuals by dependent coordinates.
+        jacobian: &'a mut [f64],
+    },
+    /// The velocity constraints' matrix `B` (row-major, constraints by
+    /// speeds).
+    VelocityMatrix(&'a mut [f64]),
+}
+
+/// The Newton iterations [`complete_state`] allows.
+pub const NEWTON_ITERATIONS: usize = 50;
+/// The largest configuration residual [`complete_state`] accepts.
+pub const NEWTON_TOLERANCE: f64 = 1e-14;
+
+/// Completes a state `x` whose independent coordinates and speeds are
+/// set: the dependent coordinates by Newton's method on the configuration
+/// constraints (from their values in `x`, at most [`NEWTON_ITERATIONS`],
+/// to a residual of [`NEWTON_TOLERANCE`]), then the dependent speeds from
+/// `B_d u_d = -B_i u_i`; `evaluate(x, request)` fills what the
+/// [`Request`] asks for at `x`.
+/// An error when Newton does not converge (a singular Jacobian included)
+/// or `B_d` is singular (the residual is then NaN).
+pub fn complete_state<X: AsRef<[f64]> + AsMut<[f64]>>(
+    dependents: Dependents<'_>,
+    x: &mut X,
+    mut evaluate: impl FnMut(&X, Request<'_>),
+    storage: CompletionMut<'_>,
+) -> Result<(), super::NotConverged> {
+    let ng = dependents.coordinate_slots.len();
+    let CompletionMut { residuals, jacobian, constraint_matrix, bd, values, pivots } = storage;
+    let mut iterations = 0;
+    loop {
+        let residual = if ng == 0 {
+            0.0
+        } else {
+            evaluate(x, Request::Configuration { residuals: &mut *residuals, jacobian: &mut *jacobian });
+            residuals.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
+        };
+        if residual <= NEWTON_TOLERANCE {
+            break;
+        }
+        if iterations == NEWTON_ITERATIONS || !residual.is_finite() {
+            return Err(super::NotConverged { iterations, residual });
+        }
+        lu_factor(jacobian, ng, pivots).map_err(|_| super::NotConverged { iterations, residual })?;
+        lu_solve_factored(jacobian, ng, pivots, residuals);
+        let x = x.as_mut();
+        for (k, &slot) in dependents.coordinate_slots.iter().enumerate() {
+            x[slot] -= residuals[k];
+        }
+        iterations += 1;
+    }
+    let Speeds { count: nu, independent, dependent } = dependents.speeds;
+    let nd = dependent.len();
+    if nd == 0 {
+        return Ok(());
+    }
+    evaluate(x, Request::VelocityMatrix(&mut *constraint_matrix));
+    let x = x.as_mut();
+    let speed = |k: usize| dependents.coordinates + k;
+    for i in 0..nd {
+        for (j, &d) in dependent.iter().enumerate() {
+            bd[i * nd + j] = constraint_matrix[i * nu + d];
+        }
+        values[i] = -independent.iter().map(|&k| constraint_matrix[i * nu + k] * x[speed(k)]).sum::<f64>();
+    }
+    lu_factor(bd, nd, pivots).map_err(|_| super::NotConverged { iterations, residual: f64::NAN })?;
+    lu_solve_factored(bd, nd, pivots, values);
+    for (j, &d) in dependent.iter().enumerate() {
+        x[speed(d)] = values[j];
+    }
+    Ok(())
+}

@@ -276,44 +276,6 @@ pub fn lu_solve_factored<S: Real, const N: usize>(lu: &[[S; N]; N], piv: &[usize
     }
 }
 
-/// Solves the leading `n x n` block of `a` against `b` in place (LU with
-/// partial pivoting; the capacity's padding is never touched, which at the
-/// bicycle's 9 of 32 makes the solve 40 times cheaper than the whole
-/// array's): a run-time model's systems, whose sizes are known at run time
-/// and whose storage is the capacity's. `column`: where no pivot was found.
-pub fn lu_solve_leading<const CAP: usize>(
-    a: &mut [[f64; CAP]; CAP],
-    b: &mut [f64; CAP],
-    n: usize,
-) -> Result<(), SingularMatrix> {
-    let scale = (0..n).flat_map(|i| a[i][..n].iter()).fold(0.0f64, |m, v| m.max(v.abs()));
-    for c in 0..n {
-        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap_or(c);
-        // A NaN pivot fails too.
-        let pivot_ok = a[p][c].abs() > f64::EPSILON * scale;
-        if !pivot_ok {
-            return Err(SingularMatrix { column: c });
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        let pivot = a[c];
-        for i in c + 1..n {
-            let f = a[i][c] / pivot[c];
-            if f != 0.0 {
-                for j in c..n {
-                    a[i][j] -= f * pivot[j];
-                }
-                b[i] -= f * b[c];
-            }
-        }
-    }
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|j| a[i][j] * b[j]).sum();
-        b[i] = (b[i] - s) / a[i][i];
-    }
-    Ok(())
-}
-
 /// Complex LU with partial pivoting on `re + i im`, in place.
 pub fn complex_lu_factor<const N: usize>(
     re: &mut [[f64; N]; N],
