@@ -15,11 +15,10 @@
 // Index loops read best in the matrix assembly.
 #![allow(clippy::needless_range_loop)]
 
-use crate::symbolic::model::{CompiledModel, Constants};
+use crate::symbolic::model::{CompiledModel, Constants, Workspace};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
-use dyn_runtime::linalg::{constrained, lu_solve_leading, SingularSystem};
-use std::cell::RefCell;
+use dyn_runtime::linalg::{constrained, SingularSystem};
 use std::collections::HashSet;
 use std::sync::{Mutex, OnceLock};
 
@@ -71,7 +70,10 @@ fn interned(names: &[String]) -> Vec<&'static str> {
 /// assert_eq!(run.column_names().collect::<Vec<_>>(), ["q", "u"]);
 /// ```
 pub struct RuntimeModel<const CAP: usize = 32> {
-    compiled: RefCell<CompiledModel>,
+    compiled: CompiledModel,
+    /// The compiled programs' buffers: one evaluation at a time (see
+    /// [`RuntimeModel::workspace`]).
+    workspace: Mutex<Workspace>,
     names: Vec<&'static str>,
     specified_names: Vec<&'static str>,
     constant_names: Vec<&'static str>,
@@ -109,7 +111,8 @@ impl<const CAP: usize> RuntimeModel<CAP> {
             dependent_speeds: compiled.dependent_speeds().to_vec(),
             independent: (0..nu).filter(|k| !compiled.dependent_speeds().contains(&(nq + k))).collect(),
             dependent: compiled.dependent_speeds().iter().map(|slot| slot - nq).collect(),
-            compiled: RefCell::new(compiled),
+            workspace: Mutex::new(compiled.workspace()),
+            compiled,
             nq,
             nu,
             nc,
@@ -119,7 +122,7 @@ impl<const CAP: usize> RuntimeModel<CAP> {
 
     /// The constants' values by symbol; every constant must be given.
     pub fn constants(&self, values: &[(Expr, f64)]) -> Result<Constants, Error> {
-        self.compiled.borrow().constants(values)
+        self.compiled.constants(values)
     }
 
     /// The constants' names (alphabetical), as [`RuntimeModel::constants`]
@@ -143,15 +146,38 @@ impl<const CAP: usize> RuntimeModel<CAP> {
     /// are zero.
     pub fn state(&self, values: &[(Expr, f64)]) -> Result<[f64; CAP], Error> {
         let mut x = [0.0; CAP];
-        self.compiled.borrow().state(values, &mut x)?;
+        self.compiled.state(values, &mut x)?;
         Ok(x)
     }
 
     /// Specified inputs by symbol; those not given are zero.
     pub fn specifieds(&self, values: &[(Expr, f64)]) -> Result<[f64; CAP], Error> {
         let mut r = [0.0; CAP];
-        self.compiled.borrow().specifieds(values, &mut r)?;
+        self.compiled.specifieds(values, &mut r)?;
         Ok(r)
+    }
+}
+
+/// A model of its own buffers: a clone per thread evaluates without
+/// waiting for the others.
+impl<const CAP: usize> Clone for RuntimeModel<CAP> {
+    fn clone(&self) -> Self {
+        RuntimeModel {
+            compiled: self.compiled.clone(),
+            workspace: Mutex::new(self.compiled.workspace()),
+            names: self.names.clone(),
+            specified_names: self.specified_names.clone(),
+            constant_names: self.constant_names.clone(),
+            constraint_names: self.constraint_names.clone(),
+            nq: self.nq,
+            nu: self.nu,
+            nc: self.nc,
+            specifieds: self.specifieds,
+            dependent_coordinates: self.dependent_coordinates.clone(),
+            dependent_speeds: self.dependent_speeds.clone(),
+            independent: self.independent.clone(),
+            dependent: self.dependent.clone(),
+        }
     }
 }
 
@@ -213,8 +239,8 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         self.constraint_names[i]
     }
     fn constraint_residuals(&self, x: &[f64; CAP], r: &[f64; CAP], p: &Constants, out: &mut [f64]) {
-        let mut compiled = self.compiled.borrow_mut();
-        let c = compiled.constraints(&x[..self.nq + self.nu], &r[..self.specifieds], p);
+        let mut workspace = self.workspace();
+        let c = self.compiled.constraints(&mut workspace, &x[..self.nq + self.nu], &r[..self.specifieds], p);
         for (o, g) in out.iter_mut().zip(c.residuals.iter().chain(c.velocity_residuals)) {
             *o = *g;
         }
@@ -222,8 +248,8 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
 
     fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], RhsError> {
         let (nq, nu, nc) = (self.nq, self.nu, self.nc);
-        let mut compiled = self.compiled.borrow_mut();
-        let motion = compiled.motion(t, &x[..nq + nu], &r[..self.specifieds], p);
+        let mut workspace = self.workspace();
+        let motion = self.compiled.motion(&mut workspace, t, &x[..nq + nu], &r[..self.specifieds], p);
         let mut dx = [0.0; CAP];
         dx[..nq].copy_from_slice(motion.qdot);
         // The runtime's constrained solver (the generated code's), on
@@ -283,56 +309,45 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
         Ok(dx)
     }
 
-    /// Newton's method on the configuration constraints for the dependent
-    /// coordinates (from their values in `x`, at most 50 iterations, to a
-    /// residual of 1e-14), then the dependent speeds from `B u = 0`.
+    /// The runtime's completion (as the generated code's): Newton's method
+    /// on the configuration constraints for the dependent coordinates, then
+    /// the dependent speeds from `B u = 0`.
     fn complete_state(&self, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], NotConverged> {
         let mut x = *x;
         let (nq, nu) = (self.nq, self.nu);
-        let nd = self.dependent_coordinates.len();
-        let mut compiled = self.compiled.borrow_mut();
+        let (ng, nd) = (self.dependent_coordinates.len(), self.nc);
+        let mut workspace = self.workspace();
         let specifieds = &r[..self.specifieds];
-        let mut iterations = 0;
-        // Newton's iterations; the last evaluation, at the solution, also
-        // gives `B` for the dependent speeds: `B_d u_d = -B_i u_i`.
-        let (mut bd, mut speeds) = ([[0.0; CAP]; CAP], [0.0; CAP]);
-        loop {
-            let c = compiled.constraints(&x[..nq + nu], specifieds, p);
-            let residual = c.residuals.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
-            if nd == 0 || residual <= 1e-14 {
-                let b = c.constraint_matrix;
-                for i in 0..self.nc {
-                    for (j, &slot) in self.dependent_speeds.iter().enumerate() {
-                        bd[i][j] = b[i * nu + slot - nq];
+        let dependents = constrained::Dependents {
+            coordinates: nq,
+            coordinate_slots: &self.dependent_coordinates,
+            speeds: constrained::Speeds { count: nu, independent: &self.independent, dependent: &self.dependent },
+        };
+        // Each factor fits a capacity's square (ng, nd <= CAP).
+        let (mut g, mut jacobian, mut b, mut bd, mut values) =
+            ([0.0; CAP], [[0.0; CAP]; CAP], [[0.0; CAP]; CAP], [[0.0; CAP]; CAP], [0.0; CAP]);
+        constrained::complete_state(
+            dependents,
+            &mut x,
+            |x, request| {
+                let c = self.compiled.constraints(&mut workspace, &x[..nq + nu], specifieds, p);
+                match request {
+                    constrained::Request::Configuration { residuals, jacobian } => {
+                        residuals.copy_from_slice(c.residuals);
+                        jacobian.copy_from_slice(c.jacobian);
                     }
-                    speeds[i] = -(0..nu)
-                        .filter(|k| !self.dependent_speeds.contains(&(nq + k)))
-                        .map(|k| b[i * nu + k] * x[nq + k])
-                        .sum::<f64>();
+                    constrained::Request::VelocityMatrix(b) => b.copy_from_slice(c.constraint_matrix),
                 }
-                break;
-            }
-            if iterations == 50 || !residual.is_finite() {
-                return Err(NotConverged { iterations, residual });
-            }
-            let (mut jac, mut step) = ([[0.0; CAP]; CAP], [0.0; CAP]);
-            for i in 0..nd {
-                step[i] = c.residuals[i];
-                jac[i][..nd].copy_from_slice(&c.jacobian[i * nd..(i + 1) * nd]);
-            }
-            lu_solve_leading(&mut jac, &mut step, nd).map_err(|_| NotConverged { iterations, residual })?;
-            for (k, &slot) in self.dependent_coordinates.iter().enumerate() {
-                x[slot] -= step[k];
-            }
-            iterations += 1;
-        }
-        if self.dependent_speeds.is_empty() {
-            return Ok(x);
-        }
-        lu_solve_leading(&mut bd, &mut speeds, self.nc).map_err(|_| NotConverged { iterations, residual: f64::NAN })?;
-        for (j, &slot) in self.dependent_speeds.iter().enumerate() {
-            x[slot] = speeds[j];
-        }
+            },
+            constrained::CompletionMut {
+                residuals: &mut g[..ng],
+                jacobian: &mut jacobian.as_flattened_mut()[..ng * ng],
+                constraint_matrix: &mut b.as_flattened_mut()[..nd * nu],
+                bd: &mut bd.as_flattened_mut()[..nd * nd],
+                values: &mut values[..nd],
+                pivots: &mut [0; CAP][..ng.max(nd)],
+            },
+        )?;
         Ok(x)
     }
 
@@ -367,8 +382,17 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
 }
 
 impl<const CAP: usize> RuntimeModel<CAP> {
+    /// The buffers of an evaluation. The model is `Sync`: threads sharing
+    /// one take turns (the lock is uncontended in a single run; a thread
+    /// of its own per run wants a clone of the model). A panic elsewhere
+    /// while it was held leaves the buffers as good as ever (each
+    /// evaluation overwrites them), so a poisoned lock is taken as it is.
+    fn workspace(&self) -> std::sync::MutexGuard<'_, Workspace> {
+        self.workspace.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
     /// The instructions of the motion program (one evaluation of `rhs`).
     pub fn operations(&self) -> usize {
-        self.compiled.borrow().operations()
+        self.compiled.operations()
     }
 }

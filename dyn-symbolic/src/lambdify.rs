@@ -160,18 +160,37 @@ impl Lambdified {
         self.ops.len()
     }
 
+    /// The scratch values [`Lambdified::eval_in`] needs: one per
+    /// operation.
+    pub fn slot_count(&self) -> usize {
+        self.ops.len()
+    }
+
     /// Evaluates every expression at `arguments` into `out`. Allocates
     /// nothing; an error for wrong lengths or an output that is not finite
     /// (the outputs are written either way).
     pub fn eval(&mut self, arguments: &[f64], out: &mut [f64]) -> Result<(), LambdifyError> {
+        let mut slots = core::mem::take(&mut self.slots);
+        let result = self.eval_in(arguments, out, &mut slots);
+        self.slots = slots;
+        result
+    }
+
+    /// [`Lambdified::eval`] with the caller's scratch (at least
+    /// [`Lambdified::slot_count`] values), so that one program serves
+    /// several evaluations at once (threads, each with its own slots).
+    pub fn eval_in(&self, arguments: &[f64], out: &mut [f64], slots: &mut [f64]) -> Result<(), LambdifyError> {
         if arguments.len() != self.arguments {
             return Err(LambdifyError::Length { what: "arguments", expected: self.arguments, got: arguments.len() });
         }
         if out.len() != self.outputs.len() {
             return Err(LambdifyError::Length { what: "outputs", expected: self.outputs.len(), got: out.len() });
         }
+        if slots.len() < self.ops.len() {
+            return Err(LambdifyError::Length { what: "slots", expected: self.ops.len(), got: slots.len() });
+        }
         for k in 0..self.ops.len() {
-            let v = |j: u32| self.slots[j as usize];
+            let v = |j: u32| slots[j as usize];
             let value = match &self.ops[k] {
                 Op::Number(x) => *x,
                 Op::Argument(i) => arguments[*i as usize],
@@ -195,10 +214,10 @@ impl Lambdified {
                 Op::Call(f, x) => f.eval(v(*x)),
                 Op::Atan2(y, x) => v(*y).atan2(v(*x)),
             };
-            self.slots[k] = value;
+            slots[k] = value;
         }
         for (k, (o, &s)) in out.iter_mut().zip(&self.outputs).enumerate() {
-            *o = self.slots[s as usize];
+            *o = slots[s as usize];
             if !o.is_finite() {
                 return Err(LambdifyError::NonFinite { output: k, value: *o });
             }

@@ -7,8 +7,8 @@
 //! specifieds, t]`: the motion, `q'`, Kane's mass matrix `M` and forcing `f`
 //! over every speed and, with velocity constraints `B u = 0`, `B` and
 //! `B' u`; and the constraints, the configuration residuals `g`, their
-//! Jacobian in the dependent coordinates and `B`. Their buffers are
-//! allocated once, at construction: an evaluation allocates nothing.
+//! Jacobian in the dependent coordinates and `B`. Their buffers, a
+//! [`Workspace`], are allocated once: an evaluation allocates nothing.
 
 use crate::lambdify::Lambdified;
 use crate::mech::{Mechanics, SymbolKind};
@@ -17,6 +17,7 @@ use crate::sym::{Id, Node, SymId};
 
 /// The equations of a [`KanesMethod`], compiled; sizes and names known at
 /// run time.
+#[derive(Clone)]
 pub struct CompiledModel {
     names: Vec<String>,
     constant_names: Vec<String>,
@@ -60,14 +61,31 @@ pub struct Constraints<'a> {
     pub velocity_residuals: &'a [f64],
 }
 
-/// A compiled program with its argument and result buffers.
+/// A compiled program and the lengths of its arguments.
+#[derive(Clone)]
 struct Program {
     code: Lambdified,
-    /// The lengths of the states, constants and specifieds in `arguments`
-    /// (then `t`).
+    /// The lengths of the states, constants and specifieds in the
+    /// arguments (then `t`).
     segments: [usize; 3],
+}
+
+/// One program's buffers: its arguments, results and scratch.
+#[derive(Clone)]
+struct Buffers {
     arguments: Vec<f64>,
     out: Vec<f64>,
+    slots: Vec<f64>,
+}
+
+/// The buffers of one evaluation at a time of a [`CompiledModel`] (made by
+/// [`CompiledModel::workspace`], allocated once): the model itself is
+/// never changed by an evaluation, so that threads can share it, each
+/// with a workspace of its own.
+#[derive(Clone)]
+pub struct Workspace {
+    motion: Buffers,
+    constraints: Buffers,
 }
 
 impl Program {
@@ -76,24 +94,30 @@ impl Program {
             crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
             other => Error::Lambdify(other),
         })?;
-        Ok(Program { code, segments, arguments: vec![0.0; arguments.len()], out: vec![0.0; exprs.len()] })
+        Ok(Program { code, segments })
+    }
+
+    fn buffers(&self) -> Buffers {
+        let (arguments, outputs) = self.code.sizes();
+        Buffers { arguments: vec![0.0; arguments], out: vec![0.0; outputs], slots: vec![0.0; self.code.slot_count()] }
     }
 
     /// Runs on the states, the constants, the specifieds and `t`; a part
     /// given short (constants made for another model) reads as NaN, which
     /// an integrator reports.
-    fn run(&mut self, parts: [&[f64]; 3], t: f64) -> &[f64] {
+    fn run<'a>(&self, buffers: &'a mut Buffers, parts: [&[f64]; 3], t: f64) -> &'a [f64] {
         let mut k = 0;
         for (part, &len) in parts.iter().zip(&self.segments) {
             for i in 0..len {
-                self.arguments[k + i] = part.get(i).copied().unwrap_or(f64::NAN);
+                buffers.arguments[k + i] = part.get(i).copied().unwrap_or(f64::NAN);
             }
             k += len;
         }
-        self.arguments[k] = t;
-        // The argument count is the program's own: `eval` cannot fail.
-        let _ = self.code.eval(&self.arguments, &mut self.out);
-        &self.out
+        buffers.arguments[k] = t;
+        // The buffers are the program's own sizes: `eval_in` fails only on
+        // a non-finite output, which is written and checked downstream.
+        let _ = self.code.eval_in(&buffers.arguments, &mut buffers.out, &mut buffers.slots);
+        &buffers.out
     }
 }
 
@@ -271,10 +295,23 @@ impl CompiledModel {
         self.motion.code.operations()
     }
 
-    /// The motion at state `x` (its first entries are read).
-    pub fn motion(&mut self, t: f64, x: &[f64], specifieds: &[f64], constants: &Constants) -> Motion<'_> {
+    /// Buffers for evaluating this model (allocated here, once).
+    pub fn workspace(&self) -> Workspace {
+        Workspace { motion: self.motion.buffers(), constraints: self.constraints.buffers() }
+    }
+
+    /// The motion at state `x` (its first entries are read), evaluated in
+    /// `workspace` (this model's).
+    pub fn motion<'a>(
+        &self,
+        workspace: &'a mut Workspace,
+        t: f64,
+        x: &[f64],
+        specifieds: &[f64],
+        constants: &Constants,
+    ) -> Motion<'a> {
         let (nq, nu, nc) = (self.coordinate_count(), self.speeds, self.constraint_count());
-        let out = self.motion.run([x, &constants.0, specifieds], t);
+        let out = self.motion.run(&mut workspace.motion, [x, &constants.0, specifieds], t);
         let (qdot, rest) = out.split_at(nq);
         let (mass_matrix, rest) = rest.split_at(nu * nu);
         let (forcing, rest) = rest.split_at(nu);
@@ -282,10 +319,16 @@ impl CompiledModel {
         Motion { qdot, mass_matrix, forcing, constraint_matrix, constraint_rates }
     }
 
-    /// The constraints at state `x`.
-    pub fn constraints(&mut self, x: &[f64], specifieds: &[f64], constants: &Constants) -> Constraints<'_> {
+    /// The constraints at state `x`, evaluated in `workspace`.
+    pub fn constraints<'a>(
+        &self,
+        workspace: &'a mut Workspace,
+        x: &[f64],
+        specifieds: &[f64],
+        constants: &Constants,
+    ) -> Constraints<'a> {
         let nd = self.dependent_coordinates.len();
-        let out = self.constraints.run([x, &constants.0, specifieds], 0.0);
+        let out = self.constraints.run(&mut workspace.constraints, [x, &constants.0, specifieds], 0.0);
         let (residuals, rest) = out.split_at(nd);
         let (jacobian, rest) = rest.split_at(nd * nd);
         let (constraint_matrix, velocity_residuals) = rest.split_at(self.dependent_speeds.len() * self.speeds);

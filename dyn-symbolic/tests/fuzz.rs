@@ -343,7 +343,8 @@ fn kane(rng: &mut Rng, pool: &Pool, q: &[Expr], u: &[Expr], c: &[Expr]) {
     FORMED.fetch_add(1, Relaxed);
     let _ = (km.mass_matrix(), km.forcing(), km.mass_matrix_full(), km.forcing_full(), km.kindiffdict());
     let _ = km.auxiliary_eqs();
-    if let Ok(mut model) = CompiledModel::new(&km) {
+    if let Ok(model) = CompiledModel::new(&km) {
+        let mut workspace = model.workspace();
         // The model's own constants (sometimes one short), and a stranger.
         let names = model.constant_names().to_vec();
         let mut values: Vec<(Expr, f64)> =
@@ -358,9 +359,9 @@ fn kane(rng: &mut Rng, pool: &Pool, q: &[Expr], u: &[Expr], c: &[Expr]) {
         let _ = model.state(&states, &mut x);
         let r: Vec<f64> = (0..rng.below(3)).map(|_| rng.value()).collect();
         if let Ok(p) = constants {
-            let _ = model.motion(rng.value(), &x, &r, &p).forcing.len();
+            let _ = model.motion(&mut workspace, rng.value(), &x, &r, &p).forcing.len();
             EVALUATED.fetch_add(1, Relaxed);
-            let _ = model.constraints(&x, &r, &p).residuals.len();
+            let _ = model.constraints(&mut workspace, &x, &r, &p).residuals.len();
         }
     }
 }

@@ -87,6 +87,45 @@ fn the_bicycle_built_at_run_time_has_pydys_rhs() {
 }
 
 #[test]
+fn threads_share_a_run_time_model_or_clone_it() {
+    fn shared<T: Send + Sync>(_: &T) {}
+    let (model, _, bike) = bicycle_model();
+    shared(&model);
+    let pydy = reference("pydy/bicycle.json");
+    // The inputs bound by symbol here (the symbols are this thread's).
+    let inputs: Vec<_> = pydy["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .take(4)
+        .map(|point| {
+            let mut x = [0.0; 32];
+            x[..10].copy_from_slice(&nums(&point["state"]));
+            let values: Vec<(Expr, f64)> = bike.constants.iter().map(|c| c.1).zip(nums(&point["constants"])).collect();
+            let torques: Vec<(Expr, f64)> = bike.specifieds.into_iter().zip(nums(&point["specifieds"])).collect();
+            (x, model.constants(&values).unwrap(), model.specifieds(&torques).unwrap(), nums(&point["rhs"]))
+        })
+        .collect();
+    let clone = model.clone();
+    // Each thread's rhs at its own PyDy point, through the shared model and
+    // through a clone: PyDy's values either way.
+    std::thread::scope(|scope| {
+        for (k, (x, p, r, expected)) in inputs.iter().enumerate() {
+            let model = if k % 2 == 0 { &model } else { &clone };
+            scope.spawn(move || {
+                for _ in 0..50 {
+                    let dx = model.rhs(0.0, x, r, p).unwrap();
+                    let scale = expected.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+                    for (i, want) in expected.iter().enumerate() {
+                        assert!((dx[i] - want).abs() / scale < 1e-11, "thread {k}: {}'", model.state_name(i));
+                    }
+                }
+            });
+        }
+    });
+}
+
+#[test]
 fn the_chaos_pendulum_built_at_run_time_integrates_as_pydys_odeint() {
     let c = chaos::chaos();
     let model: RuntimeModel<8> = RuntimeModel::new(&c.kane).unwrap();
