@@ -129,8 +129,8 @@ pub mod sym;
 pub mod prelude {
     pub use crate::lagrange::{LagrangesMethod, Lagrangian};
     pub use crate::mass::{
-        moment_of_inertia, parallel_axis, product_of_inertia, radius_of_gyration, Distribution, Extent, MassNumbers,
-        MassProperties,
+        moment_of_inertia, parallel_axis, product_of_inertia, radius_of_gyration, Distribution, DistributionError,
+        Extent, MassNumbers, MassProperties,
     };
     #[cfg(feature = "eigen")]
     pub use crate::mass::{principal_axes, principal_directions, principal_moments, Principal};

@@ -41,6 +41,8 @@ use crate::session::{
     definite_integral, inertia_of_point_mass, integrate, simplify, symbol_ids, with, Definite, Dyadic, Error,
     Evaluation, Expr, Point, ReferenceFrame, Vector,
 };
+use std::fmt;
+
 use crate::sym::{self, Arena, Derivation, Func, Id, MathError, Node, Number, SymId};
 
 /// What a [`Distribution`]'s coordinates span.
@@ -79,6 +81,101 @@ impl Extent {
         }
     }
 }
+
+/// Why a mass distribution is not one (in [`Error::Distribution`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum DistributionError {
+    /// Not one limit per coordinate of the extent.
+    LimitCount {
+        /// The extent's name (`curve`, `surface`, `solid`).
+        extent: &'static str,
+        /// Its coordinates.
+        coordinates: usize,
+        /// The limits given.
+        limits: usize,
+    },
+    /// The position does not depend on a coordinate: no length, area or
+    /// volume.
+    Independent {
+        /// The coordinate.
+        coordinate: String,
+        /// What the matter lacks (`length`, `area`, `volume`).
+        measure: &'static str,
+    },
+    /// The density is negative at a sample point.
+    NegativeDensity {
+        /// The density, printed.
+        density: String,
+        /// Its value there.
+        value: f64,
+        /// The point, described by its coordinates.
+        at: String,
+    },
+    /// The density or the parametrization's Jacobian is not finite at a
+    /// sample point.
+    NotFinite {
+        /// The density times the Jacobian, printed.
+        element: String,
+        /// The point.
+        at: String,
+    },
+    /// The Jacobian vanishes on a set of positive measure.
+    Degenerate {
+        /// The Jacobian, printed.
+        element: String,
+        /// The sample points where it vanishes.
+        vanishing: usize,
+        /// The sample points inside the limits.
+        samples: usize,
+    },
+    /// The Jacobian changes sign: the parametrization folds over itself.
+    Folds {
+        /// The Jacobian, printed.
+        element: String,
+    },
+    /// The inertia matrix is not finite at the values given.
+    InertiaNotFinite,
+    /// Not three principal axes.
+    PrincipalAxes,
+    /// No eigenvalue is a rational combination of the entries' monomials.
+    NoSymbolicRoots,
+}
+
+impl fmt::Display for DistributionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DistributionError::LimitCount { extent, coordinates, limits } => {
+                write!(f, "a {extent} has {coordinates} coordinates, {limits} limits given")
+            }
+            DistributionError::Independent { coordinate, measure } => write!(
+                f,
+                "the position does not depend on `{coordinate}`: its Jacobian vanishes everywhere, the matter has no {measure}"
+            ),
+            DistributionError::NegativeDensity { density, value, at } => {
+                write!(f, "the density `{density}` is negative ({value}) at {at}")
+            }
+            DistributionError::NotFinite { element, at } => {
+                write!(f, "the density or the parametrization's Jacobian `{element}` is not finite at {at}")
+            }
+            DistributionError::Degenerate { element, vanishing, samples } => write!(
+                f,
+                "the parametrization's Jacobian `{element}` vanishes at {vanishing} of {samples} sample points inside the limits: it is degenerate on a set of positive measure"
+            ),
+            DistributionError::Folds { element } => write!(
+                f,
+                "the parametrization's Jacobian `{element}` changes sign inside the limits: the parametrization folds over itself"
+            ),
+            DistributionError::InertiaNotFinite => write!(f, "the inertia matrix is not finite at the values given"),
+            DistributionError::PrincipalAxes => write!(f, "three principal axes were expected"),
+            DistributionError::NoSymbolicRoots => write!(
+                f,
+                "the characteristic polynomial has no root that is a rational combination of the entries' monomials: use principal_axes for numbers"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DistributionError {}
 
 /// Matter spread along a curve, over a surface or through a solid.
 #[derive(Clone, Debug)]
@@ -319,12 +416,11 @@ impl Shape {
     /// A shape of `extent` with one limit per coordinate.
     pub fn from_ids(extent: Extent, position: [Id; 3], limits: Vec<(SymId, Id, Id)>) -> Result<Shape, Error> {
         if limits.len() != extent.dimension() {
-            return Err(Error::Distribution(format!(
-                "a {} has {} coordinates, {} limits given",
-                extent.name(),
-                extent.dimension(),
-                limits.len()
-            )));
+            return Err(Error::Distribution(DistributionError::LimitCount {
+                extent: extent.name(),
+                coordinates: extent.dimension(),
+                limits: limits.len(),
+            }));
         }
         Ok(Shape { extent, position, limits })
     }
@@ -340,11 +436,10 @@ impl Shape {
             let p = [0, 1, 2].map(|k| d.apply(a, self.position[k]).map(|x| sym::simplify(a, x)));
             let p = [p[0].clone()?, p[1].clone()?, p[2].clone()?];
             if p.iter().all(|&c| a.is_zero(c)) {
-                return Err(Error::Distribution(format!(
-                    "the position does not depend on `{}`: its Jacobian vanishes everywhere, the matter has no {}",
-                    a.symbol_name(s),
-                    self.extent.measure()
-                )));
+                return Err(Error::Distribution(DistributionError::Independent {
+                    coordinate: a.symbol_name(s).to_string(),
+                    measure: self.extent.measure(),
+                }));
             }
             partials.push(p);
         }
@@ -386,18 +481,17 @@ impl Shape {
         for point in &samples {
             let [j, rho] = crate::sym::evaluate(a, &[element, density], point)[..] else { unreachable!("two roots") };
             if rho < 0.0 {
-                return Err(Error::Distribution(format!(
-                    "the density `{}` is negative ({rho}) at {}",
-                    a.print(density),
-                    self.describe(a, point)
-                )));
+                return Err(Error::Distribution(DistributionError::NegativeDensity {
+                    density: a.print(density),
+                    value: rho,
+                    at: self.describe(a, point),
+                }));
             }
             if !(j.is_finite() && rho.is_finite()) {
-                return Err(Error::Distribution(format!(
-                    "the density or the parametrization's Jacobian `{}` is not finite at {}",
-                    a.print(element),
-                    self.describe(a, point)
-                )));
+                return Err(Error::Distribution(DistributionError::NotFinite {
+                    element: a.print(element),
+                    at: self.describe(a, point),
+                }));
             }
             if j > 1e-12 {
                 positive += 1;
@@ -408,19 +502,16 @@ impl Shape {
             }
         }
         if zero > 0 {
-            return Err(Error::Distribution(format!(
-                "the parametrization's Jacobian `{}` vanishes at {zero} of {} sample points inside the limits: it is degenerate on a set of positive measure",
-                a.print(element),
-                samples.len()
-            )));
+            return Err(Error::Distribution(DistributionError::Degenerate {
+                element: a.print(element),
+                vanishing: zero,
+                samples: samples.len(),
+            }));
         }
         match (positive, negative) {
             (_, 0) => Ok(element),
             (0, _) => Ok(a.neg(element)),
-            _ => Err(Error::Distribution(format!(
-                "the parametrization's Jacobian `{}` changes sign inside the limits: the parametrization folds over itself",
-                a.print(element)
-            ))),
+            _ => Err(Error::Distribution(DistributionError::Folds { element: a.print(element) })),
         }
     }
 
@@ -891,7 +982,7 @@ pub fn principal_axes(
         }
     }
     if m.iter().any(|v| !v.is_finite()) {
-        return Err(Error::Distribution("the inertia matrix is not finite at the values given".into()));
+        return Err(Error::Distribution(DistributionError::InertiaNotFinite));
     }
     let eigen = nalgebra::SymmetricEigen::new(m);
     let mut order = [0, 1, 2];
@@ -991,8 +1082,8 @@ pub fn principal_directions(inertia: &Dyadic, frame: &ReferenceFrame) -> Result<
         previous = Some((lambda, axis));
         out.push((lambda, vector(axis)));
     }
-    let [a, b, c] = <[(Expr, Vector); 3]>::try_from(out)
-        .map_err(|_| Error::Distribution("three principal axes were expected".into()))?;
+    let [a, b, c] =
+        <[(Expr, Vector); 3]>::try_from(out).map_err(|_| Error::Distribution(DistributionError::PrincipalAxes))?;
     Ok([a, b, c])
 }
 
@@ -1042,12 +1133,7 @@ fn principal_moments_of(c: &[[Expr; 3]; 3], frame: &ReferenceFrame) -> Result<[E
         s
     };
     let monomials = monomials_of(c);
-    let not_found = || {
-        Error::Distribution(
-            "the characteristic polynomial has no root that is a rational combination of the entries' monomials: use principal_axes for numbers"
-                .into(),
-        )
-    };
+    let not_found = || Error::Distribution(DistributionError::NoSymbolicRoots);
     // Sample points near one another keep the eigenvalues' order.
     let samples: Vec<Vec<(Expr, f64)>> = (0..monomials.len() + 2)
         .map(|k| symbols.iter().enumerate().map(|(i, &s)| (s, 1.0 + 0.037 * ((k * 7 + i * 3) % 11) as f64)).collect())

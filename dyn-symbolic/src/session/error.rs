@@ -156,7 +156,7 @@ pub enum Error {
     Integrate(crate::integral::IntegrateError),
     /// A mass distribution that is not one: a negative density, a
     /// parametrization whose Jacobian vanishes, ...
-    Distribution(String),
+    Distribution(crate::mass::DistributionError),
 }
 
 impl fmt::Display for Error {
@@ -209,7 +209,7 @@ impl fmt::Display for Error {
             Error::Lambdify(e) => write!(f, "{e}"),
             Error::Quadrature(e) => write!(f, "{e}"),
             Error::Integrate(e) => write!(f, "{e}"),
-            Error::Distribution(m) => write!(f, "{m}"),
+            Error::Distribution(e) => write!(f, "{e}"),
         }
     }
 }
@@ -223,6 +223,7 @@ impl std::error::Error for Error {
             Error::Quadrature(e) => Some(e),
             Error::Lambdify(e) => Some(e),
             Error::Integrate(e) => Some(e),
+            Error::Distribution(e) => Some(e),
             _ => None,
         }
     }
