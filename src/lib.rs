@@ -48,7 +48,10 @@ pub use dyn_runtime::{
 };
 
 // Running a model: the driver, its settings and its results.
+/// Events and impacts: [`Simulation::event`], [`Event`], [`Impact`].
+pub use dyn_runtime::events;
 pub use dyn_runtime::{linspace, Control, Method, SimError, Simulation, TimesError, Trajectory};
+pub use dyn_runtime::{Direction, Event, EventError, EventRecord, Impact};
 
 // The integrators (`Rk4`, `DormandPrince`, `Dop853`, `Radau5`, the
 // `Integrator` and `OdeSystem` traits, the firmware's `rk4_step`) and the
@@ -120,7 +123,9 @@ pub mod viz;
 pub mod prelude {
     #[cfg(feature = "plot")]
     pub use crate::plot::PlotTrajectory;
-    pub use dyn_runtime::{linspace, Control, Method, Model, RhsError, SimError, Simulation, Trajectory};
+    pub use dyn_runtime::{
+        linspace, Control, Event, Impact, Method, Model, RhsError, SimError, Simulation, Trajectory,
+    };
 }
 
 /// The README's code blocks, compiled and run as doctests so that the README

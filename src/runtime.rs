@@ -89,6 +89,8 @@ pub struct RuntimeModel<const CAP: usize = 32> {
     /// constrained solver.
     independent: Vec<usize>,
     dependent: Vec<usize>,
+    /// `0..nu`.
+    speeds: Vec<usize>,
 }
 
 impl<const CAP: usize> RuntimeModel<CAP> {
@@ -111,6 +113,7 @@ impl<const CAP: usize> RuntimeModel<CAP> {
             dependent_speeds: compiled.dependent_speeds().to_vec(),
             independent: (0..nu).filter(|k| !compiled.dependent_speeds().contains(&(nq + k))).collect(),
             dependent: compiled.dependent_speeds().iter().map(|slot| slot - nq).collect(),
+            speeds: (0..nu).collect(),
             workspace: Mutex::new(compiled.workspace()),
             compiled,
             nq,
@@ -177,6 +180,7 @@ impl<const CAP: usize> Clone for RuntimeModel<CAP> {
             dependent_speeds: self.dependent_speeds.clone(),
             independent: self.independent.clone(),
             dependent: self.dependent.clone(),
+            speeds: self.speeds.clone(),
         }
     }
 }
@@ -349,6 +353,20 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
             },
         )?;
         Ok(x)
+    }
+
+    /// Every speed: the motion program's `M` is over all of them (the
+    /// constraints are reduced numerically).
+    fn mass_speeds(&self) -> &[usize] {
+        &self.speeds
+    }
+
+    fn mass_matrix_into(&self, x: &[f64; CAP], r: &[f64; CAP], p: &Constants, out: &mut [f64]) {
+        let mut workspace = self.workspace();
+        let motion = self.compiled.motion(&mut workspace, 0.0, &x[..self.nq + self.nu], &r[..self.specifieds], p);
+        for (o, m) in out.iter_mut().zip(motion.mass_matrix) {
+            *o = *m;
+        }
     }
 
     fn outputs(&self, _t: f64, _x: &[f64; CAP], _r: &[f64; CAP], _p: &Constants) -> [f64; 0] {

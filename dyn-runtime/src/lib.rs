@@ -14,6 +14,8 @@ extern crate std;
 
 mod dual;
 mod error;
+#[cfg(feature = "std")]
+pub mod events;
 pub mod integrate;
 // Solves for generated code, reached through `__private`.
 #[doc(hidden)]
@@ -32,6 +34,9 @@ pub mod visual;
 
 pub use dual::Dual;
 pub use error::{Input, Quantity, RhsError};
+#[cfg(feature = "std")]
+#[cfg(feature = "std")]
+pub use events::{Direction, Event, EventError, EventRecord, Impact};
 pub use linalg::{NotConverged, SingularMatrix};
 pub use model::{Dynamics, Model, ModelOde};
 /// nalgebra, whose fixed-size matrices the generated `mass_matrix`,

@@ -171,6 +171,24 @@ pub trait Model {
         Ok(false)
     }
 
+    /// The speeds of [`Model::mass_matrix_into`]'s rows and columns, by
+    /// position among the speeds: every speed, or the independent ones where
+    /// the dependent speeds are eliminated symbolically; none for a model
+    /// without dynamics (kinematics only).
+    const MASS_SPEEDS: &'static [usize] = &[];
+
+    /// The mass matrix `M` of `M u' = f` at `x` into `out` (row-major,
+    /// `MASS_SPEEDS.len()` squared), as the inherent `Name::mass_matrix`:
+    /// what an impact's momentum balance needs.
+    fn mass_matrix_into(
+        &self,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
+
     /// The shapes of the model's `visuals { .. }` block (none by default).
     const VISUALS: &'static [crate::visual::VisualInfo] = &[];
 
@@ -319,6 +337,18 @@ pub trait Dynamics {
         constants: &Self::Constants,
         jac: &mut <Self::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError>;
+
+    /// [`Model::MASS_SPEEDS`].
+    fn mass_speeds(&self) -> &[usize];
+
+    /// [`Model::mass_matrix_into`].
+    fn mass_matrix_into(
+        &self,
+        x: &Self::StateVector,
+        specifieds: &Self::Specifieds,
+        constants: &Self::Constants,
+        out: &mut [f64],
+    );
 }
 
 impl<M: Model> Dynamics for M {
@@ -420,5 +450,17 @@ impl<M: Model> Dynamics for M {
         jac: &mut <M::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError> {
         Model::jacobian(self, t, x, specifieds, constants, jac)
+    }
+    fn mass_speeds(&self) -> &[usize] {
+        M::MASS_SPEEDS
+    }
+    fn mass_matrix_into(
+        &self,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+        out: &mut [f64],
+    ) {
+        Model::mass_matrix_into(self, x, specifieds, constants, out)
     }
 }

@@ -4,6 +4,7 @@
 //! [`Trajectory`]. The stepping loop allocates nothing; the trajectory's
 //! storage is reserved before it starts.
 
+use crate::events::{Event, EventError, EventRecord, EventSet, Hermite, Interpolant};
 use crate::integrate::{
     Dop853, DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
 };
@@ -186,6 +187,17 @@ pub enum SimError {
         /// The names there are: the states, then the outputs.
         columns: Vec<String>,
     },
+    /// An event could not be handled: its function is not finite, its
+    /// impact is singular, its reset leaves the constraints, or there were
+    /// too many.
+    Event {
+        /// The event's name.
+        event: String,
+        /// Where it fired (or was evaluated).
+        t: f64,
+        /// What went wrong; also the error's `source()`.
+        error: EventError,
+    },
     /// Writing a file (CSV, plot) failed; the message names the path.
     Io(std::io::Error),
 }
@@ -223,6 +235,7 @@ impl fmt::Display for SimError {
             SimError::UnknownColumn { name, columns } => {
                 write!(f, "no column `{name}`: the columns are {}", columns.join(", "))
             }
+            SimError::Event { event, t, error } => write!(f, "the event `{event}` at t = {t}: {error}"),
             SimError::Io(e) => write!(f, "{e}"),
         }
     }
@@ -234,6 +247,7 @@ impl std::error::Error for SimError {
             SimError::Times(e) | SimError::SpecifiedTimes(e) => Some(e),
             SimError::Rhs { error, .. } => Some(error),
             SimError::Constraints { error, .. } => Some(error),
+            SimError::Event { error, .. } => Some(error),
             SimError::Io(e) => Some(e),
             _ => None,
         }
@@ -293,6 +307,10 @@ pub struct Simulation<'a, M: Dynamics> {
     complete_states: bool,
     complete_initial: bool,
     observer: Option<Observer<'a, M>>,
+    events: Vec<Event<'a, M>>,
+    event_tolerance: f64,
+    max_events: usize,
+    max_step: f64,
 }
 
 /// A constraint residual at the initial state above this is an error
@@ -330,6 +348,10 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             complete_states: constrained,
             complete_initial: false,
             observer: None,
+            events: Vec::new(),
+            event_tolerance: 1e-12,
+            max_events: 100_000,
+            max_step: f64::INFINITY,
         }
     }
 
@@ -444,6 +466,38 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         self
     }
 
+    /// Adds an event: located where its function crosses zero, recorded in
+    /// the trajectory ([`Trajectory::events`]) and acted on (see
+    /// [`crate::events`]).
+    pub fn event(mut self, event: Event<'a, M>) -> Self {
+        self.events.push(event);
+        self
+    }
+
+    /// How closely an event's time is located (default `1e-12`, in the
+    /// model's time unit; the floating-point resolution of the time is the
+    /// floor).
+    pub fn event_tolerance(mut self, tolerance: f64) -> Self {
+        self.event_tolerance = tolerance;
+        self
+    }
+
+    /// The longest step an adaptive method may take (SciPy's `max_step`;
+    /// unlimited by default): events are seen at the steps' ends, so two
+    /// crossings closer than a step go unseen.
+    pub fn max_step(mut self, h: f64) -> Self {
+        self.max_step = h;
+        self
+    }
+
+    /// The most events a run may have (default 100,000): more is an error
+    /// naming the event and the time ([`EventError::TooMany`]), never an
+    /// endless loop.
+    pub fn max_events(mut self, n: usize) -> Self {
+        self.max_events = n;
+        self
+    }
+
     /// Integrates with the configured method.
     pub fn run(self) -> Result<Trajectory<M>, SimError> {
         let (rtol, atol) = (self.rtol, self.atol);
@@ -473,16 +527,19 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             Method::DormandPrince => {
                 let mut i = DormandPrince::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
+                i.max_step = self.max_step;
                 self.run_with(i)
             }
             Method::Dop853 => {
                 let mut i = Dop853::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
+                i.max_step = self.max_step;
                 self.run_with(i)
             }
             Method::Radau => {
                 let mut i = Radau5::with_tolerances(tolerances);
                 i.max_steps = self.max_steps;
+                i.max_step = self.max_step;
                 self.run_with(i)
             }
         }
@@ -505,6 +562,8 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             outputs: Vec::with_capacity(n),
             stats: Stats::default(),
             stopped_at: None,
+            events: Vec::new(),
+            stopped_by: None,
         };
         let t0 = self.times[0];
         let t_final = self.times[n - 1];
@@ -526,49 +585,190 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         }
         integrator.reset(t0, &self.initial);
         let mut progress = Progress::new(self.progress, t0, t_final);
+        let mut events = EventSet::new(core::mem::take(&mut self.events), self.event_tolerance, self.max_events);
+        let at = |t: f64| {
+            move |(i, error): (usize, EventError), events: &EventSet<'_, M>| SimError::Event {
+                event: String::from(events.events[i].name()),
+                t,
+                error,
+            }
+        };
+        events.check().map_err(|e| at(t0)(e, &events))?;
+        events.start(t0, &self.initial, &[]).map_err(|e| at(t0)(e, &events))?;
+        // Work done by the integrators before their restarts at events.
+        let mut done = Stats::default();
         let mut sample = self.initial;
-        for (k, &tk) in self.times.iter().enumerate() {
-            if k > 0 {
-                while integrator.time() < tk {
-                    let target = if integrator.has_dense_output() { t_final } else { tk };
-                    integrator.step(&mut system, target).map_err(|e| named(&self.model, e))?;
-                    if self.complete_states {
-                        let t = integrator.time();
-                        let x = *integrator.state();
-                        let r = system.specifieds_at(t, &x);
-                        let x = self
-                            .model
-                            .complete_state(&x, &r, &self.constants)
-                            .map_err(|error| SimError::Constraints { t, error })?;
-                        integrator.set_state(&x);
-                    }
-                    progress.update(integrator.time());
-                }
-                integrator.prepare_dense(&mut system).map_err(|e| named(&self.model, e))?;
-                if !integrator.interpolate(tk, &mut sample) || integrator.time() == tk {
-                    sample = *integrator.state();
-                } else if self.complete_states {
-                    let r = system.specifieds_at(tk, &sample);
-                    sample = self
+        let mut next = 0;
+        'run: while next < n {
+            let tk = self.times[next];
+            let (ta, xa) = (integrator.time(), *integrator.state());
+            if next > 0 && ta < tk {
+                let target = if integrator.has_dense_output() { t_final } else { tk };
+                integrator.step(&mut system, target).map_err(|e| named(&self.model, e))?;
+                if self.complete_states {
+                    let t = integrator.time();
+                    let x = *integrator.state();
+                    let r = system.specifieds_at(t, &x);
+                    let x = self
                         .model
-                        .complete_state(&sample, &r, &self.constants)
-                        .map_err(|error| SimError::Constraints { t: tk, error })?;
+                        .complete_state(&x, &r, &self.constants)
+                        .map_err(|error| SimError::Constraints { t, error })?;
+                    integrator.set_state(&x);
+                }
+                progress.update(integrator.time());
+            }
+            let (tb, xb) = (integrator.time(), *integrator.state());
+            // The step's crossings, in time order (no allocation without).
+            let fired: Vec<(f64, usize)> = if !events.is_empty() && tb > ta {
+                let found = if integrator.has_dense_output() {
+                    integrator.prepare_dense(&mut system).map_err(|e| named(&self.model, e))?;
+                    events.locate(ta, tb, &xb, &mut Dense(&integrator))
+                } else {
+                    let (mut fa, mut fb) = (M::StateVector::zeros(), M::StateVector::zeros());
+                    system.rhs(ta, &xa, &mut fa).map_err(|error| SimError::Rhs { t: ta, error })?;
+                    system.rhs(tb, &xb, &mut fb).map_err(|error| SimError::Rhs { t: tb, error })?;
+                    events.locate(ta, tb, &xb, &mut Hermite { ta, tb, xa, fa, xb, fb })
+                };
+                match found {
+                    Ok(found) => found.to_vec(),
+                    Err(e) => return Err(at(tb)(e, &events)),
+                }
+            } else {
+                Vec::new()
+            };
+            let t_valid = fired.iter().find(|&&(_, i)| events.events[i].changes_state()).map_or(tb, |&(t, _)| t);
+            // The samples the step reached (the state before an event at
+            // its time).
+            while next < n && (next == 0 || self.times[next] <= t_valid) {
+                let tk = self.times[next];
+                if next > 0 {
+                    sample = state_within(
+                        &self.model,
+                        &self.constants,
+                        self.complete_states,
+                        &mut integrator,
+                        &mut system,
+                        tk,
+                        tb,
+                        &xb,
+                    )?;
+                }
+                traj.times.push(tk);
+                traj.states.push(sample);
+                let r = system.specifieds_at(tk, &sample);
+                traj.outputs.push(self.model.outputs(tk, &sample, &r, &self.constants));
+                next += 1;
+                if let Some(obs) = self.observer.as_mut() {
+                    if obs(tk, &M::State::from(sample)) == Control::Stop {
+                        traj.stopped_at = Some(tk);
+                        break 'run;
+                    }
                 }
             }
-            traj.times.push(tk);
-            traj.states.push(sample);
-            let r = system.specifieds_at(tk, &sample);
-            traj.outputs.push(self.model.outputs(tk, &sample, &r, &self.constants));
-            if let Some(obs) = self.observer.as_mut() {
-                if obs(tk, &M::State::from(sample)) == Control::Stop {
-                    traj.stopped_at = Some(tk);
-                    break;
+            if fired.is_empty() {
+                continue;
+            }
+            // The events in order; the last may change the state.
+            let (mut state, mut t_change) = (None, tb);
+            let mut waiting = Vec::new();
+            for &(t, i) in &fired {
+                let x = match state {
+                    Some(x) => x,
+                    None if t == tb => xb,
+                    None => state_within(
+                        &self.model,
+                        &self.constants,
+                        self.complete_states,
+                        &mut integrator,
+                        &mut system,
+                        t,
+                        tb,
+                        &xb,
+                    )?,
+                };
+                events.fired += 1;
+                if events.fired > events.max_events {
+                    return Err(at(t)((i, EventError::TooMany { count: events.max_events }), &events));
                 }
+                let r = system.specifieds_at(t, &x);
+                let outcome = crate::events::apply(&self.model, &self.constants, &r, &mut events.events[i], t, &x)
+                    .map_err(|error| at(t)((i, error), &events))?;
+                traj.events.push(EventRecord {
+                    name: String::from(events.events[i].name()),
+                    t,
+                    before: x,
+                    after: outcome.after,
+                    impulses: outcome.impulses,
+                    at_rest: outcome.at_rest,
+                });
+                if outcome.stop {
+                    traj.stopped_by = Some(traj.events.len() - 1);
+                    break 'run;
+                }
+                if events.events[i].changes_state() {
+                    (state, t_change) = (Some(outcome.after), t);
+                    waiting.push(i);
+                }
+            }
+            if let Some(x) = state {
+                let t = t_change;
+                done = add_stats(done, integrator.stats());
+                integrator.reset(t, &x);
+                events.start(t, &x, &waiting).map_err(|e| at(t)(e, &events))?;
+                // Samples at the event's time are recorded (before it).
+                sample = x;
             }
         }
         progress.finish();
-        traj.stats = integrator.stats();
+        traj.stats = add_stats(done, integrator.stats());
         Ok(traj)
+    }
+}
+
+/// The state at `t` within the integrator's last step (ending at `tb`
+/// with `xb`), on the constraints where they are kept.
+#[allow(clippy::too_many_arguments)]
+fn state_within<'a, M: Dynamics, I: Integrator<M::StateVector>>(
+    model: &M,
+    constants: &M::Constants,
+    complete: bool,
+    integrator: &mut I,
+    system: &mut ModelSystem<'_, 'a, M>,
+    t: f64,
+    tb: f64,
+    xb: &M::StateVector,
+) -> Result<M::StateVector, SimError> {
+    let mut x = *xb;
+    if t == tb {
+        return Ok(x);
+    }
+    integrator.prepare_dense(system).map_err(|e| named(model, e))?;
+    if !integrator.interpolate(t, &mut x) {
+        return Ok(*xb);
+    }
+    if complete {
+        let r = system.specifieds_at(t, &x);
+        x = model.complete_state(&x, &r, constants).map_err(|error| SimError::Constraints { t, error })?;
+    }
+    Ok(x)
+}
+
+/// An integrator's dense output as an interpolant.
+struct Dense<'i, I>(&'i I);
+
+impl<V: StateVector, I: Integrator<V>> Interpolant<V> for Dense<'_, I> {
+    fn at(&mut self, t: f64, out: &mut V) {
+        self.0.interpolate(t, out);
+    }
+}
+
+fn add_stats(a: Stats, b: Stats) -> Stats {
+    Stats {
+        rhs_evaluations: a.rhs_evaluations + b.rhs_evaluations,
+        jacobian_evaluations: a.jacobian_evaluations + b.jacobian_evaluations,
+        accepted_steps: a.accepted_steps + b.accepted_steps,
+        rejected_steps: a.rejected_steps + b.rejected_steps,
+        lu_decompositions: a.lu_decompositions + b.lu_decompositions,
     }
 }
 
@@ -692,6 +892,9 @@ pub struct Trajectory<M: Dynamics> {
     outputs: Vec<M::OutputVector>,
     stats: Stats,
     stopped_at: Option<f64>,
+    events: Vec<EventRecord<M::StateVector>>,
+    /// The event that ended the run, by position in `events`.
+    stopped_by: Option<usize>,
 }
 
 impl<M: Dynamics> Trajectory<M> {
@@ -759,6 +962,17 @@ impl<M: Dynamics> Trajectory<M> {
     /// Steps accepted ([`Stats::accepted_steps`]).
     pub fn steps(&self) -> u64 {
         self.stats.accepted_steps
+    }
+
+    /// Every event of the run, in order of time: name, time, the state
+    /// before and after.
+    pub fn events(&self) -> &[EventRecord<M::StateVector>] {
+        &self.events
+    }
+
+    /// The event that ended the run (a stop, or a contact come to rest).
+    pub fn stopped_by(&self) -> Option<&EventRecord<M::StateVector>> {
+        self.stopped_by.map(|k| &self.events[k])
     }
 
     /// The output time at which an observer stopped the run.

@@ -24,6 +24,7 @@ mod symbolic_lagrange; // rudy::symbolic's LagrangesMethod
 
 // What the generated model computes besides rhs.
 mod accelerations; // accelerations among the outputs
+mod events; // events and impacts against closed forms and SciPy
 mod linearize; // A, B from the exact Jacobian
 mod reactions; // constraint and reaction forces
 mod tape; // the automatic Jacobian on the interpreter

@@ -231,7 +231,23 @@ pub fn items(cx: &Emitter) -> Items {
 
         #dynamics_fns
     };
+    let mass_items = if matches!(plan.solve, crate::plan::RhsSolve::None) {
+        quote!()
+    } else {
+        let mass_speeds = &l.mass_speeds;
+        quote! {
+            const MASS_SPEEDS: &'static [usize] = &[#(#mass_speeds),*];
+
+            fn mass_matrix_into(&self, x: &[f64; #nx], #args, out: &mut [f64]) {
+                let (_, mm, _) = Self::__eval_f64(0.0, x, specifieds, constants);
+                for (o, m) in out.iter_mut().zip(mm.as_flattened()) {
+                    *o = *m;
+                }
+            }
+        }
+    };
     let model = quote! {
+        #mass_items
         const N_COORDINATES: usize = #nq;
         const N_SPEEDS: usize = #n_speeds;
         const N_INDEPENDENT_SPEEDS: usize = #n_independent;

@@ -4,6 +4,7 @@
 use crate::real::Real;
 
 pub mod constrained;
+pub mod impact;
 
 /// A matrix that could not be factored: the column of that matrix where
 /// elimination found no usable pivot. A model's functions turn it into a

@@ -1,0 +1,159 @@
+//! Events and impacts: located crossings, stops, resets and Newton impacts
+//! through the model's own mass matrix, against closed forms.
+
+use rudy::{linspace, Event, Impact, Method, Simulation};
+
+rudy::model! {
+    /// A point mass falling along `N.y` (its height `y`, its speed `v`).
+    pub struct Ball;
+    constants { m, g }
+    coordinates { y }
+    speeds { v }
+    kinematics { y.dt() == v }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(y * N.y);
+    P.set_vel(N, v * N.y);
+    let ball = Particle::new("ball", P, m);
+    gravity(-g * N.y);
+}
+
+/// The bouncing ball from `h0` at rest, restitution `e`: the k-th impact
+/// at `t1 (1 + 2 e + .. + 2 e^(k-1))` with `t1 = sqrt(2 h0 / g)`, rebound
+/// speed `e^k sqrt(2 g h0)`, apex `e^(2k) h0`, at rest at
+/// `t1 (1 + e) / (1 - e)`.
+#[test]
+fn a_bouncing_ball_meets_the_closed_forms() {
+    let (h0, g, e) = (1.5, 9.81, 0.7);
+    let c = BallConstants { m: 0.3, g };
+    let floor = Event::new("floor", |_, x: &BallState| x.y)
+        .falling()
+        .impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[e]).rest_speed(1e-11));
+    let run = Simulation::new(Ball, c, BallState { y: h0, v: 0.0 })
+        .times(linspace(0.0, 10.0, 101))
+        .method(Method::Dop853)
+        .tolerances(1e-13, 1e-13)
+        .event(floor)
+        .run()
+        .unwrap();
+    let t1 = (2.0 * h0 / g).sqrt();
+    let v1 = (2.0 * g * h0).sqrt();
+    let events = run.events();
+    assert!(events.len() > 40, "{} impacts", events.len());
+    let mut t_k = t1;
+    for (k, ev) in events.iter().enumerate() {
+        assert_eq!(ev.name, "floor");
+        let rebound = e.powi(k as i32 + 1) * v1;
+        assert!((ev.t - t_k).abs() < 1e-10, "impact {k}: t = {} vs {t_k}", ev.t);
+        if !ev.at_rest {
+            assert!((ev.after[1] - rebound).abs() < 1e-10, "impact {k}: v+ = {} vs {rebound}", ev.after[1]);
+            // The apex of the next flight, v+^2 / 2g, is e^(2(k+1)) h0.
+            let apex = ev.after[1] * ev.after[1] / (2.0 * g);
+            assert!((apex - e.powi(2 * (k as i32 + 1)) * h0).abs() < 1e-10);
+            // Newton's impact on one particle: the impulse is m (v+ - v-).
+            assert!((ev.impulses[0] - 0.3 * (ev.after[1] - ev.before[1])).abs() < 1e-12);
+        }
+        t_k += 2.0 * rebound / g;
+    }
+    let rest = run.stopped_by().expect("the ball comes to rest");
+    assert!(rest.at_rest && rest.after[1] == 0.0);
+    let t_rest = t1 * (1.0 + e) / (1.0 - e);
+    assert!((rest.t - t_rest).abs() < 1e-10, "at rest at {} vs {t_rest}", rest.t);
+    // The samples end before the rest; each is on its parabola (none below
+    // the floor).
+    assert!(*run.times().last().unwrap() <= rest.t);
+    assert!(run.states().iter().all(|x| x[0] >= -1e-12));
+}
+
+#[test]
+fn a_stop_event_ends_the_run_where_the_function_crosses() {
+    let c = BallConstants { m: 1.0, g: 9.81 };
+    // Falling from 2 m: y = 1 at t = sqrt(2 / g).
+    for method in [Method::DormandPrince, Method::Dop853, Method::Radau, Method::Rk4 { h: 0.01 }] {
+        let run = Simulation::new(Ball, c, BallState { y: 2.0, v: 0.0 })
+            .times(linspace(0.0, 2.0, 21))
+            .method(method)
+            .tolerances(1e-12, 1e-12)
+            .event(Event::new("halfway", |_, x: &BallState| x.y - 1.0).falling())
+            .run()
+            .unwrap();
+        let stop = run.stopped_by().unwrap();
+        let want = (2.0 / 9.81f64).sqrt();
+        // RK4's step error on a parabola is zero and its Hermite cubic is
+        // exact: every method locates to the tolerance.
+        assert!((stop.t - want).abs() < 1e-10, "{method:?}: {} vs {want}", stop.t);
+        assert_eq!(run.times().len(), 5, "{method:?}: the samples up to 0.4 s");
+    }
+}
+
+#[test]
+fn a_recorded_event_and_a_reset_leave_the_run_going() {
+    let c = BallConstants { m: 1.0, g: 0.0 };
+    // Uniform motion at 1 m/s from 0: crossings of y = 0.25 k recorded;
+    // a reset at y = 1 sends it back to 0 (a relabelling).
+    let run = Simulation::new(Ball, c, BallState { y: 0.0, v: 1.0 })
+        .times(linspace(0.0, 2.5, 6))
+        .max_step(0.05)
+        .event(Event::new("quarter", |_, x: &BallState| (x.y * 4.0 * std::f64::consts::PI).sin()).record())
+        .event(
+            Event::new("wrap", |_, x: &BallState| x.y - 1.0)
+                .rising()
+                .reset(|_, x: &BallState| BallState { y: 0.0, v: x.v }),
+        )
+        .run()
+        .unwrap();
+    let wraps: Vec<f64> = run.events().iter().filter(|e| e.name == "wrap").map(|e| e.t).collect();
+    assert_eq!(wraps.len(), 2);
+    assert!((wraps[0] - 1.0).abs() < 1e-10 && (wraps[1] - 2.0).abs() < 1e-10, "{wraps:?}");
+    // The sample at 2.5 s is half a metre past the second wrap.
+    assert!((run.last().y - 0.5).abs() < 1e-9);
+    assert!(run.stopped_by().is_none());
+    let quarters = run.events().iter().filter(|e| e.name == "quarter").count();
+    // sin(4 pi y) is zero at every quarter metre: 0.25, 0.5, 0.75 and 1
+    // (with the wrap, where y jumps to 0 and the function waits at zero),
+    // twice, then 0.25 and 0.5 of the third lap (2.5 s, the end).
+    assert_eq!(quarters, 10, "{:?}", run.events().iter().map(|e| (&e.name, e.t)).collect::<Vec<_>>());
+}
+
+#[test]
+fn bad_events_are_errors_naming_the_event_and_the_time() {
+    let c = BallConstants { m: 1.0, g: 9.81 };
+    let bad_e = Event::new("floor", |_, x: &BallState| x.y)
+        .falling()
+        .impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[1.5]));
+    let err =
+        Simulation::new(Ball, c, BallState { y: 1.0, v: 0.0 }).times([0.0, 1.0]).event(bad_e).run().err().unwrap();
+    assert_eq!(
+        err.to_string(),
+        "the event `floor` at t = 0: the coefficient of restitution of contact row 0 is 1.5, outside [0, 1]"
+    );
+    // A contact velocity that no speed moves.
+    let still = Event::new("floor", |_, x: &BallState| x.y)
+        .falling()
+        .impact(Impact::new(|_, _: &BallState, out| out[0] = 0.0, &[0.5]).rest_speed(-1.0));
+    let err =
+        Simulation::new(Ball, c, BallState { y: 1.0, v: 0.0 }).times([0.0, 1.0]).event(still).run().err().unwrap();
+    match err {
+        rudy::SimError::Event { event, t, error: rudy::EventError::SingularImpact { row: Some(0) } } => {
+            assert_eq!(event, "floor");
+            assert!((t - (2.0 / 9.81f64).sqrt()).abs() < 1e-6);
+        }
+        other => panic!("{other}"),
+    }
+    // A function that is NaN.
+    let nan = Event::new("nan", |_, x: &BallState| if x.y < 0.5 { f64::NAN } else { x.y });
+    let err = Simulation::new(Ball, c, BallState { y: 1.0, v: 0.0 }).times([0.0, 1.0]).event(nan).run().err().unwrap();
+    assert!(err.to_string().starts_with("the event `nan` at t = "), "{err}");
+    // Elastic chattering capped: e = 1 never rests; the cap is named.
+    let elastic = Event::new("floor", |_, x: &BallState| x.y)
+        .falling()
+        .impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[1.0]));
+    let err = Simulation::new(Ball, c, BallState { y: 1e-3, v: 0.0 })
+        .times([0.0, 10.0])
+        .max_events(50)
+        .event(elastic)
+        .run()
+        .err()
+        .unwrap();
+    assert!(err.to_string().contains("more than 50 events"), "{err}");
+}
