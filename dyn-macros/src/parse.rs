@@ -19,6 +19,7 @@ pub mod kw {
     syn::custom_keyword!(specified);
     syn::custom_keyword!(kinematics);
     syn::custom_keyword!(outputs);
+    syn::custom_keyword!(events);
     syn::custom_keyword!(visuals);
     syn::custom_keyword!(constraints);
     syn::custom_keyword!(dependent);
@@ -115,6 +116,12 @@ pub enum Item {
     },
     /// `outputs { name = expr; .. }`, evaluated after every statement.
     Outputs {
+        keyword: Span,
+        body: Vec<Stmt>,
+    },
+    /// `events { name = function.falling().impact(P, N.y, e); .. }`,
+    /// evaluated after every statement.
+    Events {
         keyword: Span,
         body: Vec<Stmt>,
     },
@@ -334,6 +341,13 @@ impl Parse for Item {
             braced!(content in input);
             let body = content.call(syn::Block::parse_within)?;
             return Ok(Item::Outputs { keyword, body });
+        }
+        if input.peek(kw::events) && brace_follows {
+            let keyword = input.parse::<kw::events>()?.span;
+            let content;
+            braced!(content in input);
+            let body = content.call(syn::Block::parse_within)?;
+            return Ok(Item::Events { keyword, body });
         }
         if input.peek(kw::visuals) && brace_follows {
             let keyword = input.parse::<kw::visuals>()?.span;

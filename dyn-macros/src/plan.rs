@@ -288,6 +288,29 @@ pub struct Unused {
     pub name: syn::Ident,
 }
 
+/// The events of `events { .. }`: one program of their functions, then
+/// the impacts' contact velocities, then their restitutions.
+pub struct Events {
+    pub infos: Vec<EventInfo>,
+    pub program: Program,
+}
+
+pub struct EventInfo {
+    pub name: String,
+    pub crossing: crate::mech::Crossing,
+    /// An impact's contact velocities: where they start among the
+    /// program's velocity roots, and how many (`None`: a stop or a record).
+    pub rows: Option<(usize, usize)>,
+    pub stop: bool,
+}
+
+impl Events {
+    /// The contact velocities' count over every impact.
+    pub fn row_count(&self) -> usize {
+        self.infos.iter().filter_map(|e| e.rows).map(|(_, k)| k).sum()
+    }
+}
+
 pub struct ModelPlan {
     pub layout: Layout,
     /// The model's arena, with every program's optimized nodes.
@@ -300,6 +323,7 @@ pub struct ModelPlan {
     pub constraints: Constraints,
     pub jacobian: Jacobians,
     pub outputs: Outputs,
+    pub events: Events,
     pub reactions: Reactions,
     pub visuals: Visuals,
     pub unused: Vec<Unused>,
@@ -536,10 +560,48 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         .chain(reactions.constraint.iter().flatten())
         .copied()
         .collect();
-    // Every symbol the outputs and the reactions read has a value at run
-    // time (the printer would read an unknown one as the time).
+    // The events: their functions, the impacts' contact velocities, then
+    // their restitutions, one program.
+    let mut event_infos = Vec::new();
+    let (mut event_functions, mut velocities, mut restitutions) = (Vec::new(), Vec::new(), Vec::new());
+    for e in &m.events {
+        let rows = match &e.action {
+            crate::mech::EventAction::Impact { velocities: v, restitution } => {
+                let start = velocities.len();
+                velocities.extend_from_slice(v);
+                restitutions.extend_from_slice(restitution);
+                Some((start, v.len()))
+            }
+            _ => None,
+        };
+        event_functions.push(e.function);
+        let stop = matches!(e.action, crate::mech::EventAction::Stop);
+        event_infos.push(EventInfo { name: e.name.clone(), crossing: e.crossing, rows, stop });
+    }
+    let event_roots: Vec<Id> = event_functions.iter().chain(&velocities).chain(&restitutions).copied().collect();
+    for (e, &root) in m.events.iter().zip(&event_functions) {
+        if m.arena.free(root).iter().any(|s| matches!(sources.get(&s), Some(Source::Rate(_)))) {
+            cx.error(
+                model_span,
+                format!("the event `{}` reads an acceleration: an event is a function of the state", e.name),
+            );
+            return None;
+        }
+    }
+    // Every symbol the outputs, the events and the reactions read has a
+    // value at run time (the printer would read an unknown one as the time).
     let named = outputs.iter().zip(&m.outputs).map(|(&r, (n, _))| (r, format!("the output `{n}`")));
-    for (root, what) in named.chain(reaction_roots.iter().map(|&r| (r, "the reactions".to_string()))) {
+    let events_named = m.events.iter().flat_map(|e| {
+        let rows: Vec<Id> = match &e.action {
+            crate::mech::EventAction::Impact { velocities, restitution } => {
+                velocities.iter().chain(restitution).copied().collect()
+            }
+            _ => Vec::new(),
+        };
+        std::iter::once(e.function).chain(rows).map(move |r| (r, format!("the event `{}`", e.name)))
+    });
+    let named: Vec<(Id, String)> = named.chain(events_named).collect();
+    for (root, what) in named.into_iter().chain(reaction_roots.iter().map(|&r| (r, "the reactions".to_string()))) {
         if let Some(s) = m.arena.free(root).iter().find(|s| !sources.contains_key(s)) {
             let name = m.arena.symbol_name(s).to_string();
             cx.error(model_span, format!("`{name}` has no value at a state, so {what} cannot be evaluated"));
@@ -608,6 +670,7 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         multipliers: output_multipliers,
         reactions: output_reactions,
     };
+    let events = Events { infos: event_infos, program: s.program(&event_roots) };
     let nr = reactions.rest.len();
     let reactions = Reactions {
         names: names(&meta.reactions),
@@ -642,6 +705,7 @@ pub fn plan(cx: &Ctxt, header: &Header, options: Options, v: Validated, d: Deriv
         constraints,
         jacobian,
         outputs,
+        events,
         reactions,
         visuals,
         unused,
@@ -712,7 +776,16 @@ fn unused(m: &Mechanics, layout: &Layout, eqs: &Equations) -> Vec<Unused> {
         .chain(&eqs.velocity_residuals)
         .chain(&eqs.auxiliary)
         .copied()
-        .chain(m.outputs.iter().map(|(_, x)| *x));
+        .chain(m.outputs.iter().map(|(_, x)| *x))
+        .chain(m.events.iter().flat_map(|e| {
+            let rows: Vec<Id> = match &e.action {
+                crate::mech::EventAction::Impact { velocities, restitution } => {
+                    velocities.iter().chain(restitution).copied().collect()
+                }
+                _ => Vec::new(),
+            };
+            std::iter::once(e.function).chain(rows)
+        }));
     for id in roots {
         used.union_with(m.arena.free(id));
     }
@@ -899,6 +972,7 @@ impl ModelPlan {
             },
             jacobian,
             outputs: Outputs { program: Program::empty(), rates: false, multipliers: false, reactions: false },
+            events: Events { infos: Vec::new(), program: Program::empty() },
             reactions: Reactions {
                 names: names(&meta.reactions),
                 program: Program::empty(),

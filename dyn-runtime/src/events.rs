@@ -33,7 +33,7 @@
 //! [`Simulation::event_tolerance`]: crate::Simulation::event_tolerance
 
 use crate::linalg::impact::{resolve, ImpactMut, SingularImpact};
-use crate::model::Dynamics;
+use crate::model::{Dynamics, EventKind};
 use crate::vector::StateVector;
 use core::fmt;
 use std::boxed::Box;
@@ -41,39 +41,27 @@ use std::string::String;
 use std::vec;
 use std::vec::Vec;
 
-/// Which crossings of zero an event fires at.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Direction {
-    /// From negative to zero or positive.
-    Rising,
-    /// From positive to zero or negative (a gap closing).
-    Falling,
-    /// Either way.
-    Either,
-}
+pub use crate::model::Direction;
 
-impl Direction {
-    /// Whether `before -> after` is a crossing this way.
-    pub fn crosses(self, before: f64, after: f64) -> bool {
-        let rising = before < 0.0 && after >= 0.0;
-        let falling = before > 0.0 && after <= 0.0;
-        match self {
-            Direction::Rising => rising,
-            Direction::Falling => falling,
-            Direction::Either => rising || falling,
-        }
-    }
+/// A model with its constants and the specifieds at a time: what a model's
+/// declared events and impacts are evaluated with.
+pub(crate) struct Context<'c, M: Dynamics> {
+    pub(crate) model: &'c M,
+    pub(crate) constants: &'c M::Constants,
+    pub(crate) specifieds: &'c mut dyn FnMut(f64, &M::StateVector) -> M::Specifieds,
+    /// The model's event values.
+    pub(crate) buffer: Vec<f64>,
 }
 
 type ValueFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State) -> f64 + 'a>;
-type ResetFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State) -> <M as Dynamics>::State + 'a>;
+pub(crate) type ResetFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State) -> <M as Dynamics>::State + 'a>;
 type VelocitiesFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State, &mut [f64]) + 'a>;
 
 /// A contact's impact: its velocities (normal first, then any others,
 /// e.g. a foot's tangential velocity that sticks), each linear in the
 /// speeds, and each row's coefficient of restitution.
 pub struct Impact<'a, M: Dynamics> {
-    velocities: VelocitiesFn<'a, M>,
+    velocities: Velocities<'a, M>,
     restitution: Vec<f64>,
     rest_speed: f64,
 }
@@ -85,7 +73,11 @@ impl<'a, M: Dynamics> Impact<'a, M> {
     /// the velocities of points along directions (`v_P . n`), so they are
     /// linear in the speeds.
     pub fn new(velocities: impl FnMut(f64, &M::State, &mut [f64]) + 'a, restitution: &[f64]) -> Self {
-        Impact { velocities: Box::new(velocities), restitution: restitution.to_vec(), rest_speed: 1e-9 }
+        Impact {
+            velocities: Velocities::Closure(Box::new(velocities)),
+            restitution: restitution.to_vec(),
+            rest_speed: 1e-9,
+        }
     }
 
     /// Below this approach speed of the first row the contact is at rest
@@ -95,6 +87,20 @@ impl<'a, M: Dynamics> Impact<'a, M> {
         self.rest_speed = speed;
         self
     }
+}
+
+/// Where an event's function comes from.
+enum Function<'a, M: Dynamics> {
+    Closure(ValueFn<'a, M>),
+    /// The model's declared event of this index.
+    Model(usize),
+}
+
+/// Where an impact's contact velocities come from.
+enum Velocities<'a, M: Dynamics> {
+    Closure(VelocitiesFn<'a, M>),
+    /// The model's declared impact of this index.
+    Model(usize),
 }
 
 /// What an event does.
@@ -108,7 +114,7 @@ enum Action<'a, M: Dynamics> {
 /// time and the state, a direction and an action.
 pub struct Event<'a, M: Dynamics> {
     name: String,
-    function: ValueFn<'a, M>,
+    function: Function<'a, M>,
     direction: Direction,
     action: Action<'a, M>,
 }
@@ -119,9 +125,33 @@ impl<'a, M: Dynamics> Event<'a, M> {
     pub fn new(name: &str, function: impl FnMut(f64, &M::State) -> f64 + 'a) -> Self {
         Event {
             name: String::from(name),
-            function: Box::new(function),
+            function: Function::Closure(Box::new(function)),
             direction: Direction::Either,
             action: Action::Stop,
+        }
+    }
+
+    /// The model's declared event `index`, its coefficients of restitution
+    /// evaluated at `constants`.
+    pub(crate) fn declared(model: &M, index: usize, constants: &M::Constants) -> Self {
+        let info = model.events()[index];
+        let action = match info.kind {
+            EventKind::Stop => Action::Stop,
+            EventKind::Record => Action::Record,
+            EventKind::Impact { rows } => {
+                let mut restitution = vec![0.0; rows];
+                model.restitutions(index, constants, &mut restitution);
+                let impact = Impact { velocities: Velocities::Model(index), restitution, rest_speed: 1e-9 };
+                Action::Change { impact: Some(impact), reset: None }
+            }
+        };
+        Event { name: String::from(info.name), function: Function::Model(index), direction: info.direction, action }
+    }
+
+    /// Sets the rest speed of the event's impact (none without one).
+    pub(crate) fn set_rest_speed(&mut self, speed: f64) {
+        if let Action::Change { impact: Some(impact), .. } = &mut self.action {
+            impact.rest_speed = speed;
         }
     }
 
@@ -152,12 +182,15 @@ impl<'a, M: Dynamics> Event<'a, M> {
     /// Replaces the state at the event by `reset(t, x)` (after the impact,
     /// if there is one: a walker's leg swap) and goes on.
     pub fn reset(mut self, reset: impl FnMut(f64, &M::State) -> M::State + 'a) -> Self {
-        let reset: ResetFn<'a, M> = Box::new(reset);
-        self.action = match self.action {
+        self.set_reset(Box::new(reset));
+        self
+    }
+
+    pub(crate) fn set_reset(&mut self, reset: ResetFn<'a, M>) {
+        self.action = match core::mem::replace(&mut self.action, Action::Record) {
             Action::Change { impact, .. } => Action::Change { impact, reset: Some(reset) },
             _ => Action::Change { impact: None, reset: Some(reset) },
         };
-        self
     }
 
     /// An impact at the event, then on.
@@ -175,8 +208,15 @@ impl<'a, M: Dynamics> Event<'a, M> {
     }
 
     /// Its value at `(t, x)`.
-    fn value(&mut self, t: f64, x: &M::StateVector) -> f64 {
-        (self.function)(t, &M::State::from(*x))
+    fn value(&mut self, t: f64, x: &M::StateVector, cx: &mut Context<'_, M>) -> f64 {
+        match &mut self.function {
+            Function::Closure(f) => f(t, &M::State::from(*x)),
+            Function::Model(i) => {
+                let r = (cx.specifieds)(t, x);
+                cx.model.event_values(t, x, &r, cx.constants, &mut cx.buffer);
+                cx.buffer[*i]
+            }
+        }
     }
 
     pub(crate) fn changes_state(&self) -> bool {
@@ -332,9 +372,15 @@ impl<'a, M: Dynamics> EventSet<'a, M> {
 
     /// The values at the start of a run or after a change of state at
     /// `(t, x)`; `waiting` (the events that just fired) start at zero.
-    pub(crate) fn start(&mut self, t: f64, x: &M::StateVector, waiting: &[usize]) -> Result<(), (usize, EventError)> {
+    pub(crate) fn start(
+        &mut self,
+        t: f64,
+        x: &M::StateVector,
+        waiting: &[usize],
+        cx: &mut Context<'_, M>,
+    ) -> Result<(), (usize, EventError)> {
         for (i, e) in self.events.iter_mut().enumerate() {
-            let g = e.value(t, x);
+            let g = e.value(t, x, cx);
             if !g.is_finite() {
                 return Err((i, EventError::NotFinite { value: g }));
             }
@@ -352,16 +398,17 @@ impl<'a, M: Dynamics> EventSet<'a, M> {
         tb: f64,
         xb: &M::StateVector,
         interpolant: &mut dyn Interpolant<M::StateVector>,
+        cx: &mut Context<'_, M>,
     ) -> Result<&[(f64, usize)], (usize, EventError)> {
         self.found.clear();
         for (i, e) in self.events.iter_mut().enumerate() {
-            let g = e.value(tb, xb);
+            let g = e.value(tb, xb, cx);
             if !g.is_finite() {
                 return Err((i, EventError::NotFinite { value: g }));
             }
             self.after[i] = g;
             if e.direction.crosses(self.before[i], g) {
-                let t = illinois(e, ta, self.before[i], tb, g, self.tolerance, interpolant);
+                let t = illinois(e, (ta, self.before[i]), (tb, g), self.tolerance, interpolant, cx);
                 self.found.push((t, i));
             }
         }
@@ -386,12 +433,11 @@ impl<'a, M: Dynamics> EventSet<'a, M> {
 /// opposite signs, or `gb` zero) to `tolerance`, on the crossed side.
 fn illinois<M: Dynamics>(
     event: &mut Event<'_, M>,
-    ta: f64,
-    ga: f64,
-    tb: f64,
-    gb: f64,
+    (ta, ga): (f64, f64),
+    (tb, gb): (f64, f64),
     tolerance: f64,
     interpolant: &mut dyn Interpolant<M::StateVector>,
+    cx: &mut Context<'_, M>,
 ) -> f64 {
     let (mut a, mut fa, mut b, mut fb) = (ta, ga, tb, gb);
     let mut x = M::StateVector::zeros();
@@ -406,7 +452,7 @@ fn illinois<M: Dynamics>(
             t = 0.5 * (a + b);
         }
         interpolant.at(t, &mut x);
-        let ft = event.value(t, &x);
+        let ft = event.value(t, &x, cx);
         if ft == 0.0 || (ft > 0.0) != (fa > 0.0) || !ft.is_finite() {
             // The crossing is in [a, t].
             (b, fb) = (t, ft);
@@ -463,13 +509,13 @@ pub(crate) struct Outcome<V> {
 
 /// Applies event `i`'s action at `(t, x)` (specifieds `r`).
 pub(crate) fn apply<M: Dynamics>(
-    model: &M,
-    constants: &M::Constants,
-    r: &M::Specifieds,
+    cx: &mut Context<'_, M>,
     event: &mut Event<'_, M>,
     t: f64,
     x: &M::StateVector,
 ) -> Result<Outcome<M::StateVector>, EventError> {
+    let (model, constants) = (cx.model, cx.constants);
+    let r = &(cx.specifieds)(t, x);
     let mut out = Outcome { after: *x, impulses: Vec::new(), at_rest: false, stop: false };
     match &mut event.action {
         Action::Stop => out.stop = true,
@@ -544,8 +590,11 @@ fn impact_state<M: Dynamics>(
     // The velocity constraints' rows, where the mass matrix spans every
     // speed (the constraints are reduced at run time).
     let nc = if eliminated { 0 } else { model.constraint_count() };
-    let rows = |v: &M::StateVector, velocities: &mut VelocitiesFn<'_, M>, out: &mut [f64]| {
-        velocities(t, &M::State::from(*v), &mut out[..k]);
+    let rows = |v: &M::StateVector, velocities: &mut Velocities<'_, M>, out: &mut [f64]| {
+        match velocities {
+            Velocities::Closure(f) => f(t, &M::State::from(*v), &mut out[..k]),
+            Velocities::Model(i) => model.contact_velocities(*i, t, v, r, constants, &mut out[..k]),
+        }
         if nc > 0 {
             model.constraint_residuals(v, r, constants, &mut out[k..]);
         }

@@ -36,9 +36,9 @@ pub use dual::Dual;
 pub use error::{Input, Quantity, RhsError};
 #[cfg(feature = "std")]
 #[cfg(feature = "std")]
-pub use events::{Direction, Event, EventError, EventRecord, Impact};
+pub use events::{Event, EventError, EventRecord, Impact};
 pub use linalg::{NotConverged, SingularMatrix};
-pub use model::{Dynamics, Model, ModelOde};
+pub use model::{Direction, Dynamics, EventInfo, EventKind, Model, ModelOde};
 /// nalgebra, whose fixed-size matrices the generated `mass_matrix`,
 /// `forcing` and `linearize` return.
 pub use nalgebra;
@@ -66,6 +66,7 @@ pub mod __private {
     pub use crate::error::{check_finite, check_inputs, finite_rates, finite_result, Input, Quantity, RhsError};
     pub use crate::linalg;
     pub use crate::linalg::{NotConverged, SingularMatrix};
+    pub use crate::model::{Direction, EventInfo, EventKind};
     pub use crate::real::Real;
     pub use crate::tape;
     pub use crate::visual::{Shape, VisualInfo};

@@ -3,6 +3,56 @@
 use crate::error::RhsError;
 use crate::vector::StateVector;
 
+/// Which crossings of zero an event fires at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// From negative to zero or positive.
+    Rising,
+    /// From positive to zero or negative (a gap closing).
+    Falling,
+    /// Either way.
+    Either,
+}
+
+impl Direction {
+    /// Whether `before -> after` is a crossing this way.
+    pub fn crosses(self, before: f64, after: f64) -> bool {
+        let rising = before < 0.0 && after >= 0.0;
+        let falling = before > 0.0 && after <= 0.0;
+        match self {
+            Direction::Rising => rising,
+            Direction::Falling => falling,
+            Direction::Either => rising || falling,
+        }
+    }
+}
+
+/// What a model's declared event does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EventKind {
+    /// Ends the run.
+    Stop,
+    /// Is recorded; the run goes on unchanged.
+    Record,
+    /// An impact with `rows` contact velocities
+    /// ([`Model::contact_velocities`], [`Model::restitutions`]).
+    Impact {
+        /// The contact velocities: normal first.
+        rows: usize,
+    },
+}
+
+/// A model's declared event (`events { .. }`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EventInfo {
+    /// Its name.
+    pub name: &'static str,
+    /// The crossings it fires at.
+    pub direction: Direction,
+    /// What it does.
+    pub kind: EventKind,
+}
+
 /// A multibody model derived by `model!`: named, fixed-size states, constants
 /// and specifieds, and the state derivative.
 pub trait Model {
@@ -189,6 +239,36 @@ pub trait Model {
     ) {
     }
 
+    /// The events declared in `events { .. }`, in order.
+    const EVENTS: &'static [EventInfo] = &[];
+
+    /// Each event's function at `x` into `out` (one per entry of `EVENTS`).
+    fn event_values(
+        &self,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
+
+    /// Impact event `event`'s contact velocities at `x` into `out` (its
+    /// rows: each a point's velocity along a direction).
+    fn contact_velocities(
+        &self,
+        _event: usize,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
+
+    /// Impact event `event`'s coefficients of restitution, one per row.
+    fn restitutions(&self, _event: usize, _constants: &Self::Constants, _out: &mut [f64]) {}
+
     /// The shapes of the model's `visuals { .. }` block (none by default).
     const VISUALS: &'static [crate::visual::VisualInfo] = &[];
 
@@ -338,6 +418,37 @@ pub trait Dynamics {
         jac: &mut <Self::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError>;
 
+    /// [`Model::EVENTS`].
+    fn events(&self) -> &[EventInfo] {
+        &[]
+    }
+
+    /// [`Model::event_values`].
+    fn event_values(
+        &self,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
+
+    /// [`Model::contact_velocities`].
+    fn contact_velocities(
+        &self,
+        _event: usize,
+        _t: f64,
+        _x: &Self::StateVector,
+        _specifieds: &Self::Specifieds,
+        _constants: &Self::Constants,
+        _out: &mut [f64],
+    ) {
+    }
+
+    /// [`Model::restitutions`].
+    fn restitutions(&self, _event: usize, _constants: &Self::Constants, _out: &mut [f64]) {}
+
     /// [`Model::MASS_SPEEDS`].
     fn mass_speeds(&self) -> &[usize];
 
@@ -450,6 +561,33 @@ impl<M: Model> Dynamics for M {
         jac: &mut <M::StateVector as StateVector>::Matrix,
     ) -> Result<bool, RhsError> {
         Model::jacobian(self, t, x, specifieds, constants, jac)
+    }
+    fn events(&self) -> &[EventInfo] {
+        M::EVENTS
+    }
+    fn event_values(
+        &self,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+        out: &mut [f64],
+    ) {
+        Model::event_values(self, t, x, specifieds, constants, out)
+    }
+    fn contact_velocities(
+        &self,
+        event: usize,
+        t: f64,
+        x: &M::StateVector,
+        specifieds: &M::Specifieds,
+        constants: &M::Constants,
+        out: &mut [f64],
+    ) {
+        Model::contact_velocities(self, event, t, x, specifieds, constants, out)
+    }
+    fn restitutions(&self, event: usize, constants: &M::Constants, out: &mut [f64]) {
+        Model::restitutions(self, event, constants, out)
     }
     fn mass_speeds(&self) -> &[usize] {
         M::MASS_SPEEDS

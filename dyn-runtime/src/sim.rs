@@ -4,7 +4,7 @@
 //! [`Trajectory`]. The stepping loop allocates nothing; the trajectory's
 //! storage is reserved before it starts.
 
-use crate::events::{Event, EventError, EventRecord, EventSet, Hermite, Interpolant};
+use crate::events::{Context, Event, EventError, EventRecord, EventSet, Hermite, Interpolant, ResetFn};
 use crate::integrate::{
     Dop853, DormandPrince, IntegrationError, Integrator, OdeSystem, Radau5, RhsError, Rk4, Stats, Tolerances,
 };
@@ -15,6 +15,7 @@ use std::fmt;
 use std::io::Write;
 use std::string::String;
 use std::time::{Duration, Instant};
+use std::vec;
 use std::vec::Vec;
 
 /// `n` evenly spaced values from `a` to `b` inclusive (NumPy's `linspace`).
@@ -198,6 +199,14 @@ pub enum SimError {
         /// What went wrong; also the error's `source()`.
         error: EventError,
     },
+    /// [`Simulation::reset_on`] or [`Simulation::rest_speed_on`] named an
+    /// event the model does not declare.
+    UnknownEvent {
+        /// The name given.
+        name: String,
+        /// The model's events.
+        events: Vec<String>,
+    },
     /// Writing a file (CSV, plot) failed; the message names the path.
     Io(std::io::Error),
 }
@@ -234,6 +243,12 @@ impl fmt::Display for SimError {
             ),
             SimError::UnknownColumn { name, columns } => {
                 write!(f, "no column `{name}`: the columns are {}", columns.join(", "))
+            }
+            SimError::UnknownEvent { name, events } if events.is_empty() => {
+                write!(f, "no event `{name}`: the model declares none")
+            }
+            SimError::UnknownEvent { name, events } => {
+                write!(f, "no event `{name}`: the model's events are {}", events.join(", "))
             }
             SimError::Event { event, t, error } => write!(f, "the event `{event}` at t = {t}: {error}"),
             SimError::Io(e) => write!(f, "{e}"),
@@ -308,9 +323,17 @@ pub struct Simulation<'a, M: Dynamics> {
     complete_initial: bool,
     observer: Option<Observer<'a, M>>,
     events: Vec<Event<'a, M>>,
+    /// Resets and rest speeds for the model's declared events, by name.
+    event_changes: Vec<(String, EventChange<'a, M>)>,
     event_tolerance: f64,
     max_events: usize,
     max_step: f64,
+}
+
+/// A change to a model's declared event.
+enum EventChange<'a, M: Dynamics> {
+    Reset(ResetFn<'a, M>),
+    RestSpeed(f64),
 }
 
 /// A constraint residual at the initial state above this is an error
@@ -349,6 +372,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             complete_initial: false,
             observer: None,
             events: Vec::new(),
+            event_changes: Vec::new(),
             event_tolerance: 1e-12,
             max_events: 100_000,
             max_step: f64::INFINITY,
@@ -474,6 +498,21 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         self
     }
 
+    /// Attaches `reset(t, x)` to the model's declared event `name`, after
+    /// its impact if it has one (a walker's leg swap); an unknown name is
+    /// an error of [`Simulation::run`].
+    pub fn reset_on(mut self, name: &str, reset: impl FnMut(f64, &M::State) -> M::State + 'a) -> Self {
+        self.event_changes.push((String::from(name), EventChange::Reset(Box::new(reset))));
+        self
+    }
+
+    /// The rest speed of the model's declared impact `name`
+    /// ([`crate::Impact::rest_speed`]).
+    pub fn rest_speed_on(mut self, name: &str, speed: f64) -> Self {
+        self.event_changes.push((String::from(name), EventChange::RestSpeed(speed)));
+        self
+    }
+
     /// How closely an event's time is located (default `1e-12`, in the
     /// model's time unit; the floating-point resolution of the time is the
     /// floor).
@@ -585,7 +624,27 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
         }
         integrator.reset(t0, &self.initial);
         let mut progress = Progress::new(self.progress, t0, t_final);
-        let mut events = EventSet::new(core::mem::take(&mut self.events), self.event_tolerance, self.max_events);
+        // The model's declared events first (with the resets attached to
+        // them by name), then the simulation's.
+        let mut declared: Vec<Event<'a, M>> =
+            (0..self.model.events().len()).map(|i| Event::declared(&self.model, i, &self.constants)).collect();
+        for (name, change) in core::mem::take(&mut self.event_changes) {
+            let Some(k) = declared.iter().position(|e| e.name() == name) else {
+                return Err(SimError::UnknownEvent {
+                    name,
+                    events: declared.iter().map(|e| String::from(e.name())).collect(),
+                });
+            };
+            match change {
+                EventChange::Reset(reset) => declared[k].set_reset(reset),
+                EventChange::RestSpeed(v) => declared[k].set_rest_speed(v),
+            }
+        }
+        declared.append(&mut self.events);
+        let n_declared = self.model.events().len();
+        let mut events = EventSet::new(declared, self.event_tolerance, self.max_events);
+        // The declared events' values, allocated once (lent to each context).
+        let mut values = vec![0.0; n_declared];
         let at = |t: f64| {
             move |(i, error): (usize, EventError), events: &EventSet<'_, M>| SimError::Event {
                 event: String::from(events.events[i].name()),
@@ -594,7 +653,17 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             }
         };
         events.check().map_err(|e| at(t0)(e, &events))?;
-        events.start(t0, &self.initial, &[]).map_err(|e| at(t0)(e, &events))?;
+        {
+            let mut cx = Context {
+                model: &self.model,
+                constants: &self.constants,
+                specifieds: &mut |t, x| system.specifieds_at(t, x),
+                buffer: core::mem::take(&mut values),
+            };
+            let started = events.start(t0, &self.initial, &[], &mut cx);
+            values = cx.buffer;
+            started.map_err(|e| at(t0)(e, &events))?;
+        }
         // Work done by the integrators before their restarts at events.
         let mut done = Stats::default();
         let mut sample = self.initial;
@@ -620,19 +689,28 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             let (tb, xb) = (integrator.time(), *integrator.state());
             // The step's crossings, in time order (no allocation without).
             let fired: Vec<(f64, usize)> = if !events.is_empty() && tb > ta {
-                let found = if integrator.has_dense_output() {
+                let mut hermite = None;
+                if integrator.has_dense_output() {
                     integrator.prepare_dense(&mut system).map_err(|e| named(&self.model, e))?;
-                    events.locate(ta, tb, &xb, &mut Dense(&integrator))
                 } else {
                     let (mut fa, mut fb) = (M::StateVector::zeros(), M::StateVector::zeros());
                     system.rhs(ta, &xa, &mut fa).map_err(|error| SimError::Rhs { t: ta, error })?;
                     system.rhs(tb, &xb, &mut fb).map_err(|error| SimError::Rhs { t: tb, error })?;
-                    events.locate(ta, tb, &xb, &mut Hermite { ta, tb, xa, fa, xb, fb })
-                };
-                match found {
-                    Ok(found) => found.to_vec(),
-                    Err(e) => return Err(at(tb)(e, &events)),
+                    hermite = Some(Hermite { ta, tb, xa, fa, xb, fb });
                 }
+                let mut cx = Context {
+                    model: &self.model,
+                    constants: &self.constants,
+                    specifieds: &mut |t, x| system.specifieds_at(t, x),
+                    buffer: core::mem::take(&mut values),
+                };
+                let found = match hermite.as_mut() {
+                    Some(h) => events.locate(ta, tb, &xb, h, &mut cx),
+                    None => events.locate(ta, tb, &xb, &mut Dense(&integrator), &mut cx),
+                };
+                let found = found.map(|f| f.to_vec());
+                values = cx.buffer;
+                found.map_err(|e| at(tb)(e, &events))?
             } else {
                 Vec::new()
             };
@@ -690,9 +768,15 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                 if events.fired > events.max_events {
                     return Err(at(t)((i, EventError::TooMany { count: events.max_events }), &events));
                 }
-                let r = system.specifieds_at(t, &x);
-                let outcome = crate::events::apply(&self.model, &self.constants, &r, &mut events.events[i], t, &x)
-                    .map_err(|error| at(t)((i, error), &events))?;
+                let mut cx = Context {
+                    model: &self.model,
+                    constants: &self.constants,
+                    specifieds: &mut |t, x| system.specifieds_at(t, x),
+                    buffer: core::mem::take(&mut values),
+                };
+                let outcome = crate::events::apply(&mut cx, &mut events.events[i], t, &x);
+                values = cx.buffer;
+                let outcome = outcome.map_err(|error| at(t)((i, error), &events))?;
                 traj.events.push(EventRecord {
                     name: String::from(events.events[i].name()),
                     t,
@@ -714,7 +798,15 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                 let t = t_change;
                 done = add_stats(done, integrator.stats());
                 integrator.reset(t, &x);
-                events.start(t, &x, &waiting).map_err(|e| at(t)(e, &events))?;
+                let mut cx = Context {
+                    model: &self.model,
+                    constants: &self.constants,
+                    specifieds: &mut |t, x| system.specifieds_at(t, x),
+                    buffer: core::mem::take(&mut values),
+                };
+                let started = events.start(t, &x, &waiting, &mut cx);
+                values = cx.buffer;
+                started.map_err(|e| at(t)(e, &events))?;
                 // Samples at the event's time are recorded (before it).
                 sample = x;
             }

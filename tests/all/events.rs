@@ -157,3 +157,73 @@ fn bad_events_are_errors_naming_the_event_and_the_time() {
         .unwrap();
     assert!(err.to_string().contains("more than 50 events"), "{err}");
 }
+
+rudy::model! {
+    /// The ball with its floor declared: an impact at the point `P` along
+    /// `N.y`, restitution `e` (a constant), and a stop at a height.
+    pub struct FloorBall;
+    constants { m, g, e }
+    coordinates { y }
+    speeds { v }
+    kinematics { y.dt() == v }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(y * N.y);
+    P.set_vel(N, v * N.y);
+    let ball = Particle::new("ball", P, m);
+    gravity(-g * N.y);
+    events {
+        floor = P.pos_from(O).dot(N.y).impact(P, N.y, e);
+        high = (y - 10.0).rising().stop();
+        apex = v.falling().record();
+    }
+}
+
+#[test]
+fn a_model_declares_its_events_and_impacts() {
+    let (h0, g, e) = (1.5, 9.81, 0.7);
+    assert_eq!(FloorBall::EVENT_NAMES, ["floor", "high", "apex"]);
+    let c = FloorBallConstants { m: 0.3, g, e };
+    let run = Simulation::new(FloorBall, c, FloorBallState { y: h0, v: 0.0 })
+        .times(linspace(0.0, 5.0, 51))
+        .method(Method::Dop853)
+        .tolerances(1e-13, 1e-13)
+        .rest_speed_on("floor", 1e-11)
+        .run()
+        .unwrap();
+    let t1 = (2.0 * h0 / g).sqrt();
+    let v1 = (2.0 * g * h0).sqrt();
+    let floors: Vec<_> = run.events().iter().filter(|ev| ev.name == "floor").collect();
+    let apexes: Vec<_> = run.events().iter().filter(|ev| ev.name == "apex").collect();
+    let mut t_k = t1;
+    for (k, ev) in floors.iter().enumerate() {
+        assert!((ev.t - t_k).abs() < 1e-10, "impact {k}: {} vs {t_k}", ev.t);
+        let rebound = e.powi(k as i32 + 1) * v1;
+        if !ev.at_rest {
+            assert!((ev.after[1] - rebound).abs() < 1e-10);
+            // The next apex: half a flight later, at e^(2(k+1)) h0.
+            let apex = apexes.iter().find(|a| a.t > ev.t).unwrap();
+            assert!((apex.t - (ev.t + rebound / g)).abs() < 1e-10);
+            assert!((apex.before[0] - e.powi(2 * (k as i32 + 1)) * h0).abs() < 1e-10);
+        }
+        t_k += 2.0 * rebound / g;
+    }
+    let rest = run.stopped_by().unwrap();
+    assert!(rest.at_rest && (rest.t - t1 * (1.0 + e) / (1.0 - e)).abs() < 1e-10);
+    // The declared stop: thrown up past 10 m.
+    let run =
+        Simulation::new(FloorBall, c, FloorBallState { y: 0.5, v: 20.0 }).times(linspace(0.0, 5.0, 51)).run().unwrap();
+    let stop = run.stopped_by().unwrap();
+    // y = 0.5 + 20 t - g t^2 / 2 = 10 at its first root.
+    let want = (20.0 - (400.0 - 2.0 * g * 9.5f64).sqrt()) / g;
+    assert_eq!(stop.name, "high");
+    assert!((stop.t - want).abs() < 1e-9, "{} vs {want}", stop.t);
+    // An unknown event's reset is named.
+    let err = Simulation::new(FloorBall, c, FloorBallState { y: 0.5, v: 0.0 })
+        .times([0.0, 1.0])
+        .reset_on("flor", |_, x: &FloorBallState| *x)
+        .run()
+        .err()
+        .unwrap();
+    assert_eq!(err.to_string(), "no event `flor`: the model's events are floor, high, apex");
+}

@@ -12,12 +12,14 @@
 //!   `rhs_generic`;
 //! - `jacobian.rs`: `jacobian`, `linearize`;
 //! - `constraints.rs`: residuals and `complete_state`;
+//! - `events.rs`: the declared events' functions and impacts;
 //! - `outputs.rs`, `visuals.rs`, `lints.rs` (warnings for unused names);
 //! - `export/`: `#[export]`'s C, Octave, NumPy and LaTeX texts.
 
 mod constraints;
 mod data;
 mod eval;
+mod events;
 mod export;
 mod forces;
 mod jacobian;
@@ -112,6 +114,7 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
         jacobian::items(&cx),
         constraints::items(&cx),
         outputs::items(&cx),
+        events::items(&cx),
         forces::items(&cx),
         visuals::items(&cx),
     ] {

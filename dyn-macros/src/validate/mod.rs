@@ -7,6 +7,7 @@
 //! typed ([`Value`]) and every mistake is a `syn::Error` at the token at fault.
 
 mod builtins;
+mod events;
 mod expr;
 mod shapes;
 mod visuals;
@@ -240,6 +241,11 @@ pub fn validate(cx: &Ctxt, ast: &ModelAst) -> Result<Validated, Box<Meta>> {
             Item::Visuals { body, .. } => {
                 for s in body {
                     let _ = it.visual(s);
+                }
+            }
+            Item::Events { body, .. } => {
+                for s in body {
+                    let _ = it.event(s);
                 }
             }
             _ => {}
@@ -596,6 +602,9 @@ impl Interp {
                 *keyword,
                 "`outputs { .. }` is declared at the top of the model (sum in a loop with `let mut`, then output the sum)",
             )),
+            Item::Events { keyword, .. } if !top => {
+                Err(self.err_at(*keyword, "`events { .. }` is declared at the top of the model"))
+            }
             _ => Ok(()),
         }
     }
@@ -746,6 +755,11 @@ impl Interp {
             self.m.outputs.push((n, x));
         }
         Ok(())
+    }
+
+    /// `name = function.falling().impact(P, N.y, e);` in `events { .. }`.
+    fn event(&mut self, s: &Stmt) -> R<()> {
+        self.event_statement(s)
     }
 
     /// `lhs == rhs` (or a residual) in `constraints { .. }`.

@@ -622,5 +622,13 @@ fn zero_auxiliary_speeds(m: &mut Mechanics, eqs: &mut Equations, numeric: bool) 
     for (_, x) in m.outputs.iter_mut() {
         *x = subs.apply(&mut m.arena, *x).map_err(math)?;
     }
+    for event in m.events.iter_mut() {
+        event.function = subs.apply(&mut m.arena, event.function).map_err(math)?;
+        if let crate::mech::EventAction::Impact { velocities, .. } = &mut event.action {
+            for x in velocities.iter_mut() {
+                *x = subs.apply(&mut m.arena, *x).map_err(math)?;
+            }
+        }
+    }
     Ok(())
 }

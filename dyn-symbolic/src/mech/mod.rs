@@ -221,6 +221,49 @@ pub struct Body {
     pub origin: Origin,
 }
 
+/// Which crossings of zero an event fires at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Crossing {
+    /// From negative to positive.
+    Rising,
+    /// From positive to negative (a gap closing).
+    Falling,
+    /// Either way.
+    Either,
+}
+
+/// What an event does when it fires.
+#[derive(Clone, Debug)]
+pub enum EventAction {
+    /// Ends the run.
+    Stop,
+    /// Is recorded; the run goes on.
+    Record,
+    /// Newton's impact on contact velocities (each a point's velocity along
+    /// a direction, linear in the speeds), each with its coefficient of
+    /// restitution (an expression in the constants).
+    Impact {
+        /// The contact velocities, the normal first.
+        velocities: Vec<Id>,
+        /// One per velocity.
+        restitution: Vec<Id>,
+    },
+}
+
+/// An event of `events { .. }`: a function of the state, fired where it
+/// crosses zero.
+#[derive(Clone, Debug)]
+pub struct EventDecl {
+    /// Its name.
+    pub name: String,
+    /// The function (a gap, an angle less its limit, ...).
+    pub function: Id,
+    /// The crossings it fires at.
+    pub crossing: Crossing,
+    /// What it does.
+    pub action: EventAction,
+}
+
 /// A shape bound to a frame (its orientation) and a point (its position),
 /// as PyDy's `VisualizationFrame(frame, point, shape)`.
 #[derive(Clone, Debug)]
@@ -331,6 +374,8 @@ pub struct Mechanics {
     pub velocity_constraints: Vec<(Id, Origin)>,
     /// Named scalar outputs (energies, positions, ...).
     pub outputs: Vec<(String, Id)>,
+    /// The events of `events { .. }`.
+    pub events: Vec<EventDecl>,
     /// Shapes to draw (`visuals { .. }`), and the point they are placed
     /// from (the scene's origin).
     pub visuals: Vec<Visual>,
@@ -383,6 +428,7 @@ impl Mechanics {
             newtonian: None,
             kinematics: Vec::new(),
             outputs: Vec::new(),
+            events: Vec::new(),
             visuals: Vec::new(),
             visual_origin: None,
             dependent_coordinates: Vec::new(),
