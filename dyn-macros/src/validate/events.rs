@@ -119,6 +119,13 @@ impl Interp {
         let n = self.m.newtonian.ok_or(Reported)?;
         let v = self.m.vel(p, n);
         let v = self.mech(point, v)?;
+        let moves = self.m.components_in(&v, n);
+        if self.mech(point, moves)?.iter().all(|&c| self.m.arena.is_zero(c)) {
+            return Err(self.err(
+                point,
+                "the point does not move in the Newtonian frame (its velocity is zero): no impact can act on it",
+            ));
+        }
         let list = |e: &Expr| -> Vec<Expr> {
             match e {
                 Expr::Array(a) => a.elems.iter().cloned().collect(),
