@@ -227,3 +227,61 @@ fn a_model_declares_its_events_and_impacts() {
         .unwrap();
     assert_eq!(err.to_string(), "no event `flor`: the model's events are floor, high, apex");
 }
+
+rudy::model! {
+    /// A simple pendulum (q from the downward vertical) and a wall at
+    /// `q = qw` that its bob strikes, moving along `N.x`, with restitution `e`.
+    pub struct WallPendulum;
+    constants { m, l, g, e, qw }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(-l * A.y);
+    P.v2pt_theory(O, N, A);
+    let bob = Particle::new("bob", P, m);
+    gravity(-g * N.y);
+    events {
+        wall = (q - qw).impact(P, N.x, e);
+    }
+}
+
+/// The impacts' times and speeds against SciPy's `solve_ivp` (DOP853,
+/// rtol 1e-12) with a terminal event restarted after each impact
+/// (`tests/reference/make_events.py`).
+#[test]
+fn a_pendulum_striking_a_wall_has_scipys_event_times() {
+    let r = crate::reference::reference("events.json");
+    let w = &r["pendulum_wall"];
+    let number = |v: &serde_json::Value| v.as_str().map_or_else(|| v.as_f64().unwrap(), |s| s.parse().unwrap());
+    let c = WallPendulumConstants {
+        m: 1.3,
+        l: number(&w["constants"]["l"]),
+        g: number(&w["constants"]["g"]),
+        e: number(&w["constants"]["e"]),
+        qw: number(&w["q_wall"]),
+    };
+    let t_end = number(&w["t_end"]);
+    let run = Simulation::new(WallPendulum, c, WallPendulumState { q: number(&w["q0"]), u: 0.0 })
+        .times(linspace(0.0, t_end, 61))
+        .method(Method::Dop853)
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    let impacts = w["impacts"].as_array().unwrap();
+    assert_eq!(run.events().len(), impacts.len());
+    for (ev, want) in run.events().iter().zip(impacts) {
+        let (t, before, after) = (number(&want["t"]), number(&want["u_before"]), number(&want["u_after"]));
+        assert!((ev.t - t).abs() < 1e-9, "t = {} vs SciPy's {t}", ev.t);
+        assert!((ev.before[1] - before).abs() < 1e-9, "u- = {} vs {before}", ev.before[1]);
+        // The rebound, -e u-, from the model's mass matrix and the bob's
+        // partial velocity along the wall's normal.
+        assert!((ev.after[1] + c.e * ev.before[1]).abs() < 1e-12);
+        assert!((ev.after[1] - after).abs() < 1e-9);
+    }
+    let last = run.last();
+    let final_state: Vec<f64> = w["final"].as_array().unwrap().iter().map(number).collect();
+    assert!((last.q - final_state[0]).abs() < 1e-8 && (last.u - final_state[1]).abs() < 1e-8, "{last:?}");
+}

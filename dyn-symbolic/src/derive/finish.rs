@@ -116,6 +116,7 @@ pub(super) fn finish(
     let outputs: Vec<Id> = m.outputs.iter().map(|(_, x)| *x).collect();
     let (outputs, outputs_read_rates) = with_rates(m, &eqs.qdot, outputs, &mut rate_reads)
         .map_err(division("while differentiating the outputs' velocities"))?;
+    events_in_state(m, &eqs.qdot).map_err(division("while writing the events in the state"))?;
     let (matrix, rest) = split(m, &eqs.auxiliary)
         .map_err(division("while differentiating the auxiliary equations in the unknown forces"))?;
     let nr = rest.len();
@@ -192,6 +193,27 @@ fn poses(m: &mut Mechanics) -> Result<Vec<[Id; 12]>, Errors> {
         }
     }
     Ok(rows)
+}
+
+/// The events' functions and contact velocities with each coordinate rate
+/// `q'` (a velocity written with an orientation's rate) replaced by its
+/// kinematics in the state: an event is evaluated at a state.
+fn events_in_state(m: &mut Mechanics, qdot: &[Id]) -> Result<(), MathError> {
+    if qdot.len() != m.coordinates.len() || m.events.is_empty() {
+        return Ok(());
+    }
+    let mut subs = Substitution::new(m.coordinate_rates.iter().copied().zip(qdot.iter().copied()));
+    let mut events = std::mem::take(&mut m.events);
+    for event in events.iter_mut() {
+        event.function = subs.apply(&mut m.arena, event.function)?;
+        if let crate::mech::EventAction::Impact { velocities, .. } = &mut event.action {
+            for x in velocities.iter_mut() {
+                *x = subs.apply(&mut m.arena, *x)?;
+            }
+        }
+    }
+    m.events = events;
+    Ok(())
 }
 
 /// `exprs` with every coordinate and speed rate (`q'`, `u'`:
