@@ -107,7 +107,12 @@ enum Velocities<'a, M: Dynamics> {
 enum Action<'a, M: Dynamics> {
     Stop,
     Record,
-    Change { impact: Option<Impact<'a, M>>, reset: Option<ResetFn<'a, M>> },
+    /// An impact and a reset, the reset first where `reset_first`.
+    Change {
+        impact: Option<Impact<'a, M>>,
+        reset: Option<ResetFn<'a, M>>,
+        reset_first: bool,
+    },
 }
 
 /// An event of a [`Simulation`](crate::Simulation): a named function of the
@@ -142,7 +147,7 @@ impl<'a, M: Dynamics> Event<'a, M> {
                 let mut restitution = vec![0.0; rows];
                 model.restitutions(index, constants, &mut restitution);
                 let impact = Impact { velocities: Velocities::Model(index), restitution, rest_speed: 1e-9 };
-                Action::Change { impact: Some(impact), reset: None }
+                Action::Change { impact: Some(impact), reset: None, reset_first: false }
             }
         };
         Event { name: String::from(info.name), function: Function::Model(index), direction: info.direction, action }
@@ -179,8 +184,11 @@ impl<'a, M: Dynamics> Event<'a, M> {
         self
     }
 
-    /// Replaces the state at the event by `reset(t, x)` (after the impact,
-    /// if there is one: a walker's leg swap) and goes on.
+    /// Replaces the state at the event by `reset(t, x)` and goes on. After
+    /// an impact given before it (`.impact(..).reset(..)`: a walker's leg
+    /// swap); before one given after it (`.reset(..).impact(..)`: a
+    /// relabelling to the new contact, whose constraint the impact then
+    /// enforces).
     pub fn reset(mut self, reset: impl FnMut(f64, &M::State) -> M::State + 'a) -> Self {
         self.set_reset(Box::new(reset));
         self
@@ -188,16 +196,19 @@ impl<'a, M: Dynamics> Event<'a, M> {
 
     pub(crate) fn set_reset(&mut self, reset: ResetFn<'a, M>) {
         self.action = match core::mem::replace(&mut self.action, Action::Record) {
-            Action::Change { impact, .. } => Action::Change { impact, reset: Some(reset) },
-            _ => Action::Change { impact: None, reset: Some(reset) },
+            Action::Change { impact, reset_first, .. } => {
+                let reset_first = reset_first || impact.is_none();
+                Action::Change { impact, reset: Some(reset), reset_first }
+            }
+            _ => Action::Change { impact: None, reset: Some(reset), reset_first: true },
         };
     }
 
     /// An impact at the event, then on.
     pub fn impact(mut self, impact: Impact<'a, M>) -> Self {
         self.action = match self.action {
-            Action::Change { reset, .. } => Action::Change { impact: Some(impact), reset },
-            _ => Action::Change { impact: Some(impact), reset: None },
+            Action::Change { reset, reset_first, .. } => Action::Change { impact: Some(impact), reset, reset_first },
+            _ => Action::Change { impact: Some(impact), reset: None, reset_first: false },
         };
         self
     }
@@ -520,13 +531,16 @@ pub(crate) fn apply<M: Dynamics>(
     match &mut event.action {
         Action::Stop => out.stop = true,
         Action::Record => {}
-        Action::Change { impact, reset } => {
+        Action::Change { impact, reset, reset_first } => {
+            if let (Some(reset), true) = (reset.as_mut(), *reset_first) {
+                out.after = reset(t, &M::State::from(out.after)).into();
+            }
             if let Some(impact) = impact {
-                let (after, impulses, at_rest) = impact_state(model, constants, r, impact, t, x)?;
+                let (after, impulses, at_rest) = impact_state(model, constants, r, impact, t, &out.after)?;
                 (out.after, out.impulses, out.at_rest) = (after, impulses, at_rest);
                 out.stop = at_rest;
             }
-            if let Some(reset) = reset {
+            if let (Some(reset), false) = (reset.as_mut(), *reset_first) {
                 if !out.at_rest {
                     out.after = reset(t, &M::State::from(out.after)).into();
                 }
@@ -623,7 +637,8 @@ fn impact_state<M: Dynamics>(
         (0..k).chain((k..k + nc).filter(|&i| j[i * n..(i + 1) * n].iter().any(|v| *v != 0.0))).collect();
     let mut approach = vec![0.0; k + nc];
     rows(x, &mut impact.velocities, &mut approach);
-    let at_rest = approach[0].abs() <= impact.rest_speed;
+    // (An impact of the model's constraints alone has no contact to rest.)
+    let at_rest = k > 0 && approach[0].abs() <= impact.rest_speed;
     let (m_rows, mut target, mut jk) = (kept.len(), Vec::with_capacity(kept.len()), Vec::with_capacity(kept.len() * n));
     for &i in &kept {
         let e = if i < k && !at_rest { impact.restitution[i] } else { 0.0 };

@@ -285,3 +285,29 @@ fn a_pendulum_striking_a_wall_has_scipys_event_times() {
     let final_state: Vec<f64> = w["final"].as_array().unwrap().iter().map(number).collect();
     assert!((last.q - final_state[0]).abs() < 1e-8 && (last.u - final_state[1]).abs() < 1e-8, "{last:?}");
 }
+
+/// McGeer's rimless wheel (`examples/rimless_wheel.rs`): the impact the
+/// library derives from the model's mass matrix and its stance constraint
+/// is the closed form `w+ = cos(2 alpha) w-` at every strike, and the
+/// steps settle on `w* = cot(2 alpha) sqrt(4 (g/l) sin(alpha) sin(gamma))`
+/// (Tedrake, Underactuated Robotics, "Simple models of walking").
+#[test]
+fn the_rimless_wheel_has_mcgeers_impact_map_and_rolling_speed() {
+    use crate::models::rimless::{rate, walk, RimlessWheelConstants};
+    for (alpha, gamma, l) in [(std::f64::consts::PI / 10.0, 0.08, 1.0), (std::f64::consts::PI / 8.0, 0.12, 0.7)] {
+        let c = RimlessWheelConstants { m: 2.0, l, g: 9.81, gamma };
+        let run = walk(c, alpha, 1.6 / l.sqrt(), 40.0).unwrap();
+        let strikes: Vec<_> = run.events().iter().filter(|e| e.name == "strike").collect();
+        assert!(strikes.len() > 40, "{} strikes", strikes.len());
+        for e in &strikes {
+            let (before, after) = (rate(&c, &e.before.into()), rate(&c, &e.after.into()));
+            // (The located state is on its constraints to about 1e-12.)
+            assert!((after / before - (2.0 * alpha).cos()).abs() < 1e-11, "{} vs cos 2 alpha", after / before);
+            // On the new stance constraint, at rest along the new spoke.
+            assert!((e.after[0] * e.after[2] + e.after[1] * e.after[3]).abs() < 1e-12);
+        }
+        let steady = (4.0 * c.g / l * alpha.sin() * gamma.sin()).sqrt() / (2.0 * alpha).tan();
+        let last = rate(&c, &strikes.last().unwrap().after.into());
+        assert!((last - steady).abs() < 1e-9, "w+ = {last} vs w* = {steady}");
+    }
+}

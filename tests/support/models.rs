@@ -24,6 +24,9 @@ pub mod multidof;
 #[path = "../../examples/n_body_pendulum.rs"]
 pub mod nbody_seed;
 #[allow(dead_code)]
+#[path = "../../examples/rimless_wheel.rs"]
+pub mod rimless;
+#[allow(dead_code)]
 #[path = "../../examples/rocket_car.rs"]
 pub mod rocket;
 #[allow(dead_code)]
