@@ -122,6 +122,8 @@ pub struct Event<'a, M: Dynamics> {
     function: Function<'a, M>,
     direction: Direction,
     action: Action<'a, M>,
+    /// The run ends after the action (SciPy's `terminal`).
+    terminal: bool,
 }
 
 impl<'a, M: Dynamics> Event<'a, M> {
@@ -133,6 +135,7 @@ impl<'a, M: Dynamics> Event<'a, M> {
             function: Function::Closure(Box::new(function)),
             direction: Direction::Either,
             action: Action::Stop,
+            terminal: false,
         }
     }
 
@@ -150,7 +153,13 @@ impl<'a, M: Dynamics> Event<'a, M> {
                 Action::Change { impact: Some(impact), reset: None, reset_first: false }
             }
         };
-        Event { name: String::from(info.name), function: Function::Model(index), direction: info.direction, action }
+        Event {
+            name: String::from(info.name),
+            function: Function::Model(index),
+            direction: info.direction,
+            action,
+            terminal: false,
+        }
     }
 
     /// Sets the rest speed of the event's impact (none without one).
@@ -175,6 +184,14 @@ impl<'a, M: Dynamics> Event<'a, M> {
     /// Ends the run at the event (the default).
     pub fn stop(mut self) -> Self {
         self.action = Action::Stop;
+        self
+    }
+
+    /// Ends the run after the event's reset or impact (SciPy's
+    /// `terminal`): the trajectory's last event holds the state after it,
+    /// a step-to-step (Poincare) map's value.
+    pub fn terminal(mut self) -> Self {
+        self.terminal = true;
         self
     }
 
@@ -213,6 +230,25 @@ impl<'a, M: Dynamics> Event<'a, M> {
         self
     }
 
+    /// The event's action at `(t, x)`, as a run applies it where the event
+    /// fires (its reset and impact; a stop or a record changes nothing):
+    /// the state after it. The impact of a step-to-step map at a state of
+    /// one's choosing.
+    pub fn fire(
+        &mut self,
+        model: &M,
+        constants: &M::Constants,
+        specifieds: M::Specifieds,
+        t: f64,
+        x: &M::State,
+    ) -> Result<M::State, EventError> {
+        let mut specifieds_at = move |_: f64, _: &M::StateVector| specifieds;
+        let mut cx =
+            Context { model, constants, specifieds: &mut specifieds_at, buffer: vec![0.0; model.events().len()] };
+        let x: M::StateVector = (*x).into();
+        Ok(apply(&mut cx, self, t, &x)?.after.into())
+    }
+
     /// The event's name.
     pub fn name(&self) -> &str {
         &self.name
@@ -231,7 +267,7 @@ impl<'a, M: Dynamics> Event<'a, M> {
     }
 
     pub(crate) fn changes_state(&self) -> bool {
-        !matches!(self.action, Action::Record)
+        self.terminal || !matches!(self.action, Action::Record)
     }
 }
 
@@ -527,7 +563,7 @@ pub(crate) fn apply<M: Dynamics>(
 ) -> Result<Outcome<M::StateVector>, EventError> {
     let (model, constants) = (cx.model, cx.constants);
     let r = &(cx.specifieds)(t, x);
-    let mut out = Outcome { after: *x, impulses: Vec::new(), at_rest: false, stop: false };
+    let mut out = Outcome { after: *x, impulses: Vec::new(), at_rest: false, stop: event.terminal };
     match &mut event.action {
         Action::Stop => out.stop = true,
         Action::Record => {}
@@ -538,7 +574,7 @@ pub(crate) fn apply<M: Dynamics>(
             if let Some(impact) = impact {
                 let (after, impulses, at_rest) = impact_state(model, constants, r, impact, t, &out.after)?;
                 (out.after, out.impulses, out.at_rest) = (after, impulses, at_rest);
-                out.stop = at_rest;
+                out.stop |= at_rest;
             }
             if let (Some(reset), false) = (reset.as_mut(), *reset_first) {
                 if !out.at_rest {

@@ -311,3 +311,63 @@ fn the_rimless_wheel_has_mcgeers_impact_map_and_rolling_speed() {
         assert!((last - steady).abs() < 1e-9, "w+ = {last} vs w* = {steady}");
     }
 }
+
+/// The compass-gait walker (`examples/compass_gait.rs`) against an
+/// independent SciPy implementation (`tests/reference/make_events.py`: the
+/// stance phase by SymPy's LagrangesMethod on the two angles, the heel
+/// strike by conservation of angular momentum). The library's heel strike,
+/// a relabelling and the impact of the new stance constraint through the
+/// four-speed mass matrix, is the angular-momentum map; its period-one gait
+/// by Newton on the step-to-step map is SciPy's `fsolve`'s.
+#[test]
+fn the_compass_gait_has_the_angular_momentum_heel_strike_and_scipys_gait() {
+    use crate::models::compass_gait::{
+        after_strike, period_one, step, swap, CompassGait, CompassGaitConstants, CompassGaitSpecifieds,
+        CompassGaitState,
+    };
+    use crate::reference::{num, nums};
+    let r = crate::reference::reference("events.json");
+    let w = &r["compass_gait"];
+    let k = &w["constants"];
+    let f = |v: &serde_json::Value| v.as_f64().unwrap();
+    let c = CompassGaitConstants {
+        mH: f(&k["mH"]),
+        m: f(&k["m"]),
+        a: f(&k["a"]),
+        b: f(&k["b"]),
+        g: f(&k["g"]),
+        gamma: num(&k["gamma"]),
+    };
+    // The heel strike at a state of the reference's choosing.
+    let before = nums(&w["heel_strike"]["before"]);
+    let after = nums(&w["heel_strike"]["after"]);
+    let x = CompassGaitState {
+        phi1: before[0],
+        phi2: before[1],
+        xf: 0.0,
+        yf: 0.0,
+        w1: before[2],
+        w2: before[3],
+        vxf: 0.0,
+        vyf: 0.0,
+    };
+    let mut strike = Event::new("heel strike", |_, x: &CompassGaitState| x.phi1 + x.phi2)
+        .reset(move |_, x: &CompassGaitState| swap(&c, x))
+        .impact(Impact::new(|_, _: &CompassGaitState, _| {}, &[]));
+    let y = strike.fire(&CompassGait, &c, CompassGaitSpecifieds {}, 0.0, &x).unwrap();
+    let got = [y.phi1, y.phi2, y.w1, y.w2];
+    for (g, want) in got.iter().zip(&after) {
+        assert!((g - want).abs() < 1e-12, "{got:?} vs {after:?}");
+    }
+    // The new stance foot stands still; the old one (now swinging) lifts.
+    assert!(y.vxf.abs() < 1e-14 && y.vyf.abs() < 1e-14 && y.xf == 0.0 && y.yf == 0.0);
+    // The period-one gait.
+    let p = &w["period_one"];
+    let gait = period_one(c, [0.25, 1.0, 0.5]).unwrap();
+    let want = [num(&p["alpha"]), num(&p["w1"]), num(&p["w2"])];
+    for (g, want) in gait.iter().zip(&want) {
+        assert!((g - want).abs() < 1e-8, "{gait:?} vs SciPy's {want:?}");
+    }
+    let (_, record) = step(c, after_strike(gait[0], gait[1], gait[2])).unwrap();
+    assert!((record.t - num(&p["step_time"])).abs() < 1e-9, "step time {} vs {}", record.t, num(&p["step_time"]));
+}

@@ -12,6 +12,9 @@ pub mod bicycle;
 #[path = "../../examples/chaos_pendulum.rs"]
 pub mod chaos;
 #[allow(dead_code)]
+#[path = "../../examples/compass_gait.rs"]
+pub mod compass_gait;
+#[allow(dead_code)]
 #[path = "../../examples/three_link_conical_pendulum.rs"]
 pub mod conical;
 #[allow(dead_code)]
