@@ -199,3 +199,41 @@ fn the_front_wheel_carries_its_static_share_of_the_weight() {
         assert!((out[at] - expected).abs() < 1e-9 * expected, "{out:?}");
     }
 }
+
+/// Below its weave speed (4.3 m/s for the benchmark bicycle) the bicycle
+/// falls over: a stop event at 45 degrees of roll ends the run there, at
+/// the time bisection finds on a dense run (samples every 10 ms up to the
+/// first past 45 degrees, then plain runs to the bracket's midpoints).
+#[test]
+fn a_stop_event_ends_a_falling_bicycle_at_45_degrees_of_roll() {
+    let p = benchmark_params();
+    let mut x0 = CarvalloWhippleState::from(upright_state(&p, 3.0).unwrap());
+    x0.u4 = 0.02;
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let simulation =
+        || rudy::Simulation::new(CarvalloWhipple, p, x0).method(rudy::Method::Dop853).tolerances(1e-11, 1e-11);
+    let fallen = rudy::Event::new("fallen", move |_, x: &CarvalloWhippleState| x.q4.abs() - quarter).rising();
+    let run = simulation().times(rudy::linspace(0.0, 4.0, 41)).event(fallen).run().unwrap();
+    let stop = run.stopped_by().expect("the bicycle falls");
+    assert_eq!(stop.name, "fallen");
+    assert!((CarvalloWhippleState::from(stop.before).q4.abs() - quarter).abs() < 1e-9);
+    assert!(run.times().iter().all(|&t| t <= stop.t));
+    // The dense run's bracket, then bisection on plain runs' end times.
+    let dense = simulation()
+        .times(rudy::linspace(0.0, 4.0, 401))
+        .observe(|_, x| if x.q4.abs() > quarter { rudy::Control::Stop } else { rudy::Control::Continue })
+        .run()
+        .unwrap();
+    let hi = dense.stopped_at().expect("the dense run passes 45 degrees");
+    let (mut lo, mut hi) = (hi - 0.01, hi);
+    let roll_at = |t: f64| simulation().times([0.0, t]).run().unwrap().last().q4.abs() - quarter;
+    while hi - lo > 1e-10 {
+        let mid = 0.5 * (lo + hi);
+        if roll_at(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    assert!((stop.t - hi).abs() < 1e-8, "event at {} s, bisection {hi} s", stop.t);
+}
