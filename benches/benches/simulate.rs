@@ -130,3 +130,51 @@ fn nbody_seed3_radau() -> usize {
         .unwrap()
         .rhs_evaluations() as usize
 }
+
+rudy::model! {
+    /// A simple pendulum (q from the downward vertical), for the cost of
+    /// events: the same run with no event, with one armed that never
+    /// fires, and with one fired at every swing through the bottom.
+    pub struct EventPendulum;
+    constants { m, l, g }
+    coordinates { q }
+    speeds { u }
+    kinematics { q.dt() == u }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(q, N.z);
+    let O = Point::fixed_in(N);
+    let P = O.locatenew(-l * A.y);
+    P.v2pt_theory(O, N, A);
+    let bob = Particle::new("bob", P, m);
+    gravity(-g * N.y);
+}
+
+fn event_pendulum<'a>() -> Simulation<'a, EventPendulum> {
+    let p = EventPendulumConstants { m: 1.0, l: 0.8, g: 9.81 };
+    Simulation::new(EventPendulum, p, EventPendulumState { q: 0.9, u: 0.0 })
+        .times(linspace(0.0, 20.0, 1000))
+        .tolerances(TOL, TOL)
+}
+
+/// 20 s of a swinging pendulum, no events.
+#[divan::bench]
+fn pendulum_no_events() -> usize {
+    event_pendulum().run().unwrap().len()
+}
+
+/// The same run with a wall armed that it never reaches: the cost of
+/// evaluating an event at every step.
+#[divan::bench]
+fn pendulum_event_armed() -> usize {
+    let wall = Event::new("wall", |_, x: &EventPendulumState| x.q + 3.0).falling();
+    event_pendulum().event(wall).run().unwrap().len()
+}
+
+/// The same run recording every swing through the bottom (22 crossings):
+/// the cost of locating them.
+#[divan::bench]
+fn pendulum_event_located() -> usize {
+    let bottom = Event::new("bottom", |_, x: &EventPendulumState| x.q).record();
+    let run = event_pendulum().event(bottom).run().unwrap();
+    run.events().len()
+}

@@ -17,7 +17,7 @@
 //! - `mass_matrix_full`, `forcing_full`, `mass_matrix`, `forcing`,
 //!   `jacobian`, `linearize`, `outputs`, `complete_state`, `constraint_forces`,
 //!   `reactions`, and the names `coordinates`, `speeds`, `states`, `constants`,
-//!   `specifieds`, `output_names`, `reaction_names`;
+//!   `specifieds`, `output_names`, `reaction_names`, `event_names`;
 //! - `simulate(x0, times, p, r=None, method="dopri5", rtol=1e-8, atol=1e-8)`:
 //!   rudy's integrators in Rust, returning `(states, outputs)` arrays;
 //! - `simulate_batch(x0s, times, ps, r=None, ...)`: many runs on all cores
@@ -338,6 +338,32 @@ pub fn rhs_args<'py>(
     }
 }
 
+/// A run's events as Python dicts: `name`, `t`, the states `before` and
+/// `after`, an impact's `impulses`, `at_rest` (the impacts accumulated)
+/// and `stopped` (the event ended the run).
+#[doc(hidden)]
+pub fn event_log<'py, M: rudy::Dynamics>(
+    py: Python<'py>,
+    traj: &rudy::Trajectory<M>,
+    states: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let log = pyo3::types::PyList::empty(py);
+    let last = traj.events().len().checked_sub(1);
+    for (k, e) in traj.events().iter().enumerate() {
+        let d = PyDict::new(py);
+        d.set_item("name", &e.name)?;
+        d.set_item("t", e.t)?;
+        let state = |x: &M::StateVector| numpy::PyArray1::from_vec(py, (0..states).map(|i| x[i]).collect());
+        d.set_item("before", state(&e.before))?;
+        d.set_item("after", state(&e.after))?;
+        d.set_item("impulses", e.impulses.clone())?;
+        d.set_item("at_rest", e.at_rest)?;
+        d.set_item("stopped", traj.stopped_by().is_some() && Some(k) == last)?;
+        log.append(d)?;
+    }
+    Ok(log.into_any())
+}
+
 /// The module's classes, one per model: see the crate's documentation.
 #[macro_export]
 macro_rules! python_module {
@@ -547,6 +573,12 @@ macro_rules! __binding {
             }
 
             #[classattr]
+            fn event_names() -> Vec<&'static str> {
+                use $crate::rudy::Model;
+                <super::$model as Model>::EVENTS.iter().map(|e| e.name).collect()
+            }
+
+            #[classattr]
             fn reaction_names() -> Vec<&'static str> {
                 <super::$model as $crate::rudy::Model>::REACTION_NAMES.to_vec()
             }
@@ -597,9 +629,13 @@ macro_rules! __binding {
             /// not, and drifts). `complete`: `x0`'s dependent states solved
             /// from its independent ones first (`complete_state`); without
             /// it, an `x0` off the constraints is an error naming the
-            /// constraint.
+            /// constraint. The model's declared events (`event_names`) act
+            /// in every run; `events`: a third result, the run's event log
+            /// (a list of dicts: `name`, `t`, `before`, `after`, `impulses`,
+            /// `at_rest`, `stopped`). A stop ends the run early: the arrays
+            /// then have the rows reached.
             #[staticmethod]
-            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false))]
+            #[pyo3(signature = (x0, times, p, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false, events = false))]
             #[allow(clippy::too_many_arguments)]
             fn simulate<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -614,7 +650,8 @@ macro_rules! __binding {
                 max_steps: u64,
                 project: bool,
                 complete: bool,
-            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                events: bool,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
                 use $crate::rudy::Model;
                 type M = super::$model;
                 let times = $crate::times(times)?;
@@ -663,8 +700,17 @@ macro_rules! __binding {
                     }
                 };
                 let traj = traj.map_err(|e| $crate::simulation_error(py, e, None))?;
-                Self::arrays(py, &[traj])
-                    .and_then(|(s, o)| Ok((s.call_method1("reshape", ((times.len(), <M as Model>::N_STATES),))?, o.call_method1("reshape", ((times.len(), <M as Model>::OUTPUT_NAMES.len()),))?)))
+                // A stop event ends the run early: the rows it reached.
+                let rows = traj.len();
+                let log = if events { Some($crate::event_log(py, &traj, <M as Model>::N_STATES)?) } else { None };
+                let (s, o) = Self::arrays(py, &[traj])?;
+                let s = s.call_method1("reshape", ((rows, <M as Model>::N_STATES),))?;
+                let o = o.call_method1("reshape", ((rows, <M as Model>::OUTPUT_NAMES.len()),))?;
+                let parts = match log {
+                    Some(log) => vec![s, o, log],
+                    None => vec![s, o],
+                };
+                Ok($crate::pyo3::types::PyTuple::new(py, parts)?.into_any())
             }
 
             /// `simulate` for each row of `x0s` (and of `ps`, a row or a dict per run, or one `p` for
@@ -830,6 +876,9 @@ mod chaos;
 #[path = "../../examples/carvallo_whipple.rs"]
 mod bicycle;
 #[allow(dead_code, clippy::all)]
+#[path = "../../examples/bouncing_ball.rs"]
+mod ball;
+#[allow(dead_code, clippy::all)]
 #[path = "../../examples/rolling_disc.rs"]
 mod disc;
 
@@ -839,8 +888,9 @@ rudy::n_link_pendulum_on_cart!(
     10
 );
 
+use ball::BouncingBall;
 use bicycle::CarvalloWhipple;
 use chaos::ChaosPendulum;
 use disc::{RollingDisc, RollingDiscLagrange};
 
-python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange]);
+python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange, BouncingBall]);

@@ -189,3 +189,32 @@ fn run_time_model_steps_do_not_allocate() {
     assert_eq!(n, 0, "allocations in a run-time model's steps");
     assert!(dp.stats().accepted_steps > 10 && radau.stats().jacobian_evaluations > 0);
 }
+
+/// A run's steps allocate nothing with events armed: a run's allocations
+/// (its trajectory, the events' buffers) do not grow with the steps it
+/// takes, here a pendulum whose wall it never reaches, over 1 s and 200 s
+/// with the same eleven samples; each event fired allocates its record.
+#[test]
+fn steps_with_events_do_not_allocate() {
+    use crate::events::{WallPendulum, WallPendulumConstants, WallPendulumState};
+    use rudy::{linspace, Event, Method, Simulation};
+    let c = WallPendulumConstants { m: 1.0, l: 1.0, g: 9.81, e: 0.5, qw: -3.0 };
+    let x0 = WallPendulumState { q: 1.0, u: 0.0 };
+    let run = |t_end: f64, method: Method| {
+        allocations_during(|| {
+            let crossing = Event::new("crossing", |_, x: &WallPendulumState| x.q - 2.0).record();
+            let traj = Simulation::new(WallPendulum, c, x0)
+                .times(linspace(0.0, t_end, 11))
+                .method(method)
+                .event(crossing)
+                .run()
+                .unwrap();
+            assert!(traj.events().is_empty(), "{:?}", traj.events().iter().map(|e| (&e.name, e.t)).collect::<Vec<_>>());
+            std::hint::black_box(traj);
+        })
+    };
+    for method in [Method::DormandPrince, Method::Dop853, Method::Radau, Method::Rk4 { h: 1e-2 }] {
+        let (short, long) = (run(1.0, method), run(200.0, method));
+        assert_eq!(short, long, "{method:?}: {short} allocations over 1 s, {long} over 200 s");
+    }
+}
