@@ -16,8 +16,10 @@
 //! that changes the state (a stop, a reset, an impact) ends the step there,
 //! and the integrator starts again from the new state. An event whose
 //! value is exactly zero at the start of a run, or right after it fired,
-//! waits until its function leaves zero: a ball released on the floor does
-//! not strike it at `t = 0`.
+//! waits until its function leaves zero (a walker's strike, zero when its
+//! legs are together at the step's start); a contact (an impact with
+//! contact rows) at zero that closes is at rest there (a ball released on
+//! the floor), and one that opens leaves (a ball thrown up from it).
 //!
 //! An impact is Newton's: over it the configuration stands still and
 //! `M (u+ - u-) = J^T Lambda`, `J u+ = -e J u-` row by row
@@ -26,9 +28,11 @@
 //! speeds, found exactly by evaluating the velocities, which are linear in
 //! the speeds, at the unit speeds). A model's velocity constraints join as
 //! rows kept at zero. When the approach speed of a contact falls below its
-//! rest speed, the impacts have accumulated (a ball coming to rest): the
-//! contact is made plastic and the run ends with the event marked
-//! [`EventRecord::at_rest`]; rudy does not integrate sustained contact.
+//! rest speed, the impacts have accumulated (a ball coming to rest), and
+//! when its rebound does without a reset to follow (a plastic impact that
+//! nothing else holds closed): the contact is made plastic and the run ends
+//! with the event marked [`EventRecord::at_rest`]; rudy does not integrate
+//! sustained contact.
 //!
 //! [`Simulation::event_tolerance`]: crate::Simulation::event_tolerance
 
@@ -266,6 +270,11 @@ impl<'a, M: Dynamics> Event<'a, M> {
         }
     }
 
+    /// An impact with contact rows (not of the model's constraints alone).
+    fn is_contact(&self) -> bool {
+        matches!(&self.action, Action::Change { impact: Some(impact), .. } if !impact.restitution.is_empty())
+    }
+
     pub(crate) fn changes_state(&self) -> bool {
         self.terminal || !matches!(self.action, Action::Record)
     }
@@ -454,7 +463,16 @@ impl<'a, M: Dynamics> EventSet<'a, M> {
                 return Err((i, EventError::NotFinite { value: g }));
             }
             self.after[i] = g;
-            if e.direction.crosses(self.before[i], g) {
+            // A contact closed at the step's start (its gap zero, waiting)
+            // and closing: at rest from the start of the step.
+            let closing = match e.direction {
+                Direction::Falling => g < 0.0,
+                Direction::Rising => g > 0.0,
+                Direction::Either => false,
+            };
+            if self.before[i] == 0.0 && closing && e.is_contact() {
+                self.found.push((ta, i));
+            } else if e.direction.crosses(self.before[i], g) {
                 let t = illinois(e, (ta, self.before[i]), (tb, g), self.tolerance, interpolant, cx);
                 self.found.push((t, i));
             }
@@ -572,7 +590,8 @@ pub(crate) fn apply<M: Dynamics>(
                 out.after = reset(t, &M::State::from(out.after)).into();
             }
             if let Some(impact) = impact {
-                let (after, impulses, at_rest) = impact_state(model, constants, r, impact, t, &out.after)?;
+                let closes = reset.is_none();
+                let (after, impulses, at_rest) = impact_state(model, constants, r, impact, closes, t, &out.after)?;
                 (out.after, out.impulses, out.at_rest) = (after, impulses, at_rest);
                 out.stop |= at_rest;
             }
@@ -610,12 +629,15 @@ fn check_constraints<M: Dynamics>(
 }
 
 /// The state after `impact` at `(t, x)`, its impulses and whether the
-/// contact came to rest.
+/// contact came to rest: it approached below the rest speed, or, where no
+/// reset follows (`closes`: nothing but the contact itself would keep it
+/// closed), it rebounds below it (a plastic contact).
 fn impact_state<M: Dynamics>(
     model: &M,
     constants: &M::Constants,
     r: &M::Specifieds,
     impact: &mut Impact<'_, M>,
+    closes: bool,
     t: f64,
     x: &M::StateVector,
 ) -> Result<(M::StateVector, Vec<f64>, bool), EventError> {
@@ -674,7 +696,9 @@ fn impact_state<M: Dynamics>(
     let mut approach = vec![0.0; k + nc];
     rows(x, &mut impact.velocities, &mut approach);
     // (An impact of the model's constraints alone has no contact to rest.)
-    let at_rest = k > 0 && approach[0].abs() <= impact.rest_speed;
+    let at_rest = k > 0
+        && (approach[0].abs() <= impact.rest_speed
+            || (closes && impact.restitution[0] * approach[0].abs() <= impact.rest_speed));
     let (m_rows, mut target, mut jk) = (kept.len(), Vec::with_capacity(kept.len()), Vec::with_capacity(kept.len() * n));
     for &i in &kept {
         let e = if i < k && !at_rest { impact.restitution[i] } else { 0.0 };

@@ -371,3 +371,34 @@ fn the_compass_gait_has_the_angular_momentum_heel_strike_and_scipys_gait() {
     let (_, record) = step(c, after_strike(gait[0], gait[1], gait[2])).unwrap();
     assert!((record.t - num(&p["step_time"])).abs() < 1e-9, "step time {} vs {}", record.t, num(&p["step_time"]));
 }
+
+/// The start and the end of contact, as documented: a ball released on the
+/// floor is at rest there at once; one thrown up from it leaves it and
+/// strikes it a flight later; a plastic impact leaves it at rest.
+#[test]
+fn contact_at_the_start_and_a_plastic_impact_end_at_rest() {
+    let g = 9.81;
+    let c = BallConstants { m: 1.0, g };
+    let floor = |e: f64| {
+        Event::new("floor", |_, x: &BallState| x.y).falling().impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[e]))
+    };
+    let run = |x0: BallState, e: f64| {
+        Simulation::new(Ball, c, x0)
+            .times(linspace(0.0, 2.0, 21))
+            .method(Method::Dop853)
+            .tolerances(1e-12, 1e-12)
+            .event(floor(e))
+            .run()
+            .unwrap()
+    };
+    let released = run(BallState { y: 0.0, v: 0.0 }, 0.5);
+    let rest = released.stopped_by().unwrap();
+    assert!(rest.at_rest && rest.t == 0.0 && released.events().len() == 1);
+    let thrown = run(BallState { y: 0.0, v: 3.0 }, 0.5);
+    let first = &thrown.events()[0];
+    assert!((first.t - 2.0 * 3.0 / g).abs() < 1e-10 && (first.after[1] - 1.5).abs() < 1e-10, "{}", first.t);
+    let plastic = run(BallState { y: 1.0, v: 0.0 }, 0.0);
+    let rest = plastic.stopped_by().unwrap();
+    assert!(rest.at_rest && (rest.t - (2.0 / g).sqrt()).abs() < 1e-10 && rest.after[1] == 0.0);
+    assert_eq!(plastic.events().len(), 1);
+}
