@@ -27,7 +27,8 @@
 //! the contact velocities' partial velocities (their coefficients in the
 //! speeds, found exactly by evaluating the velocities, which are linear in
 //! the speeds, at the unit speeds). A model's velocity constraints join as
-//! rows kept at zero. When the approach speed of a contact falls below its
+//! rows kept at zero; contacts that fire at one time are one impact, their
+//! rows together. When the approach speed of a contact falls below its
 //! rest speed, the impacts have accumulated (a ball coming to rest), and
 //! when its rebound does without a reset to follow (a plastic impact that
 //! nothing else holds closed): the contact is made plastic and the run ends
@@ -268,6 +269,13 @@ impl<'a, M: Dynamics> Event<'a, M> {
                 cx.buffer[*i]
             }
         }
+    }
+
+    /// An impact with contact rows and nothing else (no reset, not
+    /// terminal): simultaneous ones are solved together.
+    pub(crate) fn is_pure_contact(&self) -> bool {
+        !self.terminal
+            && matches!(&self.action, Action::Change { impact: Some(i), reset: None, .. } if !i.restitution.is_empty())
     }
 
     /// An impact with contact rows (not of the model's constraints alone).
@@ -628,10 +636,18 @@ fn check_constraints<M: Dynamics>(
     }
 }
 
+/// The contacts of one impact: each one's rows (a span of the rows'
+/// velocities), their restitutions, each contact's rest speed and whether
+/// nothing but the contact would keep it closed (no reset follows).
+struct Contacts {
+    spans: Vec<(usize, usize)>,
+    restitution: Vec<f64>,
+    rest_speed: Vec<f64>,
+    closes: Vec<bool>,
+}
+
 /// The state after `impact` at `(t, x)`, its impulses and whether the
-/// contact came to rest: it approached below the rest speed, or, where no
-/// reset follows (`closes`: nothing but the contact itself would keep it
-/// closed), it rebounds below it (a plastic contact).
+/// contact came to rest.
 fn impact_state<M: Dynamics>(
     model: &M,
     constants: &M::Constants,
@@ -641,6 +657,74 @@ fn impact_state<M: Dynamics>(
     t: f64,
     x: &M::StateVector,
 ) -> Result<(M::StateVector, Vec<f64>, bool), EventError> {
+    let k = impact.restitution.len();
+    let contacts = Contacts {
+        spans: vec![(0, k)],
+        restitution: impact.restitution.clone(),
+        rest_speed: vec![impact.rest_speed],
+        closes: vec![closes],
+    };
+    let velocities = &mut impact.velocities;
+    let (after, impulses, at_rest) = impact_solve(model, constants, r, x, &contacts, |v, out| match velocities {
+        Velocities::Closure(f) => f(t, &M::State::from(*v), out),
+        Velocities::Model(i) => model.contact_velocities(*i, t, v, r, constants, out),
+    })?;
+    Ok((after, impulses, at_rest[0]))
+}
+
+/// Simultaneous contacts: the events `group` (impacts with contact rows
+/// and no reset, fired at one time) solved as one impact, every row
+/// together (Newton's restitution row by row). The state after, and each
+/// event's impulses and whether its contact came to rest.
+#[allow(clippy::type_complexity)]
+pub(crate) fn apply_contacts<M: Dynamics>(
+    cx: &mut Context<'_, M>,
+    events: &mut [Event<'_, M>],
+    group: &[usize],
+    t: f64,
+    x: &M::StateVector,
+) -> Result<(M::StateVector, Vec<(Vec<f64>, bool)>), (usize, EventError)> {
+    let (model, constants) = (cx.model, cx.constants);
+    let r = &(cx.specifieds)(t, x);
+    let mut contacts =
+        Contacts { spans: Vec::new(), restitution: Vec::new(), rest_speed: Vec::new(), closes: Vec::new() };
+    for &i in group {
+        let Action::Change { impact: Some(impact), .. } = &events[i].action else { unreachable!("a contact") };
+        contacts.spans.push((contacts.restitution.len(), impact.restitution.len()));
+        contacts.restitution.extend_from_slice(&impact.restitution);
+        contacts.rest_speed.push(impact.rest_speed);
+        contacts.closes.push(true);
+    }
+    let spans = contacts.spans.clone();
+    let solved = impact_solve(model, constants, r, x, &contacts, |v, out| {
+        for (&i, &(start, len)) in group.iter().zip(&spans) {
+            if let Action::Change { impact: Some(impact), .. } = &mut events[i].action {
+                let rows = &mut out[start..start + len];
+                match &mut impact.velocities {
+                    Velocities::Closure(f) => f(t, &M::State::from(*v), rows),
+                    Velocities::Model(k) => model.contact_velocities(*k, t, v, r, constants, rows),
+                }
+            }
+        }
+    });
+    let (after, impulses, at_rest) = solved.map_err(|e| (group[0], e))?;
+    check_constraints(model, constants, r, &after).map_err(|e| (group[0], e))?;
+    let each =
+        spans.iter().zip(at_rest).map(|(&(start, len), rest)| (impulses[start..start + len].to_vec(), rest)).collect();
+    Ok((after, each))
+}
+
+/// Newton's impact at `(t, x)` on the contacts' rows (`contact_rows(v,
+/// out)` writes them at state `v`) and the model's velocity constraints:
+/// the state after, the contact rows' impulses and each contact's rest.
+fn impact_solve<M: Dynamics>(
+    model: &M,
+    constants: &M::Constants,
+    r: &M::Specifieds,
+    x: &M::StateVector,
+    contacts: &Contacts,
+    mut contact_rows: impl FnMut(&M::StateVector, &mut [f64]),
+) -> Result<(M::StateVector, Vec<f64>, Vec<bool>), EventError> {
     let (nq, nu) = (model.coordinate_count(), model.speed_count());
     let speeds = model.mass_speeds();
     let n = speeds.len();
@@ -658,15 +742,12 @@ fn impact_state<M: Dynamics>(
             Ok(*v)
         }
     };
-    let k = impact.restitution.len();
+    let k = contacts.restitution.len();
     // The velocity constraints' rows, where the mass matrix spans every
     // speed (the constraints are reduced at run time).
     let nc = if eliminated { 0 } else { model.constraint_count() };
-    let rows = |v: &M::StateVector, velocities: &mut Velocities<'_, M>, out: &mut [f64]| {
-        match velocities {
-            Velocities::Closure(f) => f(t, &M::State::from(*v), &mut out[..k]),
-            Velocities::Model(i) => model.contact_velocities(*i, t, v, r, constants, &mut out[..k]),
-        }
+    let mut rows = |v: &M::StateVector, out: &mut [f64]| {
+        contact_rows(v, &mut out[..k]);
         if nc > 0 {
             model.constraint_residuals(v, r, constants, &mut out[k..]);
         }
@@ -677,7 +758,7 @@ fn impact_state<M: Dynamics>(
     }
     let zero = complete(&zero)?;
     let mut offset = vec![0.0; k + nc];
-    rows(&zero, &mut impact.velocities, &mut offset);
+    rows(&zero, &mut offset);
     // J's columns: the rows at each unit speed, less their offset.
     let mut j = vec![0.0; (k + nc) * n];
     let mut row = vec![0.0; k + nc];
@@ -685,7 +766,7 @@ fn impact_state<M: Dynamics>(
         let mut unit = zero;
         unit[nq + s] = 1.0;
         let unit = complete(&unit)?;
-        rows(&unit, &mut impact.velocities, &mut row);
+        rows(&unit, &mut row);
         for i in 0..k + nc {
             j[i * n + c] = row[i] - offset[i];
         }
@@ -694,14 +775,25 @@ fn impact_state<M: Dynamics>(
     let kept: Vec<usize> =
         (0..k).chain((k..k + nc).filter(|&i| j[i * n..(i + 1) * n].iter().any(|v| *v != 0.0))).collect();
     let mut approach = vec![0.0; k + nc];
-    rows(x, &mut impact.velocities, &mut approach);
-    // (An impact of the model's constraints alone has no contact to rest.)
-    let at_rest = k > 0
-        && (approach[0].abs() <= impact.rest_speed
-            || (closes && impact.restitution[0] * approach[0].abs() <= impact.rest_speed));
+    rows(x, &mut approach);
+    // A contact approaching below its rest speed, or rebounding below it
+    // with nothing else to hold it closed, is at rest: plastic.
+    let at_rest: Vec<bool> = contacts
+        .spans
+        .iter()
+        .enumerate()
+        .map(|(c, &(start, len))| {
+            let v = approach[start].abs();
+            len > 0
+                && (v <= contacts.rest_speed[c]
+                    || (contacts.closes[c] && contacts.restitution[start] * v <= contacts.rest_speed[c]))
+        })
+        .collect();
+    let resting =
+        |i: usize| contacts.spans.iter().zip(&at_rest).any(|(&(s, len), &rest)| rest && (s..s + len).contains(&i));
     let (m_rows, mut target, mut jk) = (kept.len(), Vec::with_capacity(kept.len()), Vec::with_capacity(kept.len() * n));
     for &i in &kept {
-        let e = if i < k && !at_rest { impact.restitution[i] } else { 0.0 };
+        let e = if i < k && !resting(i) { contacts.restitution[i] } else { 0.0 };
         // Newton on the whole velocity, offset included: J u+ + c = -e v-.
         target.push(-e * approach[i] - offset[i]);
         jk.extend_from_slice(&j[i * n..(i + 1) * n]);

@@ -749,7 +749,20 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
             // The events in order; the last may change the state.
             let (mut state, mut t_change) = (None, tb);
             let mut waiting = Vec::new();
-            for &(t, i) in &fired {
+            let mut k = 0;
+            while k < fired.len() {
+                let (t, i) = fired[k];
+                // Contacts fired together are one impact.
+                let group_end = if events.events[i].is_pure_contact() {
+                    k + fired[k..]
+                        .iter()
+                        .take_while(|&&(tj, j)| tj <= t + events.tolerance && events.events[j].is_pure_contact())
+                        .count()
+                } else {
+                    k + 1
+                };
+                let group: Vec<usize> = fired[k..group_end].iter().map(|&(_, j)| j).collect();
+                k = group_end;
                 let x = match state {
                     Some(x) => x,
                     None if t == tb => xb,
@@ -764,7 +777,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                         &xb,
                     )?,
                 };
-                events.fired += 1;
+                events.fired += group.len();
                 if events.fired > events.max_events {
                     return Err(at(t)((i, EventError::TooMany { count: events.max_events }), &events));
                 }
@@ -774,24 +787,36 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                     specifieds: &mut |t, x| system.specifieds_at(t, x),
                     buffer: core::mem::take(&mut values),
                 };
-                let outcome = crate::events::apply(&mut cx, &mut events.events[i], t, &x);
+                // Each event's impulses and rest, the state after, whether the run stops.
+                let outcome = if group.len() > 1 {
+                    crate::events::apply_contacts(&mut cx, &mut events.events, &group, t, &x).map(|(after, each)| {
+                        let stop = each.iter().all(|(_, rest)| *rest);
+                        (after, each, stop)
+                    })
+                } else {
+                    crate::events::apply(&mut cx, &mut events.events[i], t, &x)
+                        .map(|o| (o.after, vec![(o.impulses, o.at_rest)], o.stop))
+                        .map_err(|error| (i, error))
+                };
                 values = cx.buffer;
-                let outcome = outcome.map_err(|error| at(t)((i, error), &events))?;
-                traj.events.push(EventRecord {
-                    name: String::from(events.events[i].name()),
-                    t,
-                    before: x,
-                    after: outcome.after,
-                    impulses: outcome.impulses,
-                    at_rest: outcome.at_rest,
-                });
-                if outcome.stop {
+                let (after, each, stop) = outcome.map_err(|e| at(t)(e, &events))?;
+                for (&j, (impulses, at_rest)) in group.iter().zip(each) {
+                    traj.events.push(EventRecord {
+                        name: String::from(events.events[j].name()),
+                        t,
+                        before: x,
+                        after,
+                        impulses,
+                        at_rest,
+                    });
+                }
+                if stop {
                     traj.stopped_by = Some(traj.events.len() - 1);
                     break 'run;
                 }
                 if events.events[i].changes_state() {
-                    (state, t_change) = (Some(outcome.after), t);
-                    waiting.push(i);
+                    (state, t_change) = (Some(after), t);
+                    waiting.extend_from_slice(&group);
                 }
             }
             if let Some(x) = state {

@@ -380,7 +380,9 @@ fn contact_at_the_start_and_a_plastic_impact_end_at_rest() {
     let g = 9.81;
     let c = BallConstants { m: 1.0, g };
     let floor = |e: f64| {
-        Event::new("floor", |_, x: &BallState| x.y).falling().impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[e]))
+        Event::new("floor", |_, x: &BallState| x.y)
+            .falling()
+            .impact(Impact::new(|_, x: &BallState, out| out[0] = x.v, &[e]))
     };
     let run = |x0: BallState, e: f64| {
         Simulation::new(Ball, c, x0)
@@ -401,4 +403,59 @@ fn contact_at_the_start_and_a_plastic_impact_end_at_rest() {
     let rest = plastic.stopped_by().unwrap();
     assert!(rest.at_rest && (rest.t - (2.0 / g).sqrt()).abs() < 1e-10 && rest.after[1] == 0.0);
     assert_eq!(plastic.events().len(), 1);
+}
+
+rudy::model! {
+    /// A rod of length `L` in the plane, its centre `C` at `(x, y)`, at
+    /// angle `th`; its ends `E1`, `E2` strike the floor with restitutions
+    /// `e1`, `e2`.
+    pub struct FallingRod;
+    constants { m, L, g, e1, e2 }
+    coordinates { x, y, th }
+    speeds { vx, vy, w }
+    kinematics { x.dt() == vx; y.dt() == vy; th.dt() == w }
+    let N = ReferenceFrame::newtonian();
+    let A = N.orientnew_axis(th, N.z);
+    A.set_ang_vel(N, w * N.z);
+    let O = Point::fixed_in(N);
+    let C = O.locatenew(x * N.x + y * N.y);
+    C.set_vel(N, vx * N.x + vy * N.y);
+    let E1 = C.locatenew(-L / 2 * A.x);
+    E1.v2pt_theory(C, N, A);
+    let E2 = C.locatenew(L / 2 * A.x);
+    E2.v2pt_theory(C, N, A);
+    let rod = RigidBody::new(C, A, m, inertia(A, 0, m * L.powi(2) / 12, m * L.powi(2) / 12));
+    gravity(-g * N.y);
+    events {
+        end1 = E1.pos_from(O).dot(N.y).impact(E1, N.y, e1);
+        end2 = E2.pos_from(O).dot(N.y).impact(E2, N.y, e2);
+    }
+}
+
+/// A rod falling flat strikes the floor with both ends at once: the two
+/// contacts are one impact, Newton's restitution at each end (`v1+ = e1 v`,
+/// `v2+ = e2 v` for an approach at `v`), so the centre rebounds at
+/// `(e1 + e2) v / 2` and the rod turns at `(e2 - e1) v / L`, the impulses
+/// `P1 + P2 = m v (1 + (e1 + e2) / 2)` and `P2 - P1 = m v (e2 - e1) / 6`.
+#[test]
+fn simultaneous_contacts_are_one_impact() {
+    let (m, l, g, e1, e2, h) = (2.0, 1.2, 9.81, 0.3, 0.7, 0.8);
+    let c = FallingRodConstants { m, L: l, g, e1, e2 };
+    let run = Simulation::new(FallingRod, c, FallingRodState { x: 0.0, y: h, th: 0.0, vx: 0.0, vy: 0.0, w: 0.0 })
+        .times([0.0, 0.45])
+        .method(Method::Dop853)
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    let (first, second) = (&run.events()[0], &run.events()[1]);
+    assert_eq!((first.name.as_str(), second.name.as_str()), ("end1", "end2"));
+    let t1 = (2.0 * h / g).sqrt();
+    assert!(first.t == second.t && (first.t - t1).abs() < 1e-10);
+    let v = (2.0 * g * h).sqrt();
+    let after = FallingRodState::from(first.after);
+    assert!((after.vy - (e1 + e2) * v / 2.0).abs() < 1e-10, "vy+ = {}", after.vy);
+    assert!((after.w - (e2 - e1) * v / l).abs() < 1e-10, "w+ = {}", after.w);
+    let (p1, p2) = (first.impulses[0], second.impulses[0]);
+    assert!((p1 + p2 - m * v * (1.0 + (e1 + e2) / 2.0)).abs() < 1e-10);
+    assert!((p2 - p1 - m * v * (e2 - e1) / 6.0).abs() < 1e-10, "{p1} {p2}");
 }
