@@ -665,10 +665,11 @@ fn impact_state<M: Dynamics>(
         closes: vec![closes],
     };
     let velocities = &mut impact.velocities;
-    let (after, impulses, at_rest) = impact_solve(model, constants, r, x, &contacts, |v, out| match velocities {
-        Velocities::Closure(f) => f(t, &M::State::from(*v), out),
-        Velocities::Model(i) => model.contact_velocities(*i, t, v, r, constants, out),
-    })?;
+    let Solved { after, impulses, at_rest } =
+        impact_solve(model, constants, r, x, &contacts, |v, out| match velocities {
+            Velocities::Closure(f) => f(t, &M::State::from(*v), out),
+            Velocities::Model(i) => model.contact_velocities(*i, t, v, r, constants, out),
+        })?;
     Ok((after, impulses, at_rest[0]))
 }
 
@@ -707,7 +708,7 @@ pub(crate) fn apply_contacts<M: Dynamics>(
             }
         }
     });
-    let (after, impulses, at_rest) = solved.map_err(|e| (group[0], e))?;
+    let Solved { after, impulses, at_rest } = solved.map_err(|e| (group[0], e))?;
     check_constraints(model, constants, r, &after).map_err(|e| (group[0], e))?;
     let each =
         spans.iter().zip(at_rest).map(|(&(start, len), rest)| (impulses[start..start + len].to_vec(), rest)).collect();
@@ -724,7 +725,7 @@ fn impact_solve<M: Dynamics>(
     x: &M::StateVector,
     contacts: &Contacts,
     mut contact_rows: impl FnMut(&M::StateVector, &mut [f64]),
-) -> Result<(M::StateVector, Vec<f64>, Vec<bool>), EventError> {
+) -> Result<Solved<M::StateVector>, EventError> {
     let (nq, nu) = (model.coordinate_count(), model.speed_count());
     let speeds = model.mass_speeds();
     let n = speeds.len();
@@ -820,5 +821,13 @@ fn impact_solve<M: Dynamics>(
     }
     let out = complete(&out)?;
     impulses.truncate(k);
-    Ok((out, impulses, at_rest))
+    Ok(Solved { after: out, impulses, at_rest })
+}
+
+/// An impact solved: the state after, the contact rows' impulses, each
+/// contact's rest.
+struct Solved<V> {
+    after: V,
+    impulses: Vec<f64>,
+    at_rest: Vec<bool>,
 }
