@@ -459,3 +459,29 @@ fn simultaneous_contacts_are_one_impact() {
     assert!((p1 + p2 - m * v * (1.0 + (e1 + e2) / 2.0)).abs() < 1e-10);
     assert!((p2 - p1 - m * v * (e2 - e1) / 6.0).abs() < 1e-10, "{p1} {p2}");
 }
+
+/// A reset that leaves a constraint is an error naming the event, the time
+/// and the constraint, never a silently corrected state.
+#[test]
+fn a_reset_off_the_constraints_is_an_error() {
+    use crate::models::rimless::{RimlessWheel, RimlessWheelConstants, RimlessWheelState};
+    let c = RimlessWheelConstants { m: 1.0, l: 1.0, g: 9.81, gamma: 0.08 };
+    let bad = Event::new("strike", |_, x: &RimlessWheelState| x.x - 0.3)
+        .rising()
+        .reset(|_, x: &RimlessWheelState| RimlessWheelState { x: x.x - 0.1, ..*x });
+    let err = Simulation::new(RimlessWheel, c, RimlessWheelState { x: 0.0, y: 1.0, vx: 1.5, vy: 0.0 })
+        .times([0.0, 2.0])
+        .event(bad)
+        .run()
+        .err()
+        .unwrap();
+    match &err {
+        rudy::SimError::Event { event, t, error: rudy::EventError::Constraint { constraint, residual } } => {
+            assert_eq!(event, "strike");
+            assert!(*t > 0.0 && residual.abs() > 1e-3, "{t} {residual}");
+            assert_eq!(constraint, "x.powi(2) + y.powi(2) == l.powi(2)");
+        }
+        other => panic!("{other}"),
+    }
+    assert!(err.to_string().starts_with("the event `strike` at t = "), "{err}");
+}

@@ -270,3 +270,51 @@ fn run_time_models_report_bad_input() {
     let err = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap().dependent_speeds(&[u], &[]).err();
     assert_eq!(err, Some(Error::Count { equations: 0, unknowns: 1 }));
 }
+
+/// A pendulum built at run time striking a wall through a closure impact:
+/// the run-time model's mass matrix gives the impacts SciPy's `solve_ivp`
+/// events give the same ODE (`tests/reference/make_events.py`).
+#[test]
+fn a_run_time_pendulum_strikes_the_wall_as_scipy_does() {
+    let r = reference("events.json");
+    let w = &r["pendulum_wall"];
+    let number = |v: &serde_json::Value| v.as_str().map_or_else(|| v.as_f64().unwrap(), |s| s.parse().unwrap());
+    let (gv, lv, e, qw) = (
+        number(&w["constants"]["g"]),
+        number(&w["constants"]["l"]),
+        number(&w["constants"]["e"]),
+        number(&w["q_wall"]),
+    );
+    let [m, l, g] = symbols(["m", "l", "g"]);
+    let [q, u] = dynamicsymbols(["q", "u"]);
+    let n = ReferenceFrame::new("N");
+    let a = n.orientnew_axis("A", q, &n.z()).unwrap();
+    a.set_ang_vel(&n, u * n.z());
+    let o = Point::new("O");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let p = o.locatenew("P", -l * a.y());
+    p.v2pt_theory(&o, &n, &a).unwrap();
+    let bob = Body::Particle { name: "P".into(), point: p, mass: m };
+    let mut kane = KanesMethod::new(&n, &[q], &[u], &[q.dt() - u]).unwrap();
+    kane.kanes_equations(&[bob], &[Load::Force(p, -m * g * n.y())]).unwrap();
+    let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+    let constants = model.constants(&[(m, 1.3), (l, lv), (g, gv)]).unwrap();
+    let x0 = model.state(&[(q, number(&w["q0"]))]).unwrap();
+    // The bob moves along N.x at l u cos q.
+    let wall = rudy::Event::new("wall", move |_, x: &[f64; 32]| x[0] - qw)
+        .falling()
+        .impact(rudy::Impact::new(move |_, x: &[f64; 32], v: &mut [f64]| v[0] = lv * x[1] * x[0].cos(), &[e]));
+    let run = Simulation::new(model, constants, x0)
+        .times(rudy::linspace(0.0, number(&w["t_end"]), 61))
+        .method(Method::Dop853)
+        .tolerances(1e-12, 1e-12)
+        .event(wall)
+        .run()
+        .unwrap();
+    let impacts = w["impacts"].as_array().unwrap();
+    assert_eq!(run.events().len(), impacts.len());
+    for (ev, want) in run.events().iter().zip(impacts) {
+        assert!((ev.t - number(&want["t"])).abs() < 1e-9, "t = {} vs SciPy's {}", ev.t, number(&want["t"]));
+        assert!((ev.after[1] - number(&want["u_after"])).abs() < 1e-9);
+    }
+}
