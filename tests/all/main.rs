@@ -10,6 +10,7 @@ mod reference;
 
 // The model language and its checks.
 mod edges; // correctness at the edges: SymPy's own test models, bad inputs named
+mod joints; // SymPy's joints against SymPy's System
 mod language; // the seed's way of writing models (loops, lists, conditions)
 mod language_reference; // src/language.md's examples against closed forms
 mod shapes; // bodies from curves, surfaces and solids

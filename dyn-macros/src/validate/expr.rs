@@ -398,6 +398,9 @@ impl Interp {
         if let Some(extent) = super::shapes::extent(&name) {
             return self.shaped_body(c, &name, extent);
         }
+        if super::joints::JOINTS.contains(&name.as_str()) {
+            return self.joint(c, &name, &[]);
+        }
         let args = self.args(&c.args)?;
         let on = if segs.len() == 1 { On::Function } else { On::Constructor };
         let call = Call { at: c.to_token_stream(), name: &name, receiver: Value::Unit, args };
@@ -407,6 +410,9 @@ impl Interp {
     pub(super) fn method(&mut self, mc: &syn::ExprMethodCall) -> R<Value> {
         if mc.method == "push" {
             return self.push(mc);
+        }
+        if let Some(joint) = self.joint_chain(mc) {
+            return joint;
         }
         // A receiver that failed (its error reported) still has its
         // arguments and its method name checked.

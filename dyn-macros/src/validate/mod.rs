@@ -9,6 +9,7 @@
 mod builtins;
 mod events;
 mod expr;
+mod joints;
 mod shapes;
 mod visuals;
 

@@ -3,6 +3,7 @@
 //! words, which the caller places at the user's text.
 
 mod frame;
+pub mod joint;
 mod point;
 mod vector;
 

@@ -1,0 +1,116 @@
+//! SymPy 1.13's joints in `model!`, against SymPy 1.14's own joints and
+//! `System` on the same models (`tests/reference/make_joints.py`): `x'` at
+//! seeded states.
+
+use crate::reference::{num, nums, reference};
+
+rudy::model! {
+    /// Two rods hung from a massless ground by pin joints: the first at an
+    /// offset of the ground's origin about N.z, the second at the first's
+    /// far end about an arbitrary axis of the first rod, each attached at
+    /// an offset from its mass center.
+    pub struct PinChain;
+    constants { m1, m2, l1, l2, g, d }
+    coordinates { q1, q2 }
+    speeds { u1, u2 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let A = ReferenceFrame::new();
+    let B = ReferenceFrame::new();
+    let rod1 = RigidBody::new("rod1", Point::new(), A, m1, inertia(A, 0, m1 * l1.powi(2) / 12, m1 * l1.powi(2) / 12));
+    let rod2 = RigidBody::new("rod2", Point::new(), B, m2,
+        inertia(B, m2 * l2.powi(2) / 24, m2 * l2.powi(2) / 12, m2 * l2.powi(2) / 10));
+    PinJoint::new("J1", ground, rod1, q1, u1).parent_point(d * N.x).child_point(-l1 / 2 * A.x).joint_axis(N.z);
+    PinJoint::new("J2", rod1, rod2, q2, u2).parent_point(l1 / 2 * A.x + d * A.y).child_point(-l2 / 2 * B.x).joint_axis(A.y + A.z);
+    gravity(-g * N.y);
+}
+
+/// `x'` of a model against the reference's points.
+fn check(name: &str, rhs: impl Fn(&[f64], &serde_json::Value) -> Vec<f64>) {
+    let r = reference("joints.json");
+    let model = &r[name];
+    let mut worst = 0.0f64;
+    for point in model["points"].as_array().unwrap() {
+        let x = nums(&point["state"]);
+        let want = nums(&point["rhs"]);
+        let got = rhs(&x, &model["constants"]);
+        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+            let e = (g - w).abs() / w.abs().max(1.0);
+            assert!(e < 1e-12, "{name}: x'[{i}] = {g} vs SymPy's {w}");
+            worst = worst.max(e);
+        }
+    }
+    eprintln!("{name}: {worst:.1e} from SymPy's System");
+}
+
+#[test]
+fn a_pin_chain_with_offsets_and_an_arbitrary_axis_is_sympys() {
+    check("pin_chain", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = PinChainConstants { m1: f("m1"), m2: f("m2"), l1: f("l1"), l2: f("l2"), g: f("g"), d: f("d") };
+        let x: [f64; 4] = x.try_into().unwrap();
+        PinChain::rhs(0.0, &x, &PinChainSpecifieds {}, &c).unwrap().to_vec()
+    });
+    let _ = num;
+}
+
+rudy::model! {
+    /// A cart sliding along a slanted axis and a pendulum on it whose
+    /// parent interframe is a vector (the aligned interframe) and whose
+    /// axis is that interframe's X (SymPy's default).
+    pub struct CartOnSlant;
+    constants { mc, mp, l, g }
+    coordinates { q1, q2 }
+    speeds { u1, u2 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let C = ReferenceFrame::new();
+    let P = ReferenceFrame::new();
+    let cart = RigidBody::new("cart", Point::new(), C, mc, inertia(C, 1, 1, 1));
+    let pend = RigidBody::new("pend", Point::new(), P, mp, inertia(P, mp * l.powi(2) / 12, mp * l.powi(2) / 6, mp * l.powi(2) / 12));
+    PrismaticJoint::new("slider", ground, cart, q1, u1).joint_axis(N.x + N.y);
+    PinJoint::new("pin", cart, pend, q2, u2).parent_interframe(C.x + C.z).child_point(l / 2 * P.y);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn a_slider_and_a_pin_on_an_aligned_interframe_are_sympys() {
+    check("cart_pendulum", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = CartOnSlantConstants { mc: f("mc"), mp: f("mp"), l: f("l"), g: f("g") };
+        let x: [f64; 4] = x.try_into().unwrap();
+        CartOnSlant::rhs(0.0, &x, &CartOnSlantSpecifieds {}, &c).unwrap().to_vec()
+    });
+}
+
+rudy::model! {
+    /// A rod on a pin about N.z with a block welded to it at an offset,
+    /// the weld's parent interframe a vector, the block's inertia off its
+    /// axes.
+    pub struct WeldedBlock;
+    constants { m, mb, l, g, a }
+    coordinates { q }
+    speeds { u }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let R = ReferenceFrame::new();
+    let K = ReferenceFrame::new();
+    let rod = RigidBody::new("rod", Point::new(), R, m, inertia(R, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let block = RigidBody::new("block", Point::new(), K, mb, inertia(K, 0.02, 0.03, 0.04, 0.005, 0, 0.01));
+    PinJoint::new("pin", ground, rod, q, u).child_point(-l / 2 * R.x).joint_axis(N.z);
+    WeldJoint::new("weld", rod, block).parent_point(l / 2 * R.x + a * R.y).parent_interframe(R.x + R.z).child_point(a * K.z);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn a_weld_with_an_offset_and_an_aligned_interframe_is_sympys() {
+    check("welded", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = WeldedBlockConstants { m: f("m"), mb: f("mb"), l: f("l"), g: f("g"), a: f("a") };
+        let x: [f64; 2] = x.try_into().unwrap();
+        WeldedBlock::rhs(0.0, &x, &WeldedBlockSpecifieds {}, &c).unwrap().to_vec()
+    });
+}

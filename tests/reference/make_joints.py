@@ -1,0 +1,134 @@
+"""Reference values for joints (issue 34), computed with SymPy 1.14's own
+joints and System, the models written as SymPy's documentation and
+test_joint.py write them (bodies with their own frames and mass centers,
+the joints orienting and locating them):
+
+* ``pin_chain``: two rods hung from a massless ground by PinJoints, the
+  first at an offset of the ground's mass center about N.z, the second off
+  the first's far end about an arbitrary axis (A.y + A.z) of the first
+  rod's frame, each rod attached at an offset from its own mass center.
+* ``cart_pendulum``: a cart on a PrismaticJoint along a slanted axis
+  (N.x + N.y), a pendulum on a PinJoint whose parent interframe is a
+  vector (aligned interframe, X along C.x + C.z) and whose child interframe
+  is the pendulum's frame, about the interframe's X axis.
+* ``welded``: a rod on a PinJoint about N.z with a block welded to it at an
+  offset (a WeldJoint with a parent interframe given by a vector), the
+  block's inertia off the rod's axes.
+
+For each, ``q`` and ``u`` as ``System`` orders them, the constants, and at
+seeded states ``x'`` from ``mass_matrix_full`` and ``forcing_full`` (LU).
+
+    python3 make_joints.py > joints.json
+
+Floats are stored as their shortest round-trip text.
+"""
+
+import json
+import random
+
+import sympy
+from sympy import symbols
+from sympy.physics.mechanics import (PinJoint, PrismaticJoint, RigidBody, System, WeldJoint, dynamicsymbols,
+                                     inertia)
+
+DIGITS = 30
+rng = random.Random(20261222)
+
+
+def num(x):
+    return float(sympy.N(x, DIGITS))
+
+
+def points(system, constants, count=4):
+    q, u = list(system.q), list(system.u)
+    out = []
+    for _ in range(count):
+        state = [rng.uniform(-1.0, 1.0) for _ in q + u]
+        values = dict(zip(q + u, [sympy.Float(v, DIGITS) for v in state]))
+        values.update({k: sympy.Float(v, DIGITS) for k, v in constants.items()})
+        m = system.mass_matrix_full.xreplace(values).evalf(DIGITS)
+        f = system.forcing_full.xreplace(values).evalf(DIGITS)
+        xd = m.LUsolve(f)
+        out.append({"state": [repr(v) for v in state], "rhs": [repr(num(v)) for v in xd]})
+    return out
+
+
+def result(system, constants):
+    return {
+        "q": [str(s).replace("(t)", "") for s in system.q],
+        "u": [str(s).replace("(t)", "") for s in system.u],
+        "constants": {str(k): v for k, v in constants.items()},
+        "points": points(system, constants),
+    }
+
+
+def pin_chain():
+    m1, m2, l1, l2, g, d = symbols("m1 m2 l1 l2 g d")
+    q1, q2, u1, u2 = dynamicsymbols("q1 q2 u1 u2")
+    ground = RigidBody("ground")
+    N = ground.frame
+    rod1 = RigidBody("rod1", mass=m1)
+    rod1.inertia = (inertia(rod1.frame, 0, m1 * l1**2 / 12, m1 * l1**2 / 12), rod1.masscenter)
+    rod2 = RigidBody("rod2", mass=m2)
+    rod2.inertia = (inertia(rod2.frame, m2 * l2**2 / 24, m2 * l2**2 / 12, m2 * l2**2 / 10), rod2.masscenter)
+    A, B = rod1.frame, rod2.frame
+    j1 = PinJoint("J1", ground, rod1, coordinates=q1, speeds=u1, parent_point=d * N.x,
+                  child_point=-l1 / 2 * A.x, joint_axis=N.z)
+    j2 = PinJoint("J2", rod1, rod2, coordinates=q2, speeds=u2, parent_point=l1 / 2 * A.x + d * A.y,
+                  child_point=-l2 / 2 * B.x, joint_axis=A.y + A.z)
+    system = System.from_newtonian(ground)
+    system.add_bodies(rod1, rod2)
+    system.add_joints(j1, j2)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m1: 1.3, m2: 0.7, l1: 0.9, l2: 0.6, g: 9.81, d: 0.15})
+
+
+def cart_pendulum():
+    mc, mp, l, g = symbols("mc mp l g")
+    q1, q2, u1, u2 = dynamicsymbols("q1 q2 u1 u2")
+    ground = RigidBody("ground")
+    N = ground.frame
+    cart = RigidBody("cart", mass=mc)
+    cart.inertia = (inertia(cart.frame, 1, 1, 1), cart.masscenter)
+    pend = RigidBody("pend", mass=mp)
+    pend.inertia = (inertia(pend.frame, mp * l**2 / 12, mp * l**2 / 6, mp * l**2 / 12), pend.masscenter)
+    C, P = cart.frame, pend.frame
+    slider = PrismaticJoint("slider", ground, cart, coordinates=q1, speeds=u1, joint_axis=N.x + N.y)
+    pin = PinJoint("pin", cart, pend, coordinates=q2, speeds=u2, parent_interframe=C.x + C.z,
+                   child_point=l / 2 * P.y)
+    system = System.from_newtonian(ground)
+    system.add_bodies(cart, pend)
+    system.add_joints(slider, pin)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {mc: 2.0, mp: 0.5, l: 0.8, g: 9.81})
+
+
+def welded():
+    m, mb, l, g, a = symbols("m mb l g a")
+    q, u = dynamicsymbols("q u")
+    ground = RigidBody("ground")
+    N = ground.frame
+    rod = RigidBody("rod", mass=m)
+    rod.inertia = (inertia(rod.frame, 0, m * l**2 / 12, m * l**2 / 12), rod.masscenter)
+    block = RigidBody("block", mass=mb)
+    block.inertia = (inertia(block.frame, 0.02, 0.03, 0.04, 0.005, 0, 0.01), block.masscenter)
+    pin = PinJoint("pin", ground, rod, coordinates=q, speeds=u, child_point=-l / 2 * rod.frame.x,
+                   joint_axis=N.z)
+    weld = WeldJoint("weld", rod, block, parent_point=l / 2 * rod.frame.x + a * rod.frame.y,
+                     parent_interframe=rod.frame.x + rod.frame.z, child_point=a * block.frame.z)
+    system = System.from_newtonian(ground)
+    system.add_bodies(rod, block)
+    system.add_joints(pin, weld)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m: 1.1, mb: 0.4, l: 0.7, g: 9.81, a: 0.05})
+
+
+print(json.dumps({
+    "provenance": f"tests/reference/make_joints.py, SymPy {sympy.__version__}",
+    "pin_chain": pin_chain(),
+    "cart_pendulum": cart_pendulum(),
+    "welded": welded(),
+}, indent=1))
