@@ -114,3 +114,101 @@ fn a_weld_with_an_offset_and_an_aligned_interframe_is_sympys() {
         WeldedBlock::rhs(0.0, &x, &WeldedBlockSpecifieds {}, &c).unwrap().to_vec()
     });
 }
+
+rudy::model! {
+    /// A sleeve turning about and sliding along a slanted rail, attached
+    /// off its mass center.
+    pub struct Sleeve;
+    constants { m, g, a }
+    coordinates { q1, q2 }
+    speeds { u1, u2 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let S = ReferenceFrame::new();
+    let sleeve = RigidBody::new("sleeve", Point::new(), S, m, inertia(S, 0.03, 0.05, 0.07, 0.01, 0, 0));
+    CylindricalJoint::new("rail", ground, sleeve, q1, q2, u1, u2).joint_axis(N.x + N.y).child_point(a * S.y + a * S.z);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn a_cylindrical_joint_is_sympys() {
+    check("cylindrical", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = SleeveConstants { m: f("m"), g: f("g"), a: f("a") };
+        let x: [f64; 4] = x.try_into().unwrap();
+        Sleeve::rhs(0.0, &x, &SleeveSpecifieds {}, &c).unwrap().to_vec()
+    });
+}
+
+rudy::model! {
+    /// A block on a plane that holds gravity (its parent interframe's X
+    /// along N.z), attached off its mass center.
+    pub struct PlaneBlock;
+    constants { m, g, a }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let K = ReferenceFrame::new();
+    let block = RigidBody::new("block", Point::new(), K, m, inertia(K, 0.04, 0.06, 0.05));
+    PlanarJoint::new("plane", ground, block, q1, [q2, q3], u1, [u2, u3]).parent_interframe(N.z).child_point(a * K.y);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn a_planar_joint_is_sympys() {
+    check("planar", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = PlaneBlockConstants { m: f("m"), g: f("g"), a: f("a") };
+        let x: [f64; 6] = x.try_into().unwrap();
+        PlaneBlock::rhs(0.0, &x, &PlaneBlockSpecifieds {}, &c).unwrap().to_vec()
+    });
+}
+
+rudy::model! {
+    /// A bob on a ball joint, body-fixed ZXY rotations.
+    pub struct BallBody;
+    constants { m, g, l }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let B = ReferenceFrame::new();
+    let bob = RigidBody::new("bob", Point::new(), B, m, inertia(B, 0.02, 0.03, 0.04, 0.002, 0.001, 0.003));
+    SphericalJoint::new("ball", ground, bob, [q1, q2, q3], [u1, u2, u3]).child_point(l * B.y).rot_type("BODY").rot_order("ZXY");
+    gravity(-g * N.y);
+}
+
+rudy::model! {
+    /// The bob on space-fixed 123 rotations.
+    pub struct BallSpace;
+    constants { m, g, l }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let B = ReferenceFrame::new();
+    let bob = RigidBody::new("bob", Point::new(), B, m, inertia(B, 0.02, 0.03, 0.04, 0.002, 0.001, 0.003));
+    SphericalJoint::new("ball", ground, bob, [q1, q2, q3], [u1, u2, u3]).child_point(l * B.y).rot_type("SPACE").rot_order(123);
+    gravity(-g * N.y);
+}
+
+#[test]
+fn spherical_joints_of_both_rotation_types_are_sympys() {
+    check("spherical_body_zxy", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = BallBodyConstants { m: f("m"), g: f("g"), l: f("l") };
+        let x: [f64; 6] = x.try_into().unwrap();
+        BallBody::rhs(0.0, &x, &BallBodySpecifieds {}, &c).unwrap().to_vec()
+    });
+    check("spherical_space_123", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = BallSpaceConstants { m: f("m"), g: f("g"), l: f("l") };
+        let x: [f64; 6] = x.try_into().unwrap();
+        BallSpace::rhs(0.0, &x, &BallSpaceSpecifieds {}, &c).unwrap().to_vec()
+    });
+}

@@ -15,6 +15,14 @@ the joints orienting and locating them):
   offset (a WeldJoint with a parent interframe given by a vector), the
   block's inertia off the rod's axes.
 
+* ``cylindrical``: a sleeve on a CylindricalJoint along N.x + N.y,
+  attached off its mass center.
+* ``planar``: a block on a PlanarJoint whose parent interframe is aligned
+  with N.z (the plane holds gravity), attached off its mass center.
+* ``spherical_body_zxy``, ``spherical_space_123``: a bob on a
+  SphericalJoint, body-fixed ZXY and space-fixed 123 rotations, attached
+  at l * B.y, its inertia off its axes.
+
 For each, ``q`` and ``u`` as ``System`` orders them, the constants, and at
 seeded states ``x'`` from ``mass_matrix_full`` and ``forcing_full`` (LU).
 
@@ -28,8 +36,8 @@ import random
 
 import sympy
 from sympy import symbols
-from sympy.physics.mechanics import (PinJoint, PrismaticJoint, RigidBody, System, WeldJoint, dynamicsymbols,
-                                     inertia)
+from sympy.physics.mechanics import (CylindricalJoint, PinJoint, PlanarJoint, PrismaticJoint, RigidBody,
+                                     SphericalJoint, System, WeldJoint, dynamicsymbols, inertia)
 
 DIGITS = 30
 rng = random.Random(20261222)
@@ -126,9 +134,68 @@ def welded():
     return result(system, {m: 1.1, mb: 0.4, l: 0.7, g: 9.81, a: 0.05})
 
 
+def cylindrical():
+    m, g, a = symbols("m g a")
+    q1, q2, u1, u2 = dynamicsymbols("q1 q2 u1 u2")
+    ground = RigidBody("ground")
+    N = ground.frame
+    sleeve = RigidBody("sleeve", mass=m)
+    S = sleeve.frame
+    sleeve.inertia = (inertia(S, 0.03, 0.05, 0.07, 0.01, 0, 0), sleeve.masscenter)
+    joint = CylindricalJoint("rail", ground, sleeve, rotation_coordinate=q1, translation_coordinate=q2,
+                             rotation_speed=u1, translation_speed=u2, joint_axis=N.x + N.y,
+                             child_point=a * S.y + a * S.z)
+    system = System.from_newtonian(ground)
+    system.add_bodies(sleeve)
+    system.add_joints(joint)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m: 0.8, g: 9.81, a: 0.2})
+
+
+def planar():
+    m, g, a = symbols("m g a")
+    q1, q2, q3, u1, u2, u3 = dynamicsymbols("q1 q2 q3 u1 u2 u3")
+    ground = RigidBody("ground")
+    N = ground.frame
+    block = RigidBody("block", mass=m)
+    K = block.frame
+    block.inertia = (inertia(K, 0.04, 0.06, 0.05), block.masscenter)
+    joint = PlanarJoint("plane", ground, block, rotation_coordinate=q1, planar_coordinates=[q2, q3],
+                        rotation_speed=u1, planar_speeds=[u2, u3], parent_interframe=N.z, child_point=a * K.y)
+    system = System.from_newtonian(ground)
+    system.add_bodies(block)
+    system.add_joints(joint)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m: 1.5, g: 9.81, a: 0.3})
+
+
+def spherical(rot_type, rot_order):
+    m, g, l = symbols("m g l")
+    q1, q2, q3, u1, u2, u3 = dynamicsymbols("q1 q2 q3 u1 u2 u3")
+    ground = RigidBody("ground")
+    N = ground.frame
+    bob = RigidBody("bob", mass=m)
+    B = bob.frame
+    bob.inertia = (inertia(B, 0.02, 0.03, 0.04, 0.002, 0.001, 0.003), bob.masscenter)
+    joint = SphericalJoint("ball", ground, bob, coordinates=[q1, q2, q3], speeds=[u1, u2, u3],
+                           child_point=l * B.y, rot_type=rot_type, rot_order=rot_order)
+    system = System.from_newtonian(ground)
+    system.add_bodies(bob)
+    system.add_joints(joint)
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m: 0.9, g: 9.81, l: 0.6})
+
+
 print(json.dumps({
     "provenance": f"tests/reference/make_joints.py, SymPy {sympy.__version__}",
     "pin_chain": pin_chain(),
     "cart_pendulum": cart_pendulum(),
     "welded": welded(),
+    "cylindrical": cylindrical(),
+    "planar": planar(),
+    "spherical_body_zxy": spherical("BODY", "ZXY"),
+    "spherical_space_123": spherical("SPACE", 123),
 }, indent=1))

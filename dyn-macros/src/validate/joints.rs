@@ -15,10 +15,35 @@ use quote::ToTokens;
 use syn::Expr;
 
 /// The joint constructors.
-pub(super) const JOINTS: &[&str] = &["PinJoint::new", "PrismaticJoint::new", "WeldJoint::new"];
+pub(super) const JOINTS: &[&str] = &[
+    "PinJoint::new",
+    "PrismaticJoint::new",
+    "CylindricalJoint::new",
+    "PlanarJoint::new",
+    "SphericalJoint::new",
+    "WeldJoint::new",
+];
 
 /// Their keyword arguments, as methods.
-const OPTIONS: &[&str] = &["parent_point", "child_point", "parent_interframe", "child_interframe", "joint_axis"];
+const OPTIONS: &[&str] =
+    &["parent_point", "child_point", "parent_interframe", "child_interframe", "joint_axis", "rot_type", "rot_order"];
+
+/// Each joint's coordinates (and as many speeds), and how they are given
+/// after the name, parent and child, in SymPy's order.
+fn shape(name: &str) -> (usize, &'static str) {
+    match name {
+        "PinJoint::new" | "PrismaticJoint::new" => (1, "`(\"name\", parent, child, coordinate, speed)`"),
+        "CylindricalJoint::new" => (
+            2,
+            "`(\"name\", parent, child, rotation_coordinate, translation_coordinate, rotation_speed, translation_speed)`",
+        ),
+        "PlanarJoint::new" => {
+            (3, "`(\"name\", parent, child, rotation_coordinate, [planar_coordinates], rotation_speed, [planar_speeds])`")
+        }
+        "SphericalJoint::new" => (3, "`(\"name\", parent, child, [q1, q2, q3], [u1, u2, u3])`"),
+        _ => (0, "`WeldJoint::new(\"name\", parent, child)`"),
+    }
+}
 
 impl Interp {
     /// A joint's chain, `Joint::new(..).option(..)..`, when `e` is one.
@@ -48,13 +73,9 @@ impl Interp {
     /// `Joint::new(name, parent, child, q, u)` and its options.
     pub(super) fn joint(&mut self, c: &syn::ExprCall, name: &str, options: &[&syn::ExprMethodCall]) -> R<Value> {
         let weld = name == "WeldJoint::new";
+        let (count, usage) = shape(name);
         let args: Vec<&Expr> = c.args.iter().collect();
-        let usage = if weld {
-            "`WeldJoint::new(\"name\", parent, child)`"
-        } else {
-            "`(\"name\", parent, child, coordinate, speed)`"
-        };
-        if args.len() != if weld { 3 } else { 5 } {
+        if args.len() < 3 {
             return Err(self.err(c, format!("`{name}` takes {usage}")));
         }
         let label = match args[0] {
@@ -63,10 +84,21 @@ impl Interp {
         };
         let parent = self.body_arg(args[1]);
         let child = self.body_arg(args[2]);
-        let (coordinates, speeds) = if weld {
-            (Ok(Vec::new()), Ok(Vec::new()))
-        } else {
-            (self.state_symbol(args[3], true).map(|s| vec![s]), self.state_symbol(args[4], false).map(|s| vec![s]))
+        // The coordinates, then the speeds, arrays flattened.
+        let rest: Vec<&Expr> = args[3..]
+            .iter()
+            .flat_map(|e| match e {
+                Expr::Array(a) => a.elems.iter().collect::<Vec<_>>(),
+                other => vec![*other],
+            })
+            .collect();
+        if rest.len() != 2 * count {
+            return Err(self.err(c, format!("`{name}` takes {usage}")));
+        }
+        let (coordinates, speeds) = {
+            let q: R<Vec<SymId>> = rest[..count].iter().map(|e| self.state_symbol(e, true)).collect();
+            let u: R<Vec<SymId>> = rest[count..].iter().map(|e| self.state_symbol(e, false)).collect();
+            (q, u)
         };
         let mut spec_options = JointOptions::default();
         let mut failed = false;
@@ -85,8 +117,20 @@ impl Interp {
         let kind = match name {
             "PinJoint::new" => JointKind::Pin { axis: spec_options.axis },
             "PrismaticJoint::new" => JointKind::Prismatic { axis: spec_options.axis },
+            "CylindricalJoint::new" => JointKind::Cylindrical { axis: spec_options.axis },
+            "PlanarJoint::new" => JointKind::Planar,
+            "SphericalJoint::new" => {
+                JointKind::Spherical { space: spec_options.space, order: spec_options.order.unwrap_or([0, 1, 2]) }
+            }
             _ => JointKind::Weld,
         };
+        let axis_given = matches!(name, "PinJoint::new" | "PrismaticJoint::new" | "CylindricalJoint::new");
+        if let (Some(at), false) = (&spec_options.axis_at, axis_given) {
+            return Err(self.err(at, format!("a {} has no `joint_axis`", joint_words(name))));
+        }
+        if let (Some(at), false) = (&spec_options.rotation_at, name == "SphericalJoint::new") {
+            return Err(self.err(at, "`rot_type` and `rot_order` belong to a spherical joint"));
+        }
         let spec = JointSpec {
             name: label,
             parent,
@@ -117,6 +161,10 @@ impl Interp {
         let [arg] = o.args.iter().collect::<Vec<_>>()[..] else {
             return Err(self.err(&o.method, format!("`.{name}(..)` takes one argument")));
         };
+        if name == "rot_type" || name == "rot_order" {
+            into.rotation_at = Some(o.method.to_token_stream());
+            return self.rotation_option(&name, arg, into);
+        }
         let value = self.eval(arg)?;
         match name.as_str() {
             "parent_point" | "child_point" => {
@@ -145,10 +193,44 @@ impl Interp {
                 if weld {
                     return Err(self.err(&o.method, "a weld joint has no axis"));
                 }
+                into.axis_at = Some(o.method.to_token_stream());
                 into.axis = Some(self.vector(arg, value)?);
             }
         }
         Ok(())
+    }
+
+    /// `.rot_type("BODY" | "SPACE")`, `.rot_order("XYZ" | 123)`.
+    fn rotation_option(&mut self, name: &str, arg: &Expr, into: &mut JointOptions) -> R<()> {
+        let text = match arg {
+            Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => s.value(),
+            Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if name == "rot_order" => i.base10_digits().to_string(),
+            other => return Err(self.err(other, format!("`{name}` is a string, as SymPy's (`\"BODY\"`, `\"XYZ\"`)"))),
+        };
+        if name == "rot_type" {
+            into.space = match text.to_uppercase().as_str() {
+                "BODY" => false,
+                "SPACE" => true,
+                _ => return Err(self.err(arg, format!("a spherical joint's rotations are \"BODY\" or \"SPACE\", not \"{text}\""))),
+            };
+            return Ok(());
+        }
+        let axes: Option<Vec<usize>> = text
+            .chars()
+            .map(|c| match c.to_ascii_uppercase() {
+                'X' | '1' => Some(0),
+                'Y' | '2' => Some(1),
+                'Z' | '3' => Some(2),
+                _ => None,
+            })
+            .collect();
+        match axes.as_deref() {
+            Some(&[a, b, c]) if a != b && b != c => {
+                into.order = Some([a, b, c]);
+                Ok(())
+            }
+            _ => Err(self.err(arg, format!("a rotation order is three axes, no two in a row the same (\"XYZ\", \"ZXZ\", 123), not \"{text}\""))),
+        }
     }
 
     fn body_arg(&mut self, e: &Expr) -> R<crate::mech::BodyId> {
@@ -187,6 +269,21 @@ struct JointOptions {
     parent_interframe: Option<Interframe>,
     child_interframe: Option<Interframe>,
     axis: Option<crate::mech::Vector>,
+    /// Where the axis was given (for a joint that has none).
+    axis_at: Option<proc_macro2::TokenStream>,
+    space: bool,
+    order: Option<[usize; 3]>,
+    /// Where a rotation option was given.
+    rotation_at: Option<proc_macro2::TokenStream>,
+}
+
+/// A joint's kind in words, for messages.
+fn joint_words(name: &str) -> &'static str {
+    match name {
+        "PlanarJoint::new" => "planar joint (it turns about its parent interframe's X)",
+        "SphericalJoint::new" => "spherical joint",
+        _ => "weld joint",
+    }
 }
 
 /// The joint constructor `c` calls, if it is one.

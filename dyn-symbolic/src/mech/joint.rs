@@ -49,6 +49,23 @@ pub enum JointKind {
         /// The axis, with the same components in both interframes.
         axis: Option<Vector>,
     },
+    /// Rotation about `axis` and sliding along it (SymPy's
+    /// `CylindricalJoint`): the rotation's coordinate and speed first.
+    Cylindrical {
+        /// The axis, with the same components in both interframes.
+        axis: Option<Vector>,
+    },
+    /// Rotation about the parent interframe's X and sliding along its Y
+    /// and Z (SymPy's `PlanarJoint`): the rotation's coordinate first.
+    Planar,
+    /// Three rotations (SymPy's `SphericalJoint`), body-fixed or
+    /// space-fixed, about the axes of `order` (0, 1, 2 for x, y, z).
+    Spherical {
+        /// Body-fixed (`"BODY"`, the default) or space-fixed rotations.
+        space: bool,
+        /// The rotations' axes (SymPy's `rot_order`, 123 by default).
+        order: [usize; 3],
+    },
     /// No motion (SymPy's `WeldJoint`).
     Weld,
 }
@@ -158,6 +175,9 @@ impl Mechanics {
         let (joint, count) = match j.kind {
             JointKind::Pin { .. } => ("pin joint", 1),
             JointKind::Prismatic { .. } => ("prismatic joint", 1),
+            JointKind::Cylindrical { .. } => ("cylindrical joint", 2),
+            JointKind::Planar => ("planar joint", 3),
+            JointKind::Spherical { .. } => ("spherical joint", 3),
             JointKind::Weld => ("weld joint", 0),
         };
         if j.coordinates.len() != count || j.speeds.len() != count {
@@ -263,6 +283,80 @@ impl Mechanics {
                 self.replace_vel(child_point, parent_frame, v.clone());
                 self.replace_vel(child_center, parent_frame, v);
                 self.newtonian_velocity(child_center, parent_point, parent_frame, child_frame, true)?;
+            }
+            JointKind::Cylindrical { axis } => {
+                let axis = self.joint_axis(axis, parent_interframe)?;
+                let unit = self.normalize(&axis)?;
+                let components = self.components_in(&unit, parent_interframe)?;
+                let q = self.symbols(&j.coordinates);
+                let u = self.symbols(&j.speeds);
+                self.orient(child_interframe, parent_interframe, Orientation::Axis { angle: q[0], axis: components })?;
+                let w = self.vscale(&unit, u[0]);
+                self.set_ang_vel_edge(child_interframe, parent_interframe, w, true);
+                let r = self.vscale(&unit, q[1]);
+                let v = self.vscale(&unit, u[1]);
+                self.set_pos(child_point, parent_point, r);
+                self.replace_vel(parent_point, parent_frame, zero.clone());
+                self.replace_vel(child_point, child_frame, zero);
+                self.replace_vel(child_point, parent_frame, v);
+                self.v2pt_theory(child_center, child_point, parent_frame, child_interframe)?;
+                self.sliding_velocity(child_center, parent_point, child_point, parent_frame, child_frame)?;
+            }
+            JointKind::Planar => {
+                let q = self.symbols(&j.coordinates);
+                let u = self.symbols(&j.speeds);
+                let (one, nothing) = (self.arena.one, self.arena.zero);
+                self.orient(child_interframe, parent_interframe, Orientation::Axis { angle: q[0], axis: [one, nothing, nothing] })?;
+                let x = self.basis(parent_interframe, 0);
+                let w = self.vscale(&x, u[0]);
+                self.set_ang_vel_edge(child_interframe, parent_interframe, w, true);
+                let (y, z) = (self.basis(parent_interframe, 1), self.basis(parent_interframe, 2));
+                let (ry, rz) = (self.vscale(&y, q[1]), self.vscale(&z, q[2]));
+                let r = self.vadd(&ry, &rz);
+                let (vy, vz) = (self.vscale(&y, u[1]), self.vscale(&z, u[2]));
+                let v = self.vadd(&vy, &vz);
+                self.set_pos(child_point, parent_point, r);
+                self.replace_vel(parent_point, parent_interframe, zero.clone());
+                self.replace_vel(child_point, child_interframe, zero);
+                self.replace_vel(child_point, parent_frame, v);
+                self.v2pt_theory(child_center, child_point, parent_frame, child_frame)?;
+                self.sliding_velocity(child_center, parent_point, child_point, parent_frame, child_frame)?;
+            }
+            JointKind::Spherical { space, order } => {
+                let q = self.symbols(&j.coordinates);
+                let angles = [q[0], q[1], q[2]];
+                let o = if *space {
+                    Orientation::Space { angles, axes: *order }
+                } else {
+                    Orientation::Body { angles, axes: *order }
+                };
+                self.orient(child_interframe, parent_interframe, o)?;
+                // The derived angular velocity in the speeds: q' -> u.
+                let w = self.ang_vel_in(child_interframe, parent_interframe)?;
+                let rates: Vec<(SymId, crate::sym::Id)> = j
+                    .coordinates
+                    .iter()
+                    .zip(&j.speeds)
+                    .filter_map(|(c, &u)| {
+                        let k = self.coordinates.iter().position(|x| x == c)?;
+                        Some((self.coordinate_rates[k], self.arena.sym(u)))
+                    })
+                    .collect();
+                let mut subs = crate::sym::Substitution::new(rates);
+                let mut terms = Vec::with_capacity(w.terms.len());
+                for (f, c) in &w.terms {
+                    let mut out = *c;
+                    for x in out.iter_mut() {
+                        *x = subs.apply(&mut self.arena, *x).map_err(MechError::math)?;
+                    }
+                    terms.push((*f, out));
+                }
+                self.set_ang_vel_edge(child_interframe, parent_interframe, Vector { terms }, true);
+                self.set_pos(child_point, parent_point, zero.clone());
+                self.replace_vel(parent_point, parent_frame, zero.clone());
+                self.replace_vel(child_point, child_frame, zero);
+                self.v2pt_theory(child_center, parent_point, parent_frame, child_frame)?;
+                self.newtonian_velocity(child_center, parent_point, parent_frame, child_frame, false)?;
             }
             JointKind::Weld => {
                 let x = self.basis(parent_interframe, 0);
@@ -406,6 +500,38 @@ impl Mechanics {
             self.v1pt_theory(center, at, n, parent_frame)?;
         } else {
             self.v2pt_theory(center, at, n, moving)?;
+        }
+        Ok(())
+    }
+}
+
+impl Mechanics {
+    /// The symbols' expressions.
+    fn symbols(&mut self, s: &[SymId]) -> Vec<crate::sym::Id> {
+        s.iter().map(|&x| self.arena.sym(x)).collect()
+    }
+
+    /// A child whose attachment point slides in the parent's frame: the
+    /// point's Newtonian velocity by `v1pt_theory` from the parent's
+    /// attachment point, then the mass center's by `v2pt_theory` in the
+    /// child's frame (where the parent's frame is not the Newtonian one).
+    fn sliding_velocity(
+        &mut self,
+        center: PointId,
+        parent_point: PointId,
+        child_point: PointId,
+        parent_frame: FrameId,
+        child_frame: FrameId,
+    ) -> Result<(), MechError> {
+        let Some(n) = self.newtonian else { return Ok(()) };
+        if parent_frame == n || self.vel(parent_point, n).is_err() {
+            return Ok(());
+        }
+        if !self.points[child_point.0 as usize].vel.iter().any(|(f, _)| *f == n) {
+            self.v1pt_theory(child_point, parent_point, n, parent_frame)?;
+        }
+        if center != child_point && !self.points[center.0 as usize].vel.iter().any(|(f, _)| *f == n) {
+            self.v2pt_theory(center, child_point, n, child_frame)?;
         }
         Ok(())
     }
