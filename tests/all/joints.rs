@@ -212,3 +212,81 @@ fn spherical_joints_of_both_rotation_types_are_sympys() {
         BallSpace::rhs(0.0, &x, &BallSpaceSpecifieds {}, &c).unwrap().to_vec()
     });
 }
+
+rudy::model! {
+    /// Three rods in a chain, written by hand: relative angles, each rod
+    /// hung from the last one's end.
+    pub struct HandChain;
+    constants { m, l, g }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    kinematics { q1.dt() == u1; q2.dt() == u2; q3.dt() == u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let A = N.orientnew_axis(q1, N.z);
+    let B = A.orientnew_axis(q2, A.z);
+    let C = B.orientnew_axis(q3, B.z);
+    A.set_ang_vel(N, u1 * N.z);
+    B.set_ang_vel(A, u2 * A.z);
+    C.set_ang_vel(B, u3 * B.z);
+    let Ao = O.locatenew(l / 2 * A.x);
+    Ao.v2pt_theory(O, N, A);
+    let E1 = O.locatenew(l * A.x);
+    E1.v2pt_theory(O, N, A);
+    let Bo = E1.locatenew(l / 2 * B.x);
+    Bo.v2pt_theory(E1, N, B);
+    let E2 = E1.locatenew(l * B.x);
+    E2.v2pt_theory(E1, N, B);
+    let Co = E2.locatenew(l / 2 * C.x);
+    Co.v2pt_theory(E2, N, C);
+    let r1 = RigidBody::new(Ao, A, m, inertia(A, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r2 = RigidBody::new(Bo, B, m, inertia(B, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r3 = RigidBody::new(Co, C, m, inertia(C, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    gravity(-g * N.y);
+}
+
+rudy::model! {
+    /// The same chain by pin joints.
+    pub struct JointedChain;
+    constants { m, l, g }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let A = ReferenceFrame::new();
+    let B = ReferenceFrame::new();
+    let C = ReferenceFrame::new();
+    let r1 = RigidBody::new("r1", Point::new(), A, m, inertia(A, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r2 = RigidBody::new("r2", Point::new(), B, m, inertia(B, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r3 = RigidBody::new("r3", Point::new(), C, m, inertia(C, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    PinJoint::new("J1", ground, r1, q1, u1).child_point(-l / 2 * A.x).joint_axis(N.z);
+    PinJoint::new("J2", r1, r2, q2, u2).parent_point(l / 2 * A.x).child_point(-l / 2 * B.x).joint_axis(A.z);
+    PinJoint::new("J3", r2, r3, q3, u3).parent_point(l / 2 * B.x).child_point(-l / 2 * C.x).joint_axis(B.z);
+    gravity(-g * N.y);
+}
+
+/// A chain built with joints is the chain written by hand: the same `x'`
+/// and no more operations.
+#[test]
+fn a_chain_by_joints_is_the_chain_by_hand() {
+    let (hc, jc) = (HandChainConstants { m: 1.1, l: 0.7, g: 9.81 }, JointedChainConstants { m: 1.1, l: 0.7, g: 9.81 });
+    for k in 0..5 {
+        let x: [f64; 6] = core::array::from_fn(|i| ((k * 6 + i) as f64 * 0.731).sin());
+        let (a, b) = (
+            HandChain::rhs(0.0, &x, &HandChainSpecifieds {}, &hc).unwrap(),
+            JointedChain::rhs(0.0, &x, &JointedChainSpecifieds {}, &jc).unwrap(),
+        );
+        for i in 0..6 {
+            assert!((a[i] - b[i]).abs() <= 1e-12 * a[i].abs().max(1.0), "x'[{i}]: by hand {} by joints {}", a[i], b[i]);
+        }
+    }
+    eprintln!(
+        "operations: by hand {} (rhs {}), by joints {} (rhs {})",
+        HandChain::OPS_EVAL,
+        HandChain::OPS_RHS,
+        JointedChain::OPS_EVAL,
+        JointedChain::OPS_RHS
+    );
+    assert!(JointedChain::OPS_RHS <= HandChain::OPS_RHS, "{} > {}", JointedChain::OPS_RHS, HandChain::OPS_RHS);
+}

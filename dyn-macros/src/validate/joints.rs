@@ -137,17 +137,18 @@ impl Interp {
             child,
             coordinates,
             speeds,
-            parent_point: spec_options.parent_point,
-            child_point: spec_options.child_point,
-            parent_interframe: spec_options.parent_interframe,
-            child_interframe: spec_options.child_interframe,
+            parent_point: spec_options.parent_point.clone(),
+            child_point: spec_options.child_point.clone(),
+            parent_interframe: spec_options.parent_interframe.clone(),
+            child_interframe: spec_options.child_interframe.clone(),
             kind,
             origin: self.origin(c),
         };
         if let Err(e) = self.m.add_joint(&spec) {
             // A child already attached is the child's fault; the rest the joint's.
-            let at = match e {
-                crate::mech::joint::JointError::ChildAttached { .. } => args[2].to_token_stream(),
+            let at = match (&e, &spec_options.axis_at) {
+                (crate::mech::joint::JointError::ChildAttached { .. }, _) => args[2].to_token_stream(),
+                (crate::mech::joint::JointError::ZeroAxis, Some(axis)) => axis.clone(),
                 _ => c.to_token_stream(),
             };
             return Err(self.err(at, e));
@@ -204,14 +205,19 @@ impl Interp {
     fn rotation_option(&mut self, name: &str, arg: &Expr, into: &mut JointOptions) -> R<()> {
         let text = match arg {
             Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => s.value(),
-            Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if name == "rot_order" => i.base10_digits().to_string(),
+            Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if name == "rot_order" => {
+                i.base10_digits().to_string()
+            }
             other => return Err(self.err(other, format!("`{name}` is a string, as SymPy's (`\"BODY\"`, `\"XYZ\"`)"))),
         };
         if name == "rot_type" {
             into.space = match text.to_uppercase().as_str() {
                 "BODY" => false,
                 "SPACE" => true,
-                _ => return Err(self.err(arg, format!("a spherical joint's rotations are \"BODY\" or \"SPACE\", not \"{text}\""))),
+                _ => {
+                    return Err(self
+                        .err(arg, format!("a spherical joint's rotations are \"BODY\" or \"SPACE\", not \"{text}\"")))
+                }
             };
             return Ok(());
         }
@@ -229,7 +235,12 @@ impl Interp {
                 into.order = Some([a, b, c]);
                 Ok(())
             }
-            _ => Err(self.err(arg, format!("a rotation order is three axes, no two in a row the same (\"XYZ\", \"ZXZ\", 123), not \"{text}\""))),
+            _ => Err(self.err(
+                arg,
+                format!(
+                    "a rotation order is three axes, no two in a row the same (\"XYZ\", \"ZXZ\", 123), not \"{text}\""
+                ),
+            )),
         }
     }
 

@@ -119,7 +119,7 @@ pub enum JointError {
     /// The child is a body the model has already attached: its frame is
     /// oriented or its mass center located.
     ChildAttached {
-        /// The child's name.
+        /// The child, as messages name it (``body `rod` ``).
         child: String,
     },
     /// A zero joint axis or interframe direction.
@@ -148,7 +148,7 @@ impl std::fmt::Display for JointError {
             ),
             JointError::ChildAttached { child } => write!(
                 f,
-                "the child `{child}` is already attached (its frame is oriented or its mass center located): a joint places a body created free, `RigidBody::new(Point::new(), ReferenceFrame::new(), ..)`"
+                "the child {child} is already attached (its frame is oriented or its mass center located): a joint places a body created free, `RigidBody::new(Point::new(), ReferenceFrame::new(), ..)`, and a loop is closed by constraints"
             ),
             JointError::ZeroAxis => write!(f, "a joint's axis or interframe direction is a zero vector"),
             JointError::ChildInterframe { frame } => write!(
@@ -306,7 +306,11 @@ impl Mechanics {
                 let q = self.symbols(&j.coordinates);
                 let u = self.symbols(&j.speeds);
                 let (one, nothing) = (self.arena.one, self.arena.zero);
-                self.orient(child_interframe, parent_interframe, Orientation::Axis { angle: q[0], axis: [one, nothing, nothing] })?;
+                self.orient(
+                    child_interframe,
+                    parent_interframe,
+                    Orientation::Axis { angle: q[0], axis: [one, nothing, nothing] },
+                )?;
                 let x = self.basis(parent_interframe, 0);
                 let w = self.vscale(&x, u[0]);
                 self.set_ang_vel_edge(child_interframe, parent_interframe, w, true);
