@@ -9,6 +9,7 @@ mod reference;
 // By feature. Each module's first line says what it checks and against what.
 
 // The model language and its checks.
+mod actuators; // SymPy's actuators and pathways against SymPy's
 mod edges; // correctness at the edges: SymPy's own test models, bad inputs named
 mod joints; // SymPy's joints against SymPy's System
 mod language; // the seed's way of writing models (loops, lists, conditions)

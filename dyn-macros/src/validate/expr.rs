@@ -401,6 +401,12 @@ impl Interp {
         if super::joints::JOINTS.contains(&name.as_str()) {
             return self.joint(c, &name, &[]);
         }
+        if name == "LinearPathway::new" {
+            return self.linear_pathway(c);
+        }
+        if super::actuators::ACTUATORS.contains(&name.as_str()) {
+            return self.actuator(c, &name, &[]);
+        }
         let args = self.args(&c.args)?;
         let on = if segs.len() == 1 { On::Function } else { On::Constructor };
         let call = Call { at: c.to_token_stream(), name: &name, receiver: Value::Unit, args };
@@ -413,6 +419,9 @@ impl Interp {
         }
         if let Some(joint) = self.joint_chain(mc) {
             return joint;
+        }
+        if let Some(actuator) = self.actuator_chain(mc) {
+            return actuator;
         }
         // A receiver that failed (its error reported) still has its
         // arguments and its method name checked.
@@ -428,6 +437,7 @@ impl Interp {
         }
         let args = args?;
         let (on, receiver) = match recv {
+            Value::Pathway(points) => return self.pathway_method(mc, &points),
             Value::Frame(_) => (On::Frame, recv),
             Value::Point(_) => (On::Point, recv),
             Value::Vector(_) => (On::Vector, recv),

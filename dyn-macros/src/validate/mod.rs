@@ -6,6 +6,7 @@
 //! validation executes it, as the Python it replaces would run; the values are
 //! typed ([`Value`]) and every mistake is a `syn::Error` at the token at fault.
 
+mod actuators;
 mod builtins;
 mod events;
 mod expr;
@@ -86,6 +87,8 @@ enum Value {
     Str(String),
     Array(Vec<Value>),
     Tuple(Vec<Value>),
+    /// A pathway's attachment points (`LinearPathway::new(A, B)`).
+    Pathway(Vec<PointId>),
     Unit,
     /// The value of something that already failed: uses stay silent.
     Poison,
@@ -104,6 +107,7 @@ impl Value {
             Value::Str(_) => "a string",
             Value::Array(_) => "an array",
             Value::Tuple(_) => "a tuple",
+            Value::Pathway(_) => "a pathway",
             Value::Unit => "nothing (`()`)",
             Value::Poison => "an invalid value",
         }
