@@ -2,7 +2,7 @@
 //! `System` on the same models (`tests/reference/make_joints.py`): `x'` at
 //! seeded states.
 
-use crate::reference::{num, nums, reference};
+use crate::reference::{nums, reference};
 
 rudy::model! {
     /// Two rods hung from a massless ground by pin joints: the first at an
@@ -52,7 +52,6 @@ fn a_pin_chain_with_offsets_and_an_arbitrary_axis_is_sympys() {
         let x: [f64; 4] = x.try_into().unwrap();
         PinChain::rhs(0.0, &x, &PinChainSpecifieds {}, &c).unwrap().to_vec()
     });
-    let _ = num;
 }
 
 rudy::model! {
@@ -289,4 +288,32 @@ fn a_chain_by_joints_is_the_chain_by_hand() {
         JointedChain::OPS_RHS
     );
     assert!(JointedChain::OPS_RHS <= HandChain::OPS_RHS, "{} > {}", JointedChain::OPS_RHS, HandChain::OPS_RHS);
+}
+
+/// SymPy's four-bar linkage tutorial ported (`examples/four_bar_linkage.rs`):
+/// `x'` on the loop's constraints as SymPy's `System` gives it, and at rest
+/// in the square configuration the end's constraint forces are the
+/// tutorial's printed `(0, -98.1)`.
+#[test]
+fn the_four_bar_linkage_tutorial_is_sympys() {
+    use crate::models::four_bar::{FourBar, FourBarConstants, FourBarSpecifieds, FourBarState};
+    check("four_bar", |x, k| {
+        let f = |n: &str| k[n].as_f64().unwrap();
+        let c = FourBarConstants { l1: f("l1"), l2: f("l2"), l3: f("l3"), l4: f("l4"), rho: f("rho"), g: f("g") };
+        let x: [f64; 6] = x.try_into().unwrap();
+        FourBar::rhs(0.0, &x, &FourBarSpecifieds {}, &c).unwrap().to_vec()
+    });
+    let r = reference("joints.json");
+    let want = nums_f64(&r["four_bar"]["tutorial_static_forces"]);
+    let c = FourBarConstants { l1: 2.0, l2: 1.0, l3: 2.0, l4: 1.0, rho: 5.0, g: 9.81 };
+    let half = std::f64::consts::FRAC_PI_2;
+    let square = FourBarState { q1: half, q2: half, q3: half, u1: 0.0, u2: 0.0, u3: 0.0 };
+    let forces = FourBar::constraint_forces(0.0, &square.into(), &FourBarSpecifieds {}, &c).unwrap();
+    for (g, w) in forces.iter().zip(&want) {
+        assert!((g - w).abs() < 1e-10, "{forces:?} vs the tutorial's {want:?}");
+    }
+}
+
+fn nums_f64(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
 }

@@ -23,6 +23,10 @@ the joints orienting and locating them):
   SphericalJoint, body-fixed ZXY and space-fixed 123 rotations, attached
   at l * B.y, its inertia off its axes.
 
+* ``four_bar``: SymPy's four-bar linkage tutorial, its loop closed by two
+  holonomic constraints, with gravity; ``tutorial_static_forces`` is the
+  tutorial's printed end-point force at q = pi/2 at rest, (0, -98.1).
+
 For each, ``q`` and ``u`` as ``System`` orders them, the constants, and at
 seeded states ``x'`` from ``mass_matrix_full`` and ``forcing_full`` (LU).
 
@@ -189,6 +193,69 @@ def spherical(rot_type, rot_order):
     return result(system, {m: 0.9, g: 9.81, l: 0.6})
 
 
+def four_bar():
+    """SymPy's four-bar linkage tutorial (doc/src/tutorials/physics/mechanics/
+    four_bar_linkage_example.rst) as written there, with its gravity; the
+    states on the loop's constraints (q2, q3 by nsolve from pi/2, u2, u3
+    from the constraints' time derivatives)."""
+    from sympy import Matrix, nsolve, pi
+    from sympy.physics.mechanics import Inertia, Point, ReferenceFrame
+    q1, q2, q3, u1, u2, u3 = dynamicsymbols('q1:4, u1:4')
+    l1, l2, l3, l4, rho, g = symbols('l1:5, rho, g')
+    N = ReferenceFrame('N')
+    mass_centers = [Point(f'mc{i}') for i in range(1, 5)]
+    inertias = [Inertia.from_inertia_scalars(P, N, 0, 0, rho * l**3 / 12)
+                for P, l in zip(mass_centers, (l1, l2, l3, l4))]
+    link1 = RigidBody('Link1', frame=N, mass=rho * l1, masscenter=mass_centers[0], inertia=inertias[0])
+    link2 = RigidBody('Link2', mass=rho * l2, masscenter=mass_centers[1], inertia=inertias[1])
+    link3 = RigidBody('Link3', mass=rho * l3, masscenter=mass_centers[2], inertia=inertias[2])
+    link4 = RigidBody('Link4', mass=rho * l4, masscenter=mass_centers[3], inertia=inertias[3])
+    system = System.from_newtonian(link1)
+    joint1 = PinJoint('J1', link1, link2, coordinates=q1, speeds=u1, parent_point=l1 / 2 * link1.x,
+                      child_point=-l2 / 2 * link2.x, joint_axis=link1.z)
+    joint2 = PinJoint('J2', link2, link3, coordinates=q2, speeds=u2, parent_point=l2 / 2 * link2.x,
+                      child_point=-l3 / 2 * link3.x, joint_axis=link2.z)
+    joint3 = PinJoint('J3', link3, link4, coordinates=q3, speeds=u3, parent_point=l3 / 2 * link3.x,
+                      child_point=-l4 / 2 * link4.x, joint_axis=link3.z)
+    system.add_joints(joint1, joint2, joint3)
+    start_point = link1.masscenter.locatenew('start_point', -l1 / 2 * link1.x)
+    end_point = link4.masscenter.locatenew('end_point', l4 / 2 * link4.x)
+    loop = end_point.pos_from(start_point)
+    system.add_holonomic_constraints(loop.dot(link1.x), loop.dot(link1.y))
+    system.q_ind = [q1]
+    system.u_ind = [u1]
+    system.q_dep = [q2, q3]
+    system.u_dep = [u2, u3]
+    system.apply_uniform_gravity(-g * N.y)
+    system.validate_system()
+    system.form_eoms()
+    constants = {l1: 2.0, l2: 1.0, l3: 2.0, l4: 1.0, rho: 5.0, g: 9.81}
+    t = dynamicsymbols._t
+    fh = Matrix([loop.dot(link1.x), loop.dot(link1.y)]).xreplace(constants)
+    fhd = fh.diff(t).xreplace({q1.diff(t): u1, q2.diff(t): u2, q3.diff(t): u3})
+    points = []
+    for _ in range(4):
+        a, w = rng.uniform(1.3, 1.8), rng.uniform(-1.0, 1.0)
+        qd = nsolve(fh.xreplace({q1: a}), [q2, q3], [float(pi / 2), float(pi / 2)], prec=DIGITS)
+        qs = {q1: sympy.Float(a, DIGITS), q2: qd[0], q3: qd[1]}
+        ud = sympy.solve(fhd.xreplace(qs).xreplace({u1: sympy.Float(w, DIGITS)}), [u2, u3])
+        values = dict(qs)
+        values.update({u1: sympy.Float(w, DIGITS), u2: ud[u2], u3: ud[u3]})
+        values.update({k: sympy.Float(v, DIGITS) for k, v in constants.items()})
+        m = system.mass_matrix_full.xreplace(values).evalf(DIGITS)
+        f = system.forcing_full.xreplace(values).evalf(DIGITS)
+        xd = m.LUsolve(f)
+        state = [values[s_] for s_ in (q1, q2, q3, u1, u2, u3)]
+        points.append({"state": [repr(num(v)) for v in state], "rhs": [repr(num(v)) for v in xd]})
+    return {
+        "q": [str(s_).replace("(t)", "") for s_ in system.q],
+        "u": [str(s_).replace("(t)", "") for s_ in system.u],
+        "constants": {str(k): v for k, v in constants.items()},
+        "points": points,
+        "tutorial_static_forces": [0.0, -98.1],
+    }
+
+
 print(json.dumps({
     "provenance": f"tests/reference/make_joints.py, SymPy {sympy.__version__}",
     "pin_chain": pin_chain(),
@@ -198,4 +265,5 @@ print(json.dumps({
     "planar": planar(),
     "spherical_body_zxy": spherical("BODY", "ZXY"),
     "spherical_space_123": spherical("SPACE", 123),
+    "four_bar": four_bar(),
 }, indent=1))

@@ -18,6 +18,9 @@ pub mod compass_gait;
 #[path = "../../examples/three_link_conical_pendulum.rs"]
 pub mod conical;
 #[allow(dead_code)]
+#[path = "../../examples/four_bar_linkage.rs"]
+pub mod four_bar;
+#[allow(dead_code)]
 #[path = "../../examples/mass_spring_damper.rs"]
 pub mod msd;
 #[allow(dead_code)]
