@@ -289,7 +289,7 @@ impl Interp {
             if x < 0.0 {
                 return Err(self.err(
                     at,
-                    format!("{what} is not negative, here {x}: the element's sign convention holds its direction"),
+                    format!("{what} cannot be negative, and here it is {x}: the element's sign convention already gives its force's direction"),
                 ));
             }
         }
