@@ -173,3 +173,109 @@ fn a_torque_actuator_between_two_bodies_is_sympys() {
         (Motor::rhs(0.0, &x, &r, &c).unwrap().to_vec(), Vec::new())
     });
 }
+
+rudy::model! {
+    /// A bead on a cylinder's surface tied to a fixed point of it by a
+    /// spring along the wrapping pathway.
+    pub struct BeadCylinder;
+    constants { m, g, r, k, l0 }
+    coordinates { q1, q2 }
+    speeds { u1, u2 }
+    kinematics { q1.dt() == u1; q2.dt() == u2 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let A = O.locatenew(r * N.x);
+    A.set_vel(N, 0);
+    let B = O.locatenew(r * cos(q1) * N.x + r * sin(q1) * N.y + q2 * N.z);
+    let bead = Particle::new("bead", B, m);
+    let path = WrappingPathway::new(A, B, WrappingCylinder::new(r, O, N.z));
+    LinearSpring::new(k, path, l0);
+    gravity(-g * N.z);
+    outputs { length = path.length(); stretching = path.extension_velocity(); }
+}
+
+rudy::model! {
+    /// A bead on a sphere's surface tied to a fixed point of it by a spring
+    /// along the wrapping pathway (the great circle).
+    pub struct BeadSphere;
+    constants { m, g, r, k, l0 }
+    coordinates { q1, q2 }
+    speeds { u1, u2 }
+    kinematics { q1.dt() == u1; q2.dt() == u2 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let A = O.locatenew(r * N.x);
+    A.set_vel(N, 0);
+    let C = N.orientnew_body_fixed(q2, q1, 0, "ZYX");
+    let B = O.locatenew(r * C.z);
+    let bead = Particle::new("bead", B, m);
+    let path = WrappingPathway::new(A, B, WrappingSphere::new(r, O));
+    LinearSpring::new(k, path, l0);
+    gravity(-g * N.z);
+    outputs { length = path.length(); stretching = path.extension_velocity(); }
+}
+
+rudy::model! {
+    /// A rod's tip tied over a fixed peg to a ground point: a spring along
+    /// an obstacle-set pathway.
+    pub struct PegRope;
+    constants { m, l, g, k, l0 }
+    coordinates { q }
+    speeds { u }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let A = ReferenceFrame::new();
+    let Ao = Point::new();
+    let rod = RigidBody::new("rod", Ao, A, m, inertia(A, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    PinJoint::new("pin", ground, rod, q, u).child_point(-l / 2 * A.x).joint_axis(N.z);
+    let anchor = O.locatenew(-0.6 * N.x);
+    anchor.set_vel(N, 0);
+    let peg = O.locatenew(0.3 * N.x + 0.5 * N.y);
+    peg.set_vel(N, 0);
+    let tip = Ao.locatenew(l / 2 * A.x);
+    tip.v2pt_theory(Ao, N, A);
+    let path = ObstacleSetPathway::new(anchor, peg, tip);
+    LinearSpring::new(k, path, l0);
+    gravity(-g * N.y);
+    outputs { length = path.length(); stretching = path.extension_velocity(); }
+}
+
+/// Wrapping pathways against SymPy's, and the geodesics against their
+/// closed forms: on the cylinder `sqrt(z^2 + (r q1)^2)` (the bead `q1` round
+/// from the fixed point, `z = q2` up), on the sphere `r` times the central
+/// angle.
+#[test]
+fn wrapping_pathways_on_a_cylinder_and_a_sphere_are_sympys() {
+    check("bead_cylinder", |x, k, _| {
+        let f = |n| constant(k, n);
+        let c = BeadCylinderConstants { m: f("m"), g: f("g"), r: f("r"), k: f("k"), l0: f("l0") };
+        let x: [f64; 4] = x.try_into().unwrap();
+        let o = BeadCylinder::outputs(0.0, &x, &BeadCylinderSpecifieds {}, &c);
+        let angle = x[0].rem_euclid(std::f64::consts::TAU);
+        assert!((o[0] - (x[1].powi(2) + (c.r * angle).powi(2)).sqrt()).abs() < 1e-12, "the helix's length");
+        (BeadCylinder::rhs(0.0, &x, &BeadCylinderSpecifieds {}, &c).unwrap().to_vec(), o.to_vec())
+    });
+    check("bead_sphere", |x, k, _| {
+        let f = |n| constant(k, n);
+        let c = BeadSphereConstants { m: f("m"), g: f("g"), r: f("r"), k: f("k"), l0: f("l0") };
+        let x: [f64; 4] = x.try_into().unwrap();
+        let o = BeadSphere::outputs(0.0, &x, &BeadSphereSpecifieds {}, &c);
+        // B = r C.z with C turned by q2 about z, then q1 about y: its x
+        // component over r is the cosine of the angle from A = r N.x.
+        let cos = x[0].sin() * x[1].cos();
+        assert!((o[0] - c.r * cos.acos()).abs() < 1e-12, "the great circle's length");
+        (BeadSphere::rhs(0.0, &x, &BeadSphereSpecifieds {}, &c).unwrap().to_vec(), o.to_vec())
+    });
+}
+
+#[test]
+fn an_obstacle_set_pathway_is_sympys() {
+    check("obstacles", |x, k, _| {
+        let f = |n| constant(k, n);
+        let c = PegRopeConstants { m: f("m"), l: f("l"), g: f("g"), k: f("k"), l0: f("l0") };
+        let x: [f64; 2] = x.try_into().unwrap();
+        let r = PegRopeSpecifieds {};
+        (PegRope::rhs(0.0, &x, &r, &c).unwrap().to_vec(), PegRope::outputs(0.0, &x, &r, &c).to_vec())
+    });
+}

@@ -15,6 +15,12 @@ joint-based models (``System``):
 * ``motor``: two rods on PinJoints, a TorqueActuator of a specified T
   between them (target the second, reaction the first).
 
+* ``bead_cylinder``, ``bead_sphere``: a bead on a cylinder's (a sphere's)
+  surface tied to a fixed point of the surface by a LinearSpring along a
+  WrappingPathway, by KanesMethod.
+* ``obstacles``: a rod's tip tied over a fixed peg to a ground point by a
+  LinearSpring along an ObstacleSetPathway.
+
 At seeded states (speeds away from zero, so that the friction's sign is
 defined) ``x'`` from ``mass_matrix_full`` and ``forcing_full`` (LU), and
 the pathways' length and extension velocity.
@@ -29,9 +35,11 @@ import random
 
 import sympy
 from sympy import symbols
-from sympy.physics.mechanics import (CoulombKineticFriction, DuffingSpring, ForceActuator, LinearDamper,
-                                     LinearPathway, LinearSpring, PinJoint, PrismaticJoint, RigidBody, System,
-                                     TorqueActuator, dynamicsymbols, inertia)
+from sympy.physics.mechanics import (CoulombKineticFriction, DuffingSpring, ForceActuator, KanesMethod,
+                                     LinearDamper, LinearPathway, LinearSpring, ObstacleSetPathway, Particle,
+                                     PinJoint, Point, PrismaticJoint, ReferenceFrame, RigidBody, System,
+                                     TorqueActuator, WrappingCylinder, WrappingPathway, WrappingSphere,
+                                     dynamicsymbols, inertia)
 
 DIGITS = 30
 rng = random.Random(20261222)
@@ -41,12 +49,13 @@ def num(x):
     return float(sympy.N(x, DIGITS))
 
 
-def result(system, constants, specifieds=None, pathways=(), count=4):
+def result(system, constants, specifieds=None, pathways=(), count=4, positive=False):
     specifieds = specifieds or {}
     q, u = list(system.q), list(system.u)
     points = []
     for _ in range(count):
-        state = [rng.uniform(-1.0, 1.0) for _ in q] + [rng.choice([-1, 1]) * rng.uniform(0.2, 1.0) for _ in u]
+        low = 0.2 if positive else -1.0
+        state = [rng.uniform(low, 1.0) for _ in q] + [rng.choice([-1, 1]) * rng.uniform(0.2, 1.0) for _ in u]
         values = dict(zip(q + u, [sympy.Float(v, DIGITS) for v in state]))
         values.update({k: sympy.Float(v, DIGITS) for k, v in constants.items()})
         values.update({k: sympy.Float(v, DIGITS) for k, v in specifieds.items()})
@@ -155,10 +164,83 @@ def motor():
     return result(system, {m: 1.0, l: 0.8, g: 9.81}, {T: 0.6})
 
 
+def kane_result(kane, q, u, constants, pathways, count=4, positive=False):
+    """As ``result``, for a KanesMethod with ``q`` and ``u``."""
+    class Holder:
+        pass
+    h = Holder()
+    h.q, h.u = q, u
+    h.mass_matrix_full, h.forcing_full = kane.mass_matrix_full, kane.forcing_full
+    return result(h, constants, pathways=pathways, count=count, positive=positive)
+
+
+def bead(geometry_kind):
+    """A bead on a cylinder's (or a sphere's) surface, its coordinates the
+    surface's, tied to a fixed point on the surface by a spring along the
+    wrapping pathway (the geodesic), with gravity."""
+    m, g, k, l0 = symbols("m g k l0")
+    r = symbols("r", positive=True)
+    q1, q2, u1, u2 = dynamicsymbols("q1 q2 u1 u2")
+    N = ReferenceFrame("N")
+    O = Point("O")
+    O.set_vel(N, 0)
+    if geometry_kind == "cylinder":
+        geometry = WrappingCylinder(r, O, N.z)
+        A = O.locatenew("A", r * N.x)
+        B = O.locatenew("B", r * sympy.cos(q1) * N.x + r * sympy.sin(q1) * N.y + q2 * N.z)
+    else:
+        geometry = WrappingSphere(r, O)
+        A = O.locatenew("A", r * N.x)
+        C = N.orientnew("C", "Body", (q2, q1, 0), "ZYX")
+        B = O.locatenew("B", r * C.z)
+    A.set_vel(N, 0)
+    t = dynamicsymbols._t
+    B.set_vel(N, B.pos_from(O).dt(N).xreplace({q1.diff(t): u1, q2.diff(t): u2}))
+    path = WrappingPathway(A, B, geometry)
+    spring = LinearSpring(k, path, l0)
+    loads = spring.to_loads() + [(B, -m * g * N.z)]
+    kane = KanesMethod(N, [q1, q2], [u1, u2], kd_eqs=[q1.diff(t) - u1, q2.diff(t) - u2])
+    kane.kanes_equations([Particle("bead", B, m)], loads)
+    constants = {m: 0.5, g: 9.81, r: 0.4, k: 8.0, l0: 0.1}
+    # On the cylinder, angles in (0, 2 pi): SymPy's geodesic there takes the
+    # angle from tan(q1) (q1 itself, unwrapped), rudy's the directional one
+    # in [0, 2 pi); they agree where q1 is in it.
+    return kane_result(kane, [q1, q2], [u1, u2], constants, [path], positive=geometry_kind == "cylinder")
+
+
+def obstacles():
+    """A bob on a pin, a rope from a ground point over a fixed peg to the
+    bob: a LinearSpring along an ObstacleSetPathway."""
+    m, l, g, k, l0 = symbols("m l g k l0")
+    q, u = dynamicsymbols("q u")
+    ground, N, O = ground_body()
+    rod = RigidBody("rod", mass=m)
+    A = rod.frame
+    rod.inertia = (inertia(A, 0, m * l**2 / 12, m * l**2 / 12), rod.masscenter)
+    pin = PinJoint("pin", ground, rod, coordinates=q, speeds=u, child_point=-l / 2 * A.x, joint_axis=N.z)
+    anchor = O.locatenew("anchor", -0.6 * N.x)
+    peg = O.locatenew("peg", 0.3 * N.x + 0.5 * N.y)
+    anchor.set_vel(N, 0)
+    peg.set_vel(N, 0)
+    tip = rod.masscenter.locatenew("tip", l / 2 * A.x)
+    tip.v2pt_theory(rod.masscenter, N, A)
+    path = ObstacleSetPathway(anchor, peg, tip)
+    system = System.from_newtonian(ground)
+    system.add_bodies(rod)
+    system.add_joints(pin)
+    system.add_actuators(LinearSpring(k, path, l0))
+    system.apply_uniform_gravity(-g * N.y)
+    system.form_eoms()
+    return result(system, {m: 1.0, l: 0.8, g: 9.81, k: 30.0, l0: 0.5}, pathways=[path])
+
+
 print(json.dumps({
     "provenance": f"tests/reference/make_actuators.py, SymPy {sympy.__version__}",
     "spring_pendulum": spring_pendulum(),
     "duffing": duffing(),
     "friction_block": friction_block(),
     "motor": motor(),
+    "bead_cylinder": bead("cylinder"),
+    "bead_sphere": bead("sphere"),
+    "obstacles": obstacles(),
 }, indent=1))

@@ -401,8 +401,11 @@ impl Interp {
         if super::joints::JOINTS.contains(&name.as_str()) {
             return self.joint(c, &name, &[]);
         }
-        if name == "LinearPathway::new" {
-            return self.linear_pathway(c);
+        if matches!(name.as_str(), "LinearPathway::new" | "ObstacleSetPathway::new" | "WrappingPathway::new") {
+            return self.pathway(c, &name);
+        }
+        if matches!(name.as_str(), "WrappingCylinder::new" | "WrappingSphere::new") {
+            return self.geometry(c, &name);
         }
         if super::actuators::ACTUATORS.contains(&name.as_str()) {
             return self.actuator(c, &name, &[]);
@@ -437,7 +440,7 @@ impl Interp {
         }
         let args = args?;
         let (on, receiver) = match recv {
-            Value::Pathway(points) => return self.pathway_method(mc, &points),
+            Value::Pathway(path) => return self.pathway_method(mc, &path),
             Value::Frame(_) => (On::Frame, recv),
             Value::Point(_) => (On::Point, recv),
             Value::Vector(_) => (On::Vector, recv),

@@ -87,8 +87,10 @@ enum Value {
     Str(String),
     Array(Vec<Value>),
     Tuple(Vec<Value>),
-    /// A pathway's attachment points (`LinearPathway::new(A, B)`).
-    Pathway(Vec<PointId>),
+    /// A pathway (`LinearPathway::new(A, B)`, ..).
+    Pathway(actuators::Path),
+    /// A wrapping geometry (`WrappingCylinder::new(..)`, ..).
+    Geometry(actuators::Geometry),
     Unit,
     /// The value of something that already failed: uses stay silent.
     Poison,
@@ -108,6 +110,7 @@ impl Value {
             Value::Array(_) => "an array",
             Value::Tuple(_) => "a tuple",
             Value::Pathway(_) => "a pathway",
+            Value::Geometry(_) => "a wrapping geometry",
             Value::Unit => "nothing (`()`)",
             Value::Poison => "an invalid value",
         }
