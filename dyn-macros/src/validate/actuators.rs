@@ -11,7 +11,8 @@
 //! declared: its loads, SymPy's `to_loads()`, join the model's.
 
 use super::{Interp, Reported, Value, R};
-use crate::mech::{Load, PointId};
+use crate::mech::pathway::{Actuator, Geometry, Path};
+use crate::mech::Load;
 use crate::sym::Id;
 use quote::ToTokens;
 use syn::Expr;
@@ -25,27 +26,6 @@ pub(super) const ACTUATORS: &[&str] = &[
     "CoulombKineticFriction::new",
     "TorqueActuator::new",
 ];
-
-/// A pathway: the attachments of a straight line or of a set of obstacles
-/// (straight segments between the points in order), or two points on a
-/// wrapping geometry.
-#[derive(Clone, Debug)]
-pub(super) enum Path {
-    /// Straight segments between the points, in order.
-    Segments(Vec<PointId>),
-    /// The geodesic between two points on a geometry's surface.
-    Wrapping(PointId, PointId, Geometry),
-}
-
-/// A wrapping geometry (SymPy's `WrappingCylinder`, `WrappingSphere`).
-#[derive(Clone, Debug)]
-pub(super) enum Geometry {
-    /// An infinite cylinder of `radius` about the line through `point`
-    /// along the unit `axis`.
-    Cylinder { radius: Id, point: PointId, axis: crate::mech::Vector },
-    /// A sphere of `radius` about `point`.
-    Sphere { radius: Id, point: PointId },
-}
 
 /// The options of `CoulombKineticFriction`, as methods.
 const FRICTION_OPTIONS: &[&str] = &["v_s", "sigma", "mu_s"];
@@ -129,8 +109,8 @@ impl Interp {
             return Err(self.err(&mc.method, format!("`.{name}()` takes no arguments")));
         }
         let r = match name.as_str() {
-            "length" => self.path_length(path),
-            "extension_velocity" => self.path_extension_velocity(path),
+            "length" => self.m.path_length(path),
+            "extension_velocity" => self.m.path_extension_velocity(path),
             _ => {
                 return Err(self.err(
                     &mc.method,
@@ -139,178 +119,6 @@ impl Interp {
             }
         };
         Ok(Value::Scalar(self.mech(mc, r)?))
-    }
-
-    /// A straight segment's length.
-    fn segment_length(&mut self, a: PointId, b: PointId) -> Result<Id, crate::mech::MechError> {
-        let r = self.m.pos_from(b, a)?;
-        self.m.magnitude(&r)
-    }
-
-    fn path_length(&mut self, path: &Path) -> Result<Id, crate::mech::MechError> {
-        match path {
-            Path::Segments(points) => {
-                let mut total = self.m.arena.zero;
-                for w in points.windows(2) {
-                    let l = self.segment_length(w[0], w[1])?;
-                    total = self.m.arena.add(total, l);
-                }
-                Ok(total)
-            }
-            Path::Wrapping(a, b, g) => self.geodesic_length(*a, *b, g),
-        }
-    }
-
-    /// SymPy's `geodesic_length`: on a sphere `r acos(v1 . v2)`; on a
-    /// cylinder the helix's `sqrt(h^2 + (r theta)^2)`, `theta` the central
-    /// angle from the first point to the second about the axis, in
-    /// `[0, 2 pi)` (SymPy's directional arctangent, here `atan2(-s, -c) +
-    /// pi`).
-    fn geodesic_length(&mut self, a: PointId, b: PointId, g: &Geometry) -> Result<Id, crate::mech::MechError> {
-        use crate::mech::MechError;
-        match g {
-            Geometry::Sphere { radius, point } => {
-                let (ra, rb) = (self.m.pos_from(a, *point)?, self.m.pos_from(b, *point)?);
-                let (ua, ub) = (self.m.normalize(&ra)?, self.m.normalize(&rb)?);
-                let cos = self.m.dot(&ub, &ua)?;
-                let angle = self.m.arena.call(crate::sym::Func::Acos, cos).map_err(MechError::math)?;
-                Ok(self.m.arena.mul(*radius, angle))
-            }
-            Geometry::Cylinder { radius, point, axis } => {
-                let rel = self.m.pos_from(b, a)?;
-                let h = self.m.dot(&rel, axis)?;
-                let perpendicular = |it: &mut Interp, p: PointId| -> Result<crate::mech::Vector, MechError> {
-                    let r = it.m.pos_from(p, *point)?;
-                    let along = it.m.dot(&r, axis)?;
-                    let v = it.m.vscale(axis, along);
-                    let n = it.m.vsub(&r, &v);
-                    it.m.normalize(&n)
-                };
-                let (pa, pb) = (perpendicular(self, a)?, perpendicular(self, b)?);
-                let cross = self.m.cross(&pa, &pb)?;
-                let s = self.m.dot(&cross, axis)?;
-                let c = self.m.dot(&pa, &pb)?;
-                let (ns, nc) = (self.m.arena.neg(s), self.m.arena.neg(c));
-                let atan = self.m.arena.atan2(ns, nc);
-                let angle = self.m.arena.add(atan, self.m.arena.pi);
-                let arc = self.m.arena.mul(*radius, angle);
-                let (h2, arc2) = (self.m.arena.mul(h, h), self.m.arena.mul(arc, arc));
-                let sum = self.m.arena.add(h2, arc2);
-                self.m.arena.sqrt(sum).map_err(MechError::math)
-            }
-        }
-    }
-
-    /// The length's time derivative: `(v_B - v_A) . r / |r|` per straight
-    /// segment, the geodesic length's `d/dt` on a geometry.
-    fn path_extension_velocity(&mut self, path: &Path) -> Result<Id, crate::mech::MechError> {
-        match path {
-            Path::Segments(points) => {
-                let mut total = self.m.arena.zero;
-                for w in points.windows(2) {
-                    let v = self.segment_extension_velocity(w[0], w[1])?;
-                    total = self.m.arena.add(total, v);
-                }
-                Ok(total)
-            }
-            Path::Wrapping(..) => {
-                let l = self.path_length(path)?;
-                self.m.scalar_dt(l)
-            }
-        }
-    }
-
-    /// `d|r|/dt`, as `(v_B - v_A) . r / |r|` in the Newtonian frame.
-    fn segment_extension_velocity(&mut self, a: PointId, b: PointId) -> Result<Id, crate::mech::MechError> {
-        let Some(n) = self.m.newtonian else {
-            let point = self.m.point_name(b).to_string();
-            return Err(crate::mech::MechError::NoVelocity { point, frame: "the Newtonian frame".into() });
-        };
-        let r = self.m.pos_from(b, a)?;
-        let (va, vb) = (self.m.vel(a, n)?, self.m.vel(b, n)?);
-        let v = self.m.vsub(&vb, &va);
-        let d = self.m.dot(&r, &v)?;
-        let length = self.m.magnitude(&r)?;
-        self.m.arena.div(d, length).map_err(crate::mech::MechError::math)
-    }
-
-    /// A force `force` (expansile when positive) along `path` as loads
-    /// (SymPy's `to_loads`).
-    fn path_loads(&mut self, c: &syn::ExprCall, path: &Path, force: Id) -> R<()> {
-        let origin = self.origin(c);
-        match path {
-            Path::Segments(points) => {
-                for w in points.windows(2) {
-                    let r = self.m.pos_from(w[1], w[0]);
-                    let r = self.mech(c, r)?;
-                    let length = self.segment_length(w[0], w[1]);
-                    let length = self.mech(c, length)?;
-                    let unit = self
-                        .m
-                        .arena
-                        .div(force, length)
-                        .map_err(|_| self.err(c, "a pathway's segment has zero length"))?;
-                    let on_b = self.m.vscale(&r, unit);
-                    let on_a = self.m.vscale(&on_b, self.m.arena.minus_one);
-                    self.m.loads.push((Load::Force { point: w[0], force: on_a }, origin));
-                    self.m.loads.push((Load::Force { point: w[1], force: on_b }, origin));
-                }
-            }
-            Path::Wrapping(a, b, g) => {
-                let ends = self.geodesic_end_vectors(*a, *b, g);
-                let (va, vb, center) = self.mech(c, ends)?;
-                let (fa, fb) = (self.m.vscale(&va, force), self.m.vscale(&vb, force));
-                let sum = self.m.vadd(&fa, &fb);
-                let fo = self.m.vscale(&sum, self.m.arena.minus_one);
-                self.m.loads.push((Load::Force { point: *a, force: fa }, origin));
-                self.m.loads.push((Load::Force { point: *b, force: fb }, origin));
-                self.m.loads.push((Load::Force { point: center, force: fo }, origin));
-            }
-        }
-        Ok(())
-    }
-
-    /// SymPy's `geodesic_end_vectors`: the unit vectors along the geodesic
-    /// at its two ends (pointing along it), and the geometry's point.
-    fn geodesic_end_vectors(
-        &mut self,
-        a: PointId,
-        b: PointId,
-        g: &Geometry,
-    ) -> Result<(crate::mech::Vector, crate::mech::Vector, PointId), crate::mech::MechError> {
-        match g {
-            Geometry::Sphere { point, .. } => {
-                let (ra, rb) = (self.m.pos_from(a, *point)?, self.m.pos_from(b, *point)?);
-                let (ab, ba) = (self.m.pos_from(b, a)?, self.m.pos_from(a, b)?);
-                let x = self.m.cross(&ra, &ab)?;
-                let x = self.m.cross(&x, &ra)?;
-                let y = self.m.cross(&rb, &ba)?;
-                let y = self.m.cross(&y, &rb)?;
-                Ok((self.m.normalize(&x)?, self.m.normalize(&y)?, *point))
-            }
-            Geometry::Cylinder { point, axis, .. } => {
-                let (ra, rb) = (self.m.pos_from(a, *point)?, self.m.pos_from(b, *point)?);
-                let (da, db) = (self.m.dot(&ra, axis)?, self.m.dot(&rb, axis)?);
-                let (pa, pb) = (self.m.vscale(axis, da), self.m.vscale(axis, db));
-                let (na, nb) = (self.m.vsub(&ra, &pa), self.m.vsub(&rb, &pb));
-                let ta = self.m.cross(axis, &na)?;
-                let ta = self.m.normalize(&ta)?;
-                let tb = self.m.cross(axis, &nb)?;
-                let tb = self.m.normalize(&tb)?;
-                let tb = self.m.vscale(&tb, self.m.arena.minus_one);
-                let length = self.geodesic_length(a, b, g)?;
-                let rel = self.m.pos_from(b, a)?;
-                let h = self.m.dot(&rel, axis)?;
-                let (l2, h2) = (self.m.arena.mul(length, length), self.m.arena.mul(h, h));
-                let d = self.m.arena.sub(l2, h2);
-                let arc = self.m.arena.sqrt(d).map_err(crate::mech::MechError::math)?;
-                let (sa, ha) = (self.m.vscale(&ta, arc), self.m.vscale(axis, h));
-                let va = self.m.vadd(&sa, &ha);
-                let sb = self.m.vscale(&tb, arc);
-                let vb = self.m.vsub(&sb, &ha);
-                Ok((self.m.normalize(&va)?, self.m.normalize(&vb)?, *point))
-            }
-        }
     }
 
     /// An actuator's chain, `CoulombKineticFriction::new(..).v_s(..)..`.
@@ -375,51 +183,46 @@ impl Interp {
                 scalars.push((s, *e));
             }
         }
-        let length = self.path_length(&path);
-        let length = self.mech(c, length)?;
-        let force = match name {
-            "ForceActuator::new" => scalars[0].0,
-            "LinearSpring::new" | "DuffingSpring::new" => {
-                let linear = name == "LinearSpring::new";
-                self.nonnegative(
-                    scalars[0],
-                    if linear { "a spring's stiffness" } else { "a Duffing spring's linear stiffness" },
-                )?;
-                let rest = scalars.get(if linear { 1 } else { 2 }).map_or(self.m.arena.zero, |s| s.0);
-                let stretch = self.m.arena.sub(length, rest);
-                let k1 = self.m.arena.mul(scalars[0].0, stretch);
-                let mut f = self.m.arena.neg(k1);
-                if !linear {
-                    let cube = self.m.arena.powi(stretch, 3).map_err(crate::mech::MechError::math);
-                    let cube = self.mech(c, cube)?;
-                    let k3 = self.m.arena.mul(scalars[1].0, cube);
-                    f = self.m.arena.sub(f, k3);
+        let zero = self.m.arena.zero;
+        let actuator = match name {
+            "ForceActuator::new" => Actuator::Force(scalars[0].0),
+            "LinearSpring::new" => {
+                self.nonnegative(scalars[0], "a spring's stiffness")?;
+                Actuator::Spring { stiffness: scalars[0].0, equilibrium: scalars.get(1).map_or(zero, |s| s.0) }
+            }
+            "DuffingSpring::new" => {
+                self.nonnegative(scalars[0], "a Duffing spring's linear stiffness")?;
+                Actuator::Duffing {
+                    linear: scalars[0].0,
+                    cubic: scalars[1].0,
+                    equilibrium: scalars.get(2).map_or(zero, |s| s.0),
                 }
-                f
             }
             "LinearDamper::new" => {
                 self.nonnegative(scalars[0], "a damper's damping")?;
-                let v = self.path_extension_velocity(&path);
-                let v = self.mech(c, v)?;
-                let cv = self.m.arena.mul(scalars[0].0, v);
-                self.m.arena.neg(cv)
+                Actuator::Damper(scalars[0].0)
             }
-            _ => self.friction(c, &path, scalars[0], scalars[1], options)?,
+            _ => self.friction(c, scalars[0], scalars[1], options)?,
         };
-        self.path_loads(c, &path, force)?;
+        let force = self.m.actuator_force(&actuator, &path);
+        let force = self.mech(c, force)?;
+        let loads = self.m.path_loads(&path, force);
+        let loads = self.mech(c, loads)?;
+        let origin = self.origin(c);
+        for load in loads {
+            self.m.loads.push((load, origin));
+        }
         Ok(Value::Unit)
     }
 
-    /// `CoulombKineticFriction`'s force: `(mu_k f_n + (mu_s - mu_k) f_n
-    /// exp(-(v / v_s)^2)) (-sign v) - sigma v` along the pathway.
+    /// `CoulombKineticFriction::new(mu_k, f_n, path)` and its options.
     fn friction(
         &mut self,
         c: &syn::ExprCall,
-        path: &Path,
         mu_k: (Id, &Expr),
         f_n: (Id, &Expr),
         options: &[&syn::ExprMethodCall],
-    ) -> R<Id> {
+    ) -> R<Actuator> {
         self.nonnegative(mu_k, "a coefficient of friction")?;
         let (mut v_s, mut sigma, mut mu_s) = (None, None, None);
         for o in options {
@@ -434,36 +237,15 @@ impl Interp {
                 _ => mu_s = Some(s),
             }
         }
-        let v = self.path_extension_velocity(path);
-        let v = self.mech(c, v)?;
-        let zero_speed = |it: &mut Interp| it.err(c, "the Stribeck velocity `v_s` is zero");
-        let f_c = self.m.arena.mul(mu_k.0, f_n.0);
+        // SymPy's: no Stribeck term without `v_s`.
         let stribeck = match (v_s, mu_s) {
-            (Some(v_s), Some(mu_s)) => {
-                let f_max = self.m.arena.mul(mu_s, f_n.0);
-                let ratio = self.m.arena.div(v, v_s).map_err(|_| zero_speed(self))?;
-                let square = self.m.arena.powi(ratio, 2).map_err(|_| zero_speed(self))?;
-                let e = self.m.arena.neg(square);
-                let decay = self.m.arena.call(crate::sym::Func::Exp, e).map_err(|_| zero_speed(self))?;
-                let gap = self.m.arena.sub(f_max, f_c);
-                self.m.arena.mul(gap, decay)
-            }
-            // SymPy's: no Stribeck term without `v_s`.
-            (None, _) => self.m.arena.zero,
+            (Some(v_s), Some(mu_s)) => Some((v_s, mu_s)),
+            (None, _) => None,
             (Some(_), None) => {
                 return Err(self.err(c, "the Stribeck term needs the static coefficient `.mu_s(..)` with `.v_s(..)`"))
             }
         };
-        let a = &mut self.m.arena;
-        let total = a.add(f_c, stribeck);
-        let sign = a.call(crate::sym::Func::Sign, v).map_err(|_| Reported)?;
-        let opposing = a.mul(total, sign);
-        let mut f = a.neg(opposing);
-        if let Some(sigma) = sigma {
-            let viscous = a.mul(sigma, v);
-            f = a.sub(f, viscous);
-        }
-        Ok(f)
+        Ok(Actuator::Friction { mu_k: mu_k.0, f_n: f_n.0, stribeck, sigma })
     }
 
     /// `TorqueActuator::new(T, axis, target)` or with a reaction.

@@ -8,7 +8,7 @@
 //! its kinematic equations.
 
 use super::{Interp, Reported, Value, R};
-use crate::mech::joint::{Attachment, Interframe, JointKind, JointSpec};
+use crate::mech::joint::{Attachment, Interframe, JointBody, JointKind, JointSpec};
 use crate::mech::SymbolKind;
 use crate::sym::{Node, SymId};
 use quote::ToTokens;
@@ -131,10 +131,18 @@ impl Interp {
         if let (Some(at), false) = (&spec_options.rotation_at, name == "SphericalJoint::new") {
             return Err(self.err(at, "`rot_type` and `rot_order` belong to a spherical joint"));
         }
+        let body = |it: &Interp, b: crate::mech::BodyId| {
+            let body = &it.m.bodies[b.0 as usize];
+            let frame = match &body.kind {
+                crate::mech::BodyKind::Rigid { frame, .. } => Some(*frame),
+                crate::mech::BodyKind::Particle => None,
+            };
+            JointBody { name: body.name.clone(), frame, center: body.point }
+        };
         let spec = JointSpec {
             name: label,
-            parent,
-            child,
+            parent: body(self, parent),
+            child: body(self, child),
             coordinates,
             speeds,
             parent_point: spec_options.parent_point.clone(),
@@ -142,9 +150,13 @@ impl Interp {
             parent_interframe: spec_options.parent_interframe.clone(),
             child_interframe: spec_options.child_interframe.clone(),
             kind,
-            origin: self.origin(c),
         };
-        if let Err(e) = self.m.add_joint(&spec) {
+        let made = self.m.add_joint(&spec);
+        if let Ok(kinematics) = &made {
+            let origin = self.origin(c);
+            self.m.kinematics.extend(kinematics.iter().map(|&k| (k, origin)));
+        }
+        if let Err(e) = made {
             // A child already attached is the child's fault; the rest the joint's.
             let at = match (&e, &spec_options.axis_at) {
                 (crate::mech::joint::JointError::ChildAttached { .. }, _) => args[2].to_token_stream(),

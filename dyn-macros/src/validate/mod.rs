@@ -88,9 +88,9 @@ enum Value {
     Array(Vec<Value>),
     Tuple(Vec<Value>),
     /// A pathway (`LinearPathway::new(A, B)`, ..).
-    Pathway(actuators::Path),
+    Pathway(crate::mech::pathway::Path),
     /// A wrapping geometry (`WrappingCylinder::new(..)`, ..).
-    Geometry(actuators::Geometry),
+    Geometry(crate::mech::pathway::Geometry),
     Unit,
     /// The value of something that already failed: uses stay silent.
     Poison,

@@ -10,8 +10,21 @@
 //! attachment point, `v1pt_theory` for a sliding child), which is the same
 //! vector.
 
-use super::{BodyId, BodyKind, FrameId, MechError, Mechanics, Orientation, Origin, PointId, Vector};
-use crate::sym::SymId;
+use super::{FrameId, MechError, Mechanics, Orientation, PointId, Vector};
+use crate::sym::{Id, SymId};
+
+/// A body a joint connects: its name (for the points and frames the joint
+/// makes), its frame (none for a particle: the joint makes one) and its
+/// mass center.
+#[derive(Clone, Debug)]
+pub struct JointBody {
+    /// The body's name.
+    pub name: String,
+    /// A rigid body's frame.
+    pub frame: Option<FrameId>,
+    /// The mass center.
+    pub center: PointId,
+}
 
 /// Where a joint attaches to a body (SymPy's `parent_point` and
 /// `child_point`): the body's mass center when not given.
@@ -76,10 +89,10 @@ pub struct JointSpec {
     /// Its name (the names of the points and frames it makes).
     pub name: String,
     /// The parent body.
-    pub parent: BodyId,
+    pub parent: JointBody,
     /// The child body, whose frame (not yet oriented) and mass center (not
     /// yet located) the joint places.
-    pub child: BodyId,
+    pub child: JointBody,
     /// The joint's coordinates and speeds (one each for a pin or a slider,
     /// none for a weld).
     pub coordinates: Vec<SymId>,
@@ -95,8 +108,6 @@ pub struct JointSpec {
     pub child_interframe: Option<Interframe>,
     /// The kind and its axis.
     pub kind: JointKind,
-    /// The statement that made it, for the kinematic equations' errors.
-    pub origin: Origin,
 }
 
 /// Why a joint cannot be made.
@@ -169,9 +180,10 @@ impl std::error::Error for JointError {
 }
 
 impl Mechanics {
-    /// Makes the joint `j`: orients and locates its child, sets the
-    /// velocities and adds its kinematic equations `q' - u`.
-    pub fn add_joint(&mut self, j: &JointSpec) -> Result<(), JointError> {
+    /// Makes the joint `j`: orients and locates its child and sets the
+    /// velocities; its kinematic equations, `q' - u` for each coordinate
+    /// and speed (SymPy's `kdes`, negated), for the caller to add.
+    pub fn add_joint(&mut self, j: &JointSpec) -> Result<Vec<Id>, JointError> {
         let (joint, count) = match j.kind {
             JointKind::Pin { .. } => ("pin joint", 1),
             JointKind::Prismatic { .. } => ("prismatic joint", 1),
@@ -188,11 +200,10 @@ impl Mechanics {
                 speeds: j.speeds.len(),
             });
         }
-        let parent_frame = self.body_frame(j.parent, &j.name);
-        let child_frame = self.body_frame(j.child, &j.name);
-        let (parent_center, child_center) =
-            (self.bodies[j.parent.0 as usize].point, self.bodies[j.child.0 as usize].point);
-        let child_name = self.bodies[j.child.0 as usize].name.clone();
+        let parent_frame = self.body_frame(&j.parent, &j.name);
+        let child_frame = self.body_frame(&j.child, &j.name);
+        let (parent_center, child_center) = (j.parent.center, j.child.center);
+        let child_name = j.child.name.clone();
         if self.frame_is_oriented(child_frame) || !self.points[child_center.0 as usize].pos.is_empty() {
             return Err(JointError::ChildAttached { child: child_name });
         }
@@ -202,7 +213,7 @@ impl Mechanics {
             None => parent_frame,
             Some(Interframe::Frame(f)) => *f,
             Some(Interframe::Aligned(v)) => {
-                let f = self.new_frame(&format!("{}_{}_int_frame", j.name, self.bodies[j.parent.0 as usize].name));
+                let f = self.new_frame(&format!("{}_{}_int_frame", j.name, j.parent.name));
                 let o = match self.alignment(parent_frame, v)? {
                     Some(o) => o,
                     None => identity(self),
@@ -235,15 +246,15 @@ impl Mechanics {
                 f
             }
         };
-        let parent_point = self.attach(j.parent, parent_center, &j.parent_point, &j.name);
+        let parent_point = self.attach(&j.parent.name, parent_center, &j.parent_point, &j.name);
         let child_point = self.attach_child(child_center, &j.child_point, &j.name, &child_name);
         // The kinematic equations, u - q' as SymPy writes them (q' - u here).
+        let mut kinematics = Vec::new();
         for (&q, &u) in j.coordinates.iter().zip(&j.speeds) {
             let k = self.coordinates.iter().position(|&c| c == q).map(|k| self.coordinate_rates[k]);
             if let Some(rate) = k {
                 let (rate, speed) = (self.arena.sym(rate), self.arena.sym(u));
-                let residual = self.arena.sub(rate, speed);
-                self.kinematics.push((residual, j.origin));
+                kinematics.push(self.arena.sub(rate, speed));
             }
         }
         let zero = Vector::zero();
@@ -379,18 +390,15 @@ impl Mechanics {
                 self.newtonian_velocity(child_center, parent_point, parent_frame, parent_frame, false)?;
             }
         }
-        Ok(())
+        Ok(kinematics)
     }
 
     /// The frame of `body`: a rigid body's own; for a particle, a frame of
     /// its own made here (as SymPy makes one for a joint).
-    fn body_frame(&mut self, body: BodyId, joint: &str) -> FrameId {
-        match &self.bodies[body.0 as usize].kind {
-            BodyKind::Rigid { frame, .. } => *frame,
-            BodyKind::Particle => {
-                let name = format!("{joint}_{}_frame", self.bodies[body.0 as usize].name);
-                self.new_frame(&name)
-            }
+    fn body_frame(&mut self, body: &JointBody, joint: &str) -> FrameId {
+        match body.frame {
+            Some(frame) => frame,
+            None => self.new_frame(&format!("{joint}_{}_frame", body.name)),
         }
     }
 
@@ -399,12 +407,12 @@ impl Mechanics {
     }
 
     /// The parent's attachment point.
-    fn attach(&mut self, body: BodyId, center: PointId, at: &Option<Attachment>, joint: &str) -> PointId {
+    fn attach(&mut self, body: &str, center: PointId, at: &Option<Attachment>, joint: &str) -> PointId {
         match at {
             None => center,
             Some(Attachment::Point(p)) => *p,
             Some(Attachment::Offset(v)) => {
-                let name = format!("{joint}_{}_joint", self.bodies[body.0 as usize].name);
+                let name = format!("{joint}_{body}_joint");
                 self.locatenew(&name, center, v.clone())
             }
         }

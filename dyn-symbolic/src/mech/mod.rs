@@ -4,6 +4,7 @@
 
 mod frame;
 pub mod joint;
+pub mod pathway;
 mod point;
 mod vector;
 
