@@ -101,7 +101,7 @@ fn check(name: &str, run: impl Fn(&[f64], &serde_json::Value, &serde_json::Value
     let mut worst = 0.0f64;
     for point in model["points"].as_array().unwrap() {
         let (x, want) = (nums(&point["state"]), nums(&point["rhs"]));
-        let geometry: Vec<f64> = point["pathways"].as_array().unwrap().iter().flat_map(|p| nums(p)).collect();
+        let geometry: Vec<f64> = point["pathways"].as_array().unwrap().iter().flat_map(nums).collect();
         let (got, outputs) = run(&x, &model["constants"], &model["specifieds"]);
         for (i, (g, w)) in got.iter().zip(&want).enumerate() {
             let e = (g - w).abs() / w.abs().max(1.0);

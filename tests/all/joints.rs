@@ -287,7 +287,8 @@ fn a_chain_by_joints_is_the_chain_by_hand() {
         JointedChain::OPS_EVAL,
         JointedChain::OPS_RHS
     );
-    assert!(JointedChain::OPS_RHS <= HandChain::OPS_RHS, "{} > {}", JointedChain::OPS_RHS, HandChain::OPS_RHS);
+    // (Checked when the test compiles: the counts are the models' constants.)
+    const { assert!(JointedChain::OPS_RHS <= HandChain::OPS_RHS, "the chain by joints takes more operations") };
 }
 
 /// SymPy's four-bar linkage tutorial ported (`examples/four_bar_linkage.rs`):
@@ -316,4 +317,152 @@ fn the_four_bar_linkage_tutorial_is_sympys() {
 
 fn nums_f64(v: &serde_json::Value) -> Vec<f64> {
     v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+/// The same vocabulary at run time (`rudy::symbolic`'s `System`, joints,
+/// pathways and actuators), a SymPy 1.14 script ported line by line: the
+/// pin chain and the spring pendulum, against SymPy's numbers.
+#[test]
+fn sympys_joint_scripts_port_to_the_run_time_library() {
+    use rudy::symbolic::prelude::*;
+    use rudy::symbolic::session::{ForceActuator, LinearPathway, PinJoint, System};
+    use rudy::{Dynamics, RuntimeModel};
+    // pin_chain, as make_joints.py writes it.
+    let [m1, m2, l1, l2, g, d] = symbols(["m1", "m2", "l1", "l2", "g", "d"]);
+    let [q1, q2, u1, u2] = dynamicsymbols(["q1", "q2", "u1", "u2"]);
+    let n = ReferenceFrame::new("N");
+    let o = Point::new("O");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let ground = Body::RigidBody {
+        name: "ground".into(),
+        point: o,
+        frame: n,
+        mass: Expr::from(0),
+        inertia: inertia(&n, [Expr::from(0); 3], [Expr::from(0); 3]),
+    };
+    let (a, b) = (ReferenceFrame::new("A"), ReferenceFrame::new("B"));
+    let twelfth = Expr::from(1) / Expr::from(12);
+    let rod1 = Body::RigidBody {
+        name: "rod1".into(),
+        point: Point::new("rod1_mc"),
+        frame: a,
+        mass: m1,
+        inertia: inertia(&a, [Expr::from(0), m1 * l1 * l1 * twelfth, m1 * l1 * l1 * twelfth], [Expr::from(0); 3]),
+    };
+    let rod2 = Body::RigidBody {
+        name: "rod2".into(),
+        point: Point::new("rod2_mc"),
+        frame: b,
+        mass: m2,
+        inertia: inertia(
+            &b,
+            [m2 * l2 * l2 / Expr::from(24), m2 * l2 * l2 * twelfth, m2 * l2 * l2 / Expr::from(10)],
+            [Expr::from(0); 3],
+        ),
+    };
+    let half = Expr::from(1) / Expr::from(2);
+    let j1 = PinJoint::new("J1", &ground, &rod1, q1, u1)
+        .parent_point(d * n.x())
+        .child_point(-(l1 * half) * a.x())
+        .joint_axis(n.z())
+        .build()
+        .unwrap();
+    let j2 = PinJoint::new("J2", &rod1, &rod2, q2, u2)
+        .parent_point(l1 * half * a.x() + d * a.y())
+        .child_point(-(l2 * half) * b.x())
+        .joint_axis(a.y() + a.z())
+        .build()
+        .unwrap();
+    let mut system = System::new(&n);
+    system.add_bodies(&[rod1, rod2]);
+    system.add_joints(&[j1, j2]);
+    system.apply_uniform_gravity(-g * n.y());
+    let kane = system.form_eoms().unwrap();
+    let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+    let r = reference("joints.json");
+    let k = &r["pin_chain"]["constants"];
+    let f = |s: &str| k[s].as_f64().unwrap();
+    let p = model
+        .constants(&[(m1, f("m1")), (m2, f("m2")), (l1, f("l1")), (l2, f("l2")), (g, f("g")), (d, f("d"))])
+        .unwrap();
+    let spec = [0.0; 32];
+    for point in r["pin_chain"]["points"].as_array().unwrap() {
+        let mut x = [0.0; 32];
+        x[..4].copy_from_slice(&nums(&point["state"]));
+        let dx = model.rhs(0.0, &x, &spec, &p).unwrap();
+        for (i, w) in nums(&point["rhs"]).iter().enumerate() {
+            assert!(
+                (dx[i] - w).abs() < 1e-12 * w.abs().max(1.0),
+                "run-time pin chain x'[{i}] = {} vs SymPy's {w}",
+                dx[i]
+            );
+        }
+    }
+    // spring_pendulum (make_actuators.py): a spring and a damper on a
+    // pathway, the pathway's length and extension velocity.
+    let [m, l, k, c, l0] = symbols(["m", "l", "k", "c", "l0"]);
+    let [q, u] = dynamicsymbols(["q", "u"]);
+    let n = ReferenceFrame::new("N2");
+    let o = Point::new("O2");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let ground = Body::RigidBody {
+        name: "ground".into(),
+        point: o,
+        frame: n,
+        mass: Expr::from(0),
+        inertia: inertia(&n, [Expr::from(0); 3], [Expr::from(0); 3]),
+    };
+    let a = ReferenceFrame::new("A2");
+    let center = Point::new("rod_mc");
+    let rod = Body::RigidBody {
+        name: "rod".into(),
+        point: center,
+        frame: a,
+        mass: m,
+        inertia: inertia(&a, [Expr::from(0), m * l * l * twelfth, m * l * l * twelfth], [Expr::from(0); 3]),
+    };
+    let pin =
+        PinJoint::new("pin", &ground, &rod, q, u).child_point(-(l * half) * a.x()).joint_axis(n.z()).build().unwrap();
+    let anchor = o.locatenew("anchor", d * n.x() + d * n.y());
+    anchor.set_vel(&n, Vector::zero()).unwrap();
+    let tip = center.locatenew("tip", l * half * a.x());
+    tip.v2pt_theory(&center, &n, &a).unwrap();
+    let path = LinearPathway::new(&anchor, &tip);
+    let mut system = System::new(&n);
+    system.add_bodies(&[rod]);
+    system.add_joints(&[pin]);
+    system
+        .add_actuators(&[ForceActuator::linear_spring(k, &path, l0), ForceActuator::linear_damper(c, &path)])
+        .unwrap();
+    system.apply_uniform_gravity(-g * n.y());
+    let kane = system.form_eoms().unwrap();
+    let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+    let r = reference("actuators.json");
+    let kk = &r["spring_pendulum"]["constants"];
+    let f = |s: &str| kk[s].as_f64().unwrap();
+    let values = [(m, f("m")), (l, f("l")), (g, f("g")), (k, f("k")), (c, f("c")), (l0, f("l0")), (d, f("d"))];
+    let p = model.constants(&values).unwrap();
+    // (SymPy's extension velocity is the length's time derivative, in q';
+    // q' = u here.)
+    let length = lambdify(&[q, q.dt(), l, d], &[path.length().unwrap(), path.extension_velocity().unwrap()]);
+    let mut length = length.unwrap();
+    for point in r["spring_pendulum"]["points"].as_array().unwrap() {
+        let mut x = [0.0; 32];
+        x[..2].copy_from_slice(&nums(&point["state"]));
+        let dx = model.rhs(0.0, &x, &spec, &p).unwrap();
+        for (i, w) in nums(&point["rhs"]).iter().enumerate() {
+            assert!(
+                (dx[i] - w).abs() < 1e-12 * w.abs().max(1.0),
+                "run-time spring pendulum x'[{i}] = {} vs SymPy's {w}",
+                dx[i]
+            );
+        }
+        let mut geometry = [0.0; 2];
+        length.eval(&[x[0], x[1], f("l"), f("d")], &mut geometry).unwrap();
+        let want: Vec<f64> = point["pathways"][0].as_array().unwrap().iter().map(crate::reference::num).collect();
+        assert!(
+            (geometry[0] - want[0]).abs() < 1e-12 && (geometry[1] - want[1]).abs() < 1e-12,
+            "{geometry:?} vs {want:?}"
+        );
+    }
 }

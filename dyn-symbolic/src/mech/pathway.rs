@@ -163,8 +163,10 @@ impl Mechanics {
     /// `d|r|/dt`, as `(v_B - v_A) . r / |r|` in the Newtonian frame.
     fn segment_extension_velocity(&mut self, a: PointId, b: PointId) -> Result<Id, MechError> {
         let Some(n) = self.newtonian else {
-            let point = self.point_name(b).to_string();
-            return Err(MechError::NoVelocity { point, frame: "the Newtonian frame".into() });
+            // (No Newtonian frame yet, as at run time before Kane's method:
+            // SymPy's own definition, the length's time derivative.)
+            let length = self.segment_length(a, b)?;
+            return self.scalar_dt(length);
         };
         let r = self.pos_from(b, a)?;
         let (va, vb) = (self.vel(a, n)?, self.vel(b, n)?);
@@ -216,8 +218,6 @@ impl Mechanics {
             }
         }
     }
-
-    /// An actuator's chain, `CoulombKineticFriction::new(..).v_s(..)..`.
 
     /// The actuator's force along `path`.
     pub fn actuator_force(&mut self, actuator: &Actuator, path: &Path) -> Result<Id, MechError> {

@@ -157,6 +157,15 @@ pub enum Error {
     /// A mass distribution that is not one: a negative density, a
     /// parametrization whose Jacobian vanishes, ...
     Distribution(crate::mass::DistributionError),
+    /// A joint that cannot be made (a child attached already, a zero
+    /// axis, the counts).
+    Joint(crate::mech::joint::JointError),
+    /// A rotation type or order that is not one (`"BODY"`, `"SPACE"`;
+    /// `"XYZ"`, `"123"`).
+    RotationOrder {
+        /// What was given.
+        order: String,
+    },
 }
 
 impl fmt::Display for Error {
@@ -210,6 +219,8 @@ impl fmt::Display for Error {
             Error::Quadrature(e) => write!(f, "{e}"),
             Error::Integrate(e) => write!(f, "{e}"),
             Error::Distribution(e) => write!(f, "{e}"),
+            Error::Joint(e) => write!(f, "{e}"),
+            Error::RotationOrder { order } => write!(f, "`{order}` is not a rotation type (\"BODY\", \"SPACE\") or order (\"XYZ\", \"123\")"),
         }
     }
 }
@@ -224,6 +235,7 @@ impl std::error::Error for Error {
             Error::Lambdify(e) => Some(e),
             Error::Integrate(e) => Some(e),
             Error::Distribution(e) => Some(e),
+            Error::Joint(e) => Some(e),
             _ => None,
         }
     }

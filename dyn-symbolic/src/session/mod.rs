@@ -46,6 +46,7 @@ mod expr;
 mod frame;
 mod kanes_method;
 mod lambdify;
+mod system;
 mod vector;
 
 pub use algebra::{expand, simplify, solve_linear, trigsimp};
@@ -56,6 +57,11 @@ pub use expr::{dynamicsymbols, dynamicsymbols_range, parse, pi, symbols, symbols
 pub use frame::{Point, ReferenceFrame};
 pub use kanes_method::KanesMethod;
 pub use lambdify::lambdify;
+pub use system::{
+    torque_actuator, CylindricalJoint, ForceActuator, Joint, JointBuilder, JointFrame, JointPoint, LinearPathway,
+    ObstacleSetPathway, Pathway, PinJoint, PlanarJoint, PrismaticJoint, SphericalJoint, System, WeldJoint,
+    WrappingCylinder, WrappingGeometry, WrappingPathway, WrappingSphere,
+};
 pub use vector::{Dyadic, Vector};
 
 use crate::mech::Mechanics;
