@@ -279,3 +279,50 @@ fn an_obstacle_set_pathway_is_sympys() {
         (PegRope::rhs(0.0, &x, &r, &c).unwrap().to_vec(), PegRope::outputs(0.0, &x, &r, &c).to_vec())
     });
 }
+
+rudy::model! {
+    /// SymPy's Atwood machine tutorial (`atwoods_machine_example.rst`): two
+    /// masses on a rope over a pulley, the rope's curved part a wrapping
+    /// pathway between the pulley's fixed tangent points, its tension `T`
+    /// an actuator along it.
+    pub struct Atwood;
+    constants { m1, m2, g, r, h, T }
+    coordinates { q }
+    speeds { u }
+    kinematics { u == q.dt() }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let P1 = O.locatenew(r * N.y - (h + q) * N.z);
+    let M1 = Particle::new("M1", P1, m1);
+    let P2 = O.locatenew(-r * N.y - (h - q) * N.z);
+    let M2 = Particle::new("M2", P2, m2);
+    let pulley = WrappingCylinder::new(r, O, N.x);
+    let T1 = O.locatenew(r * N.y);
+    T1.set_vel(N, 0);
+    let T2 = O.locatenew(-r * N.y);
+    T2.set_vel(N, 0);
+    let wpath = WrappingPathway::new(T1, T2, pulley);
+    ForceActuator::new(T, wpath);
+    load(P1, -m1 * g * N.z);
+    load(P2, -m2 * g * N.z);
+    outputs {
+        curve = wpath.length();
+        // The tutorial's L_total, straight parts and curve: 2 h + pi r.
+        rope = (h + q) + wpath.length() + (h - q);
+        tension = T;
+    }
+}
+
+/// The tutorial's printed results: the rope's curved length `pi r`, its
+/// whole length `2 h + pi r`, and
+/// `q'' = g (m1 - m2) / (m1 + m2)`, `-3.270000 m/s^2` for its numbers.
+#[test]
+fn sympys_atwood_machine_tutorial() {
+    let c = AtwoodConstants { m1: 1.0, m2: 2.0, g: 9.81, h: 5.0, r: 0.5, T: 7.0 };
+    let x = [0.3, 0.1];
+    let dx = Atwood::rhs(0.0, &x, &AtwoodSpecifieds {}, &c).unwrap();
+    assert_eq!(format!("{:.6}", dx[1]), "-3.270000");
+    let [curve, rope, _] = Atwood::outputs(0.0, &x, &AtwoodSpecifieds {}, &c);
+    assert!((curve - std::f64::consts::PI * 0.5).abs() < 1e-14, "{curve}");
+    assert!((rope - (2.0 * 5.0 + std::f64::consts::PI * 0.5)).abs() < 1e-14, "{rope}");
+}
