@@ -265,6 +265,28 @@ rudy::model! {
     gravity(-g * N.y);
 }
 
+rudy::model! {
+    /// The same chain by pin joints, in the recursive form.
+    #[method(recursive)]
+    pub struct RecursiveJointedChain;
+    constants { m, l, g }
+    coordinates { q1, q2, q3 }
+    speeds { u1, u2, u3 }
+    let N = ReferenceFrame::newtonian();
+    let O = Point::fixed_in(N);
+    let ground = RigidBody::new("ground", O, N, 0, inertia(N, 0, 0, 0));
+    let A = ReferenceFrame::new();
+    let B = ReferenceFrame::new();
+    let C = ReferenceFrame::new();
+    let r1 = RigidBody::new("r1", Point::new(), A, m, inertia(A, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r2 = RigidBody::new("r2", Point::new(), B, m, inertia(B, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    let r3 = RigidBody::new("r3", Point::new(), C, m, inertia(C, 0, m * l.powi(2) / 12, m * l.powi(2) / 12));
+    PinJoint::new("J1", ground, r1, q1, u1).child_point(-l / 2 * A.x).joint_axis(N.z);
+    PinJoint::new("J2", r1, r2, q2, u2).parent_point(l / 2 * A.x).child_point(-l / 2 * B.x).joint_axis(A.z);
+    PinJoint::new("J3", r2, r3, q3, u3).parent_point(l / 2 * B.x).child_point(-l / 2 * C.x).joint_axis(B.z);
+    gravity(-g * N.y);
+}
+
 /// A chain built with joints is the chain written by hand: the same `x'`
 /// and no more operations.
 #[test]
@@ -287,6 +309,18 @@ fn a_chain_by_joints_is_the_chain_by_hand() {
         JointedChain::OPS_EVAL,
         JointedChain::OPS_RHS
     );
+    let rc = RecursiveJointedChainConstants { m: 1.1, l: 0.7, g: 9.81 };
+    for k in 0..5 {
+        let x: [f64; 6] = core::array::from_fn(|i| ((k * 6 + i) as f64 * 0.413).cos());
+        let a = HandChain::rhs(0.0, &x, &HandChainSpecifieds {}, &hc).unwrap();
+        let b = RecursiveJointedChain::rhs(0.0, &x, &RecursiveJointedChainSpecifieds {}, &rc).unwrap();
+        for i in 0..6 {
+            assert!((a[i] - b[i]).abs() <= 1e-12 * a[i].abs().max(1.0), "recursive x'[{i}]: {} vs {}", a[i], b[i]);
+        }
+    }
+    assert_eq!(RecursiveJointedChain::METHOD, "recursive");
+    // The same form chosen (the recursive one where it wins).
+    assert_eq!(JointedChain::METHOD, HandChain::METHOD);
     // (Checked when the test compiles: the counts are the models' constants.)
     const { assert!(JointedChain::OPS_RHS <= HandChain::OPS_RHS, "the chain by joints takes more operations") };
 }

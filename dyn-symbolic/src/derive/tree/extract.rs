@@ -31,6 +31,19 @@ pub(super) fn extract(
         .into_iter()
         .filter_map(|i| {
             *at = Some(m.bodies[i].origin);
+            // A ground body (SymPy's joints' parent fixed in the Newtonian
+            // frame) moves nothing: no joint of the tree.
+            let frame = match &m.bodies[i].kind {
+                BodyKind::Rigid { frame, .. } => Some(*frame),
+                BodyKind::Particle => None,
+            };
+            if frame == Some(n) {
+                let point = m.bodies[i].point;
+                let still = m.vel(point, n).map(|v| v.terms.iter().all(|(_, c)| c.iter().all(|&x| m.arena.is_zero(x))));
+                if still == Ok(true) {
+                    return None;
+                }
+            }
             match rides(m, i) {
                 Ok(true) => None,
                 Ok(false) => Some(Ok(m.bodies[i].clone())),
