@@ -500,3 +500,110 @@ fn sympys_joint_scripts_port_to_the_run_time_library() {
         );
     }
 }
+
+/// More joints through the run-time library: the slider and the pin on an
+/// aligned interframe, and the ball joint's body-fixed ZXY rotations,
+/// against the same SymPy numbers as the macro's.
+#[test]
+fn more_joints_port_to_the_run_time_library() {
+    use rudy::symbolic::prelude::*;
+    use rudy::symbolic::session::{PinJoint, PrismaticJoint, SphericalJoint, System};
+    use rudy::{Dynamics, RuntimeModel};
+    let zero = || [Expr::from(0); 3];
+    let rhs_matches = |name: &str, kane: &KanesMethod, values: &[(Expr, &str)]| {
+        let model: RuntimeModel = RuntimeModel::new(kane).unwrap();
+        let r = reference("joints.json");
+        let k = &r[name]["constants"];
+        let bound: Vec<(Expr, f64)> = values.iter().map(|&(e, n)| (e, k[n].as_f64().unwrap())).collect();
+        let p = model.constants(&bound).unwrap();
+        for point in r[name]["points"].as_array().unwrap() {
+            let state = nums(&point["state"]);
+            let mut x = [0.0; 32];
+            x[..state.len()].copy_from_slice(&state);
+            let dx = model.rhs(0.0, &x, &[0.0; 32], &p).unwrap();
+            for (i, w) in nums(&point["rhs"]).iter().enumerate() {
+                assert!(
+                    (dx[i] - w).abs() < 1e-12 * w.abs().max(1.0),
+                    "{name} at run time: x'[{i}] = {} vs SymPy's {w}",
+                    dx[i]
+                );
+            }
+        }
+    };
+    // cart_pendulum.
+    let [mc, mp, l, g] = symbols(["mc", "mp", "l", "g"]);
+    let [q1, q2, u1, u2] = dynamicsymbols(["q1", "q2", "u1", "u2"]);
+    let n = ReferenceFrame::new("N");
+    let o = Point::new("O");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let ground = Body::RigidBody {
+        name: "ground".into(),
+        point: o,
+        frame: n,
+        mass: Expr::from(0),
+        inertia: inertia(&n, zero(), zero()),
+    };
+    let (cf, pf) = (ReferenceFrame::new("C"), ReferenceFrame::new("P"));
+    let one = Expr::from(1);
+    let cart = Body::RigidBody {
+        name: "cart".into(),
+        point: Point::new("cart_mc"),
+        frame: cf,
+        mass: mc,
+        inertia: inertia(&cf, [one; 3], zero()),
+    };
+    let i12 = mp * l * l / Expr::from(12);
+    let pend = Body::RigidBody {
+        name: "pend".into(),
+        point: Point::new("pend_mc"),
+        frame: pf,
+        mass: mp,
+        inertia: inertia(&pf, [i12, mp * l * l / Expr::from(6), i12], zero()),
+    };
+    let slider = PrismaticJoint::new("slider", &ground, &cart, q1, u1).joint_axis(n.x() + n.y()).build().unwrap();
+    let pin = PinJoint::new("pin", &cart, &pend, q2, u2)
+        .parent_interframe(cf.x() + cf.z())
+        .child_point(l / Expr::from(2) * pf.y())
+        .build()
+        .unwrap();
+    let mut system = System::new(&n);
+    system.add_bodies(&[cart, pend]);
+    system.add_joints(&[slider, pin]);
+    system.apply_uniform_gravity(-g * n.y());
+    rhs_matches("cart_pendulum", &system.form_eoms().unwrap(), &[(mc, "mc"), (mp, "mp"), (l, "l"), (g, "g")]);
+    // spherical_body_zxy.
+    let [m] = symbols(["m"]);
+    let [a1, a2, a3, w1, w2, w3] = dynamicsymbols(["a1", "a2", "a3", "w1", "w2", "w3"]);
+    let n = ReferenceFrame::new("N3");
+    let o = Point::new("O3");
+    o.set_vel(&n, Vector::zero()).unwrap();
+    let ground = Body::RigidBody {
+        name: "ground".into(),
+        point: o,
+        frame: n,
+        mass: Expr::from(0),
+        inertia: inertia(&n, zero(), zero()),
+    };
+    let bf = ReferenceFrame::new("B3");
+    let c = |x: f64| Expr::from(x);
+    let bob = Body::RigidBody {
+        name: "bob".into(),
+        point: Point::new("bob_mc"),
+        frame: bf,
+        mass: m,
+        inertia: inertia(&bf, [c(0.02), c(0.03), c(0.04)], [c(0.002), c(0.001), c(0.003)]),
+    };
+    let ball = SphericalJoint::new("ball", &ground, &bob, [a1, a2, a3], [w1, w2, w3])
+        .child_point(l * bf.y())
+        .rot_type("BODY")
+        .unwrap()
+        .rot_order("ZXY")
+        .unwrap()
+        .build()
+        .unwrap();
+    let mut system = System::new(&n);
+    system.add_bodies(&[bob]);
+    system.add_joints(&[ball]);
+    system.apply_uniform_gravity(-g * n.y());
+    rhs_matches("spherical_body_zxy", &system.form_eoms().unwrap(), &[(m, "m"), (g, "g"), (l, "l")]);
+}
