@@ -409,6 +409,12 @@ impl<const CAP: usize> RuntimeModel<CAP> {
         self.workspace.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
+    /// Whether its programs run as machine code (the `jit` feature, where
+    /// Cranelift compiled them) rather than on the interpreter.
+    pub fn is_compiled(&self) -> bool {
+        self.compiled.is_compiled()
+    }
+
     /// The instructions of the motion program (one evaluation of `rhs`).
     pub fn operations(&self) -> usize {
         self.compiled.operations()

@@ -226,6 +226,10 @@ impl Lambdified {
     }
 }
 
+/// The JIT (feature `jit`).
+#[cfg(feature = "jit")]
+pub mod jit;
+
 #[cfg(test)]
 mod tests {
     use super::*;

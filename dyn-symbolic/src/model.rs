@@ -68,6 +68,10 @@ struct Program {
     /// The lengths of the states, constants and specifieds in the
     /// arguments (then `t`).
     segments: [usize; 3],
+    /// The program compiled to machine code (feature `jit`), shared by the
+    /// clones; the interpreter runs it where Cranelift could not.
+    #[cfg(feature = "jit")]
+    jit: Option<std::sync::Arc<crate::lambdify::jit::Jitted>>,
 }
 
 /// One program's buffers: its arguments, results and scratch.
@@ -94,7 +98,14 @@ impl Program {
             crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
             other => Error::Lambdify(other),
         })?;
-        Ok(Program { code, segments })
+        #[cfg(feature = "jit")]
+        let jit = code.jit().ok().map(std::sync::Arc::new);
+        Ok(Program {
+            code,
+            segments,
+            #[cfg(feature = "jit")]
+            jit,
+        })
     }
 
     fn buffers(&self) -> Buffers {
@@ -116,6 +127,11 @@ impl Program {
         buffers.arguments[k] = t;
         // The buffers are the program's own sizes: `eval_in` fails only on
         // a non-finite output, which is written and checked downstream.
+        #[cfg(feature = "jit")]
+        if let Some(jit) = &self.jit {
+            let _ = jit.eval(&buffers.arguments, &mut buffers.out);
+            return &buffers.out;
+        }
         let _ = self.code.eval_in(&buffers.arguments, &mut buffers.out, &mut buffers.slots);
         &buffers.out
     }
@@ -293,6 +309,19 @@ impl CompiledModel {
     /// The instructions of the motion program.
     pub fn operations(&self) -> usize {
         self.motion.code.operations()
+    }
+
+    /// Whether the programs run as machine code (feature `jit`, where
+    /// Cranelift compiled them), else on the interpreter.
+    pub fn is_compiled(&self) -> bool {
+        #[cfg(feature = "jit")]
+        {
+            self.motion.jit.is_some() && self.constraints.jit.is_some()
+        }
+        #[cfg(not(feature = "jit"))]
+        {
+            false
+        }
     }
 
     /// Buffers for evaluating this model (allocated here, once).

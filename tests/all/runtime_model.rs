@@ -64,6 +64,9 @@ fn the_bicycle_built_at_run_time_meets_the_basu_mandal_benchmark() {
 #[test]
 fn the_bicycle_built_at_run_time_has_pydys_rhs() {
     let (model, _, bike) = bicycle_model();
+    // With the `jit` feature the programs are machine code (this test then
+    // checks Cranelift's against PyDy), else the interpreter.
+    assert_eq!(model.is_compiled(), cfg!(feature = "jit"));
     let pydy = reference("pydy/bicycle.json");
     let mut worst = 0.0f64;
     for point in pydy["points"].as_array().unwrap() {
@@ -316,5 +319,32 @@ fn a_run_time_pendulum_strikes_the_wall_as_scipy_does() {
     for (ev, want) in run.events().iter().zip(impacts) {
         assert!((ev.t - number(&want["t"])).abs() < 1e-9, "t = {} vs SciPy's {}", ev.t, number(&want["t"]));
         assert!((ev.after[1] - number(&want["u_after"])).abs() < 1e-9);
+    }
+}
+
+/// How long building a run-time model takes (its programs compiled to
+/// machine code with the `jit` feature): a measurement for BENCHMARKS.md,
+/// not a check (`cargo test --release -p rudy --features jit --test all --
+/// --ignored --nocapture build_times`).
+#[test]
+#[ignore]
+fn build_times() {
+    for _ in 0..2 {
+        let bike = bicycle::bicycle();
+        let t = std::time::Instant::now();
+        let model: RuntimeModel = RuntimeModel::new(&bike.kane).unwrap();
+        eprintln!(
+            "bicycle: RuntimeModel::new {:.2} ms (compiled: {})",
+            t.elapsed().as_secs_f64() * 1e3,
+            model.is_compiled()
+        );
+        let chaos = chaos::chaos();
+        let t = std::time::Instant::now();
+        let model: RuntimeModel = RuntimeModel::new(&chaos.kane).unwrap();
+        eprintln!(
+            "chaos: RuntimeModel::new {:.2} ms (compiled: {})",
+            t.elapsed().as_secs_f64() * 1e3,
+            model.is_compiled()
+        );
     }
 }
