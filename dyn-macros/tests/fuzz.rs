@@ -263,7 +263,7 @@ fn regressions() {
 /// for checking that a refactor leaves the emitted code byte-identical:
 ///
 /// ```text
-/// RUDY_EXPANSIONS=/tmp/before cargo test -p dyn-macros --test fuzz -- --ignored expansions
+/// RUDY_EXPANSIONS=target/expansions-before cargo test -p dyn-macros --test fuzz -- --ignored expansions
 /// ```
 ///
 /// (then again into another folder, and `diff -r`). Besides the corpus, the

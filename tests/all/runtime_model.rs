@@ -327,7 +327,7 @@ fn a_run_time_pendulum_strikes_the_wall_as_scipy_does() {
 /// not a check (`cargo test --release -p rudy --features jit --test all --
 /// --ignored --nocapture build_times`).
 #[test]
-#[ignore]
+#[ignore = "a measurement for BENCHMARKS.md (build times with the jit feature), no check"]
 fn build_times() {
     for _ in 0..2 {
         let bike = bicycle::bicycle();
