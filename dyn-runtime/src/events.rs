@@ -56,6 +56,22 @@ pub(crate) struct Context<'c, M: Dynamics> {
     pub(crate) specifieds: &'c mut dyn FnMut(f64, &M::StateVector) -> M::Specifieds,
     /// The model's event values.
     pub(crate) buffer: Vec<f64>,
+    /// The time and state `buffer` holds the values at: one evaluation of
+    /// the model's events serves all of them there.
+    pub(crate) at: Option<(f64, M::StateVector)>,
+}
+
+impl<M: Dynamics> Context<'_, M> {
+    /// The model's event `i` at `(t, x)`, the program run once per state.
+    fn declared(&mut self, i: usize, t: f64, x: &M::StateVector) -> f64 {
+        let same = |(s, y): &(f64, M::StateVector)| *s == t && (0..M::StateVector::LEN).all(|k| y[k] == x[k]);
+        if !self.at.as_ref().is_some_and(same) {
+            let r = (self.specifieds)(t, x);
+            self.model.event_values(t, x, &r, self.constants, &mut self.buffer);
+            self.at = Some((t, *x));
+        }
+        self.buffer[i]
+    }
 }
 
 type ValueFn<'a, M> = Box<dyn FnMut(f64, &<M as Dynamics>::State) -> f64 + 'a>;
@@ -248,8 +264,13 @@ impl<'a, M: Dynamics> Event<'a, M> {
         x: &M::State,
     ) -> Result<M::State, EventError> {
         let mut specifieds_at = move |_: f64, _: &M::StateVector| specifieds;
-        let mut cx =
-            Context { model, constants, specifieds: &mut specifieds_at, buffer: vec![0.0; model.events().len()] };
+        let mut cx = Context {
+            model,
+            constants,
+            specifieds: &mut specifieds_at,
+            buffer: vec![0.0; model.events().len()],
+            at: None,
+        };
         let x: M::StateVector = (*x).into();
         Ok(apply(&mut cx, self, t, &x)?.after.into())
     }
@@ -263,11 +284,7 @@ impl<'a, M: Dynamics> Event<'a, M> {
     fn value(&mut self, t: f64, x: &M::StateVector, cx: &mut Context<'_, M>) -> f64 {
         match &mut self.function {
             Function::Closure(f) => f(t, &M::State::from(*x)),
-            Function::Model(i) => {
-                let r = (cx.specifieds)(t, x);
-                cx.model.event_values(t, x, &r, cx.constants, &mut cx.buffer);
-                cx.buffer[*i]
-            }
+            Function::Model(i) => cx.declared(*i, t, x),
         }
     }
 

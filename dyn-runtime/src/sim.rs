@@ -659,6 +659,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                 constants: &self.constants,
                 specifieds: &mut |t, x| system.specifieds_at(t, x),
                 buffer: core::mem::take(&mut values),
+                at: None,
             };
             let started = events.start(t0, &self.initial, &[], &mut cx);
             values = cx.buffer;
@@ -703,6 +704,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                     constants: &self.constants,
                     specifieds: &mut |t, x| system.specifieds_at(t, x),
                     buffer: core::mem::take(&mut values),
+                    at: None,
                 };
                 let found = match hermite.as_mut() {
                     Some(h) => events.locate(ta, tb, &xb, h, &mut cx),
@@ -786,6 +788,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                     constants: &self.constants,
                     specifieds: &mut |t, x| system.specifieds_at(t, x),
                     buffer: core::mem::take(&mut values),
+                    at: None,
                 };
                 // Each event's impulses and rest, the state after, whether the run stops.
                 let outcome = if group.len() > 1 {
@@ -828,6 +831,7 @@ impl<'a, M: Dynamics> Simulation<'a, M> {
                     constants: &self.constants,
                     specifieds: &mut |t, x| system.specifieds_at(t, x),
                     buffer: core::mem::take(&mut values),
+                    at: None,
                 };
                 let started = events.start(t, &x, &waiting, &mut cx);
                 values = cx.buffer;
