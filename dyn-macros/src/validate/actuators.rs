@@ -123,27 +123,9 @@ impl Interp {
 
     /// An actuator's chain, `CoulombKineticFriction::new(..).v_s(..)..`.
     pub(super) fn actuator_chain(&mut self, e: &syn::ExprMethodCall) -> Option<R<Value>> {
-        let mut options = vec![e];
-        let mut at: &Expr = &e.receiver;
-        loop {
-            match at {
-                Expr::MethodCall(mc) => {
-                    options.push(mc);
-                    at = &mc.receiver;
-                }
-                Expr::Call(c) => {
-                    let name = call_name(c)?;
-                    if name != "CoulombKineticFriction::new"
-                        || !options.iter().all(|o| FRICTION_OPTIONS.contains(&o.method.to_string().as_str()))
-                    {
-                        return None;
-                    }
-                    options.reverse();
-                    return Some(self.actuator(c, &name, &options));
-                }
-                _ => return None,
-            }
-        }
+        let (c, name, options) = super::expr::constructor_chain(e)?;
+        let all_options = options.iter().all(|o| FRICTION_OPTIONS.contains(&o.method.to_string().as_str()));
+        (name == "CoulombKineticFriction::new" && all_options).then(|| self.actuator(c, &name, &options))
     }
 
     /// An actuator: its force along its pathway, or its torque, as loads.
@@ -294,10 +276,4 @@ impl Interp {
         let _ = at.to_token_stream();
         Ok(())
     }
-}
-
-/// The constructor `c` calls.
-pub(super) fn call_name(c: &syn::ExprCall) -> Option<String> {
-    let Expr::Path(p) = &*c.func else { return None };
-    Some(p.path.segments.iter().map(|s| s.ident.to_string()).collect::<Vec<_>>().join("::"))
 }

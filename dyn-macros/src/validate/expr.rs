@@ -553,3 +553,33 @@ fn power_hint(base: &Expr, exponent: &Expr) -> String {
 fn source_text(e: &Expr) -> String {
     crate::parse::source_text(&e.to_token_stream())
 }
+
+/// A constructor with options after it, `Name::new(..).a(..).b(..)`: the
+/// call, its path (`Name::new`) and the options in the order written;
+/// `None` when `e` is not one.
+pub(super) fn constructor_chain(
+    e: &syn::ExprMethodCall,
+) -> Option<(&syn::ExprCall, String, Vec<&syn::ExprMethodCall>)> {
+    let mut options = vec![e];
+    let mut at: &Expr = &e.receiver;
+    loop {
+        match at {
+            Expr::MethodCall(mc) => {
+                options.push(mc);
+                at = &mc.receiver;
+            }
+            Expr::Call(c) => {
+                let name = call_name(c)?;
+                options.reverse();
+                return Some((c, name, options));
+            }
+            _ => return None,
+        }
+    }
+}
+
+/// The path a call names (`Name::new`), if it names one.
+fn call_name(c: &syn::ExprCall) -> Option<String> {
+    let Expr::Path(p) = &*c.func else { return None };
+    Some(p.path.segments.iter().map(|s| s.ident.to_string()).collect::<Vec<_>>().join("::"))
+}

@@ -48,26 +48,9 @@ fn shape(name: &str) -> (usize, &'static str) {
 impl Interp {
     /// A joint's chain, `Joint::new(..).option(..)..`, when `e` is one.
     pub(super) fn joint_chain(&mut self, e: &syn::ExprMethodCall) -> Option<R<Value>> {
-        let mut options = Vec::new();
-        let mut at: &Expr = &e.receiver;
-        options.push(e);
-        loop {
-            match at {
-                Expr::MethodCall(mc) => {
-                    options.push(mc);
-                    at = &mc.receiver;
-                }
-                Expr::Call(c) => {
-                    let name = joint_name(c)?;
-                    if !options.iter().all(|o| OPTIONS.contains(&o.method.to_string().as_str())) {
-                        return None;
-                    }
-                    options.reverse();
-                    return Some(self.joint(c, &name, &options));
-                }
-                _ => return None,
-            }
-        }
+        let (c, name, options) = super::expr::constructor_chain(e)?;
+        let all_options = options.iter().all(|o| OPTIONS.contains(&o.method.to_string().as_str()));
+        (JOINTS.contains(&name.as_str()) && all_options).then(|| self.joint(c, &name, &options))
     }
 
     /// `Joint::new(name, parent, child, q, u)` and its options.
@@ -307,11 +290,4 @@ fn joint_words(name: &str) -> &'static str {
         "SphericalJoint::new" => "spherical joint",
         _ => "weld joint",
     }
-}
-
-/// The joint constructor `c` calls, if it is one.
-pub(super) fn joint_name(c: &syn::ExprCall) -> Option<String> {
-    let Expr::Path(p) = &*c.func else { return None };
-    let name = p.path.segments.iter().map(|s| s.ident.to_string()).collect::<Vec<_>>().join("::");
-    JOINTS.contains(&name.as_str()).then_some(name)
 }
