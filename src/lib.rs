@@ -111,7 +111,7 @@ mod output;
 mod runtime;
 pub use output::output_dir;
 #[cfg(feature = "symbolic")]
-pub use runtime::RuntimeModel;
+pub use runtime::{Linearization, RuntimeModel};
 #[cfg(feature = "plot")]
 pub mod plot;
 #[cfg(feature = "viz")]

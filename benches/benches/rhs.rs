@@ -308,6 +308,89 @@ fn chaos_run_time(b: divan::Bencher) {
     b.bench_local(|| model.rhs(0.0, black_box(&x), &r, black_box(&p)));
 }
 
+#[allow(dead_code)]
+#[path = "../../dyn-symbolic/tests/support/pendulum_on_cart.rs"]
+mod pendulum_on_cart_run_time;
+
+/// The run-time bicycle at the state of `bicycle` (the one PyDy's rhs is
+/// checked at) and its constants.
+fn bicycle_run_time_model() -> (rudy::RuntimeModel, rudy::symbolic::model::Constants, [f64; 32]) {
+    let bike = bicycle_run_time::bicycle();
+    let model: rudy::RuntimeModel = rudy::RuntimeModel::new(&bike.kane).unwrap();
+    let params = bicycle::benchmark_params();
+    let values: Vec<_> = bike.constants.iter().map(|&(name, s)| (s, bicycle_constant(&params, name))).collect();
+    let p = model.constants(&values).unwrap();
+    let x: [f64; 10] = bicycle::seed_initial_state(&params).unwrap().into();
+    let mut xr = [0.0; 32];
+    xr[..10].copy_from_slice(&x);
+    (model, p, xr)
+}
+
+/// The run-time bicycle's exact Jacobian (its derivatives' program, one
+/// factorization, a back-substitution per state), against `bicycle`'s rhs
+/// and the macro's `linearize`.
+#[divan::bench]
+fn bicycle_run_time_jacobian(b: divan::Bencher) {
+    use rudy::Dynamics;
+    let (model, p, x) = bicycle_run_time_model();
+    model.prepare_jacobian();
+    let r = [0.0; 32];
+    let mut jac = [[0.0; 32]; 32];
+    b.bench_local(|| model.jacobian(0.0, black_box(&x), &r, black_box(&p), &mut jac));
+}
+
+/// PyDy's 10-link pendulum on a cart built in a loop at run time, at the
+/// state of `pend10`.
+fn pend10_run_time_model() -> (rudy::RuntimeModel, rudy::symbolic::model::Constants, [f64; 32]) {
+    use rudy::symbolic::prelude::Expr;
+    let kane = pendulum_on_cart_run_time::pendulum_on_cart(10);
+    let model: rudy::RuntimeModel = rudy::RuntimeModel::new(&kane).unwrap();
+    let mut symbols: Vec<Expr> = kane.forcing_full().unwrap().into_iter().flat_map(|e| e.free_symbols()).collect();
+    symbols.extend(kane.mass_matrix_full().unwrap().into_iter().flatten().flat_map(|e| e.free_symbols()));
+    symbols.sort_by_key(|s| s.to_string());
+    symbols.dedup();
+    // g, l0..l9, m0..m10: every length and mass 1.
+    let values: Vec<(Expr, f64)> =
+        symbols.into_iter().map(|s| (s, if s.to_string() == "g" { 9.81 } else { 1.0 })).collect();
+    let p = model.constants(&values).unwrap();
+    let mut x = [0.0; 32];
+    x[1..11].fill(HANGING);
+    (model, p, x)
+}
+
+#[divan::bench]
+fn pend10_run_time(b: divan::Bencher) {
+    use rudy::Dynamics;
+    let (model, p, x) = pend10_run_time_model();
+    let r = [0.0; 32];
+    b.bench_local(|| model.rhs(0.0, black_box(&x), &r, black_box(&p)));
+}
+
+#[divan::bench]
+fn pend10_run_time_jacobian(b: divan::Bencher) {
+    use rudy::Dynamics;
+    let (model, p, x) = pend10_run_time_model();
+    model.prepare_jacobian();
+    let r = [0.0; 32];
+    let mut jac = [[0.0; 32]; 32];
+    b.bench_local(|| model.jacobian(0.0, black_box(&x), &r, black_box(&p), &mut jac));
+}
+
+/// The run-time chaos pendulum's exact Jacobian, against `chaos_jacobian`.
+#[divan::bench]
+fn chaos_run_time_jacobian(b: divan::Bencher) {
+    use rudy::{Dynamics, RuntimeModel};
+    let c = chaos_run_time::chaos();
+    let model: RuntimeModel<8> = RuntimeModel::new(&c.kane).unwrap();
+    model.prepare_jacobian();
+    let [theta, phi, _, _, ma, mb, lb, w, h, g] = c.symbols;
+    let p = model.constants(&[(lb, 0.2), (h, 0.1), (w, 0.2), (ma, 0.01), (mb, 0.1), (g, 9.81)]).unwrap();
+    let x = model.state(&[(theta, 0.78), (phi, 0.01)]).unwrap();
+    let r = [0.0; 8];
+    let mut jac = [[0.0; 8]; 8];
+    b.bench_local(|| model.jacobian(0.0, black_box(&x), &r, black_box(&p), &mut jac));
+}
+
 /// The seed's 1.20 model at n = 3 (the family's form, Kane's method, which
 /// the macro keeps) and its recursive form, at the seed's initial state.
 #[divan::bench]

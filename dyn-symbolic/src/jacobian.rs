@@ -55,6 +55,18 @@ pub struct Jacobian {
 /// `None` when differentiating creates more than `budget` new nodes (the
 /// Jacobian would swell past what is worth emitting).
 pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Option<Jacobian>, MathError> {
+    let inputs = m.specified.clone();
+    jacobian_with_inputs(m, eqs, &inputs, budget)
+}
+
+/// [`jacobian`] with the input columns those of `inputs` (a run-time
+/// model's specifieds: those its equations read, not every one declared).
+pub fn jacobian_with_inputs(
+    m: &mut Mechanics,
+    eqs: &Equations,
+    inputs: &[SymId],
+    budget: usize,
+) -> Result<Option<Jacobian>, MathError> {
     let limit = m.arena.node_count().saturating_add(budget);
     let multipliers: Vec<SymId> = match eqs.constraint_rates() {
         Some(_) => (0..eqs.constraint_matrix.len()).map(|i| m.arena.new_symbol(&format!("lambda_{i}"))).collect(),
@@ -64,9 +76,7 @@ pub fn jacobian(m: &mut Mechanics, eqs: &Equations, budget: usize) -> Result<Opt
     let Some((kinematic, dynamic, acceleration)) = derivatives(m, eqs, &multipliers, &states, limit)? else {
         return Ok(None);
     };
-    let specified = m.specified.clone();
-    let Some((input_kinematic, input_dynamic, input_acceleration)) =
-        derivatives(m, eqs, &multipliers, &specified, limit)?
+    let Some((input_kinematic, input_dynamic, input_acceleration)) = derivatives(m, eqs, &multipliers, inputs, limit)?
     else {
         return Ok(None);
     };

@@ -90,6 +90,10 @@ pub struct Lambdified {
     outputs: Vec<u32>,
     arguments: usize,
     slots: Vec<f64>,
+    /// The program as machine code ([`Lambdified::compile`], feature
+    /// `jit`), shared by clones.
+    #[cfg(feature = "jit")]
+    machine: Option<std::sync::Arc<jit::Jitted>>,
 }
 
 /// Compiles `exprs` into an evaluator of `arguments` (in that order): an
@@ -112,6 +116,8 @@ pub fn lambdify(arena: &mut Arena, arguments: &[SymId], exprs: &[Id]) -> Result<
         outputs: Vec::new(),
         arguments: arguments.len(),
         slots: Vec::new(),
+        #[cfg(feature = "jit")]
+        machine: None,
     };
     for &id in &order {
         let op = match arena.node(id) {
@@ -160,6 +166,51 @@ impl Lambdified {
         self.ops.len()
     }
 
+    /// How many operations of each kind: numbers, arguments, sums, products,
+    /// powers, calls and atan2 (for measuring what a program costs).
+    pub fn census(&self) -> [usize; 7] {
+        let mut c = [0; 7];
+        for op in &self.ops {
+            c[match op {
+                Op::Number(_) => 0,
+                Op::Argument(_) => 1,
+                Op::Sum { .. } => 2,
+                Op::Product { .. } => 3,
+                Op::Pow(..) => 4,
+                Op::Call(..) => 5,
+                Op::Atan2(..) => 6,
+            }] += 1;
+        }
+        c
+    }
+
+    /// Whether `eval` runs machine code ([`Lambdified::compile`]) rather
+    /// than the interpreter.
+    pub fn is_compiled(&self) -> bool {
+        #[cfg(feature = "jit")]
+        {
+            self.machine.is_some()
+        }
+        #[cfg(not(feature = "jit"))]
+        {
+            false
+        }
+    }
+
+    /// Compiles the program to machine code with Cranelift (feature
+    /// `jit`): `eval` and `eval_in` then run it, with the same results
+    /// (the same operations in the same order) and no scratch. Worth it
+    /// for a program evaluated more than about 2,000 times: compiling
+    /// costs about as much as that many interpreted evaluations, at any
+    /// size (BENCHMARKS.md). On an error the program stays interpreted.
+    #[cfg(feature = "jit")]
+    pub fn compile(&mut self) -> Result<(), jit::JitError> {
+        if self.machine.is_none() {
+            self.machine = Some(std::sync::Arc::new(self.jit()?));
+        }
+        Ok(())
+    }
+
     /// The scratch values [`Lambdified::eval_in`] needs: one per
     /// operation.
     pub fn slot_count(&self) -> usize {
@@ -185,6 +236,10 @@ impl Lambdified {
         }
         if out.len() != self.outputs.len() {
             return Err(LambdifyError::Length { what: "outputs", expected: self.outputs.len(), got: out.len() });
+        }
+        #[cfg(feature = "jit")]
+        if let Some(machine) = &self.machine {
+            return machine.eval(arguments, out);
         }
         if slots.len() < self.ops.len() {
             return Err(LambdifyError::Length { what: "slots", expected: self.ops.len(), got: slots.len() });

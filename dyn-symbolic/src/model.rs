@@ -3,11 +3,15 @@
 //! the symbolic half of a run-time model (`rudy::RuntimeModel` adds the
 //! numerics and drives it with the simulation driver).
 //!
-//! Two interpreted programs ([`Lambdified`]) over `[q, u, constants,
-//! specifieds, t]`: the motion, `q'`, Kane's mass matrix `M` and forcing `f`
-//! over every speed and, with velocity constraints `B u = 0`, `B` and
-//! `B' u`; and the constraints, the configuration residuals `g`, their
-//! Jacobian in the dependent coordinates and `B`. Their buffers, a
+//! Three programs ([`Lambdified`]) over `[q, u, constants, specifieds, t]`:
+//! the motion, `q'`, Kane's mass matrix `M` and forcing `f` over every
+//! speed and, with velocity constraints `B u = 0`, `B` and `B' u`; the
+//! constraints, the configuration residuals `g`, their Jacobian in the
+//! dependent coordinates and `B`; and the exact Jacobian's parts (the
+//! macro's derivatives, [`crate::jacobian`], taking `u'` and the
+//! multipliers too), where differentiating stays within the macro's
+//! budget. With the feature `jit` they run as machine code ([`Backend`]);
+//! the Jacobian's is compiled on its first use. Their buffers, a
 //! [`Workspace`], are allocated once: an evaluation allocates nothing.
 
 use crate::lambdify::Lambdified;
@@ -33,6 +37,11 @@ pub struct CompiledModel {
     dependent_speeds: Vec<usize>,
     motion: Program,
     constraints: Program,
+    /// The exact Jacobian's parts, where differentiating stayed within its
+    /// budget (the macro's).
+    jacobian: Option<Program>,
+    /// Velocity constraints, configuration constraints and specifieds.
+    counts: [usize; 3],
 }
 
 /// The motion at a state, as slices into the program's results.
@@ -61,17 +70,83 @@ pub struct Constraints<'a> {
     pub velocity_residuals: &'a [f64],
 }
 
+/// The parts of the exact Jacobian of the state derivative at a state
+/// (row-major; `n_x` states, `n_r` specifieds), as the macro's
+/// `#[symbolic_jacobian]` derives them ([`crate::jacobian`]): with `u'`
+/// and the multipliers `lambda` solved,
+/// `M du'/dx - B^T dlambda/dx = dynamic`, `B du'/dx = -acceleration`.
+pub struct JacobianParts<'a> {
+    /// `dq'/dx`, coordinates by states.
+    pub kinematic: &'a [f64],
+    /// `df/dx - (dM/dx) u' + d(B^T lambda)/dx`, speeds by states.
+    pub dynamic: &'a [f64],
+    /// `dB/dx u' + d(B' u)/dx`, velocity constraints by states.
+    pub acceleration: &'a [f64],
+    /// `dq'/dr`, coordinates by specifieds.
+    pub input_kinematic: &'a [f64],
+    /// As `dynamic`, speeds by specifieds.
+    pub input_dynamic: &'a [f64],
+    /// As `acceleration`, velocity constraints by specifieds.
+    pub input_acceleration: &'a [f64],
+    /// The Jacobian of the configuration, then the velocity, constraint
+    /// residuals with respect to the state (constraints by states).
+    pub manifold: &'a [f64],
+}
+
+/// How a [`CompiledModel`] runs its programs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Backend {
+    /// Machine code where the `jit` feature is on and Cranelift compiles
+    /// the program, else the interpreter (saying so once per process on
+    /// standard error when Cranelift refused a program).
+    #[default]
+    Auto,
+    /// Machine code, or an error ([`Error::NotCompiled`]): without the
+    /// `jit` feature, or where Cranelift refuses a program.
+    Jit,
+    /// The interpreter: no compilation (the reference the JIT is tested
+    /// against, and the cheaper choice for a model evaluated a few
+    /// thousand times or fewer).
+    Interpreter,
+}
+
 /// A compiled program and the lengths of its arguments.
 #[derive(Clone)]
 struct Program {
+    /// Machine code at once unless deferred (the interpreter is the
+    /// fallback).
     code: Lambdified,
-    /// The lengths of the states, constants and specifieds in the
-    /// arguments (then `t`).
-    segments: [usize; 3],
-    /// The program compiled to machine code (feature `jit`), shared by the
-    /// clones; the interpreter runs it where Cranelift could not.
-    #[cfg(feature = "jit")]
-    jit: Option<std::sync::Arc<crate::lambdify::jit::Jitted>>,
+    /// The Jacobian's program, larger than the motion's and not always
+    /// needed, compiled on its first run: shared by the clones.
+    deferred: Option<std::sync::Arc<std::sync::OnceLock<Lambdified>>>,
+    /// The lengths of the parts of the arguments (the states, constants
+    /// and specifieds, then the Jacobian's accelerations and multipliers),
+    /// then `t`.
+    segments: Vec<usize>,
+}
+
+/// Compiles `code` as `backend` asks: an error only for [`Backend::Jit`].
+fn compile(code: &mut Lambdified, backend: Backend) -> Result<(), Error> {
+    match backend {
+        Backend::Interpreter => Ok(()),
+        #[cfg(feature = "jit")]
+        Backend::Jit => code.compile().map_err(|e| Error::NotCompiled { reason: e.message }),
+        #[cfg(not(feature = "jit"))]
+        Backend::Jit => {
+            let _ = code;
+            Err(Error::NotCompiled { reason: "rudy was built without the `jit` feature".into() })
+        }
+        #[cfg(feature = "jit")]
+        Backend::Auto => {
+            if let Err(e) = code.compile() {
+                static SAID: std::sync::Once = std::sync::Once::new();
+                SAID.call_once(|| eprintln!("rudy: {e}; run-time models run on the interpreter"));
+            }
+            Ok(())
+        }
+        #[cfg(not(feature = "jit"))]
+        Backend::Auto => Ok(()),
+    }
 }
 
 /// One program's buffers: its arguments, results and scratch.
@@ -90,22 +165,41 @@ struct Buffers {
 pub struct Workspace {
     motion: Buffers,
     constraints: Buffers,
+    jacobian: Option<Buffers>,
 }
 
 impl Program {
-    fn new(m: &mut Mechanics, arguments: &[SymId], segments: [usize; 3], exprs: &[Id]) -> Result<Program, Error> {
-        let code = crate::lambdify::lambdify(&mut m.arena, arguments, exprs).map_err(|e| match e {
+    /// `exprs` over `arguments`, compiled as `backend` asks (at its first
+    /// run if `defer`, unless the JIT is demanded).
+    fn new(
+        m: &mut Mechanics,
+        arguments: &[SymId],
+        segments: &[usize],
+        exprs: &[Id],
+        backend: Backend,
+        defer: bool,
+    ) -> Result<Program, Error> {
+        let mut code = crate::lambdify::lambdify(&mut m.arena, arguments, exprs).map_err(|e| match e {
             crate::lambdify::LambdifyError::UnknownSymbol { name } => Error::Unbound { symbol: name },
             other => Error::Lambdify(other),
         })?;
-        #[cfg(feature = "jit")]
-        let jit = code.jit().ok().map(std::sync::Arc::new);
-        Ok(Program {
-            code,
-            segments,
-            #[cfg(feature = "jit")]
-            jit,
-        })
+        let defer = defer && backend == Backend::Auto && cfg!(feature = "jit");
+        if !defer {
+            compile(&mut code, backend)?;
+        }
+        Ok(Program { code, deferred: defer.then(Default::default), segments: segments.to_vec() })
+    }
+
+    /// The program to run: compiled now if deferred.
+    fn code(&self) -> &Lambdified {
+        match &self.deferred {
+            Some(cell) => cell.get_or_init(|| {
+                let mut code = self.code.clone();
+                let _ = compile(&mut code, Backend::Auto);
+                code
+            }),
+            None => &self.code,
+        }
     }
 
     fn buffers(&self) -> Buffers {
@@ -116,23 +210,23 @@ impl Program {
     /// Runs on the states, the constants, the specifieds and `t`; a part
     /// given short (constants made for another model) reads as NaN, which
     /// an integrator reports.
-    fn run<'a>(&self, buffers: &'a mut Buffers, parts: [&[f64]; 3], t: f64) -> &'a [f64] {
+    fn run<'a>(&self, buffers: &'a mut Buffers, parts: &[&[f64]], t: f64) -> &'a [f64] {
         let mut k = 0;
         for (part, &len) in parts.iter().zip(&self.segments) {
-            for i in 0..len {
-                buffers.arguments[k + i] = part.get(i).copied().unwrap_or(f64::NAN);
+            let slots = &mut buffers.arguments[k..k + len];
+            match part.get(..len) {
+                Some(values) => slots.copy_from_slice(values),
+                None => {
+                    slots.fill(f64::NAN);
+                    slots[..part.len()].copy_from_slice(part);
+                }
             }
             k += len;
         }
         buffers.arguments[k] = t;
         // The buffers are the program's own sizes: `eval_in` fails only on
         // a non-finite output, which is written and checked downstream.
-        #[cfg(feature = "jit")]
-        if let Some(jit) = &self.jit {
-            let _ = jit.eval(&buffers.arguments, &mut buffers.out);
-            return &buffers.out;
-        }
-        let _ = self.code.eval_in(&buffers.arguments, &mut buffers.out, &mut buffers.slots);
+        let _ = self.code().eval_in(&buffers.arguments, &mut buffers.out, &mut buffers.slots);
         &buffers.out
     }
 }
@@ -156,6 +250,11 @@ impl CompiledModel {
     /// its equations need a rate that is not a state (a specified's
     /// derivative).
     pub fn new(kane: &KanesMethod) -> Result<CompiledModel, Error> {
+        CompiledModel::with_backend(kane, Backend::Auto)
+    }
+
+    /// [`CompiledModel::new`], its programs run as `backend` says.
+    pub fn with_backend(kane: &KanesMethod, backend: Backend) -> Result<CompiledModel, Error> {
         let eqs = kane.engine()?;
         let (nu, nc) = (kane.u().len(), eqs.constraint_matrix.len());
         if eqs.kinematics_only() || eqs.mass_matrix.len() != nu {
@@ -195,8 +294,9 @@ impl CompiledModel {
                 list.dedup();
             }
             let mut arguments: Vec<SymId> = states.iter().chain(&constants).chain(&specifieds).copied().collect();
-            arguments.push(m.time);
             let segments = [states.len(), constants.len(), specifieds.len()];
+            let jacobian = jacobian_program(m, eqs, &arguments, &segments, &specifieds, backend)?;
+            arguments.push(m.time);
             let name = |m: &Mechanics, s: &SymId| m.arena.symbol_name(*s).to_string();
             let slot = |s: &SymId| states.iter().position(|x| x == s).unwrap_or(0);
             Ok(CompiledModel {
@@ -208,8 +308,10 @@ impl CompiledModel {
                 constraint_names,
                 dependent_coordinates: m.dependent_coordinates.iter().map(slot).collect(),
                 dependent_speeds: m.dependent_speeds.iter().map(slot).collect(),
-                motion: Program::new(m, &arguments, segments, &motion)?,
-                constraints: Program::new(m, &arguments, segments, &constraints)?,
+                motion: Program::new(m, &arguments, &segments, &motion, backend, false)?,
+                constraints: Program::new(m, &arguments, &segments, &constraints, backend, false)?,
+                jacobian,
+                counts: [nc, eqs.configuration_residuals.len(), specifieds.len()],
             })
         })
     }
@@ -314,19 +416,73 @@ impl CompiledModel {
     /// Whether the programs run as machine code (feature `jit`, where
     /// Cranelift compiled them), else on the interpreter.
     pub fn is_compiled(&self) -> bool {
-        #[cfg(feature = "jit")]
-        {
-            self.motion.jit.is_some() && self.constraints.jit.is_some()
-        }
-        #[cfg(not(feature = "jit"))]
-        {
-            false
-        }
+        self.motion.code.is_compiled() && self.constraints.code.is_compiled()
     }
 
     /// Buffers for evaluating this model (allocated here, once).
     pub fn workspace(&self) -> Workspace {
-        Workspace { motion: self.motion.buffers(), constraints: self.constraints.buffers() }
+        Workspace {
+            motion: self.motion.buffers(),
+            constraints: self.constraints.buffers(),
+            jacobian: self.jacobian.as_ref().map(Program::buffers),
+        }
+    }
+
+    /// Whether the model has its exact Jacobian ([`CompiledModel::jacobian`]):
+    /// not where differentiating swelled past the macro's budget.
+    pub fn has_jacobian(&self) -> bool {
+        self.jacobian.is_some()
+    }
+
+    /// The instructions of the Jacobian's program, where it has one.
+    pub fn jacobian_operations(&self) -> Option<usize> {
+        self.jacobian.as_ref().map(|j| j.code.operations())
+    }
+
+    /// The Jacobian's program compiled now (it is compiled on its first
+    /// use otherwise): what a caller timing its runs calls first.
+    pub fn prepare_jacobian(&self) {
+        if let Some(j) = &self.jacobian {
+            j.code();
+        }
+    }
+
+    /// The exact Jacobian's parts at state `x`, given its accelerations
+    /// `u'` (every speed) and the velocity constraints' multipliers
+    /// `lambda` there (`M u' - f = B^T lambda`); `None` for a model
+    /// without one ([`CompiledModel::has_jacobian`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn jacobian<'a>(
+        &self,
+        workspace: &'a mut Workspace,
+        t: f64,
+        x: &[f64],
+        specifieds: &[f64],
+        constants: &Constants,
+        accelerations: &[f64],
+        multipliers: &[f64],
+    ) -> Option<JacobianParts<'a>> {
+        let program = self.jacobian.as_ref()?;
+        let buffers = workspace.jacobian.as_mut()?;
+        let out = program.run(buffers, &[x, &constants.0, specifieds, accelerations, multipliers], t);
+        let [nc, ng, nr] = self.counts;
+        let (nq, nu, nx) = (self.coordinate_count(), self.speeds, self.names.len());
+        let (kinematic, rest) = out.split_at(nq * nx);
+        let (dynamic, rest) = rest.split_at(nu * nx);
+        let (acceleration, rest) = rest.split_at(nc * nx);
+        let (input_kinematic, rest) = rest.split_at(nq * nr);
+        let (input_dynamic, rest) = rest.split_at(nu * nr);
+        let (input_acceleration, manifold) = rest.split_at(nc * nr);
+        debug_assert_eq!(manifold.len(), (ng + nc) * nx);
+        Some(JacobianParts {
+            kinematic,
+            dynamic,
+            acceleration,
+            input_kinematic,
+            input_dynamic,
+            input_acceleration,
+            manifold,
+        })
     }
 
     /// The motion at state `x` (its first entries are read), evaluated in
@@ -340,7 +496,7 @@ impl CompiledModel {
         constants: &Constants,
     ) -> Motion<'a> {
         let (nq, nu, nc) = (self.coordinate_count(), self.speeds, self.constraint_count());
-        let out = self.motion.run(&mut workspace.motion, [x, &constants.0, specifieds], t);
+        let out = self.motion.run(&mut workspace.motion, &[x, &constants.0, specifieds], t);
         let (qdot, rest) = out.split_at(nq);
         let (mass_matrix, rest) = rest.split_at(nu * nu);
         let (forcing, rest) = rest.split_at(nu);
@@ -357,10 +513,53 @@ impl CompiledModel {
         constants: &Constants,
     ) -> Constraints<'a> {
         let nd = self.dependent_coordinates.len();
-        let out = self.constraints.run(&mut workspace.constraints, [x, &constants.0, specifieds], 0.0);
+        let out = self.constraints.run(&mut workspace.constraints, &[x, &constants.0, specifieds], 0.0);
         let (residuals, rest) = out.split_at(nd);
         let (jacobian, rest) = rest.split_at(nd * nd);
         let (constraint_matrix, velocity_residuals) = rest.split_at(self.dependent_speeds.len() * self.speeds);
         Constraints { residuals, jacobian, constraint_matrix, velocity_residuals }
+    }
+}
+
+/// The program of the exact Jacobian's parts ([`JacobianParts`], the
+/// macro's derivatives) over `arguments` (the states, constants and
+/// specifieds), the accelerations and multipliers, and `t`; `None` where
+/// differentiating swells past the budget or divides by zero (the caller
+/// then differences numerically).
+fn jacobian_program(
+    m: &mut Mechanics,
+    eqs: &crate::derive::Equations,
+    arguments: &[SymId],
+    segments: &[usize; 3],
+    specifieds: &[SymId],
+    backend: Backend,
+) -> Result<Option<Program>, Error> {
+    let budget = crate::derive::jacobian_budget(m, eqs);
+    let Ok(Some(parts)) = crate::jacobian::jacobian_with_inputs(m, eqs, specifieds, budget) else {
+        return Ok(None);
+    };
+    let exprs: Vec<Id> = [
+        &parts.kinematic,
+        &parts.dynamic,
+        &parts.acceleration,
+        &parts.input_kinematic,
+        &parts.input_dynamic,
+        &parts.input_acceleration,
+        &parts.manifold,
+    ]
+    .into_iter()
+    .flat_map(|rows| rows.iter().flatten().copied())
+    .collect();
+    let mut arguments = arguments.to_vec();
+    arguments.extend(&m.speed_rates);
+    arguments.extend(&parts.multipliers);
+    arguments.push(m.time);
+    let segments = [segments[0], segments[1], segments[2], m.speed_rates.len(), parts.multipliers.len()];
+    // A program the engine cannot take leaves the differences; the JIT
+    // demanded and refused is an error.
+    match Program::new(m, &arguments, &segments, &exprs, backend, true) {
+        Ok(program) => Ok(Some(program)),
+        Err(e @ Error::NotCompiled { .. }) => Err(e),
+        Err(_) => Ok(None),
     }
 }

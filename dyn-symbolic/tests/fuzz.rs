@@ -23,6 +23,9 @@ use std::time::{Duration, Instant};
 static FORMED: AtomicUsize = AtomicUsize::new(0);
 static EVALUATED: AtomicUsize = AtomicUsize::new(0);
 static SOLVED: AtomicUsize = AtomicUsize::new(0);
+/// Programs compiled by the JIT and checked against the interpreter.
+#[cfg(feature = "jit")]
+static COMPILED: AtomicUsize = AtomicUsize::new(0);
 
 /// xorshift64*: reproducible from the printed seed.
 struct Rng(u64);
@@ -236,8 +239,11 @@ fn program(rng: &mut Rng, steps: usize) {
                 if let Ok(mut f) = lambdify(&arguments, &exprs) {
                     let values: Vec<f64> = (0..arguments.len()).map(|_| rng.value()).collect();
                     let mut out = vec![0.0; exprs.len()];
-                    let _ = f.eval(&values, &mut out);
+                    let result = f.eval(&values, &mut out);
                     let _ = f.eval(&values[..values.len().saturating_sub(1)], &mut out);
+                    #[cfg(feature = "jit")]
+                    machine_code_agrees(&f, &values, &out, &result);
+                    let _ = result;
                 }
             }
             19 => {
@@ -253,6 +259,30 @@ fn program(rng: &mut Rng, steps: usize) {
             }
         }
     }
+}
+
+/// The same program compiled (feature `jit`) gives the interpreter's
+/// results to 1e-13 relative, and the same error.
+#[cfg(feature = "jit")]
+fn machine_code_agrees(
+    f: &dyn_symbolic::lambdify::Lambdified,
+    values: &[f64],
+    want: &[f64],
+    result: &Result<(), dyn_symbolic::lambdify::LambdifyError>,
+) {
+    let mut compiled = f.clone();
+    if compiled.compile().is_err() {
+        return;
+    }
+    let mut got = vec![0.0; want.len()];
+    let jit_result = compiled.eval(values, &mut got);
+    assert_eq!(jit_result.is_ok(), result.is_ok(), "the JIT's {jit_result:?}, the interpreter's {result:?}");
+    if result.is_ok() {
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() <= 1e-13 * w.abs().max(1.0), "the JIT's {g}, the interpreter's {w}");
+        }
+    }
+    COMPILED.fetch_add(1, Relaxed);
 }
 
 fn random_body(rng: &mut Rng, pool: &Pool, step: usize) -> Body {
@@ -398,6 +428,8 @@ fn the_library_never_panics() {
         FORMED.load(Relaxed),
         EVALUATED.load(Relaxed)
     );
+    #[cfg(feature = "jit")]
+    eprintln!("{} programs compiled by the JIT, each the interpreter's", COMPILED.load(Relaxed));
 }
 
 /// What the fuzzer once found panicking, as plain calls.

@@ -25,7 +25,7 @@ fn matrix(v: &Value) -> Matrix2<f64> {
 
 /// The benchmark's first-order system in `[roll, steer, roll rate, steer
 /// rate]`: `M q'' + v C1 q' + (g K0 + v^2 K2) q = 0`.
-fn benchmark_a(b: &Value, v: f64) -> Matrix4<f64> {
+pub(crate) fn benchmark_a(b: &Value, v: f64) -> Matrix4<f64> {
     let m30 = &b["matrices_30_digits"];
     let (m, c1, k0, k2) = (matrix(&m30["M"]), matrix(&m30["C1"]), matrix(&m30["K0"]), matrix(&m30["K2"]));
     let minv = m.try_inverse().unwrap();
@@ -56,7 +56,7 @@ fn roll_steer_a(p: &CarvalloWhippleConstants, v: f64) -> Matrix4<f64> {
     Matrix4::from_fn(|i, j| a[(keep[i], keep[j])])
 }
 
-fn sorted(mut e: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
+pub(crate) fn sorted(mut e: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
     e.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
     e
 }

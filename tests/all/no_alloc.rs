@@ -155,8 +155,9 @@ fn embedded_path_and_linearize_do_not_allocate() {
     assert_eq!(n, 0, "allocations in the embedded path or linearize");
 }
 
-/// A model built at run time: its rhs, `complete_state`, and adaptive steps
-/// over its padded state allocate nothing once it is built.
+/// A model built at run time: its rhs, exact Jacobian, `complete_state`,
+/// and adaptive steps over its padded state allocate nothing once it is
+/// built (on the interpreter, and on machine code with the `jit` feature).
 #[test]
 fn run_time_model_steps_do_not_allocate() {
     use crate::runtime_model::bicycle;
@@ -178,9 +179,15 @@ fn run_time_model_steps_do_not_allocate() {
     dp.reset(0.0, &x0);
     radau.reset(0.0, &x0);
     let mut ode = ModelOde { model: &model, constants: &p, specifieds: r };
+    // The exact Jacobian's program is compiled (feature jit) on its first
+    // use: once, before the steps.
+    model.prepare_jacobian();
+    assert!(model.has_exact_jacobian());
+    let mut jac = [[0.0; 32]; 32];
     let n = allocations_during(|| {
         for _ in 0..50 {
             std::hint::black_box(model.rhs(0.0, std::hint::black_box(&x0), &r, &p).unwrap());
+            model.jacobian(0.0, &x0, &r, &p, &mut jac).unwrap();
             std::hint::black_box(model.complete_state(&x0, &r, &p).unwrap());
             dp.step(&mut ode, 1.0).unwrap();
             radau.step(&mut ode, 1.0).unwrap();

@@ -14,6 +14,9 @@ pub mod bicycle;
 #[allow(dead_code)]
 #[path = "../../dyn-symbolic/tests/support/chaos.rs"]
 mod chaos;
+#[path = "../../dyn-symbolic/tests/support/pendulum_on_cart.rs"]
+mod pendulum_on_cart;
+use pendulum_on_cart::pendulum_on_cart;
 
 /// The seed's bicycle at run time, with the benchmark's parameters.
 fn bicycle_model() -> (RuntimeModel, rudy::symbolic::model::Constants, bicycle::Bicycle) {
@@ -155,41 +158,6 @@ fn the_chaos_pendulum_built_at_run_time_integrates_as_pydys_odeint() {
     }
 }
 
-/// PyDy's `n_link_pendulum_on_cart(n, cart_force=True)`, built in a loop as
-/// `pydy.models` builds it.
-fn pendulum_on_cart(n: usize) -> KanesMethod {
-    let q = dynamicsymbols_range("q", 0..=n);
-    let u = dynamicsymbols_range("u", 0..=n);
-    let m = symbols_range("m", 0..=n);
-    let l = symbols_range("l", 0..n);
-    let [g] = symbols(["g"]);
-    let [force] = dynamicsymbols(["F"]);
-    let frame = ReferenceFrame::new("I");
-    let o = Point::new("O");
-    o.set_vel(&frame, Vector::zero()).unwrap();
-    let p0 = Point::new("P0");
-    p0.set_pos(&o, q[0] * frame.x());
-    p0.set_vel(&frame, u[0] * frame.x()).unwrap();
-    let mut points = vec![p0];
-    let mut particles = vec![Body::Particle { name: "Pa0".into(), point: p0, mass: m[0] }];
-    let mut forces = vec![Load::Force(p0, -m[0] * g * frame.y())];
-    let mut kindiffs = vec![q[0].dt() - u[0]];
-    for i in 0..n {
-        let b = frame.orientnew_axis(&format!("B{i}"), q[i + 1], &frame.z()).unwrap();
-        b.set_ang_vel(&frame, u[i + 1] * frame.z());
-        let p = points[i].locatenew(&format!("P{}", i + 1), l[i] * b.x());
-        p.v2pt_theory(&points[i], &frame, &b).unwrap();
-        points.push(p);
-        particles.push(Body::Particle { name: format!("Pa{}", i + 1), point: p, mass: m[i + 1] });
-        forces.push(Load::Force(p, -m[i + 1] * g * frame.y()));
-        kindiffs.push(q[i + 1].dt() - u[i + 1]);
-    }
-    forces.push(Load::Force(p0, force * frame.x()));
-    let mut kane = KanesMethod::new(&frame, &q, &u, &kindiffs).unwrap();
-    kane.kanes_equations(&particles, &forces).unwrap();
-    kane
-}
-
 #[test]
 fn pendulums_built_in_a_loop_over_their_length_have_pydys_rhs() {
     for (n, file) in [(1, "pydy/pend1.json"), (3, "pydy/pend3.json"), (10, "pydy/pend10.json")] {
@@ -322,6 +290,172 @@ fn a_run_time_pendulum_strikes_the_wall_as_scipy_does() {
     }
 }
 
+/// The bicycle built at run time, linearized with its exact Jacobian about
+/// upright rolling at forward speed `v`: the roll/steer eigenvalues of
+/// Meijaard et al.'s benchmark (2007, the published matrices) to 1e-9.
+#[test]
+fn the_run_time_bicycle_linearizes_to_the_meijaard_benchmark() {
+    let (model, p, bike) = bicycle_model();
+    assert!(model.has_exact_jacobian());
+    let b = reference("bicycle/basu_mandal_2007.json");
+    let rr = b["moore_parameters"]["rr"].as_f64().unwrap();
+    let meijaard = reference("bicycle/meijaard_2007.json");
+    let state =
+        |name: &str| bike.kane.q().iter().chain(bike.kane.u()).copied().find(|s| s.to_string() == name).unwrap();
+    let r = [0.0; 32];
+    for v in [0.5, 2.0, 4.3, 5.0, 6.1, 9.0] {
+        let guess = model.state(&[(state("q5"), 0.3), (state("u6"), -v / rr)]).unwrap();
+        let x = model.complete_state(&guess, &r, &p).unwrap();
+        let lin = model.linearize(&x, &r, &p).unwrap();
+        let names: Vec<&str> = lin.states.iter().map(|&k| model.state_name(k)).collect();
+        assert_eq!(names, ["q3", "q4", "q7", "u4", "u6", "u7"]);
+        let at = |n: &str| names.iter().position(|m| *m == n).unwrap();
+        let keep = [at("q4"), at("q7"), at("u4"), at("u7")];
+        let a = lin.a_matrix();
+        let roll_steer = rudy::nalgebra::Matrix4::from_fn(|i, j| a[(keep[i], keep[j])]);
+        let got = rudy::linear::eigenvalues(&roll_steer).unwrap();
+        let want = crate::bicycle_linear::sorted(
+            crate::bicycle_linear::benchmark_a(&meijaard, v).complex_eigenvalues().iter().copied().collect(),
+        );
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).norm() < 1e-9 * w.norm().max(1.0), "v = {v}: eigenvalue {g} vs the benchmark's {w}");
+        }
+    }
+}
+
+/// A pendulum on a cart (PyDy's `n_link_pendulum_on_cart(1)`) linearized
+/// about hanging straight down, against the closed form: with
+/// `theta = q1 + pi/2`, `x'' = (F + m1 g theta)/m0` and
+/// `theta'' = -(F + (m0 + m1) g theta)/(m0 l)`.
+#[test]
+fn a_run_time_cart_pendulum_linearizes_to_the_closed_form() {
+    let kane = pendulum_on_cart(1);
+    let model: RuntimeModel = RuntimeModel::new(&kane).unwrap();
+    assert!(model.has_exact_jacobian());
+    let (g, l, m0, m1) = (9.81, 0.7, 2.0, 0.4);
+    // Alphabetical: g, l0, m0, m1.
+    let p = model.constants(&kane_constants(&kane).into_iter().zip([g, l, m0, m1]).collect::<Vec<_>>()).unwrap();
+    let mut x = [0.0; 32];
+    x[1] = -std::f64::consts::FRAC_PI_2;
+    let lin = model.linearize(&x, &[0.0; 32], &p).unwrap();
+    let want_a = [
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, m1 * g / m0, 0.0, 0.0],
+        [0.0, -(m0 + m1) * g / (m0 * l), 0.0, 0.0],
+    ];
+    let want_b = [0.0, 0.0, 1.0 / m0, -1.0 / (m0 * l)];
+    for (i, row) in want_a.iter().enumerate() {
+        for (j, want) in row.iter().enumerate() {
+            assert!((lin.a[i * 4 + j] - want).abs() < 1e-12, "A[{i}][{j}] = {}", lin.a[i * 4 + j]);
+        }
+        assert!((lin.b[i] - want_b[i]).abs() < 1e-12, "B[{i}] = {}", lin.b[i]);
+    }
+}
+
+/// The exact Jacobian against central differences of the rhs (itself
+/// PyDy's to 1e-11) on the bicycle (constrained, reduced at run time) and
+/// the 10-link pendulum on a cart, at a state off every symmetry.
+#[test]
+fn run_time_jacobians_are_the_derivatives_of_the_rhs() {
+    let (bike_model, bike_p, _) = bicycle_model();
+    let pend = pendulum_on_cart(10);
+    let pend_model: RuntimeModel = RuntimeModel::new(&pend).unwrap();
+    let pend_p = pend_model
+        .constants(&kane_constants(&pend).into_iter().zip((0..22).map(|k| 0.5 + 0.1 * k as f64)).collect::<Vec<_>>())
+        .unwrap();
+    for (model, p) in [(&bike_model, &bike_p), (&pend_model, &pend_p)] {
+        assert!(model.has_exact_jacobian());
+        let n = model.state_count();
+        let mut x = [0.0; 32];
+        for (k, v) in x.iter_mut().take(n).enumerate() {
+            *v = 0.3 * (k as f64 + 1.0).sin();
+        }
+        let r = [0.0; 32];
+        let mut jac = [[0.0; 32]; 32];
+        assert!(model.jacobian(0.0, &x, &r, p, &mut jac).unwrap());
+        for j in 0..n {
+            let h = 1e-6;
+            let (mut xp, mut xm) = (x, x);
+            xp[j] += h;
+            xm[j] -= h;
+            let (fp, fm) = (model.rhs(0.0, &xp, &r, p).unwrap(), model.rhs(0.0, &xm, &r, p).unwrap());
+            for i in 0..n {
+                let want = (fp[i] - fm[i]) / (2.0 * h);
+                assert!(
+                    (jac[i][j] - want).abs() < 1e-6 * want.abs().max(1.0),
+                    "d{}'/d{} = {} vs differences {want}",
+                    model.state_name(i),
+                    model.state_name(j),
+                    jac[i][j]
+                );
+            }
+        }
+    }
+}
+
+/// Radau, on the exact Jacobian, follows PyDy's odeint trajectory of the
+/// chaos pendulum as DOP853 does.
+#[test]
+fn radau_on_the_exact_jacobian_follows_pydys_chaos_pendulum() {
+    let c = chaos::chaos();
+    let model: RuntimeModel<8> = RuntimeModel::new(&c.kane).unwrap();
+    assert!(model.has_exact_jacobian());
+    let [theta, phi, _, _, ma, mb, lb, w, h, g] = c.symbols;
+    let t = &reference("pydy/chaos.json")["trajectory"];
+    let values: Vec<(Expr, f64)> = [g, h, lb, ma, mb, w].into_iter().zip(nums(&t["constants"])).collect();
+    let p = model.constants(&values).unwrap();
+    let x0 = nums(&t["x0"]);
+    let initial = model.state(&[(theta, x0[0]), (phi, x0[1])]).unwrap();
+    let run = Simulation::new(model, p, initial)
+        .times(nums(&t["times"]))
+        .method(Method::Radau)
+        .tolerances(1e-11, 1e-11)
+        .run()
+        .unwrap();
+    for (k, want) in t["states"].as_array().unwrap().iter().enumerate() {
+        for (i, (got, want)) in run.states()[k].iter().zip(&nums(want)).enumerate() {
+            assert!((got - want).abs() < 1e-7, "step {k}: state {i} = {got}, PyDy's odeint {want}");
+        }
+    }
+}
+
+/// The interpreter and the JIT (feature `jit`) give the same rhs and
+/// Jacobian; the JIT demanded is machine code, or without the feature an
+/// error saying so.
+#[test]
+fn backends_agree_and_a_demanded_jit_compiles_or_says_why_not() {
+    use rudy::symbolic::model::Backend;
+    let (auto, p, bike) = bicycle_model();
+    let jit = std::hint::black_box(cfg!(feature = "jit"));
+    assert_eq!(auto.is_compiled(), jit);
+    let interpreted: RuntimeModel = RuntimeModel::with_backend(&bike.kane, Backend::Interpreter).unwrap();
+    assert!(!interpreted.is_compiled());
+    match RuntimeModel::<32>::with_backend(&bike.kane, Backend::Jit) {
+        Ok(m) => assert!(jit && m.is_compiled()),
+        Err(e) => {
+            assert!(!jit, "{e}");
+            assert!(matches!(e, rudy::symbolic::session::Error::NotCompiled { .. }));
+            assert_eq!(e.to_string(), "the JIT could not compile the model: rudy was built without the `jit` feature");
+        }
+    }
+    let mut x = [0.0; 32];
+    for (k, v) in x.iter_mut().take(10).enumerate() {
+        *v = 0.4 * (k as f64 + 2.0).cos();
+    }
+    let r = [0.0; 32];
+    let (a, b) = (auto.rhs(0.0, &x, &r, &p).unwrap(), interpreted.rhs(0.0, &x, &r, &p).unwrap());
+    let (mut ja, mut jb) = ([[0.0; 32]; 32], [[0.0; 32]; 32]);
+    auto.jacobian(0.0, &x, &r, &p, &mut ja).unwrap();
+    interpreted.jacobian(0.0, &x, &r, &p, &mut jb).unwrap();
+    for i in 0..10 {
+        assert!((a[i] - b[i]).abs() <= 1e-13 * b[i].abs().max(1.0), "x'[{i}]: {} vs {}", a[i], b[i]);
+        for j in 0..10 {
+            assert!((ja[i][j] - jb[i][j]).abs() <= 1e-12 * jb[i][j].abs().max(1.0), "J[{i}][{j}]");
+        }
+    }
+}
+
 /// How long building a run-time model takes (its programs compiled to
 /// machine code with the `jit` feature): a measurement for BENCHMARKS.md,
 /// not a check (`cargo test --release -p rudy --features jit --test all --
@@ -329,22 +463,52 @@ fn a_run_time_pendulum_strikes_the_wall_as_scipy_does() {
 #[test]
 #[ignore = "a measurement for BENCHMARKS.md (build times with the jit feature), no check"]
 fn build_times() {
+    let ms = |t: std::time::Instant| t.elapsed().as_secs_f64() * 1e3;
     for _ in 0..2 {
+        let t = std::time::Instant::now();
         let bike = bicycle::bicycle();
+        let derived = ms(t);
         let t = std::time::Instant::now();
         let model: RuntimeModel = RuntimeModel::new(&bike.kane).unwrap();
+        let built = ms(t);
+        let t = std::time::Instant::now();
+        model.prepare_jacobian();
         eprintln!(
-            "bicycle: RuntimeModel::new {:.2} ms (compiled: {})",
-            t.elapsed().as_secs_f64() * 1e3,
-            model.is_compiled()
+            "bicycle: derivation {derived:.1} ms, RuntimeModel::new {built:.1} ms (compiled: {}), the Jacobian's \
+             compilation {:.1} ms",
+            model.is_compiled(),
+            ms(t)
         );
+        let t = std::time::Instant::now();
         let chaos = chaos::chaos();
+        let derived = ms(t);
         let t = std::time::Instant::now();
         let model: RuntimeModel = RuntimeModel::new(&chaos.kane).unwrap();
+        let built = ms(t);
+        let t = std::time::Instant::now();
+        model.prepare_jacobian();
         eprintln!(
-            "chaos: RuntimeModel::new {:.2} ms (compiled: {})",
-            t.elapsed().as_secs_f64() * 1e3,
-            model.is_compiled()
+            "chaos: derivation {derived:.1} ms, RuntimeModel::new {built:.1} ms (compiled: {}), the Jacobian's \
+             compilation {:.1} ms",
+            model.is_compiled(),
+            ms(t)
+        );
+    }
+    for n in [10, 20, 40] {
+        let t = std::time::Instant::now();
+        let kane = pendulum_on_cart(n);
+        let derived = ms(t);
+        let t = std::time::Instant::now();
+        let model: RuntimeModel<96> = RuntimeModel::new(&kane).unwrap();
+        let built = ms(t);
+        let t = std::time::Instant::now();
+        model.prepare_jacobian();
+        eprintln!(
+            "pendulum on a cart, {n} links: derivation {derived:.1} ms, RuntimeModel::new {built:.1} ms ({} \
+             operations), the Jacobian's compilation {:.1} ms ({:?} operations)",
+            model.operations(),
+            ms(t),
+            model.jacobian_operations()
         );
     }
 }

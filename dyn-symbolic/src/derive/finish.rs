@@ -25,6 +25,13 @@ pub const SYMBOLIC_SOLVE_MAX: usize = 16;
 const MAX_JACOBIAN_NODES: usize = 20_000;
 const JACOBIAN_SWELL: usize = 8;
 
+/// How many nodes differentiating `eqs` may create ([`MAX_JACOBIAN_NODES`],
+/// or [`JACOBIAN_SWELL`] times the equations').
+pub(crate) fn jacobian_budget(m: &Mechanics, eqs: &Equations) -> usize {
+    let roots: Vec<Id> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
+    MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&roots).len())
+}
+
 /// The one product of a derivation: every expression is in `mechanics`'
 /// arena.
 pub struct Derived {
@@ -99,9 +106,7 @@ pub(super) fn finish(
     // The symbolic Jacobian exists for the unconstrained and the
     // run-time-reduced forms.
     let jacobian = if symbolic_jacobian && (eqs.dependent_speeds.is_empty() || reduced) {
-        let eval_roots: Vec<Id> =
-            eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
-        let budget = MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&eval_roots).len());
+        let budget = jacobian_budget(m, eqs);
         // A reduction to the independent states needs one constraint row
         // per dependent state (Kane's method checked the counts).
         let dependent = eqs.dependent_coordinates.len() + eqs.dependent_speeds.len();

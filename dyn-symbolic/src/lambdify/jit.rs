@@ -31,8 +31,21 @@ fn failed(e: impl std::fmt::Display) -> JitError {
     JitError { message: e.to_string() }
 }
 
-extern "C" fn call_func(code: i64, x: f64) -> f64 {
-    Func::ALL[code as usize].eval(x)
+/// One trampoline per elementary function: the interpreter's own
+/// [`Func::eval`], so that both give the same bits.
+macro_rules! trampolines {
+    ($($name:ident => $func:ident),* $(,)?) => {
+        $(extern "C" fn $name(x: f64) -> f64 {
+            Func::$func.eval(x)
+        })*
+        /// Each function's symbol and address, in [`Func::ALL`]'s order.
+        const FUNCTIONS: [(&str, extern "C" fn(f64) -> f64); 11] = [$((stringify!($name), $name)),*];
+    };
+}
+trampolines! {
+    rudy_sin => Sin, rudy_cos => Cos, rudy_tan => Tan, rudy_asin => Asin, rudy_acos => Acos,
+    rudy_atan => Atan, rudy_exp => Exp, rudy_ln => Ln, rudy_abs => Abs, rudy_sign => Sign,
+    rudy_heaviside => Heaviside,
 }
 extern "C" fn call_pow(x: f64, y: f64) -> f64 {
     x.powf(y)
@@ -86,10 +99,15 @@ impl Lambdified {
     /// This program compiled to machine code (Cranelift), for the host.
     pub fn jit(&self) -> Result<Jitted, JitError> {
         let mut flags = settings::builder();
+        // Measured on the bicycle: `single_pass` register allocation
+        // compiles in half the time and runs 1.5x slower; `none` is slower
+        // to run and no faster to compile.
         flags.set("opt_level", "speed").map_err(failed)?;
         let isa = cranelift_native::builder().map_err(failed)?.finish(settings::Flags::new(flags)).map_err(failed)?;
         let mut builder = JITBuilder::with_isa(isa, default_libcall_names());
-        builder.symbol("rudy_call_func", call_func as *const u8);
+        for (name, f) in FUNCTIONS {
+            builder.symbol(name, f as *const u8);
+        }
         builder.symbol("rudy_pow", call_pow as *const u8);
         builder.symbol("rudy_powi", call_powi as *const u8);
         builder.symbol("rudy_atan2", call_atan2 as *const u8);
@@ -107,12 +125,13 @@ impl Lambdified {
             s
         };
         let i64t = cranelift_codegen::ir::types::I64;
-        let imports = [
-            ("rudy_call_func", signature(&[i64t, F64], &module)),
+        // pow, powi, atan2, then the functions in `Func::ALL`'s order.
+        let mut imports = vec![
             ("rudy_pow", signature(&[F64, F64], &module)),
             ("rudy_powi", signature(&[F64, i64t], &module)),
             ("rudy_atan2", signature(&[F64, F64], &module)),
         ];
+        imports.extend(FUNCTIONS.iter().map(|(name, _)| (*name, signature(&[F64], &module))));
         let mut ids = Vec::new();
         for (name, sig) in &imports {
             ids.push(module.declare_function(name, Linkage::Import, sig).map_err(failed)?);
@@ -134,16 +153,29 @@ impl Lambdified {
                     Op::Number(x) => b.ins().f64const(*x),
                     Op::Argument(i) => b.ins().load(F64, flags, args, (*i as i32) * 8),
                     Op::Sum { constant, start, end } => {
-                        let mut acc = b.ins().f64const(*constant);
-                        for &(t, c) in &self.terms[*start as usize..*end as usize] {
-                            let k = b.ins().f64const(c);
-                            let term = b.ins().fmul(k, v[t as usize]);
-                            acc = b.ins().fadd(acc, term);
+                        let terms = &self.terms[*start as usize..*end as usize];
+                        // `0 + 1 x` is `x` (up to the sign of a zero).
+                        let mut acc = (*constant != 0.0).then(|| b.ins().f64const(*constant));
+                        for &(t, c) in terms {
+                            let x = v[t as usize];
+                            acc = Some(match (acc, c) {
+                                (None, 1.0) => x,
+                                (Some(a), 1.0) => b.ins().fadd(a, x),
+                                (Some(a), -1.0) => b.ins().fsub(a, x),
+                                (a, c) => {
+                                    let k = b.ins().f64const(c);
+                                    let term = b.ins().fmul(k, x);
+                                    match a {
+                                        Some(a) => b.ins().fadd(a, term),
+                                        None => term,
+                                    }
+                                }
+                            });
                         }
-                        acc
+                        acc.unwrap_or_else(|| b.ins().f64const(0.0))
                     }
                     Op::Product { start, end } => {
-                        let mut acc = b.ins().f64const(1.0);
+                        let mut acc: Option<Value> = None;
                         for &(f, e) in &self.factors[*start as usize..*end as usize] {
                             let x = v[f as usize];
                             let term = match e {
@@ -155,22 +187,26 @@ impl Lambdified {
                                 Exponent::Integer(2) => b.ins().fmul(x, x),
                                 Exponent::Integer(n) => {
                                     let n = b.ins().iconst(i64t, n as i64);
-                                    let call = b.ins().call(refs[2], &[x, n]);
+                                    let call = b.ins().call(refs[1], &[x, n]);
                                     b.inst_results(call)[0]
                                 }
                                 Exponent::Sqrt => b.ins().sqrt(x),
                                 Exponent::Real(r) => {
                                     let r = b.ins().f64const(r);
-                                    let call = b.ins().call(refs[1], &[x, r]);
+                                    let call = b.ins().call(refs[0], &[x, r]);
                                     b.inst_results(call)[0]
                                 }
                             };
-                            acc = b.ins().fmul(acc, term);
+                            // `1 x` is `x`.
+                            acc = Some(match acc {
+                                Some(a) => b.ins().fmul(a, term),
+                                None => term,
+                            });
                         }
-                        acc
+                        acc.unwrap_or_else(|| b.ins().f64const(1.0))
                     }
                     Op::Pow(x, y) => {
-                        let call = b.ins().call(refs[1], &[v[*x as usize], v[*y as usize]]);
+                        let call = b.ins().call(refs[0], &[v[*x as usize], v[*y as usize]]);
                         b.inst_results(call)[0]
                     }
                     Op::Call(f, x) => {
@@ -178,15 +214,14 @@ impl Lambdified {
                         match f {
                             Func::Abs => b.ins().fabs(x),
                             _ => {
-                                let code = Func::ALL.iter().position(|g| g == f).unwrap_or(0);
-                                let code = b.ins().iconst(i64t, code as i64);
-                                let call = b.ins().call(refs[0], &[code, x]);
+                                let k = Func::ALL.iter().position(|g| g == f).unwrap_or(0);
+                                let call = b.ins().call(refs[3 + k], &[x]);
                                 b.inst_results(call)[0]
                             }
                         }
                     }
                     Op::Atan2(y, x) => {
-                        let call = b.ins().call(refs[3], &[v[*y as usize], v[*x as usize]]);
+                        let call = b.ins().call(refs[2], &[v[*y as usize], v[*x as usize]]);
                         b.inst_results(call)[0]
                     }
                 };

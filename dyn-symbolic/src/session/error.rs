@@ -54,6 +54,12 @@ pub enum Error {
     /// A run-time model of a `KanesMethod` without bodies: no equations of
     /// motion to integrate.
     NoEquationsOfMotion,
+    /// The JIT was demanded ([`crate::model::Backend::Jit`]) and could not
+    /// compile a program.
+    NotCompiled {
+        /// Why: Cranelift's message, or the missing feature.
+        reason: String,
+    },
     /// A run-time model whose velocity constraints do not match its
     /// dependent speeds in number.
     ConstraintCount {
@@ -182,6 +188,7 @@ impl fmt::Display for Error {
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
             Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
             Error::Derive(e) => write!(f, "{e}"),
+            Error::NotCompiled { reason } => write!(f, "the JIT could not compile the model: {reason}"),
             Error::NoEquationsOfMotion => {
                 write!(f, "the model has no bodies: there are no equations of motion to integrate")
             }
