@@ -96,7 +96,7 @@ pub mod models;
 #[cfg(feature = "symbolic")]
 pub mod symbolic {
     pub use dyn_symbolic::prelude::*;
-    pub use dyn_symbolic::{matrix, model, prelude, quadrature, roots, session};
+    pub use dyn_symbolic::{matrix, model, ode, prelude, quadrature, roots, session};
 
     // What the session's calls hand back, and the causes its `Error` carries.
     pub use dyn_symbolic::derive::DeriveError;
@@ -106,10 +106,14 @@ pub mod symbolic {
     pub use dyn_symbolic::quadrature::QuadratureError;
     pub use dyn_symbolic::sym::MathError;
 }
+#[cfg(feature = "symbolic")]
+mod ode;
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;
 pub use output::output_dir;
+#[cfg(feature = "symbolic")]
+pub use ode::OdeModel;
 #[cfg(feature = "symbolic")]
 pub use runtime::{Linearization, RuntimeModel};
 #[cfg(feature = "plot")]

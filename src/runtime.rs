@@ -25,7 +25,7 @@ use std::sync::{Mutex, OnceLock};
 /// `name` for the life of the program: errors name quantities by
 /// `&'static str` (a generated model's are constants), so a run-time
 /// model's names are kept once per process, each distinct name once.
-fn intern(name: &str) -> &'static str {
+pub(crate) fn intern(name: &str) -> &'static str {
     static NAMES: OnceLock<Mutex<HashSet<&'static str>>> = OnceLock::new();
     let mut names = NAMES.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
     if let Some(&kept) = names.get(name) {
@@ -37,7 +37,7 @@ fn intern(name: &str) -> &'static str {
 }
 
 /// The names of one kind of quantity, interned.
-fn interned(names: &[String]) -> Vec<&'static str> {
+pub(crate) fn interned(names: &[String]) -> Vec<&'static str> {
     names.iter().map(|n| intern(n)).collect()
 }
 

@@ -117,6 +117,7 @@ pub mod mass;
 pub mod matrix;
 pub mod mech;
 pub mod model;
+pub mod ode;
 pub mod quadrature;
 pub mod roots;
 pub mod session;

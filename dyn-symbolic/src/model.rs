@@ -112,10 +112,10 @@ pub enum Backend {
 
 /// A compiled program and the lengths of its arguments.
 #[derive(Clone)]
-struct Program {
+pub(crate) struct Program {
     /// Machine code at once unless deferred (the interpreter is the
     /// fallback).
-    code: Lambdified,
+    pub(crate) code: Lambdified,
     /// The Jacobian's program, larger than the motion's and not always
     /// needed, compiled on its first run: shared by the clones.
     deferred: Option<std::sync::Arc<std::sync::OnceLock<Lambdified>>>,
@@ -151,7 +151,7 @@ fn compile(code: &mut Lambdified, backend: Backend) -> Result<(), Error> {
 
 /// One program's buffers: its arguments, results and scratch.
 #[derive(Clone)]
-struct Buffers {
+pub(crate) struct Buffers {
     arguments: Vec<f64>,
     out: Vec<f64>,
     slots: Vec<f64>,
@@ -171,7 +171,7 @@ pub struct Workspace {
 impl Program {
     /// `exprs` over `arguments`, compiled as `backend` asks (at its first
     /// run if `defer`, unless the JIT is demanded).
-    fn new(
+    pub(crate) fn new(
         m: &mut Mechanics,
         arguments: &[SymId],
         segments: &[usize],
@@ -191,7 +191,7 @@ impl Program {
     }
 
     /// The program to run: compiled now if deferred.
-    fn code(&self) -> &Lambdified {
+    pub(crate) fn code(&self) -> &Lambdified {
         match &self.deferred {
             Some(cell) => cell.get_or_init(|| {
                 let mut code = self.code.clone();
@@ -202,7 +202,7 @@ impl Program {
         }
     }
 
-    fn buffers(&self) -> Buffers {
+    pub(crate) fn buffers(&self) -> Buffers {
         let (arguments, outputs) = self.code.sizes();
         Buffers { arguments: vec![0.0; arguments], out: vec![0.0; outputs], slots: vec![0.0; self.code.slot_count()] }
     }
@@ -210,7 +210,7 @@ impl Program {
     /// Runs on the states, the constants, the specifieds and `t`; a part
     /// given short (constants made for another model) reads as NaN, which
     /// an integrator reports.
-    fn run<'a>(&self, buffers: &'a mut Buffers, parts: &[&[f64]], t: f64) -> &'a [f64] {
+    pub(crate) fn run<'a>(&self, buffers: &'a mut Buffers, parts: &[&[f64]], t: f64) -> &'a [f64] {
         let mut k = 0;
         for (part, &len) in parts.iter().zip(&self.segments) {
             let slots = &mut buffers.arguments[k..k + len];
@@ -234,7 +234,7 @@ impl Program {
 /// The parameters of a [`CompiledModel`], in the order of
 /// [`CompiledModel::constant_names`] (made by [`CompiledModel::constants`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Constants(Vec<f64>);
+pub struct Constants(pub(crate) Vec<f64>);
 
 impl Constants {
     /// The values, in the model's order of constants.

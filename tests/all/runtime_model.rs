@@ -456,6 +456,80 @@ fn backends_agree_and_a_demanded_jit_compiles_or_says_why_not() {
     }
 }
 
+/// PyDy's `generate_ode_function` route: the pendulums on a cart given as
+/// `kane.mass_matrix_full` and `kane.forcing_full` (the full form) to an
+/// `OdeSystem`, against PyDy's rhs; the exact Jacobian against central
+/// differences of that rhs; the explicit form `x' = F` of a harmonic
+/// oscillator against its closed-form solution.
+#[test]
+fn systems_given_as_expressions_have_pydys_rhs() {
+    use rudy::symbolic::model::Backend;
+    use rudy::symbolic::ode::{Arguments, Equations, Form, OdeSystem};
+    for (n, file) in [(1, "pydy/pend1.json"), (3, "pydy/pend3.json"), (10, "pydy/pend10.json")] {
+        let kane = pendulum_on_cart(n);
+        let (mass, forcing) = (kane.mass_matrix_full().unwrap(), kane.forcing_full().unwrap());
+        let constants = kane_constants(&kane);
+        let force = forcing.iter().flat_map(|e| e.find_dynamicsymbols()).find(|s| s.to_string() == "F").unwrap();
+        let system = OdeSystem::new(
+            Equations { forcing: &forcing, mass_matrix: Some(&mass), coordinate_derivatives: None },
+            Arguments { coordinates: kane.q(), speeds: kane.u(), constants: &constants, specifieds: &[force], time: None },
+            Backend::Auto,
+        )
+        .unwrap();
+        assert_eq!(system.form(), Form::Full);
+        let model: rudy::OdeModel = rudy::OdeModel::new(system).unwrap();
+        assert!(model.system().has_jacobian());
+        let pydy = reference(file);
+        for point in pydy["points"].as_array().unwrap() {
+            let mut x = [0.0; 32];
+            let state = nums(&point["state"]);
+            x[..state.len()].copy_from_slice(&state);
+            let mut r = [0.0; 32];
+            r[0] = nums(&point["specifieds"])[0];
+            let p = model.constants(&nums(&point["constants"])).unwrap();
+            let dx = model.rhs(0.0, &x, &r, &p).unwrap();
+            let want = nums(&point["rhs"]);
+            let scale = want.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+            for (i, w) in want.iter().enumerate() {
+                assert!((dx[i] - w).abs() < 1e-11 * scale, "pend{n} x'[{i}] = {} vs PyDy's {w}", dx[i]);
+            }
+            let mut jac = [[0.0; 32]; 32];
+            model.jacobian(0.0, &x, &r, &p, &mut jac).unwrap();
+            for j in 0..state.len() {
+                let h = 1e-6;
+                let (mut xp, mut xm) = (x, x);
+                xp[j] += h;
+                xm[j] -= h;
+                let (fp, fm) = (model.rhs(0.0, &xp, &r, &p).unwrap(), model.rhs(0.0, &xm, &r, &p).unwrap());
+                for i in 0..state.len() {
+                    let d = (fp[i] - fm[i]) / (2.0 * h);
+                    assert!((jac[i][j] - d).abs() < 1e-5 * d.abs().max(1.0), "pend{n} J[{i}][{j}]");
+                }
+            }
+        }
+    }
+    // x' = v, v' = -k x: x(t) = cos(sqrt(k) t) from x = 1, v = 0.
+    let [x, v, k] = symbols(["x", "v", "k"]);
+    let system = OdeSystem::new(
+        Equations { forcing: &[v, -(k * x)], mass_matrix: None, coordinate_derivatives: None },
+        Arguments { coordinates: &[x], speeds: &[v], constants: &[k], specifieds: &[], time: None },
+        Backend::Auto,
+    )
+    .unwrap();
+    assert_eq!(system.form(), Form::Explicit);
+    let model: rudy::OdeModel<2> = rudy::OdeModel::new(system).unwrap();
+    let p = model.constants(&[4.0]).unwrap();
+    let run = Simulation::new(model, p, [1.0, 0.0])
+        .times(rudy::linspace(0.0, 3.0, 31))
+        .method(Method::Dop853)
+        .tolerances(1e-12, 1e-12)
+        .run()
+        .unwrap();
+    for (t, x) in run.times().iter().zip(run.states()) {
+        assert!((x[0] - (2.0 * t).cos()).abs() < 1e-9, "x({t}) = {} vs cos(2t)", x[0]);
+    }
+}
+
 /// How long building a run-time model takes (its programs compiled to
 /// machine code with the `jit` feature): a measurement for BENCHMARKS.md,
 /// not a check (`cargo test --release -p rudy --features jit --test all --

@@ -199,7 +199,7 @@ fn reduce<S: Real>(speeds: Speeds<'_>, m: &[S], c: &[S], w: &[S], reduced: &mut 
 
 /// [`super::lu_factor`] on an `n x n` row-major slice.
 #[inline]
-pub(crate) fn lu_factor<S: Real>(a: &mut [S], n: usize, piv: &mut [usize]) -> Result<(), SingularMatrix> {
+pub fn lu_factor<S: Real>(a: &mut [S], n: usize, piv: &mut [usize]) -> Result<(), SingularMatrix> {
     for col in 0..n {
         let mut p = col;
         let mut best = a[col * n + col].abs();
@@ -236,7 +236,7 @@ pub(crate) fn lu_factor<S: Real>(a: &mut [S], n: usize, piv: &mut [usize]) -> Re
 
 /// [`super::lu_solve_factored`] on slices.
 #[inline]
-pub(crate) fn lu_solve_factored<S: Real>(lu: &[S], n: usize, piv: &[usize], b: &mut [S]) {
+pub fn lu_solve_factored<S: Real>(lu: &[S], n: usize, piv: &[usize], b: &mut [S]) {
     for i in 0..n {
         b.swap(i, piv[i]);
         for k in 0..i {

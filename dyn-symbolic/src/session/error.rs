@@ -60,6 +60,12 @@ pub enum Error {
         /// Why: Cranelift's message, or the missing feature.
         reason: String,
     },
+    /// Equations whose shapes do not fit their states (an [`crate::ode`]
+    /// system's), in words.
+    Shape {
+        /// What does not fit.
+        what: String,
+    },
     /// A run-time model whose velocity constraints do not match its
     /// dependent speeds in number.
     ConstraintCount {
@@ -188,6 +194,7 @@ impl fmt::Display for Error {
             Error::Unbound { symbol } => write!(f, "no value given for `{symbol}`"),
             Error::Inconsistent { equation } => write!(f, "equation {equation} contradicts the others"),
             Error::Derive(e) => write!(f, "{e}"),
+            Error::Shape { what } => write!(f, "{what}"),
             Error::NotCompiled { reason } => write!(f, "the JIT could not compile the model: {reason}"),
             Error::NoEquationsOfMotion => {
                 write!(f, "the model has no bodies: there are no equations of motion to integrate")

@@ -97,6 +97,36 @@ impl From<i64> for Expr {
 }
 
 impl Expr {
+    /// The exact rational `n / d` (SymPy's `Rational(n, d)`); an error
+    /// when `d` is 0.
+    pub fn rational(n: i64, d: i64) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.arena.rational(n, d)?)))
+    }
+
+    /// `self^exponent` for any exponent (SymPy's `Pow`): a rational one
+    /// exact, an error where a negative power divides by an exact zero.
+    pub fn pow(self, exponent: Expr) -> Result<Expr, Error> {
+        with(|m| Ok(Expr(m.arena.pow(self.0, exponent.0)?)))
+    }
+
+    /// `atan2(y, x)`, the angle of the point `(x, y)`.
+    pub fn atan2(y: Expr, x: Expr) -> Expr {
+        with(|m| Expr(m.arena.atan2(y.0, x.0)))
+    }
+
+    /// The function SymPy calls `name` applied to `x`: `sin`, `cos`, `tan`,
+    /// `asin`, `acos`, `atan`, `exp`, `log`, `Abs`, `sign`, `Heaviside`;
+    /// `None` for any other name, an error for `log(0)`.
+    pub fn function(name: &str, x: Expr) -> Option<Result<Expr, Error>> {
+        let f = match name {
+            "log" | "ln" => Func::Ln,
+            "Abs" | "abs" => Func::Abs,
+            "Heaviside" | "heaviside" => Func::Heaviside,
+            other => *Func::ALL.iter().find(|f| f.name() == other)?,
+        };
+        Some(with(|m| Ok(Expr(m.arena.call(f, x.0)?))))
+    }
+
     /// The time derivative (`q -> q'`, constants -> 0).
     pub fn dt(self) -> Expr {
         with(|m| Expr(m.scalar_dt(self.0).unwrap_or(m.arena.zero)))
