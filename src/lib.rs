@@ -111,9 +111,9 @@ mod ode;
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;
-pub use output::output_dir;
 #[cfg(feature = "symbolic")]
 pub use ode::OdeModel;
+pub use output::output_dir;
 #[cfg(feature = "symbolic")]
 pub use runtime::{Linearization, RuntimeModel};
 #[cfg(feature = "plot")]

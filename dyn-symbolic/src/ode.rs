@@ -159,15 +159,20 @@ impl OdeSystem {
                 Some(t) => symbol_ids(m, &[t])?[0],
                 None => m.arena.new_symbol("t"),
             };
-            let mut all: Vec<SymId> =
-                state_ids.iter().chain(&constant_ids).chain(&specified_ids).copied().collect();
+            let mut all: Vec<SymId> = state_ids.iter().chain(&constant_ids).chain(&specified_ids).copied().collect();
             if let Some(k) = (0..all.len()).find(|&k| all[..k].contains(&all[k])) {
                 return Err(Error::Repeated { symbol: m.arena.symbol_name(all[k]).to_string() });
             }
             let segments = [state_ids.len(), constant_ids.len(), specified_ids.len()];
             let jacobian = jacobian_program(m, &exprs, (direct, solved), &all, &segments, time, backend)?;
             all.push(time);
-            let motion = Program::new(m, &all, &segments, &exprs, backend, false)?;
+            let motion = Program::new(m, &all, &segments, &exprs, backend, false).map_err(|e| match e {
+                Error::Unbound { symbol } => shape(&format!(
+                    "the equations depend on `{symbol}`, which is not one of the coordinates, speeds, constants \
+                     or specifieds"
+                )),
+                other => other,
+            })?;
             let name = |m: &Mechanics, ids: &[SymId]| ids.iter().map(|s| m.arena.symbol_name(*s).to_string()).collect();
             Ok(OdeSystem {
                 form,

@@ -45,6 +45,24 @@ pyo3::create_exception!(
     "A simulation that stopped: `t` is the time, `state` the quantity at fault."
 );
 
+/// The one `rudy.SimulationError`: the wheel's where it is installed (so
+/// that `except rudy.SimulationError` catches a failure of any module made
+/// with [`python_module!`]), else this module's own.
+pub fn simulation_error_type(py: Python<'_>) -> Bound<'_, pyo3::types::PyType> {
+    static SHARED: pyo3::sync::PyOnceLock<Py<pyo3::types::PyType>> = pyo3::sync::PyOnceLock::new();
+    SHARED
+        .get_or_init(py, || {
+            // Importing `rudy` while `rudy` itself initializes fails: its own.
+            py.import("rudy")
+                .and_then(|m| m.getattr("SimulationError"))
+                .and_then(|t| t.cast_into::<pyo3::types::PyType>().map_err(Into::into))
+                .map(Bound::unbind)
+                .unwrap_or_else(|_| py.get_type::<SimulationError>().unbind())
+        })
+        .bind(py)
+        .clone()
+}
+
 /// A float array of `n` entries from any array-like (`what` names it in
 /// errors).
 pub fn vector(obj: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>> {
@@ -71,6 +89,15 @@ fn float_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<numpy::PyRe
     }
     static REQUIRE: pyo3::sync::PyOnceLock<Py<PyAny>> = pyo3::sync::PyOnceLock::new();
     let py = obj.py();
+    // `np.require` would drop an imaginary part with a warning only.
+    let kind: Option<String> = py
+        .import("numpy")
+        .and_then(|np| np.getattr("asarray")?.call1((obj,)))
+        .and_then(|a| a.getattr("dtype")?.getattr("kind")?.extract())
+        .ok();
+    if kind.as_deref() == Some("c") {
+        return Err(PyValueError::new_err(format!("{what} is complex: rudy takes real numbers")));
+    }
     let require = REQUIRE
         .get_or_try_init(py, || -> PyResult<Py<PyAny>> { Ok(py.import("numpy")?.getattr("require")?.unbind()) })?;
     let a = require
@@ -122,6 +149,12 @@ pub fn constants_per_run(ps: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Opti
 /// The constants' values, by name from a dict or in order from an array.
 fn constant_values(p: &Bound<'_, PyAny>, names: &[&str]) -> PyResult<Vec<f64>> {
     if let Ok(d) = p.cast::<PyDict>() {
+        // Keys by name, SymPy symbol or function of time (PyDy's habit).
+        let by_name = PyDict::new(p.py());
+        for (k, v) in d.iter() {
+            by_name.set_item(ode::key_name(&k)?, v)?;
+        }
+        let d = &by_name;
         let mut out = Vec::with_capacity(names.len());
         for n in names {
             let v = d.get_item(n)?.ok_or_else(|| {
@@ -158,6 +191,11 @@ pub fn specifieds(r: Option<&Bound<'_, PyAny>>, names: &[&str], x: &[f64], t: f6
     let py = r.py();
     let xs = || numpy::PyArray1::from_slice(py, x);
     if let Ok(d) = r.cast::<PyDict>() {
+        let by_name = PyDict::new(py);
+        for (k, v) in d.iter() {
+            by_name.set_item(ode::key_name(&k)?, v)?;
+        }
+        let d = &by_name;
         let mut out = Vec::with_capacity(names.len());
         for n in names {
             let v = d.get_item(n)?.ok_or_else(|| PyKeyError::new_err(format!("specified `{n}` is missing from r")))?;
@@ -204,8 +242,22 @@ pub fn times(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
 }
 
 /// The integrator named `method` (`"dopri5"`, `"dop853"`, `"radau"`,
-/// `"rk4"` with `h`).
+/// `"rk4"` with `h`): an error for a step that is not positive and finite,
+/// or one given to a method that chooses its own.
 pub fn method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
+    let m = named_method(name, h)?;
+    match (m, h) {
+        (rudy::Method::Rk4 { h }, _) if !(h > 0.0 && h.is_finite()) => {
+            Err(PyValueError::new_err(format!("rk4's step h must be positive and finite, not {h}")))
+        }
+        (rudy::Method::Rk4 { .. }, _) | (_, None) => Ok(m),
+        (_, Some(_)) => Err(PyValueError::new_err(format!(
+            "method '{name}' chooses its own steps: h is for 'rk4' (use rtol and atol)"
+        ))),
+    }
+}
+
+fn named_method(name: &str, h: Option<f64>) -> PyResult<rudy::Method> {
     Ok(match name.to_ascii_lowercase().as_str() {
         "dopri5" | "rk45" | "dormand_prince" => rudy::Method::DormandPrince,
         "dop853" => rudy::Method::Dop853,
@@ -244,7 +296,7 @@ pub fn simulation_error(py: Python<'_>, e: rudy::SimError, run: Option<usize>) -
         Some(k) => format!("run {k}: {message}"),
         None => message,
     };
-    let err = SimulationError::new_err(text);
+    let err = PyErr::from_type(simulation_error_type(py), text);
     let value = err.value(py);
     let _ = value.setattr("t", t);
     let _ = value.setattr("state", state);
@@ -368,6 +420,9 @@ pub fn event_log<'py, M: rudy::Dynamics>(
 #[macro_export]
 macro_rules! python_module {
     ($name:literal, [$($model:ident),* $(,)?]) => {
+        $crate::python_module!($name, [$($model),*], |_m| Ok(()));
+    };
+    ($name:literal, [$($model:ident),* $(,)?], $extra:expr) => {
         #[allow(non_snake_case)]
         mod __rudy_bindings {
             #[allow(unused_imports)]
@@ -381,9 +436,10 @@ macro_rules! python_module {
         #[pyo3(name = $name)]
         fn __rudy_module(m: &$crate::pyo3::Bound<'_, $crate::pyo3::types::PyModule>) -> $crate::pyo3::PyResult<()> {
             use $crate::pyo3::types::PyModuleMethods;
-            m.add("SimulationError", m.py().get_type::<$crate::SimulationError>())?;
+            m.add("SimulationError", $crate::simulation_error_type(m.py()))?;
             $( m.add_class::<__rudy_bindings::$model>()?; )*
-            Ok(())
+            let extra: fn(&$crate::pyo3::Bound<'_, $crate::pyo3::types::PyModule>) -> $crate::pyo3::PyResult<()> = $extra;
+            extra(m)
         }
     };
 }
@@ -393,7 +449,8 @@ macro_rules! python_module {
 #[macro_export]
 macro_rules! __binding {
     ($model:ident) => {
-        #[$crate::pyo3::pyclass(frozen)]
+        // `module`: pickled by reference as `rudy.Name` (not `builtins`).
+        #[$crate::pyo3::pyclass(frozen, module = "rudy")]
         pub struct $model;
 
         #[$crate::pyo3::pymethods]
@@ -893,4 +950,10 @@ use bicycle::CarvalloWhipple;
 use chaos::ChaosPendulum;
 use disc::{RollingDisc, RollingDiscLagrange};
 
-python_module!("rudy", [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange, BouncingBall]);
+mod ode;
+
+python_module!(
+    "rudy",
+    [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange, BouncingBall],
+    ode::register
+);

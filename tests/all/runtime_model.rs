@@ -472,7 +472,13 @@ fn systems_given_as_expressions_have_pydys_rhs() {
         let force = forcing.iter().flat_map(|e| e.find_dynamicsymbols()).find(|s| s.to_string() == "F").unwrap();
         let system = OdeSystem::new(
             Equations { forcing: &forcing, mass_matrix: Some(&mass), coordinate_derivatives: None },
-            Arguments { coordinates: kane.q(), speeds: kane.u(), constants: &constants, specifieds: &[force], time: None },
+            Arguments {
+                coordinates: kane.q(),
+                speeds: kane.u(),
+                constants: &constants,
+                specifieds: &[force],
+                time: None,
+            },
             Backend::Auto,
         )
         .unwrap();
