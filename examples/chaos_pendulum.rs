@@ -8,7 +8,20 @@ rudy::model! {
     /// the rod's axis.
     #[export]
     pub struct ChaosPendulum;
-    constants { mA, mB, lB, w, h, g }
+    constants {
+        /// mass of the rod [kg]
+        mA,
+        /// mass of the plate [kg]
+        mB,
+        /// distance from the pivot to the plate's center, along the rod [m]
+        lB,
+        /// width of the plate [m]
+        w,
+        /// height of the plate [m]
+        h,
+        /// acceleration of gravity [m/s^2]
+        g
+    }
     coordinates { theta, phi }
     speeds { omega, alpha }
     kinematics { omega == theta.dt(); alpha == phi.dt() }

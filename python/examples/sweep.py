@@ -70,7 +70,7 @@ def bicycle_grid(speeds, rider_masses):
         for mc in rider_masses:
             p = dict(BICYCLE, mc=mc)
             guess = [0.0, 0.0, 1e-8, 0.3, 0.5, -v / p["rr"], 0.0, 0.0, 0.0, 0.0]
-            x0s.append(rudy.CarvalloWhipple.complete_state(guess, p, [0.0, 0.0, 0.0]))
+            x0s.append(rudy.CarvalloWhipple.complete_state(guess, [0.0, 0.0, 0.0], p))
             ps.append([p[k] for k in names])
     return np.array(x0s), np.array(ps)
 

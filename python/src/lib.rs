@@ -383,8 +383,8 @@ pub fn rhs_args<'py>(
         1 if !has_specifieds => Ok((None, args.get_item(0)?)),
         2 => Ok((Some(args.get_item(0)?), args.get_item(1)?)),
         n => Err(PyValueError::new_err(format!(
-            "rhs takes (x, t, r, p){}; got {} arguments after t",
-            if has_specifieds { "" } else { " or (x, t, p)" },
+            "the arguments after x (and t) are (r, p){}, PyDy's order; got {} of them",
+            if has_specifieds { "" } else { " or (p)" },
             n
         ))),
     }
@@ -437,11 +437,54 @@ macro_rules! python_module {
         fn __rudy_module(m: &$crate::pyo3::Bound<'_, $crate::pyo3::types::PyModule>) -> $crate::pyo3::PyResult<()> {
             use $crate::pyo3::types::PyModuleMethods;
             m.add("SimulationError", $crate::simulation_error_type(m.py()))?;
-            $( m.add_class::<__rudy_bindings::$model>()?; )*
+            $(
+                m.add_class::<__rudy_bindings::$model>()?;
+                {
+                    use $crate::rudy::Model;
+                    type M = $model;
+                    let text = $crate::class_doc(
+                        stringify!($model),
+                        M::DOC,
+                        <M as Model>::STATE_NAMES,
+                        (&<<M as Model>::Constants>::NAMES, &<<M as Model>::Constants>::DOCS),
+                        (&<<M as Model>::Specifieds>::NAMES, &<<M as Model>::Specifieds>::DOCS),
+                    );
+                    $crate::pyo3::types::PyAnyMethods::setattr(&m.getattr(stringify!($model))?, "__doc__", text)?;
+                }
+            )*
             let extra: fn(&$crate::pyo3::Bound<'_, $crate::pyo3::types::PyModule>) -> $crate::pyo3::PyResult<()> = $extra;
             extra(m)
         }
     };
+}
+
+/// A model class's help text, in the manner of PyDy's: the model's doc
+/// comment, its states, and its constants and specifieds each with the
+/// doc comment of its declaration (units where it gives them), then how
+/// to call it.
+pub fn class_doc(
+    name: &str,
+    doc: &str,
+    states: &[&str],
+    constants: (&[&str], &[&str]),
+    specifieds: (&[&str], &[&str]),
+) -> String {
+    let mut text = format!("{doc}\n\nrudy.{name}: {} states ({}).\n", states.len(), states.join(", "));
+    for (what, (names, docs)) in [("Constants (p)", constants), ("Specifieds (r)", specifieds)] {
+        if names.is_empty() {
+            continue;
+        }
+        text.push_str(&format!("\n{what}, in array order:\n"));
+        for (n, d) in names.iter().zip(docs) {
+            text.push_str(&format!("    {n}: {}\n", if d.is_empty() { "(undocumented)" } else { d }));
+        }
+    }
+    let args = if specifieds.0.is_empty() { "p" } else { "r, p" };
+    text.push_str(&format!(
+        "\nrhs(x, t, {args}) is PyDy's generate_ode_function's rhs (odeint); rhs_ivp(t, x, {args}) solve_ivp's; \
+         simulate and simulate_batch integrate in Rust."
+    ));
+    text
 }
 
 /// One model's class (see [`python_module!`]).
@@ -498,15 +541,29 @@ macro_rules! __binding {
                 Ok($crate::numpy::PyArray1::from_slice(py, &dx))
             }
 
+            /// `rhs` in `solve_ivp`'s order: `rhs_ivp(t, x, r, p)` (or
+            /// `rhs_ivp(t, x, p)`), for `solve_ivp(C.rhs_ivp, .., args=(r, p))`.
+            #[staticmethod]
+            #[pyo3(signature = (t, x, *args))]
+            fn rhs_ivp<'py>(
+                py: $crate::pyo3::Python<'py>,
+                t: f64,
+                x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                Self::rhs(py, x, t, args)
+            }
+
             /// `M(x)` of `[q, u]` (PyDy's `mass_matrix_full`).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn mass_matrix_full<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let m = super::$model::mass_matrix_full(&x, &r, &p);
                 let n = x.len();
@@ -515,13 +572,14 @@ macro_rules! __binding {
 
             /// `f(x)` of `[q, u]` (PyDy's `forcing_full`).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn forcing_full<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let f = super::$model::forcing_full(&x, &r, &p);
                 Ok($crate::numpy::PyArray1::from_slice(py, f.as_slice()))
@@ -529,13 +587,14 @@ macro_rules! __binding {
 
             /// `M` of the speeds (PyDy's `mass_matrix`).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn mass_matrix<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let m = super::$model::mass_matrix(&x, &r, &p);
                 let (rows, cols) = m.shape();
@@ -544,13 +603,14 @@ macro_rules! __binding {
 
             /// `f` of the speeds (PyDy's `forcing`).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn forcing<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let f = super::$model::forcing(&x, &r, &p);
                 Ok($crate::numpy::PyArray1::from_slice(py, f.as_slice()))
@@ -558,14 +618,15 @@ macro_rules! __binding {
 
             /// The exact Jacobian `d rhs / dx` at `(x, t)`.
             #[staticmethod]
-            #[pyo3(signature = (x, t, p, r = None))]
+            #[pyo3(signature = (x, t, *args))]
             fn jacobian<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
                 t: f64,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 use $crate::rudy::{Model, StateVector};
                 type M = super::$model;
                 let (x, r, p) = Self::arguments(x, t, r, &p)?;
@@ -580,13 +641,14 @@ macro_rules! __binding {
 
             /// `(A, B)` of the linearization at `x` (`x' = A dx + B dr`).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn linearize<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let (a, b) = super::$model::linearize(&x, &r, &p).map_err(|e| $crate::rhs_error(0.0, e))?;
                 let ((ar, ac), (br, bc)) = (a.shape(), b.shape());
@@ -598,13 +660,14 @@ macro_rules! __binding {
             /// dependent speeds from the velocity constraints (`x` itself for
             /// a model without constraints).
             #[staticmethod]
-            #[pyo3(signature = (x, p, r = None))]
+            #[pyo3(signature = (x, *args))]
             fn complete_state<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 use $crate::rudy::Model;
                 let (x, r, p) = Self::arguments(x, 0.0, r, p)?;
                 let done = super::$model.complete_state(&x, &r, &p).map_err(|e| {
@@ -615,14 +678,15 @@ macro_rules! __binding {
 
             /// The declared outputs at `(x, t)`.
             #[staticmethod]
-            #[pyo3(signature = (x, t, p, r = None))]
+            #[pyo3(signature = (x, t, *args))]
             fn outputs<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
                 t: f64,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 use $crate::rudy::Model;
                 let (x, r, p) = Self::arguments(x, t, r, p)?;
                 let y = super::$model.outputs(t, &x, &r, &p);
@@ -643,14 +707,15 @@ macro_rules! __binding {
             /// The constraints' multipliers at `(x, t)` (SymPy's sign: `M u'
             /// = f - B^T lambda`), one per velocity constraint.
             #[staticmethod]
-            #[pyo3(signature = (x, t, p, r = None))]
+            #[pyo3(signature = (x, t, *args))]
             fn constraint_forces<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
                 t: f64,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 use $crate::rudy::Model;
                 let (x, r, p) = Self::arguments(x, t, r, p)?;
                 let none = "this model has no constraints reduced at run time, so no multipliers";
@@ -662,14 +727,15 @@ macro_rules! __binding {
             /// The unknown forces of `reactions { .. }` at `(x, t)`, in the
             /// order of `reaction_names`.
             #[staticmethod]
-            #[pyo3(signature = (x, t, p, r = None))]
+            #[pyo3(signature = (x, t, *args))]
             fn reactions<'py>(
                 py: $crate::pyo3::Python<'py>,
                 x: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
                 t: f64,
-                p: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>,
-                r: Option<&$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>>,
+                args: &$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>,
             ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::numpy::PyArray1<f64>>> {
+                let (r, p) = $crate::rhs_args(args, <super::$model as $crate::rudy::Model>::N_SPECIFIEDS > 0)?;
+                let (r, p) = (r.as_ref(), &p);
                 use $crate::rudy::Model;
                 let (x, r, p) = Self::arguments(x, t, r, p)?;
                 let none = "this model declares no unknown forces (`reactions { .. }`)";
@@ -775,9 +841,12 @@ macro_rules! __binding {
             /// `(states, outputs)` of shapes `(runs, len(times), states)` and
             /// `(runs, len(times), outputs)`, equal to the serial runs bit for
             /// bit. `r` constant (an array or dict), for all runs; `complete`
-            /// as in `simulate`.
+            /// as in `simulate`. A failed run raises `SimulationError`
+            /// (naming the run) unless `errors="return"`: then the result is
+            /// `(states, outputs, errors)`, a failed run's rows NaN and
+            /// `errors[k]` its `SimulationError` (`None` for the others).
             #[staticmethod]
-            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false))]
+            #[pyo3(signature = (x0s, times, ps, r = None, method = "dopri5", rtol = 1e-8, atol = 1e-8, h = None, max_steps = 10_000_000, project = true, complete = false, errors = "raise"))]
             #[allow(clippy::too_many_arguments)]
             fn simulate_batch<'py>(
                 py: $crate::pyo3::Python<'py>,
@@ -792,8 +861,14 @@ macro_rules! __binding {
                 max_steps: u64,
                 project: bool,
                 complete: bool,
-            ) -> $crate::pyo3::PyResult<($crate::pyo3::Bound<'py, $crate::pyo3::PyAny>, $crate::pyo3::Bound<'py, $crate::pyo3::PyAny>)> {
+                errors: &str,
+            ) -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::types::PyTuple>> {
                 use $crate::rayon::prelude::*;
+                let keep_going = match errors {
+                    "raise" => false,
+                    "return" => true,
+                    other => return Err($crate::pyo3::exceptions::PyValueError::new_err(format!("errors must be \"raise\" or \"return\", not {other:?}"))),
+                };
                 use $crate::rudy::Model;
                 type M = super::$model;
                 let n = <M as Model>::N_STATES;
@@ -859,16 +934,40 @@ macro_rules! __binding {
                         })
                         .collect()
                 });
+                let total = runs.len();
                 let mut trajectories = Vec::with_capacity(runs.len());
-                for run in runs {
-                    trajectories.push(run.map_err(|(k, e)| $crate::simulation_error(py, e, Some(k)))?);
+                let failures = $crate::pyo3::types::PyList::empty(py);
+                let mut succeeded = Vec::with_capacity(runs.len());
+                for (k, run) in runs.into_iter().enumerate() {
+                    match run {
+                        Ok(t) => {
+                            trajectories.push(t);
+                            succeeded.push(k);
+                            failures.append(py.None())?;
+                        }
+                        Err((k, e)) if keep_going => failures.append($crate::simulation_error(py, e, Some(k)).value(py))?,
+                        Err((k, e)) => return Err($crate::simulation_error(py, e, Some(k))),
+                    }
                 }
-                let runs = trajectories.len();
+                let no = <M as Model>::OUTPUT_NAMES.len();
                 let (s, o) = Self::arrays(py, &trajectories)?;
-                Ok((
-                    s.call_method1("reshape", ((runs, times.len(), n),))?,
-                    o.call_method1("reshape", ((runs, times.len(), <M as Model>::OUTPUT_NAMES.len()),))?,
-                ))
+                let (s, o) = (
+                    s.call_method1("reshape", ((trajectories.len(), times.len(), n),))?,
+                    o.call_method1("reshape", ((trajectories.len(), times.len(), no),))?,
+                );
+                if !keep_going {
+                    return $crate::pyo3::types::PyTuple::new(py, [s, o]);
+                }
+                // The failed runs' rows NaN.
+                let np = py.import("numpy")?;
+                let full = |shape: (usize, usize, usize), part: &$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>| -> $crate::pyo3::PyResult<$crate::pyo3::Bound<'py, $crate::pyo3::PyAny>> {
+                    let a = np.call_method1("full", (shape, f64::NAN))?;
+                    a.set_item(succeeded.clone(), part)?;
+                    Ok(a)
+                };
+                let s = full((total, times.len(), n), &s)?;
+                let o = full((total, times.len(), no), &o)?;
+                $crate::pyo3::types::PyTuple::new(py, [s, o, failures.into_any()])
             }
         }
 

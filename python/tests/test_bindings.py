@@ -50,8 +50,9 @@ def test_rhs_mass_matrix_and_forcing_equal_pydys(name, model):
         if name == "bicycle":
             # Its dependent speeds are eliminated: the full matrices are not PyDy's.
             continue
-        np.testing.assert_allclose(model.mass_matrix_full(x, p, rr), floats(point["mass_matrix_full"]), rtol=1e-10, atol=1e-12)
-        np.testing.assert_allclose(model.forcing_full(x, p, rr), floats(point["forcing_full"]), rtol=1e-10, atol=1e-12)
+        args = (rr, p) if specifieds else (p,)
+        np.testing.assert_allclose(model.mass_matrix_full(x, *args), floats(point["mass_matrix_full"]), rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(model.forcing_full(x, *args), floats(point["forcing_full"]), rtol=1e-10, atol=1e-12)
 
 
 def chaos_reference_run():
@@ -209,7 +210,7 @@ def test_jacobian_and_linearization_against_finite_differences():
     pp = {n: (9.81 if n == "g" else 1.0 if n.startswith("m") else 0.5) for n in P.constants}
     x0 = np.zeros(22)
     x0[1:11] = 0.05
-    a, b = P.linearize(x0, pp, [0.0])
+    a, b = P.linearize(x0, [0.0], pp)
     np.testing.assert_allclose(a, central_differences(lambda y: P.rhs(y, 0.0, [0.0], pp), x0), rtol=1e-6, atol=1e-6)
     db = (P.rhs(x0, 0.0, [1e-6], pp) - P.rhs(x0, 0.0, [-1e-6], pp)) / 2e-6
     np.testing.assert_allclose(b[:, 0], db, rtol=1e-6, atol=1e-6)

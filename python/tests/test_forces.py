@@ -56,8 +56,8 @@ def test_the_bicycles_front_wheel_carries_its_static_share():
     guess = np.zeros(len(names))
     guess[names.index("q5")] = math.radians(18)
     guess[names.index("u6")] = -4.6 / p["rr"]
-    x = rudy.CarvalloWhipple.complete_state(guess, p, [0.0, 0.0, 0.0])
-    lam = rudy.CarvalloWhipple.constraint_forces(x, 0.0, p, [0.0, 0.0, 0.0])
+    x = rudy.CarvalloWhipple.complete_state(guess, [0.0, 0.0, 0.0], p)
+    lam = rudy.CarvalloWhipple.constraint_forces(x, 0.0, [0.0, 0.0, 0.0], p)
     # Meijaard et al. 2007: g (85 * 0.3 + 4 * 0.9 + 3 * 1.02) / 1.02.
     assert lam[1] == pytest.approx(9.81 * (85 * 0.3 + 4 * 0.9 + 3 * 1.02) / 1.02, rel=1e-9)
 

@@ -305,6 +305,9 @@ def test_the_library_classes_take_sympy_keys_and_refuse_what_they_would_drop():
     np.testing.assert_array_equal(C.rhs(x, 0.0, by_symbol), C.rhs(x, 0.0, p))
     with pytest.raises(ValueError, match="complex"):
         C.rhs(x + 1j, 0.0, p)
+    from scipy.integrate import solve_ivp
+    sol = solve_ivp(C.rhs_ivp, (0.0, 1.0), x, args=(p,), rtol=1e-10, atol=1e-10, t_eval=[1.0])
+    np.testing.assert_allclose(sol.y[:, -1], C.simulate(x, [0.0, 1.0], p, rtol=1e-10, atol=1e-10)[0][-1], atol=1e-7)
     with pytest.raises(ValueError, match="h is for 'rk4'"):
         C.simulate(x, [0.0, 1.0], p, h=0.01)
     with pytest.raises(ValueError, match="positive"):
@@ -313,3 +316,29 @@ def test_the_library_classes_take_sympy_keys_and_refuse_what_they_would_drop():
     f = rudy.compile_kane(kane)
     with pytest.raises(rudy.SimulationError):
         f.simulate(x, [0.0, 1.0], np.zeros(6))
+
+
+def test_a_library_batch_can_return_its_failed_runs_beside_the_others():
+    C = rudy.ChaosPendulum
+    p = np.array([0.01, 0.1, 0.2, 0.2, 0.1, 9.81])
+    ps = np.tile(p, (3, 1))
+    ps[2, :2] = 0.0
+    x0s = np.tile(np.deg2rad([45.0, 0.5, 0.0, 0.0]), (3, 1))
+    times = np.linspace(0.0, 1.0, 11)
+    with pytest.raises(rudy.SimulationError, match="run 2"):
+        C.simulate_batch(x0s, times, ps)
+    states, outputs, errors = C.simulate_batch(x0s, times, ps, errors="return")
+    serial, _ = C.simulate(x0s[0], times, p)
+    np.testing.assert_array_equal(states[0], serial)
+    np.testing.assert_array_equal(states[1], serial)
+    assert np.isnan(states[2]).all() and errors[:2] == [None, None] and errors[2].run == 2
+
+
+def test_help_reads_like_pydys():
+    doc = rudy.ChaosPendulum.__doc__
+    assert doc.startswith("A slender rod on a revolute joint")
+    assert "mA: mass of the rod [kg]" in doc and "g: acceleration of gravity [m/s^2]" in doc
+    assert "rhs(x, t, p)" in doc
+    assert "Specifieds (r), in array order:\n    T4:" in rudy.CarvalloWhipple.__doc__
+    assert "generate_ode_function" in rudy.generate_ode_function.__doc__
+    assert "odeint" in rudy.OdeFunction.__doc__

@@ -101,6 +101,16 @@ fn data_struct(
         }
     }
     let names_lit = names.iter().map(|s| s.as_str());
+    // Each value's doc comment (an array's for each of its values), for
+    // help texts at run time (the Python classes').
+    let docs_lit: Vec<String> = groups
+        .iter()
+        .flat_map(|(g, _)| g.iter())
+        .flat_map(|f| {
+            let doc = f.doc.iter().map(|l| l.trim()).collect::<Vec<_>>().join(" ");
+            std::iter::repeat_n(doc, f.len.unwrap_or(1))
+        })
+        .collect();
     let len_doc = format!(" The number of values: {n}.");
     let names_doc = format!(" The values' names in array order (`to_array`, `from_array`): {}.", name_list(names));
     let derive_default = if default { quote!(, Default) } else { TokenStream::new() };
@@ -118,6 +128,9 @@ fn data_struct(
             pub const LEN: usize = #n;
             #[doc = #names_doc]
             pub const NAMES: [&'static str; #n] = [#(#names_lit),*];
+            /// Each value's doc comment in the order of `NAMES` (empty
+            /// where its declaration has none).
+            pub const DOCS: [&'static str; #n] = [#(#docs_lit),*];
 
             /// The values in the order of `NAMES`.
             pub fn to_array(&self) -> [f64; #n] {

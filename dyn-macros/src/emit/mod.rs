@@ -122,6 +122,19 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
     }
     let (rt, name, vis, attrs) = (cx.rt, cx.name, &l.vis, &l.attrs);
     let summary = eval::summary(&cx);
+    // The struct's doc comment as text, for help at run time.
+    let doc_text: String = attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .filter_map(|a| match &a.meta {
+            syn::Meta::NameValue(syn::MetaNameValue {
+                value: syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }),
+                ..
+            }) => Some(s.value().trim().to_string()),
+            _ => None,
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
     let data = data::structs(&cx);
     let lints = lints::unused(plan);
     let exports = export::items(&cx);
@@ -147,6 +160,8 @@ pub fn emit(plan: &ModelPlan) -> TokenStream {
 
         #[allow(non_snake_case, clippy::all, unused_variables, unused_mut, unused_parens, unused_assignments)]
         impl #name {
+            /// The model's doc comment, as text.
+            pub const DOC: &'static str = #doc_text;
             #inherent
             #exports
         }
