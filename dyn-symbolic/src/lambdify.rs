@@ -90,7 +90,7 @@ pub struct Lambdified {
     outputs: Vec<u32>,
     arguments: usize,
     slots: Vec<f64>,
-    /// The program as machine code ([`Lambdified::compile`], feature
+    /// The program as machine code (`Lambdified::compile`, feature
     /// `jit`), shared by clones.
     #[cfg(feature = "jit")]
     machine: Option<std::sync::Arc<jit::Jitted>>,
@@ -184,7 +184,7 @@ impl Lambdified {
         c
     }
 
-    /// Whether `eval` runs machine code ([`Lambdified::compile`]) rather
+    /// Whether `eval` runs machine code (`Lambdified::compile`, feature `jit`) rather
     /// than the interpreter.
     pub fn is_compiled(&self) -> bool {
         #[cfg(feature = "jit")]

@@ -200,6 +200,11 @@ impl<'py> Bridge<'py> {
     }
 }
 
+/// `n` symbols `v0, v1, ..` that stand for a system's in its pickled text.
+fn placeholders(n: usize) -> Vec<Expr> {
+    (0..n).map(|k| symbols([format!("v{k}").as_str()])[0]).collect()
+}
+
 /// A system's name for `key` of a dict: a string as it is, a SymPy symbol
 /// by its name, a function of time `F(t)` as `F`.
 pub fn key_name(key: &Bound<'_, PyAny>) -> PyResult<String> {
@@ -283,8 +288,14 @@ impl OdeFunction {
             (names(&source.coordinates), names(&source.speeds), names(&source.constants), names(&source.specifieds));
         let [t] = symbols(["t"]);
         let all: Vec<Expr> = q.iter().chain(&u).chain(&c).chain(&r).copied().chain([t]).collect();
+        // The text names the symbols by placeholders (a SymPy name such as
+        // `I_{B_bo}` does not parse): read, then put the symbols in.
+        let placeholders = placeholders(all.len());
+        let back: Vec<(Expr, Expr)> = placeholders.iter().copied().zip(all.iter().copied()).collect();
         let parse = |text: &String| {
-            rudy::symbolic::prelude::parse(text, &all).map_err(|e| PyValueError::new_err(format!("rebuilding: {e}")))
+            rudy::symbolic::prelude::parse(text, &placeholders)
+                .and_then(|e| e.subs(&back))
+                .map_err(|e| PyValueError::new_err(format!("rebuilding: {e}")))
         };
         let forcing = source.forcing.iter().map(parse).collect::<PyResult<Vec<_>>>()?;
         let mass = match &source.mass_matrix {
@@ -651,12 +662,19 @@ fn generate_ode_function(
              the states (kane.forcing_full after kane.kanes_equations, or coordinate_derivatives solved)"
         )));
     }
-    let text = |v: &[Expr]| v.iter().map(|e| e.to_string()).collect::<Vec<_>>();
+    // The equations' text over placeholders `v0, v1, ..` in the order
+    // `build` reads them back (q, u, constants, specifieds, t).
+    let mut all: Vec<Expr> = q.iter().chain(&u).chain(&c).chain(&r).copied().collect();
+    all.push(b.time.unwrap_or_else(|| symbols(["t"])[0]));
+    let to: Vec<(Expr, Expr)> = all.iter().copied().zip(placeholders(all.len())).collect();
+    let text = |v: &[Expr]| -> PyResult<Vec<String>> {
+        v.iter().map(|e| e.subs(&to).map(|e| e.to_string()).map_err(|e| PyValueError::new_err(e.to_string()))).collect()
+    };
     let name = |v: &[Expr]| v.iter().map(|e| e.to_string()).collect::<Vec<_>>();
     let source = Source {
-        forcing: text(&forcing),
-        mass_matrix: mass.as_ref().map(|m| m.iter().map(|row| text(row)).collect()),
-        coordinate_derivatives: qdot.as_ref().map(|g| text(g)),
+        forcing: text(&forcing)?,
+        mass_matrix: mass.as_ref().map(|m| m.iter().map(|row| text(row)).collect::<PyResult<_>>()).transpose()?,
+        coordinate_derivatives: qdot.as_ref().map(|g| text(g)).transpose()?,
         coordinates: name(&q),
         speeds: name(&u),
         constants: name(&c),

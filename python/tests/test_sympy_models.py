@@ -1,7 +1,8 @@
 """SymPy models in, compiled: ``rudy.generate_ode_function`` on models
 derived in SymPy as PyDy's users derive them, against PyDy 0.9.4's own
-generated rhs (Cython for the chaos pendulum, PyDy's lambdify generator for
-the rest), odeint trajectories, pickling, batches and bad input."""
+generated rhs (Cython for the chaos pendulum, the multi mass-spring-damper,
+the 10-link pendulum on a cart and Astrobee; PyDy's lambdify generator for
+the bicycle and for Lagrange's and System's routes), odeint trajectories, pickling, batches and bad input."""
 
 import concurrent.futures
 import pickle
@@ -85,8 +86,9 @@ def test_pydys_models_full_and_minimal_forms_are_pydys_rhs(name):
     kane = sys.eom_method
     q, u = list(kane.q), list(kane.u)
     consts, specs = list(sys.constants_symbols), list(sys.specifieds_symbols)
+    pytest.importorskip("Cython")
     want_f = pydy_ode(kane.forcing_full, q, u, consts, mass_matrix=kane.mass_matrix_full, specifieds=specs,
-                      generator="lambdify")
+                      generator="cython")
     full = rudy.generate_ode_function(kane.forcing_full, q, u, consts, mass_matrix=kane.mass_matrix_full,
                                       specifieds=specs)
     kd = kane.kindiffdict()
@@ -342,3 +344,85 @@ def test_help_reads_like_pydys():
     assert "Specifieds (r), in array order:\n    T4:" in rudy.CarvalloWhipple.__doc__
     assert "generate_ode_function" in rudy.generate_ode_function.__doc__
     assert "odeint" in rudy.OdeFunction.__doc__
+
+
+def test_astrobee_from_pydys_documentation_is_pydys_cython_rhs():
+    """PyDy's documentation 1.11 (Astrobee), as written there
+    (tests/reference/make_reference.py), through compile_kane, against
+    PyDy's Cython rhs with the same constants and specifieds."""
+    pytest.importorskip("Cython")
+    import os
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tests", "reference"))
+    import make_reference
+    kane = make_reference.astrobee()["kane"]
+    f = rudy.compile_kane(kane)
+    q, u = list(kane.q), list(kane.u)
+    t = me.dynamicsymbols._t
+    consts = sorted((kane.forcing_full.free_symbols | kane.mass_matrix_full.free_symbols) - {t}, key=str)
+    specs = sorted(me.find_dynamicsymbols(kane.forcing_full, exclude=q + u), key=str)
+    assert f.constants == [str(c) for c in consts] and f.specifieds == [str(s)[:-3] for s in specs]
+    cython = pydy_ode(kane.forcing_full, q, u, consts, mass_matrix=kane.mass_matrix_full, specifieds=specs,
+                      generator="cython")
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        x = rng.uniform(-0.5, 0.5, len(q) + len(u))
+        p = rng.uniform(0.1, 8.0, len(consts))
+        r = rng.uniform(-1, 1, len(specs))
+        want = cython(x, 0.0, r, p)
+        np.testing.assert_allclose(f(x, 0.0, r, p), want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
+
+
+def multidof_kane():
+    """The seed's multi degree of freedom holonomic system (1.17), as the
+    seed writes it (its speeds' definitions solved for the q's)."""
+    q1, q2, q3, u1, u2, u3, F, T = me.dynamicsymbols("q1, q2, q3, u1, u2, u3, F, T")
+    k, c, ma, mb, mc, IB_bo, l, kT, g = sm.symbols("k, c, m_a, m_b, m_c, I_{B_bo}, l, k_T, g")
+    N = me.ReferenceFrame("N")
+    B = N.orientnew("B", "Axis", (q2, N.z))
+    C = B.orientnew("C", "Axis", (q3, N.z))
+    O = me.Point("O")
+    Pab = O.locatenew("P_{ab}", q1 * N.x)
+    Bo = Pab.locatenew("B_o", -2 * l / 3 * B.y)
+    Pbc = Pab.locatenew("P_{bc}", -l * B.y)
+    Pc = Pbc.locatenew("P_c", -l * C.y)
+    O.set_vel(N, 0)
+    Pab.set_vel(N, Pab.pos_from(O).dt(N))
+    Bo.v2pt_theory(Pab, N, B)
+    Pbc.v2pt_theory(Pab, N, B)
+    Pc.v2pt_theory(Pbc, N, C)
+    kdes = [Pab.vel(N).dot(N.x) - u1, Bo.vel(N).dot(B.x) - u2, C.ang_vel_in(B).dot(B.z) - u3]
+    qdots = sm.solve(kdes, [q1.diff(), q2.diff(), q3.diff()])
+    Pab.set_vel(N, Pab.vel(N).subs(qdots))
+    Bo.set_vel(N, Bo.vel(N).subs(qdots).express(B))
+    Pc.set_vel(N, Pc.vel(N).subs(qdots))
+    B.set_ang_vel(N, B.ang_vel_in(N).subs(qdots))
+    C.set_ang_vel(B, u3 * N.z)
+    block = me.Particle("block", Pab, ma)
+    pendulum = me.RigidBody("pendulum", Bo, B, mb, (me.inertia(B, 0, 0, IB_bo), Bo))
+    bob = me.Particle("bob", Pc, mc)
+    loads = [(Pab, (F - k * q1 - c * qdots[q1.diff()]) * N.x), (Bo, -mb * g * N.y), (Pc, -mc * g * N.y),
+             (B, (T + kT * q3) * N.z), (C, -kT * q3 * N.z)]
+    kane = me.KanesMethod(N, [q1, q2, q3], [u1, u2, u3], kd_eqs=kdes)
+    kane.kanes_equations([block, pendulum, bob], loads)
+    return kane, [IB_bo, c, g, k, kT, l, ma, mb, mc], [F, T]
+
+
+def test_the_multi_dof_system_with_braced_names_is_pydys_cython_rhs_and_pickles():
+    pytest.importorskip("Cython")
+    kane, consts, specs = multidof_kane()
+    q, u = list(kane.q), list(kane.u)
+    f = rudy.generate_ode_function(kane.forcing_full, q, u, consts, mass_matrix=kane.mass_matrix_full,
+                                   specifieds=specs)
+    assert f.constants == ["I_{B_bo}", "c", "g", "k", "k_T", "l", "m_a", "m_b", "m_c"]
+    cython = pydy_ode(kane.forcing_full, q, u, consts, mass_matrix=kane.mass_matrix_full, specifieds=specs,
+                      generator="cython")
+    g = pickle.loads(pickle.dumps(f))
+    rng = np.random.default_rng(17)
+    for _ in range(10):
+        x = rng.uniform(-1, 1, 6)
+        p = rng.uniform(0.2, 2.0, 9)
+        r = rng.uniform(-1, 1, 2)
+        want = cython(x, 0.0, r, p)
+        for h in (f, g):
+            np.testing.assert_allclose(h(x, 0.0, r, p), want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
