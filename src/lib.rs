@@ -111,6 +111,8 @@ mod ode;
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;
+#[cfg(feature = "urdf")]
+pub mod urdf;
 #[cfg(feature = "symbolic")]
 pub use ode::OdeModel;
 pub use output::output_dir;

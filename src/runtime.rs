@@ -724,6 +724,29 @@ impl<const CAP: usize> RuntimeModel<CAP> {
         Ok(())
     }
 
+    /// Inverse dynamics (Pinocchio's `rnea`): the generalized forces
+    /// `tau = M(q) u' - f(q, u)` over every speed that give the speeds the
+    /// accelerations `accelerations` at `(x, r)`, beyond the loads the model
+    /// has (for a constrained model, the constraint forces are in `tau`).
+    pub fn inverse_dynamics(
+        &self,
+        x: &[f64; CAP],
+        accelerations: &[f64],
+        r: &[f64; CAP],
+        p: &Constants,
+    ) -> Result<[f64; CAP], RhsError> {
+        self.check_inputs(0.0, x, r, p)?;
+        let nu = self.nu;
+        let mut buffers = self.buffers();
+        let motion = self.compiled.motion(&mut buffers.programs, 0.0, &x[..self.nq + nu], &r[..self.specifieds], p);
+        let mut tau = [0.0; CAP];
+        for i in 0..nu {
+            let row = &motion.mass_matrix[i * nu..(i + 1) * nu];
+            tau[i] = row.iter().zip(accelerations).map(|(m, a)| m * a).sum::<f64>() - motion.forcing[i];
+        }
+        Ok(tau)
+    }
+
     /// Compiles the Jacobian's program now (it is compiled on the first
     /// call of `jacobian` or `linearize` otherwise).
     pub fn prepare_jacobian(&self) {

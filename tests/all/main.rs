@@ -50,3 +50,5 @@ mod architecture; // ARCHITECTURE.md names every module
 mod export; // C, Octave, NumPy and LaTeX against PyDy
 mod no_alloc; // hot paths allocate nothing
 mod runtime_model; // rudy::symbolic models driven by Simulation
+#[cfg(feature = "urdf")]
+mod urdf; // robots from URDF against Pinocchio
