@@ -5,8 +5,8 @@ continuous joint's configuration made its cosine and sine), the inverse dynamics
 accelerations and the joint-space inertia matrix (`crba`, made symmetric).
 Pinocchio's gravity is (0, 0, -9.81), as URDF's.
 
-    python3 -m venv /tmp/venv-pin && /tmp/venv-pin/bin/pip install pin numpy
-    /tmp/venv-pin/bin/python tests/reference/make_pinocchio.py
+    python3 -m venv target/venv-pin && target/venv-pin/bin/pip install pin numpy
+    target/venv-pin/bin/python tests/reference/make_pinocchio.py
 """
 
 import json
