@@ -176,13 +176,7 @@ impl Tree<'_> {
             let f = Expr::from;
             let inertia = inertia(&axes, [f(i.ixx), f(i.iyy), f(i.izz)], [f(i.ixy), f(i.iyz), f(i.ixz)]);
             let mass = f(inertial.mass.value);
-            self.parts.bodies.push(Body::RigidBody {
-                name: name.into(),
-                point: com,
-                frame: *frame,
-                mass,
-                inertia,
-            });
+            self.parts.bodies.push(Body::RigidBody { name: name.into(), point: com, frame: *frame, mass, inertia });
             self.parts.loads.push(Load::Force(com, -(mass * self.g) * self.world.z()));
         }
         let children: Vec<&urdf_rs::Joint> = self.robot.joints.iter().filter(|j| j.parent.link == name).collect();

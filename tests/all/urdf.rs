@@ -77,3 +77,44 @@ fn bad_urdf_is_an_error_naming_the_element() {
         <joint name="j2" type="fixed"><parent link="c"/><child link="b"/></joint></robot>"#;
     assert!(err(looped).contains("link `b` is the child of joints `j1` and `j2` (a closed loop)"));
 }
+
+/// How long a robot takes from its file to a compiled model, and its rhs
+/// and inverse dynamics per call (a measurement for BENCHMARKS.md, no check:
+/// `cargo test --release -p rudy --features urdf,jit --test all --
+/// --ignored --nocapture urdf_times`).
+#[test]
+#[ignore = "a measurement for BENCHMARKS.md (URDF build and call times), no check"]
+fn urdf_times() {
+    for name in ["ur5", "panda"] {
+        let t = std::time::Instant::now();
+        let robot = rudy::urdf::read_file(path(name)).unwrap();
+        let derived = t.elapsed().as_secs_f64() * 1e3;
+        let t = std::time::Instant::now();
+        let model: RuntimeModel = RuntimeModel::new(&robot.kane).unwrap();
+        let built = t.elapsed().as_secs_f64() * 1e3;
+        let p = model.constants(&[(robot.g, 9.81)]).unwrap();
+        let n = robot.joints.len();
+        let mut x = [0.0; 32];
+        for (k, v) in x.iter_mut().take(2 * n).enumerate() {
+            *v = 0.3 * (k as f64 + 1.0).sin();
+        }
+        let (r, a) = ([0.0; 32], [0.1; 32]);
+        let calls = 20_000;
+        let t = std::time::Instant::now();
+        for _ in 0..calls {
+            std::hint::black_box(model.rhs(0.0, std::hint::black_box(&x), &r, &p).unwrap());
+        }
+        let rhs = t.elapsed().as_secs_f64() * 1e9 / calls as f64;
+        let t = std::time::Instant::now();
+        for _ in 0..calls {
+            std::hint::black_box(model.inverse_dynamics(std::hint::black_box(&x), &a[..n], &r, &p).unwrap());
+        }
+        let rnea = t.elapsed().as_secs_f64() * 1e9 / calls as f64;
+        eprintln!(
+            "{name}: {n} joints, read and derived {derived:.0} ms, RuntimeModel::new {built:.0} ms ({} operations, \
+             compiled: {}), rhs {rhs:.0} ns, inverse dynamics {rnea:.0} ns per call",
+            model.operations(),
+            model.is_compiled()
+        );
+    }
+}
