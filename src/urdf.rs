@@ -74,6 +74,11 @@ pub struct Robot {
     pub speeds: Vec<Expr>,
     /// Gravity's magnitude, the model's one constant.
     pub g: Expr,
+    /// Each moving joint's actuator, a specified input in joint order: a
+    /// torque about a revolute or continuous joint's axis, a force along a
+    /// prismatic one's, acting on the child and reacting on the parent
+    /// (Pinocchio's `tau`).
+    pub torques: Vec<Expr>,
 }
 
 /// The robot in the URDF file at `path`.
@@ -137,10 +142,10 @@ fn build(robot: urdf_rs::Robot) -> Result<Robot, UrdfError> {
     let mut tree = Tree { robot: &robot, links: &links, world, g, parts: Parts::default() };
     let world = tree.world;
     tree.link(root, &world, &origin)?;
-    let Parts { joints, coordinates, speeds, kinematics, bodies, loads } = tree.parts;
+    let Parts { joints, coordinates, speeds, torques, kinematics, bodies, loads } = tree.parts;
     let mut kane = KanesMethod::new(&tree.world, &coordinates, &speeds, &kinematics)?;
     kane.kanes_equations(&bodies, &loads)?;
-    Ok(Robot { name: robot.name.clone(), kane, joints, coordinates, speeds, g })
+    Ok(Robot { name: robot.name.clone(), kane, joints, coordinates, speeds, g, torques })
 }
 
 /// What the walk collects.
@@ -149,6 +154,7 @@ struct Parts {
     joints: Vec<String>,
     coordinates: Vec<Expr>,
     speeds: Vec<Expr>,
+    torques: Vec<Expr>,
     kinematics: Vec<Expr>,
     bodies: Vec<Body>,
     loads: Vec<Load>,
@@ -188,16 +194,20 @@ impl Tree<'_> {
             let (child_frame, child_origin) = match j.joint_type {
                 urdf_rs::JointType::Fixed => (jframe, at),
                 urdf_rs::JointType::Prismatic => {
-                    let (q, u) = self.coordinate(&j.name);
+                    let (q, u, tau) = self.coordinate(&j.name);
                     let p = at.locatenew(&format!("{}_slider", j.name), q * axis.clone());
-                    p.set_vel(&jframe, u * axis)?;
+                    p.set_vel(&jframe, u * axis.clone())?;
                     p.v1pt_theory(&at, &self.world, &jframe)?;
+                    self.parts.loads.push(Load::Force(p, tau * axis.clone()));
+                    self.parts.loads.push(Load::Force(at, -tau * axis));
                     (jframe, p)
                 }
                 _ => {
-                    let (q, u) = self.coordinate(&j.name);
+                    let (q, u, tau) = self.coordinate(&j.name);
                     let turned = jframe.orientnew_axis(&format!("{}_child", j.name), q, &axis)?;
-                    turned.set_ang_vel(&jframe, u * axis);
+                    turned.set_ang_vel(&jframe, u * axis.clone());
+                    self.parts.loads.push(Load::Torque(turned, tau * axis.clone()));
+                    self.parts.loads.push(Load::Torque(*frame, -tau * axis));
                     (turned, at)
                 }
             };
@@ -206,15 +216,17 @@ impl Tree<'_> {
         Ok(())
     }
 
-    /// A new coordinate and speed for joint `name`.
-    fn coordinate(&mut self, name: &str) -> (Expr, Expr) {
+    /// A new coordinate, speed and actuator for joint `name`.
+    fn coordinate(&mut self, name: &str) -> (Expr, Expr, Expr) {
         let k = self.parts.coordinates.len();
         let q = dynamicsymbols_range("q", [k])[0];
         let u = dynamicsymbols_range("u", [k])[0];
+        let tau = dynamicsymbols_range("tau", [k])[0];
         self.parts.joints.push(name.to_string());
         self.parts.coordinates.push(q);
         self.parts.speeds.push(u);
+        self.parts.torques.push(tau);
         self.parts.kinematics.push(q.dt() - u);
-        (q, u)
+        (q, u, tau)
     }
 }

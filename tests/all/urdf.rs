@@ -50,6 +50,13 @@ fn pinocchio_agrees(name: &str) {
                 close(mass[i * n + j], *want, &format!("point {k}: crba[{i}][{j}]"));
             }
         }
+        // The joints' actuators as Pinocchio's tau.
+        let torques: Vec<_> = robot.torques.iter().copied().zip(nums(&point["torque"])).collect();
+        let driven = model.specifieds(&torques).unwrap();
+        let dx = model.rhs(0.0, &x, &driven, &p).unwrap();
+        for (i, want) in nums(&point["aba_torque"]).iter().enumerate() {
+            close(dx[n + i], *want, &format!("point {k}: aba with tau, [{i}]"));
+        }
         let tau = model.inverse_dynamics(&x, &a, &r, &p).unwrap();
         for (i, want) in nums(&point["rnea"]).iter().enumerate() {
             close(tau[i], *want, &format!("point {k}: rnea[{i}]"));

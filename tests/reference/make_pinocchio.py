@@ -2,7 +2,8 @@
 rudy's URDF reader (tests/all/urdf.rs): at seeded states, the forward
 dynamics (`aba`, no torques; `q` holds each joint's angle or slide, a
 continuous joint's configuration made its cosine and sine), the inverse dynamics (`rnea`) at seeded
-accelerations and the joint-space inertia matrix (`crba`, made symmetric).
+accelerations, the joint-space inertia matrix (`crba`, made symmetric) and
+the forward dynamics under seeded joint torques (`aba` with `tau`).
 Pinocchio's gravity is (0, 0, -9.81), as URDF's.
 
     python3 -m venv target/venv-pin && target/venv-pin/bin/pip install pin numpy
@@ -40,10 +41,13 @@ def reference(name):
         tau = pin.rnea(model, data, q, v, a)
         m = pin.crba(model, data, q)
         m = np.triu(m) + np.triu(m, 1).T
+        torque = rng.uniform(-1.0, 1.0, model.nv)
+        ddq_torque = pin.aba(model, data, q, v, torque)
         points.append({
             "q": [f2s(x) for x in theta], "v": [f2s(x) for x in v], "a": [f2s(x) for x in a],
             "aba": [f2s(x) for x in ddq], "rnea": [f2s(x) for x in tau],
             "crba": [[f2s(x) for x in row] for row in m],
+            "torque": [f2s(x) for x in torque], "aba_torque": [f2s(x) for x in ddq_torque],
         })
     return {
         "robot": name,
