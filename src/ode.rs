@@ -152,6 +152,32 @@ impl<const CAP: usize> OdeModel<CAP> {
         Ok(true)
     }
 
+    /// Inverse dynamics of the minimal form (`M u' = F`, Pinocchio's
+    /// `rnea`): `tau = M(x) u' - F(x)` for the speeds' accelerations
+    /// `accelerations` at `(x, r)`; `None` for the other forms, whose mass
+    /// matrix is not the speeds' alone.
+    pub fn inverse_dynamics(
+        &self,
+        x: &[f64; CAP],
+        accelerations: &[f64],
+        r: &[f64; CAP],
+        p: &Constants,
+    ) -> Option<[f64; CAP]> {
+        if self.system.form() != crate::symbolic::ode::Form::Minimal {
+            return None;
+        }
+        let (n, nr) = (self.names.len(), self.specified_names.len());
+        let (_, nu) = self.system.rows();
+        let mut buffers = self.buffers();
+        let rates = self.system.rates(&mut buffers.workspace, 0.0, &x[..n], &r[..nr], p);
+        let mut tau = [0.0; CAP];
+        for i in 0..nu {
+            let row = &rates.mass_matrix[i * nu..(i + 1) * nu];
+            tau[i] = row.iter().zip(accelerations).map(|(m, a)| m * a).sum::<f64>() - rates.forcing[i];
+        }
+        Some(tau)
+    }
+
     /// The linear model `x' = A x + B r` about `(x, r)` at `t = 0`, in
     /// every state, from the exact Jacobians (forward differences without
     /// them). Allocates: for analysis.

@@ -527,6 +527,30 @@ impl OdeFunction {
         Ok((crate::array3(py, flat, [x0s.len(), times.len(), n])?, errors.into_any()))
     }
 
+    /// Inverse dynamics (Pinocchio's `rnea`): the generalized forces
+    /// `tau = M u' - F` that give the speeds the accelerations `a` at `x`,
+    /// `inverse_dynamics(x, a, r, p)` (or `(x, a, p)`); for a system given
+    /// with `mass_matrix` and `coordinate_derivatives` (the minimal form).
+    #[pyo3(signature = (x, a, *args))]
+    fn inverse_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        a: &Bound<'py, PyAny>,
+        args: &Bound<'py, PyTuple>,
+    ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+        let (r, p) = rhs_args(args, self.model.specified_count() > 0)?;
+        let (x, r, p) = self.inputs(x, 0.0, r.as_ref(), &p)?;
+        let nu = self.model.speed_count();
+        let a = vector(a, nu, "a (the speeds' accelerations)")?;
+        let tau = self.model.inverse_dynamics(&x, &a, &r, &p).ok_or_else(|| {
+            PyValueError::new_err(
+                "inverse dynamics needs the minimal form: mass_matrix over the speeds with coordinate_derivatives",
+            )
+        })?;
+        Ok(numpy::PyArray1::from_slice(py, &tau[..nu]))
+    }
+
     /// The coordinates' names (a function of time `q1(t)` is `q1`).
     #[getter]
     fn coordinates(&self) -> Vec<String> {
@@ -662,10 +686,28 @@ fn generate_ode_function(
              the states (kane.forcing_full after kane.kanes_equations, or coordinate_derivatives solved)"
         )));
     }
+    from_exprs(Exprs { forcing, mass, qdot, q, u, c, r, time: b.time })
+}
+
+/// An [`OdeFunction`]'s equations and arguments as the engine's expressions.
+struct Exprs {
+    forcing: Vec<Expr>,
+    mass: Option<Vec<Vec<Expr>>>,
+    qdot: Option<Vec<Expr>>,
+    q: Vec<Expr>,
+    u: Vec<Expr>,
+    c: Vec<Expr>,
+    r: Vec<Expr>,
+    time: Option<Expr>,
+}
+
+/// The system of `e`, compiled, with its text for pickling.
+fn from_exprs(e: Exprs) -> PyResult<OdeFunction> {
+    let Exprs { forcing, mass, qdot, q, u, c, r, time } = e;
     // The equations' text over placeholders `v0, v1, ..` in the order
     // `build` reads them back (q, u, constants, specifieds, t).
     let mut all: Vec<Expr> = q.iter().chain(&u).chain(&c).chain(&r).copied().collect();
-    all.push(b.time.unwrap_or_else(|| symbols(["t"])[0]));
+    all.push(time.unwrap_or_else(|| symbols(["t"])[0]));
     let to: Vec<(Expr, Expr)> = all.iter().copied().zip(placeholders(all.len())).collect();
     let text = |v: &[Expr]| -> PyResult<Vec<String>> {
         v.iter().map(|e| e.subs(&to).map(|e| e.to_string()).map_err(|e| PyValueError::new_err(e.to_string()))).collect()
@@ -682,12 +724,37 @@ fn generate_ode_function(
     };
     let system = OdeSystem::new(
         Equations { forcing: &forcing, mass_matrix: mass.as_deref(), coordinate_derivatives: qdot.as_deref() },
-        Arguments { coordinates: &q, speeds: &u, constants: &c, specifieds: &r, time: b.time },
+        Arguments { coordinates: &q, speeds: &u, constants: &c, specifieds: &r, time },
         Backend::Auto,
     )
     .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let model = OdeModel::new(system).map_err(|e| PyValueError::new_err(e.to_string()))?;
     Ok(OdeFunction { model, source })
+}
+
+/// A robot from its URDF file (urdf-rs; revolute, continuous, prismatic
+/// and fixed joints), its equations formed by Kane's method and compiled:
+/// an `OdeFunction` whose states are the joints' angles or slides then
+/// their rates (`coordinates` names them `q0, q1, ..` in `joints`' order),
+/// whose one constant is `g` and whose specifieds are the joints'
+/// actuators `tau0, tau1, ..` (Pinocchio's `tau`). `inverse_dynamics` is
+/// Pinocchio's `rnea`.
+#[pyfunction]
+fn read_urdf(path: std::path::PathBuf) -> PyResult<(OdeFunction, Vec<String>)> {
+    let robot = rudy::urdf::read_file(&path).map_err(|e| PyValueError::new_err(format!("{}: {e}", path.display())))?;
+    let forcing = robot.kane.forcing().map_err(|e| PyValueError::new_err(e.to_string()))?.to_vec();
+    let mass = robot.kane.mass_matrix().map_err(|e| PyValueError::new_err(e.to_string()))?.to_vec();
+    let f = from_exprs(Exprs {
+        forcing,
+        mass: Some(mass),
+        qdot: Some(robot.speeds.clone()),
+        q: robot.coordinates.clone(),
+        u: robot.speeds.clone(),
+        c: vec![robot.g],
+        r: robot.torques.clone(),
+        time: None,
+    })?;
+    Ok((f, robot.joints))
 }
 
 /// `method`'s equations compiled, as PyDy's `System.generate_ode_function`
@@ -799,6 +866,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<OdeFunction>()?;
     m.add_function(wrap_pyfunction!(generate_ode_function, m)?)?;
     m.add_function(wrap_pyfunction!(compile_kane, m)?)?;
+    m.add_function(wrap_pyfunction!(read_urdf, m)?)?;
     m.add_function(wrap_pyfunction!(_rebuild_ode_function, m)?)?;
     Ok(())
 }

@@ -426,3 +426,28 @@ def test_the_multi_dof_system_with_braced_names_is_pydys_cython_rhs_and_pickles(
         want = cython(x, 0.0, r, p)
         for h in (f, g):
             np.testing.assert_allclose(h(x, 0.0, r, p), want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_robots_from_urdf_have_pinocchios_aba_and_rnea(name):
+    """`rudy.read_urdf` on the UR5 and the Panda of example-robot-data
+    (vendored in tests/reference/urdf/) against Pinocchio's `aba` under
+    seeded torques and `rnea` (tests/reference/make_pinocchio.py)."""
+    import json
+    import os
+    root = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "reference")
+    with open(os.path.join(root, "pinocchio", name + ".json")) as fh:
+        pin = json.load(fh)
+    f, joints = rudy.read_urdf(os.path.join(root, "urdf", name + ".urdf"))
+    assert joints == pin["joints"] and f.constants == ["g"]
+    assert f.specifieds == [f"tau{k}" for k in range(len(joints))]
+    for point in pin["points"]:
+        q, v, a = (np.array(point[k], dtype=float) for k in ("q", "v", "a"))
+        x = np.concatenate([q, v])
+        want = np.array(point["aba_torque"], dtype=float)
+        got = f(x, 0.0, np.array(point["torque"], dtype=float), [9.81])[len(q):]
+        np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10)
+        tau = f.inverse_dynamics(x, a, np.zeros(len(q)), [9.81])
+        np.testing.assert_allclose(tau, np.array(point["rnea"], dtype=float), rtol=1e-10, atol=1e-10)
+    g = pickle.loads(pickle.dumps(f))
+    np.testing.assert_allclose(g(x, 0.0, np.zeros(len(q)), [9.81]), f(x, 0.0, np.zeros(len(q)), [9.81]), rtol=1e-12)

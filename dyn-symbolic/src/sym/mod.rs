@@ -128,7 +128,14 @@ mod tests {
     #[test]
     fn printer_round_trips_through_the_parser() {
         let mut t = T::new();
-        for s in ["x*y^2/z - 3*sin(x)", "sqrt(x + 1) + atan2(y, x)", "1/3*x + pi", "-(x + y)^(1/3)"] {
+        // Floats as `Debug` prints them, exponents with their signs included.
+        for s in [
+            "x*y^2/z - 3*sin(x)",
+            "sqrt(x + 1) + atan2(y, x)",
+            "1/3*x + pi",
+            "-(x + y)^(1/3)",
+            "5.861216865595657e-13*x - 2.5e+30*y + 1e-300*z",
+        ] {
             let e = t.e(s);
             let printed = t.a.print(e);
             let again = t.e(&printed);

@@ -163,7 +163,11 @@ fn tokenize(text: &str) -> Result<Vec<Tok>, String> {
         } else if c.is_ascii_digit() || c == '.' {
             let start = i;
             while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.' || chars[i] == 'e') {
-                i += 1;
+                // An exponent's sign, as `Debug` prints `5e-13`.
+                let signed = chars[i] == 'e'
+                    && matches!(chars.get(i + 1), Some('-' | '+'))
+                    && chars.get(i + 2).is_some_and(char::is_ascii_digit);
+                i += if signed { 2 } else { 1 };
             }
             let s: String = chars[start..i].iter().collect();
             if s.contains('.') || s.contains('e') {
