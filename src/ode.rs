@@ -11,11 +11,11 @@
 // Index loops read best in the matrix assembly.
 #![allow(clippy::needless_range_loop)]
 
-use crate::runtime::{interned, Linearization};
+use crate::runtime::{finite_inputs, forward_differences, interned, Linearization};
 use crate::symbolic::model::Constants;
 use crate::symbolic::ode::{OdeSystem, OdeWorkspace};
 use crate::symbolic::session::Error;
-use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
+use crate::{Dynamics, NotConverged, Quantity, RhsError, StateVector};
 use dyn_runtime::linalg::constrained::{lu_factor, lu_solve_factored};
 use std::sync::Mutex;
 
@@ -261,21 +261,8 @@ impl<const CAP: usize> Dynamics for OdeModel<CAP> {
     }
 
     fn check_inputs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<(), RhsError> {
-        if !t.is_finite() {
-            return Err(RhsError::NonFinite { input: Input::Time, value: t });
-        }
-        let first = |values: &[f64], names: &[&'static str], kind: fn(Quantity) -> Input| match values
-            .iter()
-            .position(|v| !v.is_finite())
-        {
-            Some(k) => {
-                Err(RhsError::NonFinite { input: kind(Quantity { index: k, name: names[k] }), value: values[k] })
-            }
-            None => Ok(()),
-        };
-        first(&x[..self.names.len()], &self.names, Input::State)?;
-        first(&r[..self.specified_names.len()], &self.specified_names, Input::Specified)?;
-        first(p.values(), &self.constant_names, Input::Constant)
+        let (n, nr) = (self.names.len(), self.specified_names.len());
+        finite_inputs(t, [(&x[..n], &self.names), (&r[..nr], &self.specified_names)], p, &self.constant_names)
     }
 
     fn rhs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<[f64; CAP], RhsError> {
@@ -313,20 +300,8 @@ impl<const CAP: usize> Dynamics for OdeModel<CAP> {
         jac: &mut <[f64; CAP] as StateVector>::Matrix,
     ) -> Result<bool, RhsError> {
         *jac = [[0.0; CAP]; CAP];
-        if self.exact((t, x, r, p), |i, j, v| jac[i][j] = v, |_, _, _| {})? {
-            return Ok(true);
-        }
-        let n = self.names.len();
-        let f = self.rhs(t, x, r, p)?;
-        let mut xp = *x;
-        for j in 0..n {
-            let h = f64::EPSILON.sqrt() * x[j].abs().max(1.0);
-            xp[j] = x[j] + h;
-            let fp = self.rhs(t, &xp, r, p)?;
-            for i in 0..n {
-                jac[i][j] = (fp[i] - f[i]) / h;
-            }
-            xp[j] = x[j];
+        if !self.exact((t, x, r, p), |i, j, v| jac[i][j] = v, |_, _, _| {})? {
+            forward_differences(self.names.len(), x, jac, |x| self.rhs(t, x, r, p))?;
         }
         Ok(true)
     }

@@ -93,6 +93,51 @@ pub struct RuntimeModel<const CAP: usize = 32> {
     speeds: Vec<usize>,
 }
 
+/// `Ok` unless `t`, a state or specified (each slice with its names) or a
+/// constant is not finite: the error names the first such quantity.
+pub(crate) fn finite_inputs(
+    t: f64,
+    parts: [(&[f64], &[&'static str]); 2],
+    p: &Constants,
+    constant_names: &[&'static str],
+) -> Result<(), RhsError> {
+    if !t.is_finite() {
+        return Err(RhsError::NonFinite { input: Input::Time, value: t });
+    }
+    let first = |values: &[f64], names: &[&'static str], kind: fn(Quantity) -> Input| match values
+        .iter()
+        .position(|v| !v.is_finite())
+    {
+        Some(k) => Err(RhsError::NonFinite { input: kind(Quantity { index: k, name: names[k] }), value: values[k] }),
+        None => Ok(()),
+    };
+    first(parts[0].0, parts[0].1, Input::State)?;
+    first(parts[1].0, parts[1].1, Input::Specified)?;
+    first(p.values(), constant_names, Input::Constant)
+}
+
+/// `jac`'s first `n` rows and columns by forward differences of `rhs` over
+/// the first `n` states (not the padding).
+pub(crate) fn forward_differences<const CAP: usize>(
+    n: usize,
+    x: &[f64; CAP],
+    jac: &mut [[f64; CAP]; CAP],
+    rhs: impl Fn(&[f64; CAP]) -> Result<[f64; CAP], RhsError>,
+) -> Result<(), RhsError> {
+    let f = rhs(x)?;
+    let mut xp = *x;
+    for j in 0..n {
+        let h = f64::EPSILON.sqrt() * x[j].abs().max(1.0);
+        xp[j] = x[j] + h;
+        let fp = rhs(&xp)?;
+        for i in 0..n {
+            jac[i][j] = (fp[i] - f[i]) / h;
+        }
+        xp[j] = x[j];
+    }
+    Ok(())
+}
+
 /// A linear model `x' = A x + B r` ([`RuntimeModel::linearize`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Linearization {
@@ -356,21 +401,12 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
     }
 
     fn check_inputs(&self, t: f64, x: &[f64; CAP], r: &[f64; CAP], p: &Constants) -> Result<(), RhsError> {
-        if !t.is_finite() {
-            return Err(RhsError::NonFinite { input: Input::Time, value: t });
-        }
-        let first = |values: &[f64], names: &[&'static str], kind: fn(Quantity) -> Input| match values
-            .iter()
-            .position(|v| !v.is_finite())
-        {
-            Some(k) => {
-                Err(RhsError::NonFinite { input: kind(Quantity { index: k, name: names[k] }), value: values[k] })
-            }
-            None => Ok(()),
-        };
-        first(&x[..self.nq + self.nu], &self.names, Input::State)?;
-        first(&r[..self.specifieds], &self.specified_names, Input::Specified)?;
-        first(p.values(), &self.constant_names, Input::Constant)
+        finite_inputs(
+            t,
+            [(&x[..self.nq + self.nu], &self.names), (&r[..self.specifieds], &self.specified_names)],
+            p,
+            &self.constant_names,
+        )
     }
 
     fn constraint_count(&self) -> usize {
@@ -471,7 +507,8 @@ impl<const CAP: usize> Dynamics for RuntimeModel<CAP> {
     ) -> Result<bool, RhsError> {
         *jac = [[0.0; CAP]; CAP];
         if !self.compiled.has_jacobian() {
-            return self.differences(t, x, r, p, jac);
+            forward_differences(self.nq + self.nu, x, jac, |x| self.rhs(t, x, r, p))?;
+            return Ok(true);
         }
         let (nq, n) = (self.nq, self.nq + self.nu);
         self.exact_jacobian(At { t, x, r, p }, |i, j, v| jac[i][j] = v, |_, _, _| {}, |_| {})?;
@@ -581,30 +618,6 @@ impl<const CAP: usize> RuntimeModel<CAP> {
             column(nr, k, parts.input_kinematic, parts.input_dynamic, parts.input_acceleration, &mut input);
         }
         Ok(())
-    }
-
-    /// Forward differences over the model's states only (not the padding).
-    fn differences(
-        &self,
-        t: f64,
-        x: &[f64; CAP],
-        r: &[f64; CAP],
-        p: &Constants,
-        jac: &mut [[f64; CAP]; CAP],
-    ) -> Result<bool, RhsError> {
-        let n = self.nq + self.nu;
-        let f = self.rhs(t, x, r, p)?;
-        let mut xp = *x;
-        for j in 0..n {
-            let h = f64::EPSILON.sqrt() * x[j].abs().max(1.0);
-            xp[j] = x[j] + h;
-            let fp = self.rhs(t, &xp, r, p)?;
-            for i in 0..n {
-                jac[i][j] = (fp[i] - f[i]) / h;
-            }
-            xp[j] = x[j];
-        }
-        Ok(true)
     }
 
     /// The linear model `x_i' = A x_i + B r` about the operating point

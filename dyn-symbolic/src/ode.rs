@@ -310,7 +310,7 @@ fn jacobian_program(
     time: SymId,
     backend: Backend,
 ) -> Result<Option<Program>, Error> {
-    let limit = m.arena.node_count().saturating_add(20_000.max(8 * m.arena.reachable(exprs).len()));
+    let limit = m.arena.node_count().saturating_add(crate::derive::derivative_budget(m, exprs));
     let y: Vec<SymId> = (0..solved).map(|k| m.arena.new_symbol(&format!("rate_{k}"))).collect();
     let y_ids: Vec<Id> = y.iter().map(|&s| m.arena.sym(s)).collect();
     let (g, rest) = exprs.split_at(direct);

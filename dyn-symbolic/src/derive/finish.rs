@@ -29,7 +29,12 @@ const JACOBIAN_SWELL: usize = 8;
 /// or [`JACOBIAN_SWELL`] times the equations').
 pub(crate) fn jacobian_budget(m: &Mechanics, eqs: &Equations) -> usize {
     let roots: Vec<Id> = eqs.mass_matrix.iter().flatten().chain(&eqs.forcing).chain(&eqs.qdot).copied().collect();
-    MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(&roots).len())
+    derivative_budget(m, &roots)
+}
+
+/// The same budget for differentiating the expressions `roots`.
+pub(crate) fn derivative_budget(m: &Mechanics, roots: &[Id]) -> usize {
+    MAX_JACOBIAN_NODES.max(JACOBIAN_SWELL * m.arena.reachable(roots).len())
 }
 
 /// The one product of a derivation: every expression is in `mechanics`'

@@ -45,7 +45,7 @@ pub mod tree;
 
 pub use equations::{Equations, Form};
 pub use error::{Culprit, DeriveError};
-pub(crate) use finish::jacobian_budget;
+pub(crate) use finish::{derivative_budget, jacobian_budget};
 pub use finish::{Derived, ReactionSplit, Solution, SYMBOLIC_SOLVE_MAX};
 pub use kane::equations;
 
