@@ -108,30 +108,9 @@ def test_pydys_cython_rhs_agrees_at_random_states():
     pytest.importorskip("pydy")
     pytest.importorskip("Cython")
     from pydy.codegen.ode_function_generators import generate_ode_function
-    import sympy as sm
-    import sympy.physics.mechanics as me
+    from test_sympy_models import chaos_kane
 
-    theta, phi, omega, alpha = me.dynamicsymbols("theta phi omega alpha")
-    mA, mB, lB, w, h, g = sm.symbols("mA mB lB w h g")
-    N = me.ReferenceFrame("N")
-    A = N.orientnew("A", "Axis", (theta, N.y))
-    B = A.orientnew("B", "Axis", (phi, A.z))
-    A.set_ang_vel(N, omega * N.y)
-    B.set_ang_vel(A, alpha * A.z)
-    lA = (lB - h / 2) / 2
-    No = me.Point("No")
-    No.set_vel(N, 0)
-    Ao = No.locatenew("Ao", lA * A.z)
-    Bo = No.locatenew("Bo", lB * A.z)
-    Ao.v2pt_theory(No, N, A)
-    Bo.v2pt_theory(No, N, A)
-    IA = mA * (2 * lA) ** 2 / 12
-    rod = me.RigidBody("rod", Ao, A, mA, (me.inertia(A, IA, IA, 0), Ao))
-    plate = me.RigidBody("plate", Bo, B, mB,
-                         (me.inertia(B, mB * h ** 2 / 12, mB * (w ** 2 + h ** 2) / 12, mB * w ** 2 / 12), Bo))
-    loads = [(Ao, mA * g * N.z), (Bo, mB * g * N.z)]
-    kane = me.KanesMethod(N, [theta, phi], [omega, alpha], kd_eqs=[omega - theta.diff(), alpha - phi.diff()])
-    kane.kanes_equations([rod, plate], loads)
+    kane, [theta, phi], [omega, alpha], [mA, mB, lB, w, h, g] = chaos_kane()
     f = generate_ode_function(kane.forcing_full, [theta, phi], [omega, alpha], [mA, mB, lB, w, h, g],
                               mass_matrix=kane.mass_matrix_full, generator="cython")
     rng = np.random.default_rng(20261216)
