@@ -108,9 +108,11 @@ pub mod symbolic {
 }
 #[cfg(feature = "symbolic")]
 mod ode;
+mod names;
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;
+pub mod tree;
 #[cfg(feature = "urdf")]
 pub mod urdf;
 #[cfg(feature = "symbolic")]

@@ -17,29 +17,10 @@
 
 use crate::symbolic::model::{Backend, CompiledModel, Constants, Workspace};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
+pub(crate) use crate::names::interned;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
 use dyn_runtime::linalg::{constrained, SingularSystem};
-use std::collections::HashSet;
-use std::sync::{Mutex, OnceLock};
-
-/// `name` for the life of the program: errors name quantities by
-/// `&'static str` (a generated model's are constants), so a run-time
-/// model's names are kept once per process, each distinct name once.
-pub(crate) fn intern(name: &str) -> &'static str {
-    static NAMES: OnceLock<Mutex<HashSet<&'static str>>> = OnceLock::new();
-    let mut names = NAMES.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(&kept) = names.get(name) {
-        return kept;
-    }
-    let kept: &'static str = Box::leak(name.to_owned().into_boxed_str());
-    names.insert(kept);
-    kept
-}
-
-/// The names of one kind of quantity, interned.
-pub(crate) fn interned(names: &[String]) -> Vec<&'static str> {
-    names.iter().map(|n| intern(n)).collect()
-}
+use std::sync::Mutex;
 
 /// A model whose equations were formed at run time ([`KanesMethod`]),
 /// for [`Simulation`](crate::Simulation); `CAP` (default 32) bounds its

@@ -1,8 +1,20 @@
-//! Robots from URDF files at run time (feature `urdf`): the file read by
-//! `urdf-rs` (the registry's URDF parser), its kinematic tree built in the
-//! `sympy.physics.mechanics` vocabulary of [`crate::symbolic`] and its
-//! equations formed by Kane's method, for a [`RuntimeModel`](crate::RuntimeModel).
+//! Robots from URDF files at run time (feature `urdf`), read by `urdf-rs`
+//! (the registry's URDF parser), in two forms:
 //!
+//! - [`read_tree_file`]: a [`TreeModel`](crate::tree::TreeModel), computed
+//!   by the recursive algorithms over per-body data; built in microseconds
+//!   at any size, with floating bases, joint damping and limits. The form
+//!   for robots.
+//! - [`read_file`]: the kinematic tree built in the
+//!   `sympy.physics.mechanics` vocabulary of [`crate::symbolic`] and its
+//!   equations formed by Kane's method, for a
+//!   [`RuntimeModel`](crate::RuntimeModel): symbolic equations to inspect,
+//!   linearize or export, at the cost of a derivation that grows with the
+//!   robot.
+//!
+//! Errors name the element at fault and its line.
+//!
+//! For [`read_file`]:
 //! Each revolute or continuous joint is a coordinate (the angle about its
 //! axis, in the joint's frame) and each prismatic one a coordinate (the
 //! slide along its axis); the speeds are their rates, as Pinocchio's `v`
@@ -14,18 +26,23 @@
 use crate::symbolic::prelude::*;
 use std::collections::HashMap;
 
+mod tree;
+pub use tree::{read_tree_file, read_tree_from_string, Base};
+
 /// Why a URDF file could not be made a model.
 #[derive(Debug)]
 pub enum UrdfError {
     /// The file could not be read or parsed (urdf-rs's message).
     Parse(String),
-    /// A joint type this reader does not take (floating, planar,
-    /// spherical).
+    /// A joint type this reader does not take (planar, spherical; and
+    /// floating for the Kane reader [`read_file`]).
     JointType {
         /// The joint's name.
         joint: String,
         /// Its type as the file writes it.
         kind: String,
+        /// Whether the reader takes floating joints (the tree reader does).
+        floating: bool,
     },
     /// A link that is the child of two joints (a closed loop), or a joint
     /// naming a link the file does not have.
@@ -35,17 +52,80 @@ pub enum UrdfError {
     },
     /// The mechanics vocabulary refused a step (an axis of zero length).
     Mechanics(Error),
+    /// A moving joint's axis has no direction.
+    Axis {
+        /// The joint's name.
+        joint: String,
+    },
+    /// A moving joint moves nothing with mass: its child link and all the
+    /// links below it have no `<inertial>` (or a zero one), so its
+    /// acceleration is undetermined.
+    Massless {
+        /// The joint's name.
+        joint: String,
+        /// Its child link.
+        link: String,
+    },
+    /// An inertial that no body has: a negative mass or rotational
+    /// inertia.
+    Inertia {
+        /// The link's name.
+        link: String,
+    },
+    /// One of the errors above, at this line of the file.
+    At {
+        /// The line (from 1) of the element at fault.
+        line: usize,
+        /// What is wrong there.
+        error: Box<UrdfError>,
+    },
+}
+
+impl UrdfError {
+    /// This error at `line`, if known.
+    fn at(self, line: Option<usize>) -> UrdfError {
+        match line {
+            Some(line) => UrdfError::At { line, error: Box::new(self) },
+            None => self,
+        }
+    }
+}
+
+/// The line (from 1) of the `<element name="name"` in `text`.
+fn line_of(text: Option<&str>, element: &str, name: &str) -> Option<usize> {
+    let text = text?;
+    let mut from = 0;
+    while let Some(k) = text[from..].find(&format!("<{element}")) {
+        let start = from + k;
+        let end = text[start..].find('>').map_or(text.len(), |e| start + e);
+        let tag = &text[start..end];
+        if tag.contains(&format!("name=\"{name}\"")) || tag.contains(&format!("name='{name}'")) {
+            return Some(text[..start].matches('\n').count() + 1);
+        }
+        from = start + 1;
+    }
+    None
 }
 
 impl std::fmt::Display for UrdfError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             UrdfError::Parse(m) => write!(f, "the URDF could not be read: {m}"),
-            UrdfError::JointType { joint, kind } => {
-                write!(f, "joint `{joint}` is {kind}: rudy takes revolute, continuous, prismatic and fixed joints")
+            UrdfError::JointType { joint, kind, floating } => {
+                let floating = if *floating { ", floating" } else { "" };
+                write!(f, "joint `{joint}` is {kind}: rudy takes revolute, continuous, prismatic{floating} and fixed joints")
             }
             UrdfError::Tree { what } => write!(f, "the URDF is not a tree: {what}"),
             UrdfError::Mechanics(e) => write!(f, "{e}"),
+            UrdfError::Axis { joint } => write!(f, "joint `{joint}` has an axis of zero length"),
+            UrdfError::Massless { joint, link } => write!(
+                f,
+                "joint `{joint}` moves no mass: link `{link}` and the links below it have no <inertial>, so its acceleration is undetermined"
+            ),
+            UrdfError::Inertia { link } => {
+                write!(f, "link `{link}` has an inertial no body has (a negative mass or moment of inertia)")
+            }
+            UrdfError::At { line, error } => write!(f, "line {line}: {error}"),
         }
     }
 }
@@ -65,7 +145,7 @@ pub struct Robot {
     /// Kane's method over the joints' coordinates and speeds.
     pub kane: KanesMethod,
     /// The moving joints' names, in the order of the coordinates (a
-    /// depth-first walk from the root, children in the file's order:
+    /// depth-first walk from the root, a link's joints by name:
     /// Pinocchio's order).
     pub joints: Vec<String>,
     /// The coordinates, one per moving joint.
@@ -83,12 +163,20 @@ pub struct Robot {
 
 /// The robot in the URDF file at `path`.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<Robot, UrdfError> {
-    build(urdf_rs::read_file(path).map_err(|e| UrdfError::Parse(e.to_string()))?)
+    read_from_string(&text_of(path.as_ref())?)
 }
 
 /// The robot described by URDF text.
 pub fn read_from_string(text: &str) -> Result<Robot, UrdfError> {
-    build(urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse(e.to_string()))?)
+    build(&parse(text)?, text)
+}
+
+fn text_of(path: &std::path::Path) -> Result<String, UrdfError> {
+    std::fs::read_to_string(path).map_err(|e| UrdfError::Parse(format!("{}: {e}", path.display())))
+}
+
+fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse(e.to_string()))
 }
 
 /// `x N.x + y N.y + z N.z` in `frame`.
@@ -104,48 +192,73 @@ fn rpy(parent: &ReferenceFrame, name: &str, angles: [f64; 3]) -> Result<Referenc
     Ok(frame)
 }
 
-fn build(robot: urdf_rs::Robot) -> Result<Robot, UrdfError> {
+/// The file's links by name, and its root link: every joint names links
+/// the file has, no link is the child of two joints, one link is no joint's
+/// child. `moving_free` lets floating joints through (the tree reader takes
+/// them, the Kane reader does not).
+fn structure<'a>(
+    robot: &'a urdf_rs::Robot,
+    text: Option<&str>,
+    floating: bool,
+) -> Result<(HashMap<&'a str, &'a urdf_rs::Link>, &'a str), UrdfError> {
     let links: HashMap<&str, &urdf_rs::Link> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut parent_of: HashMap<&str, &str> = HashMap::new();
     for j in &robot.joints {
+        let at = |e: UrdfError| e.at(line_of(text, "joint", &j.name));
         for link in [&j.parent.link, &j.child.link] {
             if !links.contains_key(link.as_str()) {
-                return Err(UrdfError::Tree {
+                return Err(at(UrdfError::Tree {
                     what: format!("joint `{}` names link `{link}`, which is not in the file", j.name),
-                });
+                }));
             }
         }
         if let Some(other) = parent_of.insert(&j.child.link, &j.name) {
-            return Err(UrdfError::Tree {
+            return Err(at(UrdfError::Tree {
                 what: format!(
                     "link `{}` is the child of joints `{other}` and `{}` (a closed loop)",
                     j.child.link, j.name
                 ),
-            });
+            }));
         }
         let kind = match j.joint_type {
+            urdf_rs::JointType::Floating if floating => continue,
             urdf_rs::JointType::Floating => "floating",
             urdf_rs::JointType::Planar => "planar",
             urdf_rs::JointType::Spherical => "spherical",
             _ => continue,
         };
-        return Err(UrdfError::JointType { joint: j.name.clone(), kind: kind.into() });
+        return Err(at(UrdfError::JointType { joint: j.name.clone(), kind: kind.into(), floating }));
     }
     let roots: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !parent_of.contains_key(l)).collect();
     let [root] = roots.as_slice() else {
         return Err(UrdfError::Tree { what: format!("it has {} roots ({})", roots.len(), roots.join(", ")) });
     };
+    Ok((links, root))
+}
+
+fn build(robot: &urdf_rs::Robot, text: &str) -> Result<Robot, UrdfError> {
+    let (links, root) = structure(robot, Some(text), false)?;
+    let root: &str = root;
     let [g] = symbols(["g"]);
     let world = ReferenceFrame::new("world");
     let origin = Point::new("world_origin");
     origin.set_vel(&world, Vector::zero())?;
-    let mut tree = Tree { robot: &robot, links: &links, world, g, parts: Parts::default() };
+    let mut tree = Tree { robot, links: &links, world, g, parts: Parts::default() };
     let world = tree.world;
     tree.link(root, &world, &origin)?;
     let Parts { joints, coordinates, speeds, torques, kinematics, bodies, loads } = tree.parts;
     let mut kane = KanesMethod::new(&tree.world, &coordinates, &speeds, &kinematics)?;
     kane.kanes_equations(&bodies, &loads)?;
     Ok(Robot { name: robot.name.clone(), kane, joints, coordinates, speeds, g, torques })
+}
+
+/// The joints whose parent is the link `name`, by name: urdfdom's order
+/// (ROS's reader keeps a link's joints in a map by name), so the
+/// coordinates come in Pinocchio's order.
+fn children<'a>(robot: &'a urdf_rs::Robot, name: &str) -> Vec<&'a urdf_rs::Joint> {
+    let mut children: Vec<&urdf_rs::Joint> = robot.joints.iter().filter(|j| j.parent.link == name).collect();
+    children.sort_by(|a, b| a.name.cmp(&b.name));
+    children
 }
 
 /// What the walk collects.
@@ -185,7 +298,7 @@ impl Tree<'_> {
             self.parts.bodies.push(Body::RigidBody { name: name.into(), point: com, frame: *frame, mass, inertia });
             self.parts.loads.push(Load::Force(com, -(mass * self.g) * self.world.z()));
         }
-        let children: Vec<&urdf_rs::Joint> = self.robot.joints.iter().filter(|j| j.parent.link == name).collect();
+        let children = children(self.robot, name);
         for j in children {
             let at = origin.locatenew(&format!("{}_origin", j.name), vector(frame, j.origin.xyz.0));
             at.v2pt_theory(origin, &self.world, frame)?;

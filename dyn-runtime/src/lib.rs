@@ -29,6 +29,7 @@ pub mod sim;
 // The interpreter of large programs' Jacobians, reached through `__private`.
 #[doc(hidden)]
 pub mod tape;
+pub mod tree;
 pub mod vector;
 pub mod visual;
 

@@ -76,13 +76,33 @@ fn bad_urdf_is_an_error_naming_the_element() {
     assert!(err("<robot name=").contains("could not be read"));
     assert_eq!(
         err(&joint("floating", "a")),
-        "joint `j` is floating: rudy takes revolute, continuous, prismatic and fixed joints"
+        "line 2: joint `j` is floating: rudy takes revolute, continuous, prismatic and fixed joints"
     );
     assert!(err(&joint("revolute", "c")).contains("joint `j` names link `c`, which is not in the file"));
     let looped = r#"<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
         <joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>
         <joint name="j2" type="fixed"><parent link="c"/><child link="b"/></joint></robot>"#;
     assert!(err(looped).contains("link `b` is the child of joints `j1` and `j2` (a closed loop)"));
+    // The tree reader: the same checks, its own ones, each at its line.
+    let tree = |text: &str| {
+        rudy::urdf::read_tree_from_string(text, rudy::urdf::Base::Fixed).err().map(|e| e.to_string()).unwrap_or_default()
+    };
+    assert!(tree("<robot name=").contains("could not be read"));
+    assert_eq!(
+        tree(&joint("planar", "a")),
+        "line 2: joint `j` is planar: rudy takes revolute, continuous, prismatic, floating and fixed joints"
+    );
+    assert!(tree(looped).starts_with("line 3: the URDF is not a tree: link `b` is the child of joints"));
+    assert_eq!(
+        tree(&joint("revolute", "a")),
+        "line 2: joint `j` moves no mass: link `b` and the links below it have no <inertial>, so its acceleration is undetermined"
+    );
+    let axis = r#"<robot name="r"><link name="a"/>
+        <link name="b"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+        <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/><limit effort="1" velocity="1"/></joint></robot>"#;
+    assert_eq!(tree(axis), "line 3: joint `j` has an axis of zero length");
+    let negative = axis.replace("mass value=\"1\"", "mass value=\"-1\"").replace("0 0 0\"/>", "0 0 1\"/>");
+    assert_eq!(tree(&negative), "line 2: link `b` has an inertial no body has (a negative mass or moment of inertia)");
 }
 
 /// How long a robot takes from its file to a compiled model, and its rhs
@@ -123,5 +143,69 @@ fn urdf_times() {
             model.operations(),
             model.is_compiled()
         );
+    }
+}
+
+/// The same robots as kinematic trees (`read_tree_file`, the recursions
+/// over per-body data), with two floating-base robots of
+/// `example-robot-data` (the quadruped solo12 and the humanoid Talos, 38
+/// speeds), against Pinocchio on the same files: forward dynamics under
+/// seeded torques with the file's damping, inverse dynamics, the mass
+/// matrix and `computeABADerivatives`, to 1e-10.
+#[test]
+fn urdf_trees_have_pinocchios_aba_rnea_crba_and_derivatives() {
+    for name in ["arm5", "ur5", "panda", "solo12", "talos"] {
+        tree_agrees(name);
+    }
+}
+
+fn tree_agrees(name: &str) {
+    use rudy::urdf::Base;
+    let pin = reference(&format!("pinocchio/{name}.json"));
+    let base = if pin["floating"].as_bool().unwrap() { Base::Free } else { Base::Fixed };
+    let model = rudy::urdf::read_tree_file(path(name), base).unwrap();
+    let joints: Vec<String> = pin["joints"].as_array().unwrap().iter().map(|j| j.as_str().unwrap().into()).collect();
+    let ours: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(ours, joints);
+    let damping: Vec<f64> = model.joints().iter().flat_map(|j| vec![j.damping; if j.speed_count() == 6 { 6 } else { 1 }]).collect();
+    assert_eq!(damping, nums(&pin["damping"]), "{name}: the damping Pinocchio read");
+    let (nq, nv) = (model.coordinate_count(), model.speed_count());
+    let close = |got: f64, want: f64, what: &str| {
+        assert!((got - want).abs() <= 1e-10 * want.abs().max(1.0), "{name} {what}: rudy {got}, Pinocchio {want}");
+    };
+    let matrix = |got: &[f64], want: &serde_json::Value, what: &str| {
+        for (i, row) in want.as_array().unwrap().iter().enumerate() {
+            for (j, w) in nums(row).iter().enumerate() {
+                close(got[i * nv + j], *w, &format!("{what}[{i}][{j}]"));
+            }
+        }
+    };
+    for (k, point) in pin["points"].as_array().unwrap().iter().enumerate() {
+        let (q, v, a, tau) = (nums(&point["q"]), nums(&point["v"]), nums(&point["a"]), nums(&point["torque"]));
+        assert_eq!((q.len(), v.len()), (nq, nv));
+        let mut out = vec![0.0; nv];
+        model.forward_dynamics(&q, &v, &tau, &mut out).unwrap();
+        for (i, want) in nums(&point["aba_damped"]).iter().enumerate() {
+            close(out[i], *want, &format!("point {k}: aba[{i}]"));
+        }
+        let mut x = [0.0; 96];
+        x[..nq].copy_from_slice(&q);
+        x[nq..nq + nv].copy_from_slice(&v);
+        let mut r = [0.0; 96];
+        r[..nv].copy_from_slice(&tau);
+        let dx = model.rhs(0.0, &x, &r, &()).unwrap();
+        assert_eq!(&dx[nq..nq + nv], &out[..], "{name}: rhs is the forward dynamics");
+        model.inverse_dynamics(&q, &v, &a, &mut out);
+        for (i, want) in nums(&point["rnea_damped"]).iter().enumerate() {
+            close(out[i], *want, &format!("point {k}: rnea[{i}]"));
+        }
+        let mut mass = vec![0.0; nv * nv];
+        model.mass_matrix(&q, &mut mass);
+        matrix(&mass, &point["crba"], &format!("point {k}: crba"));
+        let (mut dq, mut dv, mut dtau) = (vec![0.0; nv * nv], vec![0.0; nv * nv], vec![0.0; nv * nv]);
+        model.aba_derivatives(&q, &v, &tau, &mut dq, &mut dv, &mut dtau).unwrap();
+        matrix(&dq, &point["ddq_dq"], &format!("point {k}: ddq_dq"));
+        matrix(&dv, &point["ddq_dv"], &format!("point {k}: ddq_dv"));
+        matrix(&dtau, &point["ddq_dtau"], &format!("point {k}: ddq_dtau"));
     }
 }

@@ -6,6 +6,14 @@ accelerations, the joint-space inertia matrix (`crba`, made symmetric) and
 the forward dynamics under seeded joint torques (`aba` with `tau`).
 Pinocchio's gravity is (0, 0, -9.81), as URDF's.
 
+For rudy's kinematic trees (`rudy::urdf::read_tree_file`), which apply the
+file's joint damping, also: `aba` with `tau - damping v` and `rnea` plus
+`damping v` (the damping as Pinocchio's reader reads it, `model.damping`),
+and `computeABADerivatives` at that torque (its `ddq_dv` less
+`Minv diag(damping)`). solo12 (a quadruped) and talos (a humanoid) are read
+with a free-flyer root (`JointModelFreeFlyer()`, the joint `root_joint`):
+their `q` starts with a position and a unit quaternion `(x, y, z, w)`.
+
     python3 -m venv target/venv-pin && target/venv-pin/bin/pip install pin numpy
     target/venv-pin/bin/python tests/reference/make_pinocchio.py
 """
@@ -24,17 +32,40 @@ def f2s(x):
     return repr(float(x))
 
 
+FLOATING = ("solo12", "talos")
+
+
+def configuration(model, rng):
+    """rudy's q (a continuous joint's angle, a free joint's position and unit
+    quaternion) and Pinocchio's (the continuous joint's cos and sin)."""
+    ours, theirs = [], []
+    for j in model.joints[1:]:
+        if j.nq == 7:
+            quat = rng.normal(size=4)
+            part = list(rng.uniform(-1.0, 1.0, 3)) + list(quat / np.linalg.norm(quat))
+            ours += part
+            theirs += part
+        elif j.nq == 2:
+            theta = rng.uniform(-1.0, 1.0)
+            ours.append(theta)
+            theirs += [np.cos(theta), np.sin(theta)]
+        else:
+            theta = rng.uniform(-1.0, 1.0)
+            ours.append(theta)
+            theirs.append(theta)
+    return np.array(ours), np.array(theirs)
+
+
 def reference(name):
-    model = pin.buildModelFromUrdf(os.path.join(HERE, "urdf", name + ".urdf"))
+    path = os.path.join(HERE, "urdf", name + ".urdf")
+    floating = name in FLOATING
+    model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
     data = model.createData()
     rng = np.random.default_rng(20261222)
     points = []
-    for _ in range(5):
-        # One angle or slide per joint; a continuous joint's configuration
-        # is (cos, sin) of its angle in Pinocchio.
-        theta = rng.uniform(-1.0, 1.0, model.nv)
-        q = np.concatenate([[np.cos(theta[j.idx_v]), np.sin(theta[j.idx_v])] if j.nq == 2 else [theta[j.idx_v]]
-                            for j in model.joints[1:]])
+    # Two states of the 38-speed humanoid keep its file small.
+    for _ in range(2 if name == "talos" else 5):
+        theta, q = configuration(model, rng)
         v = rng.uniform(-1.0, 1.0, model.nv)
         a = rng.uniform(-1.0, 1.0, model.nv)
         ddq = pin.aba(model, data, q, v, np.zeros(model.nv))
@@ -43,7 +74,16 @@ def reference(name):
         m = np.triu(m) + np.triu(m, 1).T
         torque = rng.uniform(-1.0, 1.0, model.nv)
         ddq_torque = pin.aba(model, data, q, v, torque)
+        damped = torque - model.damping * v
+        ddq_damped = pin.aba(model, data, q, v, damped)
+        ddq_dq, ddq_dv, minv = pin.computeABADerivatives(model, data, q, v, damped)
+        minv = np.triu(minv) + np.triu(minv, 1).T
+        ddq_dv = ddq_dv - minv @ np.diag(model.damping)
+        rows = lambda m: [[f2s(x) for x in row] for row in m]
         points.append({
+            "aba_damped": [f2s(x) for x in ddq_damped],
+            "rnea_damped": [f2s(x) for x in tau + model.damping * v],
+            "ddq_dq": rows(ddq_dq), "ddq_dv": rows(ddq_dv), "ddq_dtau": rows(minv),
             "q": [f2s(x) for x in theta], "v": [f2s(x) for x in v], "a": [f2s(x) for x in a],
             "aba": [f2s(x) for x in ddq], "rnea": [f2s(x) for x in tau],
             "crba": [[f2s(x) for x in row] for row in m],
@@ -55,13 +95,15 @@ def reference(name):
         "versions": {"pinocchio": version("pin"), "numpy": np.__version__},
         "gravity": [f2s(x) for x in model.gravity.linear],
         "joints": list(model.names)[1:],
+        "floating": floating,
+        "damping": [f2s(x) for x in model.damping],
         "points": points,
     }
 
 
 def main():
     os.makedirs(os.path.join(HERE, "pinocchio"), exist_ok=True)
-    for name in ["arm5", "ur5", "panda"]:
+    for name in ["arm5", "ur5", "panda", *FLOATING]:
         with open(os.path.join(HERE, "pinocchio", name + ".json"), "w") as f:
             json.dump(reference(name), f, indent=1)
             f.write("\n")

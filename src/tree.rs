@@ -1,0 +1,586 @@
+//! Robots as kinematic trees, computed by the recursive algorithms over
+//! per-body data ([`dyn_runtime::tree`]: Newton-Euler, composite bodies,
+//! articulated bodies) instead of derived equations: a model of any size
+//! is built in microseconds, and each call costs time linear in the bodies.
+//! [`TreeModel`] is what [`crate::urdf::read_tree_file`] returns; it runs in
+//! the same [`Simulation`](crate::Simulation) as a `model!`.
+
+// Index loops read best in the Jacobian's assembly.
+#![allow(clippy::needless_range_loop)]
+
+use crate::names::intern;
+use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
+pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, Motion, SingularJoint, Transform};
+use dyn_runtime::tree::{aba, coordinate_rates, crba, placements, rnea, Workspace};
+use dyn_runtime::Dual;
+use std::sync::Mutex;
+
+/// What kind of joint a [`JointInfo`] is, as the file wrote it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// A hinge with limits.
+    Revolute,
+    /// A hinge without limits.
+    Continuous,
+    /// A slide.
+    Prismatic,
+    /// Six degrees of freedom (a floating base).
+    Free,
+}
+
+/// A joint's limits as the file gives them (infinite where it gives none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Lowest coordinate.
+    pub lower: f64,
+    /// Highest coordinate.
+    pub upper: f64,
+    /// Largest actuator force or torque.
+    pub effort: f64,
+    /// Largest speed.
+    pub velocity: f64,
+}
+
+/// A moving joint of a [`TreeModel`]: its name, where its coordinates and
+/// speeds sit in the state, and what the file says of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointInfo {
+    /// The joint's name in the file.
+    pub name: String,
+    /// Its kind.
+    pub kind: JointKind,
+    /// Its first coordinate's index among the coordinates.
+    pub coordinate: usize,
+    /// Its first speed's index among the speeds.
+    pub speed: usize,
+    /// Its limits, if the file gives them.
+    pub limits: Option<Limits>,
+    /// Viscous damping (force per unit speed), in the dynamics.
+    pub damping: f64,
+    /// Coulomb friction as the file gives it. Kept, not in the dynamics: a
+    /// force that jumps with the speed's sign wants an event-driven model,
+    /// which Pinocchio's `aba` and `rnea` leave out too.
+    pub friction: f64,
+}
+
+impl JointInfo {
+    /// How many coordinates it adds (a free joint's position and
+    /// quaternion: 7).
+    pub fn coordinate_count(&self) -> usize {
+        if self.kind == JointKind::Free {
+            7
+        } else {
+            1
+        }
+    }
+
+    /// How many speeds it adds (a free joint's: 6).
+    pub fn speed_count(&self) -> usize {
+        if self.kind == JointKind::Free {
+            6
+        } else {
+            1
+        }
+    }
+}
+
+/// Where the reusable storage of the recursions lives: one evaluation at a
+/// time.
+struct Buffers {
+    work: Vec<Workspace<f64>>,
+    dual_work: Vec<Workspace<Dual<DIRECTIONS>>>,
+    dual_q: Vec<Dual<DIRECTIONS>>,
+    dual_v: Vec<Dual<DIRECTIONS>>,
+    dual_tau: Vec<Dual<DIRECTIONS>>,
+    dual_out: Vec<Dual<DIRECTIONS>>,
+    dual_rates: Vec<Dual<DIRECTIONS>>,
+}
+
+/// Directions each dual pass of the Jacobian carries.
+const DIRECTIONS: usize = 8;
+
+/// A kinematic tree of rigid bodies moved by joints, integrated through its
+/// recursions; `CAP` (default 96) bounds its states (coordinates plus
+/// speeds). The state is the coordinates then the speeds (Pinocchio's `q`
+/// and `v`, a continuous joint's angle a single coordinate); the specified
+/// inputs are the joints' forces, one per speed (Pinocchio's `tau`); it has
+/// no constants (`()`): gravity and the bodies are the model's own.
+pub struct TreeModel<const CAP: usize = 96> {
+    name: String,
+    bodies: Vec<Body>,
+    body_names: Vec<String>,
+    joints: Vec<JointInfo>,
+    gravity: [f64; 3],
+    nq: usize,
+    nv: usize,
+    names: Vec<&'static str>,
+    torque_names: Vec<&'static str>,
+    speeds: Vec<usize>,
+    buffers: Mutex<Buffers>,
+}
+
+/// Why bodies and joints do not make a [`TreeModel`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum TreeError {
+    /// A body's parent comes after it (or is itself).
+    ParentOrder {
+        /// The body's name.
+        body: String,
+    },
+    /// The coordinates or speeds of the joints are not consecutive.
+    Indices {
+        /// The body's name.
+        body: String,
+    },
+    /// The states do not fit the capacity.
+    Capacity {
+        /// Coordinates plus speeds.
+        states: usize,
+        /// `CAP`.
+        capacity: usize,
+    },
+    /// A body's inertia is not a body's: a negative or NaN mass, or a
+    /// rotational inertia that is not symmetric positive semidefinite.
+    Inertia {
+        /// The body's name.
+        body: String,
+    },
+}
+
+impl std::fmt::Display for TreeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TreeError::ParentOrder { body } => write!(f, "body `{body}` comes before its parent"),
+            TreeError::Indices { body } => {
+                write!(f, "body `{body}`: its joint's coordinates and speeds do not follow the previous joint's")
+            }
+            TreeError::Capacity { states, capacity } => {
+                write!(f, "the tree has {states} states and the model's capacity is {capacity}")
+            }
+            TreeError::Inertia { body } => write!(
+                f,
+                "body `{body}` has no physical inertia (a negative mass, or a rotational inertia that is not positive semidefinite)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TreeError {}
+
+impl<const CAP: usize> TreeModel<CAP> {
+    /// The tree of `bodies` (parents first; body `i`'s joint is
+    /// `joints[i]`, its name `body_names[i]`) under `gravity` (in the
+    /// world's axes).
+    pub fn new(
+        name: &str,
+        bodies: Vec<Body>,
+        body_names: Vec<String>,
+        joints: Vec<JointInfo>,
+        gravity: [f64; 3],
+    ) -> Result<TreeModel<CAP>, TreeError> {
+        let (mut nq, mut nv) = (0, 0);
+        for (i, b) in bodies.iter().enumerate() {
+            let body = || body_names[i].clone();
+            if b.parent.is_some_and(|p| p >= i) {
+                return Err(TreeError::ParentOrder { body: body() });
+            }
+            if b.coordinate != nq || b.speed != nv || joints[i].coordinate != nq || joints[i].speed != nv {
+                return Err(TreeError::Indices { body: body() });
+            }
+            if !physical(&b.inertia) {
+                return Err(TreeError::Inertia { body: body() });
+            }
+            nq += b.joint.coordinate_count();
+            nv += b.joint.speed_count();
+        }
+        if nq + nv > CAP {
+            return Err(TreeError::Capacity { states: nq + nv, capacity: CAP });
+        }
+        let mut names = vec![""; nq + nv];
+        let mut torque_names = vec![""; nv];
+        for j in &joints {
+            let (coordinates, speeds): (&[&str], &[&str]) = match j.kind {
+                JointKind::Free => (&["x", "y", "z", "qx", "qy", "qz", "qw"], &["vx", "vy", "vz", "wx", "wy", "wz"]),
+                _ => (&[""], &[""]),
+            };
+            let named = |prefix: &str, part: &str| match part {
+                "" => intern(&format!("{prefix}_{}", j.name)),
+                _ => intern(&format!("{prefix}_{}_{part}", j.name)),
+            };
+            for (k, part) in coordinates.iter().enumerate() {
+                names[j.coordinate + k] = named("q", part);
+            }
+            for (k, part) in speeds.iter().enumerate() {
+                names[nq + j.speed + k] = named("u", part);
+                torque_names[j.speed + k] = named("tau", part);
+            }
+        }
+        let n = bodies.len();
+        let buffers = Buffers {
+            work: vec![Workspace::default(); n],
+            dual_work: vec![Workspace::default(); n],
+            dual_q: vec![Dual::constant(0.0); nq],
+            dual_v: vec![Dual::constant(0.0); nv],
+            dual_tau: vec![Dual::constant(0.0); nv],
+            dual_out: vec![Dual::constant(0.0); nv],
+            dual_rates: vec![Dual::constant(0.0); nq],
+        };
+        Ok(TreeModel {
+            name: name.into(),
+            bodies,
+            body_names,
+            joints,
+            gravity,
+            nq,
+            nv,
+            names,
+            torque_names,
+            speeds: (0..nv).collect(),
+            buffers: Mutex::new(buffers),
+        })
+    }
+
+    /// The robot's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The bodies, parents first (fixed children folded into their
+    /// parents).
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    /// Each body's name (the link's it starts from), in [`Self::bodies`]'s
+    /// order.
+    pub fn body_names(&self) -> &[String] {
+        &self.body_names
+    }
+
+    /// The moving joints, in the order of the coordinates.
+    pub fn joints(&self) -> &[JointInfo] {
+        &self.joints
+    }
+
+    /// Gravity, in the world's axes.
+    pub fn gravity(&self) -> [f64; 3] {
+        self.gravity
+    }
+
+    /// The same tree under `gravity`.
+    pub fn with_gravity(mut self, gravity: [f64; 3]) -> TreeModel<CAP> {
+        self.gravity = gravity;
+        self
+    }
+
+    /// The state at rest at zero coordinates: every angle and slide zero,
+    /// a free joint at its parent's origin with the identity quaternion.
+    pub fn neutral(&self) -> [f64; CAP] {
+        let mut x = [0.0; CAP];
+        for j in self.joints.iter().filter(|j| j.kind == JointKind::Free) {
+            x[j.coordinate + 6] = 1.0;
+        }
+        x
+    }
+
+    /// The joint forces (into `tau`, one per speed) that give accelerations
+    /// `a` at coordinates `q` and speeds `v`: inverse dynamics,
+    /// `tau = M(q) a + c(q, v) + damping v` (Pinocchio's `rnea`, plus the
+    /// damping its `aba` also leaves out).
+    pub fn inverse_dynamics(&self, q: &[f64], v: &[f64], a: &[f64], tau: &mut [f64]) {
+        let mut buffers = self.buffers();
+        rnea(&self.bodies, &mut buffers.work, self.gravity, q, v, a, tau);
+    }
+
+    /// The joint-space mass matrix at `q` into `mass` (row-major, speeds
+    /// square; Pinocchio's `crba`, both triangles).
+    pub fn mass_matrix(&self, q: &[f64], mass: &mut [f64]) {
+        let mut buffers = self.buffers();
+        crba(&self.bodies, &mut buffers.work, q, mass);
+    }
+
+    /// The accelerations (into `a`, one per speed) at `q` and `v` under
+    /// joint forces `tau`: forward dynamics (Pinocchio's `aba`, each joint's
+    /// damping acting). A joint that moves no mass is an error naming its
+    /// speed.
+    pub fn forward_dynamics(&self, q: &[f64], v: &[f64], tau: &[f64], a: &mut [f64]) -> Result<(), RhsError> {
+        let mut buffers = self.buffers();
+        self.aba_into(&mut buffers.work, q, v, tau, a)
+    }
+
+    fn aba_into(
+        &self,
+        work: &mut [Workspace<f64>],
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), RhsError> {
+        aba(&self.bodies, work, self.gravity, q, v, tau, a).map_err(|e| self.singular(e))?;
+        match a[..self.nv].iter().position(|x| !x.is_finite()) {
+            Some(k) => Err(RhsError::NonFiniteRate { state: self.state(self.nq + k) }),
+            None => Ok(()),
+        }
+    }
+
+    fn singular(&self, e: SingularJoint) -> RhsError {
+        RhsError::SingularMassMatrix { speed: Quantity { index: e.speed, name: self.names[self.nq + e.speed] } }
+    }
+
+    fn state(&self, i: usize) -> Quantity {
+        Quantity { index: i, name: self.names[i] }
+    }
+
+    /// Each body's frame in the world at `q` (in [`Self::bodies`]'s
+    /// order): where to draw it.
+    pub fn placements(&self, q: &[f64]) -> Vec<Transform<f64>> {
+        let mut out = vec![Transform::identity(); self.bodies.len()];
+        placements(&self.bodies, q, &mut out);
+        out
+    }
+
+    /// The derivatives of the forward dynamics at `(q, v, tau)`: each
+    /// `nv × nv`, row-major, into `da_dq`, `da_dv` and `da_dtau` (the
+    /// inverse mass matrix), as Pinocchio's `computeABADerivatives`.
+    /// Derivatives along `q` are along its tangent: a free joint's
+    /// position moved along its own axes and its orientation turned about
+    /// them (`q ⊕ δ`, Pinocchio's `integrate`). Exact to rounding: dual
+    /// numbers through the recursion, eight directions a pass.
+    pub fn aba_derivatives(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        da_dq: &mut [f64],
+        da_dv: &mut [f64],
+        da_dtau: &mut [f64],
+    ) -> Result<(), RhsError> {
+        let nv = self.nv;
+        let mut buffers = self.buffers();
+        let b = &mut *buffers;
+        for (out, of) in [(da_dq, 0), (da_dv, 1), (da_dtau, 2)] {
+            for first in (0..nv).step_by(DIRECTIONS) {
+                seed(&mut b.dual_q, q, |_, _| None);
+                seed(&mut b.dual_v, v, |_, _| None);
+                seed(&mut b.dual_tau, tau, |_, _| None);
+                let directions = first..(first + DIRECTIONS).min(nv);
+                match of {
+                    0 => self.seed_tangent(&mut b.dual_q, q, directions.clone()),
+                    1 => seed(&mut b.dual_v, v, |k, _| directions.contains(&k).then(|| k - first)),
+                    _ => seed(&mut b.dual_tau, tau, |k, _| directions.contains(&k).then(|| k - first)),
+                }
+                aba(&self.bodies, &mut b.dual_work, self.gravity, &b.dual_q, &b.dual_v, &b.dual_tau, &mut b.dual_out)
+                    .map_err(|e| self.singular(e))?;
+                for i in 0..nv {
+                    for j in directions.clone() {
+                        out[i * nv + j] = b.dual_out[i].tangent[j - first];
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `q ⊕ δ` to first order in the tangent directions `directions`
+    /// (among the speeds; direction `k` is the dual's `k - first`).
+    fn seed_tangent(&self, dual: &mut [Dual<DIRECTIONS>], q: &[f64], directions: std::ops::Range<usize>) {
+        let first = directions.start;
+        for b in &self.bodies {
+            let (c, s) = (b.coordinate, b.speed);
+            match b.joint {
+                Joint::Free => {
+                    let quat = [q[c + 3], q[c + 4], q[c + 5], q[c + 6]];
+                    let r = quaternion_rotation(quat);
+                    for k in 0..6 {
+                        if !directions.contains(&(s + k)) {
+                            continue;
+                        }
+                        let d = s + k - first;
+                        if k < 3 {
+                            // The position moves along the body's axis k.
+                            for i in 0..3 {
+                                dual[c + i].tangent[d] = r[i][k];
+                            }
+                        } else {
+                            // The orientation turns about axis k - 3:
+                            // q' = q ⊗ (e_k / 2, 0).
+                            let mut w = [0.0; 3];
+                            w[k - 3] = 0.5;
+                            let (vec, s0) = ([quat[0], quat[1], quat[2]], quat[3]);
+                            let t = [
+                                s0 * w[0] + vec[1] * w[2] - vec[2] * w[1],
+                                s0 * w[1] + vec[2] * w[0] - vec[0] * w[2],
+                                s0 * w[2] + vec[0] * w[1] - vec[1] * w[0],
+                            ];
+                            for i in 0..3 {
+                                dual[c + 3 + i].tangent[d] = t[i];
+                            }
+                            dual[c + 6].tangent[d] = -(vec[0] * w[0] + vec[1] * w[1] + vec[2] * w[2]);
+                        }
+                    }
+                }
+                _ if directions.contains(&s) => dual[c].tangent[s - first] = 1.0,
+                _ => {}
+            }
+        }
+    }
+
+    fn buffers(&self) -> std::sync::MutexGuard<'_, Buffers> {
+        self.buffers.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+}
+
+/// `dual[k] = values[k]`, a variable along direction `pick(k)` if it names
+/// one.
+fn seed(dual: &mut [Dual<DIRECTIONS>], values: &[f64], pick: impl Fn(usize, f64) -> Option<usize>) {
+    for (k, (d, &x)) in dual.iter_mut().zip(values).enumerate() {
+        *d = match pick(k, x) {
+            Some(direction) => Dual::variable(x, direction),
+            None => Dual::constant(x),
+        };
+    }
+}
+
+/// The rotation of a unit quaternion `(x, y, z, w)`.
+fn quaternion_rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    let [x, y, z, w] = q.map(|c| c / n);
+    [
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
+        [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
+        [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
+    ]
+}
+
+/// A mass that is a mass and a rotational inertia about the mass centre
+/// that is symmetric and positive semidefinite (to rounding).
+fn physical(i: &Inertia<f64>) -> bool {
+    if !(i.mass >= 0.0) || !i.mass.is_finite() {
+        return false;
+    }
+    let r = &i.rotational;
+    let symmetric = (0..3).all(|a| (0..3).all(|b| (r[a][b] - r[b][a]).abs() <= 1e-9 * (1.0 + r[a][a].abs())));
+    // About the origin it is the mass centre's plus a semidefinite term, so
+    // its diagonal is nonnegative; the full test is the body's business.
+    symmetric && (0..3).all(|a| r[a][a] >= -1e-12 && r[a][a].is_finite())
+}
+
+impl<const CAP: usize> Dynamics for TreeModel<CAP> {
+    type Constants = ();
+    type Specifieds = [f64; CAP];
+    type SpecifiedVector = [f64; CAP];
+    type OutputVector = [f64; 0];
+    type State = [f64; CAP];
+    type StateVector = [f64; CAP];
+
+    fn coordinate_count(&self) -> usize {
+        self.nq
+    }
+    fn speed_count(&self) -> usize {
+        self.nv
+    }
+    fn dependent_count(&self) -> usize {
+        0
+    }
+    fn state_name(&self, i: usize) -> &str {
+        self.names[i]
+    }
+    fn output_count(&self) -> usize {
+        0
+    }
+    fn output_name(&self, _i: usize) -> &str {
+        ""
+    }
+    fn specified_count(&self) -> usize {
+        self.nv
+    }
+    fn specified_name(&self, i: usize) -> &str {
+        self.torque_names[i]
+    }
+
+    fn rhs(&self, _t: f64, x: &[f64; CAP], tau: &[f64; CAP], _p: &()) -> Result<[f64; CAP], RhsError> {
+        let (nq, nv) = (self.nq, self.nv);
+        let mut dx = [0.0; CAP];
+        let (q, v) = (&x[..nq], &x[nq..nq + nv]);
+        coordinate_rates(&self.bodies, q, v, &mut dx[..nq]);
+        let mut buffers = self.buffers();
+        let (_, a) = dx.split_at_mut(nq);
+        self.aba_into(&mut buffers.work, q, v, &tau[..nv], &mut a[..nv])?;
+        Ok(dx)
+    }
+
+    fn check_inputs(&self, t: f64, x: &[f64; CAP], tau: &[f64; CAP], _p: &()) -> Result<(), RhsError> {
+        if !t.is_finite() {
+            return Err(RhsError::NonFinite { input: Input::Time, value: t });
+        }
+        if let Some(k) = x[..self.nq + self.nv].iter().position(|v| !v.is_finite()) {
+            return Err(RhsError::NonFinite { input: Input::State(self.state(k)), value: x[k] });
+        }
+        if let Some(k) = tau[..self.nv].iter().position(|v| !v.is_finite()) {
+            let input = Input::Specified(Quantity { index: k, name: self.torque_names[k] });
+            return Err(RhsError::NonFinite { input, value: tau[k] });
+        }
+        Ok(())
+    }
+
+    fn complete_state(&self, x: &[f64; CAP], _r: &[f64; CAP], _p: &()) -> Result<[f64; CAP], NotConverged> {
+        Ok(*x)
+    }
+
+    fn constraint_count(&self) -> usize {
+        0
+    }
+    fn constraint_name(&self, _i: usize) -> &str {
+        ""
+    }
+    fn constraint_residuals(&self, _x: &[f64; CAP], _r: &[f64; CAP], _p: &(), _out: &mut [f64]) {}
+
+    fn outputs(&self, _t: f64, _x: &[f64; CAP], _r: &[f64; CAP], _p: &()) -> [f64; 0] {
+        []
+    }
+
+    /// The state's Jacobian, exact to rounding: dual numbers through the
+    /// coordinates' rates and the articulated-body recursion, eight states
+    /// a pass (a quaternion's components as the state holds them).
+    fn jacobian(
+        &self,
+        _t: f64,
+        x: &[f64; CAP],
+        tau: &[f64; CAP],
+        _p: &(),
+        jac: &mut <[f64; CAP] as StateVector>::Matrix,
+    ) -> Result<bool, RhsError> {
+        let (nq, nv) = (self.nq, self.nv);
+        let n = nq + nv;
+        *jac = [[0.0; CAP]; CAP];
+        let mut buffers = self.buffers();
+        let b = &mut *buffers;
+        for first in (0..n).step_by(DIRECTIONS) {
+            let pick = |k: usize| (first..first + DIRECTIONS).contains(&k).then(|| k - first);
+            seed(&mut b.dual_q, &x[..nq], |k, _| pick(k));
+            seed(&mut b.dual_v, &x[nq..n], |k, _| pick(nq + k));
+            seed(&mut b.dual_tau, &tau[..nv], |_, _| None);
+            coordinate_rates(&self.bodies, &b.dual_q, &b.dual_v, &mut b.dual_rates);
+            aba(&self.bodies, &mut b.dual_work, self.gravity, &b.dual_q, &b.dual_v, &b.dual_tau, &mut b.dual_out)
+                .map_err(|e| self.singular(e))?;
+            for j in first..(first + DIRECTIONS).min(n) {
+                for i in 0..nq {
+                    jac[i][j] = b.dual_rates[i].tangent[j - first];
+                }
+                for i in 0..nv {
+                    jac[nq + i][j] = b.dual_out[i].tangent[j - first];
+                }
+            }
+        }
+        Ok(true)
+    }
+
+    fn mass_speeds(&self) -> &[usize] {
+        &self.speeds
+    }
+
+    fn mass_matrix_into(&self, x: &[f64; CAP], _r: &[f64; CAP], _p: &(), out: &mut [f64]) {
+        let mut buffers = self.buffers();
+        crba(&self.bodies, &mut buffers.work, &x[..self.nq], out);
+    }
+}
