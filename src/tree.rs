@@ -86,6 +86,7 @@ impl JointInfo {
 
 /// Where the reusable storage of the recursions lives: one evaluation at a
 /// time.
+#[derive(Clone)]
 struct Buffers {
     work: Vec<Workspace<f64>>,
     dual_work: Vec<Workspace<Dual<DIRECTIONS>>>,
@@ -339,6 +340,20 @@ impl<const CAP: usize> TreeModel<CAP> {
         out
     }
 
+    /// The mass centre of the whole robot at `q`, in the world (Pinocchio's
+    /// `centerOfMass`).
+    pub fn centre_of_mass(&self, q: &[f64]) -> [f64; 3] {
+        let (mut mass, mut moment) = (0.0, [0.0; 3]);
+        for (x, b) in self.placements(q).iter().zip(&self.bodies) {
+            let i = b.inertia.to_parent(x);
+            mass += i.mass;
+            for k in 0..3 {
+                moment[k] += i.first_moment[k];
+            }
+        }
+        moment.map(|m| m / mass)
+    }
+
     /// The derivatives of the forward dynamics at `(q, v, tau)`: each
     /// `nv × nv`, row-major, into `da_dq`, `da_dv` and `da_dtau` (the
     /// inverse mass matrix), as Pinocchio's `computeABADerivatives`.
@@ -463,6 +478,25 @@ fn physical(i: &Inertia<f64>) -> bool {
     // About the origin it is the mass centre's plus a semidefinite term, so
     // its diagonal is nonnegative; the full test is the body's business.
     symmetric && (0..3).all(|a| r[a][a] >= -1e-12 && r[a][a].is_finite())
+}
+
+impl<const CAP: usize> Clone for TreeModel<CAP> {
+    fn clone(&self) -> Self {
+        let buffers = self.buffers().clone();
+        TreeModel {
+            name: self.name.clone(),
+            bodies: self.bodies.clone(),
+            body_names: self.body_names.clone(),
+            joints: self.joints.clone(),
+            gravity: self.gravity,
+            nq: self.nq,
+            nv: self.nv,
+            names: self.names.clone(),
+            torque_names: self.torque_names.clone(),
+            speeds: self.speeds.clone(),
+            buffers: Mutex::new(buffers),
+        }
+    }
 }
 
 impl<const CAP: usize> Dynamics for TreeModel<CAP> {

@@ -225,3 +225,35 @@ fn steps_with_events_do_not_allocate() {
         assert_eq!(short, long, "{method:?}: {short} allocations over 1 s, {long} over 200 s");
     }
 }
+
+/// A robot's recursions (the humanoid Talos, floating, 38 speeds) allocate
+/// nothing per call: the state derivative, the forward and inverse
+/// dynamics, the mass matrix, the ABA derivatives and the Jacobian.
+#[cfg(feature = "urdf")]
+#[test]
+fn tree_models_do_not_allocate() {
+    use rudy::Dynamics;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/urdf/talos.urdf");
+    let model = rudy::urdf::read_tree_file(path, rudy::urdf::Base::Free).unwrap();
+    let (nq, nv) = (model.coordinate_count(), model.speed_count());
+    let mut x = model.neutral();
+    for (k, v) in x.iter_mut().enumerate().take(nq + nv).skip(7) {
+        *v = 0.1 * (k as f64).sin();
+    }
+    let tau = [0.1; 96];
+    let (mut a, mut m) = (vec![0.0; nv], vec![0.0; nv * nv]);
+    let (mut dq, mut dv, mut dt) = (vec![0.0; nv * nv], vec![0.0; nv * nv], vec![0.0; nv * nv]);
+    let mut jac = Box::new([[0.0; 96]; 96]);
+    let (q, v) = (&x[..nq], &x[nq..nq + nv]);
+    let n = allocations_during(|| {
+        for _ in 0..5 {
+            std::hint::black_box(model.rhs(0.0, std::hint::black_box(&x), &tau, &()).unwrap());
+            model.forward_dynamics(q, v, &tau[..nv], &mut a).unwrap();
+            model.inverse_dynamics(q, v, &a, &mut m[..nv]);
+            model.mass_matrix(q, &mut m);
+            model.aba_derivatives(q, v, &tau[..nv], &mut dq, &mut dv, &mut dt).unwrap();
+            model.jacobian(0.0, &x, &tau, &(), &mut jac).unwrap();
+        }
+    });
+    assert_eq!(n, 0);
+}

@@ -209,3 +209,46 @@ fn tree_agrees(name: &str) {
         matrix(&dtau, &point["ddq_dtau"], &format!("point {k}: ddq_dtau"));
     }
 }
+
+/// The quadruped thrown spinning with its joints moving and no torques: its
+/// internal forces (the joints', their damping) leave its mass centre on
+/// gravity's parabola, so the mass centre's second differences over equal
+/// steps are `g h²` (Newton's second law for the whole robot), and the
+/// quaternion it integrates stays of unit length.
+#[test]
+fn a_thrown_quadruped_keeps_its_mass_centre_on_the_parabola() {
+    use rudy::urdf::Base;
+    use rudy::{linspace, Simulation};
+    let model = rudy::urdf::read_tree_file(path("solo12"), Base::Free).unwrap();
+    let (nq, nv) = (model.coordinate_count(), model.speed_count());
+    let mut x = model.neutral();
+    let (s, c) = (0.4_f64.sin(), 0.4_f64.cos());
+    x[3..7].copy_from_slice(&[s * 0.6, 0.0, s * 0.8, c]);
+    for k in 7..nq {
+        x[k] = 0.5 * (k as f64).sin();
+    }
+    let speeds = [0.4, -0.3, 2.0, 1.5, -2.0, 0.7];
+    x[nq..nq + 6].copy_from_slice(&speeds);
+    for k in 6..nv {
+        x[nq + k] = (k as f64).cos();
+    }
+    let h = 0.05;
+    let run = Simulation::with_specifieds(model.clone(), (), x, [0.0; 96])
+        .times(linspace(0.0, 1.0, 21))
+        .tolerances(1e-11, 1e-11)
+        .run()
+        .unwrap();
+    let com: Vec<[f64; 3]> = run.states().iter().map(|x| model.centre_of_mass(&x[..nq])).collect();
+    for w in com.windows(3) {
+        for k in 0..3 {
+            let second = w[2][k] - 2.0 * w[1][k] + w[0][k];
+            let want = model.gravity()[k] * h * h;
+            assert!((second - want).abs() < 1e-8, "axis {k}: {second} vs {want}");
+        }
+    }
+    let last = run.states().last().unwrap();
+    let norm = last[3..7].iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!((norm - 1.0).abs() < 1e-8, "quaternion length {norm}");
+    // The joints moved and the base turned: not a trivial run.
+    assert!((last[7] - x[7]).abs() > 0.1 && (last[6] - x[6]).abs() > 0.1);
+}

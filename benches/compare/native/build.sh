@@ -3,8 +3,9 @@
 # libraries that `pip install mujoco pin` ship, found through the Python of
 # that environment ($PY, default python3): bench_mj (C, mj_forward), and
 # bench_pin / bench_pin_chain (C++, Pinocchio's aba instantiated inside the
-# wheel's libpinocchio_default.so: the code its Python binding runs).
-# Needs Debian's libeigen3-dev and pkg-config. The three sources are the
+# wheel's libpinocchio_default.so: the code its Python binding runs), and
+# bench_pin_robot (a URDF robot: aba, rnea, crba, computeABADerivatives).
+# Needs Debian's libeigen3-dev, liburdfdom-headers-dev and pkg-config. The three sources are the
 # team's measuring tools (they came with the project's shared notes,
 # CALIBRATION.md); peers_native.py runs them.
 set -euo pipefail
@@ -22,4 +23,7 @@ for src in bench_pin bench_pin_chain; do
     g++ -std=c++17 -O3 $DEFS -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION -I"$CP/include" $EIGEN \
         -o "$BUILD/$src" "$HERE/$src.cpp" -L"$CP/lib" -lpinocchio_default -Wl,-rpath,"$CP/lib"
 done
+g++ -std=c++17 -O3 $DEFS -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION -I"$CP/include" $EIGEN \
+    -o "$BUILD/bench_pin_robot" "$HERE/bench_pin_robot.cpp" -L"$CP/lib" -lpinocchio_default -lpinocchio_parsers \
+    -Wl,-rpath,"$CP/lib"
 echo "built into $BUILD"
