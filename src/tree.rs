@@ -11,7 +11,7 @@
 use crate::names::intern;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
 pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, Motion, SingularJoint, Transform};
-use dyn_runtime::tree::{aba, coordinate_rates, crba, placements, rnea, Workspace};
+use dyn_runtime::tree::{self, aba, coordinate_rates, crba, placements, rnea, Derivatives, Workspace};
 use dyn_runtime::Dual;
 use std::sync::Mutex;
 
@@ -89,12 +89,14 @@ impl JointInfo {
 #[derive(Clone)]
 struct Buffers {
     work: Vec<Workspace<f64>>,
-    dual_work: Vec<Workspace<Dual<DIRECTIONS>>>,
     dual_q: Vec<Dual<DIRECTIONS>>,
     dual_v: Vec<Dual<DIRECTIONS>>,
-    dual_tau: Vec<Dual<DIRECTIONS>>,
-    dual_out: Vec<Dual<DIRECTIONS>>,
     dual_rates: Vec<Dual<DIRECTIONS>>,
+    mass: Vec<f64>,
+    accelerations: Vec<f64>,
+    da_dq: Vec<f64>,
+    da_dv: Vec<f64>,
+    da_dtau: Vec<f64>,
 }
 
 /// Directions each dual pass of the Jacobian carries.
@@ -117,6 +119,8 @@ pub struct TreeModel<const CAP: usize = 96> {
     names: Vec<&'static str>,
     torque_names: Vec<&'static str>,
     speeds: Vec<usize>,
+    /// Each speed's parent speed (the mass matrix's sparsity).
+    speed_parents: Vec<usize>,
     buffers: Mutex<Buffers>,
 }
 
@@ -217,14 +221,18 @@ impl<const CAP: usize> TreeModel<CAP> {
             }
         }
         let n = bodies.len();
+        let mut speed_parents = vec![0; nv];
+        tree::speed_parents(&bodies, &mut speed_parents);
         let buffers = Buffers {
             work: vec![Workspace::default(); n],
-            dual_work: vec![Workspace::default(); n],
             dual_q: vec![Dual::constant(0.0); nq],
             dual_v: vec![Dual::constant(0.0); nv],
-            dual_tau: vec![Dual::constant(0.0); nv],
-            dual_out: vec![Dual::constant(0.0); nv],
             dual_rates: vec![Dual::constant(0.0); nq],
+            mass: vec![0.0; nv * nv],
+            accelerations: vec![0.0; nv],
+            da_dq: vec![0.0; nv * nv],
+            da_dv: vec![0.0; nv * nv],
+            da_dtau: vec![0.0; nv * nv],
         };
         Ok(TreeModel {
             name: name.into(),
@@ -237,6 +245,7 @@ impl<const CAP: usize> TreeModel<CAP> {
             names,
             torque_names,
             speeds: (0..nv).collect(),
+            speed_parents,
             buffers: Mutex::new(buffers),
         })
     }
@@ -359,8 +368,9 @@ impl<const CAP: usize> TreeModel<CAP> {
     /// inverse mass matrix), as Pinocchio's `computeABADerivatives`.
     /// Derivatives along `q` are along its tangent: a free joint's
     /// position moved along its own axes and its orientation turned about
-    /// them (`q ⊕ δ`, Pinocchio's `integrate`). Exact to rounding: dual
-    /// numbers through the recursion, eight directions a pass.
+    /// them (`q ⊕ δ`, Pinocchio's `integrate`). Analytic: inverse
+    /// dynamics' tangents over each joint's subtree, solved with `M`'s
+    /// factors in the tree's sparsity ([`dyn_runtime::tree::aba_derivatives`]).
     pub fn aba_derivatives(
         &self,
         q: &[f64],
@@ -370,74 +380,11 @@ impl<const CAP: usize> TreeModel<CAP> {
         da_dv: &mut [f64],
         da_dtau: &mut [f64],
     ) -> Result<(), RhsError> {
-        let nv = self.nv;
         let mut buffers = self.buffers();
-        let b = &mut *buffers;
-        for (out, of) in [(da_dq, 0), (da_dv, 1), (da_dtau, 2)] {
-            for first in (0..nv).step_by(DIRECTIONS) {
-                seed(&mut b.dual_q, q, |_, _| None);
-                seed(&mut b.dual_v, v, |_, _| None);
-                seed(&mut b.dual_tau, tau, |_, _| None);
-                let directions = first..(first + DIRECTIONS).min(nv);
-                match of {
-                    0 => self.seed_tangent(&mut b.dual_q, q, directions.clone()),
-                    1 => seed(&mut b.dual_v, v, |k, _| directions.contains(&k).then(|| k - first)),
-                    _ => seed(&mut b.dual_tau, tau, |k, _| directions.contains(&k).then(|| k - first)),
-                }
-                aba(&self.bodies, &mut b.dual_work, self.gravity, &b.dual_q, &b.dual_v, &b.dual_tau, &mut b.dual_out)
-                    .map_err(|e| self.singular(e))?;
-                for i in 0..nv {
-                    for j in directions.clone() {
-                        out[i * nv + j] = b.dual_out[i].tangent[j - first];
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// `q ⊕ δ` to first order in the tangent directions `directions`
-    /// (among the speeds; direction `k` is the dual's `k - first`).
-    fn seed_tangent(&self, dual: &mut [Dual<DIRECTIONS>], q: &[f64], directions: std::ops::Range<usize>) {
-        let first = directions.start;
-        for b in &self.bodies {
-            let (c, s) = (b.coordinate, b.speed);
-            match b.joint {
-                Joint::Free => {
-                    let quat = [q[c + 3], q[c + 4], q[c + 5], q[c + 6]];
-                    let r = quaternion_rotation(quat);
-                    for k in 0..6 {
-                        if !directions.contains(&(s + k)) {
-                            continue;
-                        }
-                        let d = s + k - first;
-                        if k < 3 {
-                            // The position moves along the body's axis k.
-                            for i in 0..3 {
-                                dual[c + i].tangent[d] = r[i][k];
-                            }
-                        } else {
-                            // The orientation turns about axis k - 3:
-                            // q' = q ⊗ (e_k / 2, 0).
-                            let mut w = [0.0; 3];
-                            w[k - 3] = 0.5;
-                            let (vec, s0) = ([quat[0], quat[1], quat[2]], quat[3]);
-                            let t = [
-                                s0 * w[0] + vec[1] * w[2] - vec[2] * w[1],
-                                s0 * w[1] + vec[2] * w[0] - vec[0] * w[2],
-                                s0 * w[2] + vec[0] * w[1] - vec[1] * w[0],
-                            ];
-                            for i in 0..3 {
-                                dual[c + 3 + i].tangent[d] = t[i];
-                            }
-                            dual[c + 6].tangent[d] = -(vec[0] * w[0] + vec[1] * w[1] + vec[2] * w[2]);
-                        }
-                    }
-                }
-                _ if directions.contains(&s) => dual[c].tangent[s - first] = 1.0,
-                _ => {}
-            }
-        }
+        let Buffers { work, mass, accelerations, .. } = &mut *buffers;
+        self.aba_into(work, q, v, tau, accelerations)?;
+        let out = Derivatives { da_dq, da_dv, da_dtau, mass, parents: &self.speed_parents };
+        tree::aba_derivatives(&self.bodies, work, self.gravity, q, v, accelerations, out).map_err(|e| self.singular(e))
     }
 
     fn buffers(&self) -> std::sync::MutexGuard<'_, Buffers> {
@@ -456,10 +403,9 @@ fn seed(dual: &mut [Dual<DIRECTIONS>], values: &[f64], pick: impl Fn(usize, f64)
     }
 }
 
-/// The rotation of a unit quaternion `(x, y, z, w)`.
+/// The rotation of the unit quaternion `(x, y, z, w)`.
 fn quaternion_rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    let [x, y, z, w] = q.map(|c| c / n);
+    let [x, y, z, w] = q;
     [
         [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
         [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
@@ -494,6 +440,7 @@ impl<const CAP: usize> Clone for TreeModel<CAP> {
             names: self.names.clone(),
             torque_names: self.torque_names.clone(),
             speeds: self.speeds.clone(),
+            speed_parents: self.speed_parents.clone(),
             buffers: Mutex::new(buffers),
         }
     }
@@ -573,9 +520,12 @@ impl<const CAP: usize> Dynamics for TreeModel<CAP> {
         []
     }
 
-    /// The state's Jacobian, exact to rounding: dual numbers through the
-    /// coordinates' rates and the articulated-body recursion, eight states
-    /// a pass (a quaternion's components as the state holds them).
+    /// The state's Jacobian, exact to rounding: the accelerations' rows
+    /// from the analytic derivatives ([`TreeModel::aba_derivatives`]), a
+    /// free joint's tangent columns carried to its coordinates as the state
+    /// holds them (its position in the parent, its quaternion's four
+    /// components, normalized where used); the coordinates' rates by dual
+    /// numbers.
     fn jacobian(
         &self,
         _t: f64,
@@ -587,22 +537,56 @@ impl<const CAP: usize> Dynamics for TreeModel<CAP> {
         let (nq, nv) = (self.nq, self.nv);
         let n = nq + nv;
         *jac = [[0.0; CAP]; CAP];
+        let (q, v) = (&x[..nq], &x[nq..n]);
         let mut buffers = self.buffers();
         let b = &mut *buffers;
         for first in (0..n).step_by(DIRECTIONS) {
             let pick = |k: usize| (first..first + DIRECTIONS).contains(&k).then(|| k - first);
-            seed(&mut b.dual_q, &x[..nq], |k, _| pick(k));
-            seed(&mut b.dual_v, &x[nq..n], |k, _| pick(nq + k));
-            seed(&mut b.dual_tau, &tau[..nv], |_, _| None);
+            seed(&mut b.dual_q, q, |k, _| pick(k));
+            seed(&mut b.dual_v, v, |k, _| pick(nq + k));
             coordinate_rates(&self.bodies, &b.dual_q, &b.dual_v, &mut b.dual_rates);
-            aba(&self.bodies, &mut b.dual_work, self.gravity, &b.dual_q, &b.dual_v, &b.dual_tau, &mut b.dual_out)
-                .map_err(|e| self.singular(e))?;
             for j in first..(first + DIRECTIONS).min(n) {
                 for i in 0..nq {
                     jac[i][j] = b.dual_rates[i].tangent[j - first];
                 }
-                for i in 0..nv {
-                    jac[nq + i][j] = b.dual_out[i].tangent[j - first];
+            }
+        }
+        let Buffers { work, mass, accelerations, da_dq, da_dv, da_dtau, .. } = b;
+        self.aba_into(work, q, v, &tau[..nv], accelerations)?;
+        let out = Derivatives { da_dq, da_dv, da_dtau, mass, parents: &self.speed_parents };
+        tree::aba_derivatives(&self.bodies, work, self.gravity, q, v, accelerations, out)
+            .map_err(|e| self.singular(e))?;
+        for i in 0..nv {
+            jac[nq + i][nq..n].copy_from_slice(&da_dv[i * nv..(i + 1) * nv]);
+        }
+        for body in &self.bodies {
+            let (c, s) = (body.coordinate, body.speed);
+            let column = |i: usize, k: usize| da_dq[i * nv + s + k];
+            match body.joint {
+                Joint::Free => {
+                    let raw = [x[c + 3], x[c + 4], x[c + 5], x[c + 6]];
+                    let norm = raw.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    let [qx, qy, qz, qw] = raw.map(|v| v / norm);
+                    let r = quaternion_rotation([qx, qy, qz, qw]);
+                    // δ_lin = Rᵀ δp; δ_ang = (2/|q|) vec(conj(q̂) ⊗ δquat).
+                    let turn = [
+                        [qw, qz, -qy, -qx],
+                        [-qz, qw, qx, -qy],
+                        [qy, -qx, qw, -qz],
+                    ];
+                    for i in 0..nv {
+                        for m in 0..3 {
+                            jac[nq + i][c + m] = (0..3).map(|k| column(i, k) * r[m][k]).sum();
+                        }
+                        for m in 0..4 {
+                            jac[nq + i][c + 3 + m] = (0..3).map(|k| column(i, 3 + k) * 2.0 * turn[k][m] / norm).sum();
+                        }
+                    }
+                }
+                _ => {
+                    for i in 0..nv {
+                        jac[nq + i][c] = column(i, 0);
+                    }
                 }
             }
         }

@@ -252,3 +252,37 @@ fn a_thrown_quadruped_keeps_its_mass_centre_on_the_parabola() {
     // The joints moved and the base turned: not a trivial run.
     assert!((last[7] - x[7]).abs() > 0.1 && (last[6] - x[6]).abs() > 0.1);
 }
+
+/// The state Jacobian (the analytic derivatives carried to the state's own
+/// coordinates: a free joint's position and raw quaternion) against central
+/// differences of the state derivative, on a fixed and a floating robot.
+#[test]
+fn tree_jacobians_match_central_differences() {
+    use rudy::urdf::Base;
+    for (name, base) in [("panda", Base::Fixed), ("solo12", Base::Free)] {
+        let model = rudy::urdf::read_tree_file(path(name), base).unwrap();
+        let n = model.state_count();
+        let mut x = model.neutral();
+        for (k, v) in x.iter_mut().enumerate().take(n) {
+            *v += 0.4 * (1.7 * k as f64).sin();
+        }
+        let mut tau = [0.0; 96];
+        for (k, t) in tau.iter_mut().enumerate().take(model.speed_count()) {
+            *t = (0.3 * k as f64).cos();
+        }
+        let mut jac = Box::new([[0.0; 96]; 96]);
+        model.jacobian(0.0, &x, &tau, &(), &mut jac).unwrap();
+        for j in 0..n {
+            let h = 1e-6;
+            let (mut up, mut down) = (x, x);
+            up[j] += h;
+            down[j] -= h;
+            let (fu, fd) = (model.rhs(0.0, &up, &tau, &()).unwrap(), model.rhs(0.0, &down, &tau, &()).unwrap());
+            for i in 0..n {
+                let want = (fu[i] - fd[i]) / (2.0 * h);
+                let got = jac[i][j];
+                assert!((got - want).abs() < 1e-6 * want.abs().max(1.0), "{name} d{i}/d{j}: {got} vs {want}");
+            }
+        }
+    }
+}

@@ -8,7 +8,11 @@
 //!   reversed (the torques that produce the accelerations `a`);
 //! - [`crba`]: the joint-space mass matrix `M(q)`;
 //! - [`aba`]: forward dynamics, the accelerations under torques `tau`;
-//! - [`coordinate_rates`]: `q'` from the speeds (a free joint's quaternion).
+//! - [`coordinate_rates`]: `q'` from the speeds (a free joint's quaternion);
+//! - [`rnea_derivatives`] and [`aba_derivatives`]: their analytic
+//!   derivatives (one tangent sweep per speed over the joint's subtree and
+//!   its ancestors), and [`factor_mass_matrix`] with [`solve_mass_matrix`]:
+//!   `M`'s factorization in the tree's sparsity (Featherstone's `LTDL`).
 //!
 //! They are generic over the scalar, so [`crate::Dual`] numbers carry
 //! exact derivatives through them (the recursion's Jacobian).
@@ -19,7 +23,12 @@
 //! coordinates) with its velocity and angular velocity in its own axes (6
 //! speeds, linear first).
 
+mod derivatives;
 mod spatial;
+
+pub use derivatives::{
+    aba_derivatives, factor_mass_matrix, rnea_derivatives, solve_mass_matrix, speed_parents, Derivatives, NO_PARENT,
+};
 
 pub use spatial::{rpy, Force, Inertia, Motion, Transform, M3, V3};
 use spatial::{axis_angle, cast, cross, dot, mul, quaternion, scale, Articulated};
@@ -145,6 +154,11 @@ pub struct Workspace<T> {
     u_vector: Force<T>,
     d: T,
     u: T,
+    joint_velocity: Motion<T>,
+    tangent_velocity: Motion<T>,
+    tangent_acceleration: Motion<T>,
+    tangent_force: Force<T>,
+    in_subtree: bool,
 }
 
 impl<T: Real> Default for Workspace<T> {
@@ -160,6 +174,11 @@ impl<T: Real> Default for Workspace<T> {
             u_vector: Force::ZERO,
             d: T::ZERO,
             u: T::ZERO,
+            joint_velocity: Motion::ZERO,
+            tangent_velocity: Motion::ZERO,
+            tangent_acceleration: Motion::ZERO,
+            tangent_force: Force::ZERO,
+            in_subtree: false,
         }
     }
 }
@@ -192,6 +211,7 @@ fn kinematics<T: Real>(bodies: &[Body], work: &mut [Workspace<T>], q: &[T], v: &
         let w = &mut work[i];
         w.to_parent = x;
         w.velocity = velocity;
+        w.joint_velocity = vj;
         w.bias = velocity.cross(vj);
     }
 }
