@@ -10,7 +10,7 @@
 
 use crate::names::intern;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
-pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, Motion, SingularJoint, Transform};
+pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, JointDynamics, Motion, SingularJoint, Transform};
 use dyn_runtime::tree::{self, aba, coordinate_rates, crba, placements, rnea, Derivatives, Workspace};
 use dyn_runtime::Dual;
 use std::sync::Mutex;
@@ -55,8 +55,6 @@ pub struct JointInfo {
     pub speed: usize,
     /// Its limits, if the file gives them.
     pub limits: Option<Limits>,
-    /// Viscous damping (force per unit speed), in the dynamics.
-    pub damping: f64,
     /// Coulomb friction as the file gives it. Kept, not in the dynamics: a
     /// force that jumps with the speed's sign wants an event-driven model,
     /// which Pinocchio's `aba` and `rnea` leave out too.
@@ -150,6 +148,12 @@ pub enum TreeError {
         /// The body's name.
         body: String,
     },
+    /// A free joint below another body with armature (its armature would
+    /// reach the parent, which the articulated-body pass does not carry).
+    FreeArmature {
+        /// The body's name.
+        body: String,
+    },
 }
 
 impl std::fmt::Display for TreeError {
@@ -161,6 +165,9 @@ impl std::fmt::Display for TreeError {
             }
             TreeError::Capacity { states, capacity } => {
                 write!(f, "the tree has {states} states and the model's capacity is {capacity}")
+            }
+            TreeError::FreeArmature { body } => {
+                write!(f, "body `{body}`: a free joint with armature must hang from the world")
             }
             TreeError::Inertia { body } => write!(
                 f,
@@ -194,6 +201,9 @@ impl<const CAP: usize> TreeModel<CAP> {
             }
             if !physical(&b.inertia) {
                 return Err(TreeError::Inertia { body: body() });
+            }
+            if b.joint == Joint::Free && b.parent.is_some() && b.dynamics.armature != 0.0 {
+                return Err(TreeError::FreeArmature { body: body() });
             }
             nq += b.joint.coordinate_count();
             nv += b.joint.speed_count();
@@ -295,8 +305,9 @@ impl<const CAP: usize> TreeModel<CAP> {
 
     /// The joint forces (into `tau`, one per speed) that give accelerations
     /// `a` at coordinates `q` and speeds `v`: inverse dynamics,
-    /// `tau = M(q) a + c(q, v) + damping v` (Pinocchio's `rnea`, plus the
-    /// damping its `aba` also leaves out).
+    /// `tau = M(q) a + c(q, v)` less the joints' passive forces
+    /// (Pinocchio's `rnea`, plus the damping its `aba` also leaves out;
+    /// MuJoCo's `mj_inverse`, with `armature`, damping and springs).
     pub fn inverse_dynamics(&self, q: &[f64], v: &[f64], a: &[f64], tau: &mut [f64]) {
         let mut buffers = self.buffers();
         rnea(&self.bodies, &mut buffers.work, self.gravity, q, v, a, tau);
@@ -311,7 +322,7 @@ impl<const CAP: usize> TreeModel<CAP> {
 
     /// The accelerations (into `a`, one per speed) at `q` and `v` under
     /// joint forces `tau`: forward dynamics (Pinocchio's `aba`, each joint's
-    /// damping acting). A joint that moves no mass is an error naming its
+    /// passive forces acting). A joint that moves no mass is an error naming its
     /// speed.
     pub fn forward_dynamics(&self, q: &[f64], v: &[f64], tau: &[f64], a: &mut [f64]) -> Result<(), RhsError> {
         let mut buffers = self.buffers();

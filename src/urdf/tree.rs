@@ -115,11 +115,8 @@ impl Walk<'_> {
                 info.limits = Some(Limits { lower: l.lower, upper: l.upper, effort: l.effort, velocity: l.velocity });
             }
             if let Some(d) = &j.dynamics {
-                info.damping = d.damping;
                 info.friction = d.friction;
-                if kind != JointKind::Free {
-                    self.parts.bodies[new].damping = d.damping;
-                }
+                self.parts.bodies[new].dynamics.damping = d.damping;
             }
             self.link(child, Some(new), Transform::identity())?;
         }
@@ -148,7 +145,7 @@ impl Walk<'_> {
             inertia: Inertia::zero(),
             coordinate,
             speed,
-            damping: 0.0,
+            dynamics: Default::default(),
         });
         self.parts.body_names.push(link.into());
         self.parts.joints.push(JointInfo {
@@ -157,7 +154,6 @@ impl Walk<'_> {
             coordinate,
             speed,
             limits: None,
-            damping: 0.0,
             friction: 0.0,
         });
         self.parts.children.push(Vec::new());

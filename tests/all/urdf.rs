@@ -167,7 +167,8 @@ fn tree_agrees(name: &str) {
     let joints: Vec<String> = pin["joints"].as_array().unwrap().iter().map(|j| j.as_str().unwrap().into()).collect();
     let ours: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
     assert_eq!(ours, joints);
-    let damping: Vec<f64> = model.joints().iter().flat_map(|j| vec![j.damping; if j.speed_count() == 6 { 6 } else { 1 }]).collect();
+    let damping: Vec<f64> =
+        model.bodies().iter().flat_map(|b| vec![b.dynamics.damping; b.joint.speed_count()]).collect();
     assert_eq!(damping, nums(&pin["damping"]), "{name}: the damping Pinocchio read");
     let (nq, nv) = (model.coordinate_count(), model.speed_count());
     let close = |got: f64, want: f64, what: &str| {

@@ -68,7 +68,7 @@ fn up(parents: &[usize], s: usize) -> impl Iterator<Item = usize> + '_ {
 
 /// `∂τ/∂q` and `∂τ/∂v` of inverse dynamics at `(q, v, a)` into
 /// `dtau_dq` and `dtau_dv` (`nv × nv`, row-major: row `i` is `τ_i`),
-/// damping included.
+/// the joints' passive forces included.
 pub fn rnea_derivatives<T: Real>(
     bodies: &[Body],
     work: &mut [Workspace<T>],
@@ -91,8 +91,9 @@ pub fn rnea_derivatives<T: Real>(
             let column = b.speed + k;
             tangent(bodies, work, gravity, j, k, false, |row, value| dtau_dq[row * nv + column] = value);
             tangent(bodies, work, gravity, j, k, true, |row, value| dtau_dv[row * nv + column] = value);
+            dtau_dv[column * nv + column] += T::from_f64(b.dynamics.damping);
             if b.joint != Joint::Free {
-                dtau_dv[column * nv + column] += T::from_f64(b.damping);
+                dtau_dq[column * nv + column] += T::from_f64(b.dynamics.stiffness);
             }
         }
     }

@@ -135,9 +135,37 @@ pub struct Body {
     pub coordinate: usize,
     /// The joint's first speed in `v`.
     pub speed: usize,
-    /// Viscous damping: the joint's force `-damping v` on its speed (a
-    /// single-speed joint's; a free joint has none).
+    /// The joint's passive forces and rotor inertia.
+    pub dynamics: JointDynamics,
+}
+
+/// A joint's own dynamics: the passive forces on its speeds (MuJoCo's and
+/// URDF's damping, MuJoCo's spring) and the inertia of what drives them
+/// (MuJoCo's `armature`, a rotor's reflected inertia).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JointDynamics {
+    /// Viscous damping: the force `-damping v` on each speed.
     pub damping: f64,
+    /// A spring on a single-speed joint's coordinate: the force
+    /// `-stiffness (q - reference)`.
+    pub stiffness: f64,
+    /// The spring's rest coordinate.
+    pub reference: f64,
+    /// Inertia added to each of the joint's speeds (`M`'s diagonal).
+    pub armature: f64,
+}
+
+impl JointDynamics {
+    /// The passive force on speed `k` at the joint's coordinate `q` (its
+    /// first; the spring acts on single-speed joints) and speed `v`.
+    #[inline]
+    fn passive<T: Real>(&self, joint: &Joint, q: T, v: T) -> T {
+        let spring = match joint {
+            Joint::Free => T::ZERO,
+            _ => T::from_f64(self.stiffness) * (q - T::from_f64(self.reference)),
+        };
+        -(T::from_f64(self.damping) * v) - spring
+    }
 }
 
 /// What the recursions keep per body between their passes; one per body,
@@ -218,8 +246,8 @@ fn kinematics<T: Real>(bodies: &[Body], work: &mut [Workspace<T>], q: &[T], v: &
 
 /// The joint forces `tau` (into its first entries, one per speed) that give
 /// the accelerations `a` at `(q, v)` under `gravity`: Newton-Euler's
-/// recursion, each joint's damping force included (so `tau` is what its
-/// actuator supplies).
+/// recursion, each joint's passive forces and armature included (so `tau`
+/// is what its actuator supplies).
 pub fn rnea<T: Real>(
     bodies: &[Body],
     work: &mut [Workspace<T>],
@@ -244,7 +272,9 @@ pub fn rnea<T: Real>(
     for (i, b) in bodies.iter().enumerate().rev() {
         let f = work[i].force;
         for k in 0..b.joint.speed_count() {
-            tau[b.speed + k] = b.joint.column::<T>(k).dot(f) + T::from_f64(b.damping) * v[b.speed + k];
+            let s = b.speed + k;
+            let passive = b.dynamics.passive(&b.joint, q[b.coordinate], v[s]);
+            tau[s] = b.joint.column::<T>(k).dot(f) + T::from_f64(b.dynamics.armature) * a[s] - passive;
         }
         if let Some(p) = b.parent {
             let up = work[i].to_parent.force_to_parent(f);
@@ -287,6 +317,7 @@ pub fn crba<T: Real>(bodies: &[Body], work: &mut [Workspace<T>], q: &[T], mass: 
                     mass[(bj.speed + l) * nv + row] = m;
                 }
             }
+            mass[row * nv + row] += T::from_f64(b.dynamics.armature);
         }
     }
 }
@@ -313,20 +344,21 @@ pub fn aba<T: Real>(
         let b = &bodies[i];
         let (articulated, bias_force) = match b.joint {
             Joint::Free => {
-                // Nothing of a free joint's inertia reaches its parent; its
-                // torque does.
-                let t = &tau[b.speed..b.speed + 6];
-                (Articulated::from_rigid(&Inertia::zero()), Force { n: [t[3], t[4], t[5]], f: [t[0], t[1], t[2]] })
+                // Nothing of a free joint's inertia reaches its parent (its
+                // armature is refused there: `TreeModel`); its torque does.
+                let t = free_torque(b, v, tau);
+                (Articulated::from_rigid(&Inertia::zero()), t)
             }
             _ => {
                 let w = &mut work[i];
                 let s = b.joint.column::<T>(0);
                 let u_vector = w.articulated.apply(s);
-                let d = s.dot(u_vector);
+                let d = s.dot(u_vector) + T::from_f64(b.dynamics.armature);
                 if !(d.to_f64() > 0.0) {
                     return Err(SingularJoint { body: i, speed: b.speed });
                 }
-                let u = tau[b.speed] - T::from_f64(b.damping) * v[b.speed] - s.dot(w.force);
+                let passive = b.dynamics.passive(&b.joint, q[b.coordinate], v[b.speed]);
+                let u = tau[b.speed] + passive - s.dot(w.force);
                 w.u_vector = u_vector;
                 w.d = d;
                 w.u = u;
@@ -350,9 +382,12 @@ pub fn aba<T: Real>(
         let moved = w.to_parent.motion_to_child(parent).add(w.bias);
         let acceleration = match b.joint {
             Joint::Free => {
-                let t = &tau[b.speed..b.speed + 6];
-                let rhs = Force { n: [t[3], t[4], t[5]], f: [t[0], t[1], t[2]] }.sub(w.force);
-                let total = solve6(w.articulated.matrix(), rhs).map_err(|k| SingularJoint {
+                let rhs = free_torque(b, v, tau).sub(w.force);
+                let mut m = w.articulated.matrix();
+                for (k, row) in m.iter_mut().enumerate() {
+                    row[k] += T::from_f64(b.dynamics.armature);
+                }
+                let total = solve6(m, rhs).map_err(|k| SingularJoint {
                     body: i,
                     speed: b.speed + if k < 3 { k + 3 } else { k - 3 },
                 })?;
@@ -371,6 +406,14 @@ pub fn aba<T: Real>(
         work[i].acceleration = acceleration;
     }
     Ok(())
+}
+
+/// A free joint's torque with its damping, as a force `(n, f)` (its speeds
+/// are linear first).
+fn free_torque<T: Real>(b: &Body, v: &[T], tau: &[T]) -> Force<T> {
+    let s = b.speed;
+    let at = |k: usize| tau[s + k] + b.dynamics.passive(&b.joint, T::ZERO, v[s + k]);
+    Force { n: [at(3), at(4), at(5)], f: [at(0), at(1), at(2)] }
 }
 
 /// `m x = f` for a symmetric positive definite `m` (rows `(ω, v)`), by

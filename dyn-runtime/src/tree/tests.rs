@@ -15,7 +15,7 @@ fn pendulum(mass: f64, length: f64, damping: f64) -> Body {
         inertia: Inertia::from_mass_centre(mass, [0.0, -length, 0.0], about_com),
         coordinate: 0,
         speed: 0,
-        damping,
+        dynamics: JointDynamics { damping, ..Default::default() },
     }
 }
 
@@ -74,7 +74,7 @@ fn a_free_body_falls_and_spins_as_euler_says() {
         inertia: Inertia::from_mass_centre(3.0, com, about),
         coordinate: 0,
         speed: 0,
-        damping: 0.0,
+        dynamics: JointDynamics::default(),
     };
     let gravity = [0.0, 0.0, -9.81];
     // Turned by a unit quaternion; moving and spinning.
