@@ -106,9 +106,11 @@ pub mod symbolic {
     pub use dyn_symbolic::quadrature::QuadratureError;
     pub use dyn_symbolic::sym::MathError;
 }
+#[cfg(feature = "mjcf")]
+pub mod mjcf;
+mod names;
 #[cfg(feature = "symbolic")]
 mod ode;
-mod names;
 mod output;
 #[cfg(feature = "symbolic")]
 mod runtime;

@@ -15,9 +15,9 @@
 // Index loops read best in the matrix assembly.
 #![allow(clippy::needless_range_loop)]
 
+pub(crate) use crate::names::interned;
 use crate::symbolic::model::{Backend, CompiledModel, Constants, Workspace};
 use crate::symbolic::session::{Error, Expr, KanesMethod};
-pub(crate) use crate::names::interned;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
 use dyn_runtime::linalg::{constrained, SingularSystem};
 use std::sync::Mutex;

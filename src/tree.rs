@@ -5,13 +5,15 @@
 //! [`TreeModel`] is what [`crate::urdf::read_tree_file`] returns; it runs in
 //! the same [`Simulation`](crate::Simulation) as a `model!`.
 
+// `!(x > 0.0)` is how a value is refused along with NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Index loops read best in the Jacobian's assembly.
 #![allow(clippy::needless_range_loop)]
 
 use crate::names::intern;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
-pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, JointDynamics, Motion, SingularJoint, Transform};
 use dyn_runtime::tree::{self, aba, coordinate_rates, crba, placements, rnea, Derivatives, Workspace};
+pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, JointDynamics, Motion, SingularJoint, Transform};
 use dyn_runtime::Dual;
 use std::sync::Mutex;
 
@@ -119,6 +121,8 @@ pub struct TreeModel<const CAP: usize = 96> {
     speeds: Vec<usize>,
     /// Each speed's parent speed (the mass matrix's sparsity).
     speed_parents: Vec<usize>,
+    /// The coordinates of [`TreeModel::neutral`].
+    neutral: Vec<f64>,
     buffers: Mutex<Buffers>,
 }
 
@@ -231,6 +235,10 @@ impl<const CAP: usize> TreeModel<CAP> {
             }
         }
         let n = bodies.len();
+        let mut neutral = vec![0.0; nq];
+        for j in joints.iter().filter(|j| j.kind == JointKind::Free) {
+            neutral[j.coordinate + 6] = 1.0;
+        }
         let mut speed_parents = vec![0; nv];
         tree::speed_parents(&bodies, &mut speed_parents);
         let buffers = Buffers {
@@ -256,6 +264,7 @@ impl<const CAP: usize> TreeModel<CAP> {
             torque_names,
             speeds: (0..nv).collect(),
             speed_parents,
+            neutral,
             buffers: Mutex::new(buffers),
         })
     }
@@ -293,14 +302,21 @@ impl<const CAP: usize> TreeModel<CAP> {
         self
     }
 
-    /// The state at rest at zero coordinates: every angle and slide zero,
-    /// a free joint at its parent's origin with the identity quaternion.
+    /// The state at rest at the neutral coordinates: unless
+    /// [`TreeModel::with_neutral`] set others, every angle and slide zero
+    /// and a free joint at its parent's origin with the identity
+    /// quaternion (an MJCF file's: the pose it draws, MuJoCo's `qpos0`).
     pub fn neutral(&self) -> [f64; CAP] {
         let mut x = [0.0; CAP];
-        for j in self.joints.iter().filter(|j| j.kind == JointKind::Free) {
-            x[j.coordinate + 6] = 1.0;
-        }
+        x[..self.nq].copy_from_slice(&self.neutral);
         x
+    }
+
+    /// The same tree with neutral coordinates `q` (its first entries, one
+    /// per coordinate).
+    pub fn with_neutral(mut self, q: &[f64]) -> TreeModel<CAP> {
+        self.neutral.copy_from_slice(&q[..self.nq]);
+        self
     }
 
     /// The joint forces (into `tau`, one per speed) that give accelerations
@@ -452,6 +468,7 @@ impl<const CAP: usize> Clone for TreeModel<CAP> {
             torque_names: self.torque_names.clone(),
             speeds: self.speeds.clone(),
             speed_parents: self.speed_parents.clone(),
+            neutral: self.neutral.clone(),
             buffers: Mutex::new(buffers),
         }
     }
@@ -580,11 +597,7 @@ impl<const CAP: usize> Dynamics for TreeModel<CAP> {
                     let [qx, qy, qz, qw] = raw.map(|v| v / norm);
                     let r = quaternion_rotation([qx, qy, qz, qw]);
                     // δ_lin = Rᵀ δp; δ_ang = (2/|q|) vec(conj(q̂) ⊗ δquat).
-                    let turn = [
-                        [qw, qz, -qy, -qx],
-                        [-qz, qw, qx, -qy],
-                        [qy, -qx, qw, -qz],
-                    ];
+                    let turn = [[qw, qz, -qy, -qx], [-qz, qw, qx, -qy], [qy, -qx, qw, -qz]];
                     for i in 0..nv {
                         for m in 0..3 {
                             jac[nq + i][c + m] = (0..3).map(|k| column(i, k) * r[m][k]).sum();

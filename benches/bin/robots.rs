@@ -30,7 +30,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let base = if base == "free" { Base::Free } else { Base::Fixed };
     let model = read_tree_file(path, base)?;
     let (nq, nv) = (model.coordinate_count(), model.speed_count());
-    let values: Vec<f64> = std::fs::read_to_string(state)?.split_whitespace().map(str::parse).collect::<Result<_, _>>()?;
+    let values: Vec<f64> =
+        std::fs::read_to_string(state)?.split_whitespace().map(str::parse).collect::<Result<_, _>>()?;
     let (q, rest) = values.split_at(nq);
     let (v, rest) = rest.split_at(nv);
     let (tau, a) = rest.split_at(nv);

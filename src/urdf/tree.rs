@@ -3,6 +3,9 @@
 //! parent's frame, as Pinocchio's reader does), a floating joint or a
 //! floating base a free joint.
 
+// `!(x > 0.0)` is how a value is refused along with NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::{children, line_of, parse, structure, text_of, UrdfError};
 use crate::tree::{rpy, Body, Inertia, Joint, JointInfo, JointKind, Limits, Transform, TreeModel};
 use std::collections::HashMap;
@@ -40,9 +43,8 @@ pub fn read_tree_from_string(text: &str, base: Base) -> Result<TreeModel, UrdfEr
     walk.link(root, at, Transform::identity())?;
     let Parts { bodies, body_names, joints, children } = walk.parts;
     massless(&bodies, &joints, &body_names, &children, text)?;
-    TreeModel::new(&robot.name, bodies, body_names, joints, [0.0, 0.0, -9.81]).map_err(|e| UrdfError::Tree {
-        what: e.to_string(),
-    })
+    TreeModel::new(&robot.name, bodies, body_names, joints, [0.0, 0.0, -9.81])
+        .map_err(|e| UrdfError::Tree { what: e.to_string() })
 }
 
 #[derive(Default)]
@@ -91,7 +93,11 @@ impl Walk<'_> {
                 let a = j.axis.xyz.0;
                 let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
                 if !(n > 1e-12) {
-                    return Err(UrdfError::Axis { joint: j.name.clone() }.at(line_of(Some(self.text), "joint", &j.name)));
+                    return Err(UrdfError::Axis { joint: j.name.clone() }.at(line_of(
+                        Some(self.text),
+                        "joint",
+                        &j.name,
+                    )));
                 }
                 Ok(a.map(|c| c / n))
             };
@@ -148,14 +154,7 @@ impl Walk<'_> {
             dynamics: Default::default(),
         });
         self.parts.body_names.push(link.into());
-        self.parts.joints.push(JointInfo {
-            name: name.into(),
-            kind,
-            coordinate,
-            speed,
-            limits: None,
-            friction: 0.0,
-        });
+        self.parts.joints.push(JointInfo { name: name.into(), kind, coordinate, speed, limits: None, friction: 0.0 });
         self.parts.children.push(Vec::new());
         if let Some(p) = parent {
             self.parts.children[p].push(index);

@@ -48,6 +48,8 @@ mod trajectories; // simulated trajectories against PyDy's odeint
 // Run-time models, export, allocation, the repository itself.
 mod architecture; // ARCHITECTURE.md names every module
 mod export; // C, Octave, NumPy and LaTeX against PyDy
+#[cfg(feature = "mjcf")]
+mod mjcf; // MuJoCo's MJCF models against MuJoCo
 mod no_alloc; // hot paths allocate nothing
 mod runtime_model; // rudy::symbolic models driven by Simulation
 #[cfg(feature = "urdf")]

@@ -85,7 +85,10 @@ fn bad_urdf_is_an_error_naming_the_element() {
     assert!(err(looped).contains("link `b` is the child of joints `j1` and `j2` (a closed loop)"));
     // The tree reader: the same checks, its own ones, each at its line.
     let tree = |text: &str| {
-        rudy::urdf::read_tree_from_string(text, rudy::urdf::Base::Fixed).err().map(|e| e.to_string()).unwrap_or_default()
+        rudy::urdf::read_tree_from_string(text, rudy::urdf::Base::Fixed)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
     };
     assert!(tree("<robot name=").contains("could not be read"));
     assert_eq!(
@@ -225,8 +228,8 @@ fn a_thrown_quadruped_keeps_its_mass_centre_on_the_parabola() {
     let mut x = model.neutral();
     let (s, c) = (0.4_f64.sin(), 0.4_f64.cos());
     x[3..7].copy_from_slice(&[s * 0.6, 0.0, s * 0.8, c]);
-    for k in 7..nq {
-        x[k] = 0.5 * (k as f64).sin();
+    for (k, q) in x.iter_mut().enumerate().take(nq).skip(7) {
+        *q = 0.5 * (k as f64).sin();
     }
     let speeds = [0.4, -0.3, 2.0, 1.5, -2.0, 0.7];
     x[nq..nq + 6].copy_from_slice(&speeds);
@@ -241,9 +244,9 @@ fn a_thrown_quadruped_keeps_its_mass_centre_on_the_parabola() {
         .unwrap();
     let com: Vec<[f64; 3]> = run.states().iter().map(|x| model.centre_of_mass(&x[..nq])).collect();
     for w in com.windows(3) {
-        for k in 0..3 {
+        for (k, g) in model.gravity().iter().enumerate() {
             let second = w[2][k] - 2.0 * w[1][k] + w[0][k];
-            let want = model.gravity()[k] * h * h;
+            let want = g * h * h;
             assert!((second - want).abs() < 1e-8, "axis {k}: {second} vs {want}");
         }
     }

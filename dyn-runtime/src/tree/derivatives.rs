@@ -11,8 +11,8 @@
 //! Pinocchio's `integrate` (its position along the body's own axes, its
 //! orientation turned about them).
 
-use super::{base_acceleration, crba, Body, Joint, SingularJoint, Workspace};
 use super::spatial::{Force, Motion};
+use super::{base_acceleration, crba, Body, Joint, SingularJoint, Workspace};
 use crate::Real;
 
 /// What [`aba_derivatives`] fills: each `nv × nv`, row-major.
@@ -69,6 +69,9 @@ fn up(parents: &[usize], s: usize) -> impl Iterator<Item = usize> + '_ {
 /// `∂τ/∂q` and `∂τ/∂v` of inverse dynamics at `(q, v, a)` into
 /// `dtau_dq` and `dtau_dv` (`nv × nv`, row-major: row `i` is `τ_i`),
 /// the joints' passive forces included.
+// Pinocchio's `computeRNEADerivatives(model, data, q, v, a, dtau_dq,
+// dtau_dv)`, argument for argument.
+#[allow(clippy::too_many_arguments)]
 pub fn rnea_derivatives<T: Real>(
     bodies: &[Body],
     work: &mut [Workspace<T>],
@@ -171,10 +174,7 @@ fn tangent<T: Real>(
         let inertia = b.inertia.cast::<T>();
         let w = &mut work[i];
         let momentum = inertia.apply(w.velocity);
-        let df = inertia
-            .apply(da)
-            .add(dv.cross_force(momentum))
-            .add(w.velocity.cross_force(inertia.apply(dv)));
+        let df = inertia.apply(da).add(dv.cross_force(momentum)).add(w.velocity.cross_force(inertia.apply(dv)));
         w.in_subtree = true;
         w.tangent_velocity = dv;
         w.tangent_acceleration = da;

@@ -30,8 +30,8 @@ pub use derivatives::{
     aba_derivatives, factor_mass_matrix, rnea_derivatives, solve_mass_matrix, speed_parents, Derivatives, NO_PARENT,
 };
 
-pub use spatial::{rpy, Force, Inertia, Motion, Transform, M3, V3};
 use spatial::{axis_angle, cast, cross, dot, mul, quaternion, scale, Articulated};
+pub use spatial::{rpy, Force, Inertia, Motion, Transform, M3, V3};
 
 use crate::Real;
 
@@ -92,15 +92,15 @@ impl Joint {
     #[inline]
     fn transform<T: Real>(&self, q: &[T]) -> Transform<T> {
         match self {
-            Joint::Revolute { axis } => {
-                Transform { rotation: axis_angle(*axis, q[0]), translation: [T::ZERO; 3] }
-            }
+            Joint::Revolute { axis } => Transform { rotation: axis_angle(*axis, q[0]), translation: [T::ZERO; 3] },
             Joint::Prismatic { axis } => {
                 let mut x = Transform::identity();
                 x.translation = scale(q[0], cast(*axis));
                 x
             }
-            Joint::Free => Transform { rotation: quaternion([q[3], q[4], q[5], q[6]]), translation: [q[0], q[1], q[2]] },
+            Joint::Free => {
+                Transform { rotation: quaternion([q[3], q[4], q[5], q[6]]), translation: [q[0], q[1], q[2]] }
+            }
         }
     }
 
@@ -387,10 +387,8 @@ pub fn aba<T: Real>(
                 for (k, row) in m.iter_mut().enumerate() {
                     row[k] += T::from_f64(b.dynamics.armature);
                 }
-                let total = solve6(m, rhs).map_err(|k| SingularJoint {
-                    body: i,
-                    speed: b.speed + if k < 3 { k + 3 } else { k - 3 },
-                })?;
+                let total = solve6(m, rhs)
+                    .map_err(|k| SingularJoint { body: i, speed: b.speed + if k < 3 { k + 3 } else { k - 3 } })?;
                 let relative = Motion { w: spatial::sub(total.w, moved.w), v: spatial::sub(total.v, moved.v) };
                 a[b.speed..b.speed + 3].copy_from_slice(&relative.v);
                 a[b.speed + 3..b.speed + 6].copy_from_slice(&relative.w);

@@ -188,10 +188,7 @@ impl<T: Real> Transform<T> {
     /// A parent's motion in the child's coordinates.
     #[inline]
     pub(crate) fn motion_to_child(&self, m: Motion<T>) -> Motion<T> {
-        Motion {
-            w: mul_t(&self.rotation, m.w),
-            v: mul_t(&self.rotation, sub(m.v, cross(self.translation, m.w))),
-        }
+        Motion { w: mul_t(&self.rotation, m.w), v: mul_t(&self.rotation, sub(m.v, cross(self.translation, m.w))) }
     }
 
     /// A child's force in the parent's coordinates.
@@ -245,10 +242,7 @@ impl<T: Real> Inertia<T> {
     #[inline]
     pub(crate) fn apply(&self, m: Motion<T>) -> Force<T> {
         let h = self.first_moment;
-        Force {
-            n: add(mul(&self.rotational, m.w), cross(h, m.v)),
-            f: sub(scale(self.mass, m.v), cross(h, m.w)),
-        }
+        Force { n: add(mul(&self.rotational, m.w), cross(h, m.v)), f: sub(scale(self.mass, m.v), cross(h, m.w)) }
     }
 
     /// Both bodies as one (the same frame).
