@@ -40,6 +40,8 @@
 #[doc = include_str!("language.md")]
 #[doc = ""]
 pub use dyn_runtime::model;
+#[cfg(feature = "urdf")]
+pub use dyn_runtime::urdf_model;
 
 // What generated code implements and what generic code over models names.
 pub use dyn_runtime::{

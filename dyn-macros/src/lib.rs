@@ -11,6 +11,8 @@ mod expand;
 mod options;
 mod parse;
 mod plan;
+#[cfg(feature = "urdf")]
+mod urdf;
 mod validate;
 
 // The derivation is the symbolic crate's; the macro's rooms reach it by the
@@ -24,4 +26,13 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn model_impl(input: TokenStream) -> TokenStream {
     expand::expand(input.into()).into()
+}
+
+/// The expansion of `urdf_model!` (feature `urdf`): the robot in a URDF
+/// file, read at compile time and derived as a `model!`; the documented
+/// entry point is `rudy::urdf_model!`.
+#[cfg(feature = "urdf")]
+#[proc_macro]
+pub fn urdf_model_impl(input: TokenStream) -> TokenStream {
+    urdf::expand(input.into()).into()
 }

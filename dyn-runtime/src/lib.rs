@@ -60,6 +60,24 @@ macro_rules! model {
     };
 }
 
+/// The robot in a URDF file as a `model!`, read and derived at compile
+/// time (feature `urdf`): `urdf_model!(pub struct Arm, "robots/arm.urdf");`
+/// with the path relative to the calling crate's manifest directory. The
+/// model has the generated API of `model!` in the recursive form (another
+/// `#[method(..)]` before `pub` chooses otherwise): a coordinate per moving
+/// joint named as the joint (`u_<joint>` its speed, `tau_<joint>` its
+/// actuator: a torque about a revolute joint's axis, a force along a
+/// prismatic one's), the constant `g` (gravity along the world's -z).
+/// Editing the file rebuilds the crate; a file that does not make a model
+/// is a compile error naming the element and its line.
+#[cfg(feature = "urdf")]
+#[macro_export]
+macro_rules! urdf_model {
+    ($($body:tt)*) => {
+        $crate::__private::urdf_model_impl! { crate = $crate; $($body)* }
+    };
+}
+
 /// Paths the generated code uses; not a public API.
 #[doc(hidden)]
 pub mod __private {
@@ -72,5 +90,7 @@ pub mod __private {
     pub use crate::tape;
     pub use crate::visual::{Shape, VisualInfo};
     pub use dyn_macros::model_impl;
+    #[cfg(feature = "urdf")]
+    pub use dyn_macros::urdf_model_impl;
     pub use nalgebra;
 }

@@ -290,3 +290,92 @@ fn tree_jacobians_match_central_differences() {
         }
     }
 }
+
+rudy::urdf_model!(pub struct Ur5Compiled, "tests/reference/urdf/ur5.urdf");
+rudy::urdf_model!(pub struct Arm5Compiled, "tests/reference/urdf/arm5.urdf");
+
+/// The same robots read at compile time (`urdf_model!`: the file written
+/// as a `model!` and derived in the recursive form), against Pinocchio's
+/// `aba` under its seeded torques and its `crba`, through the generated API
+/// with the file's names.
+#[test]
+fn urdf_models_compiled_have_pinocchios_aba_and_crba() {
+    let pin = reference("pinocchio/ur5.json");
+    let p = Ur5CompiledConstants { g: 9.81 };
+    assert_eq!(Ur5Compiled::STATE_NAMES[0], "shoulder_pan_joint");
+    for point in pin["points"].as_array().unwrap() {
+        let (q, v, tau) = (nums(&point["q"]), nums(&point["v"]), nums(&point["torque"]));
+        let mut x = [0.0; 12];
+        x[..6].copy_from_slice(&q);
+        x[6..].copy_from_slice(&v);
+        let mut r = [0.0; 6];
+        r.copy_from_slice(&tau);
+        let r = Ur5CompiledSpecifieds::from(r);
+        let dx = Ur5Compiled::rhs(0.0, &x, &r, &p).unwrap();
+        for (i, want) in nums(&point["aba_torque"]).iter().enumerate() {
+            assert!((dx[6 + i] - want).abs() <= 1e-10 * want.abs().max(1.0), "ur5 aba[{i}]: {} vs {want}", dx[6 + i]);
+        }
+        let mass = Ur5Compiled::mass_matrix(&x, &r, &p);
+        for (i, row) in point["crba"].as_array().unwrap().iter().enumerate() {
+            for (j, want) in nums(row).iter().enumerate() {
+                let got = mass[(i, j)];
+                assert!((got - want).abs() <= 1e-10 * want.abs().max(1.0), "ur5 crba[{i}][{j}]: {got} vs {want}");
+            }
+        }
+    }
+    let pin = reference("pinocchio/arm5.json");
+    let p = Arm5CompiledConstants { g: 9.81 };
+    for point in pin["points"].as_array().unwrap() {
+        let (q, v) = (nums(&point["q"]), nums(&point["v"]));
+        let n = q.len();
+        let mut x = [0.0; 10];
+        x[..n].copy_from_slice(&q);
+        x[n..].copy_from_slice(&v);
+        let dx = Arm5Compiled::rhs(0.0, &x, &Default::default(), &p).unwrap();
+        for (i, want) in nums(&point["aba"]).iter().enumerate() {
+            assert!((dx[n + i] - want).abs() <= 1e-10 * want.abs().max(1.0), "arm5 aba[{i}]: {} vs {want}", dx[n + i]);
+        }
+    }
+}
+
+rudy::urdf_model!(pub struct Solo12Compiled, "tests/reference/urdf/solo12.urdf", floating);
+
+/// A floating base through `urdf_model!(.., floating)`: the quadruped's
+/// root by its position and body-fixed x-y-z angles, its velocity in the
+/// world's axes and its angular velocity in its own, against Pinocchio's
+/// free-flyer `aba` (no torques), its state carried to those coordinates
+/// here.
+#[test]
+fn a_floating_robot_compiled_has_pinocchios_aba() {
+    let pin = reference("pinocchio/solo12.json");
+    let p = Solo12CompiledConstants { g: 9.81 };
+    let n = 18;
+    for point in pin["points"].as_array().unwrap() {
+        let (q, v) = (nums(&point["q"]), nums(&point["v"]));
+        let [x, y, z, w] = [q[3], q[4], q[5], q[6]];
+        let r = [
+            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
+            [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
+            [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
+        ];
+        // R = Rx(a) Ry(b) Rz(c).
+        let (a, b, c) = ((-r[1][2]).atan2(r[2][2]), r[0][2].asin(), (-r[0][1]).atan2(r[0][0]));
+        let turn = |v: &[f64]| [0, 1, 2].map(|i| (0..3).map(|k| r[i][k] * v[k]).sum::<f64>());
+        let mut s = [0.0; 36];
+        s[..3].copy_from_slice(&q[..3]);
+        s[3..6].copy_from_slice(&[a, b, c]);
+        s[6..n].copy_from_slice(&q[7..]);
+        s[n..n + 3].copy_from_slice(&turn(&v[..3]));
+        s[n + 3..].copy_from_slice(&v[3..]);
+        let dx = Solo12Compiled::rhs(0.0, &s, &Default::default(), &p).unwrap();
+        let aba = nums(&point["aba"]);
+        let (w, vb) = ([v[3], v[4], v[5]], [v[0], v[1], v[2]]);
+        let wxv = [w[1] * vb[2] - w[2] * vb[1], w[2] * vb[0] - w[0] * vb[2], w[0] * vb[1] - w[1] * vb[0]];
+        let mut want = aba.clone();
+        want[..3].copy_from_slice(&turn(&[aba[0] + wxv[0], aba[1] + wxv[1], aba[2] + wxv[2]]));
+        for (i, want) in want.iter().enumerate() {
+            let got = dx[n + i];
+            assert!((got - want).abs() <= 1e-10 * want.abs().max(1.0), "solo12 aba[{i}]: {got} vs {want}");
+        }
+    }
+}
