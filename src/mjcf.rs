@@ -32,7 +32,9 @@
 // `!(x > 0.0)` is how a value is refused along with NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::tree::{rpy, Body, Inertia, Joint, JointDynamics, JointInfo, JointKind, Limits, Transform, TreeModel};
+use crate::tree::{
+    rpy, Body, Geometry, Inertia, Joint, JointDynamics, JointInfo, JointKind, Limits, Transform, TreeModel, TreeVisual,
+};
 use std::collections::HashMap;
 
 /// Why an MJCF file could not be made a model.
@@ -111,6 +113,9 @@ pub fn read_from_string(text: &str) -> Result<TreeModel, MjcfError> {
     }
     let mut reader = Reader::new(&doc, root)?;
     let world = child(root, "worldbody").ok_or_else(|| MjcfError::Parse("there is no <worldbody>".into()))?;
+    for geom in world.children().filter(|n| n.has_tag_name("geom")) {
+        reader.visual(geom, None, &Transform::identity(), "main", "world")?;
+    }
     for body in world.children().filter(|n| n.has_tag_name("body")) {
         reader.body(body, None, Transform::identity(), "main")?;
     }
@@ -118,10 +123,10 @@ pub fn read_from_string(text: &str) -> Result<TreeModel, MjcfError> {
         Some(g) => reader.vector(child(root, "option").unwrap_or(root), "gravity", g)?,
         None => [0.0, 0.0, -9.81],
     };
-    let Parts { bodies, names, joints, neutral } = reader.parts;
+    let Parts { bodies, names, joints, neutral, visuals } = reader.parts;
     let name = root.attribute("model").unwrap_or("mjcf");
     let model = TreeModel::new(name, bodies, names, joints, gravity).map_err(|e| MjcfError::Tree(e.to_string()))?;
-    Ok(model.with_neutral(&neutral))
+    Ok(model.with_neutral(&neutral).with_visuals(visuals))
 }
 
 fn child<'a, 'i>(node: roxmltree::Node<'a, 'i>, tag: &str) -> Option<roxmltree::Node<'a, 'i>> {
@@ -134,6 +139,7 @@ struct Parts {
     names: Vec<String>,
     joints: Vec<JointInfo>,
     neutral: Vec<f64>,
+    visuals: Vec<TreeVisual>,
 }
 
 /// The attributes a default class gives each kind of element.
@@ -356,9 +362,47 @@ impl<'a, 'i> Reader<'a, 'i> {
             let moved = inertia.to_parent(&frame);
             self.parts.bodies[b].inertia = self.parts.bodies[b].inertia.add(&moved);
         }
+        for geom in node.children().filter(|n| n.has_tag_name("geom")) {
+            self.visual(geom, at, &frame, &childclass, &name)?;
+        }
         for nested in node.children().filter(|n| n.has_tag_name("body")) {
             self.body(nested, at, frame, &childclass)?;
         }
+        Ok(())
+    }
+
+    /// A geom's shape, fixed in tree body `body` whose frame is `frame` in
+    /// it. Planes and height fields are not kept.
+    fn visual(
+        &mut self,
+        node: roxmltree::Node,
+        body: Option<usize>,
+        frame: &Transform<f64>,
+        childclass: &str,
+        owner: &str,
+    ) -> Result<(), MjcfError> {
+        let (kind, size, at) = self.geom_frame(node, childclass)?;
+        let class = self.class(node, childclass)?;
+        let get = |a: &str| self.attribute(node, &class, Kind::Geom, a).map(String::from);
+        let [a, b, c] = [size[0], size[1], size[2]];
+        let geometry = match kind.as_str() {
+            "sphere" => Geometry::Sphere { radius: a },
+            "capsule" => Geometry::Capsule { radius: a, length: 2.0 * b },
+            "cylinder" => Geometry::Cylinder { radius: a, length: 2.0 * b },
+            "box" => Geometry::Box { size: [2.0 * a, 2.0 * b, 2.0 * c] },
+            "ellipsoid" => Geometry::Ellipsoid { radii: [a, b, c] },
+            "mesh" => Geometry::Mesh { file: get("mesh").unwrap_or_default(), scale: [1.0; 3] },
+            _ => return Ok(()),
+        };
+        let rgba = match get("rgba") {
+            Some(v) => match self.numbers(node, "rgba", &v)?.as_slice() {
+                &[r, g, b, a] => [r, g, b, a],
+                _ => return Err(self.value(node, "rgba", &v, "four numbers")),
+            },
+            None => [0.5, 0.5, 0.5, 1.0],
+        };
+        let name = get("name").unwrap_or_else(|| format!("{owner}_{}", self.parts.visuals.len()));
+        self.parts.visuals.push(TreeVisual { name, body, pose: frame.then(&at), geometry, rgba });
         Ok(())
     }
 
@@ -524,9 +568,13 @@ impl<'a, 'i> Reader<'a, 'i> {
         Ok(total)
     }
 
-    /// A geom's inertia in its body's frame, from its shape and density (or
-    /// mass), MuJoCo's formulas for solids.
-    fn geom(&self, node: roxmltree::Node, childclass: &str, body: &str) -> Result<Inertia<f64>, MjcfError> {
+    /// A geom's type, its three sizes and its frame in its body's, `fromto`
+    /// resolved as MuJoCo does.
+    fn geom_frame(
+        &self,
+        node: roxmltree::Node,
+        childclass: &str,
+    ) -> Result<(String, [f64; 3], Transform<f64>), MjcfError> {
         let class = self.class(node, childclass)?;
         let get = |a: &str| self.attribute(node, &class, Kind::Geom, a).map(String::from);
         let kind = get("type").unwrap_or_else(|| "sphere".into());
@@ -541,7 +589,8 @@ impl<'a, 'i> Reader<'a, 'i> {
             let &[a0, a1, a2, b0, b1, b2] = n.as_slice() else {
                 return Err(self.value(node, "fromto", &ft, "six numbers"));
             };
-            let d = [b0 - a0, b1 - a1, b2 - a2];
+            // MuJoCo turns z to point from `to` to `from`.
+            let d = [a0 - b0, a1 - b1, a2 - b2];
             let half = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() / 2.0;
             frame.translation = [(a0 + b0) / 2.0, (a1 + b1) / 2.0, (a2 + b2) / 2.0];
             frame.rotation = zaxis(d).ok_or_else(|| self.value(node, "fromto", &ft, "two distinct points"))?;
@@ -552,6 +601,15 @@ impl<'a, 'i> Reader<'a, 'i> {
                 _ => {}
             }
         }
+        Ok((kind, [size[0], size[1], size[2]], frame))
+    }
+
+    /// A geom's inertia in its body's frame, from its shape and density (or
+    /// mass), MuJoCo's formulas for solids.
+    fn geom(&self, node: roxmltree::Node, childclass: &str, body: &str) -> Result<Inertia<f64>, MjcfError> {
+        let class = self.class(node, childclass)?;
+        let get = |a: &str| self.attribute(node, &class, Kind::Geom, a).map(String::from);
+        let (kind, size, frame) = self.geom_frame(node, childclass)?;
         let [a, b, c] = [size[0], size[1], size[2]];
         let pi = std::f64::consts::PI;
         // Volume, and the principal moments per unit mass about the centre.

@@ -84,6 +84,68 @@ impl JointInfo {
     }
 }
 
+/// What a visual of a [`TreeModel`] is, as its file gives it: sizes in the
+/// model's length unit, a cylinder's and a capsule's axis the visual
+/// frame's z (URDF's and MJCF's convention).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Geometry {
+    /// A box of these edge lengths along the frame's x, y and z.
+    Box {
+        /// Edge lengths.
+        size: [f64; 3],
+    },
+    /// A sphere.
+    Sphere {
+        /// Its radius.
+        radius: f64,
+    },
+    /// A cylinder along z, centred.
+    Cylinder {
+        /// Its radius.
+        radius: f64,
+        /// Its length.
+        length: f64,
+    },
+    /// A cylinder along z with hemispherical ends, centred.
+    Capsule {
+        /// Its radius.
+        radius: f64,
+        /// The length of its cylindrical part.
+        length: f64,
+    },
+    /// An ellipsoid of these semi-axes along x, y and z.
+    Ellipsoid {
+        /// Its semi-axes.
+        radii: [f64; 3],
+    },
+    /// A mesh file, referenced by its name as the file writes it (not
+    /// loaded: a scene lists it, a viewer resolves it).
+    Mesh {
+        /// The file name (URDF's `package://..` kept as written).
+        file: String,
+        /// The scale along x, y and z.
+        scale: [f64; 3],
+    },
+}
+
+/// A shape attached to a body of a [`TreeModel`] (URDF's `<visual>`,
+/// MJCF's `<geom>`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeVisual {
+    /// Its name in the file, or its link's or body's with a number.
+    pub name: String,
+    /// The body it is fixed in (in [`TreeModel::bodies`]), `None` for the
+    /// world.
+    pub body: Option<usize>,
+    /// Its frame in the body's.
+    pub pose: Transform<f64>,
+    /// What it is.
+    pub geometry: Geometry,
+    /// Its color, red, green, blue and alpha in 0 to 1 (the file's, else
+    /// grey).
+    pub rgba: [f64; 4],
+}
+
 /// Where the reusable storage of the recursions lives: one evaluation at a
 /// time.
 #[derive(Clone)]
@@ -123,6 +185,7 @@ pub struct TreeModel<const CAP: usize = 96> {
     speed_parents: Vec<usize>,
     /// The coordinates of [`TreeModel::neutral`].
     neutral: Vec<f64>,
+    visuals: Vec<TreeVisual>,
     buffers: Mutex<Buffers>,
 }
 
@@ -265,6 +328,7 @@ impl<const CAP: usize> TreeModel<CAP> {
             speeds: (0..nv).collect(),
             speed_parents,
             neutral,
+            visuals: Vec::new(),
             buffers: Mutex::new(buffers),
         })
     }
@@ -310,6 +374,88 @@ impl<const CAP: usize> TreeModel<CAP> {
         let mut x = [0.0; CAP];
         x[..self.nq].copy_from_slice(&self.neutral);
         x
+    }
+
+    /// The shapes attached to its bodies.
+    pub fn visuals(&self) -> &[TreeVisual] {
+        &self.visuals
+    }
+
+    /// The same tree with these visuals.
+    pub fn with_visuals(mut self, visuals: Vec<TreeVisual>) -> TreeModel<CAP> {
+        self.visuals = visuals;
+        self
+    }
+
+    /// Each visual's frame in the world at `q` (in [`Self::visuals`]'s
+    /// order).
+    pub fn visual_poses(&self, q: &[f64]) -> Vec<Transform<f64>> {
+        let bodies = self.placements(q);
+        self.visuals
+            .iter()
+            .map(|v| match v.body {
+                Some(b) => bodies[b].then(&v.pose),
+                None => v.pose,
+            })
+            .collect()
+    }
+
+    /// The scene of the visuals along `trajectory` (feature `viz`): boxes,
+    /// spheres and cylinders as they are, a capsule as a cylinder with a
+    /// sphere at each end; ellipsoids and meshes are not drawn (a mesh is
+    /// kept by its file's name in [`Self::visuals`] for a viewer that
+    /// resolves it).
+    #[cfg(feature = "viz")]
+    pub fn scene(&self, trajectory: &crate::Trajectory<TreeModel<CAP>>) -> crate::scene::Scene {
+        use crate::scene::{Scene, SceneShape};
+        use crate::viz::{mesh, Shape, VisualInfo};
+        // Three.js cylinders run along y; the files' along z.
+        let upright =
+            Transform { rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]], translation: [0.0; 3] };
+        let mut parts: Vec<(usize, Transform<f64>, Shape, [f64; 3])> = Vec::new();
+        for (k, v) in self.visuals.iter().enumerate() {
+            let shift = |z: f64| Transform { rotation: Transform::identity().rotation, translation: [0.0, 0.0, z] };
+            match v.geometry {
+                Geometry::Box { size } => parts.push((k, Transform::identity(), Shape::Box, size)),
+                Geometry::Sphere { radius } => {
+                    parts.push((k, Transform::identity(), Shape::Sphere, [radius, 0.0, 0.0]))
+                }
+                Geometry::Cylinder { radius, length } => {
+                    parts.push((k, upright, Shape::Cylinder, [radius, length, 0.0]))
+                }
+                Geometry::Capsule { radius, length } => {
+                    parts.push((k, upright, Shape::Cylinder, [radius, length, 0.0]));
+                    for end in [-0.5, 0.5] {
+                        parts.push((k, shift(end * length), Shape::Sphere, [radius, 0.0, 0.0]));
+                    }
+                }
+                Geometry::Ellipsoid { .. } | Geometry::Mesh { .. } => {}
+            }
+        }
+        let mut shapes = Vec::new();
+        for (n, &(k, _, shape, dimensions)) in parts.iter().enumerate() {
+            let v = &self.visuals[k];
+            let [r, g, b, _] = v.rgba.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+            let info = VisualInfo {
+                name: intern(&format!("{}_{n}", v.name)),
+                shape,
+                color: intern(&format!("#{r:02x}{g:02x}{b:02x}")),
+                material: "default",
+                path: &[],
+            };
+            if let Some(mesh) = mesh(&info, &dimensions) {
+                shapes.push(SceneShape { info, dimensions, mesh });
+            }
+        }
+        let poses = trajectory
+            .states()
+            .iter()
+            .map(|x| {
+                let placed = self.visual_poses(&x[..self.nq]);
+                parts.iter().map(|(k, local, _, _)| column_major(&placed[*k].then(local))).collect()
+            })
+            .collect();
+        Scene { shapes, cameras: Vec::new(), lights: Vec::new(), times: trajectory.times().to_vec(), poses }
     }
 
     /// The same tree with neutral coordinates `q` (its first entries, one
@@ -440,6 +586,22 @@ fn quaternion_rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
     ]
 }
 
+/// A pose as a column-major 4×4 (the scene's).
+#[cfg(feature = "viz")]
+fn column_major(x: &Transform<f64>) -> [f32; 16] {
+    let r = &x.rotation;
+    let t = x.translation;
+    let mut m = [0.0f32; 16];
+    for c in 0..3 {
+        for row in 0..3 {
+            m[4 * c + row] = r[row][c] as f32;
+        }
+        m[12 + c] = t[c] as f32;
+    }
+    m[15] = 1.0;
+    m
+}
+
 /// A mass that is a mass and a rotational inertia about the mass centre
 /// that is symmetric and positive semidefinite (to rounding).
 fn physical(i: &Inertia<f64>) -> bool {
@@ -469,6 +631,7 @@ impl<const CAP: usize> Clone for TreeModel<CAP> {
             speeds: self.speeds.clone(),
             speed_parents: self.speed_parents.clone(),
             neutral: self.neutral.clone(),
+            visuals: self.visuals.clone(),
             buffers: Mutex::new(buffers),
         }
     }

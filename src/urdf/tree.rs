@@ -7,7 +7,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{children, line_of, parse, structure, text_of, UrdfError};
-use crate::tree::{rpy, Body, Inertia, Joint, JointInfo, JointKind, Limits, Transform, TreeModel};
+use crate::tree::{
+    rpy, Body, Geometry, Inertia, Joint, JointInfo, JointKind, Limits, Transform, TreeModel, TreeVisual,
+};
 use std::collections::HashMap;
 
 /// How the robot's root link is held.
@@ -41,10 +43,11 @@ pub fn read_tree_from_string(text: &str, base: Base) -> Result<TreeModel, UrdfEr
         }
     };
     walk.link(root, at, Transform::identity())?;
-    let Parts { bodies, body_names, joints, children } = walk.parts;
+    let Parts { bodies, body_names, joints, children, visuals } = walk.parts;
     massless(&bodies, &joints, &body_names, &children, text)?;
-    TreeModel::new(&robot.name, bodies, body_names, joints, [0.0, 0.0, -9.81])
-        .map_err(|e| UrdfError::Tree { what: e.to_string() })
+    let model = TreeModel::new(&robot.name, bodies, body_names, joints, [0.0, 0.0, -9.81])
+        .map_err(|e| UrdfError::Tree { what: e.to_string() })?;
+    Ok(model.with_visuals(visuals))
 }
 
 #[derive(Default)]
@@ -54,6 +57,7 @@ struct Parts {
     joints: Vec<JointInfo>,
     /// Each body's child bodies.
     children: Vec<Vec<usize>>,
+    visuals: Vec<TreeVisual>,
 }
 
 struct Walk<'a> {
@@ -79,6 +83,23 @@ impl Walk<'_> {
         let principal = [[i.ixx, i.ixy, i.ixz], [i.ixy, i.iyy, i.iyz], [i.ixz, i.iyz, i.izz]];
         if !(inertial.mass.value >= 0.0) || (0..3).any(|k| !(principal[k][k] >= 0.0)) {
             return Err(UrdfError::Inertia { link: name.into() }.at(line_of(Some(self.text), "link", name)));
+        }
+        for (k, v) in link.visual.iter().enumerate() {
+            let geometry = match &v.geometry {
+                urdf_rs::Geometry::Box { size } => Geometry::Box { size: size.0 },
+                urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
+                urdf_rs::Geometry::Cylinder { radius, length } => {
+                    Geometry::Cylinder { radius: *radius, length: *length }
+                }
+                urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule { radius: *radius, length: *length },
+                urdf_rs::Geometry::Mesh { filename, scale } => {
+                    Geometry::Mesh { file: filename.clone(), scale: scale.map_or([1.0; 3], |s| s.0) }
+                }
+            };
+            let rgba = v.material.as_ref().and_then(|m| m.color.as_ref()).map_or([0.5, 0.5, 0.5, 1.0], |c| c.rgba.0);
+            let name = v.name.clone().unwrap_or_else(|| format!("{name}_{k}"));
+            let pose = offset.then(&pose(&v.origin));
+            self.parts.visuals.push(TreeVisual { name, body, pose, geometry, rgba });
         }
         if let Some(b) = body {
             let about_com = turn(&turned, &principal);

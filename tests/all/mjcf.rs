@@ -82,3 +82,58 @@ fn bad_mjcf_is_an_error_at_its_line() {
     );
     assert_eq!(err(&body(r#"<joint pos="1 x 2"/>"#)), "line 4, <joint>: `pos=\"1 x 2\"`: expected numbers");
 }
+
+/// The geoms as the models' visuals: each one's frame in the world at the
+/// seeded states is MuJoCo's (`geom_xpos`, `geom_xmat`), to 1e-10.
+#[test]
+fn mjcf_visuals_sit_where_mujoco_puts_its_geoms() {
+    for name in ["humanoid", "features"] {
+        let mj = reference(&format!("mujoco/{name}.json"));
+        let model = rudy::mjcf::read_file(path(name)).unwrap();
+        for point in mj["points"].as_array().unwrap() {
+            let poses = model.visual_poses(&nums(&point["q"]));
+            let geoms = point["geoms"].as_array().unwrap();
+            assert_eq!(poses.len(), geoms.len(), "{name}: one visual per geom");
+            for (k, (pose, geom)) in poses.iter().zip(geoms).enumerate() {
+                let (pos, mat) = (nums(&geom["pos"]), nums(&geom["mat"]));
+                for i in 0..3 {
+                    assert!((pose.translation[i] - pos[i]).abs() < 1e-10, "{name} geom {k} pos");
+                    for j in 0..3 {
+                        assert!(
+                            (pose.rotation[i][j] - mat[3 * i + j]).abs() < 1e-10,
+                            "{name} geom {k} rotation: {:?} vs {mat:?}",
+                            pose.rotation
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The scene of a run draws each capsule as a cylinder and two end spheres
+/// and each sphere as itself, at the poses of the geoms' frames.
+#[cfg(feature = "viz")]
+#[test]
+fn an_mjcf_scene_draws_its_geoms() {
+    let model = rudy::mjcf::read_file(path("humanoid")).unwrap();
+    let run = rudy::Simulation::with_specifieds(model.clone(), (), model.neutral(), [0.0; 96])
+        .times(rudy::linspace(0.0, 0.1, 3))
+        .run()
+        .unwrap();
+    let scene = model.scene(&run);
+    let capsules =
+        model.visuals().iter().filter(|v| matches!(v.geometry, rudy::tree::Geometry::Capsule { .. })).count();
+    let spheres = model.visuals().iter().filter(|v| matches!(v.geometry, rudy::tree::Geometry::Sphere { .. })).count();
+    assert_eq!((capsules, spheres), (16, 3));
+    assert_eq!(scene.shapes.len(), 3 * capsules + spheres);
+    assert_eq!(scene.poses.len(), 3);
+    // The head, a sphere, drawn at its geom's centre at the last sample.
+    let head = model.visuals().iter().position(|v| v.name == "head").unwrap();
+    let at = model.visual_poses(&run.states()[2][..model.coordinate_count()])[head].translation;
+    let drawn = scene.shapes.iter().position(|s| s.info.name.starts_with("head_")).unwrap();
+    let pose = scene.poses[2][drawn];
+    for i in 0..3 {
+        assert!((pose[12 + i] as f64 - at[i]).abs() < 1e-6, "{pose:?} vs {at:?}");
+    }
+}

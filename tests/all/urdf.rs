@@ -211,6 +211,22 @@ fn tree_agrees(name: &str) {
         matrix(&dq, &point["ddq_dq"], &format!("point {k}: ddq_dq"));
         matrix(&dv, &point["ddq_dv"], &format!("point {k}: ddq_dv"));
         matrix(&dtau, &point["ddq_dtau"], &format!("point {k}: ddq_dtau"));
+        // The visuals (meshes here, kept by name) where Pinocchio puts them.
+        let poses = model.visual_poses(&q);
+        let want = point["visuals"].as_object().unwrap();
+        let mut seen = 0;
+        for (v, pose) in model.visuals().iter().zip(&poses) {
+            let Some(w) = want.get(&v.name) else { continue };
+            seen += 1;
+            let (pos, rot) = (nums(&w["pos"]), &w["rot"]);
+            for i in 0..3 {
+                close(pose.translation[i], pos[i], &format!("point {k}: visual {} position", v.name));
+                for (j, r) in nums(&rot[i]).iter().enumerate() {
+                    close(pose.rotation[i][j], *r, &format!("point {k}: visual {} rotation", v.name));
+                }
+            }
+        }
+        assert_eq!(seen, want.len(), "{name}: every visual Pinocchio placed");
     }
 }
 

@@ -4,7 +4,9 @@ dynamics (`qacc_smooth`: M⁻¹ of the applied, passive and bias forces, which
 leaves out the constraints: contacts, joint and tendon limits, which rudy's
 model does not have), the inverse dynamics (`mj_inverse` with constraints
 disabled: `qfrc_inverse`) at seeded accelerations, and the mass matrix
-(`mj_fullM`, armature included).
+(`mj_fullM`, armature included), and each geom's frame in the world
+(`geom_xpos`, `geom_xmat`; planes and height fields left out) for the
+visuals.
 
 Everything is written in rudy's convention, converted here: a free joint's
 quaternion `(x, y, z, w)` (MuJoCo's `(w, x, y, z)`), its velocity and force
@@ -74,6 +76,10 @@ def reference(name):
             d = model.jnt_dofadr[j]
             w = ours_v[d + 3:d + 6]
             acc[d:d + 3] -= np.cross(w, ours_v[d:d + 3])
+        shown = [g for g in range(model.ngeom)
+                 if int(model.geom_type[g]) not in (int(mujoco.mjtGeom.mjGEOM_PLANE), int(mujoco.mjtGeom.mjGEOM_HFIELD))]
+        geoms = [{"pos": [f2s(x) for x in data.geom_xpos[g]], "mat": [f2s(x) for x in data.geom_xmat[g]]}
+                 for g in shown]
         m = np.zeros((model.nv, model.nv))
         mujoco.mj_fullM(model, data, m)
         mass = t.T @ m @ t
@@ -96,7 +102,7 @@ def reference(name):
         points.append({
             "q": [f2s(x) for x in q], "v": [f2s(x) for x in ours_v], "tau": [f2s(x) for x in ours_tau],
             "a": [f2s(x) for x in ours_a], "forward": [f2s(x) for x in acc],
-            "inverse": [f2s(x) for x in tau], "mass": rows(mass),
+            "inverse": [f2s(x) for x in tau], "mass": rows(mass), "geoms": geoms,
         })
     neutral = []
     for j in range(model.njnt):

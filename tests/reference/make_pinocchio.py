@@ -10,7 +10,8 @@ For rudy's kinematic trees (`rudy::urdf::read_tree_file`), which apply the
 file's joint damping, also: `aba` with `tau - damping v` and `rnea` plus
 `damping v` (the damping as Pinocchio's reader reads it, `model.damping`),
 and `computeABADerivatives` at that torque (its `ddq_dv` less
-`Minv diag(damping)`). solo12 (a quadruped) and talos (a humanoid) are read
+`Minv diag(damping)`), and each `<visual>`'s frame in the world (the
+link's frame, `framesForwardKinematics`, then the visual's origin). solo12 (a quadruped) and talos (a humanoid) are read
 with a free-flyer root (`JointModelFreeFlyer()`, the joint `root_joint`):
 their `q` starts with a position and a unit quaternion `(x, y, z, w)`.
 
@@ -20,6 +21,7 @@ their `q` starts with a position and a unit quaternion `(x, y, z, w)`.
 
 import json
 import os
+import xml.etree.ElementTree as ET
 from importlib.metadata import version
 
 import numpy as np
@@ -33,6 +35,23 @@ def f2s(x):
 
 
 FLOATING = ("solo12", "talos")
+
+
+def visual_origins(path):
+    """Each <visual>'s link and origin, by rudy's name for it (its `name`,
+    else `<link>_<k>`); names given twice are left out."""
+    out, seen = {}, set()
+    for link in ET.parse(path).getroot().iter("link"):
+        for k, visual in enumerate(link.findall("visual")):
+            name = visual.get("name") or f"{link.get('name')}_{k}"
+            origin = visual.find("origin")
+            xyz = [float(x) for x in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split()]
+            rpy = [float(x) for x in (origin.get("rpy", "0 0 0") if origin is not None else "0 0 0").split()]
+            if name in seen:
+                out.pop(name, None)
+            seen.add(name)
+            out[name] = (link.get("name"), pin.SE3(pin.rpy.rpyToMatrix(*rpy), np.array(xyz)))
+    return out
 
 
 def configuration(model, rng):
@@ -61,6 +80,7 @@ def reference(name):
     floating = name in FLOATING
     model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
     data = model.createData()
+    visuals = visual_origins(path)
     rng = np.random.default_rng(20261222)
     points = []
     # Two states of the 38-speed humanoid keep its file small.
@@ -80,7 +100,13 @@ def reference(name):
         minv = np.triu(minv) + np.triu(minv, 1).T
         ddq_dv = ddq_dv - minv @ np.diag(model.damping)
         rows = lambda m: [[f2s(x) for x in row] for row in m]
+        pin.framesForwardKinematics(model, data, q)
+        placed = {}
+        for name, (link, origin) in visuals.items():
+            frame = data.oMf[model.getFrameId(link)] * origin
+            placed[name] = {"pos": [f2s(x) for x in frame.translation], "rot": rows(frame.rotation)}
         points.append({
+            "visuals": placed,
             "aba_damped": [f2s(x) for x in ddq_damped],
             "rnea_damped": [f2s(x) for x in tau + model.damping * v],
             "ddq_dq": rows(ddq_dq), "ddq_dv": rows(ddq_dv), "ddq_dtau": rows(minv),
