@@ -69,7 +69,15 @@ macro_rules! model {
 /// actuator: a torque about a revolute joint's axis, a force along a
 /// prismatic one's), the constant `g` (gravity along the world's -z).
 /// Editing the file rebuilds the crate; a file that does not make a model
-/// is a compile error naming the element and its line.
+/// is a compile error naming the element and its line. Options after the
+/// path: `floating` frees the root (position and body-fixed x-y-z angles,
+/// its velocity in the world's axes), and `tree` emits the robot as a
+/// `const` array of [`tree::Body`] that the runtime's recursions loop over
+/// instead of derived equations: a humanoid rebuilds in about a second,
+/// the API is the `Model` trait, the data structs, `rhs`,
+/// `inverse_dynamics` and `mass_matrix`, and a floating root is a free
+/// joint (position, quaternion, velocities in its own axes). The joints'
+/// `<dynamics damping>` acts in both forms.
 #[cfg(feature = "urdf")]
 #[macro_export]
 macro_rules! urdf_model {

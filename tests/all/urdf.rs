@@ -395,3 +395,63 @@ fn a_floating_robot_compiled_has_pinocchios_aba() {
         }
     }
 }
+
+rudy::urdf_model!(pub struct PandaCompiled, "tests/reference/urdf/panda.urdf");
+rudy::urdf_model!(pub struct PandaTree, "tests/reference/urdf/panda.urdf", tree);
+rudy::urdf_model!(pub struct TalosTree, "tests/reference/urdf/talos.urdf", floating, tree);
+
+/// The file's joint damping in both compiled forms (the Panda's fingers and
+/// joints have some), and the per-body form (`tree`: the runtime's
+/// recursions over a `const` array of bodies) on the floating humanoid, all
+/// against Pinocchio's `aba` with `tau - damping v` (a floating base's six
+/// forces zero), `rnea` plus `damping v`, and `crba`.
+#[test]
+fn compiled_trees_have_pinocchios_dynamics_with_damping() {
+    use rudy::Model;
+    let close = |got: f64, want: f64, what: &str| {
+        assert!((got - want).abs() <= 1e-10 * want.abs().max(1.0), "{what}: rudy {got}, Pinocchio {want}");
+    };
+    let pin = reference("pinocchio/panda.json");
+    for point in pin["points"].as_array().unwrap() {
+        let (q, v, tau) = (nums(&point["q"]), nums(&point["v"]), nums(&point["torque"]));
+        let mut x = [0.0; 18];
+        x[..9].copy_from_slice(&q);
+        x[9..].copy_from_slice(&v);
+        let mut r = [0.0; 9];
+        r.copy_from_slice(&tau);
+        let symbolic = PandaCompiled::rhs(0.0, &x, &r.into(), &PandaCompiledConstants { g: 9.81 }).unwrap();
+        let tree = PandaTree::rhs(0.0, &x, &r.into(), &PandaTreeConstants { g: 9.81 }).unwrap();
+        for (i, want) in nums(&point["aba_joints_damped"]).iter().enumerate() {
+            close(symbolic[9 + i], *want, &format!("panda (symbolic) aba[{i}]"));
+            close(tree[9 + i], *want, &format!("panda (tree) aba[{i}]"));
+        }
+    }
+    let pin = reference("pinocchio/talos.json");
+    let p = TalosTreeConstants { g: 9.81 };
+    assert_eq!((TalosTree::N_COORDINATES, TalosTree::N_SPEEDS, TalosTree::N_SPECIFIEDS), (39, 38, 32));
+    assert_eq!(TalosTree::STATE_NAMES[7], "leg_left_1_joint");
+    for point in pin["points"].as_array().unwrap() {
+        let (q, v, a, tau) = (nums(&point["q"]), nums(&point["v"]), nums(&point["a"]), nums(&point["torque"]));
+        let mut x = [0.0; 77];
+        x[..39].copy_from_slice(&q);
+        x[39..].copy_from_slice(&v);
+        let mut r = [0.0; 32];
+        r.copy_from_slice(&tau[6..]);
+        let dx = TalosTree::rhs(0.0, &x, &r.into(), &p).unwrap();
+        for (i, want) in nums(&point["aba_joints_damped"]).iter().enumerate() {
+            close(dx[39 + i], *want, &format!("talos aba[{i}]"));
+        }
+        let mut acc = [0.0; 38];
+        acc.copy_from_slice(&a);
+        let tau = TalosTree::inverse_dynamics(&x, &acc, &p);
+        for (i, want) in nums(&point["rnea_damped"]).iter().enumerate() {
+            close(tau[i], *want, &format!("talos rnea[{i}]"));
+        }
+        let m = TalosTree::mass_matrix(&x);
+        for (i, row) in point["crba"].as_array().unwrap().iter().enumerate() {
+            for (j, want) in nums(row).iter().enumerate() {
+                close(m[(i, j)], *want, &format!("talos crba[{i}][{j}]"));
+            }
+        }
+    }
+}

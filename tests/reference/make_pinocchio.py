@@ -9,7 +9,8 @@ Pinocchio's gravity is (0, 0, -9.81), as URDF's.
 For rudy's kinematic trees (`rudy::urdf::read_tree_file`), which apply the
 file's joint damping, also: `aba` with `tau - damping v` and `rnea` plus
 `damping v` (the damping as Pinocchio's reader reads it, `model.damping`),
-and `computeABADerivatives` at that torque (its `ddq_dv` less
+and `computeABADerivatives` at that torque, `aba_joints_damped` with a
+floating base's six forces zero (its `ddq_dv` less
 `Minv diag(damping)`), and each `<visual>`'s frame in the world (the
 link's frame, `framesForwardKinematics`, then the visual's origin). solo12 (a quadruped) and talos (a humanoid) are read
 with a free-flyer root (`JointModelFreeFlyer()`, the joint `root_joint`):
@@ -96,6 +97,11 @@ def reference(name):
         ddq_torque = pin.aba(model, data, q, v, torque)
         damped = torque - model.damping * v
         ddq_damped = pin.aba(model, data, q, v, damped)
+        # A floating base's six forces zero (unactuated), the joints' as above.
+        joints_only = damped.copy()
+        if floating:
+            joints_only[:6] = 0.0
+        ddq_joints = pin.aba(model, data, q, v, joints_only)
         ddq_dq, ddq_dv, minv = pin.computeABADerivatives(model, data, q, v, damped)
         minv = np.triu(minv) + np.triu(minv, 1).T
         ddq_dv = ddq_dv - minv @ np.diag(model.damping)
@@ -108,6 +114,7 @@ def reference(name):
         points.append({
             "visuals": placed,
             "aba_damped": [f2s(x) for x in ddq_damped],
+            "aba_joints_damped": [f2s(x) for x in ddq_joints],
             "rnea_damped": [f2s(x) for x in tau + model.damping * v],
             "ddq_dq": rows(ddq_dq), "ddq_dv": rows(ddq_dv), "ddq_dtau": rows(minv),
             "q": [f2s(x) for x in theta], "v": [f2s(x) for x in v], "a": [f2s(x) for x in a],

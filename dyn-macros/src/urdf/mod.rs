@@ -13,7 +13,8 @@
 //! angle about its axis, a prismatic one a slide along it, a fixed one a
 //! weld; joint origins by `xyz` and roll-pitch-yaw; gravity `-g` along the
 //! world's z (the constant `g`); each moving joint's actuator acting on the
-//! child and reacting on the parent (Pinocchio's `tau`).
+//! child and reacting on the parent (Pinocchio's `tau`), and its
+//! `<dynamics damping>` (a force against its speed, the same pair).
 
 use proc_macro2::{Span, TokenStream};
 use quote::quote;
@@ -21,6 +22,8 @@ use std::collections::HashMap;
 use std::fmt::Write;
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, LitStr, Token, Visibility};
+
+mod tree;
 
 /// `crate = $crate; #[attrs] vis struct Name, "path"`.
 struct Input {
@@ -31,6 +34,9 @@ struct Input {
     path: LitStr,
     /// `, floating`: the root link free in the world.
     floating: bool,
+    /// `, tree`: the recursions over per-body data ([`tree`]) instead of
+    /// derived equations.
+    tree: bool,
 }
 
 impl Parse for Input {
@@ -52,19 +58,19 @@ impl Parse for Input {
         let name: Ident = input.parse()?;
         input.parse::<Token![,]>()?;
         let path: LitStr = input.parse()?;
-        let mut floating = false;
-        if input.parse::<Option<Token![,]>>()?.is_some() && !input.is_empty() {
-            let base: Ident = input.parse()?;
-            if base != "floating" {
-                return Err(syn::Error::new(
-                    base.span(),
-                    "after the file, `floating` frees the root link (a legged robot)",
-                ));
+        let (mut floating, mut tree) = (false, false);
+        while input.parse::<Option<Token![,]>>()?.is_some() && !input.is_empty() {
+            let option: Ident = input.parse()?;
+            match option.to_string().as_str() {
+                "floating" => floating = true,
+                "tree" => tree = true,
+                _ => {
+                    let what = "after the file: `floating` frees the root link (a legged robot), `tree` computes by the recursions over per-body data";
+                    return Err(syn::Error::new(option.span(), what));
+                }
             }
-            floating = true;
-            let _ = input.parse::<Option<Token![,]>>()?;
         }
-        Ok(Input { krate, attrs, vis, name, path, floating })
+        Ok(Input { krate, attrs, vis, name, path, floating, tree })
     }
 }
 
@@ -83,13 +89,26 @@ pub fn expand(input: TokenStream) -> TokenStream {
             return error(format!("the URDF file `{shown}` could not be read ({e}; the path is relative to {dir})"))
         }
     };
-    let body = match model_text(&text, input.floating) {
-        Ok(body) => body,
+    let written = match written(&text, input.floating) {
+        Ok(written) => written,
         Err((line, message)) => {
             let at = line.map(|l| format!(":{l}")).unwrap_or_default();
             return error(format!("{shown}{at}: {message}"));
         }
     };
+    let tracked = file.to_string_lossy().into_owned();
+    let track = Ident::new(&format!("__RUDY_URDF_{}", input.name.to_string().to_uppercase()), Span::call_site());
+    let track = quote! {
+        #[doc(hidden)]
+        #[allow(dead_code, non_upper_case_globals)]
+        const #track: &[u8] = include_bytes!(#tracked);
+    };
+    if input.tree {
+        let mut out = tree::emit(&input, &written.tree, &written.joints, input.floating);
+        out.extend(track);
+        return out;
+    }
+    let body = written.body;
     let body: TokenStream = match body.parse() {
         Ok(body) => body,
         Err(e) => return error(format!("the model written from `{shown}` does not tokenize: {e}")),
@@ -100,15 +119,9 @@ pub fn expand(input: TokenStream) -> TokenStream {
     } else {
         quote!(#[method(recursive)])
     };
-    let tracked = file.to_string_lossy().into_owned();
     let model = quote! { crate = #krate; #(#attrs)* #recursive #vis struct #name; #body };
     let mut out = crate::expand::expand(model);
-    let track = Ident::new(&format!("__RUDY_URDF_{}", name.to_string().to_uppercase()), Span::call_site());
-    out.extend(quote! {
-        #[doc(hidden)]
-        #[allow(dead_code, non_upper_case_globals)]
-        const #track: &[u8] = include_bytes!(#tracked);
-    });
+    out.extend(track);
     out
 }
 
@@ -160,7 +173,20 @@ base_origin.set_vel(world, u_base_vx * world.x + u_base_vy * world.y + u_base_vz
 ";
 
 /// The `model!` body of the robot in `text` (after `struct Name;`).
+/// What the walk wrote: the `model!` body, the same robot as per-body
+/// numbers, and the moving joints' identifiers.
+struct Written {
+    body: String,
+    tree: Vec<tree::TreeBody>,
+    joints: Vec<String>,
+}
+
+#[cfg(test)]
 fn model_text(text: &str, floating: bool) -> Result<String, Failure> {
+    written(text, floating).map(|w| w.body)
+}
+
+fn written(text: &str, floating: bool) -> Result<Written, Failure> {
     let robot = urdf_rs::read_from_string(text).map_err(|e| (None, format!("the URDF could not be read: {e}")))?;
     let links: HashMap<&str, &urdf_rs::Link> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut parent_of: HashMap<&str, &str> = HashMap::new();
@@ -199,6 +225,7 @@ fn model_text(text: &str, floating: bool) -> Result<String, Failure> {
         statements: String::new(),
         joints: Vec::new(),
         names: HashMap::new(),
+        tree: Vec::new(),
     };
     w.statements.push_str("let world = ReferenceFrame::newtonian();\nlet world_origin = Point::fixed_in(world);\n");
     let identity = Pose { rotation: IDENTITY, translation: [0.0; 3] };
@@ -207,14 +234,15 @@ fn model_text(text: &str, floating: bool) -> Result<String, Failure> {
         // The root's position in the world and its body-fixed x-y-z angles;
         // its velocity in the world's axes, its angular velocity in its own.
         w.statements.push_str(FLOATING);
-        w.link(root, "base_frame", "base_origin", identity)?;
+        w.tree.push(tree::TreeBody::free());
+        w.link(root, "base_frame", "base_origin", identity, Some(0))?;
         let k = "u_base_vx == base_x.dt(); u_base_vy == base_y.dt(); u_base_vz == base_z.dt(); \
                  u_base_wx == cos(base_ry) * cos(base_rz) * base_rx.dt() + sin(base_rz) * base_ry.dt(); \
                  u_base_wy == -cos(base_ry) * sin(base_rz) * base_rx.dt() + cos(base_rz) * base_ry.dt(); \
                  u_base_wz == sin(base_ry) * base_rx.dt() + base_rz.dt();";
         base.push_str(k);
     } else {
-        w.link(root, "world", "world_origin", identity)?;
+        w.link(root, "world", "world_origin", identity, None)?;
     }
     w.statements.push_str("gravity(-g * world.z);\n");
     if w.joints.is_empty() {
@@ -236,7 +264,7 @@ fn model_text(text: &str, floating: bool) -> Result<String, Failure> {
     let kinematics: Vec<String> = w.joints.iter().map(|j| format!("u_{j} == {j}.dt();")).collect();
     let _ = writeln!(out, "kinematics {{ {base} {} }}", kinematics.join(" "));
     out.push_str(&w.statements);
-    Ok(out)
+    Ok(Written { body: out, tree: w.tree, joints: w.joints })
 }
 
 struct Writer<'a> {
@@ -247,6 +275,8 @@ struct Writer<'a> {
     joints: Vec<String>,
     /// Identifiers taken, with the file's names they stand for.
     names: HashMap<String, String>,
+    /// The same tree as numbers, for the per-body form ([`tree`]).
+    tree: Vec<tree::TreeBody>,
 }
 
 /// A rotation (row-major) and a translation: a link's frame in its body's.
@@ -317,7 +347,14 @@ impl Writer<'_> {
     /// into the numbers, as the recursive form wants a body's frame
     /// oriented from its parent's), then its children, each link's joints
     /// by name (Pinocchio's order).
-    fn link(&mut self, name: &str, frame: &str, origin: &str, offset: Pose) -> Result<(), Failure> {
+    fn link(
+        &mut self,
+        name: &str,
+        frame: &str,
+        origin: &str,
+        offset: Pose,
+        body: Option<usize>,
+    ) -> Result<(), Failure> {
         let link = self.links[name];
         let i = &link.inertial;
         if i.mass.value < 0.0 || [i.inertia.ixx, i.inertia.iyy, i.inertia.izz].iter().any(|&d| d < 0.0) {
@@ -333,6 +370,9 @@ impl Writer<'_> {
             let rt = [[r[0][0], r[1][0], r[2][0]], [r[0][1], r[1][1], r[2][1]], [r[0][2], r[1][2], r[2][2]]];
             let m = mul(&mul(&r, &principal), &rt);
             let inertia = [m[0][0], m[1][1], m[2][2], m[0][1], m[1][2], m[2][0]].map(num).join(", ");
+            if let Some(b) = body {
+                self.tree[b].add_mass(i.mass.value, at.translation, &m);
+            }
             let s = &mut self.statements;
             let _ = writeln!(s, "let {id}_com = {origin}.locatenew({});", vector(frame, at.translation));
             let _ = writeln!(s, "{id}_com.v2pt_theory({origin}, world, {frame});");
@@ -345,7 +385,7 @@ impl Writer<'_> {
             let line = line_of(self.text, "joint", &j.name);
             let at = offset.then(&pose(&j.origin));
             if j.joint_type == urdf_rs::JointType::Fixed {
-                self.link(&j.child.link, frame, origin, at)?;
+                self.link(&j.child.link, frame, origin, at, body)?;
                 continue;
             }
             let jid = self.name("joint_", &j.name, "joint")?;
@@ -355,8 +395,13 @@ impl Writer<'_> {
             if norm.is_nan() || norm <= 1e-12 {
                 return Err((line, format!("joint `{}` has an axis of zero length", j.name)));
             }
-            let axis = vector(frame, apply(&at.rotation, a.map(|c| c / norm)));
+            let turned = apply(&at.rotation, a.map(|c| c / norm));
+            let axis = vector(frame, turned);
             let q = self.coordinate(&j.name, line)?;
+            let prismatic = j.joint_type == urdf_rs::JointType::Prismatic;
+            let damping = j.dynamics.as_ref().map_or(0.0, |d| d.damping);
+            let new = self.tree.len();
+            self.tree.push(tree::TreeBody::joint(body, at.translation, turned, prismatic, damping, &self.tree));
             let s = &mut self.statements;
             let _ = writeln!(s, "let {jid}_origin = {origin}.locatenew({});", vector(frame, at.translation));
             let _ = writeln!(s, "{jid}_origin.v2pt_theory({origin}, world, {frame});");
@@ -371,6 +416,11 @@ impl Writer<'_> {
                     let _ = writeln!(s, "{jid}_slider.v1pt_theory({jid}_origin, world, {frame});");
                     let _ = writeln!(s, "load({jid}_slider, tau_{q} * ({axis}));");
                     let _ = writeln!(s, "load({jid}_origin, -tau_{q} * ({axis}));");
+                    if damping != 0.0 {
+                        let d = num(damping);
+                        let _ = writeln!(s, "load({jid}_slider, -({d} * u_{q}) * ({axis}));");
+                        let _ = writeln!(s, "load({jid}_origin, ({d} * u_{q}) * ({axis}));");
+                    }
                     (format!("{jid}_body"), format!("{jid}_slider"))
                 }
                 _ => {
@@ -378,10 +428,15 @@ impl Writer<'_> {
                     let _ = writeln!(s, "{jid}_body.set_ang_vel({frame}, u_{q} * ({axis}));");
                     let _ = writeln!(s, "load({jid}_body, tau_{q} * ({axis}));");
                     let _ = writeln!(s, "load({frame}, -tau_{q} * ({axis}));");
+                    if damping != 0.0 {
+                        let d = num(damping);
+                        let _ = writeln!(s, "load({jid}_body, -({d} * u_{q}) * ({axis}));");
+                        let _ = writeln!(s, "load({frame}, ({d} * u_{q}) * ({axis}));");
+                    }
                     (format!("{jid}_body"), format!("{jid}_origin"))
                 }
             };
-            self.link(&j.child.link, &child_frame, &child_origin, below)?;
+            self.link(&j.child.link, &child_frame, &child_origin, below, Some(new))?;
         }
         Ok(())
     }
