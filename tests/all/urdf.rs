@@ -313,7 +313,8 @@ rudy::urdf_model!(pub struct Arm5Compiled, "tests/reference/urdf/arm5.urdf");
 /// The same robots read at compile time (`urdf_model!`: the file written
 /// as a `model!` and derived in the recursive form), against Pinocchio's
 /// `aba` under its seeded torques and its `crba`, through the generated API
-/// with the file's names.
+/// with the file's names; and the generated `inverse_dynamics` (every
+/// `model!` has it) as Pinocchio's `rnea`.
 #[test]
 fn urdf_models_compiled_have_pinocchios_aba_and_crba() {
     let pin = reference("pinocchio/ur5.json");
@@ -330,6 +331,13 @@ fn urdf_models_compiled_have_pinocchios_aba_and_crba() {
         let dx = Ur5Compiled::rhs(0.0, &x, &r, &p).unwrap();
         for (i, want) in nums(&point["aba_torque"]).iter().enumerate() {
             assert!((dx[6 + i] - want).abs() <= 1e-10 * want.abs().max(1.0), "ur5 aba[{i}]: {} vs {want}", dx[6 + i]);
+        }
+        // Inverse dynamics of the generated model, actuators zero: `rnea`.
+        let mut a = [0.0; 6];
+        a.copy_from_slice(&nums(&point["a"]));
+        let tau = Ur5Compiled::inverse_dynamics(&x, &a, &Default::default(), &p);
+        for (i, want) in nums(&point["rnea"]).iter().enumerate() {
+            assert!((tau[i] - want).abs() <= 1e-10 * want.abs().max(1.0), "ur5 rnea[{i}]: {} vs {want}", tau[i]);
         }
         let mass = Ur5Compiled::mass_matrix(&x, &r, &p);
         for (i, row) in point["crba"].as_array().unwrap().iter().enumerate() {
@@ -443,7 +451,7 @@ fn compiled_trees_have_pinocchios_dynamics_with_damping() {
         }
         let mut acc = [0.0; 38];
         acc.copy_from_slice(&a);
-        let tau = TalosTree::inverse_dynamics(&x, &acc, &p);
+        let tau = TalosTree::inverse_dynamics(&x, &acc, &Default::default(), &p);
         for (i, want) in nums(&point["rnea_damped"]).iter().enumerate() {
             close(tau[i], *want, &format!("talos rnea[{i}]"));
         }

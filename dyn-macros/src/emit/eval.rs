@@ -123,6 +123,25 @@ pub fn items(cx: &Emitter) -> Items {
             #rt::__private::nalgebra::SVector::<f64, #nu>::from_fn(|i, _| f[i])
         }
 
+        /// Inverse dynamics: the generalized forces `M(x) u' - f(x)` that,
+        /// added along the speeds of `M u' = f`, give the rates
+        /// `speed_rates` (one per speed of [`Self::mass_matrix`]). With a
+        /// robot's actuators zero in `specifieds` this is Pinocchio's
+        /// `rnea`; with them given, what is still wanted beyond them.
+        #[inline]
+        pub fn inverse_dynamics(x: &[f64; #nx], speed_rates: &[f64; #nu], #args) -> [f64; #nu] {
+            let (_, mm, f) = Self::__eval_f64(0.0, x, specifieds, constants);
+            let mut tau = [0.0; #nu];
+            for i in 0..#nu {
+                let mut s = -f[i];
+                for j in 0..#nu {
+                    s += mm[i][j] * speed_rates[j];
+                }
+                tau[i] = s;
+            }
+            tau
+        }
+
         /// Full mass matrix for `[q, u]` (PyDy's `mass_matrix_full`:
         /// identity for the explicit kinematics, then `M`).
         #[inline]

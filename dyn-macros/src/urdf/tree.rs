@@ -231,14 +231,24 @@ pub(super) fn emit(input: &Input, bodies: &[TreeBody], joints: &[String], floati
                 Ok(dx)
             }
 
-            /// The joints' forces (the floating root's six first, zero when
-            /// they are not needed) that give the accelerations `a` at `x`:
-            /// Newton-Euler's recursion.
-            pub fn inverse_dynamics(x: &[f64; #nx], a: &[f64; #nv], constants: &#constants_name) -> [f64; #nv] {
+            /// Inverse dynamics, as a `model!`'s: the generalized forces
+            /// (one per speed, a floating root's six first) still wanted
+            /// beyond the actuators in `specifieds` to give the rates `a`
+            /// at `x` (Pinocchio's `rnea` with them zero, plus the joints'
+            /// damping): Newton-Euler's recursion.
+            pub fn inverse_dynamics(
+                x: &[f64; #nx],
+                a: &[f64; #nv],
+                specifieds: &#specifieds_name,
+                constants: &#constants_name,
+            ) -> [f64; #nv] {
                 let mut work = [#rt::tree::Workspace::<f64>::default(); #nb];
                 let mut tau = [0.0; #nv];
                 let (q, v) = x.split_at(#nq);
                 #rt::tree::rnea(&Self::BODIES, &mut work, [0.0, 0.0, -constants.g], q, v, a, &mut tau);
+                for (t, s) in tau[#base..].iter_mut().zip(specifieds.to_array()) {
+                    *t -= s;
+                }
                 tau
             }
 
