@@ -1050,9 +1050,16 @@ use chaos::ChaosPendulum;
 use disc::{RollingDisc, RollingDiscLagrange};
 
 mod ode;
+mod robot;
+
+/// The module's functions and classes beside the compiled models'.
+fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    ode::register(m)?;
+    robot::register(m)
+}
 
 python_module!(
     "rudy",
     [ChaosPendulum, CarvalloWhipple, Pend10, RollingDisc, RollingDiscLagrange, BouncingBall],
-    ode::register
+    register
 );
