@@ -187,6 +187,8 @@ pub struct Workspace<T> {
     tangent_acceleration: Motion<T>,
     tangent_force: Force<T>,
     in_subtree: bool,
+    world: Transform<T>,
+    world_axis: Motion<T>,
 }
 
 impl<T: Real> Default for Workspace<T> {
@@ -207,6 +209,8 @@ impl<T: Real> Default for Workspace<T> {
             tangent_acceleration: Motion::ZERO,
             tangent_force: Force::ZERO,
             in_subtree: false,
+            world: Transform::identity(),
+            world_axis: Motion::ZERO,
         }
     }
 }
@@ -285,37 +289,57 @@ pub fn rnea<T: Real>(
 
 /// The joint-space mass matrix at `q` into `mass` (row-major, `nv × nv`
 /// with `nv` the speeds; both triangles): the composite-rigid-body
-/// algorithm.
+/// algorithm, in the world's coordinates (as Pinocchio's): the composite
+/// inertias add without transforms, and an entry is one joint axis against
+/// one force.
 pub fn crba<T: Real>(bodies: &[Body], work: &mut [Workspace<T>], q: &[T], mass: &mut [T]) {
     let nv = bodies.last().map(|b| b.speed + b.joint.speed_count()).unwrap_or(0);
     for (i, b) in bodies.iter().enumerate() {
         let n = b.joint.coordinate_count();
-        work[i].to_parent = b.placement.cast::<T>().then(&b.joint.transform(&q[b.coordinate..b.coordinate + n]));
-        work[i].composite = b.inertia.cast::<T>();
+        let x = b.placement.cast::<T>().then(&b.joint.transform(&q[b.coordinate..b.coordinate + n]));
+        let world = match b.parent {
+            Some(p) => work[p].world.then(&x),
+            None => x,
+        };
+        let w = &mut work[i];
+        w.composite = b.inertia.cast::<T>().to_parent(&world);
+        w.world_axis = world.motion_to_parent(b.joint.column::<T>(0));
+        w.world = world;
     }
     for i in (0..bodies.len()).rev() {
         if let Some(p) = bodies[i].parent {
-            let moved = work[i].composite.to_parent(&work[i].to_parent);
-            work[p].composite = work[p].composite.add(&moved);
+            let child = work[i].composite;
+            work[p].composite = work[p].composite.add(&child);
         }
     }
+    // Speed `l` of body `b` against the world force `f` (a free joint's six
+    // read in its own axes).
+    let entries = |b: &Body, w: &Workspace<T>, f: Force<T>, out: &mut dyn FnMut(usize, T)| match b.joint {
+        Joint::Free => {
+            let local = w.world.force_to_child(f);
+            for l in 0..6 {
+                out(l, b.joint.column::<T>(l).dot(local));
+            }
+        }
+        _ => out(0, w.world_axis.dot(f)),
+    };
     for (i, b) in bodies.iter().enumerate() {
         for k in 0..b.joint.speed_count() {
             let row = b.speed + k;
-            let mut f = work[i].composite.apply(b.joint.column::<T>(k));
-            for l in 0..b.joint.speed_count() {
-                mass[row * nv + b.speed + l] = b.joint.column::<T>(l).dot(f);
-            }
+            let s = match b.joint {
+                Joint::Free => work[i].world.motion_to_parent(b.joint.column::<T>(k)),
+                _ => work[i].world_axis,
+            };
+            let f = work[i].composite.apply(s);
+            entries(b, &work[i], f, &mut |l, m| mass[row * nv + b.speed + l] = m);
             let mut j = i;
             while let Some(p) = bodies[j].parent {
-                f = work[j].to_parent.force_to_parent(f);
                 j = p;
                 let bj = &bodies[j];
-                for l in 0..bj.joint.speed_count() {
-                    let m = bj.joint.column::<T>(l).dot(f);
+                entries(bj, &work[j], f, &mut |l, m| {
                     mass[row * nv + bj.speed + l] = m;
                     mass[(bj.speed + l) * nv + row] = m;
-                }
+                });
             }
             mass[row * nv + row] += T::from_f64(b.dynamics.armature);
         }

@@ -191,6 +191,19 @@ impl<T: Real> Transform<T> {
         Motion { w: mul_t(&self.rotation, m.w), v: mul_t(&self.rotation, sub(m.v, cross(self.translation, m.w))) }
     }
 
+    /// A child's motion in the parent's coordinates.
+    #[inline]
+    pub(crate) fn motion_to_parent(&self, m: Motion<T>) -> Motion<T> {
+        let w = mul(&self.rotation, m.w);
+        Motion { w, v: add(mul(&self.rotation, m.v), cross(self.translation, w)) }
+    }
+
+    /// A parent's force in the child's coordinates.
+    #[inline]
+    pub(crate) fn force_to_child(&self, f: Force<T>) -> Force<T> {
+        Force { n: mul_t(&self.rotation, sub(f.n, cross(self.translation, f.f))), f: mul_t(&self.rotation, f.f) }
+    }
+
     /// A child's force in the parent's coordinates.
     #[inline]
     pub(crate) fn force_to_parent(&self, f: Force<T>) -> Force<T> {
