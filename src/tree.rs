@@ -158,7 +158,6 @@ struct Buffers {
     accelerations: Vec<f64>,
     da_dq: Vec<f64>,
     da_dv: Vec<f64>,
-    da_dtau: Vec<f64>,
 }
 
 /// Directions each dual pass of the Jacobian carries.
@@ -313,7 +312,6 @@ impl<const CAP: usize> TreeModel<CAP> {
             accelerations: vec![0.0; nv],
             da_dq: vec![0.0; nv * nv],
             da_dv: vec![0.0; nv * nv],
-            da_dtau: vec![0.0; nv * nv],
         };
         Ok(TreeModel {
             name: name.into(),
@@ -742,9 +740,10 @@ impl<const CAP: usize> Dynamics for TreeModel<CAP> {
                 }
             }
         }
-        let Buffers { work, mass, accelerations, da_dq, da_dv, da_dtau, .. } = b;
+        let Buffers { work, mass, accelerations, da_dq, da_dv, .. } = b;
         self.aba_into(work, q, v, &tau[..nv], accelerations)?;
-        let out = Derivatives { da_dq, da_dv, da_dtau, mass, parents: &self.speed_parents };
+        // The state's Jacobian wants no M⁻¹.
+        let out = Derivatives { da_dq, da_dv, da_dtau: &mut [], mass, parents: &self.speed_parents };
         tree::aba_derivatives(&self.bodies, work, self.gravity, q, v, accelerations, out)
             .map_err(|e| self.singular(e))?;
         for i in 0..nv {

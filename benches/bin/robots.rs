@@ -6,8 +6,10 @@
 //! `robots ROBOT.urdf fixed|free STATE.txt CALLS BLOCKS`: STATE.txt holds the
 //! coordinates (rudy's, which are Pinocchio's for robots without
 //! continuous joints), the speeds, the torques and the accelerations. Prints
-//! one line per block, "aba rnea crba derivatives" in microseconds per call,
-//! then "aba" and the accelerations at the state.
+//! one line per block, "aba rnea crba derivatives rhs jacobian" in
+//! microseconds per call (the last two the `Dynamics` state derivative and
+//! its Jacobian, which Pinocchio has no counterpart of), then "aba" and the
+//! accelerations at the state.
 
 use rudy::urdf::{read_tree_file, Base};
 use rudy::Dynamics;
@@ -48,7 +50,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let t_der = per_call(calls / 4 + 1, || {
             model.aba_derivatives(black_box(q), v, tau, &mut dq, &mut dv, black_box(&mut dt)).unwrap()
         });
-        println!("{t_aba:.6} {t_rnea:.6} {t_crba:.6} {t_der:.6}");
+        let mut x = [0.0; 96];
+        x[..nq].copy_from_slice(q);
+        x[nq..nq + nv].copy_from_slice(v);
+        let mut r = [0.0; 96];
+        r[..nv].copy_from_slice(tau);
+        let mut jac = Box::new([[0.0; 96]; 96]);
+        let t_rhs = per_call(calls, || drop(black_box(model.rhs(0.0, black_box(&x), &r, &()).unwrap())));
+        let t_jac = per_call(calls / 4 + 1, || drop(model.jacobian(0.0, black_box(&x), &r, &(), &mut jac).unwrap()));
+        println!("{t_aba:.6} {t_rnea:.6} {t_crba:.6} {t_der:.6} {t_rhs:.6} {t_jac:.6}");
     }
     model.forward_dynamics(q, v, tau, &mut out)?;
     let text: Vec<String> = out.iter().map(|x| format!("{x:.17e}")).collect();

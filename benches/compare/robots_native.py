@@ -76,7 +76,8 @@ def main():
                 times["pinocchio"] += blocks
         gap = np.max(np.abs(ours_aba - their_aba) / np.maximum(1, np.abs(their_aba)))
         assert gap < 1e-9, f"{name}: the accelerations differ by {gap}"
-        med = {tool: [statistics.median(b[k] for b in blocks) for k in range(4)] for tool, blocks in times.items()}
+        med = {tool: [statistics.median(b[k] for b in blocks) for k in range(len(blocks[0]))]
+               for tool, blocks in times.items()}
         row = {"robot": name, "base": base, "nv": model.nv, "max_relative_gap": float(gap), **med}
         print(json.dumps(row))
         rows.append(row)
@@ -86,6 +87,11 @@ def main():
         for k, f in enumerate(["aba", "rnea", "crba", "ABA derivatives"]):
             ours, theirs = r["rudy"][k], r["pinocchio"][k]
             print(f"| {r['robot']} | {r['nv']} | {f} | {ours:.3f} | {theirs:.3f} | {theirs / ours:.2f}x |", file=sys.stderr)
+    print("\n| robot | nv | rudy rhs µs | rudy state Jacobian µs | ratio |", file=sys.stderr)
+    print("|---|---|---|---|---|", file=sys.stderr)
+    for r in rows:
+        rhs, jac = r["rudy"][4], r["rudy"][5]
+        print(f"| {r['robot']} | {r['nv']} | {rhs:.3f} | {jac:.3f} | {jac / rhs:.1f}x |", file=sys.stderr)
 
 
 if __name__ == "__main__":

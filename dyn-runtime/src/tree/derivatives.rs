@@ -21,7 +21,8 @@ pub struct Derivatives<'a, T> {
     pub da_dq: &'a mut [T],
     /// `∂a/∂v`.
     pub da_dv: &'a mut [T],
-    /// `∂a/∂τ = M⁻¹`.
+    /// `∂a/∂τ = M⁻¹` (left out if empty: a state Jacobian does not need
+    /// it).
     pub da_dtau: &'a mut [T],
     /// Scratch of `nv × nv` for the factored mass matrix.
     pub mass: &'a mut [T],
@@ -92,7 +93,12 @@ pub fn rnea_derivatives<T: Real>(
     for (j, b) in bodies.iter().enumerate() {
         for k in 0..b.joint.speed_count() {
             let column = b.speed + k;
-            tangent(bodies, work, gravity, j, k, false, |row, value| dtau_dq[row * nv + column] = value);
+            // A floating root moved along its own axes changes nothing
+            // (uniform gravity, no fixed point): its column is zero.
+            let translation = b.joint == Joint::Free && b.parent.is_none() && k < 3;
+            if !translation {
+                tangent(bodies, work, gravity, j, k, false, |row, value| dtau_dq[row * nv + column] = value);
+            }
             tangent(bodies, work, gravity, j, k, true, |row, value| dtau_dv[row * nv + column] = value);
             dtau_dv[column * nv + column] += T::from_f64(b.dynamics.damping);
             if b.joint != Joint::Free {
@@ -113,10 +119,12 @@ fn rnea_forces<T: Real>(bodies: &[Body], work: &mut [Workspace<T>], gravity: [f6
         let aj = b.joint.velocity(&a[b.speed..b.speed + b.joint.speed_count()]);
         let acceleration = w.to_parent.motion_to_child(parent).add(aj).add(w.bias);
         let inertia = b.inertia.cast::<T>();
-        let force = inertia.apply(acceleration).add(w.velocity.cross_force(inertia.apply(w.velocity)));
+        let momentum = inertia.apply(w.velocity);
+        let force = inertia.apply(acceleration).add(w.velocity.cross_force(momentum));
         let w = &mut work[i];
         w.acceleration = acceleration;
         w.force = force;
+        w.momentum = momentum;
     }
     for i in (0..bodies.len()).rev() {
         if let Some(p) = bodies[i].parent {
@@ -173,7 +181,7 @@ fn tangent<T: Real>(
         };
         let inertia = b.inertia.cast::<T>();
         let w = &mut work[i];
-        let momentum = inertia.apply(w.velocity);
+        let momentum = w.momentum;
         let df = inertia.apply(da).add(dv.cross_force(momentum)).add(w.velocity.cross_force(inertia.apply(dv)));
         w.in_subtree = true;
         w.tangent_velocity = dv;
@@ -302,9 +310,11 @@ pub fn aba_derivatives<T: Real>(
             *x = -*x;
         }
     }
-    for (k, x) in da_dtau.iter_mut().enumerate() {
-        *x = if k % (nv + 1) == 0 { T::ONE } else { T::ZERO };
+    if !da_dtau.is_empty() {
+        for (k, x) in da_dtau.iter_mut().enumerate() {
+            *x = if k % (nv + 1) == 0 { T::ONE } else { T::ZERO };
+        }
+        solve_rows(parents, mass, da_dtau, nv);
     }
-    solve_rows(parents, mass, da_dtau, nv);
     Ok(())
 }

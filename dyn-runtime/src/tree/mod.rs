@@ -189,6 +189,7 @@ pub struct Workspace<T> {
     in_subtree: bool,
     world: Transform<T>,
     world_axis: Motion<T>,
+    momentum: Force<T>,
 }
 
 impl<T: Real> Default for Workspace<T> {
@@ -211,6 +212,7 @@ impl<T: Real> Default for Workspace<T> {
             in_subtree: false,
             world: Transform::identity(),
             world_axis: Motion::ZERO,
+            momentum: Force::ZERO,
         }
     }
 }
