@@ -56,8 +56,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut r = [0.0; 96];
         r[..nv].copy_from_slice(tau);
         let mut jac = Box::new([[0.0; 96]; 96]);
-        let t_rhs = per_call(calls, || drop(black_box(model.rhs(0.0, black_box(&x), &r, &()).unwrap())));
-        let t_jac = per_call(calls / 4 + 1, || drop(model.jacobian(0.0, black_box(&x), &r, &(), &mut jac).unwrap()));
+        let t_rhs = per_call(calls, || {
+            black_box(model.rhs(0.0, black_box(&x), &r, &()).unwrap());
+        });
+        let t_jac = per_call(calls / 4 + 1, || {
+            black_box(model.jacobian(0.0, black_box(&x), &r, &(), &mut jac).unwrap());
+        });
         println!("{t_aba:.6} {t_rnea:.6} {t_crba:.6} {t_der:.6} {t_rhs:.6} {t_jac:.6}");
     }
     model.forward_dynamics(q, v, tau, &mut out)?;
