@@ -2,7 +2,7 @@
 //! per-body data ([`dyn_runtime::tree`]: Newton-Euler, composite bodies,
 //! articulated bodies) instead of derived equations: a model of any size
 //! is built in microseconds, and each call costs time linear in the bodies.
-//! [`TreeModel`] is what [`crate::urdf::read_tree_file`] returns; it runs in
+//! [`TreeModel`] is what `rudy::urdf::read_tree_file` and `rudy::mjcf::read_file` return; it runs in
 //! the same [`Simulation`](crate::Simulation) as a `model!`.
 
 // `!(x > 0.0)` is how a value is refused along with NaN.
