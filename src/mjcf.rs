@@ -326,7 +326,8 @@ impl<'a, 'i> Reader<'a, 'i> {
         for (k, &c) in self.eulerseq.iter().enumerate() {
             let mut axis = [0.0; 3];
             axis[(c.to_ascii_lowercase() - b'x') as usize] = 1.0;
-            let turn = axis_angle(axis, self.angle(angles[k])).expect("a unit axis");
+            // A unit axis always has a rotation.
+            let turn = axis_angle(axis, self.angle(angles[k])).unwrap_or(Transform::identity().rotation);
             r = if c.is_ascii_lowercase() { matmul(&r, &turn) } else { matmul(&turn, &r) };
         }
         r

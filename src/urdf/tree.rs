@@ -132,8 +132,12 @@ impl Walk<'_> {
                 T::Continuous => (Joint::Revolute { axis: axis()? }, JointKind::Continuous),
                 T::Prismatic => (Joint::Prismatic { axis: axis()? }, JointKind::Prismatic),
                 T::Floating => (Joint::Free, JointKind::Free),
-                // `structure` refused the rest.
-                T::Planar | T::Spherical => unreachable!("refused by `structure`"),
+                // `structure` refuses these first; refused here too, not assumed.
+                T::Planar | T::Spherical => {
+                    let kind = if j.joint_type == T::Planar { "planar" } else { "spherical" };
+                    let error = UrdfError::JointType { joint: j.name.clone(), kind: kind.into(), floating: true };
+                    return Err(error.at(line_of(Some(self.text), "joint", &j.name)));
+                }
             };
             let new = self.joint(&j.name, child, body, placement, joint, kind);
             let info = &mut self.parts.joints[new];
