@@ -33,7 +33,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::tree::{
-    rpy, Body, Geometry, Inertia, Joint, JointDynamics, JointInfo, JointKind, Limits, Transform, TreeModel, TreeVisual,
+    matmul, rpy, turn, Body, Geometry, Inertia, Joint, JointDynamics, JointInfo, JointKind, Limits, Transform,
+    TreeModel, TreeVisual,
 };
 use std::collections::HashMap;
 
@@ -666,34 +667,11 @@ enum Kind {
     Geom,
 }
 
-fn matmul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let mut out = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            out[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    out
-}
-
-/// `r m rᵀ`.
-fn turn(r: &[[f64; 3]; 3], m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let rt = [[r[0][0], r[1][0], r[2][0]], [r[0][1], r[1][1], r[2][1]], [r[0][2], r[1][2], r[2][2]]];
-    matmul(&matmul(r, m), &rt)
-}
-
-/// The rotation of the quaternion `(x, y, z, w)`, normalized.
+/// The rotation of the quaternion `(x, y, z, w)`, normalized; `None` for
+/// a zero one.
 fn quaternion(q: [f64; 4]) -> Option<[[f64; 3]; 3]> {
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !(n > 1e-12) {
-        return None;
-    }
-    let [x, y, z, w] = q.map(|c| c / n);
-    Some([
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
-        [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
-        [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
-    ])
+    (n > 1e-12).then(|| crate::tree::quaternion(q))
 }
 
 /// The unit quaternion `(x, y, z, w)` of a rotation, `w ≥ 0`.
@@ -719,15 +697,11 @@ fn rotation_quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
     }
 }
 
-/// The rotation by `angle` about `axis` (normalized).
+/// The rotation by `angle` about `axis` (normalized); `None` for a zero
+/// axis.
 fn axis_angle(axis: [f64; 3], angle: f64) -> Option<[[f64; 3]; 3]> {
     let n = axis.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !(n > 1e-12) {
-        return None;
-    }
-    let (s, c) = (angle / 2.0).sin_cos();
-    let a = axis.map(|v| v / n * s);
-    quaternion([a[0], a[1], a[2], c])
+    (n > 1e-12).then(|| crate::tree::axis_angle(axis.map(|v| v / n), angle))
 }
 
 /// The frame whose x is `x` and whose y is `y` made perpendicular to it.

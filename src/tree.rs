@@ -13,7 +13,10 @@
 use crate::names::intern;
 use crate::{Dynamics, Input, NotConverged, Quantity, RhsError, StateVector};
 use dyn_runtime::tree::{self, aba, coordinate_rates, crba, placements, rnea, Derivatives, Workspace};
-pub use dyn_runtime::tree::{rpy, Body, Force, Inertia, Joint, JointDynamics, Motion, SingularJoint, Transform};
+pub use dyn_runtime::tree::{
+    axis_angle, matmul, quaternion, rpy, turn, Body, Force, Inertia, Joint, JointDynamics, Motion, SingularJoint,
+    Transform,
+};
 use dyn_runtime::Dual;
 use std::sync::Mutex;
 
@@ -574,16 +577,6 @@ fn seed(dual: &mut [Dual<DIRECTIONS>], values: &[f64], pick: impl Fn(usize, f64)
     }
 }
 
-/// The rotation of the unit quaternion `(x, y, z, w)`.
-fn quaternion_rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
-    let [x, y, z, w] = q;
-    [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
-        [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
-        [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
-    ]
-}
-
 /// A pose as a column-major 4×4 (the scene's).
 #[cfg(feature = "viz")]
 fn column_major(x: &Transform<f64>) -> [f32; 16] {
@@ -757,7 +750,7 @@ impl<const CAP: usize> Dynamics for TreeModel<CAP> {
                     let raw = [x[c + 3], x[c + 4], x[c + 5], x[c + 6]];
                     let norm = raw.iter().map(|v| v * v).sum::<f64>().sqrt();
                     let [qx, qy, qz, qw] = raw.map(|v| v / norm);
-                    let r = quaternion_rotation([qx, qy, qz, qw]);
+                    let r = tree::quaternion([qx, qy, qz, qw]);
                     // δ_lin = Rᵀ δp; δ_ang = (2/|q|) vec(conj(q̂) ⊗ δquat).
                     let turn = [[qw, qz, -qy, -qx], [-qz, qw, qx, -qy], [qy, -qx, qw, -qz]];
                     for i in 0..nv {

@@ -8,7 +8,7 @@
 
 use super::{children, line_of, parse, structure, text_of, UrdfError};
 use crate::tree::{
-    rpy, Body, Geometry, Inertia, Joint, JointInfo, JointKind, Limits, Transform, TreeModel, TreeVisual,
+    rpy, turn, Body, Geometry, Inertia, Joint, JointInfo, JointKind, Limits, Transform, TreeModel, TreeVisual,
 };
 use std::collections::HashMap;
 
@@ -186,17 +186,6 @@ impl Walk<'_> {
         }
         index
     }
-}
-
-/// `r m rᵀ`.
-fn turn(r: &[[f64; 3]; 3], m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let mut out = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            out[i][j] = (0..3).map(|k| (0..3).map(|l| r[i][k] * m[k][l] * r[j][l]).sum::<f64>()).sum();
-        }
-    }
-    out
 }
 
 /// Every joint moves some mass: a subtree without any leaves its speed

@@ -30,8 +30,8 @@ pub use derivatives::{
     aba_derivatives, factor_mass_matrix, rnea_derivatives, solve_mass_matrix, speed_parents, Derivatives, NO_PARENT,
 };
 
-use spatial::{axis_angle, cast, cross, dot, mul, quaternion, scale, Articulated};
-pub use spatial::{rpy, Force, Inertia, Motion, Transform, M3, V3};
+pub use spatial::{axis_angle, matmul, quaternion, rpy, transpose, turn, Force, Inertia, Motion, Transform, M3, V3};
+use spatial::{cast, cross, dot, mul, scale, Articulated};
 
 use crate::Real;
 

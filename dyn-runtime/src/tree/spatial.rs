@@ -56,7 +56,8 @@ pub(crate) fn mul_t<T: Real>(m: &M3<T>, a: V3<T>) -> V3<T> {
     ]
 }
 
-pub(crate) fn matmul<T: Real>(a: &M3<T>, b: &M3<T>) -> M3<T> {
+/// `a b`.
+pub fn matmul<T: Real>(a: &M3<T>, b: &M3<T>) -> M3<T> {
     let mut out = [[T::ZERO; 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
@@ -76,7 +77,7 @@ pub fn rpy(angles: V3<f64>) -> M3<f64> {
 }
 
 /// The rotation by `angle` about the unit `axis` (Rodrigues).
-pub(crate) fn axis_angle<T: Real>(axis: V3<f64>, angle: T) -> M3<T> {
+pub fn axis_angle<T: Real>(axis: V3<f64>, angle: T) -> M3<T> {
     let (s, c) = (angle.sin(), angle.cos());
     let t = T::ONE - c;
     let [x, y, z] = cast::<T>(axis);
@@ -90,7 +91,7 @@ pub(crate) fn axis_angle<T: Real>(axis: V3<f64>, angle: T) -> M3<T> {
 /// The rotation of the quaternion `(x, y, z, w)`, normalized first (an
 /// integrated quaternion drifts off the unit sphere; its direction is the
 /// orientation).
-pub(crate) fn quaternion<T: Real>(q: [T; 4]) -> M3<T> {
+pub fn quaternion<T: Real>(q: [T; 4]) -> M3<T> {
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     let [x, y, z, w] = q.map(|c| c / n);
     let two = T::from_f64(2.0);
@@ -275,7 +276,7 @@ impl<T: Real> Inertia<T> {
         let r = &x.rotation;
         let p = x.translation;
         let rh = mul(r, self.first_moment);
-        let turned = matmul(&matmul(r, &self.rotational), &transpose(r));
+        let turned = turn(r, &self.rotational);
         // I_o' = R I R^T - (Rh) p^T - p (Rh)^T - m p p^T + (2 Rh.p + m |p|^2) E.
         let diagonal = T::from_f64(2.0) * dot(rh, p) + self.mass * dot(p, p);
         let mut rotational = turned;
@@ -299,8 +300,15 @@ impl Inertia<f64> {
     }
 }
 
-pub(crate) fn transpose<T: Real>(m: &M3<T>) -> M3<T> {
+/// `mᵀ`.
+pub fn transpose<T: Real>(m: &M3<T>) -> M3<T> {
     [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
+}
+
+/// `r m rᵀ`: a tensor given in a turned frame's axes (`r` its axes), in
+/// the unturned frame's.
+pub fn turn<T: Real>(r: &M3<T>, m: &M3<T>) -> M3<T> {
+    matmul(&matmul(r, m), &transpose(r))
 }
 
 /// An articulated-body inertia: a symmetric 6×6 map from motions `(ω, v)`
