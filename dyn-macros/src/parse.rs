@@ -378,17 +378,24 @@ impl Parse for Item {
     }
 }
 
+/// `crate = $crate;`, which the `macro_rules!` wrappers (`model!`,
+/// `urdf_model!`) put first: the runtime's path as the user's crate sees
+/// it.
+pub fn runtime_path(input: ParseStream) -> syn::Result<TokenStream> {
+    input.parse::<Token![crate]>()?;
+    input.parse::<Token![=]>()?;
+    let mut krate = TokenStream::new();
+    while !input.peek(Token![;]) {
+        let tt: proc_macro2::TokenTree = input.parse()?;
+        krate.extend([tt]);
+    }
+    input.parse::<Token![;]>()?;
+    Ok(krate)
+}
+
 impl Parse for ModelAst {
     fn parse(input: ParseStream) -> syn::Result<Self> {
-        // `crate = $crate;` is added by the `model!` wrapper.
-        input.parse::<Token![crate]>()?;
-        input.parse::<Token![=]>()?;
-        let mut krate = TokenStream::new();
-        while !input.peek(Token![;]) {
-            let tt: proc_macro2::TokenTree = input.parse()?;
-            krate.extend([tt]);
-        }
-        input.parse::<Token![;]>()?;
+        let krate = runtime_path(input)?;
 
         let mut attrs = input.call(Attribute::parse_outer)?;
         let options = crate::options::options(&mut attrs)?;

@@ -41,14 +41,7 @@ struct Input {
 
 impl Parse for Input {
     fn parse(input: ParseStream) -> syn::Result<Self> {
-        input.parse::<Token![crate]>()?;
-        input.parse::<Token![=]>()?;
-        let mut krate = TokenStream::new();
-        while !input.peek(Token![;]) {
-            let tt: proc_macro2::TokenTree = input.parse()?;
-            krate.extend([tt]);
-        }
-        input.parse::<Token![;]>()?;
+        let krate = crate::parse::runtime_path(input)?;
         let attrs = input.call(Attribute::parse_outer)?;
         let vis: Visibility = input.parse()?;
         if !input.peek(Token![struct]) {
